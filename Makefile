@@ -1,0 +1,87 @@
+# snapdisk: the reproduction pipeline.  `make help` lists the targets.
+#
+#   make all            set up, build, reproduce every figure built so far (QUALITY=paper)
+#   make test           set up, build, run the unit tests and pipeline checks
+#   make fig-5          one figure;   QUALITY=draft|paper picks the accuracy level
+#
+# Data flow: figures/fig-N/scene.cfg -> bin/snapdisk -> data/$(QUALITY)/fig-N.h5
+#            -> data/$(QUALITY)/fig-N-*.dat (text export) -> figures/fig-N/plot.gp
+#            -> figures/fig-N/$(QUALITY)/fig-N.{pdf,png}
+
+QUALITY ?= paper
+ifeq ($(filter $(QUALITY),draft paper),)
+$(error QUALITY must be draft or paper, not '$(QUALITY)')
+endif
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+.SECONDARY:
+
+SHELL := bash
+CC ?= cc
+PKGS := gsl hdf5 libconfig arpack qhull_r
+# -fno-math-errno lets GCC vectorise sqrt (see PERFORMANCE.md); -ffp-contract=off keeps
+# results independent of FMA contraction so outputs are reproducible across builds.
+OPTFLAGS ?= -O2 -fno-math-errno -ffp-contract=off
+CFLAGS_ALL = -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter $(OPTFLAGS) -fopenmp \
+  $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -DSD_VERSION='"$(VERSION)"' $(SANFLAGS)
+LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) 2>/dev/null | sed 's/-lgslcblas//') -llbfgs -lopenblas -llapack -lm -fopenmp $(SANFLAGS)
+ifeq ($(SAN),1)
+SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer
+endif
+VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+
+LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
+LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
+TEST_SRC := $(wildcard tests/test_*.c)
+TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
+
+FIGS := 5 6
+DATA := data/$(QUALITY)
+FIGDIR = figures/fig-$*/$(QUALITY)
+
+.PHONY: all test help clean setup build bench $(addprefix fig-,$(FIGS))
+
+help:
+	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
+	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS))"
+	@echo "  make test       set up, build, run unit tests and pipeline checks"
+	@echo "  make fig-N      one figure: figures/fig-N/QUALITY/fig-N.pdf and .png"
+	@echo "  make build      build bin/snapdisk only"
+	@echo "  make setup      install missing Debian packages (env/setup.sh)"
+	@echo "  make clean      remove build outputs (data of all qualities and figures)"
+	@echo "  make test SAN=1 the unit tests under AddressSanitizer and UBSan"
+
+all: $(addprefix fig-,$(FIGS))
+
+# The machine check: a stamp that depends on the package list, so a new package re-runs setup.
+build/.setup: env/packages.txt env/setup.sh
+	bash env/setup.sh
+	@mkdir -p build && touch $@
+setup: build/.setup
+
+build/%.o: src/%.c src/*.h build/.setup
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -c $< -o $@
+build/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(shell pkg-config --cflags check) -Isrc -c $< -o $@
+
+build/libsnapdisk.a: $(LIB_OBJ)
+	rm -f $@ && ar rcs $@ $^
+
+bin/snapdisk: build/main.o build/libsnapdisk.a
+	@mkdir -p bin
+	$(CC) -o $@ $^ $(LDLIBS_ALL)
+
+bin/run_tests: $(TEST_OBJ) build/libsnapdisk.a
+	@mkdir -p bin
+	$(CC) -o $@ $^ $(shell pkg-config --libs check) $(LDLIBS_ALL)
+
+build: bin/snapdisk
+
+test: bin/snapdisk bin/run_tests
+	@bash tests/run.sh
+
+clean:
+	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper

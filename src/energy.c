@@ -1,0 +1,221 @@
+/* energy: stretching springs and discrete bending (mean-curvature part from area gradients,
+ * Gaussian part from angle deficits), each with its analytic gradient. Equations in energy.h.
+ *
+ * Mean-curvature term, gradient. For a triangle (a,b,c) with N = (b-a) x (c-a), area |N|/2,
+ * the area gradient at a is u = N x e / (2|N|), e = c - b. With the fixed vector w = grad_i A_i,
+ * phi = u.w = N.(e x w) / (2|N|) and, since dN = delta x p_m for a move delta of vertex m with
+ * p_a = b - c, p_b = c - a, p_c = a - b,
+ *     grad_m phi = p_m x [ (e x w)/(2|N|) - phi N/|N|^2 ] + s_m (w x N)/(2|N|),
+ * s_a = 0, s_b = -1, s_c = +1 (the dependence of e on b and c), and grad_m A_t = p_m x N/(2|N|).
+ * Then dE_i = (3 kappa / A_i) w.dw - (3/2) kappa |w|^2 / A_i^2 dA_i.
+ *
+ * Gaussian term, gradient. The angle at a between u = b - a and v = c - a, C = |u x v|,
+ * D = u.v: grad_b theta = -(v - D u/|u|^2)/C, grad_c theta = -(u - D v/|v|^2)/C,
+ * grad_a theta = -(grad_b + grad_c).
+ */
+#include "energy.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const sd_term_name[SD_NTERMS] = {"stretch", "bend_H", "bend_K"};
+
+static inline void sub3(double *r, const double *a, const double *b) { r[0] = a[0] - b[0]; r[1] = a[1] - b[1]; r[2] = a[2] - b[2]; }
+static inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static inline void cross3(double *r, const double *a, const double *b)
+{
+    r[0] = a[1] * b[2] - a[2] * b[1];
+    r[1] = a[2] * b[0] - a[0] * b[2];
+    r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+double sd_kappa_from_gamma(double k, double gamma_FvK) { return 2.0 * k / sqrt(3.0) / gamma_FvK; }
+
+sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, int kappa_from_in)
+{
+    sd_model *md = calloc(1, sizeof *md);
+    if (!md) return NULL;
+    md->mesh = m;
+    md->len0 = malloc(sizeof(double) * (size_t)m->ne);
+    md->rest = malloc(sizeof(double) * (size_t)m->ne);
+    md->k = malloc(sizeof(double) * (size_t)m->ne);
+    md->inner = malloc(sizeof(int) * (size_t)m->ne);
+    if (!md->len0 || !md->rest || !md->k || !md->inner) { sd_model_free(md); return NULL; }
+    /* Rings sit exactly on r = R_in; a chord of that ring has its midpoint just inside. */
+    const double tol = 1e-12;
+    for (int e = 0; e < m->ne; e++) {
+        const double *a = m->x0 + 3 * m->edge[2 * e], *b = m->x0 + 3 * m->edge[2 * e + 1];
+        double d[3];
+        sub3(d, b, a);
+        md->len0[e] = md->rest[e] = sqrt(dot3(d, d));
+        double mx = 0.5 * (a[0] + b[0]), my = 0.5 * (a[1] + b[1]);
+        md->inner[e] = hypot(mx, my) <= m->R_in + tol;
+        md->k[e] = md->inner[e] ? k_ratio : 1.0;
+    }
+    md->kappa = sd_kappa_from_gamma(kappa_from_in ? k_ratio : 1.0, gamma_FvK);
+    md->alpha = 1.0;
+    md->active[SD_TERM_STRETCH] = md->active[SD_TERM_BEND_H] = md->active[SD_TERM_BEND_K] = 1;
+    return md;
+}
+
+void sd_model_free(sd_model *md)
+{
+    if (!md) return;
+    free(md->len0); free(md->rest); free(md->k); free(md->inner);
+    free(md);
+}
+
+void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode)
+{
+    for (int e = 0; e < md->mesh->ne; e++) {
+        double A = (mode == SD_SWELL_HOMOGENEOUS || md->inner[e]) ? alpha : 1.0 / alpha;
+        md->rest[e] = md->len0[e] * A;
+    }
+    md->alpha = alpha;
+}
+
+static double e_stretch(const sd_model *md, const double *x, double *g)
+{
+    const sd_mesh *m = md->mesh;
+    double E = 0.0;
+    for (int e = 0; e < m->ne; e++) {
+        int a = m->edge[2 * e], b = m->edge[2 * e + 1];
+        double d[3];
+        sub3(d, x + 3 * b, x + 3 * a);
+        double L = sqrt(dot3(d, d)), s = L - md->rest[e];
+        E += 0.5 * md->k[e] * s * s;
+        if (g) {
+            if (L == 0.0) return INFINITY;
+            double f = md->k[e] * s / L;
+            for (int c = 0; c < 3; c++) { g[3 * b + c] += f * d[c]; g[3 * a + c] -= f * d[c]; }
+        }
+    }
+    return E;
+}
+
+/* Position of vertex i in triangle t, and the other two in cyclic order. */
+static inline void tri_from(const int *tri, int t, int i, int *b, int *c)
+{
+    const int *v = tri + 3 * t;
+    int k = v[0] == i ? 0 : (v[1] == i ? 1 : 2);
+    *b = v[(k + 1) % 3];
+    *c = v[(k + 2) % 3];
+}
+
+static double e_bend_H(const sd_model *md, const double *x, double *g)
+{
+    const sd_mesh *m = md->mesh;
+    const double kap = md->kappa;
+    double E = 0.0;
+    for (int i = 0; i < m->nv; i++) {
+        if (m->boundary[i]) continue;
+        const double *a = x + 3 * i;
+        double Ai = 0.0, w[3] = {0, 0, 0};
+        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+            int b, c;
+            tri_from(m->tri, m->vt[s], i, &b, &c);
+            double u[3], v[3], N[3], e[3], ge[3];
+            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
+            double nN = sqrt(dot3(N, N));
+            if (nN == 0.0) return INFINITY;
+            sub3(e, x + 3 * c, x + 3 * b);
+            cross3(ge, N, e);
+            Ai += 0.5 * nN;
+            for (int k = 0; k < 3; k++) w[k] += ge[k] / (2.0 * nN);
+        }
+        double w2 = dot3(w, w);
+        E += 1.5 * kap * w2 / Ai;
+        if (!g) continue;
+        double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
+        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+            int b, c;
+            tri_from(m->tri, m->vt[s], i, &b, &c);
+            const double *pb = x + 3 * b, *pc = x + 3 * c;
+            double u[3], v[3], N[3], e[3], exw[3], wxN[3], q[3];
+            sub3(u, pb, a); sub3(v, pc, a); cross3(N, u, v);
+            double nN2 = dot3(N, N), nN = sqrt(nN2);
+            sub3(e, pc, pb);
+            cross3(exw, e, w);
+            cross3(wxN, w, N);
+            double phi = dot3(N, exw) / (2.0 * nN);
+            for (int k = 0; k < 3; k++) q[k] = exw[k] / (2.0 * nN) - phi * N[k] / nN2;
+            const int vid[3] = {i, b, c};
+            double p[3][3];
+            sub3(p[0], pb, pc); sub3(p[1], pc, a); sub3(p[2], a, pb);
+            const double sgn[3] = {0.0, -1.0, 1.0};
+            for (int mm = 0; mm < 3; mm++) {
+                double gp[3], gA[3];
+                cross3(gp, p[mm], q);
+                cross3(gA, p[mm], N);
+                for (int k = 0; k < 3; k++)
+                    g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] / (2.0 * nN)) - c2 * gA[k] / (2.0 * nN);
+            }
+        }
+    }
+    return E;
+}
+
+static double e_bend_K(const sd_model *md, const double *x, double *g)
+{
+    const sd_mesh *m = md->mesh;
+    const double pref = (2.0 / 3.0) * md->kappa;
+    double E = 0.0;
+    for (int i = 0; i < m->nv; i++) {
+        if (m->boundary[i]) continue;
+        const double *a = x + 3 * i;
+        double sum = 0.0;
+        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+            int b, c;
+            tri_from(m->tri, m->vt[s], i, &b, &c);
+            double u[3], v[3], X[3];
+            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(X, u, v);
+            double C = sqrt(dot3(X, X)), D = dot3(u, v);
+            if (C == 0.0) return INFINITY;
+            sum += atan2(C, D);
+            if (!g) continue;
+            double uu = dot3(u, u), vv = dot3(v, v);
+            for (int k = 0; k < 3; k++) {
+                double gb = -(v[k] - D * u[k] / uu) / C, gc = -(u[k] - D * v[k] / vv) / C;
+                g[3 * b + k] += pref * gb;
+                g[3 * c + k] += pref * gc;
+                g[3 * i + k] -= pref * (gb + gc);
+            }
+        }
+        E -= pref * (2.0 * M_PI - sum);
+    }
+    return E;
+}
+
+double sd_term_energy(const sd_model *md, int term, const double *x, double *grad)
+{
+    switch (term) {
+    case SD_TERM_STRETCH: return e_stretch(md, x, grad);
+    case SD_TERM_BEND_H: return e_bend_H(md, x, grad);
+    case SD_TERM_BEND_K: return e_bend_K(md, x, grad);
+    default: return 0.0;
+    }
+}
+
+double sd_model_energy(const sd_model *md, const double *x, double *grad, double parts[SD_NTERMS])
+{
+    if (grad) memset(grad, 0, sizeof(double) * 3 * (size_t)md->mesh->nv);
+    double E = 0.0;
+    for (int t = 0; t < SD_NTERMS; t++) {
+        double Et = md->active[t] ? sd_term_energy(md, t, x, grad) : 0.0;
+        if (parts) parts[t] = Et;
+        E += Et;
+    }
+    return E;
+}
+
+double sd_shape_height(const sd_mesh *m, const double *x)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < m->nv; i++) {
+        double z = x[3 * i + 2];
+        if (z < lo) lo = z;
+        if (z > hi) hi = z;
+    }
+    return hi - lo;
+}

@@ -1,0 +1,65 @@
+/* energy: the elastic model of the disk, as a list of energy terms with analytic gradients.
+ *
+ * Positions x are 3*nv doubles (x0,y0,z0,x1,...) in units of R_out; energies in k_out R_out^2.
+ *
+ *  stretch  E_s = sum_e 1/2 k_e (|r_b - r_a| - l_e)^2                       (paper eq. stretch_energy_spring)
+ *  bend_H   E_H = sum_i (A_i/3) kappa_B 2 H_i^2,  H_i = (3/2) |grad_i A_i| / A_i
+ *              = sum_i (3/2) kappa_B |grad_i A_i|^2 / A_i
+ *  bend_K   E_K = -sum_i (A_i/3) kappa_B (2/3) K_i,  K_i = (2 pi - sum_j theta_j) / (A_i/3)
+ *              = -(2/3) kappa_B sum_i (2 pi - sum_j theta_j)
+ * so that E_B = E_H + E_K is the paper's eq. EB_HK_discrete with nu = 1/3. A_i is the area of
+ * the star of triangles around vertex i, theta_j the angles at i.
+ *
+ * Boundary treatment (AMBIGUITIES.md point 4): the bending sums run over interior vertices
+ * only. A rim vertex has a nonzero in-plane area gradient and an angle deficit pi - sum(theta)
+ * = 2 pi / n_B even when the disk is flat; leaving it out makes a flat disk's E_B vanish (to
+ * rounding) while the rim still resists bending through the stars of its interior neighbours,
+ * which contain every rim triangle.
+ *
+ * Ownership: sd_model_create allocates the per-edge arrays; sd_model_free frees them (not the mesh).
+ */
+#ifndef SD_ENERGY_H
+#define SD_ENERGY_H
+
+#include "mesh.h"
+
+enum { SD_TERM_STRETCH = 0, SD_TERM_BEND_H, SD_TERM_BEND_K, SD_NTERMS };
+extern const char *const sd_term_name[SD_NTERMS];
+
+typedef enum { SD_SWELL_INNER_OUTER = 0, SD_SWELL_HOMOGENEOUS = 1 } sd_swell_mode;
+
+typedef struct {
+    const sd_mesh *mesh;
+    int active[SD_NTERMS]; /* which terms the scene declares */
+    double *len0;          /* ne: edge lengths of the flat reference mesh */
+    double *rest;          /* ne: current rest lengths l_e */
+    double *k;             /* ne: spring constants [k_out] */
+    int *inner;            /* ne: 1 for inner-disk springs (midpoint radius <= R_in) */
+    double kappa;          /* bending modulus kappa_B [k_out R_out^2] */
+    double alpha;          /* current swelling factor */
+} sd_model;
+
+/* A disk of two materials: k_in for inner springs, k_out = 1 outside; kappa_B from gamma_FvK
+ * with Y_2D = 2k/sqrt(3) of k_out (kappa_from_in = 0) or of k_in (1). Rest lengths at alpha = 1. */
+sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, int kappa_from_in);
+void sd_model_free(sd_model *md);
+
+/* kappa_B = Y_2D R^2 / gamma_FvK with Y_2D = 2 k / sqrt(3). */
+double sd_kappa_from_gamma(double k, double gamma_FvK);
+
+/* Set the rest lengths for swelling factor alpha: l_e = len0_e * A(r_mid), with A = alpha on
+ * the inner disk and 1/alpha on the annulus (INNER_OUTER), or alpha everywhere (HOMOGENEOUS). */
+void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode);
+
+/* Total energy of the active terms at x. If grad is not NULL it receives dE/dx (3*nv, overwritten).
+ * If parts is not NULL it receives each term's energy (inactive terms 0).
+ * Returns +inf if a triangle degenerates (zero area), so minimisers back off. */
+double sd_model_energy(const sd_model *md, const double *x, double *grad, double parts[SD_NTERMS]);
+
+/* One term alone (energy, and gradient added into grad if not NULL). */
+double sd_term_energy(const sd_model *md, int term, const double *x, double *grad);
+
+/* Height of the shape: max z - min z over all vertices (AMBIGUITIES.md point 7). */
+double sd_shape_height(const sd_mesh *m, const double *x);
+
+#endif

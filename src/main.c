@@ -1,0 +1,129 @@
+/* snapdisk: the command. `snapdisk --help` says what it does. */
+#include <errno.h>
+#include <getopt.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "io.h"
+#include "progress.h"
+#include "scene.h"
+#include "tasks.h"
+
+#ifndef SD_VERSION
+#define SD_VERSION "unknown"
+#endif
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "snapdisk %s: snapping elastic disks (Wischnewski & Kierfeld), simulated from first principles.\n"
+            "\n"
+            "usage:\n"
+            "  snapdisk run SCENE.cfg -o OUT.h5 [--quality Q] [--threads N] [--quiet]\n"
+            "      simulate the scene; the HDF5 file appears only when the run succeeds\n"
+            "  snapdisk export FILE.h5 GROUP     the 1-D series of GROUP as text columns (gnuplot)\n"
+            "  snapdisk results FILE.h5          the derived numbers (/results) as TSV\n"
+            "  snapdisk keys                     every scene key: type, default, range, unit, meaning\n"
+            "  snapdisk --help | --version\n"
+            "\n"
+            "options of run:\n"
+            "  -o, --output FILE   output HDF5 file (required)\n"
+            "  -q, --quality Q     paper (default: the paper's parameters), draft (coarse, fast),\n"
+            "                      fine or test: applies the scene's override group of that name\n"
+            "  -t, --threads N     OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+            "      --quiet         no progress on stderr\n"
+            "\n"
+            "Units: lengths in R_out, energies in k_out R_out^2. Exit status 0 on success, 1 on a\n"
+            "simulation or I/O error, 2 on bad usage or a bad scene file.\n",
+            SD_VERSION);
+}
+
+static int cmd_run(int argc, char **argv)
+{
+    static const struct option opts[] = {{"output", required_argument, 0, 'o'}, {"quality", required_argument, 0, 'q'},
+                                         {"threads", required_argument, 0, 't'}, {"quiet", no_argument, 0, 'Q'},
+                                         {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    const char *out = NULL, *quality = "paper";
+    int nthreads = omp_get_max_threads(), quiet = 0, c;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "o:q:t:h", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 'q': quality = optarg; break;
+        case 't': {
+            char *end;
+            long v = strtol(optarg, &end, 10);
+            if (*end || v < 1 || v > 256) { fprintf(stderr, "snapdisk run: --threads needs an integer in [1, 256], got '%s'\n", optarg); return 2; }
+            nthreads = (int)v;
+            break;
+        }
+        case 'Q': quiet = 1; break;
+        case 'h': usage(stdout); return 0;
+        default: fprintf(stderr, "snapdisk run: see 'snapdisk --help'\n"); return 2;
+        }
+    }
+    if (optind != argc - 1) { fprintf(stderr, "snapdisk run: need exactly one scene file (see 'snapdisk --help')\n"); return 2; }
+    if (!out) { fprintf(stderr, "snapdisk run: missing -o OUT.h5\n"); return 2; }
+    const char *path = argv[optind];
+    char err[512] = "";
+    sd_scene *s;
+    if (sd_scene_load(&s, path, quality, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 2; }
+    sd_h5 *h = sd_h5_create(out, err, sizeof err);
+    if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
+    sd_progress pr;
+    sd_progress_init(&pr, quiet);
+    double t0 = sd_wall_time();
+    int rc = sd_scene_write_h5(s, h, "/");
+    if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
+    if (!rc) {
+        switch (s->p.task) {
+        case SD_TASK_SWEEP: rc = sd_task_sweep(s, h, &pr, nthreads, err, sizeof err); break;
+        case SD_TASK_CRITICAL: rc = sd_task_critical(s, h, &pr, nthreads, err, sizeof err); break;
+        }
+    }
+    if (!rc) {
+        time_t now = time(NULL);
+        char date[64];
+        strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
+        rc = sd_h5_attr_str(h, "/", "version", SD_VERSION) || sd_h5_attr_int(h, "/", "seed", s->p.seed) ||
+             sd_h5_attr_int(h, "/", "threads", nthreads) || sd_h5_attr_double(h, "/", "wall_time_s", sd_wall_time() - t0) ||
+             sd_h5_attr_str(h, "/", "created", date) || sd_h5_attr_str(h, "/", "program", "snapdisk");
+        if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
+    }
+    if (rc) {
+        sd_h5_abort(h);
+        fprintf(stderr, "snapdisk: %s: %s (no output written)\n", path, err);
+        sd_scene_free(s);
+        return 1;
+    }
+    if (sd_h5_commit(h, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
+    sd_progress_end(&pr);
+    sd_scene_free(s);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) { usage(stderr); return 2; }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
+    if (!strcmp(cmd, "--version")) { printf("snapdisk %s\n", SD_VERSION); return 0; }
+    if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
+    char err[512] = "";
+    if (!strcmp(cmd, "export")) {
+        if (argc != 4) { fprintf(stderr, "usage: snapdisk export FILE.h5 GROUP\n"); return 2; }
+        if (sd_h5_export_group(argv[2], argv[3], stdout, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
+        return fflush(stdout) ? 1 : 0;
+    }
+    if (!strcmp(cmd, "results")) {
+        if (argc != 3) { fprintf(stderr, "usage: snapdisk results FILE.h5\n"); return 2; }
+        if (sd_h5_export_results(argv[2], stdout, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
+        return fflush(stdout) ? 1 : 0;
+    }
+    fprintf(stderr, "snapdisk: unknown command '%s' (see 'snapdisk --help')\n", cmd);
+    return 2;
+}

@@ -1,0 +1,23 @@
+/* progress: one status line on stderr for long runs.
+ * On a terminal the line is redrawn in place (step, what, elapsed, estimated time left);
+ * otherwise one line is printed per stage (sd_progress_stage) and at most every 30 s. */
+#ifndef SD_PROGRESS_H
+#define SD_PROGRESS_H
+
+typedef struct {
+    int tty, quiet;
+    double t0, last;
+    long total, done;
+    char stage[64];
+} sd_progress;
+
+void sd_progress_init(sd_progress *p, int quiet);
+/* A new stage with `total` steps. */
+void sd_progress_stage(sd_progress *p, const char *stage, long total);
+/* One more step done; `what` says where we are (e.g. "alpha=1.0234 E=1.2e-3"). */
+void sd_progress_step(sd_progress *p, const char *what);
+void sd_progress_end(sd_progress *p);
+/* Wall-clock seconds since an arbitrary origin. */
+double sd_wall_time(void);
+
+#endif

@@ -1,0 +1,126 @@
+/* relax: L-BFGS (liblbfgs) over the free coordinates of the model; seeded kicks. */
+#include "relax.h"
+
+#include <gsl/gsl_randist.h>
+#include <lbfgs.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const sd_model *md;
+    double *x, *g;      /* full 3*nv work vectors */
+    const int *map;     /* free index -> full index; NULL when every coordinate is free */
+    double tol;
+    long nfev;
+    int iter;
+    double gnorm;
+} ctx_t;
+
+static lbfgsfloatval_t evaluate(void *p, const lbfgsfloatval_t *v, lbfgsfloatval_t *gv, const int n,
+                                const lbfgsfloatval_t step)
+{
+    ctx_t *c = p;
+    c->nfev++;
+    if (!c->map) {
+        double E = sd_model_energy(c->md, v, gv, NULL);
+        return isfinite(E) ? E : HUGE_VAL;
+    }
+    for (int k = 0; k < n; k++) c->x[c->map[k]] = v[k];
+    double E = sd_model_energy(c->md, c->x, c->g, NULL);
+    for (int k = 0; k < n; k++) gv[k] = c->g[c->map[k]];
+    return isfinite(E) ? E : HUGE_VAL;
+}
+
+static int progress(void *p, const lbfgsfloatval_t *v, const lbfgsfloatval_t *gv, const lbfgsfloatval_t fx,
+                    const lbfgsfloatval_t xnorm, const lbfgsfloatval_t gnorm, const lbfgsfloatval_t step, int n,
+                    int k, int ls)
+{
+    ctx_t *c = p;
+    c->iter = k;
+    c->gnorm = gnorm;
+    return gnorm < c->tol; /* non-zero stops the minimiser: our convergence test */
+}
+
+const char *sd_relax_status_name(sd_relax_status s)
+{
+    switch (s) {
+    case SD_RELAX_CONVERGED: return "converged";
+    case SD_RELAX_MAXITER: return "max_iter reached";
+    case SD_RELAX_NOPROGRESS: return "rounding limit";
+    default: return "error";
+    }
+}
+
+static double gnorm_free(const ctx_t *c, const double *x, int n3, const int *fixed)
+{
+    double E = sd_model_energy(c->md, x, c->g, NULL), s = 0.0;
+    if (!isfinite(E)) return INFINITY;
+    for (int k = 0; k < n3; k++) if (!fixed || !fixed[k]) s += c->g[k] * c->g[k];
+    return sqrt(s);
+}
+
+sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double grad_tol, int max_iter,
+                         sd_relax_info *info)
+{
+    const int n3 = 3 * md->mesh->nv;
+    sd_relax_info dummy;
+    if (!info) info = &dummy;
+    memset(info, 0, sizeof *info);
+    int *map = NULL, nf = n3;
+    double *g = malloc(sizeof *g * (size_t)n3);
+    lbfgsfloatval_t *v = lbfgs_malloc(n3);
+    if (fixed) {
+        map = malloc(sizeof *map * (size_t)n3);
+        nf = 0;
+        for (int k = 0; map && k < n3; k++) if (!fixed[k]) map[nf++] = k;
+    }
+    if (!g || !v || (fixed && !map)) {
+        free(g); free(map); lbfgs_free(v);
+        return info->status = SD_RELAX_ERROR;
+    }
+    for (int k = 0; k < nf; k++) v[k] = x[map ? map[k] : k];
+    ctx_t c = {md, x, g, map, grad_tol, 0, 0, INFINITY};
+    c.gnorm = gnorm_free(&c, x, n3, fixed);
+    sd_relax_status st;
+    if (!isfinite(c.gnorm)) {
+        st = SD_RELAX_ERROR;
+    } else if (c.gnorm < grad_tol || nf == 0) {
+        st = SD_RELAX_CONVERGED;
+    } else {
+        lbfgs_parameter_t par;
+        lbfgs_parameter_init(&par);
+        par.m = 10;
+        par.epsilon = 1e-300; /* our own absolute test in progress() decides */
+        par.max_iterations = max_iter;
+        par.linesearch = LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+        par.max_linesearch = 60;
+        lbfgsfloatval_t fx;
+        int rc = lbfgs(nf, v, &fx, evaluate, progress, &c, &par);
+        for (int k = 0; k < nf; k++) x[map ? map[k] : k] = v[k];
+        c.gnorm = gnorm_free(&c, x, n3, fixed);
+        if (c.gnorm < grad_tol) st = SD_RELAX_CONVERGED;
+        else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_RELAX_MAXITER;
+        else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_RELAX_ERROR;
+        else st = SD_RELAX_NOPROGRESS;
+    }
+    info->status = st;
+    info->iter = c.iter;
+    info->nfev = c.nfev;
+    info->gnorm = c.gnorm;
+    info->E = sd_model_energy(md, x, NULL, NULL);
+    free(g); free(map); lbfgs_free(v);
+    return st;
+}
+
+void sd_kick(double *x, int nv, double delta_max, gsl_rng *rng, const int *fixed)
+{
+    if (delta_max <= 0.0) return;
+    for (int i = 0; i < nv; i++) {
+        double d[3];
+        gsl_ran_dir_3d(rng, &d[0], &d[1], &d[2]);
+        double r = delta_max * cbrt(gsl_rng_uniform(rng));
+        for (int c = 0; c < 3; c++)
+            if (!fixed || !fixed[3 * i + c]) x[3 * i + c] += r * d[c];
+    }
+}

@@ -1,0 +1,859 @@
+/* scene: parse and validate libconfig scene files against one parameter table.
+ *
+ * The table `params` below is the single source of truth for every key: its
+ * section, name, type, storage in sd_params, range, default, unit and meaning.
+ * Parsing, validation, sd_scene_print_keys and sd_scene_write_h5 all walk it.
+ */
+#include "scene.h"
+#include "io.h"
+
+#include <errno.h>
+#include <libconfig.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---------------------------------------------------------------- the table */
+
+typedef enum {
+    PT_INT,    /* int field */
+    PT_LONG,   /* long field */
+    PT_DOUBLE, /* double field */
+    PT_BOOL,   /* int field, 0/1 */
+    PT_ENUM,   /* int field (or sd_task), index into enums[] */
+    PT_DLIST,  /* double array + int count */
+    PT_ILIST,  /* int array + int count */
+    PT_ELIST   /* int array of enum indices + int count */
+} ptype;
+
+typedef struct {
+    const char *section; /* "" for top level */
+    const char *name;
+    ptype type;
+    const char *const *enums; /* NULL-terminated allowed strings for PT_ENUM / PT_ELIST */
+    size_t off;               /* offsetof the value (or the array) in sd_params */
+    size_t count_off;         /* offsetof the count, lists only */
+    int has_min, min_incl;
+    double min;
+    int has_max, max_incl;
+    double max;
+    int required; /* no default: must be given */
+    double def;   /* default (lists: a single-element list holding def; enums: index) */
+    const char *unit;
+    const char *doc;
+} pdef;
+
+static const char *const task_names[] = {"sweep", "critical", NULL};
+static const char *const kappa_names[] = {"k_out", "k_in", NULL};
+
+#define OFF(f) offsetof(sd_params, f)
+#define INCL(lo, hi) 1, 1, (lo), 1, 1, (hi)
+#define EXCL(lo, hi) 1, 0, (lo), 1, 0, (hi)
+#define EXCL_INCL(lo, hi) 1, 0, (lo), 1, 1, (hi)
+#define NORANGE 0, 0, 0.0, 0, 0, 0.0
+
+static const pdef params[] = {
+    {"", "task", PT_ENUM, task_names, OFF(task), 0, NORANGE, 1, 0, "",
+     "What to compute: \"sweep\" = quasi-static alpha sweeps (fig 5), \"critical\" = alpha_c,e of the flat state by root finding (fig 6)."},
+
+    {"mesh", "n_B", PT_INT, NULL, OFF(n_B), 0, INCL(6, 2000), 0, 120, "",
+     "Number of boundary vertices of the disk mesh."},
+    {"mesh", "R_in", PT_DOUBLE, NULL, OFF(R_in), 0, EXCL(0.05, 0.95), 0, 0.5, "R_out",
+     "Radius of the inner disk."},
+
+    {"material", "k_in_over_k_out", PT_DOUBLE, NULL, OFF(k_ratio), 0, INCL(1e-3, 1e3), 0, 1, "",
+     "Spring-constant ratio k_in / k_out of inner to outer disk."},
+    {"material", "gamma_FvK", PT_DOUBLE, NULL, OFF(gamma_FvK), 0, INCL(1, 1e8), 0, 600, "",
+     "Foppl-von Karman number Y_2D R^2 / kappa_B."},
+    {"material", "kappa_from", PT_ENUM, kappa_names, OFF(kappa_from_in), 0, NORANGE, 0, 0, "",
+     "Which disk's Y_2D sets kappa_B through gamma_FvK: \"k_out\" or \"k_in\"."},
+
+    {"relax", "delta_max", PT_DOUBLE, NULL, OFF(delta_max), 0, INCL(0, 0.1), 0, 5e-4, "R_out",
+     "Amplitude bound |delta_i| <= delta_max of the random kick before relaxation."},
+    {"relax", "grad_tol", PT_DOUBLE, NULL, OFF(grad_tol), 0, INCL(1e-14, 1), 0, 1e-8, "k_out R_out",
+     "The minimiser stops when |grad E|_2 < grad_tol."},
+    {"relax", "max_iter", PT_INT, NULL, OFF(max_iter), 0, INCL(1, 10000000), 0, 200000, "",
+     "Maximum minimiser iterations per point."},
+    {"relax", "seed", PT_LONG, NULL, OFF(seed), 0, INCL(0, 2147483647), 0, 1, "",
+     "Seed of the random number generator."},
+
+    {"sweep", "d_alpha", PT_DOUBLE, NULL, OFF(d_alpha), 0, INCL(1e-6, 0.1), 0, 1e-3, "",
+     "Step in alpha between successive sweep points."},
+    {"sweep", "alpha_max", PT_DOUBLE, NULL, OFF(alpha_max), 0, INCL(1, 2), 0, 1.05, "",
+     "Upper end of the alpha > 1 sweep (1 skips that direction)."},
+    {"sweep", "alpha_min", PT_DOUBLE, NULL, OFF(alpha_min), 0, INCL(0.5, 1), 0, 0.95, "",
+     "Lower end of the alpha < 1 sweep (1 skips that direction)."},
+    {"sweep", "hessian", PT_BOOL, NULL, OFF(hessian), 0, NORANGE, 0, 1, "",
+     "Compute the lowest Hessian eigenvalue lambda_min at every sweep point."},
+    {"sweep", "dz_flat", PT_DOUBLE, NULL, OFF(dz_flat), 0, EXCL_INCL(0, 1), 0, 1e-3, "R_out",
+     "A shape whose height range dz is below this counts as flat."},
+    {"sweep", "lambda_tol", PT_DOUBLE, NULL, OFF(lambda_tol), 0, EXCL_INCL(0, 1), 0, 1e-7, "k_out",
+     "lambda_min below -lambda_tol counts as unstable."},
+
+    {"critical", "gamma_FvK", PT_DLIST, NULL, OFF(crit_gamma), OFF(n_gamma), INCL(1, 1e8), 0, 600, "",
+     "Foppl-von Karman numbers to scan, each in range."},
+    {"critical", "k_in_over_k_out", PT_DLIST, NULL, OFF(crit_kratio), OFF(n_kratio), INCL(1e-3, 1e3), 0, 0.24, "",
+     "Spring-constant ratios k_in / k_out to scan, each in range."},
+    {"critical", "kappa_from", PT_ELIST, kappa_names, OFF(crit_kappa_in), OFF(n_kappa), NORANGE, 0, 0, "",
+     "Conventions for kappa_B to scan, each \"k_out\" or \"k_in\"."},
+    {"critical", "n_B", PT_ILIST, NULL, OFF(crit_nB), OFF(n_nB), INCL(6, 2000), 0, 60, "",
+     "Boundary-vertex counts to scan, each in range."},
+    {"critical", "alpha_hi", PT_DOUBLE, NULL, OFF(crit_alpha_hi), 0, EXCL_INCL(1, 2), 0, 1.5, "",
+     "Upper end of the root bracket for alpha_c,e."},
+    {"critical", "tol", PT_DOUBLE, NULL, OFF(crit_tol), 0, INCL(1e-12, 1e-2), 0, 1e-7, "",
+     "Absolute tolerance on alpha_c,e."},
+};
+
+#define NPARAMS ((int)(sizeof params / sizeof params[0]))
+
+static const char *const sections[] = {"mesh", "material", "relax", "sweep", "critical", NULL};
+static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
+
+/* ------------------------------------------------------------------ helpers */
+
+typedef struct {
+    const char *path;
+    char *err;
+    size_t errlen;
+} ctx;
+
+/* "PATH:LINE: key 'KEY': MSG" (LINE omitted when <= 0, key omitted when NULL). */
+static int fail(const ctx *c, int line, const char *key, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    char where[64] = "";
+    if (line > 0) snprintf(where, sizeof where, ":%d", line);
+    if (!c->err || c->errlen == 0) return -1;
+    if (key)
+        snprintf(c->err, c->errlen, "%s%s: key '%s': %s", c->path, where, key, msg);
+    else
+        snprintf(c->err, c->errlen, "%s%s: %s", c->path, where, msg);
+    return -1;
+}
+
+static const char *type_word(const config_setting_t *s)
+{
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_GROUP: return "a group";
+    case CONFIG_TYPE_INT:
+    case CONFIG_TYPE_INT64: return "an integer";
+    case CONFIG_TYPE_FLOAT: return "a float";
+    case CONFIG_TYPE_STRING: return "a string";
+    case CONFIG_TYPE_BOOL: return "a boolean";
+    case CONFIG_TYPE_ARRAY: return "an array";
+    case CONFIG_TYPE_LIST: return "a list";
+    default: return "nothing";
+    }
+}
+
+static int is_list_type(ptype t) { return t == PT_DLIST || t == PT_ILIST || t == PT_ELIST; }
+
+static void full_key(const pdef *d, char *buf, size_t n)
+{
+    if (d->section[0])
+        snprintf(buf, n, "%s.%s", d->section, d->name);
+    else
+        snprintf(buf, n, "%s", d->name);
+}
+
+static int levenshtein(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63) return 99;
+    int row[64];
+    for (size_t j = 0; j <= lb; j++) row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= lb; j++) {
+            int up = row[j];
+            int cost = a[i - 1] != b[j - 1];
+            int v = diag + cost;
+            if (row[j] + 1 < v) v = row[j] + 1;
+            if (row[j - 1] + 1 < v) v = row[j - 1] + 1;
+            row[j] = v;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+static const pdef *find_param(const char *section, const char *name)
+{
+    for (int i = 0; i < NPARAMS; i++)
+        if (!strcmp(params[i].section, section) && !strcmp(params[i].name, name)) return &params[i];
+    return NULL;
+}
+
+static int in_list(const char *const *list, const char *s)
+{
+    for (int i = 0; list[i]; i++)
+        if (!strcmp(list[i], s)) return i;
+    return -1;
+}
+
+/* " (did you mean 'X'?)" for the nearest full key within edit distance 2, else "". */
+static void suggest_key(const char *section, const char *name, char *buf, size_t n)
+{
+    char want[160], cand[160], best[160] = "";
+    int bestd = 3;
+    snprintf(want, sizeof want, "%s%s%s", section, section[0] ? "." : "", name);
+    for (int i = 0; i < NPARAMS; i++) {
+        full_key(&params[i], cand, sizeof cand);
+        int d = levenshtein(want, cand);
+        /* also compare the bare name within the same section */
+        if (!strcmp(params[i].section, section)) {
+            int d2 = levenshtein(name, params[i].name);
+            if (d2 < d) d = d2;
+        }
+        if (d < bestd) {
+            bestd = d;
+            snprintf(best, sizeof best, "%s", cand);
+        }
+    }
+    if (best[0])
+        snprintf(buf, n, " (did you mean '%s'?)", best);
+    else
+        buf[0] = 0;
+}
+
+static void suggest_section(const char *name, int allow_quality, char *buf, size_t n)
+{
+    const char *best = NULL;
+    int bestd = 3;
+    for (int i = 0; sections[i]; i++) {
+        int d = levenshtein(name, sections[i]);
+        if (d < bestd) bestd = d, best = sections[i];
+    }
+    if (allow_quality)
+        for (int i = 0; qualities[i]; i++) {
+            int d = levenshtein(name, qualities[i]);
+            if (d < bestd) bestd = d, best = qualities[i];
+        }
+    int d = levenshtein(name, "task");
+    if (d < bestd) bestd = d, best = "task";
+    if (best)
+        snprintf(buf, n, " (did you mean '%s'?)", best);
+    else
+        buf[0] = 0;
+}
+
+static void fmt_range(const pdef *d, char *buf, size_t n)
+{
+    if (d->type == PT_ENUM || d->type == PT_ELIST) {
+        size_t k = 0;
+        buf[0] = 0;
+        for (int i = 0; d->enums[i] && k < n; i++)
+            k += (size_t)snprintf(buf + k, n - k, "%s\"%s\"", i ? " | " : "", d->enums[i]);
+        return;
+    }
+    if (d->type == PT_BOOL) {
+        snprintf(buf, n, "true | false");
+        return;
+    }
+    if (!d->has_min && !d->has_max) {
+        snprintf(buf, n, "-");
+        return;
+    }
+    snprintf(buf, n, "%c%.10g, %.10g%c", d->min_incl ? '[' : '(', d->min, d->max, d->max_incl ? ']' : ')');
+}
+
+static int in_range(const pdef *d, double v)
+{
+    if (d->has_min && (d->min_incl ? v < d->min : v <= d->min)) return 0;
+    if (d->has_max && (d->max_incl ? v > d->max : v >= d->max)) return 0;
+    return 1;
+}
+
+/* libconfig 1.5 silently wraps integer literals beyond 32 bits. Find the literal
+ * "name = VALUE" on `line` of the text and check that it is what libconfig read. */
+static int int_literal_ok(const char *text, int line, const char *name, long long got)
+{
+    if (!text || line <= 0) return 1;
+    const char *p = text;
+    for (int l = 1; l < line && p; l++) {
+        p = strchr(p, '\n');
+        if (p) p++;
+    }
+    if (!p) return 1;
+    const char *end = strchr(p, '\n');
+    if (!end) end = p + strlen(p);
+    size_t nl = strlen(name);
+    for (const char *q = p; q + nl <= end; q++) {
+        if (strncmp(q, name, nl)) continue;
+        if (q > p && (q[-1] == '_' || q[-1] == '-' || q[-1] == '*' || (q[-1] >= '0' && q[-1] <= '9') ||
+                      (q[-1] >= 'a' && q[-1] <= 'z') || (q[-1] >= 'A' && q[-1] <= 'Z')))
+            continue;
+        const char *r = q + nl;
+        while (r < end && (*r == ' ' || *r == '\t')) r++;
+        if (r >= end || (*r != '=' && *r != ':')) continue;
+        r++;
+        while (r < end && (*r == ' ' || *r == '\t')) r++;
+        errno = 0;
+        char *e;
+        long long v = strtoll(r, &e, 0);
+        if (e == r) return 1;
+        return errno != ERANGE && v == got;
+    }
+    return 1;
+}
+
+/* ------------------------------------------------------------ value parsing */
+
+/* One scalar (or list element) value: returns 0 and sets *num (numbers, bools,
+ * enum indices), or reports an error about `key` (element index elem >= 0). */
+static int read_scalar(const ctx *c, const pdef *d, const config_setting_t *s, const char *key, int elem,
+                       const char *text, double *num)
+{
+    char pre[48] = "";
+    if (elem >= 0) snprintf(pre, sizeof pre, "element %d: ", elem + 1);
+    int line = config_setting_source_line(s);
+    int t = config_setting_type(s);
+    ptype base = d->type == PT_DLIST ? PT_DOUBLE : d->type == PT_ILIST ? PT_INT : d->type == PT_ELIST ? PT_ENUM : d->type;
+    char range[128];
+    fmt_range(d, range, sizeof range);
+
+    switch (base) {
+    case PT_INT:
+    case PT_LONG: {
+        if (t == CONFIG_TYPE_FLOAT)
+            return fail(c, line, key, "%sexpected an integer, got a float (%g)", pre, config_setting_get_float(s));
+        if (t != CONFIG_TYPE_INT && t != CONFIG_TYPE_INT64)
+            return fail(c, line, key, "%sexpected an integer, got %s", pre, type_word(s));
+        long long v = config_setting_get_int64(s);
+        if (elem < 0 && t == CONFIG_TYPE_INT && !int_literal_ok(text, line, config_setting_name(s), v))
+            return fail(c, line, key, "%sinteger literal too large, allowed range %s", pre, range);
+        if (!in_range(d, (double)v))
+            return fail(c, line, key, "%svalue %lld out of range, allowed %s", pre, v, range);
+        *num = (double)v;
+        return 0;
+    }
+    case PT_DOUBLE: {
+        double v;
+        if (t == CONFIG_TYPE_FLOAT)
+            v = config_setting_get_float(s);
+        else if (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64)
+            v = (double)config_setting_get_int64(s);
+        else
+            return fail(c, line, key, "%sexpected a number, got %s", pre, type_word(s));
+        if (!isfinite(v)) return fail(c, line, key, "%svalue is not finite (NaN and infinity are not allowed)", pre);
+        if (!in_range(d, v)) return fail(c, line, key, "%svalue %.10g out of range, allowed %s", pre, v, range);
+        *num = v;
+        return 0;
+    }
+    case PT_BOOL:
+        if (t != CONFIG_TYPE_BOOL)
+            return fail(c, line, key, "%sexpected a boolean (true or false), got %s", pre, type_word(s));
+        *num = config_setting_get_bool(s) ? 1 : 0;
+        return 0;
+    case PT_ENUM: {
+        if (t != CONFIG_TYPE_STRING)
+            return fail(c, line, key, "%sexpected a string (%s), got %s", pre, range, type_word(s));
+        const char *v = config_setting_get_string(s);
+        int i = in_list(d->enums, v);
+        if (i < 0) return fail(c, line, key, "%sinvalid value \"%s\", allowed %s", pre, v, range);
+        *num = i;
+        return 0;
+    }
+    default: return fail(c, line, key, "internal error: bad parameter type");
+    }
+}
+
+static void store_scalar(sd_params *p, const pdef *d, double v)
+{
+    char *base = (char *)p;
+    switch (d->type) {
+    case PT_INT:
+    case PT_BOOL: *(int *)(base + d->off) = (int)v; break;
+    case PT_LONG: *(long *)(base + d->off) = (long)v; break;
+    case PT_DOUBLE: *(double *)(base + d->off) = v; break;
+    case PT_ENUM:
+        if (d->off == offsetof(sd_params, task))
+            p->task = (sd_task)(int)v;
+        else
+            *(int *)(base + d->off) = (int)v;
+        break;
+    default: break;
+    }
+}
+
+static void store_elem(sd_params *p, const pdef *d, int i, double v)
+{
+    char *base = (char *)p;
+    if (d->type == PT_DLIST)
+        ((double *)(base + d->off))[i] = v;
+    else
+        ((int *)(base + d->off))[i] = (int)v;
+}
+
+static void set_count(sd_params *p, const pdef *d, int n) { *(int *)((char *)p + d->count_off) = n; }
+
+/* Parse setting s as the value of parameter d and store it in *p. */
+static int apply_value(const ctx *c, const pdef *d, const config_setting_t *s, const char *key, const char *text,
+                       sd_params *p)
+{
+    int line = config_setting_source_line(s);
+    if (is_list_type(d->type)) {
+        int t = config_setting_type(s);
+        if (t != CONFIG_TYPE_ARRAY && t != CONFIG_TYPE_LIST)
+            return fail(c, line, key, "expected a list [a, b, ...], got %s", type_word(s));
+        int n = config_setting_length(s);
+        if (n < 1) return fail(c, line, key, "empty list (need 1 to %d elements)", SD_MAX_LIST);
+        if (n > SD_MAX_LIST) return fail(c, line, key, "too many elements (%d, at most %d)", n, SD_MAX_LIST);
+        double vals[SD_MAX_LIST];
+        for (int i = 0; i < n; i++) {
+            const config_setting_t *e = config_setting_get_elem(s, (unsigned)i);
+            if (read_scalar(c, d, e, key, i, text, &vals[i])) return -1;
+        }
+        for (int i = 0; i < n; i++) store_elem(p, d, i, vals[i]);
+        set_count(p, d, n);
+        return 0;
+    }
+    double v;
+    if (read_scalar(c, d, s, key, -1, text, &v)) return -1;
+    store_scalar(p, d, v);
+    return 0;
+}
+
+/* ----------------------------------------------------------------- loading */
+
+typedef struct {
+    sd_params p;
+    int line[NPARAMS]; /* source line that set each parameter, 0 = default */
+    int set[NPARAMS];
+} level;
+
+static int param_index(const pdef *d) { return (int)(d - params); }
+
+/* Apply the settings of one group: the root (prefix "", quality groups skipped)
+ * or a quality override group (prefix "draft." etc.). */
+static int apply_group(const ctx *c, const config_setting_t *g, const char *prefix, const char *text, level *L)
+{
+    int is_root = prefix[0] == 0;
+    int n = config_setting_length(g);
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        int line = config_setting_source_line(s);
+        char key[200];
+        snprintf(key, sizeof key, "%s%s", prefix, name ? name : "?");
+        if (!name) return fail(c, line, NULL, "unnamed setting");
+        if (in_list(qualities, name) >= 0) {
+            if (is_root) continue; /* handled by the caller */
+            return fail(c, line, key, "quality groups cannot be nested");
+        }
+        const pdef *top = find_param("", name);
+        if (top) {
+            if (!is_root) return fail(c, line, key, "'%s' cannot be changed by a quality level", name);
+            if (apply_value(c, top, s, key, text, &L->p)) return -1;
+            L->line[param_index(top)] = line;
+            L->set[param_index(top)] = 1;
+            continue;
+        }
+        if (in_list(sections, name) < 0) {
+            char sug[96];
+            suggest_section(name, is_root, sug, sizeof sug);
+            /* maybe a known key written at top level, e.g. "n_B = 60;" */
+            if (!sug[0]) {
+                for (int k = 0; k < NPARAMS; k++)
+                    if (!strcmp(params[k].name, name) && params[k].section[0]) {
+                        snprintf(sug, sizeof sug, " (did you mean '%s.%s'?)", params[k].section, name);
+                        break;
+                    }
+            }
+            return fail(c, line, key, "unknown section%s", sug);
+        }
+        if (config_setting_type(s) != CONFIG_TYPE_GROUP)
+            return fail(c, line, key, "expected a group { ... } of settings, got %s", type_word(s));
+        int m = config_setting_length(s);
+        for (int j = 0; j < m; j++) {
+            const config_setting_t *e = config_setting_get_elem(s, (unsigned)j);
+            const char *en = config_setting_name(e);
+            int el = config_setting_source_line(e);
+            char ekey[260];
+            snprintf(ekey, sizeof ekey, "%s.%s", key, en ? en : "?");
+            const pdef *d = en ? find_param(name, en) : NULL;
+            if (!d) {
+                char sug[200];
+                suggest_key(name, en ? en : "", sug, sizeof sug);
+                return fail(c, el, ekey, "unknown key%s", sug);
+            }
+            if (apply_value(c, d, e, ekey, text, &L->p)) return -1;
+            L->line[param_index(d)] = el;
+            L->set[param_index(d)] = 1;
+        }
+    }
+    return 0;
+}
+
+/* Checks across keys of one effective level. */
+static int cross_check(const ctx *c, const level *L, const char *qual)
+{
+    const sd_params *p = &L->p;
+    const pdef *da = find_param("sweep", "d_alpha");
+    const pdef *amax = find_param("sweep", "alpha_max");
+    const pdef *amin = find_param("sweep", "alpha_min");
+    char at[64] = "";
+    if (strcmp(qual, "paper")) snprintf(at, sizeof at, " (at quality '%s')", qual);
+    int line = L->line[param_index(da)];
+    if (p->alpha_max > 1 && !(p->d_alpha < p->alpha_max - 1)) {
+        if (!line) line = L->line[param_index(amax)];
+        return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than alpha_max - 1 = %g%s", p->d_alpha,
+                    p->alpha_max - 1, at);
+    }
+    if (p->alpha_min < 1 && !(p->d_alpha < 1 - p->alpha_min)) {
+        if (!line) line = L->line[param_index(amin)];
+        return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than 1 - alpha_min = %g%s", p->d_alpha,
+                    1 - p->alpha_min, at);
+    }
+    return 0;
+}
+
+void sd_params_defaults(sd_params *p)
+{
+    memset(p, 0, sizeof *p);
+    for (int i = 0; i < NPARAMS; i++) {
+        const pdef *d = &params[i];
+        if (is_list_type(d->type)) {
+            store_elem(p, d, 0, d->def);
+            set_count(p, d, 1);
+        } else {
+            store_scalar(p, d, d->def);
+        }
+    }
+}
+
+/* Read the whole file; NULL with an error on failure. */
+static char *read_text(const ctx *c, size_t *len)
+{
+    FILE *f = fopen(c->path, "rb");
+    if (!f) {
+        fail(c, 0, NULL, "cannot read: %s", strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    if (!buf) {
+        fclose(f);
+        fail(c, 0, NULL, "cannot read: out of memory");
+        return NULL;
+    }
+    for (;;) {
+        if (n + 1 >= cap) {
+            if (cap > ((size_t)64 << 20)) {
+                free(buf);
+                fclose(f);
+                fail(c, 0, NULL, "cannot read: file too large for a scene file");
+                return NULL;
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                fail(c, 0, NULL, "cannot read: out of memory");
+                return NULL;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t r = fread(buf + n, 1, cap - 1 - n, f);
+        n += r;
+        if (r == 0) break;
+    }
+    if (ferror(f)) {
+        int e = errno;
+        free(buf);
+        fclose(f);
+        fail(c, 0, NULL, "cannot read: %s", e ? strerror(e) : "read error");
+        return NULL;
+    }
+    fclose(f);
+    buf[n] = 0;
+    *len = n;
+    return buf;
+}
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+static int parse_error(const ctx *c, const config_t *cf, const char *text)
+{
+    const char *f = config_error_file(cf);
+    int line = config_error_line(cf);
+    const char *msg = config_error_text(cf);
+    if (!msg) msg = "parse error";
+    const char *hint = "";
+    if (strstr(msg, "mismatched element type"))
+        hint = " (all elements of an array [ ... ] must have the same type: write 600.0 rather than 600, or use a list ( ... ))";
+    else if (strstr(msg, "duplicate"))
+        hint = " (each key may appear only once per group)";
+    else if (line > 0 && text) {
+        /* a NaN or infinity literal is a syntax error for libconfig: say so */
+        const char *p = text;
+        for (int l = 1; l < line && p; l++) {
+            p = strchr(p, '\n');
+            if (p) p++;
+        }
+        if (p) {
+            const char *e = strchr(p, '\n');
+            size_t n = e ? (size_t)(e - p) : strlen(p);
+            char buf[256];
+            if (n >= sizeof buf) n = sizeof buf - 1;
+            for (size_t i = 0; i < n; i++) buf[i] = (char)(p[i] >= 'A' && p[i] <= 'Z' ? p[i] - 'A' + 'a' : p[i]);
+            buf[n] = 0;
+            if (strstr(buf, "nan") || strstr(buf, "inf")) hint = " (NaN and infinity are not allowed as values)";
+        }
+    }
+    char where[64] = "";
+    if (line > 0) snprintf(where, sizeof where, ":%d", line);
+    if (c->err && c->errlen) snprintf(c->err, c->errlen, "%s%s: %s%s", f ? f : c->path, where, msg, hint);
+    return -1;
+}
+
+int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *err, size_t errlen)
+{
+    ctx c = {path ? path : "(null)", err, errlen};
+    if (err && errlen) err[0] = 0;
+    if (!out) return fail(&c, 0, NULL, "internal error: no output pointer");
+    *out = NULL;
+    if (!path) return fail(&c, 0, NULL, "cannot read: no path given");
+    if (!quality) quality = "paper";
+    if (strcmp(quality, "paper") && in_list(qualities, quality) < 0)
+        return fail(&c, 0, NULL, "unknown quality level '%s' (expected paper, draft, fine or test)", quality);
+
+    size_t len = 0;
+    char *text = read_text(&c, &len);
+    if (!text) return -1;
+
+    /* empty / binary checks before libconfig sees the text */
+    int blank = 1, line = 1;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char ch = (unsigned char)text[i];
+        if (ch == 0) {
+            free(text);
+            return fail(&c, line, NULL, "binary data (NUL byte) in scene file");
+        }
+        if (ch == '\n') line++;
+        if (ch != ' ' && ch != '\t' && ch != '\n' && ch != '\r' && ch != '\f' && ch != '\v') blank = 0;
+    }
+    if (blank) {
+        free(text);
+        return fail(&c, 0, NULL, "empty scene file");
+    }
+
+    config_t cf;
+    config_init(&cf);
+    /* @include paths are relative to the scene file's directory */
+    char *dir = dup_str(path);
+    if (!dir) {
+        config_destroy(&cf);
+        free(text);
+        return fail(&c, 0, NULL, "out of memory");
+    }
+    char *slash = strrchr(dir, '/');
+    if (slash) {
+        slash[1] = 0;
+        config_set_include_dir(&cf, dir);
+    }
+    free(dir);
+
+    int rc = -1;
+    level *base = NULL, *q = NULL;
+    sd_scene *s = NULL;
+
+    if (!config_read_string(&cf, text)) {
+        parse_error(&c, &cf, text);
+        goto done;
+    }
+    const config_setting_t *root = config_root_setting(&cf);
+    if (config_setting_length(root) == 0) {
+        fail(&c, 0, NULL, "empty scene file (no settings)");
+        goto done;
+    }
+
+    base = malloc(sizeof *base);
+    q = malloc(sizeof *q);
+    s = calloc(1, sizeof *s);
+    if (!base || !q || !s) {
+        fail(&c, 0, NULL, "out of memory");
+        goto done;
+    }
+    memset(base, 0, sizeof *base);
+    sd_params_defaults(&base->p);
+
+    if (apply_group(&c, root, "", text, base)) goto done;
+    const pdef *task = find_param("", "task");
+    if (!base->set[param_index(task)]) {
+        fail(&c, 0, "task", "required key missing (task = \"sweep\"; or task = \"critical\";)");
+        goto done;
+    }
+    if (cross_check(&c, base, "paper")) goto done;
+    s->p = base->p;
+
+    /* every quality group is validated; the selected one is applied */
+    int n = config_setting_length(root);
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *g = config_setting_get_elem(root, (unsigned)i);
+        const char *name = config_setting_name(g);
+        if (!name || in_list(qualities, name) < 0) continue;
+        if (config_setting_type(g) != CONFIG_TYPE_GROUP) {
+            fail(&c, config_setting_source_line(g), name, "expected a group { section = { key = value; }; } of overrides, got %s",
+                 type_word(g));
+            goto done;
+        }
+        char prefix[40];
+        snprintf(prefix, sizeof prefix, "%s.", name);
+        *q = *base;
+        if (apply_group(&c, g, prefix, text, q)) goto done;
+        if (cross_check(&c, q, name)) goto done;
+        if (!strcmp(name, quality)) s->p = q->p;
+    }
+
+    s->path = dup_str(path);
+    if (!s->path) {
+        fail(&c, 0, NULL, "out of memory");
+        goto done;
+    }
+    s->text = text;
+    text = NULL;
+    snprintf(s->quality, sizeof s->quality, "%s", quality);
+    *out = s;
+    s = NULL;
+    rc = 0;
+
+done:
+    config_destroy(&cf);
+    free(base);
+    free(q);
+    sd_scene_free(s);
+    free(text);
+    return rc;
+}
+
+void sd_scene_free(sd_scene *s)
+{
+    if (!s) return;
+    free(s->path);
+    free(s->text);
+    free(s);
+}
+
+/* ------------------------------------------------------- printing / output */
+
+static const char *type_name(const pdef *d)
+{
+    switch (d->type) {
+    case PT_INT:
+    case PT_LONG: return "int";
+    case PT_DOUBLE: return "double";
+    case PT_BOOL: return "bool";
+    case PT_ENUM: return "string";
+    case PT_DLIST: return "list of double";
+    case PT_ILIST: return "list of int";
+    case PT_ELIST: return "list of string";
+    }
+    return "?";
+}
+
+/* The value of parameter d in p as text (lists comma-separated). */
+static void value_text(const sd_params *p, const pdef *d, char *buf, size_t n)
+{
+    const char *base = (const char *)p;
+    buf[0] = 0;
+    switch (d->type) {
+    case PT_INT: snprintf(buf, n, "%d", *(const int *)(base + d->off)); break;
+    case PT_LONG: snprintf(buf, n, "%ld", *(const long *)(base + d->off)); break;
+    case PT_DOUBLE: snprintf(buf, n, "%.17g", *(const double *)(base + d->off)); break;
+    case PT_BOOL: snprintf(buf, n, "%s", *(const int *)(base + d->off) ? "true" : "false"); break;
+    case PT_ENUM: {
+        int v = d->off == offsetof(sd_params, task) ? (int)p->task : *(const int *)(base + d->off);
+        snprintf(buf, n, "%s", v >= 0 && v <= 1 ? d->enums[v] : "?");
+        break;
+    }
+    default: {
+        int cnt = *(const int *)(base + d->count_off);
+        size_t k = 0;
+        for (int i = 0; i < cnt && i < SD_MAX_LIST && k < n; i++) {
+            const char *sep = i ? ", " : "";
+            if (d->type == PT_DLIST)
+                k += (size_t)snprintf(buf + k, n - k, "%s%.17g", sep, ((const double *)(base + d->off))[i]);
+            else if (d->type == PT_ILIST)
+                k += (size_t)snprintf(buf + k, n - k, "%s%d", sep, ((const int *)(base + d->off))[i]);
+            else {
+                int v = ((const int *)(base + d->off))[i];
+                k += (size_t)snprintf(buf + k, n - k, "%s%s", sep, v >= 0 && v <= 1 ? d->enums[v] : "?");
+            }
+        }
+    }
+    }
+}
+
+void sd_scene_print_keys(FILE *f)
+{
+    sd_params def;
+    sd_params_defaults(&def);
+    fprintf(f, "%-26s %-14s %-12s %-22s %-12s %s\n", "key", "type", "default", "range", "unit", "meaning");
+    for (int i = 0; i < NPARAMS; i++) {
+        const pdef *d = &params[i];
+        char key[64], dv[64], range[128];
+        full_key(d, key, sizeof key);
+        if (d->required)
+            snprintf(dv, sizeof dv, "(required)");
+        else if (d->type == PT_DOUBLE)
+            snprintf(dv, sizeof dv, "%g", d->def);
+        else if (d->type == PT_DLIST)
+            snprintf(dv, sizeof dv, "[%g]", d->def);
+        else if (d->type == PT_ILIST)
+            snprintf(dv, sizeof dv, "[%d]", (int)d->def);
+        else if (d->type == PT_ELIST)
+            snprintf(dv, sizeof dv, "[\"%s\"]", d->enums[(int)d->def]);
+        else if (d->type == PT_ENUM)
+            snprintf(dv, sizeof dv, "\"%s\"", d->enums[(int)d->def]);
+        else
+            value_text(&def, d, dv, sizeof dv);
+        fmt_range(d, range, sizeof range);
+        fprintf(f, "%-26s %-14s %-12s %-22s %-12s %s\n", key, type_name(d), dv, range, d->unit[0] ? d->unit : "-",
+                d->doc);
+    }
+    fprintf(f, "\nQuality overrides: top-level groups draft, fine, test hold the same section/key structure,\n"
+               "e.g.  draft = { mesh = { n_B = 40; }; };  \"paper\" uses the keys outside those groups.\n");
+}
+
+int sd_scene_write_h5(const sd_scene *s, struct sd_h5 *h, const char *group)
+{
+    if (!s || !h) return -1;
+    const char *g = group ? group : "/";
+    for (int i = 0; i < NPARAMS; i++) {
+        const pdef *d = &params[i];
+        const char *base = (const char *)&s->p;
+        char key[64];
+        full_key(d, key, sizeof key);
+        int rc;
+        switch (d->type) {
+        case PT_INT:
+        case PT_BOOL: rc = sd_h5_attr_int(h, g, key, *(const int *)(base + d->off)); break;
+        case PT_LONG: rc = sd_h5_attr_int(h, g, key, *(const long *)(base + d->off)); break;
+        case PT_DOUBLE: rc = sd_h5_attr_double(h, g, key, *(const double *)(base + d->off)); break;
+        default: {
+            char buf[SD_MAX_LIST * 28];
+            value_text(&s->p, d, buf, sizeof buf);
+            rc = sd_h5_attr_str(h, g, key, buf);
+        }
+        }
+        if (rc) return rc;
+    }
+    if (sd_h5_attr_str(h, g, "scene_text", s->text ? s->text : "")) return -1;
+    if (sd_h5_attr_str(h, g, "scene_path", s->path ? s->path : "")) return -1;
+    if (sd_h5_attr_str(h, g, "quality", s->quality)) return -1;
+    return 0;
+}

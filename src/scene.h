@@ -1,0 +1,88 @@
+/* scene: what a scene file asks the simulator to do, parsed and validated.
+ *
+ * Scene files are libconfig documents (https://hyperrealm.github.io/libconfig/).
+ * Every key is declared once, in the parameter table in scene.c, with its type,
+ * range, default, unit and a sentence of meaning; the same table drives parsing,
+ * validation, `snapdisk run --list-keys` and the HDF5 provenance attributes.
+ *
+ * Quality levels: a top-level group named after a quality level (`draft`, `fine`,
+ * ...) holds overrides with the same section/key structure, e.g.
+ *     draft = { mesh = { n_B = 40; }; sweep = { d_alpha = 0.004; }; };
+ * `paper` is the base level: the keys outside any quality group.
+ *
+ * Units: lengths in R_out, energies in k_out R_out^2, spring constants in k_out.
+ */
+#ifndef SD_SCENE_H
+#define SD_SCENE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define SD_MAX_LIST 32
+
+typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1 } sd_task;
+
+typedef struct {
+    /* task: what to compute. "sweep" = quasi-static alpha sweeps (fig 5);
+     * "critical" = alpha_c,e of the flat state by root finding (fig 6). */
+    sd_task task;
+
+    /* mesh */
+    int n_B;          /* boundary vertices, [6, 2000], default 120 */
+    double R_in;      /* inner-disk radius [R_out], (0.05, 0.95), default 0.5 */
+
+    /* material */
+    double k_ratio;   /* k_in / k_out, [1e-3, 1e3], default 1 */
+    double gamma_FvK; /* Foppl-von Karman number Y_2D R^2 / kappa_B, [1, 1e8], default 600 */
+    int kappa_from_in;/* 0: kappa_B from Y_2D of k_out ("k_out"), 1: of k_in ("k_in"); default "k_out" */
+
+    /* relax */
+    double delta_max; /* kick amplitude |delta_i| <= delta_max [R_out], [0, 0.1], default 5e-4 */
+    double grad_tol;  /* stop when |grad E|_2 < grad_tol [k_out R_out], [1e-14, 1], default 1e-8 */
+    int max_iter;     /* minimiser iterations per point, [1, 10000000], default 200000 */
+    long seed;        /* RNG seed, [0, 2147483647], default 1 */
+
+    /* sweep */
+    double d_alpha;   /* alpha step, [1e-6, 0.1], default 1e-3 */
+    double alpha_max; /* upper end of the alpha>1 sweep, [1, 2], default 1.05 */
+    double alpha_min; /* lower end of the alpha<1 sweep, [0.5, 1], default 0.95 */
+    int hessian;      /* bool: compute lambda_min at every point, default true */
+    double dz_flat;   /* a shape with dz below this counts as flat [R_out], (0, 1], default 1e-3 */
+    double lambda_tol;/* lambda_min below -lambda_tol counts as unstable [k_out], (0, 1], default 1e-7 */
+
+    /* critical */
+    int n_gamma;  double crit_gamma[SD_MAX_LIST];   /* gamma_FvK list, each [1, 1e8] */
+    int n_kratio; double crit_kratio[SD_MAX_LIST];  /* k_in/k_out list, each [1e-3, 1e3] */
+    int n_kappa;  int crit_kappa_in[SD_MAX_LIST];   /* list of "k_out"/"k_in" */
+    int n_nB;     int crit_nB[SD_MAX_LIST];         /* n_B list, each [6, 2000] */
+    double crit_alpha_hi; /* upper end of the root bracket, (1, 2], default 1.5 */
+    double crit_tol;      /* absolute tolerance on alpha_c, [1e-12, 1e-2], default 1e-7 */
+} sd_params;
+
+typedef struct {
+    sd_params p;
+    char *path;       /* scene file path as given (owned) */
+    char *text;       /* full scene file text, for provenance (owned) */
+    char quality[32]; /* quality level applied ("paper" = base) */
+} sd_scene;
+
+/* Parse and validate a scene file at a quality level ("paper", "draft", ...).
+ * On success returns 0 and *out owns a new scene (free with sd_scene_free).
+ * On failure returns non-zero, *out is NULL, and err holds one line of the form
+ *   "FILE:LINE: key 'section.key': what is wrong"
+ * (LINE and key omitted where there is none, e.g. a missing file). */
+int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *err, size_t errlen);
+void sd_scene_free(sd_scene *s);
+
+/* Defaults for every key (used by tests that build parameters in code). */
+void sd_params_defaults(sd_params *p);
+
+/* Print every key with type, range, default, unit and meaning (for --help). */
+void sd_scene_print_keys(FILE *f);
+
+struct sd_h5;
+/* Write every parameter as an attribute of group `group` (created if needed), plus
+ * the attributes scene_text, scene_path, quality. Returns 0 on success. */
+int sd_scene_write_h5(const sd_scene *s, struct sd_h5 *h, const char *group);
+
+#endif

@@ -1,0 +1,341 @@
+/* stability: compressed finite-difference Hessian (band storage), banded Cholesky to place the
+ * shift, ARPACK for the extreme eigenvalues of the shifted inverse. See stability.h. */
+#include "stability.h"
+
+#include <arpack/arpack.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* LAPACK (Fortran interface) */
+extern void dpbtrf_(const char *uplo, const int *n, const int *kd, double *ab, const int *ldab, int *info);
+extern void dpbtrs_(const char *uplo, const int *n, const int *kd, const int *nrhs, const double *ab,
+                    const int *ldab, double *b, const int *ldb, int *info);
+
+struct sd_hess {
+    const sd_mesh *m;
+    int n;          /* 3 nv */
+    int kd, ldab;   /* band half-width, leading dimension (kd + 1) */
+    int *perm;      /* vertex -> position in band ordering */
+    int *d2_off, *d2; /* vertices within two edges (including itself), CSR */
+    int ncol, *col_off, *col; /* colour classes, CSR */
+    double *ab;     /* lower band of H, column-major, ldab x n (band ordering) */
+    double *fac;    /* Cholesky work copy */
+    double *xw, *gp, *gm;
+    long nfev;
+};
+
+
+typedef struct { int v; double x; } vx_t;
+static int cmp_vx(const void *a, const void *b)
+{
+    const vx_t *p = a, *q = b;
+    if (p->x != q->x) return p->x < q->x ? -1 : 1;
+    return p->v - q->v;
+}
+
+void sd_hess_free(sd_hess *h)
+{
+    if (!h) return;
+    free(h->perm); free(h->d2_off); free(h->d2); free(h->col_off); free(h->col);
+    free(h->ab); free(h->fac); free(h->xw); free(h->gp); free(h->gm);
+    free(h);
+}
+
+sd_hess *sd_hess_create(const sd_mesh *m)
+{
+    sd_hess *h = calloc(1, sizeof *h);
+    if (!h) return NULL;
+    const int nv = m->nv;
+    h->m = m;
+    h->n = 3 * nv;
+    h->perm = malloc(sizeof(int) * (size_t)nv);
+    h->d2_off = calloc((size_t)nv + 1, sizeof(int));
+    int *mark = malloc(sizeof(int) * (size_t)nv);
+    vx_t *ord = malloc(sizeof(vx_t) * (size_t)nv);
+    if (!h->perm || !h->d2_off || !mark || !ord) goto fail;
+    for (int i = 0; i < nv; i++) { ord[i].v = i; ord[i].x = m->x0[3 * i]; mark[i] = -1; }
+    qsort(ord, (size_t)nv, sizeof *ord, cmp_vx);
+    for (int k = 0; k < nv; k++) h->perm[ord[k].v] = k;
+    /* distance-2 neighbourhoods: two passes (count, fill) */
+    for (int pass = 0; pass < 2; pass++) {
+        int cnt = 0;
+        for (int i = 0; i < nv; i++) {
+            int start = cnt;
+            if (pass) h->d2[cnt] = i;
+            cnt++;
+            mark[i] = i + pass * nv;
+            for (int s = m->vv_off[i]; s < m->vv_off[i + 1]; s++) {
+                int j = m->vv[s];
+                if (mark[j] != i + pass * nv) { mark[j] = i + pass * nv; if (pass) h->d2[cnt] = j; cnt++; }
+                for (int t = m->vv_off[j]; t < m->vv_off[j + 1]; t++) {
+                    int k = m->vv[t];
+                    if (mark[k] != i + pass * nv) { mark[k] = i + pass * nv; if (pass) h->d2[cnt] = k; cnt++; }
+                }
+            }
+            if (!pass) h->d2_off[i + 1] = cnt;
+            (void)start;
+        }
+        if (!pass) {
+            h->d2 = malloc(sizeof(int) * (size_t)cnt);
+            if (!h->d2) goto fail;
+            for (int i = 0; i < nv; i++) mark[i] = -1;
+        }
+    }
+    /* band width */
+    int bw = 0;
+    for (int i = 0; i < nv; i++)
+        for (int s = h->d2_off[i]; s < h->d2_off[i + 1]; s++) {
+            int d = abs(h->perm[i] - h->perm[h->d2[s]]);
+            if (d > bw) bw = d;
+        }
+    h->kd = 3 * bw + 2;
+    h->ldab = h->kd + 1;
+    /* greedy colouring: a vertex may share a colour only with vertices > 4 edges away,
+     * i.e. outside the distance-2 neighbourhood of every vertex of its own distance-2 set */
+    int *colour = malloc(sizeof(int) * (size_t)nv);
+    int *used = calloc((size_t)nv + 1, sizeof(int));
+    if (!colour || !used) { free(colour); free(used); goto fail; }
+    int ncol = 0;
+    for (int i = 0; i < nv; i++) colour[i] = -1;
+    for (int i = 0; i < nv; i++) {
+        for (int s = h->d2_off[i]; s < h->d2_off[i + 1]; s++) {
+            int j = h->d2[s];
+            for (int t = h->d2_off[j]; t < h->d2_off[j + 1]; t++) {
+                int k = h->d2[t];
+                if (colour[k] >= 0) used[colour[k]] = i + 1;
+            }
+        }
+        int c = 0;
+        while (used[c] == i + 1) c++;
+        colour[i] = c;
+        if (c + 1 > ncol) ncol = c + 1;
+    }
+    h->ncol = ncol;
+    h->col_off = calloc((size_t)ncol + 1, sizeof(int));
+    h->col = malloc(sizeof(int) * (size_t)nv);
+    if (!h->col_off || !h->col) { free(colour); free(used); goto fail; }
+    for (int i = 0; i < nv; i++) h->col_off[colour[i] + 1]++;
+    for (int c = 0; c < ncol; c++) h->col_off[c + 1] += h->col_off[c];
+    memset(used, 0, sizeof(int) * (size_t)ncol);
+    for (int i = 0; i < nv; i++) h->col[h->col_off[colour[i]] + used[colour[i]]++] = i;
+    free(colour); free(used);
+    h->ab = calloc((size_t)h->ldab * (size_t)h->n, sizeof(double));
+    h->fac = malloc(sizeof(double) * (size_t)h->ldab * (size_t)h->n);
+    h->xw = malloc(sizeof(double) * (size_t)h->n);
+    h->gp = malloc(sizeof(double) * (size_t)h->n);
+    h->gm = malloc(sizeof(double) * (size_t)h->n);
+    if (!h->ab || !h->fac || !h->xw || !h->gp || !h->gm) goto fail;
+    free(mark); free(ord);
+    return h;
+fail:
+    free(mark); free(ord);
+    sd_hess_free(h);
+    return NULL;
+}
+
+static inline int bidx(const sd_hess *h, int v, int c) { return 3 * h->perm[v] + c; }
+
+/* accumulate into the lower band, (r, s) in band numbering */
+static inline void band_add(sd_hess *h, int r, int s, double val)
+{
+    if (r < s) { int t = r; r = s; s = t; }
+    h->ab[(size_t)(r - s) + (size_t)s * (size_t)h->ldab] += val;
+}
+
+int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step)
+{
+    const sd_mesh *m = h->m;
+    const double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
+    memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
+    memcpy(h->xw, x, sizeof(double) * (size_t)h->n);
+    h->nfev = 0;
+    for (int c = 0; c < h->ncol; c++)
+        for (int d = 0; d < 3; d++) {
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] + step;
+            double Ep = sd_model_energy(md, h->xw, h->gp, NULL);
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] - step;
+            double Em = sd_model_energy(md, h->xw, h->gm, NULL);
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d];
+            h->nfev += 2;
+            if (!isfinite(Ep) || !isfinite(Em)) return 1;
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) {
+                int v = h->col[s];
+                int col = bidx(h, v, d);
+                for (int t = h->d2_off[v]; t < h->d2_off[v + 1]; t++) {
+                    int u = h->d2[t];
+                    for (int e = 0; e < 3; e++) {
+                        double val = (h->gp[3 * u + e] - h->gm[3 * u + e]) / (2.0 * step);
+                        int row = bidx(h, u, e);
+                        band_add(h, row, col, row == col ? val : 0.5 * val);
+                    }
+                }
+            }
+        }
+    return 0;
+}
+
+double sd_hess_get(const sd_hess *h, int i, int j)
+{
+    int r = bidx(h, i / 3, i % 3), s = bidx(h, j / 3, j % 3);
+    if (r < s) { int t = r; r = s; s = t; }
+    if (r - s > h->kd) return 0.0;
+    return h->ab[(size_t)(r - s) + (size_t)s * (size_t)h->ldab];
+}
+
+int sd_hess_bandwidth(const sd_hess *h) { return h->kd; }
+int sd_hess_colours(const sd_hess *h) { return h->ncol; }
+long sd_hess_nfev(const sd_hess *h) { return h->nfev; }
+
+/* Cholesky of H - sigma I into h->fac; returns LAPACK info (0 = positive definite). */
+static int shifted_cholesky(sd_hess *h, double sigma)
+{
+    memcpy(h->fac, h->ab, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
+    for (int j = 0; j < h->n; j++) h->fac[(size_t)j * (size_t)h->ldab] -= sigma;
+    int info;
+    dpbtrf_("L", &h->n, &h->kd, h->fac, &h->ldab, &info);
+    return info;
+}
+
+/* Orthonormal basis of rigid motions of positions x (band numbering), 6 columns of length n. */
+static void rigid_basis(const sd_hess *h, const double *x, double *Q)
+{
+    const int nv = h->m->nv, n = h->n;
+    double cen[3] = {0, 0, 0};
+    for (int i = 0; i < nv; i++) for (int c = 0; c < 3; c++) cen[c] += x[3 * i + c] / nv;
+    memset(Q, 0, sizeof(double) * 6 * (size_t)n);
+    for (int i = 0; i < nv; i++) {
+        double r[3] = {x[3 * i] - cen[0], x[3 * i + 1] - cen[1], x[3 * i + 2] - cen[2]};
+        for (int c = 0; c < 3; c++) Q[(size_t)c * n + bidx(h, i, c)] = 1.0;
+        /* rotation about axis a: omega_a x r */
+        for (int a = 0; a < 3; a++) {
+            double w[3] = {0, 0, 0}, v[3];
+            w[a] = 1.0;
+            v[0] = w[1] * r[2] - w[2] * r[1];
+            v[1] = w[2] * r[0] - w[0] * r[2];
+            v[2] = w[0] * r[1] - w[1] * r[0];
+            for (int c = 0; c < 3; c++) Q[(size_t)(3 + a) * n + bidx(h, i, c)] = v[c];
+        }
+    }
+    /* modified Gram-Schmidt, twice for safety */
+    for (int rep = 0; rep < 2; rep++)
+        for (int k = 0; k < 6; k++) {
+            double *q = Q + (size_t)k * n;
+            for (int l = 0; l < k; l++) {
+                const double *p = Q + (size_t)l * n;
+                double d = 0;
+                for (int i = 0; i < n; i++) d += p[i] * q[i];
+                for (int i = 0; i < n; i++) q[i] -= d * p[i];
+            }
+            double nn = 0;
+            for (int i = 0; i < n; i++) nn += q[i] * q[i];
+            nn = sqrt(nn);
+            for (int i = 0; i < n; i++) q[i] = nn > 0 ? q[i] / nn : 0.0;
+        }
+}
+
+static void project(const double *Q, int n, double *v)
+{
+    for (int q = 0; q < 6; q++) {
+        const double *p = Q + (size_t)q * n;
+        double d = 0;
+        for (int i = 0; i < n; i++) d += p[i] * v[i];
+        for (int i = 0; i < n; i++) v[i] -= d * p[i];
+    }
+}
+
+/* Largest eigenvalue of (H - sigma I)^-1 (factor in h->fac), restricted to the complement of
+ * the columns of Q when Q is not NULL (rigid modes deflated). Returns 0 and *mu, or non-zero. */
+static int arpack_top(sd_hess *h, const double *Q, double *mu, char *err, size_t errlen)
+{
+    const int n = h->n;
+    /* Near-degenerate clusters (the six rigid modes of a state that is an equilibrium only to
+     * the minimiser's tolerance) make a strict tolerance expensive; eigenvalue errors go as the
+     * square of the residual, so 1e-9 gives lambda to far better than the sweep needs. */
+    const double tol = 1e-9;
+    int nev = 2, ncv = 32 < n ? 32 : n;
+    if (n < 4) { snprintf(err, errlen, "problem too small for ARPACK"); return 1; }
+    int lworkl = ncv * (ncv + 8), iparam[11] = {0}, ipntr[11] = {0}, info = 1, ido = 0;
+    double *resid = malloc(sizeof(double) * (size_t)n), *V = malloc(sizeof(double) * (size_t)n * (size_t)ncv);
+    double *workd = malloc(sizeof(double) * 3 * (size_t)n), *workl = malloc(sizeof(double) * (size_t)lworkl);
+    double d[2], *Z = malloc(sizeof(double) * (size_t)n * 2);
+    int *sel = malloc(sizeof(int) * (size_t)ncv), rc = 0;
+    if (!resid || !V || !workd || !workl || !Z || !sel) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    /* a deterministic start vector, so results do not depend on ARPACK's internal RNG state */
+    for (int i = 0; i < n; i++) resid[i] = 1.0 + 0.5 * sin(1.7 * i + 0.3);
+    if (Q) project(Q, n, resid);
+    iparam[0] = 1; iparam[2] = 5000; iparam[6] = 1;
+    for (;;) {
+        dsaupd_c(&ido, "I", n, "LA", nev, tol, resid, ncv, V, n, iparam, ipntr, workd, workl, lworkl, &info);
+        if (ido != 1 && ido != -1) break;
+        double *in = workd + ipntr[0] - 1, *out = workd + ipntr[1] - 1;
+        memcpy(out, in, sizeof(double) * (size_t)n);
+        if (Q) project(Q, n, out);
+        int one = 1, inf2;
+        dpbtrs_("L", &n, &h->kd, &one, h->fac, &h->ldab, out, &n, &inf2);
+        if (Q) project(Q, n, out);
+    }
+    /* info 1: iteration limit, or (as seen with the deflated operator) an invariant subspace
+     * exhausted; the Ritz values counted converged in iparam[4] are still valid */
+    if (info != 0 && !(info == 1 && iparam[4] >= 1)) {
+        snprintf(err, errlen, "ARPACK dsaupd failed (info %d, %d iterations, %d converged%s)", info, iparam[2], iparam[4],
+                 Q ? ", rigid modes deflated" : "");
+        rc = 1;
+        goto done;
+    }
+    dseupd_c(0, "A", sel, d, Z, n, 0.0, "I", n, "LA", nev, tol, resid, ncv, V, n, iparam, ipntr, workd, workl, lworkl, &info);
+    if (info != 0 || iparam[4] < 1) { snprintf(err, errlen, "ARPACK dseupd failed (info %d, %d converged)", info, iparam[4]); rc = 1; goto done; }
+    *mu = d[0] > d[1] ? d[0] : d[1];
+done:
+    free(resid); free(V); free(workd); free(workl); free(Z); free(sel);
+    return rc;
+}
+
+int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen)
+{
+    const int n = h->n;
+    /* scale of the spectrum from the diagonal */
+    double dmax = 0;
+    for (int j = 0; j < n; j++) dmax = fmax(dmax, fabs(h->ab[(size_t)j * (size_t)h->ldab]));
+    if (!(dmax > 0) || !isfinite(dmax)) { snprintf(err, errlen, "Hessian is zero or not finite"); return 1; }
+    /* sigma strictly below the spectrum: Cholesky of H - sigma I must succeed */
+    double sigma = -1e-6 * dmax;
+    int tries = 0;
+    while (shifted_cholesky(h, sigma) != 0) {
+        sigma *= 4.0;
+        if (++tries > 40) { snprintf(err, errlen, "no shift makes H - sigma I positive definite"); return 1; }
+    }
+    /* the lowest eigenvalue lies in (sigma, sigma/4]: narrow the gap (in log scale) so that
+     * Lanczos separates it well from the rest of the spectrum */
+    if (tries > 0) {
+        double hi = sigma / 4.0;
+        for (int k = 0; k < 3; k++) {
+            double mid = -sqrt(sigma * hi);
+            if (shifted_cholesky(h, mid) == 0) sigma = mid; else hi = mid;
+        }
+        shifted_cholesky(h, sigma);
+    }
+    double mu, *Q = NULL;
+    int rc = 0;
+    if (lambda_nonrigid) {
+        Q = malloc(sizeof(double) * 6 * (size_t)n);
+        if (!Q) { snprintf(err, errlen, "out of memory"); return 1; }
+        rigid_basis(h, x, Q);
+    }
+    /* ARPACK keeps its state in Fortran SAVE variables: it is not re-entrant, so threads
+     * (the two sweep directions) take turns here */
+#pragma omp critical(sd_arpack)
+    {
+        if (lambda_min) {
+            rc = arpack_top(h, NULL, &mu, err, errlen);
+            if (!rc) *lambda_min = sigma + 1.0 / mu;
+        }
+        if (!rc && lambda_nonrigid) {
+            rc = arpack_top(h, Q, &mu, err, errlen);
+            if (!rc) *lambda_nonrigid = sigma + 1.0 / mu;
+        }
+    }
+    free(Q);
+    return rc;
+}

@@ -1,0 +1,45 @@
+/* stability: the sparse Hessian of the total energy and its lowest eigenvalue.
+ *
+ * The Hessian is built by central differences of the analytic gradient, many columns at a
+ * time (Curtis-Powell-Reid compression): every energy term couples only vertices within two
+ * edges of each other, so vertices more than four edges apart can be displaced together and
+ * their columns read off one pair of gradient evaluations. The cost is about
+ * 6 x (number of colours, ~70) gradient evaluations whatever the mesh size. The result is
+ * symmetrised and stored as a band matrix in an ordering of the vertices by x coordinate.
+ *
+ * The lowest eigenvalue: with sigma below the spectrum (found by trying banded Cholesky of
+ * H - sigma I, LAPACK dpbtrf, and lowering sigma until it succeeds), the largest eigenvalues
+ * mu of (H - sigma I)^-1 are found with ARPACK (dsaupd/dseupd, regular mode on the inverse),
+ * lambda = sigma + 1/mu. A free disk has six exact zero modes (rigid translations and
+ * rotations); lambda_min (the paper's quantity) includes them, so it is ~0 for any stable
+ * shape; lambda_nonrigid is the lowest eigenvalue whose eigenvector lies mostly (>50%)
+ * outside the rigid-motion subspace.
+ */
+#ifndef SD_STABILITY_H
+#define SD_STABILITY_H
+
+#include "energy.h"
+
+typedef struct sd_hess sd_hess;
+
+/* Workspace for the Hessian of models on mesh m (allocated once, reused per point). */
+sd_hess *sd_hess_create(const sd_mesh *m);
+void sd_hess_free(sd_hess *h);
+
+/* Hessian at x by compressed central differences with step fd_step [R_out] (0 = default
+ * 1e-4 l0). Returns 0, or non-zero if the energy is not finite near x. */
+int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
+
+/* Lowest eigenvalues of the last computed Hessian at positions x: lambda_min (all modes) and
+ * lambda_nonrigid (rigid translations/rotations excluded). Either pointer may be NULL.
+ * Returns 0, or non-zero if ARPACK or LAPACK failed (message in err). */
+int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen);
+
+/* Entry (i, j) of the last Hessian, in the original coordinate numbering (3*vertex + c). */
+double sd_hess_get(const sd_hess *h, int i, int j);
+int sd_hess_bandwidth(const sd_hess *h);
+int sd_hess_colours(const sd_hess *h);
+/* Gradient evaluations of the last sd_hess_compute. */
+long sd_hess_nfev(const sd_hess *h);
+
+#endif

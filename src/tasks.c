@@ -1,0 +1,462 @@
+/* tasks: the sweep (fig 5) and critical (fig 6) drivers. See tasks.h. */
+#include "tasks.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "energy.h"
+#include "mesh.h"
+#include "relax.h"
+#include "stability.h"
+
+static int critical_one(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
+                        double *ac, int *nfeval, char *err, size_t errlen);
+
+/* ---- sweep ---------------------------------------------------------------------------- */
+
+enum { C_ALPHA, C_E, C_ES, C_EH, C_EK, C_EB, C_DZ, C_LMIN, C_LNR, C_GNORM, C_ITER, C_NFEV, C_NCOL };
+static const char *const col_name[C_NCOL] = {"alpha", "E", "E_s", "E_H", "E_K", "E_B", "dz", "lambda_min",
+                                             "lambda_nonrigid", "grad_norm", "iterations", "evaluations"};
+static const char *const col_unit[C_NCOL] = {"1", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2",
+                                             "R", "k_out", "k_out", "k_out R", "1", "1"};
+static const char *const col_desc[C_NCOL] = {
+    "swelling factor alpha",
+    "total energy E = E_s + E_B",
+    "stretching (spring) energy",
+    "bending energy, mean-curvature part sum_i (A_i/3) kappa 2 H_i^2",
+    "bending energy, Gaussian part -sum_i (A_i/3) kappa (2/3) K_i",
+    "bending energy E_H + E_K",
+    "shape height max z - min z",
+    "lowest Hessian eigenvalue (rigid zero modes included, as in the paper)",
+    "lowest Hessian eigenvalue outside the rigid-motion subspace",
+    "final |grad E| of the minimisation",
+    "minimiser iterations",
+    "energy+gradient evaluations of the minimisation"};
+
+typedef struct {
+    const char *name;   /* HDF5 group */
+    int n;              /* points */
+    double *v[C_NCOL];  /* series */
+} leg_t;
+
+static int leg_alloc(leg_t *L, const char *name, int n)
+{
+    L->name = name;
+    L->n = n;
+    for (int c = 0; c < C_NCOL; c++) {
+        L->v[c] = calloc((size_t)(n > 0 ? n : 1), sizeof(double));
+        if (!L->v[c]) return 1;
+    }
+    return 0;
+}
+
+static void leg_free(leg_t *L)
+{
+    for (int c = 0; c < C_NCOL; c++) free(L->v[c]);
+}
+
+/* One direction: legs out (1 -> alpha_end) and back (-> 1), continuing from the same state. */
+typedef struct {
+    const sd_params *p;
+    const sd_mesh *m;
+    double alpha_end;
+    unsigned long seed;
+    leg_t out, back;
+    int failed;
+    char err[256];
+    long done;
+} branch_t;
+
+static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
+{
+    const sd_params *p = b->p;
+    sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
+    sd_kick(x, b->m->nv, p->delta_max, rng, NULL);
+    sd_relax_info info;
+    sd_relax_status st = sd_relax(md, x, NULL, p->grad_tol, p->max_iter, &info);
+    if (st == SD_RELAX_ERROR) {
+        snprintf(b->err, sizeof b->err, "minimisation failed at alpha = %.6g (energy not finite)", alpha);
+        return 1;
+    }
+    double parts[SD_NTERMS];
+    double E = sd_model_energy(md, x, NULL, parts);
+    double lmin = NAN, lnr = NAN;
+    if (p->hessian) {
+        char e2[200] = "";
+        if (sd_hess_compute(hs, md, x, 0.0) || sd_hess_lowest(hs, x, &lmin, &lnr, e2, sizeof e2)) {
+            snprintf(b->err, sizeof b->err, "Hessian at alpha = %.6g: %s", alpha, e2[0] ? e2 : "energy not finite");
+            return 1;
+        }
+    }
+    double row[C_NCOL] = {alpha, E, parts[SD_TERM_STRETCH], parts[SD_TERM_BEND_H], parts[SD_TERM_BEND_K],
+                          parts[SD_TERM_BEND_H] + parts[SD_TERM_BEND_K], sd_shape_height(b->m, x), lmin, lnr,
+                          info.gnorm, info.iter, (double)info.nfev};
+    for (int c = 0; c < C_NCOL; c++) {
+        if (!isfinite(row[c]) && !((c == C_LMIN || c == C_LNR) && !p->hessian)) {
+            snprintf(b->err, sizeof b->err, "non-finite %s at alpha = %.6g: numerical blow-up", col_name[c], alpha);
+            return 1;
+        }
+        L->v[c][k] = row[c];
+    }
+    return 0;
+}
+
+static void run_branch(branch_t *b, sd_progress *pr)
+{
+    const sd_mesh *m = b->m;
+    const sd_params *p = b->p;
+    sd_model *md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    sd_hess *hs = p->hessian ? sd_hess_create(m) : NULL;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
+    if (!md || (p->hessian && !hs) || !rng || !x) {
+        snprintf(b->err, sizeof b->err, "out of memory");
+        b->failed = 1;
+        goto done;
+    }
+    gsl_rng_set(rng, b->seed);
+    memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
+    const double da = b->alpha_end >= 1.0 ? p->d_alpha : -p->d_alpha;
+    /* out: alpha_k = 1 + k da, k = 0..n-1 ; back: alpha = 1 + (n-2-k) da */
+    for (int k = 0; k < b->out.n && !b->failed; k++) {
+        if (sweep_point(b, md, hs, rng, x, 1.0 + k * da, &b->out, k)) b->failed = 1;
+#pragma omp critical(progress)
+        {
+            char what[96];
+            snprintf(what, sizeof what, "alpha=%.4f dz=%.3g", 1.0 + k * da, b->out.v[C_DZ][k]);
+            sd_progress_step(pr, what);
+        }
+    }
+    for (int k = 0; k < b->back.n && !b->failed; k++) {
+        double a = 1.0 + (b->out.n - 2 - k) * da;
+        if (sweep_point(b, md, hs, rng, x, a, &b->back, k)) b->failed = 1;
+#pragma omp critical(progress)
+        {
+            char what[96];
+            snprintf(what, sizeof what, "alpha=%.4f dz=%.3g", a, b->back.v[C_DZ][k]);
+            sd_progress_step(pr, what);
+        }
+    }
+done:
+    free(x);
+    if (rng) gsl_rng_free(rng);
+    sd_hess_free(hs);
+    sd_model_free(md);
+}
+
+static int write_leg(sd_h5 *h, const leg_t *L, int hessian)
+{
+    char path[128];
+    for (int c = 0; c < C_NCOL; c++) {
+        if (!hessian && (c == C_LMIN || c == C_LNR)) continue;
+        snprintf(path, sizeof path, "%s/%s", L->name, col_name[c]);
+        if (sd_h5_series(h, path, L->v[c], (size_t)L->n, col_unit[c], col_desc[c])) return 1;
+    }
+    return 0;
+}
+
+/* First alpha (in leg order) where the shape is curved; NAN if none. */
+static double first_curved(const leg_t *L, double dz_flat)
+{
+    for (int k = 0; k < L->n; k++) if (L->v[C_DZ][k] > dz_flat) return L->v[C_ALPHA][k];
+    return NAN;
+}
+
+/* Zero crossing of lambda_nonrigid along the flat states of the out leg, by linear interpolation
+ * between the last point with lambda >= 0 and the next one (lambda < 0). NAN if not found. */
+static double lambda_crossing(const leg_t *L, double dz_flat)
+{
+    for (int k = 1; k < L->n; k++) {
+        if (L->v[C_DZ][k] > dz_flat) break;
+        double l0 = L->v[C_LNR][k - 1], l1 = L->v[C_LNR][k];
+        if (l0 >= 0 && l1 < 0) {
+            double a0 = L->v[C_ALPHA][k - 1], a1 = L->v[C_ALPHA][k];
+            return a0 + (a1 - a0) * l0 / (l0 - l1);
+        }
+    }
+    return NAN;
+}
+
+/* Where the back leg becomes flat: extrapolate dz^2, linear in alpha near a supercritical
+ * pitchfork, from the last (up to) four curved points to zero. NAN if it never flattens. */
+static double flatten_point(const leg_t *L, double dz_flat)
+{
+    int last = -1;
+    for (int k = 0; k < L->n; k++) if (L->v[C_DZ][k] > dz_flat) last = k;
+    if (last < 0 || last == L->n - 1) return NAN;
+    int k0 = last - 3 < 0 ? 0 : last - 3, n = last - k0 + 1;
+    if (n < 2) return L->v[C_ALPHA][last];
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int k = k0; k <= last; k++) {
+        double a = L->v[C_ALPHA][k], y = L->v[C_DZ][k] * L->v[C_DZ][k];
+        sx += a; sy += y; sxx += a * a; sxy += a * y;
+    }
+    double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
+    double a0 = -icpt / slope;
+    /* keep it between the last curved and the first flat point */
+    double lo = fmin(L->v[C_ALPHA][last], L->v[C_ALPHA][last + 1]), hi = fmax(L->v[C_ALPHA][last], L->v[C_ALPHA][last + 1]);
+    return isfinite(a0) && a0 >= lo && a0 <= hi ? a0 : 0.5 * (lo + hi);
+}
+
+int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+{
+    const sd_params *p = &s->p;
+    sd_mesh *m;
+    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
+    branch_t br[2];
+    memset(br, 0, sizeof br);
+    const double ends[2] = {p->alpha_max, p->alpha_min};
+    const char *names[2][2] = {{"sweep_e_up", "sweep_e_down"}, {"sweep_h_down", "sweep_h_up"}};
+    long total = 0;
+    int rc = 0;
+    for (int d = 0; d < 2; d++) {
+        br[d].p = p;
+        br[d].m = m;
+        br[d].alpha_end = ends[d];
+        br[d].seed = (unsigned long)p->seed * 2u + (unsigned long)d;
+        int n = (int)floor(fabs(ends[d] - 1.0) / p->d_alpha + 1e-9) + 1; /* includes alpha = 1 */
+        if (fabs(ends[d] - 1.0) < 1e-15) n = 0;
+        if (leg_alloc(&br[d].out, names[d][0], n) || leg_alloc(&br[d].back, names[d][1], n > 0 ? n - 1 : 0)) {
+            snprintf(err, errlen, "out of memory");
+            rc = 1;
+        }
+        total += n + (n > 0 ? n - 1 : 0);
+    }
+    if (!rc) {
+        char stage[64];
+        snprintf(stage, sizeof stage, "sweep n_B=%d (%d vertices)", p->n_B, m->nv);
+        sd_progress_stage(pr, stage, total);
+#pragma omp parallel for num_threads(nthreads > 1 ? 2 : 1) schedule(static, 1)
+        for (int d = 0; d < 2; d++) run_branch(&br[d], pr);
+        for (int d = 0; d < 2; d++)
+            if (br[d].failed) { snprintf(err, errlen, "%s", br[d].err); rc = 1; break; }
+    }
+    if (!rc) {
+        for (int d = 0; d < 2 && !rc; d++)
+            if (br[d].out.n > 0 && (write_leg(h, &br[d].out, p->hessian) || write_leg(h, &br[d].back, p->hessian))) rc = 1;
+        sd_h5_attr_int(h, "mesh", "vertices", m->nv);
+        sd_h5_attr_int(h, "mesh", "edges", m->ne);
+        sd_h5_attr_int(h, "mesh", "triangles", m->nt);
+        sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
+        sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices, counter-clockwise from +z");
+        /* derived numbers: transitions */
+        const leg_t *eu = &br[0].out, *ed = &br[0].back, *hd = &br[1].out, *hu = &br[1].back;
+        /* the genuine thresholds, exactly: where the flat state loses stability (root of the
+         * lowest non-rigid eigenvalue of the in-plane relaxed flat disk, as in task critical) */
+        double ce = NAN, ch = NAN;
+        int nfe;
+        char e2[256] = "";
+        if (p->alpha_max > 1.0 && critical_one(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &ce, &nfe, e2, sizeof e2))
+            fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
+        if (p->alpha_min < 1.0 && critical_one(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
+            fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
+        double v[10] = {
+            ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
+            ch, first_curved(hd, p->dz_flat), flatten_point(hu, p->dz_flat), p->hessian ? lambda_crossing(hd, p->dz_flat) : NAN,
+            p->d_alpha, p->dz_flat};
+        const char *nm[10] = {"alpha_c_e", "alpha_c2_e", "alpha_c_e_flatten", "alpha_c_e_sweep",
+                              "alpha_c_h", "alpha_c2_h", "alpha_c_h_flatten", "alpha_c_h_sweep", "d_alpha", "dz_flat"};
+        const char *un[10] = {"1", "1", "1", "1", "1", "1", "1", "1", "1", "R"};
+        const char *ds[10] = {
+            "flat state unstable above (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+            "snap into the elliptic dome on increasing alpha (first curved sweep point)",
+            "dome flattens on decreasing alpha (dz^2 extrapolated to zero)",
+            "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha>1",
+            "flat state unstable below (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+            "snap into the saddle on decreasing alpha (first curved sweep point)",
+            "saddle flattens on increasing alpha (dz^2 extrapolated to zero)",
+            "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha<1",
+            "sweep resolution in alpha",
+            "height below which a shape counts as flat"};
+        for (int k = 0; k < 10 && !rc; k++)
+            if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+        for (int k = 0; k < 8; k++)
+            if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+    }
+    for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
+    sd_mesh_free(m);
+    return rc;
+}
+
+/* ---- critical ------------------------------------------------------------------------- */
+
+int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int max_iter, double *lambda,
+                   char *err, size_t errlen)
+{
+    const sd_mesh *m = md->mesh;
+    int *fixed = calloc(3 * (size_t)m->nv, sizeof(int));
+    sd_hess *hs = sd_hess_create(m);
+    int rc = 0;
+    if (!fixed || !hs) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    for (int i = 0; i < m->nv; i++) { fixed[3 * i + 2] = 1; x[3 * i + 2] = 0.0; }
+    sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
+    sd_relax_info info;
+    if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_RELAX_ERROR) {
+        snprintf(err, errlen, "in-plane relaxation failed at alpha = %.6g", alpha);
+        rc = 1;
+        goto done;
+    }
+    if (sd_hess_compute(hs, md, x, 0.0) || sd_hess_lowest(hs, x, NULL, lambda, err, errlen)) {
+        if (!err[0]) snprintf(err, errlen, "Hessian failed at alpha = %.6g", alpha);
+        rc = 1;
+    }
+done:
+    free(fixed);
+    sd_hess_free(hs);
+    return rc;
+}
+
+typedef struct {
+    sd_model *md;
+    double *x;
+    const sd_params *p;
+    int failed;
+    char err[256];
+    int nfeval;
+} crit_ctx;
+
+static double crit_f(double alpha, void *vp)
+{
+    crit_ctx *c = vp;
+    double lam = 0.0;
+    c->nfeval++;
+    if (c->failed) return 0.0;
+    if (sd_flat_lambda(c->md, alpha, c->x, c->p->grad_tol, c->p->max_iter, &lam, c->err, sizeof c->err)) {
+        c->failed = 1;
+        return 0.0;
+    }
+    return lam;
+}
+
+/* alpha_c for one (mesh, k_ratio, gamma, kappa convention), searched between 1 and a_end
+ * (a_end > 1: swelling, elliptic side; a_end < 1: shrinking, hyperbolic side).
+ * Returns 0 and *ac, or non-zero. */
+static int critical_one(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
+                        double *ac, int *nfeval, char *err, size_t errlen)
+{
+    sd_model *md = sd_model_create(m, kr, gamma, kin);
+    double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
+    gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    int rc = 0;
+    if (!md || !x || !sv) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
+    crit_ctx c = {md, x, p, 0, "", 0};
+    /* bracket: start at half the plate estimate 3.83^2/gamma and widen geometrically */
+    const double span = fabs(a_end - 1.0), dir = a_end > 1.0 ? 1.0 : -1.0;
+    double d = fmin(0.5 * 14.67 / gamma, 0.5 * span);
+    double lo = 1.0, hi = 1.0 + dir * d;
+    double flo = crit_f(lo, &c), fhi = crit_f(hi, &c);
+    while (!c.failed && fhi > 0 && d < span) {
+        lo = hi; flo = fhi;
+        d = fmin(1.6 * d, span);
+        hi = 1.0 + dir * d;
+        fhi = crit_f(hi, &c);
+    }
+    if (c.failed) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (!(flo > 0 && fhi < 0)) {
+        snprintf(err, errlen, "critical: no sign change of lambda_nonrigid between 1 and %g (gamma_FvK = %g, k_in/k_out = %g)",
+                 a_end, gamma, kr);
+        rc = 1;
+        goto done;
+    }
+    gsl_function F = {crit_f, &c};
+    gsl_root_fsolver_set(sv, &F, fmin(lo, hi), fmax(lo, hi));
+    int status = GSL_CONTINUE;
+    for (int it = 0; it < 100 && status == GSL_CONTINUE && !c.failed; it++) {
+        gsl_root_fsolver_iterate(sv);
+        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), p->crit_tol, 0.0);
+    }
+    if (c.failed) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    *ac = gsl_root_fsolver_root(sv);
+    *nfeval = c.nfeval;
+done:
+    if (sv) gsl_root_fsolver_free(sv);
+    free(x);
+    sd_model_free(md);
+    return rc;
+}
+
+int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+{
+    const sd_params *p = &s->p;
+    const int N = p->n_nB * p->n_kratio * p->n_kappa * p->n_gamma;
+    double *col[7];
+    for (int c = 0; c < 7; c++) col[c] = calloc((size_t)N, sizeof(double));
+    sd_mesh **mesh = calloc((size_t)p->n_nB, sizeof *mesh);
+    int rc = 0;
+    for (int c = 0; c < 7; c++) if (!col[c]) rc = 1;
+    if (rc || !mesh) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    for (int b = 0; b < p->n_nB && !rc; b++)
+        if (sd_mesh_disk(&mesh[b], p->crit_nB[b], p->R_in, err, errlen)) rc = 1;
+    if (rc) goto done;
+    sd_progress_stage(pr, "critical alpha_c,e", N);
+    int failed = 0;
+    char ferr[256] = "";
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
+    for (int q = 0; q < N; q++) {
+        if (failed) continue;
+        int g = q % p->n_gamma, r = q / p->n_gamma;
+        int kk = r % p->n_kappa; r /= p->n_kappa;
+        int kr = r % p->n_kratio, b = r / p->n_kratio;
+        double ac = NAN;
+        int nfe = 0;
+        char e2[256] = "";
+        if (critical_one(mesh[b], p, p->crit_kratio[kr], p->crit_gamma[g], p->crit_kappa_in[kk], p->crit_alpha_hi, &ac, &nfe, e2,
+                         sizeof e2)) {
+#pragma omp critical(crit_err)
+            { failed = 1; snprintf(ferr, sizeof ferr, "%s", e2); }
+            continue;
+        }
+        col[0][q] = p->crit_nB[b];
+        col[1][q] = p->crit_kratio[kr];
+        col[2][q] = p->crit_kappa_in[kk];
+        col[3][q] = p->crit_gamma[g];
+        col[4][q] = ac;
+        col[5][q] = (ac - 1.0) * p->crit_gamma[g];
+        col[6][q] = nfe;
+#pragma omp critical(progress)
+        {
+            char what[128];
+            snprintf(what, sizeof what, "n_B=%d k=%g kappa=%s gamma=%g alpha_c=%.6f", p->crit_nB[b], p->crit_kratio[kr],
+                     p->crit_kappa_in[kk] ? "k_in" : "k_out", p->crit_gamma[g], ac);
+            sd_progress_step(pr, what);
+        }
+    }
+    if (failed) { snprintf(err, errlen, "%s", ferr); rc = 1; goto done; }
+    {
+        const char *nm[7] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations"};
+        const char *un[7] = {"1", "1", "1", "1", "1", "1", "1"};
+        const char *ds[7] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
+                             "Foppl-von Karman number", "critical swelling factor alpha_c,e (flat state loses stability)",
+                             "(alpha_c,e - 1) gamma_FvK; plate theory: 3.83^2 = 14.67",
+                             "stability evaluations (relaxation + Hessian) used by the root finder"};
+        char path[64];
+        for (int c = 0; c < 7 && !rc; c++) {
+            snprintf(path, sizeof path, "critical/%s", nm[c]);
+            if (sd_h5_series(h, path, col[c], (size_t)N, un[c], ds[c])) rc = 1;
+        }
+        for (int q = 0; q < N && !rc; q++) {
+            char name[128], desc[200];
+            /* the issue's naming: alpha_c_e_g<gamma>_k<k_in/k_out>, per n_B and kappa convention when several */
+            int n = snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
+            if (col[2][q] != p->crit_kappa_in[0]) n += snprintf(name + n, sizeof name - n, "_kappa_%s", col[2][q] ? "in" : "out");
+            if (col[0][q] != p->crit_nB[p->n_nB - 1]) snprintf(name + n, sizeof name - n, "_nB%g", col[0][q]);
+            snprintf(desc, sizeof desc, "alpha_c,e at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g", col[3][q], col[1][q],
+                     col[2][q] ? "k_in" : "k_out", col[0][q]);
+            if (sd_h5_result(h, name, col[4][q], "1", desc)) rc = 1;
+        }
+        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+    }
+done:
+    for (int c = 0; c < 7; c++) free(col[c]);
+    if (mesh) for (int b = 0; b < p->n_nB; b++) sd_mesh_free(mesh[b]);
+    free(mesh);
+    return rc;
+}

@@ -1,0 +1,32 @@
+/* tasks: what a scene's `task` key runs. Each task reads its parameters from the scene,
+ * writes its series and derived numbers (the /results group) into an open HDF5 file, and
+ * reports progress. Returns 0, or non-zero with a message in err (nothing is committed then).
+ *
+ *  sweep    quasi-static alpha sweeps of the free two-material disk (fig 5): from the flat disk
+ *           at alpha = 1 up to alpha_max and back down to 1 (legs e_up, e_down), and from 1 down
+ *           to alpha_min and back up (legs h_down, h_up); a kick and a minimisation at each point,
+ *           energies, height and lowest Hessian eigenvalues recorded. The two directions run in
+ *           parallel (two OpenMP threads, one RNG stream each, so results do not depend on the
+ *           thread count).
+ *  critical alpha_c,e of the flat state (fig 6): the alpha at which the lowest non-rigid Hessian
+ *           eigenvalue of the flat, in-plane relaxed disk crosses zero, by Brent's method.
+ */
+#ifndef SD_TASKS_H
+#define SD_TASKS_H
+
+#include <stddef.h>
+#include "io.h"
+#include "progress.h"
+#include "scene.h"
+#include "energy.h"
+
+int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+
+/* The flat-state stability function used by `critical`: lowest non-rigid Hessian eigenvalue of
+ * the disk relaxed in-plane (z = 0 held) at swelling alpha. x (3 nv) is the warm start and
+ * receives the relaxed flat state. Returns 0 or non-zero with err. */
+int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int max_iter, double *lambda,
+                   char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,13 @@
+/* The test suites, one per room; tests/test_main.c runs them all with Check. */
+#ifndef SD_TESTS_H
+#define SD_TESTS_H
+#include <check.h>
+Suite *suite_mesh(void);
+Suite *suite_energy(void);
+Suite *suite_stability(void);
+Suite *suite_scene(void);
+Suite *suite_io(void);
+Suite *suite_physics(void);
+/* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
+const char *sd_test_bin(void);
+#endif
