@@ -42,6 +42,10 @@ FIGDIR = figures/fig-$*/$(QUALITY)
 
 .PHONY: all test help clean setup build bench $(addprefix fig-,$(FIGS))
 
+# The text exports each figure's plot script reads (one per HDF5 group).
+FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
+FIG6_GROUPS := critical
+
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
 	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS))"
@@ -79,6 +83,36 @@ bin/run_tests: $(TEST_OBJ) build/libsnapdisk.a
 	$(CC) -o $@ $^ $(shell pkg-config --libs check) $(LDLIBS_ALL)
 
 build: bin/snapdisk
+
+# ---- the pipeline: scene -> HDF5 -> text exports + results -> plots ----------------------
+# snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
+$(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+
+$(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
+	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
+
+define export_rule
+$(DATA)/fig-$(1)-$(2).dat: $(DATA)/fig-$(1).h5 bin/snapdisk
+	./bin/snapdisk export $$< $(2) > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
+$(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
+
+# One gnuplot run draws both the PDF and the PNG (a grouped target).
+define figure_rule
+figures/fig-$(1)/$(QUALITY)/fig-$(1).pdf figures/fig-$(1)/$(QUALITY)/fig-$(1).png &: figures/fig-$(1)/plot.gp figures/common.gp \
+    $(DATA)/fig-$(1)-results.tsv $(foreach g,$(2),$(DATA)/fig-$(1)-$(g).dat)
+	@mkdir -p figures/fig-$(1)/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp'; quality='$(QUALITY)'" figures/fig-$(1)/plot.gp
+	mv figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp.pdf figures/fig-$(1)/$(QUALITY)/fig-$(1).pdf
+	mv figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp.png figures/fig-$(1)/$(QUALITY)/fig-$(1).png
+endef
+$(eval $(call figure_rule,5,$(FIG5_GROUPS)))
+$(eval $(call figure_rule,6,$(FIG6_GROUPS)))
+
+$(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 
 test: bin/snapdisk bin/run_tests
 	@bash tests/run.sh

@@ -209,6 +209,29 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
     return E;
 }
 
+void sd_vertex_curvatures(const sd_mesh *m, const double *x, double *H, double *K)
+{
+    for (int i = 0; i < m->nv; i++) {
+        if (m->boundary[i]) { H[i] = K[i] = NAN; continue; }
+        const double *a = x + 3 * i;
+        double Ai = 0.0, w[3] = {0, 0, 0}, sum = 0.0;
+        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+            int b, c;
+            tri_from(m->tri, m->vt[s], i, &b, &c);
+            double u[3], v[3], N[3], e[3], ge[3];
+            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
+            double nN = sqrt(dot3(N, N));
+            sub3(e, x + 3 * c, x + 3 * b);
+            cross3(ge, N, e);
+            Ai += 0.5 * nN;
+            for (int k = 0; k < 3; k++) w[k] += ge[k] / (2.0 * nN);
+            sum += atan2(nN, dot3(u, v));
+        }
+        H[i] = 1.5 * sqrt(dot3(w, w)) / Ai;
+        K[i] = (2.0 * M_PI - sum) / (Ai / 3.0);
+    }
+}
+
 double sd_shape_height(const sd_mesh *m, const double *x)
 {
     double lo = INFINITY, hi = -INFINITY;

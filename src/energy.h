@@ -59,6 +59,10 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
 /* One term alone (energy, and gradient added into grad if not NULL). */
 double sd_term_energy(const sd_model *md, int term, const double *x, double *grad);
 
+/* Discrete curvatures at every vertex (rim vertices get NAN): H_i = (3/2)|grad_i A_i|/A_i and
+ * K_i = (2 pi - sum theta_j)/(A_i/3). For tests against analytic surfaces. */
+void sd_vertex_curvatures(const sd_mesh *m, const double *x, double *H, double *K);
+
 /* Height of the shape: max z - min z over all vertices (AMBIGUITIES.md point 7). */
 double sd_shape_height(const sd_mesh *m, const double *x);
 

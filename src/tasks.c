@@ -15,8 +15,6 @@
 #include "relax.h"
 #include "stability.h"
 
-static int critical_one(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
-                        double *ac, int *nfeval, char *err, size_t errlen);
 
 /* ---- sweep ---------------------------------------------------------------------------- */
 
@@ -252,9 +250,9 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
         double ce = NAN, ch = NAN;
         int nfe;
         char e2[256] = "";
-        if (p->alpha_max > 1.0 && critical_one(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &ce, &nfe, e2, sizeof e2))
+        if (p->alpha_max > 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &ce, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
-        if (p->alpha_min < 1.0 && critical_one(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
+        if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
         double v[10] = {
             ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
@@ -338,7 +336,7 @@ static double crit_f(double alpha, void *vp)
 /* alpha_c for one (mesh, k_ratio, gamma, kappa convention), searched between 1 and a_end
  * (a_end > 1: swelling, elliptic side; a_end < 1: shrinking, hyperbolic side).
  * Returns 0 and *ac, or non-zero. */
-static int critical_one(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
+int sd_critical_alpha(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
                         double *ac, int *nfeval, char *err, size_t errlen)
 {
     sd_model *md = sd_model_create(m, kr, gamma, kin);
@@ -408,7 +406,7 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         double ac = NAN;
         int nfe = 0;
         char e2[256] = "";
-        if (critical_one(mesh[b], p, p->crit_kratio[kr], p->crit_gamma[g], p->crit_kappa_in[kk], p->crit_alpha_hi, &ac, &nfe, e2,
+        if (sd_critical_alpha(mesh[b], p, p->crit_kratio[kr], p->crit_gamma[g], p->crit_kappa_in[kk], p->crit_alpha_hi, &ac, &nfe, e2,
                          sizeof e2)) {
 #pragma omp critical(crit_err)
             { failed = 1; snprintf(ferr, sizeof ferr, "%s", e2); }

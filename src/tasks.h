@@ -29,4 +29,11 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
 int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int max_iter, double *lambda,
                    char *err, size_t errlen);
 
+/* The flat state's threshold for one material: the root of sd_flat_lambda between alpha = 1 and
+ * a_end (a_end > 1: swelling side alpha_c,e; a_end < 1: shrinking side alpha_c,h), to the
+ * absolute tolerance p->crit_tol; relaxation settings from p. *nfeval counts stability
+ * evaluations. Returns 0 and *ac, or non-zero with err. */
+int sd_critical_alpha(const sd_mesh *m, const sd_params *p, double k_ratio, double gamma_FvK, int kappa_from_in,
+                      double a_end, double *ac, int *nfeval, char *err, size_t errlen);
+
 #endif

@@ -1,0 +1,90 @@
+# figures/common.gp -- shared settings for the snapdisk gnuplot scripts.
+# Loaded from the repo root by figures/fig-N/plot.gp:  load 'figures/common.gp'
+# Expects (with defaults for interactive use) the -e variables
+#   data    = 'data/<quality>'       input directory
+#   out     = 'figures/fig-N/...tmp' output stem; '.pdf' and '.png' are appended
+#   quality = 'draft' | 'paper'
+
+if (!exists("data"))    data    = 'data/draft'
+if (!exists("quality")) quality = 'draft'
+if (!exists("out"))     out     = '/tmp/snapdisk-plot'
+
+# ---------------------------------------------------------------- terminals
+# Both outputs are drawn by the same plot code:
+#   do for [ti = 1:2] { @term_cmd[ti] ... }    (see term_cmd() below)
+# Sizes: the PDF is w_cm x h_cm at 10 pt; the PNG is 1600 px wide, same aspect,
+# with fonts and line widths scaled so that it reads like the PDF.
+font_name = 'DejaVu Sans'
+pdf_font_pt = 10
+png_width_px = 1600
+
+# term_cmd(i, w_cm, h_cm): the 'set terminal ...; set output ...' line for
+# output i (1 = pdf, 2 = png).  Use as:  cmd = term_cmd(ti, 17, 20); eval cmd
+png_scale(w_cm) = png_width_px / (w_cm / 2.54 * 72.0)
+term_cmd(i, w_cm, h_cm) = (i == 1) ? \
+  sprintf("set terminal pdfcairo enhanced color size %gcm,%gcm font '%s,%g' linewidth 1.5 rounded; set output '%s.pdf'", \
+          w_cm, h_cm, font_name, pdf_font_pt, out) : \
+  sprintf("set terminal pngcairo enhanced color size %d,%d font '%s,%g' linewidth %g rounded; set output '%s.png'", \
+          png_width_px, int(png_width_px * h_cm / w_cm + 0.5), font_name, \
+          pdf_font_pt * png_scale(w_cm) * 0.75, 1.5 * png_scale(w_cm) * 0.75, out)
+# (cairo's PNG renders 1 pt = 1/96 inch -> factor 0.75 against 72 pt/inch)
+# font scale of output i for a figure w_cm wide: explicit label/key fonts must
+# be scaled for the PNG, e.g.  fscale = font_scale(ti, 17);  ... font fnt(9)
+font_scale(i, w_cm) = (i == 1) ? 1.0 : png_scale(w_cm) * 0.75
+fscale = 1.0
+fnt(pt) = sprintf(',%g', pt * fscale)
+# (after 'set key ... font' gnuplot wants a string expression that does not start
+#  with a function call: write  font ''.fnt(9))
+
+# ---------------------------------------------------------------- colours
+# Okabe-Ito colour-blind safe palette
+c_black  = '#000000'
+c_orange = '#E69F00'
+c_sky    = '#56B4E9'
+c_green  = '#009E73'
+c_yellow = '#F0E442'
+c_blue   = '#0072B2'
+c_red    = '#D55E00'
+c_purple = '#CC79A7'
+c_grey   = '#777777'
+c_brown  = '#8C564B'
+# background bands (fig:energyplot): white = flat, cyan = curved, red = pseudo-hysteresis
+c_band_curved = '#C9F1F4'
+c_band_hyst   = '#F6C3C3'
+
+# line styles 1..8 (data series)
+set style line 1 lc rgb c_black  lw 1.2 pt 7 ps 1.0
+set style line 2 lc rgb c_red    lw 1.2 pt 5 ps 1.0
+set style line 3 lc rgb c_green  lw 1.2 pt 9 ps 1.0
+set style line 4 lc rgb c_purple lw 1.2 pt 11 ps 1.0
+set style line 5 lc rgb c_brown  lw 1.2 pt 13 ps 1.0
+set style line 6 lc rgb c_blue   lw 1.2 pt 7 ps 1.0
+set style line 7 lc rgb c_orange lw 1.2 pt 7 ps 1.0
+set style line 8 lc rgb c_sky    lw 1.2 pt 7 ps 1.0
+# markers for sweep direction (paper: crosses = increasing alpha, circles = decreasing)
+pt_up   = 2     # cross
+pt_down = 6     # open circle
+
+# ---------------------------------------------------------------- defaults
+set encoding utf8
+set tics out nomirror scale 0.6
+set border 3 lw 1.0
+set grid noxtics noytics
+set key opaque box lc rgb '#BBBBBB' samplen 1.5 spacing 1.1
+set datafile separator tab
+set datafile commentschars '#'
+set datafile missing 'nan'
+
+# ---------------------------------------------------------------- helpers
+# resval(file, name): the value column of the line 'name<TAB>value<TAB>...'
+# of a results .tsv file, as a string; "" when the name (or file) is missing.
+resval(file, name) = system(sprintf("awk -F'\\t' '$1 == \"%s\" { print $2; exit }' '%s' 2>/dev/null", name, file))
+# has(s): true if resval() found something
+has(s) = strlen(s) > 0
+# numeric value, NaN if missing
+resnum(file, name) = (has(resval(file, name)) ? real(resval(file, name)) : NaN)
+# column(c) of a data file, distinct values, as a space separated word list
+distinct_col(file, c) = system(sprintf("awk -F'\\t' '!/^#/ && NF { if (!($%d in s)) { s[$%d] = 1; printf \"%%s \", $%d } }' '%s' 2>/dev/null", c, c, c, file))
+# maximum of column c of a data file ("" if none)
+max_col(file, c) = system(sprintf("awk -F'\\t' '!/^#/ && NF { if (n == 0 || $%d + 0 > m) m = $%d + 0; n++ } END { if (n) print m }' '%s' 2>/dev/null", c, c, file))
+file_exists(f) = int(system(sprintf("test -r '%s' && echo 1 || echo 0", f)))

@@ -1,0 +1,188 @@
+# Fig 5 (paper fig:energyplot): energies (a) and height dz / -lambda_min (b)
+# against the swelling factor alpha, for both sweep directions.
+# Called by the Makefile as
+#   gnuplot -e "data='data/<q>'; out='figures/fig-5/<q>/fig-5.tmp'; quality='<q>'" figures/fig-5/plot.gp
+# and writes out.'.pdf' and out.'.png'.
+load 'figures/common.gp'
+
+res = data.'/fig-5-results.tsv'
+f_eu = data.'/fig-5-sweep_e_up.dat'
+f_ed = data.'/fig-5-sweep_e_down.dat'
+f_hd = data.'/fig-5-sweep_h_down.dat'
+f_hu = data.'/fig-5-sweep_h_up.dat'
+
+# critical values (NaN when missing from the results file -> band / line skipped)
+a_ce  = resnum(res, 'alpha_c_e')
+a_c2e = resnum(res, 'alpha_c2_e')
+a_ch  = resnum(res, 'alpha_c_h')
+a_c2h = resnum(res, 'alpha_c2_h')
+ok(x) = (x == x)          # false for NaN
+
+# x range: the whole sweep, with a small margin
+stats f_eu using 1 nooutput
+a_max = STATS_max
+stats f_hd using 1 nooutput
+a_min = STATS_min
+pad = 0.01 * (a_max - a_min)
+xlo = a_min - pad
+xhi = a_max + pad
+set xrange [xlo:xhi]
+
+# ---------------------------------------------------------------- bands (both panels)
+# white: always flat; cyan: always curved (alpha > alpha_c2,e, alpha < alpha_c2,h);
+# red: pseudo-hysteresis (alpha_c,e..alpha_c2,e and alpha_c2,h..alpha_c,h)
+if (ok(a_c2e)) {
+  set object 1 rect from a_c2e, graph 0 to graph 1, graph 1 behind \
+      fc rgb c_band_curved fs solid 1.0 noborder
+}
+if (ok(a_c2h)) {
+  set object 2 rect from graph 0, graph 0 to a_c2h, graph 1 behind \
+      fc rgb c_band_curved fs solid 1.0 noborder
+}
+if (ok(a_ce) && ok(a_c2e)) {
+  set object 3 rect from a_ce, graph 0 to a_c2e, graph 1 behind \
+      fc rgb c_band_hyst fs solid 1.0 noborder
+}
+if (ok(a_ch) && ok(a_c2h)) {
+  set object 4 rect from a_c2h, graph 0 to a_ch, graph 1 behind \
+      fc rgb c_band_hyst fs solid 1.0 noborder
+}
+# vertical dashed lines at the four critical values
+lcrit = '#444444'
+if (ok(a_ce))  { set arrow 1 from a_ce,  graph 0 to a_ce,  graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
+if (ok(a_c2e)) { set arrow 2 from a_c2e, graph 0 to a_c2e, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
+if (ok(a_ch))  { set arrow 3 from a_ch,  graph 0 to a_ch,  graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
+if (ok(a_c2h)) { set arrow 4 from a_c2h, graph 0 to a_c2h, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
+
+# labels of the critical lines (panel a only): the c and c2 lines are close together,
+# so each pair is labelled on the outer sides of the pair.
+# e pair: alpha_c,e < alpha_c2,e -> c,e label to the left, c2,e to the right
+# h pair: alpha_c2,h < alpha_c,h -> c2,h label to the left, c,h to the right
+dxl = 0.004 * (xhi - xlo)
+ylab = 0.965
+set_crit_labels = \
+  "if (ok(a_ce))  { set label 11 sprintf('α_{c,e} = %.4f', a_ce)  at a_ce  - dxl, graph ylab right front font fnt(9) tc rgb lcrit }; " . \
+  "if (ok(a_c2e)) { set label 12 sprintf('α_{c2,e} = %.4f', a_c2e) at a_c2e + dxl, graph ylab left  front font fnt(9) tc rgb lcrit }; " . \
+  "if (ok(a_c2h)) { set label 13 sprintf('α_{c2,h} = %.4f', a_c2h) at a_c2h - dxl, graph ylab right front font fnt(9) tc rgb lcrit }; " . \
+  "if (ok(a_ch))  { set label 14 sprintf('α_{c,h} = %.4f', a_ch)  at a_ch  + dxl, graph ylab left  front font fnt(9) tc rgb lcrit }"
+
+# right axis of (b): -lambda (10^-3 k_out); room above zero for the key
+lmin = 0; lmax = 0
+do for [f in f_eu.' '.f_ed.' '.f_hd.' '.f_hu] {
+  stats f using (-$9*1e3) nooutput
+  lmin = (STATS_min < lmin) ? STATS_min : lmin
+  lmax = (STATS_max > lmax) ? STATS_max : lmax
+  stats f using (-$8*1e3) nooutput
+  lmin = (STATS_min < lmin) ? STATS_min : lmin
+  lmax = (STATS_max > lmax) ? STATS_max : lmax
+}
+lspan = (lmax - lmin > 0) ? lmax - lmin : 1.0
+y2lo = lmin - 0.03 * lspan
+y2hi = lmax + 0.40 * lspan
+
+# title line
+ttl = sprintf("Snapping disk, QUALITY=%s:  R_{in}/R_{out} = 0.5,  γ_{FvK} = 600,  k_{in}/k_{out} = 0.24,  Δα = %s", \
+              quality, resval(res, 'd_alpha'))
+
+# energies are plotted in units of 10^{-3} k_out R^2, eigenvalues in 10^{-3} k_out
+eS = 1e3
+lS = 1e3
+
+# panel geometry (screen coordinates), shared x extent so the axes line up
+L = 0.115; R = 0.875
+# crosses drawn inside the (larger) circles, so coinciding up/down points stay distinguishable
+ps_up = 0.8; ps_down = 1.5
+
+do for [ti = 1:2] {
+  cmd = term_cmd(ti, 17, 21); eval cmd
+  fscale = font_scale(ti, 17)
+  # the PDF font is 10 pt; label fonts given as ',9' are scaled for the PNG
+  set multiplot title ttl
+
+  # ------------------------------------------------------------ (a) energies
+  set lmargin at screen L; set rmargin at screen R
+  set tmargin at screen 0.935; set bmargin at screen 0.545
+  eval set_crit_labels
+  set label 20 '(a)' at graph 0.012, graph 0.955 left front font fnt(12)
+  set format x ''
+  unset xlabel
+  set ylabel 'energy  [10^{-3} k_{out} R_{out}^2]'
+  set ytics auto
+  set mytics 2
+  unset y2tics; unset y2label
+  set xtics 0.02 nomirror
+  set mxtics 2
+  set key at graph 0.5, graph 0.90 center top vertical maxrows 4 width -1 font ''.fnt(9)
+  set yrange [*:*]
+  plot \
+    f_eu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:($2*eS) w p ls 1 pt pt_down ps ps_down notitle, \
+    f_hd u 1:($2*eS) w p ls 1 pt pt_down ps ps_down notitle, \
+    f_eu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:($3*eS) w p ls 2 pt pt_down ps ps_down notitle, \
+    f_hd u 1:($3*eS) w p ls 2 pt pt_down ps ps_down notitle, \
+    f_eu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:($4*eS) w p ls 3 pt pt_down ps ps_down notitle, \
+    f_hd u 1:($4*eS) w p ls 3 pt pt_down ps ps_down notitle, \
+    f_eu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:($5*eS) w p ls 4 pt pt_down ps ps_down notitle, \
+    f_hd u 1:($5*eS) w p ls 4 pt pt_down ps ps_down notitle, \
+    f_eu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up notitle, \
+    f_hu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up notitle, \
+    f_ed u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down notitle, \
+    f_hd u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down notitle, \
+    keyentry w p ls 1 pt 5 title 'E (total)', \
+    keyentry w p ls 2 pt 5 title 'E_s (stretching)', \
+    keyentry w p ls 3 pt 5 title 'E_H (mean curv.)', \
+    keyentry w p ls 4 pt 5 title 'E_K (Gaussian curv.)', \
+    keyentry w p ls 5 pt 5 ps 0.7 title 'E_B = E_H + E_K', \
+    keyentry w p lc rgb c_black pt pt_up ps ps_up   title 'increasing α', \
+    keyentry w p lc rgb c_black pt pt_down ps ps_down title 'decreasing α', \
+    0 w l lc rgb '#999999' lw 0.5 notitle
+  unset label
+
+  # ------------------------------------------------------------ (b) dz and -lambda_min
+  set tmargin at screen 0.525; set bmargin at screen 0.075
+  set label 20 '(b)' at graph 0.012, graph 0.955 left front font fnt(12)
+  set format x '%.2f'
+  set xlabel 'swelling factor α'
+  set ylabel 'height Δz  [R_{out}]'
+  set yrange [0:*]
+  set ytics auto nomirror
+  set y2label '−λ_{min}  [10^{-3} k_{out}]' tc rgb c_blue
+  set y2tics auto nomirror tc rgb c_blue
+  set my2tics 2
+  set border 11
+  set y2range [y2lo:y2hi]
+  set key at graph 0.5, graph 0.975 center top vertical maxrows 4 width -1 font ''.fnt(9)
+  plot \
+    f_eu u 1:7 w p ls 1 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:7 w p ls 1 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:7 w p ls 1 pt pt_down ps ps_down notitle, \
+    f_hd u 1:7 w p ls 1 pt pt_down ps ps_down notitle, \
+    f_eu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up   notitle, \
+    f_hu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up   notitle, \
+    f_ed u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down notitle, \
+    f_hd u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down notitle, \
+    f_eu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
+    f_hu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
+    f_ed u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
+    f_hd u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
+    keyentry w p ls 1 pt 5 title 'Δz (left axis)', \
+    keyentry w p ls 6 pt 5 title '−λ_{min} (right axis)', \
+    keyentry w l lc rgb c_sky lw 1 dt 2 title '−λ_{min} without rigid modes', \
+    keyentry w p lc rgb c_black pt pt_up ps ps_up   title 'increasing α', \
+    keyentry w p lc rgb c_black pt pt_down ps ps_down title 'decreasing α', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'pseudo-hysteresis', \
+    0 axes x1y2 w l lc rgb c_blue lw 0.5 dt 3 notitle
+  unset label
+  unset y2tics; unset y2label; set border 3
+
+  unset multiplot
+  unset output
+}

@@ -1,0 +1,178 @@
+/* cli: the snapdisk command end to end: bad scene files, bad options, unwritable output, and a
+ * small sweep (pitchfork consistency, shape types, determinism). Needs bin/snapdisk. */
+#include "tests.h"
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static char tmpdir[256];
+
+static void setup(void)
+{
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/sd_test_cli_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+}
+
+static void teardown(void)
+{
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    if (system(cmd)) {}
+}
+
+/* run a shell command, stderr+stdout to `log`; returns the exit status */
+static int run(const char *args, char *log, size_t logn)
+{
+    char cmd[2048], path[300];
+    snprintf(path, sizeof path, "%s/log.txt", tmpdir);
+    snprintf(cmd, sizeof cmd, "%s %s > '%s' 2>&1", sd_test_bin(), args, path);
+    int st = system(cmd);
+    FILE *f = fopen(path, "r");
+    size_t n = f ? fread(log, 1, logn - 1, f) : 0;
+    log[n] = 0;
+    if (f) fclose(f);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int exists(const char *p)
+{
+    struct stat sb;
+    return stat(p, &sb) == 0;
+}
+
+START_TEST(test_bad_scenes)
+{
+    DIR *d = opendir("tests/scenes/bad");
+    ck_assert_ptr_nonnull(d);
+    struct dirent *e;
+    int count = 0;
+    char out[400], tmp[410], args[1200], log[4096];
+    snprintf(out, sizeof out, "%s/out.h5", tmpdir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", out);
+    while ((e = readdir(d))) {
+        if (!strstr(e->d_name, ".cfg")) continue;
+        char scene[600];
+        snprintf(scene, sizeof scene, "tests/scenes/bad/%s", e->d_name);
+        snprintf(args, sizeof args, "run '%s' -o '%s' --quiet", scene, out);
+        int rc = run(args, log, sizeof log);
+        ck_assert_msg(rc == 2, "%s: exit %d (want 2): %s", scene, rc, log);
+        ck_assert_msg(strstr(log, scene) != NULL, "%s: message does not name the file: %s", scene, log);
+        ck_assert_msg(!exists(out) && !exists(tmp), "%s: output left behind", scene);
+        count++;
+    }
+    closedir(d);
+    printf("MEASURED: %d bad scene files rejected with exit 2, a message naming the file, and no output\n", count);
+    ck_assert_int_ge(count, 10);
+}
+END_TEST
+
+START_TEST(test_bad_usage)
+{
+    char log[4096], args[600];
+    ck_assert_int_eq(run("--help", log, sizeof log), 0);
+    ck_assert(strstr(log, "usage") != NULL);
+    ck_assert_int_eq(run("--version", log, sizeof log), 0);
+    ck_assert(strncmp(log, "snapdisk ", 9) == 0);
+    ck_assert_int_eq(run("frobnicate", log, sizeof log), 2);
+    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg", log, sizeof log), 2); /* no -o */
+    ck_assert(strstr(log, "-o") != NULL);
+    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --threads 0", log, sizeof log), 2);
+    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --quality ultra", log, sizeof log), 2);
+    ck_assert_int_eq(run("run /nonexistent/scene.cfg -o /tmp/x.h5", log, sizeof log), 2);
+    ck_assert(strstr(log, "/nonexistent/scene.cfg") != NULL);
+    /* output directory that does not exist: error naming the path, nothing written */
+    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /nonexistent/dir/out.h5 --quiet", log, sizeof log), 1);
+    ck_assert_msg(strstr(log, "/nonexistent/dir/out.h5") != NULL, "message: %s", log);
+    snprintf(args, sizeof args, "export '%s/none.h5' sweep_e_up", tmpdir);
+    ck_assert_int_eq(run(args, log, sizeof log), 1);
+    ck_assert(strstr(log, "none.h5") != NULL);
+}
+END_TEST
+
+static double result(const char *file, const char *name)
+{
+    char cmd[800], line[512];
+    snprintf(cmd, sizeof cmd, "%s results '%s'", sd_test_bin(), file);
+    FILE *f = popen(cmd, "r");
+    double v = NAN;
+    size_t nl = strlen(name);
+    while (f && fgets(line, sizeof line, f))
+        if (!strncmp(line, name, nl) && line[nl] == '\t') v = strtod(line + nl + 1, NULL);
+    if (f) pclose(f);
+    return v;
+}
+
+/* last value of a column of an exported group */
+static double last_value(const char *file, const char *group, int col)
+{
+    char cmd[800], line[4096];
+    snprintf(cmd, sizeof cmd, "%s export '%s' %s", sd_test_bin(), file, group);
+    FILE *f = popen(cmd, "r");
+    double v = NAN;
+    while (f && fgets(line, sizeof line, f)) {
+        if (line[0] == '#') continue;
+        char *p = line;
+        for (int c = 0; c < col; c++) { strtod(p, &p); }
+        v = strtod(p, NULL);
+    }
+    if (f) pclose(f);
+    return v;
+}
+
+START_TEST(test_small_sweep)
+{
+    char log[8192], args[1200], a[400], b[400], c[400];
+    snprintf(a, sizeof a, "%s/a.h5", tmpdir);
+    snprintf(b, sizeof b, "%s/b.h5", tmpdir);
+    snprintf(c, sizeof c, "%s/c.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", a);
+    ck_assert_msg(run(args, log, sizeof log) == 0, "sweep failed: %s", log);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", b);
+    ck_assert_int_eq(run(args, log, sizeof log), 0);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", c);
+    ck_assert_int_eq(run(args, log, sizeof log), 0);
+    double ce = result(a, "alpha_c_e"), c2e = result(a, "alpha_c2_e"), cef = result(a, "alpha_c_e_flatten");
+    double ch = result(a, "alpha_c_h"), c2h = result(a, "alpha_c2_h"), chf = result(a, "alpha_c_h_flatten");
+    const double da = 0.003;
+    printf("MEASURED: n_B=30 sweep: alpha_c_e %.5f (flattening %.5f), alpha_c2_e %.4f; alpha_c_h %.5f (flattening %.5f), alpha_c2_h %.4f\n",
+           ce, cef, c2e, ch, chf, c2h);
+    /* supercritical pitchfork: the dome flattens where the flat state loses stability */
+    ck_assert_msg(fabs(cef - ce) < da, "alpha_c_e %.6f vs flattening %.6f", ce, cef);
+    ck_assert_msg(fabs(chf - ch) < da, "alpha_c_h %.6f vs flattening %.6f", ch, chf);
+    /* pseudo-hysteresis: the snap comes at or after the instability */
+    ck_assert(c2e >= ce - 1e-12 && c2h <= ch + 1e-12);
+    /* elliptic dome for alpha > 1 (Gaussian part E_K < 0: positive K), saddle for alpha < 1 (E_K > 0) */
+    double EK_dome = last_value(a, "sweep_e_up", 4), EK_saddle = last_value(a, "sweep_h_down", 4);
+    ck_assert_msg(EK_dome < 0 && EK_saddle > 0, "E_K dome %.3e saddle %.3e", EK_dome, EK_saddle);
+    /* the same scene and seed give the same numbers, with 1 or 2 threads */
+    char cmd[3000];
+    snprintf(cmd, sizeof cmd, "for f in '%s' '%s' '%s'; do %s export $f sweep_e_up | tail -n +2 | md5sum; done | uniq | wc -l > '%s/n'",
+             a, b, c, sd_test_bin(), tmpdir);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s/n", tmpdir);
+    FILE *f = fopen(cmd, "r");
+    int nuniq = 0;
+    ck_assert_int_eq(fscanf(f, "%d", &nuniq), 1);
+    fclose(f);
+    ck_assert_msg(nuniq == 1, "runs with the same seed differ");
+}
+END_TEST
+
+Suite *suite_cli(void)
+{
+    Suite *s = suite_create("cli");
+    TCase *tc = tcase_create("cli");
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, test_bad_scenes);
+    tcase_add_test(tc, test_bad_usage);
+    tcase_add_test(tc, test_small_sweep);
+    suite_add_tcase(s, tc);
+    return s;
+}

@@ -1,0 +1,25 @@
+/* The test runner: every suite, with Check. The last line is "N passed, N failed".
+ * Tests that measure something print a line "MEASURED: ..." so the numbers are in the log. */
+#include "tests.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+const char *sd_test_bin(void)
+{
+    const char *b = getenv("SD_BIN");
+    return b && *b ? b : "bin/snapdisk";
+}
+
+int main(void)
+{
+    Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics};
+    setvbuf(stdout, NULL, _IOLBF, 0); /* MEASURED lines survive a failing (forked) test */
+    SRunner *sr = srunner_create(NULL);
+    for (size_t k = 0; k < sizeof suites / sizeof *suites; k++) srunner_add_suite(sr, suites[k]());
+    srunner_run_all(sr, CK_NORMAL);
+    int run = srunner_ntests_run(sr), failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    printf("unit and physics checks: %d passed, %d failed\n", run - failed, failed);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}

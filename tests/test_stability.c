@@ -1,0 +1,139 @@
+/* stability: the compressed band Hessian against a brute-force one, ARPACK against a dense
+ * eigensolver, and the flat disk's spectrum below and above the threshold. */
+#include "tests.h"
+#include "../src/relax.h"
+#include "../src/stability.h"
+#include "../src/tasks.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern void dsyev_(const char *jobz, const char *uplo, const int *n, double *a, const int *lda, double *w, double *work,
+                   const int *lwork, int *info);
+
+/* relaxed curved state of a small disk: swollen beyond threshold, kicked, minimised */
+static double *curved_state(const sd_mesh *m, sd_model *md, double alpha)
+{
+    double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
+    memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
+    for (int i = 0; i < m->nv; i++) x[3 * i + 2] = 0.05 * (1.0 - (m->x0[3 * i] * m->x0[3 * i] + m->x0[3 * i + 1] * m->x0[3 * i + 1]));
+    sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
+    sd_relax_info info;
+    sd_relax(md, x, NULL, 1e-10, 100000, &info);
+    return x;
+}
+
+static double *dense_fd_hessian(const sd_model *md, const double *x0, double h)
+{
+    const int n = 3 * md->mesh->nv;
+    double *H = malloc(sizeof(double) * (size_t)n * n), *x = malloc(sizeof(double) * n);
+    double *gp = malloc(sizeof(double) * n), *gm = malloc(sizeof(double) * n);
+    memcpy(x, x0, sizeof(double) * n);
+    for (int j = 0; j < n; j++) {
+        x[j] = x0[j] + h; sd_model_energy(md, x, gp, NULL);
+        x[j] = x0[j] - h; sd_model_energy(md, x, gm, NULL);
+        x[j] = x0[j];
+        for (int i = 0; i < n; i++) H[(size_t)j * n + i] = (gp[i] - gm[i]) / (2 * h);
+    }
+    free(x); free(gp); free(gm);
+    return H;
+}
+
+START_TEST(test_hessian_vs_dense)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 12, 0.5, err, sizeof err), 0);
+    sd_model *md = sd_model_create(m, 0.24, 150.0, 0);
+    double *x = curved_state(m, md, 1.21);
+    const int n = 3 * m->nv;
+    const double h = 1e-4 * m->l0;
+    sd_hess *hs = sd_hess_create(m);
+    ck_assert_int_eq(sd_hess_compute(hs, md, x, h), 0);
+    double *H = dense_fd_hessian(md, x, h);
+    double dmax = 0, hmax = 0, asym = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double sym = 0.5 * (H[(size_t)j * n + i] + H[(size_t)i * n + j]);
+            dmax = fmax(dmax, fabs(sd_hess_get(hs, i, j) - sym));
+            hmax = fmax(hmax, fabs(sym));
+            asym = fmax(asym, fabs(H[(size_t)j * n + i] - H[(size_t)i * n + j]));
+        }
+    printf("MEASURED: band Hessian vs dense FD Hessian: max diff %.1e of max entry %.2e; asymmetry of FD %.1e (%d colours, half-bandwidth %d, %ld gradients)\n",
+           dmax, hmax, asym, sd_hess_colours(hs), sd_hess_bandwidth(hs), sd_hess_nfev(hs));
+    ck_assert_msg(dmax < 1e-9 * hmax, "band and dense Hessians differ by %.3e", dmax);
+    ck_assert_msg(asym < 1e-6 * hmax, "FD Hessian asymmetric by %.3e", asym);
+    /* dense eigenvalues of the symmetrised matrix */
+    double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n), wq;
+    for (int i = 0; i < n; i++) for (int j = 0; j < n; j++) A[(size_t)j * n + i] = 0.5 * (H[(size_t)j * n + i] + H[(size_t)i * n + j]);
+    int lwork = -1, info;
+    dsyev_("N", "U", &n, A, &n, w, &wq, &lwork, &info);
+    lwork = (int)wq;
+    double *work = malloc(sizeof(double) * lwork);
+    dsyev_("N", "U", &n, A, &n, w, work, &lwork, &info);
+    ck_assert_int_eq(info, 0);
+    int nzero = 0;
+    for (int i = 0; i < n; i++) nzero += fabs(w[i]) < 1e-7 * w[n - 1];
+    double lmin, lnr;
+    ck_assert_int_eq(sd_hess_lowest(hs, x, &lmin, &lnr, err, sizeof err), 0);
+    /* the smallest dense eigenvalue above the six rigid zero modes */
+    double l7 = w[6];
+    printf("MEASURED: dense spectrum: %d zero modes; lowest %.3e, 7th %.6e; ARPACK lambda_min %.3e, lambda_nonrigid %.6e\n", nzero,
+           w[0], l7, lmin, lnr);
+    ck_assert_int_eq(nzero, 6);
+    ck_assert_double_eq_tol(lmin, w[0], 1e-8 * w[n - 1]);
+    ck_assert_double_eq_tol(lnr, l7, 1e-8 * fabs(l7) + 1e-10 * w[n - 1]);
+    free(A); free(w); free(work); free(H); free(x);
+    sd_hess_free(hs);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
+START_TEST(test_flat_spectrum)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 30, 0.5, err, sizeof err), 0);
+    sd_model *md = sd_model_create(m, 0.24, 600.0, 0);
+    sd_hess *hs = sd_hess_create(m);
+    double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
+    memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
+    sd_params p;
+    sd_params_defaults(&p);
+    double ac;
+    int nfe;
+    ck_assert_int_eq(sd_critical_alpha(m, &p, 0.24, 600.0, 0, 1.5, &ac, &nfe, err, sizeof err), 0);
+    double lam_below, lam_above, lmin_below, lmin_above;
+    /* below the threshold: only the rigid zero modes at zero, the rest positive */
+    ck_assert_int_eq(sd_flat_lambda(md, 1.0 + 0.7 * (ac - 1.0), x, 1e-10, 100000, &lam_below, err, sizeof err), 0);
+    ck_assert_int_eq(sd_hess_compute(hs, md, x, 0), 0);
+    ck_assert_int_eq(sd_hess_lowest(hs, x, &lmin_below, NULL, err, sizeof err), 0);
+    ck_assert_int_eq(sd_flat_lambda(md, 1.0 + 1.3 * (ac - 1.0), x, 1e-10, 100000, &lam_above, err, sizeof err), 0);
+    ck_assert_int_eq(sd_hess_compute(hs, md, x, 0), 0);
+    ck_assert_int_eq(sd_hess_lowest(hs, x, &lmin_above, NULL, err, sizeof err), 0);
+    printf("MEASURED: flat disk n_B=30, alpha_c,e=%.6f: below (0.7): lambda_min %.1e, lambda_nonrigid %.3e; above (1.3): lambda_min %.3e\n",
+           ac, lmin_below, lam_below, lmin_above);
+    ck_assert_double_eq_tol(lmin_below, 0.0, 1e-9);
+    ck_assert(lam_below > 1e-6);
+    ck_assert(lmin_above < -1e-6);
+    ck_assert(lam_above < -1e-6);
+    free(x);
+    sd_hess_free(hs);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
+Suite *suite_stability(void)
+{
+    Suite *s = suite_create("stability");
+    TCase *tc = tcase_create("stability");
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, test_hessian_vs_dense);
+    tcase_add_test(tc, test_flat_spectrum);
+    suite_add_tcase(s, tc);
+    return s;
+}
