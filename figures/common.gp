@@ -11,7 +11,7 @@ if (!exists("out"))     out     = '/tmp/snapdisk-plot'
 
 # ---------------------------------------------------------------- terminals
 # Both outputs are drawn by the same plot code:
-#   do for [ti = 1:2] { @term_cmd[ti] ... }    (see term_cmd() below)
+#   do for [ti = 1:2] { cmd = term_cmd(ti, w_cm, h_cm); eval cmd; ... }
 # Sizes: the PDF is w_cm x h_cm at 10 pt; the PNG is 1600 px wide, same aspect,
 # with fonts and line widths scaled so that it reads like the PDF.
 font_name = 'DejaVu Sans'
@@ -31,7 +31,11 @@ term_cmd(i, w_cm, h_cm) = (i == 1) ? \
 # font scale of output i for a figure w_cm wide: explicit label/key fonts must
 # be scaled for the PNG, e.g.  fscale = font_scale(ti, 17);  ... font fnt(9)
 font_scale(i, w_cm) = (i == 1) ? 1.0 : png_scale(w_cm) * 0.75
+# likewise for point sizes (cairo draws points at a fixed size in device units):
+#   psc = point_scale(ti, 17); set pointsize psc; ... ps 1.5*psc
+point_scale(i, w_cm) = (i == 1) ? 1.0 : png_scale(w_cm) * 0.75
 fscale = 1.0
+psc = 1.0
 fnt(pt) = sprintf(',%g', pt * fscale)
 # (after 'set key ... font' gnuplot wants a string expression that does not start
 #  with a function call: write  font ''.fnt(9))
@@ -53,14 +57,14 @@ c_band_curved = '#C9F1F4'
 c_band_hyst   = '#F6C3C3'
 
 # line styles 1..8 (data series)
-set style line 1 lc rgb c_black  lw 1.2 pt 7 ps 1.0
-set style line 2 lc rgb c_red    lw 1.2 pt 5 ps 1.0
-set style line 3 lc rgb c_green  lw 1.2 pt 9 ps 1.0
-set style line 4 lc rgb c_purple lw 1.2 pt 11 ps 1.0
-set style line 5 lc rgb c_brown  lw 1.2 pt 13 ps 1.0
-set style line 6 lc rgb c_blue   lw 1.2 pt 7 ps 1.0
-set style line 7 lc rgb c_orange lw 1.2 pt 7 ps 1.0
-set style line 8 lc rgb c_sky    lw 1.2 pt 7 ps 1.0
+set style line 1 lc rgb c_black  lw 0.8 pt 7
+set style line 2 lc rgb c_red    lw 0.8 pt 5
+set style line 3 lc rgb c_green  lw 0.8 pt 9
+set style line 4 lc rgb c_purple lw 0.8 pt 11
+set style line 5 lc rgb c_brown  lw 0.8 pt 13
+set style line 6 lc rgb c_blue   lw 0.8 pt 7
+set style line 7 lc rgb c_orange lw 0.8 pt 7
+set style line 8 lc rgb c_sky    lw 0.8 pt 7
 # markers for sweep direction (paper: crosses = increasing alpha, circles = decreasing)
 pt_up   = 2     # cross
 pt_down = 6     # open circle

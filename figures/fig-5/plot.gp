@@ -54,17 +54,19 @@ if (ok(a_c2e)) { set arrow 2 from a_c2e, graph 0 to a_c2e, graph 1 nohead dt 2 l
 if (ok(a_ch))  { set arrow 3 from a_ch,  graph 0 to a_ch,  graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
 if (ok(a_c2h)) { set arrow 4 from a_c2h, graph 0 to a_c2h, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
 
-# labels of the critical lines (panel a only): the c and c2 lines are close together,
-# so each pair is labelled on the outer sides of the pair.
-# e pair: alpha_c,e < alpha_c2,e -> c,e label to the left, c2,e to the right
-# h pair: alpha_c2,h < alpha_c,h -> c2,h label to the left, c,h to the right
-dxl = 0.004 * (xhi - xlo)
-ylab = 0.965
+# labels of the critical lines (panel a, above the frame): the c and c2 lines of a
+# pair can be closer than a label is wide, so each pair gets one two-line label
+# centred on the pair.
+lcrit_s(name, v) = ok(v) ? sprintf('%s = %.4f', name, v) : ''
+join2(s1, s2) = (strlen(s1) > 0 && strlen(s2) > 0) ? s1."\n".s2 : s1.s2
+mid2(x1, x2) = ok(x1) ? (ok(x2) ? 0.5 * (x1 + x2) : x1) : x2
+lab_e = join2(lcrit_s('α_{c,e}', a_ce), lcrit_s('α_{c2,e}', a_c2e))
+lab_h = join2(lcrit_s('α_{c2,h}', a_c2h), lcrit_s('α_{c,h}', a_ch))
+x_e = mid2(a_ce, a_c2e)
+x_h = mid2(a_c2h, a_ch)
 set_crit_labels = \
-  "if (ok(a_ce))  { set label 11 sprintf('α_{c,e} = %.4f', a_ce)  at a_ce  - dxl, graph ylab right front font fnt(9) tc rgb lcrit }; " . \
-  "if (ok(a_c2e)) { set label 12 sprintf('α_{c2,e} = %.4f', a_c2e) at a_c2e + dxl, graph ylab left  front font fnt(9) tc rgb lcrit }; " . \
-  "if (ok(a_c2h)) { set label 13 sprintf('α_{c2,h} = %.4f', a_c2h) at a_c2h - dxl, graph ylab right front font fnt(9) tc rgb lcrit }; " . \
-  "if (ok(a_ch))  { set label 14 sprintf('α_{c,h} = %.4f', a_ch)  at a_ch  + dxl, graph ylab left  front font fnt(9) tc rgb lcrit }"
+  "if (strlen(lab_e) > 0) { set label 11 lab_e at x_e, graph 1.015 center front font fnt(9) tc rgb lcrit offset 0, 1.1 }; " . \
+  "if (strlen(lab_h) > 0) { set label 12 lab_h at x_h, graph 1.015 center front font fnt(9) tc rgb lcrit offset 0, 1.1 }"
 
 # right axis of (b): -lambda (10^-3 k_out); room above zero for the key
 lmin = 0; lmax = 0
@@ -91,19 +93,20 @@ lS = 1e3
 # panel geometry (screen coordinates), shared x extent so the axes line up
 L = 0.115; R = 0.875
 # crosses drawn inside the (larger) circles, so coinciding up/down points stay distinguishable
-ps_up = 0.8; ps_down = 1.5
+ps_up = 0.55; ps_down = 0.9
 
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 21); eval cmd
   fscale = font_scale(ti, 17)
+  psc = point_scale(ti, 17); set pointsize psc
   # the PDF font is 10 pt; label fonts given as ',9' are scaled for the PNG
   set multiplot title ttl
 
   # ------------------------------------------------------------ (a) energies
   set lmargin at screen L; set rmargin at screen R
-  set tmargin at screen 0.935; set bmargin at screen 0.545
+  set tmargin at screen 0.91; set bmargin at screen 0.575
   eval set_crit_labels
-  set label 20 '(a)' at graph 0.012, graph 0.955 left front font fnt(12)
+  set label 20 '(a)' at screen 0.012, graph 0.97 left front font fnt(12)
   set format x ''
   unset xlabel
   set ylabel 'energy  [10^{-3} k_{out} R_{out}^2]'
@@ -112,42 +115,40 @@ do for [ti = 1:2] {
   unset y2tics; unset y2label
   set xtics 0.02 nomirror
   set mxtics 2
-  set key at graph 0.5, graph 0.90 center top vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at graph 0.5, graph 0.975 center top vertical maxrows 3 width -3 font ''.fnt(9)
   set yrange [*:*]
   plot \
-    f_eu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:($2*eS) w p ls 1 pt pt_down ps ps_down notitle, \
-    f_hd u 1:($2*eS) w p ls 1 pt pt_down ps ps_down notitle, \
-    f_eu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:($3*eS) w p ls 2 pt pt_down ps ps_down notitle, \
-    f_hd u 1:($3*eS) w p ls 2 pt pt_down ps ps_down notitle, \
-    f_eu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:($4*eS) w p ls 3 pt pt_down ps ps_down notitle, \
-    f_hd u 1:($4*eS) w p ls 3 pt pt_down ps ps_down notitle, \
-    f_eu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:($5*eS) w p ls 4 pt pt_down ps ps_down notitle, \
-    f_hd u 1:($5*eS) w p ls 4 pt pt_down ps ps_down notitle, \
-    f_eu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up notitle, \
-    f_hu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up notitle, \
-    f_ed u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down notitle, \
-    f_hd u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down notitle, \
-    keyentry w p ls 1 pt 5 title 'E (total)', \
-    keyentry w p ls 2 pt 5 title 'E_s (stretching)', \
-    keyentry w p ls 3 pt 5 title 'E_H (mean curv.)', \
-    keyentry w p ls 4 pt 5 title 'E_K (Gaussian curv.)', \
-    keyentry w p ls 5 pt 5 ps 0.7 title 'E_B = E_H + E_K', \
-    keyentry w p lc rgb c_black pt pt_up ps ps_up   title 'increasing α', \
-    keyentry w p lc rgb c_black pt pt_down ps ps_down title 'decreasing α', \
+    f_eu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:($2*eS) w p ls 1 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:($2*eS) w p ls 1 pt pt_down ps ps_down*psc notitle, \
+    f_eu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:($3*eS) w p ls 2 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:($3*eS) w p ls 2 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:($3*eS) w p ls 2 pt pt_down ps ps_down*psc notitle, \
+    f_eu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:($4*eS) w p ls 3 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:($4*eS) w p ls 3 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:($4*eS) w p ls 3 pt pt_down ps ps_down*psc notitle, \
+    f_eu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:($5*eS) w p ls 4 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:($5*eS) w p ls 4 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:($5*eS) w p ls 4 pt pt_down ps ps_down*psc notitle, \
+    f_eu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up*psc notitle, \
+    f_hu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up*psc notitle, \
+    f_ed u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down*psc notitle, \
+    f_hd u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down*psc notitle, \
+    keyentry w p ls 1 pt 5 ps 0.7*psc title 'E (total)', \
+    keyentry w p ls 2 pt 5 ps 0.7*psc title 'E_s (stretching)', \
+    keyentry w p ls 3 pt 5 ps 0.7*psc title 'E_H (mean curv.)', \
+    keyentry w p ls 4 pt 5 ps 0.7*psc title 'E_K (Gaussian curv.)', \
+    keyentry w p ls 5 pt 5 ps 0.7*psc title 'E_B = E_H + E_K', \
     0 w l lc rgb '#999999' lw 0.5 notitle
   unset label
 
   # ------------------------------------------------------------ (b) dz and -lambda_min
-  set tmargin at screen 0.525; set bmargin at screen 0.075
-  set label 20 '(b)' at graph 0.012, graph 0.955 left front font fnt(12)
+  set tmargin at screen 0.53; set bmargin at screen 0.165
+  set label 20 '(b)' at screen 0.012, graph 0.97 left front font fnt(12)
   set format x '%.2f'
   set xlabel 'swelling factor α'
   set ylabel 'height Δz  [R_{out}]'
@@ -158,27 +159,28 @@ do for [ti = 1:2] {
   set my2tics 2
   set border 11
   set y2range [y2lo:y2hi]
-  set key at graph 0.5, graph 0.975 center top vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.5, screen 0.004 center bottom horizontal maxrows 2 width -3 font ''.fnt(9)
   plot \
-    f_eu u 1:7 w p ls 1 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:7 w p ls 1 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:7 w p ls 1 pt pt_down ps ps_down notitle, \
-    f_hd u 1:7 w p ls 1 pt pt_down ps ps_down notitle, \
-    f_eu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up   notitle, \
-    f_hu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up   notitle, \
-    f_ed u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down notitle, \
-    f_hd u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down notitle, \
+    f_eu u 1:7 w p ls 1 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:7 w p ls 1 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:7 w p ls 1 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:7 w p ls 1 pt pt_down ps ps_down*psc notitle, \
+    f_eu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
     f_eu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
     f_hu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
     f_ed u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
     f_hd u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
-    keyentry w p ls 1 pt 5 title 'Δz (left axis)', \
-    keyentry w p ls 6 pt 5 title '−λ_{min} (right axis)', \
-    keyentry w l lc rgb c_sky lw 1 dt 2 title '−λ_{min} without rigid modes', \
-    keyentry w p lc rgb c_black pt pt_up ps ps_up   title 'increasing α', \
-    keyentry w p lc rgb c_black pt pt_down ps ps_down title 'decreasing α', \
+    keyentry w p ls 1 pt 5 ps 0.7*psc title 'Δz (left axis)', \
+    keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min} (right axis)', \
+    keyentry w l lc rgb c_sky lw 1 dt 2 title '−λ_{min}, rigid modes excluded', \
+    keyentry w p ls 1 pt pt_up ps ps_up*psc   title 'increasing α (×)', \
+    keyentry w p ls 1 pt pt_down ps ps_down*psc title 'decreasing α (○)', \
     keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved', \
     keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'pseudo-hysteresis', \
+    keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'always flat', \
     0 axes x1y2 w l lc rgb c_blue lw 0.5 dt 3 notitle
   unset label
   unset y2tics; unset y2label; set border 3
