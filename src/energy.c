@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const sd_term_name[SD_NTERMS] = {"stretch", "bend_H", "bend_K"};
+const char *const sd_term_name[SD_NTERMS] = {"stretch", "bend_H", "bend_K", "attract"};
 
 static inline void sub3(double *r, const double *a, const double *b) { r[0] = a[0] - b[0]; r[1] = a[1] - b[1]; r[2] = a[2] - b[2]; }
 static inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -55,6 +55,7 @@ sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, in
     }
     md->kappa = sd_kappa_from_gamma(kappa_from_in ? k_ratio : 1.0, gamma_FvK);
     md->alpha = 1.0;
+    md->swell = SD_SWELL_INNER_OUTER;
     md->active[SD_TERM_STRETCH] = md->active[SD_TERM_BEND_H] = md->active[SD_TERM_BEND_K] = 1;
     return md;
 }
@@ -62,7 +63,7 @@ sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, in
 void sd_model_free(sd_model *md)
 {
     if (!md) return;
-    free(md->len0); free(md->rest); free(md->k); free(md->inner);
+    free(md->len0); free(md->rest); free(md->k); free(md->inner); free(md->fixed); free(md->w_att);
     free(md);
 }
 
@@ -73,6 +74,63 @@ void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode)
         md->rest[e] = md->len0[e] * A;
     }
     md->alpha = alpha;
+}
+
+void sd_model_set_alpha(sd_model *md, double alpha) { sd_model_swell(md, alpha, md->swell); }
+
+int sd_model_frame(sd_model *md, int attract, double eps, double sigma, double R_c, int weight_star)
+{
+    const sd_mesh *m = md->mesh;
+    md->fixed = calloc(3 * (size_t)m->nv, sizeof(int));
+    if (!md->fixed) return 1;
+    for (int i = 0; i < m->nv; i++)
+        if (m->boundary[i]) md->fixed[3 * i] = md->fixed[3 * i + 1] = md->fixed[3 * i + 2] = 1;
+    if (!attract) return 0;
+    md->w_att = calloc((size_t)m->nv, sizeof(double));
+    if (!md->w_att) return 1;
+    /* star areas of the flat reference mesh */
+    for (int t = 0; t < m->nt; t++) {
+        const int *v = m->tri + 3 * t;
+        const double *a = m->x0 + 3 * v[0], *b = m->x0 + 3 * v[1], *c = m->x0 + 3 * v[2];
+        double A = 0.5 * fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+        for (int k = 0; k < 3; k++) md->w_att[v[k]] += A;
+    }
+    for (int i = 0; i < m->nv; i++) {
+        double r = hypot(m->x0[3 * i], m->x0[3 * i + 1]);
+        md->w_att[i] = r < R_c ? (weight_star ? md->w_att[i] : md->w_att[i] / 3.0) : 0.0;
+    }
+    md->lj_eps = eps;
+    md->lj_sigma = sigma;
+    md->active[SD_TERM_ATTRACT] = 1;
+    return 0;
+}
+
+double sd_lj(double z, double eps, double sigma, double *dv, double *d2v)
+{
+    const double s = (z + 1.122462048309373 * sigma) / sigma; /* 2^(1/6) */
+    if (!(s > 0.5)) {
+        if (dv) *dv = -INFINITY;
+        if (d2v) *d2v = INFINITY;
+        return INFINITY;
+    }
+    double s2 = 1.0 / (s * s), s6 = s2 * s2 * s2, s12 = s6 * s6;
+    if (dv) *dv = 4.0 * eps / sigma * (-12.0 * s12 + 6.0 * s6) / s;
+    if (d2v) *d2v = 4.0 * eps / (sigma * sigma) * (156.0 * s12 - 42.0 * s6) * s2;
+    return 4.0 * eps * (s12 - s6);
+}
+
+static double e_attract(const sd_model *md, const double *x, double *g)
+{
+    const sd_mesh *m = md->mesh;
+    double E = 0.0;
+    for (int i = 0; i < m->nv; i++) {
+        if (md->w_att[i] == 0.0) continue;
+        double dv, v = sd_lj(x[3 * i + 2], md->lj_eps, md->lj_sigma, &dv, NULL);
+        if (!isfinite(v)) return INFINITY;
+        E += md->w_att[i] * v;
+        if (g) g[3 * i + 2] += md->w_att[i] * dv;
+    }
+    return E;
 }
 
 static double e_stretch(const sd_model *md, const double *x, double *g)
@@ -193,6 +251,7 @@ double sd_term_energy(const sd_model *md, int term, const double *x, double *gra
     case SD_TERM_STRETCH: return e_stretch(md, x, grad);
     case SD_TERM_BEND_H: return e_bend_H(md, x, grad);
     case SD_TERM_BEND_K: return e_bend_K(md, x, grad);
+    case SD_TERM_ATTRACT: return md->w_att ? e_attract(md, x, grad) : 0.0;
     default: return 0.0;
     }
 }

@@ -10,6 +10,15 @@
  * so that E_B = E_H + E_K is the paper's eq. EB_HK_discrete with nu = 1/3. A_i is the area of
  * the star of triangles around vertex i, theta_j the angles at i.
  *
+ *  attract  E_pot = sum_{i in A_c} w_i v_pot(z_i),  v_pot(z) = 4 eps [s^-12 - s^-6],  s = (z + 2^(1/6) sigma)/sigma
+ *              (paper eq. LJ-pot: minimum -eps at z = 0, zero force there, a wall for z < 0 that diverges at
+ *              z = -2^(1/6) sigma). A_c = vertices whose reference radius is < R_c. w_i is a fixed area
+ *              of the frame, from the flat reference mesh: A_i/3 ("vertex_area", so that E_pot
+ *              approximates the integral of v_pot over A_c) or A_i ("star_area", the paper's formula as
+ *              printed); AMBIGUITIES.md point 2. eps is an energy per unit area (point 1). Below
+ *              s = 0.5 (z = -0.62 sigma, where v_pot ~ 4000 eps) the term returns +inf, so the singular
+ *              point is never evaluated and a minimiser's line search backs off.
+ *
  * Boundary treatment (AMBIGUITIES.md point 4): the bending sums run over interior vertices
  * only. A rim vertex has a nonzero in-plane area gradient and an angle deficit pi - sum(theta)
  * = 2 pi / n_B even when the disk is flat; leaving it out makes a flat disk's E_B vanish (to
@@ -23,7 +32,7 @@
 
 #include "mesh.h"
 
-enum { SD_TERM_STRETCH = 0, SD_TERM_BEND_H, SD_TERM_BEND_K, SD_NTERMS };
+enum { SD_TERM_STRETCH = 0, SD_TERM_BEND_H, SD_TERM_BEND_K, SD_TERM_ATTRACT, SD_NTERMS };
 extern const char *const sd_term_name[SD_NTERMS];
 
 typedef enum { SD_SWELL_INNER_OUTER = 0, SD_SWELL_HOMOGENEOUS = 1 } sd_swell_mode;
@@ -37,6 +46,10 @@ typedef struct {
     int *inner;            /* ne: 1 for inner-disk springs (midpoint radius <= R_in) */
     double kappa;          /* bending modulus kappa_B [k_out R_out^2] */
     double alpha;          /* current swelling factor */
+    sd_swell_mode swell;   /* swelling pattern used by sd_model_swell */
+    int *fixed;            /* 3*nv flags of coordinates held by the frame, or NULL (free disk) */
+    double *w_att;         /* nv weights of the attraction (0 outside A_c), or NULL */
+    double lj_eps, lj_sigma;
 } sd_model;
 
 /* A disk of two materials: k_in for inner springs, k_out = 1 outside; kappa_B from gamma_FvK
@@ -44,12 +57,21 @@ typedef struct {
 sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, int kappa_from_in);
 void sd_model_free(sd_model *md);
 
+/* The frame: clamp the rim vertices (all three coordinates) and, if attract, add the attraction
+ * term on the vertices with reference radius < R_c. Returns 0, non-zero on allocation failure. */
+int sd_model_frame(sd_model *md, int attract, double eps, double sigma, double R_c, int weight_star);
+
+/* v_pot and its first two derivatives (for tests and the linear theory): v''(0) = 36 2^(2/3) eps/sigma^2. */
+double sd_lj(double z, double eps, double sigma, double *dv, double *d2v);
+
 /* kappa_B = Y_2D R^2 / gamma_FvK with Y_2D = 2 k / sqrt(3). */
 double sd_kappa_from_gamma(double k, double gamma_FvK);
 
 /* Set the rest lengths for swelling factor alpha: l_e = len0_e * A(r_mid), with A = alpha on
  * the inner disk and 1/alpha on the annulus (INNER_OUTER), or alpha everywhere (HOMOGENEOUS). */
 void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode);
+/* The same with the model's own pattern md->swell. */
+void sd_model_set_alpha(sd_model *md, double alpha);
 
 /* Total energy of the active terms at x. If grad is not NULL it receives dE/dx (3*nv, overwritten).
  * If parts is not NULL it receives each term's energy (inactive terms 0).

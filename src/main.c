@@ -1,6 +1,7 @@
 /* snapdisk: the command. `snapdisk --help` says what it does. */
 #include <errno.h>
 #include <getopt.h>
+#include <gsl/gsl_errno.h>
 #include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,7 +23,7 @@ static void usage(FILE *f)
             "snapdisk %s: snapping elastic disks (Wischnewski & Kierfeld), simulated from first principles.\n"
             "\n"
             "usage:\n"
-            "  snapdisk run SCENE.cfg -o OUT.h5 [--quality Q] [--threads N] [--quiet]\n"
+            "  snapdisk run SCENE.cfg -o OUT.h5 [--quality Q] [--set KEY=VALUE]... [--threads N] [--quiet]\n"
             "      simulate the scene; the HDF5 file appears only when the run succeeds\n"
             "  snapdisk export FILE.h5 GROUP     the 1-D series of GROUP as text columns (gnuplot)\n"
             "  snapdisk results FILE.h5          the derived numbers (/results) as TSV\n"
@@ -33,6 +34,8 @@ static void usage(FILE *f)
             "  -o, --output FILE   output HDF5 file (required)\n"
             "  -q, --quality Q     paper (default: the paper's parameters), draft (coarse, fast),\n"
             "                      fine or test: applies the scene's override group of that name\n"
+            "  -s, --set KEY=VALUE override one scene key after the quality level, e.g.\n"
+            "                      --set relax.delta_max=3e-4 (validated like the file; recorded in the output)\n"
             "  -t, --threads N     OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
             "      --quiet         no progress on stderr\n"
             "\n"
@@ -45,12 +48,18 @@ static int cmd_run(int argc, char **argv)
 {
     static const struct option opts[] = {{"output", required_argument, 0, 'o'}, {"quality", required_argument, 0, 'q'},
                                          {"threads", required_argument, 0, 't'}, {"quiet", no_argument, 0, 'Q'},
-                                         {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+                                         {"help", no_argument, 0, 'h'}, {"set", required_argument, 0, 's'}, {0, 0, 0, 0}};
+    const char *sets[64];
+    int nsets = 0;
     const char *out = NULL, *quality = "paper";
     int nthreads = omp_get_max_threads(), quiet = 0, c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "o:q:t:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:q:t:hs:", opts, NULL)) != -1) {
         switch (c) {
+        case 's':
+            if (nsets == 64) { fprintf(stderr, "snapdisk run: at most 64 --set options\n"); return 2; }
+            sets[nsets++] = optarg;
+            break;
         case 'o': out = optarg; break;
         case 'q': quality = optarg; break;
         case 't': {
@@ -70,7 +79,7 @@ static int cmd_run(int argc, char **argv)
     const char *path = argv[optind];
     char err[512] = "";
     sd_scene *s;
-    if (sd_scene_load(&s, path, quality, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 2; }
+    if (sd_scene_load_set(&s, path, quality, sets, nsets, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 2; }
     sd_h5 *h = sd_h5_create(out, err, sizeof err);
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
@@ -107,6 +116,7 @@ static int cmd_run(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    gsl_set_error_handler_off(); /* GSL reports through return codes; we never abort on them */
     if (argc < 2) { usage(stderr); return 2; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) { usage(stdout); return 0; }

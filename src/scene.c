@@ -46,6 +46,8 @@ typedef struct {
 
 static const char *const task_names[] = {"sweep", "critical", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
+static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
+static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
 
 #define OFF(f) offsetof(sd_params, f)
 #define INCL(lo, hi) 1, 1, (lo), 1, 1, (hi)
@@ -68,6 +70,22 @@ static const pdef params[] = {
      "Foppl-von Karman number Y_2D R^2 / kappa_B."},
     {"material", "kappa_from", PT_ENUM, kappa_names, OFF(kappa_from_in), 0, NORANGE, 0, 0, "",
      "Which disk's Y_2D sets kappa_B through gamma_FvK: \"k_out\" or \"k_in\"."},
+
+    {"swelling", "mode", PT_ENUM, swell_names, OFF(swell_mode), 0, NORANGE, 0, 0, "",
+     "\"inner_outer\": rest lengths x alpha on the inner disk, x 1/alpha on the annulus; \"homogeneous\": x alpha everywhere (framed disk)."},
+
+    {"frame", "clamped", PT_BOOL, NULL, OFF(frame_clamped), 0, NORANGE, 0, 0, "",
+     "Hold the rim vertices fixed in a rigid, undeformable frame."},
+    {"frame", "attraction", PT_BOOL, NULL, OFF(attraction), 0, NORANGE, 0, 0, "",
+     "Attract the vertices of the central region r < R_c to the frame plane with the shifted Lennard-Jones potential v_pot(z)."},
+    {"frame", "epsilon", PT_DOUBLE, NULL, OFF(lj_epsilon), 0, INCL(0, 1), 0, 7.3e-7, "k_out R_out^-2",
+     "Depth of v_pot, an energy per unit area: E_pot = sum_i w_i v_pot(z_i)."},
+    {"frame", "sigma", PT_DOUBLE, NULL, OFF(lj_sigma), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",
+     "Range of v_pot; v_pot diverges at z = -2^(1/6) sigma."},
+    {"frame", "R_c", PT_DOUBLE, NULL, OFF(R_c), 0, EXCL_INCL(0, 1), 0, 0.2, "R_out",
+     "Radius of the attractive central region A_c (reference positions)."},
+    {"frame", "weight", PT_ENUM, weight_names, OFF(lj_weight_star), 0, NORANGE, 0, 0, "",
+     "Vertex weight w_i in E_pot: \"vertex_area\" = A_i/3 (the area a vertex represents), \"star_area\" = A_i (as printed)."},
 
     {"relax", "delta_max", PT_DOUBLE, NULL, OFF(delta_max), 0, INCL(0, 0.1), 0, 5e-4, "R_out",
      "Amplitude bound |delta_i| <= delta_max of the random kick before relaxation."},
@@ -107,7 +125,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "relax", "sweep", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -511,6 +529,18 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than 1 - alpha_min = %g%s", p->d_alpha,
                     1 - p->alpha_min, at);
     }
+    if (p->attraction && !p->frame_clamped) {
+        const pdef *d = find_param("frame", "attraction");
+        return fail(c, L->line[param_index(d)], "frame.attraction", "the attraction acts between disk and frame: it needs frame.clamped = true%s", at);
+    }
+    /* a kick must not throw a vertex into the wall of v_pot, which diverges at z = -2^(1/6) sigma */
+    if (p->attraction && !(p->delta_max < 0.5 * p->lj_sigma)) {
+        const pdef *d = find_param("relax", "delta_max");
+        int ln = L->line[param_index(d)];
+        if (!ln) ln = L->line[param_index(find_param("frame", "sigma"))];
+        return fail(c, ln, "relax.delta_max", "delta_max = %g must be below sigma/2 = %g with the attraction on (the potential is singular at z = -1.12 sigma)%s",
+                    p->delta_max, 0.5 * p->lj_sigma, at);
+    }
     return 0;
 }
 
@@ -622,6 +652,39 @@ static int parse_error(const ctx *c, const config_t *cf, const char *text)
 
 int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *err, size_t errlen)
 {
+    return sd_scene_load_set(out, path, quality, NULL, 0, err, errlen);
+}
+
+/* Apply one "section.key=value" override to level L, validated like a scene line. */
+static int apply_set(const char *set, level *L, char *err, size_t errlen)
+{
+    ctx c = {"--set", err, errlen};
+    const char *eq = strchr(set, '=');
+    const char *dot = strchr(set, '.');
+    if (!eq || !dot || dot > eq || dot == set || eq == dot + 1)
+        return fail(&c, 0, NULL, "'%s': expected section.key=value (e.g. relax.delta_max=3e-4)", set);
+    char text[600];
+    int n = snprintf(text, sizeof text, "%.*s = { %.*s = %s; };\n", (int)(dot - set), set, (int)(eq - dot - 1), dot + 1, eq + 1);
+    if (n < 0 || (size_t)n >= sizeof text) return fail(&c, 0, NULL, "'%s': too long", set);
+    config_t cf;
+    config_init(&cf);
+    int rc = -1;
+    if (!config_read_string(&cf, text)) {
+        fail(&c, 0, NULL, "'%s': cannot parse the value (%s)", set, config_error_text(&cf));
+    } else {
+        char key[200];
+        snprintf(key, sizeof key, "--set %.*s", (int)(eq - set), set);
+        ctx c2 = {key, err, errlen};
+        rc = apply_group(&c2, config_root_setting(&cf), "", text, L);
+        if (!rc) rc = cross_check(&c2, L, "paper");
+    }
+    config_destroy(&cf);
+    return rc;
+}
+
+int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, const char *const *sets, int nsets,
+                      char *err, size_t errlen)
+{
     ctx c = {path ? path : "(null)", err, errlen};
     if (err && errlen) err[0] = 0;
     if (!out) return fail(&c, 0, NULL, "internal error: no output pointer");
@@ -668,7 +731,7 @@ int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *e
     free(dir);
 
     int rc = -1;
-    level *base = NULL, *q = NULL;
+    level *base = NULL, *q = NULL, *sel = NULL;
     sd_scene *s = NULL;
 
     if (!config_read_string(&cf, text)) {
@@ -683,8 +746,9 @@ int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *e
 
     base = malloc(sizeof *base);
     q = malloc(sizeof *q);
+    sel = malloc(sizeof *sel);
     s = calloc(1, sizeof *s);
-    if (!base || !q || !s) {
+    if (!base || !q || !sel || !s) {
         fail(&c, 0, NULL, "out of memory");
         goto done;
     }
@@ -698,7 +762,7 @@ int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *e
         goto done;
     }
     if (cross_check(&c, base, "paper")) goto done;
-    s->p = base->p;
+    *sel = *base;
 
     /* every quality group is validated; the selected one is applied */
     int n = config_setting_length(root);
@@ -716,7 +780,19 @@ int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *e
         *q = *base;
         if (apply_group(&c, g, prefix, text, q)) goto done;
         if (cross_check(&c, q, name)) goto done;
-        if (!strcmp(name, quality)) s->p = q->p;
+        if (!strcmp(name, quality)) *sel = *q;
+    }
+    /* command-line overrides, last and strongest */
+    for (int k = 0; k < nsets; k++)
+        if (apply_set(sets[k], sel, err, errlen)) goto done;
+    s->p = sel->p;
+    {
+        size_t tot = 1;
+        for (int k = 0; k < nsets; k++) tot += strlen(sets[k]) + 2;
+        s->overrides = malloc(tot);
+        if (!s->overrides) { fail(&c, 0, NULL, "out of memory"); goto done; }
+        s->overrides[0] = 0;
+        for (int k = 0; k < nsets; k++) { if (k) strcat(s->overrides, "; "); strcat(s->overrides, sets[k]); }
     }
 
     s->path = dup_str(path);
@@ -735,6 +811,7 @@ done:
     config_destroy(&cf);
     free(base);
     free(q);
+    free(sel);
     sd_scene_free(s);
     free(text);
     return rc;
@@ -745,6 +822,7 @@ void sd_scene_free(sd_scene *s)
     if (!s) return;
     free(s->path);
     free(s->text);
+    free(s->overrides);
     free(s);
 }
 
@@ -855,5 +933,6 @@ int sd_scene_write_h5(const sd_scene *s, struct sd_h5 *h, const char *group)
     if (sd_h5_attr_str(h, g, "scene_text", s->text ? s->text : "")) return -1;
     if (sd_h5_attr_str(h, g, "scene_path", s->path ? s->path : "")) return -1;
     if (sd_h5_attr_str(h, g, "quality", s->quality)) return -1;
+    if (sd_h5_attr_str(h, g, "overrides", s->overrides ? s->overrides : "")) return -1;
     return 0;
 }

@@ -36,6 +36,17 @@ typedef struct {
     double gamma_FvK; /* Foppl-von Karman number Y_2D R^2 / kappa_B, [1, 1e8], default 600 */
     int kappa_from_in;/* 0: kappa_B from Y_2D of k_out ("k_out"), 1: of k_in ("k_in"); default "k_out" */
 
+    /* swelling */
+    int swell_mode;   /* 0 "inner_outer": alpha on r <= R_in, 1/alpha outside; 1 "homogeneous": alpha everywhere */
+
+    /* frame (the framed disk of the paper's section "Re-establishing hysteresis") */
+    int frame_clamped;  /* bool: the rim vertices are held fixed by a rigid frame, default false */
+    int attraction;     /* bool: Lennard-Jones-type attraction of the central region to the frame, default false */
+    double lj_epsilon;  /* depth of v_pot per unit area [k_out R_out^-2] (AMBIGUITIES 1), [0, 1], default 7.3e-7 */
+    double lj_sigma;    /* range sigma [R_out], (0, 1], default 0.01 */
+    double R_c;         /* radius of the attractive region A_c [R_out], (0, 1], default 0.2 */
+    int lj_weight_star; /* 0 "vertex_area": w_i = A_i/3 (as the bending energy); 1 "star_area": w_i = A_i (eq. as printed) */
+
     /* relax */
     double delta_max; /* kick amplitude |delta_i| <= delta_max [R_out], [0, 0.1], default 5e-4 */
     double grad_tol;  /* stop when |grad E|_2 < grad_tol [k_out R_out], [1e-14, 1], default 1e-8 */
@@ -64,6 +75,7 @@ typedef struct {
     char *path;       /* scene file path as given (owned) */
     char *text;       /* full scene file text, for provenance (owned) */
     char quality[32]; /* quality level applied ("paper" = base) */
+    char *overrides;  /* the command-line overrides applied, "a.b=v; c.d=w" ("" if none) (owned) */
 } sd_scene;
 
 /* Parse and validate a scene file at a quality level ("paper", "draft", ...).
@@ -73,6 +85,10 @@ typedef struct {
  * (LINE and key omitted where there is none, e.g. a missing file). */
 int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *err, size_t errlen);
 void sd_scene_free(sd_scene *s);
+/* The same, then the overrides sets[0..nsets-1] ("section.key=value", e.g. from `run --set`),
+ * each validated like a line of the file; errors name "--set section.key". */
+int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, const char *const *sets, int nsets,
+                      char *err, size_t errlen);
 
 /* Defaults for every key (used by tests that build parameters in code). */
 void sd_params_defaults(sd_params *p);

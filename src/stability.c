@@ -24,6 +24,7 @@ struct sd_hess {
     double *fac;    /* Cholesky work copy */
     double *xw, *gp, *gm;
     long nfev;
+    int has_fixed;  /* the last Hessian had coordinates held by a frame: no rigid modes */
 };
 
 
@@ -153,6 +154,7 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
     h->nfev = 0;
     for (int c = 0; c < h->ncol; c++)
         for (int d = 0; d < 3; d++) {
+            /* (perturbing a fixed coordinate is harmless: its column is skipped below) */
             for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] + step;
             double Ep = sd_model_energy(md, h->xw, h->gp, NULL);
             for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] - step;
@@ -163,9 +165,11 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
             for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) {
                 int v = h->col[s];
                 int col = bidx(h, v, d);
+                if (md->fixed && md->fixed[3 * v + d]) continue;
                 for (int t = h->d2_off[v]; t < h->d2_off[v + 1]; t++) {
                     int u = h->d2[t];
                     for (int e = 0; e < 3; e++) {
+                        if (md->fixed && md->fixed[3 * u + e]) continue;
                         double val = (h->gp[3 * u + e] - h->gm[3 * u + e]) / (2.0 * step);
                         int row = bidx(h, u, e);
                         band_add(h, row, col, row == col ? val : 0.5 * val);
@@ -173,6 +177,16 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
                 }
             }
         }
+    /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
+     * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */
+    h->has_fixed = md->fixed != NULL;
+    if (md->fixed) {
+        double dmax = 0;
+        for (int j = 0; j < h->n; j++) dmax = fmax(dmax, fabs(h->ab[(size_t)j * (size_t)h->ldab]));
+        for (int v = 0; v < m->nv; v++)
+            for (int d = 0; d < 3; d++)
+                if (md->fixed[3 * v + d]) h->ab[(size_t)bidx(h, v, d) * (size_t)h->ldab] = 10.0 * dmax + 1.0;
+    }
     return 0;
 }
 
@@ -318,6 +332,17 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
     }
     double mu, *Q = NULL;
     int rc = 0;
+    if (h->has_fixed && lambda_nonrigid) {
+        /* a clamped disk has no rigid modes: both numbers are the lowest eigenvalue */
+        double l;
+#pragma omp critical(sd_arpack)
+        rc = arpack_top(h, NULL, &mu, err, errlen);
+        if (rc) return rc;
+        l = sigma + 1.0 / mu;
+        if (lambda_min) *lambda_min = l;
+        *lambda_nonrigid = l;
+        return 0;
+    }
     if (lambda_nonrigid) {
         Q = malloc(sizeof(double) * 6 * (size_t)n);
         if (!Q) { snprintf(err, errlen, "out of memory"); return 1; }

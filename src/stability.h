@@ -13,7 +13,10 @@
  * lambda = sigma + 1/mu. A free disk has six exact zero modes (rigid translations and
  * rotations); lambda_min (the paper's quantity) includes them, so it is ~0 for any stable
  * shape; lambda_nonrigid is the lowest eigenvalue whose eigenvector lies mostly (>50%)
- * outside the rigid-motion subspace.
+ * outside the rigid-motion subspace (found with the rigid modes deflated from the operator).
+ * Coordinates the model's frame holds (md->fixed) are not degrees of freedom: the Hessian is
+ * that of the free coordinates, and a clamped disk has no rigid modes (lambda_nonrigid =
+ * lambda_min).
  */
 #ifndef SD_STABILITY_H
 #define SD_STABILITY_H
@@ -27,7 +30,8 @@ sd_hess *sd_hess_create(const sd_mesh *m);
 void sd_hess_free(sd_hess *h);
 
 /* Hessian at x by compressed central differences with step fd_step [R_out] (0 = default
- * 1e-4 l0). Returns 0, or non-zero if the energy is not finite near x. */
+ * 1e-4 l0), over the coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
+ * is not finite near x. */
 int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
 
 /* Lowest eigenvalues of the last computed Hessian at positions x: lambda_min (all modes) and

@@ -16,23 +16,37 @@
 #include "stability.h"
 
 
+/* The scene's model: materials, swelling pattern, frame. NULL on allocation failure. */
+static sd_model *scene_model(const sd_mesh *m, const sd_params *p, double k_ratio, double gamma, int kin)
+{
+    sd_model *md = sd_model_create(m, k_ratio, gamma, kin);
+    if (!md) return NULL;
+    md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
+    if (p->frame_clamped && sd_model_frame(md, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
+        sd_model_free(md);
+        return NULL;
+    }
+    return md;
+}
+
 /* ---- sweep ---------------------------------------------------------------------------- */
 
-enum { C_ALPHA, C_E, C_ES, C_EH, C_EK, C_EB, C_DZ, C_LMIN, C_LNR, C_GNORM, C_ITER, C_NFEV, C_NCOL };
-static const char *const col_name[C_NCOL] = {"alpha", "E", "E_s", "E_H", "E_K", "E_B", "dz", "lambda_min",
+enum { C_ALPHA, C_E, C_ES, C_EH, C_EK, C_EB, C_EPOT, C_DZ, C_LMIN, C_LNR, C_GNORM, C_ITER, C_NFEV, C_NCOL };
+static const char *const col_name[C_NCOL] = {"alpha", "E", "E_s", "E_H", "E_K", "E_B", "E_pot", "dz", "lambda_min",
                                              "lambda_nonrigid", "grad_norm", "iterations", "evaluations"};
-static const char *const col_unit[C_NCOL] = {"1", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2",
+static const char *const col_unit[C_NCOL] = {"1", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2", "k_out R^2",
                                              "R", "k_out", "k_out", "k_out R", "1", "1"};
 static const char *const col_desc[C_NCOL] = {
     "swelling factor alpha",
-    "total energy E = E_s + E_B",
+    "total energy E = E_s + E_B (+ E_pot)",
     "stretching (spring) energy",
     "bending energy, mean-curvature part sum_i (A_i/3) kappa 2 H_i^2",
     "bending energy, Gaussian part -sum_i (A_i/3) kappa (2/3) K_i",
     "bending energy E_H + E_K",
+    "attraction energy E_pot = sum_i w_i v_pot(z_i) (framed disk)",
     "shape height max z - min z",
-    "lowest Hessian eigenvalue (rigid zero modes included, as in the paper)",
-    "lowest Hessian eigenvalue outside the rigid-motion subspace",
+    "lowest Hessian eigenvalue (rigid zero modes included, as in the paper; clamped: of the free coordinates)",
+    "lowest Hessian eigenvalue outside the rigid-motion subspace (clamped: = lambda_min)",
     "final |grad E| of the minimisation",
     "minimiser iterations",
     "energy+gradient evaluations of the minimisation"};
@@ -74,12 +88,13 @@ typedef struct {
 static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
 {
     const sd_params *p = b->p;
-    sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
-    sd_kick(x, b->m->nv, p->delta_max, rng, NULL);
+    sd_model_set_alpha(md, alpha);
+    sd_kick(x, b->m->nv, p->delta_max, rng, md->fixed);
     sd_relax_info info;
-    sd_relax_status st = sd_relax(md, x, NULL, p->grad_tol, p->max_iter, &info);
+    sd_relax_status st = sd_relax(md, x, md->fixed, p->grad_tol, p->max_iter, &info);
     if (st == SD_RELAX_ERROR) {
-        snprintf(b->err, sizeof b->err, "minimisation failed at alpha = %.6g (energy not finite)", alpha);
+        snprintf(b->err, sizeof b->err, "minimisation failed at alpha = %.6g: energy not finite%s", alpha,
+                 md->w_att ? " (a vertex reached the singular wall of v_pot below the frame)" : "");
         return 1;
     }
     double parts[SD_NTERMS];
@@ -93,7 +108,7 @@ static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, dou
         }
     }
     double row[C_NCOL] = {alpha, E, parts[SD_TERM_STRETCH], parts[SD_TERM_BEND_H], parts[SD_TERM_BEND_K],
-                          parts[SD_TERM_BEND_H] + parts[SD_TERM_BEND_K], sd_shape_height(b->m, x), lmin, lnr,
+                          parts[SD_TERM_BEND_H] + parts[SD_TERM_BEND_K], parts[SD_TERM_ATTRACT], sd_shape_height(b->m, x), lmin, lnr,
                           info.gnorm, info.iter, (double)info.nfev};
     for (int c = 0; c < C_NCOL; c++) {
         if (!isfinite(row[c]) && !((c == C_LMIN || c == C_LNR) && !p->hessian)) {
@@ -109,7 +124,7 @@ static void run_branch(branch_t *b, sd_progress *pr)
 {
     const sd_mesh *m = b->m;
     const sd_params *p = b->p;
-    sd_model *md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    sd_model *md = scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
     sd_hess *hs = p->hessian ? sd_hess_create(m) : NULL;
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
@@ -148,11 +163,12 @@ done:
     sd_model_free(md);
 }
 
-static int write_leg(sd_h5 *h, const leg_t *L, int hessian)
+static int write_leg(sd_h5 *h, const leg_t *L, int hessian, int attraction)
 {
     char path[128];
     for (int c = 0; c < C_NCOL; c++) {
         if (!hessian && (c == C_LMIN || c == C_LNR)) continue;
+        if (!attraction && c == C_EPOT) continue; /* a model has only the terms its scene declares */
         snprintf(path, sizeof path, "%s/%s", L->name, col_name[c]);
         if (sd_h5_series(h, path, L->v[c], (size_t)L->n, col_unit[c], col_desc[c])) return 1;
     }
@@ -237,7 +253,7 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
     }
     if (!rc) {
         for (int d = 0; d < 2 && !rc; d++)
-            if (br[d].out.n > 0 && (write_leg(h, &br[d].out, p->hessian) || write_leg(h, &br[d].back, p->hessian))) rc = 1;
+            if (br[d].out.n > 0 && (write_leg(h, &br[d].out, p->hessian, p->attraction) || write_leg(h, &br[d].back, p->hessian, p->attraction))) rc = 1;
         sd_h5_attr_int(h, "mesh", "vertices", m->nv);
         sd_h5_attr_int(h, "mesh", "edges", m->ne);
         sd_h5_attr_int(h, "mesh", "triangles", m->nt);
@@ -254,29 +270,71 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
             fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
-        double v[10] = {
-            ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
-            ch, first_curved(hd, p->dz_flat), flatten_point(hu, p->dz_flat), p->hessian ? lambda_crossing(hd, p->dz_flat) : NAN,
-            p->d_alpha, p->dz_flat};
-        const char *nm[10] = {"alpha_c_e", "alpha_c2_e", "alpha_c_e_flatten", "alpha_c_e_sweep",
-                              "alpha_c_h", "alpha_c2_h", "alpha_c_h_flatten", "alpha_c_h_sweep", "d_alpha", "dz_flat"};
-        const char *un[10] = {"1", "1", "1", "1", "1", "1", "1", "1", "1", "R"};
-        const char *ds[10] = {
-            "flat state unstable above (root of the flat state's lowest non-rigid Hessian eigenvalue)",
-            "snap into the elliptic dome on increasing alpha (first curved sweep point)",
-            "dome flattens on decreasing alpha (dz^2 extrapolated to zero)",
-            "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha>1",
-            "flat state unstable below (root of the flat state's lowest non-rigid Hessian eigenvalue)",
-            "snap into the saddle on decreasing alpha (first curved sweep point)",
-            "saddle flattens on increasing alpha (dz^2 extrapolated to zero)",
-            "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha<1",
-            "sweep resolution in alpha",
-            "height below which a shape counts as flat"};
-        for (int k = 0; k < 10 && !rc; k++)
-            if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+        if (!p->frame_clamped) {
+            double v[10] = {
+                ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
+                ch, first_curved(hd, p->dz_flat), flatten_point(hu, p->dz_flat), p->hessian ? lambda_crossing(hd, p->dz_flat) : NAN,
+                p->d_alpha, p->dz_flat};
+            const char *nm[10] = {"alpha_c_e", "alpha_c2_e", "alpha_c_e_flatten", "alpha_c_e_sweep",
+                                  "alpha_c_h", "alpha_c2_h", "alpha_c_h_flatten", "alpha_c_h_sweep", "d_alpha", "dz_flat"};
+            const char *un[10] = {"1", "1", "1", "1", "1", "1", "1", "1", "1", "R"};
+            const char *ds[10] = {
+                "flat state unstable above (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+                "snap into the elliptic dome on increasing alpha (first curved sweep point)",
+                "dome flattens on decreasing alpha (dz^2 extrapolated to zero)",
+                "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha>1",
+                "flat state unstable below (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+                "snap into the saddle on decreasing alpha (first curved sweep point)",
+                "saddle flattens on increasing alpha (dz^2 extrapolated to zero)",
+                "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha<1",
+                "sweep resolution in alpha",
+                "height below which a shape counts as flat"};
+            for (int k = 0; k < 10 && !rc; k++)
+                if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+            for (int k = 0; k < 8; k++)
+                if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+        } else {
+            /* framed disk (fig 8): snap on the way up, flat again on the way down, and the bands */
+            double c2 = first_curved(eu, p->dz_flat), c3 = NAN, last_curved = NAN;
+            for (int k = 0; k < ed->n; k++) {
+                if (ed->v[C_DZ][k] > p->dz_flat) last_curved = ed->v[C_ALPHA][k];
+                else if (isfinite(last_curved) && !isfinite(c3)) c3 = ed->v[C_ALPHA][k];
+            }
+            /* genuine hysteresis: between c3 and c_f both branches stable (lambda_min > -tol);
+             * pseudo-hysteresis: between c_f and c2 the flat up-branch is unstable */
+            int n_gen = 0, n_gen_stable = 0, n_pse = 0, n_pse_unstable = 0;
+            if (p->hessian) {
+                for (int k = 0; k < eu->n; k++) {
+                    double a = eu->v[C_ALPHA][k];
+                    if (a >= c3 && a < ce) { n_gen++; n_gen_stable += eu->v[C_LMIN][k] > -p->lambda_tol; }
+                    if (a > ce && a < c2) { n_pse++; n_pse_unstable += eu->v[C_LMIN][k] < -p->lambda_tol; }
+                }
+                for (int k = 0; k < ed->n; k++) {
+                    double a = ed->v[C_ALPHA][k];
+                    if (a >= c3 && a < ce) { n_gen++; n_gen_stable += ed->v[C_LMIN][k] > -p->lambda_tol; }
+                }
+            }
+            double v[9] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
+                           n_pse ? (double)n_pse_unstable / n_pse : NAN, p->d_alpha, p->dz_flat, p->delta_max};
+            const char *nm[9] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",
+                                 "pseudo_band_unstable_fraction", "d_alpha", "dz_flat", "delta_max"};
+            const char *un[9] = {"1", "1", "1", "1", "1", "1", "1", "R", "R"};
+            const char *ds[9] = {
+                "flat framed state unstable above (root of its lowest Hessian eigenvalue)",
+                "snap into the dome on increasing alpha (first curved sweep point)",
+                "flat again on decreasing alpha (first flat sweep point)",
+                "last curved sweep point on decreasing alpha",
+                "fraction of sweep points in [alpha_c3_f, alpha_c_f) (both branches) with lambda_min > -lambda_tol",
+                "fraction of flat up-sweep points in (alpha_c_f, alpha_c2_f) with lambda_min < -lambda_tol",
+                "sweep resolution in alpha",
+                "height below which a shape counts as flat",
+                "kick amplitude"};
+            for (int k = 0; k < 9 && !rc; k++)
+                if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+            for (int k = 0; k < 3; k++)
+                if (!isfinite(v[k])) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+        }
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-        for (int k = 0; k < 8; k++)
-            if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
     sd_mesh_free(m);
@@ -294,7 +352,8 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
     int rc = 0;
     if (!fixed || !hs) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     for (int i = 0; i < m->nv; i++) { fixed[3 * i + 2] = 1; x[3 * i + 2] = 0.0; }
-    sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
+    if (md->fixed) for (int k = 0; k < 3 * m->nv; k++) fixed[k] |= md->fixed[k];
+    sd_model_set_alpha(md, alpha);
     sd_relax_info info;
     if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_RELAX_ERROR) {
         snprintf(err, errlen, "in-plane relaxation failed at alpha = %.6g", alpha);
@@ -318,11 +377,15 @@ typedef struct {
     int failed;
     char err[256];
     int nfeval;
+    double memo_a[8], memo_f[8]; /* values already computed (the relaxation is warm-started, so a */
+    int nmemo;                   /* second evaluation at the same alpha could differ in the last digits) */
 } crit_ctx;
 
 static double crit_f(double alpha, void *vp)
 {
     crit_ctx *c = vp;
+    for (int k = 0; k < c->nmemo && k < 8; k++)
+        if (c->memo_a[k] == alpha) return c->memo_f[k];
     double lam = 0.0;
     c->nfeval++;
     if (c->failed) return 0.0;
@@ -330,6 +393,9 @@ static double crit_f(double alpha, void *vp)
         c->failed = 1;
         return 0.0;
     }
+    c->memo_a[c->nmemo % 8] = alpha;
+    c->memo_f[c->nmemo % 8] = lam;
+    c->nmemo++;
     return lam;
 }
 
@@ -339,13 +405,13 @@ static double crit_f(double alpha, void *vp)
 int sd_critical_alpha(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
                         double *ac, int *nfeval, char *err, size_t errlen)
 {
-    sd_model *md = sd_model_create(m, kr, gamma, kin);
+    sd_model *md = scene_model(m, p, kr, gamma, kin);
     double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
     gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     int rc = 0;
     if (!md || !x || !sv) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
-    crit_ctx c = {md, x, p, 0, "", 0};
+    crit_ctx c = {.md = md, .x = x, .p = p};
     /* bracket: start at half the plate estimate 3.83^2/gamma and widen geometrically */
     const double span = fabs(a_end - 1.0), dir = a_end > 1.0 ? 1.0 : -1.0;
     double d = fmin(0.5 * 14.67 / gamma, 0.5 * span);
@@ -365,7 +431,11 @@ int sd_critical_alpha(const sd_mesh *m, const sd_params *p, double kr, double ga
         goto done;
     }
     gsl_function F = {crit_f, &c};
-    gsl_root_fsolver_set(sv, &F, fmin(lo, hi), fmax(lo, hi));
+    if (gsl_root_fsolver_set(sv, &F, fmin(lo, hi), fmax(lo, hi)) != GSL_SUCCESS) {
+        snprintf(err, errlen, "critical: root bracket [%g, %g] rejected by the solver", fmin(lo, hi), fmax(lo, hi));
+        rc = 1;
+        goto done;
+    }
     int status = GSL_CONTINUE;
     for (int it = 0; it < 100 && status == GSL_CONTINUE && !c.failed; it++) {
         gsl_root_fsolver_iterate(sv);

@@ -2,6 +2,7 @@
  * Tests that measure something print a line "MEASURED: ..." so the numbers are in the log. */
 #include "tests.h"
 
+#include <gsl/gsl_errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -13,6 +14,7 @@ const char *sd_test_bin(void)
 
 int main(void)
 {
+    gsl_set_error_handler_off();
     Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics};
     setvbuf(stdout, NULL, _IOLBF, 0); /* MEASURED lines survive a failing (forked) test */
     SRunner *sr = srunner_create(NULL);
