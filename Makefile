@@ -36,7 +36,7 @@ LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6
+FIGS := 5 6 8
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -45,6 +45,10 @@ FIGDIR = figures/fig-$*/$(QUALITY)
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
 FIG6_GROUPS := critical
+FIG8_GROUPS := sweep_e_up sweep_e_down
+# fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
+# alpha_c3,f do not (genuine hysteresis)
+FIG8_DELTAS := 1e-4 3e-4 1e-3
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
@@ -99,6 +103,16 @@ $(DATA)/fig-$(1)-$(2).dat: $(DATA)/fig-$(1).h5 bin/snapdisk
 endef
 $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
+$(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
+
+$(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+
+$(DATA)/fig-8-delta-table.tsv: $(foreach d,$(FIG8_DELTAS),$(DATA)/fig-8-delta-$(d).h5) bin/snapdisk
+	@printf '# delta_max[R]\talpha_c_f\talpha_c2_f\talpha_c3_f\n' > $@.tmp
+	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\n", v["delta_max"], v["alpha_c_f"], v["alpha_c2_f"], v["alpha_c3_f"]}' >> $@.tmp; done
+	mv $@.tmp $@
 
 # One gnuplot run draws both the PDF and the PNG (a grouped target).
 define figure_rule
@@ -111,6 +125,8 @@ figures/fig-$(1)/$(QUALITY)/fig-$(1).pdf figures/fig-$(1)/$(QUALITY)/fig-$(1).pn
 endef
 $(eval $(call figure_rule,5,$(FIG5_GROUPS)))
 $(eval $(call figure_rule,6,$(FIG6_GROUPS)))
+$(eval $(call figure_rule,8,$(FIG8_GROUPS)))
+figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 

@@ -78,13 +78,16 @@ void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode)
 
 void sd_model_set_alpha(sd_model *md, double alpha) { sd_model_swell(md, alpha, md->swell); }
 
-int sd_model_frame(sd_model *md, int attract, double eps, double sigma, double R_c, int weight_star)
+int sd_model_frame(sd_model *md, int hold_slope, int attract, double eps, double sigma, double R_c, int weight_star)
 {
     const sd_mesh *m = md->mesh;
     md->fixed = calloc(3 * (size_t)m->nv, sizeof(int));
     if (!md->fixed) return 1;
-    for (int i = 0; i < m->nv; i++)
-        if (m->boundary[i]) md->fixed[3 * i] = md->fixed[3 * i + 1] = md->fixed[3 * i + 2] = 1;
+    for (int i = 0; i < m->nv; i++) {
+        int hold = m->boundary[i];
+        for (int s = m->vv_off[i]; hold_slope && !hold && s < m->vv_off[i + 1]; s++) hold = m->boundary[m->vv[s]];
+        if (hold) md->fixed[3 * i] = md->fixed[3 * i + 1] = md->fixed[3 * i + 2] = 1;
+    }
     if (!attract) return 0;
     md->w_att = calloc((size_t)m->nv, sizeof(double));
     if (!md->w_att) return 1;

@@ -57,9 +57,10 @@ typedef struct {
 sd_model *sd_model_create(const sd_mesh *m, double k_ratio, double gamma_FvK, int kappa_from_in);
 void sd_model_free(sd_model *md);
 
-/* The frame: clamp the rim vertices (all three coordinates) and, if attract, add the attraction
- * term on the vertices with reference radius < R_c. Returns 0, non-zero on allocation failure. */
-int sd_model_frame(sd_model *md, int attract, double eps, double sigma, double R_c, int weight_star);
+/* The frame: hold the rim vertices (all three coordinates; with hold_slope also their interior
+ * neighbours, which keeps the slope at the rim flat) and, if attract, add the attraction term on
+ * the vertices with reference radius < R_c. Returns 0, non-zero on allocation failure. */
+int sd_model_frame(sd_model *md, int hold_slope, int attract, double eps, double sigma, double R_c, int weight_star);
 
 /* v_pot and its first two derivatives (for tests and the linear theory): v''(0) = 36 2^(2/3) eps/sigma^2. */
 double sd_lj(double z, double eps, double sigma, double *dv, double *d2v);

@@ -13,6 +13,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 /* ---------------------------------------------------------------- the table */
 
@@ -48,6 +49,7 @@ static const char *const task_names[] = {"sweep", "critical", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
+static const char *const hold_names[] = {"pinned", "clamped", NULL};
 
 #define OFF(f) offsetof(sd_params, f)
 #define INCL(lo, hi) 1, 1, (lo), 1, 1, (hi)
@@ -76,6 +78,8 @@ static const pdef params[] = {
 
     {"frame", "clamped", PT_BOOL, NULL, OFF(frame_clamped), 0, NORANGE, 0, 0, "",
      "Hold the rim vertices fixed in a rigid, undeformable frame."},
+    {"frame", "hold", PT_ENUM, hold_names, OFF(frame_slope), 0, NORANGE, 0, 0, "",
+     "What the frame holds: \"pinned\" = the rim vertices' positions (the slope at the rim is free), \"clamped\" = also the next ring of vertices (zero slope)."},
     {"frame", "attraction", PT_BOOL, NULL, OFF(attraction), 0, NORANGE, 0, 0, "",
      "Attract the vertices of the central region r < R_c to the frame plane with the shifted Lennard-Jones potential v_pot(z)."},
     {"frame", "epsilon", PT_DOUBLE, NULL, OFF(lj_epsilon), 0, INCL(0, 1), 0, 7.3e-7, "k_out R_out^-2",
@@ -664,7 +668,12 @@ static int apply_set(const char *set, level *L, char *err, size_t errlen)
     if (!eq || !dot || dot > eq || dot == set || eq == dot + 1)
         return fail(&c, 0, NULL, "'%s': expected section.key=value (e.g. relax.delta_max=3e-4)", set);
     char text[600];
-    int n = snprintf(text, sizeof text, "%.*s = { %.*s = %s; };\n", (int)(dot - set), set, (int)(eq - dot - 1), dot + 1, eq + 1);
+    /* a bare word (an enum value such as clamped) is taken as a string, so no shell quoting is needed */
+    const char *v = eq + 1;
+    int bare = (*v >= 'a' && *v <= 'z') || (*v >= 'A' && *v <= 'Z');
+    if (!strcmp(v, "true") || !strcmp(v, "false") || !strncasecmp(v, "nan", 3) || !strncasecmp(v, "inf", 3)) bare = 0;
+    int n = snprintf(text, sizeof text, bare ? "%.*s = { %.*s = \"%s\"; };\n" : "%.*s = { %.*s = %s; };\n", (int)(dot - set), set,
+                     (int)(eq - dot - 1), dot + 1, v);
     if (n < 0 || (size_t)n >= sizeof text) return fail(&c, 0, NULL, "'%s': too long", set);
     config_t cf;
     config_init(&cf);

@@ -41,6 +41,8 @@ typedef struct {
 
     /* frame (the framed disk of the paper's section "Re-establishing hysteresis") */
     int frame_clamped;  /* bool: the rim vertices are held fixed by a rigid frame, default false */
+    int frame_slope;    /* 0 "pinned": the frame holds the rim vertices' positions (slope free);
+                         * 1 "clamped": also the ring next to the rim (slope held flat); default "pinned" */
     int attraction;     /* bool: Lennard-Jones-type attraction of the central region to the frame, default false */
     double lj_epsilon;  /* depth of v_pot per unit area [k_out R_out^-2] (AMBIGUITIES 1), [0, 1], default 7.3e-7 */
     double lj_sigma;    /* range sigma [R_out], (0, 1], default 0.01 */

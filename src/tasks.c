@@ -22,7 +22,7 @@ static sd_model *scene_model(const sd_mesh *m, const sd_params *p, double k_rati
     sd_model *md = sd_model_create(m, k_ratio, gamma, kin);
     if (!md) return NULL;
     md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    if (p->frame_clamped && sd_model_frame(md, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
+    if (p->frame_clamped && sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
         sd_model_free(md);
         return NULL;
     }
@@ -314,22 +314,26 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
                     if (a >= c3 && a < ce) { n_gen++; n_gen_stable += ed->v[C_LMIN][k] > -p->lambda_tol; }
                 }
             }
-            double v[9] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
-                           n_pse ? (double)n_pse_unstable / n_pse : NAN, p->d_alpha, p->dz_flat, p->delta_max};
-            const char *nm[9] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",
-                                 "pseudo_band_unstable_fraction", "d_alpha", "dz_flat", "delta_max"};
-            const char *un[9] = {"1", "1", "1", "1", "1", "1", "1", "R", "R"};
-            const char *ds[9] = {
+            /* the up-leg states before the snap that are not flat: a weakly buckled branch */
+            double dz_int = 0.0;
+            for (int k = 0; k < eu->n && eu->v[C_ALPHA][k] < c2; k++) dz_int = fmax(dz_int, eu->v[C_DZ][k]);
+            double v[10] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
+                            n_pse ? (double)n_pse_unstable / n_pse : NAN, dz_int, p->d_alpha, p->dz_flat, p->delta_max};
+            const char *nm[10] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",
+                                  "pseudo_band_unstable_fraction", "pre_snap_dz_max", "d_alpha", "dz_flat", "delta_max"};
+            const char *un[10] = {"1", "1", "1", "1", "1", "1", "R", "1", "R", "R"};
+            const char *ds[10] = {
                 "flat framed state unstable above (root of its lowest Hessian eigenvalue)",
                 "snap into the dome on increasing alpha (first curved sweep point)",
                 "flat again on decreasing alpha (first flat sweep point)",
                 "last curved sweep point on decreasing alpha",
                 "fraction of sweep points in [alpha_c3_f, alpha_c_f) (both branches) with lambda_min > -lambda_tol",
                 "fraction of flat up-sweep points in (alpha_c_f, alpha_c2_f) with lambda_min < -lambda_tol",
+                "largest height on the way up before the snap (a weakly buckled branch if well above the kicks)",
                 "sweep resolution in alpha",
                 "height below which a shape counts as flat",
                 "kick amplitude"};
-            for (int k = 0; k < 9 && !rc; k++)
+            for (int k = 0; k < 10 && !rc; k++)
                 if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
             for (int k = 0; k < 3; k++)
                 if (!isfinite(v[k])) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
