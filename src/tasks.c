@@ -317,6 +317,14 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
             /* the up-leg states before the snap that are not flat: a weakly buckled branch */
             double dz_int = 0.0;
             for (int k = 0; k < eu->n && eu->v[C_ALPHA][k] < c2; k++) dz_int = fmax(dz_int, eu->v[C_DZ][k]);
+            /* the attracted area sum_i w_i: pi R_c^2 only as far as the mesh resolves the circle r = R_c */
+            if (p->attraction) {
+                sd_model *md = scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+                double A = 0.0;
+                for (int i = 0; md && i < m->nv; i++) A += md->w_att[i];
+                if (md && sd_h5_result(h, "attraction_area", A, "R^2", "sum of the attraction weights w_i (pi R_c^2 in the continuum)")) rc = 1;
+                sd_model_free(md);
+            }
             double v[10] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
                             n_pse ? (double)n_pse_unstable / n_pse : NAN, dz_int, p->d_alpha, p->dz_flat, p->delta_max};
             const char *nm[10] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",

@@ -33,6 +33,7 @@ START_TEST(test_gradients_fd)
     const int n = 3 * m->nv;
     double *g = malloc(sizeof(double) * n);
     for (int t = 0; t < SD_NTERMS; t++) {
+        if (t == SD_TERM_ATTRACT) continue; /* tests/test_frame.c */
         memset(g, 0, sizeof(double) * n);
         sd_term_energy(md, t, x, g);
         double emax = 0, gmax = 0;
@@ -81,6 +82,7 @@ START_TEST(test_rigid_invariance)
         }
     sd_model_energy(md, y, NULL, p1);
     for (int t = 0; t < SD_NTERMS; t++) {
+        if (t == SD_TERM_ATTRACT) continue; /* the frame breaks rigid-motion invariance by design */
         double rel = fabs(p1[t] - p0[t]) / fabs(p0[t]);
         printf("MEASURED: %s after rotation+translation: relative change %.1e\n", sd_term_name[t], rel);
         ck_assert_msg(rel < 1e-11, "%s changed by %.3e", sd_term_name[t], rel);
