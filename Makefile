@@ -109,6 +109,21 @@ $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
 
+# the linear theory of the whole-area attraction, for both rim conditions
+$(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+
+$(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
+	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
+
+figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png &: figures/fig-8/theory.gp figures/common.gp \
+    $(DATA)/fig-8-theory-pinned.dat $(DATA)/fig-8-theory-clamped.dat
+	@mkdir -p $(@D)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-8/$(QUALITY)/fig-8-theory.tmp'; quality='$(QUALITY)'" figures/fig-8/theory.gp
+	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-theory.pdf
+	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.png figures/fig-8/$(QUALITY)/fig-8-theory.png
+
 $(DATA)/fig-8-delta-table.tsv: $(foreach d,$(FIG8_DELTAS),$(DATA)/fig-8-delta-$(d).h5) bin/snapdisk
 	@printf '# delta_max[R]\talpha_c_f\talpha_c2_f\talpha_c3_f\n' > $@.tmp
 	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\n", v["delta_max"], v["alpha_c_f"], v["alpha_c2_f"], v["alpha_c3_f"]}' >> $@.tmp; done
@@ -129,6 +144,7 @@ $(eval $(call figure_rule,8,$(FIG8_GROUPS)))
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
+fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
 
 test: bin/snapdisk bin/run_tests
 	@bash tests/run.sh

@@ -6,7 +6,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "io.h"
 #include "progress.h"
@@ -16,6 +18,17 @@
 #ifndef SD_VERSION
 #define SD_VERSION "unknown"
 #endif
+
+/* An interrupted run (Ctrl-C, make killed) removes its half-written OUT.h5.tmp: nothing is left
+ * that could be mistaken for data. The path is prepared before the handler is installed. */
+static char tmp_path[4096];
+
+static void on_signal(int sig)
+{
+    if (tmp_path[0]) unlink(tmp_path);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
 
 static void usage(FILE *f)
 {
@@ -80,6 +93,10 @@ static int cmd_run(int argc, char **argv)
     char err[512] = "";
     sd_scene *s;
     if (sd_scene_load_set(&s, path, quality, sets, nsets, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 2; }
+    snprintf(tmp_path, sizeof tmp_path, "%s.tmp", out);
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    signal(SIGHUP, on_signal);
     sd_h5 *h = sd_h5_create(out, err, sizeof err);
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;

@@ -60,6 +60,7 @@ typedef struct {
     double alpha_max; /* upper end of the alpha>1 sweep, [1, 2], default 1.05 */
     double alpha_min; /* lower end of the alpha<1 sweep, [0.5, 1], default 0.95 */
     int hessian;      /* bool: compute lambda_min at every point, default true */
+    int save_shapes;  /* bool: write the vertex positions of every sweep point, default true */
     double dz_flat;   /* a shape with dz below this counts as flat [R_out], (0, 1], default 1e-3 */
     double lambda_tol;/* lambda_min below -lambda_tol counts as unstable [k_out], (0, 1], default 1e-7 */
 
@@ -68,6 +69,7 @@ typedef struct {
     int n_kratio; double crit_kratio[SD_MAX_LIST];  /* k_in/k_out list, each [1e-3, 1e3] */
     int n_kappa;  int crit_kappa_in[SD_MAX_LIST];   /* list of "k_out"/"k_in" */
     int n_nB;     int crit_nB[SD_MAX_LIST];         /* n_B list, each [6, 2000] */
+    int n_eps;    double crit_eps[SD_MAX_LIST];     /* frame.epsilon list (framed scenes with attraction) */
     double crit_alpha_hi; /* upper end of the root bracket, (1, 2], default 1.5 */
     double crit_tol;      /* absolute tolerance on alpha_c, [1e-12, 1e-2], default 1e-7 */
 } sd_params;

@@ -55,12 +55,19 @@ typedef struct {
     const char *name;   /* HDF5 group */
     int n;              /* points */
     double *v[C_NCOL];  /* series */
+    double *pos;        /* n x 3 nv vertex positions, or NULL */
+    int n3;
 } leg_t;
 
-static int leg_alloc(leg_t *L, const char *name, int n)
+static int leg_alloc(leg_t *L, const char *name, int n, int n3)
 {
     L->name = name;
     L->n = n;
+    L->n3 = n3;
+    if (n3 > 0) {
+        L->pos = calloc((size_t)(n > 0 ? n : 1) * (size_t)n3, sizeof(double));
+        if (!L->pos) return 1;
+    }
     for (int c = 0; c < C_NCOL; c++) {
         L->v[c] = calloc((size_t)(n > 0 ? n : 1), sizeof(double));
         if (!L->v[c]) return 1;
@@ -70,6 +77,7 @@ static int leg_alloc(leg_t *L, const char *name, int n)
 
 static void leg_free(leg_t *L)
 {
+    free(L->pos);
     for (int c = 0; c < C_NCOL; c++) free(L->v[c]);
 }
 
@@ -117,6 +125,7 @@ static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, dou
         }
         L->v[c][k] = row[c];
     }
+    if (L->pos) memcpy(L->pos + (size_t)k * (size_t)L->n3, x, sizeof(double) * (size_t)L->n3);
     return 0;
 }
 
@@ -171,6 +180,12 @@ static int write_leg(sd_h5 *h, const leg_t *L, int hessian, int attraction)
         if (!attraction && c == C_EPOT) continue; /* a model has only the terms its scene declares */
         snprintf(path, sizeof path, "%s/%s", L->name, col_name[c]);
         if (sd_h5_series(h, path, L->v[c], (size_t)L->n, col_unit[c], col_desc[c])) return 1;
+    }
+    if (L->pos) {
+        snprintf(path, sizeof path, "%s/positions", L->name);
+        if (sd_h5_array2(h, path, L->pos, (size_t)L->n, (size_t)L->n3, "R",
+                         "relaxed vertex positions, one row per sweep point: x0 y0 z0 x1 y1 z1 ... (topology in /mesh)"))
+            return 1;
     }
     return 0;
 }
@@ -236,7 +251,8 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
         br[d].seed = (unsigned long)p->seed * 2u + (unsigned long)d;
         int n = (int)floor(fabs(ends[d] - 1.0) / p->d_alpha + 1e-9) + 1; /* includes alpha = 1 */
         if (fabs(ends[d] - 1.0) < 1e-15) n = 0;
-        if (leg_alloc(&br[d].out, names[d][0], n) || leg_alloc(&br[d].back, names[d][1], n > 0 ? n - 1 : 0)) {
+        int n3 = p->save_shapes ? 3 * m->nv : 0;
+        if (leg_alloc(&br[d].out, names[d][0], n, n3) || leg_alloc(&br[d].back, names[d][1], n > 0 ? n - 1 : 0, n3)) {
             snprintf(err, errlen, "out of memory");
             rc = 1;
         }
@@ -466,29 +482,34 @@ done:
 int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
-    const int N = p->n_nB * p->n_kratio * p->n_kappa * p->n_gamma;
-    double *col[7];
-    for (int c = 0; c < 7; c++) col[c] = calloc((size_t)N, sizeof(double));
+    const int neps = p->attraction ? p->n_eps : 1;
+    const int N = p->n_nB * p->n_kratio * p->n_kappa * p->n_gamma * neps;
+    enum { NCOL = 10 };
+    double *col[NCOL];
+    for (int c = 0; c < NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
     sd_mesh **mesh = calloc((size_t)p->n_nB, sizeof *mesh);
     int rc = 0;
-    for (int c = 0; c < 7; c++) if (!col[c]) rc = 1;
+    for (int c = 0; c < NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !mesh) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     for (int b = 0; b < p->n_nB && !rc; b++)
         if (sd_mesh_disk(&mesh[b], p->crit_nB[b], p->R_in, err, errlen)) rc = 1;
     if (rc) goto done;
-    sd_progress_stage(pr, "critical alpha_c,e", N);
+    sd_progress_stage(pr, p->frame_clamped ? "critical alpha_c,f" : "critical alpha_c,e", N);
     int failed = 0;
     char ferr[256] = "";
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
     for (int q = 0; q < N; q++) {
         if (failed) continue;
-        int g = q % p->n_gamma, r = q / p->n_gamma;
+        int ie = q % neps, r = q / neps;
+        int g = r % p->n_gamma; r /= p->n_gamma;
         int kk = r % p->n_kappa; r /= p->n_kappa;
         int kr = r % p->n_kratio, b = r / p->n_kratio;
         double ac = NAN;
         int nfe = 0;
         char e2[256] = "";
-        if (sd_critical_alpha(mesh[b], p, p->crit_kratio[kr], p->crit_gamma[g], p->crit_kappa_in[kk], p->crit_alpha_hi, &ac, &nfe, e2,
+        sd_params pq = *p;
+        if (p->attraction) pq.lj_epsilon = p->crit_eps[ie];
+        if (sd_critical_alpha(mesh[b], &pq, p->crit_kratio[kr], p->crit_gamma[g], p->crit_kappa_in[kk], p->crit_alpha_hi, &ac, &nfe, e2,
                          sizeof e2)) {
 #pragma omp critical(crit_err)
             { failed = 1; snprintf(ferr, sizeof ferr, "%s", e2); }
@@ -501,6 +522,15 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         col[4][q] = ac;
         col[5][q] = (ac - 1.0) * p->crit_gamma[g];
         col[6][q] = nfe;
+        col[7][q] = p->attraction ? pq.lj_epsilon : 0.0;
+        /* the paper's linear theory for an attraction over the whole disk, as printed
+         * (pre-stress Y_2D (alpha-1)) and with the plane-stress pre-stress Y_2D (alpha-1)/(1-nu) */
+        {
+            double k = p->kappa_from_in ? p->crit_kratio[kr] : 1.0, kap = sd_kappa_from_gamma(k, p->crit_gamma[g]), Y = 2.0 * k / sqrt(3.0);
+            double vpp = 36.0 * pow(2.0, 2.0 / 3.0) * col[7][q] / (p->lj_sigma * p->lj_sigma);
+            col[8][q] = 1.0 + 2.0 * sqrt(kap * vpp) / Y;
+            col[9][q] = 1.0 + 2.0 * sqrt(kap * vpp) / Y * (2.0 / 3.0);
+        }
 #pragma omp critical(progress)
         {
             char what[128];
@@ -511,31 +541,38 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
     }
     if (failed) { snprintf(err, errlen, "%s", ferr); rc = 1; goto done; }
     {
-        const char *nm[7] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations"};
-        const char *un[7] = {"1", "1", "1", "1", "1", "1", "1"};
-        const char *ds[7] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
-                             "Foppl-von Karman number", "critical swelling factor alpha_c,e (flat state loses stability)",
-                             "(alpha_c,e - 1) gamma_FvK; plate theory: 3.83^2 = 14.67",
-                             "stability evaluations (relaxation + Hessian) used by the root finder"};
+        const char *nm[NCOL] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations",
+                                "epsilon", "alpha_c_theory_printed", "alpha_c_theory_plane_stress"};
+        const char *un[NCOL] = {"1", "1", "1", "1", "1", "1", "1", "k_out R^-2", "1", "1"};
+        const char *ds[NCOL] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
+                                "Foppl-von Karman number", "critical swelling factor (the flat state loses stability)",
+                                "(alpha_c - 1) gamma_FvK; free-disk plate theory: 3.83^2 = 14.67",
+                                "stability evaluations (relaxation + Hessian) used by the root finder",
+                                "attraction depth (0 without attraction)",
+                                "1 + 2 sqrt(kappa_B v''(0))/Y_2D, whole-area attraction, as printed",
+                                "the same with the plane-stress pre-stress Y_2D (alpha-1)/(1-nu)"};
         char path[64];
-        for (int c = 0; c < 7 && !rc; c++) {
+        for (int c = 0; c < NCOL && !rc; c++) {
+            if (c >= 7 && !p->attraction) continue;
             snprintf(path, sizeof path, "critical/%s", nm[c]);
             if (sd_h5_series(h, path, col[c], (size_t)N, un[c], ds[c])) rc = 1;
         }
         for (int q = 0; q < N && !rc; q++) {
             char name[128], desc[200];
             /* the issue's naming: alpha_c_e_g<gamma>_k<k_in/k_out>, per n_B and kappa convention when several */
-            int n = snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
+            int n = p->frame_clamped ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
+                                                      : snprintf(name, sizeof name, "alpha_c_f_g%g", col[3][q]))
+                                     : snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
             if (col[2][q] != p->crit_kappa_in[0]) n += snprintf(name + n, sizeof name - n, "_kappa_%s", col[2][q] ? "in" : "out");
             if (col[0][q] != p->crit_nB[p->n_nB - 1]) snprintf(name + n, sizeof name - n, "_nB%g", col[0][q]);
-            snprintf(desc, sizeof desc, "alpha_c,e at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g", col[3][q], col[1][q],
-                     col[2][q] ? "k_in" : "k_out", col[0][q]);
+            snprintf(desc, sizeof desc, "%s at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g, eps=%g",
+                     p->frame_clamped ? "alpha_c,f" : "alpha_c,e", col[3][q], col[1][q], col[2][q] ? "k_in" : "k_out", col[0][q], col[7][q]);
             if (sd_h5_result(h, name, col[4][q], "1", desc)) rc = 1;
         }
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
-    for (int c = 0; c < 7; c++) free(col[c]);
+    for (int c = 0; c < NCOL; c++) free(col[c]);
     if (mesh) for (int b = 0; b < p->n_nB; b++) sd_mesh_free(mesh[b]);
     free(mesh);
     return rc;

@@ -15,6 +15,10 @@ f_dn = data.'/fig-8-sweep_e_down.dat'
 #          10 lambda_nonrigid 11 grad_norm 12 iterations 13 evaluations
 
 ok(x) = (x == x)          # false for NaN
+# 7.3e-07 -> 7.3×10^{-7}
+sci(x) = (x == 0) ? '0' : (abs(log10(abs(x))) < 3.99 ? sprintf('%g', x) : \
+  (abs(x / 10**floor(log10(abs(x))) - 1) < 1e-9 ? sprintf('10^{%d}', floor(log10(abs(x)))) : \
+   sprintf('%.2g×10^{%d}', x / 10**floor(log10(abs(x))), floor(log10(abs(x))))))
 a_cf  = resnum(res, 'alpha_c_f')     # flat state loses stability
 a_c2f = resnum(res, 'alpha_c2_f')    # snap into the dome going up
 a_c3f = resnum(res, 'alpha_c3_f')    # flat again going down
@@ -56,8 +60,15 @@ do for [f in f_up.' '.f_dn] {
 }
 pspan = (pmax - pmin > 0) ? pmax - pmin : 1.0
 lspan = (lmax - lmin > 0) ? lmax - lmin : 1.0
-y2lo = lmin - 0.05 * lspan
-y2hi = lmax + 0.08 * lspan
+# zero of -lambda at ~58% height: the flat states' eigenvalues (|lambda| small)
+# then sit between the flat heights (below 1e-4 R) and the dome heights (~0.1 R)
+y2lo = lmin - 0.04 * lspan
+y2hi = y2lo - y2lo / 0.58
+y2hi = (y2hi < lmax + 0.1 * lspan) ? lmax + 0.1 * lspan : y2hi
+y2t_step = 10**floor(log10(lspan))
+y2t_step = (lspan / y2t_step < 4) ? y2t_step / 2 : y2t_step
+y2t_lo = y2t_step * ceil(y2lo / y2t_step)
+y2t_hi = y2t_step * ceil(lmax / y2t_step)
 # log dz axis: whole decades around the data
 zlo = 10**floor(log10(zmin) - 0.3)
 zhi = 10**ceil(log10(zmax) + 0.05)
@@ -67,32 +78,26 @@ zhi = 10**ceil(log10(zmax) + 0.05)
 # (alpha_c3,f..alpha_c,f); red: alpha_c,f..alpha_c2,f (pseudo-hysteresis in the
 # paper); cyan: always curved (alpha > alpha_c2,f)
 c_band_genuine = '#FBEFA0'
-if (ok(a_c2f)) {
-  set object 1 rect from a_c2f, graph 0 to graph 1, graph 1 behind \
-      fc rgb c_band_curved fs solid 1.0 noborder
-}
-if (ok(a_cf) && ok(a_c2f)) {
-  set object 2 rect from a_cf, graph 0 to a_c2f, graph 1 behind \
-      fc rgb c_band_hyst fs solid 1.0 noborder
-}
-if (ok(a_c3f) && ok(a_cf)) {
-  set object 3 rect from a_c3f, graph 0 to a_cf, graph 1 behind \
-      fc rgb c_band_genuine fs solid 1.0 noborder
-}
-# dashed vertical lines at the three critical values
-lcrit = '#444444'
-if (ok(a_c3f)) { set arrow 1 from a_c3f, graph 0 to a_c3f, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
-if (ok(a_cf))  { set arrow 2 from a_cf,  graph 0 to a_cf,  graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
-if (ok(a_c2f)) { set arrow 3 from a_c2f, graph 0 to a_c2f, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }
+lcrit = '#444444'          # dashed vertical lines at the three critical values
+set_bands = \
+  "if (ok(a_c2f)) { set object 1 rect from a_c2f, graph 0 to graph 1, graph 1 behind fc rgb c_band_curved fs solid 1.0 noborder }; " . \
+  "if (ok(a_cf) && ok(a_c2f)) { set object 2 rect from a_cf, graph 0 to a_c2f, graph 1 behind fc rgb c_band_hyst fs solid 1.0 noborder }; " . \
+  "if (ok(a_c3f) && ok(a_cf)) { set object 3 rect from a_c3f, graph 0 to a_cf, graph 1 behind fc rgb c_band_genuine fs solid 1.0 noborder }; " . \
+  "if (ok(a_c3f)) { set arrow 1 from a_c3f, graph 0 to a_c3f, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }; " . \
+  "if (ok(a_cf))  { set arrow 2 from a_cf,  graph 0 to a_cf,  graph 1 nohead dt 2 lw 1 lc rgb lcrit back }; " . \
+  "if (ok(a_c2f)) { set arrow 3 from a_c2f, graph 0 to a_c2f, graph 1 nohead dt 2 lw 1 lc rgb lcrit back }"
 
-# labels of the critical lines, above panel (a): alpha_c3,f to the left of its
-# line, alpha_c2,f to the right of its line, alpha_c,f centred one row higher,
-# so that they cannot overlap however close the lines are.
+# labels of the critical lines, above panel (a): one row per line (alpha_c2,f
+# lowest, alpha_c3,f highest), each starting at its line and extending to the
+# right, where the lines only reach lower rows: no overlap however close they are.
 crit_s(name, v) = sprintf('%s = %.4f', name, v)
 set_crit_labels = \
-  "if (ok(a_c3f)) { set label 11 crit_s('α_{c3,f}', a_c3f) at a_c3f, graph 1 right front font fnt(9) tc rgb lcrit offset 0.4, 0.55 }; " . \
-  "if (ok(a_c2f)) { set label 12 crit_s('α_{c2,f}', a_c2f) at a_c2f, graph 1 left  front font fnt(9) tc rgb lcrit offset -0.4, 0.55 }; " . \
-  "if (ok(a_cf))  { set label 13 crit_s('α_{c,f}',  a_cf)  at a_cf,  graph 1 center front font fnt(9) tc rgb lcrit offset 0, 1.65 }"
+  "if (ok(a_c3f)) { set label 11 crit_s('α_{c3,f}', a_c3f) at a_c3f, graph 1 left front font fnt(9) tc rgb lcrit offset -0.3, 2.9 }; " . \
+  "if (ok(a_cf))  { set label 12 crit_s('α_{c,f}',  a_cf)  at a_cf,  graph 1 left front font fnt(9) tc rgb lcrit offset -0.3, 1.75 }; " . \
+  "if (ok(a_c2f)) { set label 13 crit_s('α_{c2,f}', a_c2f) at a_c2f, graph 1 left front font fnt(9) tc rgb lcrit offset -0.3, 0.6 }; " . \
+  "if (ok(a_c3f)) { set arrow 13 from a_c3f, graph 1 to a_c3f, graph 1.21 nohead dt 2 lw 1 lc rgb lcrit }; " . \
+  "if (ok(a_cf))  { set arrow 12 from a_cf,  graph 1 to a_cf,  graph 1.12 nohead dt 2 lw 1 lc rgb lcrit }; " . \
+  "if (ok(a_c2f)) { set arrow 11 from a_c2f, graph 1 to a_c2f, graph 1.025 nohead dt 2 lw 1 lc rgb lcrit }"
 
 # ---------------------------------------------------------------- kick-size table
 # one label per column (so the columns line up in a proportional font)
@@ -112,40 +117,53 @@ if (ok(fr_gen)) {
   info = info . sprintf("yellow band: λ_{min} > 0 at %.0f%% of the points\n", 100 * fr_gen)
 }
 if (ok(fr_pse)) {
-  info = info . sprintf("red band: flat up-branch unstable at %.0f%% of the points\n", 100 * fr_pse)
+  info = info . sprintf("red band: flat up-branch has λ_{min} < 0 at %.0f%%\n", 100 * fr_pse)
 }
 if (ok(dz_pre)) {
-  info = info . sprintf("largest pre-snap height Δz = %.2g R_{out}", dz_pre)
+  info = info . sprintf("largest pre-snap height Δz = %s R_{out}", sci(real(sprintf("%.2g", dz_pre))))
 }
 
-# title line
-ttl = sprintf("Framed snapping disk with central attraction, QUALITY=%s:  γ_{FvK} = 1066,  k_{in} = k_{out},  ε = 7.3×10^{-7} k_{in},  σ = 0.01 R_{out},  R_c = 0.2 R_{out}", quality)
-ttl2 = ''
+# title: physical parameters read from the scene file (first 'key = value;'),
+# sweep parameters from the results file; anything missing is left out
+scene = 'figures/fig-8/scene.cfg'
+cfgval(key) = system(sprintf("awk '!/^[ \t]*#/ { if (match($0, /(^|[ {;])%s *= *[^;]+;/)) { s = substr($0, RSTART, RLENGTH); sub(/^.*= */, \"\", s); sub(/;$/, \"\", s); print s; exit } }' '%s' 2>/dev/null", key, scene))
+addpar(s, p) = (strlen(p) > 0) ? ((strlen(s) > 0) ? s.',  '.p : p) : s
+par(fmt, key) = has(cfgval(key)) ? sprintf(fmt, sci(real(cfgval(key)))) : ''
+ttl1 = ''
 if (ok(dmax)) {
-  ttl2 = ttl2 . sprintf("δ_{max} = %g R_{out}", dmax)
+  ttl1 = addpar(ttl1, sprintf('δ_{max} = %s R_{out}', sci(dmax)))
 }
 if (ok(d_alpha)) {
-  ttl2 = ttl2 . (strlen(ttl2) > 0 ? ',  ' : '') . sprintf("Δα = %g", d_alpha)
+  ttl1 = addpar(ttl1, sprintf('Δα = %g', d_alpha))
 }
+ttl2 = ''
+ttl2 = addpar(ttl2, par('γ_{FvK} = %s', 'gamma_FvK'))
+ttl2 = addpar(ttl2, par('ε = %s k_{in}', 'epsilon'))
+ttl2 = addpar(ttl2, par('σ = %s R_{out}', 'sigma'))
+ttl2 = addpar(ttl2, par('attraction for r < R_c = %s R_{out}', 'R_c'))
+ttl = sprintf("Framed disk with central attraction, QUALITY=%s", quality) . (strlen(ttl1) > 0 ? ':  '.ttl1 : '')
 if (strlen(ttl2) > 0) { ttl = ttl . "\n" . ttl2 }
 
 # panel geometry (screen coordinates), shared x extent so the axes line up
 L = 0.115; R = 0.875
 ps_up = 0.55; ps_down = 0.9
-W = 17; H = 23
+W = 17; H = 25
 
 do for [ti = 1:2] {
   cmd = term_cmd(ti, W, H); eval cmd
   fscale = font_scale(ti, W)
   psc = point_scale(ti, W); set pointsize psc
   set multiplot
-  set label 30 ttl at screen 0.5, screen 0.988 center front font fnt(9.5)
+  eval set_bands
+  set xrange [xlo:xhi]
+  set border 3; set xtics; set ytics
+  set label 30 ttl at screen 0.5, screen 0.982 center front
 
   # ------------------------------------------------------------ (a) energies
   set lmargin at screen L; set rmargin at screen R
-  set tmargin at screen 0.885; set bmargin at screen 0.655
+  set tmargin at screen 0.870; set bmargin at screen 0.670
   eval set_crit_labels
-  set label 20 '(a)' at screen 0.012, graph 0.97 left front font fnt(12)
+  set label 20 '(a)' at screen 0.012, graph 1.04 left front font fnt(12)
   set format x ''
   unset xlabel
   set ylabel 'energy  [10^{-3} k_{out} R_{out}^2]'
@@ -176,8 +194,8 @@ do for [ti = 1:2] {
   unset label
 
   # ------------------------------------------------------------ (a) lower strip: E_pot
-  set tmargin at screen 0.640; set bmargin at screen 0.545
-  set ylabel "E_{pot}\n[10^{-8} k_{out} R_{out}^2]" offset 0.5, 0 tc rgb c_orange
+  set tmargin at screen 0.655; set bmargin at screen 0.565
+  set ylabel 'E_{pot}' tc rgb c_orange
   set ytics auto tc rgb c_orange
   set yrange [pmin - 0.12 * pspan : pmax + 0.25 * pspan]
   set ytics 4
@@ -186,14 +204,14 @@ do for [ti = 1:2] {
   plot \
     f_up u 1:($7*pS) w p ls 7 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($7*pS) w p ls 7 pt pt_down ps ps_down*psc notitle, \
-    keyentry w p ls 7 pt 5 ps 0.7*psc title 'E_{pot} (attraction)', \
+    keyentry w p ls 7 pt 5 ps 0.7*psc title 'E_{pot} (attraction)  [10^{-8} k_{out} R_{out}^2]', \
     0 w l lc rgb '#999999' lw 0.5 notitle
-  set ylabel offset 0, 0 tc default
+  set ylabel tc default
   set ytics auto tc default
 
   # ------------------------------------------------------------ (b) dz and -lambda_min
-  set tmargin at screen 0.515; set bmargin at screen 0.235
-  set label 20 '(b)' at screen 0.012, graph 0.97 left front font fnt(12)
+  set tmargin at screen 0.530; set bmargin at screen 0.275
+  set label 20 '(b)' at screen 0.012, graph 1.04 left front font fnt(12)
   set format x '%.3f'
   set xlabel 'swelling factor α' offset 0, 0.2
   set ylabel 'height Δz  [R_{out}]  (log scale)'
@@ -203,19 +221,19 @@ do for [ti = 1:2] {
   set ytics 10 nomirror
   set mytics 10
   set y2label '−λ_{min}  [10^{-3} k_{out}]' tc rgb c_blue
-  set y2tics auto nomirror tc rgb c_blue
+  set y2tics y2t_lo, y2t_step, y2t_hi nomirror tc rgb c_blue
   set my2tics 2
   set border 11
   set y2range [y2lo:y2hi]
   # thresholds on the dz axis
   if (ok(dz_flat)) { set arrow 5 from graph 0, first dz_flat to graph 1, first dz_flat nohead dt 3 lw 1 lc rgb c_grey back
-                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.015, first dz_flat left front font fnt(8) tc rgb c_grey offset 0, 0.55 }
+                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.985, first dz_flat right front font fnt(8) tc rgb c_grey offset 0, 0.55 }
   if (ok(dmax))    { set arrow 6 from graph 0, first dmax to graph 1, first dmax nohead dt 4 lw 1 lc rgb c_grey back
-                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.015, first dmax left front font fnt(8) tc rgb c_grey offset 0, -0.6 }
+                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.985, first dmax right front font fnt(8) tc rgb c_grey offset 0, -0.6 }
   # jumps of the hysteresis loop: up at alpha_c2,f (snap), down at alpha_c3,f
   if (ok(a_c2f) && ok(d_alpha)) { set arrow 7 from a_c2f - 0.5 * d_alpha, graph 0.47 to a_c2f - 0.5 * d_alpha, graph 0.80 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
   if (ok(a_c3f) && ok(d_alpha)) { set arrow 8 from a_c3f + 0.5 * d_alpha, graph 0.72 to a_c3f + 0.5 * d_alpha, graph 0.30 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
-  set key at screen 0.03, screen 0.008 left bottom vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.03, screen 0.006 left bottom vertical maxrows 4 width -1 font ''.fnt(9)
   plot \
     f_up u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_down ps ps_down*psc notitle, \
@@ -225,10 +243,6 @@ do for [ti = 1:2] {
     keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min} (right axis)', \
     keyentry w p ls 1 pt pt_up ps ps_up*psc   title 'increasing α (×)', \
     keyentry w p ls 1 pt pt_down ps ps_down*psc title 'decreasing α (○)', \
-    keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'always flat (α < α_{c3,f})', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_genuine title 'genuine hysteresis (α_{c3,f}..α_{c,f})', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'α_{c,f}..α_{c2,f} (pseudo-hysteresis in the paper)', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved (α > α_{c2,f})', \
     0 axes x1y2 w l lc rgb c_blue lw 0.5 dt 3 notitle
   unset label; unset arrow 5; unset arrow 6; unset arrow 7; unset arrow 8
   unset y2tics; unset y2label; set border 3
@@ -236,28 +250,33 @@ do for [ti = 1:2] {
 
   # ------------------------------------------------------------ kick-size table (text)
   # drawn on an empty plot covering the bottom-right corner
-  set lmargin at screen 0.63; set rmargin at screen 0.99
-  set tmargin at screen 0.175; set bmargin at screen 0.005
+  set lmargin at screen 0.04; set rmargin at screen 0.50
+  set tmargin at screen 0.215; set bmargin at screen 0.105
   unset border; unset xtics; unset ytics; unset mxtics; unset mytics
-  unset xlabel; unset ylabel; unset key
+  unset xlabel; unset ylabel
   unset object; unset arrow
+  set key at screen 0.97, screen 0.006 right bottom vertical maxrows 4 width -1 font ''.fnt(9)
   set xrange [0:1]; set yrange [0:1]
   if (tab_ok) {
-    set label 40 'critical α vs kick size (up + down sweep)' at graph 0.0, graph 0.98 left font fnt(9)
-    set label 41 'δ_{max} [R]' at graph 0.14, graph 0.80 right font fnt(9)
-    set label 42 'α_{c,f}'     at graph 0.38, graph 0.80 right font fnt(9)
-    set label 43 'α_{c2,f}'    at graph 0.62, graph 0.80 right font fnt(9)
-    set label 44 'α_{c3,f}'    at graph 0.86, graph 0.80 right font fnt(9)
-    set label 45 t_d   at graph 0.14, graph 0.64 right font fnt(9) noenhanced
-    set label 46 t_cf  at graph 0.38, graph 0.64 right font fnt(9) noenhanced
-    set label 47 t_c2f at graph 0.62, graph 0.64 right font fnt(9) noenhanced
-    set label 48 t_c3f at graph 0.86, graph 0.64 right font fnt(9) noenhanced
-    set arrow 41 from graph 0.0, graph 0.655 to graph 0.88, graph 0.655 nohead lw 0.7 lc rgb c_grey
+    set label 40 'Critical α for three kick sizes δ_{max}:' at graph 0.0, graph 0.95 left font fnt(9)
+    set label 41 'δ_{max} [R_{out}]' at graph 0.22, graph 0.70 right font fnt(9)
+    set label 42 'α_{c,f}'     at graph 0.47, graph 0.70 right font fnt(9)
+    set label 43 'α_{c2,f}'    at graph 0.72, graph 0.70 right font fnt(9)
+    set label 44 'α_{c3,f}'    at graph 0.97, graph 0.70 right font fnt(9)
+    set label 45 t_d   at graph 0.22, graph 0.47 right font fnt(9) noenhanced
+    set label 46 t_cf  at graph 0.47, graph 0.47 right font fnt(9) noenhanced
+    set label 47 t_c2f at graph 0.72, graph 0.47 right font fnt(9) noenhanced
+    set label 48 t_c3f at graph 0.97, graph 0.47 right font fnt(9) noenhanced
+    set arrow 41 from graph 0.02, graph 0.585 to graph 0.98, graph 0.585 nohead lw 0.7 lc rgb c_grey
   } else {
     set label 40 '(kick-size table missing)' at graph 0.0, graph 0.98 left font fnt(9) tc rgb c_grey
   }
-  if (strlen(info) > 0) { set label 49 info at graph 0.0, graph 0.26 left font fnt(8) tc rgb '#333333' }
-  plot NaN notitle
+  if (strlen(info) > 0) { set label 49 info at screen 0.55, screen 0.178 left font fnt(8.5) tc rgb '#333333' }
+  plot NaN notitle, \
+    keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'always flat (α < α_{c3,f})', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_genuine title 'genuine hysteresis (α_{c3,f}..α_{c,f})', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'α_{c,f}..α_{c2,f} (pseudo-hysteresis in the paper)', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved (α > α_{c2,f})'
   unset label; unset arrow
   set border 3; set xtics; set ytics
 
