@@ -161,6 +161,24 @@ START_TEST(test_small_sweep)
     ck_assert_int_eq(fscanf(f, "%d", &nuniq), 1);
     fclose(f);
     ck_assert_msg(nuniq == 1, "runs with the same seed differ");
+    /* the free disk's results are those of the code before the framed disk existed (tests/ref,
+     * written by commit 877db55), to 6 digits or 1e-12 absolute */
+    snprintf(cmd, sizeof cmd, "%s export '%s' sweep_e_up | tail -n +3 | awk '{printf \"%%.6g %%.6g %%.6g %%.6g %%.6g\\n\", $1,$2,$3,$6,$7}' > '%s/now'",
+             sd_test_bin(), a, tmpdir);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s/now", tmpdir);
+    FILE *fn = fopen(cmd, "r"), *fr = fopen("tests/ref/sweep_small_e_up.ref", "r");
+    ck_assert_ptr_nonnull(fr);
+    double x, y;
+    int nv = 0, bad = 0;
+    while (fscanf(fr, "%lf", &x) == 1) {
+        ck_assert_int_eq(fscanf(fn, "%lf", &y), 1);
+        if (fabs(x - y) > 1e-5 * fabs(x) + 1e-12) bad++;
+        nv++;
+    }
+    fclose(fn); fclose(fr);
+    printf("MEASURED: small free-disk sweep vs reference: %d of %d values differ beyond 1e-5 relative\n", bad, nv);
+    ck_assert_int_eq(bad, 0);
 }
 END_TEST
 

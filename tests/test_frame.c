@@ -2,6 +2,7 @@
  * linear-stability thresholds against plate theory (pinned and clamped rim, whole-area
  * attraction), plus a small fig-8 sweep through the command. */
 #include "tests.h"
+#include "../src/relax.h"
 #include "../src/tasks.h"
 
 #include <gsl/gsl_sf_bessel.h>
@@ -10,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <gsl/gsl_rng.h>
 
 START_TEST(test_lj_potential)
 {
@@ -225,8 +227,88 @@ START_TEST(test_framed_sweep)
            M_PI * 0.04, e1);
     ck_assert_double_eq_tol(e0 / expect, 1.0, 1e-3);
     ck_assert(fabs(e1) < 1e-3 * fabs(e0));
+    /* genuine hysteresis at one alpha: the up-leg state is flat, the down-leg state domed, both stable */
+    snprintf(cmd, sizeof cmd, "%s export '%s' sweep_e_up | awk '!/^#/ {print $1, $8, $9}' > %s/up; %s export '%s' sweep_e_down | awk '!/^#/ {print $1, $8, $9}' > %s/down",
+             sd_test_bin(), out, dir, sd_test_bin(), out, dir);
+    ck_assert_int_eq(system(cmd), 0);
+    char pu[300], pd[300];
+    snprintf(pu, sizeof pu, "%s/up", dir);
+    snprintf(pd, sizeof pd, "%s/down", dir);
+    FILE *fu = fopen(pu, "r"), *fd = fopen(pd, "r");
+    double au[200], zu[200], lu[200], ad, zd, ld;
+    int nu = 0, found = 0;
+    while (nu < 200 && fscanf(fu, "%lf %lf %lf", &au[nu], &zu[nu], &lu[nu]) == 3) nu++;
+    while (fscanf(fd, "%lf %lf %lf", &ad, &zd, &ld) == 3)
+        for (int k = 0; k < nu; k++)
+            if (fabs(au[k] - ad) < 1e-9 && zu[k] < 2e-3 && zd > 2e-3 && lu[k] > 0 && ld > 0) {
+                if (!found) printf("MEASURED: at alpha = %.4f: flat (dz %.1e, lambda_min %.2e) and dome (dz %.3f, lambda_min %.2e), both stable\n",
+                                   ad, zu[k], lu[k], zd, ld);
+                found++;
+            }
+    fclose(fu); fclose(fd);
+    ck_assert_msg(found > 0, "no alpha with a stable flat and a stable domed state");
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd)) {}
+}
+END_TEST
+
+
+START_TEST(test_frame_holds_and_guard)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 24, 0.5, err, sizeof err), 0);
+    for (int hold = 0; hold < 2; hold++) {
+        sd_model *md = sd_model_create(m, 1.0, 1066.0, 0);
+        ck_assert_int_eq(sd_model_frame(md, hold, 1, 7.3e-7, 0.01, 0.2, 0), 0);
+        md->swell = SD_SWELL_HOMOGENEOUS;
+        sd_model_set_alpha(md, 1.0237);
+        const int n = 3 * m->nv;
+        double *x = malloc(sizeof(double) * n);
+        memcpy(x, m->x0, sizeof(double) * n);
+        gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+        gsl_rng_set(rng, 11);
+        sd_kick(x, m->nv, 1e-3, rng, md->fixed);
+        for (int i = 0; i < m->nv; i++)
+            if (!md->fixed[3 * i] && hypot(m->x0[3 * i], m->x0[3 * i + 1]) > 0.25) x[3 * i + 2] += 0.02 * (1 - hypot(m->x0[3 * i], m->x0[3 * i + 1]));
+        sd_relax_info info;
+        sd_relax(md, x, md->fixed, 1e-9, 100000, &info);
+        int moved = 0, held = 0;
+        for (int k = 0; k < n; k++) if (md->fixed[k]) { held++; moved += x[k] != m->x0[k]; }
+        ck_assert_msg(moved == 0, "%d held coordinates moved", moved);
+        ck_assert(hold ? held > 3 * m->n_B : held == 3 * m->n_B);
+        /* a vertex of A_c below the wall: the energy is +inf, never NaN, and relaxation reports an error */
+        memcpy(x, m->x0, sizeof(double) * n);
+        x[2] = -0.8 * 0.01; /* the centre vertex, r = 0 < R_c */
+        double E = sd_model_energy(md, x, NULL, NULL);
+        ck_assert_msg(isinf(E) && E > 0, "energy below the wall: %g", E);
+        ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-9, 1000, &info), SD_RELAX_ERROR);
+        for (int k = 0; k < n; k++) ck_assert(!isnan(x[k]));
+        gsl_rng_free(rng);
+        free(x);
+        sd_model_free(md);
+    }
+    sd_mesh_free(m);
+}
+END_TEST
+
+START_TEST(test_attraction_sqrt_eps)
+{
+    /* alpha_c,f - 1 ~ sqrt(eps) for the whole-disk attraction: the exponent from eps = 1e-6 and 4e-6,
+     * at n_B = 40 and 80; tolerance three times the change between the two meshes, at least 0.03 */
+    const double gamma = 1e4, e1 = 1e-6, e2 = 4e-6;
+    double ex[2], pre[2];
+    const int nbs[2] = {40, 80};
+    for (int k = 0; k < 2; k++) {
+        double a1 = framed_alpha_c(nbs[k], 0, gamma, e1, 1.0), a2 = framed_alpha_c(nbs[k], 0, gamma, e2, 1.0);
+        ex[k] = log(a2 / a1) / log(e2 / e1);
+        const double kappa = sd_kappa_from_gamma(1.0, gamma), Y = 2.0 / sqrt(3.0);
+        pre[k] = a2 / (2.0 * sqrt(kappa * 36.0 * pow(2.0, 2.0 / 3.0) * e2 / 1e-4) / Y);
+    }
+    double tol = fmax(0.03, 3 * fabs(ex[1] - ex[0]));
+    printf("MEASURED: whole-disk attraction, pinned: exponent of alpha_c,f - 1 in eps: n_B=40 %.3f, 80 %.3f (theory 0.5, tolerance %.3f);"
+           " prefactor / printed formula at eps=4e-6: %.3f, %.3f (plane stress predicts %.3f)\n", ex[0], ex[1], tol, pre[0], pre[1], 2.0 / 3.0);
+    ck_assert_double_eq_tol(ex[1], 0.5, tol);
 }
 END_TEST
 
@@ -241,6 +323,8 @@ Suite *suite_frame(void)
     tcase_add_test(tc, test_plate_thresholds);
     tcase_add_test(tc, test_whole_area_attraction);
     tcase_add_test(tc, test_framed_sweep);
+    tcase_add_test(tc, test_frame_holds_and_guard);
+    tcase_add_test(tc, test_attraction_sqrt_eps);
     suite_add_tcase(s, tc);
     return s;
 }
