@@ -36,7 +36,7 @@ LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6 8
+FIGS := 5 6 8 10
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -46,6 +46,7 @@ FIGDIR = figures/fig-$*/$(QUALITY)
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
 FIG6_GROUPS := critical
 FIG8_GROUPS := sweep_e_up sweep_e_down
+FIG10_GROUPS := swim cycles
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -104,6 +105,15 @@ endef
 $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
+$(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
+
+# fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
+$(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
+
+$(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
+	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -141,6 +151,8 @@ endef
 $(eval $(call figure_rule,5,$(FIG5_GROUPS)))
 $(eval $(call figure_rule,6,$(FIG6_GROUPS)))
 $(eval $(call figure_rule,8,$(FIG8_GROUPS)))
+$(eval $(call figure_rule,10,$(FIG10_GROUPS)))
+figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))

@@ -108,6 +108,7 @@ static int cmd_run(int argc, char **argv)
         switch (s->p.task) {
         case SD_TASK_SWEEP: rc = sd_task_sweep(s, h, &pr, nthreads, err, sizeof err); break;
         case SD_TASK_CRITICAL: rc = sd_task_critical(s, h, &pr, nthreads, err, sizeof err); break;
+        case SD_TASK_SWIM: rc = sd_task_swim(s, h, &pr, nthreads, err, sizeof err); break;
         }
     }
     if (!rc) {

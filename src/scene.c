@@ -45,7 +45,9 @@ typedef struct {
     const char *doc;
 } pdef;
 
-static const char *const task_names[] = {"sweep", "critical", NULL};
+static const char *const task_names[] = {"sweep", "critical", "swim", NULL};
+static const char *const mobility_names[] = {"rpy", "paper", NULL};
+static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
@@ -115,6 +117,32 @@ static const pdef params[] = {
     {"sweep", "lambda_tol", PT_DOUBLE, NULL, OFF(lambda_tol), 0, EXCL_INCL(0, 1), 0, 1e-7, "k_out",
      "lambda_min below -lambda_tol counts as unstable."},
 
+    {"stokes", "a_over_l0", PT_DOUBLE, NULL, OFF(a_over_l0), 0, EXCL_INCL(0, 1), 0, 0.1, "l0",
+     "Bead radius a in units of the mesh spacing l0 = 2 pi R_out / n_B (the paper: a = 2 pi R_out/(10 n_B), i.e. 0.1)."},
+    {"stokes", "mobility", PT_ENUM, mobility_names, OFF(mobility), 0, NORANGE, 0, 0, "",
+     "\"rpy\": standard Rotne-Prager-Yamakawa pair term a^3/(2r^3) (regularised for overlaps); \"paper\": a^3/(4r^3) as printed (overlaps refused)."},
+
+    {"swim", "cycles", PT_INT, NULL, OFF(cycles), 0, INCL(1, 1000), 0, 10, "",
+     "Number of swelling cycles alpha: 1 -> alpha_max -> 1."},
+    {"swim", "steps", PT_INT, NULL, OFF(swim_steps), 0, INCL(2, 100000), 0, 200, "",
+     "Alpha steps each way per cycle."},
+    {"swim", "alpha_max", PT_DOUBLE, NULL, OFF(swim_alpha_max), 0, EXCL_INCL(1, 2), 0, 1.1, "",
+     "Largest swelling factor of the cycle."},
+    {"swim", "integrator", PT_ENUM, integrator_names, OFF(integrator), 0, NORANGE, 0, 0, "",
+     "\"euler\": explicit overdamped dynamics with fixed dt (as in the paper); \"rkf45\": adaptive Runge-Kutta-Fehlberg with error control (GSL); \"quasistatic\": the limit force_tol -> 0 of either: equilibrium shapes by minimisation, the swimmer moved by force-free kinematics, and only the snap integrated (rkf45)."},
+    {"swim", "snap_jump", PT_DOUBLE, NULL, OFF(snap_jump), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",
+     "quasistatic: an alpha step whose minimised shape moves some bead by more than this is a snap and is integrated dynamically."},
+    {"swim", "dt", PT_DOUBLE, NULL, OFF(dt), 0, EXCL_INCL(0, 1e3), 0, 0.02, "eta R_out / k_out",
+     "Euler time step (RKF45: the first trial step)."},
+    {"swim", "rk_tol", PT_DOUBLE, NULL, OFF(rk_tol), 0, INCL(1e-14, 1e-2), 0, 1e-7, "R_out",
+     "RKF45 absolute error tolerance per step."},
+    {"swim", "force_tol", PT_DOUBLE, NULL, OFF(force_tol), 0, EXCL_INCL(0, 1), 0, 1e-4, "k_out R_out",
+     "After each alpha step the dynamics runs until sum_i |f_i| < force_tol."},
+    {"swim", "max_steps", PT_LONG, NULL, OFF(max_steps), 0, INCL(1, 1e10), 0, 1e8, "",
+     "Integrator steps allowed per alpha step before the run stops with an error."},
+    {"swim", "kick_every_step", PT_BOOL, NULL, OFF(kick_every), 0, NORANGE, 0, 1, "",
+     "Kick the free beads (zero-mean, size relax.delta_max) before every alpha step; false: only before the first."},
+
     {"critical", "gamma_FvK", PT_DLIST, NULL, OFF(crit_gamma), OFF(n_gamma), INCL(1, 1e8), 0, 600, "",
      "Foppl-von Karman numbers to scan, each in range."},
     {"critical", "k_in_over_k_out", PT_DLIST, NULL, OFF(crit_kratio), OFF(n_kratio), INCL(1e-3, 1e3), 0, 0.24, "",
@@ -133,7 +161,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -536,6 +564,10 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         if (!line) line = L->line[param_index(amin)];
         return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than 1 - alpha_min = %g%s", p->d_alpha,
                     1 - p->alpha_min, at);
+    }
+    if (p->task == SD_TASK_SWIM && !p->frame_clamped) {
+        const pdef *d = find_param("", "task");
+        return fail(c, L->line[param_index(d)], "frame.clamped", "task \"swim\" simulates the framed disk: it needs frame.clamped = true%s", at);
     }
     if (p->attraction && !p->frame_clamped) {
         const pdef *d = find_param("frame", "attraction");

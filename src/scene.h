@@ -20,11 +20,12 @@
 
 #define SD_MAX_LIST 32
 
-typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1 } sd_task;
+typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2 } sd_task;
 
 typedef struct {
     /* task: what to compute. "sweep" = quasi-static alpha sweeps (fig 5);
-     * "critical" = alpha_c,e of the flat state by root finding (fig 6). */
+     * "critical" = alpha_c,e of the flat state by root finding (fig 6);
+     * "swim" = swelling cycles of the framed disk in a viscous fluid (fig 10). */
     sd_task task;
 
     /* mesh */
@@ -63,6 +64,24 @@ typedef struct {
     int save_shapes;  /* bool: write the vertex positions of every sweep point, default true */
     double dz_flat;   /* a shape with dz below this counts as flat [R_out], (0, 1], default 1e-3 */
     double lambda_tol;/* lambda_min below -lambda_tol counts as unstable [k_out], (0, 1], default 1e-7 */
+
+    /* stokes (beads in a viscous fluid) */
+    double a_over_l0; /* bead radius a in units of l0 = 2 pi R / n_B, (0, 1], default 0.1 */
+    int mobility;     /* 0 "rpy": standard Rotne-Prager-Yamakawa (a^3/2r^3); 1 "paper": a^3/4r^3 as printed */
+
+    /* swim (quasi-static swelling cycles with Stokesian dynamics) */
+    int cycles;         /* swelling cycles, [1, 1000], default 10 */
+    int swim_steps;     /* alpha steps each way per cycle, [2, 100000], default 200 */
+    double swim_alpha_max; /* alpha at the turning point, (1, 2], default 1.1 */
+    int integrator;     /* 0 "euler" (as in the paper), 1 "rkf45" (adaptive, error-controlled),
+                         * 2 "quasistatic" (equilibria + force-free kinematics; the snap by rkf45 dynamics) */
+    double snap_jump;   /* quasistatic: a step whose minimised shape moves a bead by more than this is a snap,
+                         * integrated dynamically [R], (0, 1], default 0.01 */
+    double dt;          /* Euler step / RKF45 first step [eta R / k_out], (0, 1e3], default 0.02 */
+    double rk_tol;      /* RKF45 absolute error tolerance per step [R], [1e-14, 1e-2], default 1e-7 */
+    double force_tol;   /* relax each step until sum_i |f_i| < force_tol [k_out R], (0, 1], default 1e-4 */
+    long max_steps;     /* integrator steps per alpha step, [1, 1e10], default 100000000 */
+    int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
 
     /* critical */
     int n_gamma;  double crit_gamma[SD_MAX_LIST];   /* gamma_FvK list, each [1, 1e8] */

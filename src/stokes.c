@@ -1,0 +1,193 @@
+/* stokes: Rotne-Prager mobility products, matrix-free and multithreaded. See stokes.h. */
+#include "stokes.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct sd_stokes_ws {
+    int n, nth;
+    double *X, *Y, *Z, *FX, *FY, *FZ; /* SoA copies */
+    double *acc;                      /* nth x 3 x n accumulation buffers */
+};
+
+sd_stokes_ws *sd_stokes_ws_create(int n, int nthreads)
+{
+    sd_stokes_ws *w = calloc(1, sizeof *w);
+    if (!w) return NULL;
+    w->n = n;
+    w->nth = nthreads > 0 ? nthreads : 1;
+    size_t sz = sizeof(double) * (size_t)n;
+    w->X = malloc(sz); w->Y = malloc(sz); w->Z = malloc(sz);
+    w->FX = malloc(sz); w->FY = malloc(sz); w->FZ = malloc(sz);
+    w->acc = malloc(sz * 3 * (size_t)w->nth);
+    if (!w->X || !w->Y || !w->Z || !w->FX || !w->FY || !w->FZ || !w->acc) { sd_stokes_ws_free(w); return NULL; }
+    return w;
+}
+
+void sd_stokes_ws_free(sd_stokes_ws *w)
+{
+    if (!w) return;
+    free(w->X); free(w->Y); free(w->Z); free(w->FX); free(w->FY); free(w->FZ); free(w->acc);
+    free(w);
+}
+
+void sd_stokes_pair(const sd_stokes *s, const double *r, double *B)
+{
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a;
+    memset(B, 0, 9 * sizeof(double));
+    if (!r) { B[0] = B[4] = B[8] = mu0; return; }
+    double d = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), iso, rr;
+    if (d < 2.0 * a && s->kind == SD_MOB_RPY) {
+        iso = 1.0 - 9.0 * d / (32.0 * a);
+        rr = 3.0 * d / (32.0 * a);
+    } else {
+        double c = s->kind == SD_MOB_RPY ? 0.5 : 0.25, a3 = c * a * a * a / (d * d * d);
+        iso = 0.75 * a / d + a3;
+        rr = 0.75 * a / d - 3.0 * a3;
+    }
+    for (int p = 0; p < 3; p++)
+        for (int q = 0; q < 3; q++) B[3 * p + q] = mu0 * ((p == q ? iso : 0.0) + rr * r[p] * r[q] / (d * d));
+}
+
+double sd_stokes_min_distance(int n, const double *x)
+{
+    double dmin = INFINITY;
+    for (int i = 0; i < n; i++)
+        for (int j = i + 1; j < n; j++) {
+            double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+            double d = dx * dx + dy * dy + dz * dz;
+            if (d < dmin) dmin = d;
+        }
+    return sqrt(dmin);
+}
+
+int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v)
+{
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a, c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a;
+    const double a2 = 4.0 * a * a;
+    double *X = w->X, *Y = w->Y, *Z = w->Z, *FX = w->FX, *FY = w->FY, *FZ = w->FZ;
+    for (int i = 0; i < n; i++) {
+        X[i] = x[3 * i]; Y[i] = x[3 * i + 1]; Z[i] = x[3 * i + 2];
+        FX[i] = f[3 * i]; FY[i] = f[3 * i + 1]; FZ[i] = f[3 * i + 2];
+    }
+    /* overlaps: the printed mobility is not positive definite there; RPY needs the other branch */
+    int overlap = 0;
+    /* below a few hundred beads a parallel region costs more than the sum itself */
+    const int nth = n >= 400 ? w->nth : 1;
+#pragma omp parallel for num_threads(nth) reduction(| : overlap) schedule(static) if (nth > 1)
+    for (int i = 0; i < n; i++)
+        for (int j = i + 1; j < n; j++) {
+            double dx = X[i] - X[j], dy = Y[i] - Y[j], dz = Z[i] - Z[j];
+            overlap |= dx * dx + dy * dy + dz * dz < a2;
+        }
+    if (overlap && s->kind == SD_MOB_PAPER) return 1;
+    memset(w->acc, 0, sizeof(double) * 3 * (size_t)n * (size_t)nth);
+#pragma omp parallel num_threads(nth) if (nth > 1)
+    {
+        double *ax = w->acc + (size_t)omp_get_thread_num() * 3 * (size_t)n, *ay = ax + n, *az = ay + n;
+#pragma omp for schedule(dynamic, 16)
+        for (int i = 0; i < n; i++) {
+            const double xi = X[i], yi = Y[i], zi = Z[i], fxi = FX[i], fyi = FY[i], fzi = FZ[i];
+            double sx = 0, sy = 0, sz = 0;
+#pragma omp simd reduction(+ : sx, sy, sz)
+            for (int j = i + 1; j < n; j++) {
+                double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+                double d2 = dx * dx + dy * dy + dz * dz, id = 1.0 / sqrt(d2), id2 = id * id;
+                double t3 = c3 * id * id2;
+                double iso = 0.75 * a * id + t3, rr = (0.75 * a * id - 3.0 * t3) * id2;
+                /* v_i += M f_j, v_j += M f_i (M symmetric) */
+                double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+                double pi = rr * (dx * fxi + dy * fyi + dz * fzi);
+                sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
+                ax[j] += iso * fxi + pi * dx; ay[j] += iso * fyi + pi * dy; az[j] += iso * fzi + pi * dz;
+            }
+            ax[i] += sx; ay[i] += sy; az[i] += sz;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        double sx = FX[i], sy = FY[i], sz = FZ[i]; /* self term */
+        for (int t = 0; t < nth; t++) {
+            const double *b = w->acc + (size_t)t * 3 * (size_t)n;
+            sx += b[i]; sy += b[n + i]; sz += b[2 * n + i];
+        }
+        v[3 * i] = mu0 * sx; v[3 * i + 1] = mu0 * sy; v[3 * i + 2] = mu0 * sz;
+    }
+    if (overlap) {
+        /* RPY with overlapping pairs: replace those pair terms by the regularised form */
+        for (int i = 0; i < n; i++)
+            for (int j = i + 1; j < n; j++) {
+                double r[3] = {X[i] - X[j], Y[i] - Y[j], Z[i] - Z[j]};
+                if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] >= a2) continue;
+                double Bo[9], Bn[9];
+                double d = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), a3 = c3 / (d * d * d);
+                for (int p = 0; p < 3; p++)
+                    for (int q = 0; q < 3; q++)
+                        Bo[3 * p + q] = mu0 * ((p == q ? 0.75 * a / d + a3 : 0.0) + (0.75 * a / d - 3.0 * a3) * r[p] * r[q] / (d * d));
+                sd_stokes_pair(s, r, Bn);
+                for (int p = 0; p < 3; p++)
+                    for (int q = 0; q < 3; q++) {
+                        double dB = Bn[3 * p + q] - Bo[3 * p + q];
+                        v[3 * i + p] += dB * f[3 * j + q];
+                        v[3 * j + p] += dB * f[3 * i + q];
+                    }
+            }
+    }
+    return 0;
+}
+
+void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const double *f, int nr, const int *rows, double *v)
+{
+    for (int k = 0; k < nr; k++) {
+        int i = rows[k];
+        double acc[3] = {0, 0, 0}, B[9];
+        for (int j = 0; j < n; j++) {
+            if (j == i) sd_stokes_pair(s, NULL, B);
+            else {
+                double r[3] = {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
+                sd_stokes_pair(s, r, B);
+            }
+            for (int p = 0; p < 3; p++) acc[p] += B[3 * p] * f[3 * j] + B[3 * p + 1] * f[3 * j + 1] + B[3 * p + 2] * f[3 * j + 2];
+        }
+        v[3 * k] = acc[0]; v[3 * k + 1] = acc[1]; v[3 * k + 2] = acc[2];
+    }
+}
+
+void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M)
+{
+    const int N = 3 * n;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double B[9];
+            if (i == j) sd_stokes_pair(s, NULL, B);
+            else {
+                double r[3] = {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
+                sd_stokes_pair(s, r, B);
+            }
+            for (int p = 0; p < 3; p++)
+                for (int q = 0; q < 3; q++) M[(size_t)(3 * i + p) * N + 3 * j + q] = B[3 * p + q];
+        }
+}
+
+void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f, int np, const double *p, double *u)
+{
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a;
+    sd_stokes sf = *s;
+    sf.kind = SD_MOB_PAPER;
+#pragma omp parallel for num_threads(s->nthreads > 0 ? s->nthreads : 1) schedule(static)
+    for (int k = 0; k < np; k++) {
+        double acc[3] = {0, 0, 0}, B[9];
+        for (int j = 0; j < n; j++) {
+            double r[3] = {p[3 * k] - x[3 * j], p[3 * k + 1] - x[3 * j + 1], p[3 * k + 2] - x[3 * j + 2]};
+            double d = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+            if (d < a) { /* inside bead j: the bead's own velocity */
+                for (int q = 0; q < 3; q++) acc[q] += mu0 * f[3 * j + q];
+                continue;
+            }
+            sd_stokes_pair(&sf, r, B);
+            for (int q = 0; q < 3; q++) acc[q] += B[3 * q] * f[3 * j] + B[3 * q + 1] * f[3 * j + 1] + B[3 * q + 2] * f[3 * j + 2];
+        }
+        u[3 * k] = acc[0]; u[3 * k + 1] = acc[1]; u[3 * k + 2] = acc[2];
+    }
+}

@@ -1,0 +1,51 @@
+/* stokes: the Rotne-Prager mobility of equal beads (radius a, viscosity eta) and the flow field.
+ *
+ *   v_i = f_i/(6 pi eta a) + sum_{j != i} M(r_ij) f_j,
+ *   M(r) = 1/(6 pi eta a) [ (3a/(4r)) (I + r^ r^) + c (a^3/r^3) (I - 3 r^ r^) ]
+ *
+ * c = 1/2 is the standard Rotne-Prager(-Yamakawa) mobility of two equal spheres ("rpy"); for
+ * overlapping beads (r < 2a) it switches to Yamakawa's regularised form
+ *   M(r) = 1/(6 pi eta a) [ (1 - 9r/(32a)) I + (3r/(32a)) r^ r^ ],
+ * which keeps the mobility positive definite. c = 1/4 is the pair term as printed in the paper's
+ * eq. v_rotne_prager ("paper"): it is the flow around one translating sphere, and loses positive
+ * definiteness for overlapping beads, so overlaps are refused with that choice. The flow field
+ * (eq. u_rotne_prager) uses c = 1/4 at field points outside the beads, for either choice
+ * (AMBIGUITIES.md point 13).
+ *
+ * The products are matrix-free symmetric pair sums over i < j, in structure-of-arrays form so the
+ * inner loop vectorises, multithreaded with OpenMP (one accumulation buffer per thread).
+ */
+#ifndef SD_STOKES_H
+#define SD_STOKES_H
+
+#include <stddef.h>
+
+typedef enum { SD_MOB_RPY = 0, SD_MOB_PAPER = 1 } sd_mobility;
+
+typedef struct {
+    double a, eta;      /* bead radius [R_out], viscosity (1 in our units) */
+    sd_mobility kind;
+    int nthreads;
+} sd_stokes;
+
+/* Workspace for n beads (SoA copies, per-thread buffers). */
+typedef struct sd_stokes_ws sd_stokes_ws;
+sd_stokes_ws *sd_stokes_ws_create(int n, int nthreads);
+void sd_stokes_ws_free(sd_stokes_ws *w);
+
+/* v = M f for beads at x (3n, interleaved). Returns 0, or 1 if two beads overlap (r < 2a) under
+ * SD_MOB_PAPER (v untouched). */
+int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v);
+/* Rows `rows` (nr bead indices) of M f only: v gets 3 nr entries. O(nr n). */
+void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const double *f, int nr, const int *rows, double *v);
+/* The 3x3 block M(r_i - r_j) (i != j) or the self block (i == j, pass r = NULL). */
+void sd_stokes_pair(const sd_stokes *s, const double *r, double *B);
+/* The assembled 3n x 3n matrix, row-major (for tests and small systems). */
+void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M);
+/* Fluid velocity at np points p (3np) from forces f on the beads (eq. u_rotne_prager, c = 1/4);
+ * a point inside a bead (|p - x_j| < a) gets that bead's regularised self term. */
+void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f, int np, const double *p, double *u);
+/* Smallest distance between two beads. */
+double sd_stokes_min_distance(int n, const double *x);
+
+#endif

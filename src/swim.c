@@ -1,0 +1,327 @@
+/* swim: the framed disk as a force-free bead swimmer; Euler and RKF45 (GSL odeiv2) relaxation. */
+#include "swim.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b,
+                    const int *ldb, int *info);
+
+struct sd_swimmer {
+    sd_model *md;       /* not owned, but mutable (alpha) */
+    sd_stokes st;
+    sd_stokes_ws *ws;
+    int nv, nB, nF;
+    int *B, *F;         /* frame bead indices, free bead indices */
+    double *xr;         /* 3 nv co-moving positions (frame beads at x0) */
+    double Z[3];        /* frame displacement */
+    double *L;          /* Cholesky factor of M_BB, 3nB x 3nB */
+    double *G;          /* M_BB^-1 1, 3nB x 3 (column-major: 3 columns) */
+    double Sinv[9];
+    double *g, *fa, *xl, *v, *w; /* work */
+    long products;
+};
+
+sd_model *sd_swimmer_model(sd_swimmer *sw) { return sw->md; }
+
+void sd_swimmer_free(sd_swimmer *sw)
+{
+    if (!sw) return;
+    sd_stokes_ws_free(sw->ws);
+    free(sw->B); free(sw->F); free(sw->xr); free(sw->L); free(sw->G);
+    free(sw->g); free(sw->fa); free(sw->xl); free(sw->v); free(sw->w);
+    free(sw);
+}
+
+static void inv3(const double *A, double *Ai)
+{
+    double d = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
+    Ai[0] = (A[4] * A[8] - A[5] * A[7]) / d; Ai[1] = (A[2] * A[7] - A[1] * A[8]) / d; Ai[2] = (A[1] * A[5] - A[2] * A[4]) / d;
+    Ai[3] = (A[5] * A[6] - A[3] * A[8]) / d; Ai[4] = (A[0] * A[8] - A[2] * A[6]) / d; Ai[5] = (A[2] * A[3] - A[0] * A[5]) / d;
+    Ai[6] = (A[3] * A[7] - A[4] * A[6]) / d; Ai[7] = (A[1] * A[6] - A[0] * A[7]) / d; Ai[8] = (A[0] * A[4] - A[1] * A[3]) / d;
+}
+
+sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err, size_t errlen)
+{
+    const sd_mesh *m = md->mesh;
+    if (!md->fixed) { snprintf(err, errlen, "the swimming disk needs a frame (frame.clamped = true)"); return NULL; }
+    sd_swimmer *sw = calloc(1, sizeof *sw);
+    if (!sw) { snprintf(err, errlen, "out of memory"); return NULL; }
+    sw->md = (sd_model *)md;
+    sw->st = *st;
+    sw->nv = m->nv;
+    const int n3 = 3 * m->nv;
+    sw->B = malloc(sizeof(int) * m->nv);
+    sw->F = malloc(sizeof(int) * m->nv);
+    sw->xr = malloc(sizeof(double) * n3);
+    sw->g = malloc(sizeof(double) * n3); sw->fa = malloc(sizeof(double) * n3);
+    sw->xl = malloc(sizeof(double) * n3); sw->v = malloc(sizeof(double) * n3); sw->w = malloc(sizeof(double) * n3);
+    sw->ws = sd_stokes_ws_create(m->nv, st->nthreads);
+    if (!sw->B || !sw->F || !sw->xr || !sw->g || !sw->fa || !sw->xl || !sw->v || !sw->w || !sw->ws) goto oom;
+    for (int i = 0; i < m->nv; i++) {
+        if (md->fixed[3 * i]) sw->B[sw->nB++] = i; else sw->F[sw->nF++] = i;
+    }
+    memcpy(sw->xr, m->x0, sizeof(double) * n3);
+    double dmin = sd_stokes_min_distance(m->nv, m->x0);
+    if (dmin < 2.0 * st->a && st->kind == SD_MOB_PAPER) {
+        snprintf(err, errlen, "beads overlap (closest pair %.4g apart, 2a = %.4g): the printed Rotne-Prager tensor is not positive "
+                 "definite there; use stokes.mobility = \"rpy\" or a smaller stokes.a_over_l0", dmin, 2.0 * st->a);
+        sd_swimmer_free(sw);
+        return NULL;
+    }
+    /* M_BB and its Cholesky factor; G = M_BB^-1 1; S = 1^T G */
+    const int nb3 = 3 * sw->nB;
+    sw->L = malloc(sizeof(double) * (size_t)nb3 * nb3);
+    sw->G = calloc((size_t)nb3 * 3, sizeof(double));
+    double *xb = malloc(sizeof(double) * nb3);
+    if (!sw->L || !sw->G || !xb) { free(xb); goto oom; }
+    for (int k = 0; k < sw->nB; k++) memcpy(xb + 3 * k, m->x0 + 3 * sw->B[k], 3 * sizeof(double));
+    sd_stokes_matrix(st, sw->nB, xb, sw->L); /* symmetric: row-major = column-major */
+    free(xb);
+    int info;
+    dpotrf_("L", &nb3, sw->L, &nb3, &info);
+    if (info != 0) { snprintf(err, errlen, "the frame beads' mobility matrix is not positive definite (LAPACK info %d)", info); sd_swimmer_free(sw); return NULL; }
+    for (int k = 0; k < sw->nB; k++) for (int c = 0; c < 3; c++) sw->G[(size_t)c * nb3 + 3 * k + c] = 1.0;
+    int three = 3;
+    dpotrs_("L", &nb3, &three, sw->L, &nb3, sw->G, &nb3, &info);
+    double S[9] = {0};
+    for (int c = 0; c < 3; c++)
+        for (int d = 0; d < 3; d++)
+            for (int k = 0; k < sw->nB; k++) S[3 * d + c] += sw->G[(size_t)c * nb3 + 3 * k + d];
+    inv3(S, sw->Sinv);
+    return sw;
+oom:
+    snprintf(err, errlen, "out of memory");
+    sd_swimmer_free(sw);
+    return NULL;
+}
+
+void sd_swimmer_positions(const sd_swimmer *sw, double *x)
+{
+    for (int i = 0; i < sw->nv; i++) for (int c = 0; c < 3; c++) x[3 * i + c] = sw->xr[3 * i + c] + sw->Z[c];
+}
+
+void sd_swimmer_com(const sd_swimmer *sw, double *com)
+{
+    com[0] = com[1] = com[2] = 0;
+    for (int i = 0; i < sw->nv; i++) for (int c = 0; c < 3; c++) com[c] += sw->xr[3 * i + c];
+    for (int c = 0; c < 3; c++) com[c] = com[c] / sw->nv + sw->Z[c];
+}
+
+double sd_swimmer_height(const sd_swimmer *sw) { return sd_shape_height(sw->md->mesh, sw->xr); }
+
+void sd_swimmer_translate(sd_swimmer *sw, const double *d) { for (int c = 0; c < 3; c++) sw->Z[c] += d[c]; }
+
+int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err)
+{
+    const int nv = sw->nv, nb3 = 3 * sw->nB;
+    double E = sd_model_energy(sw->md, sw->xr, sw->g, NULL);
+    if (!isfinite(E)) return 1;
+    double *fa = f_all ? f_all : sw->fa;
+    memset(fa, 0, sizeof(double) * 3 * nv);
+    double FZ[3] = {0, 0, 0};
+    for (int k = 0; k < sw->nF; k++)
+        for (int c = 0; c < 3; c++) {
+            fa[3 * sw->F[k] + c] = -sw->g[3 * sw->F[k] + c];
+            FZ[c] += sw->g[3 * sw->F[k] + c]; /* the frame feels minus the total force on the free beads */
+        }
+    sd_swimmer_positions(sw, sw->xl);
+    /* w = M_BF f_F */
+    sd_stokes_apply_rows(&sw->st, nv, sw->xl, fa, sw->nB, sw->B, sw->w);
+    sw->products++;
+    double Gw[3] = {0, 0, 0};
+    for (int c = 0; c < 3; c++) for (int r = 0; r < nb3; r++) Gw[c] += sw->G[(size_t)c * nb3 + r] * sw->w[r];
+    double rhs[3] = {FZ[0] + Gw[0], FZ[1] + Gw[1], FZ[2] + Gw[2]};
+    for (int c = 0; c < 3; c++) U[c] = sw->Sinv[3 * c] * rhs[0] + sw->Sinv[3 * c + 1] * rhs[1] + sw->Sinv[3 * c + 2] * rhs[2];
+    /* lambda = G U - M_BB^-1 w */
+    int one = 1, info;
+    dpotrs_("L", &nb3, &one, sw->L, &nb3, sw->w, &nb3, &info);
+    for (int k = 0; k < sw->nB; k++)
+        for (int c = 0; c < 3; c++) {
+            double lam = -sw->w[3 * k + c];
+            for (int d = 0; d < 3; d++) lam += sw->G[(size_t)d * nb3 + 3 * k + c] * U[d];
+            fa[3 * sw->B[k] + c] = lam;
+        }
+    if (sd_stokes_apply(&sw->st, sw->ws, nv, sw->xl, fa, sw->v)) return 2;
+    sw->products++;
+    double ce = 0;
+    for (int k = 0; k < sw->nB; k++)
+        for (int c = 0; c < 3; c++) ce = fmax(ce, fabs(sw->v[3 * sw->B[k] + c] - U[c]));
+    if (cons_err) *cons_err = ce;
+    memset(vrel, 0, sizeof(double) * 3 * nv);
+    for (int k = 0; k < sw->nF; k++)
+        for (int c = 0; c < 3; c++) vrel[3 * sw->F[k] + c] = sw->v[3 * sw->F[k] + c] - U[c];
+    return 0;
+}
+
+static double force_sum(const sd_swimmer *sw)
+{
+    double s = 0;
+    for (int k = 0; k < sw->nF; k++) {
+        const double *g = sw->g + 3 * sw->F[k];
+        s += sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    }
+    return s;
+}
+
+double *sd_swimmer_shape(sd_swimmer *sw) { return sw->xr; }
+
+int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen)
+{
+    const int nv = sw->nv, N = 3 * nv;
+    if (nsub < 1) nsub = 1;
+    double *M = malloc(sizeof(double) * (size_t)N * N), *R = malloc(sizeof(double) * (size_t)N * 4);
+    double *x0 = malloc(sizeof(double) * N), *xm = malloc(sizeof(double) * N);
+    int rc = 0;
+    if (!M || !R || !x0 || !xm) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    memcpy(x0, sw->xr, sizeof(double) * N);
+    for (int q = 0; q < nsub && !rc; q++) {
+        const double s0 = (double)q / nsub, s1 = (double)(q + 1) / nsub, sm = 0.5 * (s0 + s1);
+        for (int k = 0; k < N; k++) xm[k] = x0[k] + sm * (xr_new[k] - x0[k]) + sw->Z[k % 3];
+        sd_stokes_matrix(&sw->st, nv, xm, M);
+        /* right-hand sides: the shape velocity over this sub-step, and the three unit translations */
+        memset(R, 0, sizeof(double) * (size_t)N * 4);
+        for (int k = 0; k < N; k++) {
+            R[k] = (s1 - s0) * (xr_new[k] - x0[k]);
+            R[(size_t)(1 + k % 3) * N + k] = 1.0;
+        }
+        int info, four = 4;
+        dpotrf_("L", &N, M, &N, &info);
+        if (info != 0) { snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info); rc = 1; break; }
+        dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+        double S[9] = {0}, b[3] = {0}, Si[9];
+        for (int k = 0; k < N; k++) {
+            b[k % 3] += R[k];
+            for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
+        }
+        inv3(S, Si);
+        for (int c = 0; c < 3; c++) sw->Z[c] -= Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2];
+    }
+    if (!rc) memcpy(sw->xr, xr_new, sizeof(double) * N);
+done:
+    free(M); free(R); free(x0); free(xm);
+    return rc;
+}
+
+void sd_swimmer_kick(sd_swimmer *sw, double dmax, void *rngp)
+{
+    gsl_rng *rng = rngp;
+    if (dmax <= 0) return;
+    double mean[3] = {0, 0, 0}, *d = sw->w;
+    for (int k = 0; k < sw->nF; k++) {
+        double u[3];
+        gsl_ran_dir_3d(rng, &u[0], &u[1], &u[2]);
+        double r = dmax * cbrt(gsl_rng_uniform(rng));
+        for (int c = 0; c < 3; c++) { d[3 * k + c] = r * u[c]; mean[c] += r * u[c] / sw->nF; }
+    }
+    for (int k = 0; k < sw->nF; k++)
+        for (int c = 0; c < 3; c++) sw->xr[3 * sw->F[k] + c] += d[3 * k + c] - mean[c];
+}
+
+/* ---- RKF45 through GSL odeiv2: y = (x_rel of the free beads, Z) ---- */
+typedef struct { sd_swimmer *sw; double *vrel; int fail; } ode_ctx;
+
+static void unpack(sd_swimmer *sw, const double *y)
+{
+    for (int k = 0; k < sw->nF; k++) memcpy(sw->xr + 3 * sw->F[k], y + 3 * k, 3 * sizeof(double));
+    memcpy(sw->Z, y + 3 * sw->nF, 3 * sizeof(double));
+}
+
+static int ode_rhs(double t, const double *y, double *dydt, void *p)
+{
+    ode_ctx *c = p;
+    unpack(c->sw, y);
+    double U[3];
+    if (sd_swimmer_velocity(c->sw, c->vrel, U, NULL, NULL)) { c->fail = 1; return GSL_EBADFUNC; }
+    for (int k = 0; k < c->sw->nF; k++) memcpy(dydt + 3 * k, c->vrel + 3 * c->sw->F[k], 3 * sizeof(double));
+    memcpy(dydt + 3 * c->sw->nF, U, 3 * sizeof(double));
+    return GSL_SUCCESS;
+}
+
+int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+                     sd_relax_dyn_info *info, char *err, size_t errlen)
+{
+    const int n3 = 3 * sw->nv;
+    const double lmax = 0.25 * sw->md->mesh->l0;
+    memset(info, 0, sizeof *info);
+    long p0 = sw->products;
+    double *vrel = malloc(sizeof(double) * n3), U[3];
+    if (!vrel) { snprintf(err, errlen, "out of memory"); return 1; }
+    int rc = 0;
+    if (integ == SD_INT_EULER) {
+        double Eold = INFINITY;
+        for (;;) {
+            int r = sd_swimmer_velocity(sw, vrel, U, NULL, NULL);
+            if (r) { snprintf(err, errlen, r == 2 ? "beads overlap under the printed mobility" : "energy not finite (blow-up)"); rc = 1; break; }
+            double E = sd_model_energy(sw->md, sw->xr, NULL, NULL), fs = force_sum(sw);
+            info->force_sum = fs;
+            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces after %ld steps (blow-up)", info->steps); rc = 1; break; }
+            if (fs < force_tol) break;
+            if (E > Eold * (1 + 1e-12) + 1e-18) {
+                snprintf(err, errlen, "energy rose from %.10g to %.10g in explicit Euler step %ld (dt = %g beyond the stability limit; "
+                         "reduce swim.dt or use swim.integrator = \"rkf45\")", Eold, E, info->steps, dt);
+                rc = 1;
+                break;
+            }
+            Eold = E;
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = 1; break; }
+            double vmax = 0;
+            for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
+            for (int c = 0; c < 3; c++) vmax = fmax(vmax, fabs(U[c]));
+            if (vmax * dt > lmax) {
+                snprintf(err, errlen, "time step too large: a bead would move %.3g > l0/4 in one step (dt = %g)", vmax * dt, dt);
+                rc = 1;
+                break;
+            }
+            for (int k = 0; k < sw->nF; k++) for (int c = 0; c < 3; c++) sw->xr[3 * sw->F[k] + c] += dt * vrel[3 * sw->F[k] + c];
+            for (int c = 0; c < 3; c++) sw->Z[c] += dt * U[c];
+            info->t += dt;
+            info->steps++;
+        }
+    } else {
+        const size_t dim = 3 * (size_t)sw->nF + 3;
+        double *y = malloc(sizeof(double) * dim);
+        ode_ctx c = {sw, vrel, 0};
+        gsl_odeiv2_system sys = {ode_rhs, NULL, dim, &c};
+        gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, dim);
+        gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(rk_tol, 0.0);
+        gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(dim);
+        if (!y || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = 1; }
+        for (int k = 0; !rc && k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
+        if (!rc) memcpy(y + 3 * sw->nF, sw->Z, 3 * sizeof(double));
+        double t = 0, h = dt;
+        while (!rc) {
+            unpack(sw, y);
+            if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = 1; break; }
+            double fs = force_sum(sw);
+            info->force_sum = fs;
+            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces (blow-up)"); rc = 1; break; }
+            if (fs < force_tol) break;
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = 1; break; }
+            /* one adaptive step, its length bounded so no bead jumps by more than l0/4 */
+            double vmax = 1e-300;
+            for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
+            double hmax = lmax / vmax;
+            if (h > hmax) h = hmax;
+            int st = gsl_odeiv2_evolve_apply(ev, ctl, s, &sys, &t, t + hmax * 4, &h, y);
+            if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = 1; break; }
+            info->steps++;
+        }
+        if (!rc) unpack(sw, y);
+        info->t = t;
+        free(y);
+        if (ev) gsl_odeiv2_evolve_free(ev);
+        if (ctl) gsl_odeiv2_control_free(ctl);
+        if (s) gsl_odeiv2_step_free(s);
+    }
+    info->products = sw->products - p0;
+    free(vrel);
+    return rc;
+}

@@ -1,0 +1,76 @@
+/* swim: Stokesian dynamics of the framed disk in a viscous fluid (paper section "Hydrodynamics").
+ *
+ * Beads of radius a sit on every vertex; bead velocities follow from the forces through the
+ * Rotne-Prager mobility (stokes.h). The frame (the vertices the model holds, md->fixed) is one
+ * rigid body that translates with velocity U (rotations ignored, as in the paper): the disk is
+ * computed in the frame's co-moving coordinates x_rel = x - Z, and at every instant the
+ * constraint forces lambda_b on the frame beads are the ones that make all frame beads move with
+ * U while the frame as a whole feels the force F_Z = -sum_free f_i (the reaction to everything the
+ * disk and the attraction do), so the swimmer is force-free (rigid-multiblob formulation,
+ * AMBIGUITIES.md point 6):
+ *     M_BB lambda + M_BF f_F = U 1,   1^T lambda = F_Z
+ *   => U = S^-1 (F_Z + G^T w),  lambda = G U - M_BB^-1 w,  G = M_BB^-1 1, S = 1^T G, w = M_BF f_F.
+ * M_BB is constant (the frame is rigid), so its Cholesky factor is computed once.
+ *
+ * Units: lengths R_out, forces k_out R_out, viscosity eta = 1, so time is in eta R_out / k_out.
+ */
+#ifndef SD_SWIM_H
+#define SD_SWIM_H
+
+#include "energy.h"
+#include "stokes.h"
+
+typedef struct sd_swimmer sd_swimmer;
+
+typedef enum { SD_INT_EULER = 0, SD_INT_RKF45 = 1 } sd_integrator;
+
+/* A swimmer for model md (must have a frame) with beads of the given mobility. Positions start
+ * from the flat reference mesh, frame at the origin. NULL on failure (message in err). */
+sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err, size_t errlen);
+void sd_swimmer_free(sd_swimmer *sw);
+
+/* Velocities at the current state: vrel (3 nv; zero on frame beads) and U (3). Also the bead
+ * forces used (3 nv, frame beads get lambda) and the largest violation of the frame constraint
+ * |v_b - U| (for tests). Returns 0, or non-zero if the energy is not finite or beads overlap
+ * under the printed mobility. */
+int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err);
+
+typedef struct {
+    double t;          /* hydrodynamic time spent [eta R / k_out] */
+    long steps;        /* integrator steps */
+    long products;     /* mobility products */
+    double force_sum;  /* final sum_i |f_i| over free beads */
+} sd_relax_dyn_info;
+
+/* Run the overdamped dynamics until sum_i |f_i| < force_tol (free beads), at most max_steps.
+ * Euler uses the fixed step dt; RKF45 adapts its step to the error tolerance rk_tol (dt = first
+ * step). Detects blow-up (non-finite state, displacement per step above l0/4, energy rising under
+ * Euler) and returns non-zero with a message in err. */
+int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+                     sd_relax_dyn_info *info, char *err, size_t errlen);
+
+/* Quasi-static step: move the co-moving shape to xr_new (frame beads unchanged) along the straight
+ * line from the current shape, and translate the swimmer as force-freeness demands:
+ *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1,
+ * with M assembled at the midpoint of each of nsub equal sub-steps (midpoint rule, error
+ * O(|dx|^3) per sub-step). Returns 0, or non-zero if M is not positive definite. The CoM moves
+ * by the mean of dx plus dZ. */
+int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen);
+/* The co-moving positions (3 nv, frame beads at their reference positions); writable. */
+double *sd_swimmer_shape(sd_swimmer *sw);
+
+/* Zero-mean random kick of the free beads (|delta| <= dmax each, mean removed so the kick does not
+ * move the centre of mass). */
+struct gsl_rng;
+void sd_swimmer_kick(sd_swimmer *sw, double dmax, void *rng);
+
+/* Lab positions (3 nv) of the current state; centre of mass (mean bead position); height. */
+void sd_swimmer_positions(const sd_swimmer *sw, double *x);
+void sd_swimmer_com(const sd_swimmer *sw, double *com);
+double sd_swimmer_height(const sd_swimmer *sw);
+/* The model (to change alpha between relaxations). */
+sd_model *sd_swimmer_model(sd_swimmer *sw);
+/* Rigid translation of the whole swimmer (for invariance tests). */
+void sd_swimmer_translate(sd_swimmer *sw, const double *d);
+
+#endif

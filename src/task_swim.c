@@ -1,0 +1,198 @@
+/* The "swim" task (fig 10): quasi-static swelling cycles of the framed disk in a viscous fluid.
+ *
+ * Each cycle steps alpha from 1 to alpha_max and back in swim.steps steps each way. The swelling
+ * clock advances T_sw/(2 steps) per step; within a step the disk relaxes by Stokesian dynamics
+ * until sum_i |f_i| < force_tol, and the hydrodynamic time this takes is recorded apart
+ * (tau_h = its sum over a cycle), since the paper assumes tau_h << T_sw (AMBIGUITIES.md point 12).
+ * The snap protocol is explicit (point 16): a zero-mean random kick of size relax.delta_max before
+ * every alpha step (or only the first), so where the snap happens depends on the kick size and on
+ * force_tol, and both are recorded.
+ */
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mesh.h"
+#include "relax.h"
+#include "swim.h"
+#include "tasks.h"
+
+enum { S_T, S_ALPHA, S_ZCOM, S_DZ, S_TAU, S_STEPS, S_FSUM, S_NCOL };
+static const char *const s_name[S_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum"};
+static const char *const s_unit[S_NCOL] = {"T_sw", "1", "R", "R", "eta R / k_out", "1", "k_out R"};
+static const char *const s_desc[S_NCOL] = {
+    "swelling time at the end of the alpha step (quasi-static clock)",
+    "swelling factor",
+    "z of the centre of mass (mean bead position), relative to the start",
+    "shape height max z - min z",
+    "hydrodynamic relaxation time of this alpha step",
+    "integrator steps of this alpha step",
+    "sum_i |f_i| over the free beads at the end of the step"};
+
+/* One quasi-static alpha step: the swimmer's shape is xprev (before the kick) and the kicked shape
+ * now; minimise to the new equilibrium; if no bead moves more than snap_jump, follow the straight
+ * line xprev -> equilibrium with force-free kinematics; otherwise it is a snap: integrate the
+ * dynamics (rkf45) from the kicked shape until sum |f| < force_tol, then finish statically. */
+static int qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+                   int *nsnap, char *err, size_t errlen)
+{
+    const int n3 = 3 * md->mesh->nv;
+    memset(inf, 0, sizeof *inf);
+    memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
+    sd_relax_info ri;
+    if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_RELAX_ERROR) {
+        snprintf(err, errlen, "minimisation failed (energy not finite)");
+        return 1;
+    }
+    double jump = 0;
+    for (int k = 0; k < n3; k++) jump = fmax(jump, fabs(xnew[k] - xprev[k]));
+    if (jump > p->snap_jump) {
+        /* a snap: the path matters, integrate it */
+        (*nsnap)++;
+        if (sd_swimmer_relax(sw, SD_INT_RKF45, p->dt, p->rk_tol, p->force_tol, p->max_steps, inf, err, errlen)) return 1;
+        memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
+        if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_RELAX_ERROR) {
+            snprintf(err, errlen, "minimisation after the snap failed");
+            return 1;
+        }
+        double rest = 0;
+        for (int k = 0; k < n3; k++) rest = fmax(rest, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
+        return sd_swimmer_shape_step(sw, xnew, 1 + (int)(rest / (0.2 * md->mesh->l0)), err, errlen);
+    }
+    /* the kick is undone along the way: the path runs from the previous equilibrium */
+    memcpy(sd_swimmer_shape(sw), xprev, sizeof(double) * n3);
+    return sd_swimmer_shape_step(sw, xnew, 1 + (int)(jump / (0.2 * md->mesh->l0)), err, errlen);
+}
+
+int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+{
+    const sd_params *p = &s->p;
+    sd_mesh *m = NULL;
+    sd_model *md = NULL;
+    sd_swimmer *sw = NULL;
+    gsl_rng *rng = NULL;
+    double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL;
+    int rc = 0;
+    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
+    md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    if (!md || sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
+        snprintf(err, errlen, "out of memory");
+        rc = 1;
+        goto done;
+    }
+    md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
+    sd_stokes st = {p->a_over_l0 * m->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
+    sw = sd_swimmer_create(md, &st, err, errlen);
+    if (!sw) { rc = 1; goto done; }
+    rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, (unsigned long)p->seed);
+    const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;
+    for (int c = 0; c < S_NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
+    pos = malloc(sizeof(double) * (size_t)(per + 1) * n3); /* the first cycle's shapes */
+    cyc = calloc((size_t)p->cycles, sizeof(double));
+    tauc = calloc((size_t)p->cycles, sizeof(double));
+    for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
+    if (rc || !pos || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    char stage[96];
+    snprintf(stage, sizeof stage, "swim n_B=%d (%d beads), %d cycles", p->n_B, m->nv, p->cycles);
+    sd_progress_stage(pr, stage, N);
+    double com0[3];
+    sd_swimmer_com(sw, com0);
+    double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
+    int nsnap = 0;
+    if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    long total_products = 0, total_steps = 0;
+    for (int k = 0; k < N && !rc; k++) {
+        int ph = k % per;
+        /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
+        double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
+        double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
+        sd_model_set_alpha(md, alpha);
+        if (p->integrator == 2) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
+        if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
+        sd_relax_dyn_info inf;
+        char e2[256] = "";
+        int r2 = p->integrator == 2 ? qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, e2, sizeof e2)
+                                    : sd_swimmer_relax(sw, p->integrator ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
+                                                       p->max_steps, &inf, e2, sizeof e2);
+        if (r2) {
+            snprintf(err, errlen, "cycle %d, alpha = %.5f: %s", k / per + 1, alpha, e2);
+            rc = 1;
+            break;
+        }
+        double com[3];
+        sd_swimmer_com(sw, com);
+        double row[S_NCOL] = {(double)k / per, alpha, com[2] - com0[2], sd_swimmer_height(sw), inf.t, (double)inf.steps,
+                              inf.force_sum};
+        if (k <= per) sd_swimmer_positions(sw, pos + (size_t)k * n3);
+        for (int c = 0; c < S_NCOL; c++) {
+            if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = 1; }
+            col[c][k] = row[c];
+        }
+        if (k > 0) tauc[(k - 1) / per] += inf.t;
+        total_products += inf.products;
+        total_steps += inf.steps;
+        char what[128];
+        snprintf(what, sizeof what, "cycle %d alpha=%.4f z_com=%.3e dz=%.3f", k / per + 1, alpha, row[S_ZCOM], row[S_DZ]);
+        sd_progress_step(pr, what);
+    }
+    free(xprev);
+    free(xnew);
+    if (rc) goto done;
+    for (int c = 0; c < p->cycles; c++) cyc[c] = col[S_ZCOM][(c + 1) * per] - col[S_ZCOM][c * per];
+    {
+        char path[64];
+        for (int c = 0; c < S_NCOL && !rc; c++) {
+            snprintf(path, sizeof path, "swim/%s", s_name[c]);
+            if (sd_h5_series(h, path, col[c], (size_t)N, s_unit[c], s_desc[c])) rc = 1;
+        }
+        double *ci = malloc(sizeof(double) * p->cycles);
+        for (int c = 0; ci && c < p->cycles; c++) ci[c] = c + 1;
+        if (!rc && ci && (sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
+                          sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
+                          sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic relaxation time of this cycle")))
+            rc = 1;
+        free(ci);
+        if (!rc && sd_h5_array2(h, "shapes_cycle1/positions", pos, (size_t)per + 1, (size_t)n3, "R",
+                                "lab-frame bead positions at the end of every alpha step of the first cycle"))
+            rc = 1;
+        if (!rc) sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
+        if (!rc) sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices");
+        double later = 0;
+        for (int c = 1; c < p->cycles; c++) later += cyc[c] / (p->cycles - 1);
+        double tau = 0;
+        for (int c = 0; c < p->cycles; c++) tau += tauc[c] / p->cycles;
+        double zmax1 = -INFINITY, dzmax = 0;
+        for (int k = 0; k <= per; k++) { zmax1 = fmax(zmax1, col[S_ZCOM][k]); dzmax = fmax(dzmax, col[S_DZ][k]); }
+        /* where the first cycle snaps: the first step whose height exceeds 10 times the kicks' */
+        double a_snap = NAN;
+        for (int k = 1; k <= p->swim_steps; k++)
+            if (col[S_DZ][k] > fmax(1e-3, 20 * p->delta_max)) { a_snap = col[S_ALPHA][k]; break; }
+        struct { const char *n; double v; const char *u, *d; } R[] = {
+            {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
+            {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
+            {"dz_com_10_cycles", col[S_ZCOM][N - 1], "R", "net displacement after all cycles (ten at the paper's parameters)"},
+            {"tau_h", tau, "eta R / k_out", "hydrodynamic relaxation time per cycle (sum over its alpha steps), mean over cycles"},
+            {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle (after the snap)"},
+            {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
+            {"alpha_snap", a_snap, "1", "alpha of the first cycle's snap (first step with dz > max(1e-3, 20 delta_max))"},
+            {"bead_radius", st.a, "R", "bead radius a"},
+            {"snaps_integrated", (double)nsnap, "1", "quasistatic: alpha steps integrated dynamically as snaps"},
+            {"mobility_products", (double)total_products, "1", "mobility products in the whole run"},
+            {"integrator_steps", (double)total_steps, "1", "integrator steps in the whole run"},
+        };
+        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
+            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+    }
+done:
+    for (int c = 0; c < S_NCOL; c++) free(col[c]);
+    free(pos); free(cyc); free(tauc);
+    if (rng) gsl_rng_free(rng);
+    sd_swimmer_free(sw);
+    sd_model_free(md);
+    sd_mesh_free(m);
+    return rc;
+}
