@@ -15,7 +15,7 @@ const char *sd_test_bin(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics, suite_frame};
+    Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics, suite_frame, suite_stokes};
     setvbuf(stdout, NULL, _IOLBF, 0); /* MEASURED lines survive a failing (forked) test */
     SRunner *sr = srunner_create(NULL);
     for (size_t k = 0; k < sizeof suites / sizeof *suites; k++) srunner_add_suite(sr, suites[k]());

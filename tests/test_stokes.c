@@ -1,0 +1,276 @@
+/* stokes and swim: the Rotne-Prager mobility against its definition, the drag of a bead disk
+ * against the exact thin-disk values, and the swimmer's force balance, kinematics and the
+ * scallop theorem. */
+#include "tests.h"
+#include "../src/swim.h"
+
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
+
+static double *cloud(int n, double box, unsigned seed)
+{
+    double *x = malloc(sizeof(double) * 3 * n);
+    srand(seed);
+    for (int i = 0; i < 3 * n; i++) x[i] = box * rand() / (double)RAND_MAX;
+    return x;
+}
+
+START_TEST(test_mobility_definition)
+{
+    for (int kind = 0; kind < 2; kind++) {
+        sd_stokes s = {0.0137, 1.0, kind ? SD_MOB_PAPER : SD_MOB_RPY, 2};
+        const double mu0 = 1.0 / (6 * M_PI * s.a), a = s.a, c = kind ? 0.25 : 0.5;
+        /* two beads a distance d apart along x */
+        const double d = 0.0811;
+        double x[6] = {0, 0, 0, d, 0, 0}, f[6] = {0.37, -0.21, 0.55, 0, 0, 0}, v[6];
+        sd_stokes_ws *w = sd_stokes_ws_create(2, 2);
+        ck_assert_int_eq(sd_stokes_apply(&s, w, 2, x, f, v), 0);
+        double par = mu0 * (1.5 * a / d - 2 * c * pow(a / d, 3)), perp = mu0 * (0.75 * a / d + c * pow(a / d, 3));
+        ck_assert_double_eq_tol(v[3], par * f[0], 1e-14 * mu0);
+        ck_assert_double_eq_tol(v[4], perp * f[1], 1e-14 * mu0);
+        ck_assert_double_eq_tol(v[5], perp * f[2], 1e-14 * mu0);
+        ck_assert_double_eq_tol(v[0], mu0 * f[0], 1e-14 * mu0);
+        sd_stokes_ws_free(w);
+        /* a cloud: matrix-free = assembled, symmetric, positive definite (no overlaps) */
+        const int n = 150;
+        double *X = cloud(n, 2.0, 7 + kind), *F = cloud(n, 1.0, 9), *V = malloc(sizeof(double) * 3 * n);
+        for (int i = 0; i < 3 * n; i++) F[i] -= 0.5;
+        ck_assert(sd_stokes_min_distance(n, X) > 2 * a);
+        double *M = malloc(sizeof(double) * 9 * n * n);
+        sd_stokes_matrix(&s, n, X, M);
+        double asym = 0, err = 0, vmax = 0;
+        for (int i = 0; i < 3 * n; i++)
+            for (int j = 0; j < 3 * n; j++) asym = fmax(asym, fabs(M[(size_t)i * 3 * n + j] - M[(size_t)j * 3 * n + i]));
+        for (int th = 1; th <= 2; th++) {
+            s.nthreads = th;
+            w = sd_stokes_ws_create(n, th);
+            ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 0);
+            for (int i = 0; i < 3 * n; i++) {
+                double r = 0;
+                for (int j = 0; j < 3 * n; j++) r += M[(size_t)i * 3 * n + j] * F[j];
+                err = fmax(err, fabs(r - V[i]));
+                vmax = fmax(vmax, fabs(r));
+            }
+            sd_stokes_ws_free(w);
+        }
+        int N = 3 * n, info;
+        dpotrf_("L", &N, M, &N, &info);
+        printf("MEASURED: mobility '%s': asymmetry %.1e, matrix-free vs assembled %.1e (relative), Cholesky info %d\n", kind ? "paper" : "rpy",
+               asym, err / vmax, info);
+        ck_assert(asym < 1e-15 * mu0 && err < 1e-13 * vmax && info == 0);
+        free(X); free(F); free(V); free(M);
+    }
+}
+END_TEST
+
+START_TEST(test_mobility_overlap)
+{
+    /* overlapping beads: the printed tensor is refused, RPY switches to Yamakawa's form and stays PD */
+    const int n = 40;
+    double *X = cloud(n, 0.1, 3), *F = cloud(n, 1.0, 4), *V = malloc(sizeof(double) * 3 * n), *M = malloc(sizeof(double) * 9 * n * n);
+    sd_stokes s = {0.02, 1.0, SD_MOB_PAPER, 1};
+    ck_assert(sd_stokes_min_distance(n, X) < 2 * s.a);
+    sd_stokes_ws *w = sd_stokes_ws_create(n, 1);
+    ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 1);
+    s.kind = SD_MOB_RPY;
+    ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 0);
+    sd_stokes_matrix(&s, n, X, M);
+    double err = 0, vmax = 0;
+    for (int i = 0; i < 3 * n; i++) {
+        double r = 0;
+        for (int j = 0; j < 3 * n; j++) r += M[(size_t)i * 3 * n + j] * F[j];
+        err = fmax(err, fabs(r - V[i])); vmax = fmax(vmax, fabs(r));
+    }
+    int N = 3 * n, info;
+    dpotrf_("L", &N, M, &N, &info);
+    ck_assert(err < 1e-13 * vmax);
+    ck_assert_int_eq(info, 0);
+    /* continuity of the RPY pair tensor at r = 2a */
+    double r1[3] = {2 * s.a * (1 - 1e-9), 0, 0}, r2[3] = {2 * s.a * (1 + 1e-9), 0, 0}, B1[9], B2[9];
+    sd_stokes_pair(&s, r1, B1);
+    sd_stokes_pair(&s, r2, B2);
+    for (int k = 0; k < 9; k++) ck_assert_double_eq_tol(B1[k], B2[k], 1e-7 * B1[0]);
+    sd_stokes_ws_free(w);
+    free(X); free(F); free(V); free(M);
+}
+END_TEST
+
+/* drag of the rigid flat bead disk translating with unit velocity along dir */
+static double disk_drag(int nB, int dir)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, nB, 0.5, err, sizeof err), 0);
+    const int n = m->nv, N = 3 * n;
+    sd_stokes s = {0.1 * m->l0, 1.0, SD_MOB_RPY, 2};
+    double *M = malloc(sizeof(double) * N * N), *b = calloc(N, sizeof(double));
+    sd_stokes_matrix(&s, n, m->x0, M);
+    for (int i = 0; i < n; i++) b[3 * i + dir] = 1.0;
+    int info, one = 1;
+    dpotrf_("L", &N, M, &N, &info);
+    ck_assert_int_eq(info, 0);
+    dpotrs_("L", &N, &one, M, &N, b, &N, &info);
+    double F = 0;
+    for (int i = 0; i < n; i++) F += b[3 * i + dir];
+    free(M); free(b);
+    sd_mesh_free(m);
+    return F;
+}
+
+START_TEST(test_disk_drag)
+{
+    const int nbs[3] = {20, 40, 80};
+    double Fb[3], Fe[3];
+    for (int k = 0; k < 3; k++) { Fb[k] = disk_drag(nbs[k], 2) / 16.0; Fe[k] = disk_drag(nbs[k], 0) / (32.0 / 3.0); }
+    printf("MEASURED: bead disk (a = 0.1 l0) drag / exact thin disk: broadside (16 eta R U) n_B=20,40,80: %.3f %.3f %.3f;"
+           " edgewise (32/3 eta R U): %.3f %.3f %.3f\n", Fb[0], Fb[1], Fb[2], Fe[0], Fe[1], Fe[2]);
+    /* the sparse bead sheet is slightly permeable: the drag approaches the solid disk's from below */
+    for (int k = 0; k < 2; k++) { ck_assert(Fb[k + 1] > Fb[k]); ck_assert(Fe[k + 1] > Fe[k]); }
+    ck_assert(Fb[2] < 1.02 && Fe[2] < 1.02);
+    ck_assert(Fb[2] > 0.75 && Fe[2] > 0.75);
+}
+END_TEST
+
+static sd_swimmer *small_swimmer(sd_mesh **mo, sd_model **mdo, int nB)
+{
+    char err[256];
+    ck_assert_int_eq(sd_mesh_disk(mo, nB, 0.5, err, sizeof err), 0);
+    *mdo = sd_model_create(*mo, 1.0, 1066.0, 0);
+    ck_assert_int_eq(sd_model_frame(*mdo, 0, 1, 4e-7, 0.01, 0.2, 0), 0);
+    (*mdo)->swell = SD_SWELL_HOMOGENEOUS;
+    sd_stokes st = {0.1 * (*mo)->l0, 1.0, SD_MOB_RPY, 1};
+    sd_swimmer *sw = sd_swimmer_create(*mdo, &st, err, sizeof err);
+    ck_assert_msg(sw != NULL, "%s", err);
+    return sw;
+}
+
+START_TEST(test_swimmer_force_free)
+{
+    sd_mesh *m;
+    sd_model *md;
+    sd_swimmer *sw = small_swimmer(&m, &md, 20);
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    sd_model_set_alpha(md, 1.0371);
+    sd_swimmer_kick(sw, 3e-3, rng);
+    const int n3 = 3 * m->nv;
+    double *v = malloc(sizeof(double) * n3), *f = malloc(sizeof(double) * n3), U[3], ce, U2[3];
+    ck_assert_int_eq(sd_swimmer_velocity(sw, v, U, f, &ce), 0);
+    double F[3] = {0, 0, 0}, fmax_ = 0;
+    for (int i = 0; i < m->nv; i++) for (int c = 0; c < 3; c++) { F[c] += f[3 * i + c]; fmax_ = fmax(fmax_, fabs(f[3 * i + c])); }
+    double vmax = fmax(fabs(U[2]), 1e-300);
+    for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
+    printf("MEASURED: swimmer total force |sum f| = %.1e (max bead force %.1e); frame constraint |v_b - U| = %.1e (max speed %.1e)\n",
+           sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]), fmax_, ce, vmax);
+    ck_assert(fabs(F[0]) + fabs(F[1]) + fabs(F[2]) < 1e-12 * fmax_);
+    ck_assert(ce < 1e-10 * vmax);
+    /* translation invariance */
+    double d[3] = {0.31, -1.7, 2.9};
+    sd_swimmer_translate(sw, d);
+    ck_assert_int_eq(sd_swimmer_velocity(sw, v, U2, NULL, NULL), 0);
+    for (int c = 0; c < 3; c++) ck_assert_double_eq_tol(U2[c], U[c], 1e-12 * vmax);
+    gsl_rng_free(rng);
+    free(v); free(f);
+    sd_swimmer_free(sw);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
+START_TEST(test_scallop_and_kinematics)
+{
+    sd_mesh *m;
+    sd_model *md;
+    sd_swimmer *sw = small_swimmer(&m, &md, 16);
+    const int n3 = 3 * m->nv;
+    char err[256];
+    /* three shapes: flat, a dome, a dome with a flattened centre (free vertices only) */
+    double *A = malloc(sizeof(double) * n3), *B = malloc(sizeof(double) * n3), *C = malloc(sizeof(double) * n3);
+    for (int i = 0; i < m->nv; i++) {
+        double r = hypot(m->x0[3 * i], m->x0[3 * i + 1]);
+        for (int c = 0; c < 3; c++) A[3 * i + c] = B[3 * i + c] = C[3 * i + c] = m->x0[3 * i + c];
+        if (!md->fixed[3 * i]) { B[3 * i + 2] = 0.21 * (1 - r * r); C[3 * i + 2] = 0.21 * (1 - r * r) * fmin(1.0, r / 0.5); }
+    }
+    double c0[3], c1[3];
+    /* reciprocal: A -> B -> A, and A -> B -> C -> B -> A */
+    sd_swimmer_com(sw, c0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, B, 8, err, sizeof err), 0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, C, 8, err, sizeof err), 0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, B, 8, err, sizeof err), 0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, A, 8, err, sizeof err), 0);
+    sd_swimmer_com(sw, c1);
+    double recip = c1[2] - c0[2];
+    /* non-reciprocal loop A -> B -> C -> A */
+    sd_swimmer_com(sw, c0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, B, 8, err, sizeof err), 0);
+    sd_swimmer_com(sw, c1);
+    double up = c1[2] - c0[2];
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, C, 8, err, sizeof err), 0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, A, 8, err, sizeof err), 0);
+    sd_swimmer_com(sw, c1);
+    double loop = c1[2] - c0[2];
+    printf("MEASURED: scallop: reciprocal stroke net %.1e R (stroke moves %.3e R); non-reciprocal loop A->B->C->A net %.3e R\n", recip, up, loop);
+    ck_assert(fabs(recip) < 1e-13);
+    ck_assert(fabs(loop) > 1e-6);
+    /* the kinematic step against the dynamics: relax from equilibrium at alpha to alpha + 1e-3 by RKF45
+     * (tight tolerances) and by the straight-line kinematic step: the displacements agree to O(step^2) */
+    sd_swimmer_free(sw);
+    sd_model_free(md);
+    sd_mesh_free(m);
+    sw = small_swimmer(&m, &md, 16);
+    double *x = malloc(sizeof(double) * n3);
+    sd_model_set_alpha(md, 1.05);
+    memcpy(x, sd_swimmer_shape(sw), sizeof(double) * n3);
+    for (int i = 0; i < m->nv; i++) if (!md->fixed[3 * i]) x[3 * i + 2] += 0.1 * (1 - pow(hypot(m->x0[3 * i], m->x0[3 * i + 1]), 2));
+    sd_relax_dyn_info inf;
+    memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
+    ck_assert_int_eq(sd_swimmer_relax(sw, SD_INT_RKF45, 0.01, 1e-10, 1e-9, 10000000, &inf, err, sizeof err), 0);
+    memcpy(A, sd_swimmer_shape(sw), sizeof(double) * n3);
+    double dyn[2], kin[2];
+    for (int q = 0; q < 2; q++) {
+        double da = q ? 0.004 : 0.002;
+        /* dynamics */
+        memcpy(sd_swimmer_shape(sw), A, sizeof(double) * n3);
+        sd_model_set_alpha(md, 1.05 + da);
+        sd_swimmer_com(sw, c0);
+        ck_assert_int_eq(sd_swimmer_relax(sw, SD_INT_RKF45, 0.01, 1e-11, 1e-10, 10000000, &inf, err, sizeof err), 0);
+        sd_swimmer_com(sw, c1);
+        dyn[q] = c1[2] - c0[2];
+        memcpy(B, sd_swimmer_shape(sw), sizeof(double) * n3);
+        /* kinematics along the straight line */
+        memcpy(sd_swimmer_shape(sw), A, sizeof(double) * n3);
+        sd_swimmer_com(sw, c0);
+        ck_assert_int_eq(sd_swimmer_shape_step(sw, B, 1, err, sizeof err), 0);
+        sd_swimmer_com(sw, c1);
+        kin[q] = c1[2] - c0[2];
+        sd_model_set_alpha(md, 1.05);
+    }
+    double e1 = fabs(dyn[0] - kin[0]) / fabs(dyn[0]), e2 = fabs(dyn[1] - kin[1]) / fabs(dyn[1]);
+    printf("MEASURED: one alpha step by dynamics vs kinematic straight line: d_alpha=0.002: %.4e vs %.4e (rel. diff %.1e);"
+           " 0.004: %.4e vs %.4e (%.1e)\n", dyn[0], kin[0], e1, dyn[1], kin[1], e2);
+    ck_assert(e1 < 0.02 && e2 < 0.04);
+    free(A); free(B); free(C); free(x);
+    sd_swimmer_free(sw);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
+Suite *suite_stokes(void)
+{
+    Suite *s = suite_create("stokes");
+    TCase *tc = tcase_create("stokes");
+    tcase_set_timeout(tc, 900);
+    tcase_add_test(tc, test_mobility_definition);
+    tcase_add_test(tc, test_mobility_overlap);
+    tcase_add_test(tc, test_disk_drag);
+    tcase_add_test(tc, test_swimmer_force_free);
+    tcase_add_test(tc, test_scallop_and_kinematics);
+    suite_add_tcase(s, tc);
+    return s;
+}
