@@ -34,13 +34,14 @@ VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
 LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/test_*.c)
+# bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
 FIGS := 5 6 8 10
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build $(addprefix fig-,$(FIGS))
+.PHONY: all test help clean setup build bench $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -60,6 +61,7 @@ help:
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
 	@echo "  make test SAN=1 the unit tests under AddressSanitizer and UBSan"
+	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
 
 all: $(addprefix fig-,$(FIGS))
 
@@ -88,6 +90,16 @@ bin/run_tests: $(TEST_OBJ) build/libsnapdisk.a
 	$(CC) -o $@ $^ $(shell pkg-config --libs check) $(LDLIBS_ALL)
 
 build: bin/snapdisk
+
+bin/bench: build/tests/bench.o build/libsnapdisk.a
+	@mkdir -p bin
+	$(CC) -o $@ $^ $(LDLIBS_ALL)
+
+# Kernel rates (pairs per second, gradients per second), with the plain reference loop measured in
+# the same run; written to data/bench.tsv as well.
+bench: bin/bench
+	@mkdir -p data
+	./bin/bench | tee data/bench.tsv.tmp && mv data/bench.tsv.tmp data/bench.tsv
 
 # ---- the pipeline: scene -> HDF5 -> text exports + results -> plots ----------------------
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.

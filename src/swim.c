@@ -325,3 +325,42 @@ int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_t
     free(vrel);
     return rc;
 }
+
+double sd_permeability(const sd_mesh *m, const sd_stokes *st)
+{
+    const int n = m->nv, N = 3 * n;
+    double *M = malloc(sizeof(double) * (size_t)N * N), *f = calloc(N, sizeof(double));
+    const int nq = 4 * m->nt;
+    double *q = malloc(sizeof(double) * 3 * (size_t)nq), *u = malloc(sizeof(double) * 3 * (size_t)nq);
+    double ratio = NAN;
+    if (!M || !f || !q || !u) goto done;
+    sd_stokes_matrix(st, n, m->x0, M);
+    for (int i = 0; i < n; i++) f[3 * i + 2] = 1.0; /* unit broadside velocity */
+    int info, one = 1;
+    dpotrf_("L", &N, M, &N, &info);
+    if (info) goto done;
+    dpotrs_("L", &N, &one, M, &N, f, &N, &info);
+    for (int t = 0; t < m->nt; t++) {
+        const double *a = m->x0 + 3 * m->tri[3 * t], *b = m->x0 + 3 * m->tri[3 * t + 1], *c = m->x0 + 3 * m->tri[3 * t + 2];
+        for (int k = 0; k < 3; k++) {
+            q[12 * t + k] = (a[k] + b[k] + c[k]) / 3.0;
+            q[12 * t + 3 + k] = 0.5 * (a[k] + b[k]);
+            q[12 * t + 6 + k] = 0.5 * (b[k] + c[k]);
+            q[12 * t + 9 + k] = 0.5 * (c[k] + a[k]);
+        }
+    }
+    sd_stokes_flow(st, n, m->x0, f, nq, q, u);
+    double jS = 0, jP = 0;
+    for (int t = 0; t < m->nt; t++) {
+        const double *a = m->x0 + 3 * m->tri[3 * t], *b = m->x0 + 3 * m->tri[3 * t + 1], *c = m->x0 + 3 * m->tri[3 * t + 2];
+        double A = 0.5 * fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+        /* quadrature: centroid weight 1/4, edge midpoints 1/4 each (exact for quadratics in the mean) */
+        double uz = 0.25 * (u[12 * t + 2] + u[12 * t + 5] + u[12 * t + 8] + u[12 * t + 11]);
+        jS += A * (uz - 1.0);
+        jP += A * (0.0 - 1.0);
+    }
+    ratio = fabs(jS / jP);
+done:
+    free(M); free(f); free(q); free(u);
+    return ratio;
+}

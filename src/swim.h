@@ -73,4 +73,11 @@ sd_model *sd_swimmer_model(sd_swimmer *sw);
 /* Rigid translation of the whole swimmer (for invariance tests). */
 void sd_swimmer_translate(sd_swimmer *sw, const double *d);
 
+/* Permeability of the bead disk (paper eq. jS): the flat disk of mesh m with beads of radius a
+ * translates rigidly broadside (forces from M^-1); j_S = sum over triangles of the flux of
+ * (u - v) through the triangle, u the Rotne-Prager flow field at the triangle's centroid and edge
+ * midpoints, v the (uniform) bead velocity; j_P the same with u = 0. Returns |j_S / j_P| (NAN on
+ * failure). */
+double sd_permeability(const sd_mesh *m, const sd_stokes *st);
+
 #endif

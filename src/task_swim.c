@@ -185,6 +185,26 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         };
         for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
             if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        /* the permeability of the bead surface (eq. jS) against mesh refinement, this scene's a/l0 */
+        const int pnb[5] = {40, 60, 80, 100, 120};
+        double pv[5], pn[5];
+        for (int q = 0; q < 5 && !rc; q++) {
+            sd_mesh *mq;
+            char e3[256];
+            pn[q] = pnb[q];
+            pv[q] = NAN;
+            if (sd_mesh_disk(&mq, pnb[q], p->R_in, e3, sizeof e3)) continue;
+            sd_stokes sq = {p->a_over_l0 * mq->l0, 1.0, st.kind, nthreads};
+            pv[q] = sd_permeability(mq, &sq);
+            sd_mesh_free(mq);
+            char nm[64], ds[160];
+            snprintf(nm, sizeof nm, "permeability_nB%d", pnb[q]);
+            snprintf(ds, sizeof ds, "|j_S/j_P| of the flat bead disk translating broadside, n_B = %d, a = %g l0", pnb[q], p->a_over_l0);
+            if (isfinite(pv[q]) && sd_h5_result(h, nm, pv[q], "1", ds)) rc = 1;
+        }
+        if (!rc && (sd_h5_series(h, "permeability/n_B", pn, 5, "1", "boundary vertices") ||
+                    sd_h5_series(h, "permeability/ratio", pv, 5, "1", "|j_S/j_P|, broadside translation")))
+            rc = 1;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
