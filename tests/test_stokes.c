@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
@@ -261,6 +262,64 @@ START_TEST(test_scallop_and_kinematics)
 }
 END_TEST
 
+
+START_TEST(test_permeability)
+{
+    const int nbs[3] = {40, 80, 120};
+    double pm[3];
+    for (int k = 0; k < 3; k++) {
+        char err[256];
+        sd_mesh *m;
+        ck_assert_int_eq(sd_mesh_disk(&m, nbs[k], 0.5, err, sizeof err), 0);
+        sd_stokes st = {0.1 * m->l0, 1.0, SD_MOB_RPY, 2};
+        pm[k] = sd_permeability(m, &st);
+        sd_mesh_free(m);
+    }
+    printf("MEASURED: permeability |j_S/j_P| of the bead disk (a = 0.1 l0, broadside): n_B=40 %.3f, 80 %.3f, 120 %.3f (paper: < 0.2 for n_B > 100)\n",
+           pm[0], pm[1], pm[2]);
+    ck_assert(pm[2] < pm[1] && pm[1] < pm[0]);
+    ck_assert(pm[2] < 0.2);
+}
+END_TEST
+
+static int run_cmd(const char *args, char *log, size_t n)
+{
+    char cmd[1500];
+    snprintf(cmd, sizeof cmd, "%s %s > /tmp/sd_test_swim.log 2>&1", sd_test_bin(), args);
+    int st = system(cmd);
+    FILE *f = fopen("/tmp/sd_test_swim.log", "r");
+    size_t k = f ? fread(log, 1, n - 1, f) : 0;
+    log[k] = 0;
+    if (f) fclose(f);
+    return WEXITSTATUS(st);
+}
+
+START_TEST(test_swim_pipeline)
+{
+    char log[4096];
+    /* two quasi-static cycles of a tiny disk: consecutive cycles agree, the snap moves the swimmer up */
+    ck_assert_msg(run_cmd("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet", log, sizeof log) == 0, "%s", log);
+    FILE *f = popen("bin/snapdisk export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'", "r");
+    double c1 = NAN, c2 = NAN;
+    ck_assert_int_eq(fscanf(f, "%lf %lf", &c1, &c2), 2);
+    pclose(f);
+    f = popen("bin/snapdisk results /tmp/sd_test_swim.h5 | awk -F'\t' '$1==\"z_com_max_cycle1\" {print $2}'", "r");
+    double zmax = NAN;
+    ck_assert_int_eq(fscanf(f, "%lf", &zmax), 1);
+    pclose(f);
+    printf("MEASURED: tiny swimmer (n_B=16, quasistatic): net per cycle %.3e, %.3e R; highest z_com after the snap %.3e R\n", c1, c2, zmax);
+    ck_assert(zmax > 0);
+    ck_assert(fabs(c2 - c1) < 0.5 * fabs(c1) + 1e-9);
+    remove("/tmp/sd_test_swim.h5");
+    /* explicit Euler with a time step far beyond its stability limit: a clear error, no output */
+    ck_assert_int_eq(run_cmd("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0", log,
+                             sizeof log), 1);
+    ck_assert_msg(strstr(log, "time step") || strstr(log, "stability"), "message: %s", log);
+    FILE *g = fopen("/tmp/sd_test_swim.h5", "r");
+    ck_assert_msg(g == NULL, "output written after a blow-up");
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
     Suite *s = suite_create("stokes");
@@ -271,6 +330,8 @@ Suite *suite_stokes(void)
     tcase_add_test(tc, test_disk_drag);
     tcase_add_test(tc, test_swimmer_force_free);
     tcase_add_test(tc, test_scallop_and_kinematics);
+    tcase_add_test(tc, test_permeability);
+    tcase_add_test(tc, test_swim_pipeline);
     suite_add_tcase(s, tc);
     return s;
 }
