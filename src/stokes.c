@@ -63,6 +63,31 @@ double sd_stokes_min_distance(int n, const double *x)
     return sqrt(dmin);
 }
 
+/* One row of the symmetric pair sum: v_i += M_ij f_j and v_j += M_ij f_i for all j > i (without
+ * the common factor 1/(6 pi eta a)). Compiled for AVX-512, AVX2 and plain x86-64, chosen at run
+ * time (GCC function multiversioning), so the binary stays portable and uses the wide vectors
+ * where the machine has them. */
+__attribute__((target_clones("avx512f", "avx2", "default")))
+static void pair_row(int i, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                     const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict ax,
+                     double *restrict ay, double *restrict az)
+{
+    const double xi = X[i], yi = Y[i], zi = Z[i], fxi = FX[i], fyi = FY[i], fzi = FZ[i], a34 = 0.75 * a;
+    double sx = 0, sy = 0, sz = 0;
+#pragma omp simd reduction(+ : sx, sy, sz)
+    for (int j = i + 1; j < n; j++) {
+        double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+        double d2 = dx * dx + dy * dy + dz * dz, id = 1.0 / sqrt(d2), id2 = id * id;
+        double t3 = c3 * id * id2;
+        double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
+        double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+        double pi = rr * (dx * fxi + dy * fyi + dz * fzi);
+        sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
+        ax[j] += iso * fxi + pi * dx; ay[j] += iso * fyi + pi * dy; az[j] += iso * fzi + pi * dz;
+    }
+    ax[i] += sx; ay[i] += sy; az[i] += sz;
+}
+
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v)
 {
     const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a, c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a;
@@ -88,23 +113,7 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
     {
         double *ax = w->acc + (size_t)omp_get_thread_num() * 3 * (size_t)n, *ay = ax + n, *az = ay + n;
 #pragma omp for schedule(dynamic, 16)
-        for (int i = 0; i < n; i++) {
-            const double xi = X[i], yi = Y[i], zi = Z[i], fxi = FX[i], fyi = FY[i], fzi = FZ[i];
-            double sx = 0, sy = 0, sz = 0;
-#pragma omp simd reduction(+ : sx, sy, sz)
-            for (int j = i + 1; j < n; j++) {
-                double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-                double d2 = dx * dx + dy * dy + dz * dz, id = 1.0 / sqrt(d2), id2 = id * id;
-                double t3 = c3 * id * id2;
-                double iso = 0.75 * a * id + t3, rr = (0.75 * a * id - 3.0 * t3) * id2;
-                /* v_i += M f_j, v_j += M f_i (M symmetric) */
-                double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
-                double pi = rr * (dx * fxi + dy * fyi + dz * fzi);
-                sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
-                ax[j] += iso * fxi + pi * dx; ay[j] += iso * fyi + pi * dy; az[j] += iso * fzi + pi * dz;
-            }
-            ax[i] += sx; ay[i] += sy; az[i] += sz;
-        }
+        for (int i = 0; i < n; i++) pair_row(i, n, a, c3, X, Y, Z, FX, FY, FZ, ax, ay, az);
     }
     for (int i = 0; i < n; i++) {
         double sx = FX[i], sy = FY[i], sz = FZ[i]; /* self term */
