@@ -164,6 +164,30 @@ static inline void tri_from(const int *tri, int t, int i, int *b, int *c)
     *c = v[(k + 2) % 3];
 }
 
+/* Sums over the star of vertex i: its area A_i, the area gradient w = grad_i A_i and (if theta
+ * is not NULL) the sum of the angles at i. Returns 0, or 1 if a triangle has zero area. */
+static int star_sums(const sd_mesh *m, const double *x, int i, double *Ai, double w[3], double *theta)
+{
+    const double *a = x + 3 * i;
+    *Ai = 0.0;
+    w[0] = w[1] = w[2] = 0.0;
+    if (theta) *theta = 0.0;
+    for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+        int b, c;
+        tri_from(m->tri, m->vt[s], i, &b, &c);
+        double u[3], v[3], N[3], e[3], ge[3];
+        sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
+        double nN = sqrt(dot3(N, N));
+        if (nN == 0.0) return 1;
+        sub3(e, x + 3 * c, x + 3 * b);
+        cross3(ge, N, e);
+        *Ai += 0.5 * nN;
+        for (int k = 0; k < 3; k++) w[k] += ge[k] / (2.0 * nN);
+        if (theta) *theta += atan2(nN, dot3(u, v));
+    }
+    return 0;
+}
+
 static double e_bend_H(const sd_model *md, const double *x, double *g)
 {
     const sd_mesh *m = md->mesh;
@@ -172,19 +196,8 @@ static double e_bend_H(const sd_model *md, const double *x, double *g)
     for (int i = 0; i < m->nv; i++) {
         if (m->boundary[i]) continue;
         const double *a = x + 3 * i;
-        double Ai = 0.0, w[3] = {0, 0, 0};
-        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-            int b, c;
-            tri_from(m->tri, m->vt[s], i, &b, &c);
-            double u[3], v[3], N[3], e[3], ge[3];
-            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
-            double nN = sqrt(dot3(N, N));
-            if (nN == 0.0) return INFINITY;
-            sub3(e, x + 3 * c, x + 3 * b);
-            cross3(ge, N, e);
-            Ai += 0.5 * nN;
-            for (int k = 0; k < 3; k++) w[k] += ge[k] / (2.0 * nN);
-        }
+        double Ai, w[3];
+        if (star_sums(m, x, i, &Ai, w, NULL)) return INFINITY;
         double w2 = dot3(w, w);
         E += 1.5 * kap * w2 / Ai;
         if (!g) continue;
@@ -275,20 +288,8 @@ void sd_vertex_curvatures(const sd_mesh *m, const double *x, double *H, double *
 {
     for (int i = 0; i < m->nv; i++) {
         if (m->boundary[i]) { H[i] = K[i] = NAN; continue; }
-        const double *a = x + 3 * i;
-        double Ai = 0.0, w[3] = {0, 0, 0}, sum = 0.0;
-        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-            int b, c;
-            tri_from(m->tri, m->vt[s], i, &b, &c);
-            double u[3], v[3], N[3], e[3], ge[3];
-            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
-            double nN = sqrt(dot3(N, N));
-            sub3(e, x + 3 * c, x + 3 * b);
-            cross3(ge, N, e);
-            Ai += 0.5 * nN;
-            for (int k = 0; k < 3; k++) w[k] += ge[k] / (2.0 * nN);
-            sum += atan2(nN, dot3(u, v));
-        }
+        double Ai, w[3], sum;
+        if (star_sums(m, x, i, &Ai, w, &sum)) { H[i] = K[i] = NAN; continue; }
         H[i] = 1.5 * sqrt(dot3(w, w)) / Ai;
         K[i] = (2.0 * M_PI - sum) / (Ai / 3.0);
     }

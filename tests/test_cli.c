@@ -95,18 +95,6 @@ START_TEST(test_bad_usage)
 }
 END_TEST
 
-static double result(const char *file, const char *name)
-{
-    char cmd[800], line[512];
-    snprintf(cmd, sizeof cmd, "%s results '%s'", sd_test_bin(), file);
-    FILE *f = popen(cmd, "r");
-    double v = NAN;
-    size_t nl = strlen(name);
-    while (f && fgets(line, sizeof line, f))
-        if (!strncmp(line, name, nl) && line[nl] == '\t') v = strtod(line + nl + 1, NULL);
-    if (f) pclose(f);
-    return v;
-}
 
 /* last value of a column of an exported group */
 static double last_value(const char *file, const char *group, int col)
@@ -137,8 +125,8 @@ START_TEST(test_small_sweep)
     ck_assert_int_eq(run(args, log, sizeof log), 0);
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", c);
     ck_assert_int_eq(run(args, log, sizeof log), 0);
-    double ce = result(a, "alpha_c_e"), c2e = result(a, "alpha_c2_e"), cef = result(a, "alpha_c_e_flatten");
-    double ch = result(a, "alpha_c_h"), c2h = result(a, "alpha_c2_h"), chf = result(a, "alpha_c_h_flatten");
+    double ce = sd_test_result(a, "alpha_c_e"), c2e = sd_test_result(a, "alpha_c2_e"), cef = sd_test_result(a, "alpha_c_e_flatten");
+    double ch = sd_test_result(a, "alpha_c_h"), c2h = sd_test_result(a, "alpha_c2_h"), chf = sd_test_result(a, "alpha_c_h_flatten");
     const double da = 0.003;
     printf("MEASURED: n_B=30 sweep: alpha_c_e %.5f (flattening %.5f), alpha_c2_e %.4f; alpha_c_h %.5f (flattening %.5f), alpha_c2_h %.4f\n",
            ce, cef, c2e, ch, chf, c2h);

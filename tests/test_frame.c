@@ -188,18 +188,6 @@ START_TEST(test_mesh_moduli)
 }
 END_TEST
 
-static double result(const char *file, const char *name)
-{
-    char cmd[800], line[512];
-    snprintf(cmd, sizeof cmd, "%s results '%s'", sd_test_bin(), file);
-    FILE *f = popen(cmd, "r");
-    double v = NAN;
-    size_t nl = strlen(name);
-    while (f && fgets(line, sizeof line, f))
-        if (!strncmp(line, name, nl) && line[nl] == '\t') v = strtod(line + nl + 1, NULL);
-    if (f) pclose(f);
-    return v;
-}
 
 START_TEST(test_framed_sweep)
 {
@@ -208,8 +196,8 @@ START_TEST(test_framed_sweep)
     snprintf(out, sizeof out, "%s/f.h5", dir);
     snprintf(cmd, sizeof cmd, "%s run tests/scenes/framed_small.cfg -o '%s' --quiet", sd_test_bin(), out);
     ck_assert_int_eq(system(cmd), 0);
-    double c = result(out, "alpha_c_f"), c2 = result(out, "alpha_c2_f"), c3 = result(out, "alpha_c3_f");
-    double gen = result(out, "genuine_band_stable_fraction");
+    double c = sd_test_result(out, "alpha_c_f"), c2 = sd_test_result(out, "alpha_c2_f"), c3 = sd_test_result(out, "alpha_c3_f");
+    double gen = sd_test_result(out, "genuine_band_stable_fraction");
     printf("MEASURED: framed n_B=30: alpha_c3_f %.4f < alpha_c_f %.5f < alpha_c2_f %.4f; genuine band stable fraction %.2f\n", c3, c, c2, gen);
     /* genuine hysteresis: the disk flattens on the way down below the flat state's instability */
     ck_assert(c3 < c && c <= c2);
@@ -222,7 +210,7 @@ START_TEST(test_framed_sweep)
     double e0, e1;
     ck_assert_int_eq(fscanf(f, "%lf %lf", &e0, &e1), 2);
     fclose(f);
-    double area = result(out, "attraction_area"), expect = -7.3e-7 * area;
+    double area = sd_test_result(out, "attraction_area"), expect = -7.3e-7 * area;
     printf("MEASURED: E_pot flat %.4e (-eps x attracted area %.4e = %.4e; pi R_c^2 = %.4f), dome %.2e\n", e0, area, expect,
            M_PI * 0.04, e1);
     ck_assert_double_eq_tol(e0 / expect, 1.0, 1e-3);

@@ -4,12 +4,27 @@
 
 #include <gsl/gsl_errno.h>
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 const char *sd_test_bin(void)
 {
     const char *b = getenv("SD_BIN");
     return b && *b ? b : "bin/snapdisk";
+}
+
+double sd_test_result(const char *file, const char *name)
+{
+    char cmd[800], line[512];
+    snprintf(cmd, sizeof cmd, "%s results '%s'", sd_test_bin(), file);
+    FILE *f = popen(cmd, "r");
+    double v = NAN;
+    size_t nl = strlen(name);
+    while (f && fgets(line, sizeof line, f))
+        if (!strncmp(line, name, nl) && line[nl] == '\t') v = strtod(line + nl + 1, NULL);
+    if (f) pclose(f);
+    return v;
 }
 
 int main(void)

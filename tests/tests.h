@@ -13,4 +13,6 @@ Suite *suite_frame(void);
 Suite *suite_stokes(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
+/* A derived number from `snapdisk results FILE` (NAN if absent). */
+double sd_test_result(const char *file, const char *name);
 #endif
