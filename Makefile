@@ -41,7 +41,7 @@ FIGS := 5 6 8 10
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench $(addprefix fig-,$(FIGS))
+.PHONY: all test help clean setup build bench tradeoff-swim $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -61,6 +61,7 @@ help:
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
 	@echo "  make test SAN=1 the unit tests under AddressSanitizer and UBSan"
+	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
 
 all: $(addprefix fig-,$(FIGS))
@@ -94,6 +95,12 @@ build: bin/snapdisk
 bin/bench: build/tests/bench.o build/libsnapdisk.a
 	@mkdir -p bin
 	$(CC) -o $@ $^ $(LDLIBS_ALL)
+
+# The swimming disk's accuracy knobs and their cost (not part of `all`; ~15 min)
+tradeoff-swim: data/tradeoff-swim.tsv
+data/tradeoff-swim.tsv: tests/tradeoff-swim.sh tests/scenes/swim_small.cfg bin/snapdisk
+	@mkdir -p data
+	bash tests/tradeoff-swim.sh > $@.tmp && mv $@.tmp $@
 
 # Kernel rates (pairs per second, gradients per second), with the plain reference loop measured in
 # the same run; written to data/bench.tsv as well.

@@ -130,6 +130,8 @@ static const pdef params[] = {
      "Largest swelling factor of the cycle."},
     {"swim", "integrator", PT_ENUM, integrator_names, OFF(integrator), 0, NORANGE, 0, 0, "",
      "\"euler\": explicit overdamped dynamics with fixed dt (as in the paper); \"rkf45\": adaptive Runge-Kutta-Fehlberg with error control (GSL); \"quasistatic\": the limit force_tol -> 0 of either: equilibrium shapes by minimisation, the swimmer moved by force-free kinematics, and only the snap integrated (rkf45)."},
+    {"swim", "T_sw", PT_DOUBLE, NULL, OFF(T_sw), 0, INCL(0, 1e9), 0, 0, "eta R_out / k_out",
+     "0: quasi-static alpha steps (the paper's protocol); > 0: continuously driven mode, one cycle lasts T_sw and alpha changes during the dynamics (RKF45), kicks at the same alpha steps."},
     {"swim", "snap_jump", PT_DOUBLE, NULL, OFF(snap_jump), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",
      "quasistatic: an alpha step whose minimised shape moves some bead by more than this is a snap and is integrated dynamically."},
     {"swim", "dt", PT_DOUBLE, NULL, OFF(dt), 0, EXCL_INCL(0, 1e3), 0, 0.02, "eta R_out / k_out",

@@ -82,6 +82,8 @@ typedef struct {
     double force_tol;   /* relax each step until sum_i |f_i| < force_tol [k_out R], (0, 1], default 1e-4 */
     long max_steps;     /* integrator steps per alpha step, [1, 1e10], default 100000000 */
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
+    double T_sw;        /* 0: quasi-static steps (the paper's protocol); > 0: continuously driven mode, one cycle
+                         * lasts T_sw [eta R / k_out] and alpha ramps during the dynamics, [0, 1e9], default 0 */
 
     /* critical */
     int n_gamma;  double crit_gamma[SD_MAX_LIST];   /* gamma_FvK list, each [1, 1e8] */

@@ -226,7 +226,7 @@ void sd_swimmer_kick(sd_swimmer *sw, double dmax, void *rngp)
 }
 
 /* ---- RKF45 through GSL odeiv2: y = (x_rel of the free beads, Z) ---- */
-typedef struct { sd_swimmer *sw; double *vrel; int fail; } ode_ctx;
+typedef struct { sd_swimmer *sw; double *vrel; int fail; int drive; double T, a0, a1; } ode_ctx;
 
 static void unpack(sd_swimmer *sw, const double *y)
 {
@@ -238,6 +238,7 @@ static int ode_rhs(double t, const double *y, double *dydt, void *p)
 {
     ode_ctx *c = p;
     unpack(c->sw, y);
+    if (c->drive) sd_model_set_alpha(c->sw->md, c->a0 + (c->a1 - c->a0) * fmin(1.0, fmax(0.0, t / c->T)));
     double U[3];
     if (sd_swimmer_velocity(c->sw, c->vrel, U, NULL, NULL)) { c->fail = 1; return GSL_EBADFUNC; }
     for (int k = 0; k < c->sw->nF; k++) memcpy(dydt + 3 * k, c->vrel + 3 * c->sw->F[k], 3 * sizeof(double));
@@ -288,7 +289,7 @@ int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_t
     } else {
         const size_t dim = 3 * (size_t)sw->nF + 3;
         double *y = malloc(sizeof(double) * dim);
-        ode_ctx c = {sw, vrel, 0};
+        ode_ctx c = {sw, vrel, 0, 0, 0, 0, 0};
         gsl_odeiv2_system sys = {ode_rhs, NULL, dim, &c};
         gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, dim);
         gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(rk_tol, 0.0);
@@ -363,4 +364,51 @@ double sd_permeability(const sd_mesh *m, const sd_stokes *st)
 done:
     free(M); free(f); free(q); free(u);
     return ratio;
+}
+
+int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
+                     sd_relax_dyn_info *info, char *err, size_t errlen)
+{
+    const size_t dim = 3 * (size_t)sw->nF + 3;
+    const double lmax = 0.25 * sw->md->mesh->l0;
+    memset(info, 0, sizeof *info);
+    long p0 = sw->products;
+    double *y = malloc(sizeof(double) * dim), *vrel = malloc(sizeof(double) * 3 * sw->nv);
+    gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, dim);
+    gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(rk_tol, 0.0);
+    gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(dim);
+    ode_ctx c = {sw, vrel, 0, 1, T, alpha0, alpha1};
+    gsl_odeiv2_system sys = {ode_rhs, NULL, dim, &c};
+    int rc = 0;
+    if (!y || !vrel || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    for (int k = 0; !rc && k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
+    if (!rc) memcpy(y + 3 * sw->nF, sw->Z, 3 * sizeof(double));
+    double t = 0, h = dt;
+    while (!rc && t < T) {
+        if (info->steps >= max_steps) { snprintf(err, errlen, "driven interval not finished after %ld steps", max_steps); rc = 1; break; }
+        /* bound the step so no bead jumps more than l0/4 */
+        unpack(sw, y);
+        sd_model_set_alpha(sw->md, alpha0 + (alpha1 - alpha0) * t / T);
+        double U[3];
+        if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = 1; break; }
+        double vmax = 1e-300;
+        for (int k = 0; k < 3 * sw->nv; k++) vmax = fmax(vmax, fabs(vrel[k]));
+        if (h > lmax / vmax) h = lmax / vmax;
+        int st = gsl_odeiv2_evolve_apply(ev, ctl, s, &sys, &t, T, &h, y);
+        if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = 1; break; }
+        info->steps++;
+    }
+    if (!rc) {
+        unpack(sw, y);
+        sd_model_set_alpha(sw->md, alpha1);
+        sd_swimmer_velocity(sw, vrel, (double[3]){0, 0, 0}, NULL, NULL);
+        info->force_sum = force_sum(sw);
+    }
+    info->t = t;
+    info->products = sw->products - p0;
+    free(y); free(vrel);
+    if (ev) gsl_odeiv2_evolve_free(ev);
+    if (ctl) gsl_odeiv2_control_free(ctl);
+    if (s) gsl_odeiv2_step_free(s);
+    return rc;
 }

@@ -59,6 +59,13 @@ int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *
 /* The co-moving positions (3 nv, frame beads at their reference positions); writable. */
 double *sd_swimmer_shape(sd_swimmer *sw);
 
+/* Driven dynamics: integrate from time 0 to T with alpha changing linearly from alpha0 to alpha1
+ * during the interval (RKF45 with absolute tolerance rk_tol, first step dt). The swelling
+ * continues while the disk moves: the continuously driven mode, whose T_sw/tau_h -> infinity limit
+ * is the quasi-static cycle. */
+int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
+                     sd_relax_dyn_info *info, char *err, size_t errlen);
+
 /* Zero-mean random kick of the free beads (|delta| <= dmax each, mean removed so the kick does not
  * move the centre of mass). */
 struct gsl_rng;

@@ -109,14 +109,22 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
         double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
         double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
-        sd_model_set_alpha(md, alpha);
-        if (p->integrator == 2) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
+        if (p->T_sw <= 0) sd_model_set_alpha(md, alpha);
+        if (p->integrator == 2 && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
         if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
         sd_relax_dyn_info inf;
         char e2[256] = "";
-        int r2 = p->integrator == 2 ? qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, e2, sizeof e2)
+        int r2;
+        if (p->T_sw > 0) {
+            /* driven: alpha ramps from the previous step's value to this one during T_sw / (2 steps) */
+            double aprev = k == 0 ? 1.0 : col[S_ALPHA][k - 1];
+            r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, &inf, e2, sizeof e2);
+            if (k == 0) memset(&inf, 0, sizeof inf);
+        } else {
+            r2 = p->integrator == 2 ? qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, e2, sizeof e2)
                                     : sd_swimmer_relax(sw, p->integrator ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
                                                        p->max_steps, &inf, e2, sizeof e2);
+        }
         if (r2) {
             snprintf(err, errlen, "cycle %d, alpha = %.5f: %s", k / per + 1, alpha, e2);
             rc = 1;

@@ -320,6 +320,32 @@ START_TEST(test_swim_pipeline)
 }
 END_TEST
 
+
+START_TEST(test_driven_approaches_quasistatic)
+{
+    /* the continuously driven cycle (alpha changes during the dynamics, one cycle lasting T_sw) must
+     * approach the quasi-static cycle as T_sw / tau_h grows */
+    char log[4096];
+    const char *out = "/tmp/sd_test_drive.h5";
+    char args[600];
+    snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1", out);
+    ck_assert_msg(run_cmd(args, log, sizeof log) == 0, "%s", log);
+    double qs = sd_test_result(out, "dz_com_per_cycle"), tau = sd_test_result(out, "tau_h");
+    remove(out);
+    const double Ts[2] = {3000.0, 10000.0};
+    double d[2];
+    for (int k = 0; k < 2; k++) {
+        snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1 --set swim.T_sw=%g", out, Ts[k]);
+        ck_assert_msg(run_cmd(args, log, sizeof log) == 0, "%s", log);
+        d[k] = sd_test_result(out, "dz_com_per_cycle");
+        remove(out);
+    }
+    printf("MEASURED: net displacement per cycle: quasi-static %.3e R (tau_h = %.0f); driven T_sw = %.0f (%.1f tau_h) %.3e R, T_sw = %.0f (%.1f tau_h) %.3e R\n",
+           qs, tau, Ts[0], Ts[0] / tau, d[0], Ts[1], Ts[1] / tau, d[1]);
+    ck_assert(fabs(d[1] - qs) < fabs(d[0] - qs));
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
     Suite *s = suite_create("stokes");
@@ -332,6 +358,7 @@ Suite *suite_stokes(void)
     tcase_add_test(tc, test_scallop_and_kinematics);
     tcase_add_test(tc, test_permeability);
     tcase_add_test(tc, test_swim_pipeline);
+    tcase_add_test(tc, test_driven_approaches_quasistatic);
     suite_add_tcase(s, tc);
     return s;
 }
