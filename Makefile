@@ -37,7 +37,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6 8 10
+FIGS := 5 6 8 10 13
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -48,6 +48,7 @@ FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
 FIG6_GROUPS := critical
 FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
+FIG13_GROUPS := beads9
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -125,6 +126,7 @@ $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
 $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
+$(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -171,6 +173,7 @@ $(eval $(call figure_rule,5,$(FIG5_GROUPS)))
 $(eval $(call figure_rule,6,$(FIG6_GROUPS)))
 $(eval $(call figure_rule,8,$(FIG8_GROUPS)))
 $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
+$(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 

@@ -45,7 +45,7 @@ typedef struct {
     const char *doc;
 } pdef;
 
-static const char *const task_names[] = {"sweep", "critical", "swim", NULL};
+static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
 static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
@@ -145,6 +145,13 @@ static const pdef params[] = {
     {"swim", "kick_every_step", PT_BOOL, NULL, OFF(kick_every), 0, NORANGE, 0, 1, "",
      "Kick the free beads (zero-mean, size relax.delta_max) before every alpha step; false: only before the first."},
 
+    {"beads9", "a", PT_DOUBLE, NULL, OFF(b9_a), 0, EXCL(0, 0.25), 0, 0.1, "R_out",
+     "Bead radius of the 9-bead swimmer."},
+    {"beads9", "dz", PT_DOUBLE, NULL, OFF(b9_dz), 0, EXCL_INCL(0, 2), 0, 0.5, "R_out",
+     "Height step: state 2 raises the five inner beads by dz, state 3 the centre by another dz."},
+    {"beads9", "steps", PT_INT, NULL, OFF(b9_steps), 0, INCL(1, 1000000), 0, 200, "",
+     "Integration steps per phase (midpoint rule, second order)."},
+
     {"critical", "gamma_FvK", PT_DLIST, NULL, OFF(crit_gamma), OFF(n_gamma), INCL(1, 1e8), 0, 600, "",
      "Foppl-von Karman numbers to scan, each in range."},
     {"critical", "k_in_over_k_out", PT_DLIST, NULL, OFF(crit_kratio), OFF(n_kratio), INCL(1e-3, 1e3), 0, 0.24, "",
@@ -163,7 +170,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */

@@ -20,7 +20,7 @@
 
 #define SD_MAX_LIST 32
 
-typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2 } sd_task;
+typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TASK_BEADS9 = 3 } sd_task;
 
 typedef struct {
     /* task: what to compute. "sweep" = quasi-static alpha sweeps (fig 5);
@@ -84,6 +84,11 @@ typedef struct {
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
     double T_sw;        /* 0: quasi-static steps (the paper's protocol); > 0: continuously driven mode, one cycle
                          * lasts T_sw [eta R / k_out] and alpha ramps during the dynamics, [0, 1e9], default 0 */
+
+    /* beads9 (the 9-bead swimmer, fig 13) */
+    double b9_a;        /* bead radius [R_out], (0, 0.25), default 0.1 */
+    double b9_dz;       /* prescribed height step dz [R_out], (0, 2], default 0.5 */
+    int b9_steps;       /* integration steps per phase, [1, 1000000], default 200 */
 
     /* critical */
     int n_gamma;  double crit_gamma[SD_MAX_LIST];   /* gamma_FvK list, each [1, 1e8] */

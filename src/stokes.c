@@ -4,6 +4,7 @@
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
 struct sd_stokes_ws {
@@ -199,4 +200,44 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
         }
         u[3 * k] = acc[0]; u[3 * k + 1] = acc[1]; u[3 * k + 2] = acc[2];
     }
+}
+
+extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
+
+static void inv3(const double *A, double *Ai)
+{
+    double d = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
+    Ai[0] = (A[4] * A[8] - A[5] * A[7]) / d; Ai[1] = (A[2] * A[7] - A[1] * A[8]) / d; Ai[2] = (A[1] * A[5] - A[2] * A[4]) / d;
+    Ai[3] = (A[5] * A[6] - A[3] * A[8]) / d; Ai[4] = (A[0] * A[8] - A[2] * A[6]) / d; Ai[5] = (A[2] * A[3] - A[0] * A[5]) / d;
+    Ai[6] = (A[3] * A[7] - A[4] * A[6]) / d; Ai[7] = (A[1] * A[6] - A[0] * A[7]) / d; Ai[8] = (A[0] * A[4] - A[1] * A[3]) / d;
+}
+
+int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen)
+{
+    const int N = 3 * n;
+    double *M = malloc(sizeof(double) * (size_t)N * N), *R = calloc((size_t)N * 4, sizeof(double));
+    if (!M || !R) { free(M); free(R); snprintf(err, errlen, "out of memory"); return 1; }
+    sd_stokes_matrix(s, n, x, M);
+    for (int k = 0; k < N; k++) {
+        R[k] = dx[k];
+        R[(size_t)(1 + k % 3) * N + k] = 1.0;
+    }
+    int info, four = 4;
+    dpotrf_("L", &N, M, &N, &info);
+    if (info != 0) {
+        snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
+        free(M); free(R);
+        return 1;
+    }
+    dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+    double S[9] = {0}, b[3] = {0}, Si[9];
+    for (int k = 0; k < N; k++) {
+        b[k % 3] += R[k];
+        for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
+    }
+    inv3(S, Si);
+    for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
+    free(M); free(R);
+    return 0;
 }

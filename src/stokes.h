@@ -45,6 +45,14 @@ void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M);
 /* Fluid velocity at np points p (3np) from forces f on the beads (eq. u_rotne_prager, c = 1/4);
  * a point inside a bead (|p - x_j| < a) gets that bead's regularised self term. */
 void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f, int np, const double *p, double *u);
+/* Force-free kinematics of a prescribed deformation: beads at x (3n, the shape at the middle of
+ * the step) change shape by dx (3n); the rigid translation that keeps the total force zero is
+ *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1   (M assembled, Cholesky; O(n^3)).
+ * Adding any uniform vector to dx changes dZ by minus that vector: the lab motion does not depend
+ * on the reference point of the relative coordinates. Returns 0, or non-zero (message in err) if
+ * M is not positive definite. */
+int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
+
 /* Smallest distance between two beads. */
 double sd_stokes_min_distance(int n, const double *x);
 

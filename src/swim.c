@@ -177,36 +177,23 @@ int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *
 {
     const int nv = sw->nv, N = 3 * nv;
     if (nsub < 1) nsub = 1;
-    double *M = malloc(sizeof(double) * (size_t)N * N), *R = malloc(sizeof(double) * (size_t)N * 4);
-    double *x0 = malloc(sizeof(double) * N), *xm = malloc(sizeof(double) * N);
+    double *x0 = malloc(sizeof(double) * N), *xm = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N);
     int rc = 0;
-    if (!M || !R || !x0 || !xm) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    memcpy(x0, sw->xr, sizeof(double) * N);
+    if (!x0 || !xm || !dx) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    if (!rc) memcpy(x0, sw->xr, sizeof(double) * N);
     for (int q = 0; q < nsub && !rc; q++) {
-        const double s0 = (double)q / nsub, s1 = (double)(q + 1) / nsub, sm = 0.5 * (s0 + s1);
-        for (int k = 0; k < N; k++) xm[k] = x0[k] + sm * (xr_new[k] - x0[k]) + sw->Z[k % 3];
-        sd_stokes_matrix(&sw->st, nv, xm, M);
-        /* right-hand sides: the shape velocity over this sub-step, and the three unit translations */
-        memset(R, 0, sizeof(double) * (size_t)N * 4);
+        /* midpoint rule on each of nsub equal pieces of the straight path */
+        const double sm = (q + 0.5) / nsub;
         for (int k = 0; k < N; k++) {
-            R[k] = (s1 - s0) * (xr_new[k] - x0[k]);
-            R[(size_t)(1 + k % 3) * N + k] = 1.0;
+            xm[k] = x0[k] + sm * (xr_new[k] - x0[k]) + sw->Z[k % 3];
+            dx[k] = (xr_new[k] - x0[k]) / nsub;
         }
-        int info, four = 4;
-        dpotrf_("L", &N, M, &N, &info);
-        if (info != 0) { snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info); rc = 1; break; }
-        dpotrs_("L", &N, &four, M, &N, R, &N, &info);
-        double S[9] = {0}, b[3] = {0}, Si[9];
-        for (int k = 0; k < N; k++) {
-            b[k % 3] += R[k];
-            for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
-        }
-        inv3(S, Si);
-        for (int c = 0; c < 3; c++) sw->Z[c] -= Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2];
+        double dZ[3];
+        rc = sd_stokes_rigid_translation(&sw->st, nv, xm, dx, dZ, err, errlen);
+        for (int c = 0; !rc && c < 3; c++) sw->Z[c] += dZ[c];
     }
     if (!rc) memcpy(sw->xr, xr_new, sizeof(double) * N);
-done:
-    free(M); free(R); free(x0); free(xm);
+    free(x0); free(xm); free(dx);
     return rc;
 }
 

@@ -362,3 +362,75 @@ Suite *suite_stokes(void)
     suite_add_tcase(s, tc);
     return s;
 }
+
+/* ---- the 9-bead swimmer ---- */
+#include "../src/beads.h"
+
+START_TEST(test_bead9)
+{
+    char err[256];
+    sd_stokes s = {0.1, 1.0, SD_MOB_RPY, 1};
+    double net, n2, dph[3];
+    ck_assert_int_eq(sd_bead9_cycle(&s, 0.5, 200, NULL, dph, &net, err, sizeof err), 0);
+    ck_assert_int_eq(sd_bead9_cycle(&s, 0.5, 100, NULL, NULL, &n2, err, sizeof err), 0);
+    double n1;
+    ck_assert_int_eq(sd_bead9_cycle(&s, 0.5, 50, NULL, NULL, &n1, err, sizeof err), 0);
+    double order = log(fabs((n1 - n2) / (n2 - net))) / log(2.0);
+    s.kind = SD_MOB_PAPER;
+    double netp;
+    ck_assert_int_eq(sd_bead9_cycle(&s, 0.5, 200, NULL, NULL, &netp, err, sizeof err), 0);
+    printf("MEASURED: 9-bead (a = 0.1 R, dz = 0.5 R): net %.4e R per cycle with RPY (published -6.6e-4: ratio %.3f), %.4e with the printed"
+           " a^3/4r^3 term (ratio %.3f); phases %+.3e %+.3e %+.3e; integration order %.2f\n",
+           net, net / -6.6e-4, netp, netp / -6.6e-4, dph[0], dph[1], dph[2], order);
+    /* the paper's phase directions: up, up (slower), quickly down */
+    ck_assert(dph[0] > 0 && dph[1] > 0 && dph[2] < 0 && dph[1] < dph[0]);
+    ck_assert_double_eq_tol(order, 2.0, 0.1);
+    /* against the published value: the 2-digit number -6.6e-4, tolerance 5 % */
+    ck_assert_double_eq_tol(net / -6.6e-4, 1.0, 0.05);
+}
+END_TEST
+
+START_TEST(test_bead9_invariances)
+{
+    char err[256];
+    sd_stokes s = {0.1, 1.0, SD_MOB_RPY, 1};
+    /* scallop: the reciprocal stroke 1 -> 2 -> 1 (phase 1 forwards, then backwards) gives nothing */
+    double xa[27], xb[27], xm[27], dx[27], Z[3] = {0, 0, 0}, dZ[3];
+    const int K = 64;
+    for (int dir = 0; dir < 2; dir++)
+        for (int k = 0; k < K; k++) {
+            double s0 = dir ? 1.0 - (double)k / K : (double)k / K, s1 = dir ? 1.0 - (double)(k + 1) / K : (double)(k + 1) / K;
+            sd_bead9_shape(0.5, s0, xa);
+            sd_bead9_shape(0.5, s1, xb);
+            sd_bead9_shape(0.5, 0.5 * (s0 + s1), xm);
+            for (int q = 0; q < 27; q++) { xm[q] += Z[q % 3]; dx[q] = xb[q] - xa[q]; }
+            ck_assert_int_eq(sd_stokes_rigid_translation(&s, 9, xm, dx, dZ, err, sizeof err), 0);
+            for (int c = 0; c < 3; c++) Z[c] += dZ[c];
+        }
+    printf("MEASURED: 9-bead reciprocal stroke 1->2->1: net rigid displacement %.1e R\n", Z[2]);
+    ck_assert(fabs(Z[2]) < 1e-14);
+    /* the reference point of the relative velocities: relative to the centre bead instead of the frame */
+    sd_bead9_shape(0.5, 0.3, xa);
+    sd_bead9_shape(0.5, 0.31, xb);
+    for (int q = 0; q < 27; q++) dx[q] = xb[q] - xa[q];
+    double dZ1[3], dZ2[3];
+    ck_assert_int_eq(sd_stokes_rigid_translation(&s, 9, xa, dx, dZ1, err, sizeof err), 0);
+    double cz = dx[2];
+    for (int i = 0; i < 9; i++) dx[3 * i + 2] -= cz; /* the centre bead at rest in the new frame */
+    ck_assert_int_eq(sd_stokes_rigid_translation(&s, 9, xa, dx, dZ2, err, sizeof err), 0);
+    /* lab velocity of bead 0: dx_0 + dZ in either description */
+    double v1 = xb[2] - xa[2] + dZ1[2], v2 = 0.0 + dZ2[2];
+    printf("MEASURED: 9-bead lab velocity of the centre bead, frame reference %.12e, centre reference %.12e\n", v1, v2);
+    ck_assert_double_eq_tol(v1, v2, 1e-14);
+}
+END_TEST
+
+Suite *suite_beads(void)
+{
+    Suite *s = suite_create("beads");
+    TCase *tc = tcase_create("beads");
+    tcase_add_test(tc, test_bead9);
+    tcase_add_test(tc, test_bead9_invariances);
+    suite_add_tcase(s, tc);
+    return s;
+}

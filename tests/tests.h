@@ -11,6 +11,7 @@ Suite *suite_physics(void);
 Suite *suite_cli(void);
 Suite *suite_frame(void);
 Suite *suite_stokes(void);
+Suite *suite_beads(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
 /* A derived number from `snapdisk results FILE` (NAN if absent). */
