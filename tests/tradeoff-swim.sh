@@ -15,7 +15,7 @@ run() {
   t0=$(date +%s.%N)
   "$bin" run "$scene" -o "$tmp/o.h5" --quiet --threads 1 "$@"
   t1=$(date +%s.%N)
-  "$bin" results "$tmp/o.h5" | awk -F'\t' -v n="$name" -v w="$(echo "$t1 - $t0" | bc)" \
+  "$bin" results "$tmp/o.h5" | awk -F'\t' -v n="$name" -v w="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
     '{v[$1]=$2} END {printf "%s\t%s\t%s\t%.2f\t%s\t%s\n", n, v["dz_com_per_cycle"], v["dz_com_cycle1"], w, v["integrator_steps"], v["mobility_products"]}'
   rm -f "$tmp/o.h5"
 }
