@@ -64,29 +64,39 @@ double sd_stokes_min_distance(int n, const double *x)
     return sqrt(dmin);
 }
 
-/* One row of the symmetric pair sum: v_i += M_ij f_j and v_j += M_ij f_i for all j > i (without
- * the common factor 1/(6 pi eta a)). Compiled for AVX-512, AVX2 and plain x86-64, chosen at run
- * time (GCC function multiversioning), so the binary stays portable and uses the wide vectors
- * where the machine has them. */
+/* Rows i0..i1-1 of v = M f without the factor 1/(6 pi eta a): for each i the sum over all j != i
+ * (the self term is added by the caller). Every pair is evaluated twice, once from each side, but
+ * the loop has no scatter and vectorises fully; on this machine it is 1.5x faster than the
+ * symmetric i<j sum with per-thread buffers, and its threads share nothing. Compiled for AVX-512,
+ * AVX2 and plain x86-64, chosen at run time (GCC function multiversioning), so the binary stays
+ * portable and uses the wide vectors where the machine has them. */
 __attribute__((target_clones("avx512f", "avx2", "default")))
-static void pair_row(int i, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                     const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict ax,
-                     double *restrict ay, double *restrict az)
+static double rows(int i0, int i1, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                   const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict VX,
+                   double *restrict VY, double *restrict VZ)
 {
-    const double xi = X[i], yi = Y[i], zi = Z[i], fxi = FX[i], fyi = FY[i], fzi = FZ[i], a34 = 0.75 * a;
-    double sx = 0, sy = 0, sz = 0;
-#pragma omp simd reduction(+ : sx, sy, sz)
-    for (int j = i + 1; j < n; j++) {
-        double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-        double d2 = dx * dx + dy * dy + dz * dz, id = 1.0 / sqrt(d2), id2 = id * id;
-        double t3 = c3 * id * id2;
-        double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
-        double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
-        double pi = rr * (dx * fxi + dy * fyi + dz * fzi);
-        sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
-        ax[j] += iso * fxi + pi * dx; ay[j] += iso * fyi + pi * dy; az[j] += iso * fzi + pi * dz;
+    double dmin2 = INFINITY; /* the closest pair seen, for the overlap check */
+    const double a34 = 0.75 * a;
+    for (int i = i0; i < i1; i++) {
+        const double xi = X[i], yi = Y[i], zi = Z[i];
+        double sx = 0, sy = 0, sz = 0;
+        /* one masked loop over all j: measured twice as fast as two loops around j == i */
+#pragma omp simd reduction(+ : sx, sy, sz) reduction(min : dmin2)
+        for (int j = 0; j < n; j++) {
+            double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+            double d2 = dx * dx + dy * dy + dz * dz;
+            d2 = j == i ? INFINITY : d2;
+            dmin2 = d2 < dmin2 ? d2 : dmin2;
+            double id = 1.0 / sqrt(d2), id2 = id * id, t3 = c3 * id * id2;
+            double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
+            iso = j == i ? 0.0 : iso;
+            rr = j == i ? 0.0 : rr;
+            double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+            sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
+        }
+        VX[i] = sx; VY[i] = sy; VZ[i] = sz;
     }
-    ax[i] += sx; ay[i] += sy; az[i] += sz;
+    return dmin2;
 }
 
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v)
@@ -98,31 +108,21 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
         X[i] = x[3 * i]; Y[i] = x[3 * i + 1]; Z[i] = x[3 * i + 2];
         FX[i] = f[3 * i]; FY[i] = f[3 * i + 1]; FZ[i] = f[3 * i + 2];
     }
-    /* overlaps: the printed mobility is not positive definite there; RPY needs the other branch */
-    int overlap = 0;
     /* below a few hundred beads a parallel region costs more than the sum itself */
     const int nth = n >= 400 ? w->nth : 1;
-#pragma omp parallel for num_threads(nth) reduction(| : overlap) schedule(static) if (nth > 1)
-    for (int i = 0; i < n; i++)
-        for (int j = i + 1; j < n; j++) {
-            double dx = X[i] - X[j], dy = Y[i] - Y[j], dz = Z[i] - Z[j];
-            overlap |= dx * dx + dy * dy + dz * dz < a2;
-        }
-    if (overlap && s->kind == SD_MOB_PAPER) return 1;
-    memset(w->acc, 0, sizeof(double) * 3 * (size_t)n * (size_t)nth);
-#pragma omp parallel num_threads(nth) if (nth > 1)
-    {
-        double *ax = w->acc + (size_t)omp_get_thread_num() * 3 * (size_t)n, *ay = ax + n, *az = ay + n;
-#pragma omp for schedule(dynamic, 16)
-        for (int i = 0; i < n; i++) pair_row(i, n, a, c3, X, Y, Z, FX, FY, FZ, ax, ay, az);
+    double *VX = w->acc, *VY = VX + n, *VZ = VY + n, dmin2 = INFINITY;
+#pragma omp parallel for num_threads(nth) schedule(static) if (nth > 1) reduction(min : dmin2)
+    for (int b = 0; b < nth; b++) {
+        /* equal rows per thread: every row costs n - 1 pairs */
+        int i0 = (int)((long)b * n / nth), i1 = (int)((long)(b + 1) * n / nth);
+        double d = rows(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, VX, VY, VZ);
+        dmin2 = d < dmin2 ? d : dmin2;
     }
+    /* overlaps (r < 2a): the printed mobility is not positive definite there; RPY needs the other branch */
+    const int overlap = dmin2 < a2;
+    if (overlap && s->kind == SD_MOB_PAPER) return 1;
     for (int i = 0; i < n; i++) {
-        double sx = FX[i], sy = FY[i], sz = FZ[i]; /* self term */
-        for (int t = 0; t < nth; t++) {
-            const double *b = w->acc + (size_t)t * 3 * (size_t)n;
-            sx += b[i]; sy += b[n + i]; sz += b[2 * n + i];
-        }
-        v[3 * i] = mu0 * sx; v[3 * i + 1] = mu0 * sy; v[3 * i + 2] = mu0 * sz;
+        v[3 * i] = mu0 * (FX[i] + VX[i]); v[3 * i + 1] = mu0 * (FY[i] + VY[i]); v[3 * i + 2] = mu0 * (FZ[i] + VZ[i]);
     }
     if (overlap) {
         /* RPY with overlapping pairs: replace those pair terms by the regularised form */

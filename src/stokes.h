@@ -12,8 +12,8 @@
  * (eq. u_rotne_prager) uses c = 1/4 at field points outside the beads, for either choice
  * (AMBIGUITIES.md point 13).
  *
- * The products are matrix-free symmetric pair sums over i < j, in structure-of-arrays form so the
- * inner loop vectorises, multithreaded with OpenMP (one accumulation buffer per thread).
+ * The products are matrix-free pair sums, row by row in structure-of-arrays form so the inner loop
+ * vectorises, multithreaded with OpenMP (rows split evenly between threads).
  */
 #ifndef SD_STOKES_H
 #define SD_STOKES_H
@@ -34,7 +34,7 @@ sd_stokes_ws *sd_stokes_ws_create(int n, int nthreads);
 void sd_stokes_ws_free(sd_stokes_ws *w);
 
 /* v = M f for beads at x (3n, interleaved). Returns 0, or 1 if two beads overlap (r < 2a) under
- * SD_MOB_PAPER (v untouched). */
+ * SD_MOB_PAPER (v is then not a valid result). */
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v);
 /* Rows `rows` (nr bead indices) of M f only: v gets 3 nr entries. O(nr n). */
 void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const double *f, int nr, const int *rows, double *v);
