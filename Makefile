@@ -61,7 +61,6 @@ help:
 	@echo "  make build      build bin/snapdisk only"
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
-	@echo "  make test SAN=1 the unit tests under AddressSanitizer and UBSan"
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
 
