@@ -37,6 +37,6 @@ int main(void)
     srunner_run_all(sr, CK_NORMAL);
     int run = srunner_ntests_run(sr), failed = srunner_ntests_failed(sr);
     srunner_free(sr);
-    printf("unit and physics checks: %d passed, %d failed\n", run - failed, failed);
+    printf("tests: %d passed, %d failed\n", run - failed, failed);
     return failed ? EXIT_FAILURE : EXIT_SUCCESS;
 }
