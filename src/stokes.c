@@ -205,7 +205,7 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
 
-static void inv3(const double *A, double *Ai)
+void sd_inv3(const double *A, double *Ai)
 {
     double d = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
     Ai[0] = (A[4] * A[8] - A[5] * A[7]) / d; Ai[1] = (A[2] * A[7] - A[1] * A[8]) / d; Ai[2] = (A[1] * A[5] - A[2] * A[4]) / d;
@@ -236,7 +236,7 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
         b[k % 3] += R[k];
         for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
     }
-    inv3(S, Si);
+    sd_inv3(S, Si);
     for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
     free(M); free(R);
     return 0;

@@ -53,6 +53,9 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
  * M is not positive definite. */
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
 
+/* Inverse of a 3x3 matrix (row-major). */
+void sd_inv3(const double *A, double *Ai);
+
 /* Smallest distance between two beads. */
 double sd_stokes_min_distance(int n, const double *x);
 

@@ -40,13 +40,6 @@ void sd_swimmer_free(sd_swimmer *sw)
     free(sw);
 }
 
-static void inv3(const double *A, double *Ai)
-{
-    double d = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
-    Ai[0] = (A[4] * A[8] - A[5] * A[7]) / d; Ai[1] = (A[2] * A[7] - A[1] * A[8]) / d; Ai[2] = (A[1] * A[5] - A[2] * A[4]) / d;
-    Ai[3] = (A[5] * A[6] - A[3] * A[8]) / d; Ai[4] = (A[0] * A[8] - A[2] * A[6]) / d; Ai[5] = (A[2] * A[3] - A[0] * A[5]) / d;
-    Ai[6] = (A[3] * A[7] - A[4] * A[6]) / d; Ai[7] = (A[1] * A[6] - A[0] * A[7]) / d; Ai[8] = (A[0] * A[4] - A[1] * A[3]) / d;
-}
 
 sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err, size_t errlen)
 {
@@ -95,7 +88,7 @@ sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err
     for (int c = 0; c < 3; c++)
         for (int d = 0; d < 3; d++)
             for (int k = 0; k < sw->nB; k++) S[3 * d + c] += sw->G[(size_t)c * nb3 + 3 * k + d];
-    inv3(S, sw->Sinv);
+    sd_inv3(S, sw->Sinv);
     return sw;
 oom:
     snprintf(err, errlen, "out of memory");
