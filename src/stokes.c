@@ -71,22 +71,20 @@ double sd_stokes_min_distance(int n, const double *x)
  * AVX2 and plain x86-64, chosen at run time (GCC function multiversioning), so the binary stays
  * portable and uses the wide vectors where the machine has them. */
 __attribute__((target_clones("avx512f", "avx2", "default")))
-static double rows(int i0, int i1, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                   const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict VX,
-                   double *restrict VY, double *restrict VZ)
+static void rows(int i0, int i1, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                 const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict VX,
+                 double *restrict VY, double *restrict VZ)
 {
-    double dmin2 = INFINITY; /* the closest pair seen, for the overlap check */
     const double a34 = 0.75 * a;
     for (int i = i0; i < i1; i++) {
         const double xi = X[i], yi = Y[i], zi = Z[i];
         double sx = 0, sy = 0, sz = 0;
         /* one masked loop over all j: measured twice as fast as two loops around j == i */
-#pragma omp simd reduction(+ : sx, sy, sz) reduction(min : dmin2)
+#pragma omp simd reduction(+ : sx, sy, sz)
         for (int j = 0; j < n; j++) {
             double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
             double d2 = dx * dx + dy * dy + dz * dz;
-            d2 = j == i ? INFINITY : d2;
-            dmin2 = d2 < dmin2 ? d2 : dmin2;
+            d2 = j == i ? 1.0 : d2;
             double id = 1.0 / sqrt(d2), id2 = id * id, t3 = c3 * id * id2;
             double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
             iso = j == i ? 0.0 : iso;
@@ -96,7 +94,23 @@ static double rows(int i0, int i1, int n, double a, double c3, const double *res
         }
         VX[i] = sx; VY[i] = sy; VZ[i] = sz;
     }
-    return dmin2;
+}
+
+/* The smallest squared distance between bead i (i0 <= i < i1) and any bead j > i. A separate pass:
+ * folded into the sum above as a min-reduction it halved the sum's speed (measured). */
+__attribute__((target_clones("avx512f", "avx2", "default")))
+static double min_dist2(int i0, int i1, int n, const double *restrict X, const double *restrict Y, const double *restrict Z)
+{
+    double m = INFINITY;
+    for (int i = i0; i < i1; i++) {
+        const double xi = X[i], yi = Y[i], zi = Z[i];
+#pragma omp simd reduction(min : m)
+        for (int j = i + 1; j < n; j++) {
+            double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j], d2 = dx * dx + dy * dy + dz * dz;
+            m = d2 < m ? d2 : m;
+        }
+    }
+    return m;
 }
 
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v)
@@ -115,7 +129,11 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
     for (int b = 0; b < nth; b++) {
         /* equal rows per thread: every row costs n - 1 pairs */
         int i0 = (int)((long)b * n / nth), i1 = (int)((long)(b + 1) * n / nth);
-        double d = rows(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, VX, VY, VZ);
+        rows(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, VX, VY, VZ);
+        /* the triangle j > i: rows split so the threads share it evenly */
+        int k0 = (int)(n - n * sqrt(1.0 - (double)b / nth)), k1 = (int)(n - n * sqrt(1.0 - (double)(b + 1) / nth));
+        if (b == nth - 1) k1 = n;
+        double d = min_dist2(k0, k1, n, X, Y, Z);
         dmin2 = d < dmin2 ? d : dmin2;
     }
     /* overlaps (r < 2a): the printed mobility is not positive definite there; RPY needs the other branch */
