@@ -64,37 +64,62 @@ double sd_stokes_min_distance(int n, const double *x)
     return sqrt(dmin);
 }
 
-/* Rows i0..i1-1 of v = M f without the factor 1/(6 pi eta a): for each i the sum over all j != i
- * (the self term is added by the caller). Every pair is evaluated twice, once from each side, but
- * the loop has no scatter and vectorises fully; on this machine it is 1.5x faster than the
- * symmetric i<j sum with per-thread buffers, and its threads share nothing. Compiled for AVX-512,
- * AVX2 and plain x86-64, chosen at run time (GCC function multiversioning), so the binary stays
- * portable and uses the wide vectors where the machine has them. */
-__attribute__((target_clones("avx512f", "avx2", "default")))
+/* The symmetric pair sum over i < j for rows i0..i1-1, without the factor 1/(6 pi eta a), added into
+ * the accumulators AX, AY, AZ. Four rows are taken at a time, so each column j is loaded and
+ * updated once per four pairs; the loop over j vectorises (the column updates are contiguous).
+ * Measured on this machine (N = 4000): 1.76e9 pairs/s on two threads, against 1.35e9 for full rows
+ * (each pair twice, no scatter) and 0.8e9 for the one-row symmetric loop. The loop is compute
+ * bound by sqrt and division, so FMA contraction is allowed here (and only here): the products
+ * match the assembled matrix to 1e-15 relative either way. Compiled for AVX-512, AVX2 and plain
+ * x86-64, chosen at run time (GCC function multiversioning). */
+#define SD_PAIR(r, SX, SY, SZ)                                                                           \
+    {                                                                                                    \
+        double dx = xr[r] - X[j], dy = yr[r] - Y[j], dz = zr[r] - Z[j];                                  \
+        double id = 1.0 / sqrt(dx * dx + dy * dy + dz * dz), id2 = id * id, t3 = c3 * id * id2;          \
+        double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;                                    \
+        double pj = rr * (dx * fxj + dy * fyj + dz * fzj), pi = rr * (dx * fxr[r] + dy * fyr[r] + dz * fzr[r]); \
+        SX += iso * fxj + pj * dx; SY += iso * fyj + pj * dy; SZ += iso * fzj + pj * dz;                 \
+        cx += iso * fxr[r] + pi * dx; cy += iso * fyr[r] + pi * dy; cz += iso * fzr[r] + pi * dz;        \
+    }
+
+static inline void one_pair(int u, int v, double a34, double c3, const double *X, const double *Y, const double *Z,
+                            const double *FX, const double *FY, const double *FZ, double *AX, double *AY, double *AZ)
+{
+    double dx = X[u] - X[v], dy = Y[u] - Y[v], dz = Z[u] - Z[v];
+    double id = 1.0 / sqrt(dx * dx + dy * dy + dz * dz), id2 = id * id, t3 = c3 * id * id2;
+    double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
+    double pv = rr * (dx * FX[v] + dy * FY[v] + dz * FZ[v]), pu = rr * (dx * FX[u] + dy * FY[u] + dz * FZ[u]);
+    AX[u] += iso * FX[v] + pv * dx; AY[u] += iso * FY[v] + pv * dy; AZ[u] += iso * FZ[v] + pv * dz;
+    AX[v] += iso * FX[u] + pu * dx; AY[v] += iso * FY[u] + pu * dy; AZ[v] += iso * FZ[u] + pu * dz;
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=fast")))
 static void rows(int i0, int i1, int n, double a, double c3, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                 const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict VX,
-                 double *restrict VY, double *restrict VZ)
+                 const double *restrict FX, const double *restrict FY, const double *restrict FZ, double *restrict AX,
+                 double *restrict AY, double *restrict AZ)
 {
     const double a34 = 0.75 * a;
-    for (int i = i0; i < i1; i++) {
-        const double xi = X[i], yi = Y[i], zi = Z[i];
-        double sx = 0, sy = 0, sz = 0;
-        /* one masked loop over all j: measured twice as fast as two loops around j == i */
-#pragma omp simd reduction(+ : sx, sy, sz)
-        for (int j = 0; j < n; j++) {
-            double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-            double d2 = dx * dx + dy * dy + dz * dz;
-            d2 = j == i ? 1.0 : d2;
-            double id = 1.0 / sqrt(d2), id2 = id * id, t3 = c3 * id * id2;
-            double iso = a34 * id + t3, rr = (a34 * id - 3.0 * t3) * id2;
-            iso = j == i ? 0.0 : iso;
-            rr = j == i ? 0.0 : rr;
-            double pj = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
-            sx += iso * FX[j] + pj * dx; sy += iso * FY[j] + pj * dy; sz += iso * FZ[j] + pj * dz;
+    int i = i0;
+    for (; i + 4 <= i1; i += 4) {
+        double xr[4], yr[4], zr[4], fxr[4], fyr[4], fzr[4];
+        for (int r = 0; r < 4; r++) { xr[r] = X[i + r]; yr[r] = Y[i + r]; zr[r] = Z[i + r]; fxr[r] = FX[i + r]; fyr[r] = FY[i + r]; fzr[r] = FZ[i + r]; }
+        double s0x = 0, s0y = 0, s0z = 0, s1x = 0, s1y = 0, s1z = 0, s2x = 0, s2y = 0, s2z = 0, s3x = 0, s3y = 0, s3z = 0;
+#pragma omp simd reduction(+ : s0x, s0y, s0z, s1x, s1y, s1z, s2x, s2y, s2z, s3x, s3y, s3z)
+        for (int j = i + 4; j < n; j++) {
+            const double fxj = FX[j], fyj = FY[j], fzj = FZ[j];
+            double cx = 0, cy = 0, cz = 0;
+            SD_PAIR(0, s0x, s0y, s0z) SD_PAIR(1, s1x, s1y, s1z) SD_PAIR(2, s2x, s2y, s2z) SD_PAIR(3, s3x, s3y, s3z)
+            AX[j] += cx; AY[j] += cy; AZ[j] += cz;
         }
-        VX[i] = sx; VY[i] = sy; VZ[i] = sz;
+        AX[i] += s0x; AY[i] += s0y; AZ[i] += s0z; AX[i + 1] += s1x; AY[i + 1] += s1y; AZ[i + 1] += s1z;
+        AX[i + 2] += s2x; AY[i + 2] += s2y; AZ[i + 2] += s2z; AX[i + 3] += s3x; AY[i + 3] += s3y; AZ[i + 3] += s3z;
+        for (int p = 0; p < 4; p++)
+            for (int q = p + 1; q < 4; q++) one_pair(i + p, i + q, a34, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
     }
+    for (; i < i1; i++)
+        for (int j = i + 1; j < n; j++) one_pair(i, j, a34, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
 }
+#undef SD_PAIR
 
 /* The smallest squared distance between bead i (i0 <= i < i1) and any bead j > i. A separate pass:
  * folded into the sum above as a min-reduction it halved the sum's speed (measured). */
@@ -124,24 +149,28 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
     }
     /* below a few hundred beads a parallel region costs more than the sum itself */
     const int nth = n >= 400 ? w->nth : 1;
-    double *VX = w->acc, *VY = VX + n, *VZ = VY + n, dmin2 = INFINITY;
+    double dmin2 = INFINITY;
+    memset(w->acc, 0, sizeof(double) * 3 * (size_t)n * (size_t)nth);
 #pragma omp parallel for num_threads(nth) schedule(static) if (nth > 1) reduction(min : dmin2)
     for (int b = 0; b < nth; b++) {
-        /* equal rows per thread: every row costs n - 1 pairs */
-        int i0 = (int)((long)b * n / nth), i1 = (int)((long)(b + 1) * n / nth);
-        rows(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, VX, VY, VZ);
-        /* the triangle j > i: rows split so the threads share it evenly */
-        int k0 = (int)(n - n * sqrt(1.0 - (double)b / nth)), k1 = (int)(n - n * sqrt(1.0 - (double)(b + 1) / nth));
-        if (b == nth - 1) k1 = n;
+        /* rows split so that the threads share the triangle j > i evenly (multiples of 4 rows) */
+        int k0 = (int)(n - n * sqrt(1.0 - (double)b / nth)) & ~3, k1 = b == nth - 1 ? n : (int)(n - n * sqrt(1.0 - (double)(b + 1) / nth)) & ~3;
+        double *ax = w->acc + (size_t)b * 3 * (size_t)n;
+        rows(k0, k1, n, a, c3, X, Y, Z, FX, FY, FZ, ax, ax + n, ax + 2 * n);
         double d = min_dist2(k0, k1, n, X, Y, Z);
         dmin2 = d < dmin2 ? d : dmin2;
+    }
+    for (int i = 0; i < n; i++) {
+        double sx = FX[i], sy = FY[i], sz = FZ[i]; /* self term */
+        for (int t = 0; t < nth; t++) {
+            const double *b = w->acc + (size_t)t * 3 * (size_t)n;
+            sx += b[i]; sy += b[n + i]; sz += b[2 * n + i];
+        }
+        v[3 * i] = mu0 * sx; v[3 * i + 1] = mu0 * sy; v[3 * i + 2] = mu0 * sz;
     }
     /* overlaps (r < 2a): the printed mobility is not positive definite there; RPY needs the other branch */
     const int overlap = dmin2 < a2;
     if (overlap && s->kind == SD_MOB_PAPER) return 1;
-    for (int i = 0; i < n; i++) {
-        v[3 * i] = mu0 * (FX[i] + VX[i]); v[3 * i + 1] = mu0 * (FY[i] + VY[i]); v[3 * i + 2] = mu0 * (FZ[i] + VZ[i]);
-    }
     if (overlap) {
         /* RPY with overlapping pairs: replace those pair terms by the regularised form */
         for (int i = 0; i < n; i++)

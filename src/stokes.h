@@ -12,8 +12,9 @@
  * (eq. u_rotne_prager) uses c = 1/4 at field points outside the beads, for either choice
  * (AMBIGUITIES.md point 13).
  *
- * The products are matrix-free pair sums, row by row in structure-of-arrays form so the inner loop
- * vectorises, multithreaded with OpenMP (rows split evenly between threads).
+ * The products are matrix-free symmetric pair sums over i < j in structure-of-arrays form, four rows
+ * at a time so the inner loop vectorises, multithreaded with OpenMP (one accumulation buffer per
+ * thread, the triangle split evenly).
  */
 #ifndef SD_STOKES_H
 #define SD_STOKES_H
