@@ -29,7 +29,12 @@ LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) 2>/dev/null | sed 's/-lgslcblas//
 ifeq ($(SAN),1)
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer
 endif
-VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+# The version written into every output: the last commit that changed src/, and "-dirty" when src/
+# has uncommitted changes (changes elsewhere, to a plot or the README, rebuild no data). A stamp
+# file makes main.o follow it.
+VERSION := $(or $(shell git log -1 --format=%h -- src 2>/dev/null),unknown)$(shell git diff --quiet HEAD -- src 2>/dev/null || echo -dirty)
+VERSION_STAMP := build/.version
+$(shell mkdir -p build && (echo '$(VERSION)' | cmp -s - $(VERSION_STAMP) || echo '$(VERSION)' > $(VERSION_STAMP)))
 
 LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
@@ -81,6 +86,8 @@ build/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup
 
 build/libsnapdisk.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
+
+build/main.o: $(VERSION_STAMP)
 
 bin/snapdisk: build/main.o build/libsnapdisk.a
 	@mkdir -p bin
