@@ -24,7 +24,8 @@ struct sd_hess {
     double *fac;    /* Cholesky work copy */
     double *xw, *gp, *gm;
     long nfev;
-    int has_fixed;  /* the last Hessian had coordinates held by a frame: no rigid modes */
+    int has_fixed;  /* the last Hessian had held coordinates */
+    int rigid;      /* ... and the model is a free disk, so rigid modes are still to be deflated */
 };
 
 
@@ -147,6 +148,11 @@ static inline void band_add(sd_hess *h, int r, int s, double val)
 
 int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step)
 {
+    return sd_hess_compute_held(h, md, x, fd_step, md->fixed);
+}
+
+int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
+{
     const sd_mesh *m = h->m;
     const double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
     memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
@@ -165,11 +171,11 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
             for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) {
                 int v = h->col[s];
                 int col = bidx(h, v, d);
-                if (md->fixed && md->fixed[3 * v + d]) continue;
+                if (fixed && fixed[3 * v + d]) continue;
                 for (int t = h->d2_off[v]; t < h->d2_off[v + 1]; t++) {
                     int u = h->d2[t];
                     for (int e = 0; e < 3; e++) {
-                        if (md->fixed && md->fixed[3 * u + e]) continue;
+                        if (fixed && fixed[3 * u + e]) continue;
                         double val = (h->gp[3 * u + e] - h->gm[3 * u + e]) / (2.0 * step);
                         int row = bidx(h, u, e);
                         band_add(h, row, col, row == col ? val : 0.5 * val);
@@ -179,13 +185,14 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
         }
     /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
      * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */
-    h->has_fixed = md->fixed != NULL;
-    if (md->fixed) {
+    h->has_fixed = fixed != NULL;
+    h->rigid = md->fixed == NULL; /* a free disk keeps its rigid modes whatever is held here */
+    if (fixed) {
         double dmax = 0;
         for (int j = 0; j < h->n; j++) dmax = fmax(dmax, fabs(h->ab[(size_t)j * (size_t)h->ldab]));
         for (int v = 0; v < m->nv; v++)
             for (int d = 0; d < 3; d++)
-                if (md->fixed[3 * v + d]) h->ab[(size_t)bidx(h, v, d) * (size_t)h->ldab] = 10.0 * dmax + 1.0;
+                if (fixed[3 * v + d]) h->ab[(size_t)bidx(h, v, d) * (size_t)h->ldab] = 10.0 * dmax + 1.0;
     }
     return 0;
 }
@@ -332,7 +339,7 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
     }
     double mu, *Q = NULL;
     int rc = 0;
-    if (h->has_fixed && lambda_nonrigid) {
+    if (h->has_fixed && !h->rigid && lambda_nonrigid) {
         /* a clamped disk has no rigid modes: both numbers are the lowest eigenvalue */
         double l;
 #pragma omp critical(sd_arpack)

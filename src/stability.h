@@ -34,6 +34,10 @@ void sd_hess_free(sd_hess *h);
  * is not finite near x. */
 int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
 
+/* The same with an explicit set of held coordinates (3 nv flags) instead of md->fixed; rigid modes
+ * are still deflated by sd_hess_lowest when the model itself is free (md->fixed == NULL). */
+int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed);
+
 /* Lowest eigenvalues of the last computed Hessian at positions x: lambda_min (all modes) and
  * lambda_nonrigid (rigid translations/rotations excluded). Either pointer may be NULL.
  * Returns 0, or non-zero if ARPACK or LAPACK failed (message in err). */

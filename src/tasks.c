@@ -388,7 +388,12 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
         rc = 1;
         goto done;
     }
-    if (sd_hess_compute(hs, md, x, 0.0) || sd_hess_lowest(hs, x, NULL, lambda, err, errlen)) {
+    /* the out-of-plane block only: at the flat state it decouples exactly from the in-plane one,
+     * and an in-plane instability of the strongly compressed spring lattice (seen at
+     * gamma_FvK = 200, k_in/k_out = 0.24, alpha ~ 1.1 on the n_B = 120 mesh) is not the buckling
+     * threshold; held are the in-plane coordinates and whatever the frame holds */
+    for (int i = 0; i < m->nv; i++) { fixed[3 * i] = fixed[3 * i + 1] = 1; fixed[3 * i + 2] = md->fixed ? md->fixed[3 * i + 2] : 0; }
+    if (sd_hess_compute_held(hs, md, x, 0.0, fixed) || sd_hess_lowest(hs, x, NULL, lambda, err, errlen)) {
         if (!err[0]) snprintf(err, errlen, "Hessian failed at alpha = %.6g", alpha);
         rc = 1;
     }
