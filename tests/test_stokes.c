@@ -425,12 +425,49 @@ START_TEST(test_bead9_invariances)
 }
 END_TEST
 
+
+START_TEST(test_najafi_golestanian)
+{
+    /* Three beads on the z axis, arm lengths L_k = L + u_k cos(w t + phi_k). In the point-force
+     * (Oseen) limit a << L and small amplitude the mean velocity along +z is
+     *     V = (7/24) a u1 u2 w sin(phi1 - phi2) / L^2
+     * (derived from v = mu0 (I + (3a/2) G) f, G_ij = 1/r_ij, to first order in a/L and u/L; it is
+     * Golestanian & Ajdari's result). Our force-free kinematics with the full RPY tensor must give
+     * it up to O(a/L) and O(u/L) corrections. */
+    char err[256];
+    const double L = 1.0, a = 0.01, u1 = 0.03, u2 = 0.03, ph1 = 0.5 * M_PI, ph2 = 0.0;
+    sd_stokes s = {a, 1.0, SD_MOB_RPY, 1};
+    const int K = 400;
+    double Z[3] = {0, 0, 0};
+    for (int k = 0; k < K; k++) {
+        double t0 = 2 * M_PI * k / K, t1 = 2 * M_PI * (k + 1) / K, tm = 0.5 * (t0 + t1);
+        double x0[9] = {0}, x1[9] = {0}, xm[9] = {0}, dx[9];
+        const double *tt[3] = {&t0, &t1, &tm};
+        double *xx[3] = {x0, x1, xm};
+        for (int q = 0; q < 3; q++) {
+            double l1 = L + u1 * cos(*tt[q] + ph1), l2 = L + u2 * cos(*tt[q] + ph2);
+            xx[q][2] = -l1; xx[q][5] = 0.0; xx[q][8] = l2; /* bead 2 is the reference; any point would do */
+        }
+        for (int q = 0; q < 9; q++) { dx[q] = x1[q] - x0[q]; xm[q] += Z[q % 3]; }
+        double dZ[3];
+        ck_assert_int_eq(sd_stokes_rigid_translation(&s, 3, xm, dx, dZ, err, sizeof err), 0);
+        for (int c = 0; c < 3; c++) Z[c] += dZ[c];
+    }
+    /* the centroid returns to the same relative place after a period: its displacement is Z_z */
+    double theory = 7.0 / 24.0 * a * u1 * u2 * sin(ph1 - ph2) / (L * L) * 2 * M_PI;
+    printf("MEASURED: Najafi-Golestanian swimmer (a/L = %.2f, u/L = %.2f): displacement per period %.4e, point-force theory %.4e (ratio %.3f)\n",
+           a / L, u1 / L, Z[2], theory, Z[2] / theory);
+    ck_assert_double_eq_tol(Z[2] / theory, 1.0, 0.05);
+}
+END_TEST
+
 Suite *suite_beads(void)
 {
     Suite *s = suite_create("beads");
     TCase *tc = tcase_create("beads");
     tcase_add_test(tc, test_bead9);
     tcase_add_test(tc, test_bead9_invariances);
+    tcase_add_test(tc, test_najafi_golestanian);
     suite_add_tcase(s, tc);
     return s;
 }
