@@ -27,18 +27,6 @@ static void teardown(void)
 }
 
 /* run a shell command, stderr+stdout to `log`; returns the exit status */
-static int run(const char *args, char *log, size_t logn)
-{
-    char cmd[2048], path[300];
-    snprintf(path, sizeof path, "%s/log.txt", tmpdir);
-    snprintf(cmd, sizeof cmd, "%s %s > '%s' 2>&1", sd_test_bin(), args, path);
-    int st = system(cmd);
-    FILE *f = fopen(path, "r");
-    size_t n = f ? fread(log, 1, logn - 1, f) : 0;
-    log[n] = 0;
-    if (f) fclose(f);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 static int exists(const char *p)
 {
@@ -60,7 +48,7 @@ START_TEST(test_bad_scenes)
         char scene[600];
         snprintf(scene, sizeof scene, "tests/scenes/bad/%s", e->d_name);
         snprintf(args, sizeof args, "run '%s' -o '%s' --quiet", scene, out);
-        int rc = run(args, log, sizeof log);
+        int rc = sd_test_run(args, log, sizeof log);
         ck_assert_msg(rc == 2, "%s: exit %d (want 2): %s", scene, rc, log);
         ck_assert_msg(strstr(log, scene) != NULL, "%s: message does not name the file: %s", scene, log);
         ck_assert_msg(!exists(out) && !exists(tmp), "%s: output left behind", scene);
@@ -75,22 +63,22 @@ END_TEST
 START_TEST(test_bad_usage)
 {
     char log[4096], args[600];
-    ck_assert_int_eq(run("--help", log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_run("--help", log, sizeof log), 0);
     ck_assert(strstr(log, "usage") != NULL);
-    ck_assert_int_eq(run("--version", log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_run("--version", log, sizeof log), 0);
     ck_assert(strncmp(log, "snapdisk ", 9) == 0);
-    ck_assert_int_eq(run("frobnicate", log, sizeof log), 2);
-    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg", log, sizeof log), 2); /* no -o */
+    ck_assert_int_eq(sd_test_run("frobnicate", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg", log, sizeof log), 2); /* no -o */
     ck_assert(strstr(log, "-o") != NULL);
-    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --threads 0", log, sizeof log), 2);
-    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --quality ultra", log, sizeof log), 2);
-    ck_assert_int_eq(run("run /nonexistent/scene.cfg -o /tmp/x.h5", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --threads 0", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --quality ultra", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run("run /nonexistent/scene.cfg -o /tmp/x.h5", log, sizeof log), 2);
     ck_assert(strstr(log, "/nonexistent/scene.cfg") != NULL);
     /* output directory that does not exist: error naming the path, nothing written */
-    ck_assert_int_eq(run("run tests/scenes/sweep_small.cfg -o /nonexistent/dir/out.h5 --quiet", log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /nonexistent/dir/out.h5 --quiet", log, sizeof log), 1);
     ck_assert_msg(strstr(log, "/nonexistent/dir/out.h5") != NULL, "message: %s", log);
     snprintf(args, sizeof args, "export '%s/none.h5' sweep_e_up", tmpdir);
-    ck_assert_int_eq(run(args, log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 1);
     ck_assert(strstr(log, "none.h5") != NULL);
 }
 END_TEST
@@ -120,11 +108,11 @@ START_TEST(test_small_sweep)
     snprintf(b, sizeof b, "%s/b.h5", tmpdir);
     snprintf(c, sizeof c, "%s/c.h5", tmpdir);
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", a);
-    ck_assert_msg(run(args, log, sizeof log) == 0, "sweep failed: %s", log);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "sweep failed: %s", log);
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", b);
-    ck_assert_int_eq(run(args, log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", c);
-    ck_assert_int_eq(run(args, log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
     double ce = sd_test_result(a, "alpha_c_e"), c2e = sd_test_result(a, "alpha_c2_e"), cef = sd_test_result(a, "alpha_c_e_flatten");
     double ch = sd_test_result(a, "alpha_c_h"), c2h = sd_test_result(a, "alpha_c2_h"), chf = sd_test_result(a, "alpha_c_h_flatten");
     const double da = 0.003;

@@ -7,6 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 const char *sd_test_bin(void)
 {
@@ -25,6 +27,22 @@ double sd_test_result(const char *file, const char *name)
         if (!strncmp(line, name, nl) && line[nl] == '\t') v = strtod(line + nl + 1, NULL);
     if (f) pclose(f);
     return v;
+}
+
+int sd_test_run(const char *args, char *log, size_t logn)
+{
+    char path[] = "/tmp/sd_test_log_XXXXXX", cmd[4096];
+    int fd = mkstemp(path);
+    if (fd < 0) return -1;
+    close(fd);
+    snprintf(cmd, sizeof cmd, "%s %s > '%s' 2>&1", sd_test_bin(), args, path);
+    int st = system(cmd);
+    FILE *f = fopen(path, "r");
+    size_t n = f ? fread(log, 1, logn - 1, f) : 0;
+    log[n] = 0;
+    if (f) fclose(f);
+    remove(path);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 int main(void)

@@ -282,23 +282,12 @@ START_TEST(test_permeability)
 }
 END_TEST
 
-static int run_cmd(const char *args, char *log, size_t n)
-{
-    char cmd[1500];
-    snprintf(cmd, sizeof cmd, "%s %s > /tmp/sd_test_swim.log 2>&1", sd_test_bin(), args);
-    int st = system(cmd);
-    FILE *f = fopen("/tmp/sd_test_swim.log", "r");
-    size_t k = f ? fread(log, 1, n - 1, f) : 0;
-    log[k] = 0;
-    if (f) fclose(f);
-    return WEXITSTATUS(st);
-}
 
 START_TEST(test_swim_pipeline)
 {
     char log[4096];
     /* two quasi-static cycles of a tiny disk: consecutive cycles agree, the snap moves the swimmer up */
-    ck_assert_msg(run_cmd("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet", log, sizeof log) == 0, "%s", log);
     FILE *f = popen("bin/snapdisk export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'", "r");
     double c1 = NAN, c2 = NAN;
     ck_assert_int_eq(fscanf(f, "%lf %lf", &c1, &c2), 2);
@@ -312,7 +301,7 @@ START_TEST(test_swim_pipeline)
     ck_assert(fabs(c2 - c1) < 0.5 * fabs(c1) + 1e-9);
     remove("/tmp/sd_test_swim.h5");
     /* explicit Euler with a time step far beyond its stability limit: a clear error, no output */
-    ck_assert_int_eq(run_cmd("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0", log,
+    ck_assert_int_eq(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0", log,
                              sizeof log), 1);
     ck_assert_msg(strstr(log, "time step") || strstr(log, "stability"), "message: %s", log);
     FILE *g = fopen("/tmp/sd_test_swim.h5", "r");
@@ -329,14 +318,14 @@ START_TEST(test_driven_approaches_quasistatic)
     const char *out = "/tmp/sd_test_drive.h5";
     char args[600];
     snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1", out);
-    ck_assert_msg(run_cmd(args, log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     double qs = sd_test_result(out, "dz_com_per_cycle"), tau = sd_test_result(out, "tau_h");
     remove(out);
     const double Ts[2] = {3000.0, 10000.0};
     double d[2];
     for (int k = 0; k < 2; k++) {
         snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1 --set swim.T_sw=%g", out, Ts[k]);
-        ck_assert_msg(run_cmd(args, log, sizeof log) == 0, "%s", log);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
         d[k] = sd_test_result(out, "dz_com_per_cycle");
         remove(out);
     }

@@ -2,6 +2,7 @@
 #ifndef SD_TESTS_H
 #define SD_TESTS_H
 #include <check.h>
+#include <stddef.h>
 Suite *suite_mesh(void);
 Suite *suite_energy(void);
 Suite *suite_stability(void);
@@ -14,6 +15,8 @@ Suite *suite_stokes(void);
 Suite *suite_beads(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
+/* Run the built command with `args`; its stdout+stderr go to log. Returns the exit status. */
+int sd_test_run(const char *args, char *log, size_t logn);
 /* A derived number from `snapdisk results FILE` (NAN if absent). */
 double sd_test_result(const char *file, const char *name);
 #endif
