@@ -8,17 +8,19 @@
 #include <string.h>
 
 struct sd_stokes_ws {
-    int n, nth;
+    int n, nth, avx512;
     double *X, *Y, *Z, *FX, *FY, *FZ; /* SoA copies */
     double *acc;                      /* nth x 3 x n accumulation buffers */
 };
 
+static int have_avx512(void);
 sd_stokes_ws *sd_stokes_ws_create(int n, int nthreads)
 {
     sd_stokes_ws *w = calloc(1, sizeof *w);
     if (!w) return NULL;
     w->n = n;
     w->nth = nthreads > 0 ? nthreads : 1;
+    w->avx512 = have_avx512();
     size_t sz = sizeof(double) * (size_t)n;
     w->X = malloc(sz); w->Y = malloc(sz); w->Z = malloc(sz);
     w->FX = malloc(sz); w->FY = malloc(sz); w->FZ = malloc(sz);
@@ -138,6 +140,100 @@ static double min_dist2(int i0, int i1, int n, const double *restrict X, const d
     return m;
 }
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+/* The same sum written with AVX-512 intrinsics: four rows against eight columns per step, the row
+ * loop fully unrolled so that the twelve row accumulators stay in registers (the compiler's own
+ * vectorisation of the loop above spills them). 1/r from IEEE sqrt and division, exactly as above:
+ * an rsqrt14 + two Newton steps variant measured no faster on this machine (the loop is bound by
+ * the ~54 flops per pair, not by sqrt). Measured (make bench, N = 4000): 2.1-2.2e9 pairs/s on two
+ * threads against 1.6-1.8e9 for the compiler-vectorised loop. */
+__attribute__((target("avx512f,fma")))
+static double rows_avx512(int i0, int i1, int n, double a, double c3, const double *restrict X, const double *restrict Y,
+                          const double *restrict Z, const double *restrict FX, const double *restrict FY,
+                          const double *restrict FZ, double *restrict AX, double *restrict AY, double *restrict AZ)
+{
+    __m512d qmin = _mm512_set1_pd(INFINITY); /* the smallest squared distance, one op per eight pairs */
+    const double a34s = 0.75 * a;
+    const __m512d A34 = _mm512_set1_pd(a34s), C3 = _mm512_set1_pd(c3), ONE = _mm512_set1_pd(1.0), THREE = _mm512_set1_pd(3.0);
+    int i = i0;
+    for (; i + 4 <= i1; i += 4) {
+        __m512d sx[4], sy[4], sz[4];
+        for (int r = 0; r < 4; r++) sx[r] = sy[r] = sz[r] = _mm512_setzero_pd();
+        for (int j = i + 4; j < n; j += 8) {
+            const __mmask8 m = n - j >= 8 ? 0xff : (__mmask8)((1u << (n - j)) - 1u);
+            const __m512d xj = _mm512_maskz_loadu_pd(m, X + j), yj = _mm512_maskz_loadu_pd(m, Y + j), zj = _mm512_maskz_loadu_pd(m, Z + j);
+            const __m512d fxj = _mm512_maskz_loadu_pd(m, FX + j), fyj = _mm512_maskz_loadu_pd(m, FY + j), fzj = _mm512_maskz_loadu_pd(m, FZ + j);
+            __m512d cx = _mm512_setzero_pd(), cy = cx, cz = cx;
+#pragma GCC unroll 4
+            for (int r = 0; r < 4; r++) {
+                const __m512d fxr = _mm512_set1_pd(FX[i + r]), fyr = _mm512_set1_pd(FY[i + r]), fzr = _mm512_set1_pd(FZ[i + r]);
+                const __m512d dx = _mm512_sub_pd(_mm512_set1_pd(X[i + r]), xj), dy = _mm512_sub_pd(_mm512_set1_pd(Y[i + r]), yj),
+                              dz = _mm512_sub_pd(_mm512_set1_pd(Z[i + r]), zj);
+                /* masked-off lanes get r^2 = 1: finite, and their zero forces contribute nothing */
+                const __m512d q0 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+                qmin = _mm512_mask_min_pd(qmin, m, qmin, q0);
+                const __m512d q = _mm512_mask_blend_pd(m, ONE, q0);
+                const __m512d id = _mm512_div_pd(ONE, _mm512_sqrt_pd(q)), id2 = _mm512_mul_pd(id, id), u = _mm512_mul_pd(C3, id2);
+                const __m512d iso = _mm512_mul_pd(id, _mm512_add_pd(A34, u));
+                const __m512d rr = _mm512_mul_pd(_mm512_mul_pd(id, id2), _mm512_fnmadd_pd(THREE, u, A34));
+                const __m512d pj = _mm512_mul_pd(rr, _mm512_fmadd_pd(dz, fzj, _mm512_fmadd_pd(dy, fyj, _mm512_mul_pd(dx, fxj))));
+                const __m512d pi = _mm512_mul_pd(rr, _mm512_fmadd_pd(dz, fzr, _mm512_fmadd_pd(dy, fyr, _mm512_mul_pd(dx, fxr))));
+                sx[r] = _mm512_fmadd_pd(pj, dx, _mm512_fmadd_pd(iso, fxj, sx[r]));
+                sy[r] = _mm512_fmadd_pd(pj, dy, _mm512_fmadd_pd(iso, fyj, sy[r]));
+                sz[r] = _mm512_fmadd_pd(pj, dz, _mm512_fmadd_pd(iso, fzj, sz[r]));
+                cx = _mm512_fmadd_pd(pi, dx, _mm512_fmadd_pd(iso, fxr, cx));
+                cy = _mm512_fmadd_pd(pi, dy, _mm512_fmadd_pd(iso, fyr, cy));
+                cz = _mm512_fmadd_pd(pi, dz, _mm512_fmadd_pd(iso, fzr, cz));
+            }
+            _mm512_mask_storeu_pd(AX + j, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, AX + j), cx));
+            _mm512_mask_storeu_pd(AY + j, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, AY + j), cy));
+            _mm512_mask_storeu_pd(AZ + j, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, AZ + j), cz));
+        }
+        for (int r = 0; r < 4; r++) {
+            AX[i + r] += _mm512_reduce_add_pd(sx[r]); AY[i + r] += _mm512_reduce_add_pd(sy[r]); AZ[i + r] += _mm512_reduce_add_pd(sz[r]);
+        }
+        for (int p = 0; p < 4; p++)
+            for (int q = p + 1; q < 4; q++) one_pair(i + p, i + q, a34s, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
+    }
+    double dmin2 = _mm512_reduce_min_pd(qmin);
+    for (int k = i0; k < i; k += 4) /* the pairs inside each block of four rows */
+        for (int p = 0; p < 4; p++)
+            for (int q = p + 1; q < 4; q++) {
+                double dx = X[k + p] - X[k + q], dy = Y[k + p] - Y[k + q], dz = Z[k + p] - Z[k + q], d2 = dx * dx + dy * dy + dz * dz;
+                dmin2 = d2 < dmin2 ? d2 : dmin2;
+            }
+    for (; i < i1; i++)
+        for (int j = i + 1; j < n; j++) {
+            one_pair(i, j, a34s, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
+            double dx = X[i] - X[j], dy = Y[i] - Y[j], dz = Z[i] - Z[j], d2 = dx * dx + dy * dy + dz * dz;
+            dmin2 = d2 < dmin2 ? d2 : dmin2;
+        }
+    return dmin2;
+}
+#endif
+
+/* the pair sum on the best kernel this CPU runs (SD_NO_AVX512 in the environment forces the
+ * portable one, for tests that compare the two) */
+static int have_avx512(void)
+{
+#if defined(__x86_64__)
+    return __builtin_cpu_supports("avx512f") && !getenv("SD_NO_AVX512");
+#else
+    return 0;
+#endif
+}
+
+static double pair_sum(int avx512, int i0, int i1, int n, double a, double c3, const double *X, const double *Y, const double *Z,
+                     const double *FX, const double *FY, const double *FZ, double *AX, double *AY, double *AZ)
+{
+#if defined(__x86_64__)
+    if (avx512) return rows_avx512(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
+#endif
+    rows(i0, i1, n, a, c3, X, Y, Z, FX, FY, FZ, AX, AY, AZ);
+    return min_dist2(i0, i1, n, X, Y, Z);
+}
+
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v)
 {
     const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a, c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a;
@@ -156,8 +252,7 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
         /* rows split so that the threads share the triangle j > i evenly (multiples of 4 rows) */
         int k0 = (int)(n - n * sqrt(1.0 - (double)b / nth)) & ~3, k1 = b == nth - 1 ? n : (int)(n - n * sqrt(1.0 - (double)(b + 1) / nth)) & ~3;
         double *ax = w->acc + (size_t)b * 3 * (size_t)n;
-        rows(k0, k1, n, a, c3, X, Y, Z, FX, FY, FZ, ax, ax + n, ax + 2 * n);
-        double d = min_dist2(k0, k1, n, X, Y, Z);
+        double d = pair_sum(w->avx512, k0, k1, n, a, c3, X, Y, Z, FX, FY, FZ, ax, ax + n, ax + 2 * n);
         dmin2 = d < dmin2 ? d : dmin2;
     }
     for (int i = 0; i < n; i++) {

@@ -48,7 +48,10 @@ START_TEST(test_mobility_definition)
         double asym = 0, err = 0, vmax = 0;
         for (int i = 0; i < 3 * n; i++)
             for (int j = 0; j < 3 * n; j++) asym = fmax(asym, fabs(M[(size_t)i * 3 * n + j] - M[(size_t)j * 3 * n + i]));
-        for (int th = 1; th <= 2; th++) {
+        /* both pair-sum kernels (AVX-512 intrinsics where the CPU has them, and the portable one) */
+        for (int kt = 0; kt < 4; kt++) {
+            const int th = 1 + kt % 2;
+            if (kt < 2) unsetenv("SD_NO_AVX512"); else setenv("SD_NO_AVX512", "1", 1);
             s.nthreads = th;
             w = sd_stokes_ws_create(n, th);
             ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 0);
@@ -60,6 +63,7 @@ START_TEST(test_mobility_definition)
             }
             sd_stokes_ws_free(w);
         }
+        unsetenv("SD_NO_AVX512");
         int N = 3 * n, info;
         dpotrf_("L", &N, M, &N, &info);
         printf("MEASURED: mobility '%s': asymmetry %.1e, matrix-free vs assembled %.1e (relative), Cholesky info %d\n", kind ? "paper" : "rpy",
@@ -77,8 +81,14 @@ START_TEST(test_mobility_overlap)
     double *X = cloud(n, 0.1, 3), *F = cloud(n, 1.0, 4), *V = malloc(sizeof(double) * 3 * n), *M = malloc(sizeof(double) * 9 * n * n);
     sd_stokes s = {0.02, 1.0, SD_MOB_PAPER, 1};
     ck_assert(sd_stokes_min_distance(n, X) < 2 * s.a);
+    for (int k = 0; k < 2; k++) { /* the overlap is found by both pair-sum kernels */
+        if (k) setenv("SD_NO_AVX512", "1", 1); else unsetenv("SD_NO_AVX512");
+        sd_stokes_ws *wk = sd_stokes_ws_create(n, 1);
+        ck_assert_int_eq(sd_stokes_apply(&s, wk, n, X, F, V), 1);
+        sd_stokes_ws_free(wk);
+    }
+    unsetenv("SD_NO_AVX512");
     sd_stokes_ws *w = sd_stokes_ws_create(n, 1);
-    ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 1);
     s.kind = SD_MOB_RPY;
     ck_assert_int_eq(sd_stokes_apply(&s, w, n, X, F, V), 0);
     sd_stokes_matrix(&s, n, X, M);
