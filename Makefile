@@ -42,7 +42,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6 8 10 13
+FIGS := 5 6 8 10 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -54,6 +54,7 @@ FIG6_GROUPS := critical
 FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
+FIG14_GROUPS := $(foreach k,flow beads zeros farfield,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -109,6 +110,11 @@ data/tradeoff-swim.tsv: tests/tradeoff-swim.sh tests/scenes/swim_small.cfg bin/s
 	@mkdir -p data
 	bash tests/tradeoff-swim.sh > $@.tmp && mv $@.tmp $@
 
+# the same knobs on fig 10's own disk at draft quality (n_B = 24, three cycles of 2 x 50 steps)
+tradeoff-swim: data/tradeoff-swim-fig10-draft.tsv
+data/tradeoff-swim-fig10-draft.tsv: tests/tradeoff-swim.sh figures/fig-10/scene.cfg bin/snapdisk
+	bash tests/tradeoff-swim.sh figures/fig-10/scene.cfg --quality draft > $@.tmp && mv $@.tmp $@
+
 # Kernel rates (pairs per second, gradients per second), with the plain reference loop measured in
 # the same run; written to data/bench.tsv as well.
 bench: bin/bench
@@ -133,6 +139,7 @@ $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
 $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
+$(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -180,6 +187,7 @@ $(eval $(call figure_rule,6,$(FIG6_GROUPS)))
 $(eval $(call figure_rule,8,$(FIG8_GROUPS)))
 $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
 $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
+$(eval $(call figure_rule,14,$(FIG14_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 

@@ -110,6 +110,7 @@ static int cmd_run(int argc, char **argv)
         case SD_TASK_CRITICAL: rc = sd_task_critical(s, h, &pr, nthreads, err, sizeof err); break;
         case SD_TASK_SWIM: rc = sd_task_swim(s, h, &pr, nthreads, err, sizeof err); break;
         case SD_TASK_BEADS9: rc = sd_task_beads9(s, h, &pr, nthreads, err, sizeof err); break;
+        case SD_TASK_FLOW: rc = sd_task_flow(s, h, &pr, nthreads, err, sizeof err); break;
         }
     }
     if (!rc) {

@@ -45,7 +45,7 @@ typedef struct {
     const char *doc;
 } pdef;
 
-static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", NULL};
+static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
 static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
@@ -152,6 +152,17 @@ static const pdef params[] = {
     {"beads9", "steps", PT_INT, NULL, OFF(b9_steps), 0, INCL(1, 1000000), 0, 200, "",
      "Integration steps per phase (midpoint rule, second order)."},
 
+    {"flow", "half_width", PT_DOUBLE, NULL, OFF(flow_half_width), 0, EXCL_INCL(0, 100), 0, 1.5, "R_out",
+     "The flow-field grid spans the centre of mass +- half_width in x and z (plane y = 0)."},
+    {"flow", "grid", PT_INT, NULL, OFF(flow_grid), 0, INCL(5, 2001), 0, 121, "",
+     "Grid points per side of the flow-field grid."},
+    {"flow", "snap_start", PT_DOUBLE, NULL, OFF(flow_snap_start), 0, EXCL(0, 1), 0, 0.05, "",
+     "Disk: the start of a snapping phase is the instant its shape height has covered this fraction of the snap's change."},
+    {"flow", "snap_mid", PT_DOUBLE, NULL, OFF(flow_snap_mid), 0, EXCL(0, 1), 0, 0.5, "",
+     "Disk: state 2 (start of phase 2->3) is the instant the snap-up has covered this fraction of its height change."},
+    {"flow", "r_far", PT_DLIST, NULL, OFF(flow_r_far), OFF(n_r_far), INCL(1, 1e6), 0, 80, "R_out",
+     "Radii of the spheres (about the centre of mass) on which the radial flow is expanded in Legendre polynomials, ascending; the largest gives p2."},
+
     {"critical", "gamma_FvK", PT_DLIST, NULL, OFF(crit_gamma), OFF(n_gamma), INCL(1, 1e8), 0, 600, "",
      "Foppl-von Karman numbers to scan, each in range."},
     {"critical", "k_in_over_k_out", PT_DLIST, NULL, OFF(crit_kratio), OFF(n_kratio), INCL(1e-3, 1e3), 0, 0.24, "",
@@ -170,7 +181,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "flow", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -574,10 +585,17 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than 1 - alpha_min = %g%s", p->d_alpha,
                     1 - p->alpha_min, at);
     }
-    if (p->task == SD_TASK_SWIM && !p->frame_clamped) {
+    if ((p->task == SD_TASK_SWIM || p->task == SD_TASK_FLOW) && !p->frame_clamped) {
         const pdef *d = find_param("", "task");
-        return fail(c, L->line[param_index(d)], "frame.clamped", "task \"swim\" simulates the framed disk: it needs frame.clamped = true%s", at);
+        return fail(c, L->line[param_index(d)], "frame.clamped", "task \"%s\" simulates the framed disk: it needs frame.clamped = true%s",
+                    p->task == SD_TASK_SWIM ? "swim" : "flow", at);
     }
+    for (int k = 1; k < p->n_r_far; k++)
+        if (!(p->flow_r_far[k] > p->flow_r_far[k - 1])) {
+            const pdef *d = find_param("flow", "r_far");
+            return fail(c, L->line[param_index(d)], "flow.r_far", "radii must be strictly ascending (%g after %g)%s", p->flow_r_far[k],
+                        p->flow_r_far[k - 1], at);
+        }
     if (p->attraction && !p->frame_clamped) {
         const pdef *d = find_param("frame", "attraction");
         return fail(c, L->line[param_index(d)], "frame.attraction", "the attraction acts between disk and frame: it needs frame.clamped = true%s", at);

@@ -20,7 +20,7 @@
 
 #define SD_MAX_LIST 32
 
-typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TASK_BEADS9 = 3 } sd_task;
+typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TASK_BEADS9 = 3, SD_TASK_FLOW = 4 } sd_task;
 
 typedef struct {
     /* task: what to compute. "sweep" = quasi-static alpha sweeps (fig 5);
@@ -89,6 +89,13 @@ typedef struct {
     double b9_a;        /* bead radius [R_out], (0, 0.25), default 0.1 */
     double b9_dz;       /* prescribed height step dz [R_out], (0, 2], default 0.5 */
     int b9_steps;       /* integration steps per phase, [1, 1000000], default 200 */
+
+    /* flow (fig 14, table 1) */
+    double flow_half_width; /* grid half width about the CoM [R_out], default 1.5 */
+    int flow_grid;          /* grid points per side, [5, 2001], default 121 */
+    double flow_snap_start; /* fraction of a snap's height change that marks its start, default 0.05 */
+    double flow_snap_mid;   /* fraction that marks state 2 in the snap-up, default 0.5 */
+    int n_r_far; double flow_r_far[SD_MAX_LIST]; /* far-field radii, ascending [R_out] */
 
     /* critical */
     int n_gamma;  double crit_gamma[SD_MAX_LIST];   /* gamma_FvK list, each [1, 1e8] */

@@ -112,6 +112,18 @@ double sd_swimmer_height(const sd_swimmer *sw) { return sd_shape_height(sw->md->
 
 void sd_swimmer_translate(sd_swimmer *sw, const double *d) { for (int c = 0; c < 3; c++) sw->Z[c] += d[c]; }
 
+void sd_swimmer_get_state(const sd_swimmer *sw, double *xr, double *Z)
+{
+    memcpy(xr, sw->xr, sizeof(double) * 3 * (size_t)sw->nv);
+    memcpy(Z, sw->Z, sizeof sw->Z);
+}
+
+void sd_swimmer_set_state(sd_swimmer *sw, const double *xr, const double *Z)
+{
+    memcpy(sw->xr, xr, sizeof(double) * 3 * (size_t)sw->nv);
+    memcpy(sw->Z, Z, sizeof sw->Z);
+}
+
 int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err)
 {
     const int nv = sw->nv, nb3 = 3 * sw->nB;
@@ -229,6 +241,12 @@ static int ode_rhs(double t, const double *y, double *dydt, void *p)
 int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen)
 {
+    return sd_swimmer_relax_observed(sw, integ, dt, rk_tol, force_tol, max_steps, info, NULL, NULL, err, errlen);
+}
+
+int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+                              sd_relax_dyn_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
+{
     const int n3 = 3 * sw->nv;
     const double lmax = 0.25 * sw->md->mesh->l0;
     memset(info, 0, sizeof *info);
@@ -241,6 +259,7 @@ int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_t
         for (;;) {
             int r = sd_swimmer_velocity(sw, vrel, U, NULL, NULL);
             if (r) { snprintf(err, errlen, r == 2 ? "beads overlap under the printed mobility" : "energy not finite (blow-up)"); rc = 1; break; }
+            if (obs) obs(ctx, sw, info->t, vrel, U);
             double E = sd_model_energy(sw->md, sw->xr, NULL, NULL), fs = force_sum(sw);
             info->force_sum = fs;
             if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces after %ld steps (blow-up)", info->steps); rc = 1; break; }
@@ -281,6 +300,7 @@ int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_t
         while (!rc) {
             unpack(sw, y);
             if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = 1; break; }
+            if (obs) obs(ctx, sw, t, vrel, U);
             double fs = force_sum(sw);
             info->force_sum = fs;
             if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces (blow-up)"); rc = 1; break; }

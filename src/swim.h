@@ -49,6 +49,12 @@ typedef struct {
 int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen);
 
+/* The same, calling obs(ctx, sw, t, vrel, U) at every integrator step (t the hydrodynamic time
+ * since the start, vrel and U the velocities of the current state, as sd_swimmer_velocity). */
+typedef void (*sd_relax_observer)(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U);
+int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+                              sd_relax_dyn_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
+
 /* Quasi-static step: move the co-moving shape to xr_new (frame beads unchanged) along the straight
  * line from the current shape, and translate the swimmer as force-freeness demands:
  *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1,
@@ -77,6 +83,9 @@ void sd_swimmer_com(const sd_swimmer *sw, double *com);
 double sd_swimmer_height(const sd_swimmer *sw);
 /* The model (to change alpha between relaxations). */
 sd_model *sd_swimmer_model(sd_swimmer *sw);
+/* The state: co-moving shape xr (3 nv) and frame displacement Z (3); set restores a saved one. */
+void sd_swimmer_get_state(const sd_swimmer *sw, double *xr, double *Z);
+void sd_swimmer_set_state(sd_swimmer *sw, const double *xr, const double *Z);
 /* Rigid translation of the whole swimmer (for invariance tests). */
 void sd_swimmer_translate(sd_swimmer *sw, const double *d);
 

@@ -34,9 +34,18 @@ static const char *const s_desc[S_NCOL] = {
 /* One quasi-static alpha step: the swimmer's shape is xprev (before the kick) and the kicked shape
  * now; minimise to the new equilibrium; if no bead moves more than snap_jump, follow the straight
  * line xprev -> equilibrium with force-free kinematics; otherwise it is a snap: integrate the
- * dynamics (rkf45) from the kicked shape until sum |f| < force_tol, then finish statically. */
-static int qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
-                   int *nsnap, char *err, size_t errlen)
+ * dynamics (rkf45) from the kicked shape until sum |f| < force_tol and the disk has arrived near
+ * the minimised shape, then finish statically. */
+/* an observer that sees the time since the start of the snap, across several relaxations */
+typedef struct { sd_relax_observer obs; void *ctx; double t0; } obs_offset;
+static void offset_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U)
+{
+    obs_offset *o = ctx;
+    o->obs(o->ctx, sw, o->t0 + t, vrel, U);
+}
+
+int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+               int *nsnap, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
     const int n3 = 3 * md->mesh->nv;
     memset(inf, 0, sizeof *inf);
@@ -49,9 +58,26 @@ static int qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const doubl
     double jump = 0;
     for (int k = 0; k < n3; k++) jump = fmax(jump, fabs(xnew[k] - xprev[k]));
     if (jump > p->snap_jump) {
-        /* a snap: the path matters, integrate it */
+        /* a snap: the path matters, integrate it. Near the unstable state it leaves, the forces can
+         * be below force_tol before the snap has begun (they grow from the kick); the dynamics is
+         * then continued with a tolerance ten times smaller (at most four times), until the disk has
+         * come within snap_jump/10 of the minimised shape or stops approaching it (it settled in
+         * another state), so the snap is integrated and not bridged by a straight line. */
         (*nsnap)++;
-        if (sd_swimmer_relax(sw, SD_INT_RKF45, p->dt, p->rk_tol, p->force_tol, p->max_steps, inf, err, errlen)) return 1;
+        obs_offset oo = {obs, ctx, 0.0};
+        double tol = p->force_tol, dprev = INFINITY;
+        for (int round = 0; round < 5; round++, tol *= 0.1) {
+            sd_relax_dyn_info r1;
+            if (sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, p->max_steps, &r1, obs ? offset_obs : NULL, &oo, err, errlen))
+                return 1;
+            inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products; inf->force_sum = r1.force_sum;
+            oo.t0 += r1.t;
+            double dist = 0;
+            for (int k = 0; k < n3; k++) dist = fmax(dist, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
+            /* arrived; or settled elsewhere (a stable state the minimiser had jumped over) */
+            if (dist < 0.1 * p->snap_jump || dist > 0.9 * dprev) break;
+            dprev = dist;
+        }
         memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
         if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_RELAX_ERROR) {
             snprintf(err, errlen, "minimisation after the snap failed");
@@ -59,6 +85,12 @@ static int qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const doubl
         }
         double rest = 0;
         for (int k = 0; k < n3; k++) rest = fmax(rest, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
+        /* a minimiser can leap over a small barrier that the dynamics does not cross: then the
+         * dynamics is right, and the disk stays where it settled */
+        if (rest > p->snap_jump) {
+            memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
+            return 0;
+        }
         return sd_swimmer_shape_step(sw, xnew, 1 + (int)(rest / (0.2 * md->mesh->l0)), err, errlen);
     }
     /* the kick is undone along the way: the path runs from the previous equilibrium */
@@ -121,7 +153,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, &inf, e2, sizeof e2);
             if (k == 0) memset(&inf, 0, sizeof inf);
         } else {
-            r2 = p->integrator == 2 ? qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, e2, sizeof e2)
+            r2 = p->integrator == 2 ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, NULL, NULL, e2, sizeof e2)
                                     : sd_swimmer_relax(sw, p->integrator ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
                                                        p->max_steps, &inf, e2, sizeof e2);
         }

@@ -19,10 +19,18 @@
 #include "progress.h"
 #include "scene.h"
 #include "energy.h"
+#include "swim.h"
 
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+/* One quasi-static alpha step of the swimming disk (task_swim.c): the shape was xprev before the
+ * kick; minimise; if some bead moves more than swim.snap_jump it is a snap, integrated by RKF45
+ * (obs, if not NULL, sees every integrator step); otherwise force-free kinematics along the
+ * straight path. xnew gets the new equilibrium. nsnap counts snaps. */
+int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+               int *nsnap, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
+int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 
 /* The flat-state stability function used by `critical`: lowest non-rigid Hessian eigenvalue of

@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # The swimming disk's net displacement per cycle against the integrator, its accuracy knobs and the
 # drive, with the cost of each (wall time, integrator steps, mobility products), on the small scene
-# tests/scenes/swim_small.cfg (n_B = 16, two cycles of 2 x 30 alpha steps). Writes a TSV to stdout.
+# tests/scenes/swim_small.cfg (n_B = 16, two cycles of 2 x 30 alpha steps), or on the scene and
+# quality given as arguments (e.g. figures/fig-10/scene.cfg --quality draft: fig 10's disk at n_B = 24).
+# Writes a TSV to stdout.
+#   usage: tests/tradeoff-swim.sh [SCENE.cfg [snapdisk run options...]]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${SD_BIN:-bin/snapdisk}
-scene=tests/scenes/swim_small.cfg
+scene=${1:-tests/scenes/swim_small.cfg}
+shift $(( $# > 0 ? 1 : 0 ))
+extra=("$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 printf '# config\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\twall_s\tintegrator_steps\tmobility_products\n'
@@ -13,7 +18,7 @@ run() {
   local name=$1; shift
   local t0 t1
   t0=$(date +%s.%N)
-  "$bin" run "$scene" -o "$tmp/o.h5" --quiet --threads 1 "$@"
+  "$bin" run "$scene" -o "$tmp/o.h5" --quiet --threads 1 ${extra[@]+"${extra[@]}"} "$@"
   t1=$(date +%s.%N)
   "$bin" results "$tmp/o.h5" | awk -F'\t' -v n="$name" -v w="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
     '{v[$1]=$2} END {printf "%s\t%s\t%s\t%.2f\t%s\t%s\n", n, v["dz_com_per_cycle"], v["dz_com_cycle1"], w, v["integrator_steps"], v["mobility_products"]}'
@@ -29,4 +34,5 @@ run euler_dt0.005_ftol1e-4 --set swim.integrator=euler --set swim.dt=0.005 --set
 run euler_dt0.01_ftol1e-5 --set swim.integrator=euler --set swim.dt=0.01 --set swim.force_tol=1e-5
 run driven_Tsw3000 --set swim.T_sw=3000
 run driven_Tsw10000 --set swim.T_sw=10000
-run driven_Tsw30000 --set swim.T_sw=30000
+[ ${#extra[@]} -gt 0 ] || run driven_Tsw30000 --set swim.T_sw=30000
+run rkf45_ftol1e-7 --set swim.integrator=rkf45 --set swim.force_tol=1e-7
