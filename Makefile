@@ -46,7 +46,7 @@ FIGS := 5 6 8 10 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench tradeoff-swim $(addprefix fig-,$(FIGS))
+.PHONY: all test help clean setup build bench tradeoff-swim table-1 $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -70,7 +70,7 @@ help:
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
 
-all: $(addprefix fig-,$(FIGS))
+all: $(addprefix fig-,$(FIGS)) table-1
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
@@ -193,6 +193,11 @@ figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
+
+# Table 1 (gamma) comes from the same flow run as fig 14
+table-1: $(DATA)/table-1-results.tsv
+$(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv figures/table-1.sh data/published.tsv
+	bash figures/table-1.sh $(DATA)
 
 test: bin/snapdisk bin/run_tests
 	@bash tests/run.sh

@@ -52,6 +52,7 @@ static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
 static const char *const hold_names[] = {"pinned", "clamped", NULL};
+static const char *const snap_names[] = {"tolerance", "arrive", NULL};
 
 #define OFF(f) offsetof(sd_params, f)
 #define INCL(lo, hi) 1, 1, (lo), 1, 1, (hi)
@@ -142,6 +143,8 @@ static const pdef params[] = {
      "After each alpha step the dynamics runs until sum_i |f_i| < force_tol."},
     {"swim", "max_steps", PT_LONG, NULL, OFF(max_steps), 0, INCL(1, 1e10), 0, 1e8, "",
      "Integrator steps allowed per alpha step before the run stops with an error."},
+    {"swim", "snap", PT_ENUM, snap_names, OFF(snap_arrive), 0, NORANGE, 0, 1, "",
+     "quasistatic: how a snap is integrated. \"arrive\": the dynamics runs until the disk arrives at the new state (the force threshold is lowered while it still sits at the unstable state it leaves, and a minimiser's leap over a barrier the dynamics does not cross is refused); \"tolerance\": until sum |f| < force_tol only, the rest bridged by the minimised shape and force-free kinematics (cheaper; the path of a snap that starts slowly is then a straight line)."},
     {"swim", "kick_every_step", PT_BOOL, NULL, OFF(kick_every), 0, NORANGE, 0, 1, "",
      "Kick the free beads (zero-mean, size relax.delta_max) before every alpha step; false: only before the first."},
 

@@ -81,6 +81,7 @@ typedef struct {
     double rk_tol;      /* RKF45 absolute error tolerance per step [R], [1e-14, 1e-2], default 1e-7 */
     double force_tol;   /* relax each step until sum_i |f_i| < force_tol [k_out R], (0, 1], default 1e-4 */
     long max_steps;     /* integrator steps per alpha step, [1, 1e10], default 100000000 */
+    int snap_arrive;    /* quasistatic snaps: 1 "arrive" (integrate until the disk arrives), 0 "tolerance" (until sum |f| < force_tol) */
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
     double T_sw;        /* 0: quasi-static steps (the paper's protocol); > 0: continuously driven mode, one cycle
                          * lasts T_sw [eta R / k_out] and alpha ramps during the dynamics, [0, 1e9], default 0 */

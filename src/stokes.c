@@ -1,6 +1,7 @@
 /* stokes: Rotne-Prager mobility products, matrix-free and multithreaded. See stokes.h. */
 #include "stokes.h"
 
+#include <gsl/gsl_integration.h>
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
@@ -382,4 +383,36 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
     for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
     free(M); free(R);
     return 0;
+}
+
+void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double *f, const double *c0, double r, double c[3])
+{
+    enum { NMU = 24, NPHI = 32 };
+    gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(NMU);
+    double *pts = malloc(sizeof(double) * 3 * NMU * NPHI), *u = malloc(sizeof(double) * 3 * NMU * NPHI);
+    double w[NMU * NPHI], mu[NMU * NPHI];
+    c[0] = c[1] = c[2] = NAN;
+    if (!gl || !pts || !u) goto out;
+    int k = 0;
+    for (int a = 0; a < NMU; a++) {
+        double xm, wm;
+        gsl_integration_glfixed_point(-1, 1, a, &xm, &wm, gl);
+        for (int b = 0; b < NPHI; b++, k++) {
+            double ph = 2 * M_PI * (b + 0.5) / NPHI, sn = sqrt(1 - xm * xm);
+            pts[3 * k] = c0[0] + r * sn * cos(ph); pts[3 * k + 1] = c0[1] + r * sn * sin(ph); pts[3 * k + 2] = c0[2] + r * xm;
+            w[k] = wm * 2 * M_PI / NPHI;
+            mu[k] = xm;
+        }
+    }
+    sd_stokes_flow(s, n, x, f, k, pts, u);
+    c[0] = c[1] = c[2] = 0;
+    for (int q = 0; q < k; q++) {
+        double ur = 0;
+        for (int d = 0; d < 3; d++) ur += u[3 * q + d] * (pts[3 * q + d] - c0[d]) / r;
+        const double P[3] = {1.0, mu[q], 0.5 * (3 * mu[q] * mu[q] - 1)};
+        for (int l = 0; l < 3; l++) c[l] += (2 * l + 1) / (4 * M_PI) * w[q] * ur * P[l];
+    }
+out:
+    if (gl) gsl_integration_glfixed_table_free(gl);
+    free(pts); free(u);
 }

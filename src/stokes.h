@@ -46,6 +46,12 @@ void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M);
 /* Fluid velocity at np points p (3np) from forces f on the beads (eq. u_rotne_prager, c = 1/4);
  * a point inside a bead (|p - x_j| < a) gets that bead's regularised self term. */
 void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f, int np, const double *p, double *u);
+/* Legendre projections of the radial flow on the sphere |p - c0| = r (axis z):
+ *     c_l(r) = (2l+1)/(4 pi) \int u_r P_l(cos theta) dOmega,  l = 0, 1, 2,
+ * by 24-point Gauss-Legendre in cos(theta) and 32 points in phi. A force F along z gives
+ * c_1 = F/(4 pi eta r); forces +-F z at z = +-d (a force dipole) give c_2 = F d/(2 pi eta r^2),
+ * positive when the forces point away from each other (a pusher). */
+void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double *f, const double *c0, double r, double c[3]);
 /* Force-free kinematics of a prescribed deformation: beads at x (3n, the shape at the middle of
  * the step) change shape by dx (3n); the rigid translation that keeps the total force zero is
  *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1   (M assembled, Cholesky; O(n^3)).

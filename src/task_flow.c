@@ -22,7 +22,6 @@
  * previous radius is written as its uncertainty. Pushers have p_2 > 0 (fluid expelled along the
  * axis), whatever the direction of swimming.
  */
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
 #include <stdio.h>
@@ -237,32 +236,9 @@ static void flow_at(const sd_stokes *st, const instant *I, int np, const double 
     sd_stokes_flow(st, I->n, I->x, I->f, np, pts, u);
 }
 
-/* Legendre projections c_0..c_2 of u_r on the sphere of radius r about the CoM */
 static void project(const sd_stokes *st, const instant *I, double r, double c[3])
 {
-    enum { NMU = 24, NPHI = 32 };
-    gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(NMU);
-    double pts[3 * NMU * NPHI], u[3 * NMU * NPHI], w[NMU * NPHI], mu[NMU * NPHI];
-    int k = 0;
-    for (int a = 0; a < NMU; a++) {
-        double xm, wm;
-        gsl_integration_glfixed_point(-1, 1, a, &xm, &wm, gl);
-        for (int b = 0; b < NPHI; b++, k++) {
-            double ph = 2 * M_PI * (b + 0.5) / NPHI, s = sqrt(1 - xm * xm);
-            pts[3 * k] = I->com[0] + r * s * cos(ph); pts[3 * k + 1] = I->com[1] + r * s * sin(ph); pts[3 * k + 2] = I->com[2] + r * xm;
-            w[k] = wm * 2 * M_PI / NPHI;
-            mu[k] = xm;
-        }
-    }
-    gsl_integration_glfixed_table_free(gl);
-    flow_at(st, I, k, pts, u);
-    c[0] = c[1] = c[2] = 0;
-    for (int q = 0; q < k; q++) {
-        double ur = 0;
-        for (int d = 0; d < 3; d++) ur += u[3 * q + d] * (pts[3 * q + d] - I->com[d]) / r;
-        double P[3] = {1.0, mu[q], 0.5 * (3 * mu[q] * mu[q] - 1)};
-        for (int l = 0; l < 3; l++) c[l] += (2 * l + 1) / (4 * M_PI) * w[q] * ur * P[l];
-    }
+    sd_stokes_legendre(st, I->n, I->x, I->f, I->com, r, c);
 }
 
 /* the in-plane velocity (u_x, u_z) at (x, 0, z) */

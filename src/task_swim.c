@@ -60,22 +60,29 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
     if (jump > p->snap_jump) {
         /* a snap: the path matters, integrate it. Near the unstable state it leaves, the forces can
          * be below force_tol before the snap has begun (they grow from the kick); the dynamics is
-         * then continued with a tolerance ten times smaller (at most four times), until the disk has
-         * come within snap_jump/10 of the minimised shape or stops approaching it (it settled in
-         * another state), so the snap is integrated and not bridged by a straight line. */
+         * then continued with a tolerance ten times smaller (at most four times, 20000 steps each),
+         * as long as the disk is still nearer its start than the minimised shape and still
+         * approaching the latter (else it settled in another state), so the snap is integrated and
+         * not bridged by a straight line. */
         (*nsnap)++;
         obs_offset oo = {obs, ctx, 0.0};
         double tol = p->force_tol, dprev = INFINITY;
-        for (int round = 0; round < 5; round++, tol *= 0.1) {
+        for (int round = 0; round < (p->snap_arrive ? 5 : 1); round++, tol *= 0.1) {
             sd_relax_dyn_info r1;
-            if (sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, p->max_steps, &r1, obs ? offset_obs : NULL, &oo, err, errlen))
-                return 1;
+            /* the extra rounds get a budget of steps; running out of it ends the refinement, not the run */
+            long budget = round == 0 ? p->max_steps : (p->max_steps < 20000 ? p->max_steps : 20000);
+            if (sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, budget, &r1, obs ? offset_obs : NULL, &oo, err, errlen)) {
+                if (round == 0 || strncmp(err, "not relaxed", 11)) return 1;
+                err[0] = 0;
+                inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products;
+                break;
+            }
             inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products; inf->force_sum = r1.force_sum;
             oo.t0 += r1.t;
             double dist = 0;
             for (int k = 0; k < n3; k++) dist = fmax(dist, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
             /* arrived; or settled elsewhere (a stable state the minimiser had jumped over) */
-            if (dist < 0.1 * p->snap_jump || dist > 0.9 * dprev) break;
+            if (dist < 0.5 * jump || dist > 0.9 * dprev) break;
             dprev = dist;
         }
         memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
@@ -87,7 +94,7 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
         for (int k = 0; k < n3; k++) rest = fmax(rest, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
         /* a minimiser can leap over a small barrier that the dynamics does not cross: then the
          * dynamics is right, and the disk stays where it settled */
-        if (rest > p->snap_jump) {
+        if (p->snap_arrive && rest > p->snap_jump) {
             memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
             return 0;
         }

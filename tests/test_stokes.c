@@ -112,6 +112,62 @@ START_TEST(test_mobility_overlap)
 }
 END_TEST
 
+START_TEST(test_far_field)
+{
+    /* the Legendre projection of u_r against the Stokeslet and the force dipole in closed form */
+    sd_stokes s = {0.05, 1.0, SD_MOB_RPY, 1};
+    const double F = 0.7, d = 0.3, c0[3] = {0, 0, 0};
+    double x1[3] = {0.0, 0.0, 0.0}, f1[3] = {0, 0, F}, c[3];
+    double x2[6] = {0, 0, d, 0, 0, -d}, f2[6] = {0, 0, F, 0, 0, -F};
+    double worst_s = 0, worst_d = 0;
+    for (double r = 10; r <= 160; r *= 2) {
+        sd_stokes_legendre(&s, 1, x1, f1, c0, r, c);
+        worst_s = fmax(worst_s, fabs(c[1] * 4 * M_PI * r / F - 1));
+        ck_assert(fabs(c[0]) < 1e-12 && fabs(c[2]) < 1e-12);
+        sd_stokes_legendre(&s, 2, x2, f2, c0, r, c);
+        worst_d = fmax(worst_d, fabs(c[2] * 2 * M_PI * r * r / (F * d) - 1));
+        ck_assert(fabs(c[1]) < 1e-12 * F);
+        ck_assert(c[2] > 0); /* forces pointing apart: fluid expelled along the axis, a pusher */
+    }
+    printf("MEASURED: far field: Stokeslet c_1 4 pi r/F - 1 <= %.1e, force dipole c_2 2 pi r^2/(F d) - 1 <= %.1e (r = 10..160)\n", worst_s, worst_d);
+    ck_assert(worst_s < 1e-4);
+    ck_assert(worst_d < 2e-3);
+}
+END_TEST
+
+START_TEST(test_flow_pipeline)
+{
+    /* the flow task on a tiny disk: force-free instants, no Stokeslet, p2 independent of r */
+    char log[4096];
+    const char *out = "/tmp/sd_test_flow.h5";
+    ck_assert_msg(sd_test_run("run tests/scenes/flow_small.cfg -o /tmp/sd_test_flow.h5 --quiet", log, sizeof log) == 0, "%s", log);
+    const char *who[2] = {"bead9", "disk"}, *ph[3] = {"12", "23", "31"};
+    double worst_f = 0, worst_s = 0, worst_p = 0;
+    for (int w = 0; w < 2; w++)
+        for (int k = 0; k < 3; k++) {
+            char n[64];
+            snprintf(n, sizeof n, "%s_%s_force_total", who[w], ph[k]);
+            worst_f = fmax(worst_f, sd_test_result(out, n));
+            snprintf(n, sizeof n, "%s_%s_stokeslet", who[w], ph[k]);
+            worst_s = fmax(worst_s, sd_test_result(out, n));
+            snprintf(n, sizeof n, "gamma_%s_%s", who[w], ph[k]);
+            ck_assert(isfinite(sd_test_result(out, n)));
+            if (w == 0 && k == 0) continue; /* the flat 9-bead state has p2 = 0 exactly: no relative change */
+            snprintf(n, sizeof n, "%s_%s_p2_change", who[w], ph[k]);
+            worst_p = fmax(worst_p, sd_test_result(out, n));
+        }
+    /* the flat 9-bead state: all forces in the plane z = 0 carry no zz dipole */
+    double g12 = sd_test_result(out, "gamma_bead9_12");
+    printf("MEASURED: flow task: |sum f|/sum|f| <= %.1e, Stokeslet/sum|f| <= %.1e at r = 80, p2 change 40->80 R <= %.1e, gamma_bead9_12 = %.1e\n",
+           worst_f, worst_s, worst_p, g12);
+    ck_assert(worst_f < 1e-12);
+    ck_assert(worst_s < 1e-3);
+    ck_assert(worst_p < 1e-2);
+    ck_assert(fabs(g12) < 1e-10);
+    remove(out);
+}
+END_TEST
+
 /* drag of the rigid flat bead disk translating with unit velocity along dir */
 static double disk_drag(int nB, int dir)
 {
@@ -352,6 +408,8 @@ Suite *suite_stokes(void)
     tcase_set_timeout(tc, 900);
     tcase_add_test(tc, test_mobility_definition);
     tcase_add_test(tc, test_mobility_overlap);
+    tcase_add_test(tc, test_far_field);
+    tcase_add_test(tc, test_flow_pipeline);
     tcase_add_test(tc, test_disk_drag);
     tcase_add_test(tc, test_swimmer_force_free);
     tcase_add_test(tc, test_scallop_and_kinematics);
