@@ -61,9 +61,10 @@ FIG8_DELTAS := 1e-4 3e-4 1e-3
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
-	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS))"
+	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS)) and table 1"
 	@echo "  make test       set up, build, run unit tests and pipeline checks"
 	@echo "  make fig-N      one figure: figures/fig-N/QUALITY/fig-N.pdf and .png"
+	@echo "  make table-1    table 1 (gamma) from the fig-14 run: data/QUALITY/table-1.{txt,tex}, table-1-results.tsv"
 	@echo "  make build      build bin/snapdisk only"
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"

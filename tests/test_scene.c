@@ -215,6 +215,8 @@ static const bad_case bad_cases[] = {
     {"group_for_scalar.cfg", {":3:", "mesh.n_B", "got a group"}},
     {"huge_int.cfg", {":3:", "relax.seed", "too large"}},
     {"empty_list.cfg", {":3:", "critical.gamma_FvK", "empty list"}},
+    {"flow_radii_descending.cfg", {":3:", "flow.r_far", "ascending"}},
+    {"bad_snap.cfg", {":3:", "swim.snap", "eventually", "\"tolerance\" | \"arrive\""}},
 };
 #define N_BAD ((int)(sizeof bad_cases / sizeof bad_cases[0]))
 

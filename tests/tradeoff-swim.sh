@@ -25,6 +25,8 @@ run() {
   rm -f "$tmp/o.h5"
 }
 run quasistatic
+run quasistatic_snap_arrive --set swim.snap=arrive
+run quasistatic_snap_tolerance --set swim.snap=tolerance
 run quasistatic_rkf45tol1e-9 --set swim.rk_tol=1e-9
 run rkf45_ftol1e-4 --set swim.integrator=rkf45 --set swim.force_tol=1e-4
 run rkf45_ftol1e-5 --set swim.integrator=rkf45 --set swim.force_tol=1e-5
