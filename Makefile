@@ -42,7 +42,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6 8 10 13 14
+FIGS := 5 6 8 10 11 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -194,6 +194,39 @@ figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
+
+# Fig 11: one swim run per thickness h/R, one 9-bead run per prescribed height dz
+FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
+FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
+$(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
+	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
+	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
+$(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+$(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
+	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
+	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
+	  ./bin/snapdisk export $$f cycles | awk -v h=$$h '!/^#/ {c[$$1] = $$2} END {printf "%s\t%s\t%s\t", h, c[2], c[3]}' > $@.row; \
+	  ./bin/snapdisk results $$f | awk -F'\t' -v row="$$(cat $@.row)" '{v[$$1] = $$2} END {split(row, r, "\t"); \
+	    h = r[1] + 0; printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\n", r[1], 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	      v["dz_max"], v["dz_com_per_cycle"], r[2], r[3], v["alpha_snap"]}' >> $@.tmp; \
+	done; rm -f $@.row
+	mv $@.tmp $@
+$(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk
+	@printf '# dz[R]\tdz_com_per_cycle[R]\n' > $@.tmp
+	for d in $(FIG11_DZ); do ./bin/snapdisk results $(DATA)/fig-11-dz$$d.h5 | awk -F'\t' -v d=$$d '$$1 == "dz_com_per_cycle" {printf "%s\t%s\n", d, $$2}' >> $@.tmp; done
+	mv $@.tmp $@
+# the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
+$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
+    $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-bead9.tsv
+	@mkdir -p figures/fig-11/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'" figures/fig-11/plot.gp
+	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
+	mv figures/fig-11/$(QUALITY)/fig-11.tmp.pdf figures/fig-11/$(QUALITY)/fig-11.pdf
+	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png
 
 # Table 1 (gamma) comes from the same flow run as fig 14
 table-1: $(DATA)/table-1-results.tsv
