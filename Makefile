@@ -19,7 +19,7 @@ endif
 
 SHELL := bash
 CC ?= cc
-PKGS := gsl hdf5 libconfig arpack qhull_r
+PKGS := gsl hdf5 libconfig arpack qhull_r osmesa libpng
 # -fno-math-errno lets GCC vectorise sqrt (see PERFORMANCE.md); -ffp-contract=off keeps
 # results independent of FMA contraction so outputs are reproducible across builds.
 OPTFLAGS ?= -O2 -fno-math-errno -ffp-contract=off
@@ -42,7 +42,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
 
-FIGS := 5 6 8 10 11 13 14
+FIGS := 4 5 6 8 9 10 11 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -227,6 +227,33 @@ $(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$
 	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.pdf figures/fig-11/$(QUALITY)/fig-11.pdf
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png
+
+# Figs 4 and 9: off-screen renders (snapdisk render, OSMesa) of fig 4's sweep, composed by gnuplot
+RENDER := ./bin/snapdisk render $(DATA)/fig-4.h5 --size 900x640 --elev 22 --azim -60 --half-height 0.72
+figures/fig-4/$(QUALITY)/fig-4-flat.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(RENDER) -o $@
+figures/fig-4/$(QUALITY)/fig-4-elliptic.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(RENDER) -o $@ --group sweep_e_up --point -1
+figures/fig-4/$(QUALITY)/fig-4-hyperbolic.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(RENDER) -o $@ --group sweep_h_down --point -1
+figures/fig-4/$(QUALITY)/fig-4.pdf figures/fig-4/$(QUALITY)/fig-4.png &: figures/fig-4/plot.gp figures/common.gp \
+    $(foreach k,flat elliptic hyperbolic,figures/fig-4/$(QUALITY)/fig-4-$(k).png)
+	gnuplot -e "data='$(DATA)'; img='figures/fig-4/$(QUALITY)'; out='figures/fig-4/$(QUALITY)/fig-4.tmp'; quality='$(QUALITY)'" figures/fig-4/plot.gp
+	mv figures/fig-4/$(QUALITY)/fig-4.tmp.pdf figures/fig-4/$(QUALITY)/fig-4.pdf
+	mv figures/fig-4/$(QUALITY)/fig-4.tmp.png figures/fig-4/$(QUALITY)/fig-4.png
+figures/fig-9/$(QUALITY)/fig-9-beads.png $(DATA)/fig-9-results.tsv &: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p figures/fig-9/$(QUALITY)
+	./bin/snapdisk render $(DATA)/fig-4.h5 --size 1000x760 --elev 35 --azim -60 --half-height 0.8 --beads 0.1 \
+	  -o figures/fig-9/$(QUALITY)/fig-9-beads.png > $(DATA)/fig-9-results.tsv.tmp
+	mv $(DATA)/fig-9-results.tsv.tmp $(DATA)/fig-9-results.tsv
+figures/fig-9/$(QUALITY)/fig-9.pdf figures/fig-9/$(QUALITY)/fig-9.png &: figures/fig-9/plot.gp figures/common.gp \
+    figures/fig-9/$(QUALITY)/fig-9-beads.png $(DATA)/fig-9-results.tsv
+	gnuplot -e "data='$(DATA)'; img='figures/fig-9/$(QUALITY)'; out='figures/fig-9/$(QUALITY)/fig-9.tmp'; quality='$(QUALITY)'" figures/fig-9/plot.gp
+	mv figures/fig-9/$(QUALITY)/fig-9.tmp.pdf figures/fig-9/$(QUALITY)/fig-9.pdf
+	mv figures/fig-9/$(QUALITY)/fig-9.tmp.png figures/fig-9/$(QUALITY)/fig-9.png
 
 # Table 1 (gamma) comes from the same flow run as fig 14
 table-1: $(DATA)/table-1-results.tsv

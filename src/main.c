@@ -39,6 +39,7 @@ static void usage(FILE *f)
             "  snapdisk run SCENE.cfg -o OUT.h5 [--quality Q] [--set KEY=VALUE]... [--threads N] [--quiet]\n"
             "      simulate the scene; the HDF5 file appears only when the run succeeds\n"
             "  snapdisk export FILE.h5 GROUP     the 1-D series of GROUP as text columns (gnuplot)\n"
+            "  snapdisk render FILE.h5 -o OUT.png [--group G --point K --beads A ...]  the mesh in 3D, off-screen (OSMesa); render --help\n"
             "  snapdisk results FILE.h5          the derived numbers (/results) as TSV\n"
             "  snapdisk keys                     every scene key: type, default, range, unit, meaning\n"
             "  snapdisk --help | --version\n"
@@ -134,6 +135,8 @@ static int cmd_run(int argc, char **argv)
     return 0;
 }
 
+int sd_cmd_render(int argc, char **argv); /* render_cmd.c */
+
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off(); /* GSL reports through return codes; we never abort on them */
@@ -143,6 +146,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "--version")) { printf("snapdisk %s\n", SD_VERSION); return 0; }
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
+    if (!strcmp(cmd, "render")) return sd_cmd_render(argc - 1, argv + 1);
     char err[512] = "";
     if (!strcmp(cmd, "export")) {
         if (argc != 4) { fprintf(stderr, "usage: snapdisk export FILE.h5 GROUP\n"); return 2; }

@@ -6,10 +6,12 @@
  *   9-bead  the states 1, 2, 3 themselves, with the relative velocities of the phase that starts
  *           there (linear interpolation over T_sw/3: v_rel = 3 (x_next - x_state) / T_sw) and the
  *           rigid velocity that makes the swimmer force-free; forces f = M^-1 v.
- *   disk    one quasi-static swelling cycle of the framed disk (as fig 10: alpha from 1 to
- *           alpha_max and back in swim.steps steps each way). Only the snaps move the disk at
- *           elastic speed, so the instants are taken inside them: the snap up (flat -> dome) is
- *           recorded at every integrator step; state 1 is the instant its shape height has covered
+ *   disk    one swelling cycle of the framed disk (as fig 10: alpha from 1 to alpha_max and back
+ *           in swim.steps steps each way), every step integrated by the overdamped dynamics (the
+ *           quasi-static protocol with snap_jump -> 0) and recorded. Only the snaps move the disk at
+ *           elastic speed, so the instants are taken inside them: the snap up is the step of the
+ *           steepest rise of the shape height on the way up, the snap back the steepest fall on
+ *           the way down; state 1 is the instant the snap up's shape height has covered
  *           flow.snap_start of its change, state 2 the instant it has covered flow.snap_mid; the
  *           snap back (dome -> flat) gives state 3 at flow.snap_start of its change. Forces are the
  *           bead forces of the dynamics (elastic and attraction on free beads, the rigid-body
@@ -155,7 +157,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
     gsl_rng *rng = NULL;
     double *xprev = NULL, *xnew = NULL, *save_xr = NULL;
     recorder rec = {0};
-    int rc = 0, got_up = 0, got_down = 0;
+    int rc = 0;
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
     md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
     if (!md || sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
@@ -175,7 +177,12 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
     if (!rng || !xprev || !xnew || !save_xr) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     gsl_rng_set(rng, (unsigned long)p->seed);
     sd_progress_stage(pr, "disk: one swelling cycle, recording the snaps", per);
-    for (int k = 1; k <= per && !rc && !(got_up && got_down); k++) {
+    /* every alpha step is integrated (snap_jump ~ 0), so the steepest rise on the way up and the
+     * steepest fall on the way down are the two snaps, whatever their size */
+    sd_params pd = *p;
+    pd.snap_jump = 1e-6;
+    double best_up = 0, best_down = 0;
+    for (int k = 1; k <= per && !rc; k++) {
         double frac = (double)(k <= p->swim_steps ? k : per - k) / p->swim_steps;
         double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
         sd_model_set_alpha(md, alpha);
@@ -184,36 +191,35 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
         sd_relax_dyn_info inf;
         int nsnap = 0;
         rec.len = 0;
-        if (sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, rec_obs, &rec, err, errlen)) { rc = 1; break; }
+        if (sd_qs_step(sw, md, &pd, xprev, xnew, &inf, &nsnap, rec_obs, &rec, err, errlen)) { rc = 1; break; }
         if (rec.oom) { snprintf(err, errlen, "out of memory recording the snap"); rc = 1; break; }
         sd_progress_step(pr, NULL);
         if (!nsnap || rec.len < 3) continue;
-        /* the snap into the dome starts near flat; the snap back ends near flat (a large step along
-         * the dome branch is integrated too, but it is neither) */
-        const int up = rec.h[rec.len - 1] > 5 * rec.h[0], down = rec.h[rec.len - 1] < 0.2 * rec.h[0];
-        if (getenv("SD_DEBUG_FLOW"))
-            fprintf(stderr, "snap at step %d alpha %.5f: %d steps, height %.4g -> %.4g, t %.4g\n", k, alpha, rec.len, rec.h[0], rec.h[rec.len - 1], rec.t[rec.len - 1]);
-        if (!up && !down) continue;
-        if (up && got_up) continue;
-        if (down && (!got_up || got_down)) continue;
+        const double dh = rec.h[rec.len - 1] - rec.h[0];
+        const int upleg = k <= p->swim_steps;
+        if (getenv("SD_DEBUG_FLOW") && fabs(dh) > 0.01)
+            fprintf(stderr, "step %d alpha %.5f: %d steps, height %.4g -> %.4g, t %.4g\n", k, alpha, rec.len, rec.h[0], rec.h[rec.len - 1], rec.t[rec.len - 1]);
+        if (!(upleg ? dh > best_up : -dh > best_down)) continue;
         /* the instants are restored from the recording; the cycle then goes on from the saved state */
         double Zs[3];
         sd_swimmer_get_state(sw, save_xr, Zs);
-        if (up) {
+        if (upleg) {
+            instant_free(&I[0]); instant_free(&I[1]);
             if (disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_start), alpha, &I[0], err, errlen) ||
                 disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_mid), alpha, &I[1], err, errlen)) { rc = 1; break; }
             alphas[0] = alpha;
-            got_up = 1;
+            best_up = dh;
         } else {
+            instant_free(&I[2]);
             if (disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_start), alpha, &I[2], err, errlen)) { rc = 1; break; }
             alphas[1] = alpha;
-            got_down = 1;
+            best_down = -dh;
         }
         sd_swimmer_set_state(sw, save_xr, Zs);
     }
-    if (!rc && !(got_up && got_down))
+    if (!rc && !(best_up > 0 && best_down > 0))
         snprintf(err, errlen, "the disk did not %s during the cycle (alpha_max = %g): no snap to take the flow field from",
-                 got_up ? "snap back to flat" : "snap", p->swim_alpha_max), rc = 1;
+                 best_up > 0 ? "flatten" : "buckle", p->swim_alpha_max), rc = 1;
 done:
     free(rec.xr); free(rec.Z); free(rec.h); free(rec.t);
     free(xprev); free(xnew); free(save_xr);
