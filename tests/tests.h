@@ -13,6 +13,7 @@ Suite *suite_cli(void);
 Suite *suite_frame(void);
 Suite *suite_stokes(void);
 Suite *suite_beads(void);
+Suite *suite_render(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
 /* Run the built command with `args`; its stdout+stderr go to log. Returns the exit status. */
