@@ -193,7 +193,9 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
         rec.len = 0;
         if (sd_qs_step(sw, md, &pd, xprev, xnew, &inf, &nsnap, rec_obs, &rec, err, errlen)) { rc = 1; break; }
         if (rec.oom) { snprintf(err, errlen, "out of memory recording the snap"); rc = 1; break; }
-        sd_progress_step(pr, NULL);
+        char what[80];
+        snprintf(what, sizeof what, "alpha=%.4f height=%.3f", alpha, sd_swimmer_height(sw));
+        sd_progress_step(pr, what);
         if (!nsnap || rec.len < 3) continue;
         const double dh = rec.h[rec.len - 1] - rec.h[0];
         const int upleg = k <= p->swim_steps;
@@ -465,7 +467,8 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
                 if (!rc) rc = sd_h5_result(h, name, A.zz[vort], "R", "z - z_CoM of that vortex centre");
             }
             if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-            sd_progress_step(pr, NULL);
+            snprintf(desc, sizeof desc, "%s phase %s", who, phase_tag[k]);
+            sd_progress_step(pr, desc);
         }
     if (!rc) rc = sd_h5_result(h, "disk_alpha_snap_up", alphas[0], "1", "alpha of the disk's snap into the dome (states 1, 2)") ||
                   sd_h5_result(h, "disk_alpha_snap_down", alphas[1], "1", "alpha of the disk's snap back to flat (state 3)");
