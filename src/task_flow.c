@@ -158,18 +158,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
     double *xprev = NULL, *xnew = NULL, *save_xr = NULL;
     recorder rec = {0};
     int rc = 0;
-    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
-    md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
-    if (!md || sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
-        snprintf(err, errlen, "out of memory");
-        rc = 1;
-        goto done;
-    }
-    md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    sd_stokes st = {p->a_over_l0 * m->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
-    *st_out = st;
-    sw = sd_swimmer_create(md, &st, err, errlen);
-    if (!sw) { rc = 1; goto done; }
+    if (sd_swim_setup(p, nthreads, &m, &md, &sw, st_out, err, errlen)) { rc = 1; goto done; }
     rng = gsl_rng_alloc(gsl_rng_mt19937);
     const int n3 = 3 * m->nv, per = 2 * p->swim_steps;
     rec.n3 = n3;

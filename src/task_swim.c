@@ -36,6 +36,22 @@ static const char *const s_desc[S_NCOL] = {
  * line xprev -> equilibrium with force-free kinematics; otherwise it is a snap: integrate the
  * dynamics (rkf45) from the kicked shape until sum |f| < force_tol and the disk has arrived near
  * the minimised shape, then finish statically. */
+int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_stokes *st, char *err, size_t errlen)
+{
+    *m = NULL; *md = NULL; *sw = NULL;
+    if (sd_mesh_disk(m, p->n_B, p->R_in, err, errlen)) return 1;
+    *md = sd_model_create(*m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    if (!*md || sd_model_frame(*md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
+        snprintf(err, errlen, "out of memory");
+        return 1;
+    }
+    (*md)->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
+    sd_stokes s = {p->a_over_l0 * (*m)->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
+    *st = s;
+    *sw = sd_swimmer_create(*md, st, err, errlen);
+    return *sw == NULL;
+}
+
 /* an observer that sees the time since the start of the snap, across several relaxations */
 typedef struct { sd_relax_observer obs; void *ctx; double t0; } obs_offset;
 static void offset_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U)
@@ -114,17 +130,8 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     gsl_rng *rng = NULL;
     double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL;
     int rc = 0;
-    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
-    md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
-    if (!md || sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
-        snprintf(err, errlen, "out of memory");
-        rc = 1;
-        goto done;
-    }
-    md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    sd_stokes st = {p->a_over_l0 * m->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
-    sw = sd_swimmer_create(md, &st, err, errlen);
-    if (!sw) { rc = 1; goto done; }
+    sd_stokes st;
+    if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
     rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, (unsigned long)p->seed);
     const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;

@@ -24,6 +24,9 @@
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+/* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
+ * beads; on failure everything made so far is left in *m, *md, *sw for the caller to free. */
+int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_stokes *st, char *err, size_t errlen);
 /* One quasi-static alpha step of the swimming disk (task_swim.c): the shape was xprev before the
  * kick; minimise; if some bead moves more than swim.snap_jump it is a snap, integrated by RKF45
  * (obs, if not NULL, sees every integrator step); otherwise force-free kinematics along the
