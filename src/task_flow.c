@@ -429,17 +429,16 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
                 {"", A.gamma, "1", "gamma = 2 p2 / (3 R^2 |v_CoM|) at the start of the phase (pushers > 0)"},
                 {"_p2", A.p2, w ? "k_out R^2 / eta" : "R^3 / T_sw", "dipole coefficient of u_r (P2, 1/r^2) at the largest radius"},
                 {"_p2_change", fabs(A.p2 - A.p2_prev) / fabs(A.p2), "1", "relative change of r^2 c_2 between the two largest radii"},
-                {"_vcom", w ? I->vcom[2] : I->vcom[2], w ? "k_out / eta" : "R / T_sw", "z velocity of the centre of mass"},
+                {"_vcom", I->vcom[2], w ? "k_out / eta" : "R / T_sw", "z velocity of the centre of mass"},
                 {"_stokeslet", A.stokeslet, "1", "Stokeslet strength 4 pi eta r |c_1| at the largest radius over sum |f_i| (0 for a force-free swimmer)"},
                 {"_force_total", sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) / fs, "1", "|sum f_i| / sum |f_i|"},
                 {"_zeros", A.nzero, "1", "zeros of the in-plane velocity found in the plane y = 0 (outside the beads)"},
             };
             for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++) {
-                snprintf(name, sizeof name, "gamma_%s_%s%s", who, phase_tag[k], R[q].suffix);
+                /* gamma_<who>_<phase> (the table's key), the rest <who>_<phase>_<what> */
                 if (q == 0) snprintf(name, sizeof name, "gamma_%s_%s", who, phase_tag[k]);
                 else snprintf(name, sizeof name, "%s_%s%s", who, phase_tag[k], R[q].suffix);
-                snprintf(desc, sizeof desc, "%s", R[q].d);
-                if (sd_h5_result(h, name, R[q].v, R[q].u, desc)) rc = 1;
+                if (sd_h5_result(h, name, R[q].v, R[q].u, R[q].d)) rc = 1;
             }
             /* the stagnation point on the axis (a saddle with |x| small), nearest to the CoM */
             int best = -1;
