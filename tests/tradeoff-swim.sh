@@ -37,4 +37,3 @@ run euler_dt0.01_ftol1e-5 --set swim.integrator=euler --set swim.dt=0.01 --set s
 run driven_Tsw3000 --set swim.T_sw=3000
 run driven_Tsw10000 --set swim.T_sw=10000
 [ ${#extra[@]} -gt 0 ] || run driven_Tsw30000 --set swim.T_sw=30000
-run rkf45_ftol1e-7 --set swim.integrator=rkf45 --set swim.force_tol=1e-7
