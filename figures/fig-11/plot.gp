@@ -58,8 +58,9 @@ do for [ti = 1:2] {
   set xlabel 'h / R'
   set ylabel ''
   set format y '10^{%T}'
-  set title sprintf("thickness dependence\nα_{snap} − 1 ~ h^{%.2f}, |Δz_{CoM}| ~ h^{%.2f}", pa, q) font ''.fnt(7)
+  set title sprintf("thickness dependence\nα_{snap} − 1 ∝ h^{%.2f}, |Δz_{CoM}| ∝ h^{%.2f}", pa, q) font ''.fnt(7)
   set yrange [*:*]
+  set key bottom right
   plot disk u 1:($8 - 1) w lp pt 7 ps psc lc rgb c_green t 'α_{snap} − 1', \
        disk u 1:(abs($5)) w lp pt 5 ps psc lc rgb c_blue t '|Δz_{CoM}| / R per cycle', \
        disk u 1:4 w lp pt 9 ps psc lc rgb c_red t 'Δz / R (shape height)'
