@@ -11,6 +11,8 @@ bin=${SD_BIN:-bin/snapdisk}
 scene=${1:-tests/scenes/swim_small.cfg}
 shift $(( $# > 0 ? 1 : 0 ))
 extra=("$@")
+# a configuration that has not finished after this many seconds is reported as such
+limit=${SD_TRADEOFF_LIMIT:-600}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 printf '# config\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\twall_s\tintegrator_steps\tmobility_products\n'
@@ -18,8 +20,14 @@ run() {
   local name=$1; shift
   local t0 t1
   t0=$(date +%s.%N)
-  "$bin" run "$scene" -o "$tmp/o.h5" --quiet --threads 1 ${extra[@]+"${extra[@]}"} "$@"
+  local rc=0
+  timeout "$limit" "$bin" run "$scene" -o "$tmp/o.h5" --quiet --threads 1 ${extra[@]+"${extra[@]}"} "$@" || rc=$?
   t1=$(date +%s.%N)
+  if [ "$rc" -eq 124 ]; then
+    printf '%s\tnot finished in %s s\t\t%s\t\t\n' "$name" "$limit" "$limit"
+    return 0
+  fi
+  [ "$rc" -eq 0 ] || { echo "tradeoff-swim: $name failed (exit $rc)" >&2; exit 1; }
   "$bin" results "$tmp/o.h5" | awk -F'\t' -v n="$name" -v w="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
     '{v[$1]=$2} END {printf "%s\t%s\t%s\t%.2f\t%s\t%s\n", n, v["dz_com_per_cycle"], v["dz_com_cycle1"], w, v["integrator_steps"], v["mobility_products"]}'
   rm -f "$tmp/o.h5"
