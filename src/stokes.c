@@ -328,7 +328,8 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
     const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a;
     sd_stokes sf = *s;
     sf.kind = SD_MOB_PAPER;
-#pragma omp parallel for num_threads(s->nthreads > 0 ? s->nthreads : 1) schedule(static)
+    /* a single point (the zero finder's Newton steps) costs less than starting the threads */
+#pragma omp parallel for num_threads(s->nthreads > 0 ? s->nthreads : 1) schedule(static) if (np > 64)
     for (int k = 0; k < np; k++) {
         double acc[3] = {0, 0, 0}, B[9];
         for (int j = 0; j < n; j++) {

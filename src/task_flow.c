@@ -228,21 +228,11 @@ typedef struct {
     double zx[16], zz[16], ztype[16], zdist[16];
 } analysis;
 
-static void flow_at(const sd_stokes *st, const instant *I, int np, const double *pts, double *u)
-{
-    sd_stokes_flow(st, I->n, I->x, I->f, np, pts, u);
-}
-
-static void project(const sd_stokes *st, const instant *I, double r, double c[3])
-{
-    sd_stokes_legendre(st, I->n, I->x, I->f, I->com, r, c);
-}
-
 /* the in-plane velocity (u_x, u_z) at (x, 0, z) */
 static void uxz(const sd_stokes *st, const instant *I, double x, double z, double *o)
 {
     double p[3] = {x, 0, z}, u[3];
-    flow_at(st, I, 1, p, u);
+    sd_stokes_flow(st, I->n, I->x, I->f, 1, p, u);
     o[0] = u[0]; o[1] = u[2];
 }
 
@@ -294,6 +284,14 @@ static void find_zeros(const sd_stokes *st, const instant *I, int ng, const doub
         }
 }
 
+/* the series group/name (a failed earlier write, rc != 0, is passed through) */
+static int put(sd_h5 *h, int rc, const char *group, const char *name, const double *v, size_t n, const char *units, const char *desc)
+{
+    char d[160];
+    snprintf(d, sizeof d, "%s/%s", group, name);
+    return rc || sd_h5_series(h, d, v, n, units, desc);
+}
+
 static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, const char *who, int ph, const instant *I, double ybead,
                          analysis *A, char *err, size_t errlen)
 {
@@ -306,7 +304,7 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
     for (int i = 0; i < ng; i++) { gx[i] = I->com[0] - L + 2 * L * i / (ng - 1); gz[i] = I->com[2] - L + 2 * L * i / (ng - 1); }
     for (int j = 0; j < ng; j++)
         for (int i = 0; i < ng; i++) { double *q = pts + 3 * (j * ng + i); q[0] = gx[i]; q[1] = 0; q[2] = gz[j]; }
-    flow_at(st, I, np, pts, u);
+    sd_stokes_flow(st, I->n, I->x, I->f, np, pts, u);
     for (int k = 0; k < 3 * np; k++)
         if (!isfinite(u[k])) { snprintf(err, errlen, "%s phase %s: non-finite flow velocity", who, phase_tag[ph]); rc = 1; goto out; }
     /* columns: x, z (relative to the CoM), u_x, u_z, |u| (3D), grid row */
@@ -316,7 +314,7 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
         cux[k] = u[3 * k]; cuz[k] = u[3 * k + 2];
         cs[k] = sqrt(u[3 * k] * u[3 * k] + u[3 * k + 1] * u[3 * k + 1] + u[3 * k + 2] * u[3 * k + 2]);
     }
-    char g[96], d[128];
+    char g[96];
     const char *vu = !strcmp(who, "disk") ? "k_out / eta" : "R / T_sw";
     snprintf(g, sizeof g, "flow_%s_%s", who, phase_tag[ph]);
     struct { const char *n; const double *v; const char *u, *d; } S[] = {
@@ -327,8 +325,7 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
         {"speed", cs, vu, "|u| (all three components)"},
     };
     for (size_t q = 0; q < 5 && !rc; q++) {
-        snprintf(d, sizeof d, "%s/%s", g, S[q].n);
-        if (sd_h5_series(h, d, S[q].v, np, S[q].u, S[q].d)) rc = 1;
+        rc = put(h, rc, g, S[q].n, S[q].v, np, S[q].u, S[q].d);
     }
     if (!rc && (sd_h5_attr_int(h, g, "grid_points_per_side", ng) || sd_h5_attr_double(h, g, "instant", I->t) ||
                 (isfinite(I->alpha) && sd_h5_attr_double(h, g, "alpha", I->alpha)) || sd_h5_attr_double(h, g, "shape_height", I->height)))
@@ -343,10 +340,8 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
         for (int b = 0; b < I->n; b++)
             if (fabs(I->x[3 * b + 1]) <= ybead) { bx[nb] = I->x[3 * b] - I->com[0]; bz[nb] = I->x[3 * b + 2] - I->com[2]; nb++; }
         snprintf(g, sizeof g, "beads_%s_%s", who, phase_tag[ph]);
-        snprintf(d, sizeof d, "%s/x", g);
-        if (sd_h5_series(h, d, bx, nb, "R", "x - x_CoM of the beads within the cross-section |y| <= y_cut")) rc = 1;
-        snprintf(d, sizeof d, "%s/z", g);
-        if (!rc && sd_h5_series(h, d, bz, nb, "R", "z - z_CoM of those beads")) rc = 1;
+        rc = put(h, rc, g, "x", bx, nb, "R", "x - x_CoM of the beads within the cross-section |y| <= y_cut");
+        rc = put(h, rc, g, "z", bz, nb, "R", "z - z_CoM of those beads");
         if (!rc && sd_h5_attr_double(h, g, "y_cut", ybead)) rc = 1;
         free(bx); free(bz);
     }
@@ -358,7 +353,7 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
     for (int b = 0; b < 3 * I->n; b++) fsum += fabs(I->f[b]);
     for (int k = 0; k < nr; k++) {
         double c[3], r = p->flow_r_far[k];
-        project(st, I, r, c);
+        sd_stokes_legendre(st, I->n, I->x, I->f, I->com, r, c);
         p2r[k] = r * r * c[2];
         skr[k] = 4 * M_PI * r * fabs(c[1]) / fsum; /* Stokeslet strength 4 pi eta r c_1 over sum |f_i| */
         c0r[k] = r * r * c[0];
@@ -370,14 +365,11 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
     A->vcom = sqrt(I->vcom[0] * I->vcom[0] + I->vcom[1] * I->vcom[1] + I->vcom[2] * I->vcom[2]);
     A->gamma = 2 * A->p2 / (3 * A->vcom); /* R = 1 */
     snprintf(g, sizeof g, "farfield_%s_%s", who, phase_tag[ph]);
-    snprintf(d, sizeof d, "%s/r", g);
-    rc = sd_h5_series(h, d, p->flow_r_far, nr, "R", "radius of the sphere about the CoM");
-    snprintf(d, sizeof d, "%s/p2", g);
-    if (!rc) rc = sd_h5_series(h, d, p2r, nr, !strcmp(who, "disk") ? "k_out R^2 / eta" : "R^3 / T_sw", "r^2 c_2(r): the dipole coefficient p2 as seen at radius r");
-    snprintf(d, sizeof d, "%s/stokeslet", g);
-    if (!rc) rc = sd_h5_series(h, d, skr, nr, "1", "4 pi eta r |c_1(r)| / sum_i |f_i|: the Stokeslet strength seen at r, relative to the forces");
-    snprintf(d, sizeof d, "%s/source", g);
-    if (!rc) rc = sd_h5_series(h, d, c0r, nr, !strcmp(who, "disk") ? "k_out R^2 / eta" : "R^3 / T_sw", "r^2 c_0(r) (zero for an incompressible flow without sources)");
+    const char *pu = !strcmp(who, "disk") ? "k_out R^2 / eta" : "R^3 / T_sw";
+    rc = put(h, 0, g, "r", p->flow_r_far, nr, "R", "radius of the sphere about the CoM");
+    rc = put(h, rc, g, "p2", p2r, nr, pu, "r^2 c_2(r): the dipole coefficient p2 as seen at radius r");
+    rc = put(h, rc, g, "stokeslet", skr, nr, "1", "4 pi eta r |c_1(r)| / sum_i |f_i|: the Stokeslet strength seen at r, relative to the forces");
+    rc = put(h, rc, g, "source", c0r, nr, pu, "r^2 c_0(r) (zero for an incompressible flow without sources)");
     free(p2r); free(skr); free(c0r);
     if (rc) { snprintf(err, errlen, "%s", sd_h5_error(h)); goto out; }
     find_zeros(st, I, ng, gx, gz, u, A);
@@ -385,14 +377,10 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
         double zx[16], zz[16];
         for (int q = 0; q < A->nzero; q++) { zx[q] = A->zx[q] - I->com[0]; zz[q] = A->zz[q] - I->com[2]; }
         snprintf(g, sizeof g, "zeros_%s_%s", who, phase_tag[ph]);
-        snprintf(d, sizeof d, "%s/x", g);
-        rc = sd_h5_series(h, d, zx, A->nzero, "R", "x - x_CoM of a zero of the in-plane velocity");
-        snprintf(d, sizeof d, "%s/z", g);
-        if (!rc) rc = sd_h5_series(h, d, zz, A->nzero, "R", "z - z_CoM of the zero");
-        snprintf(d, sizeof d, "%s/type", g);
-        if (!rc) rc = sd_h5_series(h, d, A->ztype, A->nzero, "1", "1 saddle (stagnation point), 2 vortex centre, 3 node");
-        snprintf(d, sizeof d, "%s/bead_distance", g);
-        if (!rc) rc = sd_h5_series(h, d, A->zdist, A->nzero, "R", "distance to the nearest bead centre");
+        rc = put(h, 0, g, "x", zx, A->nzero, "R", "x - x_CoM of a zero of the in-plane velocity");
+        rc = put(h, rc, g, "z", zz, A->nzero, "R", "z - z_CoM of the zero");
+        rc = put(h, rc, g, "type", A->ztype, A->nzero, "1", "1 saddle (stagnation point), 2 vortex centre, 3 node");
+        rc = put(h, rc, g, "bead_distance", A->zdist, A->nzero, "R", "distance to the nearest bead centre");
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
         for (int q = 0; q < A->nzero; q++) { A->zx[q] = zx[q]; A->zz[q] = zz[q]; }
     }

@@ -87,13 +87,14 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
             sd_relax_dyn_info r1;
             /* the extra rounds get a budget of steps; running out of it ends the refinement, not the run */
             long budget = round == 0 ? p->max_steps : (p->max_steps < 20000 ? p->max_steps : 20000);
-            if (sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, budget, &r1, obs ? offset_obs : NULL, &oo, err, errlen)) {
+            int r = sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, budget, &r1, obs ? offset_obs : NULL, &oo, err, errlen);
+            inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products;
+            if (r) {
                 if (round == 0 || strncmp(err, "not relaxed", 11)) return 1;
                 err[0] = 0;
-                inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products;
                 break;
             }
-            inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products; inf->force_sum = r1.force_sum;
+            inf->force_sum = r1.force_sum;
             oo.t0 += r1.t;
             double dist = 0;
             for (int k = 0; k < n3; k++) dist = fmax(dist, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
