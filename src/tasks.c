@@ -91,6 +91,8 @@ typedef struct {
     int failed;
     char err[256];
     long done;
+    int n_maxiter, n_rounding; /* points whose minimisation did not reach relax.grad_tol */
+    double worst_g, worst_alpha;
 } branch_t;
 
 static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
@@ -104,6 +106,10 @@ static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, dou
         snprintf(b->err, sizeof b->err, "minimisation failed at alpha = %.6g: energy not finite%s", alpha,
                  md->w_att ? " (a vertex reached the singular wall of v_pot below the frame)" : "");
         return 1;
+    }
+    if (info.gnorm >= p->grad_tol) {
+        if (st == SD_RELAX_MAXITER) b->n_maxiter++; else b->n_rounding++;
+        if (info.gnorm > b->worst_g) { b->worst_g = info.gnorm; b->worst_alpha = alpha; }
     }
     double parts[SD_NTERMS];
     double E = sd_model_energy(md, x, NULL, parts);
@@ -267,6 +273,15 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
         for (int d = 0; d < 2; d++)
             if (br[d].failed) { snprintf(err, errlen, "%s", br[d].err); rc = 1; break; }
     }
+    if (!rc) { /* a minimisation that did not converge says so, with its residual */
+        int nmi = br[0].n_maxiter + br[1].n_maxiter, nro = br[0].n_rounding + br[1].n_rounding;
+        int w = br[1].worst_g > br[0].worst_g;
+        if (nmi + nro > 0)
+            fprintf(stderr, "snapdisk: warning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
+                    "relax.max_iter = %d, %d at the rounding limit of the line search); largest residual |grad E| = %.3g at "
+                    "alpha = %.6g (the grad_norm series has every point's)\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
+                    nro, br[w].worst_g, br[w].worst_alpha);
+    }
     if (!rc) {
         for (int d = 0; d < 2 && !rc; d++)
             if (br[d].out.n > 0 && (write_leg(h, &br[d].out, p->hessian, p->attraction) || write_leg(h, &br[d].back, p->hessian, p->attraction))) rc = 1;
@@ -385,6 +400,27 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
     sd_relax_info info;
     if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_RELAX_ERROR) {
         snprintf(err, errlen, "in-plane relaxation failed at alpha = %.6g", alpha);
+        rc = 1;
+        goto done;
+    }
+    /* the flat state must be a real in-plane equilibrium of an unfolded lattice: a soft, strongly
+     * compressed inner disk (k_in/k_out = 0.01 near alpha = 1.1) loses in-plane stability first and
+     * its triangles collapse, and the out-of-plane eigenvalue of such a state means nothing (warm
+     * starts would carry the collapse to other alphas) */
+    double amin = INFINITY;
+    for (int t = 0; t < m->nt; t++) {
+        const int *v = m->tri + 3 * t;
+        double ax = x[3 * v[1]] - x[3 * v[0]], ay = x[3 * v[1] + 1] - x[3 * v[0] + 1];
+        double bx = x[3 * v[2]] - x[3 * v[0]], by = x[3 * v[2] + 1] - x[3 * v[0] + 1];
+        amin = fmin(amin, 0.5 * (ax * by - ay * bx));
+    }
+    const double aref = 0.05 * m->l0 * m->l0; /* a near-equilateral triangle has ~0.43 l0^2 */
+    if ((info.status != SD_RELAX_CONVERGED && info.gnorm > 100.0 * grad_tol) || amin < aref) {
+        snprintf(err, errlen, "no flat state at alpha = %.6g: the in-plane relaxation stopped (%s) at |grad E| = %.3g "
+                 "(relax.grad_tol = %.3g) with smallest triangle area %.3g l0^2; %s", alpha, sd_relax_status_name(info.status),
+                 info.gnorm, grad_tol, amin / (m->l0 * m->l0),
+                 amin < aref ? "the compressed flat lattice is unstable in its plane before it buckles"
+                 : info.status == SD_RELAX_MAXITER ? "raise relax.max_iter" : "the minimiser cannot get closer in floating point");
         rc = 1;
         goto done;
     }
