@@ -26,8 +26,15 @@ OPTFLAGS ?= -O2 -fno-math-errno -ffp-contract=off
 CFLAGS_ALL = -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter $(OPTFLAGS) -fopenmp \
   $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -DSD_VERSION='"$(VERSION)"' $(SANFLAGS)
 LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) 2>/dev/null | sed 's/-lgslcblas//') -llbfgs -lopenblas -llapack -lm -fopenmp $(SANFLAGS)
+# SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer. Its objects and programs live apart, in
+# build/san/ (so a sanitized object never mixes with a normal one); `make test SAN=1` runs them.
 ifeq ($(SAN),1)
-SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer
+SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+O := build/san
+BIN := build/san/bin
+else
+O := build
+BIN := bin
 endif
 # The version written into every output: the last commit that changed src/, and "-dirty" when src/
 # has uncommitted changes (changes elsewhere, to a plot or the README, rebuild no data). A stamp
@@ -37,10 +44,10 @@ VERSION_STAMP := build/.version
 $(shell mkdir -p build && (echo '$(VERSION)' | cmp -s - $(VERSION_STAMP) || echo '$(VERSION)' > $(VERSION_STAMP)))
 
 LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
-LIB_OBJ := $(patsubst src/%.c,build/%.o,$(LIB_SRC))
+LIB_OBJ := $(patsubst src/%.c,$(O)/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
-TEST_OBJ := $(patsubst tests/%.c,build/tests/%.o,$(TEST_SRC))
+TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
 FIGS := 4 5 6 8 9 10 11 13 14
 DATA := data/$(QUALITY)
@@ -79,24 +86,24 @@ build/.setup: env/packages.txt env/setup.sh
 	@mkdir -p build && touch $@
 setup: build/.setup
 
-build/%.o: src/%.c src/*.h build/.setup
+$(O)/%.o: src/%.c src/*.h build/.setup
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
-build/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup
+$(O)/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(shell pkg-config --cflags check) -Isrc -c $< -o $@
 
-build/libsnapdisk.a: $(LIB_OBJ)
+$(O)/libsnapdisk.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
 
-build/main.o: $(VERSION_STAMP)
+$(O)/main.o: $(VERSION_STAMP)
 
-bin/snapdisk: build/main.o build/libsnapdisk.a
-	@mkdir -p bin
+$(BIN)/snapdisk: $(O)/main.o $(O)/libsnapdisk.a
+	@mkdir -p $(@D)
 	$(CC) -o $@ $^ $(LDLIBS_ALL)
 
-bin/run_tests: $(TEST_OBJ) build/libsnapdisk.a
-	@mkdir -p bin
+$(BIN)/run_tests: $(TEST_OBJ) $(O)/libsnapdisk.a
+	@mkdir -p $(@D)
 	$(CC) -o $@ $^ $(shell pkg-config --libs check) $(LDLIBS_ALL)
 
 build: bin/snapdisk
@@ -260,8 +267,8 @@ table-1: $(DATA)/table-1-results.tsv
 $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv figures/table-1.sh data/published.tsv
 	bash figures/table-1.sh $(DATA)
 
-test: bin/snapdisk bin/run_tests
-	@bash tests/run.sh
+test: $(BIN)/snapdisk $(BIN)/run_tests
+	@SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper

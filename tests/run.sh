@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 export CK_DEFAULT_TIMEOUT=${CK_DEFAULT_TIMEOUT:-600}
 log=$(mktemp)
 t0=$(date +%s)
-./bin/run_tests | tee "$log"
+"${SD_RUN_TESTS:-./bin/run_tests}" | tee "$log"
 rc=${PIPESTATUS[0]}
 echo "(tests took $(( $(date +%s) - t0 )) s; MEASURED lines above carry the numbers)"
 tail -n 1 "$log"

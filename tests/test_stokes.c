@@ -354,11 +354,14 @@ START_TEST(test_swim_pipeline)
     char log[4096];
     /* two quasi-static cycles of a tiny disk: consecutive cycles agree, the snap moves the swimmer up */
     ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet", log, sizeof log) == 0, "%s", log);
-    FILE *f = popen("bin/snapdisk export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'", "r");
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "%s export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'", sd_test_bin());
+    FILE *f = popen(cmd, "r");
     double c1 = NAN, c2 = NAN;
     ck_assert_int_eq(fscanf(f, "%lf %lf", &c1, &c2), 2);
     pclose(f);
-    f = popen("bin/snapdisk results /tmp/sd_test_swim.h5 | awk -F'\t' '$1==\"z_com_max_cycle1\" {print $2}'", "r");
+    snprintf(cmd, sizeof cmd, "%s results /tmp/sd_test_swim.h5 | awk -F'\t' '$1==\"z_com_max_cycle1\" {print $2}'", sd_test_bin());
+    f = popen(cmd, "r");
     double zmax = NAN;
     ck_assert_int_eq(fscanf(f, "%lf", &zmax), 1);
     pclose(f);

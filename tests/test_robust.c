@@ -1,0 +1,504 @@
+/* robust: bad input of every kind, end to end (issue 10).
+ *
+ * - every scene key, driven from the key table (`snapdisk keys` = sd_scene_print_keys): a value of
+ *   the wrong type, one below and one above its range (at the bound itself when the bound is open),
+ *   in the file, in a quality group and as --set; each refused naming file, line and key;
+ * - the fuzzer's regression inputs (tests/fuzz/regress/) replayed through the parser;
+ * - outputs that cannot be written; HDF5 inputs to export, results and render that are truncated,
+ *   of another kind, empty, text or a directory; a mesh at the coarsest n_B; overlapping beads.
+ * Each failure: a message naming the file, a non-zero exit, no output file, no crash (a signal). */
+#include "tests.h"
+/* messages and paths are cut to their buffers; that is harmless here */
+#pragma GCC diagnostic ignored "-Wformat-truncation"
+#include "../src/scene.h"
+
+#include <dirent.h>
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static char tmpdir[256];
+
+static void setup(void)
+{
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/sd_test_robust_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+}
+
+static void teardown(void)
+{
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    if (system(cmd)) {}
+}
+
+static int exists(const char *p)
+{
+    struct stat sb;
+    return stat(p, &sb) == 0;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+/* ------------------------------------------------------------ the key table */
+
+typedef struct {
+    char key[64], section[32], name[48];
+    char type[20];   /* int, double, bool, string, list of double|int|string */
+    char def[64];    /* as printed */
+    int bounded, lo_incl, hi_incl;
+    double lo, hi;
+} keyinfo;
+
+/* Parse one line of sd_scene_print_keys; 0 if it is not a key line. */
+static int parse_key_line(const char *line, keyinfo *k)
+{
+    memset(k, 0, sizeof *k);
+    if (sscanf(line, "%63s", k->key) != 1 || !strcmp(k->key, "key")) return 0;
+    const char *p = line + strlen(k->key);
+    while (*p == ' ') p++;
+    static const char *const types[] = {"list of double", "list of int", "list of string", "double", "int", "bool", "string"};
+    size_t i;
+    for (i = 0; i < sizeof types / sizeof *types; i++)
+        if (!strncmp(p, types[i], strlen(types[i])) && p[strlen(types[i])] == ' ') break;
+    if (i == sizeof types / sizeof *types) return 0;
+    snprintf(k->type, sizeof k->type, "%s", types[i]);
+    p += strlen(types[i]);
+    while (*p == ' ') p++;
+    if (sscanf(p, "%63s", k->def) != 1) return 0;
+    p += strlen(k->def);
+    while (*p == ' ') p++;
+    if (*p == '[' || *p == '(') {
+        char c1, c2;
+        if (sscanf(p, "%c%lf, %lf%c", &c1, &k->lo, &k->hi, &c2) != 4) return 0;
+        k->bounded = 1;
+        k->lo_incl = c1 == '[';
+        k->hi_incl = c2 == ']';
+    }
+    const char *dot = strchr(k->key, '.');
+    if (dot) {
+        snprintf(k->section, sizeof k->section, "%.*s", (int)(dot - k->key), k->key);
+        snprintf(k->name, sizeof k->name, "%s", dot + 1);
+    } else {
+        snprintf(k->name, sizeof k->name, "%s", k->key);
+    }
+    return 1;
+}
+
+static int read_keys(keyinfo *keys, int max)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    ck_assert_ptr_nonnull(f);
+    sd_scene_print_keys(f);
+    fclose(f);
+    int n = 0;
+    for (char *line = strtok(buf, "\n"); line && n < max; line = strtok(NULL, "\n"))
+        if (parse_key_line(line, &keys[n])) n++;
+    free(buf);
+    return n;
+}
+
+/* A bad value for key k, with a phrase its message must contain. */
+typedef struct {
+    char value[96];
+    const char *want;
+    const char *what;
+} badval;
+
+static void fmt_num(char *buf, size_t n, const keyinfo *k, double v)
+{
+    if (strstr(k->type, "int"))
+        snprintf(buf, n, "%.0f", v);
+    else
+        snprintf(buf, n, "%.17g", v);
+    /* a double written as an integer literal is read as one; keep it a float */
+    if (!strstr(k->type, "int") && !strpbrk(buf, ".eE")) strcat(buf, ".0");
+}
+
+static int bad_values(const keyinfo *k, badval *b)
+{
+    int n = 0, list = !strncmp(k->type, "list", 4);
+    const char *elem = list ? k->type + 8 : k->type; /* "list of X" -> "X" */
+    char v[80];
+#define ADD(val, w, wh) do { snprintf(b[n].value, sizeof b[n].value, list ? "[%s]" : "%s", val); b[n].want = (w); b[n].what = (wh); n++; } while (0)
+    if (list) {
+        snprintf(b[n].value, sizeof b[n].value, "%s", !strcmp(elem, "string") ? "\"k_out\"" : "1.0");
+        b[n].want = "expected a list";
+        b[n].what = "a scalar for a list";
+        n++;
+        snprintf(b[n].value, sizeof b[n].value, "[]");
+        b[n].want = "empty list";
+        b[n].what = "an empty list";
+        n++;
+    }
+    if (!strcmp(elem, "int") || !strcmp(elem, "double")) {
+        ADD("\"12\"", "expected a", "a string for a number");
+        ADD("true", "expected a", "a boolean for a number");
+        if (!strcmp(elem, "int")) ADD("2.5", "expected an integer", "a float for an integer");
+        if (k->bounded) {
+            double below = k->lo_incl ? k->lo - fmax(1.0, fabs(k->lo)) : k->lo;
+            double above = k->hi_incl ? k->hi + fmax(1.0, fabs(k->hi)) : k->hi;
+            fmt_num(v, sizeof v, k, below);
+            ADD(v, "range", k->lo_incl ? "below the range" : "at the open lower bound");
+            fmt_num(v, sizeof v, k, above);
+            ADD(v, "range", k->hi_incl ? "above the range" : "at the open upper bound");
+            if (!strcmp(elem, "double")) {
+                ADD("1e400", "", "an overflowing literal");
+            }
+        }
+    } else if (!strcmp(elem, "bool")) {
+        ADD("1", "expected a boolean", "an integer for a boolean");
+        ADD("\"true\"", "expected a boolean", "a string for a boolean");
+    } else if (!strcmp(elem, "string")) {
+        ADD("\"no_such_value\"", "invalid value", "an unknown name");
+        ADD("1", "expected a string", "a number for a string");
+        ADD("\"\"", "invalid value", "an empty string");
+    }
+#undef ADD
+    return n;
+}
+
+/* The printed default as a libconfig value (lists are printed "[x]", enums quoted already). */
+static void default_value(const keyinfo *k, char *buf, size_t n)
+{
+    snprintf(buf, n, "%s", k->def);
+    if (!strcmp(k->type, "double") && !strpbrk(buf, ".eE")) strncat(buf, ".0", n - strlen(buf) - 1);
+    if (!strcmp(k->type, "list of double") && !strpbrk(buf, ".eE")) {
+        size_t l = strlen(buf);
+        if (l > 1 && l + 2 < n) memcpy(buf + l - 1, ".0]", 4);
+    }
+}
+
+START_TEST(test_every_key)
+{
+    keyinfo keys[200];
+    int nk = read_keys(keys, 200);
+    ck_assert_int_ge(nk, 40);
+    char path[400], text[1200], err[1024], want_key[120], set[200];
+    snprintf(path, sizeof path, "%s/k.cfg", tmpdir);
+    int ntried = 0, nkeys_bounded = 0, ngood = 0;
+    for (int i = 0; i < nk; i++) {
+        const keyinfo *k = &keys[i];
+        int top = !k->section[0];
+        nkeys_bounded += k->bounded;
+        /* positive control: the key at its printed default loads */
+        if (!top && strcmp(k->def, "(required)")) {
+            char dv[96];
+            default_value(k, dv, sizeof dv);
+            snprintf(text, sizeof text, "task = \"sweep\";\n%s = { %s = %s; };\n", k->section, k->name, dv);
+            write_file(path, text);
+            sd_scene *s = NULL;
+            int rc = sd_scene_load(&s, path, "paper", err, sizeof err);
+            ck_assert_msg(rc == 0, "%s at its default %s does not load: %s", k->key, dv, err);
+            sd_scene_free(s);
+            ngood++;
+        }
+        badval b[12];
+        int nb = bad_values(k, b);
+        for (int j = 0; j < nb; j++) {
+            /* in the file (line 2, or line 1 for the top-level task), in a quality group (line 3) */
+            for (int where = 0; where < (top ? 1 : 2); where++) {
+                if (top)
+                    snprintf(text, sizeof text, where ? "task = \"sweep\";\n\ndraft = { %s = %s; };\n" : "%s = %s;\n", k->name, b[j].value);
+                else if (where)
+                    snprintf(text, sizeof text, "task = \"sweep\";\n\ndraft = { %s = { %s = %s; }; };\n", k->section, k->name, b[j].value);
+                else
+                    snprintf(text, sizeof text, "task = \"sweep\";\n%s = { %s = %s; };\n", k->section, k->name, b[j].value);
+                write_file(path, text);
+                sd_scene *s = (sd_scene *)1;
+                int rc = sd_scene_load(&s, path, "paper", err, sizeof err);
+                ck_assert_msg(rc != 0, "%s = %s (%s) accepted: %s", k->key, b[j].value, b[j].what, text);
+                ck_assert_ptr_null(s);
+                char line[16];
+                snprintf(line, sizeof line, ":%d:", where ? 3 : top ? 1 : 2);
+                snprintf(want_key, sizeof want_key, "%s%s", where ? "draft." : "", k->key);
+                ck_assert_msg(!strncmp(err, path, strlen(path)) && strstr(err, line), "%s = %s: no file:line in: %s", k->key, b[j].value, err);
+                ck_assert_msg(strstr(err, want_key) || !strcmp(b[j].value, "1e400"), "%s = %s: key not named: %s", k->key, b[j].value, err);
+                ck_assert_msg(strstr(err, b[j].want), "%s = %s (%s): message lacks \"%s\": %s", k->key, b[j].value, b[j].what, b[j].want, err);
+                ck_assert_msg(!strchr(err, '\n'), "message is not one line: %s", err);
+                ntried++;
+            }
+            /* as --set (not for the task, which no override may change) */
+            if (!top && strcmp(b[j].value, "1e400")) {
+                snprintf(set, sizeof set, "%s=%s", k->key, b[j].value);
+                const char *sets[1] = {set};
+                sd_scene *s = (sd_scene *)1;
+                int rc = sd_scene_load_set(&s, "tests/scenes/sweep_small.cfg", "paper", sets, 1, err, sizeof err);
+                ck_assert_msg(rc != 0, "--set %s (%s) accepted", set, b[j].what);
+                ck_assert_ptr_null(s);
+                ck_assert_msg(strstr(err, "--set"), "--set %s: message does not say --set: %s", set, err);
+                ntried++;
+            }
+        }
+    }
+    printf("MEASURED: key table: %d keys (%d with a numeric range), %d load at their default, %d bad values rejected naming file:line and key\n",
+           nk, nkeys_bounded, ngood, ntried);
+    ck_assert_int_ge(ntried, 5 * nk);
+}
+END_TEST
+
+/* Through the command: a bad value of every key given as --set: exit 2, no output. */
+START_TEST(test_every_key_cli)
+{
+    keyinfo keys[200];
+    int nk = read_keys(keys, 200);
+    char out[400], args[1400], log[4096];
+    snprintf(out, sizeof out, "%s/o.h5", tmpdir);
+    int n = 0;
+    for (int i = 0; i < nk; i++) {
+        if (!keys[i].section[0]) continue;
+        badval b[12];
+        int nb = bad_values(&keys[i], b);
+        ck_assert_int_ge(nb, 1);
+        /* a value above the range where there is one, else the first (a type error) */
+        int j = 0;
+        for (int m = 0; m < nb; m++)
+            if (strstr(b[m].what, "upper") || strstr(b[m].what, "above")) j = m;
+        snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set '%s=%s'", out, keys[i].key, b[j].value);
+        int rc = sd_test_run(args, log, sizeof log);
+        ck_assert_msg(rc == 2, "--set %s=%s: exit %d: %s", keys[i].key, b[j].value, rc, log);
+        ck_assert_msg(strstr(log, keys[i].key), "--set %s=%s: key not named: %s", keys[i].key, b[j].value, log);
+        ck_assert_msg(!exists(out), "output left after a bad --set");
+        n++;
+    }
+    printf("MEASURED: %d bad --set values refused by snapdisk run with exit 2 and no output\n", n);
+}
+END_TEST
+
+/* ------------------------------------------------- fuzzer regression inputs */
+
+START_TEST(test_fuzz_regressions)
+{
+    const char *dirs[] = {"tests/fuzz/regress", "tests/scenes/bad"};
+    int n = 0, ok = 0;
+    for (int d = 0; d < 2; d++) {
+        DIR *dp = opendir(dirs[d]);
+        if (!dp) continue;
+        struct dirent *e;
+        while ((e = readdir(dp))) {
+            if (e->d_name[0] == '.') continue;
+            char path[600], err[1024];
+            snprintf(path, sizeof path, "%s/%s", dirs[d], e->d_name);
+            const char *quals[] = {"paper", "draft", "fine"};
+            for (int q = 0; q < 3; q++) {
+                sd_scene *s = (sd_scene *)1;
+                err[0] = 0;
+                int rc = sd_scene_load(&s, path, quals[q], err, sizeof err);
+                if (rc == 0) {
+                    ck_assert_ptr_nonnull(s);
+                    sd_scene_free(s);
+                    ok++;
+                } else {
+                    ck_assert_ptr_null(s);
+                    ck_assert_msg(!strncmp(err, path, strlen(path)), "%s: message does not name the file: %s", path, err);
+                }
+                n++;
+            }
+        }
+        closedir(dp);
+    }
+    printf("MEASURED: %d parser replays of the fuzz regression inputs and bad fixtures, no crash (%d loaded)\n", n, ok);
+    ck_assert_int_ge(n, 30);
+}
+END_TEST
+
+/* -------------------------------------------------------------- outputs */
+
+START_TEST(test_unwritable_outputs)
+{
+    char plain[400], out[600], args[1400], log[4096];
+    snprintf(plain, sizeof plain, "%s/plain", tmpdir);
+    write_file(plain, "x\n");
+    /* the output's directory is a regular file; the output is an existing directory; /proc */
+    const char *outs[3];
+    char o1[600], o2[600];
+    snprintf(o1, sizeof o1, "%s/out.h5", plain);
+    snprintf(o2, sizeof o2, "%s/isdir.h5", tmpdir);
+    ck_assert_int_eq(mkdir(o2, 0700), 0);
+    snprintf(out, sizeof out, "%s/x", o2);
+    write_file(out, "x\n");
+    outs[0] = o1; outs[1] = o2; outs[2] = "/proc/sd_no_such/out.h5";
+    for (int i = 0; i < 3; i++) {
+        snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set sweep.hessian=false", outs[i]);
+        int rc = sd_test_run(args, log, sizeof log);
+        ck_assert_msg(rc == 1, "-o %s: exit %d: %s", outs[i], rc, log);
+        ck_assert_msg(strstr(log, outs[i]), "-o %s: message does not name it: %s", outs[i], log);
+        char tmp[700];
+        snprintf(tmp, sizeof tmp, "%s.tmp", outs[i]);
+        ck_assert_msg(!exists(tmp), "%s left behind", tmp);
+        printf("MEASURED: unwritable output -> %s", log);
+    }
+    /* render to a PNG path that cannot be written */
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s/good.h5' --quiet --set sweep.hessian=false", tmpdir);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
+    snprintf(args, sizeof args, "render '%s/good.h5' -o '%s/img.png' --size 60x40", tmpdir, plain);
+    int rc = sd_test_run(args, log, sizeof log);
+    ck_assert_msg(rc == 1, "render to an unwritable path: exit %d: %s", rc, log);
+    ck_assert_msg(strstr(log, "img.png"), "render: message does not name the output: %s", log);
+    printf("MEASURED: unwritable PNG -> %s", log);
+}
+END_TEST
+
+/* ---------------------------------------------------------------- HDF5 inputs */
+
+/* An HDF5 file that is not ours: groups named like ours holding the wrong things. */
+static void write_foreign_h5(const char *path)
+{
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert_int_ge(f, 0);
+    hsize_t d2[2] = {3, 4};
+    int data[12] = {0};
+    hid_t sp = H5Screate_simple(2, d2, NULL);
+    hid_t g = H5Gcreate2(f, "sweep_e_up", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t ds = H5Dcreate2(g, "alpha", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(ds);
+    /* positions of the wrong shape, a string where a series should be */
+    ds = H5Dcreate2(g, "positions", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(ds);
+    hid_t st = H5Tcopy(H5T_C_S1);
+    H5Tset_size(st, 8);
+    hid_t s1 = H5Screate(H5S_SCALAR);
+    ds = H5Dcreate2(g, "E_s", st, s1, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, st, H5S_ALL, H5S_ALL, H5P_DEFAULT, "abcdefg");
+    H5Dclose(ds);
+    H5Gclose(g);
+    /* /results a dataset, not a group; a mesh group with nonsense */
+    ds = H5Dcreate2(f, "results", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(ds);
+    g = H5Gcreate2(f, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ds = H5Dcreate2(g, "triangles", st, s1, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, st, H5S_ALL, H5S_ALL, H5P_DEFAULT, "abcdefg");
+    H5Dclose(ds);
+    ds = H5Dcreate2(g, "positions", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(ds);
+    H5Gclose(g);
+    H5Tclose(st);
+    H5Sclose(s1);
+    H5Sclose(sp);
+    H5Fclose(f);
+}
+
+START_TEST(test_bad_h5_inputs)
+{
+    char good[400], args[1600], log[4096], cmd[1400];
+    snprintf(good, sizeof good, "%s/good.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set sweep.hessian=false", good);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
+    struct stat sb;
+    ck_assert_int_eq(stat(good, &sb), 0);
+    /* the inputs: truncated to half, to 4 kB and to the 8-byte signature; another program's HDF5;
+     * an empty file; text; a directory */
+    const char *names[] = {"trunc_half.h5", "trunc_4k.h5", "trunc_sig.h5", "foreign.h5", "empty.h5", "text.h5", "dir.h5"};
+    const int nin = sizeof names / sizeof *names;
+    char in[8][500];
+    for (int i = 0; i < nin; i++) snprintf(in[i], sizeof in[i], "%s/%s", tmpdir, names[i]);
+    long cut[3] = {(long)sb.st_size / 2, 4096, 8};
+    for (int i = 0; i < 3; i++) {
+        snprintf(cmd, sizeof cmd, "head -c %ld '%s' > '%s'", cut[i], good, in[i]);
+        ck_assert_int_eq(system(cmd), 0);
+    }
+    write_foreign_h5(in[3]);
+    write_file(in[4], "");
+    write_file(in[5], "# alpha E_s\n1 2\n");
+    ck_assert_int_eq(mkdir(in[6], 0700), 0);
+    const char *cmds[] = {"export %s sweep_e_up", "export %s mesh", "results %s", "render %s -o %s --size 60x40",
+                          "render %s -o %s --size 60x40 --group sweep_e_up --point 0"};
+    char png[500];
+    snprintf(png, sizeof png, "%s/out.png", tmpdir);
+    int n = 0;
+    for (int i = 0; i < nin; i++)
+        for (size_t c = 0; c < sizeof cmds / sizeof *cmds; c++) {
+            char quoted[520];
+            snprintf(quoted, sizeof quoted, "'%s'", in[i]);
+            snprintf(args, sizeof args, cmds[c], quoted, png);
+            int rc = sd_test_run(args, log, sizeof log);
+            ck_assert_msg(rc >= 1 && rc <= 2, "%s: exit %d (want 1 or 2; a crash is > 2): %s", args, rc, log);
+            ck_assert_msg(strstr(log, in[i]), "%s: message does not name the file: %s", args, log);
+            ck_assert_msg(!exists(png), "%s: PNG left behind", args);
+            if (c == 0 || c == 2 || c == 3) printf("MEASURED: %s %s -> %s", names[i], cmds[c][0] == 'e' ? "export" : cmds[c][0] == 'r' && cmds[c][1] == 'e' && cmds[c][2] == 's' ? "results" : "render", log);
+            n++;
+        }
+    /* the good file works (control) */
+    snprintf(args, sizeof args, "results '%s'", good);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
+    snprintf(args, sizeof args, "render '%s' -o '%s' --size 60x40", good, png);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    ck_assert(exists(png));
+    printf("MEASURED: %d bad HDF5 inputs to export/results/render refused (exit 1 or 2, file named, no PNG)\n", n);
+}
+END_TEST
+
+/* ------------------------------------------------------------ physical limits */
+
+START_TEST(test_coarse_mesh)
+{
+    /* the coarsest mesh the table allows, with the inner radius at either end: it either runs or
+     * says why not; never a crash; and n_B below the minimum is refused by the table */
+    char out[400], args[1400], log[4096];
+    snprintf(out, sizeof out, "%s/c.h5", tmpdir);
+    const char *rin[] = {"0.06", "0.5", "0.94"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set mesh.n_B=6 --set mesh.R_in=%s --set sweep.hessian=false", out, rin[i]);
+        int rc = sd_test_run(args, log, sizeof log);
+        ck_assert_msg(rc == 0 || rc == 1, "n_B = 6, R_in = %s: exit %d: %s", rin[i], rc, log);
+        if (rc) {
+            ck_assert_msg(strstr(log, "sweep_small.cfg"), "n_B = 6: message does not name the scene: %s", log);
+            ck_assert(!exists(out));
+        }
+        printf("MEASURED: n_B = 6, R_in = %s: exit %d %s", rin[i], rc, rc ? log : "(runs)\n");
+        remove(out);
+    }
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set mesh.n_B=5", out);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 2);
+    ck_assert(strstr(log, "mesh.n_B") && strstr(log, "[6, 2000]"));
+    ck_assert(!exists(out));
+}
+END_TEST
+
+START_TEST(test_overlapping_beads)
+{
+    /* beads of radius 0.9 l0 on a ring of spacing ~l0 overlap: the printed Rotne-Prager tensor is
+     * refused with a message; the regularised RPY form runs */
+    char out[400], args[1400], log[4096];
+    snprintf(out, sizeof out, "%s/w.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o '%s' --quiet --set stokes.a_over_l0=0.9 --set stokes.mobility=paper --set swim.cycles=1", out);
+    int rc = sd_test_run(args, log, sizeof log);
+    ck_assert_msg(rc == 1, "overlapping beads, printed mobility: exit %d: %s", rc, log);
+    ck_assert_msg(strstr(log, "overlap") && strstr(log, "swim_small.cfg"), "%s", log);
+    ck_assert(!exists(out));
+    printf("MEASURED: overlapping beads -> %s", log);
+}
+END_TEST
+
+Suite *suite_robust(void)
+{
+    Suite *s = suite_create("robust");
+    TCase *tc = tcase_create("robust");
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 900);
+    tcase_add_test(tc, test_every_key);
+    tcase_add_test(tc, test_every_key_cli);
+    tcase_add_test(tc, test_fuzz_regressions);
+    tcase_add_test(tc, test_unwritable_outputs);
+    tcase_add_test(tc, test_bad_h5_inputs);
+    tcase_add_test(tc, test_coarse_mesh);
+    tcase_add_test(tc, test_overlapping_beads);
+    suite_add_tcase(s, tc);
+    return s;
+}
