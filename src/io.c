@@ -266,6 +266,14 @@ sd_h5 *sd_h5_create(const char *path, char *err, size_t errlen)
         free(dir);
         if (bad) goto fail;
     }
+    /* An output that is a directory is refused now, not by the rename after a long run. */
+    {
+        struct stat st;
+        if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+            seterr(err, errlen, "cannot write '%s': it is a directory", path);
+            goto fail;
+        }
+    }
 
     hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);

@@ -296,16 +296,21 @@ END_TEST
 START_TEST(test_commit_rename_fails)
 {
     char path[256], err[512] = "";
-    /* The final path is an existing non-empty directory: rename() must fail. */
+    /* The final path is an existing non-empty directory: refused at once by create; one that
+     * appears during the run makes rename() fail. */
     tpath(path, sizeof path, "isdir.h5");
+    ck_assert_int_eq(mkdir(path, 0700), 0);
+    ck_assert_ptr_null(sd_h5_create(path, err, sizeof err));
+    ck_assert_ptr_nonnull(strstr(err, "is a directory"));
+    ck_assert_int_eq(rmdir(path), 0);
+    sd_h5 *h = sd_h5_create(path, err, sizeof err);
+    ck_assert_ptr_nonnull(h);
     ck_assert_int_eq(mkdir(path, 0700), 0);
     char inner[300];
     snprintf(inner, sizeof inner, "%s/x", path);
     FILE *f = fopen(inner, "w");
     ck_assert_ptr_nonnull(f);
     fclose(f);
-    sd_h5 *h = sd_h5_create(path, err, sizeof err);
-    ck_assert_ptr_nonnull(h);
     ck_assert_int_ne(sd_h5_commit(h, err, sizeof err), 0);
     ck_assert_ptr_nonnull(strstr(err, "rename"));
     char tmp[300];

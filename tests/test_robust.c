@@ -10,6 +10,7 @@
 #include "tests.h"
 /* messages and paths are cut to their buffers; that is harmless here */
 #pragma GCC diagnostic ignored "-Wformat-truncation"
+#include "../src/io.h"
 #include "../src/scene.h"
 
 #include <dirent.h>
@@ -486,6 +487,30 @@ START_TEST(test_overlapping_beads)
 }
 END_TEST
 
+/* The scene's names are written into the output as names: every task and integrator, not only the
+ * first two of each list (they were written as "?" before). */
+START_TEST(test_provenance_names)
+{
+    char path[400], out[400], err[1024], cmd[1200];
+    snprintf(path, sizeof path, "%s/p.cfg", tmpdir);
+    snprintf(out, sizeof out, "%s/p.h5", tmpdir);
+    write_file(path, "task = \"flow\";\nframe = { clamped = true; };\nswim = { integrator = \"quasistatic\"; };\n"
+                     "critical = { kappa_from = [\"k_in\", \"k_out\"]; };\n");
+    sd_scene *s = NULL;
+    ck_assert_msg(sd_scene_load(&s, path, "paper", err, sizeof err) == 0, "%s", err);
+    sd_h5 *h = sd_h5_create(out, err, sizeof err);
+    ck_assert_ptr_nonnull(h);
+    ck_assert_int_eq(sd_scene_write_h5(s, h, "/"), 0);
+    ck_assert_int_eq(sd_h5_commit(h, err, sizeof err), 0);
+    sd_scene_free(s);
+    const char *want[][2] = {{"task", "\"flow\""}, {"swim.integrator", "\"quasistatic\""}, {"critical.kappa_from", "\"k_in, k_out\""}};
+    for (int i = 0; i < 3; i++) {
+        snprintf(cmd, sizeof cmd, "h5dump -a '/%s' '%s' | grep -q '(0): %s'", want[i][0], out, want[i][1]);
+        ck_assert_msg(system(cmd) == 0, "attribute %s is not %s in the output", want[i][0], want[i][1]);
+    }
+}
+END_TEST
+
 Suite *suite_robust(void)
 {
     Suite *s = suite_create("robust");
@@ -499,6 +524,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_bad_h5_inputs);
     tcase_add_test(tc, test_coarse_mesh);
     tcase_add_test(tc, test_overlapping_beads);
+    tcase_add_test(tc, test_provenance_names);
     suite_add_tcase(s, tc);
     return s;
 }
