@@ -903,6 +903,14 @@ void sd_scene_free(sd_scene *s)
 
 /* ------------------------------------------------------- printing / output */
 
+/* How many names an enum key has (its enums[] is NULL-terminated). */
+static int n_enums(const pdef *d)
+{
+    int k = 0;
+    while (d->enums && d->enums[k]) k++;
+    return k;
+}
+
 static const char *type_name(const pdef *d)
 {
     switch (d->type) {
@@ -930,7 +938,7 @@ static void value_text(const sd_params *p, const pdef *d, char *buf, size_t n)
     case PT_BOOL: snprintf(buf, n, "%s", *(const int *)(base + d->off) ? "true" : "false"); break;
     case PT_ENUM: {
         int v = d->off == offsetof(sd_params, task) ? (int)p->task : *(const int *)(base + d->off);
-        snprintf(buf, n, "%s", v >= 0 && v <= 1 ? d->enums[v] : "?");
+        snprintf(buf, n, "%s", v >= 0 && v < n_enums(d) ? d->enums[v] : "?");
         break;
     }
     default: {
@@ -944,7 +952,7 @@ static void value_text(const sd_params *p, const pdef *d, char *buf, size_t n)
                 k += (size_t)snprintf(buf + k, n - k, "%s%d", sep, ((const int *)(base + d->off))[i]);
             else {
                 int v = ((const int *)(base + d->off))[i];
-                k += (size_t)snprintf(buf + k, n - k, "%s%s", sep, v >= 0 && v <= 1 ? d->enums[v] : "?");
+                k += (size_t)snprintf(buf + k, n - k, "%s%s", sep, v >= 0 && v < n_enums(d) ? d->enums[v] : "?");
             }
         }
     }
