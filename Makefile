@@ -32,6 +32,7 @@ ifeq ($(SAN),1)
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 O := build/san
 BIN := build/san/bin
+SAN_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
 O := build
 BIN := bin
@@ -268,7 +269,30 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 	bash figures/table-1.sh $(DATA)
 
 test: $(BIN)/snapdisk $(BIN)/run_tests
-	@SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
+	@$(SAN_ENV) SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
+
+# make fuzz: libFuzzer (clang) with ASan+UBSan on the scene parser for FUZZ_SECONDS, seeded with
+# every scene we have; the dictionary comes from the key table. A crash is written to
+# build/fuzz/crashes/; fix it and keep the input in tests/fuzz/regress/ (make test replays those).
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+FUZZ_SEEDS := $(wildcard figures/*/*.cfg tests/scenes/*.cfg tests/scenes/bad/*.cfg tests/fuzz/regress/*)
+.PHONY: fuzz
+build/fuzz/fuzz_scene: tests/fuzz/fuzz_scene.c src/scene.c src/io.c src/scene.h src/io.h build/.setup
+	@mkdir -p $(@D)
+	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
+	  $(shell pkg-config --cflags hdf5 libconfig) tests/fuzz/fuzz_scene.c src/scene.c src/io.c -o $@ $(shell pkg-config --libs hdf5 libconfig)
+build/fuzz/scene.dict: bin/snapdisk
+	@mkdir -p $(@D)
+	./bin/snapdisk keys | awk 'NR > 1 && $$1 ~ /^[a-z]/ { n = split($$1, a, "."); for (i = 1; i <= n; i++) w[a[i]] = 1; \
+	    s = $$0; while (match(s, /"[a-z_0-9]+"/)) { w[substr(s, RSTART + 1, RLENGTH - 2)] = 1; s = substr(s, RSTART + RLENGTH) } } \
+	  END { split("draft fine test paper true false @include = ; { } [ ] ( ) , : 1e400 -1 0x7fffffffffffffff nan inf", x, " "); \
+	    for (i in x) w[x[i]] = 1; for (k in w) if (k != "") printf "\"%s\"\n", k; print "\"\\\"\"" }' > $@.tmp && mv $@.tmp $@
+fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
+	@rm -rf build/fuzz/seed && mkdir -p build/fuzz/seed build/fuzz/corpus build/fuzz/crashes
+	@for f in $(FUZZ_SEEDS); do cp "$$f" build/fuzz/seed/$$(echo "$$f" | tr / _); done
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  -artifact_prefix=build/fuzz/crashes/ -dict=build/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper

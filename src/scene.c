@@ -203,6 +203,9 @@ static int fail(const ctx *c, int line, const char *key, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
+    /* the message is one line even when it quotes a value with a newline in it (found by make fuzz) */
+    for (char *q = msg; *q; q++)
+        if ((unsigned char)*q < 0x20 || *q == 0x7f) *q = '?';
     char where[64] = "";
     if (line > 0) snprintf(where, sizeof where, ":%d", line);
     if (!c->err || c->errlen == 0) return -1;
