@@ -50,7 +50,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 # bench.c is its own program
 TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
-FIGS := 4 5 6 8 9 10 11 13 14
+FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -262,6 +262,9 @@ figures/fig-9/$(QUALITY)/fig-9.pdf figures/fig-9/$(QUALITY)/fig-9.png &: figures
 	gnuplot -e "data='$(DATA)'; img='figures/fig-9/$(QUALITY)'; out='figures/fig-9/$(QUALITY)/fig-9.tmp'; quality='$(QUALITY)'" figures/fig-9/plot.gp
 	mv figures/fig-9/$(QUALITY)/fig-9.tmp.pdf figures/fig-9/$(QUALITY)/fig-9.pdf
 	mv figures/fig-9/$(QUALITY)/fig-9.tmp.png figures/fig-9/$(QUALITY)/fig-9.png
+
+# Figs 1, 2, 3, 7, 12: the paper's illustrations, rendered from our outputs
+include figures/renders.mk
 
 # Table 1 (gamma) comes from the same flow run as fig 14
 table-1: $(DATA)/table-1-results.tsv

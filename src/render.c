@@ -80,10 +80,11 @@ void sd_render_clear(sd_render *r, const float rgb[3])
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-void sd_render_triangles(sd_render *r, int nv, const double *x, int nt, const int *tri, const float *rgb)
+/* smooth normals: the sum of the (area-weighted) triangle normals at each vertex */
+static double *vertex_normals(int nv, const double *x, int nt, const int *tri)
 {
     double *nrm = calloc((size_t)3 * nv, sizeof(double));
-    if (!nrm) return;
+    if (!nrm) return NULL;
     for (int t = 0; t < nt; t++) {
         const double *a = x + 3 * tri[3 * t], *b = x + 3 * tri[3 * t + 1], *c = x + 3 * tri[3 * t + 2];
         double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
@@ -91,20 +92,38 @@ void sd_render_triangles(sd_render *r, int nv, const double *x, int nt, const in
         if (n[2] < 0) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; } /* consistent orientation for a disk-like sheet */
         for (int k = 0; k < 3; k++) for (int d = 0; d < 3; d++) nrm[3 * tri[3 * t + k] + d] += n[d];
     }
+    return nrm;
+}
+
+/* per_triangle: rgb holds one colour per triangle, else one per vertex */
+static void draw_triangles(int nv, const double *x, int nt, const int *tri, const float *rgb, int per_triangle)
+{
+    double *nrm = vertex_normals(nv, x, nt, tri);
+    if (!nrm) return;
     glEnable(GL_LIGHTING);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
     glBegin(GL_TRIANGLES);
     for (int t = 0; t < nt; t++)
         for (int k = 0; k < 3; k++) {
-            int i = tri[3 * t + k];
-            glColor3f(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
+            int i = tri[3 * t + k], c = per_triangle ? t : i;
+            glColor3f(rgb[3 * c], rgb[3 * c + 1], rgb[3 * c + 2]);
             glNormal3d(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
             glVertex3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
         }
     glEnd();
     glDisable(GL_POLYGON_OFFSET_FILL);
     free(nrm);
+}
+
+void sd_render_triangles(sd_render *r, int nv, const double *x, int nt, const int *tri, const float *rgb)
+{
+    draw_triangles(nv, x, nt, tri, rgb, 0);
+}
+
+void sd_render_triangles_coloured(sd_render *r, int nv, const double *x, int nt, const int *tri, const float *rgb)
+{
+    draw_triangles(nv, x, nt, tri, rgb, 1);
 }
 
 void sd_render_lines(sd_render *r, const double *x, int nl, const int *seg, const float *rgb, float width)
@@ -139,6 +158,17 @@ void sd_render_spheres(sd_render *r, int n, const double *c, double rad, const f
             glEnd();
         }
     }
+}
+
+void sd_render_project(const sd_render *r, const double p[3], double *px, double *py)
+{
+    GLdouble mv[16], pr[16], e[4], c[4];
+    glGetDoublev(GL_MODELVIEW_MATRIX, mv);
+    glGetDoublev(GL_PROJECTION_MATRIX, pr);
+    for (int i = 0; i < 4; i++) e[i] = mv[i] * p[0] + mv[4 + i] * p[1] + mv[8 + i] * p[2] + mv[12 + i]; /* column-major */
+    for (int i = 0; i < 4; i++) c[i] = pr[i] * e[0] + pr[4 + i] * e[1] + pr[8 + i] * e[2] + pr[12 + i] * e[3];
+    *px = 0.5 * (c[0] / c[3] + 1) * r->w;
+    *py = 0.5 * (1 - c[1] / c[3]) * r->h;
 }
 
 void sd_render_read(sd_render *r, unsigned char *rgb)

@@ -25,11 +25,17 @@ void sd_render_clear(sd_render *r, const float rgb[3]);
 /* Lit triangles (nt x 3 vertex indices into x, 3 doubles per vertex), one colour per vertex
  * (rgb: 3 floats per vertex); smooth normals averaged over the triangles at each vertex. */
 void sd_render_triangles(sd_render *r, int nv, const double *x, int nt, const int *tri, const float *rgb);
+/* The same with one colour per triangle (rgb: 3 floats per triangle), still smoothly shaded, so a
+ * region boundary along mesh edges stays sharp. */
+void sd_render_triangles_coloured(sd_render *r, int nv, const double *x, int nt, const int *tri, const float *rgb);
 /* Unlit line segments (nl x 2 vertex indices), one colour per segment, width in output pixels,
  * drawn slightly towards the viewer so they sit on top of the surface they belong to. */
 void sd_render_lines(sd_render *r, const double *x, int nl, const int *seg, const float *rgb, float width);
 /* Lit spheres of radius rad at n centres, one colour each. */
 void sd_render_spheres(sd_render *r, int n, const double *c, double rad, const float *rgb);
+/* Where the model point p lands in the output image, in pixels from the top-left corner (after
+ * sd_render_camera), so that labels can be placed on a render by another program. */
+void sd_render_project(const sd_render *r, const double p[3], double *px, double *py);
 /* Read the image back (w x h RGB bytes, top row first, after the 2x2 box filter). */
 void sd_render_read(sd_render *r, unsigned char *rgb);
 /* Write the image as PNG to path (path.tmp, then renamed). 0 on success. */

@@ -1,8 +1,16 @@
 /* snapdisk render: draw the mesh of any snapdisk HDF5 output, flat or at a saved sweep point,
  * off-screen to PNG (render.h). Springs are coloured by their swelling (red: rest length scaled
  * up, blue: scaled down, grey: unchanged), the surface by nothing but light, so the curvature is
- * read from the shading. Optionally the Stokesian beads (radius a = a_over_l0 * 2 pi R / n_B) on
- * the vertices; their area fraction is then printed as a results line. */
+ * read from the shading. Further views for the paper's illustrations, all from the data:
+ *   --beads A        the Stokesian beads (radius a = A * 2 pi R / n_B) on the vertices, and the
+ *                    area fraction they cover printed as a results line (fig 9);
+ *   --fill regions   the surface coloured by the swelling of its region (fig 2);
+ *   --rest-pieces    the inner disk and the annulus each at its own rest shape, x alpha and x 1/alpha,
+ *                    drawn flat and apart: the incompatibility that makes the disk buckle (fig 2);
+ *   --frame          the rigid frame at the rim and the attractive centre r < R_c (fig 7);
+ *   --one-ring X,Y   the star of the interior vertex nearest (X, Y), its area A_i and the angles
+ *                    theta_j, with label positions printed for the plot (fig 3);
+ *   --nine-bead K    state K (1, 2, 3) of a 9-bead output (fig 12). */
 #include <hdf5.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,15 +23,24 @@ int sd_cmd_render(int argc, char **argv);
 
 static const char *const render_usage =
     "usage: snapdisk render FILE.h5 -o OUT.png [options]\n"
-    "  --group G        a sweep group with saved shapes (e.g. sweep_e_up); default: the flat mesh\n"
+    "  --group G        a group with saved shapes (sweep_e_up, shapes_cycle1, snaps_cycle1, ...); default: the flat mesh\n"
     "  --point K        row of G/positions to draw (negative: from the end; default -1)\n"
+    "  --alpha A        the swelling factor the colours refer to (default: G/alpha of that row, else 1)\n"
     "  --beads A        draw beads of radius A * l0 (l0 = 2 pi R / n_B) and print their area fraction\n"
+    "  --fill regions   colour the surface by the swelling of its region (red swells, blue shrinks)\n"
+    "  --rest-pieces    draw the inner disk (x alpha) and the annulus (x 1/alpha) at their rest shapes\n"
+    "  --frame          draw the rigid frame and the attractive centre (radius frame.R_c)\n"
+    "  --no-mesh        with --frame: the frame alone\n"
+    "  --no-springs     the surface without its springs\n"
+    "  --one-ring X,Y   the one-ring of the interior vertex nearest (X, Y); prints label pixel positions\n"
+    "  --nine-bead K    FILE is a 9-bead output: draw its state K (1, 2 or 3)\n"
     "  --elev DEG       camera elevation above the disk plane (default 30)\n"
     "  --azim DEG       camera azimuth about z (default -60)\n"
     "  --size WxH       image size in pixels (default 800x600)\n"
-    "  --half-height H  half height of the view in R (default 0.75)\n";
+    "  --half-height H  half height of the view in R (default 0.75)\n"
+    "  --centre X,Y,Z   the point the camera looks at (default: the shape's centre)\n";
 
-typedef struct { char *file; hid_t f; char err[512]; } h5r;
+typedef struct { const char *file; hid_t f; char err[512]; } h5r;
 
 static int rd_dims(h5r *h, const char *path, hsize_t *dims, int *nd)
 {
@@ -38,7 +55,7 @@ static int rd_dims(h5r *h, const char *path, hsize_t *dims, int *nd)
     return 0;
 }
 
-/* rows [row, row+nrow) of a 2-D dataset (or all of a 1-D one when row < 0) as doubles or ints */
+/* row `row` of a 2-D dataset (or all of it when row < 0) as doubles or ints */
 static int rd(h5r *h, const char *path, hid_t type, long row, void *out)
 {
     hsize_t dims[2]; int nd;
@@ -59,14 +76,42 @@ static int rd(h5r *h, const char *path, hid_t type, long row, void *out)
     return 0;
 }
 
-static int rd_attr(h5r *h, const char *name, double *v)
+/* a root attribute as a double; missing: *v keeps its default unless required */
+static int rd_attr(h5r *h, const char *name, double *v, int required)
 {
-    if (H5Aexists(h->f, name) <= 0) { snprintf(h->err, sizeof h->err, "%s: no root attribute '%s'", h->file, name); return 1; }
-    hid_t a = H5Aopen(h->f, name, H5P_DEFAULT);
-    herr_t st = H5Aread(a, H5T_NATIVE_DOUBLE, v);
-    H5Aclose(a);
-    if (st < 0) { snprintf(h->err, sizeof h->err, "%s: cannot read attribute '%s'", h->file, name); return 1; }
+    if (H5Aexists(h->f, name) <= 0) {
+        if (!required) return 0;
+        snprintf(h->err, sizeof h->err, "%s: no root attribute '%s'", h->file, name);
+        return 1;
+    }
+    hid_t a = H5Aopen(h->f, name, H5P_DEFAULT), ty = H5Aget_type(a);
+    herr_t st = H5Tget_class(ty) == H5T_STRING ? -1 : H5Aread(a, H5T_NATIVE_DOUBLE, v);
+    H5Tclose(ty); H5Aclose(a);
+    if (st < 0) { snprintf(h->err, sizeof h->err, "%s: cannot read attribute '%s' as a number", h->file, name); return 1; }
     return 0;
+}
+
+/* a root string attribute equals val */
+static int attr_is(h5r *h, const char *name, const char *val)
+{
+    int eq = 0;
+    if (H5Aexists(h->f, name) <= 0) return 0;
+    hid_t a = H5Aopen(h->f, name, H5P_DEFAULT), ty = H5Aget_type(a);
+    if (H5Tget_class(ty) == H5T_STRING) {
+        hid_t mt = H5Tcopy(ty);
+        if (H5Tis_variable_str(ty) > 0) {
+            char *s = NULL;
+            if (H5Aread(a, mt, &s) >= 0 && s) { eq = !strcmp(s, val); H5free_memory(s); }
+        } else {
+            size_t n = H5Tget_size(ty);
+            char *buf = calloc(n + 1, 1);
+            if (buf && H5Aread(a, mt, buf) >= 0) eq = !strcmp(buf, val);
+            free(buf);
+        }
+        H5Tclose(mt);
+    }
+    H5Tclose(ty); H5Aclose(a);
+    return eq;
 }
 
 static int cmp_edge(const void *a, const void *b)
@@ -75,70 +120,9 @@ static int cmp_edge(const void *a, const void *b)
     return p[0] != q[0] ? (p[0] > q[0]) - (p[0] < q[0]) : (p[1] > q[1]) - (p[1] < q[1]);
 }
 
-int sd_cmd_render(int argc, char **argv)
+/* the unique edges of a triangle list, sorted; returns their number (edges: 6 nt ints) */
+static int mesh_edges(int nt, const int *tri, int *edges)
 {
-    const char *file = NULL, *out = NULL, *group = NULL;
-    long point = -1;
-    double beads = 0, elev = 30, azim = -60, hh = 0.75;
-    int W = 800, H = 600;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        char *end = NULL;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(render_usage, stdout); return 0; }
-        if (a[0] != '-') { if (file) { fprintf(stderr, "snapdisk render: more than one input file\n%s", render_usage); return 2; } file = a; continue; }
-        if (!v) { fprintf(stderr, "snapdisk render: option %s needs a value\n%s", a, render_usage); return 2; }
-        i++;
-        if (!strcmp(a, "-o")) out = v;
-        else if (!strcmp(a, "--group")) group = v;
-        else if (!strcmp(a, "--point")) point = strtol(v, &end, 10);
-        else if (!strcmp(a, "--beads")) beads = strtod(v, &end);
-        else if (!strcmp(a, "--elev")) elev = strtod(v, &end);
-        else if (!strcmp(a, "--azim")) azim = strtod(v, &end);
-        else if (!strcmp(a, "--half-height")) hh = strtod(v, &end);
-        else if (!strcmp(a, "--size")) { if (sscanf(v, "%dx%d", &W, &H) != 2) { fprintf(stderr, "snapdisk render: --size wants WxH, got '%s'\n", v); return 2; } }
-        else { fprintf(stderr, "snapdisk render: unknown option '%s'\n%s", a, render_usage); return 2; }
-        if (end && (*end || end == v)) { fprintf(stderr, "snapdisk render: %s wants a number, got '%s'\n", a, v); return 2; }
-        if (!isfinite(beads) || beads < 0 || !isfinite(elev) || !isfinite(azim) || !(hh > 0)) { fprintf(stderr, "snapdisk render: %s: value '%s' out of range\n", a, v); return 2; }
-    }
-    if (!file || !out) { fputs(render_usage, stderr); return 2; }
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    h5r h = {(char *)file, -1, ""};
-    h.f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
-    if (h.f < 0) { fprintf(stderr, "snapdisk render: %s: not a readable HDF5 file\n", file); return 1; }
-    int rc = 1, nv = 0, nt = 0;
-    double *x = NULL, R_in = 0.5, nB = 0, alpha = 1.0;
-    int *tri = NULL;
-    float *vc = NULL, *lc = NULL, *bc = NULL;
-    int *edges = NULL;
-    sd_render *r = NULL;
-    hsize_t d[2]; int nd;
-    if (rd_dims(&h, "mesh/x0", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/x0 is not N x 3", file); goto out; }
-    nv = (int)d[0];
-    if (rd_dims(&h, "mesh/triangles", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/triangles is not M x 3", file); goto out; }
-    nt = (int)d[0];
-    x = malloc(sizeof(double) * 3 * nv); tri = malloc(sizeof(int) * 3 * nt);
-    if (!x || !tri) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-    if (rd(&h, "mesh/x0", H5T_NATIVE_DOUBLE, -1, x) || rd(&h, "mesh/triangles", H5T_NATIVE_INT, -1, tri)) goto out;
-    for (int k = 0; k < 3 * nt; k++) if (tri[k] < 0 || tri[k] >= nv) { snprintf(h.err, sizeof h.err, "%s: triangle index %d out of range", file, tri[k]); goto out; }
-    if (rd_attr(&h, "mesh.R_in", &R_in) || rd_attr(&h, "mesh.n_B", &nB)) goto out;
-    if (group) {
-        char path[256];
-        snprintf(path, sizeof path, "%s/positions", group);
-        if (rd_dims(&h, path, d, &nd)) goto out;
-        if (d[1] != (hsize_t)3 * nv) { snprintf(h.err, sizeof h.err, "%s: %s has %llu columns, the mesh %d vertices", file, path, (unsigned long long)d[1], nv); goto out; }
-        long n = (long)d[0], k = point < 0 ? n + point : point;
-        if (k < 0 || k >= n) { snprintf(h.err, sizeof h.err, "%s: --point %ld out of range (%ld shapes in %s)", file, point, n, group); goto out; }
-        if (rd(&h, path, H5T_NATIVE_DOUBLE, k, x)) goto out;
-        snprintf(path, sizeof path, "%s/alpha", group);
-        double *al = malloc(sizeof(double) * n);
-        if (!al || rd(&h, path, H5T_NATIVE_DOUBLE, -1, al)) { free(al); goto out; }
-        alpha = al[k];
-        free(al);
-        point = k;
-    }
-    /* springs = unique triangle edges; coloured by swelling: inner (midpoint r <= R_in) x alpha, outer x 1/alpha */
-    edges = malloc(sizeof(int) * 6 * nt);
-    if (!edges) goto out;
     int ne = 0;
     for (int t = 0; t < nt; t++)
         for (int k = 0; k < 3; k++) {
@@ -151,62 +135,374 @@ int sd_cmd_render(int argc, char **argv)
         if (!nu || edges[2 * e] != edges[2 * (nu - 1)] || edges[2 * e + 1] != edges[2 * (nu - 1) + 1]) {
             edges[2 * nu] = edges[2 * e]; edges[2 * nu + 1] = edges[2 * e + 1]; nu++;
         }
-    /* the swelling mode: homogeneous frame scenes scale every spring by alpha */
-    double homog = 0;
-    if (H5Aexists(h.f, "swelling.mode") > 0) { /* stored as an enum index or string; treat a string "homogeneous" */
-        hid_t aa = H5Aopen(h.f, "swelling.mode", H5P_DEFAULT), ty = H5Aget_type(aa);
-        if (H5Tget_class(ty) == H5T_STRING) {
-            char buf[64] = "";
-            hid_t mt = H5Tcopy(ty);
-            if (H5Tis_variable_str(ty) > 0) { char *s = NULL; H5Aread(aa, mt, &s); if (s) { homog = !strcmp(s, "homogeneous"); H5free_memory(s); } }
-            else { H5Aread(aa, mt, buf); homog = !strncmp(buf, "homogeneous", 11); }
-            H5Tclose(mt);
-        } else {
-            H5Aread(aa, H5T_NATIVE_DOUBLE, &homog);
+    return nu;
+}
+
+static void set3(float *c, const float v[3]) { c[0] = v[0]; c[1] = v[1]; c[2] = v[2]; }
+
+static const float C_SURF[3] = {0.86f, 0.86f, 0.84f}, C_RED[3] = {0.80f, 0.10f, 0.10f}, C_BLUE[3] = {0.10f, 0.25f, 0.80f},
+                   C_GREY[3] = {0.35f, 0.35f, 0.35f}, C_FILL_SWELL[3] = {0.95f, 0.55f, 0.52f}, C_FILL_SHRINK[3] = {0.55f, 0.68f, 0.95f},
+                   C_FRAME[3] = {0.30f, 0.30f, 0.34f}, C_ATTR[3] = {0.90f, 0.18f, 0.15f}, C_ATTR_SURF[3] = {0.97f, 0.70f, 0.66f},
+                   C_CYAN[3] = {0.45f, 0.88f, 0.95f}, C_DARK[3] = {0.10f, 0.10f, 0.10f}, C_ARC[3] = {0.75f, 0.05f, 0.35f},
+                   C_GREEN[3] = {0.15f, 0.65f, 0.25f}, C_ORANGE[3] = {0.85f, 0.55f, 0.10f};
+
+/* the frame: a flat ring R .. 1.1 R at the height z0 of the disk's rim and the attractive centre
+ * r < R_c, red, just below it (the swimming frame moves with the disk) */
+static void draw_frame(sd_render *r, double R_c, int attraction, double z0)
+{
+    enum { NS = 96 };
+    double x[3 * 2 * NS + 3 * (NS + 1)];
+    int tri[3 * 2 * NS + 3 * NS];
+    float c[3 * 2 * NS + 3 * (NS + 1)];
+    for (int k = 0; k < NS; k++) {
+        double p = 2 * M_PI * k / NS;
+        for (int q = 0; q < 2; q++) {
+            double rr = q ? 1.1 : 1.0;
+            double *v = x + 3 * (2 * k + q);
+            v[0] = rr * cos(p); v[1] = rr * sin(p); v[2] = z0;
+            set3(c + 3 * (2 * k + q), C_FRAME);
         }
-        H5Tclose(ty); H5Aclose(aa);
+        int a = 2 * k, b = 2 * k + 1, a2 = 2 * ((k + 1) % NS), b2 = a2 + 1;
+        int *t = tri + 6 * k;
+        t[0] = a; t[1] = b; t[2] = b2; t[3] = a; t[4] = b2; t[5] = a2;
     }
-    vc = malloc(sizeof(float) * 3 * nv); lc = malloc(sizeof(float) * 3 * nu);
-    if (!vc || !lc) goto out;
-    for (int i = 0; i < nv; i++) { vc[3 * i] = 0.86f; vc[3 * i + 1] = 0.86f; vc[3 * i + 2] = 0.84f; }
-    for (int e = 0; e < nu; e++) {
-        int a = edges[2 * e], b = edges[2 * e + 1];
-        double mx = 0.5 * (x[3 * a] + x[3 * b]), my = 0.5 * (x[3 * a + 1] + x[3 * b + 1]);
-        int inner = homog || sqrt(mx * mx + my * my) <= R_in * 1.0001;
-        double s = inner ? alpha : 1.0 / alpha;
-        const float red[3] = {0.80f, 0.10f, 0.10f}, blue[3] = {0.10f, 0.25f, 0.80f}, grey[3] = {0.35f, 0.35f, 0.35f};
-        const float *c = fabs(s - 1) < 1e-12 ? grey : (s > 1 ? red : blue);
-        memcpy(lc + 3 * e, c, 3 * sizeof(float));
+    sd_render_triangles(r, 2 * NS, x, 2 * NS, tri, c);
+    if (!attraction) return;
+    double *y = x;
+    float *cy = c;
+    y[0] = y[1] = 0; y[2] = z0 - 0.004;
+    set3(cy, C_ATTR);
+    for (int k = 0; k < NS; k++) {
+        double p = 2 * M_PI * k / NS;
+        y[3 * (k + 1)] = R_c * cos(p); y[3 * (k + 1) + 1] = R_c * sin(p); y[3 * (k + 1) + 2] = z0 - 0.004;
+        set3(cy + 3 * (k + 1), C_ATTR);
+        tri[3 * k] = 0; tri[3 * k + 1] = k + 1; tri[3 * k + 2] = (k + 1) % NS + 1;
     }
-    r = sd_render_create(W, H, h.err, sizeof h.err);
-    if (!r) goto out;
+    sd_render_triangles(r, NS + 1, y, NS, tri, cy);
+}
+
+/* fig 12: a state of the 9-bead swimmer, beads coloured as in the paper (centre red, inner ring
+ * blue, frame green) with the connection lines of its structure */
+static int render_nine_bead(h5r *h, int state, sd_render *r, double elev, double azim, double hh, const double *centre)
+{
+    double x[27], a = 0.1;
+    hsize_t d[2]; int nd;
+    if (rd_dims(h, "beads9/states", d, &nd)) return 1;
+    if (d[0] != 3 || d[1] != 27) { snprintf(h->err, sizeof h->err, "%s: beads9/states is not 3 x 27", h->file); return 1; }
+    if (rd(h, "beads9/states", H5T_NATIVE_DOUBLE, state - 1, x) || rd_attr(h, "beads9.a", &a, 0)) return 1;
+    double ctr[3] = {0, 0, 0};
+    for (int i = 0; i < 9; i++) for (int c = 0; c < 3; c++) ctr[c] += x[3 * i + c] / 9;
+    if (centre) memcpy(ctr, centre, sizeof ctr);
+    sd_render_camera(r, elev, azim, ctr, hh);
     const float bg[3] = {1, 1, 1};
+    sd_render_clear(r, bg);
+    int seg[2 * 16], ns = 0;
+    for (int k = 0; k < 4; k++) {
+        seg[2 * ns] = 0; seg[2 * ns + 1] = 1 + k; ns++;                      /* centre - inner ring */
+        seg[2 * ns] = 1 + k; seg[2 * ns + 1] = 5 + k; ns++;                  /* inner ring - frame */
+        seg[2 * ns] = 1 + k; seg[2 * ns + 1] = 1 + (k + 1) % 4; ns++;        /* inner ring */
+        seg[2 * ns] = 5 + k; seg[2 * ns + 1] = 5 + (k + 1) % 4; ns++;        /* frame */
+    }
+    float lc[3 * 16], bc[27];
+    for (int l = 0; l < ns; l++) set3(lc + 3 * l, C_GREY);
+    for (int i = 0; i < 9; i++) set3(bc + 3 * i, i == 0 ? C_RED : (i < 5 ? C_BLUE : C_GREEN));
+    sd_render_lines(r, x, ns, seg, lc, 2.5f);
+    sd_render_spheres(r, 9, x, a, bc);
+    return 0;
+}
+
+int sd_cmd_render(int argc, char **argv)
+{
+    const char *file = NULL, *out = NULL, *group = NULL, *fill = NULL;
+    long point = -1;
+    double beads = 0, elev = 30, azim = -60, hh = 0.75, alpha_set = NAN, ring_xy[2] = {NAN, NAN}, centre[3];
+    int W = 800, H = 600, rest_pieces = 0, frame = 0, no_mesh = 0, no_springs = 0, nine = 0, have_centre = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        char *end = NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(render_usage, stdout); return 0; }
+        if (a[0] != '-') { if (file) { fprintf(stderr, "snapdisk render: more than one input file\n%s", render_usage); return 2; } file = a; continue; }
+        if (!strcmp(a, "--rest-pieces")) { rest_pieces = 1; continue; }
+        if (!strcmp(a, "--frame")) { frame = 1; continue; }
+        if (!strcmp(a, "--no-mesh")) { no_mesh = 1; continue; }
+        if (!strcmp(a, "--no-springs")) { no_springs = 1; continue; }
+        if (!v) { fprintf(stderr, "snapdisk render: option %s needs a value\n%s", a, render_usage); return 2; }
+        i++;
+        if (!strcmp(a, "-o")) out = v;
+        else if (!strcmp(a, "--group")) group = v;
+        else if (!strcmp(a, "--point")) point = strtol(v, &end, 10);
+        else if (!strcmp(a, "--beads")) beads = strtod(v, &end);
+        else if (!strcmp(a, "--alpha")) alpha_set = strtod(v, &end);
+        else if (!strcmp(a, "--elev")) elev = strtod(v, &end);
+        else if (!strcmp(a, "--azim")) azim = strtod(v, &end);
+        else if (!strcmp(a, "--half-height")) hh = strtod(v, &end);
+        else if (!strcmp(a, "--nine-bead")) nine = (int)strtol(v, &end, 10);
+        else if (!strcmp(a, "--fill")) {
+            if (strcmp(v, "regions")) { fprintf(stderr, "snapdisk render: --fill knows only 'regions', not '%s'\n", v); return 2; }
+            fill = v;
+        } else if (!strcmp(a, "--size")) {
+            char c;
+            if (sscanf(v, "%dx%d%c", &W, &H, &c) != 2) { fprintf(stderr, "snapdisk render: --size wants WxH, got '%s'\n", v); return 2; }
+        } else if (!strcmp(a, "--one-ring")) {
+            char c;
+            if (sscanf(v, "%lf,%lf%c", &ring_xy[0], &ring_xy[1], &c) != 2 || !isfinite(ring_xy[0]) || !isfinite(ring_xy[1])) {
+                fprintf(stderr, "snapdisk render: --one-ring wants X,Y, got '%s'\n", v);
+                return 2;
+            }
+        } else if (!strcmp(a, "--centre")) {
+            char c;
+            if (sscanf(v, "%lf,%lf,%lf%c", &centre[0], &centre[1], &centre[2], &c) != 3) { fprintf(stderr, "snapdisk render: --centre wants X,Y,Z, got '%s'\n", v); return 2; }
+            have_centre = 1;
+        } else { fprintf(stderr, "snapdisk render: unknown option '%s'\n%s", a, render_usage); return 2; }
+        if (end && (*end || end == v)) { fprintf(stderr, "snapdisk render: %s wants a number, got '%s'\n", a, v); return 2; }
+        if (!isfinite(beads) || beads < 0 || !isfinite(elev) || !isfinite(azim) || !(hh > 0) || (!isnan(alpha_set) && !(alpha_set > 0 && isfinite(alpha_set)))) {
+            fprintf(stderr, "snapdisk render: %s: value '%s' out of range\n", a, v);
+            return 2;
+        }
+        if (!strcmp(a, "--nine-bead") && (nine < 1 || nine > 3)) { fprintf(stderr, "snapdisk render: --nine-bead wants 1, 2 or 3, got '%s'\n", v); return 2; }
+    }
+    if (!file || !out) { fputs(render_usage, stderr); return 2; }
+    if (no_mesh && !frame) { fprintf(stderr, "snapdisk render: --no-mesh goes with --frame\n"); return 2; }
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    h5r h = {file, -1, ""};
+    h.f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
+    if (h.f < 0) { fprintf(stderr, "snapdisk render: %s: not a readable HDF5 file\n", file); return 1; }
+    int rc = 1, nv = 0, nt = 0, nu = 0;
+    double *x = NULL, *x0 = NULL, R_in = 0.5, nB = 0, alpha = 1.0, R_c = 0.2, attr_on = 0;
+    int *tri = NULL, *edges = NULL;
+    float *vc = NULL, *lc = NULL, *bc = NULL, *tc = NULL;
+    sd_render *r = sd_render_create(W, H, h.err, sizeof h.err);
+    if (!r) goto out;
+    if (nine) {
+        if (render_nine_bead(&h, nine, r, elev, azim, hh, have_centre ? centre : NULL)) goto out;
+        goto write;
+    }
+    hsize_t d[2]; int nd;
+    if (rd_dims(&h, "mesh/x0", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/x0 is not N x 3", file); goto out; }
+    nv = (int)d[0];
+    if (rd_dims(&h, "mesh/triangles", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/triangles is not M x 3", file); goto out; }
+    nt = (int)d[0];
+    x = malloc(sizeof(double) * 3 * nv); x0 = malloc(sizeof(double) * 3 * nv); tri = malloc(sizeof(int) * 3 * nt);
+    if (!x || !x0 || !tri) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+    if (rd(&h, "mesh/x0", H5T_NATIVE_DOUBLE, -1, x0) || rd(&h, "mesh/triangles", H5T_NATIVE_INT, -1, tri)) goto out;
+    memcpy(x, x0, sizeof(double) * 3 * nv);
+    for (int k = 0; k < 3 * nt; k++) if (tri[k] < 0 || tri[k] >= nv) { snprintf(h.err, sizeof h.err, "%s: triangle index %d out of range", file, tri[k]); goto out; }
+    if (rd_attr(&h, "mesh.R_in", &R_in, 1) || rd_attr(&h, "mesh.n_B", &nB, 1) || rd_attr(&h, "frame.R_c", &R_c, 0) ||
+        rd_attr(&h, "frame.attraction", &attr_on, 0))
+        goto out;
+    if (group) {
+        char path[256];
+        snprintf(path, sizeof path, "%s/positions", group);
+        if (rd_dims(&h, path, d, &nd)) goto out;
+        if (d[1] != (hsize_t)3 * nv) { snprintf(h.err, sizeof h.err, "%s: %s has %llu columns, the mesh %d vertices", file, path, (unsigned long long)d[1], nv); goto out; }
+        long n = (long)d[0], k = point < 0 ? n + point : point;
+        if (k < 0 || k >= n) { snprintf(h.err, sizeof h.err, "%s: --point %ld out of range (%ld shapes in %s)", file, point, n, group); goto out; }
+        if (rd(&h, path, H5T_NATIVE_DOUBLE, k, x)) goto out;
+        snprintf(path, sizeof path, "%s/alpha", group);
+        if (H5Lexists(h.f, path, H5P_DEFAULT) > 0) {
+            double *al = malloc(sizeof(double) * n);
+            if (!al || rd(&h, path, H5T_NATIVE_DOUBLE, -1, al)) { free(al); goto out; }
+            alpha = al[k];
+            free(al);
+        }
+        point = k;
+        for (int i = 0; i < 3 * nv; i++)
+            if (!isfinite(x[i])) { snprintf(h.err, sizeof h.err, "%s: %s row %ld holds a non-finite coordinate", file, path, k); goto out; }
+    }
+    if (!isnan(alpha_set)) alpha = alpha_set;
+    const int homog = attr_is(&h, "swelling.mode", "homogeneous");
+    /* the swelling factor of each vertex's and triangle's region (from the flat reference positions) */
+#define REGION_S(px, py) (homog || hypot(px, py) <= R_in * 1.0001 ? alpha : 1.0 / alpha)
+    if (rest_pieces) {
+        /* every triangle gets its own three corners, scaled about the centre by its region's factor;
+         * the inner disk a little above the annulus so their overlap (alpha > 1) shows */
+        double *y = malloc(sizeof(double) * 9 * nt);
+        int *ty = malloc(sizeof(int) * 3 * nt);
+        if (!y || !ty) { free(y); free(ty); snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+        for (int t = 0; t < nt; t++) {
+            const double *a = x0 + 3 * tri[3 * t], *b = x0 + 3 * tri[3 * t + 1], *c = x0 + 3 * tri[3 * t + 2];
+            double s = REGION_S((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3);
+            for (int k = 0; k < 3; k++) {
+                const double *p = x0 + 3 * tri[3 * t + k];
+                y[9 * t + 3 * k] = s * p[0]; y[9 * t + 3 * k + 1] = s * p[1]; y[9 * t + 3 * k + 2] = (s == alpha && !homog) ? 0.003 : 0;
+                ty[3 * t + k] = 3 * t + k;
+            }
+        }
+        free(x); free(x0); free(tri);
+        x = y; x0 = NULL; tri = ty; nv = 3 * nt;
+    }
+    edges = malloc(sizeof(int) * 6 * nt);
+    vc = malloc(sizeof(float) * 3 * nv); lc = malloc(sizeof(float) * 9 * nt); /* 3 per edge, at most 3 nt edges */
+    if (!edges || !vc || !lc) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+    nu = mesh_edges(nt, tri, edges);
+    /* reference positions of a vertex (for the region): the rest pieces carry their own */
+    const double *ref = x0 ? x0 : x;
+    for (int i = 0; i < nv; i++) {
+        const double *p = ref + 3 * i;
+        const float *c = C_SURF;
+        if (frame && attr_on != 0 && hypot(p[0], p[1]) < R_c) c = C_ATTR_SURF;
+        set3(vc + 3 * i, c);
+    }
+    for (int e = 0; e < nu; e++) {
+        const double *a = ref + 3 * edges[2 * e], *b = ref + 3 * edges[2 * e + 1];
+        double s = REGION_S(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
+        if (!x0) s = homog || a[2] > 0.001 ? alpha : 1.0 / alpha; /* rest pieces: the inner disk sits at z = 0.003 */
+        set3(lc + 3 * e, fabs(s - 1) < 1e-12 ? C_GREY : (s > 1 ? C_RED : C_BLUE));
+    }
+    if (fill) { /* one colour per triangle, its region's (from the centroid of the reference triangle) */
+        tc = malloc(sizeof(float) * 3 * nt);
+        if (!tc) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+        for (int t = 0; t < nt; t++) {
+            double m[3] = {0, 0, 0};
+            for (int k = 0; k < 3; k++) for (int d = 0; d < 3; d++) m[d] += ref[3 * tri[3 * t + k] + d] / 3;
+            double s = x0 ? REGION_S(m[0], m[1]) : (homog || m[2] > 0.001 ? alpha : 1.0 / alpha);
+            set3(tc + 3 * t, fabs(s - 1) < 1e-12 ? C_SURF : (s > 1 ? C_FILL_SWELL : C_FILL_SHRINK));
+        }
+    }
+#undef REGION_S
     double ctr[3] = {0, 0, 0};
     for (int i = 0; i < nv; i++) ctr[2] += x[3 * i + 2] / nv;
+    if (have_centre) memcpy(ctr, centre, sizeof ctr);
+    const float bg[3] = {1, 1, 1};
+    if (!isnan(ring_xy[0])) {
+        /* fig 3: the one-ring of an interior vertex */
+        if (rest_pieces) { snprintf(h.err, sizeof h.err, "--one-ring and --rest-pieces do not combine"); goto out; }
+        int c = -1;
+        double best = INFINITY;
+        for (int i = 0; i < nv; i++) {
+            double r0 = hypot(x0[3 * i], x0[3 * i + 1]), dd = hypot(x0[3 * i] - ring_xy[0], x0[3 * i + 1] - ring_xy[1]);
+            if (r0 < 1 - 1e-9 && dd < best) { best = dd; c = i; }
+        }
+        int *star = malloc(sizeof(int) * 3 * nt), *rest = malloc(sizeof(int) * 3 * nt), ns = 0, nr = 0, nb[64], nn = 0;
+        if (!star || !rest || c < 0) { free(star); free(rest); snprintf(h.err, sizeof h.err, c < 0 ? "no interior vertex" : "out of memory"); goto out; }
+        for (int t = 0; t < nt; t++) {
+            int in = tri[3 * t] == c || tri[3 * t + 1] == c || tri[3 * t + 2] == c;
+            memcpy(in ? star + 3 * ns++ : rest + 3 * nr++, tri + 3 * t, 3 * sizeof(int));
+            if (in)
+                for (int k = 0; k < 3; k++) {
+                    int j = tri[3 * t + k], seen = j == c;
+                    for (int q = 0; q < nn; q++) seen |= nb[q] == j;
+                    if (!seen && nn < 64) nb[nn++] = j;
+                }
+        }
+        /* neighbours in order of their angle about the centre, in the flat reference */
+        double ang[64];
+        for (int q = 0; q < nn; q++) ang[q] = atan2(x0[3 * nb[q] + 1] - x0[3 * c + 1], x0[3 * nb[q]] - x0[3 * c]);
+        for (int q = 1; q < nn; q++)
+            for (int p = q; p > 0 && ang[p - 1] > ang[p]; p--) {
+                double ta = ang[p]; ang[p] = ang[p - 1]; ang[p - 1] = ta;
+                int tb = nb[p]; nb[p] = nb[p - 1]; nb[p - 1] = tb;
+            }
+        float *cc = malloc(sizeof(float) * 3 * nv);
+        if (!cc) { free(star); free(rest); goto out; }
+        for (int i = 0; i < nv; i++) set3(cc + 3 * i, C_CYAN);
+        const double *pc = x + 3 * c;
+        double lmin = INFINITY;
+        for (int q = 0; q < nn; q++) lmin = fmin(lmin, sqrt(pow(x[3 * nb[q]] - pc[0], 2) + pow(x[3 * nb[q] + 1] - pc[1], 2) + pow(x[3 * nb[q] + 2] - pc[2], 2)));
+        if (!have_centre) memcpy(ctr, pc, sizeof ctr);
+        sd_render_camera(r, elev, azim, ctr, hh);
+        sd_render_clear(r, bg);
+        sd_render_triangles(r, nv, x, nr, rest, vc);
+        sd_render_triangles(r, nv, x, ns, star, cc);
+        for (int e = 0; e < nu; e++) set3(lc + 3 * e, C_GREY);
+        sd_render_lines(r, x, nu, edges, lc, 1.0f);
+        /* the spokes and the rim of the star, dark; the angle arcs at the centre */
+        enum { NA = 16 };
+        double *ax = malloc(sizeof(double) * 3 * (nn * (NA + 1) + 1));
+        int *sg = malloc(sizeof(int) * 2 * (nn * (NA + 2) + 2 * nn)), nsg = 0;
+        float *sc = malloc(sizeof(float) * 3 * (nn * (NA + 2) + 2 * nn));
+        if (!ax || !sg || !sc) { free(ax); free(sg); free(sc); free(cc); free(star); free(rest); goto out; }
+        const double rho = 0.3 * lmin;
+        int lab = 0; /* the labelled neighbour j: the one whose angle theta_j opens nearest -45 degrees */
+        double lbest = INFINITY;
+        for (int q = 0; q < nn; q++) {
+            double mid = 0.5 * (ang[q] + (q + 1 < nn ? ang[q + 1] : ang[0] + 2 * M_PI)), dd = fabs(remainder(mid + M_PI / 4, 2 * M_PI));
+            if (dd < lbest) { lbest = dd; lab = q; }
+        }
+        for (int q = 0; q < nn; q++) {
+            int j = nb[q], j1 = nb[(q + 1) % nn];
+            sg[2 * nsg] = c; sg[2 * nsg + 1] = j; set3(sc + 3 * nsg++, C_DARK);
+            sg[2 * nsg] = j; sg[2 * nsg + 1] = j1; set3(sc + 3 * nsg++, C_DARK);
+        }
+        sd_render_lines(r, x, nsg, sg, sc, 2.5f);
+        nsg = 0;
+        for (int q = lab; q == lab; q++) {
+            int j = nb[q], j1 = nb[(q + 1) % nn];
+            double u[3], v[3], nu_ = 0, nv_ = 0;
+            for (int k = 0; k < 3; k++) { u[k] = x[3 * j + k] - pc[k]; v[k] = x[3 * j1 + k] - pc[k]; nu_ += u[k] * u[k]; nv_ += v[k] * v[k]; }
+            nu_ = sqrt(nu_); nv_ = sqrt(nv_);
+            double rq = rho;
+            for (int s = 0; s <= NA; s++) {
+                double w = (double)s / NA, p[3], np = 0;
+                for (int k = 0; k < 3; k++) { p[k] = (1 - w) * u[k] / nu_ + w * v[k] / nv_; np += p[k] * p[k]; }
+                np = sqrt(np);
+                for (int k = 0; k < 3; k++) ax[3 * (q * (NA + 1) + s) + k] = pc[k] + rq * p[k] / np;
+                if (s) { sg[2 * nsg] = q * (NA + 1) + s - 1; sg[2 * nsg + 1] = q * (NA + 1) + s; set3(sc + 3 * nsg++, C_ARC); }
+            }
+        }
+        sd_render_lines(r, ax, nsg, sg, sc, 3.0f);
+        float sc2[3 * 65];
+        double sp[3 * 65];
+        memcpy(sp, pc, 3 * sizeof(double));
+        set3(sc2, C_RED);
+        for (int q = 0; q < nn; q++) { memcpy(sp + 3 * (q + 1), x + 3 * nb[q], 3 * sizeof(double)); set3(sc2 + 3 * (q + 1), C_DARK); }
+        sd_render_spheres(r, nn + 1, sp, 0.06 * lmin, sc2);
+        /* label positions for the plot: pixel coordinates from the top-left corner */
+        double px, py, q3[3], mid[3];
+        const int js[2] = {nb[lab], nb[(lab + 1) % nn]};
+        for (int k = 0; k < 3; k++) mid[k] = (x[3 * js[0] + k] + x[3 * js[1] + k]) / 2 - pc[k];
+        double lm = sqrt(mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2]);
+        printf("label\tpx\tpy\t# label anchors; vertex %d of %s (reference r = %.4f), %d neighbours\n", c, file, hypot(x0[3 * c], x0[3 * c + 1]), nn);
+        for (int k = 0; k < 3; k++) q3[k] = pc[k] - 1.1 * rho * mid[k] / lm; /* r_i: on the side away from theta_j */
+        sd_render_project(r, q3, &px, &py);
+        printf("r_i\t%.2f\t%.2f\n", px, py);
+        for (int q = 0; q < 2; q++) {
+            for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.14 * (x[3 * js[q] + k] - pc[k]);
+            sd_render_project(r, q3, &px, &py);
+            printf("%s\t%.2f\t%.2f\n", q ? "r_j1" : "r_j", px, py);
+        }
+        for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.9 * rho * mid[k] / lm;
+        sd_render_project(r, q3, &px, &py);
+        printf("theta_j\t%.2f\t%.2f\n", px, py);
+        int opp = (lab + nn / 2) % nn;
+        for (int k = 0; k < 3; k++) q3[k] = (pc[k] + x[3 * nb[opp] + k] + x[3 * nb[(opp + 1) % nn] + k]) / 3;
+        sd_render_project(r, q3, &px, &py);
+        printf("A_i\t%.2f\t%.2f\n", px, py);
+        free(ax); free(sg); free(sc); free(cc); free(star); free(rest);
+        goto write;
+    }
     sd_render_camera(r, elev, azim, ctr, hh);
     sd_render_clear(r, bg);
+    if (frame) {
+        double zr = 0;
+        int nr = 0;
+        for (int i = 0; x0 && i < nv; i++)
+            if (hypot(x0[3 * i], x0[3 * i + 1]) > 1 - 1e-6) { zr += x[3 * i + 2]; nr++; }
+        draw_frame(r, R_c, attr_on != 0, nr ? zr / nr : 0);
+    }
+    if (!no_mesh) {
+        if (tc) sd_render_triangles_coloured(r, nv, x, nt, tri, tc);
+        else sd_render_triangles(r, nv, x, nt, tri, vc);
+        if (!no_springs) sd_render_lines(r, x, nu, edges, lc, beads > 0 ? 1.0f : 1.2f);
+    }
     if (beads > 0) {
         double a = beads * 2 * M_PI / nB;
         bc = malloc(sizeof(float) * 3 * nv);
         if (!bc) goto out;
-        for (int i = 0; i < nv; i++) { bc[3 * i] = 0.85f; bc[3 * i + 1] = 0.55f; bc[3 * i + 2] = 0.10f; }
-        sd_render_triangles(r, nv, x, nt, tri, vc);
-        sd_render_lines(r, x, nu, edges, lc, 1.0f);
+        for (int i = 0; i < nv; i++) set3(bc + 3 * i, C_ORANGE);
         sd_render_spheres(r, nv, x, a, bc);
         printf("bead_area_fraction\t%.10g\t1\tN pi a^2 / (pi R^2): the area the %d beads of radius a = %g R cover (published: under 5 %%)\n",
                nv * a * a, nv, a);
         printf("bead_radius\t%.10g\tR\ta = %g * 2 pi R / n_B\n", a, beads);
-    } else {
-        sd_render_triangles(r, nv, x, nt, tri, vc);
-        sd_render_lines(r, x, nu, edges, lc, 1.2f);
     }
+write:
     if (sd_render_png(r, out, h.err, sizeof h.err)) goto out;
     if (group) fprintf(stderr, "snapdisk render: %s point %ld (alpha = %.6g) -> %s\n", group, point, alpha, out);
     rc = 0;
 out:
     if (rc) fprintf(stderr, "snapdisk render: %s\n", h.err[0] ? h.err : "failed");
     sd_render_free(r);
-    free(x); free(tri); free(vc); free(lc); free(bc); free(edges);
+    free(x); free(x0); free(tri); free(vc); free(lc); free(bc); free(tc); free(edges);
     H5Fclose(h.f);
     return rc;
 }

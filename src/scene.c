@@ -145,6 +145,10 @@ static const pdef params[] = {
      "Integrator steps allowed per alpha step before the run stops with an error."},
     {"swim", "snap", PT_ENUM, snap_names, OFF(snap_arrive), 0, NORANGE, 0, 1, "",
      "quasistatic: how a snap is integrated. \"arrive\": the dynamics runs until the disk arrives at the new state (the force threshold is lowered while it still sits at the unstable state it leaves, and a minimiser's leap over a barrier the dynamics does not cross is refused); \"tolerance\": until sum |f| < force_tol only, the rest bridged by the minimised shape and force-free kinematics (cheaper; the path of a snap that starts slowly is then a straight line)."},
+    {"swim", "snap_frame_dt", PT_DOUBLE, NULL, OFF(snap_frame_dt), 0, INCL(0, 1e6), 0, 0, "eta R_out / k_out",
+     "quasistatic: save the bead positions within the first cycle's integrated snaps every this much hydrodynamic time (group snaps_cycle1, for movies and fig 1); 0: not saved."},
+    {"swim", "snap_frames_max", PT_INT, NULL, OFF(snap_frames_max), 0, INCL(1, 1000000), 0, 2000, "",
+     "At most this many snap frames are saved (and at most ~64 MB of them); later frames are dropped and the output says so."},
     {"swim", "kick_every_step", PT_BOOL, NULL, OFF(kick_every), 0, NORANGE, 0, 1, "",
      "Kick the free beads (zero-mean, size relax.delta_max) before every alpha step; false: only before the first."},
 

@@ -82,6 +82,9 @@ typedef struct {
     double force_tol;   /* relax each step until sum_i |f_i| < force_tol [k_out R], (0, 1], default 1e-4 */
     long max_steps;     /* integrator steps per alpha step, [1, 1e10], default 100000000 */
     int snap_arrive;    /* quasistatic snaps: 1 "arrive" (integrate until the disk arrives), 0 "tolerance" (until sum |f| < force_tol) */
+    double snap_frame_dt; /* quasistatic: save the first cycle's snaps every this much hydrodynamic time
+                           * [eta R / k_out] (group snaps_cycle1), [0, 1e6], default 0 = not saved */
+    int snap_frames_max;  /* at most this many snap frames (and ~64 MB), [1, 1000000], default 2000 */
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
     double T_sw;        /* 0: quasi-static steps (the paper's protocol); > 0: continuously driven mode, one cycle
                          * lasts T_sw [eta R / k_out] and alpha ramps during the dynamics, [0, 1e9], default 0 */

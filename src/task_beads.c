@@ -8,6 +8,16 @@
 #include "beads.h"
 #include "tasks.h"
 
+/* the three states (relative positions, 9 beads x 3) for renders: rows 1, 2, 3 */
+static int write_states(sd_h5 *h, double dz)
+{
+    double x[3 * 27];
+    for (int k = 0; k < 3; k++) sd_bead9_shape(dz, (double)k, x + 27 * k);
+    return sd_h5_array2(h, "beads9/states", x, 3, 27, "R",
+                        "relative bead positions of states 1 (flat), 2 (five inner beads raised by dz) and 3 (the centre raised by a further dz); "
+                        "bead 0 the centre, 1-4 at R/2, 5-8 the frame at R");
+}
+
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -37,7 +47,8 @@ int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, c
     if (sd_bead9_cycle(&so, p->b9_dz, K, NULL, NULL, &net_other, err, errlen)) { rc = 1; goto done; }
     sd_progress_step(pr, "other mobility");
     if (sd_h5_series(h, "beads9/t_over_Tsw", t, n, "T_sw", "time in the cycle") ||
-        sd_h5_series(h, "beads9/z_com", z, n, "R", "z of the centre of mass (mean bead position), relative to the start")) {
+        sd_h5_series(h, "beads9/z_com", z, n, "R", "z of the centre of mass (mean bead position), relative to the start") ||
+        write_states(h, p->b9_dz)) {
         snprintf(err, errlen, "%s", sd_h5_error(h));
         rc = 1;
         goto done;

@@ -122,6 +122,29 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
     return sd_swimmer_shape_step(sw, xnew, 1 + (int)(jump / (0.2 * md->mesh->l0)), err, errlen);
 }
 
+/* Frames of the first cycle's snaps for movies and fig 1: lab-frame bead positions every
+ * swim.snap_frame_dt of hydrodynamic time within each integrated snap (and its first instant). */
+typedef struct {
+    double dt, next, z0;    /* spacing; next time to record; z_com of the start, to report relative heights */
+    int n3, step, n, cap;   /* floats per frame; alpha step of this snap; frames kept; capacity */
+    double alpha, *x, *t, *al, *st, *dz, *zc;
+    int full;               /* the cap was reached: later frames were dropped */
+} snap_rec;
+
+static void snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U)
+{
+    snap_rec *r = ctx;
+    if (t < r->next) return;
+    if (r->n == r->cap) { r->full = 1; return; }
+    while (r->next <= t) r->next += r->dt;
+    double c[3];
+    sd_swimmer_positions(sw, r->x + (size_t)r->n * r->n3);
+    sd_swimmer_com(sw, c);
+    r->t[r->n] = t; r->al[r->n] = r->alpha; r->st[r->n] = r->step;
+    r->dz[r->n] = sd_swimmer_height(sw); r->zc[r->n] = c[2] - r->z0;
+    r->n++;
+}
+
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -130,6 +153,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     sd_swimmer *sw = NULL;
     gsl_rng *rng = NULL;
     double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL;
+    snap_rec rec = {0};
     int rc = 0;
     sd_stokes st;
     if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
@@ -142,6 +166,16 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     tauc = calloc((size_t)p->cycles, sizeof(double));
     for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !pos || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (p->snap_frame_dt > 0 && p->integrator == 2 && p->T_sw <= 0) {
+        /* at most ~64 MB of frames */
+        rec.dt = p->snap_frame_dt; rec.n3 = n3;
+        rec.cap = (int)fmin(p->snap_frames_max, 64e6 / (8.0 * (n3 + 5)));
+        rec.x = malloc(sizeof(double) * (size_t)rec.cap * n3);
+        double **f[5] = {&rec.t, &rec.al, &rec.st, &rec.dz, &rec.zc};
+        for (int q = 0; q < 5; q++) *f[q] = malloc(sizeof(double) * (size_t)rec.cap);
+        for (int q = 0; q < 5; q++) if (!*f[q]) rc = 1;
+        if (rc || !rec.x) { snprintf(err, errlen, "out of memory for %d snap frames", rec.cap); rc = 1; goto done; }
+    }
     char stage[96];
     snprintf(stage, sizeof stage, "swim n_B=%d (%d beads), %d cycles", p->n_B, m->nv, p->cycles);
     sd_progress_stage(pr, stage, N);
@@ -168,7 +202,9 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, &inf, e2, sizeof e2);
             if (k == 0) memset(&inf, 0, sizeof inf);
         } else {
-            r2 = p->integrator == 2 ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, NULL, NULL, e2, sizeof e2)
+            int record = rec.x && k <= per;
+            if (record) { rec.next = 0; rec.step = k; rec.alpha = alpha; rec.z0 = com0[2]; }
+            r2 = p->integrator == 2 ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? snap_obs : NULL, &rec, e2, sizeof e2)
                                     : sd_swimmer_relax(sw, p->integrator ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
                                                        p->max_steps, &inf, e2, sizeof e2);
         }
@@ -213,6 +249,19 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         if (!rc && sd_h5_array2(h, "shapes_cycle1/positions", pos, (size_t)per + 1, (size_t)n3, "R",
                                 "lab-frame bead positions at the end of every alpha step of the first cycle"))
             rc = 1;
+        if (!rc && sd_h5_series(h, "shapes_cycle1/alpha", col[S_ALPHA], (size_t)per + 1, "1", "swelling factor of each row of positions"))
+            rc = 1;
+        if (!rc && rec.x && rec.n > 0) {
+            if (sd_h5_array2(h, "snaps_cycle1/positions", rec.x, (size_t)rec.n, (size_t)n3, "R",
+                             "lab-frame bead positions within the first cycle's integrated snaps, every swim.snap_frame_dt") ||
+                sd_h5_series(h, "snaps_cycle1/t", rec.t, (size_t)rec.n, "eta R / k_out", "hydrodynamic time since the start of this snap") ||
+                sd_h5_series(h, "snaps_cycle1/step", rec.st, (size_t)rec.n, "1", "the alpha step (row of swim/ and shapes_cycle1/) this snap belongs to") ||
+                sd_h5_series(h, "snaps_cycle1/alpha", rec.al, (size_t)rec.n, "1", "swelling factor during this snap") ||
+                sd_h5_series(h, "snaps_cycle1/dz", rec.dz, (size_t)rec.n, "R", "shape height max z - min z") ||
+                sd_h5_series(h, "snaps_cycle1/z_com", rec.zc, (size_t)rec.n, "R", "z of the centre of mass relative to the start") ||
+                sd_h5_attr_int(h, "snaps_cycle1", "truncated", rec.full))
+                rc = 1;
+        }
         if (!rc) sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
         if (!rc) sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices");
         double later = 0;
@@ -265,6 +314,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
     free(pos); free(cyc); free(tauc);
+    free(rec.x); free(rec.t); free(rec.al); free(rec.st); free(rec.dz); free(rec.zc);
     if (rng) gsl_rng_free(rng);
     sd_swimmer_free(sw);
     sd_model_free(md);
