@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 static char tmpdir[256];
@@ -304,6 +305,7 @@ START_TEST(test_fuzz_regressions)
                 } else {
                     ck_assert_ptr_null(s);
                     ck_assert_msg(!strncmp(err, path, strlen(path)), "%s: message does not name the file: %s", path, err);
+                    ck_assert_msg(!strchr(err, '\n'), "%s: message is not one line: %s", path, err);
                 }
                 n++;
             }
@@ -511,6 +513,90 @@ START_TEST(test_provenance_names)
 }
 END_TEST
 
+/* ---------------------------------------------------------------- determinism */
+
+/* Copy src to dst and delete the root attributes that legitimately differ between runs. */
+static void strip_copy(const char *src, const char *dst, int with_threads)
+{
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "cp '%s' '%s'", src, dst);
+    ck_assert_int_eq(system(cmd), 0);
+    hid_t f = H5Fopen(dst, H5F_ACC_RDWR, H5P_DEFAULT);
+    ck_assert_int_ge(f, 0);
+    const char *names[] = {"wall_time_s", "created", "threads"};
+    for (int i = 0; i < (with_threads ? 3 : 2); i++)
+        if (H5Aexists(f, names[i]) > 0) ck_assert_int_ge(H5Adelete(f, names[i]), 0);
+    H5Fclose(f);
+}
+
+/* Move the largest entry of /mesh/x0 by one ulp: the control that h5diff sees a difference. */
+static void nudge(const char *path)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    ck_assert_int_ge(f, 0);
+    hid_t d = H5Dopen2(f, "mesh/x0", H5P_DEFAULT);
+    ck_assert_int_ge(d, 0);
+    hid_t sp = H5Dget_space(d);
+    hssize_t n = H5Sget_simple_extent_npoints(sp);
+    double *v = malloc((size_t)n * sizeof *v);
+    ck_assert_int_ge(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v), 0);
+    hssize_t k = 0;
+    for (hssize_t i = 1; i < n; i++)
+        if (fabs(v[i]) > fabs(v[k])) k = i;
+    v[k] = nextafter(v[k], INFINITY);
+    ck_assert_int_ge(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v), 0);
+    free(v);
+    H5Sclose(sp);
+    H5Dclose(d);
+    H5Fclose(f);
+}
+
+static int h5diff(const char *opts, const char *a, const char *b)
+{
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "h5diff %s '%s' '%s' > /dev/null 2>&1", opts, a, b);
+    int st = system(cmd);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* The same scene, seed and thread count give bit-identical datasets and attributes (all but
+ * wall_time_s and created); 1 and 2 threads agree to a relative 1e-10 (h5diff -p), and we say
+ * whether they are bit-identical too. A small free-disk sweep with Hessians and a tiny swimmer. */
+START_TEST(test_determinism)
+{
+    const char *scenes[] = {"tests/scenes/sweep_small.cfg", "tests/scenes/swim_small.cfg"};
+    char f[3][500], g[3][500], args[1400], log[4096];
+    for (int sc = 0; sc < 2; sc++) {
+        const int threads[3] = {2, 2, 1};
+        for (int r = 0; r < 3; r++) {
+            snprintf(f[r], sizeof f[r], "%s/run%d.h5", tmpdir, r);
+            snprintf(g[r], sizeof g[r], "%s/cmp%d.h5", tmpdir, r);
+            snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads %d", scenes[sc], f[r], threads[r]);
+            ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s: %s", args, log);
+        }
+        /* the raw files differ (wall time): h5diff compares attributes */
+        int raw = h5diff("", f[0], f[1]);
+        strip_copy(f[0], g[0], 0);
+        strip_copy(f[1], g[1], 0);
+        int same = h5diff("", g[0], g[1]);
+        strip_copy(f[0], g[0], 1);
+        strip_copy(f[2], g[2], 1);
+        int exact12 = h5diff("", g[0], g[2]);
+        int tol12 = h5diff("-p 1e-10", g[0], g[2]);
+        nudge(g[1]);
+        strip_copy(f[0], g[0], 0);
+        int control = h5diff("", g[0], g[1]);
+        printf("MEASURED: determinism %s: 2 threads twice: h5diff exit %d (0 = identical; raw files with wall_time_s: %d); "
+               "1 vs 2 threads: exact %s, within relative 1e-10: %s; one-ulp change detected: %s\n",
+               scenes[sc], same, raw, exact12 == 0 ? "identical" : "differ", tol12 == 0 ? "yes" : "no", control == 1 ? "yes" : "no");
+        ck_assert_int_eq(raw, 1);
+        ck_assert_int_eq(control, 1);
+        ck_assert_msg(same == 0, "%s: two runs with the same seed and threads differ", scenes[sc]);
+        ck_assert_msg(tol12 == 0, "%s: 1 and 2 threads differ beyond a relative 1e-10", scenes[sc]);
+    }
+}
+END_TEST
+
 Suite *suite_robust(void)
 {
     Suite *s = suite_create("robust");
@@ -525,6 +611,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_coarse_mesh);
     tcase_add_test(tc, test_overlapping_beads);
     tcase_add_test(tc, test_provenance_names);
+    tcase_add_test(tc, test_determinism);
     suite_add_tcase(s, tc);
     return s;
 }
