@@ -54,7 +54,7 @@ FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench tradeoff-swim table-1 $(addprefix fig-,$(FIGS))
+.PHONY: all test help clean setup build bench tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -73,13 +73,14 @@ help:
 	@echo "  make test       set up, build, run unit tests and pipeline checks"
 	@echo "  make fig-N      one figure: figures/fig-N/QUALITY/fig-N.pdf and .png"
 	@echo "  make table-1    table 1 (gamma) from the fig-14 run: data/QUALITY/table-1.{txt,tex}, table-1-results.tsv"
+	@echo "  make paper      the reproduction report paper/reproduction.pdf (LaTeX) from the figures and results"
 	@echo "  make build      build bin/snapdisk only"
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
 
-all: $(addprefix fig-,$(FIGS)) table-1
+all: $(addprefix fig-,$(FIGS)) table-1 paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
@@ -270,6 +271,20 @@ include figures/renders.mk
 table-1: $(DATA)/table-1-results.tsv
 $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv figures/table-1.sh data/published.tsv
 	bash figures/table-1.sh $(DATA)
+
+# The reproduction report: paper/macros.sh turns every results file, HDF5 root attributes, the
+# tables and data/published.tsv into LaTeX macros; paper/build.sh runs pdflatex in paper/build/
+# and fails on an undefined value, reference or missing figure. QUALITY=draft writes
+# paper/reproduction-draft.pdf.
+PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
+PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv $(wildcard paper/sections/*.tex) data/published.tsv
+PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
+  $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
+  $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv) \
+  $(wildcard data/bench.tsv data/tradeoff-swim.tsv data/tradeoff-swim-fig10-draft.tsv)
+paper: $(PAPER_PDF)
+$(PAPER_PDF): $(PAPER_SRC) $(PAPER_DEPS) build/.setup
+	bash paper/build.sh $(QUALITY) "$(FIGS)" $@
 
 test: $(BIN)/snapdisk $(BIN)/run_tests
 	@$(SAN_ENV) SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh

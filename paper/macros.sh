@@ -1,0 +1,318 @@
+#!/usr/bin/env bash
+# The report's numbers: writes the LaTeX macro file that paper/reproduction.tex reads.
+#   usage: paper/macros.sh QUALITY "FIGS" > paper/QUALITY/results.tex
+# Nothing in the report is typed in: every value comes from this file, which is made from
+#   data/QUALITY/*-results.tsv        our derived numbers (name, value, unit, words)
+#   data/QUALITY/*.h5                 the root attributes of every run (scene parameters, version, ...)
+#   data/QUALITY/fig-8-delta-table.tsv, fig-11-{disk,bead9}.tsv, data/bench.tsv,
+#   data/tradeoff-swim*.tsv           tables (the optional ones show how to build them when absent)
+#   data/published.tsv                the published values (the only hand-typed numbers)
+#   paper/compare.tsv                 which of ours is compared with which published value, and how
+#   the machine                       package versions (dpkg-query), compiler, git describe
+# Each value becomes \sdset{NAME}{TEXT}; the report reads it with \ours{NAME}, which stops the
+# build when NAME is not defined. Numbers are formatted here (printf), not in TeX.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ $# -ne 2 ]; then echo "usage: paper/macros.sh QUALITY \"FIGS\"" >&2; exit 2; fi
+q=$1
+figs=$(printf '%s\n' $2 | sort -n | tr '\n' ' ')
+d=data/$q
+[ -d "$d" ] || { echo "paper/macros.sh: $d does not exist (run make QUALITY=$q all first)" >&2; exit 1; }
+for n in $figs; do
+  f=figures/fig-$n/$q/fig-$n.pdf
+  [ -s "$f" ] || { echo "paper/macros.sh: figure $f is missing (make QUALITY=$q fig-$n)" >&2; exit 1; }
+  [ -s paper/sections/fig-$n.tex ] || { echo "paper/macros.sh: fig $n is in FIGS but paper/sections/fig-$n.tex does not exist" >&2; exit 1; }
+done
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+vals=$tmp/values.tsv   # name <TAB> raw value (numbers as written by the pipeline, or words)
+: > "$vals"
+
+# our results: fig-10-results.tsv -> fig-10/NAME
+for f in "$d"/*-results.tsv; do
+  [ -e "$f" ] || continue
+  p=$(basename "$f" -results.tsv)
+  awk -F'\t' -v p="$p" '!/^#/ && NF >= 2 {print p "/" $1 "\t" $2}' "$f" >> "$vals"
+done
+
+# every run's root attributes (scalars; the scene text and multi-line strings are skipped)
+for f in "$d"/*.h5; do
+  [ -e "$f" ] || continue
+  p=$(basename "$f" .h5)
+  h5dump -A "$f" | awk -v p="$p" '
+    /^   ATTRIBUTE "/ {name = $0; sub(/^   ATTRIBUTE "/, "", name); sub(/".*$/, "", name); want = 1; next}
+    /^   (GROUP|DATASET) / {want = 0}
+    want && /^ *\(0\): / {
+      v = $0; sub(/^ *\(0\): /, "", v); want = 0
+      if (v ~ /^"/) { if (v !~ /"$/ || length(v) < 2) next; v = substr(v, 2, length(v) - 2) }
+      if (length(v) > 80) next
+      print "h5/" p "/" name "\t" v
+    }' >> "$vals"
+done
+
+# published values and where in the paper they stand
+awk -F'\t' '!/^#/ && $1 != "name" && NF >= 2 {print "pub/" $1 "\t" $2; print "pub/" $1 "/source\t" $4; print "pub/" $1 "/unit\t" $3}' \
+  data/published.tsv >> "$vals"
+
+# the machine: package versions, compiler, LaTeX, the code's git version
+for pkg in gcc libgsl-dev libhdf5-dev hdf5-tools liblbfgs-dev libarpack2-dev libopenblas-dev liblapack-dev \
+           libqhull-dev libconfig-dev check gnuplot-nox libosmesa6-dev libpng-dev texlive-latex-base; do
+  v=$(dpkg-query -W -f='${Version}' "$pkg" 2>/dev/null || true)
+  printf 'sw/%s\t%s\n' "$pkg" "${v:-not installed}" >> "$vals"
+done
+printf 'sw/cc\t%s\n' "$(${CC:-cc} -dumpfullversion 2>/dev/null || ${CC:-cc} -dumpversion)" >> "$vals"
+printf 'sw/pdftex\t%s\n' "$(pdflatex --version 2>/dev/null | head -n 1)" >> "$vals"
+printf 'sw/debian\t%s\n' "$(cat /etc/debian_version 2>/dev/null || echo unknown)" >> "$vals"
+printf 'git/describe\t%s\n' "$(git describe --always --dirty 2>/dev/null || echo unknown)" >> "$vals"
+printf 'git/src\t%s\n' "$(git log -1 --format=%h -- src 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo -dirty)" >> "$vals"
+printf 'quality\t%s\n' "$q" >> "$vals"
+printf 'figs\t%s\n' "$(echo $figs | sed 's/ /, /g')" >> "$vals"
+
+# tables: NAME <TAB> file (optional ones: make target to build them when absent)
+tabs=$tmp/tables.tsv
+{
+  printf 'tab/fig-8-delta\t%s\t-\n' "$d/fig-8-delta-table.tsv"
+  printf 'tab/fig-11-disk\t%s\t-\n' "$d/fig-11-disk.tsv"
+  printf 'tab/fig-11-bead9\t%s\t-\n' "$d/fig-11-bead9.tsv"
+  printf 'tab/bench\t%s\tmake bench\n' data/bench.tsv
+  printf 'tab/tradeoff-swim\t%s\tmake tradeoff-swim\n' data/tradeoff-swim.tsv
+  printf 'tab/tradeoff-swim-fig10\t%s\tmake tradeoff-swim\n' data/tradeoff-swim-fig10-draft.tsv
+} > "$tabs"
+
+awk -F'\t' -v tabs="$tabs" -v cmpfile=paper/compare.tsv -v figs="$figs" -v data="$d" '
+function floor_(x) { return (x == int(x)) ? x : (x < 0 ? int(x) - 1 : int(x)) }
+function abs_(x) { return x < 0 ? -x : x }
+function log10_(x) { return log(x) / log(10) }
+function isnum(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+function tex(s,   t) {
+  t = s
+  gsub(/\\/, "\001", t); gsub(/[_%&#${}]/, "\\\\&", t); gsub(/\001/, "\\textbackslash{}", t)
+  gsub(/\^/, "\\textasciicircum{}", t); gsub(/~/, "\\textasciitilde{}", t)
+  gsub(/->/, "$\\to$", t); gsub(/</, "$<$", t); gsub(/>/, "$>$", t)
+  return t
+}
+# numbers: integers as they are, |x| in [1e-3, 1e4) with four significant digits (values near 1
+# with three significant digits of x - 1), others as m x 10^e with three digits
+function fmt(s,   v, a, e, m, dd, str, n, L, i) {
+  if (s ~ /, / && !isnum(s)) {   # a list of numbers ("400, 600, 1000")
+    n = split(s, L, /, /); str = ""
+    for (i = 1; i <= n; i++) { if (!isnum(L[i])) return tex(s); str = str (i > 1 ? ", " : "") fmt(L[i]) }
+    return str
+  }
+  if (!isnum(s)) return tex(s)
+  v = s + 0; a = abs_(v)
+  if (v == 0) return "\\ensuremath{0}"
+  if (v == int(v) && a < 1e7) return sprintf("\\ensuremath{%d}", v)
+  if (a >= 1e-3 && a < 1e4) {
+    if (a > 0.9 && a < 1.1) {
+      dd = 2 - floor_(log10_(abs_(a - 1)) + 1e-12); if (dd > 6) dd = 6; if (dd < 3) dd = 3
+      str = sprintf("%." dd "f", v)
+    } else str = sprintf("%.4g", v)
+    return "\\ensuremath{" str "}"
+  }
+  e = floor_(log10_(a) + 1e-12); m = v / (10 ^ e)
+  str = sprintf("%.3g", m)
+  if (abs_(str + 0) >= 10) { e++; str = sprintf("%.3g", v / (10 ^ e)) }
+  return "\\ensuremath{" str "\\times10^{" e "}}"
+}
+function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
+function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
+function need(name) { if (!(name in V)) { printf "paper/macros.sh: no value %s (from data/ or published.tsv)\n", name > "/dev/stderr"; bad = 1; return 0 } return V[name] + 0 }
+# a table from a TSV: each "#" header line starts a new tabular, its columns named by the header
+function table(name, file, target,   line, n, i, c, hdr, out, open, nrow) {
+  out = ""; open = 0; nrow = 0
+  while ((getline line < file) > 0) {
+    if (line ~ /^#/) {
+      if (open) out = out "\\bottomrule\\end{tabular}}\\par\\smallskip "
+      sub(/^# */, "", line); n = split(line, c, "\t")
+      hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") "\\textit{" tex(c[i]) "}"
+      out = out "\\fittable{\\begin{tabular}{l" substr("rrrrrrrrrrrrrrrrrr", 1, n - 1) "}\\toprule " hdr " \\\\\\midrule "
+      open = 1; continue
+    }
+    if (!open) continue
+    n = split(line, c, "\t"); hdr = ""
+    for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i == 1 ? tex(c[i]) : fmt(c[i]))
+    out = out hdr " \\\\ "; nrow++
+  }
+  close(file)
+  if (open) { out = out "\\bottomrule\\end{tabular}}"; put(name, out); put(name "/rows", nrow) }
+  else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
+  else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
+}
+{ V[$1] = $2; put($1, fmt($2)) }
+END {
+  # ---- derived numbers (formulas stated in the report next to each) ----
+  nu = 1 / 3   # Poisson ratio of the triangular spring lattice (Y_2D = 2k/sqrt 3, nu = 1/3)
+  # fig 6: (alpha_c,e - 1) gamma_FvK, one material, at the largest gamma_FvK computed
+  gmax = 0
+  for (k in V) if (k ~ /^fig-6\/alpha_c_e_g[0-9]+_k1$/) { g = k; sub(/^fig-6\/alpha_c_e_g/, "", g); sub(/_k1$/, "", g); if (g + 0 > gmax) gmax = g + 0 }
+  if (gmax > 0) {
+    setd("d/fig6_gamma_max", gmax)
+    setd("d/fig6_prefactor_k1", (V["fig-6/alpha_c_e_g" gmax "_k1"] - 1) * gmax)
+    # the fig 6 table: (alpha_c,e - 1) gamma_FvK for every gamma, k_in/k_out and convention
+    ng = 0; for (k in V) if (k ~ /^fig-6\/alpha_c_e_g[0-9]+_k1$/) { g = k; sub(/^fig-6\/alpha_c_e_g/, "", g); sub(/_k1$/, "", g); G[++ng] = g + 0 }
+    for (i = 1; i <= ng; i++) for (j = i + 1; j <= ng; j++) if (G[j] < G[i]) { t = G[i]; G[i] = G[j]; G[j] = t }
+    split("0.24 0.5 1", KR, " ")
+    out = "\\fittable{\\begin{tabular}{rrrrrrr}\\toprule $\\gamma_\\mathrm{FvK}$"
+    for (j = 1; j <= 3; j++) out = out " & \\multicolumn{2}{c}{$k_\\mathrm{in}/k_\\mathrm{out}=" KR[j] "$}"
+    out = out " \\\\ $\\kappa_B$ from:"
+    for (j = 1; j <= 3; j++) out = out " & $k_\\mathrm{out}$ & $k_\\mathrm{in}$"
+    out = out " \\\\\\midrule "
+    for (i = 1; i <= ng; i++) {
+      out = out fmt(G[i])
+      for (j = 1; j <= 3; j++) {
+        a1 = "fig-6/alpha_c_e_g" G[i] "_k" KR[j]; a2 = a1 "_kappa_in"
+        out = out " & " ((a1 in V) ? fmt(sprintf("%.4g", (V[a1] - 1) * G[i])) : "--") " & " ((a2 in V) ? fmt(sprintf("%.4g", (V[a2] - 1) * G[i])) : "--")
+      }
+      out = out " \\\\ "
+    }
+    put("tab/fig-6", out "\\bottomrule\\end{tabular}}")
+    for (j = 1; j <= 2; j++) {
+      a1 = "fig-6/alpha_c_e_g600_k" KR[j]; a2 = a1 "_kappa_in"
+      if ((a1 in V) && (a2 in V)) setd("d/fig6_kappa_ratio_g600_k" KR[j], (V[a1] - 1) / (V[a2] - 1))
+      setd("d/fig6_inv_k" KR[j], 1 / KR[j])
+    }
+  }
+  # fig 10: the energy of our reading of eps, the distance, the other reading
+  if ("h5/fig-10/frame.epsilon" in V) {
+    setd("d/fig10_eps_energy", V["h5/fig-10/frame.epsilon"] * 3.14159265358979 * V["h5/fig-10/frame.R_c"] ^ 2)
+    setd("d/fig10_A_c", 3.14159265358979 * V["h5/fig-10/frame.R_c"] ^ 2)
+    setd("d/fig10_dz10_abs", abs_(need("fig-10/dz_com_10_cycles")))
+    setd("d/fig10_dzcycle_abs", abs_(need("fig-10/dz_com_per_cycle")))
+    setd("d/fig10_pub_over_ours", need("pub/fig10_dz_com_10_cycles_abs") / abs_(need("fig-10/dz_com_10_cycles")))
+    if ("fig-10-eps-area/dz_com_per_cycle" in V)
+      setd("d/fig10_eps_ratio", V["fig-10/dz_com_per_cycle"] / V["fig-10-eps-area/dz_com_per_cycle"])
+    # the (dz)^3 line at our snapped height
+    cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_max")
+    setd("d/fig10_cubic_prediction", cc * dz ^ 3)
+    setd("d/fig10_cubic_over_ours", cc * dz ^ 3 / abs_(need("fig-10/dz_com_per_cycle")))
+    setd("d/fig10_ours_c", abs_(need("fig-10/dz_com_per_cycle")) / dz ^ 3)
+  }
+  # fig 11 / 13: the prefactor the published 9-bead number implies if dz is the prescribed step
+  if ("h5/fig-13/beads9.dz" in V) {
+    dz = V["h5/fig-13/beads9.dz"]
+    setd("d/fig13_implied_c_pub", abs_(need("pub/fig13_dz_com_per_cycle")) / dz ^ 3)
+    setd("d/fig13_implied_c_ours", abs_(need("fig-13/dz_com_per_cycle")) / dz ^ 3)
+    setd("d/fig13_ratio_rpy", V["fig-13/dz_com_per_cycle"] / need("pub/fig13_dz_com_per_cycle"))
+    setd("d/fig13_ratio_paper", V["fig-13/dz_com_per_cycle_paper"] / need("pub/fig13_dz_com_per_cycle"))
+  }
+  if ("fig-11/prefactor_c" in V) setd("d/fig11_pub_over_c", need("pub/fig11_prefactor_c") / V["fig-11/prefactor_c"])
+  # table 1: signs
+  if ("table-1/gamma_disk_12" in V) {
+    split("bead9_23 bead9_31 disk_12 disk_23 disk_31", PH, " "); same = 0
+    for (i = 1; i <= 5; i++) if (V["table-1/gamma_" PH[i]] * need("pub/table1_gamma_" PH[i]) > 0) same++
+    setd("d/t1_same_sign", same); setd("d/t1_compared", 5)
+    setd("d/t1_ratio_bead9_23", V["table-1/gamma_bead9_23"] / need("pub/table1_gamma_bead9_23"))
+    setd("d/t1_ratio_bead9_31", V["table-1/gamma_bead9_31"] / need("pub/table1_gamma_bead9_31"))
+  }
+  # table 1: every ratio to the published value
+  split("bead9_12 bead9_23 bead9_31 disk_12 disk_23 disk_31", PH6, " ")
+  for (i = 1; i <= 6; i++) if (("table-1/gamma_" PH6[i]) in V && need("pub/table1_gamma_" PH6[i]) != 0)
+    setd("d/t1_ratio_" PH6[i], V["table-1/gamma_" PH6[i]] / V["pub/table1_gamma_" PH6[i]])
+  # fig 14: the zeros of the in-plane velocity (x z type bead_distance; type 1 = saddle, 2 = vortex)
+  for (i = 1; i <= 6; i++) {
+    file = data "/fig-14-zeros_" PH6[i] ".dat"; ns = 0; nv = 0; nb = 0; zl = ""
+    while ((getline line < file) > 0) {
+      if (line ~ /^#/) continue
+      n = split(line, c, /[ \t]+/); if (n < 3) continue
+      if (c[3] == 1) { ns++; if (c[2] + 0 < 0) { nb++; zl = zl (nb > 1 ? ", " : "") fmt(sprintf("%.3g", c[2])) } }
+      else if (c[3] == 2) nv++
+    }
+    close(file)
+    setd("d/fig14_" PH6[i] "_saddles", ns); setd("d/fig14_" PH6[i] "_vortices", nv)
+    setd("d/fig14_" PH6[i] "_saddles_below", nb); put("d/fig14_" PH6[i] "_saddles_below_z", nb ? zl : "none")
+  }
+  # fig 11: do cycles 2 and 3 of the same disk agree?  (columns of fig-11-disk.tsv)
+  file = data "/fig-11-disk.tsv"; flips = 0; maxrel = 0; nd = 0
+  while ((getline line < file) > 0) {
+    if (line ~ /^#/) continue
+    n = split(line, c, "\t"); if (n < 7) continue
+    nd++; c2 = c[6] + 0; c3 = c[7] + 0
+    if (c2 * c3 < 0) flips++
+    else if (c2 + c3 != 0) { rel = abs_(c2 - c3) / (abs_(c2 + c3) / 2); if (rel > maxrel) maxrel = rel }
+  }
+  close(file)
+  if (nd) { setd("d/fig11_disks", nd); setd("d/fig11_cycle_sign_flips", flips); setd("d/fig11_cycle_maxrel_pct", 100 * maxrel) }
+  # ---- the real hydrogel disk (sec. Stokesian dynamics and conclusions of the paper) ----
+  if ("fig-10/tau_h" in V) {
+    eta = need("pub/water_eta"); rho = need("pub/water_rho")
+    f = need("pub/hydrogel_f_sw"); Rum = need("pub/hydrogel_diameter") / 2
+    Ylo = need("pub/hydrogel_Y3D_low"); Yhi = need("pub/hydrogel_Y3D_high"); gp = need("pub/hydrogel_gamma_FvK")
+    # speed = |dz_CoM per cycle| R f
+    setd("d/hydrogel_R_um", Rum)
+    setd("d/hydrogel_speed_paper", need("pub/fig10_dz_com_10_cycles_abs") / 10 * Rum * f)
+    setd("d/hydrogel_speed", abs_(need("fig-10/dz_com_per_cycle")) * Rum * f)
+    setd("d/hydrogel_dist_cycle_nm", abs_(V["fig-10/dz_com_per_cycle"]) * Rum * 1000)
+    # tau_h: our run gives tau_h = T eta R / k_out (T = fig-10/tau_h); with k_out = (sqrt3/2) Y_3D h
+    # and R/h = sqrt(gamma_FvK / (12 (1 - nu^2))): tau_h = C eta gamma_FvK^(3/2) / Y_3D with
+    # C = T (2/sqrt3) / (sqrt(12 (1 - nu^2)) gamma_FvK), the prefactor that eq. tauh of the paper leaves out
+    T = V["fig-10/tau_h"]; g = need("h5/fig-10/material.gamma_FvK"); b = 12 * (1 - nu * nu)
+    C = T * (2 / sqrt(3)) / (sqrt(b) * g)
+    setd("d/tau_sim", T); setd("d/gamma_sim", g); setd("d/h_over_R_sim", sqrt(b / g))
+    setd("d/tau_prefactor_C", C)
+    setd("d/tau_h_phys_low", C * eta * gp ^ 1.5 / Ylo)
+    setd("d/tau_h_phys_high", C * eta * gp ^ 1.5 / Yhi)
+    setd("d/tau_h_paper_formula_low", eta * gp ^ 1.5 / Ylo)
+    setd("d/tau_h_paper_formula_high", eta * gp ^ 1.5 / Yhi)
+    setd("d/f_max_low", 1 / (C * eta * gp ^ 1.5 / Ylo))
+    setd("d/f_max_high", 1 / (C * eta * gp ^ 1.5 / Yhi))
+    # Re ~ rho R_out^2 / (eta tau_h) for the R_out = 30 um disk of the paper (it inserts R_out = 30 um)
+    R30 = need("pub/hydrogel_diameter") * 1e-6
+    setd("d/Re_low", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Ylo))
+    setd("d/Re_high", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Yhi))
+    # low-Re condition tau_h > rho R^2 / eta with tau_h = C b^(3/2) eta (R/h)^3 / Y_3D:
+    #   h^3 / R < C b^(3/2) eta^2 / (Y_3D rho); the paper drops the prefactor C b^(3/2)
+    setd("d/lowRe_bound", eta ^ 2 / (Ylo * rho) * 1e12)
+    setd("d/lowRe_bound_ours", C * b ^ 1.5 * eta ^ 2 / (Ylo * rho) * 1e12)
+    setd("d/lowRe_prefactor", C * b ^ 1.5)
+    setd("d/lowRe_h_max_R30", (eta ^ 2 / (Ylo * rho) * 1e12 * 30) ^ (1 / 3))
+    setd("d/lowRe_h_max_R30_ours", (C * b ^ 1.5 * eta ^ 2 / (Ylo * rho) * 1e12 * 30) ^ (1 / 3))
+  }
+  # ---- comparisons ----
+  ncmp = 0; nfail = 0; all = ""
+  while ((getline line < cmpfile) > 0) {
+    if (line ~ /^#/ || line ~ /^key\t/) continue
+    n = split(line, c, "\t"); if (n < 6) continue
+    key = c[1]; o = c[2]; p = "pub/" c[3]; kind = c[4]; tol = c[5] + 0
+    if (!(p in V)) { printf "paper/macros.sh: compare.tsv: %s: no published value %s\n", key, c[3] > "/dev/stderr"; bad = 1; continue }
+    if (!(o in V) || !isnum(V[o])) continue   # that figure is not built: \cmprow{key} will stop the build if used
+    ov = V[o] + 0; pv = V[p] + 0
+    if (kind == "exact") { ok = (abs_(ov - pv) <= 1e-9 * abs_(pv)); tt = "equal" }
+    else if (kind == "rel") { ok = (abs_(ov - pv) <= tol * abs_(pv)); tt = "$\\pm" (tol * 100) "\\,\\%$" }
+    else if (kind == "max") { ok = (ov <= pv); tt = "$\\le$ published" }
+    else if (kind == "factor") { ok = (pv != 0 && ov / pv >= 1 / tol && ov / pv <= tol); tt = "factor " tol }
+    else if (kind == "sign") { ok = (ov * pv > 0); tt = "same sign" }
+    else { printf "paper/macros.sh: compare.tsv: %s: unknown kind %s\n", key, kind > "/dev/stderr"; bad = 1; continue }
+    bb = "cmp/" key
+    put(bb "/words", c[6]); put(bb "/ours", fmt(V[o])); put(bb "/pub", fmt(V[p]))
+    put(bb "/diff", fmt(abs_(ov - pv) <= 1e-9 * abs_(pv) ? "0" : sprintf("%.10g", ov - pv)))
+    put(bb "/ratio", pv != 0 ? fmt(sprintf("%.10g", ov / pv)) : "--")
+    put(bb "/tol", tt); put(bb "/ok", ok ? "yes" : "\\textbf{no}")
+    ncmp++; if (!ok) nfail++
+    all = all "\\cmprow{" key "}"
+  }
+  close(cmpfile)
+  put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail); put("cmp/all", all)
+  # ---- tables ----
+  while ((getline line < tabs) > 0) { split(line, c, "\t"); table(c[1], c[2], c[3]) }
+  # every run: file, code version, quality, threads, wall time, date
+  nr = 0; for (k in V) if (k ~ /^h5\/[^\/]+\/version$/) { r = k; sub(/^h5\//, "", r); sub(/\/version$/, "", r); RUN[++nr] = r }
+  for (i = 1; i <= nr; i++) for (j = i + 1; j <= nr; j++) if (RUN[j] < RUN[i]) { t = RUN[i]; RUN[i] = RUN[j]; RUN[j] = t }
+  out = ""
+  for (i = 1; i <= nr; i++) {
+    r = "h5/" RUN[i] "/"
+    out = out "\\texttt{" tex(RUN[i]) ".h5} & \\texttt{" tex(V[r "version"]) "} & " tex(V[r "quality"]) " & " fmt(V[r "threads"]) " & " \
+      fmt(sprintf("%.1f", V[r "wall_time_s"])) " & " tex(V[r "created"]) " \\\\ "
+  }
+  put("tab/runs", out); put("tab/runs/count", nr)
+  # the figure list for the report
+  n = split(figs, F, " "); s = ""; for (i = 1; i <= n; i++) s = s (i > 1 ? "," : "") F[i]
+  printf "\\def\\sdfiglist{%s}\n", s
+  if (bad) exit 1
+}' "$vals" > "$tmp/out.tex"
+{
+  echo "% generated by paper/macros.sh $q \"$figs\" -- do not edit"
+  echo "\\def\\sdquality{$q}"
+  cat "$tmp/out.tex"
+}
