@@ -238,16 +238,17 @@ $(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png
 
 # Figs 4 and 9: off-screen renders (snapdisk render, OSMesa) of fig 4's sweep, composed by gnuplot
-RENDER := ./bin/snapdisk render $(DATA)/fig-4.h5 --size 900x640 --elev 22 --azim -60 --half-height 0.72
+# (its own name: figures/renders.mk, included below, sets RENDER for the other renders)
+FIG4_R := ./bin/snapdisk render $(DATA)/fig-4.h5 --size 900x640 --elev 22 --azim -60 --half-height 0.72
 figures/fig-4/$(QUALITY)/fig-4-flat.png: $(DATA)/fig-4.h5 bin/snapdisk
 	@mkdir -p $(@D)
-	$(RENDER) -o $@
+	$(FIG4_R) -o $@
 figures/fig-4/$(QUALITY)/fig-4-elliptic.png: $(DATA)/fig-4.h5 bin/snapdisk
 	@mkdir -p $(@D)
-	$(RENDER) -o $@ --group sweep_e_up --point -1
+	$(FIG4_R) -o $@ --group sweep_e_up --point -1
 figures/fig-4/$(QUALITY)/fig-4-hyperbolic.png: $(DATA)/fig-4.h5 bin/snapdisk
 	@mkdir -p $(@D)
-	$(RENDER) -o $@ --group sweep_h_down --point -1
+	$(FIG4_R) -o $@ --group sweep_h_down --point -1
 figures/fig-4/$(QUALITY)/fig-4.pdf figures/fig-4/$(QUALITY)/fig-4.png &: figures/fig-4/plot.gp figures/common.gp \
     $(foreach k,flat elliptic hyperbolic,figures/fig-4/$(QUALITY)/fig-4-$(k).png)
 	gnuplot -e "data='$(DATA)'; img='figures/fig-4/$(QUALITY)'; out='figures/fig-4/$(QUALITY)/fig-4.tmp'; quality='$(QUALITY)'" figures/fig-4/plot.gp
