@@ -84,3 +84,11 @@ $(eval $(call render_figure,2,$(foreach k,pieces-up pieces-down shape-up shape-d
 $(eval $(call render_figure,3,figures/fig-3/$(QUALITY)/fig-3-ring.png $(DATA)/fig-3-labels.tsv))
 $(eval $(call render_figure,7,$(foreach k,disk frame framed dome,figures/fig-7/$(QUALITY)/fig-7-$(k).png)))
 $(eval $(call render_figure,12,$(foreach k,disk b9 side,$(foreach s,1 2 3,figures/fig-12/$(QUALITY)/fig-12-$(k)-$(s).png))))
+
+# -- ParaView: an XDMF descriptor beside every output with a mesh, saved shapes or a flow plane ----
+XDMF_FILES := $(foreach n,1 4 8 10 14,$(DATA)/fig-$(n).xmf)
+.PHONY: xdmf
+xdmf: $(XDMF_FILES)
+all: xdmf
+$(DATA)/%.xmf: $(DATA)/%.h5 bin/snapdisk
+	./bin/snapdisk xdmf $< -o $@

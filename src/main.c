@@ -40,6 +40,7 @@ static void usage(FILE *f)
             "      simulate the scene; the HDF5 file appears only when the run succeeds\n"
             "  snapdisk export FILE.h5 GROUP     the 1-D series of GROUP as text columns (gnuplot)\n"
             "  snapdisk render FILE.h5 -o OUT.png [--group G --point K --beads A ...]  the mesh in 3D, off-screen (OSMesa); render --help\n"
+            "  snapdisk xdmf FILE.h5 [-o OUT.xmf]   an XDMF descriptor beside FILE.h5, so ParaView opens its meshes and time series\n"
             "  snapdisk results FILE.h5          the derived numbers (/results) as TSV\n"
             "  snapdisk keys                     every scene key: type, default, range, unit, meaning\n"
             "  snapdisk --help | --version\n"
@@ -136,6 +137,7 @@ static int cmd_run(int argc, char **argv)
 }
 
 int sd_cmd_render(int argc, char **argv); /* render_cmd.c */
+int sd_cmd_xdmf(int argc, char **argv);   /* xdmf_cmd.c */
 
 int main(int argc, char **argv)
 {
@@ -147,6 +149,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
     if (!strcmp(cmd, "render")) return sd_cmd_render(argc - 1, argv + 1);
+    if (!strcmp(cmd, "xdmf")) return sd_cmd_xdmf(argc - 1, argv + 1);
     char err[512] = "";
     if (!strcmp(cmd, "export")) {
         if (argc != 4) { fprintf(stderr, "usage: snapdisk export FILE.h5 GROUP\n"); return 2; }

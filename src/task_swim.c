@@ -145,6 +145,32 @@ static void snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vr
     r->n++;
 }
 
+/* Per-vertex fields of a shape (for the movies and ParaView): the mean relative strain of the
+ * springs at each vertex (|x_a - x_b| / l_e - 1 at the current rest lengths), the magnitude of the
+ * elastic-plus-attraction force -dE/dx_i on the co-moving shape (the frame's held coordinates
+ * included), and the attraction energy w_i v_pot(z_i) of each vertex. g: 3 nv scratch. */
+static void vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt)
+{
+    const sd_mesh *m = md->mesh;
+    int *cnt = calloc((size_t)m->nv, sizeof(int));
+    for (int i = 0; i < m->nv; i++) strain[i] = 0;
+    for (int e = 0; e < m->ne; e++) {
+        int a = m->edge[2 * e], b = m->edge[2 * e + 1];
+        double d2 = 0;
+        for (int c = 0; c < 3; c++) d2 += (xr[3 * a + c] - xr[3 * b + c]) * (xr[3 * a + c] - xr[3 * b + c]);
+        double eps = sqrt(d2) / md->rest[e] - 1;
+        strain[a] += eps; strain[b] += eps;
+        if (cnt) { cnt[a]++; cnt[b]++; }
+    }
+    for (int i = 0; i < m->nv; i++) strain[i] /= cnt && cnt[i] ? cnt[i] : 1;
+    free(cnt);
+    sd_model_energy(md, xr, g, NULL);
+    for (int i = 0; i < m->nv; i++) {
+        force[i] = sqrt(g[3 * i] * g[3 * i] + g[3 * i + 1] * g[3 * i + 1] + g[3 * i + 2] * g[3 * i + 2]);
+        eatt[i] = md->w_att && md->w_att[i] > 0 && md->lj_eps != 0.0 ? md->w_att[i] * sd_lj(xr[3 * i + 2], md->lj_eps, md->lj_sigma, NULL, NULL) : 0.0;
+    }
+}
+
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -152,7 +178,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     sd_model *md = NULL;
     sd_swimmer *sw = NULL;
     gsl_rng *rng = NULL;
-    double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL;
+    double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL, *fld = NULL, *gsc = NULL;
     snap_rec rec = {0};
     int rc = 0;
     sd_stokes st;
@@ -162,10 +188,12 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;
     for (int c = 0; c < S_NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
     pos = malloc(sizeof(double) * (size_t)(per + 1) * n3); /* the first cycle's shapes */
+    fld = malloc(sizeof(double) * (size_t)(per + 1) * n3);  /* and their strain, force, attraction energy: nv each */
+    gsc = malloc(sizeof(double) * n3);
     cyc = calloc((size_t)p->cycles, sizeof(double));
     tauc = calloc((size_t)p->cycles, sizeof(double));
     for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
-    if (rc || !pos || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     if (p->snap_frame_dt > 0 && p->integrator == 2 && p->T_sw <= 0) {
         /* at most ~64 MB of frames */
         rec.dt = p->snap_frame_dt; rec.n3 = n3;
@@ -217,7 +245,11 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         sd_swimmer_com(sw, com);
         double row[S_NCOL] = {(double)k / per, alpha, com[2] - com0[2], sd_swimmer_height(sw), inf.t, (double)inf.steps,
                               inf.force_sum};
-        if (k <= per) sd_swimmer_positions(sw, pos + (size_t)k * n3);
+        if (k <= per) {
+            const size_t nv = (size_t)m->nv, r0 = (size_t)k * nv, all = (size_t)(per + 1) * nv;
+            sd_swimmer_positions(sw, pos + (size_t)k * n3);
+            vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + all + r0, fld + 2 * all + r0);
+        }
         for (int c = 0; c < S_NCOL; c++) {
             if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = 1; }
             col[c][k] = row[c];
@@ -251,6 +283,24 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             rc = 1;
         if (!rc && sd_h5_series(h, "shapes_cycle1/alpha", col[S_ALPHA], (size_t)per + 1, "1", "swelling factor of each row of positions"))
             rc = 1;
+        if (!rc && sd_h5_series(h, "shapes_cycle1/t_over_Tsw", col[S_T], (size_t)per + 1, "T_sw", "swelling time of each row"))
+            rc = 1;
+        {
+            const size_t nv = (size_t)m->nv, all = (size_t)(per + 1) * nv;
+            if (!rc && (sd_h5_array2(h, "shapes_cycle1/strain", fld, (size_t)per + 1, nv, "1",
+                                     "mean relative strain |x_a - x_b| / l_e - 1 of the springs at each vertex (l_e: rest length at this alpha)") ||
+                        sd_h5_array2(h, "shapes_cycle1/force", fld + all, (size_t)per + 1, nv, "k_out R",
+                                     "|dE/dx_i|: the elastic plus attraction force on each vertex (held rim coordinates included)") ||
+                        sd_h5_array2(h, "shapes_cycle1/attraction_energy", fld + 2 * all, (size_t)per + 1, nv, "k_out R^2",
+                                     "w_i v_pot(z_i): each vertex's share of the attraction energy")))
+                rc = 1;
+            /* the displacement from the flat reference, for ParaView's warp filters */
+            for (size_t k = 0; !rc && k <= (size_t)per; k++)
+                for (size_t i = 0; i < (size_t)n3; i++) pos[k * n3 + i] -= m->x0[i];
+            if (!rc && sd_h5_array2(h, "shapes_cycle1/displacement", pos, (size_t)per + 1, (size_t)n3, "R",
+                                    "positions minus the flat reference mesh/x0 (interleaved x, y, z per vertex)"))
+                rc = 1;
+        }
         if (!rc && rec.x && rec.n > 0) {
             if (sd_h5_array2(h, "snaps_cycle1/positions", rec.x, (size_t)rec.n, (size_t)n3, "R",
                              "lab-frame bead positions within the first cycle's integrated snaps, every swim.snap_frame_dt") ||
@@ -313,7 +363,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     }
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
-    free(pos); free(cyc); free(tauc);
+    free(pos); free(fld); free(gsc); free(cyc); free(tauc);
     free(rec.x); free(rec.t); free(rec.al); free(rec.st); free(rec.dz); free(rec.zc);
     if (rng) gsl_rng_free(rng);
     sd_swimmer_free(sw);

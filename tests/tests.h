@@ -14,6 +14,7 @@ Suite *suite_frame(void);
 Suite *suite_stokes(void);
 Suite *suite_beads(void);
 Suite *suite_render(void);
+Suite *suite_xdmf(void);
 Suite *suite_robust(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
