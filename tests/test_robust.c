@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -597,6 +598,114 @@ START_TEST(test_determinism)
 }
 END_TEST
 
+/* ---------------------------------------------------------------- interrupted runs */
+
+/* Start `sh -c cmd` in its own process group (as a shell job); returns its pid. */
+static pid_t start_job(const char *cmd)
+{
+    pid_t pid = fork();
+    ck_assert_int_ge(pid, 0);
+    if (pid == 0) {
+        setpgid(0, 0);
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+    setpgid(pid, pid);
+    return pid;
+}
+
+/* Wait up to `secs` for a file to appear. */
+static int wait_for(const char *path, double secs)
+{
+    for (int i = 0; i < (int)(secs * 20); i++) {
+        if (exists(path)) return 1;
+        usleep(50000);
+    }
+    return 0;
+}
+
+/* Kill `snapdisk run` mid-run with SIGINT, SIGTERM and SIGKILL: no output file ever appears; the
+ * first two also remove their .tmp, after SIGKILL the stale .tmp is simply overwritten next time. */
+START_TEST(test_kill_run)
+{
+    char out[400], tmp[420], cmd[1400], args[1400], log[4096];
+    snprintf(out, sizeof out, "%s/k.h5", tmpdir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", out);
+    const int sigs[] = {SIGINT, SIGTERM, SIGKILL};
+    const char *names[] = {"SIGINT", "SIGTERM", "SIGKILL"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", sd_test_bin(), out);
+        pid_t pid = start_job(cmd);
+        ck_assert_msg(wait_for(tmp, 60), "no %s appeared", tmp);
+        usleep(300000);
+        kill(-pid, sigs[i]);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        int killed = WIFSIGNALED(st) && WTERMSIG(st) == sigs[i];
+        printf("MEASURED: snapdisk run killed by %s mid-run: %s, output %s, .tmp %s\n", names[i], killed ? "died of it" : "exited",
+               exists(out) ? "PRESENT" : "absent", exists(tmp) ? "left" : "removed");
+        ck_assert_msg(killed, "%s: the run was over before the signal", names[i]);
+        ck_assert_msg(!exists(out), "%s: output appeared", names[i]);
+        if (sigs[i] != SIGKILL) ck_assert_msg(!exists(tmp), "%s: .tmp left behind", names[i]);
+    }
+    /* after SIGKILL: the next run overwrites the stale .tmp and succeeds */
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set sweep.hessian=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    ck_assert(exists(out) && !exists(tmp));
+}
+END_TEST
+
+/* Interrupt `make fig-5` (draft) mid-run, as Ctrl-C and as SIGKILL to the whole job, in a copy of
+ * the pipeline: nothing Make would take as up to date remains, the next make finishes, and after a
+ * lost export only that export and the plot are rebuilt. */
+START_TEST(test_kill_make)
+{
+    char sb[300], cmd[2400], h5[400], h5tmp[420], log[8192];
+    snprintf(sb, sizeof sb, "%s/mk", tmpdir);
+    snprintf(cmd, sizeof cmd,
+             "mkdir -p '%s/bin' && tar -cf - --exclude='figures/*/draft' --exclude='figures/*/paper' Makefile figures | tar -xf - -C '%s' && "
+             "cp '%s' '%s/bin/snapdisk'", sb, sb, sd_test_bin(), sb);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(h5, sizeof h5, "%s/data/draft/fig-5.h5", sb);
+    snprintf(h5tmp, sizeof h5tmp, "%s.tmp", h5);
+    const char *make = "make -s -o bin/snapdisk QUALITY=draft";
+    const int sigs[] = {SIGINT, SIGKILL};
+    for (int i = 0; i < 2; i++) {
+        snprintf(cmd, sizeof cmd, "cd '%s' && exec %s fig-5 > /dev/null 2>&1", sb, make);
+        pid_t pid = start_job(cmd);
+        ck_assert_msg(wait_for(h5tmp, 60), "make did not start the run");
+        usleep(500000);
+        kill(-pid, sigs[i]);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        snprintf(cmd, sizeof cmd, "cd '%s' && %s -q fig-5", sb, make);
+        int q = system(cmd);
+        printf("MEASURED: make fig-5 (draft) killed by %s during the run: fig-5.h5 %s, .tmp %s, make -q says %s\n", i ? "SIGKILL" : "SIGINT",
+               exists(h5) ? "PRESENT" : "absent", exists(h5tmp) ? "left" : "removed", q == 0 ? "UP TO DATE" : "out of date");
+        ck_assert_msg(!exists(h5), "an interrupted run left fig-5.h5");
+        ck_assert_msg(q != 0, "make takes the interrupted figure for up to date");
+    }
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s fig-5 > make.log 2>&1 && %s -q fig-5", sb, make, make);
+    ck_assert_msg(system(cmd) == 0, "make fig-5 after the interruptions did not finish or is not up to date");
+    ck_assert(!exists(h5tmp));
+    /* lose one export: only it and the plot are redone */
+    snprintf(cmd, sizeof cmd, "cd '%s' && rm data/draft/fig-5-sweep_h_up.dat && make -n -o bin/snapdisk QUALITY=draft fig-5 > plan.txt", sb);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s/plan.txt", sb);
+    FILE *f = fopen(cmd, "r");
+    ck_assert_ptr_nonnull(f);
+    size_t n = fread(log, 1, sizeof log - 1, f);
+    log[n] = 0;
+    fclose(f);
+    int runs = strstr(log, "snapdisk run") != NULL, exp_h_up = strstr(log, "export data/draft/fig-5.h5 sweep_h_up") != NULL;
+    int exp_other = strstr(log, "sweep_e_up >") || strstr(log, "sweep_e_down >") || strstr(log, "sweep_h_down >") || strstr(log, "snapdisk results");
+    int plot = strstr(log, "gnuplot") != NULL;
+    printf("MEASURED: after losing one export, make -n plans: run %d, that export %d, other exports/results %d, plot %d\n", runs, exp_h_up,
+           exp_other, plot);
+    ck_assert_msg(!runs && exp_h_up && !exp_other && plot, "plan: %s", log);
+}
+END_TEST
+
 Suite *suite_robust(void)
 {
     Suite *s = suite_create("robust");
@@ -612,6 +721,8 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_overlapping_beads);
     tcase_add_test(tc, test_provenance_names);
     tcase_add_test(tc, test_determinism);
+    tcase_add_test(tc, test_kill_run);
+    tcase_add_test(tc, test_kill_make);
     suite_add_tcase(s, tc);
     return s;
 }
