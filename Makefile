@@ -15,7 +15,10 @@ endif
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
-.SECONDARY:
+# Data and figures are never deleted as intermediates (every rule there writes a .tmp and renames
+# it, so nothing half-written can remain). Not `.SECONDARY:`, which made every file intermediate: a
+# lost dataset, export or results table was then not rebuilt while the figure was newer.
+.PRECIOUS: data/% figures/%
 
 SHELL := bash
 CC ?= cc
