@@ -92,3 +92,27 @@ xdmf: $(XDMF_FILES)
 all: xdmf
 $(DATA)/%.xmf: $(DATA)/%.h5 bin/snapdisk
 	./bin/snapdisk xdmf $< -o $@
+
+# -- movies: one cycle frame by frame (OSMesa render + gnuplot clock), frames in parallel by a
+#    sub-make (make -j2 movie-10 renders two at a time), encoded by ffmpeg to MP4 (H.264) and GIF --
+.PHONY: movie-10 movie-13
+movie-10: figures/fig-10/$(QUALITY)/movie-10.mp4 figures/fig-10/$(QUALITY)/movie-10.gif
+movie-13: figures/fig-13/$(QUALITY)/movie-13.mp4 figures/fig-13/$(QUALITY)/movie-13.gif
+define movie_rule
+figures/fig-$(1)/$(QUALITY)/movie-$(1).mp4 figures/fig-$(1)/$(QUALITY)/movie-$(1).gif &: $(DATA)/fig-$(1).h5 figures/movie/frames.sh figures/movie/frame.gp bin/snapdisk
+	@mkdir -p figures/fig-$(1)/$(QUALITY)
+	rm -rf build/movie-$(1)-$(QUALITY)
+	bash figures/movie/frames.sh $(2) $$< build/movie-$(1)-$(QUALITY) > build/movie-$(1)-$(QUALITY).mk
+	@echo "movie-$(1): $$$$(wc -l < build/movie-$(1)-$(QUALITY)/frames.tsv) frames"
+	$$(MAKE) --no-print-directory -f build/movie-$(1)-$(QUALITY).mk all
+	ffmpeg -loglevel error -y -framerate 25 -i build/movie-$(1)-$(QUALITY)/f%04d.png -c:v libx264 -pix_fmt yuv420p -crf 23 \
+	  -f mp4 figures/fig-$(1)/$(QUALITY)/movie-$(1).mp4.tmp
+	ffmpeg -loglevel error -y -framerate 25 -i build/movie-$(1)-$(QUALITY)/f%04d.png \
+	  -vf "fps=12,scale=600:-1:flags=lanczos,split[a][b];[a]palettegen=max_colors=128[p];[b][p]paletteuse" \
+	  -f gif figures/fig-$(1)/$(QUALITY)/movie-$(1).gif.tmp
+	mv figures/fig-$(1)/$(QUALITY)/movie-$(1).mp4.tmp figures/fig-$(1)/$(QUALITY)/movie-$(1).mp4
+	mv figures/fig-$(1)/$(QUALITY)/movie-$(1).gif.tmp figures/fig-$(1)/$(QUALITY)/movie-$(1).gif
+	rm -rf build/movie-$(1)-$(QUALITY)
+endef
+$(eval $(call movie_rule,10,disk))
+$(eval $(call movie_rule,13,beads9))

@@ -33,7 +33,8 @@ static const char *const render_usage =
     "  --no-mesh        with --frame: the frame alone\n"
     "  --no-springs     the surface without its springs\n"
     "  --one-ring X,Y   the one-ring of the interior vertex nearest (X, Y); prints label pixel positions\n"
-    "  --nine-bead K    FILE is a 9-bead output: draw its state K (1, 2 or 3)\n"
+    "  --nine-bead K    FILE is a 9-bead output: draw its state K (1, 2 or 3), or with 0 the row --point of its trajectory\n"
+    "  --strain S       colour the surface by the local spring strain, blue -S .. white .. red +S\n"
     "  --elev DEG       camera elevation above the disk plane (default 30)\n"
     "  --azim DEG       camera azimuth about z (default -60)\n"
     "  --size WxH       image size in pixels (default 800x600)\n"
@@ -183,13 +184,16 @@ static void draw_frame(sd_render *r, double R_c, int attraction, double z0)
 
 /* fig 12: a state of the 9-bead swimmer, beads coloured as in the paper (centre red, inner ring
  * blue, frame green) with the connection lines of its structure */
-static int render_nine_bead(h5r *h, int state, sd_render *r, double elev, double azim, double hh, const double *centre)
+static int render_nine_bead(h5r *h, int state, long point, sd_render *r, double elev, double azim, double hh, const double *centre)
 {
     double x[27], a = 0.1;
     hsize_t d[2]; int nd;
-    if (rd_dims(h, "beads9/states", d, &nd)) return 1;
-    if (d[0] != 3 || d[1] != 27) { snprintf(h->err, sizeof h->err, "%s: beads9/states is not 3 x 27", h->file); return 1; }
-    if (rd(h, "beads9/states", H5T_NATIVE_DOUBLE, state - 1, x) || rd_attr(h, "beads9.a", &a, 0)) return 1;
+    const char *ds = state ? "beads9/states" : "beads9/positions";
+    if (rd_dims(h, ds, d, &nd)) return 1;
+    long rows = (long)d[0], row = state ? state - 1 : (point < 0 ? rows + point : point);
+    if (d[1] != 27 || (state && rows != 3)) { snprintf(h->err, sizeof h->err, "%s: %s is not %s x 27", h->file, ds, state ? "3" : "N"); return 1; }
+    if (row < 0 || row >= rows) { snprintf(h->err, sizeof h->err, "%s: --point %ld out of range (%ld rows in %s)", h->file, point, rows, ds); return 1; }
+    if (rd(h, ds, H5T_NATIVE_DOUBLE, row, x) || rd_attr(h, "beads9.a", &a, 0)) return 1;
     double ctr[3] = {0, 0, 0};
     for (int i = 0; i < 9; i++) for (int c = 0; c < 3; c++) ctr[c] += x[3 * i + c] / 9;
     if (centre) memcpy(ctr, centre, sizeof ctr);
@@ -216,7 +220,8 @@ int sd_cmd_render(int argc, char **argv)
     const char *file = NULL, *out = NULL, *group = NULL, *fill = NULL;
     long point = -1;
     double beads = 0, elev = 30, azim = -60, hh = 0.75, alpha_set = NAN, ring_xy[2] = {NAN, NAN}, centre[3];
-    int W = 800, H = 600, rest_pieces = 0, frame = 0, no_mesh = 0, no_springs = 0, nine = 0, have_centre = 0;
+    int W = 800, H = 600, rest_pieces = 0, frame = 0, no_mesh = 0, no_springs = 0, nine = -1, have_centre = 0, strain = 0;
+    double srange = 0.02;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         char *end = NULL;
@@ -237,6 +242,7 @@ int sd_cmd_render(int argc, char **argv)
         else if (!strcmp(a, "--azim")) azim = strtod(v, &end);
         else if (!strcmp(a, "--half-height")) hh = strtod(v, &end);
         else if (!strcmp(a, "--nine-bead")) nine = (int)strtol(v, &end, 10);
+        else if (!strcmp(a, "--strain")) { srange = strtod(v, &end); strain = 1; if (!(srange > 0)) { fprintf(stderr, "snapdisk render: --strain wants a range > 0, got '%s'\n", v); return 2; } }
         else if (!strcmp(a, "--fill")) {
             if (strcmp(v, "regions")) { fprintf(stderr, "snapdisk render: --fill knows only 'regions', not '%s'\n", v); return 2; }
             fill = v;
@@ -259,7 +265,7 @@ int sd_cmd_render(int argc, char **argv)
             fprintf(stderr, "snapdisk render: %s: value '%s' out of range\n", a, v);
             return 2;
         }
-        if (!strcmp(a, "--nine-bead") && (nine < 1 || nine > 3)) { fprintf(stderr, "snapdisk render: --nine-bead wants 1, 2 or 3, got '%s'\n", v); return 2; }
+        if (!strcmp(a, "--nine-bead") && (nine < 0 || nine > 3)) { fprintf(stderr, "snapdisk render: --nine-bead wants 1, 2 or 3 (a state) or 0 (the row --point of beads9/positions), got '%s'\n", v); return 2; }
     }
     if (!file || !out) { fputs(render_usage, stderr); return 2; }
     if (no_mesh && !frame) { fprintf(stderr, "snapdisk render: --no-mesh goes with --frame\n"); return 2; }
@@ -273,8 +279,8 @@ int sd_cmd_render(int argc, char **argv)
     float *vc = NULL, *lc = NULL, *bc = NULL, *tc = NULL;
     sd_render *r = sd_render_create(W, H, h.err, sizeof h.err);
     if (!r) goto out;
-    if (nine) {
-        if (render_nine_bead(&h, nine, r, elev, azim, hh, have_centre ? centre : NULL)) goto out;
+    if (nine >= 0) {
+        if (render_nine_bead(&h, nine, point, r, elev, azim, hh, have_centre ? centre : NULL)) goto out;
         goto write;
     }
     hsize_t d[2]; int nd;
@@ -348,6 +354,27 @@ int sd_cmd_render(int argc, char **argv)
         double s = REGION_S(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
         if (!x0) s = homog || a[2] > 0.001 ? alpha : 1.0 / alpha; /* rest pieces: the inner disk sits at z = 0.003 */
         set3(lc + 3 * e, fabs(s - 1) < 1e-12 ? C_GREY : (s > 1 ? C_RED : C_BLUE));
+    }
+    if (strain && x0) {
+        /* the mean relative strain of the springs at each vertex, rest lengths at this alpha */
+        double *sv = calloc((size_t)nv, sizeof(double));
+        int *cn = calloc((size_t)nv, sizeof(int));
+        if (!sv || !cn) { free(sv); free(cn); snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+        for (int e = 0; e < nu; e++) {
+            int a = edges[2 * e], b = edges[2 * e + 1];
+            double l = 0, l0 = 0;
+            for (int c = 0; c < 3; c++) { l += pow(x[3 * a + c] - x[3 * b + c], 2); l0 += pow(x0[3 * a + c] - x0[3 * b + c], 2); }
+            double s = homog || hypot(0.5 * (x0[3 * a] + x0[3 * b]), 0.5 * (x0[3 * a + 1] + x0[3 * b + 1])) <= R_in * 1.0001 ? alpha : 1.0 / alpha;
+            double eps = sqrt(l) / (s * sqrt(l0)) - 1;
+            sv[a] += eps; sv[b] += eps; cn[a]++; cn[b]++;
+        }
+        for (int i = 0; i < nv; i++) {
+            double u = fmax(-1, fmin(1, (cn[i] ? sv[i] / cn[i] : 0) / srange));
+            /* blue (compressed) - white - red (stretched) */
+            float c3[3] = {u < 0 ? (float)(1 + 0.8 * u) : 1.0f, (float)(1 - 0.8 * fabs(u)), u > 0 ? (float)(1 - 0.8 * u) : 1.0f};
+            set3(vc + 3 * i, c3);
+        }
+        free(sv); free(cn);
     }
     if (fill) { /* one colour per triangle, its region's (from the centroid of the reference triangle) */
         tc = malloc(sizeof(float) * 3 * nt);

@@ -8,14 +8,29 @@
 #include "beads.h"
 #include "tasks.h"
 
-/* the three states (relative positions, 9 beads x 3) for renders: rows 1, 2, 3 */
-static int write_states(sd_h5 *h, double dz)
+/* the three states (relative positions, 9 beads x 3) for renders: rows 1, 2, 3; and the lab-frame
+ * positions at every step of the cycle (the shape plus the swimmer's translation along z, which
+ * follows from the centre of mass z[k]), for movies */
+static int write_states(sd_h5 *h, double dz, int K, const double *z)
 {
     double x[3 * 27];
     for (int k = 0; k < 3; k++) sd_bead9_shape(dz, (double)k, x + 27 * k);
-    return sd_h5_array2(h, "beads9/states", x, 3, 27, "R",
-                        "relative bead positions of states 1 (flat), 2 (five inner beads raised by dz) and 3 (the centre raised by a further dz); "
-                        "bead 0 the centre, 1-4 at R/2, 5-8 the frame at R");
+    if (sd_h5_array2(h, "beads9/states", x, 3, 27, "R",
+                     "relative bead positions of states 1 (flat), 2 (five inner beads raised by dz) and 3 (the centre raised by a further dz); "
+                     "bead 0 the centre, 1-4 at R/2, 5-8 the frame at R"))
+        return 1;
+    const int n = 3 * K + 1;
+    double *pos = malloc(sizeof(double) * 27 * n);
+    if (!pos) return 1;
+    for (int k = 0; k < n; k++) {
+        double *q = pos + 27 * k, mz = 0;
+        sd_bead9_shape(dz, (double)k / K, q);
+        for (int i = 0; i < 9; i++) mz += q[3 * i + 2] / 9;
+        for (int i = 0; i < 9; i++) q[3 * i + 2] += z[k] - mz;
+    }
+    int rc = sd_h5_array2(h, "beads9/positions", pos, (size_t)n, 27, "R", "lab-frame bead positions at every step of the cycle");
+    free(pos);
+    return rc;
 }
 
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
@@ -48,7 +63,7 @@ int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, c
     sd_progress_step(pr, "other mobility");
     if (sd_h5_series(h, "beads9/t_over_Tsw", t, n, "T_sw", "time in the cycle") ||
         sd_h5_series(h, "beads9/z_com", z, n, "R", "z of the centre of mass (mean bead position), relative to the start") ||
-        write_states(h, p->b9_dz)) {
+        write_states(h, p->b9_dz, K, z)) {
         snprintf(err, errlen, "%s", sd_h5_error(h));
         rc = 1;
         goto done;

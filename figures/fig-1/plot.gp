@@ -22,7 +22,7 @@ do for [ti = 1:2] {
   set lmargin 10; set rmargin 1; set tmargin 3; set bmargin 3.5
   set xlabel 'swelling factor α'
   set ylabel 'shape height Δz / R'
-  set key at graph 0.98, graph 0.5 right font ''.fnt(8)
+  set key at graph 0.98, graph 0.32 right font ''.fnt(8)
   set title sprintf("one swelling cycle of the framed disk (QUALITY=%s):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8)
   set xrange [0.995:1.105]
   set yrange [-0.02:*]
