@@ -281,7 +281,8 @@ static int arpack_top(sd_hess *h, const double *Q, double *mu, char *err, size_t
     double *resid = malloc(sizeof(double) * (size_t)n), *V = malloc(sizeof(double) * (size_t)n * (size_t)ncv);
     double *workd = malloc(sizeof(double) * 3 * (size_t)n), *workl = malloc(sizeof(double) * (size_t)lworkl);
     double d[2], *Z = malloc(sizeof(double) * (size_t)n * 2);
-    int *sel = malloc(sizeof(int) * (size_t)ncv), rc = 0;
+    /* zeroed: dseupd_c reads every entry (to Fortran logicals) even with howmny = "A" (valgrind) */
+    int *sel = calloc((size_t)ncv, sizeof(int)), rc = 0;
     if (!resid || !V || !workd || !workl || !Z || !sel) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     /* a deterministic start vector, so results do not depend on ARPACK's internal RNG state */
     for (int i = 0; i < n; i++) resid[i] = 1.0 + 0.5 * sin(1.7 * i + 0.3);
