@@ -12,6 +12,9 @@ QUALITY ?= paper
 ifeq ($(filter $(QUALITY),draft paper),)
 $(error QUALITY must be draft or paper, not '$(QUALITY)')
 endif
+# LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
+#   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
+LAUNCH ?=
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -138,7 +141,7 @@ bench: bin/bench
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -157,19 +160,19 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
 
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -212,12 +215,12 @@ FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
 	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
 	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
 $(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
@@ -284,8 +287,9 @@ PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
 PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv $(wildcard paper/sections/*.tex) data/published.tsv
 PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
   $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
-  $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv) \
-  $(wildcard data/bench.tsv data/tradeoff-swim.tsv data/tradeoff-swim-fig10-draft.tsv)
+  $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv)
+# (the optional tables of make bench / make tradeoff-swim are read when present but are no
+# prerequisites: a stale one would otherwise be rerun, for up to 1.5 h)
 paper: $(PAPER_PDF)
 $(PAPER_PDF): $(PAPER_SRC) $(PAPER_DEPS) build/.setup
 	bash paper/build.sh $(QUALITY) "$(FIGS)" $@
