@@ -52,6 +52,9 @@ static void usage(FILE *f)
             "  -s, --set KEY=VALUE override one scene key after the quality level, e.g.\n"
             "                      --set relax.delta_max=3e-4 (validated like the file; recorded in the output)\n"
             "  -t, --threads N     OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+            "      --resume        continue a killed sweep from its checkpoints OUT.h5.ckpt0/1 (same scene,\n"
+            "                      quality, overrides and version; the result is the uninterrupted run's)\n"
+            "      --checkpoint-every S  sweep checkpoints every S seconds (default 60; 0: every point)\n"
             "      --quiet         no progress on stderr\n"
             "\n"
             "Units: lengths in R_out, energies in k_out R_out^2. Exit status 0 on success, 1 on a\n"
@@ -63,11 +66,13 @@ static int cmd_run(int argc, char **argv)
 {
     static const struct option opts[] = {{"output", required_argument, 0, 'o'}, {"quality", required_argument, 0, 'q'},
                                          {"threads", required_argument, 0, 't'}, {"quiet", no_argument, 0, 'Q'},
-                                         {"help", no_argument, 0, 'h'}, {"set", required_argument, 0, 's'}, {0, 0, 0, 0}};
+                                         {"help", no_argument, 0, 'h'}, {"set", required_argument, 0, 's'},
+                                         {"resume", no_argument, 0, 'R'}, {"checkpoint-every", required_argument, 0, 'C'}, {0, 0, 0, 0}};
     const char *sets[64];
     int nsets = 0;
     const char *out = NULL, *quality = "paper";
-    int nthreads = omp_get_max_threads(), quiet = 0, c;
+    int nthreads = omp_get_max_threads(), quiet = 0, resume = 0, c;
+    double ck_every = 60.0;
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:q:t:hs:", opts, NULL)) != -1) {
         switch (c) {
@@ -85,6 +90,13 @@ static int cmd_run(int argc, char **argv)
             break;
         }
         case 'Q': quiet = 1; break;
+        case 'R': resume = 1; break;
+        case 'C': {
+            char *end;
+            ck_every = strtod(optarg, &end);
+            if (*end || !(ck_every >= 0 && ck_every <= 1e7)) { fprintf(stderr, "snapdisk run: --checkpoint-every needs seconds in [0, 1e7], got '%s'\n", optarg); return 2; }
+            break;
+        }
         case 'h': usage(stdout); return 0;
         default: fprintf(stderr, "snapdisk run: see 'snapdisk --help'\n"); return 2;
         }
@@ -103,6 +115,8 @@ static int cmd_run(int argc, char **argv)
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
     sd_progress_init(&pr, quiet);
+    sd_task_checkpoints(s, out, resume, ck_every);
+    if (resume && s->p.task != SD_TASK_SWEEP) fprintf(stderr, "snapdisk: note: only the sweep task writes checkpoints; --resume runs this one from the start\n");
     double t0 = sd_wall_time();
     int rc = sd_scene_write_h5(s, h, "/");
     if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
@@ -131,6 +145,7 @@ static int cmd_run(int argc, char **argv)
         return 1;
     }
     if (sd_h5_commit(h, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
+    sd_task_checkpoints_clear();
     sd_progress_end(&pr);
     sd_scene_free(s);
     return 0;

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "energy.h"
 #include "mesh.h"
@@ -93,7 +94,101 @@ typedef struct {
     long done;
     int n_maxiter, n_rounding; /* points whose minimisation did not reach relax.grad_tol */
     double worst_g, worst_alpha;
+    int d; /* which direction (0: alpha > 1, 1: alpha < 1): names its checkpoint file */
 } branch_t;
+
+/* ---- checkpoints (snapdisk run --resume) ------------------------------------------------
+ * A sweep direction saves its whole state to OUT.ckpt<d> (written to .tmp and renamed, so a kill
+ * while writing keeps the previous one) every ck_every seconds of wall time: the points done, the
+ * shape, the RNG state, the series so far and the convergence counters. That is all a point
+ * depends on (the minimiser, Hessian and ARPACK start afresh at each point), so a resumed run
+ * gives the same dataset as an uninterrupted one. The key ties a checkpoint to the scene text,
+ * quality level, overrides and program version; a checkpoint with another key is not used. */
+static char ck_prefix[4096];
+static int ck_resume;
+static double ck_every = 60.0;
+static unsigned long long ck_key;
+static const char ck_magic[8] = {'S', 'D', 'C', 'K', 'P', 'T', '0', '1'};
+
+void sd_task_checkpoints(const sd_scene *s, const char *out, int resume, double every_s)
+{
+    snprintf(ck_prefix, sizeof ck_prefix, "%s", out ? out : "");
+    ck_resume = resume;
+    ck_every = every_s;
+    /* FNV-1a over everything that determines the result */
+    unsigned long long hsh = 1469598103934665603ull;
+    const char *parts[4] = {s && s->text ? s->text : "", s ? s->quality : "", s && s->overrides ? s->overrides : "", SD_VERSION};
+    for (int i = 0; i < 4; i++)
+        for (const unsigned char *c = (const unsigned char *)parts[i]; ; c++) {
+            hsh = (hsh ^ *c) * 1099511628211ull;
+            if (!*c) break;
+        }
+    ck_key = hsh;
+}
+
+void sd_task_checkpoints_clear(void)
+{
+    char path[4200];
+    for (int d = 0; d < 2 && ck_prefix[0]; d++) {
+        snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, d);
+        unlink(path);
+    }
+}
+
+static int ck_io(FILE *f, void *buf, size_t sz, size_t n, int wr)
+{
+    if (n == 0) return 0;
+    return wr ? fwrite(buf, sz, n, f) != n : fread(buf, sz, n, f) != n;
+}
+
+/* The checkpoint's payload after the header, written or read in one place so the two agree. */
+static int ck_body(FILE *f, branch_t *b, gsl_rng *rng, double *x, int wr)
+{
+    size_t nx = 3 * (size_t)b->m->nv, rs = gsl_rng_size(rng);
+    int bad = ck_io(f, &b->n_maxiter, sizeof(int), 1, wr) || ck_io(f, &b->n_rounding, sizeof(int), 1, wr) ||
+              ck_io(f, &b->worst_g, sizeof(double), 1, wr) || ck_io(f, &b->worst_alpha, sizeof(double), 1, wr) ||
+              ck_io(f, gsl_rng_state(rng), 1, rs, wr) || ck_io(f, x, sizeof(double), nx, wr);
+    leg_t *legs[2] = {&b->out, &b->back};
+    for (int l = 0; l < 2 && !bad; l++) {
+        for (int c = 0; c < C_NCOL && !bad; c++) bad = ck_io(f, legs[l]->v[c], sizeof(double), (size_t)legs[l]->n, wr);
+        if (!bad && legs[l]->pos) bad = ck_io(f, legs[l]->pos, sizeof(double), (size_t)legs[l]->n * (size_t)legs[l]->n3, wr);
+    }
+    return bad;
+}
+
+/* header: magic, key, nv, out.n, back.n, n3, points done, rng state size */
+static int ck_save(branch_t *b, gsl_rng *rng, double *x, int done)
+{
+    char path[4200], tmp[4210];
+    snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, b->d);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "wb");
+    if (!f) return 1;
+    long long hdr[7] = {(long long)ck_key, b->m->nv, b->out.n, b->back.n, b->out.n3, done, (long long)gsl_rng_size(rng)};
+    int bad = fwrite(ck_magic, 1, 8, f) != 8 || fwrite(hdr, sizeof hdr[0], 7, f) != 7 || ck_body(f, b, rng, x, 1);
+    bad = fclose(f) != 0 || bad;
+    if (bad || rename(tmp, path)) { unlink(tmp); return 1; }
+    return 0;
+}
+
+/* Points done according to a matching checkpoint (state restored), or 0. */
+static int ck_load(branch_t *b, gsl_rng *rng, double *x)
+{
+    char path[4200], magic[8];
+    snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, b->d);
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;
+    long long hdr[7];
+    int done = 0;
+    if (fread(magic, 1, 8, f) == 8 && !memcmp(magic, ck_magic, 8) && fread(hdr, sizeof hdr[0], 7, f) == 7 &&
+        (unsigned long long)hdr[0] == ck_key && hdr[1] == b->m->nv && hdr[2] == b->out.n && hdr[3] == b->back.n &&
+        hdr[4] == b->out.n3 && hdr[5] > 0 && hdr[5] <= b->out.n + b->back.n && hdr[6] == (long long)gsl_rng_size(rng)) {
+        if (ck_body(f, b, rng, x, 0) == 0 && fgetc(f) == EOF) done = (int)hdr[5];
+    }
+    fclose(f);
+    if (!done) fprintf(stderr, "snapdisk: %s is not a checkpoint of this scene, quality, overrides and version: not used\n", path);
+    return done;
+}
 
 static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
 {
@@ -151,23 +246,30 @@ static void run_branch(branch_t *b, sd_progress *pr)
     gsl_rng_set(rng, b->seed);
     memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
     const double da = b->alpha_end >= 1.0 ? p->d_alpha : -p->d_alpha;
-    /* out: alpha_k = 1 + k da, k = 0..n-1 ; back: alpha = 1 + (n-2-k) da */
-    for (int k = 0; k < b->out.n && !b->failed; k++) {
-        if (sweep_point(b, md, hs, rng, x, 1.0 + k * da, &b->out, k)) b->failed = 1;
+    /* the points in order: out: alpha_k = 1 + k da, k = 0..n-1 ; back: alpha = 1 + (n-2-k) da */
+    const int npts = b->out.n + b->back.n;
+    int start = ck_resume && ck_prefix[0] && npts > 0 ? ck_load(b, rng, x) : 0;
+    if (start > 0) {
 #pragma omp critical(progress)
-        {
-            char what[96];
-            snprintf(what, sizeof what, "alpha=%.4f dz=%.3g", 1.0 + k * da, b->out.v[C_DZ][k]);
-            sd_progress_step(pr, what);
-        }
+        fprintf(stderr, "snapdisk: %s: resumed from its checkpoint after %d of %d points\n", b->out.name, start, npts);
     }
-    for (int k = 0; k < b->back.n && !b->failed; k++) {
-        double a = 1.0 + (b->out.n - 2 - k) * da;
-        if (sweep_point(b, md, hs, rng, x, a, &b->back, k)) b->failed = 1;
+    double last_ck = sd_wall_time();
+    for (int g = 0; g < npts && !b->failed; g++) {
+        int back = g >= b->out.n, k = back ? g - b->out.n : g;
+        leg_t *L = back ? &b->back : &b->out;
+        double a = back ? 1.0 + (b->out.n - 2 - k) * da : 1.0 + k * da;
+        if (g >= start && sweep_point(b, md, hs, rng, x, a, L, k)) b->failed = 1;
+        if (!b->failed && g >= start && ck_prefix[0] && g + 1 < npts && sd_wall_time() - last_ck >= ck_every) {
+            if (ck_save(b, rng, x, g + 1)) {
+#pragma omp critical(progress)
+                fprintf(stderr, "snapdisk: warning: cannot write the checkpoint %s.ckpt%d\n", ck_prefix, b->d);
+            }
+            last_ck = sd_wall_time();
+        }
 #pragma omp critical(progress)
         {
             char what[96];
-            snprintf(what, sizeof what, "alpha=%.4f dz=%.3g", a, b->back.v[C_DZ][k]);
+            snprintf(what, sizeof what, "alpha=%.4f dz=%.3g%s", a, L->v[C_DZ][k], g < start ? " (checkpoint)" : "");
             sd_progress_step(pr, what);
         }
     }
@@ -255,6 +357,7 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
         br[d].m = m;
         br[d].alpha_end = ends[d];
         br[d].seed = (unsigned long)p->seed * 2u + (unsigned long)d;
+        br[d].d = d;
         int n = (int)floor(fabs(ends[d] - 1.0) / p->d_alpha + 1e-9) + 1; /* includes alpha = 1 */
         if (fabs(ends[d] - 1.0) < 1e-15) n = 0;
         int n3 = p->save_shapes ? 3 * m->nv : 0;

@@ -706,6 +706,69 @@ START_TEST(test_kill_make)
 }
 END_TEST
 
+/* A sweep killed mid-run (SIGKILL, checkpoints after every point) and continued with --resume gives
+ * the dataset of an uninterrupted run (h5diff, all but wall_time_s and created); a checkpoint of
+ * another scene (another seed) is not used; no checkpoint remains after success. */
+START_TEST(test_resume)
+{
+    char ref[400], out[400], ck0[420], ck1[420], cmd[1400], args[1400], log[4096], g0[400], g1[400];
+    snprintf(ref, sizeof ref, "%s/ref.h5", tmpdir);
+    snprintf(out, sizeof out, "%s/res.h5", tmpdir);
+    snprintf(ck0, sizeof ck0, "%s.ckpt0", out);
+    snprintf(ck1, sizeof ck1, "%s.ckpt1", out);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", ref);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const char *extra[2] = {"--set relax.seed=8", ""};
+    for (int pass = 0; pass < 2; pass++) {
+        snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), out,
+                 extra[pass]);
+        pid_t pid = start_job(cmd);
+        ck_assert_msg(wait_for(ck0, 60) && wait_for(ck1, 60), "no checkpoints appeared");
+        usleep(400000);
+        kill(-pid, SIGKILL);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        ck_assert_msg(WIFSIGNALED(st), "the run was over before the kill");
+        ck_assert(!exists(out));
+    }
+    /* the seed-8 checkpoints were overwritten by the second (original-scene) run: resume that */
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --resume", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    int resumed = 0, at[2] = {0, 0};
+    for (const char *q = log; (q = strstr(q, "resumed from its checkpoint after ")); q++) {
+        if (resumed < 2) at[resumed] = atoi(q + strlen("resumed from its checkpoint after "));
+        resumed++;
+    }
+    ck_assert_msg(!exists(ck0) && !exists(ck1), "checkpoints left after success");
+    snprintf(g0, sizeof g0, "%s/g0.h5", tmpdir);
+    snprintf(g1, sizeof g1, "%s/g1.h5", tmpdir);
+    strip_copy(ref, g0, 0);
+    strip_copy(out, g1, 0);
+    int same = h5diff("", g0, g1);
+    /* a checkpoint of another scene: made by a killed seed-8 run, refused by the original scene */
+    snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --checkpoint-every 0 --set relax.seed=8", sd_test_bin(), out);
+    remove(out);
+    pid_t pid = start_job(cmd);
+    ck_assert_msg(wait_for(ck0, 60), "no checkpoint appeared");
+    usleep(300000);
+    kill(-pid, SIGKILL);
+    int st;
+    waitpid(pid, &st, 0);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --resume", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    int refused = strstr(log, "not a checkpoint of this scene") != NULL && !strstr(log, "resumed from");
+    strip_copy(out, g1, 0);
+    int same2 = h5diff("", g0, g1);
+    printf("MEASURED: resume: killed sweep continued after %d and %d points (%d directions), h5diff against the uninterrupted run: %s; "
+           "another scene's checkpoint refused: %s, result then %s\n", at[0], at[1], resumed, same == 0 ? "identical" : "DIFFERENT",
+           refused ? "yes" : "no", same2 == 0 ? "identical" : "DIFFERENT");
+    ck_assert_msg(resumed >= 1 && at[0] > 0, "nothing was resumed: %s", log);
+    ck_assert_int_eq(same, 0);
+    ck_assert(refused);
+    ck_assert_int_eq(same2, 0);
+}
+END_TEST
+
 Suite *suite_robust(void)
 {
     Suite *s = suite_create("robust");
@@ -723,6 +786,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_determinism);
     tcase_add_test(tc, test_kill_run);
     tcase_add_test(tc, test_kill_make);
+    tcase_add_test(tc, test_resume);
     suite_add_tcase(s, tc);
     return s;
 }
