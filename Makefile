@@ -12,9 +12,6 @@ QUALITY ?= paper
 ifeq ($(filter $(QUALITY),draft paper),)
 $(error QUALITY must be draft or paper, not '$(QUALITY)')
 endif
-# LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
-#   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
-LAUNCH ?=
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -141,7 +138,7 @@ bench: bin/bench
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -160,19 +157,19 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
 
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -215,12 +212,12 @@ FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
 	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
 	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
 $(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
