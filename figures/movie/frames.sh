@@ -23,8 +23,9 @@ if [ "$kind" = disk ]; then
       f = 0; q = 1
       for (k = 0; k <= per; k++) {
         for (; q <= m && fs[q] < k; q++) ;
+        tk = (k > 0) ? t[k - 1] : 0
         for (; q <= m && fs[q] == k; q++)   # the snap frames of step k come before its end state
-          printf "%d\tsnaps_cycle1\t%d\t%.6f\t%.6f\t%.6e\t%.5f\t%.4g\n", f++, q - 1, t[k - 1 > 0 ? k - 1 : 0], fa[q], fz[q], fd[q], ft[q]
+          printf "%d\tsnaps_cycle1\t%d\t%.6f\t%.6f\t%.6e\t%.5f\t%.4g\n", f++, q - 1, tk, fa[q], fz[q], fd[q], ft[q]
         printf "%d\tshapes_cycle1\t%d\t%.6f\t%.6f\t%.6e\t%.5f\t-\n", f++, k, t[k], a[k], z[k], d[k]
       }
     }' > "$dir/frames.tsv"
