@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 START_TEST(test_render_triangle)
@@ -174,6 +175,40 @@ START_TEST(test_render_views)
 }
 END_TEST
 
+START_TEST(test_render_movie_frames)
+{
+    /* the movie pipeline on a tiny swim run: the frame table has every alpha step of the first
+     * cycle plus every saved snap frame, in time order; two frames render and encode to an MP4 of
+     * two frames (the whole movie is `make movie-10`, too slow for the tests) */
+    char log[8192];
+    ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_m.h5 --quiet --set swim.cycles=1 --set swim.snap_frame_dt=2", log, sizeof log) == 0, "%s", log);
+    int st = system("rm -rf /tmp/sd_test_movie && SNAPDISK=${SD_BIN:-bin/snapdisk} bash figures/movie/frames.sh disk /tmp/sd_test_m.h5 /tmp/sd_test_movie > /tmp/sd_test_movie.mk");
+    ck_assert_int_eq(WEXITSTATUS(st), 0);
+    FILE *f = popen("awk -F'\t' '$2 == \"shapes_cycle1\" {s++} $2 == \"snaps_cycle1\" {n++} $1 != NR - 1 {bad++} "
+                    "END {print s + 0, n + 0, bad + 0}' /tmp/sd_test_movie/frames.tsv", "r");
+    int ns = -1, nf = -1, bad = -1;
+    ck_assert(f && fscanf(f, "%d %d %d", &ns, &nf, &bad) == 3);
+    pclose(f);
+    f = popen("h5ls /tmp/sd_test_m.h5/snaps_cycle1 | awk '$1 == \"t\" {gsub(/[{}]/, \"\", $3); print $3}'", "r");
+    int saved = -1;
+    ck_assert(f && fscanf(f, "%d", &saved) == 1);
+    pclose(f);
+    printf("MEASURED: movie frames of a tiny swim cycle: %d alpha steps + %d snap frames (saved: %d)\n", ns, nf, saved);
+    ck_assert_int_eq(ns, 61);
+    ck_assert_int_eq(nf, saved);
+    ck_assert_int_eq(bad, 0);
+    st = system("make -s -f /tmp/sd_test_movie.mk /tmp/sd_test_movie/f0000.png /tmp/sd_test_movie/f0001.png && "
+                "ffmpeg -loglevel error -y -framerate 25 -i /tmp/sd_test_movie/f%04d.png -c:v libx264 -pix_fmt yuv420p /tmp/sd_test_movie/m.mp4");
+    ck_assert_int_eq(WEXITSTATUS(st), 0);
+    f = popen("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 /tmp/sd_test_movie/m.mp4", "r");
+    int nread = -1;
+    ck_assert(f && fscanf(f, "%d", &nread) == 1);
+    pclose(f);
+    ck_assert_int_eq(nread, 2);
+    ck_assert_int_eq(system("rm -rf /tmp/sd_test_movie /tmp/sd_test_movie.mk /tmp/sd_test_m.h5"), 0);
+}
+END_TEST
+
 START_TEST(test_render_cli_errors)
 {
     char log[4096];
@@ -207,6 +242,7 @@ Suite *suite_render(void)
     tcase_add_test(tc, test_render_cli_errors);
     tcase_add_test(tc, test_render_reference);
     tcase_add_test(tc, test_render_views);
+    tcase_add_test(tc, test_render_movie_frames);
     suite_add_tcase(s, tc);
     return s;
 }
