@@ -318,4 +318,4 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 	  -artifact_prefix=build/fuzz/crashes/ -dict=build/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed
 
 clean:
-	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper
+	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf
