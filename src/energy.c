@@ -126,6 +126,7 @@ static double e_attract(const sd_model *md, const double *x, double *g)
 {
     const sd_mesh *m = md->mesh;
     double E = 0.0;
+    if (md->lj_eps == 0.0) return 0.0; /* no attraction at all: v_pot = 0 and no wall below the frame either */
     for (int i = 0; i < m->nv; i++) {
         if (md->w_att[i] == 0.0) continue;
         double dv, v = sd_lj(x[3 * i + 2], md->lj_eps, md->lj_sigma, &dv, NULL);

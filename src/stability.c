@@ -154,7 +154,11 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
 int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
 {
     const sd_mesh *m = h->m;
-    const double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
+    /* default step 1e-4 l0, and at most 3e-3 sigma when the attraction is on: v_pot varies on the scale
+     * sigma (its central second difference has relative error ~25 (step/sigma)^2) and below z = -0.62 sigma
+     * it is infinite, so a sigma far below the mesh spacing needs the smaller step */
+    double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
+    if (fd_step <= 0 && md->w_att && md->lj_sigma > 0) step = fmin(step, 3e-3 * md->lj_sigma);
     memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
     memcpy(h->xw, x, sizeof(double) * (size_t)h->n);
     h->nfev = 0;

@@ -30,7 +30,7 @@ sd_hess *sd_hess_create(const sd_mesh *m);
 void sd_hess_free(sd_hess *h);
 
 /* Hessian at x by compressed central differences with step fd_step [R_out] (0 = default
- * 1e-4 l0), over the coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
+ * 1e-4 l0, at most 3e-3 sigma with the attraction on), over the coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
  * is not finite near x. */
 int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
 

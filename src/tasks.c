@@ -518,7 +518,11 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
         amin = fmin(amin, 0.5 * (ax * by - ay * bx));
     }
     const double aref = 0.05 * m->l0 * m->l0; /* a near-equilateral triangle has ~0.43 l0^2 */
-    if ((info.status != SD_RELAX_CONVERGED && info.gnorm > 100.0 * grad_tol) || amin < aref) {
+    /* (a stop at the line search's rounding limit is accepted up to |grad E| = 1e-6: tight tolerances
+     * such as 1e-11 end there near 1e-8 on fine meshes, a collapsing lattice far above) */
+    const int stuck = info.status == SD_RELAX_MAXITER ? info.gnorm > 100.0 * grad_tol
+                      : info.status != SD_RELAX_CONVERGED && info.gnorm > fmax(100.0 * grad_tol, 1e-6);
+    if (stuck || amin < aref) {
         snprintf(err, errlen, "no flat state at alpha = %.6g: the in-plane relaxation stopped (%s) at |grad E| = %.3g "
                  "(relax.grad_tol = %.3g) with smallest triangle area %.3g l0^2; %s", alpha, sd_relax_status_name(info.status),
                  info.gnorm, grad_tol, amin / (m->l0 * m->l0),
