@@ -769,6 +769,46 @@ START_TEST(test_resume)
 }
 END_TEST
 
+/* valgrind (memcheck) on a short sweep with Hessians (mesh, minimiser, ARPACK, root finding, HDF5)
+ * and on export and results of its output: no invalid access, no use of uninitialised memory, no
+ * definite or indirect leak. ~1 min. The sanitizer build (SAN=1) cannot run under valgrind and
+ * has its own checks, so there the test says so and does nothing else. */
+START_TEST(test_valgrind)
+{
+    if (strstr(sd_test_bin(), "san/")) {
+        printf("MEASURED: valgrind check not run on the sanitizer build %s\n", sd_test_bin());
+        return;
+    }
+    char out[400], cmd[2000], vlog[400], line[512];
+    snprintf(out, sizeof out, "%s/vg.h5", tmpdir);
+    snprintf(vlog, sizeof vlog, "%s/vg.log", tmpdir);
+    const char *vg = "valgrind --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite,indirect";
+    const char *what[3] = {"run", "export", "results"};
+    for (int i = 0; i < 3; i++) {
+        if (i == 0)
+            snprintf(cmd, sizeof cmd, "%s --log-file='%s' %s run tests/scenes/sweep_small.cfg -o '%s' --threads 1 --quiet "
+                     "--set sweep.alpha_max=1.012 --set sweep.alpha_min=0.988 --set sweep.d_alpha=0.004 > /dev/null 2>&1", vg, vlog, sd_test_bin(), out);
+        else
+            snprintf(cmd, sizeof cmd, "%s --log-file='%s' %s %s '%s'%s > /dev/null 2>&1", vg, vlog, sd_test_bin(), what[i], out,
+                     i == 1 ? " sweep_e_up" : "");
+        int st = system(cmd);
+        int rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        char errs[200] = "?", lost[200] = "no leaks possible";
+        FILE *f = fopen(vlog, "r");
+        ck_assert_ptr_nonnull(f);
+        while (fgets(line, sizeof line, f)) {
+            char *q = strstr(line, "ERROR SUMMARY:");
+            if (q) snprintf(errs, sizeof errs, "%.*s", (int)strcspn(q, "(\n"), q);
+            q = strstr(line, "definitely lost:");
+            if (q) snprintf(lost, sizeof lost, "%.*s", (int)strcspn(q, "\n"), q);
+        }
+        fclose(f);
+        printf("MEASURED: valgrind snapdisk %s: exit %d, %s, %s\n", what[i], rc, errs, lost);
+        ck_assert_msg(rc == 0, "valgrind found errors in snapdisk %s (exit %d): see %s", what[i], rc, errs);
+    }
+}
+END_TEST
+
 Suite *suite_robust(void)
 {
     Suite *s = suite_create("robust");
@@ -787,6 +827,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_kill_run);
     tcase_add_test(tc, test_kill_make);
     tcase_add_test(tc, test_resume);
+    tcase_add_test(tc, test_valgrind);
     suite_add_tcase(s, tc);
     return s;
 }
