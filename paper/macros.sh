@@ -306,6 +306,15 @@ END {
       fmt(sprintf("%.1f", V[r "wall_time_s"])) " & " tex(V[r "created"]) " \\\\ "
   }
   put("tab/runs", out); put("tab/runs/count", nr)
+  # the published values, in the order of data/published.tsv, with their place in the paper
+  out = ""; np = 0
+  while ((getline line < "data/published.tsv") > 0) {
+    if (line ~ /^#/ || line ~ /^name\t/) continue
+    n = split(line, c, "\t"); if (n < 4) continue
+    out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " tex(c[3]) " & " tex(c[4]) " \\\\ "; np++
+  }
+  close("data/published.tsv")
+  put("tab/published", out); put("tab/published/count", np)
   # the figure list for the report
   n = split(figs, F, " "); s = ""; for (i = 1; i <= n; i++) s = s (i > 1 ? "," : "") F[i]
   printf "\\def\\sdfiglist{%s}\n", s
