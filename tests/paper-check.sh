@@ -16,7 +16,8 @@ res=paper/draft/results.tex
 log=paper/build/draft/reproduction.log
 out=$(mktemp)
 t0=$(date +%s)
-if nice -n 10 ${MAKE:-make} --no-print-directory QUALITY=draft paper > "$out" 2>&1; then
+# (a clean sub-make: variables of the calling make, e.g. SAN=1 or QUALITY=paper, do not leak in)
+if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL nice -n 10 ${MAKE:-make} --no-print-directory QUALITY=draft paper > "$out" 2>&1; then
   ok "make QUALITY=draft paper ($(( $(date +%s) - t0 )) s): $(grep '^paper/build.sh:' "$out" | tail -n 1)"
 else
   bad "make QUALITY=draft paper failed; its last lines:"; tail -n 25 "$out" | sed 's/^/    /'
