@@ -9,6 +9,7 @@ q=$1; figs=$2; out=$3
 b=paper/build/$q
 res=paper/$q/results.tex
 mkdir -p "$b" "paper/$q"
+trap 'rm -f "$res.tmp" "$out.tmp"' EXIT
 bash paper/macros.sh "$q" "$figs" > "$res.tmp"
 mv "$res.tmp" "$res"
 rm -f "$b"/reproduction.{aux,toc,out,log,pdf}

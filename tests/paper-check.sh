@@ -54,5 +54,9 @@ if doc '\ours{fig-13/dz_com_per_cycle}'; then ok "a defined value typesets"; els
 if doc '\ours{fig-13/no_such_value}'; then bad "an undefined value did not stop LaTeX"
 elif grep -q "no value named .fig-13/no_such_value" "$tmp/t.log"; then ok "an undefined value stops LaTeX with its name"
 else bad "an undefined value failed LaTeX without naming it"; fi
+# a figure of FIGS that was not made stops the macro script, naming it
+if bash paper/macros.sh draft "4 99" > "$tmp/r.tex" 2> "$tmp/r.err"; then bad "a missing figure (fig 99) did not stop paper/macros.sh"
+elif grep -q "figures/fig-99/draft/fig-99.pdf is missing" "$tmp/r.err"; then ok "a missing figure stops paper/macros.sh with its name"
+else bad "a missing figure failed paper/macros.sh without naming it: $(cat "$tmp/r.err")"; fi
 rm -rf "$tmp"
 finish
