@@ -78,6 +78,7 @@ tabs=$tmp/tables.tsv
   printf 'tab/bench\t%s\tmake bench\n' data/bench.tsv
   printf 'tab/tradeoff-swim\t%s\tmake tradeoff-swim\n' data/tradeoff-swim.tsv
   printf 'tab/tradeoff-swim-fig10\t%s\tmake tradeoff-swim\n' data/tradeoff-swim-fig10-draft.tsv
+  printf 'tab/tradeoff\t%s\tmake tradeoff\tlong\n' data/tradeoff.tsv
 } > "$tabs"
 
 awk -F'\t' -v tabs="$tabs" -v cmpfile=paper/compare.tsv -v figs="$figs" -v data="$d" '
@@ -119,24 +120,34 @@ function fmt(s,   v, a, e, m, dd, str, n, L, i) {
 function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
 function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
 function need(name) { if (!(name in V)) { printf "paper/macros.sh: no value %s (from data/ or published.tsv)\n", name > "/dev/stderr"; bad = 1; return 0 } return V[name] + 0 }
-# a table from a TSV: each "#" header line starts a new tabular, its columns named by the header
-function table(name, file, target,   line, n, i, c, hdr, out, open, nrow) {
-  out = ""; open = 0; nrow = 0
-  while ((getline line < file) > 0) {
-    if (line ~ /^#/) {
-      if (open) out = out "\\bottomrule\\end{tabular}}\\par\\smallskip "
-      sub(/^# */, "", line); n = split(line, c, "\t")
-      hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") "\\textit{" tex(c[i]) "}"
-      out = out "\\fittable{\\begin{tabular}{l" substr("rrrrrrrrrrrrrrrrrr", 1, n - 1) "}\\toprule " hdr " \\\\\\midrule "
-      open = 1; continue
-    }
-    if (!open) continue
-    n = split(line, c, "\t"); hdr = ""
-    for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i == 1 ? tex(c[i]) : fmt(c[i]))
-    out = out hdr " \\\\ "; nrow++
-  }
+# a table from a TSV: each "#" header line starts a new tabular, its columns named by the header;
+# a column is right-aligned when its entries are numbers, left-aligned when they are words
+function table(name, file, target, long,   line, nl, L, k, j, n, i, c, hdr, out, nrow, b, e, al, num, wrd) {
+  # long: one longtable that breaks across pages (one header only), else tabulars scaled to the line
+  b = long ? "\\begin{longtable}{" : "\\fittable{\\begin{tabular}{"; e = long ? "\\end{longtable}" : "\\end{tabular}}"
+  nl = 0; while ((getline line < file) > 0) L[++nl] = line
   close(file)
-  if (open) { out = out "\\bottomrule\\end{tabular}}"; put(name, out); put(name "/rows", nrow) }
+  out = ""; nrow = 0
+  for (k = 1; k <= nl; k++) {
+    if (L[k] !~ /^#/) continue
+    line = L[k]; sub(/^# */, "", line); n = split(line, c, "\t")
+    hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") "\\textit{" tex(c[i]) "}"
+    al = ""
+    for (i = 1; i <= n; i++) {
+      num = 0; wrd = 0
+      for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) { split(L[j], C2, "\t"); if (isnum(C2[i])) num++; else if (C2[i] != "") wrd++ }
+      al = al ((i > 1 && num >= wrd) ? "r" : "l")
+    }
+    if (out != "") out = out "\\par\\smallskip "
+    out = out b al "}\\toprule " hdr " \\\\\\midrule " (long ? "\\endhead " : "")
+    for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) {
+      n = split(L[j], c, "\t"); hdr = ""
+      for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i == 1 ? tex(c[i]) : fmt(c[i]))
+      out = out hdr " \\\\ "; nrow++
+    }
+    out = out "\\bottomrule" e
+  }
+  if (out != "") { put(name, out); put(name "/rows", nrow) }
   else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
   else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
 }
@@ -295,7 +306,7 @@ END {
   close(cmpfile)
   put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail); put("cmp/all", all)
   # ---- tables ----
-  while ((getline line < tabs) > 0) { split(line, c, "\t"); table(c[1], c[2], c[3]) }
+  while ((getline line < tabs) > 0) { n = split(line, c, "\t"); table(c[1], c[2], c[3], n >= 4 && c[4] == "long") }
   # every run: file, code version, quality, threads, wall time, date
   nr = 0; for (k in V) if (k ~ /^h5\/[^\/]+\/version$/) { r = k; sub(/^h5\//, "", r); sub(/\/version$/, "", r); RUN[++nr] = r }
   for (i = 1; i <= nr; i++) for (j = i + 1; j <= nr; j++) if (RUN[j] < RUN[i]) { t = RUN[i]; RUN[i] = RUN[j]; RUN[j] = t }
