@@ -411,7 +411,8 @@ static int read_scalar(const ctx *c, const pdef *d, const config_setting_t *s, c
             return fail(c, line, key, "%sexpected an integer, got %s", pre, type_word(s));
         long long v = config_setting_get_int64(s);
         if (elem < 0 && t == CONFIG_TYPE_INT && !int_literal_ok(text, line, config_setting_name(s), v))
-            return fail(c, line, key, "%sinteger literal too large, allowed range %s", pre, range);
+            return fail(c, line, key, "%sinteger literal too large, allowed range %s%s", pre, range,
+                        base == PT_LONG && d->max > 2147483647.0 ? " (libconfig needs an L suffix beyond 2^31 - 1, e.g. 5000000000L)" : "");
         if (!in_range(d, (double)v))
             return fail(c, line, key, "%svalue %lld out of range, allowed %s", pre, v, range);
         *num = (double)v;

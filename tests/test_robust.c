@@ -252,6 +252,22 @@ START_TEST(test_every_key)
 }
 END_TEST
 
+/* An in-range integer beyond 32 bits without libconfig's L suffix is refused with the remedy. */
+START_TEST(test_long_literal)
+{
+    char path[400], err[1024];
+    snprintf(path, sizeof path, "%s/l.cfg", tmpdir);
+    write_file(path, "task = \"sweep\";\nswim = { max_steps = 5000000000; };\n");
+    sd_scene *s = NULL;
+    ck_assert_int_ne(sd_scene_load(&s, path, "paper", err, sizeof err), 0);
+    ck_assert_msg(strstr(err, ":2:") && strstr(err, "swim.max_steps") && strstr(err, "L suffix"), "%s", err);
+    write_file(path, "task = \"sweep\";\nswim = { max_steps = 5000000000L; };\n");
+    ck_assert_msg(sd_scene_load(&s, path, "paper", err, sizeof err) == 0, "%s", err);
+    ck_assert(s->p.max_steps == 5000000000L);
+    sd_scene_free(s);
+}
+END_TEST
+
 /* Through the command: a bad value of every key given as --set: exit 2, no output. */
 START_TEST(test_every_key_cli)
 {
@@ -817,6 +833,7 @@ Suite *suite_robust(void)
     tcase_set_timeout(tc, 900);
     tcase_add_test(tc, test_every_key);
     tcase_add_test(tc, test_every_key_cli);
+    tcase_add_test(tc, test_long_literal);
     tcase_add_test(tc, test_fuzz_regressions);
     tcase_add_test(tc, test_unwritable_outputs);
     tcase_add_test(tc, test_bad_h5_inputs);
