@@ -12,6 +12,9 @@ QUALITY ?= paper
 ifeq ($(filter $(QUALITY),draft paper),)
 $(error QUALITY must be draft or paper, not '$(QUALITY)')
 endif
+# LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
+#   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
+LAUNCH ?=
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -57,7 +60,7 @@ FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
+.PHONY: all test help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -81,7 +84,8 @@ help:
 	@echo "  make setup      install missing Debian packages (env/setup.sh)"
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
-	@echo "  make bench      kernel rates (mobility pair sums, energy gradients) -> data/bench.tsv"
+	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
+	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
 
 all: $(addprefix fig-,$(FIGS)) table-1 paper
 
@@ -130,15 +134,32 @@ data/tradeoff-swim-fig10-draft.tsv: tests/tradeoff-swim.sh figures/fig-10/scene.
 
 # Kernel rates (pairs per second, gradients per second), with the plain reference loop measured in
 # the same run; written to data/bench.tsv as well.
-bench: bin/bench
+# Then the cost of each stage against N up to n_B = 240 with fitted exponents, and whole runs as rates
+# (tests/bench-runs.sh: a 9-bead cycle, a disk swelling cycle at n_B = 60, fig-5 sweep points).
+bench: bin/bench bin/snapdisk
 	@mkdir -p data
-	./bin/bench | tee data/bench.tsv.tmp && mv data/bench.tsv.tmp data/bench.tsv
+	{ ./bin/bench && bash tests/bench-runs.sh; } | tee data/bench.tsv.tmp && mv data/bench.tsv.tmp data/bench.tsv
+
+# Speed against accuracy (not part of `all`; ~12 min): the cheap headline observables against each
+# knob on its own, with costs (tests/tradeoff.sh), the converged values, errors and observed orders
+# (tests/tradeoff-analyse.awk) and the error-against-cost plot (with make tradeoff-swim's table
+# when it exists).
+tradeoff: data/tradeoff.tsv figures/tradeoff/tradeoff.pdf figures/tradeoff/tradeoff.png
+data/tradeoff-runs.tsv: tests/tradeoff.sh figures/fig-8/scene.cfg figures/fig-13/scene.cfg bin/snapdisk
+	@mkdir -p data
+	bash tests/tradeoff.sh > $@.tmp && mv $@.tmp $@
+data/tradeoff.tsv: data/tradeoff-runs.tsv tests/tradeoff-analyse.awk
+	awk -f tests/tradeoff-analyse.awk $< > $@.tmp && mv $@.tmp $@
+figures/tradeoff/tradeoff.pdf figures/tradeoff/tradeoff.png &: figures/tradeoff/plot.gp figures/common.gp data/tradeoff.tsv $(wildcard data/tradeoff-swim.tsv)
+	gnuplot -e "out='figures/tradeoff/tradeoff.tmp'" figures/tradeoff/plot.gp
+	mv figures/tradeoff/tradeoff.tmp.pdf figures/tradeoff/tradeoff.pdf
+	mv figures/tradeoff/tradeoff.tmp.png figures/tradeoff/tradeoff.png
 
 # ---- the pipeline: scene -> HDF5 -> text exports + results -> plots ----------------------
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -157,19 +178,19 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
 
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -212,12 +233,12 @@ FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
 	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
 	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
 $(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \

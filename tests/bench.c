@@ -9,7 +9,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_rng.h>
+#include <string.h>
+
 #include "energy.h"
+#include "relax.h"
+#include "stability.h"
 #include "stokes.h"
 
 /* the plain reference: the Rotne-Prager pair sum, i < j, on interleaved arrays, one thread */
@@ -55,6 +60,77 @@ __attribute__((target("avx512f,fma"))) static double fma_peak(int nth)
 #define FLOPS_PER_PAIR 54.0
 
 static double rate(int n, double seconds) { return 0.5 * n * (n - 1) / seconds; }
+
+/* Cost growth with N: each stage at n_B = 24 .. 240, the time against the vertex count, and the
+ * exponent of a least-squares fit t ~ N^p (log-log). The model is fig 5's (k_in/k_out = 0.24,
+ * gamma_FvK = 600) at alpha = 1.01, below the threshold: a kicked flat disk. */
+static void stage_costs(void)
+{
+    enum { NS = 5, NST = 5 };
+    const int nbs[NS] = {24, 40, 60, 120, 240};
+    const char *stage[NST] = {"mesh", "energy_gradient", "minimisation", "hessian_lowest_eigenvalue", "mobility_product_1thread"};
+    double t[NST][NS], nvs[NS];
+    printf("# stage\tn_B\tvertices\tseconds\twork\n");
+    for (int k = 0; k < NS; k++) {
+        char err[256];
+        sd_mesh *m = NULL;
+        double t0 = omp_get_wtime();
+        int reps = 0;
+        do { if (m) sd_mesh_free(m); if (sd_mesh_disk(&m, nbs[k], 0.5, err, sizeof err)) { fprintf(stderr, "%s\n", err); return; } reps++; }
+        while (omp_get_wtime() - t0 < 0.2);
+        t[0][k] = (omp_get_wtime() - t0) / reps;
+        nvs[k] = m->nv;
+        printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d triangulations\n", stage[0], nbs[k], m->nv, t[0][k], reps);
+        sd_model *md = sd_model_create(m, 0.24, 600, 0);
+        sd_model_swell(md, 1.01, SD_SWELL_INNER_OUTER);
+        const int n = 3 * m->nv;
+        double *x = malloc(sizeof(double) * n), *g = malloc(sizeof(double) * n);
+        memcpy(x, m->x0, sizeof(double) * n);
+        gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+        gsl_rng_set(rng, 1);
+        sd_kick(x, m->nv, 1e-4, rng, NULL);
+        reps = 0; t0 = omp_get_wtime();
+        do { sd_model_energy(md, x, g, NULL); reps++; } while (omp_get_wtime() - t0 < 0.2);
+        t[1][k] = (omp_get_wtime() - t0) / reps;
+        printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d evaluations\n", stage[1], nbs[k], m->nv, t[1][k], reps);
+        sd_relax_info ri;
+        t0 = omp_get_wtime();
+        sd_relax(md, x, NULL, 1e-8, 20000, &ri);
+        t[2][k] = omp_get_wtime() - t0;
+        printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d iterations, %ld evaluations, |grad E| %.1e (%s)\n", stage[2], nbs[k], m->nv, t[2][k], ri.iter,
+               ri.nfev, ri.gnorm, sd_relax_status_name(ri.status));
+        sd_hess *hs = sd_hess_create(m);
+        double lmin, lnr;
+        t0 = omp_get_wtime();
+        int hr = sd_hess_compute(hs, md, x, 0.0) || sd_hess_lowest(hs, x, &lmin, &lnr, err, sizeof err);
+        t[3][k] = omp_get_wtime() - t0;
+        printf("stage_cost\t%s\t%d\t%d\t%.4e\t%ld gradient evaluations, bandwidth %d%s\n", stage[3], nbs[k], m->nv, t[3][k], sd_hess_nfev(hs),
+               sd_hess_bandwidth(hs), hr ? " (failed)" : "");
+        sd_hess_free(hs);
+        sd_stokes st = {0.1 * m->l0, 1.0, SD_MOB_RPY, 1};
+        sd_stokes_ws *w = sd_stokes_ws_create(m->nv, 1);
+        reps = 0; t0 = omp_get_wtime();
+        double *v = malloc(sizeof(double) * n);
+        do { sd_stokes_apply(&st, w, m->nv, x, g, v); reps++; } while (omp_get_wtime() - t0 < 0.2);
+        free(v);
+        t[4][k] = (omp_get_wtime() - t0) / reps;
+        printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d products\n", stage[4], nbs[k], m->nv, t[4][k], reps);
+        sd_stokes_ws_free(w);
+        gsl_rng_free(rng);
+        free(x); free(g);
+        sd_model_free(md);
+        sd_mesh_free(m);
+    }
+    printf("# stage\texponent_p_of_t~N^p\tfrom_n_B\tto_n_B\n");
+    for (int s = 0; s < NST; s++) {
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (int k = 0; k < NS; k++) {
+            double lx = log(nvs[k]), ly = log(t[s][k]);
+            sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+        }
+        printf("stage_exponent\t%s\t%.2f\t%d\t%d\n", stage[s], (NS * sxy - sx * sy) / (NS * sxx - sx * sx), nbs[0], nbs[NS - 1]);
+    }
+}
 
 int main(void)
 {
@@ -116,5 +192,6 @@ int main(void)
         sd_model_free(md);
         sd_mesh_free(m);
     }
+    stage_costs();
     return 0;
 }

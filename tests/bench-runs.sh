@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# make bench, whole runs: rates of one 9-bead cycle (fig 13, 400 steps per phase), one disk swelling
+# cycle at n_B = 60 (fig 10's disk, draft-length cycle: 2 x 50 alpha steps), and a fig-5 sweep point
+# (draft and paper meshes, the minimisation and the Hessian at every point), each with the wall time
+# the run records (wall_time_s) and what it counted. Rates, never pass/fail. Appended to bench.tsv.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${SD_BIN:-bin/snapdisk}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+attr() { h5dump -a "/$2" "$1" | awk '/\(0\)/ {print $2; exit}'; }
+printf '# run\tthreads\twall_s\tper_s\twork\n'
+"$bin" run figures/fig-13/scene.cfg -o "$tmp/b.h5" --quiet --threads 1
+w=$(attr "$tmp/b.h5" wall_time_s)
+awk -v w="$w" 'BEGIN {printf "bead9_cycle\t1\t%.4g\t%.4g\tone cycle, 3 phases x 400 steps (cycles per second)\n", w, 1 / w}'
+for th in 1; do # (~3 min; a second thread barely helps at 391 vertices on a shared machine)
+  "$bin" run figures/fig-10/scene.cfg -o "$tmp/d.h5" --quiet --threads $th --quality draft --set mesh.n_B=60 --set swim.cycles=1
+  w=$(attr "$tmp/d.h5" wall_time_s)
+  "$bin" results "$tmp/d.h5" | awk -F'\t' -v w="$w" -v th=$th '{v[$1] = $2} END {
+    printf "disk_swelling_cycle_nB60\t%s\t%.4g\t%.4g\tone cycle of 2 x 50 alpha steps (cycles per second); %s integrator steps, %s mobility products\n",
+      th, w, 1 / w, v["integrator_steps"], v["mobility_products"]}'
+done
+for q in draft paper; do
+  "$bin" run figures/fig-5/scene.cfg -o "$tmp/s.h5" --quiet --threads 1 --quality $q --set sweep.alpha_max=1.02 --set sweep.alpha_min=1
+  w=$(attr "$tmp/s.h5" wall_time_s)
+  "$bin" export "$tmp/s.h5" sweep_e_up | awk -v w="$w" -v q=$q '!/^#/ {n++; e += $NF} END {}
+    END {printf "fig5_sweep_point_%s\t1\t%.4g\t%.4g\tper sweep point (points per second): kick, minimisation (%.0f evaluations per point), Hessian\n", q, w / (2 * n - 1), (2 * n - 1) / w, e / n}'
+done
