@@ -140,7 +140,7 @@ bench: bin/bench bin/snapdisk
 	@mkdir -p data
 	{ ./bin/bench && bash tests/bench-runs.sh; } | tee data/bench.tsv.tmp && mv data/bench.tsv.tmp data/bench.tsv
 
-# Speed against accuracy (not part of `all`; ~12 min): the cheap headline observables against each
+# Speed against accuracy (not part of `all`; ~4 min): the cheap headline observables against each
 # knob on its own, with costs (tests/tradeoff.sh), the converged values, errors and observed orders
 # (tests/tradeoff-analyse.awk) and the error-against-cost plot (with make tradeoff-swim's table
 # when it exists).
