@@ -15,6 +15,8 @@
 
 static char path[64];
 
+static void cleanup(void) { unlink(path); }
+
 static void check(int rc, sd_scene *s, const char *err, const char *prefix)
 {
     if (rc == 0) {
@@ -29,7 +31,10 @@ static void check(int rc, sd_scene *s, const char *err, const char *prefix)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    if (!path[0]) snprintf(path, sizeof path, "/tmp/sd_fuzz_%d.cfg", (int)getpid());
+    if (!path[0]) {
+        snprintf(path, sizeof path, "/tmp/sd_fuzz_%d.cfg", (int)getpid());
+        atexit(cleanup);
+    }
     FILE *f = fopen(path, "wb");
     if (!f) return 0;
     fwrite(data, 1, size, f);
