@@ -40,6 +40,8 @@ typedef struct {
     long steps;        /* integrator steps */
     long products;     /* mobility products */
     double force_sum;  /* final sum_i |f_i| over free beads */
+    int unconverged;   /* quasi-static steps: minimisations that stopped above relax.grad_tol */
+    double worst_g;    /* and their largest residual |grad E| */
 } sd_relax_dyn_info;
 
 /* Run the overdamped dynamics until sum_i |f_i| < force_tol (free beads), at most max_steps.

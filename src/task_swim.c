@@ -71,6 +71,7 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
         snprintf(err, errlen, "minimisation failed (energy not finite)");
         return 1;
     }
+    if (ri.gnorm >= p->grad_tol) { inf->unconverged++; inf->worst_g = fmax(inf->worst_g, ri.gnorm); }
     double jump = 0;
     for (int k = 0; k < n3; k++) jump = fmax(jump, fabs(xnew[k] - xprev[k]));
     if (jump > p->snap_jump) {
@@ -107,6 +108,7 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
             snprintf(err, errlen, "minimisation after the snap failed");
             return 1;
         }
+        if (ri.gnorm >= p->grad_tol) { inf->unconverged++; inf->worst_g = fmax(inf->worst_g, ri.gnorm); }
         double rest = 0;
         for (int k = 0; k < n3; k++) rest = fmax(rest, fabs(xnew[k] - sd_swimmer_shape(sw)[k]));
         /* a minimiser can leap over a small barrier that the dynamics does not cross: then the
@@ -212,7 +214,8 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
     int nsnap = 0;
     if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    long total_products = 0, total_steps = 0;
+    long total_products = 0, total_steps = 0, n_unconv = 0;
+    double worst_g = 0;
     for (int k = 0; k < N && !rc; k++) {
         int ph = k % per;
         /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
@@ -257,6 +260,8 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         if (k > 0) tauc[(k - 1) / per] += inf.t;
         total_products += inf.products;
         total_steps += inf.steps;
+        n_unconv += inf.unconverged;
+        worst_g = fmax(worst_g, inf.worst_g);
         char what[128];
         snprintf(what, sizeof what, "cycle %d alpha=%.4f z_com=%.3e dz=%.3f", k / per + 1, alpha, row[S_ZCOM], row[S_DZ]);
         sd_progress_step(pr, what);
@@ -264,6 +269,10 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     free(xprev);
     free(xnew);
     if (rc) goto done;
+    /* a minimisation that did not converge says so, with its residual */
+    if (n_unconv > 0)
+        fprintf(stderr, "snapdisk: warning: %ld quasi-static minimisations not converged to relax.grad_tol = %.3g; largest residual |grad E| = %.3g\n",
+                n_unconv, p->grad_tol, worst_g);
     for (int c = 0; c < p->cycles; c++) cyc[c] = col[S_ZCOM][(c + 1) * per] - col[S_ZCOM][c * per];
     {
         char path[64];
@@ -336,6 +345,8 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             {"snaps_integrated", (double)nsnap, "1", "quasistatic: alpha steps integrated dynamically as snaps"},
             {"mobility_products", (double)total_products, "1", "mobility products in the whole run"},
             {"integrator_steps", (double)total_steps, "1", "integrator steps in the whole run"},
+            {"minimisations_unconverged", (double)n_unconv, "1", "quasistatic: minimisations that stopped above relax.grad_tol (rounding limit or max_iter)"},
+            {"worst_grad_norm", worst_g, "k_out R", "quasistatic: the largest residual |grad E| of those (0: all converged)"},
         };
         for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
             if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
