@@ -122,7 +122,7 @@ function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
 function need(name) { if (!(name in V)) { printf "paper/macros.sh: no value %s (from data/ or published.tsv)\n", name > "/dev/stderr"; bad = 1; return 0 } return V[name] + 0 }
 # a table from a TSV: each "#" header line starts a new tabular, its columns named by the header;
 # a column is right-aligned when its entries are numbers, left-aligned when they are words
-function table(name, file, target, long,   line, nl, L, k, j, n, i, c, hdr, out, nrow, b, e, al, num, wrd) {
+function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hdr, out, nrow, b, e, al, num, wrd) {
   # long: one longtable that breaks across pages (one header only), else tabulars scaled to the line
   b = long ? "\\begin{longtable}{" : "\\fittable{\\begin{tabular}{"; e = long ? "\\end{longtable}" : "\\end{tabular}}"
   nl = 0; while ((getline line < file) > 0) L[++nl] = line
@@ -130,8 +130,10 @@ function table(name, file, target, long,   line, nl, L, k, j, n, i, c, hdr, out,
   out = ""; nrow = 0
   for (k = 1; k <= nl; k++) {
     if (L[k] !~ /^#/) continue
-    line = L[k]; sub(/^# */, "", line); n = split(line, c, "\t")
-    hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") "\\textit{" tex(c[i]) "}"
+    line = L[k]; sub(/^# */, "", line); nh = split(line, c, "\t")
+    # as many columns as the widest row of the block (a header may name fewer)
+    n = nh; for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) { m = split(L[j], C2, "\t"); if (m > n) n = m }
+    hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i <= nh ? "\\textit{" tex(c[i]) "}" : "")
     al = ""
     for (i = 1; i <= n; i++) {
       num = 0; wrd = 0
