@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <errno.h>
 #include <math.h>
 #include <png.h>
 #include <stdio.h>
@@ -194,7 +195,7 @@ int sd_render_png(sd_render *r, const char *path, char *err, size_t errlen)
     char tmp[4096];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = fopen(tmp, "wb");
-    if (!f) { snprintf(err, errlen, "%s: cannot write", tmp); free(img); return 1; }
+    if (!f) { snprintf(err, errlen, "%s: cannot write (%s)", tmp, strerror(errno)); free(img); return 1; }
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!png || !info || setjmp(png_jmpbuf(png))) {
@@ -210,6 +211,6 @@ int sd_render_png(sd_render *r, const char *path, char *err, size_t errlen)
     png_write_end(png, NULL);
     png_destroy_write_struct(&png, &info);
     free(img);
-    if (fclose(f) || rename(tmp, path)) { snprintf(err, errlen, "%s: cannot write", path); remove(tmp); return 1; }
+    if (fclose(f) || rename(tmp, path)) { snprintf(err, errlen, "%s: cannot write (%s)", path, strerror(errno)); remove(tmp); return 1; }
     return 0;
 }
