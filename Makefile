@@ -86,6 +86,8 @@ help:
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
+	@echo "  make movie-10   one swelling cycle of fig 10's disk as MP4 and GIF (figures/fig-10/QUALITY/movie-10.*); movie-13: the 9-bead cycle"
+	@echo "  make xdmf       XDMF descriptors beside the HDF5 outputs (data/QUALITY/fig-N.xmf), for ParaView (part of make all)"
 
 all: $(addprefix fig-,$(FIGS)) table-1 paper
 
