@@ -68,10 +68,6 @@ figures/fig-12/$(QUALITY)/fig-12-b9-%.png: $(DATA)/fig-13.h5 bin/snapdisk
 figures/fig-12/$(QUALITY)/fig-12-side-%.png: $(DATA)/fig-13.h5 bin/snapdisk
 	@mkdir -p $(@D)
 	$(RENDER) $< -o $@ --nine-bead $* --size 520x300 --elev 0 --azim -75 --half-height 0.7 --centre 0,0,0.5
-# the disk's states 1, 2, 3: fig 1's A (flat), T (the transition state) and C (the dome)
-figures/fig-12/$(QUALITY)/fig-12-disk-1.png: figures/fig-1/$(QUALITY)/fig-1-A.png ; @mkdir -p $(@D) && cp $< $@
-figures/fig-12/$(QUALITY)/fig-12-disk-2.png: figures/fig-1/$(QUALITY)/fig-1-T.png ; @mkdir -p $(@D) && cp $< $@
-figures/fig-12/$(QUALITY)/fig-12-disk-3.png: figures/fig-1/$(QUALITY)/fig-1-C.png ; @mkdir -p $(@D) && cp $< $@
 
 # the composed figures: gnuplot sets the renders side by side with their labels
 define render_figure
@@ -83,7 +79,9 @@ endef
 $(eval $(call render_figure,2,$(foreach k,pieces-up pieces-down shape-up shape-down,figures/fig-2/$(QUALITY)/fig-2-$(k).png)))
 $(eval $(call render_figure,3,figures/fig-3/$(QUALITY)/fig-3-ring.png $(DATA)/fig-3-labels.tsv))
 $(eval $(call render_figure,7,$(foreach k,disk frame framed dome,figures/fig-7/$(QUALITY)/fig-7-$(k).png)))
-$(eval $(call render_figure,12,$(foreach k,disk b9 side,$(foreach s,1 2 3,figures/fig-12/$(QUALITY)/fig-12-$(k)-$(s).png))))
+# fig 12's first row, the disk's states 1, 2, 3, are fig 1's renders A (flat), T (transition), C (dome)
+$(eval $(call render_figure,12,$(foreach k,b9 side,$(foreach s,1 2 3,figures/fig-12/$(QUALITY)/fig-12-$(k)-$(s).png)) \
+  $(foreach s,A T C,figures/fig-1/$(QUALITY)/fig-1-$(s).png)))
 
 # -- ParaView: an XDMF descriptor beside every output with a mesh, saved shapes or a flow plane ----
 XDMF_FILES := $(foreach n,1 4 8 10 14,$(DATA)/fig-$(n).xmf)

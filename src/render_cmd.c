@@ -139,6 +139,13 @@ static int mesh_edges(int nt, const int *tri, int *edges)
     return nu;
 }
 
+/* the rest-length factor of the region a reference point (px, py) lies in: alpha on the inner disk
+ * r <= R_in (and everywhere under homogeneous swelling), 1/alpha on the annulus */
+static double region_scale(int homog, double R_in, double alpha, double px, double py)
+{
+    return homog || hypot(px, py) <= R_in * 1.0001 ? alpha : 1.0 / alpha;
+}
+
 static void set3(float *c, const float v[3]) { c[0] = v[0]; c[1] = v[1]; c[2] = v[2]; }
 
 static const float C_SURF[3] = {0.86f, 0.86f, 0.84f}, C_RED[3] = {0.80f, 0.10f, 0.10f}, C_BLUE[3] = {0.10f, 0.25f, 0.80f},
@@ -277,6 +284,7 @@ int sd_cmd_render(int argc, char **argv)
     double *x = NULL, *x0 = NULL, R_in = 0.5, nB = 0, alpha = 1.0, R_c = 0.2, attr_on = 0;
     int *tri = NULL, *edges = NULL;
     float *vc = NULL, *lc = NULL, *bc = NULL, *tc = NULL;
+    double *ts = NULL, *es = NULL; /* swelling factor of each triangle's and spring's region */
     sd_render *r = sd_render_create(W, H, h.err, sizeof h.err);
     if (!r) goto out;
     if (nine >= 0) {
@@ -317,44 +325,43 @@ int sd_cmd_render(int argc, char **argv)
     }
     if (!isnan(alpha_set)) alpha = alpha_set;
     const int homog = attr_is(&h, "swelling.mode", "homogeneous");
-    /* the swelling factor of each vertex's and triangle's region (from the flat reference positions) */
-#define REGION_S(px, py) (homog || hypot(px, py) <= R_in * 1.0001 ? alpha : 1.0 / alpha)
+    /* the swelling factor of each triangle's region, from its reference centroid */
+    ts = malloc(sizeof(double) * nt);
+    if (!ts) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+    for (int t = 0; t < nt; t++) {
+        double m[2] = {0, 0};
+        for (int k = 0; k < 3; k++) for (int d = 0; d < 2; d++) m[d] += x0[3 * tri[3 * t + k] + d] / 3;
+        ts[t] = region_scale(homog, R_in, alpha, m[0], m[1]);
+    }
     if (rest_pieces) {
-        /* every triangle gets its own three corners, scaled about the centre by its region's factor;
-         * the inner disk a little above the annulus so their overlap (alpha > 1) shows */
+        /* every triangle gets its own three corners (vertex 3t + k), scaled about the centre by its
+         * region's factor; the inner disk a little above the annulus so their overlap (alpha > 1) shows */
         double *y = malloc(sizeof(double) * 9 * nt);
         int *ty = malloc(sizeof(int) * 3 * nt);
         if (!y || !ty) { free(y); free(ty); snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-        for (int t = 0; t < nt; t++) {
-            const double *a = x0 + 3 * tri[3 * t], *b = x0 + 3 * tri[3 * t + 1], *c = x0 + 3 * tri[3 * t + 2];
-            double s = REGION_S((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3);
+        for (int t = 0; t < nt; t++)
             for (int k = 0; k < 3; k++) {
                 const double *p = x0 + 3 * tri[3 * t + k];
-                y[9 * t + 3 * k] = s * p[0]; y[9 * t + 3 * k + 1] = s * p[1]; y[9 * t + 3 * k + 2] = (s == alpha && !homog) ? 0.003 : 0;
+                y[9 * t + 3 * k] = ts[t] * p[0]; y[9 * t + 3 * k + 1] = ts[t] * p[1];
+                y[9 * t + 3 * k + 2] = ts[t] == alpha && !homog ? 0.003 : 0;
                 ty[3 * t + k] = 3 * t + k;
             }
-        }
         free(x); free(x0); free(tri);
         x = y; x0 = NULL; tri = ty; nv = 3 * nt;
     }
     edges = malloc(sizeof(int) * 6 * nt);
     vc = malloc(sizeof(float) * 3 * nv); lc = malloc(sizeof(float) * 9 * nt); /* 3 per edge, at most 3 nt edges */
-    if (!edges || !vc || !lc) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
+    es = malloc(sizeof(double) * 3 * nt);
+    if (!edges || !vc || !lc || !es) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
     nu = mesh_edges(nt, tri, edges);
-    /* reference positions of a vertex (for the region): the rest pieces carry their own */
-    const double *ref = x0 ? x0 : x;
-    for (int i = 0; i < nv; i++) {
-        const double *p = ref + 3 * i;
-        const float *c = C_SURF;
-        if (frame && attr_on != 0 && hypot(p[0], p[1]) < R_c) c = C_ATTR_SURF;
-        set3(vc + 3 * i, c);
-    }
+    /* the swelling factor of each spring: its midpoint's region (rest pieces: its triangle's) */
     for (int e = 0; e < nu; e++) {
-        const double *a = ref + 3 * edges[2 * e], *b = ref + 3 * edges[2 * e + 1];
-        double s = REGION_S(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
-        if (!x0) s = homog || a[2] > 0.001 ? alpha : 1.0 / alpha; /* rest pieces: the inner disk sits at z = 0.003 */
-        set3(lc + 3 * e, fabs(s - 1) < 1e-12 ? C_GREY : (s > 1 ? C_RED : C_BLUE));
+        int a = edges[2 * e], b = edges[2 * e + 1];
+        es[e] = x0 ? region_scale(homog, R_in, alpha, 0.5 * (x0[3 * a] + x0[3 * b]), 0.5 * (x0[3 * a + 1] + x0[3 * b + 1])) : ts[a / 3];
+        set3(lc + 3 * e, fabs(es[e] - 1) < 1e-12 ? C_GREY : (es[e] > 1 ? C_RED : C_BLUE));
     }
+    const double *ref = x0 ? x0 : x; /* reference positions (the rest pieces are their own) */
+    for (int i = 0; i < nv; i++) set3(vc + 3 * i, frame && attr_on != 0 && hypot(ref[3 * i], ref[3 * i + 1]) < R_c ? C_ATTR_SURF : C_SURF);
     if (strain && x0) {
         /* the mean relative strain of the springs at each vertex, rest lengths at this alpha */
         double *sv = calloc((size_t)nv, sizeof(double));
@@ -364,8 +371,7 @@ int sd_cmd_render(int argc, char **argv)
             int a = edges[2 * e], b = edges[2 * e + 1];
             double l = 0, l0 = 0;
             for (int c = 0; c < 3; c++) { l += pow(x[3 * a + c] - x[3 * b + c], 2); l0 += pow(x0[3 * a + c] - x0[3 * b + c], 2); }
-            double s = homog || hypot(0.5 * (x0[3 * a] + x0[3 * b]), 0.5 * (x0[3 * a + 1] + x0[3 * b + 1])) <= R_in * 1.0001 ? alpha : 1.0 / alpha;
-            double eps = sqrt(l) / (s * sqrt(l0)) - 1;
+            double eps = sqrt(l) / (es[e] * sqrt(l0)) - 1;
             sv[a] += eps; sv[b] += eps; cn[a]++; cn[b]++;
         }
         for (int i = 0; i < nv; i++) {
@@ -376,17 +382,11 @@ int sd_cmd_render(int argc, char **argv)
         }
         free(sv); free(cn);
     }
-    if (fill) { /* one colour per triangle, its region's (from the centroid of the reference triangle) */
+    if (fill) { /* one colour per triangle, its region's */
         tc = malloc(sizeof(float) * 3 * nt);
         if (!tc) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-        for (int t = 0; t < nt; t++) {
-            double m[3] = {0, 0, 0};
-            for (int k = 0; k < 3; k++) for (int d = 0; d < 3; d++) m[d] += ref[3 * tri[3 * t + k] + d] / 3;
-            double s = x0 ? REGION_S(m[0], m[1]) : (homog || m[2] > 0.001 ? alpha : 1.0 / alpha);
-            set3(tc + 3 * t, fabs(s - 1) < 1e-12 ? C_SURF : (s > 1 ? C_FILL_SWELL : C_FILL_SHRINK));
-        }
+        for (int t = 0; t < nt; t++) set3(tc + 3 * t, fabs(ts[t] - 1) < 1e-12 ? C_SURF : (ts[t] > 1 ? C_FILL_SWELL : C_FILL_SHRINK));
     }
-#undef REGION_S
     double ctr[3] = {0, 0, 0};
     for (int i = 0; i < nv; i++) ctr[2] += x[3 * i + 2] / nv;
     if (have_centre) memcpy(ctr, centre, sizeof ctr);
@@ -529,7 +529,7 @@ write:
 out:
     if (rc) fprintf(stderr, "snapdisk render: %s\n", h.err[0] ? h.err : "failed");
     sd_render_free(r);
-    free(x); free(x0); free(tri); free(vc); free(lc); free(bc); free(tc); free(edges);
+    free(x); free(x0); free(tri); free(vc); free(lc); free(bc); free(tc); free(ts); free(es); free(edges);
     H5Fclose(h.f);
     return rc;
 }

@@ -13,26 +13,9 @@
 
 static char tmpdir[256];
 
-static void setup(void)
-{
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/sd_test_cli_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
-}
+static void setup(void) { sd_test_mkdtemp(tmpdir, sizeof tmpdir, "sd_test_cli"); }
 
-static void teardown(void)
-{
-    char cmd[300];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    if (system(cmd)) {}
-}
-
-/* run a shell command, stderr+stdout to `log`; returns the exit status */
-
-static int exists(const char *p)
-{
-    struct stat sb;
-    return stat(p, &sb) == 0;
-}
+static void teardown(void) { sd_test_rmtree(tmpdir); }
 
 START_TEST(test_bad_scenes)
 {
@@ -51,7 +34,7 @@ START_TEST(test_bad_scenes)
         int rc = sd_test_run(args, log, sizeof log);
         ck_assert_msg(rc == 2, "%s: exit %d (want 2): %s", scene, rc, log);
         ck_assert_msg(strstr(log, scene) != NULL, "%s: message does not name the file: %s", scene, log);
-        ck_assert_msg(!exists(out) && !exists(tmp), "%s: output left behind", scene);
+        ck_assert_msg(!sd_test_exists(out) && !sd_test_exists(tmp), "%s: output left behind", scene);
         count++;
     }
     closedir(d);

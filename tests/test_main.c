@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,20 +30,46 @@ double sd_test_result(const char *file, const char *name)
     return v;
 }
 
-int sd_test_run(const char *args, char *log, size_t logn)
+int sd_test_sh(const char *cmd, char *log, size_t logn)
 {
-    char path[] = "/tmp/sd_test_log_XXXXXX", cmd[4096];
+    char path[] = "/tmp/sd_test_log_XXXXXX", full[4096];
     int fd = mkstemp(path);
     if (fd < 0) return -1;
     close(fd);
-    snprintf(cmd, sizeof cmd, "%s %s > '%s' 2>&1", sd_test_bin(), args, path);
-    int st = system(cmd);
+    snprintf(full, sizeof full, "%s > '%s' 2>&1", cmd, path);
+    int st = system(full);
     FILE *f = fopen(path, "r");
     size_t n = f ? fread(log, 1, logn - 1, f) : 0;
     log[n] = 0;
     if (f) fclose(f);
     remove(path);
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+int sd_test_run(const char *args, char *log, size_t logn)
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "%s %s", sd_test_bin(), args);
+    return sd_test_sh(cmd, log, logn);
+}
+
+int sd_test_exists(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0;
+}
+
+void sd_test_mkdtemp(char *dir, size_t n, const char *prefix)
+{
+    snprintf(dir, n, "/tmp/%s_XXXXXX", prefix);
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
+void sd_test_rmtree(const char *dir)
+{
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (system(cmd)) {}
 }
 
 int main(void)

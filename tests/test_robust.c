@@ -26,24 +26,9 @@
 
 static char tmpdir[256];
 
-static void setup(void)
-{
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/sd_test_robust_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
-}
+static void setup(void) { sd_test_mkdtemp(tmpdir, sizeof tmpdir, "sd_test_robust"); }
 
-static void teardown(void)
-{
-    char cmd[300];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    if (system(cmd)) {}
-}
-
-static int exists(const char *p)
-{
-    struct stat sb;
-    return stat(p, &sb) == 0;
-}
+static void teardown(void) { sd_test_rmtree(tmpdir); }
 
 static void write_file(const char *path, const char *text)
 {
@@ -289,7 +274,7 @@ START_TEST(test_every_key_cli)
         int rc = sd_test_run(args, log, sizeof log);
         ck_assert_msg(rc == 2, "--set %s=%s: exit %d: %s", keys[i].key, b[j].value, rc, log);
         ck_assert_msg(strstr(log, keys[i].key), "--set %s=%s: key not named: %s", keys[i].key, b[j].value, log);
-        ck_assert_msg(!exists(out), "output left after a bad --set");
+        ck_assert_msg(!sd_test_exists(out), "output left after a bad --set");
         n++;
     }
     printf("MEASURED: %d bad --set values refused by snapdisk run with exit 2 and no output\n", n);
@@ -357,7 +342,7 @@ START_TEST(test_unwritable_outputs)
         ck_assert_msg(strstr(log, outs[i]), "-o %s: message does not name it: %s", outs[i], log);
         char tmp[700];
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[i]);
-        ck_assert_msg(!exists(tmp), "%s left behind", tmp);
+        ck_assert_msg(!sd_test_exists(tmp), "%s left behind", tmp);
         printf("MEASURED: unwritable output -> %s", log);
     }
     /* render to a PNG path that cannot be written */
@@ -450,7 +435,7 @@ START_TEST(test_bad_h5_inputs)
             int rc = sd_test_run(args, log, sizeof log);
             ck_assert_msg(rc >= 1 && rc <= 2, "%s: exit %d (want 1 or 2; a crash is > 2): %s", args, rc, log);
             ck_assert_msg(strstr(log, in[i]), "%s: message does not name the file: %s", args, log);
-            ck_assert_msg(!exists(png), "%s: PNG left behind", args);
+            ck_assert_msg(!sd_test_exists(png), "%s: PNG left behind", args);
             if (c == 0 || c == 2 || c == 3) printf("MEASURED: %s %s -> %s", names[i], cmds[c][0] == 'e' ? "export" : cmds[c][0] == 'r' && cmds[c][1] == 'e' && cmds[c][2] == 's' ? "results" : "render", log);
             n++;
         }
@@ -459,7 +444,7 @@ START_TEST(test_bad_h5_inputs)
     ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
     snprintf(args, sizeof args, "render '%s' -o '%s' --size 60x40", good, png);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-    ck_assert(exists(png));
+    ck_assert(sd_test_exists(png));
     printf("MEASURED: %d bad HDF5 inputs to export/results/render refused (exit 1 or 2, file named, no PNG)\n", n);
 }
 END_TEST
@@ -479,7 +464,7 @@ START_TEST(test_coarse_mesh)
         ck_assert_msg(rc == 0 || rc == 1, "n_B = 6, R_in = %s: exit %d: %s", rin[i], rc, log);
         if (rc) {
             ck_assert_msg(strstr(log, "sweep_small.cfg"), "n_B = 6: message does not name the scene: %s", log);
-            ck_assert(!exists(out));
+            ck_assert(!sd_test_exists(out));
         }
         printf("MEASURED: n_B = 6, R_in = %s: exit %d %s", rin[i], rc, rc ? log : "(runs)\n");
         remove(out);
@@ -487,7 +472,7 @@ START_TEST(test_coarse_mesh)
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set mesh.n_B=5", out);
     ck_assert_int_eq(sd_test_run(args, log, sizeof log), 2);
     ck_assert(strstr(log, "mesh.n_B") && strstr(log, "[6, 2000]"));
-    ck_assert(!exists(out));
+    ck_assert(!sd_test_exists(out));
 }
 END_TEST
 
@@ -501,7 +486,7 @@ START_TEST(test_overlapping_beads)
     int rc = sd_test_run(args, log, sizeof log);
     ck_assert_msg(rc == 1, "overlapping beads, printed mobility: exit %d: %s", rc, log);
     ck_assert_msg(strstr(log, "overlap") && strstr(log, "swim_small.cfg"), "%s", log);
-    ck_assert(!exists(out));
+    ck_assert(!sd_test_exists(out));
     printf("MEASURED: overlapping beads -> %s", log);
 }
 END_TEST
@@ -634,7 +619,7 @@ static pid_t start_job(const char *cmd)
 static int wait_for(const char *path, double secs)
 {
     for (int i = 0; i < (int)(secs * 20); i++) {
-        if (exists(path)) return 1;
+        if (sd_test_exists(path)) return 1;
         usleep(50000);
     }
     return 0;
@@ -659,15 +644,15 @@ START_TEST(test_kill_run)
         ck_assert_int_eq(waitpid(pid, &st, 0), pid);
         int killed = WIFSIGNALED(st) && WTERMSIG(st) == sigs[i];
         printf("MEASURED: snapdisk run killed by %s mid-run: %s, output %s, .tmp %s\n", names[i], killed ? "died of it" : "exited",
-               exists(out) ? "PRESENT" : "absent", exists(tmp) ? "left" : "removed");
+               sd_test_exists(out) ? "PRESENT" : "absent", sd_test_exists(tmp) ? "left" : "removed");
         ck_assert_msg(killed, "%s: the run was over before the signal", names[i]);
-        ck_assert_msg(!exists(out), "%s: output appeared", names[i]);
-        if (sigs[i] != SIGKILL) ck_assert_msg(!exists(tmp), "%s: .tmp left behind", names[i]);
+        ck_assert_msg(!sd_test_exists(out), "%s: output appeared", names[i]);
+        if (sigs[i] != SIGKILL) ck_assert_msg(!sd_test_exists(tmp), "%s: .tmp left behind", names[i]);
     }
     /* after SIGKILL: the next run overwrites the stale .tmp and succeeds */
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --set sweep.hessian=false", out);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-    ck_assert(exists(out) && !exists(tmp));
+    ck_assert(sd_test_exists(out) && !sd_test_exists(tmp));
 }
 END_TEST
 
@@ -697,13 +682,13 @@ START_TEST(test_kill_make)
         snprintf(cmd, sizeof cmd, "cd '%s' && %s -q fig-5", sb, make);
         int q = system(cmd);
         printf("MEASURED: make fig-5 (draft) killed by %s during the run: fig-5.h5 %s, .tmp %s, make -q says %s\n", i ? "SIGKILL" : "SIGINT",
-               exists(h5) ? "PRESENT" : "absent", exists(h5tmp) ? "left" : "removed", q == 0 ? "UP TO DATE" : "out of date");
-        ck_assert_msg(!exists(h5), "an interrupted run left fig-5.h5");
+               sd_test_exists(h5) ? "PRESENT" : "absent", sd_test_exists(h5tmp) ? "left" : "removed", q == 0 ? "UP TO DATE" : "out of date");
+        ck_assert_msg(!sd_test_exists(h5), "an interrupted run left fig-5.h5");
         ck_assert_msg(q != 0, "make takes the interrupted figure for up to date");
     }
     snprintf(cmd, sizeof cmd, "cd '%s' && %s fig-5 > make.log 2>&1 && %s -q fig-5", sb, make, make);
     ck_assert_msg(system(cmd) == 0, "make fig-5 after the interruptions did not finish or is not up to date");
-    ck_assert(!exists(h5tmp));
+    ck_assert(!sd_test_exists(h5tmp));
     /* lose one export: only it and the plot are redone */
     snprintf(cmd, sizeof cmd, "cd '%s' && rm data/draft/fig-5-sweep_h_up.dat && make -n -o bin/snapdisk QUALITY=draft fig-5 > plan.txt", sb);
     ck_assert_int_eq(system(cmd), 0);
@@ -745,7 +730,7 @@ START_TEST(test_resume)
         int st;
         ck_assert_int_eq(waitpid(pid, &st, 0), pid);
         ck_assert_msg(WIFSIGNALED(st), "the run was over before the kill");
-        ck_assert(!exists(out));
+        ck_assert(!sd_test_exists(out));
     }
     /* the seed-8 checkpoints were overwritten by the second (original-scene) run: resume that */
     snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --resume", out);
@@ -755,7 +740,7 @@ START_TEST(test_resume)
         if (resumed < 2) at[resumed] = atoi(q + strlen("resumed from its checkpoint after "));
         resumed++;
     }
-    ck_assert_msg(!exists(ck0) && !exists(ck1), "checkpoints left after success");
+    ck_assert_msg(!sd_test_exists(ck0) && !sd_test_exists(ck1), "checkpoints left after success");
     snprintf(g0, sizeof g0, "%s/g0.h5", tmpdir);
     snprintf(g1, sizeof g1, "%s/g1.h5", tmpdir);
     strip_copy(ref, g0, 0);

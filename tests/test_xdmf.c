@@ -7,20 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-static int sh(const char *cmd, char *log, size_t n)
-{
-    char full[1024];
-    snprintf(full, sizeof full, "%s > /tmp/sd_test_xdmf.log 2>&1", cmd);
-    int st = system(full);
-    FILE *f = fopen("/tmp/sd_test_xdmf.log", "r");
-    size_t k = f ? fread(log, 1, n - 1, f) : 0;
-    log[k] = 0;
-    if (f) fclose(f);
-    return WEXITSTATUS(st);
-}
 
 START_TEST(test_xdmf_swim)
 {
@@ -30,18 +17,18 @@ START_TEST(test_xdmf_swim)
     ck_assert_msg(sd_test_run("xdmf /tmp/sd_test_x.h5", log, sizeof log) == 0, "%s", log);
     ck_assert_msg(access("/tmp/sd_test_x.xmf", F_OK) == 0, "no /tmp/sd_test_x.xmf beside the HDF5 file");
     ck_assert_msg(strstr(log, "(3 grids)") != NULL, "mesh, shapes_cycle1, snaps_cycle1 expected: %s", log);
-    ck_assert_msg(sh("bash tests/xdmf-check.sh /tmp/sd_test_x.xmf", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_sh("bash tests/xdmf-check.sh /tmp/sd_test_x.xmf", log, sizeof log) == 0, "%s", log);
     printf("MEASURED: xdmf: %s", log);
     /* every field of the movie and of ParaView is described */
-    ck_assert_int_eq(sh("grep -c 'Attribute Name=\"strain\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_sh("grep -c 'Attribute Name=\"strain\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
     ck_assert(atoi(log) == 61); /* one per alpha step of the cycle: 2 x 30 steps + the start */
-    ck_assert_int_eq(sh("grep -q 'Attribute Name=\"displacement\" AttributeType=\"Vector\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
-    ck_assert_int_eq(sh("grep -q 'Attribute Name=\"attraction_energy\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_sh("grep -q 'Attribute Name=\"displacement\" AttributeType=\"Vector\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_sh("grep -q 'Attribute Name=\"attraction_energy\"' /tmp/sd_test_x.xmf", log, sizeof log), 0);
     /* the check can fail: a dataset path that is not in the file */
-    ck_assert_int_eq(sh("sed 's|:/mesh/x0|:/mesh/x9|' /tmp/sd_test_x.xmf > /tmp/sd_test_xbad.xmf && bash tests/xdmf-check.sh /tmp/sd_test_xbad.xmf", log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_sh("sed 's|:/mesh/x0|:/mesh/x9|' /tmp/sd_test_x.xmf > /tmp/sd_test_xbad.xmf && bash tests/xdmf-check.sh /tmp/sd_test_xbad.xmf", log, sizeof log), 1);
     ck_assert_msg(strstr(log, "no such dataset") != NULL, "%s", log);
     /* and a hyperslab past the end of its dataset */
-    ck_assert_int_eq(sh("sed '0,/Format=\"XML\">0 0 1 3 1/s//Format=\"XML\">99999 0 1 3 1/' /tmp/sd_test_x.xmf > /tmp/sd_test_xbad.xmf && bash tests/xdmf-check.sh /tmp/sd_test_xbad.xmf", log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_sh("sed '0,/Format=\"XML\">0 0 1 3 1/s//Format=\"XML\">99999 0 1 3 1/' /tmp/sd_test_x.xmf > /tmp/sd_test_xbad.xmf && bash tests/xdmf-check.sh /tmp/sd_test_xbad.xmf", log, sizeof log), 1);
     ck_assert_msg(strstr(log, "outside") != NULL, "%s", log);
     /* not a snapdisk mesh output: the 9-bead file has no mesh; plain text is not HDF5 */
     ck_assert_msg(sd_test_run("run figures/fig-13/scene.cfg -o /tmp/sd_test_xb9.h5 --quiet --quality draft", log, sizeof log) == 0, "%s", log);
@@ -52,7 +39,6 @@ START_TEST(test_xdmf_swim)
     ck_assert_msg(strstr(log, "not a readable HDF5 file") != NULL, "%s", log);
     ck_assert_int_eq(sd_test_run("xdmf /tmp/sd_test_x.h5 --bogus", log, sizeof log), 2);
     remove("/tmp/sd_test_x.h5"); remove("/tmp/sd_test_x.xmf"); remove("/tmp/sd_test_xbad.xmf"); remove("/tmp/sd_test_xb9.h5");
-    remove("/tmp/sd_test_xdmf.log");
 }
 END_TEST
 

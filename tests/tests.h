@@ -19,8 +19,15 @@ Suite *suite_robust(void);
 Suite *suite_extremes(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
-/* Run the built command with `args`; its stdout+stderr go to log. Returns the exit status. */
+/* Run a shell command; its stdout+stderr go to log. Returns the exit status. */
+int sd_test_sh(const char *cmd, char *log, size_t logn);
+/* Run the built command with `args`, as sd_test_sh. */
 int sd_test_run(const char *args, char *log, size_t logn);
+/* A path exists (file or directory). */
+int sd_test_exists(const char *path);
+/* A fresh directory /tmp/PREFIX_XXXXXX in dir (n bytes), for a test case's fixture; and its removal. */
+void sd_test_mkdtemp(char *dir, size_t n, const char *prefix);
+void sd_test_rmtree(const char *dir);
 /* A derived number from `snapdisk results FILE` (NAN if absent). */
 double sd_test_result(const char *file, const char *name);
 #endif
