@@ -74,7 +74,17 @@ typedef struct {
     int swim_steps;     /* alpha steps each way per cycle, [2, 100000], default 200 */
     double swim_alpha_max; /* alpha at the turning point, (1, 2], default 1.1 */
     int integrator;     /* 0 "euler" (as in the paper), 1 "rkf45" (adaptive, error-controlled),
-                         * 2 "quasistatic" (equilibria + force-free kinematics; the snap by rkf45 dynamics) */
+                         * 2 "quasistatic" (equilibria + force-free kinematics; the snap by rkf45 dynamics),
+                         * 3 "continuation" (branches followed by continuation, snaps released where
+                         *   swim.release says and integrated by BDF) */
+    int release;        /* continuation: where the flat state is released on the way up: 0 "instability"
+                         * (alpha_c,f), 1 "alpha" (swim.release_alpha), 2 "max" (alpha_max), 3 "paper"
+                         * (the quasistatic protocol: kicks and minimisations) */
+    double release_alpha; /* continuation, release = "alpha": the release point, (1, 2], default 1.05 */
+    double seed_amp;    /* continuation: the seed along the unstable mode, its largest bead displacement [R], default 1e-3 */
+    double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-8 */
+    double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
+    double newton_tol;  /* continuation: Newton until |grad E|_2 < newton_tol [k_out R], default 1e-10 */
     double snap_jump;   /* quasistatic: a step whose minimised shape moves a bead by more than this is a snap,
                          * integrated dynamically [R], (0, 1], default 0.01 */
     double dt;          /* Euler step / RKF45 first step [eta R / k_out], (0, 1e3], default 0.02 */

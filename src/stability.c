@@ -10,6 +10,9 @@
 
 /* LAPACK (Fortran interface) */
 extern void dpbtrf_(const char *uplo, const int *n, const int *kd, double *ab, const int *ldab, int *info);
+extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, double *ab, const int *ldab, int *ipiv, int *info);
+extern void dgbtrs_(const char *trans, const int *n, const int *kl, const int *ku, const int *nrhs, const double *ab,
+                    const int *ldab, const int *ipiv, double *b, const int *ldb, int *info);
 extern void dpbtrs_(const char *uplo, const int *n, const int *kd, const int *nrhs, const double *ab,
                     const int *ldab, double *b, const int *ldb, int *info);
 
@@ -22,6 +25,10 @@ struct sd_hess {
     int ncol, *col_off, *col; /* colour classes, CSR */
     double *ab;     /* lower band of H, column-major, ldab x n (band ordering) */
     double *fac;    /* Cholesky work copy */
+    double *lu;     /* general-band LU of H (dgbtrf), (2 kd + kd + 1) x n, allocated on first use */
+    int *ipiv;
+    int lu_ok;      /* lu holds the factor of the current ab */
+    int *held;      /* n flags: coordinates held in the last Hessian (original numbering) */
     double *xw, *gp, *gm;
     long nfev;
     int has_fixed;  /* the last Hessian had held coordinates */
@@ -41,7 +48,7 @@ void sd_hess_free(sd_hess *h)
 {
     if (!h) return;
     free(h->perm); free(h->d2_off); free(h->d2); free(h->col_off); free(h->col);
-    free(h->ab); free(h->fac); free(h->xw); free(h->gp); free(h->gm);
+    free(h->ab); free(h->fac); free(h->lu); free(h->ipiv); free(h->held); free(h->xw); free(h->gp); free(h->gm);
     free(h);
 }
 
@@ -128,7 +135,8 @@ sd_hess *sd_hess_create(const sd_mesh *m)
     h->xw = malloc(sizeof(double) * (size_t)h->n);
     h->gp = malloc(sizeof(double) * (size_t)h->n);
     h->gm = malloc(sizeof(double) * (size_t)h->n);
-    if (!h->ab || !h->fac || !h->xw || !h->gp || !h->gm) goto fail;
+    h->held = calloc((size_t)h->n, sizeof(int));
+    if (!h->ab || !h->fac || !h->xw || !h->gp || !h->gm || !h->held) goto fail;
     free(mark); free(ord);
     return h;
 fail:
@@ -160,6 +168,7 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
     double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
     if (fd_step <= 0 && md->w_att && md->lj_sigma > 0) step = fmin(step, 3e-3 * md->lj_sigma);
     memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
+    h->lu_ok = 0;
     memcpy(h->xw, x, sizeof(double) * (size_t)h->n);
     h->nfev = 0;
     for (int c = 0; c < h->ncol; c++)
@@ -190,6 +199,7 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
     /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
      * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */
     h->has_fixed = fixed != NULL;
+    for (int k = 0; k < h->n; k++) h->held[k] = fixed ? fixed[k] != 0 : 0;
     h->rigid = md->fixed == NULL; /* a free disk keeps its rigid modes whatever is held here */
     if (fixed) {
         double dmax = 0;
@@ -270,24 +280,29 @@ static void project(const double *Q, int n, double *v)
     }
 }
 
-/* Largest eigenvalue of (H - sigma I)^-1 (factor in h->fac), restricted to the complement of
- * the columns of Q when Q is not NULL (rigid modes deflated). Returns 0 and *mu, or non-zero. */
-static int arpack_top(sd_hess *h, const double *Q, double *mu, char *err, size_t errlen)
+/* The largest eigenvalues of (H - sigma I)^-1 (factor in h->fac), restricted to the complement of
+ * the columns of Q when Q is not NULL (rigid modes deflated): nev >= 2 of them are iterated for,
+ * the nout largest returned in mu (descending), with their eigenvectors (band numbering, n each)
+ * in vec when vec is not NULL. Returns 0, or non-zero. */
+static int arpack_top(sd_hess *h, const double *Q, int nev, int nout, double *mu, double *vec, char *err, size_t errlen)
 {
     const int n = h->n;
     /* Near-degenerate clusters (the six rigid modes of a state that is an equilibrium only to
      * the minimiser's tolerance) make a strict tolerance expensive; eigenvalue errors go as the
      * square of the residual, so 1e-9 gives lambda to far better than the sweep needs. */
     const double tol = 1e-9;
-    int nev = 2, ncv = 32 < n ? 32 : n;
     if (n < 4) { snprintf(err, errlen, "problem too small for ARPACK"); return 1; }
+    if (nev < 2) nev = 2;
+    if (nev > n - 2) nev = n - 2;
+    if (nout > nev) nout = nev;
+    int ncv = 2 * nev + 28 < n ? 2 * nev + 28 : n;
     int lworkl = ncv * (ncv + 8), iparam[11] = {0}, ipntr[11] = {0}, info = 1, ido = 0;
     double *resid = malloc(sizeof(double) * (size_t)n), *V = malloc(sizeof(double) * (size_t)n * (size_t)ncv);
     double *workd = malloc(sizeof(double) * 3 * (size_t)n), *workl = malloc(sizeof(double) * (size_t)lworkl);
-    double d[2], *Z = malloc(sizeof(double) * (size_t)n * 2);
+    double *d = malloc(sizeof(double) * (size_t)nev), *Z = malloc(sizeof(double) * (size_t)n * (size_t)nev);
     /* zeroed: dseupd_c reads every entry (to Fortran logicals) even with howmny = "A" (valgrind) */
     int *sel = calloc((size_t)ncv, sizeof(int)), rc = 0;
-    if (!resid || !V || !workd || !workl || !Z || !sel) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!resid || !V || !workd || !workl || !d || !Z || !sel) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     /* a deterministic start vector, so results do not depend on ARPACK's internal RNG state */
     for (int i = 0; i < n; i++) resid[i] = 1.0 + 0.5 * sin(1.7 * i + 0.3);
     if (Q) project(Q, n, resid);
@@ -310,15 +325,23 @@ static int arpack_top(sd_hess *h, const double *Q, double *mu, char *err, size_t
         rc = 1;
         goto done;
     }
-    dseupd_c(0, "A", sel, d, Z, n, 0.0, "I", n, "LA", nev, tol, resid, ncv, V, n, iparam, ipntr, workd, workl, lworkl, &info);
-    if (info != 0 || iparam[4] < 1) { snprintf(err, errlen, "ARPACK dseupd failed (info %d, %d converged)", info, iparam[4]); rc = 1; goto done; }
-    *mu = d[0] > d[1] ? d[0] : d[1];
+    dseupd_c(vec != NULL, "A", sel, d, Z, n, 0.0, "I", n, "LA", nev, tol, resid, ncv, V, n, iparam, ipntr, workd, workl, lworkl, &info);
+    if (info != 0 || iparam[4] < nout) { snprintf(err, errlen, "ARPACK dseupd failed (info %d, %d converged)", info, iparam[4]); rc = 1; goto done; }
+    /* dseupd returns the Ritz values ascending: take them from the top */
+    int nconv = iparam[4] < nev ? iparam[4] : nev;
+    for (int k = 0; k < nout; k++) {
+        int src = nconv - 1 - k;
+        mu[k] = d[src];
+        if (vec) memcpy(vec + (size_t)k * n, Z + (size_t)src * n, sizeof(double) * (size_t)n);
+    }
 done:
-    free(resid); free(V); free(workd); free(workl); free(Z); free(sel);
+    free(resid); free(V); free(workd); free(workl); free(d); free(Z); free(sel);
     return rc;
 }
 
-int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen)
+/* A shift sigma strictly below the spectrum (Cholesky of H - sigma I succeeds; the factor is left
+ * in h->fac), placed close below the lowest eigenvalue so that Lanczos separates it well. */
+static int place_shift(sd_hess *h, double *sigma_out, char *err, size_t errlen)
 {
     const int n = h->n;
     /* scale of the spectrum from the diagonal */
@@ -342,13 +365,22 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
         }
         shifted_cholesky(h, sigma);
     }
+    *sigma_out = sigma;
+    return 0;
+}
+
+int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen)
+{
+    const int n = h->n;
+    double sigma;
+    if (place_shift(h, &sigma, err, errlen)) return 1;
     double mu, *Q = NULL;
     int rc = 0;
     if (h->has_fixed && !h->rigid && lambda_nonrigid) {
         /* a clamped disk has no rigid modes: both numbers are the lowest eigenvalue */
         double l;
 #pragma omp critical(sd_arpack)
-        rc = arpack_top(h, NULL, &mu, err, errlen);
+        rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen);
         if (rc) return rc;
         l = sigma + 1.0 / mu;
         if (lambda_min) *lambda_min = l;
@@ -365,14 +397,97 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
 #pragma omp critical(sd_arpack)
     {
         if (lambda_min) {
-            rc = arpack_top(h, NULL, &mu, err, errlen);
+            rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen);
             if (!rc) *lambda_min = sigma + 1.0 / mu;
         }
         if (!rc && lambda_nonrigid) {
-            rc = arpack_top(h, Q, &mu, err, errlen);
+            rc = arpack_top(h, Q, 2, 1, &mu, NULL, err, errlen);
             if (!rc) *lambda_nonrigid = sigma + 1.0 / mu;
         }
     }
     free(Q);
     return rc;
+}
+
+int sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen)
+{
+    const int n = h->n;
+    double sigma, *mu = malloc(sizeof(double) * (size_t)nev), *Z = vec ? malloc(sizeof(double) * (size_t)n * (size_t)nev) : NULL;
+    double *Q = h->rigid ? malloc(sizeof(double) * 6 * (size_t)n) : NULL;
+    int rc = 0;
+    if (!mu || (vec && !Z) || (h->rigid && !Q)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (place_shift(h, &sigma, err, errlen)) { rc = 1; goto done; }
+    if (Q) rigid_basis(h, x, Q);
+#pragma omp critical(sd_arpack)
+    rc = arpack_top(h, Q, nev + 1 > 2 ? nev + 1 : 2, nev, mu, Z, err, errlen);
+    if (rc) goto done;
+    for (int k = 0; k < nev; k++) {
+        lambda[k] = sigma + 1.0 / mu[k];
+        if (!vec) continue;
+        /* back to the original numbering, held coordinates exactly zero */
+        for (int v = 0; v < h->m->nv; v++)
+            for (int c = 0; c < 3; c++) {
+                int i = 3 * v + c;
+                vec[(size_t)k * n + i] = h->held[i] ? 0.0 : Z[(size_t)k * n + bidx(h, v, c)];
+            }
+    }
+done:
+    free(mu); free(Z); free(Q);
+    return rc;
+}
+
+int sd_hess_factor(sd_hess *h, char *err, size_t errlen)
+{
+    const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1;
+    if (!h->lu) {
+        h->lu = malloc(sizeof(double) * (size_t)ldlu * (size_t)n);
+        h->ipiv = malloc(sizeof(int) * (size_t)n);
+        if (!h->lu || !h->ipiv) { free(h->lu); free(h->ipiv); h->lu = NULL; h->ipiv = NULL; snprintf(err, errlen, "out of memory"); return 1; }
+    }
+    /* general band storage: A(i, j) at row kl + ku + i - j of column j (kl = ku = kd), the top kd
+     * rows left for the fill-in of partial pivoting */
+    memset(h->lu, 0, sizeof(double) * (size_t)ldlu * (size_t)n);
+    for (int j = 0; j < n; j++)
+        for (int r = j; r <= j + kd && r < n; r++) {
+            double a = h->ab[(size_t)(r - j) + (size_t)j * (size_t)h->ldab];
+            h->lu[(size_t)(2 * kd + r - j) + (size_t)j * ldlu] = a;   /* A(r, j) */
+            h->lu[(size_t)(2 * kd + j - r) + (size_t)r * ldlu] = a;   /* A(j, r) */
+        }
+    int info;
+    dgbtrf_(&n, &n, &kd, &kd, h->lu, &ldlu, h->ipiv, &info);
+    if (info != 0) { snprintf(err, errlen, "the Hessian is singular (banded LU, LAPACK info %d)", info); return 1; }
+    h->lu_ok = 1;
+    return 0;
+}
+
+int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen)
+{
+    const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1, one = 1;
+    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return 1;
+    double *w = h->xw;
+    for (int v = 0; v < h->m->nv; v++)
+        for (int c = 0; c < 3; c++) w[bidx(h, v, c)] = h->held[3 * v + c] ? 0.0 : b[3 * v + c];
+    int info;
+    dgbtrs_("N", &n, &kd, &kd, &one, h->lu, &ldlu, h->ipiv, w, &n, &info);
+    for (int v = 0; v < h->m->nv; v++)
+        for (int c = 0; c < 3; c++) b[3 * v + c] = h->held[3 * v + c] ? 0.0 : w[bidx(h, v, c)];
+    for (int k = 0; k < n; k++)
+        if (!isfinite(b[k])) { snprintf(err, errlen, "the Hessian solve gave a non-finite result"); return 1; }
+    return 0;
+}
+
+void sd_hess_apply(const sd_hess *h, const double *x, double *y)
+{
+    const int n = h->n;
+    double *xb = malloc(sizeof(double) * (size_t)n), *yb = calloc((size_t)n, sizeof(double));
+    if (!xb || !yb) { free(xb); free(yb); for (int k = 0; k < n; k++) y[k] = NAN; return; }
+    for (int v = 0; v < h->m->nv; v++) for (int c = 0; c < 3; c++) xb[bidx(h, v, c)] = h->held[3 * v + c] ? 0.0 : x[3 * v + c];
+    for (int j = 0; j < n; j++)
+        for (int r = j; r <= j + h->kd && r < n; r++) {
+            double a = h->ab[(size_t)(r - j) + (size_t)j * (size_t)h->ldab];
+            yb[r] += a * xb[j];
+            if (r != j) yb[j] += a * xb[r];
+        }
+    for (int v = 0; v < h->m->nv; v++) for (int c = 0; c < 3; c++) y[3 * v + c] = h->held[3 * v + c] ? 0.0 : yb[bidx(h, v, c)];
+    free(xb); free(yb);
 }

@@ -43,6 +43,20 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
  * Returns 0, or non-zero if ARPACK or LAPACK failed (message in err). */
 int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen);
 
+/* The nev lowest eigenvalues (ascending) of the last computed Hessian, rigid modes deflated for a
+ * free disk, and, if vec is not NULL, their unit eigenvectors (nev x 3 nv, original numbering,
+ * held coordinates zero). Returns 0, or non-zero (message in err). */
+int sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+
+/* Linear solves with the last Hessian over its free coordinates (banded LU with partial pivoting,
+ * LAPACK dgbtrf/dgbtrs, so indefinite Hessians of unstable branches are fine): b (3 nv, original
+ * numbering) is overwritten by H^-1 b, held coordinates zero. The factor is made once per Hessian
+ * (sd_hess_factor, or the first solve). Return 0, or non-zero if H is singular. */
+int sd_hess_factor(sd_hess *h, char *err, size_t errlen);
+int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen);
+/* y = H x over the free coordinates (held coordinates of y zero). */
+void sd_hess_apply(const sd_hess *h, const double *x, double *y);
+
 /* Entry (i, j) of the last Hessian, in the original coordinate numbering (3*vertex + c). */
 double sd_hess_get(const sd_hess *h, int i, int j);
 int sd_hess_bandwidth(const sd_hess *h);

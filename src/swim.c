@@ -1,6 +1,8 @@
 /* swim: the framed disk as a force-free bead swimmer; Euler and RKF45 (GSL odeiv2) relaxation. */
 #include "swim.h"
 
+#include "branch.h"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_randist.h>
@@ -11,6 +13,8 @@
 #include <string.h>
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha, const double *a,
+                   const int *lda, const double *b, const int *ldb, const double *beta, double *c, const int *ldc);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b,
                     const int *ldb, int *info);
 
@@ -410,5 +414,198 @@ int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, dou
     if (ev) gsl_odeiv2_evolve_free(ev);
     if (ctl) gsl_odeiv2_control_free(ctl);
     if (s) gsl_odeiv2_step_free(s);
+    return rc;
+}
+
+int sd_swimmer_nfree(const sd_swimmer *sw) { return sw->nF; }
+long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
+
+int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
+{
+    const int nv = sw->nv, N = 3 * nv, nb3 = 3 * sw->nB, m = 3 * sw->nF, dim = m + 3;
+    double *M = malloc(sizeof(double) * (size_t)N * N), *K = malloc(sizeof(double) * (size_t)nb3 * (m ? m : 1));
+    double *MFB = malloc(sizeof(double) * (size_t)m * (nb3 ? nb3 : 1)), *AU = malloc(sizeof(double) * 3 * (size_t)(m ? m : 1));
+    int rc = 0;
+    if (!M || !K || !MFB || !AU) { snprintf(err, errlen, "out of memory for the mobility map (%d beads)", nv); rc = 1; goto done; }
+    sd_swimmer_positions(sw, sw->xl);
+    sd_stokes_matrix(&sw->st, nv, sw->xl, M); /* symmetric */
+#define GB(r) (3 * sw->B[(r) / 3] + (r) % 3)
+#define GF(j) (3 * sw->F[(j) / 3] + (j) % 3)
+    for (int j = 0; j < m; j++)
+        for (int r = 0; r < nb3; r++) K[r + (size_t)j * nb3] = M[(size_t)GB(r) * N + GF(j)];
+    for (int r = 0; r < nb3; r++)
+        for (int i = 0; i < m; i++) MFB[i + (size_t)r * m] = M[(size_t)GF(i) * N + GB(r)];
+    /* K = M_BB^-1 M_BF */
+    int info;
+    dpotrs_("L", &nb3, &m, sw->L, &nb3, K, &nb3, &info);
+    /* A_U = S^-1 (-1_F^T + 1_B^T K): the frame's velocity per unit free force */
+    for (int j = 0; j < m; j++) {
+        double rhs[3] = {0, 0, 0};
+        rhs[j % 3] = -1.0;
+        for (int k = 0; k < sw->nB; k++) for (int d = 0; d < 3; d++) rhs[d] += K[3 * k + d + (size_t)j * nb3];
+        for (int c = 0; c < 3; c++) AU[c + 3 * (size_t)j] = sw->Sinv[3 * c] * rhs[0] + sw->Sinv[3 * c + 1] * rhs[1] + sw->Sinv[3 * c + 2] * rhs[2];
+    }
+    /* Lambda = G A_U - K (frame forces per unit free force), into K */
+    for (int j = 0; j < m; j++)
+        for (int r = 0; r < nb3; r++) {
+            double l = -K[r + (size_t)j * nb3];
+            for (int c = 0; c < 3; c++) l += sw->G[(size_t)c * nb3 + r] * AU[c + 3 * (size_t)j];
+            K[r + (size_t)j * nb3] = l;
+        }
+    /* Vrel = M_FF + M_FB Lambda - 1 A_U, the first m rows of P; A_U its last three */
+    for (int j = 0; j < m; j++) {
+        for (int i = 0; i < m; i++) P[i + (size_t)j * dim] = M[(size_t)GF(i) * N + GF(j)] - AU[i % 3 + 3 * (size_t)j];
+        for (int c = 0; c < 3; c++) P[m + c + (size_t)j * dim] = AU[c + 3 * (size_t)j];
+    }
+#undef GB
+#undef GF
+    if (nb3 > 0) {
+        const double one = 1.0;
+        dgemm_("N", "N", &m, &m, &nb3, &one, MFB, &m, K, &nb3, &one, P, &dim);
+    }
+done:
+    free(M); free(K); free(MFB); free(AU);
+    return rc;
+}
+
+/* ---- the snap by BDF ---- */
+typedef struct {
+    sd_swimmer *sw;
+    sd_hess *h;
+    double *P, *H, *J, *vrel;
+    long jac;
+    int fail;
+    char err[256];
+} snap_ctx;
+
+static int snap_rhs(double t, const double *y, double *dydt, void *vp)
+{
+    snap_ctx *c = vp;
+    sd_swimmer *sw = c->sw;
+    unpack(sw, y);
+    double U[3];
+    if (sd_swimmer_velocity(sw, c->vrel, U, NULL, NULL)) { c->fail = 1; return GSL_EBADFUNC; }
+    for (int k = 0; k < sw->nF; k++) memcpy(dydt + 3 * k, c->vrel + 3 * sw->F[k], 3 * sizeof(double));
+    memcpy(dydt + 3 * sw->nF, U, 3 * sizeof(double));
+    return GSL_SUCCESS;
+}
+
+static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void *vp)
+{
+    snap_ctx *c = vp;
+    sd_swimmer *sw = c->sw;
+    const int m = 3 * sw->nF, dim = m + 3;
+    unpack(sw, y);
+    if (sd_hess_compute(c->h, sw->md, sw->xr, 0.0) || sd_swimmer_mobility_map(sw, c->P, c->err, sizeof c->err)) {
+        if (!c->err[0]) snprintf(c->err, sizeof c->err, "Jacobian: energy not finite");
+        c->fail = 1;
+        return GSL_EBADFUNC;
+    }
+    for (int j = 0; j < m; j++)
+        for (int i = 0; i < m; i++) c->H[i + (size_t)j * m] = sd_hess_get(c->h, 3 * sw->F[i / 3] + i % 3, 3 * sw->F[j / 3] + j % 3);
+    const double mone = -1.0, zero = 0.0;
+    dgemm_("N", "N", &dim, &m, &m, &mone, c->P, &dim, c->H, &m, &zero, c->J, &dim);
+    for (int r = 0; r < dim; r++) {
+        for (int q = 0; q < m; q++) dfdy[(size_t)r * dim + q] = c->J[r + (size_t)q * dim];
+        for (int q = m; q < dim; q++) dfdy[(size_t)r * dim + q] = 0.0; /* the frame's position does not enter */
+        dfdt[r] = 0.0;
+    }
+    c->jac++;
+    return GSL_SUCCESS;
+}
+
+static double grad_norm_free(sd_swimmer *sw)
+{
+    double E = sd_model_energy(sw->md, sw->xr, sw->g, NULL), s = 0;
+    if (!isfinite(E)) return INFINITY;
+    for (int k = 0; k < sw->nF; k++) for (int c = 0; c < 3; c++) s += sw->g[3 * sw->F[k] + c] * sw->g[3 * sw->F[k] + c];
+    return sqrt(s);
+}
+
+int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, double leave, double newton_tol, double arrive_tol,
+                    long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
+{
+    const int n3 = 3 * sw->nv, m = 3 * sw->nF;
+    const size_t dim = (size_t)m + 3;
+    memset(info, 0, sizeof *info);
+    info->lambda_new = NAN;
+    long p0 = sw->products;
+    snap_ctx c = {.sw = sw, .h = sd_hess_create(sw->md->mesh)};
+    c.P = malloc(sizeof(double) * dim * (size_t)m);
+    c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
+    c.J = malloc(sizeof(double) * dim * (size_t)m);
+    c.vrel = malloc(sizeof(double) * (size_t)n3);
+    double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3);
+    gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
+    gsl_odeiv2_driver *d = NULL;
+    int rc = 0, have = 0;
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
+    if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
+    for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
+    memcpy(y + m, sw->Z, 3 * sizeof(double));
+    const double dz0 = sd_shape_height(sw->md->mesh, sw->xr);
+    double t = 0, h = 1e-3, next_try = INFINITY;
+    if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, 0.0, c.vrel, U); }
+    for (;;) {
+        if (info->steps >= max_steps) {
+            snprintf(err, errlen, "the snap did not arrive within %ld BDF steps (t = %.4g eta R/k_out, %s)", max_steps, t,
+                     have ? "the new state was found" : "no new stable state found yet");
+            rc = 1;
+            break;
+        }
+        int st = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sys, &t, 1e12, &h, y);
+        if (st != GSL_SUCCESS || c.fail) {
+            snprintf(err, errlen, "BDF step failed at t = %.4g (GSL status %d%s%s): blow-up or a state the energy refuses", t, st,
+                     c.err[0] ? ": " : "", c.err);
+            rc = 1;
+            break;
+        }
+        info->steps++;
+        unpack(sw, y);
+        for (size_t k = 0; k < dim; k++)
+            if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
+        if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
+        if (!have) {
+            double gn = grad_norm_free(sw);
+            double moved = fabs(sd_shape_height(sw->md->mesh, sw->xr) - dz0);
+            /* Newton once the forces are small and the shape has left where it started; after a
+             * failed try, only when the forces have fallen tenfold more */
+            if (moved > leave && gn < fmin(next_try, 1e-3)) {
+                memcpy(xn, sw->xr, sizeof(double) * (size_t)n3);
+                sd_newton_info ni;
+                info->newton_tries++;
+                char e2[256] = "";
+                int r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
+                double lam = NAN;
+                if (r == 0 && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
+                    have = 1;
+                    info->lambda_new = lam;
+                    memcpy(xstar, xn, sizeof(double) * (size_t)n3);
+                } else {
+                    next_try = 0.1 * gn;
+                }
+            }
+        }
+        if (have) {
+            double dist = 0;
+            for (int k = 0; k < n3; k++) dist = fmax(dist, fabs(sw->xr[k] - xstar[k]));
+            if (dist < arrive_tol) {
+                info->arrive = dist;
+                break;
+            }
+        }
+    }
+    if (!rc) {
+        /* the last stretch (shorter than arrive_tol) by force-free kinematics */
+        rc = sd_swimmer_shape_step(sw, xstar, 1, err, errlen);
+    }
+done:
+    info->t = t;
+    info->jacobians = c.jac;
+    info->products = sw->products - p0;
+    if (d) gsl_odeiv2_driver_free(d);
+    sd_hess_free(c.h);
+    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn);
     return rc;
 }

@@ -91,6 +91,41 @@ void sd_swimmer_set_state(sd_swimmer *sw, const double *xr, const double *Z);
 /* Rigid translation of the whole swimmer (for invariance tests). */
 void sd_swimmer_translate(sd_swimmer *sw, const double *d);
 
+/* The dense linear map from the free beads' forces f_F (3 nF) to the co-moving velocities of the
+ * free beads and the frame's velocity at the current state: P = [Vrel; A_U], (3 nF + 3) x 3 nF,
+ * column-major, as sd_swimmer_velocity computes them one force at a time (it is linear in f for
+ * fixed positions). O(nv^2) to assemble M, O(nF^2 nB) for the frame solve. Returns 0, or non-zero. */
+int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen);
+/* The number of free beads (the co-moving state has 3 nF + 3 unknowns: free bead positions and Z). */
+int sd_swimmer_nfree(const sd_swimmer *sw);
+long sd_swimmer_products(const sd_swimmer *sw);
+
+typedef struct {
+    double t;          /* hydrodynamic time of the snap [eta R / k_out] */
+    long steps;        /* accepted integrator steps */
+    long jacobians;    /* Jacobian evaluations (each a Hessian and a dense mobility map) */
+    long products;     /* mobility products (right-hand sides) */
+    double arrive;     /* max |x - x*| when the integration stopped (bridged to x* by kinematics) */
+    double lambda_new; /* lowest Hessian eigenvalue of the state arrived at */
+    int newton_tries;  /* Newton solves tried on the way (the first from a state that had not arrived may fail) */
+} sd_snap_info;
+
+/* The snap as a dynamical event: from the current co-moving shape (the caller has added the seed
+ * along the unstable mode) integrate the overdamped Stokesian dynamics at fixed alpha with GSL's
+ * variable-order BDF (odeiv2 msbdf) and the Jacobian -P H (P the mobility map above, H the banded
+ * Hessian; the mobility's own dependence on the positions is left out of the Jacobian, which only
+ * steers the Newton iterations of the implicit steps: the error control is on the true right-hand
+ * side), absolute error tolerance tol [R] on every bead coordinate and on the frame's position.
+ * Once the forces are small and the shape has left its start (its height moved by more than
+ * leave [R]), the state is polished by Newton (branch workspace br, held = the frame; to
+ * |grad E| < newton_tol) into x* (3 nv, written to xstar); if x* is stable the integration goes on
+ * until max |x - x*| < arrive_tol and the rest of the way is bridged by force-free kinematics. obs
+ * (if not NULL) sees every accepted step. Returns 0, or non-zero with a message (blow-up, no
+ * arrival within max_steps). */
+struct sd_branch;
+int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, double leave, double newton_tol, double arrive_tol,
+                    long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
+
 /* Permeability of the bead disk (paper eq. jS): the flat disk of mesh m with beads of radius a
  * translates rigidly broadside (forces from M^-1); j_S = sum over triangles of the flux of
  * (u - v) through the triangle, u the Rotne-Prager flow field at the triangle's centroid and edge

@@ -17,6 +17,7 @@
 #include "mesh.h"
 #include "relax.h"
 #include "swim.h"
+#include "swim_cont.h"
 #include "tasks.h"
 
 enum { S_T, S_ALPHA, S_ZCOM, S_DZ, S_TAU, S_STEPS, S_FSUM, S_NCOL };
@@ -124,18 +125,9 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
     return sd_swimmer_shape_step(sw, xnew, 1 + (int)(jump / (0.2 * md->mesh->l0)), err, errlen);
 }
 
-/* Frames of the first cycle's snaps for movies and fig 1: lab-frame bead positions every
- * swim.snap_frame_dt of hydrodynamic time within each integrated snap (and its first instant). */
-typedef struct {
-    double dt, next, z0;    /* spacing; next time to record; z_com of the start, to report relative heights */
-    int n3, step, n, cap;   /* floats per frame; alpha step of this snap; frames kept; capacity */
-    double alpha, *x, *t, *al, *st, *dz, *zc;
-    int full;               /* the cap was reached: later frames were dropped */
-} snap_rec;
-
-static void snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U)
+void sd_swim_snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U)
 {
-    snap_rec *r = ctx;
+    sd_swim_snaprec *r = ctx;
     if (t < r->next) return;
     if (r->n == r->cap) { r->full = 1; return; }
     while (r->next <= t) r->next += r->dt;
@@ -151,7 +143,7 @@ static void snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vr
  * springs at each vertex (|x_a - x_b| / l_e - 1 at the current rest lengths), the magnitude of the
  * elastic-plus-attraction force -dE/dx_i on the co-moving shape (the frame's held coordinates
  * included), and the attraction energy w_i v_pot(z_i) of each vertex. g: 3 nv scratch. */
-static void vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt)
+void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt)
 {
     const sd_mesh *m = md->mesh;
     int *cnt = calloc((size_t)m->nv, sizeof(int));
@@ -173,6 +165,74 @@ static void vertex_fields(const sd_model *md, const double *xr, double *g, doubl
     }
 }
 
+/* What both protocols write: the first cycle's snap frames, the mesh, and the permeability of the
+ * bead surface against mesh refinement. Returns 0 or non-zero (the HDF5 error in sd_h5_error). */
+int sd_swim_write_shapes(sd_h5 *h, const sd_mesh *m, double *pos, const double *fld, int ns, const double *alpha, const double *t)
+{
+    const size_t nv = (size_t)m->nv, n3 = 3 * nv, rows = (size_t)ns;
+    double *f = malloc(sizeof(double) * rows * nv);
+    if (!f) return 1;
+    static const char *const nm[3] = {"shapes_cycle1/strain", "shapes_cycle1/force", "shapes_cycle1/attraction_energy"};
+    static const char *const un[3] = {"1", "k_out R", "k_out R^2"};
+    static const char *const ds[3] = {
+        "mean relative strain |x_a - x_b| / l_e - 1 of the springs at each vertex (l_e: rest length at this alpha)",
+        "|dE/dx_i|: the elastic plus attraction force on each vertex (held rim coordinates included)",
+        "w_i v_pot(z_i): each vertex's share of the attraction energy"};
+    int rc = sd_h5_array2(h, "shapes_cycle1/positions", pos, rows, n3, "R", "lab-frame bead positions at every point of the first cycle") ||
+             sd_h5_series(h, "shapes_cycle1/alpha", alpha, rows, "1", "swelling factor of each row of positions") ||
+             sd_h5_series(h, "shapes_cycle1/t_over_Tsw", t, rows, "T_sw", "swelling time of each row");
+    for (int q = 0; q < 3 && !rc; q++) {
+        for (size_t r = 0; r < rows; r++) memcpy(f + r * nv, fld + r * n3 + (size_t)q * nv, sizeof(double) * nv);
+        rc = sd_h5_array2(h, nm[q], f, rows, nv, un[q], ds[q]);
+    }
+    free(f);
+    /* the displacement from the flat reference, for ParaView's warp filters */
+    for (size_t r = 0; !rc && r < rows; r++)
+        for (size_t i = 0; i < n3; i++) pos[r * n3 + i] -= m->x0[i];
+    if (!rc) rc = sd_h5_array2(h, "shapes_cycle1/displacement", pos, rows, n3, "R", "positions minus the flat reference mesh/x0 (interleaved x, y, z per vertex)");
+    return rc;
+}
+
+static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd_stokes *st, const sd_swim_snaprec *rec, int nthreads)
+{
+    int rc = 0;
+    const int n3 = 3 * m->nv;
+    if (!rc && rec->x && rec->n > 0) {
+        if (sd_h5_array2(h, "snaps_cycle1/positions", rec->x, (size_t)rec->n, (size_t)n3, "R",
+                         "lab-frame bead positions within the first cycle's integrated snaps, every swim.snap_frame_dt") ||
+            sd_h5_series(h, "snaps_cycle1/t", rec->t, (size_t)rec->n, "eta R / k_out", "hydrodynamic time since the start of this snap") ||
+            sd_h5_series(h, "snaps_cycle1/step", rec->st, (size_t)rec->n, "1", "the alpha step (row of swim/ and shapes_cycle1/) this snap belongs to") ||
+            sd_h5_series(h, "snaps_cycle1/alpha", rec->al, (size_t)rec->n, "1", "swelling factor during this snap") ||
+            sd_h5_series(h, "snaps_cycle1/dz", rec->dz, (size_t)rec->n, "R", "shape height max z - min z") ||
+            sd_h5_series(h, "snaps_cycle1/z_com", rec->zc, (size_t)rec->n, "R", "z of the centre of mass relative to the start") ||
+            sd_h5_attr_int(h, "snaps_cycle1", "truncated", rec->full))
+            rc = 1;
+    }
+    if (!rc) sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
+    if (!rc) sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices");
+    /* the permeability of the bead surface (eq. jS) against mesh refinement, this scene's a/l0 */
+    const int pnb[5] = {40, 60, 80, 100, 120};
+    double pv[5], pn[5];
+    for (int q = 0; q < 5 && !rc; q++) {
+        sd_mesh *mq;
+        char e3[256];
+        pn[q] = pnb[q];
+        pv[q] = NAN;
+        if (sd_mesh_disk(&mq, pnb[q], p->R_in, e3, sizeof e3)) continue;
+        sd_stokes sq = {p->a_over_l0 * mq->l0, 1.0, st->kind, nthreads};
+        pv[q] = sd_permeability(mq, &sq);
+        sd_mesh_free(mq);
+        char nm[64], ds[160];
+        snprintf(nm, sizeof nm, "permeability_nB%d", pnb[q]);
+        snprintf(ds, sizeof ds, "|j_S/j_P| of the flat bead disk translating broadside, n_B = %d, a = %g l0", pnb[q], p->a_over_l0);
+        if (isfinite(pv[q]) && sd_h5_result(h, nm, pv[q], "1", ds)) rc = 1;
+    }
+    if (!rc && (sd_h5_series(h, "permeability/n_B", pn, 5, "1", "boundary vertices") ||
+                sd_h5_series(h, "permeability/ratio", pv, 5, "1", "|j_S/j_P|, broadside translation")))
+        rc = 1;
+    return rc;
+}
+
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -181,7 +241,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     sd_swimmer *sw = NULL;
     gsl_rng *rng = NULL;
     double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL, *fld = NULL, *gsc = NULL;
-    snap_rec rec = {0};
+    sd_swim_snaprec rec = {0};
     int rc = 0;
     sd_stokes st;
     if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
@@ -196,7 +256,10 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     tauc = calloc((size_t)p->cycles, sizeof(double));
     for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    if (p->snap_frame_dt > 0 && p->integrator == 2 && p->T_sw <= 0) {
+    /* the continuation protocol, unless swim.release = "paper" asks for the quasi-static one */
+    const int cont = p->integrator == 3 && p->release != 3, qs = p->integrator == 2 || (p->integrator == 3 && !cont);
+    if (p->integrator == 3 && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (the driven mode) needs swim.integrator = \"euler\", \"rkf45\" or \"quasistatic\""); rc = 1; goto done; }
+    if (p->snap_frame_dt > 0 && (qs || cont) && p->T_sw <= 0) {
         /* at most ~64 MB of frames */
         rec.dt = p->snap_frame_dt; rec.n3 = n3;
         rec.cap = (int)fmin(p->snap_frames_max, 64e6 / (8.0 * (n3 + 5)));
@@ -211,6 +274,11 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     sd_progress_stage(pr, stage, N);
     double com0[3];
     sd_swimmer_com(sw, com0);
+    if (cont) {
+        sd_swim_env env = {p, m, md, sw, pr, rec.x ? &rec : NULL};
+        if (sd_swim_continuation(&env, h, err, errlen)) { rc = 1; goto done; }
+        goto tail;
+    }
     double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
     int nsnap = 0;
     if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
@@ -222,7 +290,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
         double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
         if (p->T_sw <= 0) sd_model_set_alpha(md, alpha);
-        if (p->integrator == 2 && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
+        if (qs && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
         if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
         sd_relax_dyn_info inf;
         char e2[256] = "";
@@ -235,7 +303,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         } else {
             int record = rec.x && k <= per;
             if (record) { rec.next = 0; rec.step = k; rec.alpha = alpha; rec.z0 = com0[2]; }
-            r2 = p->integrator == 2 ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? snap_obs : NULL, &rec, e2, sizeof e2)
+            r2 = qs ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? sd_swim_snap_obs : NULL, &rec, e2, sizeof e2)
                                     : sd_swimmer_relax(sw, p->integrator ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
                                                        p->max_steps, &inf, e2, sizeof e2);
         }
@@ -251,7 +319,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         if (k <= per) {
             const size_t nv = (size_t)m->nv, r0 = (size_t)k * nv, all = (size_t)(per + 1) * nv;
             sd_swimmer_positions(sw, pos + (size_t)k * n3);
-            vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + all + r0, fld + 2 * all + r0);
+            sd_swim_vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + all + r0, fld + 2 * all + r0);
         }
         for (int c = 0; c < S_NCOL; c++) {
             if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = 1; }
@@ -310,19 +378,6 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
                                     "positions minus the flat reference mesh/x0 (interleaved x, y, z per vertex)"))
                 rc = 1;
         }
-        if (!rc && rec.x && rec.n > 0) {
-            if (sd_h5_array2(h, "snaps_cycle1/positions", rec.x, (size_t)rec.n, (size_t)n3, "R",
-                             "lab-frame bead positions within the first cycle's integrated snaps, every swim.snap_frame_dt") ||
-                sd_h5_series(h, "snaps_cycle1/t", rec.t, (size_t)rec.n, "eta R / k_out", "hydrodynamic time since the start of this snap") ||
-                sd_h5_series(h, "snaps_cycle1/step", rec.st, (size_t)rec.n, "1", "the alpha step (row of swim/ and shapes_cycle1/) this snap belongs to") ||
-                sd_h5_series(h, "snaps_cycle1/alpha", rec.al, (size_t)rec.n, "1", "swelling factor during this snap") ||
-                sd_h5_series(h, "snaps_cycle1/dz", rec.dz, (size_t)rec.n, "R", "shape height max z - min z") ||
-                sd_h5_series(h, "snaps_cycle1/z_com", rec.zc, (size_t)rec.n, "R", "z of the centre of mass relative to the start") ||
-                sd_h5_attr_int(h, "snaps_cycle1", "truncated", rec.full))
-                rc = 1;
-        }
-        if (!rc) sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
-        if (!rc) sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices");
         double later = 0;
         for (int c = 1; c < p->cycles; c++) later += cyc[c] / (p->cycles - 1);
         double tau = 0;
@@ -350,28 +405,12 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         };
         for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
             if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
-        /* the permeability of the bead surface (eq. jS) against mesh refinement, this scene's a/l0 */
-        const int pnb[5] = {40, 60, 80, 100, 120};
-        double pv[5], pn[5];
-        for (int q = 0; q < 5 && !rc; q++) {
-            sd_mesh *mq;
-            char e3[256];
-            pn[q] = pnb[q];
-            pv[q] = NAN;
-            if (sd_mesh_disk(&mq, pnb[q], p->R_in, e3, sizeof e3)) continue;
-            sd_stokes sq = {p->a_over_l0 * mq->l0, 1.0, st.kind, nthreads};
-            pv[q] = sd_permeability(mq, &sq);
-            sd_mesh_free(mq);
-            char nm[64], ds[160];
-            snprintf(nm, sizeof nm, "permeability_nB%d", pnb[q]);
-            snprintf(ds, sizeof ds, "|j_S/j_P| of the flat bead disk translating broadside, n_B = %d, a = %g l0", pnb[q], p->a_over_l0);
-            if (isfinite(pv[q]) && sd_h5_result(h, nm, pv[q], "1", ds)) rc = 1;
-        }
-        if (!rc && (sd_h5_series(h, "permeability/n_B", pn, 5, "1", "boundary vertices") ||
-                    sd_h5_series(h, "permeability/ratio", pv, 5, "1", "|j_S/j_P|, broadside translation")))
-            rc = 1;
+        if (!rc) rc = write_common(h, p, m, &st, &rec, nthreads);
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
+    goto done;
+tail:
+    if (write_common(h, p, m, &st, &rec, nthreads)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
     free(pos); free(fld); free(gsc); free(cyc); free(tauc);

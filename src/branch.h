@@ -1,0 +1,98 @@
+/* branch: equilibrium branches x*(alpha) of a model, followed by continuation.
+ *
+ * An equilibrium solves g(x; alpha) = grad_x E(x; alpha) = 0 over the free coordinates (those the
+ * workspace does not hold). Between bifurcations the solutions form smooth curves; this room
+ * follows them:
+ *   - Newton at fixed alpha:  H dx = -g  (H the banded finite-difference Hessian of stability.h,
+ *     solved by banded LU, so unstable branches are fine);
+ *   - the natural tangent dx/dalpha = -H^-1 g_alpha (g_alpha = dg/dalpha at fixed x, by central
+ *     differences in alpha);
+ *   - pseudo-arclength steps in y = (x, alpha) with the metric <dy, dy'> = w dx.dx' + dalpha dalpha',
+ *     which pass folds (dalpha/ds = 0): predictor y + ds t, corrector Newton on
+ *         g(x, alpha) = 0,   w t_x.(x - x_p) + t_alpha (alpha - alpha_p) = ds,
+ *     solved with the bordered system by block elimination (two solves with H);
+ *   - stability from the lowest eigenvalues of H (ARPACK, stability.h) at every point.
+ * Rigid modes: a clamped disk has none; for a free disk hold a gauge (three vertices' coordinates)
+ * through the held flags.
+ *
+ * Units: as energy.h (x in R_out, g in k_out R_out).
+ */
+#ifndef SD_BRANCH_H
+#define SD_BRANCH_H
+
+#include "energy.h"
+#include "stability.h"
+
+typedef struct sd_branch sd_branch;
+
+/* A workspace for model md (not owned; its alpha is changed by every call) with the coordinates
+ * held flagged in held (3 nv; copied; NULL = md->fixed). NULL on allocation failure. */
+sd_branch *sd_branch_create(sd_model *md, const int *held);
+void sd_branch_free(sd_branch *b);
+/* Change the held set (3 nv flags, copied; NULL = md->fixed). */
+void sd_branch_hold(sd_branch *b, const int *held);
+/* The metric weight w of the x part in pseudo-arclength steps (default 1/nv). */
+void sd_branch_set_weight(sd_branch *b, double w);
+/* The Hessian workspace (the Hessian of the last point computed, over the free coordinates). */
+sd_hess *sd_branch_hess(sd_branch *b);
+
+typedef struct {
+    int iter;          /* Newton iterations of the last call */
+    int hessians;      /* Hessians computed by the last call */
+    double gnorm;      /* final |g|_2 over the free coordinates */
+} sd_newton_info;
+
+/* Newton at fixed alpha from x (updated): converged when |g|_2 < tol within maxit iterations.
+ * The Hessian is recomputed at every iteration. Returns 0 (converged), 1 (not converged: x is the
+ * best iterate) or 2 (energy not finite, singular Hessian; message in err). On return the
+ * workspace's Hessian is that of x. */
+int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen);
+
+/* g_alpha = dg/dalpha at fixed x (central difference, step 1e-6), free coordinates only. */
+void sd_branch_galpha(sd_branch *b, double alpha, const double *x, double *ga);
+
+/* The natural tangent dx/dalpha at the equilibrium x, with the workspace's current Hessian (call
+ * after sd_branch_newton at the same point). Returns 0, or non-zero (singular H). */
+int sd_branch_tangent(sd_branch *b, double alpha, const double *x, double *t, char *err, size_t errlen);
+
+/* A point of a branch: alpha, x (3 nv), the unit tangent (tx 3 nv, ta) in the metric, oriented
+ * along the direction of travel. The arrays are the caller's. */
+typedef struct {
+    double alpha, ta;
+    double *x, *tx;
+} sd_bpoint;
+
+/* The unit tangent at the equilibrium p (the workspace's Hessian must be that of p->x), oriented
+ * so that its alpha component has the sign of dir (dir = +1 or -1) when dir != 0, else so that it
+ * agrees with prev's (prev must not be NULL then). Returns 0, or non-zero. */
+int sd_branch_orient(sd_branch *b, sd_bpoint *p, const sd_bpoint *prev, int dir, char *err, size_t errlen);
+
+/* One pseudo-arclength step of length ds from p to q (q's arrays are filled; q may not alias p):
+ * tangent predictor, chord-Newton corrector on the bordered system to |g|_2 < tol (the Hessian is
+ * refreshed when the residual does not fall tenfold per iteration), and q's unit tangent oriented
+ * along p's. Returns 0, 1 (not converged: try a smaller ds), 2 (error). On return the workspace's
+ * Hessian is that of q. */
+int sd_branch_arc_step(sd_branch *b, const sd_bpoint *p, double ds, sd_bpoint *q, double tol, sd_newton_info *info,
+                       char *err, size_t errlen);
+
+/* Compute (and factor) the workspace's Hessian at x. Returns 0, or non-zero. */
+int sd_branch_hessian(sd_branch *b, double alpha, const double *x, char *err, size_t errlen);
+
+/* The cosine of the angle between the unit tangents of p and q, in the metric. */
+double sd_branch_tangent_cos(const sd_branch *b, const sd_bpoint *p, const sd_bpoint *q);
+
+/* The nev lowest eigenvalues (ascending) of the Hessian at x, and optionally their eigenvectors
+ * (nev x 3 nv). Computes the Hessian at x. Returns 0, or non-zero. */
+int sd_branch_modes(sd_branch *b, double alpha, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+
+/* The same with the workspace's current Hessian (no recomputation). */
+int sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+
+/* Locate a fold between p (before, ta of the direction of travel) and the step ds_hi that passed it
+ * (the tangent's alpha component changed sign): bisection on the step length from p until the
+ * alpha of two bracketing points agree to alpha_tol. q receives the fold point. Returns 0, or
+ * non-zero. */
+int sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q, double tol, double alpha_tol,
+                   char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,491 @@
+/* The swim task with swim.integrator = "continuation": the swelling cycle as a sequence of
+ * equilibrium branches joined by snaps (issue 18; AMBIGUITIES.md point 16).
+ *
+ * Between snaps the disk sits on a stable branch x*(alpha). It is followed exactly: the flat branch
+ * by Newton at each alpha step with the tangent predictor x + dalpha t, t = dx^* / dalpha (in-plane, z held:
+ * z = 0 is an exact solution by mirror symmetry), the dome branch by pseudo-arclength steps that
+ * pass its fold. The swimmer's displacement along a branch is the line integral of the force-free
+ * rigid translation produced by the shape change (sd_stokes_rigid_translation), integrated on the
+ * polygon of the branch points with the mobility at each chord's midpoint: a rule of second order
+ * in the step, whatever the parametrisation, and exactly reversible (a path walked back through the
+ * same points returns exactly).
+ *
+ * The branch ends are computed: going up, the flat branch loses stability where the lowest Hessian
+ * eigenvalue lambda_min crosses zero (alpha_c,f, Brent's method on lambda_min(alpha) to 1e-10);
+ * going down, the dome branch ends at its fold alpha_c3,f (dalpha/ds = 0, bisection on the step).
+ * Where the flat state is released is a scene choice (swim.release): at alpha_c,f, at a prescribed
+ * alpha, or at alpha_max. A snap starts from the released state plus swim.seed_amp of its unstable
+ * mode (of several unstable modes the most axisymmetric, signed so that the dome points to +z, as
+ * the paper assumes) and is integrated by BDF until it arrives at the Newton-converged new state
+ * (sd_swimmer_snap). On the way down the fold state is seeded along its critical mode towards the
+ * flat side.
+ */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "branch.h"
+#include "mesh.h"
+#include "swim.h"
+#include "swim_cont.h"
+#include "tasks.h"
+
+enum { C_T, C_ALPHA, C_ZCOM, C_DZ, C_TAU, C_STEPS, C_FSUM, C_LAM, C_BRANCH, C_NCOL };
+static const char *const c_name[C_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum", "lambda_min", "branch"};
+static const char *const c_unit[C_NCOL] = {"T_sw", "1", "R", "R", "eta R / k_out", "1", "k_out R", "k_out", "1"};
+static const char *const c_desc[C_NCOL] = {
+    "swelling time of this point (the clock runs linearly in alpha; a snap takes no swelling time)",
+    "swelling factor",
+    "z of the centre of mass (mean bead position), relative to the start",
+    "shape height max z - min z",
+    "hydrodynamic time of the snap that ends at this point (0 on a branch)",
+    "Newton iterations (branch point) or BDF steps (snap) spent on this point",
+    "|grad E|_2 over the free beads at this point (the equilibrium's residual)",
+    "lowest eigenvalue of the Hessian at this point (free coordinates)",
+    "0: flat branch, 1: dome branch, 2: the state right after a snap"};
+
+typedef struct {
+    const sd_params *p;
+    const sd_mesh *m;
+    sd_model *md;
+    sd_swimmer *sw;
+    sd_branch *bf, *bd;      /* flat branch (frame and z held), dome branch (frame held) */
+    int n3, nev, cycle;
+    double dalpha, amax, com0[3];
+    /* rows */
+    int n, cap;
+    double *col[C_NCOL];
+    /* the first cycle's shapes: lab positions and per-vertex fields */
+    int ns, scap;
+    double *pos, *fld;
+    sd_swim_snaprec *rec;
+    sd_progress *pr;
+    /* work */
+    double *x, *t, *lam, *vec, *xs;
+    /* found */
+    double alpha_cf, alpha_c3f, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
+    int n_unstable;
+    long newton_it, hessians, bdf_steps, jacobians, snaps;
+    char err[512];
+} cont_t;
+
+static int grow(cont_t *c)
+{
+    if (c->n < c->cap) return 0;
+    int nc = c->cap ? 2 * c->cap : 512;
+    for (int k = 0; k < C_NCOL; k++) {
+        double *q = realloc(c->col[k], sizeof(double) * (size_t)nc);
+        if (!q) return 1;
+        c->col[k] = q;
+    }
+    c->cap = nc;
+    return 0;
+}
+
+/* record the swimmer's current state as a row (and, in the first cycle, its shape) */
+static int add_row(cont_t *c, int up, double tau, double steps, double lam, int branch)
+{
+    if (grow(c)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    const double a = c->md->alpha, ph = (a - 1.0) / (2.0 * (c->amax - 1.0));
+    double com[3];
+    sd_swimmer_com(c->sw, com);
+    const double *xr = sd_swimmer_shape(c->sw);
+    double g2 = 0;
+    double *g = c->xs;
+    sd_model_energy(c->md, xr, g, NULL);
+    for (int k = 0; k < c->n3; k++) if (!c->md->fixed[k]) g2 += g[k] * g[k];
+    double row[C_NCOL] = {c->cycle + (up ? ph : 1.0 - ph), a, com[2] - c->com0[2], sd_shape_height(c->m, xr), tau, steps, sqrt(g2), lam, branch};
+    for (int k = 0; k < C_NCOL; k++) {
+        if (!isfinite(row[k])) { snprintf(c->err, sizeof c->err, "non-finite %s at alpha = %.8f (cycle %d)", c_name[k], a, c->cycle + 1); return 1; }
+        c->col[k][c->n] = row[k];
+    }
+    c->n++;
+    if (c->cycle == 0) {
+        if (c->ns == c->scap) {
+            int nc = c->scap ? 2 * c->scap : 256;
+            double *q = realloc(c->pos, sizeof(double) * (size_t)nc * c->n3), *f;
+            if (!q) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+            c->pos = q;
+            f = realloc(c->fld, sizeof(double) * (size_t)nc * c->n3);
+            if (!f) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+            c->fld = f;
+            c->scap = nc;
+        }
+        sd_swimmer_positions(c->sw, c->pos + (size_t)c->ns * c->n3);
+        const size_t nv = (size_t)c->m->nv, base = (size_t)c->ns * c->n3;
+        sd_swim_vertex_fields(c->md, xr, c->xs, c->fld + base, c->fld + base + nv, c->fld + base + 2 * nv);
+        c->ns++;
+    }
+    char what[160];
+    snprintf(what, sizeof what, "cycle %d %s alpha=%.5f z_com=%.4e dz=%.4f lambda=%.3e", c->cycle + 1,
+             branch == 2 ? "snap" : branch ? "dome" : "flat", a, row[C_ZCOM], row[C_DZ], lam);
+    sd_progress_step(c->pr, what);
+    if (getenv("SD_SWIM_TRACE")) fprintf(stderr, "%s steps=%g |g|=%.3g t=%.4g\n", what, steps, row[C_FSUM], row[C_T]);
+    return 0;
+}
+
+/* move the swimmer's shape to x by force-free kinematics (the chord, mobility at its midpoint) */
+static int move_to(cont_t *c, const double *x)
+{
+    char e[256];
+    if (sd_swimmer_shape_step(c->sw, x, 1, e, sizeof e)) { snprintf(c->err, sizeof c->err, "kinematics: %s", e); return 1; }
+    return 0;
+}
+
+/* Newton on the flat branch at alpha from c->x (the flat state at alpha_prev, whose Hessian bf
+ * holds): tangent predictor, z held at 0. Then the lowest eigenvalue of the full Hessian. */
+static int flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double *lam_out)
+{
+    const sd_params *p = c->p;
+    char e[256] = "";
+    if (alpha != alpha_prev) {
+        if (sd_branch_tangent(c->bf, alpha_prev, x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat tangent: %s", e); return 1; }
+        for (int k = 0; k < c->n3; k++) x[k] += (alpha - alpha_prev) * c->t[k];
+    }
+    for (int i = 0; i < c->m->nv; i++) x[3 * i + 2] = 0.0;
+    sd_newton_info ni;
+    int r = sd_branch_newton(c->bf, alpha, x, p->newton_tol, 40, &ni, e, sizeof e);
+    c->newton_it += ni.iter; c->hessians += ni.hessians;
+    if (r) { snprintf(c->err, sizeof c->err, "flat branch: Newton at alpha = %.8f %s (|g| = %.3g)%s%s", alpha, r == 1 ? "did not converge" : "failed", ni.gnorm, e[0] ? ": " : "", e); return 1; }
+    if (lam_out) {
+        double l[1];
+        c->hessians++;
+        if (sd_branch_modes(c->bd, alpha, x, 1, l, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat branch stability at alpha = %.8f: %s", alpha, e); return 1; }
+        *lam_out = l[0];
+    }
+    return 0;
+}
+
+typedef struct { cont_t *c; double a0; const double *x0; double *x; int fail; } root_ctx;
+static double lam_of_alpha(double alpha, void *vp)
+{
+    root_ctx *r = vp;
+    double lam = 0;
+    memcpy(r->x, r->x0, sizeof(double) * (size_t)r->c->n3);
+    /* bf's Hessian may be of another alpha by now: re-solve at a0 first so the predictor is its own */
+    if (r->fail || flat_at(r->c, r->a0, r->a0, r->x, NULL) || flat_at(r->c, r->a0, alpha, r->x, &lam)) { r->fail = 1; return 0; }
+    return lam;
+}
+
+/* alpha_c,f in (a_lo, a_hi): lambda_min of the flat state changes sign there; x_lo is the flat state at a_lo */
+static int find_alpha_cf(cont_t *c, double a_lo, double a_hi, const double *x_lo, double *acf)
+{
+    double *xw = malloc(sizeof(double) * (size_t)c->n3);
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    int rc = 0;
+    if (!xw || !s) { snprintf(c->err, sizeof c->err, "out of memory"); rc = 1; goto done; }
+    root_ctx r = {c, a_lo, x_lo, xw, 0};
+    gsl_function F = {lam_of_alpha, &r};
+    gsl_set_error_handler_off();
+    if (gsl_root_fsolver_set(s, &F, a_lo, a_hi) != GSL_SUCCESS || r.fail) {
+        if (!r.fail) snprintf(c->err, sizeof c->err, "alpha_c,f: no sign change of lambda_min in [%.8f, %.8f]", a_lo, a_hi);
+        rc = 1;
+        goto done;
+    }
+    int st = GSL_CONTINUE;
+    for (int it = 0; it < 100 && st == GSL_CONTINUE && !r.fail; it++) {
+        gsl_root_fsolver_iterate(s);
+        st = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-11, 0.0);
+    }
+    if (r.fail) { rc = 1; goto done; }
+    *acf = gsl_root_fsolver_root(s);
+done:
+    if (s) gsl_root_fsolver_free(s);
+    free(xw);
+    return rc;
+}
+
+/* how axisymmetric the z part of mode v is: the fraction of its norm in the ring averages (rings of
+ * the reference radius, about one mesh spacing wide) */
+static double axisymmetry(const cont_t *c, const double *v)
+{
+    const int nv = c->m->nv, nb = c->p->n_B / 4 > 4 ? c->p->n_B / 4 : 4;
+    double *sum = calloc((size_t)nb, sizeof(double)), *cnt = calloc((size_t)nb, sizeof(double)), tot = 0, axi = 0;
+    if (!sum || !cnt) { free(sum); free(cnt); return NAN; }
+    for (int i = 0; i < nv; i++) {
+        double r = hypot(c->m->x0[3 * i], c->m->x0[3 * i + 1]);
+        int b = (int)(r * nb); if (b >= nb) b = nb - 1;
+        sum[b] += v[3 * i + 2]; cnt[b] += 1; tot += v[3 * i + 2] * v[3 * i + 2];
+    }
+    for (int b = 0; b < nb; b++) if (cnt[b] > 0) axi += sum[b] * sum[b] / cnt[b];
+    free(sum); free(cnt);
+    return tot > 0 ? axi / tot : 0.0;
+}
+
+/* Seed the state x (alpha, Hessian of bd at x) along its unstable mode and integrate the snap.
+ * up: the flat state released (dome to +z); else the fold state (towards the flat side). */
+static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_new)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    char e[512] = "";
+    int nev = up ? c->nev : 1;
+    if (sd_branch_modes(c->bd, c->md->alpha, x, nev, c->lam, c->vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "snap: modes: %s", e); return 1; }
+    c->hessians++;
+    int best = 0, nun = 0;
+    double bax = -1;
+    for (int k = 0; k < nev; k++) {
+        if (k > 0 && !(c->lam[k] < 0)) break;
+        if (c->lam[k] < 0) nun++;
+        double ax = axisymmetry(c, c->vec + (size_t)k * n3);
+        if (ax > bax + 1e-9) { bax = ax; best = k; }
+    }
+    double *v = c->vec + (size_t)best * n3, vs = 0, vmax = 0;
+    for (int i = 0; i < c->m->nv; i++) vs += up ? v[3 * i + 2] : v[3 * i + 2] * x[3 * i + 2];
+    for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
+    double sgn = up ? (vs >= 0 ? 1.0 : -1.0) : (vs <= 0 ? 1.0 : -1.0);
+    if (up) { c->n_unstable = nun; c->axi = bax; } else c->lam_fold = c->lam[0];
+    double *xr = sd_swimmer_shape(c->sw);
+    for (int k = 0; k < n3; k++) xr[k] = x[k] + sgn * p->seed_amp * v[k] / vmax;
+    if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
+    sd_snap_info si;
+    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, 5.0 * p->seed_amp, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
+                            xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
+    c->bdf_steps += si.steps; c->jacobians += si.jacobians; c->snaps++;
+    if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
+    if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
+    *lam_new = si.lambda_new;
+    return add_row(c, !up, si.t, (double)si.steps, si.lambda_new, 2);
+}
+
+static void swap_pt(sd_bpoint *a, sd_bpoint *b) { sd_bpoint t = *a; *a = *b; *b = t; }
+
+/* one cycle; c->x holds the flat state at alpha = 1 on entry and on return */
+static int cycle(cont_t *c)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    const double da = c->dalpha;
+    double *x = c->x, lam = 0;
+    char e[512] = "";
+    /* ---- the flat branch up ---- */
+    double a = 1.0, a_rel = p->release == 1 ? p->release_alpha : p->release == 2 ? c->amax : NAN;
+    if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
+    if (move_to(c, x)) return 1;
+    if (c->cycle > 0 || c->n == 0) { if (add_row(c, 1, 0, 0, lam, 0)) return 1; }
+    double *xprev = malloc(sizeof(double) * (size_t)n3);
+    if (!xprev) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    int released = 0;
+    for (int k = 1; !released; k++) {
+        double an = 1.0 + k * da;
+        if (an > c->amax - 1e-12) an = c->amax;
+        if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
+        if (isfinite(c->alpha_cf) && p->release == 0 && an > c->alpha_cf - 1e-12) an = c->alpha_cf;
+        memcpy(xprev, x, sizeof(double) * (size_t)n3);
+        double lamn;
+        if (flat_at(c, a, an, x, &lamn)) goto fail;
+        if (lamn < 0 && lam >= 0 && !isfinite(c->alpha_cf)) {
+            /* the flat state lost stability in (a, an): locate alpha_c,f */
+            double acf;
+            if (find_alpha_cf(c, a, an, xprev, &acf)) goto fail;
+            c->alpha_cf = acf;
+            if (p->release == 0) {
+                memcpy(x, xprev, sizeof(double) * (size_t)n3);
+                if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) goto fail;
+                an = acf;
+            } else if (isfinite(a_rel) && a_rel < acf) {
+                snprintf(c->err, sizeof c->err, "swim.release_alpha = %.6f lies below alpha_c,f = %.8f: the flat state is still stable there", a_rel, acf);
+                goto fail;
+            }
+        }
+        if (move_to(c, x)) goto fail;
+        a = an;
+        lam = lamn;
+        if (add_row(c, 1, 0, 0, lam, 0)) goto fail;
+        if ((p->release == 0 && isfinite(c->alpha_cf) && a >= c->alpha_cf) || (isfinite(a_rel) && a >= a_rel)) released = 1;
+        if (a >= c->amax) break;
+    }
+    free(xprev);
+    xprev = NULL;
+    double *xd = malloc(sizeof(double) * (size_t)n3 * 4);
+    if (!xd) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    sd_bpoint P = {0, 0, xd, xd + n3}, Q = {0, 0, xd + 2 * n3, xd + 3 * n3};
+    if (!released) {
+        /* never released (alpha_max below alpha_c,f): the flat branch back down, nothing snaps */
+        goto flat_down;
+    }
+    /* ---- the snap up ---- */
+    double lam_d;
+    if (snap(c, x, 1, P.x, &lam_d)) goto fail2;
+    P.alpha = a;
+    c->dz_snap = sd_shape_height(c->m, P.x);
+    /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
+    if (c->cycle == 0) {
+        /* the metric: the x part weighted so that the first step moves alpha and the shape equally */
+        if (sd_branch_tangent(c->bd, a, P.x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); goto fail2; }
+        double t2 = 0;
+        for (int k = 0; k < n3; k++) t2 += c->t[k] * c->t[k];
+        c->w_dome = t2 > 0 ? 1.0 / t2 : 1.0 / c->m->nv;
+    }
+    sd_branch_set_weight(c->bd, c->w_dome);
+    const double ds = sqrt(2.0) * da;
+    double h = ds;
+    for (int dir = 1; dir >= -1; dir -= 2) {
+        if (dir > 0 && a >= c->amax) continue;
+        if (sd_branch_orient(c->bd, &P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); goto fail2; }
+        for (;;) {
+            sd_newton_info ni;
+            /* step control: a step is refused (and halved) if its corrector fails or the tangent
+             * turns by more than theta_max = min(0.25, 70 ds) (so that every chord of the polygon
+             * is short or nearly straight and the kinematic rule keeps its order in ds); a
+             * refused step's length recovers by 1.5 per accepted step */
+            const double cmin = cos(fmin(0.25, 70.0 * ds));
+            int r;
+            for (;;) {
+                e[0] = 0;
+                r = sd_branch_arc_step(c->bd, &P, h, &Q, p->newton_tol, &ni, e, sizeof e);
+                c->newton_it += ni.iter; c->hessians += ni.hessians;
+                if (r == 0 && sd_branch_tangent_cos(c->bd, &P, &Q) >= cmin) break;
+                if (r == 0 && dir < 0 && Q.ta > 0 && h < 1e-3 * ds) break; /* the fold itself turns the tangent */
+                if (h < 1e-6 * ds) { if (!r) r = 1; break; }
+                /* refused (or the corrector wandered into the attraction's wall): shorter, from P's own Hessian */
+                h *= 0.5;
+                if (sd_branch_hessian(c->bd, P.alpha, P.x, e, sizeof e)) { r = 2; break; }
+                c->hessians++;
+            }
+            if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P.alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); goto fail2; }
+            if (dir > 0 && Q.alpha >= c->amax) {
+                /* land on alpha_max: Newton at alpha_max from the tangent predictor */
+                for (int k = 0; k < n3; k++) Q.x[k] = P.x[k] + (c->amax - P.alpha) / P.ta * P.tx[k];
+                r = sd_branch_newton(c->bd, c->amax, Q.x, p->newton_tol, 40, &ni, e, sizeof e);
+                c->newton_it += ni.iter; c->hessians += ni.hessians;
+                if (r) { snprintf(c->err, sizeof c->err, "dome branch: Newton at alpha_max failed (|g| = %.3g) %s", ni.gnorm, e); goto fail2; }
+                Q.alpha = c->amax;
+                Q.ta = 0;
+            } else if (dir < 0 && Q.ta > 0) {
+                /* passed the fold: locate it */
+                if (sd_branch_fold(c->bd, &P, h, &Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); goto fail2; }
+                c->alpha_c3f = Q.alpha;
+            } else if (dir < 0 && Q.alpha <= 1.0) {
+                snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
+                goto fail2;
+            }
+            sd_model_set_alpha(c->md, Q.alpha);
+            if (move_to(c, Q.x)) goto fail2;
+            if (sd_branch_modes_current(c->bd, Q.x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); goto fail2; }
+            if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) goto fail2;
+            int end = (dir > 0 && Q.alpha >= c->amax) || (dir < 0 && c->alpha_c3f == Q.alpha);
+            swap_pt(&P, &Q);
+            h = fmin(ds, 1.5 * h);
+            if (end) break;
+        }
+    }
+    a = P.alpha;
+    if (sd_shape_height(c->m, P.x) < p->dz_flat) {
+        /* the branch came back to the flat state itself (a supercritical bifurcation): nothing snaps */
+        memcpy(x, P.x, sizeof(double) * (size_t)n3);
+    } else {
+        /* ---- the snap down, from the fold ---- */
+        if (snap(c, P.x, 0, x, &lam_d)) goto fail2;
+    }
+flat_down:
+    /* ---- the flat branch down to alpha = 1 ---- */
+    if (flat_at(c, a, a, x, NULL)) goto fail2;
+    for (int k = (int)ceil((a - 1.0) / da - 1e-9) - 1; k >= 0; k--) {
+        double an = 1.0 + k * da;
+        if (flat_at(c, a, an, x, &lam)) goto fail2;
+        sd_model_set_alpha(c->md, an);
+        if (move_to(c, x)) goto fail2;
+        if (add_row(c, 0, 0, 0, lam, 0)) goto fail2;
+        a = an;
+    }
+    free(xd);
+    return 0;
+fail2:
+    free(xd);
+    return 1;
+fail:
+    free(xprev);
+    return 1;
+}
+
+int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+{
+    const sd_params *p = env->p;
+    cont_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec};
+    c.n3 = 3 * c.m->nv;
+    c.nev = 8;
+    c.amax = p->swim_alpha_max;
+    c.dalpha = (p->swim_alpha_max - 1.0) / p->swim_steps;
+    c.alpha_cf = c.alpha_c3f = c.dz_snap = c.axi = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
+    int rc = 0;
+    int *held = malloc(sizeof(int) * (size_t)c.n3);
+    c.x = malloc(sizeof(double) * (size_t)c.n3);
+    c.t = malloc(sizeof(double) * (size_t)c.n3);
+    c.xs = malloc(sizeof(double) * (size_t)c.n3);
+    c.lam = malloc(sizeof(double) * (size_t)c.nev);
+    c.vec = malloc(sizeof(double) * (size_t)c.nev * c.n3);
+    double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
+    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
+    c.bf = sd_branch_create(c.md, held);
+    c.bd = sd_branch_create(c.md, NULL);
+    if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    sd_swimmer_com(c.sw, c.com0);
+    memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
+    int row0 = 0;
+    for (c.cycle = 0; c.cycle < p->cycles; c.cycle++) {
+        int start = c.n;
+        double z0 = c.n > 0 ? c.col[C_ZCOM][c.n - 1] : 0.0;
+        if (cycle(&c)) { snprintf(err, errlen, "cycle %d: %s", c.cycle + 1, c.err); rc = 1; goto done; }
+        cyc[c.cycle] = c.col[C_ZCOM][c.n - 1] - z0;
+        for (int r = start; r < c.n; r++) tauc[c.cycle] += c.col[C_TAU][r];
+        if (c.cycle == 0) row0 = c.n;
+    }
+    {
+        char path[64];
+        for (int k = 0; k < C_NCOL && !rc; k++) {
+            snprintf(path, sizeof path, "swim/%s", c_name[k]);
+            if (sd_h5_series(h, path, c.col[k], (size_t)c.n, c_unit[k], c_desc[k])) rc = 1;
+        }
+        double *ci = malloc(sizeof(double) * p->cycles);
+        for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
+        if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
+                    sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
+                    sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic time of this cycle's snaps")))
+            rc = 1;
+        free(ci);
+        if (!rc && sd_swim_write_shapes(h, c.m, c.pos, c.fld, c.ns, c.col[C_ALPHA], c.col[C_T])) rc = 1;
+        double later = 0;
+        for (int k = 1; k < p->cycles; k++) later += cyc[k] / (p->cycles - 1);
+        double dzmax = 0, tau = 0;
+        for (int r = 0; r < row0; r++) dzmax = fmax(dzmax, c.col[C_DZ][r]);
+        for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
+        struct { const char *n; double v; const char *u, *d; } R[] = {
+            {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
+            {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
+            {"dz_com_cycle2_minus_cycle1", p->cycles > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's (0 for a deterministic protocol)"},
+            {"dz_com_10_cycles", c.col[C_ZCOM][c.n - 1], "R", "net displacement after all cycles"},
+            {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
+            {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
+            {"alpha_c_f", c.alpha_cf, "1", "where the flat branch loses stability (lambda_min = 0), from this run"},
+            {"alpha_c3_f", c.alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
+            {"alpha_release", p->release == 0 ? c.alpha_cf : p->release == 1 ? p->release_alpha : c.amax, "1", "where the flat state was released (swim.release)"},
+            {"alpha_snap", p->release == 0 ? c.alpha_cf : p->release == 1 ? p->release_alpha : c.amax, "1", "alpha of the snap up (= alpha_release)"},
+            {"dz_snap", c.dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
+            {"lambda_fold", c.lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
+            {"seed_axisymmetry", c.axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
+            {"unstable_modes_at_release", (double)c.n_unstable, "1", "negative Hessian eigenvalues of the released flat state (of the 8 lowest)"},
+            {"snap_up_time", c.snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
+            {"snap_down_time", c.snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
+            {"points", (double)c.n, "1", "rows written (branch points and snaps, all cycles)"},
+            {"newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run"},
+            {"hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)"},
+            {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
+            {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
+            {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},
+            {"mobility_products", (double)sd_swimmer_products(c.sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
+        };
+        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
+            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+    }
+done:
+    sd_branch_free(c.bf); sd_branch_free(c.bd);
+    for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
+    free(c.pos); free(c.fld); free(held); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
+    return rc;
+}
