@@ -569,6 +569,12 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, double leave, dou
         if (!have) {
             double gn = grad_norm_free(sw);
             double moved = fabs(sd_shape_height(sw->md->mesh, sw->xr) - dz0);
+            if (moved <= leave && gn < newton_tol * 100.0) {
+                /* a stable state (to this seed) the disk falls back into: no snap here */
+                snprintf(err, errlen, "the seed decays: the disk returns to the state it started from");
+                rc = 3;
+                break;
+            }
             /* Newton once the forces are small and the shape has left where it started; after a
              * failed try, only when the forces have fallen tenfold more */
             if (moved > leave && gn < fmin(next_try, 1e-3)) {

@@ -120,8 +120,10 @@ typedef struct {
  * leave [R]), the state is polished by Newton (branch workspace br, held = the frame; to
  * |grad E| < newton_tol) into x* (3 nv, written to xstar); if x* is stable the integration goes on
  * until max |x - x*| < arrive_tol and the rest of the way is bridged by force-free kinematics. obs
- * (if not NULL) sees every accepted step. Returns 0, or non-zero with a message (blow-up, no
- * arrival within max_steps). */
+ * (if not NULL) sees every accepted step. Returns 0; 3 if the seed decays (the forces vanish while
+ * the height is still within leave of its start: the state is stable to this seed, nothing snaps;
+ * the shape is then wherever the dynamics left it); or another non-zero code with a message
+ * (blow-up, no arrival within max_steps). */
 struct sd_branch;
 int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, double leave, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);

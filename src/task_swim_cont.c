@@ -238,13 +238,17 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
     double sgn = up ? (vs >= 0 ? 1.0 : -1.0) : (vs <= 0 ? 1.0 : -1.0);
     if (up) { c->n_unstable = nun; c->axi = bax; } else c->lam_fold = c->lam[0];
-    double *xr = sd_swimmer_shape(c->sw);
-    for (int k = 0; k < n3; k++) xr[k] = x[k] + sgn * p->seed_amp * v[k] / vmax;
+    /* the seed is a shape change like any other: applied by force-free kinematics, so the path
+     * from the released state is continuous and only its first (straight) piece is approximate */
+    for (int k = 0; k < n3; k++) c->t[k] = x[k] + sgn * p->seed_amp * v[k] / vmax;
+    if (move_to(c, c->t)) return 1;
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
     sd_snap_info si;
     int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, 5.0 * p->seed_amp, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
-    c->bdf_steps += si.steps; c->jacobians += si.jacobians; c->snaps++;
+    c->bdf_steps += si.steps; c->jacobians += si.jacobians;
+    if (r == 3) return move_to(c, x) ? 1 : 3; /* the seed decayed: back to the state, nothing snapped */
+    c->snaps++;
     if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
     if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
     *lam_new = si.lambda_new;
@@ -252,6 +256,32 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
 }
 
 static void swap_pt(sd_bpoint *a, sd_bpoint *b) { sd_bpoint t = *a; *a = *b; *b = t; }
+
+/* Branch switching at a pitchfork: P gets the flat state x at alpha a with the tangent along the
+ * seed direction (c->t - x) and alpha fixed; Q the point one step away (amplitude 10 seed_amp
+ * along the mode), with its lowest eigenvalue in c->lam[0]. Returns 0, or non-zero. */
+static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_bpoint *Q)
+{
+    const int n3 = c->n3;
+    char e[256] = "";
+    double w = 1.0 / c->m->nv, n2 = 0, ninf = 0;
+    sd_branch_set_weight(c->bd, w);
+    for (int k = 0; k < n3; k++) { double d = c->t[k] - x[k]; n2 += d * d; ninf = fmax(ninf, fabs(d)); }
+    n2 = sqrt(n2);
+    memcpy(P->x, x, sizeof(double) * (size_t)n3);
+    P->alpha = a;
+    P->ta = 0;
+    for (int k = 0; k < n3; k++) P->tx[k] = (c->t[k] - x[k]) / (n2 * sqrt(w));
+    const double h = 10.0 * c->p->seed_amp * sqrt(w) * n2 / ninf;
+    sd_newton_info ni;
+    if (sd_branch_hessian(c->bd, a, x, e, sizeof e) || sd_branch_arc_step(c->bd, P, h, Q, c->p->newton_tol, &ni, e, sizeof e) ||
+        sd_branch_modes_current(c->bd, Q->x, 1, c->lam, NULL, e, sizeof e)) {
+        snprintf(c->err, sizeof c->err, "branch switching at alpha_c,f = %.8f: %s", a, e[0] ? e : "the corrector did not converge");
+        return 1;
+    }
+    c->newton_it += ni.iter; c->hessians += ni.hessians + 1;
+    return 0;
+}
 
 /* one cycle; c->x holds the flat state at alpha = 1 on entry and on return */
 static int cycle(cont_t *c)
@@ -268,12 +298,19 @@ static int cycle(cont_t *c)
     if (c->cycle > 0 || c->n == 0) { if (add_row(c, 1, 0, 0, lam, 0)) return 1; }
     double *xprev = malloc(sizeof(double) * (size_t)n3);
     if (!xprev) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    int released = 0;
-    for (int k = 1; !released; k++) {
+    int released = 0, retry = 0; /* retry: the seed decayed at alpha_c,f (a supercritical bifurcation): release at the next unstable point */
+    double *xd = NULL;
+    sd_bpoint P = {0}, Q = {0};
+    xd = malloc(sizeof(double) * (size_t)n3 * 4);
+    if (!xd) { snprintf(c->err, sizeof c->err, "out of memory"); goto fail; }
+    P = (sd_bpoint){0, 0, xd, xd + n3};
+    Q = (sd_bpoint){0, 0, xd + 2 * n3, xd + 3 * n3};
+    double lam_d;
+    for (int k = 1; !released && a < c->amax; k++) {
         double an = 1.0 + k * da;
         if (an > c->amax - 1e-12) an = c->amax;
         if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
-        if (isfinite(c->alpha_cf) && p->release == 0 && an > c->alpha_cf - 1e-12) an = c->alpha_cf;
+        if (isfinite(c->alpha_cf) && p->release == 0 && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
         double lamn;
         if (flat_at(c, a, an, x, &lamn)) goto fail;
@@ -291,35 +328,47 @@ static int cycle(cont_t *c)
                 goto fail;
             }
         }
+        sd_model_set_alpha(c->md, an);
         if (move_to(c, x)) goto fail;
         a = an;
         lam = lamn;
         if (add_row(c, 1, 0, 0, lam, 0)) goto fail;
-        if ((p->release == 0 && isfinite(c->alpha_cf) && a >= c->alpha_cf) || (isfinite(a_rel) && a >= a_rel)) released = 1;
-        if (a >= c->amax) break;
+        int go = (p->release == 0 && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
+        if (!go) continue;
+        /* ---- the snap up ---- */
+        int r = snap(c, x, 1, P.x, &lam_d);
+        if (r == 3 && p->release == 0 && !retry) {
+            /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
+             * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
+             * arclength step of fixed amplitude along the mode and alpha free */
+            if (switch_branch(c, x, a, &P, &Q)) goto fail;
+            if (Q.alpha > a && c->lam[0] > 0) {
+                sd_model_set_alpha(c->md, Q.alpha);
+                if (move_to(c, Q.x) || add_row(c, 1, 0, 0, c->lam[0], 1)) goto fail;
+                swap_pt(&P, &Q);
+                a = P.alpha;
+                released = 2;
+                break;
+            }
+            retry = 1;
+            continue;
+        }
+        if (r == 3) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
+        if (r) goto fail;
+        released = 1;
     }
     free(xprev);
     xprev = NULL;
-    double *xd = malloc(sizeof(double) * (size_t)n3 * 4);
-    if (!xd) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    sd_bpoint P = {0, 0, xd, xd + n3}, Q = {0, 0, xd + 2 * n3, xd + 3 * n3};
     if (!released) {
         /* never released (alpha_max below alpha_c,f): the flat branch back down, nothing snaps */
         goto flat_down;
     }
-    /* ---- the snap up ---- */
-    double lam_d;
-    if (snap(c, x, 1, P.x, &lam_d)) goto fail2;
     P.alpha = a;
-    c->dz_snap = sd_shape_height(c->m, P.x);
+    if (released == 1) c->dz_snap = sd_shape_height(c->m, P.x);
     /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
-    if (c->cycle == 0) {
-        /* the metric: the x part weighted so that the first step moves alpha and the shape equally */
-        if (sd_branch_tangent(c->bd, a, P.x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); goto fail2; }
-        double t2 = 0;
-        for (int k = 0; k < n3; k++) t2 += c->t[k] * c->t[k];
-        c->w_dome = t2 > 0 ? 1.0 / t2 : 1.0 / c->m->nv;
-    }
+    /* the metric of the arclength: the x part weighted by 1/nv, so that alpha and the rms bead
+     * displacement count alike and the weight does not depend on the mesh size */
+    c->w_dome = 1.0 / c->m->nv;
     sd_branch_set_weight(c->bd, c->w_dome);
     const double ds = sqrt(2.0) * da;
     double h = ds;
@@ -379,7 +428,9 @@ static int cycle(cont_t *c)
         memcpy(x, P.x, sizeof(double) * (size_t)n3);
     } else {
         /* ---- the snap down, from the fold ---- */
-        if (snap(c, P.x, 0, x, &lam_d)) goto fail2;
+        int r = snap(c, P.x, 0, x, &lam_d);
+        if (r == 3) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed", a);
+        if (r) goto fail2;
     }
 flat_down:
     /* ---- the flat branch down to alpha = 1 ---- */
@@ -399,6 +450,7 @@ fail2:
     return 1;
 fail:
     free(xprev);
+    free(xd);
     return 1;
 }
 
