@@ -48,7 +48,7 @@ typedef struct {
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
 static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", NULL};
-static const char *const release_names[] = {"instability", "alpha", "max", "paper", NULL};
+static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
@@ -133,12 +133,14 @@ static const pdef params[] = {
     {"swim", "integrator", PT_ENUM, integrator_names, OFF(integrator), 0, NORANGE, 0, 0, "",
      "\"euler\": explicit overdamped dynamics with fixed dt (as in the paper); \"rkf45\": adaptive Runge-Kutta-Fehlberg with error control (GSL); \"quasistatic\": the limit force_tol -> 0 of either: equilibrium shapes by minimisation, the swimmer moved by force-free kinematics, and only the snap integrated (rkf45); \"continuation\": the equilibrium branches followed by Newton continuation (pseudo-arclength through the fold), the swimmer moved by force-free kinematics along them, the snaps released where swim.release says, seeded along the unstable mode and integrated by an implicit BDF method until they arrive."},
     {"swim", "release", PT_ENUM, release_names, OFF(release), 0, NORANGE, 0, 0, "",
-     "continuation: where the flat state is released on the way up. \"instability\": at alpha_c,f, where it loses stability (a noiseless disk); \"alpha\": at swim.release_alpha (a snap delayed by noise or by a numerical protocol; must lie in [alpha_c,f, alpha_max]); \"max\": at alpha_max; \"paper\": the paper's protocol (kicks and minimisations, as swim.integrator = \"quasistatic\")."},
+     "continuation: where the flat state is released on the way up. \"instability\": at alpha_c,f, where it loses stability (a noiseless disk); \"alpha\": at swim.release_alpha (a snap delayed by noise or by a numerical protocol; must lie in [alpha_c,f, alpha_max]); \"max\": at alpha_max; \"fraction\": at alpha_c,f + swim.release_fraction (alpha_max - alpha_c,f); \"paper\": the paper's protocol (kicks and minimisations, as swim.integrator = \"quasistatic\")."},
+    {"swim", "release_fraction", PT_DOUBLE, NULL, OFF(release_fraction), 0, INCL(0, 1), 0, 0.5, "",
+     "continuation, release = \"fraction\": where between alpha_c,f (0) and alpha_max (1) the flat state is released."},
     {"swim", "release_alpha", PT_DOUBLE, NULL, OFF(release_alpha), 0, EXCL_INCL(1, 2), 0, 1.05, "",
      "continuation, release = \"alpha\": the swelling factor at which the flat state is released."},
     {"swim", "seed_amp", PT_DOUBLE, NULL, OFF(seed_amp), 0, EXCL_INCL(0, 0.1), 0, 1e-3, "R_out",
      "continuation: a snap starts from the state that lost stability plus this much (largest bead displacement) of its unstable mode, signed so that the dome points to +z."},
-    {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-8, "R_out",
+    {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-10, "R_out",
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},

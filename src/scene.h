@@ -79,10 +79,11 @@ typedef struct {
                          *   swim.release says and integrated by BDF) */
     int release;        /* continuation: where the flat state is released on the way up: 0 "instability"
                          * (alpha_c,f), 1 "alpha" (swim.release_alpha), 2 "max" (alpha_max), 3 "paper"
-                         * (the quasistatic protocol: kicks and minimisations) */
+                         * (the quasistatic protocol: kicks and minimisations), 4 "fraction" (swim.release_fraction) */
+    double release_fraction; /* continuation, release = "fraction": alpha_c,f + f (alpha_max - alpha_c,f), [0, 1], default 0.5 */
     double release_alpha; /* continuation, release = "alpha": the release point, (1, 2], default 1.05 */
     double seed_amp;    /* continuation: the seed along the unstable mode, its largest bead displacement [R], default 1e-3 */
-    double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-8 */
+    double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-10 */
     double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
     double newton_tol;  /* continuation: Newton until |grad E|_2 < newton_tol [k_out R], default 1e-10 */
     double snap_jump;   /* quasistatic: a step whose minimised shape moves a bead by more than this is a snap,

@@ -522,7 +522,7 @@ static double grad_norm_free(sd_swimmer *sw)
     return sqrt(s);
 }
 
-int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, double leave, double newton_tol, double arrive_tol,
+int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
     const int n3 = 3 * sw->nv, m = 3 * sw->nF;
@@ -544,8 +544,8 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, double leave, dou
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     memcpy(y + m, sw->Z, 3 * sizeof(double));
-    const double dz0 = sd_shape_height(sw->md->mesh, sw->xr);
-    double t = 0, h = 1e-3, next_try = INFINITY;
+    double t = 0, h = 1e-3, next_try = INFINITY, seed = 0;
+    for (int k = 0; k < n3; k++) seed = fmax(seed, fabs(sw->xr[k] - xfrom[k]));
     if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, 0.0, c.vrel, U); }
     for (;;) {
         if (info->steps >= max_steps) {
@@ -567,24 +567,26 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, double leave, dou
             if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
         if (!have) {
-            double gn = grad_norm_free(sw);
-            double moved = fabs(sd_shape_height(sw->md->mesh, sw->xr) - dz0);
-            if (moved <= leave && gn < newton_tol * 100.0) {
+            double gn = grad_norm_free(sw), away = 0;
+            for (int k = 0; k < n3; k++) away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
+            if (away < 0.1 * seed && gn < newton_tol * 100.0) {
                 /* a stable state (to this seed) the disk falls back into: no snap here */
                 snprintf(err, errlen, "the seed decays: the disk returns to the state it started from");
                 rc = 3;
                 break;
             }
-            /* Newton once the forces are small and the shape has left where it started; after a
-             * failed try, only when the forces have fallen tenfold more */
-            if (moved > leave && gn < fmin(next_try, 1e-3)) {
+            /* Newton once the forces are small and the shape is well away from where it started
+             * (else it would find the state it leaves); after a failed try, only when the forces
+             * have fallen tenfold more. The state found must be stable and not the start. */
+            if (away > 2.0 * seed && gn < fmin(next_try, 1e-3)) {
                 memcpy(xn, sw->xr, sizeof(double) * (size_t)n3);
                 sd_newton_info ni;
                 info->newton_tries++;
                 char e2[256] = "";
                 int r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
-                double lam = NAN;
-                if (r == 0 && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
+                double lam = NAN, from = 0;
+                for (int k = 0; k < n3; k++) from = fmax(from, fabs(xn[k] - xfrom[k]));
+                if (r == 0 && from > 2.0 * seed && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
                     have = 1;
                     info->lambda_new = lam;
                     memcpy(xstar, xn, sizeof(double) * (size_t)n3);

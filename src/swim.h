@@ -116,16 +116,17 @@ typedef struct {
  * Hessian; the mobility's own dependence on the positions is left out of the Jacobian, which only
  * steers the Newton iterations of the implicit steps: the error control is on the true right-hand
  * side), absolute error tolerance tol [R] on every bead coordinate and on the frame's position.
- * Once the forces are small and the shape has left its start (its height moved by more than
- * leave [R]), the state is polished by Newton (branch workspace br, held = the frame; to
+ * xfrom (3 nv) is the state before the seed. Once the forces are small and the shape is farther
+ * from xfrom than twice the seed (max norm), the state is polished by Newton (branch workspace br, held = the frame; to
  * |grad E| < newton_tol) into x* (3 nv, written to xstar); if x* is stable the integration goes on
  * until max |x - x*| < arrive_tol and the rest of the way is bridged by force-free kinematics. obs
- * (if not NULL) sees every accepted step. Returns 0; 3 if the seed decays (the forces vanish while
- * the height is still within leave of its start: the state is stable to this seed, nothing snaps;
+ * (if not NULL) sees every accepted step; x* must be stable and farther from xfrom than twice the
+ * seed. Returns 0; 3 if the seed decays (the forces vanish within a tenth of the seed of xfrom:
+ * the state is stable to this seed, nothing snaps;
  * the shape is then wherever the dynamics left it); or another non-zero code with a message
  * (blow-up, no arrival within max_steps). */
 struct sd_branch;
-int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, double leave, double newton_tol, double arrive_tol,
+int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 
 /* Permeability of the bead disk (paper eq. jS): the flat disk of mesh m with beads of radius a

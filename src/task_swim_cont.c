@@ -66,7 +66,7 @@ typedef struct {
     /* work */
     double *x, *t, *lam, *vec, *xs;
     /* found */
-    double alpha_cf, alpha_c3f, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
+    double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
     int n_unstable;
     long newton_it, hessians, bdf_steps, jacobians, snaps;
     char err[512];
@@ -244,7 +244,7 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     if (move_to(c, c->t)) return 1;
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
     sd_snap_info si;
-    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, 5.0 * p->seed_amp, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
+    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
     if (r == 3) return move_to(c, x) ? 1 : 3; /* the seed decayed: back to the state, nothing snapped */
@@ -309,6 +309,7 @@ static int cycle(cont_t *c)
     for (int k = 1; !released && a < c->amax; k++) {
         double an = 1.0 + k * da;
         if (an > c->amax - 1e-12) an = c->amax;
+        if (p->release == 4 && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
         if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
         if (isfinite(c->alpha_cf) && p->release == 0 && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
@@ -323,6 +324,14 @@ static int cycle(cont_t *c)
                 memcpy(x, xprev, sizeof(double) * (size_t)n3);
                 if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) goto fail;
                 an = acf;
+            } else if (p->release == 4) {
+                a_rel = acf + p->release_fraction * (c->amax - acf);
+                if (an > a_rel) {
+                    /* the release point lies inside this step: solve there instead */
+                    memcpy(x, xprev, sizeof(double) * (size_t)n3);
+                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, a_rel, x, &lamn)) goto fail;
+                    an = a_rel;
+                }
             } else if (isfinite(a_rel) && a_rel < acf) {
                 snprintf(c->err, sizeof c->err, "swim.release_alpha = %.6f lies below alpha_c,f = %.8f: the flat state is still stable there", a_rel, acf);
                 goto fail;
@@ -346,6 +355,7 @@ static int cycle(cont_t *c)
                 sd_model_set_alpha(c->md, Q.alpha);
                 if (move_to(c, Q.x) || add_row(c, 1, 0, 0, c->lam[0], 1)) goto fail;
                 swap_pt(&P, &Q);
+                c->alpha_rel = a;
                 a = P.alpha;
                 released = 2;
                 break;
@@ -356,6 +366,7 @@ static int cycle(cont_t *c)
         if (r == 3) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
         if (r) goto fail;
         released = 1;
+        c->alpha_rel = a;
     }
     free(xprev);
     xprev = NULL;
@@ -462,7 +473,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.nev = 8;
     c.amax = p->swim_alpha_max;
     c.dalpha = (p->swim_alpha_max - 1.0) / p->swim_steps;
-    c.alpha_cf = c.alpha_c3f = c.dz_snap = c.axi = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
+    c.alpha_cf = c.alpha_c3f = c.alpha_rel = c.dz_snap = c.axi = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
     int rc = 0;
     int *held = malloc(sizeof(int) * (size_t)c.n3);
     c.x = malloc(sizeof(double) * (size_t)c.n3);
@@ -515,8 +526,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
             {"alpha_c_f", c.alpha_cf, "1", "where the flat branch loses stability (lambda_min = 0), from this run"},
             {"alpha_c3_f", c.alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
-            {"alpha_release", p->release == 0 ? c.alpha_cf : p->release == 1 ? p->release_alpha : c.amax, "1", "where the flat state was released (swim.release)"},
-            {"alpha_snap", p->release == 0 ? c.alpha_cf : p->release == 1 ? p->release_alpha : c.amax, "1", "alpha of the snap up (= alpha_release)"},
+            {"alpha_release", c.alpha_rel, "1", "where the flat state was released (swim.release)"},
+            {"alpha_snap", c.alpha_rel, "1", "alpha of the snap up (= alpha_release)"},
             {"dz_snap", c.dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
             {"lambda_fold", c.lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
             {"seed_axisymmetry", c.axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
