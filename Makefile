@@ -57,6 +57,8 @@ TEST_SRC := $(wildcard tests/test_*.c)
 TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
 FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
+# figures not in the paper: fig-release (the release scan of the swimming disk, issue 18)
+EXTRA_FIGS := release
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -89,7 +91,7 @@ help:
 	@echo "  make movie-10   one swelling cycle of fig 10's disk as MP4 and GIF (figures/fig-10/QUALITY/movie-10.*); movie-13: the 9-bead cycle"
 	@echo "  make xdmf       XDMF descriptors beside the HDF5 outputs (data/QUALITY/fig-N.xmf), for ParaView (part of make all)"
 
-all: $(addprefix fig-,$(FIGS)) table-1 paper
+all: $(addprefix fig-,$(FIGS)) $(addprefix fig-,$(EXTRA_FIGS)) table-1 paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
@@ -177,13 +179,62 @@ $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 
-# fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
+# fig 10's readings, side by side (issue 18). The scene's own run (fig-10.h5) is the default reading:
+# continuation, the flat state released at its instability alpha_c,f. The others differ in one key:
+#   release-max   released at alpha_max;
+#   paper         the paper's protocol (kicks before every alpha step, relaxation to sum |f| < force_tol);
+#   release-c2f   released where the paper protocol snaps on the same disk (its alpha_snap: the
+#                 pseudo-hysteresis point alpha_c2,f of its kicks and threshold);
+#   eps0          no attraction (no hysteresis: the scallop theorem's zero);
+#   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
+#   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha).
+FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4
+FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY)
+# a root attribute (a scene parameter) of an output
+h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
+$(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=max
+$(DATA)/fig-10-paper.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=paper
+$(DATA)/fig-10-release-c2f.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10-paper-results.tsv
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=alpha --set swim.release_alpha=$$(awk -F'\t' '$$1 == "alpha_snap" {print $$2}' $(DATA)/fig-10-paper-results.tsv)
+$(DATA)/fig-10-eps0.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set frame.epsilon=0 --set swim.cycles=2
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
-
-$(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
+	$(FIG10_RUN) --set frame.epsilon=5e-8
+$(DATA)/fig-10-da%.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10.h5
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.steps=$$(( $(call h5attr,$(DATA)/fig-10.h5,swim.steps) / $* ))
+$(DATA)/fig-10-%-swim.dat: $(DATA)/fig-10-%.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
+# fig-10-results.tsv: the default run's results and each reading's net per cycle, the observed order in dalpha
+$(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreach r,$(FIG10_READ),$(DATA)/fig-10-$(r).h5) bin/snapdisk
+	bash figures/fig-10/results.sh $(DATA) > $@.tmp && mv $@.tmp $@
+
+# The release scan (not in the paper; issue 18): fig 10's disk released at nine points from
+# alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap
+FIGREL_F := 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1
+$(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=fraction --set swim.release_fraction=$* --set swim.cycles=2
+$(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(DATA)/fig-release-f$(f).h5) bin/snapdisk
+	@printf '# fraction\talpha_release\tdz_snap[R]\tdz_com_per_cycle[R]\talpha_c_f\talpha_c3_f\tdz_max[R]\n' > $@.tmp
+	for f in $(FIGREL_F); do ./bin/snapdisk results $(DATA)/fig-release-f$$f.h5 | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
+	  END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", f, v["alpha_release"], v["dz_snap"], v["dz_com_per_cycle"], v["alpha_c_f"], v["alpha_c3_f"], v["dz_max"]}' >> $@.tmp; done
+	mv $@.tmp $@
+$(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png &: \
+    figures/fig-release/plot.gp figures/common.gp $(DATA)/fig-release.tsv
+	@mkdir -p figures/fig-release/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-release/$(QUALITY)/fig-release.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-release-results.tsv.tmp'" figures/fig-release/plot.gp
+	mv $(DATA)/fig-release-results.tsv.tmp $(DATA)/fig-release-results.tsv
+	mv figures/fig-release/$(QUALITY)/fig-release.tmp.pdf figures/fig-release/$(QUALITY)/fig-release.pdf
+	mv figures/fig-release/$(QUALITY)/fig-release.tmp.png figures/fig-release/$(QUALITY)/fig-release.png
+fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -224,39 +275,48 @@ $(eval $(call figure_rule,8,$(FIG8_GROUPS)))
 $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
 $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 $(eval $(call figure_rule,14,$(FIG14_GROUPS)))
-figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
+figures/fig-10/$(QUALITY)/fig-10.pdf: $(foreach r,release-max paper release-c2f eps-area,$(DATA)/fig-10-$(r)-swim.dat $(DATA)/fig-10-$(r)-results.tsv)
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
 
-# Fig 11: one swim run per thickness h/R, one 9-bead run per prescribed height dz
+# Fig 11: two swim runs per thickness h/R (the flat state released at alpha_c,f: fig-11-h*; at
+# alpha_max: fig-11-max-h*), one 9-bead run per prescribed height dz
 FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
+FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
+	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
-	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
-	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(call FIG11_SET,$*)
+$(DATA)/fig-11-max-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(call FIG11_SET,$*) --set swim.release=max
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
-$(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
-	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
-	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
-	  ./bin/snapdisk export $$f cycles | awk -v h=$$h '!/^#/ {c[$$1] = $$2} END {printf "%s\t%s\t%s\t", h, c[2], c[3]}' > $@.row; \
-	  ./bin/snapdisk results $$f | awk -F'\t' -v row="$$(cat $@.row)" '{v[$$1] = $$2} END {split(row, r, "\t"); \
-	    h = r[1] + 0; printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\n", r[1], 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
-	      v["dz_max"], v["dz_com_per_cycle"], r[2], r[3], v["alpha_snap"]}' >> $@.tmp; \
-	done; rm -f $@.row
-	mv $@.tmp $@
+# one table per reading: h, gamma_FvK, alpha_max, dz right after the snap, net per cycle, cycles 1 and 2, alpha of the snap, largest dz
+define fig11_table
+$(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
+	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\n' > $$@.tmp
+	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
+	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
+	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
+	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"]}' >> $$@.tmp; \
+	done; rm -f $$@.row
+	mv $$@.tmp $$@
+endef
+$(eval $(call fig11_table,))
+$(eval $(call fig11_table,-max))
 $(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk
 	@printf '# dz[R]\tdz_com_per_cycle[R]\n' > $@.tmp
 	for d in $(FIG11_DZ); do ./bin/snapdisk results $(DATA)/fig-11-dz$$d.h5 | awk -F'\t' -v d=$$d '$$1 == "dz_com_per_cycle" {printf "%s\t%s\n", d, $$2}' >> $@.tmp; done
 	mv $@.tmp $@
 # the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
 $(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
-    $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-bead9.tsv
+    $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-disk-max.tsv $(DATA)/fig-11-bead9.tsv
 	@mkdir -p figures/fig-11/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'" figures/fig-11/plot.gp
 	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
