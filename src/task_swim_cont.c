@@ -68,7 +68,7 @@ typedef struct {
     /* found */
     double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
     int n_unstable;
-    long newton_it, hessians, bdf_steps, jacobians, snaps;
+    long newton_it, hessians, bdf_steps, jacobians, snaps, secondary;
     char err[512];
 } cont_t;
 
@@ -264,7 +264,7 @@ static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_
 {
     const int n3 = c->n3;
     char e[256] = "";
-    double w = 1.0 / c->m->nv, n2 = 0, ninf = 0;
+    double w = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv, n2 = 0, ninf = 0;
     sd_branch_set_weight(c->bd, w);
     for (int k = 0; k < n3; k++) { double d = c->t[k] - x[k]; n2 += d * d; ninf = fmax(ninf, fabs(d)); }
     n2 = sqrt(n2);
@@ -350,8 +350,8 @@ static int cycle(cont_t *c)
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
              * arclength step of fixed amplitude along the mode and alpha free */
-            if (switch_branch(c, x, a, &P, &Q)) goto fail;
-            if (Q.alpha > a && c->lam[0] > 0) {
+            int sw = switch_branch(c, x, a, &P, &Q);
+            if (!sw && Q.alpha > a && c->lam[0] > 0) {
                 sd_model_set_alpha(c->md, Q.alpha);
                 if (move_to(c, Q.x) || add_row(c, 1, 0, 0, c->lam[0], 1)) goto fail;
                 swap_pt(&P, &Q);
@@ -360,6 +360,8 @@ static int cycle(cont_t *c)
                 released = 2;
                 break;
             }
+            /* (no stable branch found that way: the next unstable point is released instead) */
+            c->err[0] = 0;
             retry = 1;
             continue;
         }
@@ -377,9 +379,10 @@ static int cycle(cont_t *c)
     P.alpha = a;
     if (released == 1) c->dz_snap = sd_shape_height(c->m, P.x);
     /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
-    /* the metric of the arclength: the x part weighted by 1/nv, so that alpha and the rms bead
-     * displacement count alike and the weight does not depend on the mesh size */
-    c->w_dome = 1.0 / c->m->nv;
+    /* the metric of the arclength: the x part weighted by ((alpha_max - 1) / 0.1)^2 / nv, so that
+     * alpha across the cycle and an rms bead displacement of 0.1 R count alike, whatever the mesh
+     * size and the swelling range (fig 11 scales alpha_max - 1 with h^2) */
+    c->w_dome = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv;
     sd_branch_set_weight(c->bd, c->w_dome);
     const double ds = sqrt(2.0) * da;
     double h = ds;
@@ -389,10 +392,11 @@ static int cycle(cont_t *c)
         for (;;) {
             sd_newton_info ni;
             /* step control: a step is refused (and halved) if its corrector fails or the tangent
-             * turns by more than theta_max = min(0.25, 70 ds) (so that every chord of the polygon
-             * is short or nearly straight and the kinematic rule keeps its order in ds); a
+             * turns by more than theta_max = min(0.25, 10 / swim.steps), proportional to the step
+             * (so that every chord of the polygon is short or nearly straight and the kinematic rule
+             * keeps its order in the step); a
              * refused step's length recovers by 1.5 per accepted step */
-            const double cmin = cos(fmin(0.25, 70.0 * ds));
+            const double cmin = cos(fmin(0.25, 10.0 / p->swim_steps));
             int r;
             for (;;) {
                 e[0] = 0;
@@ -428,6 +432,16 @@ static int cycle(cont_t *c)
             if (sd_branch_modes_current(c->bd, Q.x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); goto fail2; }
             if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) goto fail2;
             int end = (dir > 0 && Q.alpha >= c->amax) || (dir < 0 && c->alpha_c3f == Q.alpha);
+            if (!end && lam_d < -1e-8) {
+                /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
+                 * non-axisymmetric mode): the disk snaps again, from here */
+                c->secondary++;
+                if (snap(c, Q.x, 1, P.x, &lam_d)) goto fail2;
+                P.alpha = Q.alpha;
+                if (sd_branch_orient(c->bd, &P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); goto fail2; }
+                h = ds;
+                continue;
+            }
             swap_pt(&P, &Q);
             h = fmin(ds, 1.5 * h);
             if (end) break;
@@ -540,6 +554,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
             {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},
+            {"secondary_snaps", (double)c.secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
             {"mobility_products", (double)sd_swimmer_products(c.sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
         };
         for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)

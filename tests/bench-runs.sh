@@ -13,12 +13,16 @@ printf '# run\tthreads\twall_s\tper_s\twork\n'
 "$bin" run figures/fig-13/scene.cfg -o "$tmp/b.h5" --quiet --threads 1
 w=$(attr "$tmp/b.h5" wall_time_s)
 awk -v w="$w" 'BEGIN {printf "bead9_cycle\t1\t%.4g\t%.4g\tone cycle, 3 phases x 400 steps (cycles per second)\n", w, 1 / w}'
-for th in 1; do # (~3 min; a second thread barely helps at 391 vertices on a shared machine)
-  "$bin" run figures/fig-10/scene.cfg -o "$tmp/d.h5" --quiet --threads $th --quality draft --set mesh.n_B=60 --set swim.cycles=1
+# one disk cycle at n_B = 60 (2 x 50 alpha steps), the continuation protocol and the paper's (kicks,
+# relaxation; ~3 min), side by side in one run
+for proto in continuation paper; do
+  "$bin" run figures/fig-10/scene.cfg -o "$tmp/d.h5" --quiet --threads 1 --quality draft --set mesh.n_B=60 --set swim.cycles=1 \
+    $([ $proto = paper ] && echo --set swim.release=paper)
   w=$(attr "$tmp/d.h5" wall_time_s)
-  "$bin" results "$tmp/d.h5" | awk -F'\t' -v w="$w" -v th=$th '{v[$1] = $2} END {
-    printf "disk_swelling_cycle_nB60\t%s\t%.4g\t%.4g\tone cycle of 2 x 50 alpha steps (cycles per second); %s integrator steps, %s mobility products\n",
-      th, w, 1 / w, v["integrator_steps"], v["mobility_products"]}'
+  "$bin" results "$tmp/d.h5" | awk -F'\t' -v w="$w" -v p=$proto '{v[$1] = $2} END {
+    steps = p == "paper" ? v["integrator_steps"] " integrator steps" : v["hessians"] " Hessians, " v["bdf_steps"] " BDF steps, " v["jacobians"] " Jacobians"
+    printf "disk_swelling_cycle_nB60_%s\t1\t%.4g\t%.4g\tone cycle of 2 x 50 alpha steps (cycles per second); %s, %s mobility products\n",
+      p, w, 1 / w, steps, v["mobility_products"]}'
 done
 for q in draft paper; do
   "$bin" run figures/fig-5/scene.cfg -o "$tmp/s.h5" --quiet --threads 1 --quality $q --set sweep.alpha_max=1.02 --set sweep.alpha_min=1

@@ -32,10 +32,17 @@ run() {
     '{v[$1]=$2} END {printf "%s\t%s\t%s\t%.2f\t%s\t%s\n", n, v["dz_com_per_cycle"], v["dz_com_cycle1"], w, v["integrator_steps"], v["mobility_products"]}'
   rm -f "$tmp/o.h5"
 }
-run quasistatic
-run quasistatic_snap_arrive --set swim.snap=arrive
-run quasistatic_snap_tolerance --set swim.snap=tolerance
-run quasistatic_rkf45tol1e-9 --set swim.rk_tol=1e-9
+# the continuation protocol (issue 18): the snap point is a reading, the numerics converge
+run continuation_instability --set swim.integrator=continuation --set swim.release=instability
+run continuation_steps100 --set swim.integrator=continuation --set swim.release=instability --set swim.steps=100
+run continuation_bdf1e-8 --set swim.integrator=continuation --set swim.release=instability --set swim.snap_tol=1e-8
+run continuation_seed1e-4 --set swim.integrator=continuation --set swim.release=instability --set swim.seed_amp=1e-4
+run continuation_release_max --set swim.integrator=continuation --set swim.release=max
+# the quasi-static protocol with kicks (the paper's reading) and the dynamical integrators
+run quasistatic --set swim.integrator=quasistatic
+run quasistatic_snap_arrive --set swim.integrator=quasistatic --set swim.snap=arrive
+run quasistatic_snap_tolerance --set swim.integrator=quasistatic --set swim.snap=tolerance
+run quasistatic_rkf45tol1e-9 --set swim.integrator=quasistatic --set swim.rk_tol=1e-9
 run rkf45_ftol1e-4 --set swim.integrator=rkf45 --set swim.force_tol=1e-4
 run rkf45_ftol1e-5 --set swim.integrator=rkf45 --set swim.force_tol=1e-5
 run rkf45_ftol1e-6 --set swim.integrator=rkf45 --set swim.force_tol=1e-6
