@@ -241,13 +241,20 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     /* the seed is a shape change like any other: applied by force-free kinematics, so the path
      * from the released state is continuous and only its first (straight) piece is approximate */
     for (int k = 0; k < n3; k++) c->t[k] = x[k] + sgn * p->seed_amp * v[k] / vmax;
-    if (move_to(c, c->t)) return 1;
+    /* (the state before the seed, to undo a seed that decays: there the seed was only a probe of
+     * the bifurcation, and a noiseless disk does not move) */
+    double *xr0 = malloc(sizeof(double) * (size_t)n3), Z0[3];
+    if (!xr0) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    sd_swimmer_get_state(c->sw, xr0, Z0);
+    if (move_to(c, c->t)) { free(xr0); return 1; }
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
     sd_snap_info si;
     int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
-    if (r == 3) return move_to(c, x) ? 1 : 3; /* the seed decayed: back to the state, nothing snapped */
+    if (r == 3) sd_swimmer_set_state(c->sw, xr0, Z0); /* the seed decayed: nothing snapped */
+    free(xr0);
+    if (r == 3) return 3;
     c->snaps++;
     if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
     if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
@@ -258,21 +265,22 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
 static void swap_pt(sd_bpoint *a, sd_bpoint *b) { sd_bpoint t = *a; *a = *b; *b = t; }
 
 /* Branch switching at a pitchfork: P gets the flat state x at alpha a with the tangent along the
- * seed direction (c->t - x) and alpha fixed; Q the point one step away (amplitude 10 seed_amp
- * along the mode), with its lowest eigenvalue in c->lam[0]. Returns 0, or non-zero. */
+ * seed direction (c->t - x) and alpha fixed; Q the point one arclength step away (the step of the
+ * dome branch, sqrt 2 dalpha in its metric, so the new branch is resolved near the bifurcation as
+ * finely as everywhere else), with its lowest eigenvalue in c->lam[0]. Returns 0, or non-zero. */
 static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_bpoint *Q)
 {
     const int n3 = c->n3;
     char e[256] = "";
-    double w = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv, n2 = 0, ninf = 0;
+    double w = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv, n2 = 0;
     sd_branch_set_weight(c->bd, w);
-    for (int k = 0; k < n3; k++) { double d = c->t[k] - x[k]; n2 += d * d; ninf = fmax(ninf, fabs(d)); }
+    for (int k = 0; k < n3; k++) { double d = c->t[k] - x[k]; n2 += d * d; }
     n2 = sqrt(n2);
     memcpy(P->x, x, sizeof(double) * (size_t)n3);
     P->alpha = a;
     P->ta = 0;
     for (int k = 0; k < n3; k++) P->tx[k] = (c->t[k] - x[k]) / (n2 * sqrt(w));
-    const double h = 10.0 * c->p->seed_amp * sqrt(w) * n2 / ninf;
+    const double h = sqrt(2.0) * c->dalpha;
     sd_newton_info ni;
     if (sd_branch_hessian(c->bd, a, x, e, sizeof e) || sd_branch_arc_step(c->bd, P, h, Q, c->p->newton_tol, &ni, e, sizeof e) ||
         sd_branch_modes_current(c->bd, Q->x, 1, c->lam, NULL, e, sizeof e)) {
