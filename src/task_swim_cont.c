@@ -53,7 +53,7 @@ typedef struct {
     sd_model *md;
     sd_swimmer *sw;
     sd_branch *bf, *bd;      /* flat branch (frame and z held), dome branch (frame held) */
-    int n3, nev, cycle;
+    int n3, nev, cycle, up_phase; /* up_phase: alpha is rising (the swelling clock's first half) */
     double dalpha, amax, com0[3];
     /* rows */
     int n, cap;
@@ -259,7 +259,7 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
     if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
     *lam_new = si.lambda_new;
-    return add_row(c, !up, si.t, (double)si.steps, si.lambda_new, 2);
+    return add_row(c, c->up_phase, si.t, (double)si.steps, si.lambda_new, 2);
 }
 
 static void swap_pt(sd_bpoint *a, sd_bpoint *b) { sd_bpoint t = *a; *a = *b; *b = t; }
@@ -300,6 +300,7 @@ static int cycle(cont_t *c)
     double *x = c->x, lam = 0;
     char e[512] = "";
     /* ---- the flat branch up ---- */
+    c->up_phase = 1;
     double a = 1.0, a_rel = p->release == 1 ? p->release_alpha : p->release == 2 ? c->amax : NAN;
     if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
     if (move_to(c, x)) return 1;
@@ -396,6 +397,7 @@ static int cycle(cont_t *c)
     double h = ds;
     for (int dir = 1; dir >= -1; dir -= 2) {
         if (dir > 0 && a >= c->amax) continue;
+        c->up_phase = dir > 0;
         if (sd_branch_orient(c->bd, &P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); goto fail2; }
         for (;;) {
             sd_newton_info ni;
@@ -461,11 +463,13 @@ static int cycle(cont_t *c)
         memcpy(x, P.x, sizeof(double) * (size_t)n3);
     } else {
         /* ---- the snap down, from the fold ---- */
+        c->up_phase = 0;
         int r = snap(c, P.x, 0, x, &lam_d);
         if (r == 3) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed", a);
         if (r) goto fail2;
     }
 flat_down:
+    c->up_phase = 0;
     /* ---- the flat branch down to alpha = 1 ---- */
     if (flat_at(c, a, a, x, NULL)) goto fail2;
     for (int k = (int)ceil((a - 1.0) / da - 1e-9) - 1; k >= 0; k--) {

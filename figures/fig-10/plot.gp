@@ -22,7 +22,7 @@ do for [ti = 1:2] {
   set key outside right top vertical font ''.fnt(7) samplen 1.5 spacing 1.0
   set xlabel 't / T_{sw}' font ''.fnt(8)
   set ylabel 'z_{CoM} / R_{out}' font ''.fnt(8)
-  set format y '%.0t·10^{%T}'
+  set format y '%.2g'
   set title '(a) all cycles' font ''.fnt(8)
   plot f0 u 1:3 w l lw 1.4 lc rgb c_blue t 'released at α_{c,f}', \
        fc u 1:3 w l lw 1.0 lc rgb c_green t sprintf('at α = %.4f', ac2), \
