@@ -29,12 +29,16 @@ trap 'rm -rf "$tmp"' EXIT
 vals=$tmp/values.tsv   # name <TAB> raw value (numbers as written by the pipeline, or words)
 : > "$vals"
 
+units=$tmp/units.tsv   # name <TAB> unit, for the comparison rows (our results and the published values)
+: > "$units"
 # our results: fig-10-results.tsv -> fig-10/NAME
 for f in "$d"/*-results.tsv; do
   [ -e "$f" ] || continue
   p=$(basename "$f" -results.tsv)
   awk -F'\t' -v p="$p" '!/^#/ && NF >= 2 {print p "/" $1 "\t" $2}' "$f" >> "$vals"
+  awk -F'\t' -v p="$p" '!/^#/ && NF >= 3 {print p "/" $1 "\t" $3}' "$f" >> "$units"
 done
+awk -F'\t' '!/^#/ && $1 != "name" && NF >= 3 {print "pub/" $1 "\t" $3}' data/published.tsv >> "$units"
 
 # every run's root attributes (scalars; the scene text and multi-line strings are skipped)
 for f in "$d"/*.h5; do
@@ -81,7 +85,10 @@ tabs=$tmp/tables.tsv
   printf 'tab/tradeoff\t%s\tmake tradeoff\tlong\n' data/tradeoff.tsv
 } > "$tabs"
 
-awk -F'\t' -v tabs="$tabs" -v cmpfile=paper/compare.tsv -v figs="$figs" -v data="$d" '
+cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/paper-check.sh points it at a faulty copy)
+sumfile=${SD_SUMMARY:-paper/summary.tsv}
+rows=$tmp/compare-rows.tsv
+awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v figs="$figs" -v data="$d" '
 function floor_(x) { return (x == int(x)) ? x : (x < 0 ? int(x) - 1 : int(x)) }
 function abs_(x) { return x < 0 ? -x : x }
 function log10_(x) { return log(x) / log(10) }
@@ -119,6 +126,21 @@ function fmt(s,   v, a, e, m, dd, str, n, L, i) {
 }
 function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
 function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
+function setu(name, v, unit) { setd(name, v); U[name] = unit }
+# a comparison rows basis, read from the values name: per cycle, in total (all cycles), or neither
+function basis(name) { return name ~ /per_cycle/ ? "per cycle" : (name ~ /(10|all)_cycles|_total$/ ? "total" : "-") }
+function nunit(u) { gsub(/ /, "", u); return (u == "" || u == "-") ? "1" : u }
+# the reports name of a scene parameter that a comparison row lists when it differs from the papers
+function pname(k) {
+  sub(/^.*\//, "", k)
+  if (k == "mesh.n_B") return "$n_B$"
+  if (k == "swim.steps") return "$\\alpha$ steps each way"
+  if (k == "swim.cycles") return "cycles"
+  if (k == "swim.alpha_max") return "$\\alpha_\\mathrm{max}$"
+  if (k == "stokes.a_over_l0") return "$a/l_0$"
+  if (k == "material.gamma_FvK") return "$\\gamma_\\mathrm{FvK}$"
+  return "\\textbf{unnamed parameter}"
+}
 function need(name) { if (!(name in V)) { printf "paper/macros.sh: no value %s (from data/ or published.tsv)\n", name > "/dev/stderr"; bad = 1; return 0 } return V[name] + 0 }
 # a table from a TSV: each "#" header line starts a new tabular, its columns named by the header;
 # a column is right-aligned when its entries are numbers, left-aligned when they are words
@@ -149,12 +171,15 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
     }
     out = out "\\bottomrule" e
   }
+  put(name "/built", out != "" ? "1" : "0")
   if (out != "") { put(name, out); put(name "/rows", nrow) }
   else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
   else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
 }
 { V[$1] = $2; put($1, fmt($2)) }
 END {
+  while ((getline line < unitsfile) > 0) { split(line, c, "\t"); U[c[1]] = c[2] }
+  close(unitsfile)
   # ---- derived numbers (formulas stated in the report next to each) ----
   nu = 1 / 3   # Poisson ratio of the triangular spring lattice (Y_2D = 2k/sqrt 3, nu = 1/3)
   # fig 6: (alpha_c,e - 1) gamma_FvK, one material, at the largest gamma_FvK computed
@@ -181,6 +206,19 @@ END {
       out = out " \\\\ "
     }
     put("tab/fig-6", out "\\bottomrule\\end{tabular}}")
+    # every material at the largest gamma_FvK, both conventions (the paper: "good agreement" for k_in/k_out < 1)
+    for (j = 1; j <= 3; j++) {
+      a1 = "fig-6/alpha_c_e_g" gmax "_k" KR[j]; a2 = a1 "_kappa_in"
+      if (a1 in V) setu("d/fig6_prefactor_k" KR[j], (V[a1] - 1) * gmax, "1")
+      if (a2 in V) setu("d/fig6_prefactor_k" KR[j] "_kappa_in", (V[a2] - 1) * gmax, "1")
+    }
+    U["d/fig6_prefactor_k1"] = "1"
+    # the trend of the one-material value with gamma_FvK: towards the theory or away from it
+    gmin = G[1]; th = need("pub/alpha_c_e_theory_prefactor")
+    pmin = (V["fig-6/alpha_c_e_g" gmin "_k1"] - 1) * gmin; pmax = V["d/fig6_prefactor_k1"]
+    setd("d/fig6_gamma_min", gmin); setd("d/fig6_prefactor_k1_gmin", pmin)
+    put("d/fig6_trend", abs_(pmax - th) < abs_(pmin - th) ? "approaches" : "moves away from")
+    setd("d/fig6_dev_gmin_pct", 100 * (pmin - th) / th); setd("d/fig6_dev_gmax_pct", 100 * (pmax - th) / th)
     for (j = 1; j <= 2; j++) {
       a1 = "fig-6/alpha_c_e_g600_k" KR[j]; a2 = a1 "_kappa_in"
       if ((a1 in V) && (a2 in V)) setd("d/fig6_kappa_ratio_g600_k" KR[j], (V[a1] - 1) / (V[a2] - 1))
@@ -191,17 +229,62 @@ END {
   if ("h5/fig-10/frame.epsilon" in V) {
     setd("d/fig10_eps_energy", V["h5/fig-10/frame.epsilon"] * 3.14159265358979 * V["h5/fig-10/frame.R_c"] ^ 2)
     setd("d/fig10_A_c", 3.14159265358979 * V["h5/fig-10/frame.R_c"] ^ 2)
-    setd("d/fig10_dz10_abs", abs_(need("fig-10/dz_com_10_cycles")))
-    setd("d/fig10_dzcycle_abs", abs_(need("fig-10/dz_com_per_cycle")))
-    setd("d/fig10_pub_over_ours", need("pub/fig10_dz_com_10_cycles_abs") / abs_(need("fig-10/dz_com_10_cycles")))
-    if ("fig-10-eps-area/dz_com_per_cycle" in V)
-      setd("d/fig10_eps_ratio", V["fig-10/dz_com_per_cycle"] / V["fig-10-eps-area/dz_com_per_cycle"])
+    U["d/fig10_eps_energy"] = "k_out R^2"
+    # the depth the disk feels: eps times the weights actually simulated (fig 8s mesh)
+    if ("fig-8/attraction_area" in V) {
+      setd("d/attraction_area_deficit_pct", 100 * (1 - V["fig-8/attraction_area"] / V["d/fig10_A_c"]))
+      setd("d/fig10_depth_simulated", V["h5/fig-10/frame.epsilon"] * V["fig-8/attraction_area"])
+    }
+    # the permeability at the n_B of the run, when it was computed there
+    nb10 = V["h5/fig-10/mesh.n_B"] + 0
+    if (("fig-10/permeability_nB" nb10) in V) put("d/fig10_perm_used", "$|j_S/j_P|=" fmt(V["fig-10/permeability_nB" nb10]) "$")
+    else if (nb10 < 40) put("d/fig10_perm_used", "not computed; above the value at $n_B=40$, since it falls with $n_B$")
+    else put("d/fig10_perm_used", "not computed at this $n_B$ (it lies between the neighbouring values above)")
+    # the headline comparison, per cycle against per cycle; THE factor of the report
+    setu("d/fig10_dz_per_cycle_abs", abs_(need("fig-10/dz_com_per_cycle")), "R")
+    setu("d/fig10_pub_dz_per_cycle", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles"), "R")
+    setd("d/fig10_factor", V["d/fig10_pub_dz_per_cycle"] / V["d/fig10_dz_per_cycle_abs"])
+    setd("d/fig10_cycles_in_mean", V["h5/fig-10/swim.cycles"] > 1 ? V["h5/fig-10/swim.cycles"] - 1 : 1)
+    if ("fig-10-eps-area/dz_com_per_cycle" in V) {
+      r = V["fig-10-eps-area/dz_com_per_cycle"] / V["fig-10/dz_com_per_cycle"]
+      setd("d/fig10_eps_factor", abs_(r) >= 1 ? abs_(r) : 1 / abs_(r))
+      put("d/fig10_eps_words", (abs_(r) >= 1 ? "more" : "less") (r < 0 ? ", in the opposite direction" : ""))
+    }
     # the (dz)^3 line at our snapped height
     cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_max")
     setd("d/fig10_cubic_prediction", cc * dz ^ 3)
-    setd("d/fig10_cubic_over_ours", cc * dz ^ 3 / abs_(need("fig-10/dz_com_per_cycle")))
     setd("d/fig10_ours_c", abs_(need("fig-10/dz_com_per_cycle")) / dz ^ 3)
   }
+  # fig 10: cycles whose dome snapped the other way (towards -z, against the papers assumption):
+  # the centre of mass at the top of the cycle (alpha_max, t = k - 1/2) below its start (t = k - 1)
+  split("fig-10 fig-10-eps-area", RUNS10, " ")
+  for (i = 1; i <= 2; i++) {
+    file = data "/" RUNS10[i] "-swim.dat"; nz = 0
+    while ((getline line < file) > 0) { if (line ~ /^#/) continue; n = split(line, c, /[ \t]+/); if (n >= 3) { TT[++nz] = c[1] + 0; ZZ[nz] = c[3] + 0 } }
+    close(file)
+    if (!nz) continue
+    ncy = int(TT[nz] + 0.5); inv = 0; zmin = 0
+    for (k = 1; k <= ncy; k++) {
+      z0 = ""; zt = ""
+      for (j = 1; j <= nz; j++) {
+        if (abs_(TT[j] - (k - 1)) < 1e-9) z0 = ZZ[j]
+        if (abs_(TT[j] - (k - 0.5)) < 1e-9) zt = ZZ[j]
+        if (TT[j] >= k - 1 && TT[j] <= k && ZZ[j] < zmin) zmin = ZZ[j]
+      }
+      if (z0 != "" && zt != "" && zt < z0) inv++
+    }
+    tag = RUNS10[i] == "fig-10" ? "d/fig10" : "d/fig10_epsarea"
+    setd(tag "_cycles_run", ncy); setd(tag "_inverted_cycles", inv); setd(tag "_zcom_min", zmin)
+  }
+  # the summarys yes/no values: a genuine loop in fig 1; fig 5s dome stable below alpha_c,e by
+  # more than one sweep step; fig 8s stable band below alpha_c,f
+  if ("fig-1/hysteresis_width" in V) setd("d/fig1_hysteretic", V["fig-1/hysteresis_width"] > 0)
+  if ("fig-5/alpha_c_e" in V) {
+    setd("d/fig5_band", V["fig-5/alpha_c_e"] - V["fig-5/alpha_c_e_flatten"])
+    setd("d/fig5_genuine", V["fig-5/alpha_c_e"] - V["fig-5/alpha_c_e_flatten"] > V["fig-5/d_alpha"])
+    setd("d/fig5_pseudo_band", V["fig-5/alpha_c2_e"] - V["fig-5/alpha_c_e"])
+  }
+  if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
   # fig 11 / 13: the prefactor the published 9-bead number implies if dz is the prescribed step
   if ("h5/fig-13/beads9.dz" in V) {
     dz = V["h5/fig-13/beads9.dz"]
@@ -235,7 +318,30 @@ END {
     close(file)
     setd("d/fig14_" PH6[i] "_saddles", ns); setd("d/fig14_" PH6[i] "_vortices", nv)
     setd("d/fig14_" PH6[i] "_saddles_below", nb); put("d/fig14_" PH6[i] "_saddles_below_z", nb ? zl : "none")
+    # a vortex centre inside the bead sheet (within one mesh spacing of the cross-sections beads, over
+    # the disk) is likely flow through the sheet, not the vortex ring of a closed body
+    nbd = 0; file = data "/fig-14-beads_" PH6[i] ".dat"
+    while ((getline line < file) > 0) { if (line ~ /^#/) continue; n = split(line, c, /[ \t]+/); if (n >= 2) { BX[++nbd] = c[1] + 0; BZ[nbd] = c[2] + 0 } }
+    close(file)
+    l0 = (PH6[i] ~ /^disk/ && ("h5/fig-14/mesh.n_B" in V)) ? 2 * 3.14159265358979 / V["h5/fig-14/mesh.n_B"] : 0.1
+    file = data "/fig-14-zeros_" PH6[i] ".dat"; non = 0; nin_ = 0
+    while ((getline line < file) > 0) {
+      if (line ~ /^#/) continue
+      n = split(line, c, /[ \t]+/); if (n < 3 || c[3] != 2) continue
+      best = -1; bx = 1e30
+      for (j = 1; j <= nbd; j++) if (abs_(BX[j] - c[1]) < bx) { bx = abs_(BX[j] - c[1]); best = j }
+      if (best > 0 && bx < l0 && abs_(c[2] - BZ[best]) < l0) nin_++; else non++
+    }
+    close(file)
+    setd("d/fig14_" PH6[i] "_vortices_in_sheet", nin_); setd("d/fig14_" PH6[i] "_vortices_off_sheet", non)
+    if (PH6[i] ~ /^disk/) { stag_below += nb; voff += non; vin += nin_ }
   }
+  setd("d/fig14_stagnation_below", stag_below > 0); setd("d/fig14_vortex_off_sheet", voff > 0)
+  put("d/fig14_stagnation_words", stag_below > 0 ? "reproduces: a saddle lies below the centre of mass (last column)" : "does not reproduce: no saddle of the in-plane flow lies below the disk at any of the three instants")
+  # fig 11: alpha_c,f against h from the eigenvalue root, when the runs record it
+  if ("fig-11/exponent_alpha_c_f_h" in V) put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue gives $\\alpha_{c,f}-1\\propto h^{" fmt(V["fig-11/exponent_alpha_c_f_h"]) "}$")
+  else put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue ($\\alpha_{c,f}$, independent of the kicks) is not recorded by these runs, so the claim $\\alpha_{c,f}-1\\propto h^2$ is not tested here")
+  setd("d/fig14_disk_vortices_in_sheet", vin); setd("d/fig14_disk_vortices_off_sheet", voff)
   # fig 11: do cycles 2 and 3 of the same disk agree?  (columns of fig-11-disk.tsv)
   file = data "/fig-11-disk.tsv"; flips = 0; maxrel = 0; nd = 0
   while ((getline line < file) > 0) {
@@ -254,8 +360,8 @@ END {
     Ylo = need("pub/hydrogel_Y3D_low"); Yhi = need("pub/hydrogel_Y3D_high"); gp = need("pub/hydrogel_gamma_FvK")
     # speed = |dz_CoM per cycle| R f
     setd("d/hydrogel_R_um", Rum)
-    setd("d/hydrogel_speed_paper", need("pub/fig10_dz_com_10_cycles_abs") / 10 * Rum * f)
-    setd("d/hydrogel_speed", abs_(need("fig-10/dz_com_per_cycle")) * Rum * f)
+    setu("d/hydrogel_speed_paper", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles") * Rum * f, "um/s")
+    setu("d/hydrogel_speed", abs_(need("fig-10/dz_com_per_cycle")) * Rum * f, "um/s")
     setd("d/hydrogel_dist_cycle_nm", abs_(V["fig-10/dz_com_per_cycle"]) * Rum * 1000)
     # tau_h: our run gives tau_h = T eta R / k_out (T = fig-10/tau_h); with k_out = (sqrt3/2) Y_3D h
     # and R/h = sqrt(gamma_FvK / (12 (1 - nu^2))): tau_h = C eta gamma_FvK^(3/2) / Y_3D with
@@ -265,7 +371,7 @@ END {
     setd("d/tau_sim", T); setd("d/gamma_sim", g); setd("d/h_over_R_sim", sqrt(b / g))
     setd("d/tau_prefactor_C", C)
     setd("d/tau_h_phys_low", C * eta * gp ^ 1.5 / Ylo)
-    setd("d/tau_h_phys_high", C * eta * gp ^ 1.5 / Yhi)
+    setu("d/tau_h_phys_high", C * eta * gp ^ 1.5 / Yhi, "s")
     setd("d/tau_h_paper_formula_low", eta * gp ^ 1.5 / Ylo)
     setd("d/tau_h_paper_formula_high", eta * gp ^ 1.5 / Yhi)
     setd("d/f_max_low", 1 / (C * eta * gp ^ 1.5 / Ylo))
@@ -276,37 +382,80 @@ END {
     setd("d/Re_high", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Yhi))
     # low-Re condition tau_h > rho R^2 / eta with tau_h = C b^(3/2) eta (R/h)^3 / Y_3D:
     #   h^3 / R < C b^(3/2) eta^2 / (Y_3D rho); the paper drops the prefactor C b^(3/2)
-    setd("d/lowRe_bound", eta ^ 2 / (Ylo * rho) * 1e12)
+    setu("d/lowRe_bound", eta ^ 2 / (Ylo * rho) * 1e12, "um^2")
     setd("d/lowRe_bound_ours", C * b ^ 1.5 * eta ^ 2 / (Ylo * rho) * 1e12)
     setd("d/lowRe_prefactor", C * b ^ 1.5)
-    setd("d/lowRe_h_max_R30", (eta ^ 2 / (Ylo * rho) * 1e12 * 30) ^ (1 / 3))
+    setu("d/lowRe_h_max_R30", (eta ^ 2 / (Ylo * rho) * 1e12 * 30) ^ (1 / 3), "um")
     setd("d/lowRe_h_max_R30_ours", (C * b ^ 1.5 * eta ^ 2 / (Ylo * rho) * 1e12 * 30) ^ (1 / 3))
   }
   # ---- comparisons ----
-  ncmp = 0; nfail = 0; all = ""
+  # counted: the outcome rows only; inputs, the papers own arithmetic, rows that follow from
+  # another and alternatives not chosen are shown in their own table
+  ncmp = 0; nfail = 0; nin = 0; ninok = 0; outs = ""; ins = ""
+  printf "key\tclass\tours\tours_unit\tours_basis\tpublished\tpub_unit\tpub_basis\tconverged\tsection\tok\n" > rowsfile
   while ((getline line < cmpfile) > 0) {
     if (line ~ /^#/ || line ~ /^key\t/) continue
-    n = split(line, c, "\t"); if (n < 6) continue
-    key = c[1]; o = c[2]; p = "pub/" c[3]; kind = c[4]; tol = c[5] + 0
-    if (!(p in V)) { printf "paper/macros.sh: compare.tsv: %s: no published value %s\n", key, c[3] > "/dev/stderr"; bad = 1; continue }
+    n = split(line, c, "\t"); if (n < 11) { if (n > 1) { printf "paper/macros.sh: %s: a row with %d columns, not 11: %s\n", cmpfile, n, c[1] > "/dev/stderr"; bad = 1 } continue }
+    key = c[1]; o = c[2]; p = (c[3] ~ /\//) ? c[3] : "pub/" c[3]; kind = c[4]; tol = c[5] + 0
+    cls = c[6]; sec = c[7]; ucol = c[8]; conv = c[9]; prm = c[10]
+    if (cls !~ /^(input|arith|outcome|follows|alt)$/) { printf "paper/macros.sh: %s: %s: unknown class %s\n", cmpfile, key, cls > "/dev/stderr"; bad = 1; continue }
+    if (!(p in V)) { printf "paper/macros.sh: %s: %s: no published value %s\n", cmpfile, key, c[3] > "/dev/stderr"; bad = 1; continue }
     if (!(o in V) || !isnum(V[o])) continue   # that figure is not built: \cmprow{key} will stop the build if used
     ov = V[o] + 0; pv = V[p] + 0
     if (kind == "exact") { ok = (abs_(ov - pv) <= 1e-9 * abs_(pv)); tt = "equal" }
     else if (kind == "rel") { ok = (abs_(ov - pv) <= tol * abs_(pv)); tt = "$\\pm" (tol * 100) "\\,\\%$" }
     else if (kind == "max") { ok = (ov <= pv); tt = "$\\le$ published" }
     else if (kind == "factor") { ok = (pv != 0 && ov / pv >= 1 / tol && ov / pv <= tol); tt = "factor " tol }
-    else if (kind == "sign") { ok = (ov * pv > 0); tt = "same sign" }
-    else { printf "paper/macros.sh: compare.tsv: %s: unknown kind %s\n", key, kind > "/dev/stderr"; bad = 1; continue }
+    else { printf "paper/macros.sh: %s: %s: unknown kind %s\n", cmpfile, key, kind > "/dev/stderr"; bad = 1; continue }
+    # the parameters of our run that differ from the papers, named on the row itself
+    pd = ""
+    if (prm != "-" && prm != "") {
+      np_ = split(prm, PP, " ")
+      for (i = 1; i <= np_; i++) {
+        split(PP[i], KV, "="); hk = "h5/" KV[1]; pk = "pub/" KV[2]
+        if (!(hk in V) || !(pk in V)) { printf "paper/macros.sh: %s: %s: no value %s or %s\n", cmpfile, key, hk, pk > "/dev/stderr"; bad = 1; continue }
+        if (V[hk] + 0 != V[pk] + 0) pd = pd (pd != "" ? ", " : "") pname(KV[1]) " " fmt(V[hk]) " (paper " fmt(V[pk]) ")"
+      }
+      pd = (pd == "") ? "parameters as published" : "differs: " pd
+    }
     bb = "cmp/" key
-    put(bb "/words", c[6]); put(bb "/ours", fmt(V[o])); put(bb "/pub", fmt(V[p]))
+    put(bb "/words", c[11] (pd != "" ? "\\newline{\\footnotesize " pd "}" : "")); put(bb "/params", pd == "" ? "--" : pd)
+    put(bb "/ours", fmt(V[o])); put(bb "/pub", fmt(V[p]))
     put(bb "/diff", fmt(abs_(ov - pv) <= 1e-9 * abs_(pv) ? "0" : sprintf("%.10g", ov - pv)))
     put(bb "/ratio", pv != 0 ? fmt(sprintf("%.10g", ov / pv)) : "--")
     put(bb "/tol", tt); put(bb "/ok", ok ? "yes" : "\\textbf{no}")
-    ncmp++; if (!ok) nfail++
-    all = all "\\cmprow{" key "}"
+    put(bb "/conv", conv == "-" ? "--" : conv)
+    put(bb "/sec", sec == "-" ? "--" : "\\ref{" sec "}")
+    OKR[key] = ok; CLS[key] = cls
+    ou = (o in U) ? U[o] : ucol; pu = (p in U) ? U[p] : ucol
+    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%d\n", key, cls, o, nunit(ou), basis(o), p, nunit(pu), basis(p), conv, sec, ok > rowsfile
+    if (cls == "outcome") { ncmp++; if (!ok) nfail++; outs = outs "\\cmprowout{" key "}" }
+    else { nin++; if (ok) ninok++; ins = ins "\\cmprowin{" key "}{" (cls == "input" ? "input" : cls == "arith" ? "the paper\047s arithmetic" : cls == "follows" ? "follows from another row" : "not chosen") "}" }
   }
-  close(cmpfile)
-  put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail); put("cmp/all", all)
+  close(cmpfile); close(rowsfile)
+  put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail)
+  put("cmp/outcomes", outs); put("cmp/inputs", ins); put("cmp/inputs_count", nin); put("cmp/inputs_ok", ninok)
+  # ---- the summary: each figure and claim of the paper, reproduced yes / partly / no ----
+  # (paper/summary.tsv: what, the outcome rows or derived 0/1 values that decide it, the cause)
+  sm = ""; nyes = 0; npart = 0; nno = 0
+  while ((getline line < sumfile) > 0) {
+    if (line ~ /^#/ || line ~ /^what\t/) continue
+    n = split(line, c, "\t"); if (n < 4) continue
+    if (c[2] == "-") verdict = "illustration"
+    else {
+      nk = split(c[2], KK, " "); good = 0; tot = 0
+      for (i = 1; i <= nk; i++) {
+        if (KK[i] ~ /^d\//) { if (!(KK[i] in V)) { printf "paper/macros.sh: %s: no value %s\n", sumfile, KK[i] > "/dev/stderr"; bad = 1; continue }; tot++; if (V[KK[i]] + 0) good++ }
+        else if (KK[i] in OKR) { if (CLS[KK[i]] != "outcome") { printf "paper/macros.sh: %s: %s is not an outcome row\n", sumfile, KK[i] > "/dev/stderr"; bad = 1 }; tot++; if (OKR[KK[i]]) good++ }
+        else { printf "paper/macros.sh: %s: no comparison row %s\n", sumfile, KK[i] > "/dev/stderr"; bad = 1 }
+      }
+      verdict = (tot && good == tot) ? "yes" : (good ? "partly" : "no")
+    }
+    if (verdict == "yes") nyes++; else if (verdict == "partly") npart++; else if (verdict == "no") nno++
+    sm = sm c[1] " & " (verdict == "no" ? "\\textbf{no}" : verdict) " & " (verdict == "yes" || verdict == "illustration" ? "--" : c[3]) " & \\ref{" c[4] "} \\\\ "
+  }
+  close(sumfile)
+  put("tab/summary", sm); put("sum/yes", nyes); put("sum/partly", npart); put("sum/no", nno)
   # ---- tables ----
   while ((getline line < tabs) > 0) { n = split(line, c, "\t"); table(c[1], c[2], c[3], n >= 4 && c[4] == "long") }
   # every run: file, code version, quality, threads, wall time, date
@@ -333,6 +482,8 @@ END {
   printf "\\def\\sdfiglist{%s}\n", s
   if (bad) exit 1
 }' "$vals" > "$tmp/out.tex"
+rowsout=${SD_ROWS_OUT:-paper/$q/compare-rows.tsv}
+cp "$rows" "$rowsout.tmp" && mv "$rowsout.tmp" "$rowsout"
 {
   echo "% generated by paper/macros.sh $q \"$figs\" -- do not edit"
   echo "\\def\\sdquality{$q}"
