@@ -68,7 +68,7 @@ FIG6_GROUPS := critical
 FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
-FIG14_GROUPS := $(foreach k,flow beads zeros farfield,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+FIG14_GROUPS := $(foreach k,flow beads zeros farfield stream,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3

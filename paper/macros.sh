@@ -111,6 +111,8 @@ function fmt(s,   v, a, e, m, dd, str, n, L, i) {
   if (!isnum(s)) return tex(s)
   v = s + 0; a = abs_(v)
   if (v == 0) return "\\ensuremath{0}"
+  # below rounding: zero with its bound, not -3.9e-19
+  if (a < 1e-13) return "\\ensuremath{0\\ (|\\cdot|<10^{-13})}"
   if (v == int(v) && a < 1e7) return sprintf("\\ensuremath{%d}", v)
   if (a >= 1e-3 && a < 1e4) {
     if (a > 0.9 && a < 1.1) {
@@ -123,6 +125,12 @@ function fmt(s,   v, a, e, m, dd, str, n, L, i) {
   str = sprintf("%.3g", m)
   if (abs_(str + 0) >= 10) { e++; str = sprintf("%.3g", v / (10 ^ e)) }
   return "\\ensuremath{" str "\\times10^{" e "}}"
+}
+# an uncertainty: two significant digits
+function fmt2(s,   v, e) {
+  if (!isnum(s) || s + 0 == 0) return fmt(s)
+  v = s + 0; e = floor_(log10_(abs_(v)) + 1e-12)
+  return fmt(sprintf("%.10g", sprintf("%.2g", v) + 0))
 }
 function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
 function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
@@ -176,7 +184,7 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
   else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
   else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
 }
-{ V[$1] = $2; put($1, fmt($2)) }
+{ V[$1] = $2; put($1, $1 ~ /_err$/ ? fmt2($2) : fmt($2)) }
 END {
   while ((getline line < unitsfile) > 0) { split(line, c, "\t"); U[c[1]] = c[2] }
   close(unitsfile)
@@ -380,6 +388,10 @@ END {
     R30 = need("pub/hydrogel_diameter") * 1e-6
     setd("d/Re_low", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Ylo))
     setd("d/Re_high", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Yhi))
+    lo_ = V["d/Re_low"] < V["d/Re_high"] ? V["d/Re_low"] : V["d/Re_high"]; hi_ = V["d/Re_low"] < V["d/Re_high"] ? V["d/Re_high"] : V["d/Re_low"]
+    put("d/Re_words", lo_ > 1 ? "above 1 at both ends of the range of $Y_\\mathrm{3D}$: the low-Reynolds-number assumption of the model fails for these parameters" : (hi_ > 1 ? "above 1 at one end of the range of $Y_\\mathrm{3D}$: the low-Reynolds-number assumption fails there" : "below 1 over the whole range of $Y_\\mathrm{3D}$: the low-Reynolds-number assumption holds"))
+    setd("d/Re_R_um", R30 * 1e6)
+    setd("d/Re_low_radius", V["d/Re_low"] * (Rum * 1e-6 / R30) ^ 2); setd("d/Re_high_radius", V["d/Re_high"] * (Rum * 1e-6 / R30) ^ 2)
     # low-Re condition tau_h > rho R^2 / eta with tau_h = C b^(3/2) eta (R/h)^3 / Y_3D:
     #   h^3 / R < C b^(3/2) eta^2 / (Y_3D rho); the paper drops the prefactor C b^(3/2)
     setu("d/lowRe_bound", eta ^ 2 / (Ylo * rho) * 1e12, "um^2")
@@ -405,6 +417,7 @@ END {
     if (kind == "exact") { ok = (abs_(ov - pv) <= 1e-9 * abs_(pv)); tt = "equal" }
     else if (kind == "rel") { ok = (abs_(ov - pv) <= tol * abs_(pv)); tt = "$\\pm" (tol * 100) "\\,\\%$" }
     else if (kind == "max") { ok = (ov <= pv); tt = "$\\le$ published" }
+    else if (kind == "absdiff") { ok = (abs_(ov - pv) <= tol); tt = "$\\pm" tol "$" }
     else if (kind == "factor") { ok = (pv != 0 && ov / pv >= 1 / tol && ov / pv <= tol); tt = "factor " tol }
     else { printf "paper/macros.sh: %s: %s: unknown kind %s\n", cmpfile, key, kind > "/dev/stderr"; bad = 1; continue }
     # the parameters of our run that differ from the papers, named on the row itself

@@ -12,10 +12,18 @@
  *           elastic speed, so the instants are taken inside them: the snap up is the step of the
  *           steepest rise of the shape height on the way up, the snap back the steepest fall on
  *           the way down; state 1 is the instant the snap up's shape height has covered
- *           flow.snap_start of its change, state 2 the instant it has covered flow.snap_mid; the
- *           snap back (dome -> flat) gives state 3 at flow.snap_start of its change. Forces are the
+ *           flow.snap_start of its change, state 2 the instant it has covered flow.snap_mid;
+ *           state 3 is "the dome at the beginning of phase 3->1": the first instant of the snap
+ *           back (dome -> flat), before the height has changed. Forces are the
  *           bead forces of the dynamics (elastic and attraction on free beads, the rigid-body
  *           constraint forces on the frame), velocities in k_out/eta.
+ *
+ * Axisymmetry: the paper's P_2 projection assumes an axisymmetric flow. For every disk instant
+ * the vertex heights are binned by radius (bins of one rim spacing 2 pi R / n_B) and the rms of
+ * z - <z>(r) over the shape height is written as its asymmetry (0 for an axisymmetric shape).
+ *
+ * Streamlines: the in-plane field on the grid, integrated by src/stream.c (evenly spaced, the
+ * separation a thirtieth of the window), as the series stream_<who>_<phase>/{x, z, line}.
  *
  * Far field: u_r on spheres of radius r about the centre of mass (Gauss-Legendre in cos(theta),
  * uniform in phi) is projected on P_0, P_1, P_2: c_l(r) = (2l+1)/(4 pi) \int u_r P_l dOmega. For a
@@ -32,6 +40,7 @@
 
 #include "beads.h"
 #include "mesh.h"
+#include "stream.h"
 #include "tasks.h"
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
@@ -202,7 +211,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
             best_up = dh;
         } else {
             instant_free(&I[2]);
-            if (disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_start), alpha, &I[2], err, errlen)) { rc = 1; break; }
+            if (disk_state(sw, &rec, 0, alpha, &I[2], err, errlen)) { rc = 1; break; }
             alphas[1] = alpha;
             best_down = -dh;
         }
@@ -284,6 +293,45 @@ static void find_zeros(const sd_stokes *st, const instant *I, int ng, const doub
         }
 }
 
+/* streamlines stop inside a bead of the swimmer: (x, z) relative to the CoM, in the plane y = 0 */
+typedef struct { const instant *I; double a; } bead_ctx;
+static int in_bead(void *ctx, double x, double z)
+{
+    const bead_ctx *b = ctx;
+    const double X = x + b->I->com[0], Z = z + b->I->com[2];
+    for (int k = 0; k < b->I->n; k++) {
+        const double dx = X - b->I->x[3 * k], dy = b->I->x[3 * k + 1], dz = Z - b->I->x[3 * k + 2];
+        if (dx * dx + dy * dy + dz * dz < b->a * b->a) return 1;
+    }
+    return 0;
+}
+
+/* rms of z - <z>(r) over the shape height, bins of width dr in r (0: axisymmetric) */
+static double asymmetry(const instant *I, double dr)
+{
+    const int nb = (int)(2.0 / dr) + 2;
+    double *sz = calloc(nb, sizeof(double)), *sn = calloc(nb, sizeof(double));
+    if (!sz || !sn) { free(sz); free(sn); return NAN; }
+    double zmin = INFINITY, zmax = -INFINITY;
+    for (int k = 0; k < I->n; k++) {
+        const double r = hypot(I->x[3 * k] - I->com[0], I->x[3 * k + 1] - I->com[1]);
+        int b = (int)(r / dr);
+        if (b >= nb) b = nb - 1;
+        sz[b] += I->x[3 * k + 2]; sn[b] += 1;
+        zmin = fmin(zmin, I->x[3 * k + 2]); zmax = fmax(zmax, I->x[3 * k + 2]);
+    }
+    double ss = 0;
+    for (int k = 0; k < I->n; k++) {
+        const double r = hypot(I->x[3 * k] - I->com[0], I->x[3 * k + 1] - I->com[1]);
+        int b = (int)(r / dr);
+        if (b >= nb) b = nb - 1;
+        const double d = I->x[3 * k + 2] - sz[b] / sn[b];
+        ss += d * d;
+    }
+    free(sz); free(sn);
+    return zmax > zmin ? sqrt(ss / I->n) / (zmax - zmin) : 0.0;
+}
+
 /* the series group/name (a failed earlier write, rc != 0, is passed through) */
 static int put(sd_h5 *h, int rc, const char *group, const char *name, const double *v, size_t n, const char *units, const char *desc)
 {
@@ -326,6 +374,31 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
     };
     for (size_t q = 0; q < 5 && !rc; q++) {
         rc = put(h, rc, g, S[q].n, S[q].v, np, S[q].u, S[q].d);
+    }
+    /* evenly spaced streamlines of the in-plane field */
+    if (!rc) {
+        bead_ctx bc = {I, st->a};
+        sd_stream_field F = {ng, -L, -L, 2 * L / (ng - 1), cux, cuz, in_bead, &bc};
+        sd_lines SL;
+        if (sd_stream_lines(&F, 2 * L / 30, 0, &SL)) { snprintf(err, errlen, "out of memory (streamlines)"); rc = 1; goto out; }
+        /* the first point of every line is written twice: a plot breaks the line at the change of
+         * the line number and drops that row (gnuplot draws no line through an undefined point) */
+        const size_t m = (size_t)SL.npts + SL.nlines;
+        double *lx = malloc(sizeof(double) * (m + 1)), *lz = malloc(sizeof(double) * (m + 1)), *ln = malloc(sizeof(double) * (m + 1));
+        if (!lx || !lz || !ln) { free(lx); free(lz); free(ln); sd_lines_free(&SL); snprintf(err, errlen, "out of memory"); rc = 1; goto out; }
+        size_t q = 0;
+        for (int k = 0; k < SL.nlines; k++) {
+            lx[q] = SL.x[SL.start[k]]; lz[q] = SL.z[SL.start[k]]; ln[q] = k; q++;
+            for (int p = SL.start[k]; p < SL.start[k] + SL.len[k]; p++) { lx[q] = SL.x[p]; lz[q] = SL.z[p]; ln[q] = k; q++; }
+        }
+        char gs[96];
+        snprintf(gs, sizeof gs, "stream_%s_%s", who, phase_tag[ph]);
+        rc = put(h, rc, gs, "x", lx, q, "R", "x - x_CoM of the streamline points (plane y = 0); the first point of each line twice");
+        rc = put(h, rc, gs, "z", lz, q, "R", "z - z_CoM of the streamline points");
+        rc = put(h, rc, gs, "line", ln, q, "1", "the streamline the point belongs to (0, 1, ...)");
+        if (!rc && (sd_h5_attr_int(h, gs, "lines", SL.nlines) || sd_h5_attr_double(h, gs, "separation", 2 * L / 30))) rc = 1;
+        free(ln);
+        free(lx); free(lz); sd_lines_free(&SL);
     }
     if (!rc && (sd_h5_attr_int(h, g, "grid_points_per_side", ng) || sd_h5_attr_double(h, g, "instant", I->t) ||
                 (isfinite(I->alpha) && sd_h5_attr_double(h, g, "alpha", I->alpha)) || sd_h5_attr_double(h, g, "shape_height", I->height)))
@@ -421,6 +494,9 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
                 {"_stokeslet", A.stokeslet, "1", "Stokeslet strength 4 pi eta r |c_1| at the largest radius over sum |f_i| (0 for a force-free swimmer)"},
                 {"_force_total", sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) / fs, "1", "|sum f_i| / sum |f_i|"},
                 {"_zeros", A.nzero, "1", "zeros of the in-plane velocity found in the plane y = 0 (outside the beads)"},
+                {"_asymmetry", w ? asymmetry(I, 2 * M_PI / p->n_B) : 0.0, "1",
+                 "disk: rms of z - <z>(r) over the shape height (bins of one rim spacing; 0 = axisymmetric); 9-bead: not computed, written as 0"},
+                {"_height", I->height, "R", "shape height at the instant"},
             };
             for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++) {
                 /* gamma_<who>_<phase> (the table's key), the rest <who>_<phase>_<what> */

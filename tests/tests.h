@@ -13,6 +13,7 @@ Suite *suite_cli(void);
 Suite *suite_frame(void);
 Suite *suite_stokes(void);
 Suite *suite_beads(void);
+Suite *suite_stream(void);
 Suite *suite_render(void);
 Suite *suite_xdmf(void);
 Suite *suite_robust(void);

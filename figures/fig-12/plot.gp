@@ -13,7 +13,7 @@ do for [ti = 1:2] {
   set margins 0, 0, 0, 1.6
   do for [k in "disk b9 side"] {
     do for [s = 1:3] {
-      if (k eq 'disk') { set title (s == 1 ? 'state 1: flat' : (s == 2 ? 'state 2: transition' : 'state 3: dome')) font ''.fnt(8) } else { unset title }
+      if (k eq 'disk') { set title (s == 1 ? 'state 1: flat' : (s == 2 ? 'state 2: transition' : 'state 3: dome')) font ''.fnt(9.5) } else { unset title }
       png = k eq 'disk' ? 'figures/fig-1/'.quality.'/fig-1-'.word('A T C', s).'.png' : img.'/fig-12-'.k.'-'.s.'.png'
       plot png binary filetype=png with rgbimage
     }

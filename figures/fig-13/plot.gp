@@ -3,12 +3,21 @@ load 'figures/common.gp'
 f = data.'/fig-13-beads9.dat'
 res = data.'/fig-13-results.tsv'
 net = resnum(res, 'dz_com_per_cycle'); netp = resnum(res, 'dz_com_per_cycle_paper')
+# the stroboscopic view: z_CoM at the start and end of the cycle (the net drift, invisible at the
+# scale of the excursion)
+stats f u 1:2 nooutput
+z0 = STATS_min_y; t_end = STATS_max_x
+z_end = real(system(sprintf("awk '!/^#/ && NF >= 2 {z = $2} END {print z}' '%s'", f)))
+z_start = real(system(sprintf("awk '!/^#/ && NF >= 2 {print $2; exit}' '%s'", f)))
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 14, 9); eval cmd
-  fscale = font_scale(ti, 14); psc = point_scale(ti, 14)
-  set title sprintf("9-bead swimmer, a = 0.1 R, Δz = 0.5 R (QUALITY=%s)\nnet %.3g R per cycle (published −6.6·10^{-4} R; with the printed a^3/4r^3 term: %.3g R)", quality, net, netp) font ''.fnt(9)
-  set xlabel 't / T_{sw}'
-  set ylabel 'z_{CoM} / R_{out}'
+  cmd = term_cmd(ti, 16, 9); eval cmd
+  fscale = font_scale(ti, 16); psc = point_scale(ti, 16)
+  set multiplot title sprintf("9-bead swimmer, a = 0.1 R, Δz = 0.5 R: net %.3g R per cycle\n(published −6.6·10^{-4} R; with the printed a^3/4r^3 term: %.3g R)", net, netp) font ''.fnt(9)
+  set origin 0, 0; set size 0.68, 0.86
+  unset title; set yrange [*:*]; set xtics autofreq; set format y '%g'
+  set xlabel 't / T_{sw}' font ''.fnt(9)
+  set ylabel 'z_{CoM} / R_{out}' font ''.fnt(9)
+  set tics font ''.fnt(8)
   set grid lc rgb '#dddddd'
   set key bottom center font ''.fnt(8)
   set object 1 rect from 0, graph 0 to 1.0/3, graph 1 fc rgb '#eef6fb' fs solid noborder behind
@@ -18,5 +27,19 @@ do for [ti = 1:2] {
   set label 3 '3→1' at 5.0/6, graph 0.93 center font ''.fnt(9)
   set xrange [0:1]
   plot f u 1:2 w l lw 2 lc rgb c_blue t 'z_{CoM}(t), Rotne-Prager-Yamakawa'
+  unset object 1; unset object 2; unset label 1; unset label 2; unset label 3
+  # stroboscopic panel
+  set origin 0.68, 0; set size 0.32, 0.86
+  set title "stroboscopic:\nend of each cycle" font ''.fnt(8.5)
+  set xlabel 'cycle' font ''.fnt(9)
+  set ylabel 'z_{CoM} / R_{out}' font ''.fnt(9) offset 1,0
+  set xrange [-0.3:1.3]; set xtics 0, 1, 1
+  set yrange [(z_end < z_start ? z_end : z_start) - 0.3 * abs(z_end - z_start) : (z_end > z_start ? z_end : z_start) + 0.3 * abs(z_end - z_start)]
+  set format y '%.1t·10^{%T}'
+  unset key
+  plot '+' u (0):(z_start) every ::0::0 w p pt 7 ps 1.2 * psc lc rgb c_blue, \
+       '+' u (1):(z_end) every ::0::0 w p pt 7 ps 1.2 * psc lc rgb c_blue, \
+       '+' u (0):(z_start):(1):(z_end - z_start) every ::0::0 w vectors head filled lc rgb c_blue
+  unset multiplot
   unset output
 }

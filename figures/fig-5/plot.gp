@@ -165,17 +165,12 @@ do for [ti = 1:2] {
     f_hu u 1:7 w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_ed u 1:7 w p ls 1 pt pt_down ps ps_down*psc notitle, \
     f_hd u 1:7 w p ls 1 pt pt_down ps ps_down*psc notitle, \
-    f_eu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
-    f_hu u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
-    f_ed u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
-    f_hd u 1:(-$8*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
-    f_eu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
-    f_hu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
-    f_ed u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
-    f_hd u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
+    f_eu u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
+    f_hu u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
+    f_ed u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
+    f_hd u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'Δz (left axis)', \
-    keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min} (right axis)', \
-    keyentry w l lc rgb c_sky lw 1 dt 2 title '−λ_{min}, rigid modes excluded', \
+    keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min}, rigid modes excluded (right axis)', \
     keyentry w p ls 1 pt pt_up ps ps_up*psc   title 'increasing α (×)', \
     keyentry w p ls 1 pt pt_down ps ps_down*psc title 'decreasing α (○)', \
     keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved', \

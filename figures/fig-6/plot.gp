@@ -1,5 +1,5 @@
 # Fig 6 (paper fig:alphaFvK): alpha_c,e - 1 against gamma_FvK, log-log, for several
-# k_in/k_out (R_in/R_out = 0.5), with the plate-theory line 3.83^2/gamma_FvK.
+# k_in/k_out (R_in/R_out = 0.5), with the plate-theory line j_{1,1}^2/gamma_FvK (the published 14.68).
 # Called by the Makefile as
 #   gnuplot -e "data='data/<q>'; out='figures/fig-6/<q>/fig-6.tmp'; quality='<q>'" figures/fig-6/plot.gp
 # and writes out.'.pdf' and out.'.png'.
@@ -25,7 +25,9 @@ pt_fill(i) = word('7 5 9 11 13 15', (i - 1) % 6 + 1) + 0
 pt_open(i) = pt_fill(i) - 1
 ps_fill = 1.1; ps_open = 1.9     # open markers larger, so they stay visible around coinciding filled ones
 
-theory(g) = 3.83**2 / g
+# the plate-theory constant as published (the report uses the same value): (3.8317)^2 = 14.68
+j11sq = real(system("awk -F'\t' '$1 == \"alpha_c_e_theory_prefactor\" {print $2}' data/published.tsv"))
+theory(g) = j11sq / g
 stats f using 4 nooutput
 g_lo = STATS_min; g_hi = STATS_max
 stats f using ($5 - 1 > 0 ? $5 - 1 : NaN) nooutput
@@ -62,7 +64,7 @@ do for [ti = 1:2] {
   set label 20 '(a)' at screen 0.012, graph 0.97 left front font fnt(12)
   set key at graph 0.98, graph 0.98 right top vertical width -2 font ''.fnt(9) spacing 1.15
   plot \
-    theory(x) w l lc rgb c_black lw 2 title 'plate theory 3.83^2/γ_{FvK}', \
+    theory(x) w l lc rgb c_black lw 2 title sprintf('plate theory %.4g/γ_{FvK}', j11sq), \
     for [i=1:nk] series(word(klist, i), 0) u 4:($5 - 1) w lp lc rgb kcol(i) lw 0.8 pt pt_fill(i) ps ps_fill*psc \
       title sprintf('k_{in}/k_{out} = %s,  κ_B from k_{out}', word(klist, i)), \
     for [i=1:nk] series(word(klist, i), 1) u 4:($5 - 1) w lp lc rgb kcol(i) lw 0.8 dt 2 pt pt_open(i) ps ps_open*psc \
@@ -81,10 +83,10 @@ do for [ti = 1:2] {
   set mytics 2
   set ylabel '(α_{c,e} − 1) γ_{FvK}'
   set label 20 '(b)' at screen 0.012, graph 0.97 left front font fnt(12)
-  set label 21 '3.83^2 = 14.67' at graph 0.02, first 3.83**2 left offset 0, 0.7 front font fnt(9)
+  set label 21 sprintf('j_{1,1}^2 = %.4g', j11sq) at graph 0.02, first j11sq left offset 0, 0.7 front font fnt(9)
   unset key
   plot \
-    3.83**2 w l lc rgb c_black lw 2 notitle, \
+    j11sq w l lc rgb c_black lw 2 notitle, \
     for [i=1:nk] series(word(klist, i), 0) u 4:6 w lp lc rgb kcol(i) lw 0.8 pt pt_fill(i) ps ps_fill*psc notitle, \
     for [i=1:nk] series(word(klist, i), 1) u 4:6 w lp lc rgb kcol(i) lw 0.8 dt 2 pt pt_open(i) ps ps_open*psc notitle
   unset label

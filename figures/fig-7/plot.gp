@@ -12,13 +12,13 @@ do for [ti = 1:2] {
   unset border; unset tics; unset key
   set size ratio -1
   set margins 0, 0, 0, 2
-  set title sprintf("(a) flat disk (fig 8's mesh, n_B = %d)", nb) font ''.fnt(8)
+  set title sprintf("(a) flat disk (fig 8's mesh, n_B = %d)", nb) font ''.fnt(9.5)
   plot img.'/fig-7-disk.png' binary filetype=png with rgbimage
-  set title "(b) rigid frame, attractive centre (red)" font ''.fnt(8)
+  set title "(b) rigid frame, attractive centre (red)" font ''.fnt(9.5)
   plot img.'/fig-7-frame.png' binary filetype=png with rgbimage
-  set title "(c) disk in the frame, flat (α = 1)" font ''.fnt(8)
+  set title "(c) disk in the frame, flat (α = 1)" font ''.fnt(9.5)
   plot img.'/fig-7-framed.png' binary filetype=png with rgbimage
-  set title "(d) uniform swelling: elliptic dome" font ''.fnt(8)
+  set title "(d) uniform swelling: elliptic dome" font ''.fnt(9.5)
   plot img.'/fig-7-dome.png' binary filetype=png with rgbimage
   unset multiplot
   unset output

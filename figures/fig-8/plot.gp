@@ -138,7 +138,7 @@ if (ok(d_alpha)) {
 }
 ttl2 = ''
 ttl2 = addpar(ttl2, par('γ_{FvK} = %s', 'gamma_FvK'))
-ttl2 = addpar(ttl2, par('ε = %s k_{in}', 'epsilon'))
+ttl2 = addpar(ttl2, par('ε = %s k_{out} per area', 'epsilon'))
 ttl2 = addpar(ttl2, par('σ = %s R_{out}', 'sigma'))
 ttl2 = addpar(ttl2, par('attraction for r < R_c = %s R_{out}', 'R_c'))
 ttl = sprintf("Framed disk with central attraction, QUALITY=%s", quality) . (strlen(ttl1) > 0 ? ':  '.ttl1 : '')
