@@ -132,6 +132,33 @@ function fmt2(s,   v, e) {
   v = s + 0; e = floor_(log10_(abs_(v)) + 1e-12)
   return fmt(sprintf("%.10g", sprintf("%.2g", v) + 0))
 }
+# a table column header in words (the TSV headers are names with units in brackets)
+function hname(h,   u, t) {
+  u = ""; if (h ~ /\[.*\]$/) { u = h; sub(/^[^[]*\[/, "", u); sub(/\]$/, "", u); sub(/\[.*$/, "", h) }
+  if (h == "h_over_R") t = "$h/R$"
+  else if (h == "gamma_FvK") t = "$\\gamma_\\mathrm{FvK}$"
+  else if (h == "alpha_max") t = "$\\alpha_\\mathrm{max}$"
+  else if (h == "dz_max" || h == "dz") t = "$\\Delta z$"
+  else if (h == "dz_com_per_cycle") t = "$\\Delta z_\\mathrm{CoM}$ per cycle"
+  else if (h == "dz_com_cycle2") t = "cycle 2"
+  else if (h == "dz_com_cycle3") t = "cycle 3"
+  else if (h == "alpha_snap") t = "$\\alpha_\\mathrm{snap}$"
+  else if (h == "delta_max") t = "$\\delta_\\mathrm{max}$"
+  else if (h == "alpha_c_f") t = "$\\alpha_{c,f}$"
+  else if (h == "alpha_c2_f") t = "$\\alpha_{c2,f}$"
+  else if (h == "alpha_c3_f") t = "$\\alpha_{c3,f}$"
+  else t = "\\textit{" tex(h) "}"
+  return t (u != "" ? " [$" (u == "R" ? "R" : tex(u)) "$]" : "")
+}
+# a scene value (a word of the scene file) in the words of the report
+function hval(name, v) {
+  if (name ~ /kappa_from$/) { gsub(/k_out/, "$k_\\mathrm{out}$", v); gsub(/k_in/, "$k_\\mathrm{in}$", v); return v }
+  if (name ~ /frame\.weight$/) return v == "vertex_area" ? "$A_i/3$" : (v == "star_area" ? "the whole star $A_i$" : tex(v))
+  if (name ~ /stokes\.mobility$/) return v == "rpy" ? "RPY" : (v == "paper" ? "as printed" : tex(v))
+  if (name ~ /swim\.integrator$/) return v == "quasistatic" ? "quasi-static" : (v == "euler" ? "explicit Euler" : (v == "rkf45" ? "RKF45" : tex(v)))
+  if (name ~ /swim\.snap$/) return v == "tolerance" ? "force threshold" : (v == "arrive" ? "arrival" : tex(v))
+  return ""
+}
 function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
 function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
 function setu(name, v, unit) { setd(name, v); U[name] = unit }
@@ -163,7 +190,7 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
     line = L[k]; sub(/^# */, "", line); nh = split(line, c, "\t")
     # as many columns as the widest row of the block (a header may name fewer)
     n = nh; for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) { m = split(L[j], C2, "\t"); if (m > n) n = m }
-    hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i <= nh ? "\\textit{" tex(c[i]) "}" : "")
+    hdr = ""; for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i <= nh ? hname(c[i]) : "")
     al = ""
     for (i = 1; i <= n; i++) {
       num = 0; wrd = 0
@@ -184,7 +211,7 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
   else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
   else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
 }
-{ V[$1] = $2; put($1, $1 ~ /_err$/ ? fmt2($2) : fmt($2)) }
+{ V[$1] = $2; hv = ($1 ~ /^h5\//) ? hval($1, $2) : ""; put($1, hv != "" ? hv : ($1 ~ /_err$/ ? fmt2($2) : fmt($2))) }
 END {
   while ((getline line < unitsfile) > 0) { split(line, c, "\t"); U[c[1]] = c[2] }
   close(unitsfile)

@@ -87,7 +87,8 @@ for pass in 1 2; do
 done
 if [ -s "$tmp/txt/prose.pdf" ] && pdftotext "$tmp/txt/prose.pdf" "$tmp/txt/all.txt" 2> /dev/null; then
   cut=$(grep -n 'Software and the code behind every figure' "$tmp/txt/all.txt" | tail -n 1 | cut -d: -f1)
-  head -n "${cut:-999999}" "$tmp/txt/all.txt" > "$tmp/txt/prose.txt"
+  # (graphicx's draft mode prints each figure's file name in its place: those lines are not prose)
+  head -n "${cut:-999999}" "$tmp/txt/all.txt" | grep -v -E '^[[:space:][:cntrl:]]*figures/[^ ]+\.pdf[[:space:]]*$' > "$tmp/txt/prose.txt"
   hits=$(rawhits "$tmp/txt/prose.txt")
   [ -z "$hits" ] && ok "no raw key, label, unit or path in the prose ($(wc -l < "$tmp/txt/prose.txt") lines before the software appendix)" \
     || bad "raw keys or paths in the prose:$(echo "$hits" | head -n 8 | sed 's/^/\n    /')"
