@@ -304,7 +304,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 # and fails on an undefined value, reference or missing figure. QUALITY=draft writes
 # paper/reproduction-draft.pdf.
 PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
-PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv $(wildcard paper/sections/*.tex) data/published.tsv
+PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv paper/summary.tsv $(wildcard paper/sections/*.tex) data/published.tsv
 PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
   $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
   $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv)

@@ -199,9 +199,21 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
     }
     if (out != "") out = out "\\par\\smallskip "
     out = out b al "}\\toprule " hdr " \\\\\\midrule " (long ? "\\endhead " : "")
+    # one precision per column: the most decimals any entry of a plain-decimal column needs
+    for (i = 1; i <= n; i++) {
+      DEC[i] = -1
+      for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) {
+        split(L[j], C2, "\t"); if (C2[i] == "") continue
+        if (!isnum(C2[i])) { DEC[i] = -2; break }
+        f_ = fmt(C2[i]); if (f_ ~ /times10|cdot/) { DEC[i] = -2; break }
+        sub(/^\\ensuremath\{/, "", f_); sub(/\}$/, "", f_)
+        d_ = (f_ ~ /\./) ? length(f_) - index(f_, ".") : 0
+        if (d_ > DEC[i]) DEC[i] = d_
+      }
+    }
     for (j = k + 1; j <= nl && L[j] !~ /^#/; j++) {
       n = split(L[j], c, "\t"); hdr = ""
-      for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i == 1 ? tex(c[i]) : fmt(c[i]))
+      for (i = 1; i <= n; i++) hdr = hdr (i > 1 ? " & " : "") (i == 1 ? tex(c[i]) : (DEC[i] >= 1 && isnum(c[i]) ? "\\ensuremath{" sprintf("%." DEC[i] "f", c[i]) "}" : fmt(c[i])))
       out = out hdr " \\\\ "; nrow++
     }
     out = out "\\bottomrule" e
