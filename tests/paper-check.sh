@@ -64,7 +64,7 @@ else bad "a missing figure failed paper/macros.sh without naming it: $(cat "$tmp
 fignum_bad() {  # AUXFILE FIGS: prints "fig:N is M" for every mismatch
   local aux=$1; shift
   for n in "$@"; do
-    m=$(sed -n "s/^\\newlabel{fig:$n}{{\([^}]*\)}.*/\1/p" "$aux" | head -n 1)
+    m=$(sed -n "s/^\\\\newlabel{fig:$n}{{\([^}]*\)}.*/\1/p" "$aux" | head -n 1)
     [ "$m" = "$n" ] || echo "fig:$n is ${m:-missing}"
   done
 }
@@ -81,7 +81,7 @@ rawhits() {  # TEXTFILE: prints the offending lines
   grep -n -E '([[:alnum:]_.-]+/[[:alnum:]_.-]+\.(cfg|tsv|h5|sh|gp|dat|md|pdf)\b)|(\.(cfg|tsv|h5|md)\b)|(\b(mesh|material|frame|relax|stokes|swim|flow|sweep|critical|beads9|swelling)\.[a-zA-Z_]+)|(\b[A-Za-z]+_[A-Za-z0-9]+\b)|(\b(fig|tbl|eq|sec):[a-zA-Z])|(\bum\b)|(QUALITY=)' "$1"
 }
 mkdir -p "$tmp/txt"
-for pass in 1 2; do
+for pp in 1 2; do
   pdflatex -interaction=nonstopmode -halt-on-error -output-directory "$tmp/txt" -jobname prose \
     "\\PassOptionsToPackage{draft}{graphicx}\\def\\sdresults{$res}\\input{paper/reproduction.tex}" > "$tmp/txt/out" 2>&1 || break
 done
@@ -122,7 +122,8 @@ else bad "$rows missing"; fi
   printf 'old_units\tfig-13/dz_com_per_cycle\ttable1_gamma_bead9_23\trel\t0.25\toutcome\tsec:fig13\t-\tconverged\t-\tunits\n'
   printf 'no_conv\tfig-11/prefactor_c\tfig11_prefactor_c\trel\t0.25\toutcome\tsec:fig11\t-\t-\t-\tfig 11\n'
 } > "$tmp/cmp.tsv"
-if SD_COMPARE="$tmp/cmp.tsv" SD_ROWS_OUT="$tmp/rows.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
+printf "what\tdecided by\tcause\tsection\n" > "$tmp/sum.tsv"
+if SD_COMPARE="$tmp/cmp.tsv" SD_SUMMARY="$tmp/sum.tsv" SD_ROWS_OUT="$tmp/rows.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
   rb=$(rowbad "$tmp/rows.tsv")
   echo "$rb" | grep -q '^old_dz10: per cycle against total' && echo "$rb" | grep -q '^old_units: unit R against 1' \
     && echo "$rb" | grep -q '^no_conv: an outcome without a convergence' \
