@@ -242,12 +242,12 @@ $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
 $(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
-	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
+	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\talpha_c_f\n' > $@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
 	  ./bin/snapdisk export $$f cycles | awk -v h=$$h '!/^#/ {c[$$1] = $$2} END {printf "%s\t%s\t%s\t", h, c[2], c[3]}' > $@.row; \
 	  ./bin/snapdisk results $$f | awk -F'\t' -v row="$$(cat $@.row)" '{v[$$1] = $$2} END {split(row, r, "\t"); \
-	    h = r[1] + 0; printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\n", r[1], 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
-	      v["dz_max"], v["dz_com_per_cycle"], r[2], r[3], v["alpha_snap"]}' >> $@.tmp; \
+	    h = r[1] + 0; printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\n", r[1], 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	      v["dz_max"], v["dz_com_per_cycle"], r[2], r[3], v["alpha_snap"], ("alpha_c_f" in v) ? v["alpha_c_f"] : "-"}' >> $@.tmp; \
 	done; rm -f $@.row
 	mv $@.tmp $@
 $(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk

@@ -377,13 +377,14 @@ END {
       n = split(line, c, /[ \t]+/); if (n < 3 || c[3] != 2) continue
       best = -1; bx = 1e30
       for (j = 1; j <= nbd; j++) if (abs_(BX[j] - c[1]) < bx) { bx = abs_(BX[j] - c[1]); best = j }
-      if (best > 0 && bx < l0 && abs_(c[2] - BZ[best]) < l0) nin_++; else non++
+      if (best > 0 && bx < l0 && abs_(c[2] - BZ[best]) < l0) nin_++; else { non++; if (c[2] + 0 < 0) nbelow_++ }
     }
     close(file)
     setd("d/fig14_" PH6[i] "_vortices_in_sheet", nin_); setd("d/fig14_" PH6[i] "_vortices_off_sheet", non)
-    if (PH6[i] ~ /^disk/) { stag_below += nb; voff += non; vin += nin_ }
+    if (PH6[i] ~ /^disk/) { stag_below += nb; voff += non; vin += nin_; vbelow += nbelow_ }
+    nbelow_ = 0
   }
-  setd("d/fig14_stagnation_below", stag_below > 0); setd("d/fig14_vortex_off_sheet", voff > 0)
+  setd("d/fig14_stagnation_below", stag_below > 0); setd("d/fig14_vortex_off_sheet", vbelow > 0); setd("d/fig14_disk_vortices_below", vbelow)
   put("d/fig14_stagnation_words", stag_below > 0 ? "reproduces: a saddle lies below the centre of mass (last column)" : "does not reproduce: no saddle of the in-plane flow lies below the disk at any of the three instants")
   # fig 11: alpha_c,f against h from the eigenvalue root, when the runs record it
   if ("fig-11/exponent_alpha_c_f_h" in V) put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue gives $\\alpha_{c,f}-1\\propto h^{" fmt(V["fig-11/exponent_alpha_c_f_h"]) "}$")
@@ -517,7 +518,7 @@ END {
   for (i = 1; i <= nr; i++) {
     r = "h5/" RUN[i] "/"
     out = out "\\texttt{" tex(RUN[i]) ".h5} & \\texttt{" tex(V[r "version"]) "} & " tex(V[r "quality"]) " & " fmt(V[r "threads"]) " & " \
-      fmt(sprintf("%.1f", V[r "wall_time_s"])) " & " tex(V[r "created"]) " \\\\ "
+      fmt(V[r "wall_time_s"]) " & " tex(V[r "created"]) " \\\\ "
   }
   put("tab/runs", out); put("tab/runs/count", nr)
   # the published values, in the order of data/published.tsv, with their place in the paper

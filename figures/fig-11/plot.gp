@@ -40,6 +40,9 @@ la = 0.5; pa = 2.0
 fit la + pa * x disk u (log($1)):(log($8 - 1)) via la, pa
 lq = 0.5; q = 3.0
 fit lq + q * x disk u ($5 < 0 ? log($1) : NaN):(log(-$5)) via lq, q
+# alpha_c,f - 1 ~ h^p from the root of the flat state's eigenvalue (column 9), when the runs record it
+nacf = system(sprintf("awk '!/^#/ && $9 ~ /^[0-9.eE+-]+$/ && $9 != \"-\" {n++} END {print n + 0}' '%s'", disk)) + 0
+if (nacf >= 3) { lc = 0.5; pc = 2.0; fit lc + pc * x disk u (log($1)):(log($9 - 1)) via lc, pc }
 set print res
 print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 over the signed distances of the framed disks (published 0.022)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tits uncertainty from the cycle-to-cycle spread |cycle 2 - cycle 3| / 2 of each disk", c_err)
@@ -52,6 +55,7 @@ print sprintf("prefactor_bead9\t%.10g\t1\tleast-squares c for the 9-bead swimmer
 print sprintf("prefactor_bead9_err\t%.10g\t1\tits standard error", cb_err)
 print sprintf("exponent_bead9\t%.10g\t1\tfree exponent, 9-bead swimmer, dz <= 0.2 R", nb)
 print sprintf("exponent_alpha_snap_h\t%.10g\t1\talpha_snap - 1 ~ h^p: p (the text: 2)", pa)
+if (nacf >= 3) { print sprintf("exponent_alpha_c_f_h\t%.10g\t1\talpha_c,f - 1 ~ h^p from the root of the flat state's lowest eigenvalue: p (the text: 2)", pc) }
 print sprintf("exponent_dz_com_h\t%.10g\t1\t|dz_CoM| ~ h^q: q, right-sign disks (the text: 3)", q)
 set print
 # lower end of a log-axis error bar: never below a tenth of the value
