@@ -288,7 +288,15 @@ END {
     else if (nb10 < 40) put("d/fig10_perm_used", "not computed; above the value at $n_B=40$, since it falls with $n_B$")
     else put("d/fig10_perm_used", "not computed at this $n_B$ (it lies between the neighbouring values above)")
     # the headline comparison, per cycle against per cycle; THE factor of the report
-    setu("d/fig10_dz_per_cycle_abs", abs_(need("fig-10/dz_com_per_cycle")), "R")
+    # (k10: the result the headline row compares; switch it here when the swimming disk writes another)
+    k10 = "fig-10/dz_com_per_cycle"
+    setu("d/fig10_dz_per_cycle_abs", abs_(need(k10)), "R")
+    # the per-cycle variants the swimming disk may write besides (each shown when present)
+    split("instability release_c2f release_max paper", VR, " "); split("from the instability|released at $\\alpha_{c2,f}$|released at $\\alpha_\\mathrm{max}$|the paper\047s protocol", VW, "|")
+    vt = ""
+    for (i = 1; i <= 4; i++) if (("fig-10/dz_com_per_cycle_" VR[i]) in V)
+      vt = vt (vt != "" ? "; " : "") VW[i] ": $" fmt(V["fig-10/dz_com_per_cycle_" VR[i]]) "R$"
+    put("d/fig10_variants", vt != "" ? "Per cycle with the other snap definitions: " vt "." : "")
     setu("d/fig10_pub_dz_per_cycle", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles"), "R")
     setd("d/fig10_factor", V["d/fig10_pub_dz_per_cycle"] / V["d/fig10_dz_per_cycle_abs"])
     setd("d/fig10_cycles_in_mean", V["h5/fig-10/swim.cycles"] > 1 ? V["h5/fig-10/swim.cycles"] - 1 : 1)
