@@ -534,7 +534,13 @@ END {
   while ((getline line < "data/published.tsv") > 0) {
     if (line ~ /^#/ || line ~ /^name\t/) continue
     n = split(line, c, "\t"); if (n < 4) continue
-    out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " tex(c[3]) " & " tex(c[4]) " \\\\ "; np++
+    src = c[4]
+    # the paper labels in words: the figure numbers of its text
+    gsub(/fig:energyplot/, "fig. 5", src); gsub(/fig:energies_fixedFrame/, "fig. 8", src); gsub(/fig:sphere_mesh/, "fig. 9", src)
+    gsub(/fig:swimming_distance/, "fig. 10", src); gsub(/fig:zcom_deltaz/, "fig. 11", src); gsub(/fig:streamplots_combined/, "fig. 14", src)
+    gsub(/tbl:gamma/, "table 1", src); gsub(/eq\. alphace/, "the equation of alpha_c,e", src); gsub(/eq\. zcom/, "the (dz)^3 law", src)
+    gsub(/eq\. tauh/, "the equation of tau_h", src); gsub(/AMBIGUITIES\.md point 1/, "open choice 1", src)
+    out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " tex(c[3]) " & " tex(src) " \\\\ "; np++
   }
   close("data/published.tsv")
   put("tab/published", out); put("tab/published/count", np)
