@@ -70,7 +70,7 @@ FIG6_GROUPS := critical
 FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
-FIG14_GROUPS := $(foreach k,flow beads zeros farfield,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+FIG14_GROUPS := $(foreach k,flow beads zeros farfield stream,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -299,12 +299,12 @@ $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 # one table per reading: h, gamma_FvK, alpha_max, dz right after the snap, net per cycle, cycles 1 and 2, alpha of the snap, largest dz
 define fig11_table
 $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
-	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\n' > $$@.tmp
+	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
 	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
 	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
-	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
-	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"]}' >> $$@.tmp; \
+	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"], v["alpha_c_f"]}' >> $$@.tmp; \
 	done; rm -f $$@.row
 	mv $$@.tmp $$@
 endef
@@ -364,7 +364,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 # and fails on an undefined value, reference or missing figure. QUALITY=draft writes
 # paper/reproduction-draft.pdf.
 PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
-PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv $(wildcard paper/sections/*.tex) data/published.tsv
+PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv paper/summary.tsv $(wildcard paper/sections/*.tex) data/published.tsv
 PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
   $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
   $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv)

@@ -1,7 +1,8 @@
 # Fig 11 (fig:zcom_deltaz): the net distance per cycle against the shape height, framed disks of
 # thickness h/R = 0.02..0.14 in two readings of where they snap (released at alpha_c,f; released at
 # alpha_max) and the 9-bead swimmer. Fits (gnuplot's Marquardt-Levenberg, errors scaled by the
-# residuals): dz_CoM = c dz^3 on the signed values, |dz_CoM| = b dz^n in log space. For a disk, dz is
+# residuals): dz_CoM = -c dz^3 on the signed values (c > 0: towards -z, the opening, as published),
+# |dz_CoM| = b dz^n in log space. For a disk, dz is
 # its height right after the snap. Signed values: filled symbols move towards +z (the dome's tip),
 # open ones towards -z. Writes the fitted numbers to `res` (name, value, unit, words).
 load 'figures/common.gp'
@@ -13,13 +14,13 @@ bead = data.'/fig-11-bead9.tsv'
 set fit quiet errorvariables
 set fit logfile '/dev/null'
 c = 0.02
-fit c * x**3 disk u 4:5 via c
+fit c * x**3 disk u 4:(-$5) via c
 c_err = c_err
 lb = -3.0; n = 3.0
 fit lb + n * x disk u (log($4)):(log(abs($5))) via lb, n
 n_err = n_err
 cm = 0.02
-fit cm * x**3 dmax u 4:5 via cm
+fit cm * x**3 dmax u 4:(-$5) via cm
 lbm = -3.0; nm = 3.0
 fit lbm + nm * x dmax u (log($4)):(log(abs($5))) via lbm, nm
 cb = 0.02
@@ -35,10 +36,15 @@ lq = 0.5; q = 3.0
 fit lq + q * x disk u (log($1)):(log(abs($5))) via lq, q
 stats disk u ($5 > 0 ? 1 : 0) nooutput
 npos = STATS_sum; nd = STATS_records
+stats disk u (abs($5) < abs($6 - $7) ? 1 : 0) nooutput
+nnoise = STATS_sum
+# alpha_c,f - 1 ~ h^p from the root of the flat state's lowest eigenvalue (column 10)
+lc = 0.5; pc = 2.0
+fit lc + pc * x disk u (log($1)):(log($10 - 1)) via lc, pc
 stats dmax u ($5 > 0 ? 1 : 0) nooutput
 nposm = STATS_sum
 set print res
-print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = c (dz/R)^3, framed disks released at alpha_c,f, dz right after the snap (published 0.022)", c)
+print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), framed disks released at alpha_c,f, dz right after the snap (published 0.022)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tstandard error of c (residual-scaled)", c_err)
 print sprintf("exponent_free\t%.10g\t1\tfree exponent n in |dz_CoM| = b dz^n, disks released at alpha_c,f", n)
 print sprintf("exponent_free_err\t%.10g\t1\tits standard error", n_err)
@@ -49,6 +55,10 @@ print sprintf("prefactor_c_release_max\t%.10g\t1\tc, disks released at alpha_max
 print sprintf("prefactor_c_release_max_err\t%.10g\t1\tits standard error", cm_err)
 print sprintf("exponent_free_release_max\t%.10g\t1\tfree exponent, disks released at alpha_max", nm)
 print sprintf("exponent_free_release_max_err\t%.10g\t1\tits standard error", nm_err)
+print sprintf("disks\t%d\t1\tframed disks in each fit", nd)
+print sprintf("disks_right_sign\t%d\t1\tdisks released at alpha_c,f whose distance per cycle points towards -z (as published)", nd - npos)
+print sprintf("disks_within_spread\t%d\t1\tdisks released at alpha_c,f whose distance per cycle is smaller than |cycle 1 - cycle 2| (deterministic protocol: ~0)", nnoise)
+print sprintf("exponent_alpha_c_f_h\t%.10g\t1\talpha_c,f - 1 ~ h^p from the root of the flat state's lowest eigenvalue: p (the text: 2; its own formula: 1)", pc)
 print sprintf("disks_positive_instability\t%d\t1\tdisks (of %d) released at alpha_c,f that swim towards +z", npos, nd)
 print sprintf("disks_positive_release_max\t%d\t1\tdisks (of %d) released at alpha_max that swim towards +z", nposm, nd)
 print sprintf("prefactor_bead9\t%.10g\t1\tleast-squares c for the 9-bead swimmer, dz <= 0.2 R (dz = its prescribed height step)", cb)
@@ -83,7 +93,7 @@ do for [ti = 1:2] {
   set format y '10^{%T}'
   set title sprintf("thickness dependence (released at α_{c,f})\nα_{snap} − 1 ∝ h^{%.2f}, |Δz_{CoM}| ∝ h^{%.2f}", pa, q) font ''.fnt(7)
   set key bottom right
-  plot disk u 1:($8 - 1) w lp pt 7 ps psc lc rgb c_green t 'α_{c,f} − 1', \
+  plot disk u 1:($10 - 1) w lp pt 7 ps psc lc rgb c_green t sprintf('α_{c,f} − 1 ∝ h^{%.2f}', pc), \
        disk u 1:(abs($5)) w lp pt 5 ps psc lc rgb c_blue t '|Δz_{CoM}| / R per cycle', \
        dmax u 1:(abs($5)) w lp pt 9 ps psc lc rgb c_red t '... released at α_{max}', \
        disk u 1:4 w lp pt 13 ps psc lc rgb '#333333' t 'Δz / R after the snap'

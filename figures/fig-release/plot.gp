@@ -1,6 +1,6 @@
 # fig-release (not in the paper; issue 18): fig 10's disk released at points from alpha_c,f to
 # alpha_max; the net distance per cycle against the shape height right after the snap, log-log, with
-# the least-squares fit net = c (dz/R)^3 (signed values) and a free exponent (log |net| against log dz).
+# the least-squares fit net = -c (dz/R)^3 (signed values; c > 0: towards -z, the opening, as published) and a free exponent (log |net| against log dz).
 # Writes prefactor_c, prefactor_c_err, exponent_free(_err), points to `res`.
 load 'figures/common.gp'
 if (!exists("res")) res = '/tmp/fig-release-results.tsv'
@@ -9,7 +9,7 @@ t = data.'/fig-release.tsv'
 set fit quiet errorvariables
 set fit logfile '/dev/null'
 c = 0.02
-fit c * x**3 t u 3:4 via c
+fit c * x**3 t u 3:(-$4) via c
 lb = -3.0; n = 3.0
 fit lb + n * x t u (log($3)):(log(abs($4))) via lb, n
 stats t u 4 nooutput
@@ -17,7 +17,7 @@ npts = STATS_records
 stats t u ($4 > 0 ? 1 : 0) nooutput
 npos = STATS_sum
 set print res
-print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = c (dz/R)^3, dz the height right after the snap (published fig-11 value: 0.022)", c)
+print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), dz the height right after the snap (published fig-11 value: 0.022)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tstandard error of c (residual-scaled)", c_err)
 print sprintf("exponent_free\t%.10g\t1\tfree exponent n in |dz_CoM| = b dz^n (log-log least squares)", n)
 print sprintf("exponent_free_err\t%.10g\t1\tits standard error", n_err)
