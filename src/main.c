@@ -115,6 +115,7 @@ static int cmd_run(int argc, char **argv)
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
     sd_progress_init(&pr, quiet);
+    omp_set_num_threads(nthreads); /* the Hessian's colour classes and the pair sums share these threads */
     sd_task_checkpoints(s, out, resume, ck_every);
     if (resume && s->p.task != SD_TASK_SWEEP) fprintf(stderr, "snapdisk: note: only the sweep task writes checkpoints; --resume runs this one from the start\n");
     double t0 = sd_wall_time();

@@ -169,18 +169,30 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
     if (fd_step <= 0 && md->w_att && md->lj_sigma > 0) step = fmin(step, 3e-3 * md->lj_sigma);
     memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
     h->lu_ok = 0;
-    memcpy(h->xw, x, sizeof(double) * (size_t)h->n);
     h->nfev = 0;
-    for (int c = 0; c < h->ncol; c++)
-        for (int d = 0; d < 3; d++) {
+    /* the colour classes are independent: threads take them in turn, each with its own
+     * perturbed copy and gradients; the symmetrised entries of two colours can meet in one band
+     * slot, so the accumulation is atomic (the sum is the same in any order up to rounding of
+     * two terms, each entry receiving at most two contributions) */
+    int bad = 0;
+    long nfev = 0;
+#pragma omp parallel reduction(+ : nfev) reduction(| : bad)
+    {
+        double *xw = malloc(sizeof(double) * (size_t)h->n), *gp = malloc(sizeof(double) * (size_t)h->n), *gm = malloc(sizeof(double) * (size_t)h->n);
+        if (!xw || !gp || !gm) bad = 1;
+        else memcpy(xw, x, sizeof(double) * (size_t)h->n);
+#pragma omp for schedule(dynamic, 1)
+        for (int cd = 0; cd < 3 * h->ncol; cd++) {
+            const int c = cd / 3, d = cd % 3;
+            if (bad) continue;
             /* (perturbing a fixed coordinate is harmless: its column is skipped below) */
-            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] + step;
-            double Ep = sd_model_energy(md, h->xw, h->gp, NULL);
-            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] - step;
-            double Em = sd_model_energy(md, h->xw, h->gm, NULL);
-            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) h->xw[3 * h->col[s] + d] = x[3 * h->col[s] + d];
-            h->nfev += 2;
-            if (!isfinite(Ep) || !isfinite(Em)) return 1;
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] + step;
+            double Ep = sd_model_energy(md, xw, gp, NULL);
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) xw[3 * h->col[s] + d] = x[3 * h->col[s] + d] - step;
+            double Em = sd_model_energy(md, xw, gm, NULL);
+            for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) xw[3 * h->col[s] + d] = x[3 * h->col[s] + d];
+            nfev += 2;
+            if (!isfinite(Ep) || !isfinite(Em)) { bad = 1; continue; }
             for (int s = h->col_off[c]; s < h->col_off[c + 1]; s++) {
                 int v = h->col[s];
                 int col = bidx(h, v, d);
@@ -189,13 +201,21 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
                     int u = h->d2[t];
                     for (int e = 0; e < 3; e++) {
                         if (fixed && fixed[3 * u + e]) continue;
-                        double val = (h->gp[3 * u + e] - h->gm[3 * u + e]) / (2.0 * step);
+                        double val = (gp[3 * u + e] - gm[3 * u + e]) / (2.0 * step);
                         int row = bidx(h, u, e);
-                        band_add(h, row, col, row == col ? val : 0.5 * val);
+                        int r = row, q = col;
+                        if (r < q) { int tt = r; r = q; q = tt; }
+                        double add = row == col ? val : 0.5 * val;
+#pragma omp atomic
+                        h->ab[(size_t)(r - q) + (size_t)q * (size_t)h->ldab] += add;
                     }
                 }
             }
         }
+        free(xw); free(gp); free(gm);
+    }
+    h->nfev = nfev;
+    if (bad) return 1;
     /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
      * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */
     h->has_fixed = fixed != NULL;
