@@ -540,8 +540,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
         if (!rc && sd_swim_write_shapes(h, c.m, c.pos, c.fld, c.ns, c.col[C_ALPHA], c.col[C_T])) rc = 1;
         double later = 0;
         for (int k = 1; k < p->cycles; k++) later += cyc[k] / (p->cycles - 1);
-        double dzmax = 0, tau = 0;
-        for (int r = 0; r < row0; r++) dzmax = fmax(dzmax, c.col[C_DZ][r]);
+        double dzmax = 0, tau = 0, zmax1 = -INFINITY;
+        for (int r = 0; r < row0; r++) { dzmax = fmax(dzmax, c.col[C_DZ][r]); zmax1 = fmax(zmax1, c.col[C_ZCOM][r]); }
         for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
         struct { const char *n; double v; const char *u, *d; } R[] = {
             {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
@@ -550,6 +550,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"dz_com_10_cycles", c.col[C_ZCOM][c.n - 1], "R", "net displacement after all cycles"},
             {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
             {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
+            {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle"},
+            {"bead_radius", p->a_over_l0 * c.m->l0, "R", "bead radius a"},
             {"alpha_c_f", c.alpha_cf, "1", "where the flat branch loses stability (lambda_min = 0), from this run"},
             {"alpha_c3_f", c.alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
             {"alpha_release", c.alpha_rel, "1", "where the flat state was released (swim.release)"},
