@@ -187,14 +187,19 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #                 pseudo-hysteresis point alpha_c2,f of its kicks and threshold);
 #   eps0          no attraction (no hysteresis: the scallop theorem's zero);
 #   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
-#   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha).
-FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4
+#   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha);
+#   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
+#                 other modes give).
+FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi
 FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY)
 # a root attribute (a scene parameter) of an output
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=max
+$(DATA)/fig-10-max-nonaxi.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=max --set swim.seed_mode=nonaxisymmetric --set swim.cycles=2
 $(DATA)/fig-10-paper.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=paper

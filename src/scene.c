@@ -48,6 +48,7 @@ typedef struct {
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
 static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", NULL};
+static const char *const seed_mode_names[] = {"axisymmetric", "lowest", "nonaxisymmetric", NULL};
 static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
@@ -140,6 +141,8 @@ static const pdef params[] = {
      "continuation, release = \"alpha\": the swelling factor at which the flat state is released."},
     {"swim", "seed_amp", PT_DOUBLE, NULL, OFF(seed_amp), 0, EXCL_INCL(0, 0.1), 0, 1e-3, "R_out",
      "continuation: a snap starts from the state that lost stability plus this much (largest bead displacement) of its unstable mode, signed so that the dome points to +z."},
+    {"swim", "seed_mode", PT_ENUM, seed_mode_names, OFF(seed_mode), 0, NORANGE, 0, 0, "",
+     "continuation: which unstable mode seeds a snap when several are unstable: \"axisymmetric\" (the one with the largest axisymmetric part: the dome), \"lowest\" (the most unstable, whatever its shape) or \"nonaxisymmetric\" (the one with the smallest axisymmetric part, to see what the others give)."},
     {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-10, "R_out",
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",

@@ -83,6 +83,8 @@ typedef struct {
     double release_fraction; /* continuation, release = "fraction": alpha_c,f + f (alpha_max - alpha_c,f), [0, 1], default 0.5 */
     double release_alpha; /* continuation, release = "alpha": the release point, (1, 2], default 1.05 */
     double seed_amp;    /* continuation: the seed along the unstable mode, its largest bead displacement [R], default 1e-3 */
+    int seed_mode;      /* continuation: 0 "axisymmetric" (the unstable mode with the largest axisymmetric part), 1 "lowest",
+                         * 2 "nonaxisymmetric" (the smallest axisymmetric part) */
     double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-10 */
     double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
     double newton_tol;  /* continuation: Newton until |grad E|_2 < newton_tol [k_out R], default 1e-10 */

@@ -231,7 +231,9 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
         if (k > 0 && !(c->lam[k] < 0)) break;
         if (c->lam[k] < 0) nun++;
         double ax = axisymmetry(c, c->vec + (size_t)k * n3);
-        if (ax > bax + 1e-9) { bax = ax; best = k; }
+        if (k == 0 && p->seed_mode == 1) { bax = ax; best = 0; continue; } /* the lowest, whatever its shape */
+        if (p->seed_mode == 0 && ax > bax + 1e-9) { bax = ax; best = k; }
+        if (p->seed_mode == 2 && (k == 0 || ax < bax - 1e-9)) { bax = ax; best = k; }
     }
     double *v = c->vec + (size_t)best * n3, vs = 0, vmax = 0;
     for (int i = 0; i < c->m->nv; i++) vs += up ? v[3 * i + 2] : v[3 * i + 2] * x[3 * i + 2];
@@ -304,7 +306,7 @@ static int cycle(cont_t *c)
     double a = 1.0, a_rel = p->release == 1 ? p->release_alpha : p->release == 2 ? c->amax : NAN;
     if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
     if (move_to(c, x)) return 1;
-    if (c->cycle > 0 || c->n == 0) { if (add_row(c, 1, 0, 0, lam, 0)) return 1; }
+    if (c->n == 0 && add_row(c, 1, 0, 0, lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
     double *xprev = malloc(sizeof(double) * (size_t)n3);
     if (!xprev) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
     int released = 0, retry = 0; /* retry: the seed decayed at alpha_c,f (a supercritical bifurcation): release at the next unstable point */
@@ -358,7 +360,7 @@ static int cycle(cont_t *c)
         if (r == 3 && p->release == 0 && !retry) {
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
-             * arclength step of fixed amplitude along the mode and alpha free */
+             * arclength step along the mode, alpha free */
             int sw = switch_branch(c, x, a, &P, &Q);
             if (!sw && Q.alpha > a && c->lam[0] > 0) {
                 sd_model_set_alpha(c->md, Q.alpha);

@@ -6,13 +6,19 @@
 set -euo pipefail
 d=$1
 sd=./bin/snapdisk
+for r in release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi; do
+  [ -f "$d/fig-10-$r.h5" ] || { echo "figures/fig-10/results.sh: $d/fig-10-$r.h5 is missing" >&2; exit 1; }
+done
 val() { "$sd" results "$d/fig-10-$1.h5" | awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}'; }
 "$sd" results "$d/fig-10.h5"
 n1=$("$sd" results "$d/fig-10.h5" | awk -F'\t' '$1 == "dz_com_per_cycle" {print $2}')
-row() { printf '%s\t%s\t%s\t%s\n' "$1" "$2" "$3" "$4"; }
+# every reading must be there and give its number: a missing one stops the table (no empty values)
+row() { [ -n "$2" ] || { echo "figures/fig-10/results.sh: no value for $1" >&2; exit 1; }; printf '%s\t%s\t%s\t%s\n' "$1" "$2" "$3" "$4"; }
 row dz_com_per_cycle_instability "$n1" R "net displacement per cycle, the flat state released at its instability alpha_c,f (the default reading)"
 row dz_com_per_cycle_release_max "$(val release-max dz_com_per_cycle)" R "net displacement per cycle, released at alpha_max"
 row dz_com_per_cycle_release_c2f "$(val release-c2f dz_com_per_cycle)" R "net displacement per cycle, released where the paper protocol snaps on this disk (alpha_release_c2f)"
+row dz_com_per_cycle_release_max_nonaxisymmetric "$(val max-nonaxi dz_com_per_cycle)" R "net displacement per cycle, released at alpha_max and seeded along its least axisymmetric unstable mode"
+row seed_axisymmetry_nonaxisymmetric "$(val max-nonaxi seed_axisymmetry)" 1 "the axisymmetric fraction of that seed"
 row alpha_release_c2f "$(val release-c2f alpha_release)" 1 "the release point of that reading: the paper protocol's alpha_snap"
 row dz_com_per_cycle_paper "$(val paper dz_com_per_cycle)" R "net displacement per cycle, the paper's protocol (kicks, relaxation to sum |f| < force_tol; mean of cycles 2..N)"
 row alpha_snap_paper "$(val paper alpha_snap)" 1 "where the paper protocol's first cycle snaps"
