@@ -19,6 +19,7 @@ struct sd_branch {
     double w;
     double *g, *ga, *a, *bv, *xw, *gp;
     int hess_ok;    /* the workspace holds a factored Hessian (of some nearby point) */
+    int final_hess; /* Newton ends with the Hessian of its converged point */
 };
 
 void sd_branch_free(sd_branch *b)
@@ -36,6 +37,7 @@ sd_branch *sd_branch_create(sd_model *md, const int *held)
     b->md = md;
     b->n3 = 3 * md->mesh->nv;
     b->w = 1.0 / md->mesh->nv;
+    b->final_hess = 1;
     b->h = sd_hess_create(md->mesh);
     b->held = calloc((size_t)b->n3, sizeof(int));
     double **v[6] = {&b->g, &b->ga, &b->a, &b->bv, &b->xw, &b->gp};
@@ -54,6 +56,7 @@ void sd_branch_hold(sd_branch *b, const int *held)
 }
 
 void sd_branch_set_weight(sd_branch *b, double w) { b->w = w; }
+void sd_branch_set_final_hessian(sd_branch *b, int on) { b->final_hess = on; }
 sd_hess *sd_branch_hess(sd_branch *b) { return b->h; }
 
 /* gradient over the free coordinates (held ones zeroed) and its 2-norm; +inf if E is not finite */
@@ -128,7 +131,7 @@ int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxi
         gprev = gn;
         in.iter++;
     }
-    if (rc == 0 && moved) {
+    if (rc == 0 && moved && b->final_hess) {
         int r = hessian_at(b, alpha, x, err, errlen);
         if (r) rc = r; else in.hessians++;
     }

@@ -31,6 +31,10 @@ sd_branch *sd_branch_create(sd_model *md, const int *held);
 void sd_branch_free(sd_branch *b);
 /* Change the held set (3 nv flags, copied; NULL = md->fixed). */
 void sd_branch_hold(sd_branch *b, const int *held);
+/* Whether Newton (sd_branch_newton) ends with the Hessian of its converged point (1, the default)
+ * or leaves the chord Hessian it iterated with (0: cheaper when the caller needs no tangent or
+ * eigenvalue from this workspace at that point). */
+void sd_branch_set_final_hessian(sd_branch *b, int on);
 /* The metric weight w of the x part in pseudo-arclength steps (default 1/nv). */
 void sd_branch_set_weight(sd_branch *b, double w);
 /* The Hessian workspace (the Hessian of the last point computed, over the free coordinates). */
@@ -45,7 +49,7 @@ typedef struct {
 /* Newton at fixed alpha from x (updated): converged when |g|_2 < tol within maxit iterations.
  * The Hessian is recomputed at every iteration. Returns 0 (converged), 1 (not converged: x is the
  * best iterate) or 2 (energy not finite, singular Hessian; message in err). On return the
- * workspace's Hessian is that of x. */
+ * workspace's Hessian is that of x (unless sd_branch_set_final_hessian turned it off). */
 int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen);
 
 /* g_alpha = dg/dalpha at fixed x (central difference, step 1e-6), free coordinates only. */

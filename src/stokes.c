@@ -310,8 +310,10 @@ void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const doub
 void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M)
 {
     const int N = 3 * n;
+    /* the upper triangle of blocks, mirrored (M is symmetric); rows split over the threads */
+#pragma omp parallel for num_threads(s->nthreads > 0 ? s->nthreads : 1) schedule(dynamic, 8) if (n > 64)
     for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
+        for (int j = i; j < n; j++) {
             double B[9];
             if (i == j) sd_stokes_pair(s, NULL, B);
             else {
@@ -319,7 +321,10 @@ void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M)
                 sd_stokes_pair(s, r, B);
             }
             for (int p = 0; p < 3; p++)
-                for (int q = 0; q < 3; q++) M[(size_t)(3 * i + p) * N + 3 * j + q] = B[3 * p + q];
+                for (int q = 0; q < 3; q++) {
+                    M[(size_t)(3 * i + p) * N + 3 * j + q] = B[3 * p + q];
+                    M[(size_t)(3 * j + q) * N + 3 * i + p] = B[3 * p + q];
+                }
         }
 }
 

@@ -142,7 +142,9 @@ static int flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double
     const sd_params *p = c->p;
     char e[256] = "";
     if (alpha != alpha_prev) {
-        if (sd_branch_tangent(c->bf, alpha_prev, x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat tangent: %s", e); return 1; }
+        /* the tangent from the full Hessian of the last flat point (bd's: at a flat state it is
+         * block-diagonal, and g_alpha has no z part, so the tangent stays in the plane) */
+        if (sd_branch_tangent(c->bd, alpha_prev, x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat tangent: %s", e); return 1; }
         for (int k = 0; k < c->n3; k++) x[k] += (alpha - alpha_prev) * c->t[k];
     }
     for (int i = 0; i < c->m->nv; i++) x[3 * i + 2] = 0.0;
@@ -515,6 +517,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
     if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    /* the flat branch's own Hessian only steers its Newton (chord); tangents and eigenvalues come from bd's */
+    sd_branch_set_final_hessian(c.bf, 0);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     int row0 = 0;
