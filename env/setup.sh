@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Install the Debian packages listed in env/packages.txt that are missing.
+# Install the Debian packages listed in env/packages.txt (or in the list given as the argument,
+# e.g. env/packages-clients.txt for make test-clients / test-cluster) that are missing.
 # Works as root on a fresh Debian machine; as another user it prints the command to run.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$here/packages.txt")
+list=${1:-$here/packages.txt}
+mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$list")
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then

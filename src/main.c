@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "checkpoint.h"
 #include "io.h"
 #include "progress.h"
 #include "scene.h"
@@ -52,9 +53,10 @@ static void usage(FILE *f)
             "  -s, --set KEY=VALUE override one scene key after the quality level, e.g.\n"
             "                      --set relax.delta_max=3e-4 (validated like the file; recorded in the output)\n"
             "  -t, --threads N     OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
-            "      --resume        continue a killed sweep from its checkpoints OUT.h5.ckpt0/1 (same scene,\n"
-            "                      quality, overrides and version; the result is the uninterrupted run's)\n"
-            "      --checkpoint-every S  sweep checkpoints every S seconds (default 60; 0: every point)\n"
+            "      --resume        continue a killed run from its checkpoints OUT.h5.ckpt* (sweep, critical,\n"
+            "                      flow; same scene, quality, overrides and version; the result is the\n"
+            "                      uninterrupted run's); without a checkpoint the run starts afresh\n"
+            "      --checkpoint-every S  checkpoints every S seconds (default 60; 0: after every step)\n"
             "      --quiet         no progress on stderr\n"
             "\n"
             "Units: lengths in R_out, energies in k_out R_out^2. Exit status 0 on success, 1 on a\n"
@@ -115,8 +117,10 @@ static int cmd_run(int argc, char **argv)
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
     sd_progress_init(&pr, quiet);
-    sd_task_checkpoints(s, out, resume, ck_every);
-    if (resume && s->p.task != SD_TASK_SWEEP) fprintf(stderr, "snapdisk: note: only the sweep task writes checkpoints; --resume runs this one from the start\n");
+    sd_ckpt_setup(s, out, resume, ck_every);
+    if (resume && (s->p.task == SD_TASK_SWIM || s->p.task == SD_TASK_BEADS9))
+        fprintf(stderr, "snapdisk: note: the %s task writes no checkpoints yet; --resume runs it from the start\n",
+                s->p.task == SD_TASK_SWIM ? "swim" : "beads9");
     double t0 = sd_wall_time();
     int rc = sd_scene_write_h5(s, h, "/");
     if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
@@ -145,7 +149,7 @@ static int cmd_run(int argc, char **argv)
         return 1;
     }
     if (sd_h5_commit(h, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
-    sd_task_checkpoints_clear();
+    sd_ckpt_clear();
     sd_progress_end(&pr);
     sd_scene_free(s);
     return 0;

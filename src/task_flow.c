@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "beads.h"
+#include "checkpoint.h"
 #include "mesh.h"
 #include "tasks.h"
 
@@ -55,7 +56,7 @@ static int instant_alloc(instant *I, int n)
 {
     memset(I, 0, sizeof *I);
     I->n = n;
-    I->x = malloc(sizeof(double) * 3 * n); I->v = malloc(sizeof(double) * 3 * n); I->f = malloc(sizeof(double) * 3 * n);
+    I->x = calloc(3 * (size_t)n, sizeof(double)); I->v = calloc(3 * (size_t)n, sizeof(double)); I->f = calloc(3 * (size_t)n, sizeof(double));
     return !I->x || !I->v || !I->f;
 }
 
@@ -131,11 +132,11 @@ static int rec_pick(const recorder *r, double frac)
     return r->len - 1;
 }
 
+/* the instant k of the recording into I (allocated for nv beads) */
 static int disk_state(sd_swimmer *sw, const recorder *r, int k, double alpha, instant *I, char *err, size_t errlen)
 {
     const int nv = r->n3 / 3;
     sd_swimmer_set_state(sw, r->xr + (size_t)k * r->n3, r->Z + 3 * k);
-    if (instant_alloc(I, nv)) { snprintf(err, errlen, "out of memory"); return 1; }
     double U[3];
     if (sd_swimmer_velocity(sw, I->v, U, I->f, NULL)) { snprintf(err, errlen, "disk velocities failed (energy not finite)"); return 1; }
     for (int i = 0; i < nv; i++) for (int c = 0; c < 3; c++) I->v[3 * i + c] += U[c];
@@ -145,6 +146,35 @@ static int disk_state(sd_swimmer *sw, const recorder *r, int k, double alpha, in
     I->alpha = alpha;
     I->height = r->h[k];
     return 0;
+}
+
+/* After alpha step k whose integration rec recorded: if it is the steepest rise (way up) or fall
+ * (way down) so far, its instants replace the earlier ones. The swimmer is left as it was. */
+static int disk_snap(sd_swimmer *sw, const sd_params *p, const recorder *rec, int k, double alpha, instant I[3], double *alphas,
+                     double *best_up, double *best_down, double *scratch, char *err, size_t errlen)
+{
+    const double dh = rec->h[rec->len - 1] - rec->h[0];
+    const int upleg = k <= p->swim_steps;
+    if (getenv("SD_DEBUG_FLOW") && fabs(dh) > 0.01)
+        fprintf(stderr, "step %d alpha %.5f: %d steps, height %.4g -> %.4g, t %.4g\n", k, alpha, rec->len, rec->h[0], rec->h[rec->len - 1],
+                rec->t[rec->len - 1]);
+    if (!(upleg ? dh > *best_up : -dh > *best_down)) return 0;
+    /* the instants are restored from the recording; the cycle then goes on from the saved state */
+    double Zs[3];
+    sd_swimmer_get_state(sw, scratch, Zs);
+    int rc = 0;
+    if (upleg) {
+        rc = disk_state(sw, rec, rec_pick(rec, p->flow_snap_start), alpha, &I[0], err, errlen) ||
+             disk_state(sw, rec, rec_pick(rec, p->flow_snap_mid), alpha, &I[1], err, errlen);
+        alphas[0] = alpha;
+        *best_up = dh;
+    } else {
+        rc = disk_state(sw, rec, rec_pick(rec, p->flow_snap_start), alpha, &I[2], err, errlen);
+        alphas[1] = alpha;
+        *best_down = -dh;
+    }
+    sd_swimmer_set_state(sw, scratch, Zs);
+    return rc;
 }
 
 /* One quasi-static cycle of the framed disk; the three instants from its two snaps. */
@@ -170,8 +200,41 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
      * steepest fall on the way down are the two snaps, whatever their size */
     sd_params pd = *p;
     pd.snap_jump = 1e-6;
-    double best_up = 0, best_down = 0;
-    for (int k = 1; k <= per && !rc; k++) {
+    double best_up = 0, best_down = 0, Zc[3];
+    /* the checkpoint (checkpoint.h, tag "flow"), after an alpha step: the swimmer's state, the RNG,
+     * the snaps found so far and their instants (allocated now, so that they have a place) */
+    for (int q = 0; q < 3 && !rc; q++)
+        if (instant_alloc(&I[q], m->nv)) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    if (rc) goto done;
+    enum { NCK = 6 + 3 * 8 };
+    sd_ckpt_part ck[NCK];
+    int nck = 0;
+    ck[nck++] = (sd_ckpt_part){save_xr, sizeof(double) * n3};
+    ck[nck++] = (sd_ckpt_part){Zc, sizeof Zc};
+    ck[nck++] = (sd_ckpt_part){gsl_rng_state(rng), gsl_rng_size(rng)};
+    ck[nck++] = (sd_ckpt_part){&best_up, sizeof best_up};
+    ck[nck++] = (sd_ckpt_part){&best_down, sizeof best_down};
+    ck[nck++] = (sd_ckpt_part){alphas, 2 * sizeof(double)};
+    for (int q = 0; q < 3; q++) {
+        ck[nck++] = (sd_ckpt_part){I[q].x, sizeof(double) * n3};
+        ck[nck++] = (sd_ckpt_part){I[q].v, sizeof(double) * n3};
+        ck[nck++] = (sd_ckpt_part){I[q].f, sizeof(double) * n3};
+        ck[nck++] = (sd_ckpt_part){I[q].com, sizeof I[q].com};
+        ck[nck++] = (sd_ckpt_part){I[q].vcom, sizeof I[q].vcom};
+        ck[nck++] = (sd_ckpt_part){&I[q].t, sizeof I[q].t};
+        ck[nck++] = (sd_ckpt_part){&I[q].alpha, sizeof I[q].alpha};
+        ck[nck++] = (sd_ckpt_part){&I[q].height, sizeof I[q].height};
+    }
+    int k0 = 1;
+    long done = sd_ckpt_resuming() ? sd_ckpt_load("flow", ck, nck) : 0;
+    if (done > 0 && done < per) {
+        sd_swimmer_set_state(sw, save_xr, Zc);
+        k0 = (int)done + 1;
+        fprintf(stderr, "snapdisk: flow: resumed from its checkpoint after %ld of %d alpha steps\n", done, per);
+        for (int k = 1; k < k0; k++) sd_progress_step(pr, "(checkpoint)");
+    }
+    double last_ck = sd_wall_time();
+    for (int k = k0; k <= per && !rc; k++) {
         double frac = (double)(k <= p->swim_steps ? k : per - k) / p->swim_steps;
         double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
         sd_model_set_alpha(md, alpha);
@@ -185,28 +248,14 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
         char what[80];
         snprintf(what, sizeof what, "alpha=%.4f height=%.3f", alpha, sd_swimmer_height(sw));
         sd_progress_step(pr, what);
-        if (!nsnap || rec.len < 3) continue;
-        const double dh = rec.h[rec.len - 1] - rec.h[0];
-        const int upleg = k <= p->swim_steps;
-        if (getenv("SD_DEBUG_FLOW") && fabs(dh) > 0.01)
-            fprintf(stderr, "step %d alpha %.5f: %d steps, height %.4g -> %.4g, t %.4g\n", k, alpha, rec.len, rec.h[0], rec.h[rec.len - 1], rec.t[rec.len - 1]);
-        if (!(upleg ? dh > best_up : -dh > best_down)) continue;
-        /* the instants are restored from the recording; the cycle then goes on from the saved state */
-        double Zs[3];
-        sd_swimmer_get_state(sw, save_xr, Zs);
-        if (upleg) {
-            instant_free(&I[0]); instant_free(&I[1]);
-            if (disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_start), alpha, &I[0], err, errlen) ||
-                disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_mid), alpha, &I[1], err, errlen)) { rc = 1; break; }
-            alphas[0] = alpha;
-            best_up = dh;
-        } else {
-            instant_free(&I[2]);
-            if (disk_state(sw, &rec, rec_pick(&rec, p->flow_snap_start), alpha, &I[2], err, errlen)) { rc = 1; break; }
-            alphas[1] = alpha;
-            best_down = -dh;
+        if (nsnap && rec.len >= 3 && disk_snap(sw, p, &rec, k, alpha, I, alphas, &best_up, &best_down, save_xr, err, errlen)) {
+            rc = 1;
+            break;
         }
-        sd_swimmer_set_state(sw, save_xr, Zs);
+        if (k < per && sd_ckpt_due(&last_ck)) {
+            sd_swimmer_get_state(sw, save_xr, Zc);
+            sd_ckpt_save("flow", k, ck, nck);
+        }
     }
     if (!rc && !(best_up > 0 && best_down > 0))
         snprintf(err, errlen, "the disk did not %s during the cycle (alpha_max = %g): no snap to take the flow field from",

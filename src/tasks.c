@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "checkpoint.h"
 #include "energy.h"
 #include "mesh.h"
 #include "relax.h"
@@ -97,97 +98,29 @@ typedef struct {
     int d; /* which direction (0: alpha > 1, 1: alpha < 1): names its checkpoint file */
 } branch_t;
 
-/* ---- checkpoints (snapdisk run --resume) ------------------------------------------------
- * A sweep direction saves its whole state to OUT.ckpt<d> (written to .tmp and renamed, so a kill
- * while writing keeps the previous one) every ck_every seconds of wall time: the points done, the
- * shape, the RNG state, the series so far and the convergence counters. That is all a point
- * depends on (the minimiser, Hessian and ARPACK start afresh at each point), so a resumed run
- * gives the same dataset as an uninterrupted one. The key ties a checkpoint to the scene text,
- * quality level, overrides and program version; a checkpoint with another key is not used. */
-static char ck_prefix[4096];
-static int ck_resume;
-static double ck_every = 60.0;
-static unsigned long long ck_key;
-static const char ck_magic[8] = {'S', 'D', 'C', 'K', 'P', 'T', '0', '1'};
+/* ---- checkpoints (snapdisk run --resume, checkpoint.h) ----------------------------------
+ * A sweep direction saves its whole state as OUT.h5.ckpt<d>: the points done, the shape, the RNG
+ * state, the series so far and the convergence counters. That is all a point depends on (the
+ * minimiser, Hessian and ARPACK start afresh at each point), so a resumed run gives the same
+ * dataset as an uninterrupted one. */
+enum { CK_NPARTS = 6 + 2 * (C_NCOL + 1) };
 
-void sd_task_checkpoints(const sd_scene *s, const char *out, int resume, double every_s)
+/* the parts of a direction's checkpoint; returns their count */
+static int ck_parts(branch_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
 {
-    snprintf(ck_prefix, sizeof ck_prefix, "%s", out ? out : "");
-    ck_resume = resume;
-    ck_every = every_s;
-    /* FNV-1a over everything that determines the result */
-    unsigned long long hsh = 1469598103934665603ull;
-    const char *parts[4] = {s && s->text ? s->text : "", s ? s->quality : "", s && s->overrides ? s->overrides : "", SD_VERSION};
-    for (int i = 0; i < 4; i++)
-        for (const unsigned char *c = (const unsigned char *)parts[i]; ; c++) {
-            hsh = (hsh ^ *c) * 1099511628211ull;
-            if (!*c) break;
-        }
-    ck_key = hsh;
-}
-
-void sd_task_checkpoints_clear(void)
-{
-    char path[4200];
-    for (int d = 0; d < 2 && ck_prefix[0]; d++) {
-        snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, d);
-        unlink(path);
-    }
-}
-
-static int ck_io(FILE *f, void *buf, size_t sz, size_t n, int wr)
-{
-    if (n == 0) return 0;
-    return wr ? fwrite(buf, sz, n, f) != n : fread(buf, sz, n, f) != n;
-}
-
-/* The checkpoint's payload after the header, written or read in one place so the two agree. */
-static int ck_body(FILE *f, branch_t *b, gsl_rng *rng, double *x, int wr)
-{
-    size_t nx = 3 * (size_t)b->m->nv, rs = gsl_rng_size(rng);
-    int bad = ck_io(f, &b->n_maxiter, sizeof(int), 1, wr) || ck_io(f, &b->n_rounding, sizeof(int), 1, wr) ||
-              ck_io(f, &b->worst_g, sizeof(double), 1, wr) || ck_io(f, &b->worst_alpha, sizeof(double), 1, wr) ||
-              ck_io(f, gsl_rng_state(rng), 1, rs, wr) || ck_io(f, x, sizeof(double), nx, wr);
+    int n = 0;
+    pt[n++] = (sd_ckpt_part){&b->n_maxiter, sizeof b->n_maxiter};
+    pt[n++] = (sd_ckpt_part){&b->n_rounding, sizeof b->n_rounding};
+    pt[n++] = (sd_ckpt_part){&b->worst_g, sizeof b->worst_g};
+    pt[n++] = (sd_ckpt_part){&b->worst_alpha, sizeof b->worst_alpha};
+    pt[n++] = (sd_ckpt_part){gsl_rng_state(rng), gsl_rng_size(rng)};
+    pt[n++] = (sd_ckpt_part){x, sizeof(double) * 3 * (size_t)b->m->nv};
     leg_t *legs[2] = {&b->out, &b->back};
-    for (int l = 0; l < 2 && !bad; l++) {
-        for (int c = 0; c < C_NCOL && !bad; c++) bad = ck_io(f, legs[l]->v[c], sizeof(double), (size_t)legs[l]->n, wr);
-        if (!bad && legs[l]->pos) bad = ck_io(f, legs[l]->pos, sizeof(double), (size_t)legs[l]->n * (size_t)legs[l]->n3, wr);
+    for (int l = 0; l < 2; l++) {
+        for (int c = 0; c < C_NCOL; c++) pt[n++] = (sd_ckpt_part){legs[l]->v[c], sizeof(double) * (size_t)legs[l]->n};
+        pt[n++] = (sd_ckpt_part){legs[l]->pos, legs[l]->pos ? sizeof(double) * (size_t)legs[l]->n * (size_t)legs[l]->n3 : 0};
     }
-    return bad;
-}
-
-/* header: magic, key, nv, out.n, back.n, n3, points done, rng state size */
-static int ck_save(branch_t *b, gsl_rng *rng, double *x, int done)
-{
-    char path[4200], tmp[4210];
-    snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, b->d);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = fopen(tmp, "wb");
-    if (!f) return 1;
-    long long hdr[7] = {(long long)ck_key, b->m->nv, b->out.n, b->back.n, b->out.n3, done, (long long)gsl_rng_size(rng)};
-    int bad = fwrite(ck_magic, 1, 8, f) != 8 || fwrite(hdr, sizeof hdr[0], 7, f) != 7 || ck_body(f, b, rng, x, 1);
-    bad = fclose(f) != 0 || bad;
-    if (bad || rename(tmp, path)) { unlink(tmp); return 1; }
-    return 0;
-}
-
-/* Points done according to a matching checkpoint (state restored), or 0. */
-static int ck_load(branch_t *b, gsl_rng *rng, double *x)
-{
-    char path[4200], magic[8];
-    snprintf(path, sizeof path, "%s.ckpt%d", ck_prefix, b->d);
-    FILE *f = fopen(path, "rb");
-    if (!f) return 0;
-    long long hdr[7];
-    int done = 0;
-    if (fread(magic, 1, 8, f) == 8 && !memcmp(magic, ck_magic, 8) && fread(hdr, sizeof hdr[0], 7, f) == 7 &&
-        (unsigned long long)hdr[0] == ck_key && hdr[1] == b->m->nv && hdr[2] == b->out.n && hdr[3] == b->back.n &&
-        hdr[4] == b->out.n3 && hdr[5] > 0 && hdr[5] <= b->out.n + b->back.n && hdr[6] == (long long)gsl_rng_size(rng)) {
-        if (ck_body(f, b, rng, x, 0) == 0 && fgetc(f) == EOF) done = (int)hdr[5];
-    }
-    fclose(f);
-    if (!done) fprintf(stderr, "snapdisk: %s is not a checkpoint of this scene, quality, overrides and version: not used\n", path);
-    return done;
+    return n;
 }
 
 static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
@@ -248,10 +181,15 @@ static void run_branch(branch_t *b, sd_progress *pr)
     const double da = b->alpha_end >= 1.0 ? p->d_alpha : -p->d_alpha;
     /* the points in order: out: alpha_k = 1 + k da, k = 0..n-1 ; back: alpha = 1 + (n-2-k) da */
     const int npts = b->out.n + b->back.n;
-    int start = ck_resume && ck_prefix[0] && npts > 0 ? ck_load(b, rng, x) : 0;
+    sd_ckpt_part ck[CK_NPARTS];
+    const int nck = ck_parts(b, rng, x, ck);
+    char tag[4];
+    snprintf(tag, sizeof tag, "%d", b->d);
+    long start = sd_ckpt_resuming() && npts > 0 ? sd_ckpt_load(tag, ck, nck) : 0;
+    if (start > npts) start = 0;
     if (start > 0) {
 #pragma omp critical(progress)
-        fprintf(stderr, "snapdisk: %s: resumed from its checkpoint after %d of %d points\n", b->out.name, start, npts);
+        fprintf(stderr, "snapdisk: %s: resumed from its checkpoint after %ld of %d points\n", b->out.name, start, npts);
     }
     double last_ck = sd_wall_time();
     for (int g = 0; g < npts && !b->failed; g++) {
@@ -259,13 +197,7 @@ static void run_branch(branch_t *b, sd_progress *pr)
         leg_t *L = back ? &b->back : &b->out;
         double a = back ? 1.0 + (b->out.n - 2 - k) * da : 1.0 + k * da;
         if (g >= start && sweep_point(b, md, hs, rng, x, a, L, k)) b->failed = 1;
-        if (!b->failed && g >= start && ck_prefix[0] && g + 1 < npts && sd_wall_time() - last_ck >= ck_every) {
-            if (ck_save(b, rng, x, g + 1)) {
-#pragma omp critical(progress)
-                fprintf(stderr, "snapdisk: warning: cannot write the checkpoint %s.ckpt%d\n", ck_prefix, b->d);
-            }
-            last_ck = sd_wall_time();
-        }
+        if (!b->failed && g >= start && g + 1 < npts && sd_ckpt_due(&last_ck)) sd_ckpt_save(tag, g + 1, ck, nck);
 #pragma omp critical(progress)
         {
             char what[96];
@@ -636,6 +568,7 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
     double *col[NCOL];
     for (int c = 0; c < NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
     sd_mesh **mesh = calloc((size_t)p->n_nB, sizeof *mesh);
+    char *ok = NULL; /* the points done */
     int rc = 0;
     for (int c = 0; c < NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !mesh) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
@@ -643,11 +576,30 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         if (sd_mesh_disk(&mesh[b], p->crit_nB[b], p->R_in, err, errlen)) rc = 1;
     if (rc) goto done;
     sd_progress_stage(pr, p->frame_clamped ? "critical alpha_c,f" : "critical alpha_c,e", N);
+    /* checkpoint (checkpoint.h, tag "crit"): which points are done and the columns so far; each
+     * point starts afresh from the flat mesh, so the points left give what they would have */
+    ok = calloc((size_t)N > 0 ? (size_t)N : 1, 1);
+    if (!ok) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    sd_ckpt_part ck[NCOL + 1];
+    ck[0] = (sd_ckpt_part){ok, (size_t)N};
+    for (int c = 0; c < NCOL; c++) ck[c + 1] = (sd_ckpt_part){col[c], sizeof(double) * (size_t)N};
+    long ndone = sd_ckpt_resuming() ? sd_ckpt_load("crit", ck, NCOL + 1) : 0;
+    if (ndone > 0) {
+        ndone = 0;
+        for (int q = 0; q < N; q++) ndone += ok[q] != 0;
+        fprintf(stderr, "snapdisk: critical: resumed from its checkpoint after %ld of %d points\n", ndone, N);
+    }
+    double last_ck = sd_wall_time();
     int failed = 0;
     char ferr[256] = "";
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
     for (int q = 0; q < N; q++) {
         if (failed) continue;
+        if (ok[q]) {
+#pragma omp critical(progress)
+            sd_progress_step(pr, "(checkpoint)");
+            continue;
+        }
         int ie = q % neps, r = q / neps;
         int g = r % p->n_gamma; r /= p->n_gamma;
         int kk = r % p->n_kappa; r /= p->n_kappa;
@@ -678,6 +630,12 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
             double vpp = 36.0 * pow(2.0, 2.0 / 3.0) * col[7][q] / (p->lj_sigma * p->lj_sigma);
             col[8][q] = 1.0 + 2.0 * sqrt(kap * vpp) / Y;
             col[9][q] = 1.0 + 2.0 * sqrt(kap * vpp) / Y * (2.0 / 3.0);
+        }
+#pragma omp critical(crit_ckpt)
+        {
+            ok[q] = 1;
+            ndone++;
+            if (ndone < N && sd_ckpt_due(&last_ck)) sd_ckpt_save("crit", ndone, ck, NCOL + 1);
         }
 #pragma omp critical(progress)
         {
@@ -720,6 +678,7 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
+    free(ok);
     for (int c = 0; c < NCOL; c++) free(col[c]);
     if (mesh) for (int b = 0; b < p->n_nB; b++) sd_mesh_free(mesh[b]);
     free(mesh);

@@ -22,12 +22,6 @@
 #include "swim.h"
 
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
-/* Checkpoints of the sweep task (`snapdisk run --resume`): each direction saves its state to
- * OUT.ckpt0 / OUT.ckpt1 every every_s seconds (0: after every point); with resume, a checkpoint of
- * the same scene text, quality, overrides and version is continued from. clear removes them (after
- * the output is committed). */
-void sd_task_checkpoints(const sd_scene *s, const char *out, int resume, double every_s);
-void sd_task_checkpoints_clear(void);
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 /* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
