@@ -1,17 +1,26 @@
 /* snapdisk xdmf: an XDMF descriptor for a snapdisk HDF5 output, so that ParaView (or any XDMF
  * reader) opens its meshes and time series without conversion. The heavy data stay in the HDF5
  * file; the descriptor only points into it:
- *   - the grid "mesh": the flat reference mesh (mesh/x0, mesh/triangles);
+ *   - the grid "mesh": the flat reference mesh (mesh/x0, mesh/triangles). Beside a time series it
+ *     is its own block, a temporal collection "reference" holding the mesh at one time only: the
+ *     first time of the series whose first shape is nearest to it (alpha = 1 or t = 0, where a
+ *     series starts from it), so that ParaView does not draw it over every other frame;
  *   - for every group holding a `positions` dataset (rows x 3 nv: sweep_*, shapes_cycle1,
- *     snaps_cycle1): a temporal collection, one triangle grid per row, its coordinates three
- *     strided hyperslabs (x, y, z) of that row, its time the group's t_over_Tsw, t or alpha;
- *     every other rows x nv dataset of the group a scalar field on the vertices, every rows x 3 nv
- *     one a vector field (displacement);
+ *     snaps_cycle1): a temporal collection, one triangle grid per row, its coordinates (XYZ) the
+ *     hyperslab of that row, its time the group's t_over_Tsw, t or alpha (the first of them that
+ *     is monotonic along the rows, else the row number); every other rows x nv
+ *     dataset of the group a scalar field on the vertices, every rows x 3 nv one a vector field
+ *     (displacement), also a hyperslab of the row;
  *   - for every group holding x, z and a velocity (the flow planes of fig 14): the plane as a
  *     point cloud with the velocity vectors.
+ * ParaView's XDMF reader caches a grid's geometry under the text of the Geometry's first DataItem
+ * (an HDF path); a hyperslab has no text of its own, so each one opens with a comment naming its
+ * dataset and row, which is the key the reader then uses (and without which it reports "Cannot
+ * find DataItem element in geometry xml, no caching possible" at every time step).
  * The descriptor is written next to the HDF5 file (FILE.xmf) or to -o, via a temporary file. */
 #include <hdf5.h>
 #include <libgen.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +37,10 @@ typedef struct {
     FILE *o;
     const char *h5name; /* the HDF5 file as the descriptor names it (relative to the descriptor) */
     int nv, nt, ngrids;
+    double *x0;  /* the reference positions (3 nv) */
+    double t0;   /* when the reference mesh is shown: the first time of the series that starts */
+    double d0;   /* nearest to it, d0 the largest coordinate difference of that first shape */
+    int have_t0;
 } xctx;
 
 /* dimensions of a dataset (rank <= 3); 0 if it is not a dataset */
@@ -57,12 +70,14 @@ static void heavy(xctx *c, const char *ind, const char *path, const char *dims, 
             is_int ? "Int" : "Float", is_int ? 4 : 8, c->h5name, path);
 }
 
-/* one row (or component of a row: start col, stride) of a rows x cols dataset */
-static void slab(xctx *c, const char *ind, const char *path, long row, long rows, long cols, long col0, long stride, long count)
+/* one row of a rows x cols dataset, as `shape` (e.g. "61 3": nv points of 3 components); the
+ * comment first is the key of ParaView's cache (see the top of the file) */
+static void slab(xctx *c, const char *ind, const char *path, long row, long rows, long cols, const char *shape)
 {
     char dims[64];
-    fprintf(c->o, "%s<DataItem ItemType=\"HyperSlab\" Dimensions=\"1 %ld\" Type=\"HyperSlab\">\n", ind, count);
-    fprintf(c->o, "%s  <DataItem Dimensions=\"3 2\" Format=\"XML\">%ld %ld 1 %ld 1 %ld</DataItem>\n", ind, row, col0, stride, count);
+    fprintf(c->o, "%s<DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\" Type=\"HyperSlab\"><!-- %s:%s row %ld -->\n", ind, shape,
+            c->h5name, path, row);
+    fprintf(c->o, "%s  <DataItem Dimensions=\"3 2\" Format=\"XML\">%ld 0 1 1 1 %ld</DataItem>\n", ind, row, cols);
     snprintf(dims, sizeof dims, "%ld %ld", rows, cols);
     char in2[64];
     snprintf(in2, sizeof in2, "%s  ", ind);
@@ -83,20 +98,35 @@ static void topology(xctx *c, const char *ind)
 
 typedef struct { char name[64]; int vector; } field;
 
-/* a group of saved shapes as a temporal collection */
+/* The times of a group's rows (rows values into t): its t_over_Tsw, t or alpha, the first of them
+ * that is monotonic along the rows; a time that repeats (snaps_cycle1's t restarts at every snap)
+ * would make several rows one time step, so then the rows are numbered instead. */
+static void group_times(const xctx *c, const char *g, long rows, double *t)
+{
+    const char *tnames[] = {"t_over_Tsw", "t", "alpha"};
+    char path[4096];
+    hsize_t d[3];
+    for (int k = 0; k < 3; k++) {
+        snprintf(path, sizeof path, "/%s/%s", g, tnames[k]);
+        if (dims_of(c->f, path, d) != 1 || (long)d[0] != rows) continue;
+        read_1d(c->f, path, t);
+        int up = 1, down = 1;
+        for (long q = 1; q < rows; q++) { up &= t[q] > t[q - 1]; down &= t[q] < t[q - 1]; }
+        if (up || down) return;
+    }
+    for (long k = 0; k < rows; k++) t[k] = (double)k;
+}
+
+/* a group of saved shapes as a temporal collection, its grids in increasing time (ParaView lists
+ * a file's time steps in the order they first appear in it) */
 static int shapes_group(xctx *c, const char *g, long rows)
 {
-    char path[4096], tpath[4096] = "";
-    const char *tnames[] = {"t_over_Tsw", "t", "alpha"};
+    char path[4096];
     hsize_t d[3];
-    for (int k = 0; k < 3 && !tpath[0]; k++) {
-        snprintf(path, sizeof path, "/%s/%s", g, tnames[k]);
-        if (dims_of(c->f, path, d) == 1 && (long)d[0] == rows) snprintf(tpath, sizeof tpath, "%s", path);
-    }
     double *t = malloc(sizeof(double) * rows);
     if (!t) return 1;
-    if (tpath[0]) read_1d(c->f, tpath, t);
-    else for (long k = 0; k < rows; k++) t[k] = (double)k;
+    group_times(c, g, rows, t);
+    const int rev = rows > 1 && t[1] < t[0];
     /* the vertex fields: every other rows x nv or rows x 3 nv dataset of the group */
     field fl[32];
     int nf = 0;
@@ -106,7 +136,7 @@ static int shapes_group(xctx *c, const char *g, long rows)
     for (hsize_t k = 0; k < gi.nlinks && nf < 32; k++) {
         char nm[64];
         if (H5Lget_name_by_idx(gid, ".", H5_INDEX_NAME, H5_ITER_INC, k, nm, sizeof nm, H5P_DEFAULT) < 0 || !strcmp(nm, "positions")) continue;
-        snprintf(path, sizeof path, "/%s/%s", g, nm);
+        snprintf(path, sizeof path, "/%.127s/%s", g, nm);
         if (dims_of(c->f, path, d) != 2 || (long)d[0] != rows) continue;
         if ((long)d[1] == c->nv || (long)d[1] == 3L * c->nv) {
             snprintf(fl[nf].name, sizeof fl[nf].name, "%s", nm);
@@ -115,26 +145,39 @@ static int shapes_group(xctx *c, const char *g, long rows)
     }
     H5Gclose(gid);
     fprintf(c->o, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", g);
-    snprintf(path, sizeof path, "/%s/positions", g);
+    snprintf(path, sizeof path, "/%.127s/positions", g);
     const long n3 = 3L * c->nv;
-    for (long k = 0; k < rows; k++) {
+    char vec[32], sca[32];
+    snprintf(vec, sizeof vec, "%d 3", c->nv);
+    snprintf(sca, sizeof sca, "%d", c->nv);
+    /* the first shape against the reference mesh */
+    double *r0 = malloc(sizeof(double) * n3);
+    if (r0 && c->x0) {
+        hid_t ds = H5Dopen2(c->f, path, H5P_DEFAULT), sp = H5Dget_space(ds);
+        hsize_t start[2] = {0, 0}, cnt[2] = {1, (hsize_t)n3};
+        hid_t ms = H5Screate_simple(2, cnt, NULL);
+        H5Sselect_hyperslab(sp, H5S_SELECT_SET, start, NULL, cnt, NULL);
+        if (H5Dread(ds, H5T_NATIVE_DOUBLE, ms, sp, H5P_DEFAULT, r0) >= 0) {
+            double dmax = 0.0;
+            for (long q = 0; q < n3; q++) dmax = fmax(dmax, fabs(r0[q] - c->x0[q]));
+            if (!c->have_t0 || dmax < c->d0) { c->t0 = t[0]; c->d0 = dmax; c->have_t0 = 1; }
+        }
+        H5Sclose(ms); H5Sclose(sp); H5Dclose(ds);
+    }
+    free(r0);
+    for (long kk = 0; kk < rows; kk++) {
+        const long k = rev ? rows - 1 - kk : kk;
         fprintf(c->o, "      <Grid Name=\"%s_%ld\" GridType=\"Uniform\">\n", g, k);
         fprintf(c->o, "        <Time Value=\"%.10g\"/>\n", t[k]);
         topology(c, "        ");
-        fprintf(c->o, "        <Geometry GeometryType=\"X_Y_Z\">\n");
-        for (int q = 0; q < 3; q++) slab(c, "          ", path, k, rows, n3, q, 3, c->nv);
+        fprintf(c->o, "        <Geometry GeometryType=\"XYZ\">\n");
+        slab(c, "          ", path, k, rows, n3, vec);
         fprintf(c->o, "        </Geometry>\n");
         for (int q = 0; q < nf; q++) {
             char fp[4096];
-            snprintf(fp, sizeof fp, "/%s/%s", g, fl[q].name);
+            snprintf(fp, sizeof fp, "/%.127s/%s", g, fl[q].name);
             fprintf(c->o, "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", fl[q].name, fl[q].vector ? "Vector" : "Scalar");
-            if (fl[q].vector) {
-                fprintf(c->o, "          <DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, $2)\" Dimensions=\"%d 3\">\n", c->nv);
-                for (int p = 0; p < 3; p++) slab(c, "            ", fp, k, rows, n3, p, 3, c->nv);
-                fprintf(c->o, "          </DataItem>\n");
-            } else {
-                slab(c, "          ", fp, k, rows, c->nv, 0, 1, c->nv);
-            }
+            slab(c, "          ", fp, k, rows, fl[q].vector ? n3 : c->nv, fl[q].vector ? vec : sca);
             fprintf(c->o, "        </Attribute>\n");
         }
         fprintf(c->o, "      </Grid>\n");
@@ -162,8 +205,13 @@ static void flow_group(xctx *c, const char *g, long n)
     heavy(c, "        ", pz, dims, 0);
     fprintf(c->o, "      </Geometry>\n");
     fprintf(c->o, "      <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n");
-    fprintf(c->o, "        <DataItem ItemType=\"Function\" Function=\"JOIN($0, 0 * $0, $1)\" Dimensions=\"%ld 3\">\n", n);
+    /* (a zero written into JOIN, "JOIN($0, 0 * $0, $1)", reads as zeros in its last component in
+     * ParaView's reader: the zero is a function item of its own) */
+    fprintf(c->o, "        <DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, $2)\" Dimensions=\"%ld 3\">\n", n);
     heavy(c, "          ", pu, dims, 0);
+    fprintf(c->o, "          <DataItem ItemType=\"Function\" Function=\"0 * $0\" Dimensions=\"%ld\">\n", n);
+    heavy(c, "            ", pu, dims, 0);
+    fprintf(c->o, "          </DataItem>\n");
     heavy(c, "          ", pw, dims, 0);
     fprintf(c->o, "        </DataItem>\n");
     fprintf(c->o, "      </Attribute>\n");
@@ -196,12 +244,14 @@ int sd_cmd_xdmf(int argc, char **argv)
     hid_t f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
     if (f < 0) { fprintf(stderr, "snapdisk xdmf: %s: not a readable HDF5 file\n", file); return 1; }
     hsize_t d[3];
-    xctx c = {f, NULL, NULL, 0, 0, 0};
+    xctx c = {f, NULL, NULL, 0, 0, 0, NULL, 0.0, 0.0, 0};
     int has_mesh = dims_of(f, "/mesh/x0", d) == 2 && d[1] == 3;
     if (has_mesh) {
         c.nv = (int)d[0];
         has_mesh = dims_of(f, "/mesh/triangles", d) == 2 && d[1] == 3;
         c.nt = (int)d[0];
+        c.x0 = has_mesh ? malloc(sizeof(double) * 3 * (size_t)c.nv) : NULL;
+        if (c.x0) read_1d(f, "/mesh/x0", c.x0);
     }
     char *dflt = NULL, *dup = strdup(file), *tmp = NULL, *abs = NULL;
     if (!out) {
@@ -223,24 +273,35 @@ int sd_cmd_xdmf(int argc, char **argv)
     if (!c.o) { fprintf(stderr, "snapdisk xdmf: %s: cannot write\n", tmp); goto done; }
     fprintf(c.o, "<?xml version=\"1.0\" ?>\n");
     fprintf(c.o, "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n  <Domain Name=\"%s\">\n", c.h5name);
-    /* the flat reference mesh */
-    if (has_mesh) {
-        char dims[64];
-        fprintf(c.o, "    <Grid Name=\"mesh\" GridType=\"Uniform\">\n");
-        topology(&c, "      ");
-        fprintf(c.o, "      <Geometry GeometryType=\"XYZ\">\n");
-        snprintf(dims, sizeof dims, "%d 3", c.nv);
-        heavy(&c, "        ", "/mesh/x0", dims, 0);
-        fprintf(c.o, "      </Geometry>\n    </Grid>\n");
-        c.ngrids = 1;
-    }
     H5G_info_t gi;
     H5Gget_info(f, &gi);
+    /* the series first, in the order of their earliest times, so that the times ParaView lists
+     * (in order of first appearance) increase: h_down before e_up, shapes before snaps */
+    enum { MAXS = 64 };
+    struct { char g[128]; long rows; double tmin; } ser[MAXS];
+    int ns = 0;
+    for (hsize_t k = 0; k < gi.nlinks && has_mesh; k++) {
+        char g[128], path[200];
+        if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
+        snprintf(path, sizeof path, "/%s/positions", g);
+        if (dims_of(f, path, d) != 2 || (long)d[1] != 3L * c.nv || d[0] == 0 || ns == MAXS) continue;
+        double *t = malloc(sizeof(double) * d[0]);
+        if (!t) continue;
+        group_times(&c, g, (long)d[0], t);
+        int j = ns++;
+        double tmin = fmin(t[0], t[d[0] - 1]);
+        for (; j > 0 && ser[j - 1].tmin > tmin; j--) ser[j] = ser[j - 1];
+        snprintf(ser[j].g, sizeof ser[j].g, "%s", g);
+        ser[j].rows = (long)d[0];
+        ser[j].tmin = tmin;
+        free(t);
+    }
+    for (int j = 0; j < ns; j++) shapes_group(&c, ser[j].g, ser[j].rows);
     for (hsize_t k = 0; k < gi.nlinks; k++) {
         char g[128], path[200];
         if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
         snprintf(path, sizeof path, "/%s/positions", g);
-        if (has_mesh && dims_of(f, path, d) == 2 && (long)d[1] == 3L * c.nv && d[0] > 0) { shapes_group(&c, g, (long)d[0]); continue; }
+        if (has_mesh && dims_of(f, path, d) == 2 && (long)d[1] == 3L * c.nv && d[0] > 0) continue; /* a series: done */
         hsize_t dx[3], dz[3], du[3], dw[3];
         char px[200], pz[200], pu[200], pw[200];
         snprintf(px, sizeof px, "/%s/x", g); snprintf(pz, sizeof pz, "/%s/z", g);
@@ -248,6 +309,23 @@ int sd_cmd_xdmf(int argc, char **argv)
         if (dims_of(f, px, dx) == 1 && dims_of(f, pz, dz) == 1 && dims_of(f, pu, du) == 1 && dims_of(f, pw, dw) == 1 &&
             dx[0] == dz[0] && dx[0] == du[0] && dx[0] == dw[0] && dx[0] > 0)
             flow_group(&c, g, (long)dx[0]);
+    }
+    /* the flat reference mesh: its own block; beside series only at their first time */
+    if (has_mesh) {
+        char dims[64];
+        const char *in = c.have_t0 ? "        " : "      ";
+        if (c.have_t0) fprintf(c.o, "    <Grid Name=\"reference\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+        fprintf(c.o, "%.*s<Grid Name=\"mesh\" GridType=\"Uniform\">\n", (int)strlen(in) - 2, in);
+        if (c.have_t0) fprintf(c.o, "%s<Time Value=\"%.10g\"/>\n", in, c.t0);
+        topology(&c, in);
+        fprintf(c.o, "%s<Geometry GeometryType=\"XYZ\">\n", in);
+        snprintf(dims, sizeof dims, "%d 3", c.nv);
+        char in2[16];
+        snprintf(in2, sizeof in2, "%s  ", in);
+        heavy(&c, in2, "/mesh/x0", dims, 0);
+        fprintf(c.o, "%s</Geometry>\n%.*s</Grid>\n", in, (int)strlen(in) - 2, in);
+        if (c.have_t0) fprintf(c.o, "    </Grid>\n");
+        c.ngrids++;
     }
     fprintf(c.o, "  </Domain>\n</Xdmf>\n");
     if (!c.ngrids) {
@@ -261,6 +339,6 @@ int sd_cmd_xdmf(int argc, char **argv)
     rc = 0;
 done:
     H5Fclose(f);
-    free(dflt); free(dup); free(dout); free(dfile); free(tmp); free(abs);
+    free(dflt); free(dup); free(dout); free(dfile); free(tmp); free(abs); free(c.x0);
     return rc;
 }

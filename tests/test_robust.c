@@ -770,6 +770,49 @@ START_TEST(test_resume)
 }
 END_TEST
 
+/* The critical and flow tasks killed mid-run (SIGKILL once their checkpoint exists, checkpoints
+ * after every step) and continued with --resume: the log says from where, the dataset is the
+ * uninterrupted run's (h5diff, all but wall_time_s and created), no checkpoint remains. A small
+ * critical scene (six thresholds, two threads) and the tiny flow scene (60 alpha steps). */
+START_TEST(test_resume_tasks)
+{
+    const char *scenes[2] = {"tests/scenes/critical_small.cfg", "tests/scenes/flow_small.cfg"};
+    const char *tags[2] = {"crit", "flow"}, *unit[2] = {"points", "alpha steps"};
+    for (int sc = 0; sc < 2; sc++) {
+        char ref[400], out[400], ck[420], cmd[1400], args[1400], log[4096], g0[400], g1[400], key[64];
+        snprintf(ref, sizeof ref, "%s/%s-ref.h5", tmpdir, tags[sc]);
+        snprintf(out, sizeof out, "%s/%s-res.h5", tmpdir, tags[sc]);
+        snprintf(ck, sizeof ck, "%s.ckpt%s", out, tags[sc]);
+        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2", scenes[sc], ref);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        snprintf(cmd, sizeof cmd, "exec %s run %s -o '%s' --quiet --threads 2 --checkpoint-every 0", sd_test_bin(), scenes[sc], out);
+        pid_t pid = start_job(cmd);
+        ck_assert_msg(wait_for(ck, 60), "no checkpoint %s appeared", ck);
+        usleep(150000);
+        kill(-pid, SIGKILL);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        ck_assert_msg(WIFSIGNALED(st), "%s: the run was over before the kill", scenes[sc]);
+        ck_assert(!sd_test_exists(out) && sd_test_exists(ck));
+        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 --resume", scenes[sc], out);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        snprintf(key, sizeof key, "resumed from its checkpoint after ");
+        const char *q = strstr(log, key);
+        int at = q ? atoi(q + strlen(key)) : 0;
+        snprintf(g0, sizeof g0, "%s/%s-g0.h5", tmpdir, tags[sc]);
+        snprintf(g1, sizeof g1, "%s/%s-g1.h5", tmpdir, tags[sc]);
+        strip_copy(ref, g0, 0);
+        strip_copy(out, g1, 0);
+        int same = h5diff("", g0, g1);
+        printf("MEASURED: resume: %s killed by SIGKILL, continued after %d %s, h5diff against the uninterrupted run: %s, checkpoint %s\n",
+               scenes[sc], at, unit[sc], same == 0 ? "identical" : "DIFFERENT", sd_test_exists(ck) ? "LEFT" : "removed");
+        ck_assert_msg(at > 0, "nothing was resumed: %s", log);
+        ck_assert_int_eq(same, 0);
+        ck_assert(!sd_test_exists(ck));
+    }
+}
+END_TEST
+
 /* valgrind (memcheck) on a short sweep with Hessians (mesh, minimiser, ARPACK, root finding, HDF5)
  * and on export and results of its output: no invalid access, no use of uninitialised memory, no
  * definite or indirect leak. ~1 min. The sanitizer build (SAN=1) cannot run under valgrind and
@@ -829,6 +872,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_kill_run);
     tcase_add_test(tc, test_kill_make);
     tcase_add_test(tc, test_resume);
+    tcase_add_test(tc, test_resume_tasks);
     tcase_add_test(tc, test_valgrind);
     suite_add_tcase(s, tc);
     return s;
