@@ -15,6 +15,10 @@ endif
 # LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
 #   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
 LAUNCH ?=
+# Every run continues from its checkpoints (OUT.h5.ckpt*, written every 60 s) when a killed make
+# left some: a checkpoint of another scene, quality, --set or program version is refused and the
+# run starts afresh. RESUME= runs everything from the start.
+RESUME ?= --resume
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -60,7 +64,7 @@ FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
+.PHONY: all test test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -77,6 +81,8 @@ help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
 	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS)) and table 1"
 	@echo "  make test       set up, build, run unit tests and pipeline checks"
+	@echo "  make test-clients  ParaView (pvbatch, xvfb) opens every draft XDMF descriptor and checks it against the HDF5 file"
+	@echo "  make test-cluster  a one-node Slurm cluster in a temporary directory runs draft figures through srun; outputs h5diff'ed against local runs"
 	@echo "  make fig-N      one figure: figures/fig-N/QUALITY/fig-N.pdf and .png"
 	@echo "  make table-1    table 1 (gamma) from the fig-14 run: data/QUALITY/table-1.{txt,tex}, table-1-results.tsv"
 	@echo "  make paper      the reproduction report paper/reproduction.pdf (LaTeX) from the figures and results"
@@ -161,7 +167,7 @@ figures/tradeoff/tradeoff.pdf figures/tradeoff/tradeoff.png &: figures/tradeoff/
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -180,19 +186,19 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 # fig 10's other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.epsilon=5e-8
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.epsilon=5e-8
 
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -235,12 +241,12 @@ FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) \
 	  --set material.gamma_FvK=$$(awk -v h=$* 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
 	  --set swim.alpha_max=$$(awk -v h=$* 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*
 $(DATA)/fig-11-disk.tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_max[R]\tdz_com_per_cycle[R]\tdz_com_cycle2[R]\tdz_com_cycle3[R]\talpha_snap\n' > $@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11-h$$h.h5; \
@@ -316,6 +322,20 @@ $(PAPER_PDF): $(PAPER_SRC) $(PAPER_DEPS) build/.setup
 
 test: $(BIN)/snapdisk $(BIN)/run_tests
 	@$(SAN_ENV) SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
+
+# The client tests: real programs that users run on our outputs. Their Debian packages (ParaView,
+# Xvfb, h5py; Slurm, munge) are in env/packages-clients.txt, installed only for these targets.
+build/.setup-clients: env/packages-clients.txt env/setup.sh
+	bash env/setup.sh env/packages-clients.txt
+	@mkdir -p build && touch $@
+
+# make test-clients: ParaView opens every XDMF descriptor of the draft outputs (make xdmf), steps
+# through every time step and checks points, arrays and ranges against the HDF5 file; any reader
+# error or warning fails it (tests/paraview-check.sh). One rendered frame per file for a person to
+# look at: build/test-clients/fig-N.png.
+test-clients: bin/snapdisk build/.setup-clients
+	$(MAKE) --no-print-directory QUALITY=draft xdmf
+	bash tests/paraview-check.sh build/test-clients $(foreach n,$(XDMF_FIGS),data/draft/fig-$(n).xmf)
 
 # make fuzz: libFuzzer (clang) with ASan+UBSan on the scene parser for FUZZ_SECONDS, seeded with
 # every scene we have; the dictionary comes from the key table. A crash is written to

@@ -84,7 +84,8 @@ $(eval $(call render_figure,12,$(foreach k,b9 side,$(foreach s,1 2 3,figures/fig
   $(foreach s,A T C,figures/fig-1/$(QUALITY)/fig-1-$(s).png)))
 
 # -- ParaView: an XDMF descriptor beside every output with a mesh, saved shapes or a flow plane ----
-XDMF_FILES := $(foreach n,1 4 8 10 14,$(DATA)/fig-$(n).xmf)
+XDMF_FIGS := 1 4 8 10 14
+XDMF_FILES := $(foreach n,$(XDMF_FIGS),$(DATA)/fig-$(n).xmf)
 .PHONY: xdmf
 xdmf: $(XDMF_FILES)
 all: xdmf

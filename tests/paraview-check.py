@@ -9,7 +9,7 @@ ParaView reads against the HDF5 file, read independently with h5py:
   - the reference mesh is its own block, present at one time only, flat (z = 0) with nv points;
   - a flow plane (fig 14) has one point per grid point and the ranges of u_x, u_z and speed.
 
-It saves one rendered frame per file (a series' last time step, coloured by a vertex field) as
+It saves one rendered frame per file (the most curved shape, coloured by a vertex field) as
 a PNG in OUTDIR for a person to look at. Run under pvbatch (tests/paraview-check.sh does, with
 xvfb-run); the expected values come from a second process, this script run by the system python
 with --expect, so that h5py's HDF5 and ParaView's never share a process.
@@ -153,21 +153,29 @@ def check(xmf, outdir, counts):
     if exp["mesh"] is not None:
         ok(ref_seen == (1 if exp["series"] else max(1, len(steps))),
            "the reference mesh was drawn at %d of %d time steps" % (ref_seen, max(1, len(steps))))
-    # one frame for a person: the last time of the series with vertex fields (else of the first
-    # series), coloured by its first field
+    # one frame for a person: the most curved shape of the series (at a time that no other series
+    # has, so that one shape is drawn), coloured by its first vertex field; a flow plane as points
+    # coloured by speed, seen along y
     view = pv.CreateRenderView()
     view.ViewSize = [800, 600]
-    show = [s for s in exp["series"].values() if s["fields"]] or list(exp["series"].values())
-    # (at a time that no other series has, so that one shape is drawn)
-    others = [t for s in exp["series"].values() if show and s is not show[0] for t in s["t"]]
-    alone = [t for t in (show[0]["t"] if show else []) if not any(close(t, u) for u in others)]
-    view.ViewTime = alone[-1] if alone else show[0]["t"][-1] if show else 0.0
+    best, tbest = -1.0, steps[-1] if steps else 0.0
+    for g, s in exp["series"].items():
+        others = [t for h, o in exp["series"].items() if h != g for t in o["t"]]
+        for k, tk in enumerate(s["t"]):
+            dz = s["z"][k][1] - s["z"][k][0]
+            if dz > best and not any(close(tk, u) for u in others):
+                best, tbest, fields = dz, tk, sorted(s["fields"])
+    view.ViewTime = tbest
     disp = pv.Show(r, view)
-    fields = sorted(show[0]["fields"]) if show else (["speed"] if exp["flow"] else [])
-    if fields:
-        pv.ColorBy(disp, ("POINTS", fields[0]))
-        disp.RescaleTransferFunctionToDataRange(True, False)
-    view.CameraPosition = [2.2, -2.6, 1.6]
+    if exp["flow"]:
+        fields = ["speed"]
+        disp.SetRepresentationType("Points")
+        disp.PointSize = 4
+    if best >= 0 or exp["flow"]:
+        if fields:
+            pv.ColorBy(disp, ("POINTS", fields[0]))
+            disp.RescaleTransferFunctionToDataRange(True, False)
+    view.CameraPosition = [0, -6, 0] if exp["flow"] else [2.2, -2.6, 1.6]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 0, 1]
     view.ResetCamera()
