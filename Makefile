@@ -337,6 +337,13 @@ test-clients: bin/snapdisk build/.setup-clients
 	$(MAKE) --no-print-directory QUALITY=draft xdmf
 	bash tests/paraview-check.sh build/test-clients $(foreach n,$(XDMF_FIGS),data/draft/fig-$(n).xmf)
 
+# make test-cluster: a one-node Slurm cluster (munge, slurmctld, slurmd) in a temporary directory;
+# a copy of the pipeline runs `make -j4 QUALITY=draft LAUNCH='srun -n1 -c1'` on figures of every
+# task kind, every run must be a completed Slurm job and h5diff-identical to a local run of the
+# same command; the daemons are stopped by pid (tests/cluster-check.sh).
+test-cluster: bin/snapdisk build/.setup-clients
+	bash tests/cluster-check.sh bin/snapdisk
+
 # make fuzz: libFuzzer (clang) with ASan+UBSan on the scene parser for FUZZ_SECONDS, seeded with
 # every scene we have; the dictionary comes from the key table. A crash is written to
 # build/fuzz/crashes/; fix it and keep the input in tests/fuzz/regress/ (make test replays those).
