@@ -53,9 +53,9 @@ START_TEST(test_bad_usage)
     ck_assert_int_eq(sd_test_run("frobnicate", log, sizeof log), 2);
     ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg", log, sizeof log), 2); /* no -o */
     ck_assert(strstr(log, "-o") != NULL);
-    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --threads 0", log, sizeof log), 2);
-    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --quality ultra", log, sizeof log), 2);
-    ck_assert_int_eq(sd_test_run("run /nonexistent/scene.cfg -o /tmp/x.h5", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --threads 0"), log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("run tests/scenes/sweep_small.cfg -o /tmp/x.h5 --quality ultra"), log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("run /nonexistent/scene.cfg -o /tmp/x.h5"), log, sizeof log), 2);
     ck_assert(strstr(log, "/nonexistent/scene.cfg") != NULL);
     /* output directory that does not exist: error naming the path, nothing written */
     ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /nonexistent/dir/out.h5 --quiet", log, sizeof log), 1);

@@ -315,7 +315,8 @@ START_TEST(test_bead_radius_extremes)
     ck_assert(cholesky_ok(&rpy, m->nv, m->x0));
     sd_model_free(md);
     sd_mesh_free(m);
-    char out[] = "/tmp/sd_ext_overlap.h5", args[512], log[4096];
+    char out[400], args[512], log[4096];
+    snprintf(out, sizeof out, "%s", sd_test_tmp("/tmp/sd_ext_overlap.h5"));
     remove(out);
     snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --set stokes.mobility=paper --set stokes.a_over_l0=0.6", out);
     int rc = sd_test_run(args, log, sizeof log);
@@ -328,7 +329,8 @@ END_TEST
  * below it the dynamics converge at first order in dt */
 START_TEST(test_dt_extremes)
 {
-    char out[] = "/tmp/sd_ext_dt.h5", args[512], log[4096];
+    char out[400], args[512], log[4096];
+    snprintf(out, sizeof out, "%s", sd_test_tmp("/tmp/sd_ext_dt.h5"));
     const double dts[2] = {0.1, 10.0};
     for (int k = 0; k < 2; k++) {
         remove(out);
@@ -378,7 +380,7 @@ END_TEST
 static double run_dz(const char *sets, const char *tag)
 {
     char out[128], args[1024], log[8192];
-    snprintf(out, sizeof out, "/tmp/sd_ext_eps_%s_%d.h5", tag, (int)getpid());
+    snprintf(out, sizeof out, sd_test_tmp("/tmp/sd_ext_eps_%s_%d.h5"), tag, (int)getpid());
     snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1 %s", out, sets);
     int rc = sd_test_run(args, log, sizeof log);
     ck_assert_msg(rc == 0, "%s: %s", sets, log);
@@ -451,9 +453,10 @@ END_TEST
 /* a minimiser stopped before convergence says so, with the residual */
 START_TEST(test_unconverged_minimiser)
 {
-    char out[] = "/tmp/sd_ext_maxiter.h5", log[8192];
+    char out[400], log[8192];
+    snprintf(out, sizeof out, "%s", sd_test_tmp("/tmp/sd_ext_maxiter.h5"));
     remove(out);
-    int rc = sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/sd_ext_maxiter.h5 --quiet --set relax.max_iter=3 --set sweep.hessian=false",
+    int rc = sd_test_run(sd_test_tmp("run tests/scenes/sweep_small.cfg -o /tmp/sd_ext_maxiter.h5 --quiet --set relax.max_iter=3 --set sweep.hessian=false"),
                          log, sizeof log);
     printf("MEASURED: sweep with relax.max_iter = 3: exit %d: %.400s\n", rc, log);
     ck_assert(strstr(log, "not converged") && strstr(log, "residual") && strstr(log, "max_iter"));

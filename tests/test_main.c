@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -63,6 +64,38 @@ void sd_test_mkdtemp(char *dir, size_t n, const char *prefix)
 {
     snprintf(dir, n, "/tmp/%s_XXXXXX", prefix);
     ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
+/* The directory of this process's fixed-name test files: /tmp/sd_test_XXXXXX from mkdtemp, made
+ * on first use and removed at exit by the process that made it (Check forks every test, so each
+ * test has its own), so that two `make test` at once never share a file. */
+static char tmp_dir[64];
+static pid_t tmp_owner;
+
+static void tmp_remove(void)
+{
+    if (tmp_dir[0] && getpid() == tmp_owner) sd_test_rmtree(tmp_dir);
+}
+
+const char *sd_test_tmp(const char *s)
+{
+    if (!tmp_dir[0] || tmp_owner != getpid()) {
+        snprintf(tmp_dir, sizeof tmp_dir, "/tmp/sd_test_XXXXXX");
+        if (!mkdtemp(tmp_dir)) { perror("mkdtemp"); exit(1); }
+        if (!tmp_owner) atexit(tmp_remove);
+        tmp_owner = getpid();
+    }
+    size_t n = strlen(s) + 1, k = 0;
+    for (const char *q = s; (q = strstr(q, "/tmp/")); q += 5) k++;
+    char *o = malloc(n + k * strlen(tmp_dir));
+    if (!o) exit(1);
+    char *w = o;
+    for (const char *q = s; *q;) {
+        if (!strncmp(q, "/tmp/", 5)) { w += sprintf(w, "%s/", tmp_dir); q += 5; }
+        else *w++ = *q++;
+    }
+    *w = 0;
+    return o; /* not freed: a test's few paths live until it ends */
 }
 
 void sd_test_rmtree(const char *dir)

@@ -46,14 +46,14 @@ START_TEST(test_render_triangle)
     ck_assert(outside[0] == 255 && outside[1] == 255 && outside[2] == 255);
     ck_assert(memcmp(a, b, 3 * W * H) == 0);
     /* and the PNG round trip writes a file, never a half-written one */
-    ck_assert_int_eq(sd_render_png(r, "/tmp/sd_test_render.png", err, sizeof err), 0);
-    ck_assert(access("/tmp/sd_test_render.png.tmp", F_OK) != 0);
-    FILE *f = fopen("/tmp/sd_test_render.png", "rb");
+    ck_assert_int_eq(sd_render_png(r, sd_test_tmp("/tmp/sd_test_render.png"), err, sizeof err), 0);
+    ck_assert(access(sd_test_tmp("/tmp/sd_test_render.png.tmp"), F_OK) != 0);
+    FILE *f = fopen(sd_test_tmp("/tmp/sd_test_render.png"), "rb");
     unsigned char sig[8] = {0};
     ck_assert(f && fread(sig, 1, 8, f) == 8);
     fclose(f);
     ck_assert(sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G');
-    remove("/tmp/sd_test_render.png");
+    remove(sd_test_tmp("/tmp/sd_test_render.png"));
     free(a); free(b);
     sd_render_free(r);
 }
@@ -138,14 +138,14 @@ START_TEST(test_render_views)
     /* the illustration views from real outputs: a swim run that saves its snaps, the one-ring with
      * its label anchors inside the image, the 9-bead states, the rest pieces; and their bad options */
     char log[8192];
-    remove("/tmp/sd_test_v.png");
-    ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_vswim.h5 --quiet --set swim.cycles=1 --set swim.snap_frame_dt=1", log, sizeof log) == 0, "%s", log);
-    ck_assert_msg(sd_test_run("render /tmp/sd_test_vswim.h5 -o /tmp/sd_test_v.png --group snaps_cycle1 --point 0 --frame --size 80x60", log, sizeof log) == 0, "%s", log);
+    remove(sd_test_tmp("/tmp/sd_test_v.png"));
+    ck_assert_msg(sd_test_run(sd_test_tmp("run tests/scenes/swim_small.cfg -o /tmp/sd_test_vswim.h5 --quiet --set swim.cycles=1 --set swim.snap_frame_dt=1"), log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("render /tmp/sd_test_vswim.h5 -o /tmp/sd_test_v.png --group snaps_cycle1 --point 0 --frame --size 80x60"), log, sizeof log) == 0, "%s", log);
     ck_assert_msg(strstr(log, "snaps_cycle1 point 0") != NULL, "%s", log);
-    ck_assert_msg(sd_test_run("render /tmp/sd_test_vswim.h5 -o /tmp/sd_test_v.png --group shapes_cycle1 --point 30 --size 80x60", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("render /tmp/sd_test_vswim.h5 -o /tmp/sd_test_v.png --group shapes_cycle1 --point 30 --size 80x60"), log, sizeof log) == 0, "%s", log);
     ck_assert_msg(strstr(log, "alpha = 1.1") != NULL, "shapes_cycle1 row 30 is alpha_max: %s", log);
-    ck_assert_msg(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/sd_test_vsweep.h5 --quiet", log, sizeof log) == 0, "%s", log);
-    ck_assert_msg(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --one-ring 0.3,0.2 --elev 90 --azim 0 --half-height 0.4 --size 200x200", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("run tests/scenes/sweep_small.cfg -o /tmp/sd_test_vsweep.h5 --quiet"), log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --one-ring 0.3,0.2 --elev 90 --azim 0 --half-height 0.4 --size 200x200"), log, sizeof log) == 0, "%s", log);
     const char *names[5] = {"r_i\t", "r_j\t", "r_j1\t", "theta_j\t", "A_i\t"};
     for (int k = 0; k < 5; k++) {
         const char *p = strstr(log, names[k]);
@@ -154,24 +154,24 @@ START_TEST(test_render_views)
         ck_assert(sscanf(p + strlen(names[k]), "%lf %lf", &px, &py) == 2);
         ck_assert_msg(px > 0 && px < 200 && py > 0 && py < 200, "label %s at %g %g outside the image", names[k], px, py);
     }
-    ck_assert_msg(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --rest-pieces --alpha 1.1 --fill regions --size 80x60", log, sizeof log) == 0, "%s", log);
-    ck_assert_msg(sd_test_run("run figures/fig-13/scene.cfg -o /tmp/sd_test_vb9.h5 --quiet --quality draft", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --rest-pieces --alpha 1.1 --fill regions --size 80x60"), log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("run figures/fig-13/scene.cfg -o /tmp/sd_test_vb9.h5 --quiet --quality draft"), log, sizeof log) == 0, "%s", log);
     for (int k = 1; k <= 3; k++) {
         char a[160];
-        snprintf(a, sizeof a, "render /tmp/sd_test_vb9.h5 -o /tmp/sd_test_v.png --nine-bead %d --size 80x60", k);
+        snprintf(a, sizeof a, sd_test_tmp("render /tmp/sd_test_vb9.h5 -o /tmp/sd_test_v.png --nine-bead %d --size 80x60"), k);
         ck_assert_msg(sd_test_run(a, log, sizeof log) == 0, "%s", log);
     }
-    remove("/tmp/sd_test_v.png");
+    remove(sd_test_tmp("/tmp/sd_test_v.png"));
     /* bad options: usage errors (2), nothing written */
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_vb9.h5 -o /tmp/sd_test_v.png --nine-bead 4", log, sizeof log), 2);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --no-mesh", log, sizeof log), 2);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --fill stripes", log, sizeof log), 2);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --one-ring 0.3", log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_vb9.h5 -o /tmp/sd_test_v.png --nine-bead 4"), log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --no-mesh"), log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --fill stripes"), log, sizeof log), 2);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --one-ring 0.3"), log, sizeof log), 2);
     /* a 9-bead state of a file that has none: a message naming the file and dataset, exit 1 */
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --nine-bead 1", log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_vsweep.h5 -o /tmp/sd_test_v.png --nine-bead 1"), log, sizeof log), 1);
     ck_assert_msg(strstr(log, "beads9/states") != NULL, "%s", log);
-    ck_assert(access("/tmp/sd_test_v.png", F_OK) != 0);
-    remove("/tmp/sd_test_vswim.h5"); remove("/tmp/sd_test_vsweep.h5"); remove("/tmp/sd_test_vb9.h5");
+    ck_assert(access(sd_test_tmp("/tmp/sd_test_v.png"), F_OK) != 0);
+    remove(sd_test_tmp("/tmp/sd_test_vswim.h5")); remove(sd_test_tmp("/tmp/sd_test_vsweep.h5")); remove(sd_test_tmp("/tmp/sd_test_vb9.h5"));
 }
 END_TEST
 
@@ -181,15 +181,15 @@ START_TEST(test_render_movie_frames)
      * cycle plus every saved snap frame, in time order; two frames render and encode to an MP4 of
      * two frames (the whole movie is `make movie-10`, too slow for the tests) */
     char log[8192];
-    ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_m.h5 --quiet --set swim.cycles=1 --set swim.snap_frame_dt=2", log, sizeof log) == 0, "%s", log);
-    int st = system("rm -rf /tmp/sd_test_movie && SNAPDISK=${SD_BIN:-bin/snapdisk} bash figures/movie/frames.sh disk /tmp/sd_test_m.h5 /tmp/sd_test_movie > /tmp/sd_test_movie.mk");
+    ck_assert_msg(sd_test_run(sd_test_tmp("run tests/scenes/swim_small.cfg -o /tmp/sd_test_m.h5 --quiet --set swim.cycles=1 --set swim.snap_frame_dt=2"), log, sizeof log) == 0, "%s", log);
+    int st = system(sd_test_tmp("rm -rf /tmp/sd_test_movie && SNAPDISK=${SD_BIN:-bin/snapdisk} bash figures/movie/frames.sh disk /tmp/sd_test_m.h5 /tmp/sd_test_movie > /tmp/sd_test_movie.mk"));
     ck_assert_int_eq(WEXITSTATUS(st), 0);
-    FILE *f = popen("awk -F'\t' '$2 == \"shapes_cycle1\" {s++} $2 == \"snaps_cycle1\" {n++} $1 != NR - 1 {bad++} "
-                    "END {print s + 0, n + 0, bad + 0}' /tmp/sd_test_movie/frames.tsv", "r");
+    FILE *f = popen(sd_test_tmp("awk -F'\t' '$2 == \"shapes_cycle1\" {s++} $2 == \"snaps_cycle1\" {n++} $1 != NR - 1 {bad++} "
+                                "END {print s + 0, n + 0, bad + 0}' /tmp/sd_test_movie/frames.tsv"), "r");
     int ns = -1, nf = -1, bad = -1;
     ck_assert(f && fscanf(f, "%d %d %d", &ns, &nf, &bad) == 3);
     pclose(f);
-    f = popen("h5ls /tmp/sd_test_m.h5/snaps_cycle1 | awk '$1 == \"t\" {gsub(/[{}]/, \"\", $3); print $3}'", "r");
+    f = popen(sd_test_tmp("h5ls /tmp/sd_test_m.h5/snaps_cycle1 | awk '$1 == \"t\" {gsub(/[{}]/, \"\", $3); print $3}'"), "r");
     int saved = -1;
     ck_assert(f && fscanf(f, "%d", &saved) == 1);
     pclose(f);
@@ -197,15 +197,15 @@ START_TEST(test_render_movie_frames)
     ck_assert_int_eq(ns, 61);
     ck_assert_int_eq(nf, saved);
     ck_assert_int_eq(bad, 0);
-    st = system("make -s -f /tmp/sd_test_movie.mk /tmp/sd_test_movie/f0000.png /tmp/sd_test_movie/f0001.png && "
-                "ffmpeg -loglevel error -y -framerate 25 -i /tmp/sd_test_movie/f%04d.png -c:v libx264 -pix_fmt yuv420p /tmp/sd_test_movie/m.mp4");
+    st = system(sd_test_tmp("make -s -f /tmp/sd_test_movie.mk /tmp/sd_test_movie/f0000.png /tmp/sd_test_movie/f0001.png && "
+                            "ffmpeg -loglevel error -y -framerate 25 -i /tmp/sd_test_movie/f%04d.png -c:v libx264 -pix_fmt yuv420p /tmp/sd_test_movie/m.mp4"));
     ck_assert_int_eq(WEXITSTATUS(st), 0);
-    f = popen("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 /tmp/sd_test_movie/m.mp4", "r");
+    f = popen(sd_test_tmp("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 /tmp/sd_test_movie/m.mp4"), "r");
     int nread = -1;
     ck_assert(f && fscanf(f, "%d", &nread) == 1);
     pclose(f);
     ck_assert_int_eq(nread, 2);
-    ck_assert_int_eq(system("rm -rf /tmp/sd_test_movie /tmp/sd_test_movie.mk /tmp/sd_test_m.h5"), 0);
+    ck_assert_int_eq(system(sd_test_tmp("rm -rf /tmp/sd_test_movie /tmp/sd_test_movie.mk /tmp/sd_test_m.h5")), 0);
 }
 END_TEST
 
@@ -213,23 +213,23 @@ START_TEST(test_render_cli_errors)
 {
     char log[4096];
     /* not an HDF5 file; an HDF5 file without a mesh; a point out of range: message, exit 1, no output */
-    FILE *f = fopen("/tmp/sd_test_noth5.h5", "w");
+    FILE *f = fopen(sd_test_tmp("/tmp/sd_test_noth5.h5"), "w");
     fputs("plain text\n", f);
     fclose(f);
-    remove("/tmp/sd_test_r.png");
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_noth5.h5 -o /tmp/sd_test_r.png", log, sizeof log), 1);
+    remove(sd_test_tmp("/tmp/sd_test_r.png"));
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_noth5.h5 -o /tmp/sd_test_r.png"), log, sizeof log), 1);
     ck_assert_msg(strstr(log, "not a readable HDF5 file") != NULL, "%s", log);
-    ck_assert(access("/tmp/sd_test_r.png", F_OK) != 0);
-    ck_assert_int_eq(sd_test_run("run tests/scenes/sweep_small.cfg -o /tmp/sd_test_rsweep.h5 --quiet", log, sizeof log), 0);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --group sweep_e_up --point 100000", log, sizeof log), 1);
+    ck_assert(access(sd_test_tmp("/tmp/sd_test_r.png"), F_OK) != 0);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("run tests/scenes/sweep_small.cfg -o /tmp/sd_test_rsweep.h5 --quiet"), log, sizeof log), 0);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --group sweep_e_up --point 100000"), log, sizeof log), 1);
     ck_assert_msg(strstr(log, "out of range") != NULL, "%s", log);
-    ck_assert(access("/tmp/sd_test_r.png", F_OK) != 0);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --size 0x5", log, sizeof log), 1);
-    ck_assert_int_eq(sd_test_run("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --elev abc", log, sizeof log), 2);
+    ck_assert(access(sd_test_tmp("/tmp/sd_test_r.png"), F_OK) != 0);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --size 0x5"), log, sizeof log), 1);
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --elev abc"), log, sizeof log), 2);
     /* a good render of the last shape */
-    ck_assert_msg(sd_test_run("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --group sweep_e_up --size 120x90", log, sizeof log) == 0, "%s", log);
-    ck_assert(access("/tmp/sd_test_r.png", F_OK) == 0);
-    remove("/tmp/sd_test_r.png"); remove("/tmp/sd_test_rsweep.h5"); remove("/tmp/sd_test_noth5.h5");
+    ck_assert_msg(sd_test_run(sd_test_tmp("render /tmp/sd_test_rsweep.h5 -o /tmp/sd_test_r.png --group sweep_e_up --size 120x90"), log, sizeof log) == 0, "%s", log);
+    ck_assert(access(sd_test_tmp("/tmp/sd_test_r.png"), F_OK) == 0);
+    remove(sd_test_tmp("/tmp/sd_test_r.png")); remove(sd_test_tmp("/tmp/sd_test_rsweep.h5")); remove(sd_test_tmp("/tmp/sd_test_noth5.h5"));
 }
 END_TEST
 

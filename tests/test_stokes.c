@@ -139,8 +139,8 @@ START_TEST(test_flow_pipeline)
 {
     /* the flow task on a tiny disk: force-free instants, no Stokeslet, p2 independent of r */
     char log[4096];
-    const char *out = "/tmp/sd_test_flow.h5";
-    ck_assert_msg(sd_test_run("run tests/scenes/flow_small.cfg -o /tmp/sd_test_flow.h5 --quiet", log, sizeof log) == 0, "%s", log);
+    const char *out = sd_test_tmp("/tmp/sd_test_flow.h5");
+    ck_assert_msg(sd_test_run(sd_test_tmp("run tests/scenes/flow_small.cfg -o /tmp/sd_test_flow.h5 --quiet"), log, sizeof log) == 0, "%s", log);
     const char *who[2] = {"bead9", "disk"}, *ph[3] = {"12", "23", "31"};
     double worst_f = 0, worst_s = 0, worst_p = 0;
     for (int w = 0; w < 2; w++)
@@ -353,14 +353,14 @@ START_TEST(test_swim_pipeline)
 {
     char log[4096];
     /* two quasi-static cycles of a tiny disk: consecutive cycles agree, the snap moves the swimmer up */
-    ck_assert_msg(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet", log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_run(sd_test_tmp("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet"), log, sizeof log) == 0, "%s", log);
     char cmd[600];
-    snprintf(cmd, sizeof cmd, "%s export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'", sd_test_bin());
+    snprintf(cmd, sizeof cmd, sd_test_tmp("%s export /tmp/sd_test_swim.h5 cycles | awk '!/^#/ {print $2}'"), sd_test_bin());
     FILE *f = popen(cmd, "r");
     double c1 = NAN, c2 = NAN;
     ck_assert_int_eq(fscanf(f, "%lf %lf", &c1, &c2), 2);
     pclose(f);
-    snprintf(cmd, sizeof cmd, "%s results /tmp/sd_test_swim.h5 | awk -F'\t' '$1==\"z_com_max_cycle1\" {print $2}'", sd_test_bin());
+    snprintf(cmd, sizeof cmd, sd_test_tmp("%s results /tmp/sd_test_swim.h5 | awk -F'\t' '$1==\"z_com_max_cycle1\" {print $2}'"), sd_test_bin());
     f = popen(cmd, "r");
     double zmax = NAN;
     ck_assert_int_eq(fscanf(f, "%lf", &zmax), 1);
@@ -368,12 +368,12 @@ START_TEST(test_swim_pipeline)
     printf("MEASURED: tiny swimmer (n_B=16, quasistatic): net per cycle %.3e, %.3e R; highest z_com after the snap %.3e R\n", c1, c2, zmax);
     ck_assert(zmax > 0);
     ck_assert(fabs(c2 - c1) < 0.5 * fabs(c1) + 1e-9);
-    remove("/tmp/sd_test_swim.h5");
+    remove(sd_test_tmp("/tmp/sd_test_swim.h5"));
     /* explicit Euler with a time step far beyond its stability limit: a clear error, no output */
-    ck_assert_int_eq(sd_test_run("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0", log,
+    ck_assert_int_eq(sd_test_run(sd_test_tmp("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0"), log,
                              sizeof log), 1);
     ck_assert_msg(strstr(log, "time step") || strstr(log, "stability"), "message: %s", log);
-    FILE *g = fopen("/tmp/sd_test_swim.h5", "r");
+    FILE *g = fopen(sd_test_tmp("/tmp/sd_test_swim.h5"), "r");
     ck_assert_msg(g == NULL, "output written after a blow-up");
 }
 END_TEST
@@ -384,7 +384,7 @@ START_TEST(test_driven_approaches_quasistatic)
     /* the continuously driven cycle (alpha changes during the dynamics, one cycle lasting T_sw) must
      * approach the quasi-static cycle as T_sw / tau_h grows */
     char log[4096];
-    const char *out = "/tmp/sd_test_drive.h5";
+    const char *out = sd_test_tmp("/tmp/sd_test_drive.h5");
     char args[600];
     snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o %s --quiet --threads 1", out);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
