@@ -367,5 +367,28 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	  -artifact_prefix=build/fuzz/crashes/ -dict=build/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed
 
+# make fuzz-h5: libFuzzer on the readers of our HDF5 outputs (export, results, xdmf; in-process),
+# seeded with small outputs of every task kind (tests/fuzz/fuzz_h5.c). Crashes go to
+# build/fuzz/crashes-h5/; those inside libhdf5 itself are kept in tests/fuzz/h5-findings/.
+H5_SEEDS := build/fuzz/seed-h5
+.PHONY: fuzz-h5
+build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/io.h build/.setup
+	@mkdir -p $(@D)
+	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
+	  $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c -o $@ $(shell pkg-config --libs hdf5) -lm
+$(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critical_small.cfg tests/scenes/flow_small.cfg tests/scenes/swim_small.cfg figures/fig-13/scene.cfg
+	@rm -rf $(H5_SEEDS) && mkdir -p $(H5_SEEDS)
+	./bin/snapdisk run tests/scenes/sweep_small.cfg -o $(H5_SEEDS)/sweep.h5 --quiet --threads 1 \
+	  --set sweep.alpha_max=1.012 --set sweep.alpha_min=0.988 --set sweep.d_alpha=0.004 2> /dev/null
+	./bin/snapdisk run tests/scenes/critical_small.cfg -o $(H5_SEEDS)/critical.h5 --quiet --threads 1
+	./bin/snapdisk run tests/scenes/swim_small.cfg -o $(H5_SEEDS)/swim.h5 --quiet --threads 1 --set swim.cycles=1 --set swim.steps=6 2> /dev/null
+	./bin/snapdisk run tests/scenes/flow_small.cfg -o $(H5_SEEDS)/flow.h5 --quiet --threads 1 2> /dev/null
+	./bin/snapdisk run figures/fig-13/scene.cfg -o $(H5_SEEDS)/beads9.h5 --quiet --quality draft
+	@touch $@
+fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
+	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  -rss_limit_mb=2048 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS)
+
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf

@@ -813,6 +813,38 @@ START_TEST(test_resume_tasks)
 }
 END_TEST
 
+/* `make QUALITY=draft fig-6` (the critical task) killed with SIGKILL once its run has a checkpoint
+ * (RESUME adds --checkpoint-every 0 to the Makefile's --resume), in a copy of the pipeline: the
+ * next make continues the run, says from where, and leaves no checkpoint. */
+START_TEST(test_kill_make_resume)
+{
+    char sb[300], cmd[2400], ck[400], log[8192];
+    snprintf(sb, sizeof sb, "%s/mkr", tmpdir);
+    snprintf(cmd, sizeof cmd,
+             "mkdir -p '%s/bin' && tar -cf - --exclude='figures/*/draft' --exclude='figures/*/paper' Makefile figures | tar -xf - -C '%s' && "
+             "cp '%s' '%s/bin/snapdisk'", sb, sb, sd_test_bin(), sb);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(ck, sizeof ck, "%s/data/draft/fig-6.h5.ckptcrit", sb);
+    const char *make = "make -s -o bin/snapdisk QUALITY=draft RESUME='--resume --checkpoint-every 0'";
+    snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 exec %s data/draft/fig-6.h5 > /dev/null 2>&1", sb, make);
+    pid_t pid = start_job(cmd);
+    ck_assert_msg(wait_for(ck, 120), "make fig-6 wrote no checkpoint");
+    usleep(200000);
+    kill(-pid, SIGKILL);
+    int st;
+    ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+    snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 %s data/draft/fig-6.h5 2>&1", sb, make);
+    ck_assert_msg(sd_test_sh(cmd, log, sizeof log) == 0, "%s", log);
+    const char *q = strstr(log, "resumed from its checkpoint after ");
+    int at = q ? atoi(q + strlen("resumed from its checkpoint after ")) : 0;
+    snprintf(cmd, sizeof cmd, "%s/data/draft/fig-6.h5", sb);
+    printf("MEASURED: make fig-6 (draft) killed by SIGKILL mid-run, make again: resumed after %d thresholds, fig-6.h5 %s, checkpoint %s\n",
+           at, sd_test_exists(cmd) ? "written" : "MISSING", sd_test_exists(ck) ? "LEFT" : "removed");
+    ck_assert_msg(at > 0, "the second make did not resume: %s", log);
+    ck_assert(sd_test_exists(cmd) && !sd_test_exists(ck));
+}
+END_TEST
+
 /* valgrind (memcheck) on a short sweep with Hessians (mesh, minimiser, ARPACK, root finding, HDF5)
  * and on export and results of its output: no invalid access, no use of uninitialised memory, no
  * definite or indirect leak. ~1 min. The sanitizer build (SAN=1) cannot run under valgrind and
@@ -873,6 +905,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_kill_make);
     tcase_add_test(tc, test_resume);
     tcase_add_test(tc, test_resume_tasks);
+    tcase_add_test(tc, test_kill_make_resume);
     tcase_add_test(tc, test_valgrind);
     suite_add_tcase(s, tc);
     return s;

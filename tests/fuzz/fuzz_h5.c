@@ -1,0 +1,58 @@
+/* libFuzzer target for the readers of snapdisk's HDF5 outputs (make fuzz-h5; clang
+ * -fsanitize=fuzzer,address,undefined): what a physicist runs on a file someone sent them.
+ *
+ * Each input is written to a file and given to `snapdisk export` (the groups every task writes,
+ * and one that is not there), `snapdisk results` and `snapdisk xdmf`, in-process. A reader must
+ * return (no crash, no hang, no leak: the sanitizers see to that) and, when it refuses, say why:
+ * a refusal with an empty message aborts, which libFuzzer reports as a crash. The seeds are small
+ * outputs of every task kind (make fuzz-h5 runs them); inputs that once failed are kept in
+ * tests/fuzz/regress-h5/. The HDF5 library itself is not instrumented: a crash inside it is a
+ * finding about the library, reported with its stack. */
+#include "../../src/io.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int sd_cmd_xdmf(int argc, char **argv);
+
+static char dir[64], h5[96], xmf[96];
+static FILE *sink;
+
+static void cleanup(void)
+{
+    unlink(h5);
+    unlink(xmf);
+    rmdir(dir);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    if (!dir[0]) {
+        snprintf(dir, sizeof dir, "/tmp/sd_fuzz_h5_XXXXXX");
+        if (!mkdtemp(dir)) abort();
+        snprintf(h5, sizeof h5, "%s/in.h5", dir);
+        snprintf(xmf, sizeof xmf, "%s/in.xmf", dir);
+        sink = fopen("/dev/null", "w");
+        atexit(cleanup);
+    }
+    FILE *f = fopen(h5, "wb");
+    if (!f) return 0;
+    fwrite(data, 1, size, f);
+    fclose(f);
+    static const char *const groups[] = {"sweep_e_up", "sweep_h_down", "critical", "swim", "cycles", "beads9", "flow_disk_12",
+                                         "farfield_bead9_23", "zeros_disk_31", "snaps_cycle1", "mesh", "results", "no_such_group"};
+    char err[1024];
+    for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++) {
+        err[0] = 0;
+        if (sd_h5_export_group(h5, groups[g], sink, err, sizeof err) && !err[0]) abort();
+    }
+    err[0] = 0;
+    if (sd_h5_export_results(h5, sink, err, sizeof err) && !err[0]) abort();
+    char *argv[] = {"xdmf", h5, "-o", xmf, NULL};
+    sd_cmd_xdmf(4, argv);
+    unlink(xmf);
+    return 0;
+}
