@@ -71,10 +71,17 @@ void sd_test_mkdtemp(char *dir, size_t n, const char *prefix)
  * test has its own), so that two `make test` at once never share a file. */
 static char tmp_dir[64];
 static pid_t tmp_owner;
+static char **tmp_strs; /* the paths handed out, freed at exit */
+static size_t tmp_n;
 
 static void tmp_remove(void)
 {
-    if (tmp_dir[0] && getpid() == tmp_owner) sd_test_rmtree(tmp_dir);
+    if (!tmp_dir[0] || getpid() != tmp_owner) return;
+    sd_test_rmtree(tmp_dir);
+    for (size_t k = 0; k < tmp_n; k++) free(tmp_strs[k]);
+    free(tmp_strs);
+    tmp_strs = NULL;
+    tmp_n = 0;
 }
 
 const char *sd_test_tmp(const char *s)
@@ -95,7 +102,11 @@ const char *sd_test_tmp(const char *s)
         else *w++ = *q++;
     }
     *w = 0;
-    return o; /* not freed: a test's few paths live until it ends */
+    char **t = realloc(tmp_strs, sizeof *t * (tmp_n + 1));
+    if (!t) exit(1);
+    tmp_strs = t;
+    tmp_strs[tmp_n++] = o;
+    return o; /* lives until the test process ends */
 }
 
 void sd_test_rmtree(const char *dir)

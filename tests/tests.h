@@ -29,7 +29,7 @@ int sd_test_exists(const char *path);
 void sd_test_mkdtemp(char *dir, size_t n, const char *prefix);
 void sd_test_rmtree(const char *dir);
 /* s with every "/tmp/" replaced by this test process's own mkdtemp directory (made on first use,
- * removed at exit): fixed file names in tests never collide between two runs. Never freed. */
+ * removed at exit, with the strings): fixed file names in tests never collide between two runs. */
 const char *sd_test_tmp(const char *s);
 /* A derived number from `snapdisk results FILE` (NAN if absent). */
 double sd_test_result(const char *file, const char *name);
