@@ -721,6 +721,10 @@ START_TEST(test_resume)
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     const char *extra[2] = {"--set relax.seed=8", ""};
     for (int pass = 0; pass < 2; pass++) {
+        /* (the checkpoints waited for must be this pass's: a slow build, SAN=1, may not have
+         * overwritten the previous pass's within the wait) */
+        remove(ck0);
+        remove(ck1);
         snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), out,
                  extra[pass]);
         pid_t pid = start_job(cmd);
