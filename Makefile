@@ -15,6 +15,10 @@ endif
 # LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
 #   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
 LAUNCH ?=
+# Every run continues from its checkpoints (OUT.h5.ckpt*, written every 60 s) when a killed make
+# left some: a checkpoint of another scene, quality, --set or program version is refused and the
+# run starts afresh. RESUME= runs everything from the start.
+RESUME ?= --resume
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -62,7 +66,7 @@ EXTRA_FIGS := release
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
+.PHONY: all test test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -79,6 +83,8 @@ help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
 	@echo "  make all        set up the machine, build, and reproduce every figure (fig $(FIGS)) and table 1"
 	@echo "  make test       set up, build, run unit tests and pipeline checks"
+	@echo "  make test-clients  ParaView (pvbatch, xvfb) opens every draft XDMF descriptor and checks it against the HDF5 file"
+	@echo "  make test-cluster  a one-node Slurm cluster in a temporary directory runs draft figures through srun; outputs h5diff'ed against local runs"
 	@echo "  make fig-N      one figure: figures/fig-N/QUALITY/fig-N.pdf and .png"
 	@echo "  make table-1    table 1 (gamma) from the fig-14 run: data/QUALITY/table-1.{txt,tex}, table-1-results.tsv"
 	@echo "  make paper      the reproduction report paper/reproduction.pdf (LaTeX) from the figures and results"
@@ -163,7 +169,7 @@ figures/tradeoff/tradeoff.pdf figures/tradeoff/tradeoff.png &: figures/tradeoff/
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -191,7 +197,7 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
 #                 other modes give).
 FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi
-FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY)
+FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME)
 # a root attribute (a scene parameter) of an output
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -243,12 +249,12 @@ fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set frame.hold=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -294,13 +300,13 @@ FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 
 	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(call FIG11_SET,$*)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*)
 $(DATA)/fig-11-max-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(call FIG11_SET,$*) --set swim.release=max
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) --set swim.release=max
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set beads9.dz=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*
 # one table per reading: h, gamma_FvK, alpha_max, dz right after the snap, net per cycle, cycles 1 and 2, alpha of the snap, largest dz
 define fig11_table
 $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
@@ -383,6 +389,27 @@ $(PAPER_PDF): $(PAPER_SRC) $(PAPER_DEPS) build/.setup
 test: $(BIN)/snapdisk $(BIN)/run_tests
 	@$(SAN_ENV) SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
 
+# The client tests: real programs that users run on our outputs. Their Debian packages (ParaView,
+# Xvfb, h5py; Slurm, munge) are in env/packages-clients.txt, installed only for these targets.
+build/.setup-clients: env/packages-clients.txt env/setup.sh
+	bash env/setup.sh env/packages-clients.txt
+	@mkdir -p build && touch $@
+
+# make test-clients: ParaView opens every XDMF descriptor of the draft outputs (make xdmf), steps
+# through every time step and checks points, arrays and ranges against the HDF5 file; any reader
+# error or warning fails it (tests/paraview-check.sh). One rendered frame per file for a person to
+# look at: build/test-clients/fig-N.png.
+test-clients: bin/snapdisk build/.setup-clients
+	$(MAKE) --no-print-directory QUALITY=draft xdmf
+	bash tests/paraview-check.sh build/test-clients $(foreach n,$(XDMF_FIGS),data/draft/fig-$(n).xmf)
+
+# make test-cluster: a one-node Slurm cluster (munge, slurmctld, slurmd) in a temporary directory;
+# a copy of the pipeline runs `make -j4 QUALITY=draft LAUNCH='srun -n1 -c1'` on figures of every
+# task kind, every run must be a completed Slurm job and h5diff-identical to a local run of the
+# same command; the daemons are stopped by pid (tests/cluster-check.sh).
+test-cluster: bin/snapdisk build/.setup-clients
+	bash tests/cluster-check.sh bin/snapdisk
+
 # make fuzz: libFuzzer (clang) with ASan+UBSan on the scene parser for FUZZ_SECONDS, seeded with
 # every scene we have; the dictionary comes from the key table. A crash is written to
 # build/fuzz/crashes/; fix it and keep the input in tests/fuzz/regress/ (make test replays those).
@@ -405,6 +432,29 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 	@for f in $(FUZZ_SEEDS); do cp "$$f" build/fuzz/seed/$$(echo "$$f" | tr / _); done
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	  -artifact_prefix=build/fuzz/crashes/ -dict=build/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed
+
+# make fuzz-h5: libFuzzer on the readers of our HDF5 outputs (export, results, xdmf; in-process),
+# seeded with small outputs of every task kind (tests/fuzz/fuzz_h5.c). Crashes go to
+# build/fuzz/crashes-h5/; those inside libhdf5 itself are kept in tests/fuzz/h5-findings/.
+H5_SEEDS := build/fuzz/seed-h5
+.PHONY: fuzz-h5
+build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/io.h build/.setup
+	@mkdir -p $(@D)
+	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
+	  $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c -o $@ $(shell pkg-config --libs hdf5) -lm
+$(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critical_small.cfg tests/scenes/flow_small.cfg tests/scenes/swim_small.cfg figures/fig-13/scene.cfg
+	@rm -rf $(H5_SEEDS) && mkdir -p $(H5_SEEDS)
+	./bin/snapdisk run tests/scenes/sweep_small.cfg -o $(H5_SEEDS)/sweep.h5 --quiet --threads 1 \
+	  --set sweep.alpha_max=1.012 --set sweep.alpha_min=0.988 --set sweep.d_alpha=0.004 2> /dev/null
+	./bin/snapdisk run tests/scenes/critical_small.cfg -o $(H5_SEEDS)/critical.h5 --quiet --threads 1
+	./bin/snapdisk run tests/scenes/swim_small.cfg -o $(H5_SEEDS)/swim.h5 --quiet --threads 1 --set swim.cycles=1 --set swim.steps=6 2> /dev/null
+	./bin/snapdisk run tests/scenes/flow_small.cfg -o $(H5_SEEDS)/flow.h5 --quiet --threads 1 2> /dev/null
+	./bin/snapdisk run figures/fig-13/scene.cfg -o $(H5_SEEDS)/beads9.h5 --quiet --quality draft
+	@touch $@
+fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
+	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  -rss_limit_mb=2048 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS)
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf
