@@ -288,6 +288,7 @@ $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 $(eval $(call figure_rule,14,$(FIG14_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(foreach r,release-max paper release-c2f eps-area,$(DATA)/fig-10-$(r)-swim.dat $(DATA)/fig-10-$(r)-results.tsv)
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
+figures/fig-6/$(QUALITY)/fig-6.pdf: data/published.tsv
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png

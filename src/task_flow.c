@@ -173,14 +173,12 @@ static int disk_snap(sd_swimmer *sw, const sd_params *p, const recorder *rec, in
     sd_swimmer_get_state(sw, scratch, Zs);
     int rc = 0;
     if (upleg) {
-        instant_free(&I[0]); instant_free(&I[1]);
         rc = disk_state(sw, rec, rec_pick(rec, p->flow_snap_start), alpha, &I[0], err, errlen) ||
              disk_state(sw, rec, rec_pick(rec, p->flow_snap_mid), alpha, &I[1], err, errlen);
         alphas[0] = alpha;
         *best_up = dh;
     } else {
         /* state 3: the dome at the first instant of the snap back, before it flattens */
-        instant_free(&I[2]);
         rc = disk_state(sw, rec, 0, alpha, &I[2], err, errlen);
         alphas[1] = alpha;
         *best_down = -dh;
