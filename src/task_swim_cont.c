@@ -399,6 +399,7 @@ static int cycle(cont_t *c)
     sd_branch_set_weight(c->bd, c->w_dome);
     const double ds = sqrt(2.0) * da;
     double h = ds;
+    int at_fold = 0;
     for (int dir = 1; dir >= -1; dir -= 2) {
         if (dir > 0 && a >= c->amax) continue;
         c->up_phase = dir > 0;
@@ -437,6 +438,7 @@ static int cycle(cont_t *c)
                 /* passed the fold: locate it */
                 if (sd_branch_fold(c->bd, &P, h, &Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); goto fail2; }
                 c->alpha_c3f = Q.alpha;
+                at_fold = 1;
             } else if (dir < 0 && Q.alpha <= 1.0) {
                 snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
                 goto fail2;
@@ -445,7 +447,7 @@ static int cycle(cont_t *c)
             if (move_to(c, Q.x)) goto fail2;
             if (sd_branch_modes_current(c->bd, Q.x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); goto fail2; }
             if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) goto fail2;
-            int end = (dir > 0 && Q.alpha >= c->amax) || (dir < 0 && c->alpha_c3f == Q.alpha);
+            int end = (dir > 0 && Q.alpha >= c->amax) || (dir < 0 && at_fold);
             if (!end && lam_d < -1e-8) {
                 /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
                  * non-axisymmetric mode): the disk snaps again, from here */
