@@ -54,6 +54,7 @@ static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
 static const char *const hold_names[] = {"pinned", "clamped", NULL};
 static const char *const snap_names[] = {"tolerance", "arrive", NULL};
+static const char *const method_names[] = {"kicks", "continuation", NULL};
 
 #define OFF(f) offsetof(sd_params, f)
 #define INCL(lo, hi) 1, 1, (lo), 1, 1, (hi)
@@ -118,6 +119,10 @@ static const pdef params[] = {
      "A shape whose height range dz is below this counts as flat."},
     {"sweep", "lambda_tol", PT_DOUBLE, NULL, OFF(lambda_tol), 0, EXCL_INCL(0, 1), 0, 1e-7, "k_out",
      "lambda_min below -lambda_tol counts as unstable."},
+    {"sweep", "method", PT_ENUM, method_names, OFF(sweep_method), 0, NORANGE, 0, 0, "",
+     "\"kicks\": at each alpha a random kick and a minimisation from the previous state (the paper's protocol: the stable states a sweep finds); \"continuation\": every equilibrium branch, stable and unstable, followed by Newton and pseudo-arclength continuation: the flat branch on the alpha grid, its bifurcation points (lowest Hessian eigenvalue = 0) by Brent's method, the branches born there (branch switching along the critical mode), their folds, the energy barriers (group continuation, barrier)."},
+    {"sweep", "newton_tol", PT_DOUBLE, NULL, OFF(sweep_newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-10, "k_out R_out",
+     "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
 
     {"stokes", "a_over_l0", PT_DOUBLE, NULL, OFF(a_over_l0), 0, EXCL_INCL(0, 1), 0, 0.1, "l0",
      "Bead radius a in units of the mesh spacing l0 = 2 pi R_out / n_B (the paper: a = 2 pi R_out/(10 n_B), i.e. 0.1)."},

@@ -64,6 +64,10 @@ typedef struct {
     int save_shapes;  /* bool: write the vertex positions of every sweep point, default true */
     double dz_flat;   /* a shape with dz below this counts as flat [R_out], (0, 1], default 1e-3 */
     double lambda_tol;/* lambda_min below -lambda_tol counts as unstable [k_out], (0, 1], default 1e-7 */
+    int sweep_method; /* 0 "kicks": a kick and a minimisation per point (the paper's protocol, default);
+                       * 1 "continuation": every equilibrium branch, stable and unstable, by Newton and
+                       *   pseudo-arclength continuation (task_sweep_cont.c) */
+    double sweep_newton_tol; /* continuation: Newton until |grad E|_2 < this [k_out R], [1e-14, 1e-4], default 1e-10 */
 
     /* stokes (beads in a viscous fluid) */
     double a_over_l0; /* bead radius a in units of l0 = 2 pi R / n_B, (0, 1], default 0.1 */

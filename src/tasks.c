@@ -344,6 +344,7 @@ static double flatten_point(const leg_t *L, double dz_flat)
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
+    if (p->sweep_method == 1) return sd_task_sweep_cont(s, h, pr, nthreads, err, errlen);
     sd_mesh *m;
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
     branch_t br[2];

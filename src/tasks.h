@@ -22,6 +22,10 @@
 #include "swim.h"
 
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+/* The sweep with sweep.method = "continuation" (task_sweep_cont.c): every equilibrium branch,
+ * stable and unstable (group continuation), the bifurcation points and folds, the energy barriers
+ * (group barrier). Called by sd_task_sweep. */
+int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 /* Checkpoints of the sweep task (`snapdisk run --resume`): each direction saves its state to
  * OUT.ckpt0 / OUT.ckpt1 every every_s seconds (0: after every point); with resume, a checkpoint of
  * the same scene text, quality, overrides and version is continued from. clear removes them (after
