@@ -69,6 +69,9 @@ FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
 FIG14_GROUPS := $(foreach k,flow beads zeros farfield,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+# fig 8's continuation (sweep.method = "continuation"): every branch, stable and unstable, and the
+# energy barriers, drawn over the kick sweep
+FIG8C_GROUPS := continuation barrier
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -173,6 +176,7 @@ endef
 $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
+$(foreach g,$(FIG8C_GROUPS),$(eval $(call export_rule,8-cont,$(g))))
 $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
@@ -184,6 +188,11 @@ $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
+
+# fig 8 by continuation (its results: fig-8-cont-results.tsv, by the pattern rule above)
+$(DATA)/fig-8-cont.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set sweep.method=continuation
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -225,7 +234,7 @@ $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
 $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 $(eval $(call figure_rule,14,$(FIG14_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
-figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
+figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv $(DATA)/fig-8-cont-results.tsv $(foreach g,$(FIG8C_GROUPS),$(DATA)/fig-8-cont-$(g).dat)
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
 fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png

@@ -92,3 +92,9 @@ distinct_col(file, c) = system(sprintf("awk -F'\\t' '!/^#/ && NF { if (!($%d in 
 # maximum of column c of a data file ("" if none)
 max_col(file, c) = system(sprintf("awk -F'\\t' '!/^#/ && NF { if (n == 0 || $%d + 0 > m) m = $%d + 0; n++ } END { if (n) print m }' '%s' 2>/dev/null", c, c, file))
 file_exists(f) = int(system(sprintf("test -r '%s' && echo 1 || echo 0", f)))
+
+# Continuation output (group `continuation` of sweep.method = "continuation") as gnuplot blocks:
+# a blank line wherever the branch (column brcol) changes, and wherever the stability (column stcol)
+# changes, the last point before the change repeated after it so the solid (stable) and dashed
+# (unstable) pieces join. A last column is appended: the stability of the block the row belongs to.
+branch_blocks(file, brcol, stcol) = sprintf("< awk -F'\\t' -v B=%d -v S=%d '!/^#/ && NF { b = $B; s = $S; if (n && b != pb) print \"\"; else if (n && s != ps) { print \"\"; print prev \"\\t\" s } print $0 \"\\t\" s; pb = b; ps = s; prev = $0; n = 1 }' '%s'", brcol, stcol, file)

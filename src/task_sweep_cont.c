@@ -66,7 +66,7 @@ static const char *const k_desc[K_NCOL] = {
     "second-lowest eigenvalue of the Hessian",
     "alpha component of the unit tangent in the metric w dx.dx' + dalpha^2 (0 at a fold; 1 on the flat branch)",
     "branch: 0 the flat branch, 1, 2, ... the branches born at its bifurcation points (in the order found)",
-    "1 if alpha is a point of the sweep grid 1 + j d_alpha (comparable with the kick sweep), 0 otherwise",
+    "1 if alpha is a point of the sweep grid 1 + j d_alpha (comparable with the kick sweep), 2 if it is a bifurcation point's alpha on another branch, 0 otherwise",
     "1 if lambda_min > -sweep.lambda_tol (stable), 0 otherwise",
     "|grad E|_2 over the free coordinates (the equilibrium's residual)"};
 
@@ -324,7 +324,7 @@ static double wdist(const sc_t *c, const double *u, const double *v)
     return sqrt(c->w * s);
 }
 
-/* the grid alphas in (a0, a1] (travelling from a0 to a1), ascending in the direction of travel */
+/* the grid alphas (and bifurcation points' alphas) in (a0, a1] (travelling from a0 to a1), ascending in the direction of travel */
 static int grid_between(const sc_t *c, double a0, double a1, double *out, int max)
 {
     const double d = c->p->d_alpha, lo = fmin(a0, a1), hi = fmax(a0, a1);
@@ -341,6 +341,9 @@ static int grid_between(const sc_t *c, double a0, double a1, double *out, int ma
         if (a < lo) break;
         if (a <= hi && j >= (int)floor((1.0 - hi) / d)) tmp[n++] = a;
     }
+    /* and the bifurcation points' alphas (where the barrier from the curved state is largest) */
+    for (int q = 0; q < c->npf && n < 64; q++)
+        if (c->pf_alpha[q] >= lo && c->pf_alpha[q] <= hi) tmp[n++] = c->pf_alpha[q];
     /* sort ascending, then keep (a0, a1] in the direction of travel */
     for (int i = 1; i < n; i++) for (int k = i; k > 0 && tmp[k] < tmp[k - 1]; k--) { double s = tmp[k]; tmp[k] = tmp[k - 1]; tmp[k - 1] = s; }
     int m = 0;
@@ -370,7 +373,9 @@ static int grid_points(sc_t *c, const sd_bpoint *P, const sd_bpoint *Q, double h
         if (r || wdist(c, c->xw, c->t) > 0.25 * h) continue;
         if (sd_branch_modes_current(c->bd, c->xw, c->nev, lam, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "stability at alpha = %.8f: %s", ag[i], e); return 1; }
         if ((lamP > -tol) == (lamQ > -tol) && (lam[0] > -tol) != (lamP > -tol)) continue;
-        if (add_row(c, ag[i], c->xw, P->ta + s * (Q->ta - P->ta), lam, id, 1)) return 1;
+        int special = 0;
+        for (int q = 0; q < c->npf; q++) special |= ag[i] == c->pf_alpha[q];
+        if (add_row(c, ag[i], c->xw, P->ta + s * (Q->ta - P->ta), lam, id, special ? 2 : 1)) return 1;
     }
     return 0;
 }
@@ -573,6 +578,14 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     if ((p->alpha_max > 1.0 && flat_leg(&c, p->alpha_max, x)) || (p->alpha_min < 1.0 && flat_leg(&c, p->alpha_min, x))) {
         snprintf(err, errlen, "%s", c.err); rc = 1; goto done;
     }
+    /* the flat branch's rows (both directions, written first) in ascending alpha: one curve */
+    {
+        int nf = 0;
+        while (nf < c.n && c.col[K_BRANCH][nf] == 0) nf++;
+        for (int i = 1; i < nf; i++)
+            for (int k = i; k > 0 && c.col[K_ALPHA][k] < c.col[K_ALPHA][k - 1]; k--)
+                for (int q = 0; q < K_NCOL; q++) { double t = c.col[q][k]; c.col[q][k] = c.col[q][k - 1]; c.col[q][k - 1] = t; }
+    }
     /* the branches born at its bifurcation points: both signs of the critical mode when the
      * attraction breaks the mirror symmetry z -> -z; else one (the other is its mirror image) */
     for (int q = 0; q < c.npf; q++) {
@@ -613,8 +626,9 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
     int nb = 0;
-    double *ba = malloc(sizeof(double) * (size_t)(c.n + MAX_FOLDS)), *bu = malloc(sizeof(double) * (size_t)(c.n + MAX_FOLDS));
-    double *bf_ = malloc(sizeof(double) * (size_t)(c.n + MAX_FOLDS)), *bdm = malloc(sizeof(double) * (size_t)(c.n + MAX_FOLDS));
+    const size_t nbmax = (size_t)c.n + MAX_FOLDS + MAX_PF;
+    double *ba = malloc(sizeof(double) * nbmax), *bu = malloc(sizeof(double) * nbmax);
+    double *bf_ = malloc(sizeof(double) * nbmax), *bdm = malloc(sizeof(double) * nbmax);
     if (!ba || !bu || !bf_ || !bdm) { free(ba); free(bu); free(bf_); free(bdm); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     {
         double **C = c.col;
@@ -633,6 +647,18 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             }
             if (!isfinite(Ef) || !isfinite(Ed)) continue;
             ba[nb] = a; bu[nb] = Eu; bf_[nb] = Ef; bdm[nb] = Ed; nb++;
+        }
+        /* the bifurcation points: the unstable state is the flat one itself (Delta E_flat = 0), the
+         * barrier from a stable curved state there is the largest of its side */
+        for (int q = 0; q < c.npf; q++) {
+            double a = c.pf_alpha[q], Ef = NAN, Ed = NAN;
+            for (int r = 0; r < c.n; r++) {
+                if (C[K_ALPHA][r] != a) continue;
+                if (C[K_BRANCH][r] == 0) Ef = C[K_E][r];
+                else if (C[K_GRID][r] == 2 && C[K_STABLE][r] && C[K_DZ][r] > p->dz_flat && !(Ed <= C[K_E][r])) Ed = C[K_E][r];
+            }
+            if (!isfinite(Ef) || !isfinite(Ed) || !(Ed < Ef)) continue;
+            ba[nb] = a; bu[nb] = Ef; bf_[nb] = Ef; bdm[nb] = Ed; nb++;
         }
         /* the folds of the branches that gave barriers: their end points (Delta E_dome = 0 there) */
         for (int f = 0; f < c.nfold; f++) {

@@ -2,6 +2,10 @@
 # Lennard-Jones-type attraction in its centre.  Energies (a), height dz and
 # -lambda_min (b) against the swelling factor alpha, alpha swept up from 1 past
 # the snap and back down; a table of the critical alphas for three kick sizes.
+# Over the sweep's points (the paper's reading) the continuation's branches
+# (sweep.method = "continuation", fig-8-cont.h5): stable solid, unstable dashed;
+# panel (c) the energy barriers to the unstable branch from the flat state and
+# from the dome.
 # Called by the Makefile as
 #   gnuplot -e "data='data/<q>'; out='figures/fig-8/<q>/fig-8.tmp'; quality='<q>'" figures/fig-8/plot.gp
 # and writes out.'.pdf' and out.'.png'.
@@ -11,6 +15,16 @@ res  = data.'/fig-8-results.tsv'
 tab  = data.'/fig-8-delta-table.tsv'
 f_up = data.'/fig-8-sweep_e_up.dat'
 f_dn = data.'/fig-8-sweep_e_down.dat'
+# the continuation: every branch (columns 1 alpha 2 E ... 8 dz 9 lambda_min 12 branch 13 on_grid
+# 14 stable; branch_blocks appends 16, the block's stability), the barriers (1 alpha 2 E_u 3 dE_flat
+# 4 dE_dome) and its results
+f_c  = branch_blocks(data.'/fig-8-cont-continuation.dat', 12, 14)
+f_b  = data.'/fig-8-cont-barrier.dat'
+resc = data.'/fig-8-cont-results.tsv'
+a_pf   = resnum(resc, 'alpha_c_f')        # the bifurcation point (continued flat branch)
+a_fold = resnum(resc, 'alpha_c3_f_fold')  # the fold of the branch born there
+b_fmax = resnum(resc, 'barrier_flat_max')
+b_dmax = resnum(resc, 'barrier_dome_max')
 # columns: 1 alpha 2 E 3 E_s 4 E_H 5 E_K 6 E_B 7 E_pot 8 dz 9 lambda_min
 #          10 lambda_nonrigid 11 grad_norm 12 iterations 13 evaluations
 
@@ -119,6 +133,12 @@ if (ok(fr_gen)) {
 if (ok(fr_pse)) {
   info = info . sprintf("red band: flat up-branch has λ_{min} < 0 at %.0f%%\n", 100 * fr_pse)
 }
+if (ok(a_pf) && ok(a_fold)) {
+  info = info . sprintf("continuation: bifurcation α_{c,f} = %.6f,\n    fold α_{c3,f} = %.6f\n", a_pf, a_fold)
+}
+if (ok(b_fmax) && ok(b_dmax)) {
+  info = info . sprintf("largest barriers [k_{out}R_{out}^2]: flat → dome %.2g,\n    dome → flat %.2g\n", b_fmax, b_dmax)
+}
 if (ok(dz_pre)) {
   info = info . sprintf("largest pre-snap height Δz = %s R_{out}", sci(real(sprintf("%.2g", dz_pre))))
 }
@@ -147,7 +167,11 @@ if (strlen(ttl2) > 0) { ttl = ttl . "\n" . ttl2 }
 # panel geometry (screen coordinates), shared x extent so the axes line up
 L = 0.115; R = 0.875
 ps_up = 0.55; ps_down = 0.9
-W = 17; H = 25
+W = 17; H = 30
+# the layout was drawn for a 25 cm page; panel (c) is inserted below (b): sy maps the upper part,
+# sb the lower part (the table and keys) onto the taller page
+sy(y) = 1 - (1 - y) * 25.0 / H
+sb(y) = y * 25.0 / H
 
 do for [ti = 1:2] {
   cmd = term_cmd(ti, W, H); eval cmd
@@ -157,11 +181,11 @@ do for [ti = 1:2] {
   eval set_bands
   set xrange [xlo:xhi]
   set border 3; set xtics; set ytics
-  set label 30 ttl at screen 0.5, screen 0.982 center front
+  set label 30 ttl at screen 0.5, screen sy(0.982) center front
 
   # ------------------------------------------------------------ (a) energies
   set lmargin at screen L; set rmargin at screen R
-  set tmargin at screen 0.870; set bmargin at screen 0.670
+  set tmargin at screen sy(0.870); set bmargin at screen sy(0.670)
   eval set_crit_labels
   set label 20 '(a)' at screen 0.012, graph 1.04 left front font fnt(12)
   set format x ''
@@ -185,16 +209,23 @@ do for [ti = 1:2] {
     f_dn u 1:($5*eS) w p ls 4 pt pt_down ps ps_down*psc notitle, \
     f_up u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up*psc notitle, \
     f_dn u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down*psc notitle, \
+    f_c u 1:($16 > 0.5 && $12 < 1.5 ? $2*eS : NaN) w l lc rgb c_black lw 1.2 notitle, \
+    f_c u 1:($16 < 0.5 && $12 < 1.5 ? $2*eS : NaN) w l lc rgb c_black lw 1.2 dt 2 notitle, \
+    f_c u 1:($16 > 0.5 && $12 > 1.5 ? $2*eS : NaN) w l lc rgb c_grey lw 1 notitle, \
+    f_c u 1:($16 < 0.5 && $12 > 1.5 ? $2*eS : NaN) w l lc rgb c_grey lw 1 dt 2 notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'E (total)', \
     keyentry w p ls 2 pt 5 ps 0.7*psc title 'E_s (stretching)', \
     keyentry w p ls 3 pt 5 ps 0.7*psc title 'E_H (mean curv.)', \
     keyentry w p ls 4 pt 5 ps 0.7*psc title 'E_K (Gaussian curv.)', \
     keyentry w p ls 5 pt 5 ps 0.7*psc title 'E_B = E_H + E_K', \
+    keyentry w l lc rgb c_black lw 1.2 title 'E, continuation: stable', \
+    keyentry w l lc rgb c_black lw 1.2 dt 2 title 'E, continuation: unstable', \
+    keyentry w l lc rgb c_grey lw 1 title 'branch into v_{pot}''s wall (−z)', \
     0 w l lc rgb '#999999' lw 0.5 notitle
   unset label
 
   # ------------------------------------------------------------ (a) lower strip: E_pot
-  set tmargin at screen 0.655; set bmargin at screen 0.565
+  set tmargin at screen sy(0.655); set bmargin at screen sy(0.565)
   set ylabel 'E_{pot}' tc rgb c_orange
   set ytics auto tc rgb c_orange
   set yrange [pmin - 0.12 * pspan : pmax + 0.25 * pspan]
@@ -204,16 +235,16 @@ do for [ti = 1:2] {
   plot \
     f_up u 1:($7*pS) w p ls 7 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($7*pS) w p ls 7 pt pt_down ps ps_down*psc notitle, \
+    f_c u 1:($16 > 0.5 ? $7*pS : NaN) w l lc rgb c_orange lw 1 notitle, \
+    f_c u 1:($16 < 0.5 ? $7*pS : NaN) w l lc rgb c_orange lw 1 dt 2 notitle, \
     keyentry w p ls 7 pt 5 ps 0.7*psc title 'E_{pot} (attraction)  [10^{-8} k_{out} R_{out}^2]', \
     0 w l lc rgb '#999999' lw 0.5 notitle
   set ylabel tc default
   set ytics auto tc default
 
   # ------------------------------------------------------------ (b) dz and -lambda_min
-  set tmargin at screen 0.530; set bmargin at screen 0.275
+  set tmargin at screen sy(0.530); set bmargin at screen sy(0.275)
   set label 20 '(b)' at screen 0.012, graph 1.04 left front font fnt(12)
-  set format x '%.3f'
-  set xlabel 'swelling factor α' offset 0, 0.2
   set ylabel 'height Δz  [R_{out}]  (log scale)'
   set logscale y
   set yrange [zlo:zhi]
@@ -233,12 +264,18 @@ do for [ti = 1:2] {
   # jumps of the hysteresis loop: up at alpha_c2,f (snap), down at alpha_c3,f
   if (ok(a_c2f) && ok(d_alpha)) { set arrow 7 from a_c2f - 0.5 * d_alpha, graph 0.47 to a_c2f - 0.5 * d_alpha, graph 0.80 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
   if (ok(a_c3f) && ok(d_alpha)) { set arrow 8 from a_c3f + 0.5 * d_alpha, graph 0.72 to a_c3f + 0.5 * d_alpha, graph 0.30 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
-  set key at screen 0.03, screen 0.006 left bottom vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.03, screen sb(0.006) left bottom vertical maxrows 4 width -1 font ''.fnt(9)
   plot \
     f_up u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_down ps ps_down*psc notitle, \
     f_up u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:(-$9*lS) axes x1y2 w p ls 6 pt pt_down ps ps_down*psc notitle, \
+    f_c u 1:($16 > 0.5 && $12 < 1.5 && $8 > 0 ? $8 : NaN) w l lc rgb c_black lw 1.2 notitle, \
+    f_c u 1:($16 < 0.5 && $12 < 1.5 && $8 > 0 ? $8 : NaN) w l lc rgb c_black lw 1.2 dt 2 notitle, \
+    f_c u 1:($16 > 0.5 && $12 > 1.5 && $8 > 0 ? $8 : NaN) w l lc rgb c_grey lw 1 notitle, \
+    f_c u 1:($16 < 0.5 && $12 > 1.5 && $8 > 0 ? $8 : NaN) w l lc rgb c_grey lw 1 dt 2 notitle, \
+    f_c u 1:($16 > 0.5 && $12 < 1.5 ? -$9*lS : NaN) axes x1y2 w l lc rgb c_blue lw 1 notitle, \
+    f_c u 1:($16 < 0.5 && $12 < 1.5 ? -$9*lS : NaN) axes x1y2 w l lc rgb c_blue lw 1 dt 2 notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'Δz (left axis, log)', \
     keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min} (right axis)', \
     keyentry w p ls 1 pt pt_up ps ps_up*psc   title 'increasing α (×)', \
@@ -248,14 +285,39 @@ do for [ti = 1:2] {
   unset y2tics; unset y2label; set border 3
   unset logscale y; set format y '%g'
 
+  # ------------------------------------------------------------ (c) energy barriers
+  # from the flat state (E_u - E_flat: 0 at the bifurcation point, largest at the fold) and from
+  # the dome (E_u - E_dome: 0 at the fold, largest at the bifurcation point), log scale
+  set tmargin at screen sy(0.245); set bmargin at screen sb(0.275)
+  set label 20 '(c)' at screen 0.012, graph 1.04 left front font fnt(12)
+  set format x '%.3f'
+  set xlabel 'swelling factor α' offset 0, 0.2
+  set ylabel 'barrier ΔE  [k_{out} R_{out}^2]'
+  set logscale y
+  set format y '10^{%L}'
+  set ytics 100 nomirror
+  set mytics 10
+  set yrange [*:*]
+  set key at graph 0.98, graph 0.97 right top vertical width -2 font ''.fnt(9)
+  if (ok(a_fold)) { set arrow 21 from a_fold, graph 0 to a_fold, graph 1 nohead dt 1 lw 1 lc rgb c_red back
+                    set label 21 sprintf('fold α_{c3,f} = %.6f', a_fold) at a_fold, graph 0.12 left front font fnt(8) tc rgb c_red offset 0.4, 0 }
+  if (ok(a_pf))   { set arrow 22 from a_pf, graph 0 to a_pf, graph 1 nohead dt 1 lw 1 lc rgb c_red back
+                    set label 22 sprintf('bifurcation α_{c,f} = %.6f', a_pf) at a_pf, graph 0.5 left front font fnt(8) tc rgb c_red offset 0.4, 0 }
+  plot \
+    f_b u 1:($3 > 0 ? $3 : NaN) w lp lc rgb c_blue pt 7 ps 0.5*psc lw 1.2 title 'flat → dome: E_u − E_{flat}', \
+    f_b u 1:($4 > 0 ? $4 : NaN) w lp lc rgb c_red pt 5 ps 0.5*psc lw 1.2 title 'dome → flat: E_u − E_{dome}'
+  unset label; unset arrow 21; unset arrow 22
+  unset logscale y; set format y '%g'; set yrange [*:*]
+  set format x ''; unset xlabel
+
   # ------------------------------------------------------------ kick-size table (text)
   # drawn on an empty plot covering the bottom-right corner
   set lmargin at screen 0.04; set rmargin at screen 0.50
-  set tmargin at screen 0.215; set bmargin at screen 0.105
+  set tmargin at screen sb(0.215); set bmargin at screen sb(0.105)
   unset border; unset xtics; unset ytics; unset mxtics; unset mytics
   unset xlabel; unset ylabel
   unset object; unset arrow
-  set key at screen 0.97, screen 0.006 right bottom vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.97, screen sb(0.006) right bottom vertical maxrows 4 width -1 font ''.fnt(9)
   set xrange [0:1]; set yrange [0:1]
   if (tab_ok) {
     set label 40 'Critical α for three kick sizes δ_{max}:' at graph 0.0, graph 0.95 left font fnt(9)
@@ -271,7 +333,7 @@ do for [ti = 1:2] {
   } else {
     set label 40 '(kick-size table missing)' at graph 0.0, graph 0.98 left font fnt(9) tc rgb c_grey
   }
-  if (strlen(info) > 0) { set label 49 info at screen 0.55, screen 0.178 left font fnt(8.5) tc rgb '#333333' }
+  if (strlen(info) > 0) { set label 49 info at screen 0.55, screen sb(0.178) left font fnt(8.5) tc rgb '#333333' }
   plot NaN notitle, \
     keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'always flat (α < α_{c3,f})', \
     keyentry w boxes fs solid 1.0 noborder fc rgb c_band_genuine title 'genuine hysteresis (α_{c3,f}..α_{c,f})', \
