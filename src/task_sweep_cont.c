@@ -353,9 +353,9 @@ static int grid_between(const sc_t *c, double a0, double a1, double *out, int ma
 }
 
 /* The equilibria at the grid alphas the chord P -> Q crosses (Newton at fixed alpha from the chord);
- * a point is kept if Newton converges close to the chord (at most a quarter of the step away) and,
- * where P and Q are alike in stability, to a state of the same stability (not the other branch of
- * a nearby fold). */
+ * a point is kept if Newton converges, where P and Q are alike in stability to a state of the same
+ * stability (not the other branch of a nearby fold), and close to the chord (at most a quarter of
+ * the step away) unless all three are stable. */
 static int grid_points(sc_t *c, const sd_bpoint *P, const sd_bpoint *Q, double h, double lamP, double lamQ, int id)
 {
     double ag[64];
@@ -370,9 +370,13 @@ static int grid_points(sc_t *c, const sd_bpoint *P, const sd_bpoint *Q, double h
         sd_newton_info ni;
         int r = sd_branch_newton(c->bd, ag[i], c->xw, c->p->sweep_newton_tol, 30, &ni, e, sizeof e);
         c->newton_it += ni.iter; c->hessians += ni.hessians;
-        if (r || wdist(c, c->xw, c->t) > 0.25 * h) continue;
+        if (r) continue;
         if (sd_branch_modes_current(c->bd, c->xw, c->nev, lam, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "stability at alpha = %.8f: %s", ag[i], e); return 1; }
         if ((lamP > -tol) == (lamQ > -tol) && (lam[0] > -tol) != (lamP > -tol)) continue;
+        /* near the chord, unless P, Q and the point are all stable: a nearly free mode (the free
+         * disk's saddle can turn in its plane at almost no cost, lambda ~ 1e-9) lets Newton move
+         * far along it to an equilibrium of the same stability and energy */
+        if (wdist(c, c->xw, c->t) > 0.25 * h && !(lamP > -tol && lamQ > -tol && lam[0] > -tol)) continue;
         int special = 0;
         for (int q = 0; q < c->npf; q++) special |= ag[i] == c->pf_alpha[q];
         if (add_row(c, ag[i], c->xw, P->ta + s * (Q->ta - P->ta), lam, id, special ? 2 : 1)) return 1;
