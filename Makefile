@@ -69,6 +69,10 @@ FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
 FIG14_GROUPS := $(foreach k,flow beads zeros farfield,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+# figs 5 and 8 by continuation (sweep.method = "continuation"): every branch, stable and unstable
+# (fig 8 also the energy barriers), drawn over the kick sweep; results fig-N-cont-results.tsv by the
+# pattern rule below
+FIG5C_GROUPS := continuation
 # fig 8's continuation (sweep.method = "continuation"): every branch, stable and unstable, and the
 # energy barriers, drawn over the kick sweep
 FIG8C_GROUPS := continuation barrier
@@ -177,6 +181,7 @@ $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
 $(foreach g,$(FIG8C_GROUPS),$(eval $(call export_rule,8-cont,$(g))))
+$(foreach g,$(FIG5C_GROUPS),$(eval $(call export_rule,5-cont,$(g))))
 $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
@@ -189,8 +194,8 @@ $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 $(DATA)/fig-10-eps-area-swim.dat: $(DATA)/fig-10-eps-area.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
 
-# fig 8 by continuation (its results: fig-8-cont-results.tsv, by the pattern rule above)
-$(DATA)/fig-8-cont.h5: figures/fig-8/scene.cfg bin/snapdisk
+# figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
+$(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set sweep.method=continuation
 
@@ -234,6 +239,7 @@ $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
 $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 $(eval $(call figure_rule,14,$(FIG14_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(DATA)/fig-10-eps-area-swim.dat $(DATA)/fig-10-eps-area-results.tsv
+figures/fig-5/$(QUALITY)/fig-5.pdf: $(DATA)/fig-5-cont-results.tsv $(foreach g,$(FIG5C_GROUPS),$(DATA)/fig-5-cont-$(g).dat)
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv $(DATA)/fig-8-cont-results.tsv $(foreach g,$(FIG8C_GROUPS),$(DATA)/fig-8-cont-$(g).dat)
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))

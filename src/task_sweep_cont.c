@@ -33,10 +33,11 @@
  * motions, which has the inertia of the full Hessian without its six zero modes (eigenvalues
  * differ, their signs and zeros do not: checked per branch against lambda_nonrigid of the
  * ungauged Hessian, results gauge_check_*). The gauge tilts a curved shape (three rim vertices at
- * z = 0), so the free disk's height is measured normal to the least-squares plane of its vertices.
+ * z = 0), so the free disk's height is measured normal to the best-fit plane of its vertices.
  *
  * Units: alpha 1, energies k_out R_out^2, heights R_out, eigenvalues k_out.
  */
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
@@ -61,7 +62,7 @@ static const char *const k_desc[K_NCOL] = {
     "bending energy, Gaussian part",
     "bending energy E_H + E_K",
     "attraction energy E_pot (framed disk)",
-    "shape height (free disk: normal to the least-squares plane of the vertices)",
+    "shape height (free disk: normal to the best-fit plane of the vertices (orthogonal regression))",
     "lowest eigenvalue of the Hessian (free coordinates; free disk: gauge held, rigid modes removed)",
     "second-lowest eigenvalue of the Hessian",
     "alpha component of the unit tangent in the metric w dx.dx' + dalpha^2 (0 at a fold; 1 on the flat branch)",
@@ -121,29 +122,31 @@ static int grow(sc_t *c)
     return 0;
 }
 
-/* height normal to the least-squares plane z = a + b x + c y of the vertices */
+/* height normal to the best-fit plane of the vertices (orthogonal regression: the normal is the
+ * covariance's eigenvector of the smallest eigenvalue, so the measure turns with the shape; the
+ * gauge tilts a saddle by ~20 degrees, where a vertical regression z = a + b x + c y is biased) */
 static double height_plane(const sd_mesh *m, const double *x)
 {
-    double S[3][3] = {{0}}, r[3] = {0};
-    for (int i = 0; i < m->nv; i++) {
-        double v[3] = {1.0, x[3 * i], x[3 * i + 1]}, z = x[3 * i + 2];
-        for (int a = 0; a < 3; a++) { r[a] += v[a] * z; for (int b = 0; b < 3; b++) S[a][b] += v[a] * v[b]; }
+    double cen[3] = {0, 0, 0}, S[9] = {0};
+    for (int i = 0; i < m->nv; i++) for (int a = 0; a < 3; a++) cen[a] += x[3 * i + a] / m->nv;
+    for (int i = 0; i < m->nv; i++)
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) S[3 * a + b] += (x[3 * i + a] - cen[a]) * (x[3 * i + b] - cen[b]);
+    gsl_matrix_view A = gsl_matrix_view_array(S, 3, 3);
+    gsl_vector *ev = gsl_vector_alloc(3);
+    gsl_matrix *V = gsl_matrix_alloc(3, 3);
+    gsl_eigen_symmv_workspace *ws = gsl_eigen_symmv_alloc(3);
+    double n[3] = {0, 0, 1};
+    if (ev && V && ws && gsl_eigen_symmv(&A.matrix, ev, V, ws) == 0) {
+        gsl_eigen_symmv_sort(ev, V, GSL_EIGEN_SORT_VAL_ASC);
+        for (int a = 0; a < 3; a++) n[a] = gsl_matrix_get(V, a, 0);
     }
-    /* Cramer's rule on the 3x3 normal equations */
-    double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) - S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
-                 S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
-    double sol[3];
-    for (int k = 0; k < 3; k++) {
-        double A[3][3];
-        memcpy(A, S, sizeof A);
-        for (int a = 0; a < 3; a++) A[a][k] = r[a];
-        sol[k] = (A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                  A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0])) / det;
-    }
-    double nx = -sol[1], ny = -sol[2], nz = 1.0, nn = sqrt(nx * nx + ny * ny + nz * nz);
+    if (ws) gsl_eigen_symmv_free(ws);
+    if (V) gsl_matrix_free(V);
+    if (ev) gsl_vector_free(ev);
     double lo = INFINITY, hi = -INFINITY;
     for (int i = 0; i < m->nv; i++) {
-        double h = (nx * x[3 * i] + ny * x[3 * i + 1] + nz * x[3 * i + 2]) / nn;
+        double h = n[0] * x[3 * i] + n[1] * x[3 * i + 1] + n[2] * x[3 * i + 2];
         lo = fmin(lo, h); hi = fmax(hi, h);
     }
     return hi - lo;

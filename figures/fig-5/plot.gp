@@ -10,6 +10,11 @@ f_eu = data.'/fig-5-sweep_e_up.dat'
 f_ed = data.'/fig-5-sweep_e_down.dat'
 f_hd = data.'/fig-5-sweep_h_down.dat'
 f_hu = data.'/fig-5-sweep_h_up.dat'
+# the continuation (sweep.method = "continuation", fig-5-cont.h5): every branch, stable solid,
+# unstable dashed; columns 1 alpha 2 E 3 E_s 4 E_H 5 E_K 6 E_B 7 dz 8 lambda_min (gauge held)
+# 11 branch 13 stable, and 15 the block's stability (branch_blocks)
+f_c  = branch_blocks(data.'/fig-5-cont-continuation.dat', 11, 13)
+resc = data.'/fig-5-cont-results.tsv'
 
 # critical values (NaN when missing from the results file -> band / line skipped)
 a_ce  = resnum(res, 'alpha_c_e')
@@ -115,7 +120,7 @@ do for [ti = 1:2] {
   unset y2tics; unset y2label
   set xtics 0.02 nomirror
   set mxtics 2
-  set key at graph 0.5, graph 0.975 center top vertical maxrows 3 width -3 font ''.fnt(9)
+  set key at graph 0.5, graph 0.975 center top vertical maxrows 4 width -4 font ''.fnt(8.5)
   set yrange [*:*]
   plot \
     f_eu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
@@ -138,11 +143,16 @@ do for [ti = 1:2] {
     f_hu u 1:($6*eS) w p ls 5 pt pt_up   ps 0.6*ps_up*psc notitle, \
     f_ed u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down*psc notitle, \
     f_hd u 1:($6*eS) w p ls 5 pt pt_down ps 0.6*ps_down*psc notitle, \
+    f_c u 1:($15 > 0.5 ? $2*eS : NaN) w l lc rgb c_black lw 1.2 notitle, \
+    f_c u 1:($15 < 0.5 ? $2*eS : NaN) w l lc rgb c_black lw 1.2 dt 2 notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'E (total)', \
     keyentry w p ls 2 pt 5 ps 0.7*psc title 'E_s (stretching)', \
     keyentry w p ls 3 pt 5 ps 0.7*psc title 'E_H (mean curv.)', \
     keyentry w p ls 4 pt 5 ps 0.7*psc title 'E_K (Gaussian curv.)', \
     keyentry w p ls 5 pt 5 ps 0.7*psc title 'E_B = E_H + E_K', \
+    keyentry w l lc rgb c_black lw 1.2 title 'E, continuation: stable', \
+    keyentry w l lc rgb c_black lw 1.2 dt 2 title 'E, continuation: unstable', \
+    keyentry w l lc rgb c_blue lw 1 title '(b): −λ_{min} continued (gauge held)', \
     0 w l lc rgb '#999999' lw 0.5 notitle
   unset label
 
@@ -173,6 +183,10 @@ do for [ti = 1:2] {
     f_hu u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 2 notitle, \
     f_ed u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
     f_hd u 1:(-$9*lS) axes x1y2 w l lc rgb c_sky lw 1 dt 3 notitle, \
+    f_c u 1:($15 > 0.5 ? $7 : NaN) w l lc rgb c_black lw 1.2 notitle, \
+    f_c u 1:($15 < 0.5 ? $7 : NaN) w l lc rgb c_black lw 1.2 dt 2 notitle, \
+    f_c u 1:($15 > 0.5 ? -$8*lS : NaN) axes x1y2 w l lc rgb c_blue lw 1 notitle, \
+    f_c u 1:($15 < 0.5 ? -$8*lS : NaN) axes x1y2 w l lc rgb c_blue lw 1 dt 2 notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'Δz (left axis)', \
     keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min} (right axis)', \
     keyentry w l lc rgb c_sky lw 1 dt 2 title '−λ_{min}, rigid modes excluded', \
