@@ -247,6 +247,17 @@ END {
   }
   close(file)
   if (nd) { setd("d/fig11_disks", nd); setd("d/fig11_cycle_sign_flips", flips); setd("d/fig11_cycle_maxrel_pct", 100 * maxrel) }
+  # ---- the energy barriers of fig 8 (continuation) in k_B T for the hydrogel disk: the energy unit
+  # k_out R_out^2 with k_out = (sqrt3/2) Y_3D h (Y_2D = 2 k / sqrt3 = Y_3D h), R_out = diameter / 2 ----
+  if ("fig-8-cont/barrier_flat_max" in V) {
+    Rm = need("pub/hydrogel_diameter") / 2 * 1e-6; hm = need("pub/hydrogel_thickness") * 1e-6; kT = need("pub/kT_room")
+    for (j = 1; j <= 2; j++) {
+      Y = need(j == 1 ? "pub/hydrogel_Y3D_low" : "pub/hydrogel_Y3D_high"); u = sqrt(3) / 2 * Y * hm * Rm ^ 2 / kT
+      setd("d/barrier_unit_kT_" (j == 1 ? "low" : "high"), u)
+      setd("d/barrier_flat_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_flat_max") * u)
+      setd("d/barrier_dome_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_dome_max") * u)
+    }
+  }
   # ---- the real hydrogel disk (sec. Stokesian dynamics and conclusions of the paper) ----
   if ("fig-10/tau_h" in V) {
     eta = need("pub/water_eta"); rho = need("pub/water_rho")
