@@ -76,6 +76,14 @@ FIG5C_GROUPS := continuation
 # fig 8's continuation (sweep.method = "continuation"): every branch, stable and unstable, and the
 # energy barriers, drawn over the kick sweep
 FIG8C_GROUPS := continuation barrier
+# fig 8 against the attraction depth, by continuation: the band [fold, bifurcation point] and the
+# largest barriers for each eps (the grid step only sets where the barriers are sampled: the points
+# themselves are located exactly, so a coarser d_alpha serves)
+# (from eps ~ 1.5e-6 on, on the draft mesh, the flat state's first instability is not the
+# axisymmetric dome mode: its +-phi branches are alike and return towards the flat branch, and the
+# dome branch is born at a later bifurcation, which the continuation does not locate)
+FIG8_EPS := 1e-7 2e-7 4e-7 7.3e-7 1e-6
+FIG8_EPS_DALPHA := 0.002
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -199,6 +207,21 @@ $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set sweep.method=continuation
 
+$(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
+
+$(DATA)/fig-8-cont-eps-table.tsv: $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
+	@printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
+	for e in $(FIG8_EPS); do ./bin/snapdisk results $(DATA)/fig-8-cont-eps-$$e.h5 | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.tmp; done
+	mv $@.tmp $@
+
+figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png &: figures/fig-8/eps.gp figures/common.gp $(DATA)/fig-8-cont-eps-table.tsv
+	@mkdir -p $(@D)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-8/$(QUALITY)/fig-8-eps.tmp'; quality='$(QUALITY)'" figures/fig-8/eps.gp
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-eps.pdf
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.png figures/fig-8/$(QUALITY)/fig-8-eps.png
+
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) --set relax.delta_max=$* --set sweep.hessian=false
@@ -243,7 +266,8 @@ figures/fig-5/$(QUALITY)/fig-5.pdf: $(DATA)/fig-5-cont-results.tsv $(foreach g,$
 figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv $(DATA)/fig-8-cont-results.tsv $(foreach g,$(FIG8C_GROUPS),$(DATA)/fig-8-cont-$(g).dat)
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
-fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
+fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png \
+    figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png
 
 # Fig 11: one swim run per thickness h/R, one 9-bead run per prescribed height dz
 FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14

@@ -35,6 +35,9 @@
  * ungauged Hessian, results gauge_check_*). The gauge tilts a curved shape (three rim vertices at
  * z = 0), so the free disk's height is measured normal to the best-fit plane of its vertices.
  *
+ * The run is serial (one thread: each branch starts where the flat branch found its bifurcation
+ * point); the Hessians' gradient evaluations are the cost.
+ *
  * Units: alpha 1, energies k_out R_out^2, heights R_out, eigenvalues k_out.
  */
 #include <gsl/gsl_eigen.h>
@@ -433,6 +436,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
     h = c->ds_max;
     const double cmin = cos(0.2);
     const char *why = "";
+    int after_fold = 0; /* the step after a located fold starts at dalpha/ds ~ 0: its sign says nothing */
     for (int np = 0;; np++) {
         if (np > 20000) { why = "20000 steps"; break; }
         for (;;) {
@@ -457,7 +461,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
             Q.alpha = ae;
             if (sd_branch_orient(c->bd, &Q, &P, 0, e, sizeof e)) { why = e; break; }
             end = 1;
-        } else if (P.ta * Q.ta < 0) {
+        } else if (P.ta * Q.ta < 0 && !after_fold) {
             /* passed a fold: locate it */
             if (sd_branch_fold(c->bd, &P, h, &Q, p->sweep_newton_tol, 1e-10, e, sizeof e)) { why = e; break; }
             fold = 1;
@@ -479,11 +483,9 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
         if (dzmax > 4.0 * dz0 && dz < dz0) { why = ""; fprintf(stderr, "snapdisk: continuation: branch %d returns to the flat state near alpha = %.8f\n", id, Q.alpha); break; }
         tmp = P; P = Q; Q = tmp;
         memcpy(lamP, lamQ, sizeof lamP);
-        h = fmin(c->ds_max, 1.5 * h);
-        if (fold) {
-            h = fmax(h, 1e-3 * c->ds_max);
-            /* from the fold on, orient along the travel through it */
-        }
+        after_fold = fold;
+        /* (after a fold the step restarts from at least 1e-3 ds_max: the bisection's last step is tiny) */
+        h = fmax(fmin(c->ds_max, 1.5 * h), fold ? 1e-3 * c->ds_max : 0.0);
     }
     if (why[0]) fprintf(stderr, "snapdisk: warning: branch %d ends at alpha = %.8f: %s\n", id, P.alpha, why);
     free(buf);
@@ -551,7 +553,6 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     c.vec = malloc(sizeof(double) * (size_t)c.n3 * 2);
     if (!c.md || !held || !x || !c.xw || !c.xw2 || !c.t || !c.lam || !c.vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     c.md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    int gauge[6] = {-1, -1, -1, -1, -1, -1};
     if (p->frame_clamped) {
         if (sd_model_frame(c.md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
             snprintf(err, errlen, "out of memory"); rc = 1; goto done;
@@ -562,7 +563,6 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         int ic = nearest_vertex(m, 0, 0, 0), r0 = nearest_vertex(m, 1, 0, 1);
         int r1 = nearest_vertex(m, cos(2 * M_PI / 3), sin(2 * M_PI / 3), 1), r2 = nearest_vertex(m, cos(4 * M_PI / 3), sin(4 * M_PI / 3), 1);
         int gi[6] = {3 * ic, 3 * ic + 1, 3 * r0 + 1, 3 * r0 + 2, 3 * r1 + 2, 3 * r2 + 2};
-        memcpy(gauge, gi, sizeof gi);
         c.md->fixed = calloc((size_t)c.n3, sizeof(int));
         mfree = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
         if (!c.md->fixed || !mfree) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
@@ -763,7 +763,6 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
     free(ba); free(bu); free(bf_); free(bdm);
-    (void)gauge;
     (void)nthreads;
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
