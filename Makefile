@@ -345,7 +345,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
 PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv $(wildcard paper/sections/*.tex) data/published.tsv
 PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
-  $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
+  $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-eps.pdf $(DATA)/fig-8-delta-table.tsv) \
   $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv)
 # (the optional tables of make bench / make tradeoff-swim are read when present but are no
 # prerequisites: a stale one would otherwise be rerun, for up to 1.5 h)
