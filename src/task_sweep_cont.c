@@ -667,12 +667,16 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             if (!isfinite(Ef) || !isfinite(Ed) || !(Ed < Ef)) continue;
             ba[nb] = a; bu[nb] = Ef; bf_[nb] = Ef; bdm[nb] = Ed; nb++;
         }
-        /* the folds of the branches that gave barriers: their end points (Delta E_dome = 0 there) */
+        /* the folds of the branches with an unstable part: their end points (Delta E_dome = 0 there) */
         for (int f = 0; f < c.nfold; f++) {
             int has = 0;
             for (int r = 0; r < c.n; r++)
-                if (C[K_BRANCH][r] == c.fold[f].branch && C[K_GRID][r] && !C[K_STABLE][r]) has = 1;
-            if (!has || !isfinite(c.fold[f].E_flat)) continue;
+                if (C[K_BRANCH][r] == c.fold[f].branch && !C[K_STABLE][r]) has = 1; /* (any row: a narrow band may hold no grid alpha) */
+            /* ... and a stable flat state there (the nearest flat row) */
+            int nr_ = -1;
+            for (int r = 0; r < c.n; r++)
+                if (C[K_BRANCH][r] == 0 && (nr_ < 0 || fabs(C[K_ALPHA][r] - c.fold[f].alpha) < fabs(C[K_ALPHA][nr_] - c.fold[f].alpha))) nr_ = r;
+            if (!has || nr_ < 0 || !C[K_STABLE][nr_] || !isfinite(c.fold[f].E_flat)) continue;
             ba[nb] = c.fold[f].alpha; bu[nb] = c.fold[f].E; bf_[nb] = c.fold[f].E_flat; bdm[nb] = c.fold[f].E; nb++;
         }
         /* ascending alpha */
