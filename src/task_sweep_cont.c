@@ -298,7 +298,22 @@ static int flat_leg(sc_t *c, double a_end, double *x)
     for (int k = 1; k <= n; k++) {
         double an = 1.0 + k * da;
         memcpy(xprev, x, sizeof(double) * (size_t)c->n3);
-        if (flat_at(c, a, an, x, lam)) return 1;
+        if (flat_at(c, a, an, x, lam)) {
+            /* no flat equilibrium by Newton from the predictor: try two half steps, else the flat
+             * branch ends here (a strongly compressed lattice can lose in-plane stability, e.g. the
+             * n_B = 120 mesh of fig 5 near alpha = 1.1) */
+            char why[512];
+            snprintf(why, sizeof why, "%s", c->err);
+            c->err[0] = 0;
+            memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
+            double ah = 0.5 * (a + an);
+            if (flat_at(c, a, a, x, NULL) || flat_at(c, a, ah, x, NULL) || flat_at(c, ah, an, x, lam)) {
+                fprintf(stderr, "snapdisk: warning: the flat branch ends at alpha = %.8f: %s\n", a, why);
+                c->err[0] = 0;
+                memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
+                return 0;
+            }
+        }
         if (lam[0] < -p->lambda_tol && lam_prev[0] >= -p->lambda_tol && c->npf < MAX_PF) {
             /* the flat state lost stability in (a, an): the bifurcation point, then the grid point again */
             double ac;
