@@ -7,6 +7,10 @@
 # Called as  gnuplot -e "data='data/<q>'; out='figures/fig-8/<q>/fig-8-eps.tmp'; quality='<q>'" figures/fig-8/eps.gp
 load 'figures/common.gp'
 tab = data.'/fig-8-cont-eps-table.tsv'
+stats tab u 1 nooutput
+e_lo = STATS_min / 1.3; e_hi = STATS_max * 1.3
+stats tab u ($3-1):($2-1) nooutput
+a_lo = 0; a_hi = STATS_max_y * 1.15
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 14, 16); eval cmd
   fscale = font_scale(ti, 14); psc = point_scale(ti, 14)
@@ -14,8 +18,10 @@ do for [ti = 1:2] {
   set lmargin at screen 0.16; set rmargin at screen 0.95
   set logscale xy
   set grid lc rgb '#dddddd'
-  set key top left font ''.fnt(8) spacing 1.2
+  set xrange [e_lo:e_hi]
+  set key bottom right font ''.fnt(8) spacing 1.2
   # (a) the band
+  set yrange [a_lo:a_hi]
   set tmargin at screen 0.93; set bmargin at screen 0.56
   set format x ''
   unset xlabel
@@ -32,6 +38,10 @@ do for [ti = 1:2] {
   set xlabel 'attraction depth ε  [k_{out} R_{out}^{-2}]'
   set ylabel 'largest barrier ΔE  [k_{out} R_{out}^2]'
   set label 1 '(b)' at screen 0.02, graph 1.0 left font fnt(11)
+  set yrange [*:*]
+  set logscale y
+  set format y '10^{%L}'
+  set key top left
   plot tab u 1:4 w lp pt 7 ps 1.0*psc lw 1.2 lc rgb c_blue t 'flat → dome (E_u − E_{flat} at the fold)', \
        tab u 1:5 w lp pt 5 ps 1.0*psc lw 1.2 lc rgb c_red t 'dome → flat (E_u − E_{dome} at α_{c,f})'
   unset label 1
