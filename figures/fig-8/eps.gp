@@ -11,22 +11,25 @@ stats tab u 1 nooutput
 e_lo = STATS_min / 1.3; e_hi = STATS_max * 1.3
 stats tab u ($3-1):($2-1) nooutput
 a_lo = 0; a_hi = STATS_max_y * 1.15
+stats tab u ($4 > 0 ? $4 : NaN):($5 > 0 ? $5 : NaN) nooutput
+b_lo = (STATS_min_x < STATS_min_y ? STATS_min_x : STATS_min_y) / 3; b_hi = (STATS_max_x > STATS_max_y ? STATS_max_x : STATS_max_y) * 3
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 14, 16); eval cmd
   fscale = font_scale(ti, 14); psc = point_scale(ti, 14)
   set multiplot
   set lmargin at screen 0.16; set rmargin at screen 0.95
-  set logscale xy
+  set logscale x
   set grid lc rgb '#dddddd'
   set xrange [e_lo:e_hi]
   set key bottom right font ''.fnt(8) spacing 1.2
-  # (a) the band
+  # (a) the band (linear in alpha - 1)
+  unset logscale y
   set yrange [a_lo:a_hi]
   set tmargin at screen 0.93; set bmargin at screen 0.56
   set format x ''
   unset xlabel
   set ylabel 'α − 1'
-  set format y '10^{%L}'
+  set format y '%g'
   set title sprintf("Framed disk of fig 8 by continuation, against ε  (QUALITY=%s)", quality) font ''.fnt(9)
   set label 1 '(a)' at screen 0.02, graph 1.0 left font fnt(11)
   plot tab u 1:($2-1) w lp pt 7 ps 1.0*psc lw 1.2 lc rgb c_blue t 'bifurcation point α_{c,f} (flat state unstable above)', \
@@ -38,7 +41,7 @@ do for [ti = 1:2] {
   set xlabel 'attraction depth ε  [k_{out} R_{out}^{-2}]'
   set ylabel 'largest barrier ΔE  [k_{out} R_{out}^2]'
   set label 1 '(b)' at screen 0.02, graph 1.0 left font fnt(11)
-  set yrange [*:*]
+  set yrange [b_lo:b_hi]
   set logscale y
   set format y '10^{%L}'
   set key top left
