@@ -452,8 +452,12 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
     const double cmin = cos(0.2);
     const char *why = "";
     int after_fold = 0; /* the step after a located fold starts at dalpha/ds ~ 0: its sign says nothing */
+    const int budget = 3 * (int)((c->amax - c->amin) / p->d_alpha + 1.5) + 100;
     for (int np = 0;; np++) {
-        if (np > 20000) { why = "20000 steps"; break; }
+        /* a budget of three steps per grid point of the range (and 100): a nearly free mode (the
+         * free saddle's in-plane rotation, lambda ~ 1e-9) turns the tangent quickly and the steps
+         * crawl in alpha; the branch then ends with a warning rather than take hours */
+        if (np > budget) { why = "step budget (3 per grid point of the alpha range) used up: the tangent turns fast here"; break; }
         for (;;) {
             e[0] = 0;
             r = sd_branch_arc_step(c->bd, &P, h, &Q, p->sweep_newton_tol, &ni, e, sizeof e);
