@@ -75,6 +75,21 @@ FIG8_GROUPS := sweep_e_up sweep_e_down
 FIG10_GROUPS := swim cycles
 FIG13_GROUPS := beads9
 FIG14_GROUPS := $(foreach k,flow beads zeros farfield stream,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+# figs 5 and 8 by continuation (sweep.method = "continuation"): every branch, stable and unstable
+# (fig 8 also the energy barriers), drawn over the kick sweep; results fig-N-cont-results.tsv by the
+# pattern rule below
+FIG5C_GROUPS := continuation
+# fig 8's continuation (sweep.method = "continuation"): every branch, stable and unstable, and the
+# energy barriers, drawn over the kick sweep
+FIG8C_GROUPS := continuation barrier
+# fig 8 against the attraction depth, by continuation: the band [fold, bifurcation point] and the
+# largest barriers for each eps (the grid step only sets where the barriers are sampled: the points
+# themselves are located exactly, so a coarser d_alpha serves)
+# (from eps ~ 1.5e-6 on, on the draft mesh, the flat state's first instability is not the
+# axisymmetric dome mode: its +-phi branches are alike and return towards the flat branch, and the
+# dome branch is born at a later bifurcation, which the continuation does not locate)
+FIG8_EPS := 1e-7 2e-7 4e-7 7.3e-7 1e-6
+FIG8_EPS_DALPHA := 0.002
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis)
 FIG8_DELTAS := 1e-4 3e-4 1e-3
@@ -181,6 +196,8 @@ endef
 $(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
 $(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
 $(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
+$(foreach g,$(FIG8C_GROUPS),$(eval $(call export_rule,8-cont,$(g))))
+$(foreach g,$(FIG5C_GROUPS),$(eval $(call export_rule,5-cont,$(g))))
 $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
@@ -247,6 +264,26 @@ $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf f
 	mv figures/fig-release/$(QUALITY)/fig-release.tmp.png figures/fig-release/$(QUALITY)/fig-release.png
 fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png
 
+# figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
+$(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
+
+$(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
+
+$(DATA)/fig-8-cont-eps-table.tsv: $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
+	@printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
+	for e in $(FIG8_EPS); do ./bin/snapdisk results $(DATA)/fig-8-cont-eps-$$e.h5 | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.tmp; done
+	mv $@.tmp $@
+
+figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png &: figures/fig-8/eps.gp figures/common.gp $(DATA)/fig-8-cont-eps-table.tsv
+	@mkdir -p $(@D)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-8/$(QUALITY)/fig-8-eps.tmp'; quality='$(QUALITY)'" figures/fig-8/eps.gp
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-eps.pdf
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.png figures/fig-8/$(QUALITY)/fig-8-eps.png
+
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
@@ -287,11 +324,13 @@ $(eval $(call figure_rule,10,$(FIG10_GROUPS)))
 $(eval $(call figure_rule,13,$(FIG13_GROUPS)))
 $(eval $(call figure_rule,14,$(FIG14_GROUPS)))
 figures/fig-10/$(QUALITY)/fig-10.pdf: $(foreach r,release-max paper release-c2f eps-area,$(DATA)/fig-10-$(r)-swim.dat $(DATA)/fig-10-$(r)-results.tsv)
-figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv
+figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv $(DATA)/fig-8-cont-results.tsv $(foreach g,$(FIG8C_GROUPS),$(DATA)/fig-8-cont-$(g).dat)
 figures/fig-6/$(QUALITY)/fig-6.pdf: data/published.tsv
+figures/fig-5/$(QUALITY)/fig-5.pdf: $(DATA)/fig-5-cont-results.tsv $(foreach g,$(FIG5C_GROUPS),$(DATA)/fig-5-cont-$(g).dat)
 
 $(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
-fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png
+fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png \
+    figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png
 
 # Fig 11: two swim runs per thickness h/R (the flat state released at alpha_c,f: fig-11-h*; at
 # alpha_max: fig-11-max-h*), one 9-bead run per prescribed height dz
@@ -378,7 +417,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 PAPER_PDF := paper/reproduction$(if $(filter paper,$(QUALITY)),,-$(QUALITY)).pdf
 PAPER_SRC := paper/reproduction.tex paper/preamble.tex paper/macros.sh paper/build.sh paper/compare.tsv paper/summary.tsv $(wildcard paper/sections/*.tex) data/published.tsv
 PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DATA)/table-1-results.tsv \
-  $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf $(DATA)/fig-8-delta-table.tsv) \
+  $(if $(filter 8,$(FIGS)),figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-eps.pdf $(DATA)/fig-8-delta-table.tsv) \
   $(if $(filter 10,$(FIGS)),$(DATA)/fig-10-eps-area-results.tsv $(foreach r,release-max paper release-c2f,$(DATA)/fig-10-$(r)-results.tsv)) \
   $(foreach n,$(EXTRA_FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf $(DATA)/fig-$(n)-results.tsv)
 # (the optional tables of make bench / make tradeoff-swim are read when present but are no

@@ -22,6 +22,10 @@
 #include "swim.h"
 
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+/* The sweep with sweep.method = "continuation" (task_sweep_cont.c): every equilibrium branch,
+ * stable and unstable (group continuation), the bifurcation points and folds, the energy barriers
+ * (group barrier). Called by sd_task_sweep. */
+int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 /* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
