@@ -138,8 +138,11 @@ function hname(h,   u, t) {
   if (h == "h_over_R") t = "$h/R$"
   else if (h == "gamma_FvK") t = "$\\gamma_\\mathrm{FvK}$"
   else if (h == "alpha_max") t = "$\\alpha_\\mathrm{max}$"
-  else if (h == "dz_max" || h == "dz") t = "$\\Delta z$"
+  else if (h == "dz" ) t = "$\\Delta z$"
+  else if (h == "dz_max") t = "largest $\\Delta z$"
   else if (h == "dz_com_per_cycle") t = "$\\Delta z_\\mathrm{CoM}$ per cycle"
+  else if (h == "dz_snap") t = "$\\Delta z$ after the snap"
+  else if (h == "dz_com_cycle1") t = "cycle 1"
   else if (h == "dz_com_cycle2") t = "cycle 2"
   else if (h == "dz_com_cycle3") t = "cycle 3"
   else if (h == "alpha_snap") t = "$\\alpha_\\mathrm{snap}$"
@@ -155,7 +158,8 @@ function hval(name, v) {
   if (name ~ /kappa_from$/) { gsub(/k_out/, "$k_\\mathrm{out}$", v); gsub(/k_in/, "$k_\\mathrm{in}$", v); return v }
   if (name ~ /frame\.weight$/) return v == "vertex_area" ? "$A_i/3$" : (v == "star_area" ? "the whole star $A_i$" : tex(v))
   if (name ~ /stokes\.mobility$/) return v == "rpy" ? "RPY" : (v == "paper" ? "as printed" : tex(v))
-  if (name ~ /swim\.integrator$/) return v == "quasistatic" ? "quasi-static" : (v == "euler" ? "explicit Euler" : (v == "rkf45" ? "RKF45" : tex(v)))
+  if (name ~ /swim\.integrator$/) return v == "quasistatic" ? "quasi-static" : (v == "euler" ? "explicit Euler" : (v == "rkf45" ? "RKF45" : (v == "continuation" ? "continuation" : tex(v))))
+  if (name ~ /swim\.release$/) return v == "instability" ? "at the instability" : (v == "max" ? "at $\\alpha_\\mathrm{max}$" : (v == "paper" ? "the paper protocol" : tex(v)))
   if (name ~ /swim\.snap$/) return v == "tolerance" ? "force threshold" : (v == "arrive" ? "arrival" : tex(v))
   return ""
 }
