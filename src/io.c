@@ -780,3 +780,16 @@ done:
     H5Fclose(f);
     return rc;
 }
+
+int sd_columns_reserve(double **col, int ncol, int n, int *cap, int first)
+{
+    if (n < *cap) return 0;
+    int nc = *cap ? 2 * *cap : first;
+    for (int k = 0; k < ncol; k++) {
+        double *q = realloc(col[k], sizeof(double) * (size_t)nc);
+        if (!q) return 1;
+        col[k] = q;
+    }
+    *cap = nc;
+    return 0;
+}

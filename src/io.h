@@ -44,4 +44,9 @@ int sd_h5_export_group(const char *file, const char *group, FILE *out, char *err
  * creation order, %.10g for the value. */
 int sd_h5_export_results(const char *file, FILE *out, char *err, size_t errlen);
 
+/* Room for row n in ncol growable columns of doubles (col[k], capacity *cap rows; doubled, starting
+ * at first rows): the series a task writes when it does not know their length in advance. Returns 0,
+ * or 1 on allocation failure (the columns stay valid). */
+int sd_columns_reserve(double **col, int ncol, int n, int *cap, int first);
+
 #endif

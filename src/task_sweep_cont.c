@@ -112,19 +112,6 @@ typedef struct {
 
 /* ---- rows ---------------------------------------------------------------------------- */
 
-static int grow(sc_t *c)
-{
-    if (c->n < c->cap) return 0;
-    int nc = c->cap ? 2 * c->cap : 256;
-    for (int k = 0; k < K_NCOL; k++) {
-        double *q = realloc(c->col[k], sizeof(double) * (size_t)nc);
-        if (!q) return 1;
-        c->col[k] = q;
-    }
-    c->cap = nc;
-    return 0;
-}
-
 /* height normal to the best-fit plane of the vertices (orthogonal regression: the normal is the
  * covariance's eigenvector of the smallest eigenvalue, so the measure turns with the shape; the
  * gauge tilts a saddle by ~20 degrees, where a vertical regression z = a + b x + c y is biased) */
@@ -163,7 +150,7 @@ static double height(const sc_t *c, const double *x)
 /* record the equilibrium x at alpha (lam: its two lowest eigenvalues) */
 static int add_row(sc_t *c, double alpha, const double *x, double ta, const double *lam, int branch, int grid)
 {
-    if (grow(c)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    if (sd_columns_reserve(c->col, K_NCOL, c->n, &c->cap, 256)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
     double parts[SD_NTERMS];
     sd_model_set_alpha(c->md, alpha);
     double E = sd_model_energy(c->md, x, c->xw2, parts), g2 = 0;

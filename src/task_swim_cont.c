@@ -72,23 +72,10 @@ typedef struct {
     char err[512];
 } cont_t;
 
-static int grow(cont_t *c)
-{
-    if (c->n < c->cap) return 0;
-    int nc = c->cap ? 2 * c->cap : 512;
-    for (int k = 0; k < C_NCOL; k++) {
-        double *q = realloc(c->col[k], sizeof(double) * (size_t)nc);
-        if (!q) return 1;
-        c->col[k] = q;
-    }
-    c->cap = nc;
-    return 0;
-}
-
 /* record the swimmer's current state as a row (and, in the first cycle, its shape) */
 static int add_row(cont_t *c, int up, double tau, double steps, double lam, int branch)
 {
-    if (grow(c)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    if (sd_columns_reserve(c->col, C_NCOL, c->n, &c->cap, 512)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
     const double a = c->md->alpha, ph = (a - 1.0) / (2.0 * (c->amax - 1.0));
     double com[3];
     sd_swimmer_com(c->sw, com);
