@@ -189,44 +189,82 @@ static int star_sums(const sd_mesh *m, const double *x, int i, double *Ai, doubl
     return 0;
 }
 
-static double e_bend_H(const sd_model *md, const double *x, double *g)
+/* The mean-curvature energy of the star of interior vertex i, E_H,i = (3/2) kappa |w|^2 / A_i, with
+ * its gradient added into g (global numbering) if g is not NULL; +inf if a triangle has zero area. */
+static double star_H(const sd_model *md, const double *x, int i, double *g)
 {
     const sd_mesh *m = md->mesh;
     const double kap = md->kappa;
+    const double *a = x + 3 * i;
+    double Ai, w[3];
+    if (star_sums(m, x, i, &Ai, w, NULL)) return INFINITY;
+    double w2 = dot3(w, w);
+    if (!g) return 1.5 * kap * w2 / Ai;
+    double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
+    for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+        int b, c;
+        tri_from(m->tri, m->vt[s], i, &b, &c);
+        const double *pb = x + 3 * b, *pc = x + 3 * c;
+        double u[3], v[3], N[3], e[3], exw[3], wxN[3], q[3];
+        sub3(u, pb, a); sub3(v, pc, a); cross3(N, u, v);
+        double nN2 = dot3(N, N), nN = sqrt(nN2);
+        sub3(e, pc, pb);
+        cross3(exw, e, w);
+        cross3(wxN, w, N);
+        double phi = dot3(N, exw) / (2.0 * nN);
+        for (int k = 0; k < 3; k++) q[k] = exw[k] / (2.0 * nN) - phi * N[k] / nN2;
+        const int vid[3] = {i, b, c};
+        double p[3][3];
+        sub3(p[0], pb, pc); sub3(p[1], pc, a); sub3(p[2], a, pb);
+        const double sgn[3] = {0.0, -1.0, 1.0};
+        for (int mm = 0; mm < 3; mm++) {
+            double gp[3], gA[3];
+            cross3(gp, p[mm], q);
+            cross3(gA, p[mm], N);
+            for (int k = 0; k < 3; k++)
+                g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] / (2.0 * nN)) - c2 * gA[k] / (2.0 * nN);
+        }
+    }
+    return 1.5 * kap * w2 / Ai;
+}
+
+/* The Gaussian-curvature energy of the star of interior vertex i, -(2/3) kappa (2 pi - sum theta),
+ * gradient added into g if not NULL; +inf if a triangle has zero area. */
+static double star_K(const sd_model *md, const double *x, int i, double *g)
+{
+    const sd_mesh *m = md->mesh;
+    const double pref = (2.0 / 3.0) * md->kappa;
+    const double *a = x + 3 * i;
+    double sum = 0.0;
+    for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
+        int b, c;
+        tri_from(m->tri, m->vt[s], i, &b, &c);
+        double u[3], v[3], X[3];
+        sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(X, u, v);
+        double C = sqrt(dot3(X, X)), D = dot3(u, v);
+        if (C == 0.0) return INFINITY;
+        sum += atan2(C, D);
+        if (!g) continue;
+        double uu = dot3(u, u), vv = dot3(v, v);
+        for (int k = 0; k < 3; k++) {
+            double gb = -(v[k] - D * u[k] / uu) / C, gc = -(u[k] - D * v[k] / vv) / C;
+            g[3 * b + k] += pref * gb;
+            g[3 * c + k] += pref * gc;
+            g[3 * i + k] -= pref * (gb + gc);
+        }
+    }
+    return -pref * (2.0 * M_PI - sum);
+}
+
+static double e_bend_H(const sd_model *md, const double *x, double *g)
+{
+    const sd_mesh *m = md->mesh;
     double E = 0.0;
     for (int i = 0; i < m->nv; i++) {
         if (m->boundary[i]) continue;
-        const double *a = x + 3 * i;
-        double Ai, w[3];
-        if (star_sums(m, x, i, &Ai, w, NULL)) return INFINITY;
-        double w2 = dot3(w, w);
-        E += 1.5 * kap * w2 / Ai;
-        if (!g) continue;
-        double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
-        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-            int b, c;
-            tri_from(m->tri, m->vt[s], i, &b, &c);
-            const double *pb = x + 3 * b, *pc = x + 3 * c;
-            double u[3], v[3], N[3], e[3], exw[3], wxN[3], q[3];
-            sub3(u, pb, a); sub3(v, pc, a); cross3(N, u, v);
-            double nN2 = dot3(N, N), nN = sqrt(nN2);
-            sub3(e, pc, pb);
-            cross3(exw, e, w);
-            cross3(wxN, w, N);
-            double phi = dot3(N, exw) / (2.0 * nN);
-            for (int k = 0; k < 3; k++) q[k] = exw[k] / (2.0 * nN) - phi * N[k] / nN2;
-            const int vid[3] = {i, b, c};
-            double p[3][3];
-            sub3(p[0], pb, pc); sub3(p[1], pc, a); sub3(p[2], a, pb);
-            const double sgn[3] = {0.0, -1.0, 1.0};
-            for (int mm = 0; mm < 3; mm++) {
-                double gp[3], gA[3];
-                cross3(gp, p[mm], q);
-                cross3(gA, p[mm], N);
-                for (int k = 0; k < 3; k++)
-                    g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] / (2.0 * nN)) - c2 * gA[k] / (2.0 * nN);
-            }
-        }
+        double Ei = star_H(md, x, i, g);
+        if (!isfinite(Ei)) return INFINITY;
+        E += Ei;
     }
     return E;
 }
@@ -234,32 +272,71 @@ static double e_bend_H(const sd_model *md, const double *x, double *g)
 static double e_bend_K(const sd_model *md, const double *x, double *g)
 {
     const sd_mesh *m = md->mesh;
-    const double pref = (2.0 / 3.0) * md->kappa;
     double E = 0.0;
     for (int i = 0; i < m->nv; i++) {
         if (m->boundary[i]) continue;
-        const double *a = x + 3 * i;
-        double sum = 0.0;
-        for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-            int b, c;
-            tri_from(m->tri, m->vt[s], i, &b, &c);
-            double u[3], v[3], X[3];
-            sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(X, u, v);
-            double C = sqrt(dot3(X, X)), D = dot3(u, v);
-            if (C == 0.0) return INFINITY;
-            sum += atan2(C, D);
-            if (!g) continue;
-            double uu = dot3(u, u), vv = dot3(v, v);
-            for (int k = 0; k < 3; k++) {
-                double gb = -(v[k] - D * u[k] / uu) / C, gc = -(u[k] - D * v[k] / vv) / C;
-                g[3 * b + k] += pref * gb;
-                g[3 * c + k] += pref * gc;
-                g[3 * i + k] -= pref * (gb + gc);
-            }
-        }
-        E -= pref * (2.0 * M_PI - sum);
+        double Ei = star_K(md, x, i, g);
+        if (!isfinite(Ei)) return INFINITY;
+        E += Ei;
     }
     return E;
+}
+
+int sd_star_vertices(const sd_mesh *m, int i, int *vid, int max)
+{
+    int n = m->vv_off[i + 1] - m->vv_off[i] + 1;
+    if (n > max) return -1;
+    vid[0] = i;
+    for (int s = m->vv_off[i]; s < m->vv_off[i + 1]; s++) vid[1 + s - m->vv_off[i]] = m->vv[s];
+    return n;
+}
+
+int sd_bend_star_hessian(const sd_model *md, double *xw, int i, double step, double *g, double *blk)
+{
+    const sd_mesh *m = md->mesh;
+    int vid[SD_STAR_MAX];
+    const int ns = sd_star_vertices(m, i, vid, SD_STAR_MAX), nl = 3 * ns;
+    if (ns < 0) return 1;
+    memset(blk, 0, sizeof(double) * (size_t)nl * (size_t)nl);
+    if (m->boundary[i] || (!md->active[SD_TERM_BEND_H] && !md->active[SD_TERM_BEND_K])) return 0;
+    double gp[3 * SD_STAR_MAX];
+    for (int col = 0; col < nl; col++) {
+        double *xk = xw + 3 * vid[col / 3] + col % 3, orig = *xk;
+        for (int side = 0; side < 2; side++) {
+            *xk = orig + (side ? -step : step);
+            double E = 0.0;
+            if (md->active[SD_TERM_BEND_H]) E += star_H(md, xw, i, g);
+            if (md->active[SD_TERM_BEND_K]) E += star_K(md, xw, i, g);
+            for (int r = 0; r < nl; r++) {
+                double *gr = g + 3 * vid[r / 3] + r % 3;
+                if (side) blk[(size_t)col * nl + r] = (gp[r] - *gr) / (2.0 * step);
+                else gp[r] = *gr;
+                *gr = 0.0;
+            }
+            if (!isfinite(E)) { *xk = orig; return 1; }
+        }
+        *xk = orig;
+    }
+    return 0;
+}
+
+void sd_stretch_edge_hessian(const sd_model *md, const double *x, int e, double K[9])
+{
+    const sd_mesh *m = md->mesh;
+    int a = m->edge[2 * e], b = m->edge[2 * e + 1];
+    double d[3];
+    sub3(d, x + 3 * b, x + 3 * a);
+    double L2 = dot3(d, d), L = sqrt(L2), r = md->rest[e] / L;
+    for (int p = 0; p < 3; p++)
+        for (int q = 0; q < 3; q++) K[3 * p + q] = md->k[e] * ((p == q ? 1.0 - r : 0.0) + r * d[p] * d[q] / L2);
+}
+
+double sd_attract_hessian_zz(const sd_model *md, const double *x, int i)
+{
+    if (!md->w_att || md->lj_eps == 0.0 || md->w_att[i] == 0.0) return 0.0;
+    double d2v;
+    sd_lj(x[3 * i + 2], md->lj_eps, md->lj_sigma, NULL, &d2v);
+    return md->w_att[i] * d2v;
 }
 
 double sd_term_energy(const sd_model *md, int term, const double *x, double *grad)

@@ -82,6 +82,21 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
 /* One term alone (energy, and gradient added into grad if not NULL). */
 double sd_term_energy(const sd_model *md, int term, const double *x, double *grad);
 
+/* Pieces of the Hessian (stability.c assembles them in its band):
+ * sd_star_vertices lists the star of vertex i (i itself, then its neighbours in mesh order; at most
+ * max, else -1) and returns how many. sd_bend_star_hessian: the (3 ns)^2 Hessian of the bending energy
+ * of that one star (E_H,i + E_K,i of the active terms) by central differences of its analytic gradient,
+ * blk[col * 3 ns + row] in the star's local numbering (3 * local vertex + c), unsymmetrised; zero for a
+ * rim vertex. xw is a scratch copy of the positions and g a scratch array of 3 nv zeros: both are
+ * returned as they came. Returns 0, or 1 if the energy is not finite at a displaced point.
+ * sd_stretch_edge_hessian: the 3x3 block K of spring e (d2E/dr_b dr_b = K = d2E/dr_a dr_a = -d2E/dr_a dr_b),
+ * analytic. sd_attract_hessian_zz: w_i v_pot''(z_i) (0 outside A_c), analytic. */
+#define SD_STAR_MAX 32
+int sd_star_vertices(const sd_mesh *m, int i, int *vid, int max);
+int sd_bend_star_hessian(const sd_model *md, double *xw, int i, double step, double *g, double *blk);
+void sd_stretch_edge_hessian(const sd_model *md, const double *x, int e, double K[9]);
+double sd_attract_hessian_zz(const sd_model *md, const double *x, int i);
+
 /* Discrete curvatures at every vertex (rim vertices get NAN): H_i = (3/2)|grad_i A_i|/A_i and
  * K_i = (2 pi - sum theta_j)/(A_i/3). For tests against analytic surfaces. */
 void sd_vertex_curvatures(const sd_mesh *m, const double *x, double *H, double *K);

@@ -31,6 +31,9 @@ struct sd_hess {
     int *held;      /* n flags: coordinates held in the last Hessian (original numbering) */
     double *xw, *gp, *gm;
     long nfev;
+    int method;     /* SD_HESS_LOCAL (default) or SD_HESS_COLOURED */
+    double *blk;    /* per-star bending blocks of the local method, blk_off[i] .. */
+    size_t *blk_off;
     int has_fixed;  /* the last Hessian had held coordinates */
     int rigid;      /* ... and the model is a free disk, so rigid modes are still to be deflated */
 };
@@ -49,6 +52,7 @@ void sd_hess_free(sd_hess *h)
     if (!h) return;
     free(h->perm); free(h->d2_off); free(h->d2); free(h->col_off); free(h->col);
     free(h->ab); free(h->fac); free(h->lu); free(h->ipiv); free(h->held); free(h->xw); free(h->gp); free(h->gm);
+    free(h->blk); free(h->blk_off);
     free(h);
 }
 
@@ -159,17 +163,19 @@ int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_s
     return sd_hess_compute_held(h, md, x, fd_step, md->fixed);
 }
 
-int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
+/* The default step: 1e-4 l0; the coloured method differences the attraction too, and v_pot varies on the
+ * scale sigma (its central second difference has relative error ~25 (step/sigma)^2; below z = -0.62 sigma
+ * it is infinite), so there a sigma far below the mesh spacing needs the smaller step. */
+static double default_step(const sd_hess *h, const sd_model *md, double fd_step, int coloured)
 {
-    const sd_mesh *m = h->m;
-    /* default step 1e-4 l0, and at most 3e-3 sigma when the attraction is on: v_pot varies on the scale
-     * sigma (its central second difference has relative error ~25 (step/sigma)^2) and below z = -0.62 sigma
-     * it is infinite, so a sigma far below the mesh spacing needs the smaller step */
-    double step = fd_step > 0 ? fd_step : 1e-4 * m->l0;
-    if (fd_step <= 0 && md->w_att && md->lj_sigma > 0) step = fmin(step, 3e-3 * md->lj_sigma);
-    memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
-    h->lu_ok = 0;
-    h->nfev = 0;
+    double step = fd_step > 0 ? fd_step : 1e-4 * h->m->l0;
+    if (coloured && fd_step <= 0 && md->w_att && md->lj_sigma > 0) step = fmin(step, 3e-3 * md->lj_sigma);
+    return step;
+}
+
+/* Whole-gradient differences, many columns at a time (the colour classes). */
+static int compute_coloured(sd_hess *h, const sd_model *md, const double *x, double step, const int *fixed)
+{
     /* the colour classes are independent: threads take them in turn, each with its own
      * perturbed copy and gradients; the symmetrised entries of two colours can meet in one band
      * slot, so the accumulation is atomic (the sum is the same in any order up to rounding of
@@ -215,6 +221,107 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
         free(xw); free(gp); free(gm);
     }
     h->nfev = nfev;
+    return bad;
+}
+
+/* Term by term: springs and attraction analytic, bending star by star (each star's own gradient
+ * differenced over its own 3 (deg + 1) coordinates, sd_bend_star_hessian). The stars are computed
+ * in parallel into their own blocks and summed into the band in vertex order, so the result is the
+ * same bit for bit on any number of threads. */
+static int compute_local(sd_hess *h, const sd_model *md, const double *x, double step, const int *fixed)
+{
+    const sd_mesh *m = h->m;
+    const int nv = m->nv;
+    if (!h->blk_off) {
+        h->blk_off = malloc(sizeof(size_t) * ((size_t)nv + 1));
+        if (!h->blk_off) return 1;
+        h->blk_off[0] = 0;
+        for (int i = 0; i < nv; i++) {
+            size_t nl = 3 * (size_t)(m->vv_off[i + 1] - m->vv_off[i] + 1);
+            h->blk_off[i + 1] = h->blk_off[i] + (m->boundary[i] ? 0 : nl * nl);
+        }
+        h->blk = malloc(sizeof(double) * (h->blk_off[nv] ? h->blk_off[nv] : 1));
+        if (!h->blk) { free(h->blk_off); h->blk_off = NULL; return 1; }
+    }
+    for (int i = 0; i < nv; i++)
+        if (m->vv_off[i + 1] - m->vv_off[i] + 1 > SD_STAR_MAX) return 1;
+    int bad = 0;
+    long nstar = 0;
+#pragma omp parallel reduction(| : bad) reduction(+ : nstar)
+    {
+        double *xw = malloc(sizeof(double) * (size_t)h->n), *g = calloc((size_t)h->n, sizeof(double));
+        if (!xw || !g) bad = 1;
+        else memcpy(xw, x, sizeof(double) * (size_t)h->n);
+#pragma omp for schedule(dynamic, 16)
+        for (int i = 0; i < nv; i++) {
+            if (bad || m->boundary[i]) continue;
+            if (sd_bend_star_hessian(md, xw, i, step, g, h->blk + h->blk_off[i])) bad = 1;
+            nstar += 6 * (m->vv_off[i + 1] - m->vv_off[i] + 1);
+        }
+        free(xw); free(g);
+    }
+    /* in full-gradient equivalents: one star gradient is 1/(interior vertices) of a bending gradient */
+    long interior = 0;
+    for (int i = 0; i < nv; i++) interior += !m->boundary[i];
+    h->nfev = interior ? (nstar + interior - 1) / interior : 0;
+    if (bad) return 1;
+    /* bending: each star's block, symmetrised, into the lower band */
+    for (int i = 0; i < nv; i++) {
+        if (m->boundary[i]) continue;
+        int vid[SD_STAR_MAX];
+        const int ns = sd_star_vertices(m, i, vid, SD_STAR_MAX), nl = 3 * ns;
+        const double *B = h->blk + h->blk_off[i];
+        for (int q = 0; q < nl; q++) {
+            int vq = vid[q / 3], dq = q % 3;
+            if (fixed && fixed[3 * vq + dq]) continue;
+            int s = bidx(h, vq, dq);
+            for (int p = 0; p < nl; p++) {
+                int vp = vid[p / 3], dp = p % 3;
+                if (fixed && fixed[3 * vp + dp]) continue;
+                int r = bidx(h, vp, dp);
+                if (r == s) band_add(h, r, s, B[(size_t)q * nl + p]);
+                else if (r > s) band_add(h, r, s, 0.5 * (B[(size_t)q * nl + p] + B[(size_t)p * nl + q]));
+            }
+        }
+    }
+    /* springs */
+    if (md->active[SD_TERM_STRETCH])
+        for (int e = 0; e < m->ne; e++) {
+            int va = m->edge[2 * e], vb = m->edge[2 * e + 1];
+            double K[9];
+            sd_stretch_edge_hessian(md, x, e, K);
+            if (!(isfinite(K[0]) && isfinite(K[4]) && isfinite(K[8]))) return 1;
+            for (int p = 0; p < 3; p++)
+                for (int q = 0; q < 3; q++) {
+                    const int pa = fixed && fixed[3 * va + p], pb = fixed && fixed[3 * vb + p];
+                    const int qa = fixed && fixed[3 * va + q], qb = fixed && fixed[3 * vb + q];
+                    int ra = bidx(h, va, p), rb = bidx(h, vb, p), sa = bidx(h, va, q), sb = bidx(h, vb, q);
+                    if (!pa && !qa && ra >= sa) band_add(h, ra, sa, K[3 * p + q]);
+                    if (!pb && !qb && rb >= sb) band_add(h, rb, sb, K[3 * p + q]);
+                    if (!pb && !qa) band_add(h, rb, sa, -K[3 * p + q]); /* (b,a) block; (a,b) is its transpose */
+                }
+        }
+    /* attraction */
+    if (md->active[SD_TERM_ATTRACT])
+        for (int i = 0; i < nv; i++) {
+            double hz = sd_attract_hessian_zz(md, x, i);
+            if (!isfinite(hz)) return 1;
+            if (hz != 0.0 && !(fixed && fixed[3 * i + 2])) band_add(h, bidx(h, i, 2), bidx(h, i, 2), hz);
+        }
+    return 0;
+}
+
+void sd_hess_set_method(sd_hess *h, sd_hess_method method) { h->method = method; }
+
+int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
+{
+    const sd_mesh *m = h->m;
+    const int coloured = h->method == SD_HESS_COLOURED;
+    const double step = default_step(h, md, fd_step, coloured);
+    memset(h->ab, 0, sizeof(double) * (size_t)h->ldab * (size_t)h->n);
+    h->lu_ok = 0;
+    h->nfev = 0;
+    int bad = coloured ? compute_coloured(h, md, x, step, fixed) : compute_local(h, md, x, step, fixed);
     if (bad) return 1;
     /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
      * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */

@@ -29,6 +29,14 @@ typedef struct sd_hess sd_hess;
 sd_hess *sd_hess_create(const sd_mesh *m);
 void sd_hess_free(sd_hess *h);
 
+/* How the Hessian is built. SD_HESS_LOCAL (the default): the springs and the attraction analytically,
+ * the bending energy star by star, each star's analytic gradient differenced over its own coordinates
+ * (about 6 (deg + 1) ~ 42 bending-gradient equivalents in all, whatever the mesh). SD_HESS_COLOURED:
+ * the whole gradient differenced over the colour classes (~6 x 70 gradient evaluations), the
+ * reference the tests hold the local one to. */
+typedef enum { SD_HESS_LOCAL = 0, SD_HESS_COLOURED = 1 } sd_hess_method;
+void sd_hess_set_method(sd_hess *h, sd_hess_method method);
+
 /* Hessian at x by compressed central differences with step fd_step [R_out] (0 = default
  * 1e-4 l0, at most 3e-3 sigma with the attraction on), over the coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
  * is not finite near x. */

@@ -23,6 +23,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
+#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,6 +70,7 @@ typedef struct {
     double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
     int n_unstable;
     long newton_it, hessians, bdf_steps, jacobians, snaps, secondary;
+    double wall_snap; /* wall time spent in the snaps [s] */
     char err[512];
 } cont_t;
 
@@ -240,9 +242,11 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     if (move_to(c, c->t)) { free(xr0); return 1; }
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
     sd_snap_info si;
+    const double w0 = omp_get_wtime();
     int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
+    c->wall_snap += omp_get_wtime() - w0;
     if (r == 3) sd_swimmer_set_state(c->sw, xr0, Z0); /* the seed decayed: nothing snapped */
     free(xr0);
     if (r == 3) return 3;
@@ -510,15 +514,41 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     sd_branch_set_final_hessian(c.bf, 0);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
-    int row0 = 0;
+    int row0 = 0, integrated = 0;
+    double ret_err = NAN;
+    double *xstart = malloc(sizeof(double) * (size_t)c.n3);
+    if (!xstart) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    memcpy(xstart, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     for (c.cycle = 0; c.cycle < p->cycles; c.cycle++) {
         int start = c.n;
         double z0 = c.n > 0 ? c.col[C_ZCOM][c.n - 1] : 0.0;
-        if (cycle(&c)) { snprintf(err, errlen, "cycle %d: %s", c.cycle + 1, c.err); rc = 1; goto done; }
+        if (c.cycle > 0 && p->periodic && ret_err < 1e-7) {
+            /* swim.periodic: the shape is back where cycle 1 started, the protocol has no noise and the
+             * energy and the mobility do not depend on the swimmer's position, so this cycle is cycle 1
+             * again, translated by its net displacement */
+            if (sd_columns_reserve(c.col, C_NCOL, c.n + row0, &c.cap, 512)) { snprintf(err, errlen, "out of memory"); rc = 1; free(xstart); goto done; }
+            for (int r = 0; r < row0; r++) {
+                for (int k = 0; k < C_NCOL; k++) c.col[k][c.n + r] = c.col[k][r];
+                c.col[C_T][c.n + r] += c.cycle;
+                c.col[C_ZCOM][c.n + r] += c.cycle * cyc[0];
+            }
+            c.n += row0;
+            const double dZ[3] = {0.0, 0.0, cyc[0]};
+            sd_swimmer_translate(c.sw, dZ);
+        } else {
+            if (cycle(&c)) { snprintf(err, errlen, "cycle %d: %s", c.cycle + 1, c.err); rc = 1; free(xstart); goto done; }
+            integrated++;
+        }
         cyc[c.cycle] = c.col[C_ZCOM][c.n - 1] - z0;
         for (int r = start; r < c.n; r++) tauc[c.cycle] += c.col[C_TAU][r];
-        if (c.cycle == 0) row0 = c.n;
+        if (c.cycle == 0) {
+            row0 = c.n;
+            const double *xe = sd_swimmer_shape(c.sw);
+            ret_err = 0;
+            for (int k = 0; k < c.n3; k++) ret_err = fmax(ret_err, fabs(xe[k] - xstart[k]));
+        }
     }
+    free(xstart);
     {
         char path[64];
         for (int k = 0; k < C_NCOL && !rc; k++) {
@@ -541,7 +571,9 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
         struct { const char *n; double v; const char *u, *d; } R[] = {
             {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
             {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
-            {"dz_com_cycle2_minus_cycle1", p->cycles > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's (0 for a deterministic protocol)"},
+            {"dz_com_cycle2_minus_cycle1", p->cycles > 1 && integrated > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's, both integrated (0 for a deterministic protocol; not written when cycle 2 is cycle 1 repeated)"},
+            {"cycle_return_error", ret_err, "R", "largest distance of a bead's shape position after cycle 1 from where cycle 1 started"},
+            {"cycles_integrated", (double)integrated, "1", "cycles integrated (swim.periodic: the others are cycle 1 translated)"},
             {"dz_com_10_cycles", c.col[C_ZCOM][c.n - 1], "R", "net displacement after all cycles"},
             {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
             {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
@@ -562,6 +594,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)"},
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
+            {"wall_snaps", c.wall_snap, "s", "wall time of all snaps (BDF integration; the rest of the run is the branches)"},
             {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},
             {"secondary_snaps", (double)c.secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
             {"mobility_products", (double)sd_swimmer_products(c.sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},

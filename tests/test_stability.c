@@ -6,6 +6,7 @@
 #include "../src/tasks.h"
 
 #include <math.h>
+#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,6 +52,7 @@ START_TEST(test_hessian_vs_dense)
     const int n = 3 * m->nv;
     const double h = 1e-4 * m->l0;
     sd_hess *hs = sd_hess_create(m);
+    sd_hess_set_method(hs, SD_HESS_COLOURED); /* the compression itself; the local method is held to it below */
     ck_assert_int_eq(sd_hess_compute(hs, md, x, h), 0);
     double *H = dense_fd_hessian(md, x, h);
     double dmax = 0, hmax = 0, asym = 0;
@@ -127,6 +129,59 @@ START_TEST(test_flat_spectrum)
 }
 END_TEST
 
+/* The default (local) Hessian, assembled term by term, against the whole-gradient coloured differences,
+ * on a dome of a free disk and on a framed disk whose centre sits in the attraction's well (sigma well
+ * below the mesh spacing, where the coloured method has to shrink its step); and bit for bit the same
+ * on one and two threads. */
+static double max_band_diff(const sd_hess *a, const sd_hess *b, int n, const int *held, double *amax)
+{
+    double d = 0;
+    *amax = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            if (held && (held[i] || held[j])) continue;
+            d = fmax(d, fabs(sd_hess_get(a, i, j) - sd_hess_get(b, i, j)));
+            *amax = fmax(*amax, fabs(sd_hess_get(b, i, j)));
+        }
+    return d;
+}
+
+START_TEST(test_hessian_local_vs_coloured)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 18, 0.5, err, sizeof err), 0);
+    const int n = 3 * m->nv;
+    for (int framed = 0; framed < 2; framed++) {
+        sd_model *md = sd_model_create(m, framed ? 1.0 : 0.24, framed ? 1066.0 : 150.0, 0);
+        if (framed) ck_assert_int_eq(sd_model_frame(md, 0, 1, 4e-4, 0.01, 0.3, 0), 0);
+        double *x = curved_state(m, md, framed ? 1.05 : 1.21);
+        sd_hess *hl = sd_hess_create(m), *hc = sd_hess_create(m);
+        sd_hess_set_method(hc, SD_HESS_COLOURED);
+        ck_assert_int_eq(sd_hess_compute(hc, md, x, 0), 0);
+        omp_set_num_threads(1);
+        ck_assert_int_eq(sd_hess_compute(hl, md, x, 0), 0);
+        double *band1 = malloc(sizeof(double) * (size_t)n * n);
+        for (int i = 0; i < n; i++) for (int j = 0; j < n; j++) band1[(size_t)i * n + j] = sd_hess_get(hl, i, j);
+        omp_set_num_threads(2);
+        ck_assert_int_eq(sd_hess_compute(hl, md, x, 0), 0);
+        long same = 0;
+        for (int i = 0; i < n; i++) for (int j = 0; j < n; j++) same += band1[(size_t)i * n + j] == sd_hess_get(hl, i, j);
+        double amax, d = max_band_diff(hl, hc, n, md->fixed, &amax), zmin = INFINITY;
+        for (int i = 0; i < m->nv; i++) zmin = fmin(zmin, x[3 * i + 2]);
+        printf("MEASURED: %s disk n_B=18 (z_min %.2e): local Hessian vs coloured: max diff %.2e of max entry %.3e (%.1e relative); "
+               "%ld of %ld entries equal on 1 and 2 threads; %ld vs %ld gradient evaluations\n",
+               framed ? "framed, attracted" : "free, dome", zmin, d, amax, d / amax, same, (long)n * n, sd_hess_nfev(hl), sd_hess_nfev(hc));
+        ck_assert_msg(d < 1e-7 * amax, "local and coloured Hessians differ by %.3e (max entry %.3e)", d, amax);
+        ck_assert_int_eq(same, (long)n * n);
+        free(band1); free(x);
+        sd_hess_free(hl); sd_hess_free(hc);
+        sd_model_free(md);
+    }
+    sd_mesh_free(m);
+}
+END_TEST
+
 Suite *suite_stability(void)
 {
     Suite *s = suite_create("stability");
@@ -134,6 +189,7 @@ Suite *suite_stability(void)
     tcase_set_timeout(tc, 300);
     tcase_add_test(tc, test_hessian_vs_dense);
     tcase_add_test(tc, test_flat_spectrum);
+    tcase_add_test(tc, test_hessian_local_vs_coloured);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -181,12 +181,12 @@ START_TEST(test_reciprocity_and_order)
 {
     char dir[256];
     sd_test_mkdtemp(dir, sizeof dir, "sd_swimcont");
-    /* the hysteretic cycle at three alpha steps (two cycles each: the second is the reading) */
+    /* the hysteretic cycle at three alpha steps (two cycles each, both integrated: the second is the reading) */
     const int steps[3] = {25, 50, 100};
     double net[3], c21[3];
     for (int k = 0; k < 3; k++) {
         char sets[128], tag[32];
-        snprintf(sets, sizeof sets, "--set swim.cycles=2 --set swim.steps=%d", steps[k]);
+        snprintf(sets, sizeof sets, "--set swim.cycles=2 --set swim.periodic=false --set swim.steps=%d", steps[k]);
         snprintf(tag, sizeof tag, "s%d", steps[k]);
         net[k] = swim_run(dir, tag, sets, "dz_com_per_cycle");
         char f[300];
