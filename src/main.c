@@ -3,6 +3,8 @@
 #include <getopt.h>
 #include <gsl/gsl_errno.h>
 #include <omp.h>
+
+extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -117,7 +119,11 @@ static int cmd_run(int argc, char **argv)
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
     sd_progress_init(&pr, quiet);
-    omp_set_num_threads(nthreads); /* the Hessian's colour classes and the pair sums share these threads */
+    omp_set_num_threads(nthreads); /* the Hessian's stars and the pair sums share these threads */
+    /* OpenBLAS's own threads: our parallel work is in the OpenMP regions; the LAPACK calls between them
+     * (banded and dense factorisations of ~10^3 unknowns) gain little from a second thread, and its
+     * spin-waiting took 14 s of system time in a 36 s fig-10 run (30 s wall with one BLAS thread) */
+    openblas_set_num_threads(1);
     sd_ckpt_setup(s, out, resume, ck_every);
     if (resume && (s->p.task == SD_TASK_SWIM || s->p.task == SD_TASK_BEADS9))
         fprintf(stderr, "snapdisk: note: the %s task writes no checkpoints yet; --resume runs it from the start\n",

@@ -152,7 +152,7 @@ static const pdef params[] = {
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},
-    {"swim", "newton_tol", PT_DOUBLE, NULL, OFF(newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-10, "k_out R_out",
+    {"swim", "newton_tol", PT_DOUBLE, NULL, OFF(newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-12, "k_out R_out",
      "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",
      "continuation: the protocol is deterministic and the shape dynamics does not depend on where the swimmer is, so once cycle 1 has returned to its starting shape (checked: cycle_return_error, to 1e-7 R) cycles 2..N repeat it exactly, translated; true writes them as cycle 1's rows shifted by its net displacement (only cycle 1 is integrated), false integrates every cycle."},
