@@ -9,7 +9,9 @@
  * Whatever the task's loop depends on from one step to the next must be in the parts (shape, RNG
  * state, the series so far, counters), so that a resumed run gives the uninterrupted run's output.
  *
- * The tags in use: "0", "1" (the sweep's two directions), "crit" (critical), "flow" (flow).
+ * The tags in use: "0", "1" (the sweep's two directions), "crit" (critical), "flow" (flow), "swim" (the swim
+ * task's alpha-step protocols: euler, rkf45, quasistatic and release = "paper"; the continuation protocol
+ * integrates one cycle, under a minute at paper quality, and writes none).
  * sd_ckpt_clear removes them all (every OUT.h5.ckpt*) once the output is committed.
  *
  * Usage (one step of a loop; `done` counts the steps finished):

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "checkpoint.h"
 #include "mesh.h"
 #include "relax.h"
 #include "swim.h"
@@ -284,7 +285,37 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     long total_products = 0, total_steps = 0, n_unconv = 0;
     double worst_g = 0;
-    for (int k = 0; k < N && !rc; k++) {
+    /* checkpoints (tag "swim", after an alpha step when one is due): everything the next step and the
+     * output depend on, so that a resumed run writes the uninterrupted run's dataset */
+    double Zc[3];
+    struct swim_ck { long k, products, steps, unconv, nsnap, rec_n, rec_full; double worst_g; } ckc = {0};
+    enum { NCK = S_NCOL + 13 };
+    sd_ckpt_part ck[NCK];
+    int nck = 0;
+    ck[nck++] = (sd_ckpt_part){xprev, sizeof(double) * n3}; /* the shape (xprev is free between steps) */
+    ck[nck++] = (sd_ckpt_part){Zc, sizeof Zc};
+    ck[nck++] = (sd_ckpt_part){gsl_rng_state(rng), gsl_rng_size(rng)};
+    ck[nck++] = (sd_ckpt_part){&ckc, sizeof ckc};
+    for (int c = 0; c < S_NCOL; c++) ck[nck++] = (sd_ckpt_part){col[c], sizeof(double) * (size_t)N};
+    ck[nck++] = (sd_ckpt_part){pos, sizeof(double) * (size_t)(per + 1) * n3};
+    ck[nck++] = (sd_ckpt_part){fld, sizeof(double) * (size_t)(per + 1) * n3};
+    ck[nck++] = (sd_ckpt_part){tauc, sizeof(double) * (size_t)p->cycles};
+    if (rec.x) {
+        ck[nck++] = (sd_ckpt_part){rec.x, sizeof(double) * (size_t)rec.cap * n3};
+        double *rf[5] = {rec.t, rec.al, rec.st, rec.dz, rec.zc};
+        for (int q = 0; q < 5; q++) ck[nck++] = (sd_ckpt_part){rf[q], sizeof(double) * (size_t)rec.cap};
+    }
+    int k0 = 0;
+    if (sd_ckpt_resuming() && sd_ckpt_load("swim", ck, nck) > 0) {
+        sd_swimmer_set_state(sw, xprev, Zc);
+        k0 = (int)ckc.k;
+        total_products = ckc.products; total_steps = ckc.steps; n_unconv = ckc.unconv; nsnap = (int)ckc.nsnap; worst_g = ckc.worst_g;
+        rec.n = (int)ckc.rec_n; rec.full = (int)ckc.rec_full;
+        for (int k = 0; k < k0; k++) sd_progress_step(pr, "resumed");
+        fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d of %d alpha steps (in cycle %d)\n", k0, N, k0 / per + 1);
+    }
+    double last_ck = sd_wall_time();
+    for (int k = k0; k < N && !rc; k++) {
         int ph = k % per;
         /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
         double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
@@ -333,6 +364,11 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         char what[128];
         snprintf(what, sizeof what, "cycle %d alpha=%.4f z_com=%.3e dz=%.3f", k / per + 1, alpha, row[S_ZCOM], row[S_DZ]);
         sd_progress_step(pr, what);
+        if (!rc && k + 1 < N && sd_ckpt_due(&last_ck)) {
+            sd_swimmer_get_state(sw, xprev, Zc);
+            ckc = (struct swim_ck){k + 1, total_products, total_steps, n_unconv, nsnap, rec.n, rec.full, worst_g};
+            sd_ckpt_save("swim", k + 1, ck, nck);
+        }
     }
     free(xprev);
     free(xnew);

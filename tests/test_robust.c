@@ -774,31 +774,35 @@ START_TEST(test_resume)
 }
 END_TEST
 
-/* The critical and flow tasks killed mid-run (SIGKILL once their checkpoint exists, checkpoints
+/* The critical, flow and swim tasks killed mid-run (SIGKILL once their checkpoint exists, checkpoints
  * after every step) and continued with --resume: the log says from where, the dataset is the
  * uninterrupted run's (h5diff, all but wall_time_s and created), no checkpoint remains. A small
- * critical scene (six thresholds, two threads) and the tiny flow scene (60 alpha steps). */
+ * critical scene (six thresholds, two threads), the tiny flow scene (60 alpha steps) and the tiny
+ * quasi-static swim scene (two cycles of 60 alpha steps, kicks from the RNG at every step). */
 START_TEST(test_resume_tasks)
 {
-    const char *scenes[2] = {"tests/scenes/critical_small.cfg", "tests/scenes/flow_small.cfg"};
-    const char *tags[2] = {"crit", "flow"}, *unit[2] = {"points", "alpha steps"};
-    for (int sc = 0; sc < 2; sc++) {
+    const char *scenes[3] = {"tests/scenes/critical_small.cfg", "tests/scenes/flow_small.cfg", "tests/scenes/swim_small.cfg"};
+    const char *tags[3] = {"crit", "flow", "swim"}, *unit[3] = {"points", "alpha steps", "alpha steps"};
+    /* (n_B = 64 for the critical scene: with the term-by-term Hessian its own n_B = 24 is over in 0.4 s,
+     * before a kill could land) */
+    const char *sets[3] = {"--set 'critical.n_B=[64]'", "", ""};
+    for (int sc = 0; sc < 3; sc++) {
         char ref[400], out[400], ck[420], cmd[1400], args[1400], log[4096], g0[400], g1[400], key[64];
         snprintf(ref, sizeof ref, "%s/%s-ref.h5", tmpdir, tags[sc]);
         snprintf(out, sizeof out, "%s/%s-res.h5", tmpdir, tags[sc]);
         snprintf(ck, sizeof ck, "%s.ckpt%s", out, tags[sc]);
-        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2", scenes[sc], ref);
+        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 %s", scenes[sc], ref, sets[sc]);
         ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-        snprintf(cmd, sizeof cmd, "exec %s run %s -o '%s' --quiet --threads 2 --checkpoint-every 0", sd_test_bin(), scenes[sc], out);
+        snprintf(cmd, sizeof cmd, "exec %s run %s -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), scenes[sc], out, sets[sc]);
         pid_t pid = start_job(cmd);
         ck_assert_msg(wait_for(ck, 60), "no checkpoint %s appeared", ck);
-        usleep(150000);
+        usleep(sc == 2 ? 2500000 : 150000); /* the swim run (7 s): past its first snap, so the snap frames are restored too */
         kill(-pid, SIGKILL);
         int st;
         ck_assert_int_eq(waitpid(pid, &st, 0), pid);
         ck_assert_msg(WIFSIGNALED(st), "%s: the run was over before the kill", scenes[sc]);
         ck_assert(!sd_test_exists(out) && sd_test_exists(ck));
-        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 --resume", scenes[sc], out);
+        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 --resume %s", scenes[sc], out, sets[sc]);
         ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
         snprintf(key, sizeof key, "resumed from its checkpoint after ");
         const char *q = strstr(log, key);
