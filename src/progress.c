@@ -45,6 +45,13 @@ void sd_progress_step(sd_progress *p, const char *what)
     }
 }
 
+void sd_progress_note(sd_progress *p, const char *what)
+{
+    if (!p || p->quiet) return;
+    p->done--;
+    sd_progress_step(p, what);
+}
+
 void sd_progress_end(sd_progress *p)
 {
     if (!p->quiet && p->tty && p->stage[0]) fputc('\n', stderr);

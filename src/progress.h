@@ -16,6 +16,8 @@ void sd_progress_init(sd_progress *p, int quiet);
 void sd_progress_stage(sd_progress *p, const char *stage, long total);
 /* One more step done; `what` says where we are (e.g. "alpha=1.0234 E=1.2e-3"). */
 void sd_progress_step(sd_progress *p, const char *what);
+/* The same line within a long step, without counting a step (NULL p: nothing). */
+void sd_progress_note(sd_progress *p, const char *what);
 void sd_progress_end(sd_progress *p);
 /* Wall-clock seconds since an arbitrary origin. */
 double sd_wall_time(void);

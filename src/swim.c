@@ -2,6 +2,7 @@
 #include "swim.h"
 
 #include "branch.h"
+#include "progress.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -31,7 +32,10 @@ struct sd_swimmer {
     double Sinv[9];
     double *g, *fa, *xl, *v, *w; /* work */
     long products;
+    sd_progress *pr;    /* not owned: where long snaps say how far they are (NULL: silent) */
 };
+
+void sd_swimmer_set_progress(sd_swimmer *sw, sd_progress *pr) { sw->pr = pr; }
 
 sd_model *sd_swimmer_model(sd_swimmer *sw) { return sw->md; }
 
@@ -522,6 +526,27 @@ static double grad_norm_free(sd_swimmer *sw)
     return sqrt(s);
 }
 
+/* The smallest triangle area of shape x relative to the same triangle's area in the flat reference
+ * mesh (and which triangle). A triangle collapsing to a line is where the spring mesh folds over: the
+ * discrete bending energy is singular there (1 / A_i) and no integrator can follow the state. */
+static double min_area_ratio(const sd_mesh *m, const double *x, int *which)
+{
+    double rmin = INFINITY;
+    for (int q = 0; q < m->nt; q++) {
+        const int *v = m->tri + 3 * q;
+        double A[2];
+        for (int pass = 0; pass < 2; pass++) {
+            const double *y = pass ? m->x0 : x;
+            double u[3], w[3];
+            for (int k = 0; k < 3; k++) { u[k] = y[3 * v[1] + k] - y[3 * v[0] + k]; w[k] = y[3 * v[2] + k] - y[3 * v[0] + k]; }
+            double n0 = u[1] * w[2] - u[2] * w[1], n1 = u[2] * w[0] - u[0] * w[2], n2 = u[0] * w[1] - u[1] * w[0];
+            A[pass] = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+        }
+        if (A[0] / A[1] < rmin) { rmin = A[0] / A[1]; if (which) *which = q; }
+    }
+    return rmin;
+}
+
 int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
@@ -565,6 +590,14 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         unpack(sw, y);
         for (size_t k = 0; k < dim; k++)
             if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
+        int tq = -1;
+        double ar = min_area_ratio(sw->md->mesh, sw->xr, &tq);
+        if (ar < 1e-3) {
+            snprintf(err, errlen, "the mesh folds over at t = %.4g eta R/k_out of the snap: triangle %d has shrunk to %.1e of its reference area "
+                     "(BDF step %.1e); the discrete bending energy is singular there and this snap cannot be followed on this mesh", t, tq, ar, h);
+            rc = 1;
+            goto done;
+        }
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
         if (!have) {
             double gn = grad_norm_free(sw), away = 0;
@@ -594,6 +627,12 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
                     next_try = 0.1 * gn;
                 }
             }
+        }
+        if (sw->pr) {
+            char what[160];
+            snprintf(what, sizeof what, "snap: t = %.4g eta R/k_out (step %.2g), %ld BDF steps, %d Newton tries, %s", t, h, info->steps, info->newton_tries,
+                     have ? "arriving at the new state" : "new state not found yet");
+            sd_progress_note(sw->pr, what);
         }
         if (have) {
             double dist = 0;

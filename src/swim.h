@@ -19,8 +19,12 @@
 
 #include "energy.h"
 #include "stokes.h"
+#include "progress.h"
 
 typedef struct sd_swimmer sd_swimmer;
+
+/* Where long snaps report how far they are (the run's progress line; NULL: silent). */
+void sd_swimmer_set_progress(sd_swimmer *sw, sd_progress *pr);
 
 typedef enum { SD_INT_EULER = 0, SD_INT_RKF45 = 1 } sd_integrator;
 

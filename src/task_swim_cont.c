@@ -512,6 +512,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     /* the flat branch's own Hessian only steers its Newton (chord); tangents and eigenvalues come from bd's */
     sd_branch_set_final_hessian(c.bf, 0);
+    sd_swimmer_set_progress(c.sw, c.pr);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     int row0 = 0, integrated = 0;
