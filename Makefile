@@ -342,16 +342,17 @@ FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 
 # during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
 # RUN.h5.failed, the table gives that thickness NaN and the reason, and the run is not retried until the
 # scene or the program changes. Any other failure stops make.
-FIG11_RUN = if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
+FIG11_RUN = echo $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
+	if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1) 2>&1 | tee $@.log >&2; rc=$${PIPESTATUS[0]}; \
 	if [ $$rc -ne 0 ] && grep -q 'the mesh folds over' $@.log; then grep -o 'snap .*folds over.*on this mesh' $@.log > $@.failed; rm -f $@.log; exit 0; fi; \
 	rm -f $@.log $@.failed; exit $$rc
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(call FIG11_RUN,)
+	@$(call FIG11_RUN,)
 $(DATA)/fig-11-max-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(call FIG11_RUN,--set swim.release=max)
+	@$(call FIG11_RUN,--set swim.release=max)
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*

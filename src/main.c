@@ -125,11 +125,9 @@ static int cmd_run(int argc, char **argv)
      * spin-waiting took 14 s of system time in a 36 s fig-10 run (30 s wall with one BLAS thread) */
     openblas_set_num_threads(1);
     sd_ckpt_setup(s, out, resume, ck_every);
-    if (resume && s->p.task == SD_TASK_SWIM && s->p.integrator == 3 && s->p.release != 3)
-        fprintf(stderr, "snapdisk: note: the continuation protocol writes no checkpoints (it integrates one cycle: under a minute at "
-                        "paper quality for fig 10); --resume runs it from the start\n");
-    if (resume && s->p.task == SD_TASK_BEADS9)
-        fprintf(stderr, "snapdisk: note: the beads9 task writes no checkpoints (it takes well under a second); --resume runs it from the start\n");
+    /* (the continuation protocol and beads9 write no checkpoints: the first integrates one cycle, 33 s at
+     * paper quality for fig 10, the second takes well under a second; --resume, which the Makefile passes
+     * to every run, simply runs them) */
     double t0 = sd_wall_time();
     int rc = sd_scene_write_h5(s, h, "/");
     if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));

@@ -66,9 +66,10 @@ static double rate(int n, double seconds) { return 0.5 * n * (n - 1) / seconds; 
  * gamma_FvK = 600) at alpha = 1.01, below the threshold: a kicked flat disk. */
 static void stage_costs(void)
 {
-    enum { NS = 5, NST = 5 };
+    enum { NS = 5, NST = 7 };
     const int nbs[NS] = {24, 40, 60, 120, 240};
-    const char *stage[NST] = {"mesh", "energy_gradient", "minimisation", "hessian_lowest_eigenvalue", "mobility_product_1thread"};
+    const char *stage[NST] = {"mesh", "energy_gradient", "minimisation", "hessian_lowest_eigenvalue", "mobility_product_1thread",
+                              "hessian_build_local", "hessian_build_coloured"};
     double t[NST][NS], nvs[NS];
     printf("# stage\tn_B\tvertices\tseconds\twork\n");
     for (int k = 0; k < NS; k++) {
@@ -106,6 +107,16 @@ static void stage_costs(void)
         t[3][k] = omp_get_wtime() - t0;
         printf("stage_cost\t%s\t%d\t%d\t%.4e\t%ld gradient evaluations, bandwidth %d%s\n", stage[3], nbs[k], m->nv, t[3][k], sd_hess_nfev(hs),
                sd_hess_bandwidth(hs), hr ? " (failed)" : "");
+        /* the Hessian alone, both methods (the term-by-term default and the whole-gradient colour classes it replaced) */
+        for (int meth = 0; meth < 2; meth++) {
+            sd_hess_set_method(hs, meth ? SD_HESS_COLOURED : SD_HESS_LOCAL);
+            reps = 0; t0 = omp_get_wtime();
+            do { sd_hess_compute(hs, md, x, 0.0); reps++; } while (omp_get_wtime() - t0 < 0.3);
+            t[5 + meth][k] = (omp_get_wtime() - t0) / reps;
+            printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d builds, %ld gradient evaluations each%s\n", stage[5 + meth], nbs[k], m->nv, t[5 + meth][k], reps,
+                   sd_hess_nfev(hs), meth ? "" : " (bending-gradient equivalents)");
+        }
+        printf("hessian_speedup\t%d\t%.2f\tcoloured / local build time\n", nbs[k], t[6][k] / t[5][k]);
         sd_hess_free(hs);
         sd_stokes st = {0.1 * m->l0, 1.0, SD_MOB_RPY, 1};
         sd_stokes_ws *w = sd_stokes_ws_create(m->nv, 1);

@@ -511,6 +511,27 @@ START_TEST(test_launch_prefix)
 }
 END_TEST
 
+/* The most violent snap of fig 11: the thickest disk (h/R = 0.14, gamma_FvK = 544) released at its
+ * alpha_max = 1.196, far inside the unstable range (lambda_min = -2.2), at the paper's n_B = 60. During
+ * the snap a triangle collapses (the mesh folds over), where the discrete bending energy is singular:
+ * the run must say so, exit non-zero and leave no output, rather than let the BDF step shrink forever
+ * (it used to stall at t = 0.42 with steps of 1e-8 for hours). */
+START_TEST(test_snap_fold_over)
+{
+    char out[400], args[1400], log[8192];
+    snprintf(out, sizeof out, "%s", sd_test_tmp("/tmp/sd_ext_foldover.h5"));
+    snprintf(args, sizeof args, "run figures/fig-11/scene.cfg -o '%s' --quality paper --threads 2 --set material.gamma_FvK=544.21769 "
+             "--set swim.alpha_max=1.196 --set swim.release=max --set swim.cycles=1", out);
+    int rc = sd_test_run(args, log, sizeof log);
+    const char *q = strstr(log, "the mesh folds over");
+    printf("MEASURED: h/R = 0.14 released at alpha_max = 1.196 (n_B = 60): exit %d, output %s; %.160s\n", rc,
+           sd_test_exists(out) ? "WRITTEN" : "none", q ? q : "(no fold-over message)");
+    ck_assert_int_ne(rc, 0);
+    ck_assert_msg(q != NULL, "no fold-over message: %s", log);
+    ck_assert(!sd_test_exists(out));
+}
+END_TEST
+
 Suite *suite_extremes(void)
 {
     Suite *s = suite_create("extremes");
@@ -526,6 +547,7 @@ Suite *suite_extremes(void)
     tcase_add_test(tc, test_sigma_small);
     tcase_add_test(tc, test_unconverged_minimiser);
     tcase_add_test(tc, test_launch_prefix);
+    tcase_add_test(tc, test_snap_fold_over);
     suite_add_tcase(s, tc);
     return s;
 }
