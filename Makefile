@@ -212,8 +212,10 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
 #   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha);
 #   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
-#                 other modes give).
-FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi
+#                 other modes give);
+#   cycles2       two cycles, both integrated (swim.periodic = false): cycle 2 - cycle 1, the check that
+#                 repeating cycle 1 (what the other runs do for cycles 2..N) is what integrating gives.
+FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2
 FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME)
 # a root attribute (a scene parameter) of an output
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
@@ -232,6 +234,9 @@ $(DATA)/fig-10-release-c2f.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig
 $(DATA)/fig-10-eps0.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set frame.epsilon=0 --set swim.cycles=2
+$(DATA)/fig-10-cycles2.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false
 $(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set frame.epsilon=5e-8

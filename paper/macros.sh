@@ -402,17 +402,6 @@ END {
   if ("fig-11/exponent_alpha_c_f_h" in V) put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue gives $\\alpha_{c,f}-1\\propto h^{" fmt(V["fig-11/exponent_alpha_c_f_h"]) "}$")
   else put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue ($\\alpha_{c,f}$, independent of the kicks) is not recorded by these runs, so the claim $\\alpha_{c,f}-1\\propto h^2$ is not tested here")
   setd("d/fig14_disk_vortices_in_sheet", vin); setd("d/fig14_disk_vortices_off_sheet", voff)
-  # fig 11: do cycles 2 and 3 of the same disk agree?  (columns of fig-11-disk.tsv)
-  file = data "/fig-11-disk.tsv"; flips = 0; maxrel = 0; nd = 0
-  while ((getline line < file) > 0) {
-    if (line ~ /^#/) continue
-    n = split(line, c, "\t"); if (n < 7) continue
-    nd++; c2 = c[6] + 0; c3 = c[7] + 0
-    if (c2 * c3 < 0) flips++
-    else if (c2 + c3 != 0) { rel = abs_(c2 - c3) / (abs_(c2 + c3) / 2); if (rel > maxrel) maxrel = rel }
-  }
-  close(file)
-  if (nd) { setd("d/fig11_disks", nd); setd("d/fig11_cycle_sign_flips", flips); setd("d/fig11_cycle_maxrel_pct", 100 * maxrel) }
   # ---- the energy barriers of fig 8 (continuation) in k_B T for the hydrogel disk: the energy unit
   # k_out R_out^2 with k_out = (sqrt3/2) Y_3D h (Y_2D = 2 k / sqrt3 = Y_3D h), R_out = diameter / 2 ----
   if ("fig-8-cont/barrier_flat_max" in V) {

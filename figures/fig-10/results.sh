@@ -6,7 +6,7 @@
 set -euo pipefail
 d=$1
 sd=./bin/snapdisk
-for r in release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi; do
+for r in release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2; do
   [ -f "$d/fig-10-$r.h5" ] || { echo "figures/fig-10/results.sh: $d/fig-10-$r.h5 is missing" >&2; exit 1; }
 done
 val() { "$sd" results "$d/fig-10-$1.h5" | awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}'; }
@@ -26,6 +26,7 @@ row dz_com_per_cycle_eps_area "$(val eps-area dz_com_per_cycle)" R "net displace
 for r in release-max release-c2f; do
   row "dz_snap_${r//-/_}" "$(val $r dz_snap)" R "shape height right after the snap up, reading $r"
 done
+row dz_com_cycle2_minus_cycle1 "$(val cycles2 dz_com_cycle2_minus_cycle1)" R "cycle 2 minus cycle 1 of the default reading, both integrated (swim.periodic = false; the scene's own run repeats cycle 1)"
 e0=$(val eps0 dz_com_per_cycle)
 row net_eps0_per_cycle "$e0" R "net displacement per cycle of the same disk without attraction (eps = 0: no hysteresis, so none is expected)"
 awk -v a="$e0" -v b="$n1" 'BEGIN {printf "net_eps0_ratio\t%.10g\t1\t|net without attraction| / |net of the default reading| at the same resolution\n", (a < 0 ? -a : a) / (b < 0 ? -b : b)}'

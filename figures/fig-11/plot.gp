@@ -34,15 +34,16 @@ la = 0.5; pa = 2.0
 fit la + pa * x disk u (log($1)):(log($8 - 1)) via la, pa
 lq = 0.5; q = 3.0
 fit lq + q * x disk u (log($1)):(log(abs($5))) via lq, q
-stats disk u ($5 > 0 ? 1 : 0) nooutput
+# (a disk with no reading, NaN: its snap folded the mesh over, is not counted)
+stats disk u ($5 == $5 ? ($5 > 0 ? 1 : 0) : NaN) nooutput
 npos = STATS_sum; nd = STATS_records
-stats disk u (abs($5) < abs($6 - $7) ? 1 : 0) nooutput
-nnoise = STATS_sum
 # alpha_c,f - 1 ~ h^p from the root of the flat state's lowest eigenvalue (column 10)
 lc = 0.5; pc = 2.0
 fit lc + pc * x disk u (log($1)):(log($10 - 1)) via lc, pc
-stats dmax u ($5 > 0 ? 1 : 0) nooutput
-nposm = STATS_sum
+stats dmax u ($5 == $5 ? ($5 > 0 ? 1 : 0) : NaN) nooutput
+nposm = STATS_sum; ndm = STATS_records
+stats dmax u 1 nooutput
+ntot = STATS_records
 set print res
 print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), framed disks released at alpha_c,f, dz right after the snap (published 0.022)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tstandard error of c (residual-scaled)", c_err)
@@ -56,12 +57,12 @@ print sprintf("prefactor_c_release_max\t%.10g\t1\tc, disks released at alpha_max
 print sprintf("prefactor_c_release_max_err\t%.10g\t1\tits standard error", cm_err)
 print sprintf("exponent_free_release_max\t%.10g\t1\tfree exponent, disks released at alpha_max", nm)
 print sprintf("exponent_free_release_max_err\t%.10g\t1\tits standard error", nm_err)
-print sprintf("disks\t%d\t1\tframed disks in each fit", nd)
+print sprintf("disks\t%d\t1\tframed disks released at alpha_c,f with a reading (in its fit)", nd)
+print sprintf("disks_release_max\t%d\t1\tframed disks released at alpha_max with a reading (in its fit; of %d, the others' snaps fold the mesh over)", ndm, ntot)
 print sprintf("disks_right_sign\t%d\t1\tdisks released at alpha_c,f whose distance per cycle points towards -z (as published)", nd - npos)
-print sprintf("disks_within_spread\t%d\t1\tdisks released at alpha_c,f whose distance per cycle is smaller than |cycle 1 - cycle 2| (deterministic protocol: ~0)", nnoise)
 print sprintf("exponent_alpha_c_f_h\t%.10g\t1\talpha_c,f - 1 ~ h^p from the root of the flat state's lowest eigenvalue: p (the text: 2; its own formula: 1)", pc)
 print sprintf("disks_positive_instability\t%d\t1\tdisks (of %d) released at alpha_c,f that swim towards +z", npos, nd)
-print sprintf("disks_positive_release_max\t%d\t1\tdisks (of %d) released at alpha_max that swim towards +z", nposm, nd)
+print sprintf("disks_positive_release_max\t%d\t1\tdisks (of %d) released at alpha_max that swim towards +z", nposm, ndm)
 print sprintf("prefactor_bead9\t%.10g\t1\tleast-squares c for the 9-bead swimmer, dz <= 0.2 R (dz = its prescribed height step)", cb)
 print sprintf("prefactor_bead9_err\t%.10g\t1\tits standard error", cb_err)
 print sprintf("exponent_bead9\t%.10g\t1\tfree exponent, 9-bead swimmer, dz <= 0.2 R", nb)
