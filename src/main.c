@@ -3,8 +3,6 @@
 #include <getopt.h>
 #include <gsl/gsl_errno.h>
 #include <omp.h>
-
-extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +15,8 @@ extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
 #include "progress.h"
 #include "scene.h"
 #include "tasks.h"
+
+extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
 
 #ifndef SD_VERSION
 #define SD_VERSION "unknown"

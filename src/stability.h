@@ -1,11 +1,14 @@
 /* stability: the sparse Hessian of the total energy and its lowest eigenvalue.
  *
- * The Hessian is built by central differences of the analytic gradient, many columns at a
- * time (Curtis-Powell-Reid compression): every energy term couples only vertices within two
- * edges of each other, so vertices more than four edges apart can be displaced together and
- * their columns read off one pair of gradient evaluations. The cost is about
- * 6 x (number of colours, ~70) gradient evaluations whatever the mesh size. The result is
- * symmetrised and stored as a band matrix in an ordering of the vertices by x coordinate.
+ * The Hessian is assembled term by term (the default, SD_HESS_LOCAL): the springs and the attraction
+ * analytically, the bending energy star by star, each vertex star's analytic gradient differenced over
+ * the star's own coordinates (about 6 (deg + 1) ~ 42 bending-gradient equivalents whatever the mesh
+ * size). The alternative, SD_HESS_COLOURED, differences the whole gradient many columns at a time
+ * (Curtis-Powell-Reid compression: every energy term couples only vertices within two edges of each
+ * other, so vertices more than four edges apart can be displaced together and their columns read off
+ * one pair of gradient evaluations; about 6 x (number of colours, ~70) gradient evaluations); it is the
+ * reference the tests hold the default to. The result is symmetrised and stored as a band matrix in an
+ * ordering of the vertices by x coordinate.
  *
  * The lowest eigenvalue: with sigma below the spectrum (found by trying banded Cholesky of
  * H - sigma I, LAPACK dpbtrf, and lowering sigma until it succeeds), the largest eigenvalues
@@ -37,8 +40,9 @@ void sd_hess_free(sd_hess *h);
 typedef enum { SD_HESS_LOCAL = 0, SD_HESS_COLOURED = 1 } sd_hess_method;
 void sd_hess_set_method(sd_hess *h, sd_hess_method method);
 
-/* Hessian at x by compressed central differences with step fd_step [R_out] (0 = default
- * 1e-4 l0, at most 3e-3 sigma with the attraction on), over the coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
+/* Hessian at x (the method set by sd_hess_set_method) with difference step fd_step [R_out] (0 = default
+ * 1e-4 l0; the coloured method, which differences the attraction too, at most 3e-3 sigma), over the
+ * coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
  * is not finite near x. */
 int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
 

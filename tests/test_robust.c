@@ -821,9 +821,10 @@ START_TEST(test_resume_tasks)
 }
 END_TEST
 
-/* `make QUALITY=draft fig-6` (the critical task) killed with SIGKILL once its run has a checkpoint
- * (RESUME adds --checkpoint-every 0 to the Makefile's --resume), in a copy of the pipeline: the
- * next make continues the run, says from where, and leaves no checkpoint. */
+/* `make QUALITY=draft` of fig 6's run (the critical task) and of fig 10's paper-protocol reading (the
+ * swim task) killed with SIGKILL once the run has a checkpoint (RESUME adds --checkpoint-every 0 to the
+ * Makefile's --resume), in a copy of the pipeline: the next make continues the run, says from where,
+ * and leaves no checkpoint. */
 START_TEST(test_kill_make_resume)
 {
     char sb[300], cmd[2400], ck[400], log[8192];
@@ -832,24 +833,29 @@ START_TEST(test_kill_make_resume)
              "mkdir -p '%s/bin' && tar -cf - --exclude='figures/*/draft' --exclude='figures/*/paper' Makefile figures | tar -xf - -C '%s' && "
              "cp '%s' '%s/bin/snapdisk'", sb, sb, sd_test_bin(), sb);
     ck_assert_int_eq(system(cmd), 0);
-    snprintf(ck, sizeof ck, "%s/data/draft/fig-6.h5.ckptcrit", sb);
-    const char *make = "make -s -o bin/snapdisk QUALITY=draft RESUME='--resume --checkpoint-every 0'";
-    snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 exec %s data/draft/fig-6.h5 > /dev/null 2>&1", sb, make);
-    pid_t pid = start_job(cmd);
-    ck_assert_msg(wait_for(ck, 120), "make fig-6 wrote no checkpoint");
-    usleep(200000);
-    kill(-pid, SIGKILL);
-    int st;
-    ck_assert_int_eq(waitpid(pid, &st, 0), pid);
-    snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 %s data/draft/fig-6.h5 2>&1", sb, make);
-    ck_assert_msg(sd_test_sh(cmd, log, sizeof log) == 0, "%s", log);
-    const char *q = strstr(log, "resumed from its checkpoint after ");
-    int at = q ? atoi(q + strlen("resumed from its checkpoint after ")) : 0;
-    snprintf(cmd, sizeof cmd, "%s/data/draft/fig-6.h5", sb);
-    printf("MEASURED: make fig-6 (draft) killed by SIGKILL mid-run, make again: resumed after %d thresholds, fig-6.h5 %s, checkpoint %s\n",
-           at, sd_test_exists(cmd) ? "written" : "MISSING", sd_test_exists(ck) ? "LEFT" : "removed");
-    ck_assert_msg(at > 0, "the second make did not resume: %s", log);
-    ck_assert(sd_test_exists(cmd) && !sd_test_exists(ck));
+    /* fig 6's critical run, and fig 10's longest reading (the paper protocol: the swim task's alpha steps) */
+    const char *target[2] = {"fig-6.h5", "fig-10-paper.h5"}, *tag[2] = {"crit", "swim"}, *unit[2] = {"thresholds", "alpha steps"};
+    const useconds_t wait_us[2] = {200000, 2000000};
+    for (int k = 0; k < 2; k++) {
+        snprintf(ck, sizeof ck, "%s/data/draft/%s.ckpt%s", sb, target[k], tag[k]);
+        const char *make = "make -s -o bin/snapdisk QUALITY=draft RESUME='--resume --checkpoint-every 0'";
+        snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 exec %s data/draft/%s > /dev/null 2>&1", sb, make, target[k]);
+        pid_t pid = start_job(cmd);
+        ck_assert_msg(wait_for(ck, 120), "make %s wrote no checkpoint", target[k]);
+        usleep(wait_us[k]);
+        kill(-pid, SIGKILL);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        snprintf(cmd, sizeof cmd, "cd '%s' && OMP_NUM_THREADS=1 %s data/draft/%s 2>&1", sb, make, target[k]);
+        ck_assert_msg(sd_test_sh(cmd, log, sizeof log) == 0, "%s", log);
+        const char *q = strstr(log, "resumed from its checkpoint after ");
+        int at = q ? atoi(q + strlen("resumed from its checkpoint after ")) : 0;
+        snprintf(cmd, sizeof cmd, "%s/data/draft/%s", sb, target[k]);
+        printf("MEASURED: make %s (draft) killed by SIGKILL mid-run, make again: resumed after %d %s, %s %s, checkpoint %s\n", target[k],
+               at, unit[k], target[k], sd_test_exists(cmd) ? "written" : "MISSING", sd_test_exists(ck) ? "LEFT" : "removed");
+        ck_assert_msg(at > 0, "the second make did not resume: %s", log);
+        ck_assert(sd_test_exists(cmd) && !sd_test_exists(ck));
+    }
 }
 END_TEST
 
