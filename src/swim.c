@@ -588,6 +588,21 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         }
         info->steps++;
         unpack(sw, y);
+        if (t >= 1e12) {
+            /* the dynamics has come to rest (the integration's end) without arriving: say where it stopped */
+            double away = 0, dist = 0;
+            for (int k = 0; k < n3; k++) {
+                away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
+                if (have) dist = fmax(dist, fabs(sw->xr[k] - xstar[k]));
+            }
+            if (have)
+                snprintf(err, errlen, "the snap came to rest %.3g R from the Newton-converged new state (swim.arrive_tol = %.3g)", dist, arrive_tol);
+            else
+                snprintf(err, errlen, "the snap came to rest %.3g R from where it started, within 2 swim.seed_amp = %.3g R of it, so no new "
+                         "state was accepted: the seed is not small against the snap; lower swim.seed_amp", away, 2.0 * seed);
+            rc = 1;
+            break;
+        }
         for (size_t k = 0; k < dim; k++)
             if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
         int tq = -1;

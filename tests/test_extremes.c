@@ -532,6 +532,24 @@ START_TEST(test_snap_fold_over)
 }
 END_TEST
 
+/* A seed too large for the snap it starts (fig 10's draft disk, swim.seed_amp = 1e-2 R: the snap down
+ * from the fold comes to rest within two seeds of where it started) must stop with that message, not
+ * integrate on at t = 1e12 for ever (it used to loop until swim.max_steps). */
+START_TEST(test_snap_seed_too_large)
+{
+    char out[400], args[1400], log[8192];
+    snprintf(out, sizeof out, "%s", sd_test_tmp("/tmp/sd_ext_bigseed.h5"));
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o '%s' --quality draft --threads 2 --set swim.seed_amp=1e-2 --set swim.cycles=1", out);
+    int rc = sd_test_run(args, log, sizeof log);
+    const char *q = strstr(log, "the snap came to rest");
+    printf("MEASURED: fig 10 draft with swim.seed_amp = 1e-2: exit %d, output %s; %.200s\n", rc, sd_test_exists(out) ? "WRITTEN" : "none",
+           q ? q : "(no message)");
+    ck_assert_int_ne(rc, 0);
+    ck_assert_msg(q != NULL && strstr(q, "lower swim.seed_amp"), "no clear message: %s", log);
+    ck_assert(!sd_test_exists(out));
+}
+END_TEST
+
 Suite *suite_extremes(void)
 {
     Suite *s = suite_create("extremes");
@@ -548,6 +566,7 @@ Suite *suite_extremes(void)
     tcase_add_test(tc, test_unconverged_minimiser);
     tcase_add_test(tc, test_launch_prefix);
     tcase_add_test(tc, test_snap_fold_over);
+    tcase_add_test(tc, test_snap_seed_too_large);
     suite_add_tcase(s, tc);
     return s;
 }
