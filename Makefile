@@ -273,6 +273,22 @@ fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/
 $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
+# fig-5- and fig-8-results.tsv: the kick sweep's results, then the continuation's located points under
+# the keys issue 16 names (fig-N-cont-results.tsv keeps all of them); fig 8 adds the largest flat -> dome
+# barrier in k_B T for the report's hydrogel disk (R = diameter / 2, h, Y = 10 and 100 kPa of
+# data/published.tsv; energy unit k_out R^2 with k_out = (sqrt 3 / 2) Y h)
+CONT_KEYS_5 := alpha_c_e_cont alpha_c_h_cont branches
+CONT_KEYS_8 := alpha_c_f_cont alpha_c3_f_fold barrier_flat_max branches
+$(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 $(DATA)/fig-%-cont.h5 bin/snapdisk data/published.tsv
+	{ ./bin/snapdisk results $(DATA)/fig-$*.h5 && ./bin/snapdisk results $(DATA)/fig-$*-cont.h5 | \
+	    awk -F'\t' -v OFS='\t' -v keys='$(CONT_KEYS_$*)' -v f=fig-$*-cont.h5 'BEGIN {n = split(keys, k, " "); for (i = 1; i <= n; i++) want[k[i]] = 1} \
+	      $$1 in want {if ($$4 ~ /^the same/) $$4 = "located on the continued flat branch (" f ")"; print}'; } > $@.tmp
+	if [ $* = 8 ]; then awk -F'\t' 'FNR == NR {p[$$1] = $$2; next} $$1 == "barrier_flat_max" {b = $$2} END { \
+	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
+	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk (R = %g um, h = %g um), Y = 10 kPa\n", b * sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT, R * 1e6, h * 1e6; \
+	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT}' \
+	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2; fi
+	mv $@.tmp $@
 
 $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
