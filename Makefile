@@ -361,7 +361,7 @@ FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 
 	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
 # A disk whose snap cannot be followed on its mesh (snapdisk: "the mesh folds over", a triangle collapsing
 # during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
-# RUN.h5.failed, the table gives that thickness NaN and the reason, and the run is not retried until the
+# RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
 # scene or the program changes. Any other failure stops make.
 FIG11_RUN = echo $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
 	if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
@@ -382,7 +382,7 @@ define fig11_table
 $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
-	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then printf '# h = %s: no reading: %s\n' $$$$h "$$$$(cat $$$$f.failed)" >> $$@.tmp; \
+	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then echo "fig 11: h = $$$$h has no reading: $$$$(cat $$$$f.failed)" >&2; \
 	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2}' >> $$@.tmp; continue; fi; \
 	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
 	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
