@@ -279,7 +279,8 @@ $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-
 # data/published.tsv; energy unit k_out R^2 with k_out = (sqrt 3 / 2) Y h)
 CONT_KEYS_5 := alpha_c_e_cont alpha_c_h_cont branches
 CONT_KEYS_8 := alpha_c_f_cont alpha_c3_f_fold barrier_flat_max branches
-$(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 $(DATA)/fig-%-cont.h5 bin/snapdisk data/published.tsv
+$(DATA)/fig-8-results.tsv: data/published.tsv
+$(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 $(DATA)/fig-%-cont.h5 bin/snapdisk
 	{ ./bin/snapdisk results $(DATA)/fig-$*.h5 && ./bin/snapdisk results $(DATA)/fig-$*-cont.h5 | \
 	    awk -F'\t' -v OFS='\t' -v keys='$(CONT_KEYS_$*)' -v f=fig-$*-cont.h5 'BEGIN {n = split(keys, k, " "); for (i = 1; i <= n; i++) want[k[i]] = 1} \
 	      $$1 in want {if ($$4 ~ /^the same/) $$4 = "located on the continued flat branch (" f ")"; print}'; } > $@.tmp
