@@ -402,12 +402,12 @@ END {
   if ("fig-11/exponent_alpha_c_f_h" in V) put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue gives $\\alpha_{c,f}-1\\propto h^{" fmt(V["fig-11/exponent_alpha_c_f_h"]) "}$")
   else put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue ($\\alpha_{c,f}$, independent of the kicks) is not recorded by these runs, so the claim $\\alpha_{c,f}-1\\propto h^2$ is not tested here")
   setd("d/fig14_disk_vortices_in_sheet", vin); setd("d/fig14_disk_vortices_off_sheet", voff)
-  # ---- the energy barriers of fig 8 (continuation) in k_B T for the hydrogel disk: the energy unit
-  # k_out R_out^2 with k_out = (sqrt3/2) Y_3D h (Y_2D = 2 k / sqrt3 = Y_3D h), R_out = diameter / 2 ----
+  # ---- the energy barriers of fig 8 (continuation) in k_B T for the hydrogel disk: the unit k_out R^2
+  # in k_B T comes with the results of fig 8 (the fig-8-results.tsv rule of the Makefile, R = diameter / 2,
+  # k_out = (sqrt3/2) Y_3D h) ----
   if ("fig-8-cont/barrier_flat_max" in V) {
-    Rm = need("pub/hydrogel_diameter") / 2 * 1e-6; hm = need("pub/hydrogel_thickness") * 1e-6; kT = need("pub/kT_room")
     for (j = 1; j <= 2; j++) {
-      Y = need(j == 1 ? "pub/hydrogel_Y3D_low" : "pub/hydrogel_Y3D_high"); u = sqrt(3) / 2 * Y * hm * Rm ^ 2 / kT
+      u = need(j == 1 ? "fig-8/barrier_kT_unit_hydrogel" : "fig-8/barrier_kT_unit_hydrogel_Y100kPa")
       setd("d/barrier_unit_kT_" (j == 1 ? "low" : "high"), u)
       setd("d/barrier_flat_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_flat_max") * u)
       setd("d/barrier_dome_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_dome_max") * u)

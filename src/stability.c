@@ -237,14 +237,13 @@ static int compute_local(sd_hess *h, const sd_model *md, const double *x, double
         if (!h->blk_off) return 1;
         h->blk_off[0] = 0;
         for (int i = 0; i < nv; i++) {
+            if (m->vv_off[i + 1] - m->vv_off[i] + 1 > SD_STAR_MAX) { free(h->blk_off); h->blk_off = NULL; return 1; }
             size_t nl = 3 * (size_t)(m->vv_off[i + 1] - m->vv_off[i] + 1);
             h->blk_off[i + 1] = h->blk_off[i] + (m->boundary[i] ? 0 : nl * nl);
         }
         h->blk = malloc(sizeof(double) * (h->blk_off[nv] ? h->blk_off[nv] : 1));
         if (!h->blk) { free(h->blk_off); h->blk_off = NULL; return 1; }
     }
-    for (int i = 0; i < nv; i++)
-        if (m->vv_off[i + 1] - m->vv_off[i] + 1 > SD_STAR_MAX) return 1;
     int bad = 0;
     long nstar = 0;
 #pragma omp parallel reduction(| : bad) reduction(+ : nstar)

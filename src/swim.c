@@ -526,24 +526,28 @@ static double grad_norm_free(sd_swimmer *sw)
     return sqrt(s);
 }
 
-/* The smallest triangle area of shape x relative to the same triangle's area in the flat reference
- * mesh (and which triangle). A triangle collapsing to a line is where the spring mesh folds over: the
- * discrete bending energy is singular there (1 / A_i) and no integrator can follow the state. */
-static double min_area_ratio(const sd_mesh *m, const double *x, int *which)
+/* Twice the area of each triangle of shape x (nt values). */
+static void tri_areas2(const sd_mesh *m, const double *x, double *A)
 {
-    double rmin = INFINITY;
     for (int q = 0; q < m->nt; q++) {
         const int *v = m->tri + 3 * q;
-        double A[2];
-        for (int pass = 0; pass < 2; pass++) {
-            const double *y = pass ? m->x0 : x;
-            double u[3], w[3];
-            for (int k = 0; k < 3; k++) { u[k] = y[3 * v[1] + k] - y[3 * v[0] + k]; w[k] = y[3 * v[2] + k] - y[3 * v[0] + k]; }
-            double n0 = u[1] * w[2] - u[2] * w[1], n1 = u[2] * w[0] - u[0] * w[2], n2 = u[0] * w[1] - u[1] * w[0];
-            A[pass] = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
-        }
-        if (A[0] / A[1] < rmin) { rmin = A[0] / A[1]; if (which) *which = q; }
+        double u[3], w[3];
+        for (int k = 0; k < 3; k++) { u[k] = x[3 * v[1] + k] - x[3 * v[0] + k]; w[k] = x[3 * v[2] + k] - x[3 * v[0] + k]; }
+        double n0 = u[1] * w[2] - u[2] * w[1], n1 = u[2] * w[0] - u[0] * w[2], n2 = u[0] * w[1] - u[1] * w[0];
+        A[q] = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
     }
+}
+
+/* The smallest triangle area of shape x relative to the same triangle's area in the flat reference
+ * mesh (A0: tri_areas2 of m->x0), and which triangle. A triangle collapsing to a line is where the
+ * spring mesh folds over: the discrete bending energy is singular there (1 / A_i) and no integrator
+ * can follow the state. A is nt values of scratch. */
+static double min_area_ratio(const sd_mesh *m, const double *x, const double *A0, double *A, int *which)
+{
+    double rmin = INFINITY;
+    tri_areas2(m, x, A);
+    for (int q = 0; q < m->nt; q++)
+        if (A[q] / A0[q] < rmin) { rmin = A[q] / A0[q]; if (which) *which = q; }
     return rmin;
 }
 
@@ -561,10 +565,13 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);
     double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3);
+    const sd_mesh *mesh = sw->md->mesh;
+    double *A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt); /* reference areas, then scratch */
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    tri_areas2(mesh, mesh->x0, A0);
     d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
@@ -606,7 +613,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         for (size_t k = 0; k < dim; k++)
             if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
         int tq = -1;
-        double ar = min_area_ratio(sw->md->mesh, sw->xr, &tq);
+        double ar = min_area_ratio(mesh, sw->xr, A0, A0 + mesh->nt, &tq);
         if (ar < 1e-3) {
             snprintf(err, errlen, "the mesh folds over at t = %.4g eta R/k_out of the snap: triangle %d has shrunk to %.1e of its reference area "
                      "(BDF step %.1e); the discrete bending energy is singular there and this snap cannot be followed on this mesh", t, tq, ar, h);
@@ -668,6 +675,6 @@ done:
     info->products = sw->products - p0;
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
-    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn);
+    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(A0);
     return rc;
 }
