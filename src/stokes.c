@@ -290,20 +290,48 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
     return 0;
 }
 
-void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const double *f, int nr, const int *rows, double *v)
+/* Rows of the mobility product, sum_j B_ij f_j with B_ii = mu0 I, in units of mu0, on SoA copies
+ * of the positions and forces: the pair tensor written out (as in the pair sums above) in a loop
+ * the compiler vectorises, instead of assembled by sd_stokes_pair pair by pair, which made these
+ * rows ten times slower per pair than the symmetric sum. The workspace holds the copies (n <= its size). RPY pairs closer than 2a take the
+ * regularised form; the printed tensor (SD_MOB_PAPER) keeps its far-field form there, as
+ * sd_stokes_pair does. Both forms are computed and one is selected, so the loop has no branch. */
+__attribute__((target_clones("avx512f", "avx2", "default")))
+static void row_product(double a, double c3, double a2, int n, const double *restrict X, const double *restrict Y,
+                        const double *restrict Z, const double *restrict FX, const double *restrict FY, const double *restrict FZ,
+                        int i, double *acc)
 {
+    const double a34 = 0.75 * a, xi = X[i], yi = Y[i], zi = Z[i];
+    double ax = 0, ay = 0, az = 0;
+#pragma omp simd reduction(+ : ax, ay, az)
+    for (int j = 0; j < n; j++) {
+        const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+        const double q = j == i ? 1.0 : dx * dx + dy * dy + dz * dz; /* the self term is added below */
+        const double d = sqrt(q), id = 1.0 / d, id2 = id * id, u = c3 * id2;
+        const int near = q < a2;
+        double iso = near ? 1.0 - 9.0 * d / (32.0 * a) : id * (a34 + u);
+        double rr = near ? 3.0 / (32.0 * a) * id : id * id2 * (a34 - 3.0 * u);
+        iso = j == i ? 0.0 : iso;
+        rr = j == i ? 0.0 : rr;
+        const double p = rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+        ax += iso * FX[j] + p * dx; ay += iso * FY[j] + p * dy; az += iso * FZ[j] + p * dz;
+    }
+    acc[0] = ax + FX[i]; acc[1] = ay + FY[i]; acc[2] = az + FZ[i];
+}
+
+void sd_stokes_apply_rows(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, int nr, const int *rows, double *v)
+{
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a;
+    const double c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a, a2 = s->kind == SD_MOB_RPY ? 4.0 * a * a : 0.0;
+    double *X = w->X, *Y = w->Y, *Z = w->Z, *FX = w->FX, *FY = w->FY, *FZ = w->FZ;
+    for (int j = 0; j < n; j++) {
+        X[j] = x[3 * j]; Y[j] = x[3 * j + 1]; Z[j] = x[3 * j + 2];
+        FX[j] = f[3 * j]; FY[j] = f[3 * j + 1]; FZ[j] = f[3 * j + 2];
+    }
     for (int k = 0; k < nr; k++) {
-        int i = rows[k];
-        double acc[3] = {0, 0, 0}, B[9];
-        for (int j = 0; j < n; j++) {
-            if (j == i) sd_stokes_pair(s, NULL, B);
-            else {
-                double r[3] = {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
-                sd_stokes_pair(s, r, B);
-            }
-            for (int p = 0; p < 3; p++) acc[p] += B[3 * p] * f[3 * j] + B[3 * p + 1] * f[3 * j + 1] + B[3 * p + 2] * f[3 * j + 2];
-        }
-        v[3 * k] = acc[0]; v[3 * k + 1] = acc[1]; v[3 * k + 2] = acc[2];
+        double acc[3];
+        row_product(a, c3, a2, n, X, Y, Z, FX, FY, FZ, rows[k], acc);
+        v[3 * k] = mu0 * acc[0]; v[3 * k + 1] = mu0 * acc[1]; v[3 * k + 2] = mu0 * acc[2];
     }
 }
 

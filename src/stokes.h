@@ -37,8 +37,8 @@ void sd_stokes_ws_free(sd_stokes_ws *w);
 /* v = M f for beads at x (3n, interleaved). Returns 0, or 1 if two beads overlap (r < 2a) under
  * SD_MOB_PAPER (v is then not a valid result). */
 int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, double *v);
-/* Rows `rows` (nr bead indices) of M f only: v gets 3 nr entries. O(nr n). */
-void sd_stokes_apply_rows(const sd_stokes *s, int n, const double *x, const double *f, int nr, const int *rows, double *v);
+/* Rows `rows` (nr bead indices) of M f only: v gets 3 nr entries. O(nr n); w (created for >= n beads) holds copies. */
+void sd_stokes_apply_rows(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x, const double *f, int nr, const int *rows, double *v);
 /* The 3x3 block M(r_i - r_j) (i != j) or the self block (i == j, pass r = NULL). */
 void sd_stokes_pair(const sd_stokes *s, const double *r, double *B);
 /* The assembled 3n x 3n matrix, row-major (for tests and small systems). */

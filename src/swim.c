@@ -147,7 +147,7 @@ int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, 
         }
     sd_swimmer_positions(sw, sw->xl);
     /* w = M_BF f_F */
-    sd_stokes_apply_rows(&sw->st, nv, sw->xl, fa, sw->nB, sw->B, sw->w);
+    sd_stokes_apply_rows(&sw->st, sw->ws, nv, sw->xl, fa, sw->nB, sw->B, sw->w);
     sw->products++;
     double Gw[3] = {0, 0, 0};
     for (int c = 0; c < 3; c++) for (int r = 0; r < nb3; r++) Gw[c] += sw->G[(size_t)c * nb3 + r] * sw->w[r];

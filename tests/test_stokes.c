@@ -64,11 +64,23 @@ START_TEST(test_mobility_definition)
             sd_stokes_ws_free(w);
         }
         unsetenv("SD_NO_AVX512");
+        /* selected rows (the swimmer's frame beads): the same rows of the assembled product */
+        int rows[5] = {0, 17, 42, 99, n - 1};
+        double Vr[15], err_rows = 0;
+        w = sd_stokes_ws_create(n, 1);
+        sd_stokes_apply_rows(&s, w, n, X, F, 5, rows, Vr);
+        sd_stokes_ws_free(w);
+        for (int k = 0; k < 5; k++)
+            for (int p = 0; p < 3; p++) {
+                double r = 0;
+                for (int j = 0; j < 3 * n; j++) r += M[(size_t)(3 * rows[k] + p) * 3 * n + j] * F[j];
+                err_rows = fmax(err_rows, fabs(r - Vr[3 * k + p]));
+            }
         int N = 3 * n, info;
         dpotrf_("L", &N, M, &N, &info);
-        printf("MEASURED: mobility '%s': asymmetry %.1e, matrix-free vs assembled %.1e (relative), Cholesky info %d\n", kind ? "paper" : "rpy",
-               asym, err / vmax, info);
-        ck_assert(asym < 1e-15 * mu0 && err < 1e-13 * vmax && info == 0);
+        printf("MEASURED: mobility '%s': asymmetry %.1e, matrix-free vs assembled %.1e, rows %.1e (relative), Cholesky info %d\n",
+               kind ? "paper" : "rpy", asym, err / vmax, err_rows / vmax, info);
+        ck_assert(asym < 1e-15 * mu0 && err < 1e-13 * vmax && err_rows < 1e-13 * vmax && info == 0);
         free(X); free(F); free(V); free(M);
     }
 }
@@ -98,6 +110,12 @@ START_TEST(test_mobility_overlap)
         for (int j = 0; j < 3 * n; j++) r += M[(size_t)i * 3 * n + j] * F[j];
         err = fmax(err, fabs(r - V[i])); vmax = fmax(vmax, fabs(r));
     }
+    /* the row product takes the same regularised form for the overlapping pairs */
+    int rows[3] = {0, 11, n - 1};
+    double Vr[9];
+    sd_stokes_apply_rows(&s, w, n, X, F, 3, rows, Vr);
+    for (int k = 0; k < 3; k++)
+        for (int p = 0; p < 3; p++) ck_assert_double_eq_tol(Vr[3 * k + p], V[3 * rows[k] + p], 1e-13 * vmax);
     int N = 3 * n, info;
     dpotrf_("L", &N, M, &N, &info);
     ck_assert(err < 1e-13 * vmax);

@@ -1,8 +1,8 @@
 /* libFuzzer target for the readers of snapdisk's HDF5 outputs (make fuzz-h5; clang
  * -fsanitize=fuzzer,address,undefined): what a physicist runs on a file someone sent them.
  *
- * Each input is written to a file and given to `snapdisk export` (the groups every task writes,
- * and one that is not there), `snapdisk results` and `snapdisk xdmf`, in-process. A reader must
+ * Each input is written to a file and given to `snapdisk export` (one of the groups the tasks
+ * write, or one that is not there), `snapdisk results` and `snapdisk xdmf`, in-process. A reader must
  * return (no crash, no hang, no leak: the sanitizers see to that) and, when it refuses, say why:
  * a refusal with an empty message aborts, which libFuzzer reports as a crash. The seeds are small
  * outputs of every task kind (make fuzz-h5 runs them); inputs that once failed are kept in
@@ -44,11 +44,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fclose(f);
     static const char *const groups[] = {"sweep_e_up", "sweep_h_down", "critical", "swim", "cycles", "beads9", "flow_disk_12",
                                          "farfield_bead9_23", "zeros_disk_31", "snaps_cycle1", "mesh", "results", "no_such_group"};
+    /* One group per execution, chosen by the input's length (mutations that insert or erase bytes
+     * move it through all of them): opening the file is most of an execution's cost, and every
+     * group read through a damaged file shares the open, the link lookup and the dataspace checks. */
     char err[1024];
-    for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++) {
-        err[0] = 0;
-        if (sd_h5_export_group(h5, groups[g], sink, err, sizeof err) && !err[0]) abort();
-    }
+    err[0] = 0;
+    if (sd_h5_export_group(h5, groups[size % (sizeof groups / sizeof groups[0])], sink, err, sizeof err) && !err[0]) abort();
     err[0] = 0;
     if (sd_h5_export_results(h5, sink, err, sizeof err) && !err[0]) abort();
     char *argv[] = {"xdmf", h5, "-o", xmf, NULL};
