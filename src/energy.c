@@ -256,6 +256,98 @@ static double star_K(const sd_model *md, const double *x, int i, double *g)
     return -pref * (2.0 * M_PI - sum);
 }
 
+/* Both bending energies of the star of interior vertex i in two passes over its triangles instead
+ * of the three of star_sums, star_H and star_K (each of which rebuilt the same edge vectors, normals
+ * and norms): the first pass sums A_i and w and does the whole Gaussian term, which needs no star
+ * sum; the second does the mean-curvature gradient from the cached triangles. The formulas are
+ * those of star_H and star_K, with each division by |N|, |u|^2, |v|^2 done once (as a product by
+ * its reciprocal), so the two agree to rounding, not bit for bit. Returns 0 with *EH, *EK set (gradients added into g if
+ * not NULL), 1 if a triangle has zero area, 2 if the star has more than SD_STAR_MAX triangles. */
+static int star_HK(const sd_model *md, const double *x, int i, double *g, double *EH, double *EK)
+{
+    const sd_mesh *m = md->mesh;
+    const int s0 = m->vt_off[i], nt = m->vt_off[i + 1] - s0;
+    if (nt > SD_STAR_MAX) return 2;
+    const double kap = md->kappa, pref = (2.0 / 3.0) * kap;
+    const double *a = x + 3 * i;
+    struct { int b, c; double u[3], v[3], N[3], e[3], h; } T[SD_STAR_MAX]; /* h = 1 / (2 |N|) */
+    double Ai = 0.0, w[3] = {0.0, 0.0, 0.0};
+    /* The angle sum: the argument of the product of the corners' D + iC (C = |N|), with a turn of
+     * 2 pi counted whenever the product crosses the negative real axis (each angle is in (0, pi),
+     * so the partial sums only turn forward): one atan2 per star instead of one per corner. */
+    double zr = 1.0, zi = 0.0;
+    int turns = 0;
+    for (int t = 0; t < nt; t++) {
+        int b, c;
+        tri_from(m->tri, m->vt[s0 + t], i, &b, &c);
+        double *u = T[t].u, *v = T[t].v, *N = T[t].N, *e = T[t].e, ge[3];
+        T[t].b = b; T[t].c = c;
+        sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
+        const double nN = sqrt(dot3(N, N)), D = dot3(u, v);
+        if (nN == 0.0) return 1;
+        const double h = 0.5 / nN;
+        T[t].h = h;
+        sub3(e, x + 3 * c, x + 3 * b);
+        cross3(ge, N, e);
+        Ai += 0.5 * nN;
+        for (int k = 0; k < 3; k++) w[k] += ge[k] * h;
+        const double nr = zr * D - zi * nN, ni = zr * nN + zi * D;
+        turns += zi >= 0.0 && ni < 0.0;
+        zr = nr; zi = ni;
+        if (!g) continue;
+        const double Du = D / dot3(u, u), Dv = D / dot3(v, v), iC = 2.0 * h;
+        for (int k = 0; k < 3; k++) {
+            double gb = -(v[k] - Du * u[k]) * iC, gc = -(u[k] - Dv * v[k]) * iC;
+            g[3 * b + k] += pref * gb;
+            g[3 * c + k] += pref * gc;
+            g[3 * i + k] -= pref * (gb + gc);
+        }
+    }
+    const double sum = 2.0 * M_PI * turns + atan2(zi, zr);
+    const double w2 = dot3(w, w);
+    *EH = 1.5 * kap * w2 / Ai;
+    *EK = -pref * (2.0 * M_PI - sum);
+    if (!g) return 0;
+    const double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
+    for (int t = 0; t < nt; t++) {
+        const double *u = T[t].u, *v = T[t].v, *N = T[t].N, *e = T[t].e, h = T[t].h;
+        double exw[3], wxN[3], q[3];
+        cross3(exw, e, w);
+        cross3(wxN, w, N);
+        const double phi = dot3(N, exw) * h, ph = 4.0 * phi * h * h; /* phi / |N|^2 */
+        for (int k = 0; k < 3; k++) q[k] = exw[k] * h - ph * N[k];
+        const int vid[3] = {i, T[t].b, T[t].c};
+        /* p_a = b - c = -e, p_b = c - a = v, p_c = a - b = -u */
+        const double p[3][3] = {{-e[0], -e[1], -e[2]}, {v[0], v[1], v[2]}, {-u[0], -u[1], -u[2]}};
+        const double sgn[3] = {0.0, -1.0, 1.0};
+        for (int mm = 0; mm < 3; mm++) {
+            double gp[3], gA[3];
+            cross3(gp, p[mm], q);
+            cross3(gA, p[mm], N);
+            for (int k = 0; k < 3; k++) g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] * h) - c2 * gA[k] * h;
+        }
+    }
+    return 0;
+}
+
+/* Both bending terms over all interior stars (sd_model_energy's path when both are active);
+ * +inf in both if a triangle has zero area. */
+static void e_bend_HK(const sd_model *md, const double *x, double *g, double *EH, double *EK)
+{
+    const sd_mesh *m = md->mesh;
+    double H = 0.0, K = 0.0;
+    for (int i = 0; i < m->nv; i++) {
+        if (m->boundary[i]) continue;
+        double h, k;
+        int r = star_HK(md, x, i, g, &h, &k);
+        if (r == 2) { h = star_H(md, x, i, g); k = star_K(md, x, i, g); }
+        else if (r) h = k = INFINITY;
+        if (!isfinite(h) || !isfinite(k)) { *EH = *EK = INFINITY; return; }
+        H += h; K += k;
+    }
+    *EH = H; *EK = K;
+}
+
 static double e_bend_H(const sd_model *md, const double *x, double *g)
 {
     const sd_mesh *m = md->mesh;
@@ -304,9 +396,14 @@ int sd_bend_star_hessian(const sd_model *md, double *xw, int i, double step, dou
         double *xk = xw + 3 * vid[col / 3] + col % 3, orig = *xk;
         for (int side = 0; side < 2; side++) {
             *xk = orig + (side ? -step : step);
-            double E = 0.0;
-            if (md->active[SD_TERM_BEND_H]) E += star_H(md, xw, i, g);
-            if (md->active[SD_TERM_BEND_K]) E += star_K(md, xw, i, g);
+            double E = 0.0, EH, EK;
+            const int r = md->active[SD_TERM_BEND_H] && md->active[SD_TERM_BEND_K] ? star_HK(md, xw, i, g, &EH, &EK) : 2;
+            if (r == 0) E = EH + EK;
+            else if (r == 1) E = INFINITY;
+            else {
+                if (md->active[SD_TERM_BEND_H]) E += star_H(md, xw, i, g);
+                if (md->active[SD_TERM_BEND_K]) E += star_K(md, xw, i, g);
+            }
             for (int r = 0; r < nl; r++) {
                 double *gr = g + 3 * vid[r / 3] + r % 3;
                 if (side) blk[(size_t)col * nl + r] = (gp[r] - *gr) / (2.0 * step);
@@ -354,7 +451,17 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
 {
     if (grad) memset(grad, 0, sizeof(double) * 3 * (size_t)md->mesh->nv);
     double E = 0.0;
+    const int fused = md->active[SD_TERM_BEND_H] && md->active[SD_TERM_BEND_K];
     for (int t = 0; t < SD_NTERMS; t++) {
+        if (fused && t == SD_TERM_BEND_K) continue; /* done with bend_H */
+        if (fused && t == SD_TERM_BEND_H) {
+            double EH, EK;
+            e_bend_HK(md, x, grad, &EH, &EK);
+            if (parts) { parts[SD_TERM_BEND_H] = EH; parts[SD_TERM_BEND_K] = EK; }
+            E += EH;
+            E += EK;
+            continue;
+        }
         double Et = md->active[t] ? sd_term_energy(md, t, x, grad) : 0.0;
         if (parts) parts[t] = Et;
         E += Et;

@@ -50,6 +50,22 @@ START_TEST(test_gradients_fd)
         ck_assert_msg(gmax > 0, "%s: zero gradient", sd_term_name[t]);
         ck_assert_msg(emax / gmax < 1e-7, "%s: relative gradient error %.3e", sd_term_name[t], emax / gmax);
     }
+    /* sd_model_energy takes both bending terms in one pass over each star: the same energies and
+     * gradient as the terms one by one, to rounding */
+    double *gs = calloc((size_t)n, sizeof(double)), ps[SD_NTERMS], pf[SD_NTERMS], Es = 0;
+    for (int t = 0; t < SD_NTERMS; t++) { ps[t] = md->active[t] ? sd_term_energy(md, t, x, gs) : 0.0; Es += ps[t]; }
+    double Ef = sd_model_energy(md, x, g, pf), dg = 0, gm = 0;
+    for (int i = 0; i < n; i++) { dg = fmax(dg, fabs(g[i] - gs[i])); gm = fmax(gm, fabs(gs[i])); }
+    printf("MEASURED: one-pass bending vs term by term: energy %.1e, gradient %.1e (relative)\n", fabs(Ef - Es) / fabs(Es), dg / gm);
+    ck_assert(fabs(Ef - Es) < 1e-14 * fabs(Es) && dg < 1e-13 * gm);
+    /* each term to rounding of its own size; E_K, a sum of small angle deficits, to rounding of 2 pi
+     * per vertex */
+    for (int t = 0; t < SD_NTERMS; t++) {
+        const double scale = t == SD_TERM_BEND_K ? md->kappa * 2 * M_PI * m->nv : fabs(ps[t]);
+        printf("MEASURED: one-pass bending, %s: difference %.1e of its scale\n", sd_term_name[t], scale > 0 ? fabs(pf[t] - ps[t]) / scale : 0.0);
+        ck_assert(fabs(pf[t] - ps[t]) <= 1e-14 * scale);
+    }
+    free(gs);
     free(g); free(x);
     sd_model_free(md);
     sd_mesh_free(m);
