@@ -19,6 +19,12 @@ LAUNCH ?=
 # left some: a checkpoint of another scene, quality, --set or program version is refused and the
 # run starts afresh. RESUME= runs everything from the start.
 RESUME ?= --resume
+# OpenMP threads sleep between parallel regions instead of spinning. Spinning costs nothing to a
+# run alone, but with make -j running several (each with a thread per core) a spinning thread
+# takes the core another run needs: two fig-10 draft runs at once took 5.4 s spinning, 3.4 s
+# sleeping (either alone: 2.5 s, 2.3 s). Set OMP_WAIT_POLICY in the environment to override.
+OMP_WAIT_POLICY ?= passive
+export OMP_WAIT_POLICY
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
