@@ -338,22 +338,34 @@ void sd_stokes_apply_rows(const sd_stokes *s, sd_stokes_ws *w, int n, const doub
 void sd_stokes_matrix(const sd_stokes *s, int n, const double *x, double *M)
 {
     const int N = 3 * n;
-    /* the upper triangle of blocks, mirrored (M is symmetric); rows split over the threads */
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a, a34 = 0.75 * a;
+    const double c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a, a2 = s->kind == SD_MOB_RPY ? 4.0 * a * a : 0.0;
+    /* the upper triangle of blocks, mirrored (M is symmetric); rows split over the threads. The
+     * pair tensor mu0 [iso I + rr r r^T] written out, as in row_product (sd_stokes_pair per pair,
+     * with its zeroing and 9-term loop, was half of a small swimmer's run). */
 #pragma omp parallel for num_threads(s->nthreads > 0 ? s->nthreads : 1) schedule(dynamic, 8) if (n > 64)
-    for (int i = 0; i < n; i++)
-        for (int j = i; j < n; j++) {
-            double B[9];
-            if (i == j) sd_stokes_pair(s, NULL, B);
+    for (int i = 0; i < n; i++) {
+        double *Mi = M + (size_t)3 * i * N;
+        for (int p = 0; p < 3; p++)
+            for (int q = 0; q < 3; q++) Mi[(size_t)p * N + 3 * i + q] = p == q ? mu0 : 0.0;
+        for (int j = i + 1; j < n; j++) {
+            const double r[3] = {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
+            const double q2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2], d = sqrt(q2);
+            double iso, rr;
+            if (q2 < a2) { iso = 1.0 - 9.0 * d / (32.0 * a); rr = 3.0 / (32.0 * a * d); }
             else {
-                double r[3] = {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
-                sd_stokes_pair(s, r, B);
+                const double id = 1.0 / d, id2 = id * id, u = c3 * id2;
+                iso = id * (a34 + u);
+                rr = id * id2 * (a34 - 3.0 * u);
             }
             for (int p = 0; p < 3; p++)
                 for (int q = 0; q < 3; q++) {
-                    M[(size_t)(3 * i + p) * N + 3 * j + q] = B[3 * p + q];
-                    M[(size_t)(3 * j + q) * N + 3 * i + p] = B[3 * p + q];
+                    const double B = mu0 * ((p == q ? iso : 0.0) + rr * r[p] * r[q]);
+                    Mi[(size_t)p * N + 3 * j + q] = B;
+                    M[(size_t)(3 * j + q) * N + 3 * i + p] = B;
                 }
         }
+    }
 }
 
 void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f, int np, const double *p, double *u)
