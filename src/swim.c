@@ -31,6 +31,7 @@ struct sd_swimmer {
     double *G;          /* M_BB^-1 1, 3nB x 3 (column-major: 3 columns) */
     double Sinv[9];
     double *g, *fa, *xl, *v, *w; /* work */
+    double *map_M, *map_K, *map_MFB, *map_AU; /* sd_swimmer_mobility_map's work, allocated at its first call */
     long products;
     sd_progress *pr;    /* not owned: where long snaps say how far they are (NULL: silent) */
 };
@@ -45,6 +46,7 @@ void sd_swimmer_free(sd_swimmer *sw)
     sd_stokes_ws_free(sw->ws);
     free(sw->B); free(sw->F); free(sw->xr); free(sw->L); free(sw->G);
     free(sw->g); free(sw->fa); free(sw->xl); free(sw->v); free(sw->w);
+    free(sw->map_M); free(sw->map_K); free(sw->map_MFB); free(sw->map_AU);
     free(sw);
 }
 
@@ -427,10 +429,22 @@ long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
 int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 {
     const int nv = sw->nv, N = 3 * nv, nb3 = 3 * sw->nB, m = 3 * sw->nF, dim = m + 3;
-    double *M = malloc(sizeof(double) * (size_t)N * N), *K = malloc(sizeof(double) * (size_t)nb3 * (m ? m : 1));
-    double *MFB = malloc(sizeof(double) * (size_t)m * (nb3 ? nb3 : 1)), *AU = malloc(sizeof(double) * 3 * (size_t)(m ? m : 1));
+    /* kept between calls (one per continuation chord and BDF Jacobian): allocated afresh, the
+     * 3nv x 3nv matrix was new pages each time, whose faults were most of a small run's system time */
+    if (!sw->map_M) {
+        sw->map_M = malloc(sizeof(double) * (size_t)N * N);
+        sw->map_K = malloc(sizeof(double) * (size_t)nb3 * (m ? m : 1));
+        sw->map_MFB = malloc(sizeof(double) * (size_t)m * (nb3 ? nb3 : 1));
+        sw->map_AU = malloc(sizeof(double) * 3 * (size_t)(m ? m : 1));
+    }
+    double *M = sw->map_M, *K = sw->map_K, *MFB = sw->map_MFB, *AU = sw->map_AU;
+    if (!M || !K || !MFB || !AU) {
+        free(sw->map_M); free(sw->map_K); free(sw->map_MFB); free(sw->map_AU);
+        sw->map_M = sw->map_K = sw->map_MFB = sw->map_AU = NULL;
+        snprintf(err, errlen, "out of memory for the mobility map (%d beads)", nv);
+        return 1;
+    }
     int rc = 0;
-    if (!M || !K || !MFB || !AU) { snprintf(err, errlen, "out of memory for the mobility map (%d beads)", nv); rc = 1; goto done; }
     sd_swimmer_positions(sw, sw->xl);
     sd_stokes_matrix(&sw->st, nv, sw->xl, M); /* symmetric */
 #define GB(r) (3 * sw->B[(r) / 3] + (r) % 3)
@@ -467,8 +481,6 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
         const double one = 1.0;
         dgemm_("N", "N", &m, &m, &nb3, &one, MFB, &m, K, &nb3, &one, P, &dim);
     }
-done:
-    free(M); free(K); free(MFB); free(AU);
     return rc;
 }
 
