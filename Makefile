@@ -118,7 +118,14 @@ help:
 	@echo "  make movie-10   one swelling cycle of fig 10's disk as MP4 and GIF (figures/fig-10/QUALITY/movie-10.*); movie-13: the 9-bead cycle"
 	@echo "  make xdmf       XDMF descriptors beside the HDF5 outputs (data/QUALITY/fig-N.xmf), for ParaView (part of make all)"
 
-all: $(addprefix fig-,$(FIGS)) $(addprefix fig-,$(EXTRA_FIGS)) table-1 paper
+# The figures in the order make starts them: the longest chains first (fig 10's paper protocol and
+# the runs that wait for it, the kick sweeps of figs 5 and 8, fig 14's cycle), so that with -j the
+# cores stay busy to the end instead of one long run finishing alone.
+ALL_ORDER := 10 5 8 14 11 release 6 1 4 13 2 3 7 9 12
+ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
+$(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
+endif
+all: $(addprefix fig-,$(ALL_ORDER)) table-1 paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
