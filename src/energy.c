@@ -261,8 +261,9 @@ static double star_K(const sd_model *md, const double *x, int i, double *g)
  * and norms): the first pass sums A_i and w and does the whole Gaussian term, which needs no star
  * sum; the second does the mean-curvature gradient from the cached triangles. The formulas are
  * those of star_H and star_K, with each division by |N|, |u|^2, |v|^2 done once (as a product by
- * its reciprocal), so the two agree to rounding, not bit for bit. Returns 0 with *EH, *EK set (gradients added into g if
- * not NULL), 1 if a triangle has zero area, 2 if the star has more than SD_STAR_MAX triangles. */
+ * its reciprocal), so the two agree to rounding, not bit for bit. Returns 0 with *EH, *EK set
+ * (gradients added into g if not NULL), 1 if a triangle has zero area, 2 if the star has more than
+ * SD_STAR_MAX triangles. */
 static int star_HK(const sd_model *md, const double *x, int i, double *g, double *EH, double *EK)
 {
     const sd_mesh *m = md->mesh;
@@ -294,6 +295,10 @@ static int star_HK(const sd_model *md, const double *x, int i, double *g, double
         const double nr = zr * D - zi * nN, ni = zr * nN + zi * D;
         turns += zi >= 0.0 && ni < 0.0;
         zr = nr; zi = ni;
+        /* |z| is the product of the corners' |u||v|: scaled by powers of two (exact, the argument
+         * unchanged) before a very fine or very coarse star under- or overflows it */
+        const double za = fabs(zr) + fabs(zi);
+        if (za < 0x1p-600 || za > 0x1p600) { const double sc = za < 1.0 ? 0x1p600 : 0x1p-600; zr *= sc; zi *= sc; }
         if (!g) continue;
         const double Du = D / dot3(u, u), Dv = D / dot3(v, v), iC = 2.0 * h;
         for (int k = 0; k < 3; k++) {

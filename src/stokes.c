@@ -293,9 +293,10 @@ int sd_stokes_apply(const sd_stokes *s, sd_stokes_ws *w, int n, const double *x,
 /* Rows of the mobility product, sum_j B_ij f_j with B_ii = mu0 I, in units of mu0, on SoA copies
  * of the positions and forces: the pair tensor written out (as in the pair sums above) in a loop
  * the compiler vectorises, instead of assembled by sd_stokes_pair pair by pair, which made these
- * rows ten times slower per pair than the symmetric sum. The workspace holds the copies (n <= its size). RPY pairs closer than 2a take the
- * regularised form; the printed tensor (SD_MOB_PAPER) keeps its far-field form there, as
- * sd_stokes_pair does. Both forms are computed and one is selected, so the loop has no branch. */
+ * rows ten times slower per pair than the symmetric sum. The workspace holds the copies (n <= its
+ * size). RPY pairs closer than 2a take the regularised form; the printed tensor (SD_MOB_PAPER)
+ * keeps its far-field form there, as sd_stokes_pair does. Both forms are computed and one is
+ * selected, so the loop has no branch. */
 __attribute__((target_clones("avx512f", "avx2", "default")))
 static void row_product(double a, double c3, double a2, int n, const double *restrict X, const double *restrict Y,
                         const double *restrict Z, const double *restrict FX, const double *restrict FY, const double *restrict FZ,

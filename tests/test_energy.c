@@ -103,6 +103,19 @@ START_TEST(test_rigid_invariance)
         printf("MEASURED: %s after rotation+translation: relative change %.1e\n", sd_term_name[t], rel);
         ck_assert_msg(rel < 1e-11, "%s changed by %.3e", sd_term_name[t], rel);
     }
+    /* the bending energies are invariant under dilation too (the discrete ones exactly: |w|^2 / A_i
+     * and the angles do not change), down to a scale where the angle sums' products would
+     * underflow and up to one where they would overflow without rescaling */
+    const double scales[3] = {1e-30, 1e-3, 1e30};
+    for (int k = 0; k < 3; k++) {
+        for (int i = 0; i < 3 * m->nv; i++) y[i] = scales[k] * x[i];
+        sd_model_energy(md, y, NULL, p1);
+        for (int t = SD_TERM_BEND_H; t <= SD_TERM_BEND_K; t++) {
+            double rel = fabs(p1[t] - p0[t]) / fabs(p0[t]);
+            printf("MEASURED: %s after dilation by %.0e: relative change %.1e\n", sd_term_name[t], scales[k], rel);
+            ck_assert_msg(rel < 1e-11, "%s changed by %.3e under dilation by %g", sd_term_name[t], rel, scales[k]);
+        }
+    }
     free(x); free(y);
     sd_model_free(md);
     sd_mesh_free(m);
