@@ -229,7 +229,9 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #   cycles2       two cycles, both integrated (swim.periodic = false): cycle 2 - cycle 1, the check that
 #                 repeating cycle 1 (what the other runs do for cycles 2..N) is what integrating gives.
 FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2
-FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME)
+# (the readings leave out the permeability against n_B: five dense solves, the same for every
+# reading, which the scene's own run computes for the report)
+FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
 # a root attribute (a scene parameter) of an output
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk

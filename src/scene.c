@@ -156,6 +156,8 @@ static const pdef params[] = {
      "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",
      "continuation: the protocol is deterministic and the shape dynamics does not depend on where the swimmer is, so once cycle 1 has returned to its starting shape (checked: cycle_return_error, to 1e-7 R) cycles 2..N repeat it exactly, translated; true writes them as cycle 1's rows shifted by its net displacement (only cycle 1 is integrated), false integrates every cycle."},
+    {"swim", "permeability", PT_BOOL, NULL, OFF(permeability), 0, NORANGE, 0, 0, "",
+     "also compute the permeability |j_S/j_P| of the flat bead disk translating broadside (eq. jS) at n_B = 40, 60, 80, 100, 120 with this scene's a/l0 and mobility (results permeability_nB*, series permeability/*): five dense solves of up to 4143 unknowns, a few seconds, the same for every run of a scene; fig 10's own run computes it for the report."},
     {"swim", "T_sw", PT_DOUBLE, NULL, OFF(T_sw), 0, INCL(0, 1e9), 0, 0, "eta R_out / k_out",
      "0: quasi-static alpha steps (the paper's protocol); > 0: continuously driven mode, one cycle lasts T_sw and alpha changes during the dynamics (RKF45), kicks at the same alpha steps."},
     {"swim", "snap_jump", PT_DOUBLE, NULL, OFF(snap_jump), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",

@@ -92,6 +92,7 @@ typedef struct {
     double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-10 */
     double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
     int periodic;       /* continuation: cycles 2..N as cycle 1 translated once it returned to its start (1, default) or integrated (0) */
+    int permeability;   /* also compute the bead disk's permeability against n_B (1) or not (0, default) */
     double newton_tol;  /* continuation: Newton until |grad E|_2 < newton_tol [k_out R], default 1e-12 (at 1e-10 the dome points kept
                          * residuals of 4e-11, whose drift, ~1e-10 R per cycle at eps = 0, was the reciprocity floor) */
     double snap_jump;   /* quasistatic: a step whose minimised shape moves a bead by more than this is a snap,

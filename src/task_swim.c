@@ -166,8 +166,8 @@ void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, doub
     }
 }
 
-/* What both protocols write: the first cycle's snap frames, the mesh, and the permeability of the
- * bead surface against mesh refinement. Returns 0 or non-zero (the HDF5 error in sd_h5_error). */
+/* The recorded shapes of the first cycle, their vertex fields and their displacements from the
+ * flat mesh. Returns 0 or non-zero (the HDF5 error in sd_h5_error). */
 int sd_swim_write_shapes(sd_h5 *h, const sd_mesh *m, double *pos, const double *fld, int ns, const double *alpha, const double *t)
 {
     const size_t nv = (size_t)m->nv, n3 = 3 * nv, rows = (size_t)ns;
@@ -194,6 +194,9 @@ int sd_swim_write_shapes(sd_h5 *h, const sd_mesh *m, double *pos, const double *
     return rc;
 }
 
+/* What both protocols write: the first cycle's snap frames, the mesh, and (swim.permeability) the
+ * permeability of the bead surface against mesh refinement. Returns 0 or non-zero (the HDF5 error
+ * in sd_h5_error). */
 static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd_stokes *st, const sd_swim_snaprec *rec, int nthreads)
 {
     int rc = 0;
@@ -211,7 +214,9 @@ static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd
     }
     if (!rc) sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
     if (!rc) sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices");
-    /* the permeability of the bead surface (eq. jS) against mesh refinement, this scene's a/l0 */
+    /* swim.permeability: the permeability of the bead surface (eq. jS) against mesh refinement, this
+     * scene's a/l0 (the same for every run of a scene, so only fig 10's own run asks for it) */
+    if (!p->permeability) return rc;
     const int pnb[5] = {40, 60, 80, 100, 120};
     double pv[5], pn[5];
     for (int q = 0; q < 5 && !rc; q++) {
