@@ -37,8 +37,10 @@ SHELL := bash
 CC ?= cc
 PKGS := gsl hdf5 libconfig arpack qhull_r osmesa libpng
 # -fno-math-errno lets GCC vectorise sqrt (see PERFORMANCE.md); -ffp-contract=off keeps
-# results independent of FMA contraction so outputs are reproducible across builds.
-OPTFLAGS ?= -O2 -fno-math-errno -ffp-contract=off
+# results independent of FMA contraction so outputs are reproducible across builds. -O3 against
+# -O2: 13 % less CPU on fig 5's draft sweep and bitwise the same outputs (figs 5, 8, 10, 14 compared
+# by h5diff: GCC reorders no floating-point sums without -ffast-math).
+OPTFLAGS ?= -O3 -fno-math-errno -ffp-contract=off
 CFLAGS_ALL = -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter $(OPTFLAGS) -fopenmp \
   $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -DSD_VERSION='"$(VERSION)"' $(SANFLAGS)
 LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) 2>/dev/null | sed 's/-lgslcblas//') -llbfgs -lopenblas -llapack -lm -fopenmp $(SANFLAGS)
