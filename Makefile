@@ -135,10 +135,14 @@ build/.setup: env/packages.txt env/setup.sh
 	@mkdir -p build && touch $@
 setup: build/.setup
 
-$(O)/%.o: src/%.c src/*.h build/.setup
+# the compiler and its optimisation flags: objects are rebuilt when they change (not SD_VERSION,
+# which changes with every commit and only main.o uses)
+FLAGS_STAMP := $(O)/.flags
+$(shell mkdir -p $(O) && (echo '$(CC) $(OPTFLAGS) $(SANFLAGS)' | cmp -s - $(FLAGS_STAMP) || echo '$(CC) $(OPTFLAGS) $(SANFLAGS)' > $(FLAGS_STAMP)))
+$(O)/%.o: src/%.c src/*.h build/.setup $(FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
-$(O)/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup
+$(O)/tests/%.o: tests/%.c src/*.h tests/*.h build/.setup $(FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(shell pkg-config --cflags check) -Isrc -c $< -o $@
 
