@@ -127,12 +127,7 @@ ALL_ORDER := 10 5 8 14 11 release 6 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
-# make walks these in order and, while every job slot is busy, reconsiders a target whose input was
-# still running only on its next walk: fig 10's reading at the paper protocol's snap (which waits
-# for that protocol's run, the longest) is named again after figs 5 and 8, where the walk usually
-# arrives after that run has finished, instead of waiting for the end of the first walk.
-all: $(addprefix fig-,$(wordlist 1,3,$(ALL_ORDER))) $(DATA)/fig-10-release-c2f.h5 \
-     $(addprefix fig-,$(wordlist 4,$(words $(ALL_ORDER)),$(ALL_ORDER))) table-1 paper
+all: $(addprefix fig-,$(ALL_ORDER)) table-1 paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
