@@ -429,8 +429,8 @@ long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
 int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 {
     const int nv = sw->nv, N = 3 * nv, nb3 = 3 * sw->nB, m = 3 * sw->nF, dim = m + 3;
-    /* kept between calls (one per continuation chord and BDF Jacobian): allocated afresh, the
-     * 3nv x 3nv matrix was new pages each time, whose faults were most of a small run's system time */
+    /* kept between calls (one per Jacobian of a BDF snap): the 3nv x 3nv matrix is 87 MB at paper
+     * quality, and allocated afresh it was new pages to fault in every time */
     if (!sw->map_M) {
         sw->map_M = malloc(sizeof(double) * (size_t)N * N);
         sw->map_K = malloc(sizeof(double) * (size_t)nb3 * (m ? m : 1));
