@@ -510,27 +510,45 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 	  -artifact_prefix=build/fuzz/crashes/ -dict=build/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed
 
 # make fuzz-h5: libFuzzer on the readers of our HDF5 outputs (export, results, xdmf; in-process),
-# seeded with small outputs of every task kind (tests/fuzz/fuzz_h5.c). Crashes go to
-# build/fuzz/crashes-h5/; those inside libhdf5 itself are kept in tests/fuzz/h5-findings/.
+# seeded with small outputs of every task kind (tests/fuzz/fuzz_h5.c). FUZZ_SECONDS limits the run,
+# or FUZZ_RUNS (a number of executions; then no time limit unless FUZZ_SECONDS is also given).
+# Debian's libhdf5 1.10.8 itself crashes on many damaged files, so the fuzzer runs in fork mode
+# (one child at a time, restarted after a crash, leak or timeout) and a run goes on past them.
+# Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.sh sorts them into "inside
+# libhdf5" and "in snapdisk". Fix the second kind and keep the input in tests/fuzz/regress-h5/,
+# keep new ones of the first kind in tests/fuzz/h5-findings/ (make test replays both).
+# The sanitizer options are for speed: ASan's 256 MB quarantine and its filling of every new block
+# made each execution map fresh pages (4 MB of quarantine still catches use-after-free); the
+# reports are symbolised when triage.sh replays them, not during the run. The timeout is generous
+# because a nice'd run on a busy machine can wait seconds for a core.
 H5_SEEDS := build/fuzz/seed-h5
+FUZZ_RUNS ?=
+H5_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) $(if $(filter command line environment,$(origin FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS))
+H5_ASAN := max_malloc_fill_size=0:quarantine_size_mb=4:symbolize=0
 .PHONY: fuzz-h5
 build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/io.h build/.setup
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
 	  $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c -o $@ $(shell pkg-config --libs hdf5) -lm
+# The flow seed is five groups of a flow output (h5copy): the whole file is ~0.7 MB, mostly
+# streamlines, and the fuzzer's speed goes with the size of what it mutates.
 $(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critical_small.cfg tests/scenes/flow_small.cfg tests/scenes/swim_small.cfg figures/fig-13/scene.cfg
 	@rm -rf $(H5_SEEDS) && mkdir -p $(H5_SEEDS)
 	./bin/snapdisk run tests/scenes/sweep_small.cfg -o $(H5_SEEDS)/sweep.h5 --quiet --threads 1 \
 	  --set sweep.alpha_max=1.012 --set sweep.alpha_min=0.988 --set sweep.d_alpha=0.004 2> /dev/null
 	./bin/snapdisk run tests/scenes/critical_small.cfg -o $(H5_SEEDS)/critical.h5 --quiet --threads 1
 	./bin/snapdisk run tests/scenes/swim_small.cfg -o $(H5_SEEDS)/swim.h5 --quiet --threads 1 --set swim.cycles=1 --set swim.steps=6 2> /dev/null
-	./bin/snapdisk run tests/scenes/flow_small.cfg -o $(H5_SEEDS)/flow.h5 --quiet --threads 1 2> /dev/null
+	./bin/snapdisk run tests/scenes/flow_small.cfg -o build/fuzz/flow-whole.h5 --quiet --threads 1 --set flow.grid=5 2> /dev/null
+	for g in flow_disk_12 farfield_bead9_23 zeros_disk_31 beads_disk_12 results; do \
+	  h5copy -i build/fuzz/flow-whole.h5 -o $(H5_SEEDS)/flow.h5 -s /$$g -d /$$g || exit 1; done
+	@rm -f build/fuzz/flow-whole.h5
 	./bin/snapdisk run figures/fig-13/scene.cfg -o $(H5_SEEDS)/beads9.h5 --quiet --quality draft
 	@touch $@
 fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
-	  -rss_limit_mb=2048 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS)
+	ASAN_OPTIONS=$(H5_ASAN) LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 \
+	  -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 $(H5_LIMIT) -timeout=30 -rss_limit_mb=2048 -close_fd_mask=2 \
+	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS)
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf

@@ -10,6 +10,8 @@
  * finding about the library, reported with its stack. */
 #include "../../src/io.h"
 
+#include <hdf5.h>
+
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,11 +33,21 @@ static void cleanup(void)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (!dir[0]) {
-        snprintf(dir, sizeof dir, "/tmp/sd_fuzz_h5_XXXXXX");
-        if (!mkdtemp(dir)) abort();
+        /* in memory when the machine has a tmpfs at /dev/shm: one file written and removed per
+         * execution */
+        snprintf(dir, sizeof dir, "/dev/shm/sd_fuzz_h5_XXXXXX");
+        if (!mkdtemp(dir)) {
+            snprintf(dir, sizeof dir, "/tmp/sd_fuzz_h5_XXXXXX");
+            if (!mkdtemp(dir)) abort();
+        }
         snprintf(h5, sizeof h5, "%s/in.h5", dir);
         snprintf(xmf, sizeof xmf, "%s/in.xmf", dir);
         sink = fopen("/dev/null", "w");
+        /* HDF5's own free lists without limits: every H5Fopen allocates a metadata cache of
+         * about 1 MB, which with the default limits went back to malloc at every H5Fclose and
+         * under ASan came back as freshly mapped pages (most of an execution's time). Kept on the
+         * library's list, it is reused. The library is not instrumented, so ASan loses nothing. */
+        H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
         atexit(cleanup);
     }
     FILE *f = fopen(h5, "wb");
