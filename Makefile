@@ -517,14 +517,16 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.sh sorts them into "inside
 # libhdf5" and "in snapdisk". Fix the second kind and keep the input in tests/fuzz/regress-h5/,
 # keep new ones of the first kind in tests/fuzz/h5-findings/ (make test replays both).
-# The sanitizer options are for speed: ASan's 256 MB quarantine and its filling of every new block
-# made each execution map fresh pages (4 MB of quarantine still catches use-after-free); the
-# reports are symbolised when triage.sh replays them, not during the run. The timeout is generous
-# because a nice'd run on a busy machine can wait seconds for a core.
+# The sanitizer options are for speed: ASan's 256 MB quarantine made each execution map fresh
+# pages (4 MB of quarantine still catches use-after-free); the reports are symbolised when
+# triage.py replays them, not during the run. (ASan's filling of new blocks stays on although it
+# costs ~5%: without it libhdf5's frees of uninitialised link fields, and any use of uninitialised
+# memory of ours, go unseen.) The timeout is generous because a nice'd run on a busy machine can
+# wait seconds for a core.
 H5_SEEDS := build/fuzz/seed-h5
 FUZZ_RUNS ?=
 H5_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) $(if $(filter command line environment,$(origin FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS))
-H5_ASAN := max_malloc_fill_size=0:quarantine_size_mb=4:symbolize=0
+H5_ASAN := quarantine_size_mb=4:symbolize=0
 .PHONY: fuzz-h5
 build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/io.h build/.setup
 	@mkdir -p $(@D)
