@@ -514,7 +514,7 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # or FUZZ_RUNS (a number of executions; then no time limit unless FUZZ_SECONDS is also given).
 # Debian's libhdf5 1.10.8 itself crashes on many damaged files, so the fuzzer runs in fork mode
 # (one child at a time, restarted after a crash, leak or timeout) and a run goes on past them.
-# Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.sh sorts them into "inside
+# Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.py sorts them into "inside
 # libhdf5" and "in snapdisk". Fix the second kind and keep the input in tests/fuzz/regress-h5/,
 # keep new ones of the first kind in tests/fuzz/h5-findings/ (make test replays both).
 # The sanitizer options are for speed: ASan's 256 MB quarantine made each execution map fresh
@@ -528,10 +528,10 @@ FUZZ_RUNS ?=
 H5_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) $(if $(filter command line environment,$(origin FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS))
 H5_ASAN := quarantine_size_mb=4:symbolize=0
 .PHONY: fuzz-h5
-build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/io.h build/.setup
+build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/readguard.c src/io.h src/readguard.h build/.setup
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
-	  $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c -o $@ $(shell pkg-config --libs hdf5) -lm
+	  $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io.c src/xdmf_cmd.c src/readguard.c -o $@ $(shell pkg-config --libs hdf5) -lm
 # The flow seed is five groups of a flow output (h5copy): the whole file is ~0.7 MB, mostly
 # streamlines, and the fuzzer's speed goes with the size of what it mutates.
 $(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critical_small.cfg tests/scenes/flow_small.cfg tests/scenes/swim_small.cfg figures/fig-13/scene.cfg

@@ -13,6 +13,7 @@
 #include "checkpoint.h"
 #include "io.h"
 #include "progress.h"
+#include "readguard.h"
 #include "scene.h"
 #include "tasks.h"
 
@@ -174,17 +175,26 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "--version")) { printf("snapdisk %s\n", SD_VERSION); return 0; }
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
+    /* the read-only commands: a crash of libhdf5 on a damaged file becomes a message and exit 1
+     * (readguard.h); `run` keeps the default handlers */
+    sd_readguard_enable();
     if (!strcmp(cmd, "render")) return sd_cmd_render(argc - 1, argv + 1);
     if (!strcmp(cmd, "xdmf")) return sd_cmd_xdmf(argc - 1, argv + 1);
     char err[512] = "";
     if (!strcmp(cmd, "export")) {
         if (argc != 4) { fprintf(stderr, "usage: snapdisk export FILE.h5 GROUP\n"); return 2; }
-        if (sd_h5_export_group(argv[2], argv[3], stdout, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
+        sd_readguard_begin(argv[2]);
+        int rc = sd_h5_export_group(argv[2], argv[3], stdout, err, sizeof err);
+        sd_readguard_end();
+        if (rc) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
         return fflush(stdout) ? 1 : 0;
     }
     if (!strcmp(cmd, "results")) {
         if (argc != 3) { fprintf(stderr, "usage: snapdisk results FILE.h5\n"); return 2; }
-        if (sd_h5_export_results(argv[2], stdout, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
+        sd_readguard_begin(argv[2]);
+        int rc = sd_h5_export_results(argv[2], stdout, err, sizeof err);
+        sd_readguard_end();
+        if (rc) { fprintf(stderr, "snapdisk: %s\n", err); return 1; }
         return fflush(stdout) ? 1 : 0;
     }
     fprintf(stderr, "snapdisk: unknown command '%s' (see 'snapdisk --help')\n", cmd);

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "readguard.h"
 #include "render.h"
 
 int sd_cmd_render(int argc, char **argv);
@@ -115,6 +116,16 @@ static int attr_is(h5r *h, const char *name, const char *val)
     return eq;
 }
 
+/* the last read: the file is closed and the crash guard disarmed before anything is drawn or
+ * written, so a crash after this point is not blamed on the file, and no PNG exists while the
+ * library reads (readguard.h) */
+static void done_reading(h5r *h)
+{
+    if (h->f >= 0) H5Fclose(h->f);
+    h->f = -1;
+    sd_readguard_end();
+}
+
 static int cmp_edge(const void *a, const void *b)
 {
     const int *p = a, *q = b;
@@ -201,6 +212,7 @@ static int render_nine_bead(h5r *h, int state, long point, sd_render *r, double 
     if (d[1] != 27 || (state && rows != 3)) { snprintf(h->err, sizeof h->err, "%s: %s is not %s x 27", h->file, ds, state ? "3" : "N"); return 1; }
     if (row < 0 || row >= rows) { snprintf(h->err, sizeof h->err, "%s: --point %ld out of range (%ld rows in %s)", h->file, point, rows, ds); return 1; }
     if (rd(h, ds, H5T_NATIVE_DOUBLE, row, x) || rd_attr(h, "beads9.a", &a, 0)) return 1;
+    done_reading(h);
     double ctr[3] = {0, 0, 0};
     for (int i = 0; i < 9; i++) for (int c = 0; c < 3; c++) ctr[c] += x[3 * i + c] / 9;
     if (centre) memcpy(ctr, centre, sizeof ctr);
@@ -278,14 +290,17 @@ int sd_cmd_render(int argc, char **argv)
     if (no_mesh && !frame) { fprintf(stderr, "snapdisk render: --no-mesh goes with --frame\n"); return 2; }
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     h5r h = {file, -1, ""};
+    sd_readguard_begin(file);
     h.f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
-    if (h.f < 0) { fprintf(stderr, "snapdisk render: %s: not a readable HDF5 file\n", file); return 1; }
+    if (h.f < 0) { sd_readguard_end(); fprintf(stderr, "snapdisk render: %s: not a readable HDF5 file\n", file); return 1; }
     int rc = 1, nv = 0, nt = 0, nu = 0;
     double *x = NULL, *x0 = NULL, R_in = 0.5, nB = 0, alpha = 1.0, R_c = 0.2, attr_on = 0;
     int *tri = NULL, *edges = NULL;
     float *vc = NULL, *lc = NULL, *bc = NULL, *tc = NULL;
     double *ts = NULL, *es = NULL; /* swelling factor of each triangle's and spring's region */
+    sd_readguard_end(); /* (a crash in OSMesa is not the file's) */
     sd_render *r = sd_render_create(W, H, h.err, sizeof h.err);
+    sd_readguard_begin(file);
     if (!r) goto out;
     if (nine >= 0) {
         if (render_nine_bead(&h, nine, point, r, elev, azim, hh, have_centre ? centre : NULL)) goto out;
@@ -325,6 +340,7 @@ int sd_cmd_render(int argc, char **argv)
     }
     if (!isnan(alpha_set)) alpha = alpha_set;
     const int homog = attr_is(&h, "swelling.mode", "homogeneous");
+    done_reading(&h);
     /* the swelling factor of each triangle's region, from its reference centroid */
     ts = malloc(sizeof(double) * nt);
     if (!ts) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
@@ -530,6 +546,6 @@ out:
     if (rc) fprintf(stderr, "snapdisk render: %s\n", h.err[0] ? h.err : "failed");
     sd_render_free(r);
     free(x); free(x0); free(tri); free(vc); free(lc); free(bc); free(tc); free(ts); free(es); free(edges);
-    H5Fclose(h.f);
+    done_reading(&h);
     return rc;
 }

@@ -25,6 +25,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "readguard.h"
+
 int sd_cmd_xdmf(int argc, char **argv);
 
 static const char *const xdmf_usage =
@@ -241,8 +243,9 @@ int sd_cmd_xdmf(int argc, char **argv)
     }
     if (!file) { fputs(xdmf_usage, stderr); return 2; }
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    sd_readguard_begin(file);
     hid_t f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
-    if (f < 0) { fprintf(stderr, "snapdisk xdmf: %s: not a readable HDF5 file\n", file); return 1; }
+    if (f < 0) { sd_readguard_end(); fprintf(stderr, "snapdisk xdmf: %s: not a readable HDF5 file\n", file); return 1; }
     hsize_t d[3];
     xctx c = {f, NULL, NULL, 0, 0, 0, NULL, 0.0, 0.0, 0};
     int has_mesh = dims_of(f, "/mesh/x0", d) == 2 && d[1] == 3;
@@ -268,6 +271,7 @@ int sd_cmd_xdmf(int argc, char **argv)
     size_t tl = strlen(out) + 5;
     tmp = malloc(tl);
     snprintf(tmp, tl, "%s.tmp", out);
+    sd_readguard_output(tmp);
     c.o = fopen(tmp, "w");
     int rc = 1;
     if (!c.o) { fprintf(stderr, "snapdisk xdmf: %s: cannot write\n", tmp); goto done; }
@@ -328,6 +332,10 @@ int sd_cmd_xdmf(int argc, char **argv)
         c.ngrids++;
     }
     fprintf(c.o, "  </Domain>\n</Xdmf>\n");
+    /* the reading is over before the descriptor takes its name */
+    H5Fclose(f);
+    f = -1;
+    sd_readguard_end();
     if (!c.ngrids) {
         fprintf(stderr, "snapdisk xdmf: %s: nothing to describe (no mesh, no saved shapes, no flow plane): not a snapdisk output?\n", file);
         fclose(c.o);
@@ -338,7 +346,8 @@ int sd_cmd_xdmf(int argc, char **argv)
     fprintf(stderr, "snapdisk xdmf: %s -> %s (%d grids)\n", file, out, c.ngrids);
     rc = 0;
 done:
-    H5Fclose(f);
+    if (f >= 0) H5Fclose(f);
+    sd_readguard_end();
     free(dflt); free(dup); free(dout); free(dfile); free(tmp); free(abs); free(c.x0);
     return rc;
 }

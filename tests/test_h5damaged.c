@@ -1,0 +1,142 @@
+/* h5damaged: HDF5 files that crash libhdf5 itself (tests/fuzz/h5-findings/, found by make fuzz-h5).
+ *
+ * Every file there goes through every read-only command (results, export, xdmf, render): none may
+ * die by a signal, and a refusal names the file and leaves no output (OUT.xmf, OUT.png or their
+ * .tmp). For the commands listed in tests/fuzz/h5-findings/crashes.tsv, where the library does
+ * crash, the command must say so: exit 1 and "FILE: the HDF5 library crashed reading this file
+ * (signal N): the file is damaged" (src/readguard.c). Under the sanitizer build (make test SAN=1)
+ * AddressSanitizer may report the library's overflow first; that report, with exit 1, counts too. */
+#include "tests.h"
+#pragma GCC diagnostic ignored "-Wformat-truncation"
+
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FINDINGS "tests/fuzz/h5-findings"
+
+static char tmpdir[256];
+
+static void setup(void) { sd_test_mkdtemp(tmpdir, sizeof tmpdir, "sd_test_h5damaged"); }
+
+static void teardown(void) { sd_test_rmtree(tmpdir); }
+
+/* args with FILE and OUT substituted */
+static void expand(const char *tmpl, const char *file, const char *out, char *dst, size_t n)
+{
+    size_t k = 0;
+    for (const char *p = tmpl; *p && k + 1 < n;) {
+        const char *sub = !strncmp(p, "FILE", 4) ? file : !strncmp(p, "OUT", 3) ? out : NULL;
+        if (sub) {
+            k += (size_t)snprintf(dst + k, n - k, "'%s'", sub);
+            p += !strncmp(p, "FILE", 4) ? 4 : 3;
+        } else {
+            dst[k++] = *p++;
+        }
+        if (k >= n) k = n - 1;
+    }
+    dst[k] = 0;
+}
+
+/* none of OUT.xmf, OUT.png and their .tmp exists */
+static int no_output(const char *out, char *which, size_t n)
+{
+    const char *ext[] = {".xmf", ".xmf.tmp", ".png", ".png.tmp"};
+    for (int i = 0; i < 4; i++) {
+        char p[600];
+        snprintf(p, sizeof p, "%s%s", out, ext[i]);
+        if (sd_test_exists(p)) { snprintf(which, n, "%s", p); return 0; }
+    }
+    return 1;
+}
+
+static int sanitized(void) { return strstr(sd_test_bin(), "/san/") != NULL; }
+
+START_TEST(test_listed_crashes)
+{
+    FILE *f = fopen(FINDINGS "/crashes.tsv", "r");
+    ck_assert_ptr_nonnull(f);
+    char line[1024], out[400], args[2400], log[8192], left[600];
+    snprintf(out, sizeof out, "%s/OUT", tmpdir);
+    int n = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || line[0] == '\n') continue;
+        line[strcspn(line, "\n")] = 0;
+        char *tab = strchr(line, '\t');
+        ck_assert_msg(tab, "crashes.tsv: no tab in '%s'", line);
+        *tab = 0;
+        char file[600];
+        snprintf(file, sizeof file, FINDINGS "/%s", line);
+        ck_assert_msg(sd_test_exists(file), "crashes.tsv names %s, which is not there", file);
+        expand(tab + 1, file, out, args, sizeof args);
+        int rc = sd_test_run(args, log, sizeof log);
+        char want[800];
+        snprintf(want, sizeof want, "snapdisk: %s: the HDF5 library crashed reading this file (signal ", file);
+        int said = strstr(log, want) && strstr(log, "): the file is damaged\n");
+        int asan = sanitized() && strstr(log, "ERROR: AddressSanitizer");
+        ck_assert_msg(rc == 1, "%s: exit %d, want 1 (a signal death is > 2): %s", args, rc, log);
+        ck_assert_msg(said || asan, "%s: no crash message naming the file: %s", args, log);
+        ck_assert_msg(no_output(out, left, sizeof left), "%s: %s left behind", args, left);
+        printf("MEASURED: %s: exit %d, %.*s", args, rc, (int)strcspn(log, "\n") + 1, strstr(log, "snapdisk:") ? strstr(log, "snapdisk:") : log);
+        n++;
+    }
+    fclose(f);
+    ck_assert_int_ge(n, 5);
+}
+END_TEST
+
+START_TEST(test_every_command)
+{
+    const char *cmds[] = {"results FILE", "export FILE results", "export FILE sweep_e_up", "export FILE mesh", "xdmf FILE -o OUT.xmf",
+                          "render FILE -o OUT.png --size 60x40"};
+    const int nc = (int)(sizeof cmds / sizeof *cmds);
+    DIR *d = opendir(FINDINGS);
+    ck_assert_ptr_nonnull(d);
+    struct dirent *e;
+    char out[400], args[2400], log[8192], left[600];
+    snprintf(out, sizeof out, "%s/OUT", tmpdir);
+    int files = 0, crashed = 0, refused = 0, ok = 0;
+    while ((e = readdir(d))) {
+        size_t L = strlen(e->d_name);
+        if (L < 4 || strcmp(e->d_name + L - 3, ".h5")) continue;
+        char file[600];
+        snprintf(file, sizeof file, FINDINGS "/%s", e->d_name);
+        for (int c = 0; c < nc; c++) {
+            expand(cmds[c], file, out, args, sizeof args);
+            int rc = sd_test_run(args, log, sizeof log);
+            ck_assert_msg(rc >= 0 && rc <= 1, "%s: exit %d (want 0 or 1; a signal death is > 2): %s", args, rc, log);
+            if (rc) {
+                ck_assert_msg(strstr(log, file), "%s: message does not name the file: %s", args, log);
+                ck_assert_msg(no_output(out, left, sizeof left), "%s: %s left behind", args, left);
+                if (strstr(log, "the HDF5 library crashed")) crashed++;
+                else refused++;
+            } else {
+                ok++;
+            }
+            /* what a success wrote does not count against the next command */
+            char p[600];
+            snprintf(p, sizeof p, "%s.xmf", out); remove(p);
+            snprintf(p, sizeof p, "%s.png", out); remove(p);
+        }
+        files++;
+    }
+    closedir(d);
+    printf("MEASURED: %d damaged files x %d read commands: %d library crashes reported, %d refusals, %d successes, no signal death\n",
+           files, nc, crashed, refused, ok);
+    ck_assert_int_ge(files, 4);
+    ck_assert_int_ge(crashed, 5);
+}
+END_TEST
+
+Suite *suite_h5damaged(void)
+{
+    Suite *s = suite_create("h5damaged");
+    TCase *tc = tcase_create("h5damaged");
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, test_listed_crashes);
+    tcase_add_test(tc, test_every_command);
+    suite_add_tcase(s, tc);
+    return s;
+}
