@@ -550,7 +550,11 @@ fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
 	ASAN_OPTIONS=$(H5_ASAN) LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 \
 	  -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 $(H5_LIMIT) -timeout=30 -rss_limit_mb=2048 -close_fd_mask=2 \
-	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS)
+	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS) 2>&1 | tee build/fuzz/fuzz-h5.log
+	@# (in fork mode the exit status is the last child's, a finding's more often than not: the run
+	@# counts as done when it reached its limit)
+	@grep -q 'wrapping up soon' build/fuzz/fuzz-h5.log || { echo "fuzz-h5: the fuzzer stopped before its limit (build/fuzz/fuzz-h5.log)"; exit 1; }
+	@echo "fuzz-h5: $$(grep -o '^#[0-9]*' build/fuzz/fuzz-h5.log | tail -1 | tr -d '#') executions; $$(ls build/fuzz/crashes-h5 | wc -l) findings in build/fuzz/crashes-h5 (python3 tests/fuzz/triage.py build/fuzz/crashes-h5 sorts them)"
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf
