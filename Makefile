@@ -515,8 +515,9 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # Debian's libhdf5 1.10.8 itself crashes on many damaged files, so the fuzzer runs in fork mode
 # (one child at a time, restarted after a crash, leak or timeout) and a run goes on past them.
 # Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.py sorts them into "inside
-# libhdf5" and "in snapdisk". Fix the second kind and keep the input in tests/fuzz/regress-h5/,
-# keep new ones of the first kind in tests/fuzz/h5-findings/ (make test replays both).
+# libhdf5" and "in snapdisk". Keep new ones of the first kind in tests/fuzz/h5-findings/ (make
+# test replays them through every read command); fix the second kind and keep its input in
+# tests/fuzz/regress-h5/ (make test replays it in-process, tests/test_h5damaged.c).
 # The sanitizer options are for speed: ASan's 256 MB quarantine made each execution map fresh
 # pages (4 MB of quarantine still catches use-after-free); the reports are symbolised when
 # triage.py replays them, not during the run. (ASan's filling of new blocks stays on although it

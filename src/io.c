@@ -5,6 +5,7 @@
 #include <hdf5.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -622,6 +623,23 @@ static hid_t open_group(hid_t f, const char *file, const char *group, char *err,
 
 struct col { char *name; char *units; double *v; hsize_t n; };
 
+/* A series of n values that cannot be in the file is damage, not a request for memory (found by
+ * make fuzz-h5: a flipped bit in a dataspace asked for 2^51 values, and past 2^61 the byte count
+ * wraps to a small buffer that H5Dread would overrun). A contiguous or compact dataset keeps its
+ * values in the file, so n values of their size cannot exceed the file's size; no layout may
+ * exceed what one allocation can address. */
+static int series_fits(hid_t d, hid_t t, hsize_t n, const char *file)
+{
+    if (n > (hsize_t)(SIZE_MAX / sizeof(double))) return 0;
+    struct stat st;
+    size_t es = H5Tget_size(t);
+    hid_t p = H5Dget_create_plist(d);
+    H5D_layout_t lay = p >= 0 ? H5Pget_layout(p) : H5D_LAYOUT_ERROR;
+    if (p >= 0) H5Pclose(p);
+    if ((lay == H5D_CONTIGUOUS || lay == H5D_COMPACT) && es > 0 && stat(file, &st) == 0 && n > (hsize_t)st.st_size / es) return 0;
+    return 1;
+}
+
 int sd_h5_export_group(const char *file, const char *group, FILE *out, char *err, size_t errlen)
 {
     if (!out) { seterr(err, errlen, "no output stream"); return -1; }
@@ -654,9 +672,16 @@ int sd_h5_export_group(const char *file, const char *group, FILE *out, char *err
                  (H5Tget_class(t) == H5T_FLOAT || H5Tget_class(t) == H5T_INTEGER);
         hsize_t n = 0;
         if (ok) H5Sget_simple_extent_dims(s, &n, NULL);
+        int fits = !ok || series_fits(d, t, n, file);
         if (s >= 0) H5Sclose(s);
         if (t >= 0) H5Tclose(t);
         if (!ok) { H5Dclose(d); continue; } /* 2-D arrays, scalars, strings: not columns */
+        if (!fits) {
+            seterr(err, errlen, "'%s': '%s/%s' claims %llu values, more than the file holds: the file is damaged", file, gname,
+                   nm.v[i], (unsigned long long)n);
+            H5Dclose(d);
+            goto done;
+        }
         struct col *c = &cols[nc++];
         c->n = n;
         c->name = xstrdup(nm.v[i]);

@@ -5,9 +5,15 @@
  * .tmp). For the commands listed in tests/fuzz/h5-findings/crashes.tsv, where the library does
  * crash, the command must say so: exit 1 and "FILE: the HDF5 library crashed reading this file
  * (signal N): the file is damaged" (src/readguard.c). Under the sanitizer build (make test SAN=1)
- * AddressSanitizer may report the library's overflow first; that report, with exit 1, counts too. */
+ * AddressSanitizer may report the library's overflow first; that report, with exit 1, counts too.
+ *
+ * tests/fuzz/regress-h5/ holds the inputs on which make fuzz-h5 found faults of ours (fixed); they
+ * are replayed in-process as the fuzz target does, through the export of every group the target
+ * tries, results and xdmf: each reader returns, and a refusal names the file and does not call
+ * damage a shortage of memory. */
 #include "tests.h"
 #pragma GCC diagnostic ignored "-Wformat-truncation"
+#include "../src/io.h"
 
 #include <dirent.h>
 #include <stdio.h>
@@ -129,6 +135,47 @@ START_TEST(test_every_command)
 }
 END_TEST
 
+int sd_cmd_xdmf(int argc, char **argv);
+
+START_TEST(test_regressions)
+{
+    static const char *const groups[] = {"sweep_e_up", "sweep_h_down", "critical", "swim", "cycles", "beads9", "flow_disk_12",
+                                         "farfield_bead9_23", "zeros_disk_31", "snaps_cycle1", "mesh", "results", "no_such_group"};
+    DIR *d = opendir("tests/fuzz/regress-h5");
+    ck_assert_ptr_nonnull(d);
+    FILE *sink = fopen("/dev/null", "w");
+    ck_assert_ptr_nonnull(sink);
+    struct dirent *e;
+    int files = 0, refused = 0;
+    char xmf[400];
+    snprintf(xmf, sizeof xmf, "%s/OUT.xmf", tmpdir);
+    while ((e = readdir(d))) {
+        if (e->d_name[0] == '.') continue;
+        char file[600], err[1024];
+        snprintf(file, sizeof file, "tests/fuzz/regress-h5/%s", e->d_name);
+        for (size_t g = 0; g <= sizeof groups / sizeof *groups; g++) {
+            err[0] = 0;
+            int rc = g < sizeof groups / sizeof *groups ? sd_h5_export_group(file, groups[g], sink, err, sizeof err)
+                                                       : sd_h5_export_results(file, sink, err, sizeof err);
+            if (!rc) continue;
+            refused++;
+            ck_assert_msg(strstr(err, file), "%s %s: message does not name the file: %s", file, g < 13 ? groups[g] : "results", err);
+            ck_assert_msg(!strstr(err, "out of memory"), "%s %s: damage reported as a shortage of memory: %s", file,
+                          g < 13 ? groups[g] : "results", err);
+        }
+        char *argv[] = {"xdmf", file, "-o", xmf, NULL};
+        if (sd_cmd_xdmf(4, argv)) ck_assert_msg(!sd_test_exists(xmf), "%s: xdmf failed and left %s", file, xmf);
+        remove(xmf);
+        files++;
+    }
+    closedir(d);
+    fclose(sink);
+    printf("MEASURED: %d fuzz regression inputs replayed through export (13 groups), results and xdmf: %d refusals, each naming the file\n",
+           files, refused);
+    ck_assert_int_ge(files, 1);
+}
+END_TEST
+
 Suite *suite_h5damaged(void)
 {
     Suite *s = suite_create("h5damaged");
@@ -137,6 +184,7 @@ Suite *suite_h5damaged(void)
     tcase_set_timeout(tc, 300);
     tcase_add_test(tc, test_listed_crashes);
     tcase_add_test(tc, test_every_command);
+    tcase_add_test(tc, test_regressions);
     suite_add_tcase(s, tc);
     return s;
 }

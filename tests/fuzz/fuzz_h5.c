@@ -5,9 +5,11 @@
  * write, or one that is not there), `snapdisk results` and `snapdisk xdmf`, in-process. A reader must
  * return (no crash, no hang, no leak: the sanitizers see to that) and, when it refuses, say why:
  * a refusal with an empty message aborts, which libFuzzer reports as a crash. The seeds are small
- * outputs of every task kind (make fuzz-h5 runs them); inputs that once failed are kept in
- * tests/fuzz/regress-h5/. The HDF5 library itself is not instrumented: a crash inside it is a
- * finding about the library, reported with its stack. */
+ * outputs of every task kind (make fuzz-h5 makes them). The HDF5 library itself is not
+ * instrumented: a crash inside it is a finding about the library, reported with its stack;
+ * tests/fuzz/triage.py tells those from ours. The library's are kept in tests/fuzz/h5-findings/,
+ * which make test replays through the commands; ours are fixed and their inputs kept in
+ * tests/fuzz/regress-h5/, which tests/test_h5damaged.c replays in-process as this target does. */
 #include "../../src/io.h"
 
 #include <hdf5.h>

@@ -104,9 +104,11 @@ def classify_leak(frames):
     return ("inside libhdf5" if lib else "in snapdisk"), lib, None
 
 
-def replay(binary, path, limit):
+def replay(binary, path, limit, full_malloc_stacks=False):
     env = dict(os.environ)
-    env["ASAN_OPTIONS"] = "symbolize=1:fast_unwind_on_malloc=0:detect_leaks=1"
+    # full malloc stacks (the slow unwinder at every malloc, through libhdf5, which has no frame
+    # pointers) only for leaks: a crash's own stack is whole without them
+    env["ASAN_OPTIONS"] = "symbolize=1:detect_leaks=1" + (":fast_unwind_on_malloc=0" if full_malloc_stacks else "")
     supp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lsan.supp")
     env["LSAN_OPTIONS"] = "suppressions=%s:print_suppressions=0" % os.path.abspath(supp)
     env.setdefault("UBSAN_OPTIONS", "print_stacktrace=1")
@@ -120,8 +122,10 @@ def replay(binary, path, limit):
 
 def triage(binary, path, limit):
     """[(class, kind, key frames, our entry)] for one artifact."""
-    rc, lines = replay(binary, path, limit)
     base = os.path.basename(path)
+    rc, lines = replay(binary, path, limit)
+    if rc is not None and any(re.match(r"^(Direct|Indirect) leak of", ln) for ln in lines):
+        rc, lines = replay(binary, path, limit, True)
     if rc is None:
         return [("hang", "timeout", ["(no report: killed after %d s)" % (limit + 30)], None)]
     text = "\n".join(lines)
