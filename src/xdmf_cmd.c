@@ -24,6 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "readguard.h"
 
@@ -247,6 +248,8 @@ int sd_cmd_xdmf(int argc, char **argv)
     hid_t f = H5Fis_hdf5(file) > 0 ? H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
     if (f < 0) { sd_readguard_end(); fprintf(stderr, "snapdisk xdmf: %s: not a readable HDF5 file\n", file); return 1; }
     hsize_t d[3];
+    struct stat st;
+    const off_t fsize = stat(file, &st) == 0 ? st.st_size : 0;
     xctx c = {f, NULL, NULL, 0, 0, 0, NULL, 0.0, 0.0, 0};
     int has_mesh = dims_of(f, "/mesh/x0", d) == 2 && d[1] == 3;
     if (has_mesh) {
@@ -289,6 +292,13 @@ int sd_cmd_xdmf(int argc, char **argv)
         if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
         snprintf(path, sizeof path, "/%s/positions", g);
         if (dims_of(f, path, d) != 2 || (long)d[1] != 3L * c.nv || d[0] == 0 || ns == MAXS) continue;
+        /* rows that cannot be in the file are damage (make fuzz-h5: a flipped bit asked for 2^60
+         * rows): the series is left out, with a word, rather than sized in memory */
+        if (c.nv <= 0 || d[0] > (hsize_t)fsize / (sizeof(double) * 3 * (size_t)c.nv)) {
+            fprintf(stderr, "snapdisk xdmf: %s: %s claims %llu rows, more than the file holds (damaged): left out\n", file, path,
+                    (unsigned long long)d[0]);
+            continue;
+        }
         double *t = malloc(sizeof(double) * d[0]);
         if (!t) continue;
         group_times(&c, g, (long)d[0], t);
