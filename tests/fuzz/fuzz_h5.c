@@ -5,10 +5,14 @@
  * write, or one that is not there), `snapdisk results` and `snapdisk xdmf`, in-process. A reader must
  * return (no crash, no hang, no leak: the sanitizers see to that) and, when it refuses, say why:
  * a refusal with an empty message aborts, which libFuzzer reports as a crash. The seeds are small
- * outputs of every task kind (make fuzz-h5 runs them); inputs that once failed are kept in
- * tests/fuzz/regress-h5/. The HDF5 library itself is not instrumented: a crash inside it is a
- * finding about the library, reported with its stack. */
+ * outputs of every task kind (make fuzz-h5 makes them). The HDF5 library itself is not
+ * instrumented: a crash inside it is a finding about the library, reported with its stack;
+ * tests/fuzz/triage.py tells those from ours. The library's are kept in tests/fuzz/h5-findings/,
+ * which make test replays through the commands; ours are fixed and their inputs kept in
+ * tests/fuzz/regress-h5/, which tests/test_h5damaged.c replays in-process as this target does. */
 #include "../../src/io.h"
+
+#include <hdf5.h>
 
 #include <stdint.h>
 #include <stdio.h>
@@ -31,11 +35,21 @@ static void cleanup(void)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (!dir[0]) {
-        snprintf(dir, sizeof dir, "/tmp/sd_fuzz_h5_XXXXXX");
-        if (!mkdtemp(dir)) abort();
+        /* in memory when the machine has a tmpfs at /dev/shm: one file written and removed per
+         * execution */
+        snprintf(dir, sizeof dir, "/dev/shm/sd_fuzz_h5_XXXXXX");
+        if (!mkdtemp(dir)) {
+            snprintf(dir, sizeof dir, "/tmp/sd_fuzz_h5_XXXXXX");
+            if (!mkdtemp(dir)) abort();
+        }
         snprintf(h5, sizeof h5, "%s/in.h5", dir);
         snprintf(xmf, sizeof xmf, "%s/in.xmf", dir);
         sink = fopen("/dev/null", "w");
+        /* HDF5's own free lists without limits: every H5Fopen allocates a metadata cache of
+         * about 1 MB, which with the default limits went back to malloc at every H5Fclose and
+         * under ASan came back as freshly mapped pages (most of an execution's time). Kept on the
+         * library's list, it is reused. The library is not instrumented, so ASan loses nothing. */
+        H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
         atexit(cleanup);
     }
     FILE *f = fopen(h5, "wb");
