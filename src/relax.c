@@ -13,7 +13,7 @@ typedef struct {
     const int *map;     /* free index -> full index; NULL when every coordinate is free */
     double tol;
     long nfev;
-    int iter;
+    int iter, iter0; /* iterations so far; those of the earlier restarts */
     double gnorm;
 } ctx_t;
 
@@ -37,7 +37,7 @@ static int progress(void *p, const lbfgsfloatval_t *v, const lbfgsfloatval_t *gv
                     int k, int ls)
 {
     ctx_t *c = p;
-    c->iter = k;
+    c->iter = c->iter0 + k;
     c->gnorm = gnorm;
     return gnorm < c->tol; /* non-zero stops the minimiser: our convergence test */
 }
@@ -80,7 +80,7 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
         return info->status = SD_RELAX_ERROR;
     }
     for (int k = 0; k < nf; k++) v[k] = x[map ? map[k] : k];
-    ctx_t c = {md, x, g, map, grad_tol, 0, 0, INFINITY};
+    ctx_t c = {md, x, g, map, grad_tol, 0, 0, 0, INFINITY};
     c.gnorm = gnorm_free(&c, x, n3, fixed);
     sd_relax_status st;
     if (!isfinite(c.gnorm)) {
@@ -95,14 +95,27 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
         par.max_iterations = max_iter;
         par.linesearch = LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
         par.max_linesearch = 60;
-        lbfgsfloatval_t fx;
-        int rc = lbfgs(nf, v, &fx, evaluate, progress, &c, &par);
-        for (int k = 0; k < nf; k++) x[map ? map[k] : k] = v[k];
-        c.gnorm = gnorm_free(&c, x, n3, fixed);
-        if (c.gnorm < grad_tol) st = SD_RELAX_CONVERGED;
-        else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_RELAX_MAXITER;
-        else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_RELAX_ERROR;
-        else st = SD_RELAX_NOPROGRESS;
+        /* A line search that fails above grad_tol is restarted from where it stopped with a fresh
+         * history, as long as each attempt lowers the energy: the failures come at |grad E| ~ 1e-5 as
+         * well as at the rounding limit, and which points they strike moved with the gradient's
+         * rounding (a framed disk's sweep point stopped on a saddle-like state, lambda_min < 0, |grad E|
+         * = 1.4e-5; eps = 0 swam 3e-7 R per cycle from one such point). */
+        double f_prev = sd_model_energy(md, x, NULL, NULL);
+        for (int attempt = 0;; attempt++) {
+            lbfgsfloatval_t fx;
+            par.max_iterations = max_iter - c.iter;
+            int rc = par.max_iterations > 0 ? lbfgs(nf, v, &fx, evaluate, progress, &c, &par) : LBFGSERR_MAXIMUMITERATION;
+            for (int k = 0; k < nf; k++) x[map ? map[k] : k] = v[k];
+            c.gnorm = gnorm_free(&c, x, n3, fixed);
+            c.iter0 = c.iter;
+            if (c.gnorm < grad_tol) st = SD_RELAX_CONVERGED;
+            else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_RELAX_MAXITER;
+            else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_RELAX_ERROR;
+            else st = SD_RELAX_NOPROGRESS;
+            const double f_now = sd_model_energy(md, x, NULL, NULL);
+            if (st != SD_RELAX_NOPROGRESS || attempt >= 20 || !(f_now < f_prev)) break;
+            f_prev = f_now;
+        }
     }
     info->status = st;
     info->iter = c.iter;

@@ -121,18 +121,26 @@ START_TEST(test_small_sweep)
     fclose(f);
     ck_assert_msg(nuniq == 1, "runs with the same seed differ");
     /* the free disk's results are those of the code before the framed disk existed (tests/ref,
-     * written by commit 877db55), to 6 digits or 1e-12 absolute */
+     * written by commit 877db55), to the accuracy of their minimisations (below) */
     snprintf(cmd, sizeof cmd, "%s export '%s' sweep_e_up | tail -n +3 | awk '{printf \"%%.6g %%.6g %%.6g %%.6g %%.6g\\n\", $1,$2,$3,$6,$7}' > '%s/now'",
              sd_test_bin(), a, tmpdir);
     ck_assert_int_eq(system(cmd), 0);
     snprintf(cmd, sizeof cmd, "%s/now", tmpdir);
     FILE *fn = fopen(cmd, "r"), *fr = fopen("tests/ref/sweep_small_e_up.ref", "r");
     ck_assert_ptr_nonnull(fr);
+    /* Columns alpha, E, E_s, E_B, dz. Each point is a minimisation stopped at |grad E| < grad_tol =
+     * 1e-8: the total energy is stationary there (its error is second order in the stopping error),
+     * but a position, and an energy part alone, move to first order, by up to grad_tol /
+     * lambda_nonrigid = 1e-8 / 1.9e-4 = 5e-5 in this sweep. A change in the gradient's rounding
+     * (the one-pass bending energy, 2e-16) stops each descent elsewhere within that: measured 4e-6 R
+     * in dz and 2e-9 in E_B. So dz is compared to 1e-5 R and E_B to 1e-8 absolute, the rest to 6
+     * digits or 1e-12 as before. */
+    const double abs_tol[5] = {1e-12, 1e-12, 1e-12, 1e-8, 1e-5};
     double x, y;
     int nv = 0, bad = 0;
     while (fscanf(fr, "%lf", &x) == 1) {
         ck_assert_int_eq(fscanf(fn, "%lf", &y), 1);
-        if (fabs(x - y) > 1e-5 * fabs(x) + 1e-12) bad++;
+        if (fabs(x - y) > 1e-5 * fabs(x) + abs_tol[nv % 5]) bad++;
         nv++;
     }
     fclose(fn); fclose(fr);

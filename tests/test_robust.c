@@ -778,14 +778,15 @@ END_TEST
  * after every step) and continued with --resume: the log says from where, the dataset is the
  * uninterrupted run's (h5diff, all but wall_time_s and created), no checkpoint remains. A small
  * critical scene (six thresholds, two threads), the tiny flow scene (60 alpha steps) and the tiny
- * quasi-static swim scene (two cycles of 60 alpha steps, kicks from the RNG at every step). */
+ * quasi-static swim scene (twelve cycles of 60 alpha steps, kicks from the RNG at every step). */
 START_TEST(test_resume_tasks)
 {
     const char *scenes[3] = {"tests/scenes/critical_small.cfg", "tests/scenes/flow_small.cfg", "tests/scenes/swim_small.cfg"};
     const char *tags[3] = {"crit", "flow", "swim"}, *unit[3] = {"points", "alpha steps", "alpha steps"};
     /* (n_B = 64 for the critical scene: with the term-by-term Hessian its own n_B = 24 is over in 0.4 s,
-     * before a kill could land) */
-    const char *sets[3] = {"--set 'critical.n_B=[64]'", "", ""};
+     * before a kill could land; twelve cycles for the swim scene, ~3.6 s: its two took 7 s while every
+     * swim run computed the permeability, 0.6 s since swim.permeability) */
+    const char *sets[3] = {"--set 'critical.n_B=[64]'", "", "--set swim.cycles=12"};
     for (int sc = 0; sc < 3; sc++) {
         char ref[400], out[400], ck[420], cmd[1400], args[1400], log[4096], g0[400], g1[400], key[64];
         snprintf(ref, sizeof ref, "%s/%s-ref.h5", tmpdir, tags[sc]);
@@ -796,7 +797,7 @@ START_TEST(test_resume_tasks)
         snprintf(cmd, sizeof cmd, "exec %s run %s -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), scenes[sc], out, sets[sc]);
         pid_t pid = start_job(cmd);
         ck_assert_msg(wait_for(ck, 60), "no checkpoint %s appeared", ck);
-        usleep(sc == 2 ? 2500000 : 150000); /* the swim run (7 s): past its first snap, so the snap frames are restored too */
+        usleep(sc == 2 ? 1500000 : 150000); /* the swim run (~3.6 s): past its first snap, so the snap frames are restored too */
         kill(-pid, SIGKILL);
         int st;
         ck_assert_int_eq(waitpid(pid, &st, 0), pid);
