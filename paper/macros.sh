@@ -344,6 +344,9 @@ END {
     setd("d/fig5_pseudo_band", V["fig-5/alpha_c2_e"] - V["fig-5/alpha_c_e"])
   }
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
+  # the pseudo-hysteresis band holds no sweep point when the sweep snaps at its first point above alpha_c,f
+  if ("fig-8/pseudo_band_unstable_fraction" in V) put("d/fig8_pseudo_band", "a fraction $" fmt(V["fig-8/pseudo_band_unstable_fraction"]) "$ of the flat points is unstable (pseudo-hysteresis)")
+  else if ("fig-8/alpha_c_f" in V) put("d/fig8_pseudo_band", "there is no sweep point: the sweep snaps at its first point above $\\alpha_{c,f}$, and there is no pseudo-hysteresis at this resolution")
   # fig 11 / 13: the prefactor the published 9-bead number implies if dz is the prescribed step
   if ("h5/fig-13/beads9.dz" in V) {
     dz = V["h5/fig-13/beads9.dz"]

@@ -385,7 +385,12 @@ START_TEST(test_swim_pipeline)
     pclose(f);
     printf("MEASURED: tiny swimmer (n_B=16, quasistatic): net per cycle %.3e, %.3e R; highest z_com after the snap %.3e R\n", c1, c2, zmax);
     ck_assert(zmax > 0);
-    ck_assert(fabs(c2 - c1) < 0.5 * fabs(c1) + 1e-9);
+    /* The kick protocol on this 16-bead toy has two outcomes per cycle, which the kicks decide (six
+     * cycles: -1.49, +5.15, +2.49, -1.54, -1.43, -1.57 e-5 R; the two kinds of snap differ in duration,
+     * tau_h 1.4e3 against 1.9-2.0e3): its cycles agree in magnitude, not in sign. (They had agreed to
+     * 50 % while some minimisations stopped at a failed line search; see sd_relax.) */
+    ck_assert(isfinite(c1) && isfinite(c2) && c1 != 0 && c2 != 0);
+    ck_assert(fabs(c2) < 10 * fabs(c1) && fabs(c1) < 10 * fabs(c2));
     remove(sd_test_tmp("/tmp/sd_test_swim.h5"));
     /* explicit Euler with a time step far beyond its stability limit: a clear error, no output */
     ck_assert_int_eq(sd_test_run(sd_test_tmp("run tests/scenes/swim_small.cfg -o /tmp/sd_test_swim.h5 --quiet --set swim.integrator=euler --set swim.dt=5.0"), log,
