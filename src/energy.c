@@ -21,6 +21,8 @@
 
 const char *const sd_term_name[SD_NTERMS] = {"stretch", "bend_H", "bend_K", "attract"};
 
+enum { SD_BEND_H = 1, SD_BEND_K = 2 }; /* which bending gradients star_bend adds */
+
 static inline void sub3(double *r, const double *a, const double *b) { r[0] = a[0] - b[0]; r[1] = a[1] - b[1]; r[2] = a[2] - b[2]; }
 static inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 static inline void cross3(double *r, const double *a, const double *b)
@@ -189,89 +191,19 @@ static int star_sums(const sd_mesh *m, const double *x, int i, double *Ai, doubl
     return 0;
 }
 
-/* The mean-curvature energy of the star of interior vertex i, E_H,i = (3/2) kappa |w|^2 / A_i, with
- * its gradient added into g (global numbering) if g is not NULL; +inf if a triangle has zero area. */
-static double star_H(const sd_model *md, const double *x, int i, double *g)
-{
-    const sd_mesh *m = md->mesh;
-    const double kap = md->kappa;
-    const double *a = x + 3 * i;
-    double Ai, w[3];
-    if (star_sums(m, x, i, &Ai, w, NULL)) return INFINITY;
-    double w2 = dot3(w, w);
-    if (!g) return 1.5 * kap * w2 / Ai;
-    double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
-    for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-        int b, c;
-        tri_from(m->tri, m->vt[s], i, &b, &c);
-        const double *pb = x + 3 * b, *pc = x + 3 * c;
-        double u[3], v[3], N[3], e[3], exw[3], wxN[3], q[3];
-        sub3(u, pb, a); sub3(v, pc, a); cross3(N, u, v);
-        double nN2 = dot3(N, N), nN = sqrt(nN2);
-        sub3(e, pc, pb);
-        cross3(exw, e, w);
-        cross3(wxN, w, N);
-        double phi = dot3(N, exw) / (2.0 * nN);
-        for (int k = 0; k < 3; k++) q[k] = exw[k] / (2.0 * nN) - phi * N[k] / nN2;
-        const int vid[3] = {i, b, c};
-        double p[3][3];
-        sub3(p[0], pb, pc); sub3(p[1], pc, a); sub3(p[2], a, pb);
-        const double sgn[3] = {0.0, -1.0, 1.0};
-        for (int mm = 0; mm < 3; mm++) {
-            double gp[3], gA[3];
-            cross3(gp, p[mm], q);
-            cross3(gA, p[mm], N);
-            for (int k = 0; k < 3; k++)
-                g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] / (2.0 * nN)) - c2 * gA[k] / (2.0 * nN);
-        }
-    }
-    return 1.5 * kap * w2 / Ai;
-}
-
-/* The Gaussian-curvature energy of the star of interior vertex i, -(2/3) kappa (2 pi - sum theta),
- * gradient added into g if not NULL; +inf if a triangle has zero area. */
-static double star_K(const sd_model *md, const double *x, int i, double *g)
-{
-    const sd_mesh *m = md->mesh;
-    const double pref = (2.0 / 3.0) * md->kappa;
-    const double *a = x + 3 * i;
-    double sum = 0.0;
-    for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-        int b, c;
-        tri_from(m->tri, m->vt[s], i, &b, &c);
-        double u[3], v[3], X[3];
-        sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(X, u, v);
-        double C = sqrt(dot3(X, X)), D = dot3(u, v);
-        if (C == 0.0) return INFINITY;
-        sum += atan2(C, D);
-        if (!g) continue;
-        double uu = dot3(u, u), vv = dot3(v, v);
-        for (int k = 0; k < 3; k++) {
-            double gb = -(v[k] - D * u[k] / uu) / C, gc = -(u[k] - D * v[k] / vv) / C;
-            g[3 * b + k] += pref * gb;
-            g[3 * c + k] += pref * gc;
-            g[3 * i + k] -= pref * (gb + gc);
-        }
-    }
-    return -pref * (2.0 * M_PI - sum);
-}
-
-/* Both bending energies of the star of interior vertex i in two passes over its triangles instead
- * of the three of star_sums, star_H and star_K (each of which rebuilt the same edge vectors, normals
- * and norms): the first pass sums A_i and w and does the whole Gaussian term, which needs no star
- * sum; the second does the mean-curvature gradient from the cached triangles. The formulas are
- * those of star_H and star_K, with each division by |N|, |u|^2, |v|^2 done once (as a product by
- * its reciprocal), so the two agree to rounding, not bit for bit. Returns 0 with *EH, *EK set
- * (gradients added into g if not NULL), 1 if a triangle has zero area, 2 if the star has more than
- * SD_STAR_MAX triangles. */
-static int star_HK(const sd_model *md, const double *x, int i, double *g, double *EH, double *EK)
+/* The bending energies of the star of interior vertex i, E_H,i = (3/2) kappa |w|^2 / A_i and
+ * E_K,i = -(2/3) kappa (2 pi - sum theta), in two passes over its triangles: the first sums A_i and
+ * w and does the whole Gaussian term, which needs no star sum; the second does the mean-curvature
+ * gradient from the cached triangles. Both energies are returned; the gradients of the terms in
+ * `terms` (SD_BEND_H, SD_BEND_K) are added into g (global numbering) if g is not NULL. Returns 0,
+ * or 1 if a triangle has zero area. */
+static int star_bend(const sd_model *md, const double *x, int i, double *g, int terms, double *EH, double *EK)
 {
     const sd_mesh *m = md->mesh;
     const int s0 = m->vt_off[i], nt = m->vt_off[i + 1] - s0;
-    if (nt > SD_STAR_MAX) return 2;
     const double kap = md->kappa, pref = (2.0 / 3.0) * kap;
     const double *a = x + 3 * i;
-    struct { int b, c; double u[3], v[3], N[3], e[3], h; } T[SD_STAR_MAX]; /* h = 1 / (2 |N|) */
+    struct { int b, c; double u[3], v[3], N[3], e[3], h; } T[nt > 0 ? nt : 1]; /* h = 1 / (2 |N|) */
     double Ai = 0.0, w[3] = {0.0, 0.0, 0.0};
     /* The angle sum: the argument of the product of the corners' D + iC (C = |N|), with a turn of
      * 2 pi counted whenever the product crosses the negative real axis (each angle is in (0, pi),
@@ -299,7 +231,7 @@ static int star_HK(const sd_model *md, const double *x, int i, double *g, double
          * unchanged) before a very fine or very coarse star under- or overflows it */
         const double za = fabs(zr) + fabs(zi);
         if (za < 0x1p-600 || za > 0x1p600) { const double sc = za < 1.0 ? 0x1p600 : 0x1p-600; zr *= sc; zi *= sc; }
-        if (!g) continue;
+        if (!g || !(terms & SD_BEND_K)) continue;
         const double Du = D / dot3(u, u), Dv = D / dot3(v, v), iC = 2.0 * h;
         for (int k = 0; k < 3; k++) {
             double gb = -(v[k] - Du * u[k]) * iC, gc = -(u[k] - Dv * v[k]) * iC;
@@ -312,7 +244,7 @@ static int star_HK(const sd_model *md, const double *x, int i, double *g, double
     const double w2 = dot3(w, w);
     *EH = 1.5 * kap * w2 / Ai;
     *EK = -pref * (2.0 * M_PI - sum);
-    if (!g) return 0;
+    if (!g || !(terms & SD_BEND_H)) return 0;
     const double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
     for (int t = 0; t < nt; t++) {
         const double *u = T[t].u, *v = T[t].v, *N = T[t].N, *e = T[t].e, h = T[t].h;
@@ -335,48 +267,19 @@ static int star_HK(const sd_model *md, const double *x, int i, double *g, double
     return 0;
 }
 
-/* Both bending terms over all interior stars (sd_model_energy's path when both are active);
- * +inf in both if a triangle has zero area. */
-static void e_bend_HK(const sd_model *md, const double *x, double *g, double *EH, double *EK)
+/* The bending terms over all interior stars: both energies (+inf if a triangle has zero area), the
+ * gradients of `terms` added into g if not NULL. */
+static void e_bend(const sd_model *md, const double *x, double *g, int terms, double *EH, double *EK)
 {
     const sd_mesh *m = md->mesh;
     double H = 0.0, K = 0.0;
     for (int i = 0; i < m->nv; i++) {
         if (m->boundary[i]) continue;
         double h, k;
-        int r = star_HK(md, x, i, g, &h, &k);
-        if (r == 2) { h = star_H(md, x, i, g); k = star_K(md, x, i, g); }
-        else if (r) h = k = INFINITY;
-        if (!isfinite(h) || !isfinite(k)) { *EH = *EK = INFINITY; return; }
+        if (star_bend(md, x, i, g, terms, &h, &k) || !isfinite(h) || !isfinite(k)) { *EH = *EK = INFINITY; return; }
         H += h; K += k;
     }
     *EH = H; *EK = K;
-}
-
-static double e_bend_H(const sd_model *md, const double *x, double *g)
-{
-    const sd_mesh *m = md->mesh;
-    double E = 0.0;
-    for (int i = 0; i < m->nv; i++) {
-        if (m->boundary[i]) continue;
-        double Ei = star_H(md, x, i, g);
-        if (!isfinite(Ei)) return INFINITY;
-        E += Ei;
-    }
-    return E;
-}
-
-static double e_bend_K(const sd_model *md, const double *x, double *g)
-{
-    const sd_mesh *m = md->mesh;
-    double E = 0.0;
-    for (int i = 0; i < m->nv; i++) {
-        if (m->boundary[i]) continue;
-        double Ei = star_K(md, x, i, g);
-        if (!isfinite(Ei)) return INFINITY;
-        E += Ei;
-    }
-    return E;
 }
 
 int sd_star_vertices(const sd_mesh *m, int i, int *vid, int max)
@@ -401,14 +304,9 @@ int sd_bend_star_hessian(const sd_model *md, double *xw, int i, double step, dou
         double *xk = xw + 3 * vid[col / 3] + col % 3, orig = *xk;
         for (int side = 0; side < 2; side++) {
             *xk = orig + (side ? -step : step);
-            double E = 0.0, EH, EK;
-            const int r = md->active[SD_TERM_BEND_H] && md->active[SD_TERM_BEND_K] ? star_HK(md, xw, i, g, &EH, &EK) : 2;
-            if (r == 0) E = EH + EK;
-            else if (r == 1) E = INFINITY;
-            else {
-                if (md->active[SD_TERM_BEND_H]) E += star_H(md, xw, i, g);
-                if (md->active[SD_TERM_BEND_K]) E += star_K(md, xw, i, g);
-            }
+            const int terms = (md->active[SD_TERM_BEND_H] ? SD_BEND_H : 0) | (md->active[SD_TERM_BEND_K] ? SD_BEND_K : 0);
+            double EH, EK, E = INFINITY;
+            if (!star_bend(md, xw, i, g, terms, &EH, &EK)) E = (terms & SD_BEND_H ? EH : 0.0) + (terms & SD_BEND_K ? EK : 0.0);
             for (int r = 0; r < nl; r++) {
                 double *gr = g + 3 * vid[r / 3] + r % 3;
                 if (side) blk[(size_t)col * nl + r] = (gp[r] - *gr) / (2.0 * step);
@@ -445,8 +343,8 @@ double sd_term_energy(const sd_model *md, int term, const double *x, double *gra
 {
     switch (term) {
     case SD_TERM_STRETCH: return e_stretch(md, x, grad);
-    case SD_TERM_BEND_H: return e_bend_H(md, x, grad);
-    case SD_TERM_BEND_K: return e_bend_K(md, x, grad);
+    case SD_TERM_BEND_H: { double h, k; e_bend(md, x, grad, SD_BEND_H, &h, &k); return h; }
+    case SD_TERM_BEND_K: { double h, k; e_bend(md, x, grad, SD_BEND_K, &h, &k); return k; }
     case SD_TERM_ATTRACT: return md->w_att ? e_attract(md, x, grad) : 0.0;
     default: return 0.0;
     }
@@ -461,7 +359,7 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
         if (fused && t == SD_TERM_BEND_K) continue; /* done with bend_H */
         if (fused && t == SD_TERM_BEND_H) {
             double EH, EK;
-            e_bend_HK(md, x, grad, &EH, &EK);
+            e_bend(md, x, grad, SD_BEND_H | SD_BEND_K, &EH, &EK);
             if (parts) { parts[SD_TERM_BEND_H] = EH; parts[SD_TERM_BEND_K] = EK; }
             E += EH;
             E += EK;

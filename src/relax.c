@@ -52,9 +52,11 @@ const char *sd_relax_status_name(sd_relax_status s)
     }
 }
 
-static double gnorm_free(const ctx_t *c, const double *x, int n3, const int *fixed)
+/* |grad E| over the free coordinates at x, and the energy there in *E */
+static double gnorm_free(const ctx_t *c, const double *x, int n3, const int *fixed, double *E_out)
 {
     double E = sd_model_energy(c->md, x, c->g, NULL), s = 0.0;
+    *E_out = E;
     if (!isfinite(E)) return INFINITY;
     for (int k = 0; k < n3; k++) if (!fixed || !fixed[k]) s += c->g[k] * c->g[k];
     return sqrt(s);
@@ -81,7 +83,8 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
     }
     for (int k = 0; k < nf; k++) v[k] = x[map ? map[k] : k];
     ctx_t c = {md, x, g, map, grad_tol, 0, 0, 0, INFINITY};
-    c.gnorm = gnorm_free(&c, x, n3, fixed);
+    double E; /* the energy at x, from each gnorm_free */
+    c.gnorm = gnorm_free(&c, x, n3, fixed, &E);
     sd_relax_status st;
     if (!isfinite(c.gnorm)) {
         st = SD_RELAX_ERROR;
@@ -100,28 +103,27 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
          * well as at the rounding limit, and which points they strike moved with the gradient's
          * rounding (a framed disk's sweep point stopped on a saddle-like state, lambda_min < 0, |grad E|
          * = 1.4e-5; eps = 0 swam 3e-7 R per cycle from one such point). */
-        double f_prev = sd_model_energy(md, x, NULL, NULL);
+        double f_prev = E;
         for (int attempt = 0;; attempt++) {
             lbfgsfloatval_t fx;
             par.max_iterations = max_iter - c.iter;
             int rc = par.max_iterations > 0 ? lbfgs(nf, v, &fx, evaluate, progress, &c, &par) : LBFGSERR_MAXIMUMITERATION;
             for (int k = 0; k < nf; k++) x[map ? map[k] : k] = v[k];
-            c.gnorm = gnorm_free(&c, x, n3, fixed);
+            c.gnorm = gnorm_free(&c, x, n3, fixed, &E);
             c.iter0 = c.iter;
             if (c.gnorm < grad_tol) st = SD_RELAX_CONVERGED;
             else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_RELAX_MAXITER;
             else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_RELAX_ERROR;
             else st = SD_RELAX_NOPROGRESS;
-            const double f_now = sd_model_energy(md, x, NULL, NULL);
-            if (st != SD_RELAX_NOPROGRESS || attempt >= 20 || !(f_now < f_prev)) break;
-            f_prev = f_now;
+            if (st != SD_RELAX_NOPROGRESS || attempt >= 20 || !(E < f_prev)) break;
+            f_prev = E;
         }
     }
     info->status = st;
     info->iter = c.iter;
     info->nfev = c.nfev;
     info->gnorm = c.gnorm;
-    info->E = sd_model_energy(md, x, NULL, NULL);
+    info->E = E;
     free(g); free(map); lbfgs_free(v);
     return st;
 }
