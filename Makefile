@@ -99,8 +99,10 @@ FIG8C_GROUPS := continuation barrier
 FIG8_EPS := 1e-7 2e-7 4e-7 7.3e-7 1e-6
 FIG8_EPS_DALPHA := 0.002
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
-# alpha_c3,f do not (genuine hysteresis)
-FIG8_DELTAS := 1e-4 3e-4 1e-3
+# alpha_c3,f do not (genuine hysteresis). Its first row is the scene's own sweep (fig-8.h5, the
+# scene's relax.delta_max = 1e-4); FIG8_DELTAS are the other kick sizes, each a sweep of its own
+# (sweep.hessian = false: the same minimisations, point for point, without the stability analysis)
+FIG8_DELTAS := 3e-4 1e-3
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
@@ -120,14 +122,19 @@ help:
 	@echo "  make movie-10   one swelling cycle of fig 10's disk as MP4 and GIF (figures/fig-10/QUALITY/movie-10.*); movie-13: the 9-bead cycle"
 	@echo "  make xdmf       XDMF descriptors beside the HDF5 outputs (data/QUALITY/fig-N.xmf), for ParaView (part of make all)"
 
-# The figures in the order make starts them: the longest chains first (fig 10's paper protocol and
-# the runs that wait for it, the kick sweeps of figs 5 and 8, fig 14's cycle), so that with -j the
-# cores stay busy to the end instead of one long run finishing alone.
-ALL_ORDER := 10 5 8 14 11 release 6 1 4 13 2 3 7 9 12
+# The figures in the order make starts them: the longest chains first, so that with -j the cores
+# stay busy to the end instead of one long run finishing alone. make -j walks the prerequisites in
+# this order and starts every run it can; a run whose input is still being made is only looked at
+# again when the whole walk is over (GNU make does not revisit a target within one walk). So the
+# longest single run, fig 10's paper protocol, is started first (ALL_FIRST), and fig 10 itself
+# comes after figs 5 and 8: by the time the walk reaches the run that needs the paper protocol's
+# snap point (release-c2f), the paper protocol is done and that run starts then, not at the end.
+ALL_FIRST := $(DATA)/fig-10-paper.h5
+ALL_ORDER := 5 8 10 14 11 release 6 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
-all: $(addprefix fig-,$(ALL_ORDER)) table-1 paper
+all: $(ALL_FIRST) $(addprefix fig-,$(ALL_ORDER)) table-1 paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh
@@ -249,9 +256,13 @@ $(DATA)/fig-10-max-nonaxi.h5: figures/fig-10/scene.cfg bin/snapdisk
 $(DATA)/fig-10-paper.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=paper
-$(DATA)/fig-10-release-c2f.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10-paper-results.tsv
+# (alpha_snap read from the paper protocol's output itself, not through its results file: with one
+# prerequisite fewer, make -j starts this run as soon as the paper protocol is done; see ALL_ORDER)
+$(DATA)/fig-10-release-c2f.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10-paper.h5
 	@mkdir -p $(@D)
-	$(FIG10_RUN) --set swim.release=alpha --set swim.release_alpha=$$(awk -F'\t' '$$1 == "alpha_snap" {print $$2}' $(DATA)/fig-10-paper-results.tsv)
+	a=$$(./bin/snapdisk results $(DATA)/fig-10-paper.h5 | awk -F'\t' '$$1 == "alpha_snap" {print $$2}') && [ -n "$$a" ] || \
+	  { echo "$(DATA)/fig-10-paper.h5 has no alpha_snap (its run did not snap)" >&2; exit 1; } && \
+	$(FIG10_RUN) --set swim.release=alpha --set swim.release_alpha=$$a
 $(DATA)/fig-10-eps0.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set frame.epsilon=0 --set swim.cycles=2
@@ -271,14 +282,18 @@ $(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreac
 	bash figures/fig-10/results.sh $(DATA) > $@.tmp && mv $@.tmp $@
 
 # The release scan (not in the paper; issue 18): fig 10's disk released at nine points from
-# alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap
+# alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap.
+# Its end points are fig 10's own runs: the scene's reading (released at alpha_c,f) and release-max
+# (the same releases; their results agree to every digit with fraction 0 and 1 of the scan, which
+# ran them again until 2026-12-17); the seven inner fractions are runs of their own.
 FIGREL_F := 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1
+figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA)/fig-10-release-max.h5,$(DATA)/fig-release-f$(1).h5))
 $(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=fraction --set swim.release_fraction=$* --set swim.cycles=2
-$(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(DATA)/fig-release-f$(f).h5) bin/snapdisk
+$(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))) bin/snapdisk
 	@printf '# fraction\talpha_release\tdz_snap[R]\tdz_com_per_cycle[R]\talpha_c_f\talpha_c3_f\tdz_max[R]\n' > $@.tmp
-	for f in $(FIGREL_F); do ./bin/snapdisk results $(DATA)/fig-release-f$$f.h5 | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
+	set -e; for p in $(foreach f,$(FIGREL_F),$(f):$(call figrel_h5,$(f))); do f=$${p%%:*}; ./bin/snapdisk results $${p#*:} | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
 	  END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", f, v["alpha_release"], v["dz_snap"], v["dz_com_per_cycle"], v["alpha_c_f"], v["alpha_c3_f"], v["dz_max"]}' >> $@.tmp; done
 	mv $@.tmp $@
 $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png &: \
@@ -349,7 +364,7 @@ figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.
 	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-theory.pdf
 	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.png figures/fig-8/$(QUALITY)/fig-8-theory.png
 
-$(DATA)/fig-8-delta-table.tsv: $(foreach d,$(FIG8_DELTAS),$(DATA)/fig-8-delta-$(d).h5) bin/snapdisk
+$(DATA)/fig-8-delta-table.tsv: $(DATA)/fig-8.h5 $(foreach d,$(FIG8_DELTAS),$(DATA)/fig-8-delta-$(d).h5) bin/snapdisk
 	@printf '# delta_max[R]\talpha_c_f\talpha_c2_f\talpha_c3_f\n' > $@.tmp
 	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\n", v["delta_max"], v["alpha_c_f"], v["alpha_c2_f"], v["alpha_c3_f"]}' >> $@.tmp; done
 	mv $@.tmp $@
@@ -534,7 +549,8 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # seeded with small outputs of every task kind (tests/fuzz/fuzz_h5.c). FUZZ_SECONDS limits the run,
 # or FUZZ_RUNS (a number of executions; then no time limit unless FUZZ_SECONDS is also given).
 # Debian's libhdf5 1.10.8 itself crashes on many damaged files, so the fuzzer runs in fork mode
-# (one child at a time, restarted after a crash, leak or timeout) and a run goes on past them.
+# (FUZZ_JOBS children at a time, default 1, each restarted after a crash, leak or timeout) and a
+# run goes on past them.
 # Every finding goes to build/fuzz/crashes-h5/; tests/fuzz/triage.py sorts them into "inside
 # libhdf5" and "in snapdisk". Keep new ones of the first kind in tests/fuzz/h5-findings/ (make
 # test replays them through every read command); fix the second kind and keep its input in
@@ -543,10 +559,15 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # pages (4 MB of quarantine still catches use-after-free); the reports are symbolised when
 # triage.py replays them, not during the run. (ASan's filling of new blocks stays on although it
 # costs ~5%: without it libhdf5's frees of uninitialised link fields, and any use of uninitialised
-# memory of ours, go unseen.) The timeout is generous because a nice'd run on a busy machine can
-# wait seconds for a core.
+# memory of ours, go unseen.) The timeout (FUZZ_TIMEOUT, seconds) is generous by default because a
+# nice'd run on a busy machine can wait seconds for a core; on idle cores 3 s is plenty (an
+# execution takes milliseconds), and short is worth having: now and then a child that has hit one
+# of libhdf5's crashes hangs in the sanitizer's report instead of exiting, and is reported as a
+# timeout whose input replays in milliseconds (triage.py: "not reproduced").
 H5_SEEDS := build/fuzz/seed-h5
 FUZZ_RUNS ?=
+FUZZ_JOBS ?= 1
+FUZZ_TIMEOUT ?= 30
 H5_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) $(if $(filter command line environment,$(origin FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS)),-max_total_time=$(FUZZ_SECONDS))
 H5_ASAN := quarantine_size_mb=4:symbolize=0
 .PHONY: fuzz-h5
@@ -571,7 +592,7 @@ $(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critic
 fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
 	ASAN_OPTIONS=$(H5_ASAN) LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 \
-	  -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 $(H5_LIMIT) -timeout=30 -rss_limit_mb=2048 -close_fd_mask=2 \
+	  -fork=$(FUZZ_JOBS) -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 $(H5_LIMIT) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=2048 -close_fd_mask=2 \
 	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS) 2>&1 | tee build/fuzz/fuzz-h5.log
 	@# (in fork mode the exit status is the last child's, a finding's more often than not: the run
 	@# counts as done when it reached its limit)
