@@ -158,15 +158,6 @@ static double e_stretch(const sd_model *md, const double *x, double *g)
     return E;
 }
 
-/* Position of vertex i in triangle t, and the other two in cyclic order. */
-static inline void tri_from(const int *tri, int t, int i, int *b, int *c)
-{
-    const int *v = tri + 3 * t;
-    int k = v[0] == i ? 0 : (v[1] == i ? 1 : 2);
-    *b = v[(k + 1) % 3];
-    *c = v[(k + 2) % 3];
-}
-
 /* Sums over the star of vertex i: its area A_i, the area gradient w = grad_i A_i and (if theta
  * is not NULL) the sum of the angles at i. Returns 0, or 1 if a triangle has zero area. */
 static int star_sums(const sd_mesh *m, const double *x, int i, double *Ai, double w[3], double *theta)
@@ -176,8 +167,7 @@ static int star_sums(const sd_mesh *m, const double *x, int i, double *Ai, doubl
     w[0] = w[1] = w[2] = 0.0;
     if (theta) *theta = 0.0;
     for (int s = m->vt_off[i]; s < m->vt_off[i + 1]; s++) {
-        int b, c;
-        tri_from(m->tri, m->vt[s], i, &b, &c);
+        const int b = m->vt_bc[2 * s], c = m->vt_bc[2 * s + 1];
         double u[3], v[3], N[3], e[3], ge[3];
         sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
         double nN = sqrt(dot3(N, N));
@@ -208,11 +198,10 @@ static int star_bend(const sd_model *md, const double *x, int i, double *g, int 
     /* The angle sum: the argument of the product of the corners' D + iC (C = |N|), with a turn of
      * 2 pi counted whenever the product crosses the negative real axis (each angle is in (0, pi),
      * so the partial sums only turn forward): one atan2 per star instead of one per corner. */
-    double zr = 1.0, zi = 0.0;
+    double zr = 1.0, zi = 0.0, gi[3] = {0.0, 0.0, 0.0}; /* gi: the gradient at i, added once */
     int turns = 0;
     for (int t = 0; t < nt; t++) {
-        int b, c;
-        tri_from(m->tri, m->vt[s0 + t], i, &b, &c);
+        const int b = m->vt_bc[2 * (s0 + t)], c = m->vt_bc[2 * (s0 + t) + 1];
         double *u = T[t].u, *v = T[t].v, *N = T[t].N, *e = T[t].e, ge[3];
         T[t].b = b; T[t].c = c;
         sub3(u, x + 3 * b, a); sub3(v, x + 3 * c, a); cross3(N, u, v);
@@ -232,38 +221,44 @@ static int star_bend(const sd_model *md, const double *x, int i, double *g, int 
         const double za = fabs(zr) + fabs(zi);
         if (za < 0x1p-600 || za > 0x1p600) { const double sc = za < 1.0 ? 0x1p600 : 0x1p-600; zr *= sc; zi *= sc; }
         if (!g || !(terms & SD_BEND_K)) continue;
-        const double Du = D / dot3(u, u), Dv = D / dot3(v, v), iC = 2.0 * h;
+        /* grad_b theta = -(v - (D/|u|^2) u) / C, grad_c theta = -(u - (D/|v|^2) v) / C, grad_i theta = -(both) */
+        const double Du = D / dot3(u, u), Dv = D / dot3(v, v), pC = pref * 2.0 * h;
         for (int k = 0; k < 3; k++) {
-            double gb = -(v[k] - Du * u[k]) * iC, gc = -(u[k] - Dv * v[k]) * iC;
-            g[3 * b + k] += pref * gb;
-            g[3 * c + k] += pref * gc;
-            g[3 * i + k] -= pref * (gb + gc);
+            const double gb = (Du * u[k] - v[k]) * pC, gc = (Dv * v[k] - u[k]) * pC;
+            g[3 * b + k] += gb;
+            g[3 * c + k] += gc;
+            gi[k] -= gb + gc;
         }
     }
     const double sum = 2.0 * M_PI * turns + atan2(zi, zr);
     const double w2 = dot3(w, w);
     *EH = 1.5 * kap * w2 / Ai;
     *EK = -pref * (2.0 * M_PI - sum);
-    if (!g || !(terms & SD_BEND_H)) return 0;
+    if (!g) return 0;
+    if (!(terms & SD_BEND_H)) { for (int k = 0; k < 3; k++) g[3 * i + k] += gi[k]; return 0; }
     const double c1 = 3.0 * kap / Ai, c2 = 1.5 * kap * w2 / (Ai * Ai);
     for (int t = 0; t < nt; t++) {
         const double *u = T[t].u, *v = T[t].v, *N = T[t].N, *e = T[t].e, h = T[t].h;
-        double exw[3], wxN[3], q[3];
+        double exw[3], wxN[3], r[3], ga[3], gb[3], gc[3];
         cross3(exw, e, w);
         cross3(wxN, w, N);
         const double phi = dot3(N, exw) * h, ph = 4.0 * phi * h * h; /* phi / |N|^2 */
-        for (int k = 0; k < 3; k++) q[k] = exw[k] * h - ph * N[k];
-        const int vid[3] = {i, T[t].b, T[t].c};
-        /* p_a = b - c = -e, p_b = c - a = v, p_c = a - b = -u */
-        const double p[3][3] = {{-e[0], -e[1], -e[2]}, {v[0], v[1], v[2]}, {-u[0], -u[1], -u[2]}};
-        const double sgn[3] = {0.0, -1.0, 1.0};
-        for (int mm = 0; mm < 3; mm++) {
-            double gp[3], gA[3];
-            cross3(gp, p[mm], q);
-            cross3(gA, p[mm], N);
-            for (int k = 0; k < 3; k++) g[3 * vid[mm] + k] += c1 * (gp[k] + sgn[mm] * wxN[k] * h) - c2 * gA[k] * h;
+        /* The gradient at corner m of this triangle is c1 (p_m x q + s_m h (w x N)) - c2 h (p_m x N)
+         * with q = h (e x w) - (phi / |N|^2) N, p_a = b - c = -e, p_b = c - a = v, p_c = a - b = -u and
+         * s = (0, -1, 1): that is p_m x r + s_m c1 h (w x N), r = c1 q - c2 h N. */
+        const double c2h = c2 * h, c1h = c1 * h;
+        for (int k = 0; k < 3; k++) r[k] = c1 * (exw[k] * h - ph * N[k]) - c2h * N[k];
+        cross3(ga, r, e); /* (-e) x r */
+        cross3(gb, v, r);
+        cross3(gc, r, u); /* (-u) x r */
+        const int b = T[t].b, c = T[t].c;
+        for (int k = 0; k < 3; k++) {
+            gi[k] += ga[k];
+            g[3 * b + k] += gb[k] - c1h * wxN[k];
+            g[3 * c + k] += gc[k] + c1h * wxN[k];
         }
     }
+    for (int k = 0; k < 3; k++) g[3 * i + k] += gi[k];
     return 0;
 }
 

@@ -105,7 +105,7 @@ void sd_mesh_free(sd_mesh *m)
 {
     if (!m) return;
     free(m->x0); free(m->tri); free(m->edge); free(m->boundary);
-    free(m->vt_off); free(m->vt); free(m->vv_off); free(m->vv); free(m->edge_tri);
+    free(m->vt_off); free(m->vt); free(m->vt_bc); free(m->vv_off); free(m->vv); free(m->edge_tri);
     free(m);
 }
 
@@ -180,8 +180,15 @@ int sd_mesh_disk(sd_mesh **out, int n_B, double R_in, char *err, size_t errlen)
     m->vv_off = calloc((size_t)np + 1, sizeof *m->vv_off);
     m->vv = malloc(sizeof *m->vv * 2 * (size_t)ne);
     if (!fill || !m->vv_off || !m->vv) { free(fill); sd_mesh_free(m); snprintf(err, errlen, "out of memory"); return 1; }
+    m->vt_bc = malloc(sizeof *m->vt_bc * 6 * (size_t)nt);
+    if (!m->vt_bc) { free(fill); sd_mesh_free(m); snprintf(err, errlen, "out of memory"); return 1; }
     for (int t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++) { int v = tri[3 * t + k]; m->vt[m->vt_off[v] + fill[v]++] = t; }
+        for (int k = 0; k < 3; k++) {
+            const int v = tri[3 * t + k], s = m->vt_off[v] + fill[v]++;
+            m->vt[s] = t;
+            m->vt_bc[2 * s] = tri[3 * t + (k + 1) % 3];
+            m->vt_bc[2 * s + 1] = tri[3 * t + (k + 2) % 3];
+        }
     /* vertex -> neighbours */
     for (int e = 0; e < ne; e++) { m->vv_off[m->edge[2 * e] + 1]++; m->vv_off[m->edge[2 * e + 1] + 1]++; }
     for (int i = 0; i < np; i++) m->vv_off[i + 1] += m->vv_off[i];

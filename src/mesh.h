@@ -25,6 +25,7 @@ typedef struct {
     int *edge;        /* 2*ne vertex indices, edge[2e] < edge[2e+1] */
     int *boundary;    /* nv flags: 1 on the rim */
     int *vt_off, *vt; /* vertex -> incident triangles, CSR (vt_off has nv+1 entries) */
+    int *vt_bc;       /* 2 per vt entry: the triangle's other two vertices in its cyclic order after the vertex */
     int *vv_off, *vv; /* vertex -> neighbour vertices, CSR */
     int *edge_tri;    /* 2*ne: the triangles on each side of an edge, -1 on the rim */
 } sd_mesh;
