@@ -96,7 +96,11 @@ FIG8C_GROUPS := continuation barrier
 # (from eps ~ 1.5e-6 on, on the draft mesh, the flat state's first instability is not the
 # axisymmetric dome mode: its +-phi branches are alike and return towards the flat branch, and the
 # dome branch is born at a later bifurcation, which the continuation does not locate)
-FIG8_EPS := 1e-7 2e-7 4e-7 7.3e-7 1e-6
+# The scene's own eps (7.3e-7) is the row of fig 8's continuation (fig-8-cont.h5, at the scene's finer
+# d_alpha: the same located points, the barriers sampled more densely; a run of its own at 0.002 gave
+# the same alpha_c,f, fold and dome -> flat barrier in every digit and the flat -> dome barrier to 8e-9);
+# FIG8_EPS are the others
+FIG8_EPS := 1e-7 2e-7 4e-7 1e-6
 FIG8_EPS_DALPHA := 0.002
 # fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
 # alpha_c3,f do not (genuine hysteresis). Its first row is the scene's own sweep (fig-8.h5, the
@@ -127,10 +131,11 @@ help:
 # this order and starts every run it can; a run whose input is still being made is only looked at
 # again when the whole walk is over (GNU make does not revisit a target within one walk). So the
 # longest single run, fig 10's paper protocol, is started first (ALL_FIRST), and fig 10 itself
-# comes after figs 5 and 8: by the time the walk reaches the run that needs the paper protocol's
-# snap point (release-c2f), the paper protocol is done and that run starts then, not at the end.
+# comes after figs 5 and 8: at paper quality, by the time the walk reaches the run that needs the
+# paper protocol's snap point (release-c2f), the paper protocol is done, and that run starts then
+# instead of after the whole walk (measured: at 841 s of 1278, where it had started at 1308 of 1355).
 ALL_FIRST := $(DATA)/fig-10-paper.h5
-ALL_ORDER := 5 8 10 14 11 release 6 1 4 13 2 3 7 9 12
+ALL_ORDER := 5 8 10 14 6 11 release 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
@@ -284,8 +289,8 @@ $(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreac
 # The release scan (not in the paper; issue 18): fig 10's disk released at nine points from
 # alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap.
 # Its end points are fig 10's own runs: the scene's reading (released at alpha_c,f) and release-max
-# (the same releases; their results agree to every digit with fraction 0 and 1 of the scan, which
-# ran them again until 2026-12-17); the seven inner fractions are runs of their own.
+# (the same releases: runs of fraction 0 and 1, which the scan used to make, gave results equal to
+# theirs in every digit at draft and paper quality); the seven inner fractions are runs of their own.
 FIGREL_F := 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1
 figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA)/fig-10-release-max.h5,$(DATA)/fig-release-f$(1).h5))
 $(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -334,9 +339,12 @@ $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
 
-$(DATA)/fig-8-cont-eps-table.tsv: $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
-	@printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
-	for e in $(FIG8_EPS); do ./bin/snapdisk results $(DATA)/fig-8-cont-eps-$$e.h5 | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.tmp; done
+$(DATA)/fig-8-cont-eps-table.tsv: $(DATA)/fig-8-cont.h5 $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
+	@rm -f $@.rows; printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
+	for f in $(filter %.h5,$^); do e=$(call h5attr,$$f,frame.epsilon); [ -n "$$e" ] || { echo "$$f: no frame.epsilon attribute" >&2; exit 1; }; \
+	  ./bin/snapdisk results $$f | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.rows; \
+	  done
+	sort -g $@.rows >> $@.tmp && rm -f $@.rows
 	mv $@.tmp $@
 
 figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png &: figures/fig-8/eps.gp figures/common.gp $(DATA)/fig-8-cont-eps-table.tsv
@@ -561,9 +569,9 @@ fuzz: build/fuzz/fuzz_scene build/fuzz/scene.dict
 # costs ~5%: without it libhdf5's frees of uninitialised link fields, and any use of uninitialised
 # memory of ours, go unseen.) The timeout (FUZZ_TIMEOUT, seconds) is generous by default because a
 # nice'd run on a busy machine can wait seconds for a core; on idle cores 3 s is plenty (an
-# execution takes milliseconds), and short is worth having: now and then a child that has hit one
-# of libhdf5's crashes hangs in the sanitizer's report instead of exiting, and is reported as a
-# timeout whose input replays in milliseconds (triage.py: "not reproduced").
+# execution takes milliseconds), and short is worth having: now and then a child stays for seconds
+# inside libhdf5 (one caught in a pread under H5F__accum_read) on an input that alone replays in
+# milliseconds (triage.py: "not reproduced"), and each such timeout costs the child's whole limit.
 H5_SEEDS := build/fuzz/seed-h5
 FUZZ_RUNS ?=
 FUZZ_JOBS ?= 1
