@@ -599,9 +599,11 @@ $(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critic
 	@touch $@
 fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@mkdir -p build/fuzz/corpus-h5 build/fuzz/crashes-h5
+	@# (the watchdog kills children that deadlock in the sanitizer's allocator: tests/fuzz/watchdog.sh)
 	ASAN_OPTIONS=$(H5_ASAN) LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ./build/fuzz/fuzz_h5 \
 	  -fork=$(FUZZ_JOBS) -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 $(H5_LIMIT) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=2048 -close_fd_mask=2 \
-	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS) 2>&1 | tee build/fuzz/fuzz-h5.log
+	  -print_final_stats=1 -artifact_prefix=build/fuzz/crashes-h5/ build/fuzz/corpus-h5 $(H5_SEEDS) > build/fuzz/fuzz-h5.log 2>&1 & pid=$$!; \
+	  bash tests/fuzz/watchdog.sh $$pid & tail --pid=$$pid -n +1 -f build/fuzz/fuzz-h5.log; wait $$pid || true
 	@# (in fork mode the exit status is the last child's, a finding's more often than not: the run
 	@# counts as done when it reached its limit)
 	@grep -q 'wrapping up soon' build/fuzz/fuzz-h5.log || { echo "fuzz-h5: the fuzzer stopped before its limit (build/fuzz/fuzz-h5.log)"; exit 1; }
