@@ -608,6 +608,15 @@ fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@# counts as done when it reached its limit)
 	@grep -q 'wrapping up soon' build/fuzz/fuzz-h5.log || { echo "fuzz-h5: the fuzzer stopped before its limit (build/fuzz/fuzz-h5.log)"; exit 1; }
 	@echo "fuzz-h5: $$(grep -o '^#[0-9]*' build/fuzz/fuzz-h5.log | tail -1 | tr -d '#') executions; $$(ls build/fuzz/crashes-h5 | wc -l) findings in build/fuzz/crashes-h5 (python3 tests/fuzz/triage.py build/fuzz/crashes-h5 sorts them)"
+# make fuzz-h5-keep: the corpus merged (libFuzzer -merge=1: a smallest set of inputs with the whole
+# corpus's coverage) into tests/fuzz/corpus-h5.tar.xz, which make test replays (suite h5damaged)
+.PHONY: fuzz-h5-keep
+fuzz-h5-keep: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
+	rm -rf build/fuzz/keep && mkdir -p build/fuzz/keep/corpus-h5
+	ASAN_OPTIONS=$(H5_ASAN):detect_leaks=0 ./build/fuzz/fuzz_h5 -merge=1 -timeout=30 -rss_limit_mb=2048 \
+	  build/fuzz/keep/corpus-h5 build/fuzz/corpus-h5 $(H5_SEEDS) > build/fuzz/keep/merge.log 2>&1 || { tail build/fuzz/keep/merge.log; exit 1; }
+	tar -C build/fuzz/keep -cf - corpus-h5 | xz -9 > tests/fuzz/corpus-h5.tar.xz.tmp && mv tests/fuzz/corpus-h5.tar.xz.tmp tests/fuzz/corpus-h5.tar.xz
+	@echo "fuzz-h5-keep: $$(ls build/fuzz/keep/corpus-h5 | wc -l) inputs ($$(du -sh build/fuzz/keep/corpus-h5 | cut -f1)) -> tests/fuzz/corpus-h5.tar.xz ($$(du -h tests/fuzz/corpus-h5.tar.xz | cut -f1))"
 
 clean:
 	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf

@@ -7,10 +7,11 @@
  * (signal N): the file is damaged" (src/readguard.c). Under the sanitizer build (make test SAN=1)
  * AddressSanitizer may report the library's overflow first; that report, with exit 1, counts too.
  *
- * tests/fuzz/regress-h5/ holds the inputs on which make fuzz-h5 found faults of ours (fixed); they
- * are replayed in-process as the fuzz target does, through the export of every group the target
- * tries, results and xdmf: each reader returns, and a refusal names the file and does not call
- * damage a shortage of memory. */
+ * tests/fuzz/regress-h5/ holds the inputs on which make fuzz-h5 found faults of ours (fixed), and
+ * tests/fuzz/corpus-h5.tar.xz the fuzzer's corpus (merged: a smallest set of inputs with the
+ * coverage of the whole run; make fuzz-h5-keep writes it); both are replayed in-process as the fuzz target does, through the export of
+ * every group the target tries, results and xdmf: each reader returns, and a refusal names the
+ * file and does not call damage a shortage of memory. */
 #include "tests.h"
 #pragma GCC diagnostic ignored "-Wformat-truncation"
 #include "../src/io.h"
@@ -137,42 +138,57 @@ END_TEST
 
 int sd_cmd_xdmf(int argc, char **argv);
 
-START_TEST(test_regressions)
+/* Every input of dir through the readers; returns how many, counts refusals in *refused. */
+static int replay_dir(const char *dir, FILE *sink, const char *xmf, int *refused)
 {
     static const char *const groups[] = {"sweep_e_up", "sweep_h_down", "critical", "swim", "cycles", "beads9", "flow_disk_12",
                                          "farfield_bead9_23", "zeros_disk_31", "snaps_cycle1", "mesh", "results", "no_such_group"};
-    DIR *d = opendir("tests/fuzz/regress-h5");
-    ck_assert_ptr_nonnull(d);
-    FILE *sink = fopen("/dev/null", "w");
-    ck_assert_ptr_nonnull(sink);
+    const size_t ng = sizeof groups / sizeof *groups;
+    DIR *d = opendir(dir);
+    ck_assert_msg(d != NULL, "cannot open %s", dir);
     struct dirent *e;
-    int files = 0, refused = 0;
-    char xmf[400];
-    snprintf(xmf, sizeof xmf, "%s/OUT.xmf", tmpdir);
+    int files = 0;
     while ((e = readdir(d))) {
-        if (e->d_name[0] == '.') continue;
+        if (e->d_name[0] == '.' || !strcmp(e->d_name, "README.md")) continue;
         char file[600], err[1024];
-        snprintf(file, sizeof file, "tests/fuzz/regress-h5/%s", e->d_name);
-        for (size_t g = 0; g <= sizeof groups / sizeof *groups; g++) {
+        snprintf(file, sizeof file, "%s/%s", dir, e->d_name);
+        for (size_t g = 0; g <= ng; g++) {
             err[0] = 0;
-            int rc = g < sizeof groups / sizeof *groups ? sd_h5_export_group(file, groups[g], sink, err, sizeof err)
-                                                       : sd_h5_export_results(file, sink, err, sizeof err);
+            int rc = g < ng ? sd_h5_export_group(file, groups[g], sink, err, sizeof err) : sd_h5_export_results(file, sink, err, sizeof err);
             if (!rc) continue;
-            refused++;
-            ck_assert_msg(strstr(err, file), "%s %s: message does not name the file: %s", file, g < 13 ? groups[g] : "results", err);
+            (*refused)++;
+            ck_assert_msg(strstr(err, file), "%s %s: message does not name the file: %s", file, g < ng ? groups[g] : "results", err);
             ck_assert_msg(!strstr(err, "out of memory"), "%s %s: damage reported as a shortage of memory: %s", file,
-                          g < 13 ? groups[g] : "results", err);
+                          g < ng ? groups[g] : "results", err);
         }
-        char *argv[] = {"xdmf", file, "-o", xmf, NULL};
+        char *argv[] = {"xdmf", file, "-o", (char *)xmf, NULL};
         if (sd_cmd_xdmf(4, argv)) ck_assert_msg(!sd_test_exists(xmf), "%s: xdmf failed and left %s", file, xmf);
         remove(xmf);
         files++;
     }
     closedir(d);
+    return files;
+}
+
+START_TEST(test_regressions)
+{
+    FILE *sink = fopen("/dev/null", "w");
+    ck_assert_ptr_nonnull(sink);
+    char xmf[400];
+    snprintf(xmf, sizeof xmf, "%s/OUT.xmf", tmpdir);
+    int refused = 0;
+    const int nreg = replay_dir("tests/fuzz/regress-h5", sink, xmf, &refused);
+    /* the corpus is kept as one xz archive (the inputs are near-copies of each other: 5 MB, 85 kB packed) */
+    char cmd[800], cdir[600];
+    snprintf(cmd, sizeof cmd, "tar -xJf tests/fuzz/corpus-h5.tar.xz -C '%s'", tmpdir);
+    ck_assert_msg(system(cmd) == 0, "%s failed", cmd);
+    snprintf(cdir, sizeof cdir, "%s/corpus-h5", tmpdir);
+    const int ncorp = replay_dir(cdir, sink, xmf, &refused);
     fclose(sink);
-    printf("MEASURED: %d fuzz regression inputs replayed through export (13 groups), results and xdmf: %d refusals, each naming the file\n",
-           files, refused);
-    ck_assert_int_ge(files, 1);
+    printf("MEASURED: %d fuzz regression inputs and %d corpus inputs replayed through export (13 groups), results and xdmf: "
+           "%d refusals, each naming the file\n", nreg, ncorp, refused);
+    ck_assert_int_ge(nreg, 1);
+    ck_assert_int_ge(ncorp, 1);
 }
 END_TEST
 
