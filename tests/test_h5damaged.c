@@ -7,11 +7,12 @@
  * (signal N): the file is damaged" (src/readguard.c). Under the sanitizer build (make test SAN=1)
  * AddressSanitizer may report the library's overflow first; that report, with exit 1, counts too.
  *
- * tests/fuzz/regress-h5/ holds the inputs on which make fuzz-h5 found faults of ours (fixed), and
- * tests/fuzz/corpus-h5.tar.xz the fuzzer's corpus (merged: a smallest set of inputs with the
- * coverage of the whole run; make fuzz-h5-keep writes it); both are replayed in-process as the fuzz target does, through the export of
- * every group the target tries, results and xdmf: each reader returns, and a refusal names the
- * file and does not call damage a shortage of memory. */
+ * tests/fuzz/regress-h5/ holds the inputs on which make fuzz-h5 found faults of ours (fixed): they
+ * are replayed in-process through the export of every group the fuzz target tries, results and
+ * xdmf. tests/fuzz/corpus-h5.tar.xz is the fuzzer's corpus (merged: a smallest set of inputs with
+ * the coverage of the whole run; make fuzz-h5-keep writes it): each input is replayed in a child
+ * process as the fuzz target read it. Each reader returns, and a refusal names the file and does
+ * not call damage a shortage of memory. */
 #include "tests.h"
 #pragma GCC diagnostic ignored "-Wformat-truncation"
 #include "../src/io.h"
@@ -165,8 +166,9 @@ static int replay_dir(const char *dir, FILE *sink, const char *xmf, int *refused
             pid_t pid = fork();
             ck_assert_int_ge(pid, 0);
             if (pid == 0) {
-                /* the child: exit 0 when every reader returned and each refusal names the file */
-                /* as the fuzz target read it: the group that the input's length picks, then results */
+                /* the child reads the file as the fuzz target did (the group that the input's length
+                 * picks, then results and xdmf) and exits with 10 + its refusals, or 3 if a refusal
+                 * did not name the file or called damage a shortage of memory */
                 int bad = 0, n = 0;
                 struct stat sb;
                 const size_t pick = stat(file, &sb) == 0 ? (size_t)sb.st_size % ng : 0;
