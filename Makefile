@@ -613,7 +613,7 @@ fuzz-h5: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 .PHONY: fuzz-h5-keep
 fuzz-h5-keep: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	rm -rf build/fuzz/keep && mkdir -p build/fuzz/keep/corpus-h5
-	ASAN_OPTIONS=$(H5_ASAN):detect_leaks=0 ./build/fuzz/fuzz_h5 -merge=1 -timeout=30 -rss_limit_mb=2048 \
+	ASAN_OPTIONS=$(H5_ASAN):detect_leaks=0 ./build/fuzz/fuzz_h5 -merge=1 -timeout=30 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/keep/ \
 	  build/fuzz/keep/corpus-h5 build/fuzz/corpus-h5 $(H5_SEEDS) > build/fuzz/keep/merge.log 2>&1 || { tail build/fuzz/keep/merge.log; exit 1; }
 	tar -C build/fuzz/keep -cf - corpus-h5 | xz -9 > tests/fuzz/corpus-h5.tar.xz.tmp && mv tests/fuzz/corpus-h5.tar.xz.tmp tests/fuzz/corpus-h5.tar.xz
 	@echo "fuzz-h5-keep: $$(ls build/fuzz/keep/corpus-h5 | wc -l) inputs ($$(du -sh build/fuzz/keep/corpus-h5 | cut -f1)) -> tests/fuzz/corpus-h5.tar.xz ($$(du -h tests/fuzz/corpus-h5.tar.xz | cut -f1))"
