@@ -588,7 +588,8 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     memcpy(y + m, sw->Z, 3 * sizeof(double));
-    double t = 0, h = 1e-3, next_try = INFINITY, seed = 0;
+    double t = 0, h = 1e-3, next_try = INFINITY, seed = 0, g_peak = 0, g_low = INFINITY, t_low = 0;
+    info->stalls = 0; info->stall_force = NAN; info->stall_t = NAN;
     for (int k = 0; k < n3; k++) seed = fmax(seed, fabs(sw->xr[k] - xfrom[k]));
     if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, 0.0, c.vrel, U); }
     for (;;) {
@@ -635,6 +636,15 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
         if (!have) {
             double gn = grad_norm_free(sw), away = 0;
+            /* a stall: after their peak the forces fell to 1e-5 of it (an equilibrium nearby) and grew
+             * again (the growth away from the seeded start is no stall: the low is taken after the peak) */
+            if (gn > g_peak) { g_peak = gn; g_low = gn; t_low = t; }
+            if (gn < g_low) { g_low = gn; t_low = t; }
+            if (g_low < 1e-5 * g_peak && gn > 1e-3 * g_peak) {
+                if (!(info->stall_force <= g_low)) { info->stall_force = g_low; info->stall_t = t_low; }
+                info->stalls++;
+                g_low = gn;
+            }
             for (int k = 0; k < n3; k++) away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
             if (away < 0.1 * seed && gn < newton_tol * 100.0) {
                 /* a stable state (to this seed) the disk falls back into: no snap here */

@@ -50,7 +50,11 @@
 
 #include "branch.h"
 #include "mesh.h"
+#include "modes.h"
 #include "tasks.h"
+
+/* modes computed at a bifurcation point: the critical one and two more, to tell where its cluster ends */
+#define CRIT_NEV 3
 
 enum { K_ALPHA, K_E, K_ES, K_EH, K_EK, K_EB, K_EPOT, K_DZ, K_LMIN, K_L2, K_TA, K_BRANCH, K_GRID, K_STABLE, K_GNORM, K_NCOL };
 static const char *const k_name[K_NCOL] = {"alpha", "E", "E_s", "E_H", "E_K", "E_B", "E_pot", "dz", "lambda_min", "lambda_2",
@@ -540,6 +544,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     sd_model *mfree = NULL;
     int rc = 0, *held = NULL;
     double *x = NULL;
+    sd_rings rings = {0};
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
     c.m = m;
     c.n3 = 3 * m->nv;
@@ -556,8 +561,10 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     c.xw2 = malloc(sizeof(double) * (size_t)c.n3);
     c.t = malloc(sizeof(double) * (size_t)c.n3);
     c.lam = malloc(sizeof(double) * 4);
-    c.vec = malloc(sizeof(double) * (size_t)c.n3 * 2);
-    if (!c.md || !held || !x || !c.xw || !c.xw2 || !c.t || !c.lam || !c.vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    c.vec = malloc(sizeof(double) * (size_t)c.n3 * CRIT_NEV);
+    if (!c.md || !held || !x || !c.xw || !c.xw2 || !c.t || !c.lam || !c.vec || sd_rings_init(&rings, m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
+        snprintf(err, errlen, "out of memory"); rc = 1; goto done;
+    }
     c.md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
     if (p->frame_clamped) {
         if (sd_model_frame(c.md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
@@ -608,13 +615,17 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         for (int k = 0; k < c.nflat; k++) if (c.flat_a[k] == ac) best = k;
         memcpy(x, c.flat_x + (size_t)best * c.n3, sizeof(double) * (size_t)c.n3);
         char e[256] = "";
-        double lam[2];
-        if (sd_branch_modes(c.bd, ac, x, 1, lam, c.vec, e, sizeof e)) { snprintf(err, errlen, "critical mode at alpha = %.8f: %s", ac, e); rc = 1; goto done; }
+        /* the critical cluster of equal eigenvalues (a degenerate pair on the symmetric lattice is
+         * resolved by the fixed rule of modes.h), its mean z positive first (a dome towards +z, as
+         * the paper's); the modes above it only tell where the cluster ends */
+        double lam[CRIT_NEV];
+        sd_seed_info si;
+        if (sd_branch_modes(c.bd, ac, x, CRIT_NEV, lam, c.vec, e, sizeof e) ||
+            sd_seed_select(&rings, c.n3, CRIT_NEV, 1, lam, c.vec, SD_SEED_LOWEST, 0, c.vec, &si, e, sizeof e)) {
+            snprintf(err, errlen, "critical mode at alpha = %.8f: %s", ac, e); rc = 1; goto done;
+        }
         c.hessians++;
-        /* sign: the mode's mean z positive first (a dome towards +z, as the paper's) */
-        double vz = 0;
-        for (int i = 0; i < m->nv; i++) vz += c.vec[3 * i + 2];
-        double sg = vz >= 0 ? 1.0 : -1.0;
+        const double sg = 1.0;
         int nsides = p->attraction ? 2 : 1;
         for (int sd = 0; sd < nsides; sd++) {
             int id = ++c.nbranch;
@@ -778,6 +789,7 @@ done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
     for (int k = 0; k < K_NCOL; k++) free(c.col[k]);
     free(c.flat_x); free(c.flat_a); free(held); free(x); free(c.xw); free(c.xw2); free(c.t); free(c.lam); free(c.vec);
+    sd_rings_free(&rings);
     sd_model_free(c.md);
     sd_model_free(mfree);
     sd_mesh_free(m);

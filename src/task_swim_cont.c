@@ -30,6 +30,7 @@
 
 #include "branch.h"
 #include "mesh.h"
+#include "modes.h"
 #include "swim.h"
 #include "swim_cont.h"
 #include "tasks.h"
@@ -67,9 +68,10 @@ typedef struct {
     /* work */
     double *x, *t, *lam, *vec, *xs;
     /* found */
-    double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, lam_fold, snap_up_t, snap_dn_t;
-    int n_unstable;
-    long newton_it, hessians, bdf_steps, jacobians, snaps, secondary;
+    double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, seed_gap, lam_fold, snap_up_t, snap_dn_t;
+    int n_unstable, seed_mult;
+    sd_rings rings;          /* the axisymmetric part of modes, the seed's tie-break field */
+    long newton_it, hessians, bdf_steps, jacobians, snaps, secondary, stalls;
     double wall_snap; /* wall time spent in the snaps [s] */
     char err[512];
 } cont_t;
@@ -189,23 +191,6 @@ done:
     return rc;
 }
 
-/* how axisymmetric the z part of mode v is: the fraction of its norm in the ring averages (rings of
- * the reference radius, about one mesh spacing wide) */
-static double axisymmetry(const cont_t *c, const double *v)
-{
-    const int nv = c->m->nv, nb = c->p->n_B / 4 > 4 ? c->p->n_B / 4 : 4;
-    double *sum = calloc((size_t)nb, sizeof(double)), *cnt = calloc((size_t)nb, sizeof(double)), tot = 0, axi = 0;
-    if (!sum || !cnt) { free(sum); free(cnt); return NAN; }
-    for (int i = 0; i < nv; i++) {
-        double r = hypot(c->m->x0[3 * i], c->m->x0[3 * i + 1]);
-        int b = (int)(r * nb); if (b >= nb) b = nb - 1;
-        sum[b] += v[3 * i + 2]; cnt[b] += 1; tot += v[3 * i + 2] * v[3 * i + 2];
-    }
-    for (int b = 0; b < nb; b++) if (cnt[b] > 0) axi += sum[b] * sum[b] / cnt[b];
-    free(sum); free(cnt);
-    return tot > 0 ? axi / tot : 0.0;
-}
-
 /* Seed the state x (alpha, Hessian of bd at x) along its unstable mode and integrate the snap.
  * up: the flat state released (dome to +z); else the fold state (towards the flat side). */
 static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_new)
@@ -213,27 +198,30 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     const sd_params *p = c->p;
     const int n3 = c->n3;
     char e[512] = "";
-    int nev = up ? c->nev : 1;
+    /* up: the nev lowest modes and one more (to tell whether the last cluster of equal eigenvalues
+     * is complete), the seed chosen by swim.seed_mode among the unstable clusters (modes.h); down:
+     * the fold's critical mode, a simple eigenvalue */
+    const int nev = up ? c->nev + 1 : 1;
     if (sd_branch_modes(c->bd, c->md->alpha, x, nev, c->lam, c->vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "snap: modes: %s", e); return 1; }
     c->hessians++;
-    int best = 0, nun = 0;
-    double bax = -1;
-    for (int k = 0; k < nev; k++) {
-        if (k > 0 && !(c->lam[k] < 0)) break;
-        if (c->lam[k] < 0) nun++;
-        double ax = axisymmetry(c, c->vec + (size_t)k * n3);
-        if (k == 0 && p->seed_mode == 1) { bax = ax; best = 0; continue; } /* the lowest, whatever its shape */
-        if (p->seed_mode == 0 && ax > bax + 1e-9) { bax = ax; best = k; }
-        if (p->seed_mode == 2 && (k == 0 || ax < bax - 1e-9)) { bax = ax; best = k; }
+    double *v = c->vec, vs = 0, vmax = 0;
+    if (up) {
+        sd_seed_info si;
+        if (sd_seed_select(&c->rings, n3, nev, c->nev, c->lam, c->vec, (sd_seed_rule)p->seed_mode, 1, c->xs, &si, e, sizeof e)) {
+            snprintf(c->err, sizeof c->err, "snap at alpha = %.8f: %s", c->md->alpha, e);
+            return 1;
+        }
+        v = c->xs;
+        c->n_unstable = si.unstable; c->axi = si.axisymmetry; c->seed_mult = si.size; c->seed_gap = si.gap;
+    } else {
+        for (int i = 0; i < c->m->nv; i++) vs += v[3 * i + 2] * x[3 * i + 2];
+        if (vs > 0) for (int k = 0; k < n3; k++) v[k] = -v[k]; /* towards the flat side */
+        c->lam_fold = c->lam[0];
     }
-    double *v = c->vec + (size_t)best * n3, vs = 0, vmax = 0;
-    for (int i = 0; i < c->m->nv; i++) vs += up ? v[3 * i + 2] : v[3 * i + 2] * x[3 * i + 2];
     for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
-    double sgn = up ? (vs >= 0 ? 1.0 : -1.0) : (vs <= 0 ? 1.0 : -1.0);
-    if (up) { c->n_unstable = nun; c->axi = bax; } else c->lam_fold = c->lam[0];
     /* the seed is a shape change like any other: applied by force-free kinematics, so the path
      * from the released state is continuous and only its first (straight) piece is approximate */
-    for (int k = 0; k < n3; k++) c->t[k] = x[k] + sgn * p->seed_amp * v[k] / vmax;
+    for (int k = 0; k < n3; k++) c->t[k] = x[k] + p->seed_amp * v[k] / vmax;
     /* (the state before the seed, to undo a seed that decays: there the seed was only a probe of
      * the bifurcation, and a noiseless disk does not move) */
     double *xr0 = malloc(sizeof(double) * (size_t)n3), Z0[3];
@@ -246,6 +234,13 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
+    if (si.stalls) {
+        if (!c->stalls)
+            fprintf(stderr, "snapdisk: warning: the snap %s at alpha = %.8f passed close to an unstable equilibrium (|grad E| fell to %.2g at "
+                    "t = %.4g eta R/k_out and grew again): where it went from there is set by rounding, not by the seed, and may differ "
+                    "between machines (see snap_stalls; another swim.seed_mode may avoid it)\n", up ? "up" : "down", c->md->alpha, si.stall_force, si.stall_t);
+        c->stalls += si.stalls;
+    }
     c->wall_snap += omp_get_wtime() - w0;
     if (r == 3) sd_swimmer_set_state(c->sw, xr0, Z0); /* the seed decayed: nothing snapped */
     free(xr0);
@@ -496,16 +491,17 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.nev = 8;
     c.amax = p->swim_alpha_max;
     c.dalpha = (p->swim_alpha_max - 1.0) / p->swim_steps;
-    c.alpha_cf = c.alpha_c3f = c.alpha_rel = c.dz_snap = c.axi = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
+    c.alpha_cf = c.alpha_c3f = c.alpha_rel = c.dz_snap = c.axi = c.seed_gap = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
     int rc = 0;
     int *held = malloc(sizeof(int) * (size_t)c.n3);
     c.x = malloc(sizeof(double) * (size_t)c.n3);
     c.t = malloc(sizeof(double) * (size_t)c.n3);
     c.xs = malloc(sizeof(double) * (size_t)c.n3);
-    c.lam = malloc(sizeof(double) * (size_t)c.nev);
-    c.vec = malloc(sizeof(double) * (size_t)c.nev * c.n3);
+    c.lam = malloc(sizeof(double) * (size_t)(c.nev + 1));
+    c.vec = malloc(sizeof(double) * (size_t)(c.nev + 1) * c.n3);
+    int rings_bad = sd_rings_init(&c.rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4);
     double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
-    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
@@ -587,6 +583,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"dz_snap", c.dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
             {"lambda_fold", c.lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
             {"seed_axisymmetry", c.axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
+            {"seed_multiplicity", (double)c.seed_mult, "1", "modes in the seed's cluster of equal eigenvalues (2: a degenerate pair, resolved by the rule of modes.h)"},
+            {"seed_gap", c.seed_gap, "1", "distance of the seed's eigenvalue to the nearest other computed eigenvalue, relative to its own"},
             {"unstable_modes_at_release", (double)c.n_unstable, "1", "negative Hessian eigenvalues of the released flat state (of the 8 lowest)"},
             {"snap_up_time", c.snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
             {"snap_down_time", c.snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
@@ -594,6 +592,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run"},
             {"hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)"},
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
+            {"snap_stalls", (double)c.stalls, "1", "passages of the snaps close to an unstable equilibrium (forces below 1e-5 of their peak, then growing): 0 for a snap whose outcome the seed decides"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
             {"wall_snaps", c.wall_snap, "s", "wall time of all snaps (BDF integration; the rest of the run is the branches)"},
             {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},
@@ -608,5 +607,6 @@ done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
     free(c.pos); free(c.fld); free(held); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
+    sd_rings_free(&c.rings);
     return rc;
 }

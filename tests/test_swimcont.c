@@ -9,6 +9,7 @@
  * prefactor of fig 11 within 15 % of the published 0.022. Every check prints what it measured. */
 #include "tests.h"
 #include "../src/branch.h"
+#include "../src/modes.h"
 #include "../src/relax.h"
 #include "../src/swim.h"
 #include "../src/tasks.h"
@@ -128,16 +129,26 @@ START_TEST(test_snap_bdf_euler)
     int *held = malloc(sizeof(int) * n3);
     for (int k = 0; k < n3; k++) held[k] = md->fixed[k] || k % 3 == 2;
     sd_branch *bf = sd_branch_create(md, held);
-    double *x = malloc(sizeof(double) * n3), *xs = malloc(sizeof(double) * n3), *x1 = malloc(sizeof(double) * n3), lam[4], *vec = malloc(sizeof(double) * 4 * n3);
+    double *x = malloc(sizeof(double) * n3), *xs = malloc(sizeof(double) * n3), *x1 = malloc(sizeof(double) * n3), lam[8], *vec = malloc(sizeof(double) * 8 * n3);
     memcpy(x, m->x0, sizeof(double) * n3);
     sd_newton_info ni;
     ck_assert_int_eq(sd_branch_newton(bf, a, x, 1e-12, 40, &ni, err, sizeof err), 0);
-    ck_assert_int_eq(sd_branch_modes(b, a, x, 1, lam, vec, err, sizeof err), 0);
+    /* the seed of the swim task: the most axisymmetric unstable mode (the dome's). The lowest mode
+     * here is a degenerate pair with angular dependence; a snap seeded along it passes close to
+     * non-axisymmetric saddles, and where it leaves them is set by rounding (test_snap_stall). */
+    ck_assert_int_eq(sd_branch_modes(b, a, x, 8, lam, vec, err, sizeof err), 0);
     ck_assert(lam[0] < 0);
-    double vs = 0, vmax = 0;
-    for (int i = 0; i < m->nv; i++) vs += vec[3 * i + 2];
+    sd_rings rings;
+    ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
+    sd_seed_info sel;
+    ck_assert_msg(sd_seed_select(&rings, n3, 8, 7, lam, vec, SD_SEED_AXISYMMETRIC, 1, vec, &sel, err, sizeof err) == 0, "%s", err);
+    printf("MEASURED: seed at alpha %.3f: mode %d of %d unstable, lambda %.10e, %d-fold, relative gap %.2e, axisymmetry %.4f\n", a, sel.first,
+           sel.unstable, sel.lambda, sel.size, sel.gap, sel.axisymmetry);
+    ck_assert(sel.axisymmetry > 0.99 && sel.size == 1);
+    sd_rings_free(&rings);
+    double vmax = 0;
     for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vec[k]));
-    for (int k = 0; k < n3; k++) x1[k] = x[k] + (vs >= 0 ? 1 : -1) * 1e-3 * vec[k] / vmax;
+    for (int k = 0; k < n3; k++) x1[k] = x[k] + 1e-3 * vec[k] / vmax;
     double Zr[3], com0[3], com1[3], com2[3];
     double *xr0 = malloc(sizeof(double) * n3);
     /* the common start: the seeded shape reached by kinematics from the flat state */
@@ -160,8 +171,112 @@ START_TEST(test_snap_bdf_euler)
     printf("MEASURED: snap at alpha %.3f (n_B 24): z_CoM moves %.8e R by BDF (%ld steps, %ld Jacobians, t = %.4g), %.8e R by Euler dt 0.02 "
            "(%ld steps), relative difference %.2e\n", a, dz_bdf, si.steps, si.jacobians, si.t, dz_eul, di.steps, fabs(dz_bdf - dz_eul) / fabs(dz_eul));
     ck_assert(fabs(dz_bdf - dz_eul) < 1e-3 * fabs(dz_eul));
+    ck_assert_int_eq(si.stalls, 0);
     free(x); free(xs); free(x1); free(vec); free(held); free(xr0);
     sd_branch_free(b); sd_branch_free(bf);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+}
+END_TEST
+
+/* the flat state at alpha = 1.02 of fig 10's n_B = 24 disk and its 8 lowest modes (+1 to close the last cluster) */
+static void flat_modes(sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_branch **b, double **x, double *lam, double **vec)
+{
+    sd_params p = fig10_params();
+    sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, m, md, sw, &st, err, sizeof err), 0);
+    const int n3 = 3 * (*m)->nv;
+    int *held = malloc(sizeof(int) * n3);
+    for (int k = 0; k < n3; k++) held[k] = (*md)->fixed[k] || k % 3 == 2;
+    sd_branch *bf = sd_branch_create(*md, held);
+    *b = sd_branch_create(*md, NULL);
+    *x = malloc(sizeof(double) * n3);
+    *vec = malloc(sizeof(double) * 9 * n3);
+    memcpy(*x, (*m)->x0, sizeof(double) * n3);
+    sd_newton_info ni;
+    ck_assert_int_eq(sd_branch_newton(bf, 1.02, *x, 1e-12, 40, &ni, err, sizeof err), 0);
+    ck_assert_msg(sd_branch_modes(*b, 1.02, *x, 9, lam, *vec, err, sizeof err) == 0, "%s", err);
+    sd_branch_free(bf);
+    free(held);
+}
+
+/* The seed is a function of the eigenspaces, not of the basis the eigensolver returns: every pair of
+ * equal eigenvalues rotated by an angle and its signs flipped (as another BLAS kernel may return it)
+ * gives the same seed under each rule. */
+START_TEST(test_seed_basis_invariance)
+{
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
+    double *x, *vec, lam[9];
+    flat_modes(&m, &md, &sw, &b, &x, lam, &vec);
+    const int n3 = 3 * m->nv;
+    sd_rings rings;
+    ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
+    double *w = malloc(sizeof(double) * 9 * n3), *v0 = malloc(sizeof(double) * n3), *v1 = malloc(sizeof(double) * n3);
+    char err[256];
+    int pairs = 0;
+    for (int k = 0; k + 1 < 9; k++) if (fabs(lam[k + 1] - lam[k]) < 1e-9 * fabs(lam[k])) pairs++;
+    for (int rule = 0; rule < 3; rule++) {
+        sd_seed_info i0, i1;
+        ck_assert_msg(sd_seed_select(&rings, n3, 9, 8, lam, vec, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v0, &i0, err, sizeof err) == 0, "%s", err);
+        double worst = 0;
+        for (int trial = 0; trial < 4; trial++) {
+            memcpy(w, vec, sizeof(double) * 9 * n3);
+            for (int k = 0; k + 1 < 9; k++) {
+                if (!(fabs(lam[k + 1] - lam[k]) < 1e-9 * fabs(lam[k]))) continue;
+                const double th = 0.4 + 1.3 * trial + 0.7 * k, c = cos(th), sn = sin(th), sg = trial % 2 ? -1.0 : 1.0;
+                for (int q = 0; q < n3; q++) {
+                    const double a = vec[(size_t)k * n3 + q], bb = vec[(size_t)(k + 1) * n3 + q];
+                    w[(size_t)k * n3 + q] = sg * (c * a - sn * bb);
+                    w[(size_t)(k + 1) * n3 + q] = c * bb + sn * a;
+                }
+                k++;
+            }
+            for (int k = 0; k < 9; k++) if (trial == 3 && k % 2) for (int q = 0; q < n3; q++) w[(size_t)k * n3 + q] = -w[(size_t)k * n3 + q];
+            ck_assert_msg(sd_seed_select(&rings, n3, 9, 8, lam, w, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v1, &i1, err, sizeof err) == 0, "%s", err);
+            ck_assert_int_eq(i1.first, i0.first);
+            for (int q = 0; q < n3; q++) worst = fmax(worst, fabs(v1[q] - v0[q]));
+        }
+        printf("MEASURED: seed rule %d: mode %d (%d-fold, axisymmetry %.4f%s); over 4 rotated and sign-flipped bases of the %d equal pairs "
+               "the seed moves by at most %.2e\n", rule, i0.first, i0.size, i0.axisymmetry, i0.tie_break ? ", tie-break field" : "", pairs, worst);
+        ck_assert(worst < 1e-10);
+    }
+    ck_assert_int_ge(pairs, 2);
+    free(w); free(v0); free(v1); free(x); free(vec);
+    sd_rings_free(&rings);
+    sd_branch_free(b);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+}
+END_TEST
+
+/* A seed along the lowest mode (a pair with angular dependence) keeps the lattice's symmetry, and
+ * the path it starts runs into a non-axisymmetric saddle: the forces all but vanish there and
+ * rounding decides where the disk goes next. The snap must say so (stalls). */
+START_TEST(test_snap_stall)
+{
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
+    double *x, *vec, lam[9];
+    flat_modes(&m, &md, &sw, &b, &x, lam, &vec);
+    const int n3 = 3 * m->nv;
+    sd_rings rings;
+    ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
+    char err[512];
+    double *v = malloc(sizeof(double) * n3), *x1 = malloc(sizeof(double) * n3), *xs = malloc(sizeof(double) * n3), vmax = 0;
+    sd_seed_info sel;
+    ck_assert_msg(sd_seed_select(&rings, n3, 9, 1, lam, vec, SD_SEED_LOWEST, 1, v, &sel, err, sizeof err) == 0, "%s", err);
+    ck_assert_int_eq(sel.size, 2);
+    for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
+    for (int k = 0; k < n3; k++) x1[k] = x[k] + 1e-3 * v[k] / vmax;
+    memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, x1, 1, err, sizeof err), 0);
+    sd_snap_info si;
+    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
+    printf("MEASURED: snap seeded along the lowest (2-fold) mode: return %d, %d stall(s), the deepest at t = %.4g with |grad E| = %.2e; "
+           "arrived at t = %.4g after %ld BDF steps\n", r, si.stalls, si.stall_t, si.stall_force, si.t, si.steps);
+    ck_assert_int_ge(si.stalls, 1);
+    ck_assert(si.stall_force < 1e-8);
+    free(v); free(x1); free(xs); free(x); free(vec);
+    sd_rings_free(&rings);
+    sd_branch_free(b);
     sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
 }
 END_TEST
@@ -273,6 +388,8 @@ Suite *suite_swimcont(void)
     tcase_add_test(tc, test_branch_tangent);
     tcase_add_test(tc, test_mobility_map);
     tcase_add_test(tc, test_snap_bdf_euler);
+    tcase_add_test(tc, test_seed_basis_invariance);
+    tcase_add_test(tc, test_snap_stall);
     suite_add_tcase(s, tc);
     TCase *tp = tcase_create("protocol");
     tcase_set_timeout(tp, 1800);
