@@ -243,7 +243,9 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
 #   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha);
 #   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
-#                 other modes give);
+#                 other modes give). That mode keeps a symmetry of the lattice, and its path runs into
+#                 a saddle of that symmetry: swim.seed_break = 1e-3 adds a symmetry-free part to the
+#                 seed, so that the path leaves the saddle the same way on every machine;
 #   cycles2       two cycles, both integrated (swim.periodic = false): cycle 2 - cycle 1, the check that
 #                 repeating cycle 1 (what the other runs do for cycles 2..N) is what integrating gives.
 FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2
@@ -257,7 +259,7 @@ $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
 	$(FIG10_RUN) --set swim.release=max
 $(DATA)/fig-10-max-nonaxi.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(FIG10_RUN) --set swim.release=max --set swim.seed_mode=nonaxisymmetric --set swim.cycles=2
+	$(FIG10_RUN) --set swim.release=max --set swim.seed_mode=nonaxisymmetric --set swim.seed_break=1e-3 --set swim.cycles=2
 $(DATA)/fig-10-paper.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=paper

@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "blaskernel.h"
 #include "checkpoint.h"
 #include "io.h"
 #include "progress.h"
@@ -147,7 +148,8 @@ static int cmd_run(int argc, char **argv)
         strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
         rc = sd_h5_attr_str(h, "/", "version", SD_VERSION) || sd_h5_attr_int(h, "/", "seed", s->p.seed) ||
              sd_h5_attr_int(h, "/", "threads", nthreads) || sd_h5_attr_double(h, "/", "wall_time_s", sd_wall_time() - t0) ||
-             sd_h5_attr_str(h, "/", "created", date) || sd_h5_attr_str(h, "/", "program", "snapdisk");
+             sd_h5_attr_str(h, "/", "created", date) || sd_h5_attr_str(h, "/", "program", "snapdisk") ||
+             sd_h5_attr_str(h, "/", "blas_core", sd_blas_core()) || sd_h5_attr_str(h, "/", "blas_core_source", sd_blas_core_source());
         if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
     }
     if (rc) {
@@ -168,11 +170,12 @@ int sd_cmd_xdmf(int argc, char **argv);   /* xdmf_cmd.c */
 
 int main(int argc, char **argv)
 {
+    sd_blas_choose(argv);        /* OpenBLAS's kernels for a CPU it does not know (blaskernel.h) */
     gsl_set_error_handler_off(); /* GSL reports through return codes; we never abort on them */
     if (argc < 2) { usage(stderr); return 2; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
-    if (!strcmp(cmd, "--version")) { printf("snapdisk %s\n", SD_VERSION); return 0; }
+    if (!strcmp(cmd, "--version")) { printf("snapdisk %s (OpenBLAS kernels: %s, chosen by %s)\n", SD_VERSION, sd_blas_core(), sd_blas_core_source()); return 0; }
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
     /* the read-only commands: a crash of libhdf5 on a damaged file becomes a message and exit 1

@@ -64,10 +64,11 @@ static double dot(int n, const double *a, const double *b)
     return s;
 }
 
-/* the representative of the cluster spanned by the s columns of V (n3 each, orthonormalised here):
- * the extreme (largest if maximise, else smallest) axisymmetric Rayleigh quotient, a degenerate
- * extreme resolved by the reference field; unit norm into v, *tie set when the field was used */
-static int represent(const sd_rings *r, int n3, int s, double *V, int maximise, double *v, int *tie)
+/* The cluster spanned by the s columns of V (n3 each; orthonormalised here): *ext gets the extreme
+ * (largest if maximise, else smallest) axisymmetric Rayleigh quotient over its span, v its unit
+ * representative: the mode itself for a simple eigenvalue, else the projection of the reference field
+ * on the span (the extreme's eigenvector where the field is orthogonal to it). */
+static int represent(const sd_rings *r, int n3, int s, double *V, int maximise, double *v, double *ext)
 {
     /* modified Gram-Schmidt: the solver's vectors are orthonormal to its tolerance, the quotient needs them exactly so */
     for (int j = 0; j < s; j++) {
@@ -80,8 +81,6 @@ static int represent(const sd_rings *r, int n3, int s, double *V, int maximise, 
         if (!(nn > 0)) return 1;
         for (int k = 0; k < n3; k++) vj[k] /= nn;
     }
-    *tie = 0;
-    if (s == 1) { memcpy(v, V, sizeof(double) * (size_t)n3); return 0; }
     const int nb = r->nrings;
     double *S = malloc(sizeof(double) * (size_t)s * nb);
     gsl_matrix *M = gsl_matrix_alloc((size_t)s, (size_t)s), *E = gsl_matrix_alloc((size_t)s, (size_t)s);
@@ -98,33 +97,18 @@ static int represent(const sd_rings *r, int n3, int s, double *V, int maximise, 
         }
     gsl_eigen_symmv(M, mu, E, w);
     gsl_eigen_symmv_sort(mu, E, maximise ? GSL_EIGEN_SORT_VAL_DESC : GSL_EIGEN_SORT_VAL_ASC);
-    /* the extreme's multiplicity */
-    const double m0 = gsl_vector_get(mu, 0);
-    int deg = 1;
-    while (deg < s && fabs(gsl_vector_get(mu, (size_t)deg) - m0) <= 1e-6 * fmax(fabs(m0), 1e-6)) deg++;
+    *ext = gsl_vector_get(mu, 0);
+    if (s == 1) { memcpy(v, V, sizeof(double) * (size_t)n3); goto done; }
     memset(v, 0, sizeof(double) * (size_t)n3);
-    if (deg == 1) {
+    for (int j = 0; j < s; j++) {
+        const double c = dot(n3, r->ref, V + (size_t)j * n3);
+        for (int k = 0; k < n3; k++) v[k] += c * V[(size_t)j * n3 + k];
+    }
+    if (!(sqrt(dot(n3, v, v)) > 1e-8 * sqrt(dot(n3, r->ref, r->ref))))
         for (int j = 0; j < s; j++) {
             const double e = gsl_matrix_get(E, (size_t)j, 0);
             for (int k = 0; k < n3; k++) v[k] += e * V[(size_t)j * n3 + k];
         }
-    } else {
-        /* the reference field projected on the degenerate subspace spanned by the first deg columns of V E */
-        *tie = 1;
-        for (int d = 0; d < deg; d++) {
-            double c = 0;
-            for (int j = 0; j < s; j++) c += gsl_matrix_get(E, (size_t)j, (size_t)d) * dot(n3, r->ref, V + (size_t)j * n3);
-            for (int j = 0; j < s; j++) {
-                const double e = c * gsl_matrix_get(E, (size_t)j, (size_t)d);
-                for (int k = 0; k < n3; k++) v[k] += e * V[(size_t)j * n3 + k];
-            }
-        }
-        if (!(sqrt(dot(n3, v, v)) > 1e-8)) /* the field is orthogonal to the subspace: its first vector */
-            for (int j = 0; j < s; j++) {
-                const double e = gsl_matrix_get(E, (size_t)j, 0);
-                for (int k = 0; k < n3; k++) v[k] += e * V[(size_t)j * n3 + k];
-            }
-    }
     const double nn = sqrt(dot(n3, v, v));
     for (int k = 0; k < n3; k++) v[k] /= nn;
 done:
@@ -157,14 +141,13 @@ int sd_seed_select(const sd_rings *r, int n3, int nev, int ncand, const double *
         if (in.clusters > 0 && (rule == SD_SEED_LOWEST || (unstable_only && !(lm < 0)))) { in.clusters++; continue; }
         in.clusters++;
         memcpy(V, vec + (size_t)first * n3, sizeof(double) * (size_t)(e - first) * n3);
-        int tie = 0;
-        if (represent(r, n3, e - first, V, rule != SD_SEED_NONAXISYMMETRIC, cand, &tie)) { snprintf(err, errlen, "mode selection: a degenerate basis or out of memory"); rc = 1; goto done; }
-        const double ax = sd_mode_axisymmetry(r, cand);
+        double ext = 0;
+        if (represent(r, n3, e - first, V, rule != SD_SEED_NONAXISYMMETRIC, cand, &ext)) { snprintf(err, errlen, "mode selection: a degenerate basis or out of memory"); rc = 1; goto done; }
         /* the first cluster, then a clearly better one (ties keep the lower cluster) */
-        const int take = in.first < 0 || (rule == SD_SEED_AXISYMMETRIC && ax > best + 1e-9) || (rule == SD_SEED_NONAXISYMMETRIC && ax < best - 1e-9);
+        const int take = in.first < 0 || (rule == SD_SEED_AXISYMMETRIC && ext > best + 1e-9) || (rule == SD_SEED_NONAXISYMMETRIC && ext < best - 1e-9);
         if (!take) continue;
-        best = ax;
-        in.first = first; in.size = e - first; in.tie_break = tie; in.lambda = lm; in.axisymmetry = ax;
+        best = ext;
+        in.first = first; in.size = e - first; in.lambda = lm; in.axisymmetry = sd_mode_axisymmetry(r, cand);
         double gap = INFINITY;
         if (first > 0) gap = fmin(gap, lam[first] - lam[first - 1]);
         gap = fmin(gap, lam[e] - lam[e - 1]);

@@ -9,12 +9,16 @@
  *
  *  1. clusters: consecutive eigenvalues within SD_MODE_CLUSTER_REL (relative) or
  *     SD_MODE_CLUSTER_ABS of each other form one cluster (one eigenspace, to the solver's accuracy);
- *  2. the representative of a cluster maximises (axisymmetric rule, lowest rule) or minimises
- *     (non-axisymmetric rule) the axisymmetric fraction of its z part over the cluster's span: the
- *     extreme eigenvector of the small matrix V^T A V, A the ring-average projector of
- *     sd_mode_axisymmetry. Where that extreme is itself degenerate (to 1e-6), the representative is
- *     the projection of a fixed, symmetry-free reference field on the degenerate subspace;
- *  3. the sign: the mean z positive (a dome towards +z) where the mean is significant (above 1e-8 of
+ *  2. the choice among clusters by the axisymmetric fraction of the z part (modes of the axisymmetric
+ *     and of the lowest rule: the largest over the cluster's span; non-axisymmetric rule: the
+ *     smallest), computed basis-free as the extreme eigenvalue of the small matrix V^T A V, A the
+ *     ring-average projector of sd_mode_axisymmetry;
+ *  3. the representative of a degenerate cluster: the projection on its span of a fixed reference
+ *     field with no symmetry of the lattice. A symmetric combination (the most axisymmetric one,
+ *     say) would start the snap inside a subspace that the dynamics keeps, where it runs into a
+ *     saddle of that symmetry and leaves it as rounding decides; a generic one breaks the symmetry
+ *     at the size of the seed, as any physical perturbation would;
+ *  4. the sign: the mean z positive (a dome towards +z) where the mean is significant (above 1e-8 of
  *     the mean |z|), else a positive overlap with the reference field.
  *
  * The result depends on the eigenspaces only, not on the basis the solver returned, so it is the same
@@ -53,9 +57,8 @@ typedef struct {
     int first, size;      /* the chosen cluster: its first mode and its number of modes */
     int clusters;         /* clusters among the candidates */
     int unstable;         /* candidate modes with lambda < 0 */
-    int tie_break;        /* 1: the reference field resolved a degenerate extreme */
     double lambda;        /* the cluster's mean eigenvalue */
-    double axisymmetry;   /* of the representative */
+    double axisymmetry;   /* of the representative (sd_mode_axisymmetry) */
     double gap;           /* relative gap of the chosen cluster to its nearest other eigenvalue (inf: none) */
 } sd_seed_info;
 

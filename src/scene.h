@@ -87,6 +87,7 @@ typedef struct {
     double release_fraction; /* continuation, release = "fraction": alpha_c,f + f (alpha_max - alpha_c,f), [0, 1], default 0.5 */
     double release_alpha; /* continuation, release = "alpha": the release point, (1, 2], default 1.05 */
     double seed_amp;    /* continuation: the seed along the unstable mode, its largest bead displacement [R], default 1e-3 */
+    double seed_break;  /* continuation: the symmetry-free field's part in the seed, relative to the mode, [0, 1], default 0 */
     int seed_mode;      /* continuation: 0 "axisymmetric" (the unstable mode with the largest axisymmetric part), 1 "lowest",
                          * 2 "nonaxisymmetric" (the smallest axisymmetric part) */
     double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-10 */

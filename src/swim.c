@@ -576,20 +576,20 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);
-    double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3);
+    double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3), *xsad = malloc(sizeof(double) * (size_t)n3);
     const sd_mesh *mesh = sw->md->mesh;
     double *A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt); /* reference areas, then scratch */
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
     d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     memcpy(y + m, sw->Z, 3 * sizeof(double));
-    double t = 0, h = 1e-3, next_try = INFINITY, seed = 0, g_peak = 0, g_low = INFINITY, t_low = 0;
-    info->stalls = 0; info->stall_force = NAN; info->stall_t = NAN;
+    double t = 0, h = 1e-3, next_try = INFINITY, seed = 0;
+    info->stalls = 0; info->stall_force = info->stall_t = info->stall_lambda = NAN;
     for (int k = 0; k < n3; k++) seed = fmax(seed, fabs(sw->xr[k] - xfrom[k]));
     if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, 0.0, c.vrel, U); }
     for (;;) {
@@ -636,15 +636,6 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
         if (!have) {
             double gn = grad_norm_free(sw), away = 0;
-            /* a stall: after their peak the forces fell to 1e-5 of it (an equilibrium nearby) and grew
-             * again (the growth away from the seeded start is no stall: the low is taken after the peak) */
-            if (gn > g_peak) { g_peak = gn; g_low = gn; t_low = t; }
-            if (gn < g_low) { g_low = gn; t_low = t; }
-            if (g_low < 1e-5 * g_peak && gn > 1e-3 * g_peak) {
-                if (!(info->stall_force <= g_low)) { info->stall_force = g_low; info->stall_t = t_low; }
-                info->stalls++;
-                g_low = gn;
-            }
             for (int k = 0; k < n3; k++) away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
             if (away < 0.1 * seed && gn < newton_tol * 100.0) {
                 /* a stable state (to this seed) the disk falls back into: no snap here */
@@ -669,6 +660,14 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
                     memcpy(xstar, xn, sizeof(double) * (size_t)n3);
                 } else {
                     next_try = 0.1 * gn;
+                    if (r == 0 && from > 2.0 * seed && lam <= 0) {
+                        /* a stall: an unstable equilibrium within Newton's reach of the path (a new one
+                         * when farther than twice the seed from the last) */
+                        double d = INFINITY;
+                        if (info->stalls) { d = 0; for (int k = 0; k < n3; k++) d = fmax(d, fabs(xn[k] - xsad[k])); }
+                        if (d > 2.0 * seed) { info->stalls++; memcpy(xsad, xn, sizeof(double) * (size_t)n3); }
+                        if (!(info->stall_force <= gn)) { info->stall_force = gn; info->stall_t = t; info->stall_lambda = lam; }
+                    }
                 }
             }
         }
@@ -697,6 +696,6 @@ done:
     info->products = sw->products - p0;
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
-    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(A0);
+    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
     return rc;
 }

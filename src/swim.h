@@ -112,8 +112,9 @@ typedef struct {
     double arrive;     /* max |x - x*| when the integration stopped (bridged to x* by kinematics) */
     double lambda_new; /* lowest Hessian eigenvalue of the state arrived at */
     int newton_tries;  /* Newton solves tried on the way (the first from a state that had not arrived may fail) */
-    int stalls;        /* passages close to an equilibrium on the way: |grad E| fell below 1e-5 of its peak, then rose above 1e-3 of it */
-    double stall_force, stall_t; /* the deepest such passage: its smallest |grad E| (free beads) and when [eta R / k_out] */
+    int stalls;        /* unstable equilibria the path came within Newton's reach of (Newton converged there, lambda <= 0) */
+    double stall_force, stall_t, stall_lambda; /* the closest passage: |grad E| of the path there (free beads), when [eta R / k_out],
+                                                  and the equilibrium's lowest eigenvalue */
 } sd_snap_info;
 
 /* The snap as a dynamical event: from the current co-moving shape (the caller has added the seed
@@ -131,9 +132,10 @@ typedef struct {
  * the state is stable to this seed, nothing snaps;
  * the shape is then wherever the dynamics left it); or another non-zero code with a message
  * (blow-up, no arrival within max_steps).
- * A path that passes close to an unstable equilibrium (a saddle: the forces all but vanish, then grow
- * again) is counted in info->stalls: where it leaves such a state is decided by whatever
- * perturbation it carries, down to rounding, so its outcome is not a function of the seed alone. */
+ * A path that passes close to an unstable equilibrium (a saddle: Newton from the path converges to a
+ * state with lambda <= 0) counts in info->stalls: where the path leaves such a state is decided by
+ * whatever perturbation it carries, down to rounding, so its outcome is not a function of the seed
+ * alone (a seed that keeps a symmetry of the lattice runs into the saddles of that symmetry). */
 struct sd_branch;
 int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);

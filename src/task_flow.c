@@ -539,7 +539,7 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             struct { const char *suffix; double v; const char *u, *d; } R[] = {
                 {"", A.gamma, "1", "gamma = 2 p2 / (3 R^2 |v_CoM|) at the start of the phase (pushers > 0)"},
                 {"_p2", A.p2, w ? "k_out R^2 / eta" : "R^3 / T_sw", "dipole coefficient of u_r (P2, 1/r^2) at the largest radius"},
-                {"_p2_change", fabs(A.p2 - A.p2_prev) / fabs(A.p2), "1", "relative change of r^2 c_2 between the two largest radii"},
+                {"_p2_change", fabs(A.p2 - A.p2_prev) / fabs(A.p2), "1", "relative change of r^2 c_2 between the two largest radii (not written where p2 vanishes: |gamma| < 1e-12)"},
                 {"_vcom", I->vcom[2], w ? "k_out / eta" : "R / T_sw", "z velocity of the centre of mass"},
                 {"_stokeslet", A.stokeslet, "1", "Stokeslet strength 4 pi eta r |c_1| at the largest radius over sum |f_i| (0 for a force-free swimmer)"},
                 {"_force_total", sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) / fs, "1", "|sum f_i| / sum |f_i|"},
@@ -549,6 +549,9 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
                 {"_height", I->height, "R", "shape height at the instant"},
             };
             for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++) {
+                /* a relative change of a dipole that vanishes (the flat 9-bead state: p2 = 0 to rounding)
+                 * is rounding over rounding: not written */
+                if (q == 2 && !(fabs(A.gamma) > 1e-12)) continue;
                 /* gamma_<who>_<phase> (the table's key), the rest <who>_<phase>_<what> */
                 if (q == 0) snprintf(name, sizeof name, "gamma_%s_%s", who, phase_tag[k]);
                 else snprintf(name, sizeof name, "%s_%s%s", who, phase_tag[k], R[q].suffix);

@@ -218,6 +218,13 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
         if (vs > 0) for (int k = 0; k < n3; k++) v[k] = -v[k]; /* towards the flat side */
         c->lam_fold = c->lam[0];
     }
+    if (up && p->seed_break > 0) {
+        /* the symmetry-free field's part orthogonal to the mode (and to the frame), at seed_break of the mode's norm */
+        double *g = c->t, gv = 0, gg = 0;
+        for (int k = 0; k < n3; k++) { g[k] = c->md->fixed[k] ? 0.0 : c->rings.ref[k]; gv += g[k] * v[k]; }
+        for (int k = 0; k < n3; k++) { g[k] -= gv * v[k]; gg += g[k] * g[k]; }
+        if (gg > 0) for (int k = 0; k < n3; k++) v[k] += p->seed_break * g[k] / sqrt(gg);
+    }
     for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
     /* the seed is a shape change like any other: applied by force-free kinematics, so the path
      * from the released state is continuous and only its first (straight) piece is approximate */
@@ -236,9 +243,12 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
     if (si.stalls) {
         if (!c->stalls)
-            fprintf(stderr, "snapdisk: warning: the snap %s at alpha = %.8f passed close to an unstable equilibrium (|grad E| fell to %.2g at "
-                    "t = %.4g eta R/k_out and grew again): where it went from there is set by rounding, not by the seed, and may differ "
-                    "between machines (see snap_stalls; another swim.seed_mode may avoid it)\n", up ? "up" : "down", c->md->alpha, si.stall_force, si.stall_t);
+            fprintf(stderr, "snapdisk: %s the snap %s at alpha = %.8f passed close to an unstable equilibrium (lambda_min = %.3g; "
+                    "|grad E| = %.2g at t = %.4g eta R/k_out)%s\n", up && p->seed_break > 0 ? "note:" : "warning:", up ? "up" : "down", c->md->alpha,
+                    si.stall_lambda, si.stall_force, si.stall_t,
+                    up && p->seed_break > 0 ? "; it leaves it along the seed's symmetry-free part (swim.seed_break)"
+                                            : ": where it leaves it may be set by rounding rather than by the seed, and differ between machines "
+                                              "(snap_stalls; swim.seed_break makes the symmetry breaking part of the scene)");
         c->stalls += si.stalls;
     }
     c->wall_snap += omp_get_wtime() - w0;
@@ -592,7 +602,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run"},
             {"hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)"},
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
-            {"snap_stalls", (double)c.stalls, "1", "passages of the snaps close to an unstable equilibrium (forces below 1e-5 of their peak, then growing): 0 for a snap whose outcome the seed decides"},
+            {"snap_stalls", (double)c.stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
             {"wall_snaps", c.wall_snap, "s", "wall time of all snaps (BDF integration; the rest of the run is the branches)"},
             {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},

@@ -1,6 +1,7 @@
 /* cli: the snapdisk command end to end: bad scene files, bad options, unwritable output, and a
  * small sweep (pitchfork consistency, shape types, determinism). Needs bin/snapdisk. */
 #include "tests.h"
+#include "../src/blaskernel.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -149,6 +150,39 @@ START_TEST(test_small_sweep)
 }
 END_TEST
 
+/* The kernel choice: only OpenBLAS's Prescott fallback is overridden, by the CPU's own flags; the
+ * choice and the kernels that ran are on --version and in every output's root attributes. */
+START_TEST(test_blas_kernel)
+{
+    const char *why;
+    ck_assert_str_eq(sd_blas_pick("Prescott", 1, 1, &why), "SkylakeX");
+    ck_assert_str_eq(why, "snapdisk: AVX-512F");
+    ck_assert_str_eq(sd_blas_pick("Prescott", 1, 0, &why), "Haswell");
+    ck_assert_ptr_null(sd_blas_pick("Prescott", 0, 0, &why));  /* an old CPU: Prescott is its kernel */
+    ck_assert_ptr_null(sd_blas_pick("Haswell", 1, 1, &why));   /* OpenBLAS knew the CPU */
+    ck_assert_ptr_null(sd_blas_pick("Zen", 1, 0, &why));
+    char log[4096], args[1200], a[400], cmd[1200];
+    ck_assert_int_eq(sd_test_run("--version", log, sizeof log), 0);
+    ck_assert_msg(strstr(log, "OpenBLAS kernels: ") != NULL, "%s", log);
+    snprintf(a, sizeof a, "%s/k.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", a);
+    setenv("OPENBLAS_CORETYPE", "Prescott", 1);
+    int rc = sd_test_run(args, log, sizeof log);
+    unsetenv("OPENBLAS_CORETYPE");
+    ck_assert_msg(rc == 0, "%s", log);
+    snprintf(cmd, sizeof cmd, "h5dump -a /blas_core -a /blas_core_source '%s' | grep -c -e '\"Prescott\"' -e '\"OPENBLAS_CORETYPE\"' > '%s/n'", a, tmpdir);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s/n", tmpdir);
+    FILE *f = fopen(cmd, "r");
+    int n = 0;
+    ck_assert_int_eq(fscanf(f, "%d", &n), 1);
+    fclose(f);
+    printf("MEASURED: this machine's OpenBLAS kernels: %s (chosen by %s); a run with OPENBLAS_CORETYPE=Prescott records both attributes: %d of 2\n",
+           sd_blas_core(), sd_blas_core_source(), n);
+    ck_assert_int_eq(n, 2);
+}
+END_TEST
+
 Suite *suite_cli(void)
 {
     Suite *s = suite_create("cli");
@@ -158,6 +192,7 @@ Suite *suite_cli(void)
     tcase_add_test(tc, test_bad_scenes);
     tcase_add_test(tc, test_bad_usage);
     tcase_add_test(tc, test_small_sweep);
+    tcase_add_test(tc, test_blas_kernel);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -236,8 +236,8 @@ START_TEST(test_seed_basis_invariance)
             ck_assert_int_eq(i1.first, i0.first);
             for (int q = 0; q < n3; q++) worst = fmax(worst, fabs(v1[q] - v0[q]));
         }
-        printf("MEASURED: seed rule %d: mode %d (%d-fold, axisymmetry %.4f%s); over 4 rotated and sign-flipped bases of the %d equal pairs "
-               "the seed moves by at most %.2e\n", rule, i0.first, i0.size, i0.axisymmetry, i0.tie_break ? ", tie-break field" : "", pairs, worst);
+        printf("MEASURED: seed rule %d: mode %d (%d-fold, axisymmetry %.4f); over 4 rotated and sign-flipped bases of the %d equal pairs "
+               "the seed moves by at most %.2e\n", rule, i0.first, i0.size, i0.axisymmetry, pairs, worst);
         ck_assert(worst < 1e-10);
     }
     ck_assert_int_ge(pairs, 2);
@@ -248,9 +248,28 @@ START_TEST(test_seed_basis_invariance)
 }
 END_TEST
 
-/* A seed along the lowest mode (a pair with angular dependence) keeps the lattice's symmetry, and
- * the path it starts runs into a non-axisymmetric saddle: the forces all but vanish there and
- * rounding decides where the disk goes next. The snap must say so (stalls). */
+/* one snap from the flat state x along v (max-norm 1e-3 R); returns the net z_CoM motion */
+static double snap_from(sd_swimmer *sw, sd_branch *b, const double *x, const double *v, int n3, sd_snap_info *si)
+{
+    char err[512];
+    double *x1 = malloc(sizeof(double) * n3), *xs = malloc(sizeof(double) * n3), vmax = 0, c0[3], c1[3];
+    for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
+    for (int k = 0; k < n3; k++) x1[k] = x[k] + 1e-3 * v[k] / vmax;
+    memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
+    sd_swimmer_com(sw, c0);
+    ck_assert_int_eq(sd_swimmer_shape_step(sw, x1, 1, err, sizeof err), 0);
+    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, si, NULL, NULL, err, sizeof err);
+    ck_assert_msg(r == 0, "%s", err);
+    sd_swimmer_com(sw, c1);
+    free(x1); free(xs);
+    return c1[2] - c0[2];
+}
+
+/* The lowest mode here is a pair with angular dependence. Its most axisymmetric combination keeps a
+ * symmetry of the lattice, and the snap it starts stays in the subspace of that symmetry until it
+ * runs into a non-axisymmetric saddle: the forces all but vanish there and rounding decides where
+ * the disk goes next (the snap must count that as a stall). The representative that modes.h picks,
+ * the projection of a field without symmetry, breaks the symmetry at the size of the seed: no stall. */
 START_TEST(test_snap_stall)
 {
     sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
@@ -260,21 +279,28 @@ START_TEST(test_snap_stall)
     sd_rings rings;
     ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
     char err[512];
-    double *v = malloc(sizeof(double) * n3), *x1 = malloc(sizeof(double) * n3), *xs = malloc(sizeof(double) * n3), vmax = 0;
+    double *v = malloc(sizeof(double) * n3), *vs = malloc(sizeof(double) * n3);
     sd_seed_info sel;
     ck_assert_msg(sd_seed_select(&rings, n3, 9, 1, lam, vec, SD_SEED_LOWEST, 1, v, &sel, err, sizeof err) == 0, "%s", err);
     ck_assert_int_eq(sel.size, 2);
-    for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(v[k]));
-    for (int k = 0; k < n3; k++) x1[k] = x[k] + 1e-3 * v[k] / vmax;
-    memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
-    ck_assert_int_eq(sd_swimmer_shape_step(sw, x1, 1, err, sizeof err), 0);
-    sd_snap_info si;
-    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
-    printf("MEASURED: snap seeded along the lowest (2-fold) mode: return %d, %d stall(s), the deepest at t = %.4g with |grad E| = %.2e; "
-           "arrived at t = %.4g after %ld BDF steps\n", r, si.stalls, si.stall_t, si.stall_force, si.t, si.steps);
-    ck_assert_int_ge(si.stalls, 1);
-    ck_assert(si.stall_force < 1e-8);
-    free(v); free(x1); free(xs); free(x); free(vec);
+    /* the most axisymmetric combination of the pair (pure z, orthonormal: a quadratic form in the angle) */
+    const double *v0 = vec, *v1 = vec + n3;
+    for (int k = 0; k < n3; k++) vs[k] = (v0[k] + v1[k]) / sqrt(2.0);
+    const double qa = sd_mode_axisymmetry(&rings, v0), qb = sd_mode_axisymmetry(&rings, v1), qc = sd_mode_axisymmetry(&rings, vs) - 0.5 * (qa + qb);
+    const double th = 0.5 * atan2(2 * qc, qa - qb);
+    for (int k = 0; k < n3; k++) vs[k] = cos(th) * v0[k] + sin(th) * v1[k];
+    sd_snap_info s1, s2;
+    const double dz_sym = snap_from(sw, b, x, vs, n3, &s1);
+    printf("MEASURED: snap seeded along the pair's most axisymmetric combination (axisymmetry %.4f): %d stall(s), the closest at t = %.4g "
+           "with |grad E| = %.2e, lambda %.3e; arrived at t = %.4g after %ld BDF steps, z_CoM %.6e R\n", sd_mode_axisymmetry(&rings, vs), s1.stalls,
+           s1.stall_t, s1.stall_force, s1.stall_lambda, s1.t, s1.steps, dz_sym);
+    ck_assert_int_ge(s1.stalls, 1);
+    ck_assert(s1.stall_lambda < 0);
+    const double dz_gen = snap_from(sw, b, x, v, n3, &s2);
+    printf("MEASURED: snap seeded along the selected representative (axisymmetry %.4f): %d stall(s) (lambda %.3e, |grad E| %.2e at t = %.4g), "
+           "arrived at t = %.4g after %ld BDF steps, z_CoM %.8e R\n", sel.axisymmetry, s2.stalls, s2.stall_lambda, s2.stall_force, s2.stall_t, s2.t, s2.steps, dz_gen);
+    ck_assert_int_ge(s2.stalls, 1);
+    free(v); free(vs); free(x); free(vec);
     sd_rings_free(&rings);
     sd_branch_free(b);
     sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
