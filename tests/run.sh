@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# make test: the Check runner (unit, command-line and physics checks).
-# The last line printed is the summary "tests: N passed, N failed" (the Check runner and tests/paper-check.sh).
+# make test: the Check runner (unit, command-line and physics checks), then the machine-independence
+# check (tests/machine-check.sh; SD_SKIP_MACHINE=1 leaves it out) and the report check
+# (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out), each counted
+# into the summary. The last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export CK_DEFAULT_TIMEOUT=${CK_DEFAULT_TIMEOUT:-600}
@@ -9,22 +11,19 @@ t0=$(date +%s)
 "${SD_RUN_TESTS:-./bin/run_tests}" | tee "$log"
 rc=${PIPESTATUS[0]}
 echo "(tests took $(( $(date +%s) - t0 )) s; MEASURED lines above carry the numbers)"
-summary=$(tail -n 1 "$log")
-# the report check (tests/paper-check.sh): make QUALITY=draft paper, counted into the summary;
-# SD_SKIP_PAPER=1 leaves it out
-if [ "${SD_SKIP_PAPER:-0}" != 1 ]; then
-  bash tests/paper-check.sh | tee "$log"
-  prc=${PIPESTATUS[0]}
-  [ "$prc" -eq 0 ] || rc=1
-  pline=$(tail -n 1 "$log")
-  np=$(sed -n 's/.* \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p' <<< "$pline"); nf=$(sed -n 's/.* \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p' <<< "$pline")
-  cp=$(sed -n 's/.* \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p' <<< "$summary"); cf=$(sed -n 's/.* \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p' <<< "$summary")
-  if [ -n "$np" ] && [ -n "$cp" ]; then
-    summary="tests: $((cp + np)) passed, $((cf + nf)) failed"
-  else
-    rc=1; summary="tests: ${cp:-0} passed, $(( ${cf:-0} + ${nf:-0} + 1 )) failed (a runner printed no summary)"
-  fi
-fi
+counts() { sed -n 's/.* \([0-9]*\) passed, \([0-9]*\) failed.*/\1 \2/p' <<< "$1"; }
+read -r np nf <<< "$(counts "$(tail -n 1 "$log")")"
+[ -n "${np:-}" ] || { rc=1; np=0; nf=1; echo "(the Check runner printed no summary)"; }
+# a further check script: its last line's counts join the summary
+add() {
+  bash "$@" | tee "$log"
+  [ "${PIPESTATUS[0]}" -eq 0 ] || rc=1
+  local p f
+  read -r p f <<< "$(counts "$(tail -n 1 "$log")")"
+  if [ -n "${p:-}" ]; then np=$((np + p)); nf=$((nf + f)); else rc=1; nf=$((nf + 1)); echo "($1 printed no summary)"; fi
+}
+[ "${SD_SKIP_MACHINE:-0}" = 1 ] || add tests/machine-check.sh "${SD_BIN:-bin/snapdisk}"
+[ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 rm -f "$log"
-echo "$summary"
+echo "tests: $np passed, $nf failed"
 exit "$rc"
