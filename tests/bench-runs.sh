@@ -30,3 +30,15 @@ for q in draft paper; do
   "$bin" export "$tmp/s.h5" sweep_e_up | awk -v w="$w" -v q=$q '!/^#/ {n++; e += $NF} END {}
     END {printf "fig5_sweep_point_%s\t1\t%.4g\t%.4g\tper sweep point (points per second): kick, minimisation (%.0f evaluations per point), Hessian\n", q, w / (2 * n - 1), (2 * n - 1) / w, e / n}'
 done
+# the OpenBLAS kernel families: one disk cycle at n_B = 60 of the continuation protocol (its snaps
+# factor and multiply dense matrices of ~10^3 unknowns) with the family this machine's OpenBLAS
+# picks and with its oldest x86-64 one (Prescott, what it falls back to on a CPU it does not know;
+# snapdisk then picks a newer one itself, docs/reproducibility.md). Rates and their ratio.
+for k in detected Prescott; do
+  if [ $k = detected ]; then envk=(env -u OPENBLAS_CORETYPE); else envk=(env OPENBLAS_CORETYPE=$k); fi
+  "${envk[@]}" SNAPDISK_BLAS_CORE=openblas "$bin" run figures/fig-10/scene.cfg -o "$tmp/k.h5" --quiet --threads 1 --quality draft \
+    --set mesh.n_B=60 --set swim.cycles=1 --set swim.permeability=false
+  w=$(attr "$tmp/k.h5" wall_time_s); c=$(h5dump -a /blas_core "$tmp/k.h5" | awk -F'"' '/\(0\)/ {print $2}')
+  printf 'blas_kernels_%s\t1\t%.4g\t%.4g\tthe continuation cycle above with the %s kernels (cycles per second)\n' "$c" "$w" "$(awk -v w="$w" 'BEGIN {print 1 / w}')" "$c"
+  [ $k != detected ] && awk -v a="$w0" -v b="$w" -v c="$c0" 'BEGIN {printf "blas_kernels_ratio\t1\t-\t%.3g\twall time with Prescott over %s\n", b / a, c}' || { w0=$w; c0=$c; }
+done
