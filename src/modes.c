@@ -143,11 +143,12 @@ int sd_seed_select(const sd_rings *r, int n3, int nev, int ncand, const double *
         memcpy(V, vec + (size_t)first * n3, sizeof(double) * (size_t)(e - first) * n3);
         double ext = 0;
         if (represent(r, n3, e - first, V, rule != SD_SEED_NONAXISYMMETRIC, cand, &ext)) { snprintf(err, errlen, "mode selection: a degenerate basis or out of memory"); rc = 1; goto done; }
-        /* the first cluster, then a clearly better one (ties keep the lower cluster) */
-        const int take = in.first < 0 || (rule == SD_SEED_AXISYMMETRIC && ext > best + 1e-9) || (rule == SD_SEED_NONAXISYMMETRIC && ext < best - 1e-9);
+        /* the first cluster, then one whose seed is clearly more (less) axisymmetric; ties keep the lower cluster */
+        const double ax = sd_mode_axisymmetry(r, cand);
+        const int take = in.first < 0 || (rule == SD_SEED_AXISYMMETRIC && ax > best + 1e-9) || (rule == SD_SEED_NONAXISYMMETRIC && ax < best - 1e-9);
         if (!take) continue;
-        best = ext;
-        in.first = first; in.size = e - first; in.lambda = lm; in.axisymmetry = sd_mode_axisymmetry(r, cand);
+        best = ax;
+        in.first = first; in.size = e - first; in.lambda = lm; in.axisymmetry = ax; in.span_axisymmetry = ext;
         double gap = INFINITY;
         if (first > 0) gap = fmin(gap, lam[first] - lam[first - 1]);
         gap = fmin(gap, lam[e] - lam[e - 1]);

@@ -9,15 +9,15 @@
  *
  *  1. clusters: consecutive eigenvalues within SD_MODE_CLUSTER_REL (relative) or
  *     SD_MODE_CLUSTER_ABS of each other form one cluster (one eigenspace, to the solver's accuracy);
- *  2. the choice among clusters by the axisymmetric fraction of the z part (modes of the axisymmetric
- *     and of the lowest rule: the largest over the cluster's span; non-axisymmetric rule: the
- *     smallest), computed basis-free as the extreme eigenvalue of the small matrix V^T A V, A the
- *     ring-average projector of sd_mode_axisymmetry;
- *  3. the representative of a degenerate cluster: the projection on its span of a fixed reference
- *     field with no symmetry of the lattice. A symmetric combination (the most axisymmetric one,
- *     say) would start the snap inside a subspace that the dynamics keeps, where it runs into a
- *     saddle of that symmetry and leaves it as rounding decides; a generic one breaks the symmetry
- *     at the size of the seed, as any physical perturbation would;
+ *  2. each cluster's seed: the mode itself for a simple eigenvalue; for a cluster of several modes
+ *     the projection on its span of a fixed reference field with no symmetry of the lattice. A
+ *     symmetric combination (the most axisymmetric one, say) would start the snap inside a
+ *     subspace that the dynamics keeps, where it can run into a saddle of that symmetry and leave
+ *     it as rounding decides; a generic one breaks every symmetry the cluster does not share (one
+ *     that every vector of the cluster keeps stays: swim.seed_break adds a part outside it);
+ *  3. the choice among the clusters' seeds by the axisymmetric fraction of their z part
+ *     (sd_mode_axisymmetry): the largest (axisymmetric rule), the smallest (non-axisymmetric
+ *     rule) or the lowest cluster (lowest rule); ties (to 1e-9) keep the lower cluster;
  *  4. the sign: the mean z positive (a dome towards +z) where the mean is significant (above 1e-8 of
  *     the mean |z|), else a positive overlap with the reference field.
  *
@@ -58,7 +58,8 @@ typedef struct {
     int clusters;         /* clusters among the candidates */
     int unstable;         /* candidate modes with lambda < 0 */
     double lambda;        /* the cluster's mean eigenvalue */
-    double axisymmetry;   /* of the representative (sd_mode_axisymmetry) */
+    double axisymmetry;   /* of the seed (sd_mode_axisymmetry) */
+    double span_axisymmetry; /* the extreme over the cluster's span (largest; non-axisymmetric rule: smallest), relative to the full norm */
     double gap;           /* relative gap of the chosen cluster to its nearest other eigenvalue (inf: none) */
 } sd_seed_info;
 

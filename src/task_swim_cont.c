@@ -70,6 +70,7 @@ typedef struct {
     /* found */
     double alpha_cf, alpha_c3f, alpha_rel, w_dome, dz_snap, axi, seed_gap, lam_fold, snap_up_t, snap_dn_t;
     int n_unstable, seed_mult;
+    int down_flip;           /* the snap down seeds the fold's critical mode away from the flat side */
     sd_rings rings;          /* the axisymmetric part of modes, the seed's tie-break field */
     long newton_it, hessians, bdf_steps, jacobians, snaps, secondary, stalls;
     double wall_snap; /* wall time spent in the snaps [s] */
@@ -215,7 +216,7 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
         c->n_unstable = si.unstable; c->axi = si.axisymmetry; c->seed_mult = si.size; c->seed_gap = si.gap;
     } else {
         for (int i = 0; i < c->m->nv; i++) vs += v[3 * i + 2] * x[3 * i + 2];
-        if (vs > 0) for (int k = 0; k < n3; k++) v[k] = -v[k]; /* towards the flat side */
+        if ((vs > 0) != c->down_flip) for (int k = 0; k < n3; k++) v[k] = -v[k]; /* towards the flat side (down_flip: the other) */
         c->lam_fold = c->lam[0];
     }
     if (up && p->seed_break > 0) {
@@ -467,7 +468,14 @@ static int cycle(cont_t *c)
         /* ---- the snap down, from the fold ---- */
         c->up_phase = 0;
         int r = snap(c, P.x, 0, x, &lam_d);
-        if (r == 3) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed", a);
+        if (r == 3) {
+            /* which side of a fold is the flat one is clear for a dome, not for a shape whose mean z
+             * vanishes: the other side of the critical mode, once */
+            c->down_flip = 1;
+            r = snap(c, P.x, 0, x, &lam_d);
+            c->down_flip = 0;
+        }
+        if (r == 3) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", a);
         if (r) goto fail2;
     }
 flat_down:
