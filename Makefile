@@ -69,7 +69,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
 FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
-# figures not in the paper: fig-release (the release scan of the swimming disk, issue 18)
+# figures not in the paper: fig-release (the release scan of the swimming disk)
 EXTRA_FIGS := release
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
@@ -234,7 +234,7 @@ $(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
 $(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
 $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 
-# fig 10's readings, side by side (issue 18). The scene's own run (fig-10.h5) is the default reading:
+# fig 10's readings, side by side. The scene's own run (fig-10.h5) is the default reading:
 # continuation, the flat state released at its instability alpha_c,f. The others differ in one key:
 #   release-max   released at alpha_max;
 #   paper         the paper's protocol (kicks before every alpha step, relaxation to sum |f| < force_tol);
@@ -289,7 +289,7 @@ $(DATA)/fig-10-%-swim.dat: $(DATA)/fig-10-%.h5 bin/snapdisk
 $(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreach r,$(FIG10_READ),$(DATA)/fig-10-$(r).h5) bin/snapdisk
 	bash figures/fig-10/results.sh $(DATA) > $@.tmp && mv $@.tmp $@
 
-# The release scan (not in the paper; issue 18): fig 10's disk released at nine points from
+# The release scan (not in the paper): fig 10's disk released at nine points from
 # alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap.
 # Its end points are fig 10's own runs: the scene's reading (released at alpha_c,f) and release-max
 # (the same releases: runs of fraction 0 and 1, which the scan used to make, gave results equal to
@@ -318,7 +318,7 @@ $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
 # fig-5- and fig-8-results.tsv: the kick sweep's results, then the continuation's located points under
-# the keys issue 16 names (fig-N-cont-results.tsv keeps all of them); fig 8 adds the largest flat -> dome
+# the keys the report reads (fig-N-cont-results.tsv keeps all of them); fig 8 adds the largest flat -> dome
 # barrier in k_B T for the report's hydrogel disk (R = diameter / 2, h, Y = 10 and 100 kPa of
 # data/published.tsv; energy unit k_out R^2 with k_out = (sqrt 3 / 2) Y h)
 CONT_KEYS_5 := alpha_c_e_cont alpha_c_h_cont branches

@@ -1,5 +1,5 @@
 /* The sweep task with sweep.method = "continuation": every equilibrium branch of the disk, stable
- * and unstable, with its bifurcation and fold points and the energy barriers (issue 16).
+ * and unstable, with its bifurcation and fold points and the energy barriers.
  *
  * Equilibria solve g(x; alpha) = grad_x E(x; alpha) = 0 (branch.h). They are followed as follows:
  *   - the flat branch, z = 0 (an exact solution: E is even in z about the flat state up to the

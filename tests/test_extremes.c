@@ -1,4 +1,4 @@
-/* extremes: numerical stability at the ends of every parameter range (issue 9). Each case either
+/* extremes: numerical stability at the ends of every parameter range. Each case either
  * gives a physically sane result, checked against a limit or an invariant, or a clear error:
  *   gamma_FvK 50 and 1e5, k_in/k_out 0.01 and 100, alpha 0.7 and 1.3, n_B from the smallest mesh
  *   to 240, bead radius from 0.01 l0 to overlap, Euler time steps from tiny to beyond the explicit

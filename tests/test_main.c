@@ -1,6 +1,7 @@
 /* The test runner: every suite, with Check. The last line is "N passed, N failed".
  * Tests that measure something print a line "MEASURED: ..." so the numbers are in the log. */
 #include "tests.h"
+#include "../src/blaskernel.h"
 
 #include <gsl/gsl_errno.h>
 #include <stdio.h>
@@ -116,8 +117,10 @@ void sd_test_rmtree(const char *dir)
     if (system(cmd)) {}
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    (void)argc;
+    sd_blas_choose(argv); /* the kernels snapdisk itself would run (blaskernel.h) */
     gsl_set_error_handler_off();
     Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics, suite_frame, suite_stokes, suite_beads, suite_render, suite_xdmf, suite_robust, suite_extremes, suite_swimcont, suite_stream, suite_branch, suite_h5damaged};
     setvbuf(stdout, NULL, _IOLBF, 0); /* MEASURED lines survive a failing (forked) test */

@@ -1,4 +1,4 @@
-/* robust: bad input of every kind, end to end (issue 10).
+/* robust: bad input of every kind, end to end.
  *
  * - every scene key, driven from the key table (`snapdisk keys` = sd_scene_print_keys): a value of
  *   the wrong type, one below and one above its range (at the bound itself when the bound is open),

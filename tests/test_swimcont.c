@@ -1,4 +1,4 @@
-/* swimcont: the continuation protocol of the swimming disk (issue 18) and its core (branch.c).
+/* swimcont: the continuation protocol of the swimming disk and its core (branch.c).
  *
  * The branch core: Newton converges, the natural tangent is the derivative of the equilibrium
  * (against central differences of Newton solutions), a pseudo-arclength step lands on the branch,

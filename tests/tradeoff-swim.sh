@@ -32,7 +32,7 @@ run() {
     '{v[$1]=$2} END {printf "%s\t%s\t%s\t%.2f\t%s\t%s\n", n, v["dz_com_per_cycle"], v["dz_com_cycle1"], w, v["integrator_steps"], v["mobility_products"]}'
   rm -f "$tmp/o.h5"
 }
-# the continuation protocol (issue 18): the snap point is a reading, the numerics converge
+# the continuation protocol: the snap point is a reading, the numerics converge
 run continuation_instability --set swim.integrator=continuation --set swim.release=instability
 run continuation_steps100 --set swim.integrator=continuation --set swim.release=instability --set swim.steps=100
 run continuation_bdf1e-8 --set swim.integrator=continuation --set swim.release=instability --set swim.snap_tol=1e-8

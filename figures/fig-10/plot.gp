@@ -1,5 +1,5 @@
 # Fig 10 (fig:swimming_distance): z_CoM of the swimming framed disk, the readings of where it snaps
-# side by side (issue 18): (a) all cycles, (b) the first cycle with alpha(t), (c) the stroboscopic
+# side by side: (a) all cycles, (b) the first cycle with alpha(t), (c) the stroboscopic
 # view: z_CoM at the end of every cycle, scaled by each reading's own net per cycle (a straight line
 # of slope one is a steady drift), with the nets in the key.
 load 'figures/common.gp'

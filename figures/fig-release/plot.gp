@@ -1,4 +1,4 @@
-# fig-release (not in the paper; issue 18): fig 10's disk released at points from alpha_c,f to
+# fig-release (not in the paper): fig 10's disk released at points from alpha_c,f to
 # alpha_max; the net distance per cycle against the shape height right after the snap, log-log, with
 # the least-squares fit net = -c (dz/R)^3 (signed values; c > 0: towards -z, the opening, as published) and a free exponent (log |net| against log dz).
 # Writes prefactor_c, prefactor_c_err, exponent_free(_err), points to `res`.
