@@ -3,7 +3,7 @@
  * An equilibrium solves g(x; alpha) = grad_x E(x; alpha) = 0 over the free coordinates (those the
  * workspace does not hold). Between bifurcations the solutions form smooth curves; this room
  * follows them:
- *   - Newton at fixed alpha:  H dx = -g  (H the banded finite-difference Hessian of stability.h,
+ *   - Newton at fixed alpha:  H dx = -g  (H the banded Hessian of stability.h,
  *     solved by banded LU, so unstable branches are fine);
  *   - the natural tangent dx/dalpha = -H^-1 g_alpha (g_alpha = dg/dalpha at fixed x, by central
  *     differences in alpha);

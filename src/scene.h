@@ -3,7 +3,7 @@
  * Scene files are libconfig documents (https://hyperrealm.github.io/libconfig/).
  * Every key is declared once, in the parameter table in scene.c, with its type,
  * range, default, unit and a sentence of meaning; the same table drives parsing,
- * validation, `snapdisk run --list-keys` and the HDF5 provenance attributes.
+ * validation, `snapdisk keys` and the HDF5 provenance attributes.
  *
  * Quality levels: a top-level group named after a quality level (`draft`, `fine`,
  * ...) holds overrides with the same section/key structure, e.g.
@@ -21,6 +21,12 @@
 #define SD_MAX_LIST 32
 
 typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TASK_BEADS9 = 3, SD_TASK_FLOW = 4 } sd_task;
+/* The values of the other choice keys, in the order of their names in the key table (the fields
+ * below hold them as int; energy.h, stokes.h and modes.h name swelling.mode, stokes.mobility and
+ * swim.seed_mode). */
+typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
+typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3 } sd_swim_integrator;
+typedef enum { SD_RELEASE_INSTABILITY = 0, SD_RELEASE_ALPHA = 1, SD_RELEASE_MAX = 2, SD_RELEASE_PAPER = 3, SD_RELEASE_FRACTION = 4 } sd_release;
 
 typedef struct {
     /* task: what to compute. "sweep" = quasi-static alpha sweeps (fig 5);

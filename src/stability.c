@@ -1,5 +1,6 @@
-/* stability: compressed finite-difference Hessian (band storage), banded Cholesky to place the
- * shift, ARPACK for the extreme eigenvalues of the shifted inverse. See stability.h. */
+/* stability: the Hessian in band storage (term by term by default, or the whole gradient differenced
+ * over colour classes), banded Cholesky to place the shift, ARPACK for the extreme eigenvalues of the
+ * shifted inverse. See stability.h. */
 #include "stability.h"
 
 #include <arpack/arpack.h>

@@ -281,7 +281,7 @@ int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, do
                 break;
             }
             Eold = E;
-            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = 1; break; }
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_DYN_NOT_RELAXED; break; }
             double vmax = 0;
             for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
             for (int c = 0; c < 3; c++) vmax = fmax(vmax, fabs(U[c]));
@@ -315,7 +315,7 @@ int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, do
             info->force_sum = fs;
             if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces (blow-up)"); rc = 1; break; }
             if (fs < force_tol) break;
-            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = 1; break; }
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_DYN_NOT_RELAXED; break; }
             /* one adaptive step, its length bounded so no bead jumps by more than l0/4 */
             double vmax = 1e-300;
             for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
@@ -640,7 +640,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
             if (away < 0.1 * seed && gn < newton_tol * 100.0) {
                 /* a stable state (to this seed) the disk falls back into: no snap here */
                 snprintf(err, errlen, "the seed decays: the disk returns to the state it started from");
-                rc = 3;
+                rc = SD_SNAP_DECAYED;
                 break;
             }
             /* Newton once the forces are small and the shape is well away from where it started

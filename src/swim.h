@@ -48,10 +48,14 @@ typedef struct {
     double worst_g;    /* and their largest residual |grad E| */
 } sd_relax_dyn_info;
 
+/* What the relaxation returns besides 0: a failure (blow-up, a state the energy refuses) or the
+ * force threshold not reached within max_steps (the state is then wherever the dynamics got to). */
+enum { SD_DYN_FAILED = 1, SD_DYN_NOT_RELAXED = 2 };
+
 /* Run the overdamped dynamics until sum_i |f_i| < force_tol (free beads), at most max_steps.
  * Euler uses the fixed step dt; RKF45 adapts its step to the error tolerance rk_tol (dt = first
  * step). Detects blow-up (non-finite state, displacement per step above l0/4, energy rising under
- * Euler) and returns non-zero with a message in err. */
+ * Euler) and returns SD_DYN_FAILED, or SD_DYN_NOT_RELAXED after max_steps, with a message in err. */
 int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen);
 
@@ -128,7 +132,7 @@ typedef struct {
  * |grad E| < newton_tol) into x* (3 nv, written to xstar); if x* is stable the integration goes on
  * until max |x - x*| < arrive_tol and the rest of the way is bridged by force-free kinematics. obs
  * (if not NULL) sees every accepted step; x* must be stable and farther from xfrom than twice the
- * seed. Returns 0; 3 if the seed decays (the forces vanish within a tenth of the seed of xfrom:
+ * seed. Returns 0; SD_SNAP_DECAYED if the seed decays (the forces vanish within a tenth of the seed of xfrom:
  * the state is stable to this seed, nothing snaps;
  * the shape is then wherever the dynamics left it); or another non-zero code with a message
  * (blow-up, no arrival within max_steps).
@@ -137,6 +141,7 @@ typedef struct {
  * whatever perturbation it carries, down to rounding, so its outcome is not a function of the seed
  * alone (a seed that keeps a symmetry of the lattice runs into the saddles of that symmetry). */
 struct sd_branch;
+enum { SD_SNAP_DECAYED = 3 };
 int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 

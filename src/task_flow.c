@@ -42,6 +42,7 @@
 #include "checkpoint.h"
 #include "mesh.h"
 #include "stream.h"
+#include "swim_shared.h"
 #include "tasks.h"
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);

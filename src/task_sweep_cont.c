@@ -49,6 +49,7 @@
 #include <string.h>
 
 #include "branch.h"
+#include "flat.h"
 #include "mesh.h"
 #include "modes.h"
 #include "tasks.h"
@@ -775,7 +776,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         RES("folds", (double)c.nfold, "1", "folds located on the branches");
         RES("points", (double)c.n, "1", "equilibria written (group continuation)");
         RES("newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run");
-        RES("hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)");
+        RES("hessians", (double)c.hessians, "1", "Hessians computed (the term-by-term Hessian of stability.h)");
         RES("d_alpha", p->d_alpha, "1", "sweep grid step (the points comparable with the kick sweep)");
         RES("dz_flat", p->dz_flat, "R", "height below which a shape counts as flat");
 #undef RES

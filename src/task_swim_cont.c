@@ -33,7 +33,6 @@
 #include "modes.h"
 #include "swim.h"
 #include "swim_cont.h"
-#include "tasks.h"
 
 enum { C_T, C_ALPHA, C_ZCOM, C_DZ, C_TAU, C_STEPS, C_FSUM, C_LAM, C_BRANCH, C_NCOL };
 static const char *const c_name[C_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum", "lambda_min", "branch"};
@@ -253,9 +252,9 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
         c->stalls += si.stalls;
     }
     c->wall_snap += omp_get_wtime() - w0;
-    if (r == 3) sd_swimmer_set_state(c->sw, xr0, Z0); /* the seed decayed: nothing snapped */
+    if (r == SD_SNAP_DECAYED) sd_swimmer_set_state(c->sw, xr0, Z0); /* the seed decayed: nothing snapped */
     free(xr0);
-    if (r == 3) return 3;
+    if (r == SD_SNAP_DECAYED) return SD_SNAP_DECAYED;
     c->snaps++;
     if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
     if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
@@ -302,7 +301,7 @@ static int cycle(cont_t *c)
     char e[512] = "";
     /* ---- the flat branch up ---- */
     c->up_phase = 1;
-    double a = 1.0, a_rel = p->release == 1 ? p->release_alpha : p->release == 2 ? c->amax : NAN;
+    double a = 1.0, a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN;
     if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
     if (move_to(c, x)) return 1;
     if (c->n == 0 && add_row(c, 1, 0, 0, lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
@@ -319,9 +318,9 @@ static int cycle(cont_t *c)
     for (int k = 1; !released && a < c->amax; k++) {
         double an = 1.0 + k * da;
         if (an > c->amax - 1e-12) an = c->amax;
-        if (p->release == 4 && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
+        if (p->release == SD_RELEASE_FRACTION && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
         if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
-        if (isfinite(c->alpha_cf) && p->release == 0 && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
+        if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
         double lamn;
         if (flat_at(c, a, an, x, &lamn)) goto fail;
@@ -330,11 +329,11 @@ static int cycle(cont_t *c)
             double acf;
             if (find_alpha_cf(c, a, an, xprev, &acf)) goto fail;
             c->alpha_cf = acf;
-            if (p->release == 0) {
+            if (p->release == SD_RELEASE_INSTABILITY) {
                 memcpy(x, xprev, sizeof(double) * (size_t)n3);
                 if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) goto fail;
                 an = acf;
-            } else if (p->release == 4) {
+            } else if (p->release == SD_RELEASE_FRACTION) {
                 a_rel = acf + p->release_fraction * (c->amax - acf);
                 if (an > a_rel) {
                     /* the release point lies inside this step: solve there instead */
@@ -352,11 +351,11 @@ static int cycle(cont_t *c)
         a = an;
         lam = lamn;
         if (add_row(c, 1, 0, 0, lam, 0)) goto fail;
-        int go = (p->release == 0 && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
+        int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
         if (!go) continue;
         /* ---- the snap up ---- */
         int r = snap(c, x, 1, P.x, &lam_d);
-        if (r == 3 && p->release == 0 && !retry) {
+        if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !retry) {
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
              * arclength step along the mode, alpha free */
@@ -375,7 +374,7 @@ static int cycle(cont_t *c)
             retry = 1;
             continue;
         }
-        if (r == 3) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
+        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
         if (r) goto fail;
         released = 1;
         c->alpha_rel = a;
@@ -468,14 +467,14 @@ static int cycle(cont_t *c)
         /* ---- the snap down, from the fold ---- */
         c->up_phase = 0;
         int r = snap(c, P.x, 0, x, &lam_d);
-        if (r == 3) {
+        if (r == SD_SNAP_DECAYED) {
             /* which side of a fold is the flat one is clear for a dome, not for a shape whose mean z
              * vanishes: the other side of the critical mode, once */
             c->down_flip = 1;
             r = snap(c, P.x, 0, x, &lam_d);
             c->down_flip = 0;
         }
-        if (r == 3) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", a);
+        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", a);
         if (r) goto fail2;
     }
 flat_down:
@@ -608,7 +607,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"snap_down_time", c.snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
             {"points", (double)c.n, "1", "rows written (branch points and snaps, all cycles)"},
             {"newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run"},
-            {"hessians", (double)c.hessians, "1", "Hessians computed (finite differences of the gradient)"},
+            {"hessians", (double)c.hessians, "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
             {"snap_stalls", (double)c.stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},

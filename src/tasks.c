@@ -12,24 +12,12 @@
 #include <unistd.h>
 
 #include "checkpoint.h"
+#include "flat.h"
 #include "energy.h"
 #include "mesh.h"
 #include "relax.h"
 #include "stability.h"
 
-
-/* The scene's model: materials, swelling pattern, frame. NULL on allocation failure. */
-static sd_model *scene_model(const sd_mesh *m, const sd_params *p, double k_ratio, double gamma, int kin)
-{
-    sd_model *md = sd_model_create(m, k_ratio, gamma, kin);
-    if (!md) return NULL;
-    md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    if (p->frame_clamped && sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
-        sd_model_free(md);
-        return NULL;
-    }
-    return md;
-}
 
 /* ---- sweep ---------------------------------------------------------------------------- */
 
@@ -96,7 +84,7 @@ typedef struct {
     int n_maxiter, n_rounding; /* points whose minimisation did not reach relax.grad_tol */
     double worst_g, worst_alpha;
     int d; /* which direction (0: alpha > 1, 1: alpha < 1): names its checkpoint file */
-} branch_t;
+} sweep_dir_t;
 
 /* ---- checkpoints (snapdisk run --resume, checkpoint.h) ----------------------------------
  * A sweep direction saves its whole state as OUT.h5.ckpt<d>: the points done, the shape, the RNG
@@ -106,7 +94,7 @@ typedef struct {
 enum { CK_NPARTS = 6 + 2 * (C_NCOL + 1) };
 
 /* the parts of a direction's checkpoint; returns their count */
-static int ck_parts(branch_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
+static int ck_parts(sweep_dir_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
 {
     int n = 0;
     pt[n++] = (sd_ckpt_part){&b->n_maxiter, sizeof b->n_maxiter};
@@ -123,7 +111,7 @@ static int ck_parts(branch_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
     return n;
 }
 
-static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
+static int sweep_point(sweep_dir_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, double *x, double alpha, leg_t *L, int k)
 {
     const sd_params *p = b->p;
     sd_model_set_alpha(md, alpha);
@@ -163,11 +151,11 @@ static int sweep_point(branch_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, dou
     return 0;
 }
 
-static void run_branch(branch_t *b, sd_progress *pr)
+static void run_branch(sweep_dir_t *b, sd_progress *pr)
 {
     const sd_mesh *m = b->m;
     const sd_params *p = b->p;
-    sd_model *md = scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    sd_model *md = sd_scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
     sd_hess *hs = p->hessian ? sd_hess_create(m) : NULL;
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
@@ -276,10 +264,10 @@ static double flatten_point(const leg_t *L, double dz_flat)
 int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
-    if (p->sweep_method == 1) return sd_task_sweep_cont(s, h, pr, nthreads, err, errlen);
+    if (p->sweep_method == SD_SWEEP_CONTINUATION) return sd_task_sweep_cont(s, h, pr, nthreads, err, errlen);
     sd_mesh *m;
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
-    branch_t br[2];
+    sweep_dir_t br[2];
     memset(br, 0, sizeof br);
     const double ends[2] = {p->alpha_max, p->alpha_min};
     const char *names[2][2] = {{"sweep_e_up", "sweep_e_down"}, {"sweep_h_down", "sweep_h_up"}};
@@ -386,7 +374,7 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
             for (int k = 0; k < eu->n && eu->v[C_ALPHA][k] < c2; k++) dz_int = fmax(dz_int, eu->v[C_DZ][k]);
             /* the attracted area sum_i w_i: pi R_c^2 only as far as the mesh resolves the circle r = R_c */
             if (p->attraction) {
-                sd_model *md = scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+                sd_model *md = sd_scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
                 double A = 0.0;
                 for (int i = 0; md && i < m->nv; i++) A += md->w_att[i];
                 if (md && sd_h5_result(h, "attraction_area", A, "R^2", "sum of the attraction weights w_i (pi R_c^2 in the continuum)")) rc = 1;
@@ -421,144 +409,6 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
 }
 
 /* ---- critical ------------------------------------------------------------------------- */
-
-int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int max_iter, double *lambda,
-                   char *err, size_t errlen)
-{
-    const sd_mesh *m = md->mesh;
-    int *fixed = calloc(3 * (size_t)m->nv, sizeof(int));
-    sd_hess *hs = sd_hess_create(m);
-    int rc = 0;
-    if (!fixed || !hs) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    for (int i = 0; i < m->nv; i++) { fixed[3 * i + 2] = 1; x[3 * i + 2] = 0.0; }
-    if (md->fixed) for (int k = 0; k < 3 * m->nv; k++) fixed[k] |= md->fixed[k];
-    sd_model_set_alpha(md, alpha);
-    sd_relax_info info;
-    if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_RELAX_ERROR) {
-        snprintf(err, errlen, "in-plane relaxation failed at alpha = %.6g", alpha);
-        rc = 1;
-        goto done;
-    }
-    /* the flat state must be a real in-plane equilibrium of an unfolded lattice: a soft, strongly
-     * compressed inner disk (k_in/k_out = 0.01 near alpha = 1.1) loses in-plane stability first and
-     * its triangles collapse, and the out-of-plane eigenvalue of such a state means nothing (warm
-     * starts would carry the collapse to other alphas) */
-    double amin = INFINITY;
-    for (int t = 0; t < m->nt; t++) {
-        const int *v = m->tri + 3 * t;
-        double ax = x[3 * v[1]] - x[3 * v[0]], ay = x[3 * v[1] + 1] - x[3 * v[0] + 1];
-        double bx = x[3 * v[2]] - x[3 * v[0]], by = x[3 * v[2] + 1] - x[3 * v[0] + 1];
-        amin = fmin(amin, 0.5 * (ax * by - ay * bx));
-    }
-    const double aref = 0.05 * m->l0 * m->l0; /* a near-equilateral triangle has ~0.43 l0^2 */
-    /* (a stop at the line search's rounding limit is accepted up to |grad E| = 1e-6: tight tolerances
-     * such as 1e-11 end there near 1e-8 on fine meshes, a collapsing lattice far above) */
-    const int stuck = info.status == SD_RELAX_MAXITER ? info.gnorm > 100.0 * grad_tol
-                      : info.status != SD_RELAX_CONVERGED && info.gnorm > fmax(100.0 * grad_tol, 1e-6);
-    if (stuck || amin < aref) {
-        snprintf(err, errlen, "no flat state at alpha = %.6g: the in-plane relaxation stopped (%s) at |grad E| = %.3g "
-                 "(relax.grad_tol = %.3g) with smallest triangle area %.3g l0^2; %s", alpha, sd_relax_status_name(info.status),
-                 info.gnorm, grad_tol, amin / (m->l0 * m->l0),
-                 amin < aref ? "the compressed flat lattice is unstable in its plane before it buckles"
-                 : info.status == SD_RELAX_MAXITER ? "raise relax.max_iter" : "the minimiser cannot get closer in floating point");
-        rc = 1;
-        goto done;
-    }
-    /* the out-of-plane block only: at the flat state it decouples exactly from the in-plane one,
-     * and an in-plane instability of the strongly compressed spring lattice (seen at
-     * gamma_FvK = 200, k_in/k_out = 0.24, alpha ~ 1.1 on the n_B = 120 mesh) is not the buckling
-     * threshold; held are the in-plane coordinates and whatever the frame holds */
-    for (int i = 0; i < m->nv; i++) { fixed[3 * i] = fixed[3 * i + 1] = 1; fixed[3 * i + 2] = md->fixed ? md->fixed[3 * i + 2] : 0; }
-    if (sd_hess_compute_held(hs, md, x, 0.0, fixed) || sd_hess_lowest(hs, x, NULL, lambda, err, errlen)) {
-        if (!err[0]) snprintf(err, errlen, "Hessian failed at alpha = %.6g", alpha);
-        rc = 1;
-    }
-done:
-    free(fixed);
-    sd_hess_free(hs);
-    return rc;
-}
-
-typedef struct {
-    sd_model *md;
-    double *x;
-    const sd_params *p;
-    int failed;
-    char err[256];
-    int nfeval;
-    double memo_a[8], memo_f[8]; /* values already computed (the relaxation is warm-started, so a */
-    int nmemo;                   /* second evaluation at the same alpha could differ in the last digits) */
-} crit_ctx;
-
-static double crit_f(double alpha, void *vp)
-{
-    crit_ctx *c = vp;
-    for (int k = 0; k < c->nmemo && k < 8; k++)
-        if (c->memo_a[k] == alpha) return c->memo_f[k];
-    double lam = 0.0;
-    c->nfeval++;
-    if (c->failed) return 0.0;
-    if (sd_flat_lambda(c->md, alpha, c->x, c->p->grad_tol, c->p->max_iter, &lam, c->err, sizeof c->err)) {
-        c->failed = 1;
-        return 0.0;
-    }
-    c->memo_a[c->nmemo % 8] = alpha;
-    c->memo_f[c->nmemo % 8] = lam;
-    c->nmemo++;
-    return lam;
-}
-
-/* alpha_c for one (mesh, k_ratio, gamma, kappa convention), searched between 1 and a_end
- * (a_end > 1: swelling, elliptic side; a_end < 1: shrinking, hyperbolic side).
- * Returns 0 and *ac, or non-zero. */
-int sd_critical_alpha(const sd_mesh *m, const sd_params *p, double kr, double gamma, int kin, double a_end,
-                        double *ac, int *nfeval, char *err, size_t errlen)
-{
-    sd_model *md = scene_model(m, p, kr, gamma, kin);
-    double *x = malloc(sizeof(double) * 3 * (size_t)m->nv);
-    gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    int rc = 0;
-    if (!md || !x || !sv) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
-    crit_ctx c = {.md = md, .x = x, .p = p};
-    /* bracket: start at half the plate estimate 3.83^2/gamma and widen geometrically */
-    const double span = fabs(a_end - 1.0), dir = a_end > 1.0 ? 1.0 : -1.0;
-    double d = fmin(0.5 * 14.67 / gamma, 0.5 * span);
-    double lo = 1.0, hi = 1.0 + dir * d;
-    double flo = crit_f(lo, &c), fhi = crit_f(hi, &c);
-    while (!c.failed && fhi > 0 && d < span) {
-        lo = hi; flo = fhi;
-        d = fmin(1.6 * d, span);
-        hi = 1.0 + dir * d;
-        fhi = crit_f(hi, &c);
-    }
-    if (c.failed) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
-    if (!(flo > 0 && fhi < 0)) {
-        snprintf(err, errlen, "critical: no sign change of lambda_nonrigid between 1 and %g (gamma_FvK = %g, k_in/k_out = %g)",
-                 a_end, gamma, kr);
-        rc = 1;
-        goto done;
-    }
-    gsl_function F = {crit_f, &c};
-    if (gsl_root_fsolver_set(sv, &F, fmin(lo, hi), fmax(lo, hi)) != GSL_SUCCESS) {
-        snprintf(err, errlen, "critical: root bracket [%g, %g] rejected by the solver", fmin(lo, hi), fmax(lo, hi));
-        rc = 1;
-        goto done;
-    }
-    int status = GSL_CONTINUE;
-    for (int it = 0; it < 100 && status == GSL_CONTINUE && !c.failed; it++) {
-        gsl_root_fsolver_iterate(sv);
-        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), p->crit_tol, 0.0);
-    }
-    if (c.failed) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
-    *ac = gsl_root_fsolver_root(sv);
-    *nfeval = c.nfeval;
-done:
-    if (sv) gsl_root_fsolver_free(sv);
-    free(x);
-    sd_model_free(md);
-    return rc;
-}
 
 int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {

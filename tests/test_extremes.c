@@ -10,6 +10,8 @@
 #include "../src/stability.h"
 #include "../src/stokes.h"
 #include "../src/swim.h"
+#include "../src/flat.h"
+#include "../src/swim_shared.h"
 #include "../src/tasks.h"
 
 #include <gsl/gsl_rng.h>

@@ -3,6 +3,7 @@
  * attraction), plus a small fig-8 sweep through the command. */
 #include "tests.h"
 #include "../src/relax.h"
+#include "../src/flat.h"
 #include "../src/tasks.h"
 
 #include <gsl/gsl_sf_bessel.h>

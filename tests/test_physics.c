@@ -1,6 +1,7 @@
 /* physics: the threshold alpha_c,e of fig 6 against the 1/gamma_FvK scaling and mesh refinement,
  * and its ratio to the plate-theory line 3.83^2/gamma_FvK. */
 #include "tests.h"
+#include "../src/flat.h"
 #include "../src/tasks.h"
 
 #include <math.h>

@@ -3,6 +3,7 @@
 #include "tests.h"
 #include "../src/relax.h"
 #include "../src/stability.h"
+#include "../src/flat.h"
 #include "../src/tasks.h"
 
 #include <math.h>

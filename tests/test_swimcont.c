@@ -12,6 +12,7 @@
 #include "../src/modes.h"
 #include "../src/relax.h"
 #include "../src/swim.h"
+#include "../src/swim_shared.h"
 #include "../src/tasks.h"
 
 #include <math.h>

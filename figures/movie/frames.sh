@@ -13,13 +13,18 @@ bin=${SNAPDISK:-./bin/snapdisk}
 mkdir -p "$dir"
 if [ "$kind" = disk ]; then
   "$bin" export "$h5" swim | awk -F'\t' '!/^#/ && $1 <= 1 + 1e-9 {print $1 "\t" $3}' > "$dir/trace.tsv"
+  # the shapes the run saved (shapes_cycle1: one per row of the first cycle, up to its end at t = 1)
+  ns=$("$bin" export "$h5" shapes_cycle1 | grep -vc '^#' || true)
   { "$bin" export "$h5" swim | awk -F'\t' '!/^#/ {print "S\t" $0}'
     if h5ls "$h5/snaps_cycle1" > /dev/null 2>&1; then "$bin" export "$h5" snaps_cycle1 | awk -F'\t' '!/^#/ {print "F\t" $0}'; fi
-  } | awk -F'\t' '
+  } | awk -F'\t' -v ns="$ns" '
     $1 == "S" { n++; t[n - 1] = $2; a[n - 1] = $3; z[n - 1] = $4; d[n - 1] = $5; next }
     $1 == "F" { m++; fs[m] = $3; ft[m] = $2; fa[m] = $4; fd[m] = $5; fz[m] = $6; next }
     END {
-      per = 0; for (k = 1; k < n; k++) if (t[k] <= 1 + 1e-9) per = k
+      # the first cycle ends at its first row with t = 1 (the continuation protocol starts the next
+      # cycle with a row at the same time), and at the last saved shape
+      per = n - 1; for (k = 1; k < n; k++) if (t[k] >= 1 - 1e-9) { per = k; break }
+      if (per > ns - 1) per = ns - 1
       f = 0; q = 1
       for (k = 0; k <= per; k++) {
         for (; q <= m && fs[q] < k; q++) ;

@@ -1,0 +1,46 @@
+/* swim_shared: what the swim task's protocols (task_swim.c, task_swim_cont.c) and the flow task
+ * (task_flow.c) share: the swimmer of a scene, the quasi-static alpha step, the recorder of snap
+ * frames, the per-vertex fields of a shape and the writer of the first cycle's shapes. */
+#ifndef SD_SWIM_SHARED_H
+#define SD_SWIM_SHARED_H
+
+#include <stddef.h>
+#include "energy.h"
+#include "io.h"
+#include "mesh.h"
+#include "scene.h"
+#include "stokes.h"
+#include "swim.h"
+
+/* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
+ * beads; on failure everything made so far is left in *m, *md, *sw for the caller to free. */
+int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_stokes *st, char *err, size_t errlen);
+/* One quasi-static alpha step of the swimming disk: the shape was xprev before the
+ * kick; minimise; if some bead moves more than swim.snap_jump it is a snap, integrated by RKF45
+ * (obs, if not NULL, sees every integrator step); otherwise force-free kinematics along the
+ * straight path. xnew gets the new equilibrium. nsnap counts snaps. */
+int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+               int *nsnap, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
+
+/* Frames of the first cycle's snaps for movies and fig 1: lab-frame bead positions every
+ * swim.snap_frame_dt of hydrodynamic time within each integrated snap (and its first instant). */
+typedef struct {
+    double dt, next, z0;    /* spacing; next time to record; z_com of the start, to report relative heights */
+    int n3, step, n, cap;   /* floats per frame; row (alpha step) of this snap; frames kept; capacity */
+    double alpha, *x, *t, *al, *st, *dz, *zc;
+    int full;               /* the cap was reached: later frames were dropped */
+} sd_swim_snaprec;
+
+/* an sd_relax_observer that records into an sd_swim_snaprec */
+void sd_swim_snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U);
+
+/* Per-vertex fields of a shape: mean relative spring strain, |dE/dx_i|, attraction energy (nv each);
+ * g is 3 nv scratch. */
+void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt);
+
+/* shapes_cycle1/: positions (ns x 3 nv, lab frame), the fields (ns x 3 nv: strain, force, attraction
+ * energy, nv each per row), alpha and t of each row, and the displacement from mesh/x0. pos is
+ * modified (the displacement is computed in place). Returns 0 or non-zero. */
+int sd_swim_write_shapes(sd_h5 *h, const sd_mesh *m, double *pos, const double *fld, int ns, const double *alpha, const double *t);
+
+#endif
