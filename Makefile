@@ -74,7 +74,7 @@ EXTRA_FIGS := release
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test golden test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
+.PHONY: all test test-targets golden test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -123,6 +123,7 @@ help:
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
+	@echo "  make test-targets  every target of docs/targets.md built at draft quality (tests/targets-check.sh)"
 	@echo "  make golden REF=C  every draft run of tests/machine/runs.tsv against commit C's program: identical outputs?"
 	@echo "  make movie-10   one swelling cycle of fig 10's disk as MP4 and GIF (figures/fig-10/QUALITY/movie-10.*); movie-13: the 9-bead cycle"
 	@echo "  make xdmf       XDMF descriptors beside the HDF5 outputs (data/QUALITY/fig-N.xmf), for ParaView (part of make all)"
@@ -508,6 +509,12 @@ PAPER_DEPS := $(foreach n,$(FIGS),figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf) $(DA
 paper: $(PAPER_PDF)
 $(PAPER_PDF): $(PAPER_SRC) $(PAPER_DEPS) build/.setup
 	bash paper/build.sh $(QUALITY) "$(FIGS)" $@
+
+# make test-targets: every target of docs/targets.md's table built at draft quality, each by its own
+# make (tests/targets-check.sh; the checks, benchmarks, fuzzers and installers are named there as
+# left out). CI runs it before make test.
+test-targets: $(BIN)/snapdisk
+	bash tests/targets-check.sh
 
 # make golden REF=COMMIT: every draft run of tests/machine/runs.tsv with REF's program and with this
 # tree's, compared with h5diff but for the attributes that record the run (tests/golden-check.sh):

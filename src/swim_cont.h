@@ -8,6 +8,8 @@
 #include "swim.h"
 #include "swim_shared.h"
 
+/* What the swim task's driver (task_swim.c) hands a protocol: the scene, the swimmer it made, the
+ * progress and the recorder of the first cycle's snap frames. */
 typedef struct {
     const sd_params *p;
     const sd_mesh *m;
@@ -15,6 +17,7 @@ typedef struct {
     sd_swimmer *sw;
     sd_progress *pr;
     sd_swim_snaprec *rec;   /* NULL: no snap frames */
+    const sd_stokes *st;    /* the beads */
 } sd_swim_env;
 
 /* The cycles of the continuation protocol (swim.integrator = "continuation"): writes swim/, cycles/,

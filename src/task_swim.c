@@ -79,18 +79,20 @@ static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd
     return rc;
 }
 
-int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+/* The protocols that step alpha (euler, rkf45, quasistatic, and the paper's: quasistatic with the
+ * continuation scene's keys): every alpha step of every cycle, the disk relaxed or its snap
+ * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. */
+static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
-    const sd_params *p = &s->p;
-    sd_mesh *m = NULL;
-    sd_model *md = NULL;
-    sd_swimmer *sw = NULL;
+    const sd_params *p = env->p;
+    const sd_mesh *m = env->m;
+    sd_model *md = env->md;
+    sd_swimmer *sw = env->sw;
+    sd_progress *pr = env->pr;
+    sd_swim_snaprec *rec = env->rec;
     gsl_rng *rng = NULL;
     double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL, *fld = NULL, *gsc = NULL;
-    sd_swim_snaprec rec = {0};
     int rc = 0;
-    sd_stokes st;
-    if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
     rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, (unsigned long)p->seed);
     const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;
@@ -102,30 +104,9 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     tauc = calloc((size_t)p->cycles, sizeof(double));
     for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    /* the continuation protocol, unless swim.release = "paper" asks for the quasi-static one */
-    const int cont = p->integrator == SD_SWIM_CONTINUATION && p->release != SD_RELEASE_PAPER,
-              qs = p->integrator == SD_SWIM_QUASISTATIC || (p->integrator == SD_SWIM_CONTINUATION && !cont);
-    if (p->integrator == SD_SWIM_CONTINUATION && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (the driven mode) needs swim.integrator = \"euler\", \"rkf45\" or \"quasistatic\""); rc = 1; goto done; }
-    if (p->snap_frame_dt > 0 && (qs || cont) && p->T_sw <= 0) {
-        /* at most ~64 MB of frames */
-        rec.dt = p->snap_frame_dt; rec.n3 = n3;
-        rec.cap = (int)fmin(p->snap_frames_max, 64e6 / (8.0 * (n3 + 5)));
-        rec.x = malloc(sizeof(double) * (size_t)rec.cap * n3);
-        double **f[5] = {&rec.t, &rec.al, &rec.st, &rec.dz, &rec.zc};
-        for (int q = 0; q < 5; q++) *f[q] = malloc(sizeof(double) * (size_t)rec.cap);
-        for (int q = 0; q < 5; q++) if (!*f[q]) rc = 1;
-        if (rc || !rec.x) { snprintf(err, errlen, "out of memory for %d snap frames", rec.cap); rc = 1; goto done; }
-    }
-    char stage[96];
-    snprintf(stage, sizeof stage, "swim n_B=%d (%d beads), %d cycles", p->n_B, m->nv, p->cycles);
-    sd_progress_stage(pr, stage, N);
+    const int qs = p->integrator == SD_SWIM_QUASISTATIC || p->integrator == SD_SWIM_CONTINUATION;
     double com0[3];
     sd_swimmer_com(sw, com0);
-    if (cont) {
-        sd_swim_env env = {p, m, md, sw, pr, rec.x ? &rec : NULL};
-        if (sd_swim_continuation(&env, h, err, errlen)) { rc = 1; goto done; }
-        goto tail;
-    }
     double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
     int nsnap = 0;
     if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
@@ -146,17 +127,17 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     ck[nck++] = (sd_ckpt_part){pos, sizeof(double) * (size_t)(per + 1) * n3};
     ck[nck++] = (sd_ckpt_part){fld, sizeof(double) * (size_t)(per + 1) * n3};
     ck[nck++] = (sd_ckpt_part){tauc, sizeof(double) * (size_t)p->cycles};
-    if (rec.x) {
-        ck[nck++] = (sd_ckpt_part){rec.x, sizeof(double) * (size_t)rec.cap * n3};
-        double *rf[5] = {rec.t, rec.al, rec.st, rec.dz, rec.zc};
-        for (int q = 0; q < 5; q++) ck[nck++] = (sd_ckpt_part){rf[q], sizeof(double) * (size_t)rec.cap};
+    if (rec) {
+        ck[nck++] = (sd_ckpt_part){rec->x, sizeof(double) * (size_t)rec->cap * n3};
+        double *rf[5] = {rec->t, rec->al, rec->st, rec->dz, rec->zc};
+        for (int q = 0; q < 5; q++) ck[nck++] = (sd_ckpt_part){rf[q], sizeof(double) * (size_t)rec->cap};
     }
     int k0 = 0;
     if (sd_ckpt_resuming() && sd_ckpt_load("swim", ck, nck) > 0) {
         sd_swimmer_set_state(sw, xprev, Zc);
         k0 = (int)ckc.k;
         total_products = ckc.products; total_steps = ckc.steps; n_unconv = ckc.unconv; nsnap = (int)ckc.nsnap; worst_g = ckc.worst_g;
-        rec.n = (int)ckc.rec_n; rec.full = (int)ckc.rec_full;
+        if (rec) { rec->n = (int)ckc.rec_n; rec->full = (int)ckc.rec_full; }
         for (int k = 0; k < k0; k++) sd_progress_step(pr, "resumed");
         fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d of %d alpha steps (in cycle %d)\n", k0, N, k0 / per + 1);
     }
@@ -178,9 +159,9 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, &inf, e2, sizeof e2);
             if (k == 0) memset(&inf, 0, sizeof inf);
         } else {
-            int record = rec.x && k <= per;
-            if (record) { rec.next = 0; rec.step = k; rec.alpha = alpha; rec.z0 = com0[2]; }
-            r2 = qs ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? sd_swim_snap_obs : NULL, &rec, e2, sizeof e2)
+            int record = rec && k <= per;
+            if (record) { rec->next = 0; rec->step = k; rec->alpha = alpha; rec->z0 = com0[2]; }
+            r2 = qs ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? sd_swim_snap_obs : NULL, rec, e2, sizeof e2)
                                     : sd_swimmer_relax(sw, p->integrator == SD_SWIM_RKF45 ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
                                                        p->max_steps, &inf, e2, sizeof e2);
         }
@@ -212,7 +193,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         sd_progress_step(pr, what);
         if (!rc && k + 1 < N && sd_ckpt_due(&last_ck)) {
             sd_swimmer_get_state(sw, xprev, Zc);
-            ckc = (struct swim_ck){k + 1, total_products, total_steps, n_unconv, nsnap, rec.n, rec.full, worst_g};
+            ckc = (struct swim_ck){k + 1, total_products, total_steps, n_unconv, nsnap, rec ? rec->n : 0, rec ? rec->full : 0, worst_g};
             sd_ckpt_save("swim", k + 1, ck, nck);
         }
     }
@@ -278,7 +259,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
             {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle (after the snap)"},
             {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
             {"alpha_snap", a_snap, "1", "alpha of the first cycle's snap (first step with dz > max(1e-3, 20 delta_max))"},
-            {"bead_radius", st.a, "R", "bead radius a"},
+            {"bead_radius", env->st->a, "R", "bead radius a"},
             {"snaps_integrated", (double)nsnap, "1", "quasistatic: alpha steps integrated dynamically as snaps"},
             {"mobility_products", (double)total_products, "1", "mobility products in the whole run"},
             {"integrator_steps", (double)total_steps, "1", "integrator steps in the whole run"},
@@ -287,17 +268,65 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         };
         for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
             if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
-        if (!rc) rc = write_common(h, p, m, &st, &rec, nthreads);
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
-    goto done;
-tail:
-    if (write_common(h, p, m, &st, &rec, nthreads)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
     free(pos); free(fld); free(gsc); free(cyc); free(tauc);
-    free(rec.x); free(rec.t); free(rec.al); free(rec.st); free(rec.dz); free(rec.zc);
     if (rng) gsl_rng_free(rng);
+    return rc;
+}
+
+/* The table of protocols, by swim.integrator (and swim.release = "paper"). A protocol runs the
+ * scene's cycles on the swimmer the driver made and writes swim/, cycles/, shapes_cycle1/ and its
+ * own results; the driver writes what all share (write_common). */
+typedef struct {
+    const char *name;
+    int (*run)(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+    int frames;    /* records the first cycle's integrated snaps (snaps_cycle1) when swim.snap_frame_dt > 0 */
+    int driven;    /* can follow a prescribed swelling (swim.T_sw > 0) */
+} swim_protocol;
+
+static const swim_protocol protocols[] = {
+    [SD_SWIM_EULER] = {"euler", run_stepped, 0, 1},
+    [SD_SWIM_RKF45] = {"rkf45", run_stepped, 0, 1},
+    [SD_SWIM_QUASISTATIC] = {"quasistatic", run_stepped, 1, 1},
+    [SD_SWIM_CONTINUATION] = {"continuation", sd_swim_continuation, 1, 0},
+};
+/* swim.integrator = "continuation" with swim.release = "paper": the quasi-static protocol */
+static const swim_protocol paper_protocol = {"paper", run_stepped, 1, 0};
+
+int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+{
+    const sd_params *p = &s->p;
+    const swim_protocol *P = p->integrator == SD_SWIM_CONTINUATION && p->release == SD_RELEASE_PAPER ? &paper_protocol : &protocols[p->integrator];
+    sd_mesh *m = NULL;
+    sd_model *md = NULL;
+    sd_swimmer *sw = NULL;
+    sd_swim_snaprec rec = {0};
+    sd_stokes st;
+    int rc = 0;
+    if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
+    const int n3 = 3 * m->nv;
+    if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (the driven mode) needs swim.integrator = \"euler\", \"rkf45\" or \"quasistatic\""); rc = 1; goto done; }
+    if (p->snap_frame_dt > 0 && P->frames && p->T_sw <= 0) {
+        /* at most ~64 MB of frames */
+        rec.dt = p->snap_frame_dt; rec.n3 = n3;
+        rec.cap = (int)fmin(p->snap_frames_max, 64e6 / (8.0 * (n3 + 5)));
+        rec.x = malloc(sizeof(double) * (size_t)rec.cap * n3);
+        double **f[5] = {&rec.t, &rec.al, &rec.st, &rec.dz, &rec.zc};
+        for (int q = 0; q < 5; q++) *f[q] = malloc(sizeof(double) * (size_t)rec.cap);
+        for (int q = 0; q < 5; q++) if (!*f[q]) rc = 1;
+        if (rc || !rec.x) { snprintf(err, errlen, "out of memory for %d snap frames", rec.cap); rc = 1; goto done; }
+    }
+    char stage[96];
+    snprintf(stage, sizeof stage, "swim n_B=%d (%d beads), %d cycles", p->n_B, m->nv, p->cycles);
+    sd_progress_stage(pr, stage, p->cycles * 2 * p->swim_steps + 1);
+    sd_swim_env env = {p, m, md, sw, pr, rec.x ? &rec : NULL, &st};
+    rc = P->run(&env, h, err, errlen);
+    if (!rc && write_common(h, p, m, &st, &rec, nthreads)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+done:
+    free(rec.x); free(rec.t); free(rec.al); free(rec.st); free(rec.dz); free(rec.zc);
     sd_swimmer_free(sw);
     sd_model_free(md);
     sd_mesh_free(m);
