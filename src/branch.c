@@ -6,6 +6,9 @@
  * point always gets its own Hessian, for its tangent and its eigenvalues. */
 #include "branch.h"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -246,4 +249,72 @@ double sd_branch_tangent_cos(const sd_branch *b, const sd_bpoint *p, const sd_bp
 int sd_branch_hessian(sd_branch *b, double alpha, const double *x, char *err, size_t errlen)
 {
     return hessian_at(b, alpha, x, err, errlen);
+}
+
+int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam)
+{
+    const int nv = f->held->md->mesh->nv, n3 = 3 * nv;
+    char e[256] = "";
+    if (alpha != alpha_prev) {
+        if (sd_branch_tangent(f->tangent, alpha_prev, x, f->t, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat tangent: %s", e); return 1; }
+        for (int k = 0; k < n3; k++) x[k] += (alpha - alpha_prev) * f->t[k];
+    }
+    for (int i = 0; i < nv; i++) x[3 * i + 2] = 0.0;
+    sd_newton_info ni;
+    int r = sd_branch_newton(f->held, alpha, x, f->newton_tol, 40, &ni, e, sizeof e);
+    f->newton_it += ni.iter; f->hessians += ni.hessians;
+    if (r) {
+        snprintf(f->err, sizeof f->err, "flat branch: Newton at alpha = %.8f %s (|g| = %.3g)%s%s", alpha,
+                 r == 1 ? "did not converge" : "failed", ni.gnorm, e[0] ? ": " : "", e);
+        return 1;
+    }
+    if (lam) {
+        f->hessians++;
+        if (sd_branch_modes(f->full, alpha, x, f->nev, lam, NULL, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat branch stability at alpha = %.8f: %s", alpha, e); return 1; }
+    }
+    return 0;
+}
+
+typedef struct { sd_flat_branch *f; double a0; const double *x0; double *x; int n3, fail; } flat_root_ctx;
+
+static double flat_lambda_min(double alpha, void *vp)
+{
+    flat_root_ctx *r = vp;
+    double lam[8] = {0};
+    memcpy(r->x, r->x0, sizeof(double) * (size_t)r->n3);
+    /* the held workspace's Hessian may be of another alpha by now: re-solve at a0 first so that the predictor is its own */
+    if (r->fail || sd_flat_branch_at(r->f, r->a0, r->a0, r->x, NULL) || sd_flat_branch_at(r->f, r->a0, alpha, r->x, lam)) { r->fail = 1; return 0; }
+    return lam[0];
+}
+
+int sd_flat_branch_root(sd_flat_branch *f, double a_lo, double a_hi, const double *x_lo, const char *what, double *ac, double *x_root)
+{
+    const int n3 = 3 * f->held->md->mesh->nv;
+    double *xw = x_root ? x_root : malloc(sizeof(double) * (size_t)n3);
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    int rc = 0;
+    if (!xw || !s) { snprintf(f->err, sizeof f->err, "out of memory"); rc = 1; goto done; }
+    flat_root_ctx r = {f, a_lo, x_lo, xw, n3, 0};
+    gsl_function F = {flat_lambda_min, &r};
+    gsl_set_error_handler_off();
+    if (gsl_root_fsolver_set(s, &F, fmin(a_lo, a_hi), fmax(a_lo, a_hi)) != GSL_SUCCESS || r.fail) {
+        if (!r.fail) snprintf(f->err, sizeof f->err, "%s: no sign change of lambda_min in [%.8f, %.8f]", what, fmin(a_lo, a_hi), fmax(a_lo, a_hi));
+        rc = 1;
+        goto done;
+    }
+    int st = GSL_CONTINUE;
+    for (int it = 0; it < 100 && st == GSL_CONTINUE && !r.fail; it++) {
+        gsl_root_fsolver_iterate(s);
+        st = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-11, 0.0);
+    }
+    if (r.fail) { rc = 1; goto done; }
+    *ac = gsl_root_fsolver_root(s);
+    if (x_root) {
+        flat_lambda_min(*ac, &r); /* the flat state at the root itself */
+        if (r.fail) rc = 1;
+    }
+done:
+    if (s) gsl_root_fsolver_free(s);
+    if (!x_root) free(xw);
+    return rc;
 }

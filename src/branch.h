@@ -99,4 +99,30 @@ int sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lamb
 int sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q, double tol, double alpha_tol,
                    char *err, size_t errlen);
 
+/* The flat branch: the in-plane equilibria x*(alpha) (z = 0, an exact solution by mirror symmetry)
+ * of a disk, followed in alpha by the tangent predictor x + (alpha - alpha_prev) t and Newton with z
+ * held, with the lowest eigenvalues of the full Hessian at each point; and the point where the
+ * lowest of them crosses zero. The caller fills the fields; the counters add up the work. */
+typedef struct {
+    sd_branch *held;    /* z (and the frame) held: Newton */
+    sd_branch *full;    /* only the frame held: the eigenvalues */
+    sd_branch *tangent; /* held or full: whose Hessian gives the predictor's tangent (at a flat state both
+                         * give the same in-plane tangent, to rounding) */
+    int nev;            /* eigenvalues per point, at most 8 */
+    double newton_tol;  /* |g|_2 below which Newton has converged (40 iterations at most) */
+    double *t;          /* 3 nv scratch for the tangent */
+    long newton_it, hessians;
+    char err[512];      /* the message of the last failure */
+} sd_flat_branch;
+
+/* The flat state at alpha from the one at alpha_prev in x (x is updated; alpha = alpha_prev: Newton
+ * alone); lam (nev, or NULL: not computed) its lowest eigenvalues. Returns 0, or non-zero (f->err). */
+int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam);
+
+/* The root of lambda_min(alpha) of the flat state in (a_lo, a_hi) (either order; x_lo the flat state
+ * at a_lo) by Brent's method to 1e-11. With x_root, the flat state at the root itself is left there
+ * (and the full workspace's Hessian is its). what names the point in a message. Returns 0, or
+ * non-zero (f->err). */
+int sd_flat_branch_root(sd_flat_branch *f, double a_lo, double a_hi, const double *x_lo, const char *what, double *ac, double *x_root);
+
 #endif

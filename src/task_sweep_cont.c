@@ -41,8 +41,6 @@
  * Units: alpha 1, energies k_out R_out^2, heights R_out, eigenvalues k_out.
  */
 #include <gsl/gsl_eigen.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,6 +108,7 @@ typedef struct {
     double gauge_l[MAX_PF * 2], gauge_lnr[MAX_PF * 2];
     int ngauge;
     long newton_it, hessians;
+    sd_flat_branch flat;     /* the flat branch (bf for Newton and its tangent, bd for the eigenvalues) */
     double *xw, *xw2, *t, *lam, *vec;
     sd_progress *pr;
     char err[512];
@@ -179,68 +178,11 @@ static int add_row(sc_t *c, double alpha, const double *x, double ta, const doub
 
 /* Newton on the flat branch at alpha from x (the flat state at alpha_prev, whose Hessian bf holds),
  * tangent predictor, z held. lam (if not NULL): the lowest eigenvalues of the full Hessian. */
+/* the flat state at alpha from the one at alpha_prev (branch.h's flat branch), lam its nev lowest eigenvalues */
 static int flat_at(sc_t *c, double alpha_prev, double alpha, double *x, double *lam)
 {
-    char e[256] = "";
-    if (alpha != alpha_prev) {
-        if (sd_branch_tangent(c->bf, alpha_prev, x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat tangent: %s", e); return 1; }
-        for (int k = 0; k < c->n3; k++) x[k] += (alpha - alpha_prev) * c->t[k];
-    }
-    for (int i = 0; i < c->m->nv; i++) x[3 * i + 2] = 0.0;
-    sd_newton_info ni;
-    int r = sd_branch_newton(c->bf, alpha, x, c->p->sweep_newton_tol, 40, &ni, e, sizeof e);
-    c->newton_it += ni.iter; c->hessians += ni.hessians;
-    if (r) {
-        snprintf(c->err, sizeof c->err, "flat branch: Newton at alpha = %.8f %s (|g| = %.3g)%s%s", alpha,
-                 r == 1 ? "did not converge" : "failed", ni.gnorm, e[0] ? ": " : "", e);
-        return 1;
-    }
-    if (lam) {
-        c->hessians++;
-        if (sd_branch_modes(c->bd, alpha, x, c->nev, lam, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat branch stability at alpha = %.8f: %s", alpha, e); return 1; }
-    }
+    if (sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
     return 0;
-}
-
-typedef struct { sc_t *c; double a0; const double *x0; double *x; int fail; } root_ctx;
-
-static double lam_of_alpha(double alpha, void *vp)
-{
-    root_ctx *r = vp;
-    double lam[2] = {0, 0};
-    memcpy(r->x, r->x0, sizeof(double) * (size_t)r->c->n3);
-    /* bf's Hessian may be of another alpha by now: re-solve at a0 first so that the predictor is its own */
-    if (r->fail || flat_at(r->c, r->a0, r->a0, r->x, NULL) || flat_at(r->c, r->a0, alpha, r->x, lam)) { r->fail = 1; return 0; }
-    return lam[0];
-}
-
-/* the root of lambda_min in (a_lo, a_hi) (either order); x_lo is the flat state at a_lo; the
- * flat state at the root goes to xc */
-static int find_root(sc_t *c, double a_lo, double a_hi, const double *x_lo, double *ac, double *xc)
-{
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    int rc = 0;
-    if (!s) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    root_ctx r = {c, a_lo, x_lo, xc, 0};
-    gsl_function F = {lam_of_alpha, &r};
-    gsl_set_error_handler_off();
-    if (gsl_root_fsolver_set(s, &F, fmin(a_lo, a_hi), fmax(a_lo, a_hi)) != GSL_SUCCESS || r.fail) {
-        if (!r.fail) snprintf(c->err, sizeof c->err, "bifurcation point: no sign change of lambda_min in [%.8f, %.8f]", fmin(a_lo, a_hi), fmax(a_lo, a_hi));
-        rc = 1;
-        goto done;
-    }
-    int st = GSL_CONTINUE;
-    for (int it = 0; it < 100 && st == GSL_CONTINUE && !r.fail; it++) {
-        gsl_root_fsolver_iterate(s);
-        st = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-11, 0.0);
-    }
-    if (r.fail) { rc = 1; goto done; }
-    *ac = gsl_root_fsolver_root(s);
-    lam_of_alpha(*ac, &r); /* xc: the flat state at the root itself (bd's Hessian is its) */
-    if (r.fail) rc = 1;
-done:
-    gsl_root_fsolver_free(s);
-    return rc;
 }
 
 static int keep_flat(sc_t *c, double alpha, const double *x)
@@ -311,7 +253,7 @@ static int flat_leg(sc_t *c, double a_end, double *x)
             double ac;
             double *xc = malloc(sizeof(double) * (size_t)c->n3), lc[2];
             if (!xc) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-            if (find_root(c, a, an, xprev, &ac, xc)) { free(xc); return 1; }
+            if (sd_flat_branch_root(&c->flat, a, an, xprev, "bifurcation point", &ac, xc)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); free(xc); return 1; }
             if (sd_branch_modes(c->bd, ac, xc, c->nev, lc, NULL, c->err, sizeof c->err) || add_row(c, ac, xc, da > 0 ? 1.0 : -1.0, lc, 0, 0) ||
                 keep_flat(c, ac, xc)) { free(xc); return 1; }
             c->pf_alpha[c->npf] = ac;
@@ -587,6 +529,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
     if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bf, .nev = c.nev, .newton_tol = p->sweep_newton_tol, .t = c.t};
     sd_branch_set_weight(c.bd, c.w);
     {
         char stage[96];
@@ -648,7 +591,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             c.gauge_lnr[c.ngauge++] = lnr;
         }
     }
-    fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians, sd_wall_time() - t0);
+    fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
     int nb = 0;
     const size_t nbmax = (size_t)c.n + MAX_FOLDS + MAX_PF;
@@ -775,8 +718,8 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         RES("branches", (double)(c.nbranch + 1), "1", "branches traced (the flat branch and those born at its bifurcation points)");
         RES("folds", (double)c.nfold, "1", "folds located on the branches");
         RES("points", (double)c.n, "1", "equilibria written (group continuation)");
-        RES("newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run");
-        RES("hessians", (double)c.hessians, "1", "Hessians computed (the term-by-term Hessian of stability.h)");
+        RES("newton_iterations", (double)(c.newton_it + c.flat.newton_it), "1", "Newton iterations in the whole run");
+        RES("hessians", (double)(c.hessians + c.flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)");
         RES("d_alpha", p->d_alpha, "1", "sweep grid step (the points comparable with the kick sweep)");
         RES("dz_flat", p->dz_flat, "R", "height below which a shape counts as flat");
 #undef RES

@@ -20,8 +20,6 @@
  * (sd_swimmer_snap). On the way down the fold state is seeded along its critical mode towards the
  * flat side.
  */
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -72,6 +70,7 @@ typedef struct {
     int down_flip;           /* the snap down seeds the fold's critical mode away from the flat side */
     sd_rings rings;          /* the axisymmetric part of modes, the seed's tie-break field */
     long newton_it, hessians, bdf_steps, jacobians, snaps, secondary, stalls;
+    sd_flat_branch flat;     /* the flat branch (bf for Newton, bd for its tangent and the eigenvalue) */
     double wall_snap; /* wall time spent in the snaps [s] */
     char err[512];
 } cont_t;
@@ -128,67 +127,11 @@ static int move_to(cont_t *c, const double *x)
 
 /* Newton on the flat branch at alpha from c->x (the flat state at alpha_prev, whose Hessian bf
  * holds): tangent predictor, z held at 0. Then the lowest eigenvalue of the full Hessian. */
+/* the flat state at alpha from the one at alpha_prev (branch.h's flat branch), *lam_out its lowest eigenvalue */
 static int flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double *lam_out)
 {
-    const sd_params *p = c->p;
-    char e[256] = "";
-    if (alpha != alpha_prev) {
-        /* the tangent from the full Hessian of the last flat point (bd's: at a flat state it is
-         * block-diagonal, and g_alpha has no z part, so the tangent stays in the plane) */
-        if (sd_branch_tangent(c->bd, alpha_prev, x, c->t, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat tangent: %s", e); return 1; }
-        for (int k = 0; k < c->n3; k++) x[k] += (alpha - alpha_prev) * c->t[k];
-    }
-    for (int i = 0; i < c->m->nv; i++) x[3 * i + 2] = 0.0;
-    sd_newton_info ni;
-    int r = sd_branch_newton(c->bf, alpha, x, p->newton_tol, 40, &ni, e, sizeof e);
-    c->newton_it += ni.iter; c->hessians += ni.hessians;
-    if (r) { snprintf(c->err, sizeof c->err, "flat branch: Newton at alpha = %.8f %s (|g| = %.3g)%s%s", alpha, r == 1 ? "did not converge" : "failed", ni.gnorm, e[0] ? ": " : "", e); return 1; }
-    if (lam_out) {
-        double l[1];
-        c->hessians++;
-        if (sd_branch_modes(c->bd, alpha, x, 1, l, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "flat branch stability at alpha = %.8f: %s", alpha, e); return 1; }
-        *lam_out = l[0];
-    }
+    if (sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam_out)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
     return 0;
-}
-
-typedef struct { cont_t *c; double a0; const double *x0; double *x; int fail; } root_ctx;
-static double lam_of_alpha(double alpha, void *vp)
-{
-    root_ctx *r = vp;
-    double lam = 0;
-    memcpy(r->x, r->x0, sizeof(double) * (size_t)r->c->n3);
-    /* bf's Hessian may be of another alpha by now: re-solve at a0 first so the predictor is its own */
-    if (r->fail || flat_at(r->c, r->a0, r->a0, r->x, NULL) || flat_at(r->c, r->a0, alpha, r->x, &lam)) { r->fail = 1; return 0; }
-    return lam;
-}
-
-/* alpha_c,f in (a_lo, a_hi): lambda_min of the flat state changes sign there; x_lo is the flat state at a_lo */
-static int find_alpha_cf(cont_t *c, double a_lo, double a_hi, const double *x_lo, double *acf)
-{
-    double *xw = malloc(sizeof(double) * (size_t)c->n3);
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    int rc = 0;
-    if (!xw || !s) { snprintf(c->err, sizeof c->err, "out of memory"); rc = 1; goto done; }
-    root_ctx r = {c, a_lo, x_lo, xw, 0};
-    gsl_function F = {lam_of_alpha, &r};
-    gsl_set_error_handler_off();
-    if (gsl_root_fsolver_set(s, &F, a_lo, a_hi) != GSL_SUCCESS || r.fail) {
-        if (!r.fail) snprintf(c->err, sizeof c->err, "alpha_c,f: no sign change of lambda_min in [%.8f, %.8f]", a_lo, a_hi);
-        rc = 1;
-        goto done;
-    }
-    int st = GSL_CONTINUE;
-    for (int it = 0; it < 100 && st == GSL_CONTINUE && !r.fail; it++) {
-        gsl_root_fsolver_iterate(s);
-        st = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-11, 0.0);
-    }
-    if (r.fail) { rc = 1; goto done; }
-    *acf = gsl_root_fsolver_root(s);
-done:
-    if (s) gsl_root_fsolver_free(s);
-    free(xw);
-    return rc;
 }
 
 /* Seed the state x (alpha, Hessian of bd at x) along its unstable mode and integrate the snap.
@@ -327,7 +270,7 @@ static int cycle(cont_t *c)
         if (lamn < 0 && lam >= 0 && !isfinite(c->alpha_cf)) {
             /* the flat state lost stability in (a, an): locate alpha_c,f */
             double acf;
-            if (find_alpha_cf(c, a, an, xprev, &acf)) goto fail;
+            if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); goto fail; }
             c->alpha_cf = acf;
             if (p->release == SD_RELEASE_INSTABILITY) {
                 memcpy(x, xprev, sizeof(double) * (size_t)n3);
@@ -523,6 +466,9 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
     if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    /* the tangent from the full Hessian of the last flat point (bd's: at a flat state it is block-diagonal,
+     * and g_alpha has no z part, so the tangent stays in the plane) */
+    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bd, .nev = 1, .newton_tol = p->newton_tol, .t = c.t};
     /* the flat branch's own Hessian only steers its Newton (chord); tangents and eigenvalues come from bd's */
     sd_branch_set_final_hessian(c.bf, 0);
     sd_swimmer_set_progress(c.sw, c.pr);
@@ -606,8 +552,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"snap_up_time", c.snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
             {"snap_down_time", c.snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
             {"points", (double)c.n, "1", "rows written (branch points and snaps, all cycles)"},
-            {"newton_iterations", (double)c.newton_it, "1", "Newton iterations in the whole run"},
-            {"hessians", (double)c.hessians, "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
+            {"newton_iterations", (double)(c.newton_it + c.flat.newton_it), "1", "Newton iterations in the whole run"},
+            {"hessians", (double)(c.hessians + c.flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
             {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
             {"snap_stalls", (double)c.stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
             {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
