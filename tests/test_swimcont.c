@@ -266,11 +266,13 @@ static double snap_from(sd_swimmer *sw, sd_branch *b, const double *x, const dou
     return c1[2] - c0[2];
 }
 
-/* The lowest mode here is a pair with angular dependence. Its most axisymmetric combination keeps a
- * symmetry of the lattice, and the snap it starts stays in the subspace of that symmetry until it
- * runs into a non-axisymmetric saddle: the forces all but vanish there and rounding decides where
- * the disk goes next (the snap must count that as a stall). The representative that modes.h picks,
- * the projection of a field without symmetry, breaks the symmetry at the size of the seed: no stall. */
+/* The lowest mode here is a pair with angular dependence, and every combination of it keeps a
+ * symmetry of the lattice that the dome lacks (z_CoM stays 0 to rounding): the snap it starts stays
+ * in the subspace of that symmetry until it runs into a non-axisymmetric saddle, where the forces
+ * all but vanish and rounding decides where the disk goes next. The snap must count that as a stall,
+ * both from the pair's most axisymmetric combination and from the seed modes.h picks (the
+ * projection of a field without symmetry, which cannot break a symmetry the whole pair keeps:
+ * swim.seed_break can). */
 START_TEST(test_snap_stall)
 {
     sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
