@@ -318,3 +318,24 @@ done:
     if (!x_root) free(xw);
     return rc;
 }
+
+int sd_branch_follow_step(sd_branch *b, const sd_bpoint *p, double *h, double ds, double cmin, sd_fold_turn fold_turn, sd_bpoint *q,
+                          double tol, sd_newton_info *info, long *newton_it, long *hessians, char *err, size_t errlen)
+{
+    int r;
+    for (;;) {
+        err[0] = 0;
+        r = sd_branch_arc_step(b, p, *h, q, tol, info, err, errlen);
+        *newton_it += info->iter; *hessians += info->hessians;
+        if (r == 0 && sd_branch_tangent_cos(b, p, q) >= cmin) break;
+        if (r == 0 && *h < 1e-3 * ds &&
+            ((fold_turn == SD_FOLD_TURN_ANY && p->ta * q->ta < 0) || (fold_turn == SD_FOLD_TURN_TO_POSITIVE && q->ta > 0)))
+            break; /* the fold itself turns the tangent */
+        if (*h < 1e-6 * ds) { if (!r) r = 1; break; }
+        /* refused (or the corrector wandered, e.g. into the attraction's wall): shorter, from p's own Hessian */
+        *h *= 0.5;
+        if (sd_branch_hessian(b, p->alpha, p->x, err, errlen)) { r = 2; break; }
+        (*hessians)++;
+    }
+    return r;
+}

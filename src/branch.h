@@ -99,6 +99,20 @@ int sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lamb
 int sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q, double tol, double alpha_tol,
                    char *err, size_t errlen);
 
+/* How sd_branch_follow_step treats a turn of the tangent at a fold (its alpha component changes sign
+ * within one step): refuse it like any sharp turn, accept it once the step is below 1e-3 ds when the
+ * component changes sign either way, or only when it turns positive (a branch followed towards
+ * decreasing alpha, whose fold is then located by sd_branch_fold). */
+typedef enum { SD_FOLD_TURN_REFUSE = 0, SD_FOLD_TURN_ANY = 1, SD_FOLD_TURN_TO_POSITIVE = 2 } sd_fold_turn;
+
+/* One accepted pseudo-arclength step from p into q, refusing and halving: the step *h is tried, and
+ * halved (the Hessian recomputed at p) while the corrector does not converge or the tangent turns by
+ * more than acos(cmin) (unless fold_turn accepts a fold's turn), down to 1e-6 ds. *h is the length
+ * taken, *info the last arc step's corrector; Newton iterations and Hessians are added to *newton_it
+ * and *hessians. Returns 0, or the last arc step's code (1: not converged, 2: error; message in err). */
+int sd_branch_follow_step(sd_branch *b, const sd_bpoint *p, double *h, double ds, double cmin, sd_fold_turn fold_turn, sd_bpoint *q,
+                          double tol, sd_newton_info *info, long *newton_it, long *hessians, char *err, size_t errlen);
+
 /* The flat branch: the in-plane equilibria x*(alpha) (z = 0, an exact solution by mirror symmetry)
  * of a disk, followed in alpha by the tangent predictor x + (alpha - alpha_prev) t and Newton with z
  * held, with the lowest eigenvalues of the full Hessian at each point; and the point where the

@@ -392,16 +392,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
          * free saddle's in-plane rotation, lambda ~ 1e-9) turns the tangent quickly and the steps
          * crawl in alpha; the branch then ends with a warning rather than take hours */
         if (np > budget) { why = "step budget (3 per grid point of the alpha range) used up: the tangent turns fast here"; break; }
-        for (;;) {
-            e[0] = 0;
-            r = sd_branch_arc_step(c->bd, &P, h, &Q, p->sweep_newton_tol, &ni, e, sizeof e);
-            c->newton_it += ni.iter; c->hessians += ni.hessians;
-            if (r == 0 && (sd_branch_tangent_cos(c->bd, &P, &Q) >= cmin || (P.ta * Q.ta < 0 && h < 1e-3 * c->ds_max))) break;
-            if (h < 1e-6 * c->ds_max) { if (!r) r = 1; break; }
-            h *= 0.5;
-            if (sd_branch_hessian(c->bd, P.alpha, P.x, e, sizeof e)) { r = 2; break; }
-            c->hessians++;
-        }
+        r = sd_branch_follow_step(c->bd, &P, &h, c->ds_max, cmin, SD_FOLD_TURN_ANY, &Q, p->sweep_newton_tol, &ni, &c->newton_it, &c->hessians, e, sizeof e);
         if (r) { why = e[0] ? e : "the arclength step did not converge"; break; }
         int end = 0, fold = 0;
         if (Q.alpha > c->amax || Q.alpha < c->amin) {

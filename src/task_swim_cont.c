@@ -351,19 +351,9 @@ static int cycle(cont_t *c)
              * keeps its order in the step); a
              * refused step's length recovers by 1.5 per accepted step */
             const double cmin = cos(fmin(0.25, 10.0 / p->swim_steps));
-            int r;
-            for (;;) {
-                e[0] = 0;
-                r = sd_branch_arc_step(c->bd, &P, h, &Q, p->newton_tol, &ni, e, sizeof e);
-                c->newton_it += ni.iter; c->hessians += ni.hessians;
-                if (r == 0 && sd_branch_tangent_cos(c->bd, &P, &Q) >= cmin) break;
-                if (r == 0 && dir < 0 && Q.ta > 0 && h < 1e-3 * ds) break; /* the fold itself turns the tangent */
-                if (h < 1e-6 * ds) { if (!r) r = 1; break; }
-                /* refused (or the corrector wandered into the attraction's wall): shorter, from P's own Hessian */
-                h *= 0.5;
-                if (sd_branch_hessian(c->bd, P.alpha, P.x, e, sizeof e)) { r = 2; break; }
-                c->hessians++;
-            }
+            /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
+            int r = sd_branch_follow_step(c->bd, &P, &h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, &Q, p->newton_tol, &ni,
+                                          &c->newton_it, &c->hessians, e, sizeof e);
             if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P.alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); goto fail2; }
             if (dir > 0 && Q.alpha >= c->amax) {
                 /* land on alpha_max: Newton at alpha_max from the tangent predictor */
