@@ -179,26 +179,43 @@ START_TEST(test_snap_bdf_euler)
 }
 END_TEST
 
-/* the flat state at alpha = 1.02 of fig 10's n_B = 24 disk and its 8 lowest modes (+1 to close the last cluster) */
-static void flat_modes(sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_branch **b, double **x, double *lam, double **vec)
+/* The fixture of the seed tests: the flat state at alpha = 1.02 of fig 10's n_B = 24 disk, its 8
+ * lowest modes (+1 to close the last cluster) and the rings of the axisymmetric part. */
+typedef struct {
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
+    double *x, *vec, lam[9];
+    sd_rings rings;
+    int n3;
+} flat_fix;
+
+static void flat_open(flat_fix *f)
 {
     sd_params p = fig10_params();
     sd_stokes st;
     char err[512];
-    ck_assert_int_eq(sd_swim_setup(&p, 1, m, md, sw, &st, err, sizeof err), 0);
-    const int n3 = 3 * (*m)->nv;
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &f->m, &f->md, &f->sw, &st, err, sizeof err), 0);
+    const int n3 = f->n3 = 3 * f->m->nv;
     int *held = malloc(sizeof(int) * n3);
-    for (int k = 0; k < n3; k++) held[k] = (*md)->fixed[k] || k % 3 == 2;
-    sd_branch *bf = sd_branch_create(*md, held);
-    *b = sd_branch_create(*md, NULL);
-    *x = malloc(sizeof(double) * n3);
-    *vec = malloc(sizeof(double) * 9 * n3);
-    memcpy(*x, (*m)->x0, sizeof(double) * n3);
+    for (int k = 0; k < n3; k++) held[k] = f->md->fixed[k] || k % 3 == 2;
+    sd_branch *bf = sd_branch_create(f->md, held);
+    f->b = sd_branch_create(f->md, NULL);
+    f->x = malloc(sizeof(double) * n3);
+    f->vec = malloc(sizeof(double) * 9 * n3);
+    memcpy(f->x, f->m->x0, sizeof(double) * n3);
     sd_newton_info ni;
-    ck_assert_int_eq(sd_branch_newton(bf, 1.02, *x, 1e-12, 40, &ni, err, sizeof err), 0);
-    ck_assert_msg(sd_branch_modes(*b, 1.02, *x, 9, lam, *vec, err, sizeof err) == 0, "%s", err);
+    ck_assert_int_eq(sd_branch_newton(bf, 1.02, f->x, 1e-12, 40, &ni, err, sizeof err), 0);
+    ck_assert_msg(sd_branch_modes(f->b, 1.02, f->x, 9, f->lam, f->vec, err, sizeof err) == 0, "%s", err);
+    ck_assert_int_eq(sd_rings_init(&f->rings, f->m, 6), 0);
     sd_branch_free(bf);
     free(held);
+}
+
+static void flat_close(flat_fix *f)
+{
+    free(f->x); free(f->vec);
+    sd_rings_free(&f->rings);
+    sd_branch_free(f->b);
+    sd_swimmer_free(f->sw); sd_model_free(f->md); sd_mesh_free(f->m);
 }
 
 /* The seed is a function of the eigenspaces, not of the basis the eigensolver returns: every pair of
@@ -206,19 +223,18 @@ static void flat_modes(sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_branch **
  * gives the same seed under each rule. */
 START_TEST(test_seed_basis_invariance)
 {
-    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
-    double *x, *vec, lam[9];
-    flat_modes(&m, &md, &sw, &b, &x, lam, &vec);
-    const int n3 = 3 * m->nv;
-    sd_rings rings;
-    ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
+    flat_fix F;
+    flat_open(&F);
+    const int n3 = F.n3;
+    const double *lam = F.lam, *vec = F.vec;
+    const sd_rings *rings = &F.rings;
     double *w = malloc(sizeof(double) * 9 * n3), *v0 = malloc(sizeof(double) * n3), *v1 = malloc(sizeof(double) * n3);
     char err[256];
     int pairs = 0;
     for (int k = 0; k + 1 < 9; k++) if (fabs(lam[k + 1] - lam[k]) < 1e-9 * fabs(lam[k])) pairs++;
     for (int rule = 0; rule < 3; rule++) {
         sd_seed_info i0, i1;
-        ck_assert_msg(sd_seed_select(&rings, n3, 9, 8, lam, vec, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v0, &i0, err, sizeof err) == 0, "%s", err);
+        ck_assert_msg(sd_seed_select(rings, n3, 9, 8, lam, vec, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v0, &i0, err, sizeof err) == 0, "%s", err);
         double worst = 0;
         for (int trial = 0; trial < 4; trial++) {
             memcpy(w, vec, sizeof(double) * 9 * n3);
@@ -233,7 +249,7 @@ START_TEST(test_seed_basis_invariance)
                 k++;
             }
             for (int k = 0; k < 9; k++) if (trial == 3 && k % 2) for (int q = 0; q < n3; q++) w[(size_t)k * n3 + q] = -w[(size_t)k * n3 + q];
-            ck_assert_msg(sd_seed_select(&rings, n3, 9, 8, lam, w, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v1, &i1, err, sizeof err) == 0, "%s", err);
+            ck_assert_msg(sd_seed_select(rings, n3, 9, 8, lam, w, (sd_seed_rule)rule, rule != SD_SEED_LOWEST, v1, &i1, err, sizeof err) == 0, "%s", err);
             ck_assert_int_eq(i1.first, i0.first);
             for (int q = 0; q < n3; q++) worst = fmax(worst, fabs(v1[q] - v0[q]));
         }
@@ -242,10 +258,8 @@ START_TEST(test_seed_basis_invariance)
         ck_assert(worst < 1e-10);
     }
     ck_assert_int_ge(pairs, 2);
-    free(w); free(v0); free(v1); free(x); free(vec);
-    sd_rings_free(&rings);
-    sd_branch_free(b);
-    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+    free(w); free(v0); free(v1);
+    flat_close(&F);
 }
 END_TEST
 
@@ -275,38 +289,35 @@ static double snap_from(sd_swimmer *sw, sd_branch *b, const double *x, const dou
  * swim.seed_break can). */
 START_TEST(test_snap_stall)
 {
-    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_branch *b;
-    double *x, *vec, lam[9];
-    flat_modes(&m, &md, &sw, &b, &x, lam, &vec);
-    const int n3 = 3 * m->nv;
-    sd_rings rings;
-    ck_assert_int_eq(sd_rings_init(&rings, m, 6), 0);
+    flat_fix F;
+    flat_open(&F);
+    const int n3 = F.n3;
+    const double *lam = F.lam, *vec = F.vec, *x = F.x;
+    const sd_rings *rings = &F.rings;
     char err[512];
     double *v = malloc(sizeof(double) * n3), *vs = malloc(sizeof(double) * n3);
     sd_seed_info sel;
-    ck_assert_msg(sd_seed_select(&rings, n3, 9, 1, lam, vec, SD_SEED_LOWEST, 1, v, &sel, err, sizeof err) == 0, "%s", err);
+    ck_assert_msg(sd_seed_select(rings, n3, 9, 1, lam, vec, SD_SEED_LOWEST, 1, v, &sel, err, sizeof err) == 0, "%s", err);
     ck_assert_int_eq(sel.size, 2);
     /* the most axisymmetric combination of the pair (pure z, orthonormal: a quadratic form in the angle) */
     const double *v0 = vec, *v1 = vec + n3;
     for (int k = 0; k < n3; k++) vs[k] = (v0[k] + v1[k]) / sqrt(2.0);
-    const double qa = sd_mode_axisymmetry(&rings, v0), qb = sd_mode_axisymmetry(&rings, v1), qc = sd_mode_axisymmetry(&rings, vs) - 0.5 * (qa + qb);
+    const double qa = sd_mode_axisymmetry(rings, v0), qb = sd_mode_axisymmetry(rings, v1), qc = sd_mode_axisymmetry(rings, vs) - 0.5 * (qa + qb);
     const double th = 0.5 * atan2(2 * qc, qa - qb);
     for (int k = 0; k < n3; k++) vs[k] = cos(th) * v0[k] + sin(th) * v1[k];
     sd_snap_info s1, s2;
-    const double dz_sym = snap_from(sw, b, x, vs, n3, &s1);
+    const double dz_sym = snap_from(F.sw, F.b, x, vs, n3, &s1);
     printf("MEASURED: snap seeded along the pair's most axisymmetric combination (axisymmetry %.4f): %d stall(s), the closest at t = %.4g "
-           "with |grad E| = %.2e, lambda %.3e; arrived at t = %.4g after %ld BDF steps, z_CoM %.6e R\n", sd_mode_axisymmetry(&rings, vs), s1.stalls,
+           "with |grad E| = %.2e, lambda %.3e; arrived at t = %.4g after %ld BDF steps, z_CoM %.6e R\n", sd_mode_axisymmetry(rings, vs), s1.stalls,
            s1.stall_t, s1.stall_force, s1.stall_lambda, s1.t, s1.steps, dz_sym);
     ck_assert_int_ge(s1.stalls, 1);
     ck_assert(s1.stall_lambda < 0);
-    const double dz_gen = snap_from(sw, b, x, v, n3, &s2);
+    const double dz_gen = snap_from(F.sw, F.b, x, v, n3, &s2);
     printf("MEASURED: snap seeded along the selected representative (axisymmetry %.4f): %d stall(s) (lambda %.3e, |grad E| %.2e at t = %.4g), "
            "arrived at t = %.4g after %ld BDF steps, z_CoM %.8e R\n", sel.axisymmetry, s2.stalls, s2.stall_lambda, s2.stall_force, s2.stall_t, s2.t, s2.steps, dz_gen);
     ck_assert_int_ge(s2.stalls, 1);
-    free(v); free(vs); free(x); free(vec);
-    sd_rings_free(&rings);
-    sd_branch_free(b);
-    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+    free(v); free(vs);
+    flat_close(&F);
 }
 END_TEST
 
