@@ -364,6 +364,11 @@ double sd_model_energy(const sd_model *md, const double *x, double *grad, double
         if (parts) parts[t] = Et;
         E += Et;
     }
+    if (md->bias) {
+        const int n3 = 3 * md->mesh->nv;
+        for (int k = 0; k < n3; k++) E -= md->bias[k] * x[k];
+        if (grad) for (int k = 0; k < n3; k++) grad[k] -= md->bias[k];
+    }
     return E;
 }
 

@@ -50,6 +50,9 @@ typedef struct {
     int *fixed;            /* 3*nv flags of coordinates held by the frame, or NULL (free disk) */
     double *w_att;         /* nv weights of the attraction (0 outside A_c), or NULL */
     double lj_eps, lj_sigma;
+    const double *bias;    /* 3*nv, or NULL: a static force field on the disk (an imperfection; zero on held
+                            * coordinates), the energy term E_b = -sum_k bias_k x_k. It acts between disk and
+                            * frame, so a framed swimmer stays force-free. Not owned. */
 } sd_model;
 
 /* A disk of two materials: k_in for inner springs, k_out = 1 outside; kappa_B from gamma_FvK
@@ -74,8 +77,8 @@ void sd_model_swell(sd_model *md, double alpha, sd_swell_mode mode);
 /* The same with the model's own pattern md->swell. */
 void sd_model_set_alpha(sd_model *md, double alpha);
 
-/* Total energy of the active terms at x. If grad is not NULL it receives dE/dx (3*nv, overwritten).
- * If parts is not NULL it receives each term's energy (inactive terms 0).
+/* Total energy of the active terms (and the bias, if any) at x. If grad is not NULL it receives dE/dx (3*nv, overwritten).
+ * If parts is not NULL it receives each term's energy (inactive terms 0; the bias is not among them).
  * Returns +inf if a triangle degenerates (zero area), so minimisers back off. */
 double sd_model_energy(const sd_model *md, const double *x, double *grad, double parts[SD_NTERMS]);
 

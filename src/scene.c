@@ -47,7 +47,9 @@ typedef struct {
 
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
-static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", NULL};
+static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", NULL};
+static const char *const profile_names[] = {"ramp", "sine", NULL};
+static const char *const imperfection_names[] = {"bias", "seed", NULL};
 static const char *const seed_mode_names[] = {"axisymmetric", "lowest", "nonaxisymmetric", NULL};
 static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
@@ -137,7 +139,7 @@ static const pdef params[] = {
     {"swim", "alpha_max", PT_DOUBLE, NULL, OFF(swim_alpha_max), 0, EXCL_INCL(1, 2), 0, 1.1, "",
      "Largest swelling factor of the cycle."},
     {"swim", "integrator", PT_ENUM, integrator_names, OFF(integrator), 0, NORANGE, 0, 0, "",
-     "\"euler\": explicit overdamped dynamics with fixed dt (as in the paper); \"rkf45\": adaptive Runge-Kutta-Fehlberg with error control (GSL); \"quasistatic\": the limit force_tol -> 0 of either: equilibrium shapes by minimisation, the swimmer moved by force-free kinematics, and only the snap integrated (rkf45); \"continuation\": the equilibrium branches followed by Newton continuation (pseudo-arclength through the fold), the swimmer moved by force-free kinematics along them, the snaps released where swim.release says, seeded along the unstable mode and integrated by an implicit BDF method until they arrive."},
+     "\"euler\": explicit overdamped dynamics with fixed dt (as in the paper); \"rkf45\": adaptive Runge-Kutta-Fehlberg with error control (GSL); \"quasistatic\": the limit force_tol -> 0 of either: equilibrium shapes by minimisation, the swimmer moved by force-free kinematics, and only the snap integrated (rkf45); \"continuation\": the equilibrium branches followed by Newton continuation (pseudo-arclength through the fold), the swimmer moved by force-free kinematics along them, the snaps released where swim.release says, seeded along the unstable mode and integrated by an implicit BDF method until they arrive; \"dynamic\": alpha a prescribed function of time over the period swim.T_sw (swim.profile) and the whole cycle integrated as overdamped constrained Rotne-Prager dynamics by the implicit BDF method with error control (swim.snap_tol); nothing is released, the disk snaps when its dynamics make it, from the imperfection swim.bias (swim.imperfection)."},
     {"swim", "release", PT_ENUM, release_names, OFF(release), 0, NORANGE, 0, 0, "",
      "continuation: where the flat state is released on the way up. \"instability\": at alpha_c,f, where it loses stability (a noiseless disk); \"alpha\": at swim.release_alpha (a snap delayed by noise or by a numerical protocol; must lie in [alpha_c,f, alpha_max]); \"max\": at alpha_max; \"fraction\": at alpha_c,f + swim.release_fraction (alpha_max - alpha_c,f); \"paper\": the paper's protocol (kicks and minimisations, as swim.integrator = \"quasistatic\")."},
     {"swim", "release_fraction", PT_DOUBLE, NULL, OFF(release_fraction), 0, INCL(0, 1), 0, 0.5, "",
@@ -151,17 +153,23 @@ static const pdef params[] = {
     {"swim", "seed_mode", PT_ENUM, seed_mode_names, OFF(seed_mode), 0, NORANGE, 0, 0, "",
      "continuation: which unstable mode seeds a snap when several are unstable: \"axisymmetric\" (the one with the largest axisymmetric part: the dome), \"lowest\" (the most unstable, whatever its shape) or \"nonaxisymmetric\" (the one with the smallest axisymmetric part, to see what the others give). Modes of equal eigenvalue (pairs, on the symmetric lattice) count as one, represented by the projection of a field without symmetry (src/modes.h), so the seed is the same on every machine."},
     {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-10, "R_out",
-     "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position."},
+     "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position; dynamic: of the whole cycle's."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},
     {"swim", "newton_tol", PT_DOUBLE, NULL, OFF(newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-12, "k_out R_out",
      "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",
-     "continuation: the protocol is deterministic and the shape dynamics does not depend on where the swimmer is, so once cycle 1 has returned to its starting shape (checked: cycle_return_error, to 1e-7 R) cycles 2..N repeat it exactly, translated; true writes them as cycle 1's rows shifted by its net displacement (only cycle 1 is integrated), false integrates every cycle."},
+     "continuation: the protocol is deterministic and the shape dynamics does not depend on where the swimmer is, so once cycle 1 has returned to its starting shape (checked: cycle_return_error, to 1e-7 R) cycles 2..N repeat it exactly, translated; true writes them as cycle 1's rows shifted by its net displacement (only cycle 1 is integrated), false integrates every cycle. dynamic: cycles are integrated until one returns to its own start (to 1e-7 R; at short periods the shape may still be relaxing when the next cycle begins), and that cycle, the periodic stroke, is repeated for the rest (true) or every cycle is integrated (false)."},
     {"swim", "permeability", PT_BOOL, NULL, OFF(permeability), 0, NORANGE, 0, 0, "",
      "also compute the permeability |j_S/j_P| of the flat bead disk translating broadside (eq. jS) at n_B = 40, 60, 80, 100, 120 with this scene's a/l0 and mobility (results permeability_nB*, series permeability/*): five dense solves of up to 4143 unknowns, a few seconds, the same for every run of a scene; fig 10's own run computes it for the report."},
-    {"swim", "T_sw", PT_DOUBLE, NULL, OFF(T_sw), 0, INCL(0, 1e9), 0, 0, "eta R_out / k_out",
-     "0: quasi-static alpha steps (the paper's protocol); > 0: continuously driven mode, one cycle lasts T_sw and alpha changes during the dynamics (RKF45), kicks at the same alpha steps."},
+    {"swim", "T_sw", PT_DOUBLE, NULL, OFF(T_sw), 0, INCL(0, 1e13), 0, 0, "eta R_out / k_out",
+     "The swelling period. euler, rkf45, quasistatic: 0 = quasi-static alpha steps (the paper's protocol); > 0: continuously driven mode, one cycle lasts T_sw and alpha changes during the dynamics (RKF45), kicks at the same alpha steps. dynamic: the period of alpha(t) (required, > 0)."},
+    {"swim", "profile", PT_ENUM, profile_names, OFF(profile), 0, NORANGE, 0, 0, "",
+     "dynamic: the swelling's time dependence over one period T: \"ramp\": alpha rises linearly from 1 to alpha_max in T/2 and falls back in T/2 (a constant rate 2 (alpha_max - 1)/T); \"sine\": alpha = 1 + (alpha_max - 1)(1 - cos 2 pi t/T)/2."},
+    {"swim", "imperfection", PT_ENUM, imperfection_names, OFF(imperfection), 0, NORANGE, 0, 0, "",
+     "dynamic: what takes a perfectly symmetric flat disk off the invariant plane z = 0. \"bias\": a static force field along the flat state's critical mode at alpha_c,f (a disk that is never perfectly flat; it acts between disk and frame, so the swimmer stays force-free), of the size that bends the disk at alpha = 1 by swim.bias (linear response, largest bead); \"seed\": no force, the same shape change swim.bias applied once at t = 0 (a check of the integrator: the slow passage then remembers the seed)."},
+    {"swim", "bias", PT_DOUBLE, NULL, OFF(bias), 0, INCL(0, 0.1), 0, 1e-6, "R_out",
+     "dynamic: the imperfection's size, as the largest bead's deflection it produces at alpha = 1 (swim.imperfection). 0: none (the flat state then never leaves z = 0)."},
     {"swim", "snap_jump", PT_DOUBLE, NULL, OFF(snap_jump), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",
      "quasistatic: an alpha step whose minimised shape moves some bead by more than this is a snap and is integrated dynamically."},
     {"swim", "dt", PT_DOUBLE, NULL, OFF(dt), 0, EXCL_INCL(0, 1e3), 0, 0.02, "eta R_out / k_out",
@@ -630,6 +638,11 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         return fail(c, L->line[param_index(d)], "frame.clamped", "task \"%s\" simulates the framed disk: it needs frame.clamped = true%s",
                     p->task == SD_TASK_SWIM ? "swim" : "flow", at);
     }
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_DYNAMIC && !(p->T_sw > 0)) {
+        int ln = L->line[param_index(find_param("swim", "T_sw"))];
+        if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
+        return fail(c, ln, "swim.T_sw", "swim.integrator = \"dynamic\" prescribes alpha(t) over the period swim.T_sw: it needs T_sw > 0%s", at);
+    }
     for (int k = 1; k < p->n_r_far; k++)
         if (!(p->flow_r_far[k] > p->flow_r_far[k - 1])) {
             const pdef *d = find_param("flow", "r_far");
@@ -762,7 +775,8 @@ int sd_scene_load(sd_scene **out, const char *path, const char *quality, char *e
     return sd_scene_load_set(out, path, quality, NULL, 0, err, errlen);
 }
 
-/* Apply one "section.key=value" override to level L, validated like a scene line. */
+/* Apply one "section.key=value" override to level L, validated like a scene line (the relations
+ * between keys are checked once all overrides are applied). */
 static int apply_set(const char *set, level *L, char *err, size_t errlen)
 {
     ctx c = {"--set", err, errlen};
@@ -788,7 +802,6 @@ static int apply_set(const char *set, level *L, char *err, size_t errlen)
         snprintf(key, sizeof key, "--set %.*s", (int)(eq - set), set);
         ctx c2 = {key, err, errlen};
         rc = apply_group(&c2, config_root_setting(&cf), "", text, L);
-        if (!rc) rc = cross_check(&c2, L, "paper");
     }
     config_destroy(&cf);
     return rc;
@@ -897,6 +910,11 @@ int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, con
     /* command-line overrides, last and strongest */
     for (int k = 0; k < nsets; k++)
         if (apply_set(sets[k], sel, err, errlen)) goto done;
+    if (nsets > 0) {
+        /* the keys' relations, once all overrides are in (so their order does not matter) */
+        ctx c3 = {"--set", err, errlen};
+        if (cross_check(&c3, sel, quality)) goto done;
+    }
     s->p = sel->p;
     {
         size_t tot = 1;

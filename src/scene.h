@@ -25,7 +25,9 @@ typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TAS
  * below hold them as int; energy.h, stokes.h and modes.h name swelling.mode, stokes.mobility and
  * swim.seed_mode). */
 typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
-typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3 } sd_swim_integrator;
+typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4 } sd_swim_integrator;
+typedef enum { SD_PROFILE_RAMP = 0, SD_PROFILE_SINE = 1 } sd_swell_profile;
+typedef enum { SD_IMPERFECTION_BIAS = 0, SD_IMPERFECTION_SEED = 1 } sd_imperfection;
 typedef enum { SD_RELEASE_INSTABILITY = 0, SD_RELEASE_ALPHA = 1, SD_RELEASE_MAX = 2, SD_RELEASE_PAPER = 3, SD_RELEASE_FRACTION = 4 } sd_release;
 
 typedef struct {
@@ -86,7 +88,11 @@ typedef struct {
     int integrator;     /* 0 "euler" (as in the paper), 1 "rkf45" (adaptive, error-controlled),
                          * 2 "quasistatic" (equilibria + force-free kinematics; the snap by rkf45 dynamics),
                          * 3 "continuation" (branches followed by continuation, snaps released where
-                         *   swim.release says and integrated by BDF) */
+                         *   swim.release says and integrated by BDF), 4 "dynamic" (alpha(t) over the period
+                         *   T_sw, the whole cycle integrated by BDF) */
+    int profile;        /* dynamic: alpha(t): 0 "ramp" (linear up and down), 1 "sine" */
+    int imperfection;   /* dynamic: 0 "bias" (a static force along the critical mode), 1 "seed" (a shape change at t = 0) */
+    double bias;        /* dynamic: the imperfection's size, the largest bead deflection it gives at alpha = 1 [R], [0, 0.1], default 1e-6 */
     int release;        /* continuation: where the flat state is released on the way up: 0 "instability"
                          * (alpha_c,f), 1 "alpha" (swim.release_alpha), 2 "max" (alpha_max), 3 "paper"
                          * (the quasistatic protocol: kicks and minimisations), 4 "fraction" (swim.release_fraction) */
@@ -96,7 +102,7 @@ typedef struct {
     double seed_break;  /* continuation: the symmetry-free field's part in the seed, relative to the mode, [0, 1], default 0 */
     int seed_mode;      /* continuation: 0 "axisymmetric" (the unstable mode with the largest axisymmetric part), 1 "lowest",
                          * 2 "nonaxisymmetric" (the smallest axisymmetric part) */
-    double snap_tol;    /* continuation: BDF absolute error tolerance [R], default 1e-10 */
+    double snap_tol;    /* continuation, dynamic: BDF absolute error tolerance [R], default 1e-10 */
     double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
     int periodic;       /* continuation: cycles 2..N as cycle 1 translated once it returned to its start (1, default) or integrated (0) */
     int permeability;   /* also compute the bead disk's permeability against n_B (1) or not (0, default) */
@@ -113,8 +119,8 @@ typedef struct {
                            * [eta R / k_out] (group snaps_cycle1), [0, 1e6], default 0 = not saved */
     int snap_frames_max;  /* at most this many snap frames (and ~64 MB), [1, 1000000], default 2000 */
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
-    double T_sw;        /* 0: quasi-static steps (the paper's protocol); > 0: continuously driven mode, one cycle
-                         * lasts T_sw [eta R / k_out] and alpha ramps during the dynamics, [0, 1e9], default 0 */
+    double T_sw;        /* the swelling period [eta R / k_out], [0, 1e13], default 0. euler, rkf45, quasistatic: 0 quasi-static
+                         * steps (the paper's protocol), > 0 continuously driven (alpha ramps during the dynamics); dynamic: > 0 */
 
     /* beads9 (the 9-bead swimmer, fig 13) */
     double b9_a;        /* bead radius [R_out], (0, 0.25), default 0.1 */

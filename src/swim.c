@@ -491,6 +491,8 @@ typedef struct {
     double *P, *H, *J, *vrel;
     long jac;
     int fail;
+    sd_alpha_of_t af;  /* the swelling's time dependence (NULL: alpha fixed) */
+    const void *actx;
     char err[256];
 } snap_ctx;
 
@@ -499,6 +501,7 @@ static int snap_rhs(double t, const double *y, double *dydt, void *vp)
     snap_ctx *c = vp;
     sd_swimmer *sw = c->sw;
     unpack(sw, y);
+    if (c->af) sd_model_set_alpha(sw->md, c->af(t, c->actx));
     double U[3];
     if (sd_swimmer_velocity(sw, c->vrel, U, NULL, NULL)) { c->fail = 1; return GSL_EBADFUNC; }
     for (int k = 0; k < sw->nF; k++) memcpy(dydt + 3 * k, c->vrel + 3 * sw->F[k], 3 * sizeof(double));
@@ -512,6 +515,7 @@ static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void 
     sd_swimmer *sw = c->sw;
     const int m = 3 * sw->nF, dim = m + 3;
     unpack(sw, y);
+    if (c->af) sd_model_set_alpha(sw->md, c->af(t, c->actx));
     if (sd_hess_compute(c->h, sw->md, sw->xr, 0.0) || sd_swimmer_mobility_map(sw, c->P, c->err, sizeof c->err)) {
         if (!c->err[0]) snprintf(c->err, sizeof c->err, "Jacobian: energy not finite");
         c->fail = 1;
@@ -524,7 +528,7 @@ static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void 
     for (int r = 0; r < dim; r++) {
         for (int q = 0; q < m; q++) dfdy[(size_t)r * dim + q] = c->J[r + (size_t)q * dim];
         for (int q = m; q < dim; q++) dfdy[(size_t)r * dim + q] = 0.0; /* the frame's position does not enter */
-        dfdt[r] = 0.0;
+        dfdt[r] = 0.0; /* (msbdf's Newton matrix uses dfdy alone) */
     }
     c->jac++;
     return GSL_SUCCESS;
@@ -699,3 +703,80 @@ done:
     free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
     return rc;
 }
+
+/* ---- driven dynamics by BDF ---- */
+struct sd_bdf {
+    snap_ctx c;
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *d;
+    double *y, *A0, t, h;
+    long steps;
+};
+
+void sd_bdf_free(sd_bdf *b)
+{
+    if (!b) return;
+    if (b->d) gsl_odeiv2_driver_free(b->d);
+    sd_hess_free(b->c.h);
+    free(b->c.P); free(b->c.H); free(b->c.J); free(b->c.vrel); free(b->y); free(b->A0);
+    free(b);
+}
+
+sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double t0, double tol, char *err, size_t errlen)
+{
+    const int m = 3 * sw->nF;
+    const size_t dim = (size_t)m + 3;
+    const sd_mesh *mesh = sw->md->mesh;
+    sd_bdf *b = calloc(1, sizeof *b);
+    if (!b) { snprintf(err, errlen, "out of memory for the BDF integrator"); return NULL; }
+    b->c = (snap_ctx){.sw = sw, .h = sd_hess_create(mesh), .af = af, .actx = actx};
+    b->c.P = malloc(sizeof(double) * dim * (size_t)m);
+    b->c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
+    b->c.J = malloc(sizeof(double) * dim * (size_t)m);
+    b->c.vrel = malloc(sizeof(double) * 3 * (size_t)sw->nv);
+    b->y = malloc(sizeof(double) * dim);
+    b->A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt);
+    b->sys = (gsl_odeiv2_system){snap_rhs, snap_jac, dim, &b->c};
+    if (b->c.h && b->c.P && b->c.H && b->c.J && b->c.vrel && b->y && b->A0)
+        b->d = gsl_odeiv2_driver_alloc_y_new(&b->sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
+    if (!b->d) { snprintf(err, errlen, "out of memory for the BDF integrator (%d beads)", sw->nv); sd_bdf_free(b); return NULL; }
+    tri_areas2(mesh, mesh->x0, b->A0);
+    for (int k = 0; k < sw->nF; k++) memcpy(b->y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
+    memcpy(b->y + m, sw->Z, 3 * sizeof(double));
+    b->t = t0;
+    b->h = 1e-3;
+    if (af) sd_model_set_alpha(sw->md, af(t0, actx));
+    return b;
+}
+
+int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen)
+{
+    sd_swimmer *sw = b->c.sw;
+    const sd_mesh *mesh = sw->md->mesh;
+    const size_t dim = 3 * (size_t)sw->nF + 3;
+    const double t_before = b->t;
+    int st = gsl_odeiv2_evolve_apply(b->d->e, b->d->c, b->d->s, &b->sys, &b->t, t1, &b->h, b->y);
+    if (st != GSL_SUCCESS || b->c.fail) {
+        snprintf(err, errlen, "BDF step failed at t = %.6g eta R/k_out (GSL status %d%s%s): blow-up or a state the energy refuses", b->t, st,
+                 b->c.err[0] ? ": " : "", b->c.err);
+        return 1;
+    }
+    for (size_t k = 0; k < dim; k++)
+        if (!isfinite(b->y[k])) { snprintf(err, errlen, "non-finite state in the BDF integration (blow-up) at t = %.6g eta R/k_out", b->t); return 1; }
+    unpack(sw, b->y);
+    if (b->c.af) sd_model_set_alpha(sw->md, b->c.af(b->t, b->c.actx));
+    int tq = -1;
+    double ar = min_area_ratio(mesh, sw->xr, b->A0, b->A0 + mesh->nt, &tq);
+    if (ar < 1e-3) {
+        snprintf(err, errlen, "the mesh folds over at t = %.6g eta R/k_out: triangle %d has shrunk to %.1e of its reference area; the discrete "
+                 "bending energy is singular there and this motion cannot be followed on this mesh", b->t, tq, ar);
+        return 1;
+    }
+    b->steps++;
+    *t = b->t;
+    if (hstep) *hstep = b->t - t_before;
+    return 0;
+}
+
+long sd_bdf_jacobians(const sd_bdf *b) { return b->c.jac; }
+long sd_bdf_steps(const sd_bdf *b) { return b->steps; }

@@ -145,6 +145,22 @@ enum { SD_SNAP_DECAYED = 3 };
 int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 
+/* Driven dynamics by BDF: the overdamped Stokesian dynamics of the swimmer with alpha a prescribed
+ * function of time, alpha = af(t, actx), integrated by the snap's variable-order BDF (the Jacobian
+ * -P H at the current alpha), absolute error tolerance tol [R] on every free bead coordinate and the
+ * frame's position. Create from the swimmer's current state at time t0 (alpha is set to af(t0)).
+ * sd_bdf_step takes one accepted step towards t1, never beyond it (so t1 is reached exactly), and
+ * leaves the state in the swimmer and alpha in its model; *t is the time reached, *hstep the step.
+ * Returns 0, or non-zero with a message (a failed step, a non-finite state, a triangle collapsing:
+ * the mesh folding over). */
+typedef double (*sd_alpha_of_t)(double t, const void *ctx);
+typedef struct sd_bdf sd_bdf;
+sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double t0, double tol, char *err, size_t errlen);
+int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen);
+long sd_bdf_jacobians(const sd_bdf *b);
+long sd_bdf_steps(const sd_bdf *b);
+void sd_bdf_free(sd_bdf *b);
+
 /* Permeability of the bead disk (paper eq. jS): the flat disk of mesh m with beads of radius a
  * translates rigidly broadside (forces from M^-1); j_S = sum over triangles of the flux of
  * (u - v) through the triangle, u the Rotne-Prager flow field at the triangle's centroid and edge

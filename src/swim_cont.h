@@ -1,4 +1,5 @@
-/* swim_cont: the swim task's continuation protocol (task_swim_cont.c). */
+/* swim_cont: the swim task's protocols that follow branches and dynamics by BDF: continuation
+ * (task_swim_cont.c) and dynamic (task_swim_dyn.c). */
 #ifndef SD_SWIM_CONT_H
 #define SD_SWIM_CONT_H
 
@@ -23,5 +24,10 @@ typedef struct {
 /* The cycles of the continuation protocol (swim.integrator = "continuation"): writes swim/, cycles/,
  * shapes_cycle1/ and the results. Returns 0, or non-zero with a message. */
 int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+
+/* The cycles of the dynamic protocol (swim.integrator = "dynamic", task_swim_dyn.c): alpha(t) over the
+ * period swim.T_sw, the whole cycle integrated by BDF from the scene's imperfection. Writes swim/,
+ * cycles/, shapes_cycle1/, imperfection/ and the results. Returns 0, or non-zero with a message. */
+int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 #endif

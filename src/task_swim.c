@@ -292,6 +292,7 @@ static const swim_protocol protocols[] = {
     [SD_SWIM_RKF45] = {"rkf45", run_stepped, 0, 1},
     [SD_SWIM_QUASISTATIC] = {"quasistatic", run_stepped, 1, 1},
     [SD_SWIM_CONTINUATION] = {"continuation", sd_swim_continuation, 1, 0},
+    [SD_SWIM_DYNAMIC] = {"dynamic", sd_swim_dynamic, 1, 1},
 };
 /* swim.integrator = "continuation" with swim.release = "paper": the quasi-static protocol */
 static const swim_protocol paper_protocol = {"paper", run_stepped, 1, 0};
@@ -309,7 +310,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
     const int n3 = 3 * m->nv;
     if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (the driven mode) needs swim.integrator = \"euler\", \"rkf45\" or \"quasistatic\""); rc = 1; goto done; }
-    if (p->snap_frame_dt > 0 && P->frames && p->T_sw <= 0) {
+    if (p->snap_frame_dt > 0 && P->frames && (p->T_sw <= 0 || p->integrator == SD_SWIM_DYNAMIC)) {
         /* at most ~64 MB of frames */
         rec.dt = p->snap_frame_dt; rec.n3 = n3;
         rec.cap = (int)fmin(p->snap_frames_max, 64e6 / (8.0 * (n3 + 5)));
