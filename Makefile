@@ -69,12 +69,13 @@ TEST_SRC := $(wildcard tests/test_*.c)
 TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
 FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
-# figures not in the paper: fig-release (the release scan of the swimming disk)
-EXTRA_FIGS := release
+# figures not in the paper: fig-release (the release scan of the swimming disk), fig-rate (the
+# dynamic protocol against the swelling period)
+EXTRA_FIGS := release rate
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test test-targets golden test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS))
+.PHONY: all test test-targets golden test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -137,7 +138,7 @@ help:
 # paper protocol's snap point (release-c2f), the paper protocol is done, and that run starts then
 # instead of after the whole walk (measured: at 841 s of 1278, where it had started at 1308 of 1355).
 ALL_FIRST := $(DATA)/fig-10-paper.h5
-ALL_ORDER := 5 8 10 14 6 11 release 1 4 13 2 3 7 9 12
+ALL_ORDER := 5 8 10 14 6 11 release rate 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
@@ -313,6 +314,65 @@ $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf f
 	mv figures/fig-release/$(QUALITY)/fig-release.tmp.pdf figures/fig-release/$(QUALITY)/fig-release.pdf
 	mv figures/fig-release/$(QUALITY)/fig-release.tmp.png figures/fig-release/$(QUALITY)/fig-release.png
 fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png
+
+# fig-rate (not in the paper): fig 10's disk under the dynamic protocol (swim.integrator = "dynamic":
+# alpha(t) over the period T = swim.T_sw, the whole cycle integrated by BDF, the snap where the
+# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias
+# (1e-10 R: the delay past alpha_c,f itself), bias (four biases at T = 1e7), eps0 (no attraction:
+# the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
+# by the integration's own errors at 1e6), sine (the other profile). RATE_TRACE: the
+# periods whose z_CoM over a cycle panel (c) draws. The continuation readings come from fig 10.
+# (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
+# steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
+ifeq ($(QUALITY),paper)
+RATE_SCAN_T := 1e3 1e4 1e5 1e6 1e7 1e8
+RATE_LOWB_T := 1e6 1e7 1e8
+RATE_EPS0_T := 1e6 1e7
+else
+RATE_SCAN_T := 3e2 1e3 1e4 1e5 1e6 1e7 1e8 1e9 1e10
+RATE_LOWB_T := 1e6 1e7 1e8 1e9 1e10
+RATE_EPS0_T := 1e5 1e6 1e7 1e8
+endif
+RATE_SEED_T := 1e5 1e6
+RATE_TRACE := 1e3 1e5 1e8
+RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
+  --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
+$(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$*
+$(DATA)/fig-rate-lowbias-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=1e-10
+$(DATA)/fig-rate-bias-b%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.bias=$*
+$(DATA)/fig-rate-eps0-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set frame.epsilon=0
+$(DATA)/fig-rate-seed-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=1e-3
+$(DATA)/fig-rate-sine.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.profile=sine
+$(DATA)/fig-rate-scan-T%-swim.dat: $(DATA)/fig-rate-scan-T%.h5 bin/snapdisk
+	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
+# the runs as series:period:bias:file
+RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(T):1e-6:$(DATA)/fig-rate-scan-T$(T).h5) \
+  $(foreach T,$(RATE_LOWB_T),lowbias:$(T):1e-10:$(DATA)/fig-rate-lowbias-T$(T).h5) \
+  bias:1e7:1e-4:$(DATA)/fig-rate-bias-b1e-4.h5 bias:1e7:1e-6:$(DATA)/fig-rate-scan-T1e7.h5 bias:1e7:1e-8:$(DATA)/fig-rate-bias-b1e-8.h5 \
+  bias:1e7:1e-10:$(DATA)/fig-rate-lowbias-T1e7.h5 \
+  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5
+RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
+$(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk
+	bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)
+figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png &: figures/fig-rate/plot.gp figures/common.gp $(DATA)/fig-rate.tsv \
+    $(DATA)/fig-rate-results.tsv $(foreach T,$(RATE_TRACE),$(DATA)/fig-rate-scan-T$(T)-swim.dat)
+	@mkdir -p figures/fig-rate/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-rate/$(QUALITY)/fig-rate.tmp'; quality='$(QUALITY)'; traces='$(RATE_TRACE)'" figures/fig-rate/plot.gp
+	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.pdf figures/fig-rate/$(QUALITY)/fig-rate.pdf
+	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.png figures/fig-rate/$(QUALITY)/fig-rate.png
+fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png
 
 # figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
 $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk

@@ -488,7 +488,8 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 typedef struct {
     sd_swimmer *sw;
     sd_hess *h;
-    double *P, *H, *J, *vrel;
+    double *P, *J, *vrel;
+    int *cstart, *cpl;  /* the free beads each free bead's Hessian block couples to (CSR over free beads) */
     long jac;
     int fail;
     sd_alpha_of_t af;  /* the swelling's time dependence (NULL: alpha fixed) */
@@ -509,6 +510,47 @@ static int snap_rhs(double t, const double *y, double *dydt, void *vp)
     return GSL_SUCCESS;
 }
 
+/* The free beads whose Hessian blocks can be nonzero against each free bead: those within two edges of
+ * it (the stars of the bending energy, which couple every two vertices of one star; the springs couple
+ * neighbours, the attraction only a vertex with itself). CSR over the free beads: cpl[cstart[k] ..
+ * cstart[k+1]) for free bead k. Returns 0, or non-zero on allocation failure. */
+static int coupling_pattern(const sd_swimmer *sw, int **cstart, int **cpl)
+{
+    const sd_mesh *m = sw->md->mesh;
+    int *fof = malloc(sizeof(int) * (size_t)m->nv), *mark = malloc(sizeof(int) * (size_t)m->nv), vid[SD_STAR_MAX];
+    int *st = calloc((size_t)sw->nF + 1, sizeof(int)), cap = 64 * sw->nF, n = 0, *l = malloc(sizeof(int) * (size_t)cap);
+    int rc = 1;
+    if (!fof || !mark || !st || !l) goto done;
+    for (int i = 0; i < m->nv; i++) { fof[i] = -1; mark[i] = -1; }
+    for (int k = 0; k < sw->nF; k++) fof[sw->F[k]] = k;
+    for (int k = 0; k < sw->nF; k++) {
+        const int a = sw->F[k];
+        st[k] = n;
+        /* the stars that contain a: a's own and its neighbours' */
+        int na = sd_star_vertices(m, a, vid, SD_STAR_MAX), nb_[SD_STAR_MAX];
+        if (na < 0) goto done;
+        memcpy(nb_, vid, sizeof(int) * (size_t)na);
+        for (int q = 0; q < na; q++) {
+            int vs[SD_STAR_MAX], ns = sd_star_vertices(m, nb_[q], vs, SD_STAR_MAX);
+            if (ns < 0) goto done;
+            for (int r = 0; r < ns; r++) {
+                const int b = vs[r];
+                if (fof[b] < 0 || mark[b] == k) continue;
+                mark[b] = k;
+                if (n == cap) { int *t = realloc(l, sizeof(int) * (size_t)(cap *= 2)); if (!t) goto done; l = t; }
+                l[n++] = fof[b];
+            }
+        }
+    }
+    st[sw->nF] = n;
+    rc = 0;
+done:
+    free(fof); free(mark);
+    if (rc) { free(st); free(l); st = NULL; l = NULL; }
+    *cstart = st; *cpl = l;
+    return rc;
+}
+
 static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void *vp)
 {
     snap_ctx *c = vp;
@@ -521,10 +563,23 @@ static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void 
         c->fail = 1;
         return GSL_EBADFUNC;
     }
-    for (int j = 0; j < m; j++)
-        for (int i = 0; i < m; i++) c->H[i + (size_t)j * m] = sd_hess_get(c->h, 3 * sw->F[i / 3] + i % 3, 3 * sw->F[j / 3] + j % 3);
-    const double mone = -1.0, zero = 0.0;
-    dgemm_("N", "N", &dim, &m, &m, &mone, c->P, &dim, c->H, &m, &zero, c->J, &dim);
+    /* J = -P H, H sparse: column j of J sums the columns of P over the free coordinates coupled to j */
+#pragma omp parallel for schedule(static)
+    for (int jb = 0; jb < sw->nF; jb++)
+        for (int cj = 0; cj < 3; cj++) {
+            const int j = 3 * jb + cj, gj = 3 * sw->F[jb] + cj;
+            double *Jj = c->J + (size_t)j * dim;
+            memset(Jj, 0, sizeof(double) * (size_t)dim);
+            for (int q = c->cstart[jb]; q < c->cstart[jb + 1]; q++) {
+                const int lb = c->cpl[q];
+                for (int ci = 0; ci < 3; ci++) {
+                    const double hij = sd_hess_get(c->h, 3 * sw->F[lb] + ci, gj);
+                    if (hij == 0.0) continue;
+                    const double *Pi = c->P + (size_t)(3 * lb + ci) * dim;
+                    for (int r = 0; r < dim; r++) Jj[r] -= hij * Pi[r];
+                }
+            }
+        }
     for (int r = 0; r < dim; r++) {
         for (int q = 0; q < m; q++) dfdy[(size_t)r * dim + q] = c->J[r + (size_t)q * dim];
         for (int q = m; q < dim; q++) dfdy[(size_t)r * dim + q] = 0.0; /* the frame's position does not enter */
@@ -577,7 +632,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     long p0 = sw->products;
     snap_ctx c = {.sw = sw, .h = sd_hess_create(sw->md->mesh)};
     c.P = malloc(sizeof(double) * dim * (size_t)m);
-    c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
+    coupling_pattern(sw, &c.cstart, &c.cpl);
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);
     double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3), *xsad = malloc(sizeof(double) * (size_t)n3);
@@ -586,7 +641,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.cstart || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
     d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
@@ -700,7 +755,7 @@ done:
     info->products = sw->products - p0;
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
-    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
+    free(c.P); free(c.cstart); free(c.cpl); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
     return rc;
 }
 
@@ -718,7 +773,7 @@ void sd_bdf_free(sd_bdf *b)
     if (!b) return;
     if (b->d) gsl_odeiv2_driver_free(b->d);
     sd_hess_free(b->c.h);
-    free(b->c.P); free(b->c.H); free(b->c.J); free(b->c.vrel); free(b->y); free(b->A0);
+    free(b->c.P); free(b->c.cstart); free(b->c.cpl); free(b->c.J); free(b->c.vrel); free(b->y); free(b->A0);
     free(b);
 }
 
@@ -731,13 +786,13 @@ sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double
     if (!b) { snprintf(err, errlen, "out of memory for the BDF integrator"); return NULL; }
     b->c = (snap_ctx){.sw = sw, .h = sd_hess_create(mesh), .af = af, .actx = actx};
     b->c.P = malloc(sizeof(double) * dim * (size_t)m);
-    b->c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
+    coupling_pattern(sw, &b->c.cstart, &b->c.cpl);
     b->c.J = malloc(sizeof(double) * dim * (size_t)m);
     b->c.vrel = malloc(sizeof(double) * 3 * (size_t)sw->nv);
     b->y = malloc(sizeof(double) * dim);
     b->A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt);
     b->sys = (gsl_odeiv2_system){snap_rhs, snap_jac, dim, &b->c};
-    if (b->c.h && b->c.P && b->c.H && b->c.J && b->c.vrel && b->y && b->A0)
+    if (b->c.h && b->c.P && b->c.cstart && b->c.J && b->c.vrel && b->y && b->A0)
         b->d = gsl_odeiv2_driver_alloc_y_new(&b->sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!b->d) { snprintf(err, errlen, "out of memory for the BDF integrator (%d beads)", sw->nv); sd_bdf_free(b); return NULL; }
     tri_areas2(mesh, mesh->x0, b->A0);

@@ -133,8 +133,9 @@ static void frame(dyn_t *c, double t, int force)
 
 /* The flat state's instability: alpha_c,f (the root of lambda_min on the flat branch, walked from
  * alpha = 1 in steps da) and its critical mode v (3 nv, largest free coordinate 1, mean z > 0).
- * x1 gets the flat state at alpha = 1. Returns 0 (acf = NAN: stable up to alpha_max), or non-zero. */
-static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *acf, double *v)
+ * x1 gets the flat state at alpha = 1, xc the one at alpha_c,f. Returns 0 (acf = NAN: stable up to
+ * alpha_max), or non-zero. */
+static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *acf, double *v, double *xc)
 {
     const int n3 = c->n3;
     double *x = malloc(sizeof(double) * (size_t)n3 * 2), *xprev = x + n3;
@@ -168,6 +169,7 @@ static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_ri
     double vmax = 0;
     for (int k = 0; k < n3; k++) { if (c->md->fixed[k]) v[k] = 0; vmax = fmax(vmax, fabs(v[k])); }
     for (int k = 0; k < n3; k++) v[k] /= vmax;
+    memcpy(xc, x, sizeof(double) * (size_t)n3);
 done:
     free(x); free(vec);
     return rc;
@@ -178,7 +180,7 @@ static double rayleigh(dyn_t *c, const double *x, const double *v)
 {
     const int n3 = c->n3;
     const double eps = 1e-6;
-    double *xp = malloc(sizeof(double) * (size_t)n3 * 3), *gp = xp + n3, *gm = gp + n3, num = 0, den = 0;
+    double *xp = calloc((size_t)n3 * 3, sizeof(double)), *gp = xp + n3, *gm = gp + n3, num = 0, den = 0;
     if (!xp) return NAN;
     for (int k = 0; k < n3; k++) xp[k] = x[k] + eps * v[k];
     sd_model_energy(c->md, xp, gp, NULL);
@@ -187,6 +189,93 @@ static double rayleigh(dyn_t *c, const double *x, const double *v)
     for (int k = 0; k < n3; k++) if (!c->md->fixed[k]) { num += v[k] * (gp[k] - gm[k]) / (2 * eps); den += v[k] * v[k]; }
     free(xp);
     return num / den;
+}
+
+/* The slope s = d mu / d alpha at alpha_c,f of the critical mode's growth rate mu under the constrained
+ * dynamics dx/dt = -P grad E: at a simple zero eigenvalue of H with mode v, the eigenvalue of -P H
+ * through zero moves as mu' = -lambda_v' |v|^2 / (v . P^-1 v) (the generalised problem H u = sigma P^-1 u),
+ * with lambda_v = v.H v / v.v (central differences of the flat states at alpha_c,f +- 1e-5) and P the
+ * free beads' block of the mobility map at the flat state xc. The linear slow-passage estimate of the
+ * delay is then delta^2 / r = (2/s) ln(X / beta) + (1/s) ln(s r / 2 pi), a line in ln r of slope 1/s.
+ * NAN on failure. */
+extern void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb, int *info);
+static double growth_slope(dyn_t *c, sd_flat_branch *f, double acf, const double *xc, const double *v)
+{
+    const int n3 = c->n3, nF = sd_swimmer_nfree(c->sw), m = 3 * nF;
+    const double d = 1e-5;
+    double *xp = malloc(sizeof(double) * (size_t)n3 * 2), *xm = xp ? xp + n3 : NULL;
+    double *P = malloc(sizeof(double) * (size_t)(m + 3) * m), *A = malloc(sizeof(double) * (size_t)m * m), *y = malloc(sizeof(double) * m);
+    int *fi = malloc(sizeof(int) * nF);
+    double out = NAN;
+    if (!xp || !P || !A || !y || !fi) goto done;
+    memcpy(xp, xc, sizeof(double) * (size_t)n3);
+    memcpy(xm, xc, sizeof(double) * (size_t)n3);
+    if (sd_flat_branch_at(f, acf, acf + d, xp, NULL) || sd_flat_branch_at(f, acf, acf - d, xm, NULL)) goto done;
+    sd_model_set_alpha(c->md, acf + d);
+    const double lp = rayleigh(c, xp, v);
+    sd_model_set_alpha(c->md, acf - d);
+    const double lm = rayleigh(c, xm, v);
+    sd_model_set_alpha(c->md, acf);
+    const double Z0[3] = {0, 0, 0};
+    sd_swimmer_set_state(c->sw, xc, Z0);
+    char e[256];
+    if (sd_swimmer_mobility_map(c->sw, P, e, sizeof e)) goto done;
+    /* the free beads in the map's order: the coordinates the frame does not hold, vertex by vertex */
+    int q = 0;
+    for (int i = 0; i < c->m->nv && q < nF; i++) if (!c->md->fixed[3 * i]) fi[q++] = i;
+    double vv = 0;
+    for (int k = 0; k < m; k++) { y[k] = v[3 * fi[k / 3] + k % 3]; vv += y[k] * y[k]; }
+    for (int j = 0; j < m; j++) for (int i = 0; i < m; i++) A[i + (size_t)j * m] = 0.5 * (P[i + (size_t)j * (m + 3)] + P[j + (size_t)i * (m + 3)]);
+    double vy = 0;
+    double *vc = malloc(sizeof(double) * m);
+    if (!vc) goto done;
+    memcpy(vc, y, sizeof(double) * m);
+    int one = 1, info = 0;
+    dposv_("L", &m, &one, A, &m, y, &m, &info);
+    if (info == 0) {
+        for (int k = 0; k < m; k++) vy += vc[k] * y[k];
+        out = -((lp - lm) / (2 * d)) * vv / vy;
+    }
+    free(vc);
+done:
+    free(xp); free(P); free(A); free(y); free(fi);
+    return out;
+}
+
+/* The linear entry-exit point of a one-time seed: the flat branch walked from alpha = 1 to alpha_max in
+ * steps da (x1: its state at alpha = 1), the critical mode's stiffness lambda_v(alpha) = v.H v / v.v
+ * along it, and the alpha > alpha_c,f where its integral from 1 returns to zero: a seed that decayed as
+ * exp(-int mu dt) grows back to its size there (mu = -lambda_v times the mode's mobility, taken constant
+ * along the flat branch; a ramp's dt = d alpha / r). NAN if it does not return below alpha_max. */
+static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const double *v, double da)
+{
+    const int n3 = c->n3;
+    const double amax = c->p->swim_alpha_max;
+    double *x = malloc(sizeof(double) * (size_t)n3), a = 1.0, I = 0, out = NAN;
+    if (!x) return NAN;
+    memcpy(x, x1, sizeof(double) * (size_t)n3);
+    sd_model_set_alpha(c->md, 1.0);
+    double l0 = rayleigh(c, x, v);
+    while (a < amax) {
+        const double an = fmin(amax, a + da);
+        if (sd_flat_branch_at(f, a, an, x, NULL)) break;
+        sd_model_set_alpha(c->md, an);
+        const double ln = rayleigh(c, x, v), In = I + 0.5 * (l0 + ln) * (an - a);
+        if (I > 0 && In <= 0) {
+            /* the integral's zero in (a, an): lambda_v linear over the step */
+            const double A = 0.5 * (ln - l0) / (an - a), B = l0;
+            double u = an - a;
+            if (fabs(A) > 0) {
+                const double disc = B * B - 4 * A * I;
+                if (disc >= 0) { const double u1 = (-B - sqrt(disc)) / (2 * A), u2 = (-B + sqrt(disc)) / (2 * A); u = (u1 >= 0 && u1 <= an - a) ? u1 : u2; }
+            }
+            out = a + u;
+            break;
+        }
+        I = In; l0 = ln; a = an;
+    }
+    free(x);
+    return out;
 }
 
 /* Newton (only the frame held) at alpha from x (updated): converged and stable 0, not converged 1,
@@ -308,10 +397,12 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     const double w0 = omp_get_wtime();
 
     /* ---- the imperfection ---- */
-    double acf = NAN, lam1 = NAN, a_end = NAN, lam_end = NAN, fmax_b = 0;
+    double acf = NAN, lam1 = NAN, a_end = NAN, lam_end = NAN, fmax_b = 0, slope = NAN, a_exit = NAN;
     int end_fold = -1;
     long newton_it = 0;
-    if (critical_mode(&c, &flat, bd, &rings, da, x1, &acf, v)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (critical_mode(&c, &flat, bd, &rings, da, x1, &acf, v, xstart)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (isfinite(acf)) slope = growth_slope(&c, &flat, acf, xstart, v);
+    if (isfinite(acf) && p->imperfection == SD_IMPERFECTION_SEED) a_exit = entry_exit(&c, &flat, x1, v, da);
     if (!isfinite(acf) && p->bias > 0) {
         snprintf(err, errlen, "the flat state stays stable up to alpha_max = %g: it has no critical mode to put the imperfection along "
                  "(swim.bias > 0); raise swim.alpha_max or set swim.bias = 0", p->swim_alpha_max);
@@ -423,8 +514,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         fprintf(stderr, "snapdisk: warning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
                 "the results are the last cycle's (raise swim.cycles)\n", p->cycles, ret_last);
     const int pc = periodic_cycle >= 0 ? periodic_cycle : integrated - 1;
-    double tu, au, td, ad;
+    double tu, au, td, ad, tu1, au1, td1, ad1;
     snap_points(&c, cstart[pc], cstart[pc + 1], p->dz_flat, &L, &tu, &au, &td, &ad);
+    snap_points(&c, cstart[0], cstart[1], p->dz_flat, &L, &tu1, &au1, &td1, &ad1);
     {
         char path[64];
         for (int k = 0; k < D_NCOL && !rc; k++) {
@@ -460,6 +552,8 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"end_bias_fold", isfinite(a_end) ? (double)end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium nearby (a fold); 0: it finds one that is unstable (the biased branch loses stability)"},
             {"lambda_end_bias", lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
             {"critical_mode_axisymmetry", axi, "1", "fraction of the critical mode's z norm in its ring averages"},
+            {"growth_slope", slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
+            {"alpha_exit_seed", a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
             {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},
             {"bias_force_max", c.md->bias ? fmax_b : NAN, "k_out R", "the largest component of the bias force"},
             {"bias_stiffness", lam1, "k_out", "the critical mode's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * this * v)"},
@@ -468,6 +562,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"phase_snap_up", isfinite(tu) ? tu - pc : NAN, "T_sw", "time of the snap up within the periodic cycle"},
             {"phase_snap_down", isfinite(td) ? td - pc : NAN, "T_sw", "time of the snap down within the periodic cycle (> 1: after its end)"},
             {"alpha_snap", au, "1", "alpha of the snap up (= alpha_snap_up)"},
+            {"alpha_snap_up_cycle1", au1, "1", "alpha_snap_up of the first cycle (with imperfection = seed: the seed's own passage)"},
+            {"phase_snap_up_cycle1", tu1, "T_sw", "its time in the first cycle"},
+            {"alpha_snap_down_cycle1", ad1, "1", "alpha_snap_down of the first cycle"},
             {"delay_up", au - acf, "1", "alpha_snap_up - alpha_c,f"},
             {"delay_up_bias", au - a_end, "1", "alpha_snap_up - alpha_end_bias (the delay past the biased branch's end)"},
             {"dz_max", dzmax, "R", "largest shape height in the first cycle"},

@@ -1,7 +1,7 @@
 /* swimdyn: the dynamic protocol of the swimming disk (swim.integrator = "dynamic").
  *
- * The bias term's gradient against finite differences; the driven BDF at constant alpha against
- * the snap's fixed-alpha relaxation; and three laws of the whole cycle as dynamics on fig 10's disk
+ * The bias term's gradient against finite differences; the sparsity the BDF's Jacobian -P H relies on
+ * (a Hessian entry vanishes between vertices more than two edges apart); and three laws of the whole cycle as dynamics on fig 10's disk
  * at its draft size (n_B = 24): the slow limit (a long period with a small bias snaps at the biased
  * branch's end and swims as the continuation released at alpha_c,f), the delay past alpha_c,f
  * growing with the rate as a power 0.4..0.6 (linear slow passage: 1/2 up to a logarithm), and the
@@ -10,6 +10,7 @@
 #include "tests.h"
 #include "../src/energy.h"
 #include "../src/mesh.h"
+#include "../src/stability.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -48,6 +49,57 @@ START_TEST(test_bias_gradient)
     ck_assert(worst < 1e-5);
     md->bias = NULL;
     free(x); free(g); free(g0); free(b);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
+/* the BDF Jacobian -P H sums, for each column, only the columns of P of the vertices within two edges
+ * (swim.c, coupling_pattern): every nonzero Hessian entry of a generic (curved, swollen) framed disk
+ * must lie within that pattern */
+START_TEST(test_hessian_pattern)
+{
+    sd_mesh *m;
+    char err[256];
+    ck_assert_int_eq(sd_mesh_disk(&m, 32, 0.5, err, sizeof err), 0);
+    sd_model *md = sd_model_create(m, 1.0, 1066.0, 0);
+    ck_assert_ptr_nonnull(md);
+    ck_assert_int_eq(sd_model_frame(md, 0, 1, 4e-7, 0.01, 0.2, 0), 0);
+    md->swell = SD_SWELL_HOMOGENEOUS;
+    sd_model_set_alpha(md, 1.02);
+    const int nv = m->nv, n3 = 3 * nv;
+    double *x = malloc(sizeof(double) * n3);
+    for (int i = 0; i < nv; i++) {
+        const double *p0 = m->x0 + 3 * i, r2 = p0[0] * p0[0] + p0[1] * p0[1];
+        x[3 * i] = p0[0] * (1 + 0.01 * sin(4.0 * i)); x[3 * i + 1] = p0[1] * (1 + 0.01 * cos(3.0 * i));
+        x[3 * i + 2] = md->fixed[3 * i + 2] ? 0.0 : 0.2 * (1 - r2) + 0.01 * sin(7.0 * i);
+    }
+    sd_hess *h = sd_hess_create(m);
+    ck_assert_ptr_nonnull(h);
+    ck_assert_int_eq(sd_hess_compute(h, md, x, 0.0), 0);
+    int *near = calloc((size_t)nv * nv, sizeof(int)), vid[SD_STAR_MAX], vs[SD_STAR_MAX];
+    for (int a = 0; a < nv; a++) {
+        int na = sd_star_vertices(m, a, vid, SD_STAR_MAX);
+        ck_assert(na > 0);
+        for (int q = 0; q < na; q++) {
+            int ns = sd_star_vertices(m, vid[q], vs, SD_STAR_MAX);
+            for (int r = 0; r < ns; r++) near[(size_t)a * nv + vs[r]] = 1;
+        }
+    }
+    long nonzero = 0, outside = 0, inside = 0;
+    for (int i = 0; i < n3; i++)
+        for (int j = 0; j < n3; j++) {
+            if (md->fixed[i] || md->fixed[j]) continue;
+            const int in = near[(size_t)(i / 3) * nv + j / 3];
+            inside += in;
+            if (sd_hess_get(h, i, j) != 0.0) { nonzero++; if (!in) outside++; }
+        }
+    printf("MEASURED: Hessian of a curved swollen framed disk (n_B = 32, %d vertices): %ld nonzero free entries, %ld outside the two-edge pattern "
+           "(%ld entries in it, %.1f %% of the dense matrix)\n", nv, nonzero, outside, inside, 100.0 * inside / ((double)n3 * n3));
+    ck_assert(nonzero > 0);
+    ck_assert_int_eq(outside, 0);
+    free(near); free(x);
+    sd_hess_free(h);
     sd_model_free(md);
     sd_mesh_free(m);
 }
@@ -142,6 +194,7 @@ Suite *suite_swimdyn(void)
     Suite *s = suite_create("swimdyn");
     TCase *tc = tcase_create("core");
     tcase_add_test(tc, test_bias_gradient);
+    tcase_add_test(tc, test_hessian_pattern);
     suite_add_tcase(s, tc);
     TCase *tl = tcase_create("laws");
     tcase_set_timeout(tl, 900);

@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# fig-rate: the dynamic protocol (swim.integrator = "dynamic") on fig 10's disk, against the swelling
+# period. Usage: results.sh DATA_DIR TABLE RESULTS RUN...   with RUN = series:period:bias:file.h5
+# (series: scan, lowbias, bias, eps0, seed). Writes TABLE (a row per run) and RESULTS (the laws).
+# The continuation readings of the same disk and mesh come from fig-10-results.tsv (alpha_c,f, the
+# fold alpha_c3,f, the nets released at alpha_c,f and at alpha_max); the hydrogel's units from
+# data/published.tsv.
+set -euo pipefail
+d=$1 table=$2 res=$3
+shift 3
+sd=./bin/snapdisk
+pub=data/published.tsv
+f10=$d/fig-10-results.tsv
+[ -f "$f10" ] || { echo "figures/fig-rate/results.sh: $f10 is missing" >&2; exit 1; }
+key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
+{
+  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\n'
+  for r in "$@"; do
+    IFS=: read -r s T b f <<< "$r"
+    [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
+    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" '{v[$1] = $2}
+      function g(k) {return (k in v) ? v[k] : "nan"}
+      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
+           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope")}'
+  done
+} > "$table"
+acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
+ninst=$(key "$f10" dz_com_per_cycle_instability); nmax=$(key "$f10" dz_com_per_cycle_release_max)
+amax=$(h5dump -a /swim.alpha_max "$d/fig-10.h5" | awk '/\(0\)/ {print $2; exit}')
+# the continuation's cost per cycle: fig 10's two-cycle run, both integrated (no permeability)
+wcont=$(h5dump -a /wall_time_s "$d/fig-10-cycles2.h5" | awk '/\(0\)/ {print $2 / 2; exit}')
+awk -F'\t' -v wcont="$wcont" -v acf="$acf" -v ac3="$ac3" -v ninst="$ninst" -v nmax="$nmax" -v amax="$amax" -v pub="$pub" '
+function abs(x) {return x < 0 ? -x : x}
+function isnum(x) {return x != "nan" && x != "" && x == x + 0}
+# least-squares slope of log y against log x over points lo..hi of series arrays X, Y (global)
+function slope(X, Y, lo, hi,   i, n, sx, sy, sxx, sxy, lx, ly) {
+  n = 0; sx = sy = sxx = sxy = 0
+  for (i = lo; i <= hi; i++) { lx = log(X[i]); ly = log(Y[i]); n++; sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx)
+}
+# the steady range of a power law y(x) given at n points (x ascending): the longest run of >= 3
+# consecutive points whose local exponents (between neighbours) all lie within 0.1 of their mean;
+# sets FLO, FHI and returns the fitted exponent (nan if there is none)
+function steady(X, Y, n,   i, j, k, m, e, lo, hi, best, ok) {
+  best = 0; FLO = FHI = 0
+  for (i = 1; i <= n; i++) for (j = i + 2; j <= n; j++) {
+    m = 0; for (k = i; k < j; k++) { e[k] = log(Y[k + 1] / Y[k]) / log(X[k + 1] / X[k]); m += e[k] / (j - i) }
+    ok = 1; for (k = i; k < j; k++) if (abs(e[k] - m) > 0.1) ok = 0
+    if (ok && j - i + 1 > best) { best = j - i + 1; FLO = i; FHI = j }
+  }
+  return best ? slope(X, Y, FLO, FHI) : "nan"
+}
+FNR == NR {
+  if ($1 ~ /^#/) next
+  s = $1; T = $2 + 0
+  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16
+  next
+}
+{ if ($1 !~ /^#/) pv[$1] = $2 }
+END {
+  # units of the hydrogel disk: eta R / k_out, k_out = (sqrt 3 / 2) Y h
+  R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]
+  u10 = eta * R / (sqrt(3) / 2 * pv["hydrogel_Y3D_low"] * h); u100 = eta * R / (sqrt(3) / 2 * pv["hydrogel_Y3D_high"] * h)
+  Tpaper = 1 / pv["hydrogel_f_sw"]
+  printf "alpha_c_f\t%.10g\t1\tthe flat state'"'"'s instability, from the continuation of the same disk and mesh (fig-10)\n", acf
+  printf "alpha_c3_f\t%.10g\t1\tthe dome'"'"'s fold, from the same continuation\n", ac3
+  printf "net_per_cycle_instability\t%.10g\tR\tthe continuation reading released at alpha_c,f (fig-10)\n", ninst
+  printf "net_per_cycle_release_max\t%.10g\tR\tthe continuation reading released at alpha_max (fig-10)\n", nmax
+  # ---- the period scan (the scene'"'"'s bias) ----
+  ns = n["scan"]
+  for (k = 1; k <= ns; k++) { x[k] = P["scan", k] }
+  printf "period_slowest\t%.10g\teta R / k_out\tthe slowest period of the scan\n", P["scan", ns]
+  printf "alpha_snap_up_slow\t%.10g\t1\talpha_snap_up at the slowest period of the scan (bias %s R)\n", AU["scan", ns], B["scan", ns]
+  printf "alpha_end_bias\t%.10g\t1\tthe end of the biased branch at the scan'"'"'s bias (its static snap point)\n", AE["scan", ns]
+  printf "net_per_cycle_slow\t%.10g\tR\tnet per cycle at the slowest period of the scan\n", NET["scan", ns]
+  printf "net_per_cycle_fast\t%.10g\tR\tnet per cycle at the fastest period of the scan (%.3g eta R / k_out)\n", NET["scan", 1], P["scan", 1]
+  big = 0; for (k = 1; k <= ns; k++) if (abs(NET["scan", k]) > abs(big)) { big = NET["scan", k]; Tbig = P["scan", k] }
+  printf "net_per_cycle_largest\t%.10g\tR\tthe net per cycle of largest magnitude over the scan\n", big
+  printf "period_net_largest\t%.10g\teta R / k_out\tthe period where it is found\n", Tbig
+  aup = 0; for (k = 1; k <= ns; k++) if (AU["scan", k] > aup) { aup = AU["scan", k]; Taup = P["scan", k] }
+  printf "alpha_snap_up_largest\t%.10g\t1\tthe latest snap up over the scan (alpha_max = %s)\n", aup, amax
+  # T*: where the snap up reaches alpha_max (the release-at-alpha_max reading), by log interpolation
+  Ts = "nan"
+  for (k = ns; k > 1; k--) if (AU["scan", k] < amax && AU["scan", k - 1] >= amax) {
+    w = (amax - AU["scan", k]) / (AU["scan", k - 1] - AU["scan", k]); Ts = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))) }
+  printf "period_star\t%s\teta R / k_out\tthe period at which the snap up reaches alpha_max (nan: not within the scan; alpha_snap_up_largest says how far it gets)\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts)
+  printf "period_star_seconds_Y10kPa\t%s\ts\tperiod_star for the hydrogel disk (R = %g um, h = %g um, water), Y = 10 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u10), R * 1e6, h * 1e6
+  printf "period_star_seconds_Y100kPa\t%s\ts\tthe same at Y = 100 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u100)
+  # where |net| equals the alpha_max reading'"'"'s |net|
+  Tn = "nan"
+  for (k = ns; k > 1; k--) if (abs(NET["scan", k]) < abs(nmax) && abs(NET["scan", k - 1]) >= abs(nmax)) {
+    w = log(abs(nmax) / abs(NET["scan", k])) / log(abs(NET["scan", k - 1]) / abs(NET["scan", k])); Tn = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))) }
+  printf "period_net_max\t%s\teta R / k_out\tthe longest period at which |net per cycle| reaches that of the alpha_max reading (nan: nowhere in the scan)\n", Tn == "nan" ? "nan" : sprintf("%.6g", Tn)
+  printf "time_unit_seconds_Y10kPa\t%.6g\ts\tthe time unit eta R / k_out of the hydrogel disk, Y = 10 kPa (k_out = (sqrt 3/2) Y h)\n", u10
+  printf "time_unit_seconds_Y100kPa\t%.6g\ts\tthe same at Y = 100 kPa\n", u100
+  printf "period_paper_Y10kPa\t%.6g\teta R / k_out\tthe paper'"'"'s swelling period 1/f_sw = %g s in the simulation'"'"'s unit, Y = 10 kPa\n", Tpaper / u10, Tpaper
+  printf "period_paper_Y100kPa\t%.6g\teta R / k_out\tthe same at Y = 100 kPa\n", Tpaper / u100
+  printf "tau_h_paper_units_Y10kPa\t%.6g\teta R / k_out\tthe paper'"'"'s tau_h = %g s in the simulation'"'"'s unit, Y = 10 kPa\n", pv["hydrogel_tau_h"] / u10, pv["hydrogel_tau_h"]
+  # the snap at the paper'"'"'s period (log interpolation in the scan)
+  for (j = 1; j <= 2; j++) {
+    Tp = Tpaper / (j == 1 ? u10 : u100); ap = "nan"; np = "nan"
+    for (k = 1; k < ns; k++) if (P["scan", k] <= Tp && P["scan", k + 1] >= Tp) {
+      w = log(Tp / P["scan", k]) / log(P["scan", k + 1] / P["scan", k]); ap = AU["scan", k] + w * (AU["scan", k + 1] - AU["scan", k]); np = NET["scan", k] + w * (NET["scan", k + 1] - NET["scan", k]) }
+    printf "alpha_snap_up_paper_period_%s\t%s\t1\talpha_snap_up at the paper'"'"'s period (Y = %s), interpolated in log T\n", j == 1 ? "Y10kPa" : "Y100kPa", ap == "nan" ? "nan" : sprintf("%.8g", ap), j == 1 ? "10 kPa" : "100 kPa"
+    printf "net_per_cycle_paper_period_%s\t%s\tR\tnet per cycle there, interpolated\n", j == 1 ? "Y10kPa" : "Y100kPa", np == "nan" ? "nan" : sprintf("%.6g", np)
+  }
+  # ---- delay laws (against the rate r = d alpha/dt) ----
+  # the snap up in its two regimes. Bifurcation regime (the low-bias series, delays > 10 times the
+  # bias shift alpha_c,f - alpha_end): the delay past alpha_c,f; linear slow passage through a crossing
+  # at growth rate mu = s (alpha - alpha_c,f): delta^2 / r = const + k ln r with k = 1/s if the jump
+  # comes at a fixed amplitude (a pitchfork), 2/s if at an amplitude ~ delta (a transcritical
+  # crossing, from the asymmetry of the attraction): so delta ~ r^1/2 up to that logarithm. Fold regime (the
+  # bias of the scan, delays past the biased end below its shift): a saddle-node, delta ~ r^2/3.
+  s = "lowbias"; m = 0; delete X; delete Y; delete Q
+  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - acf; if (isnum(AU[s, k]) && dl > 10 * (acf - AE[s, k])) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
+  eup = m >= 2 ? slope(X, Y, 1, m) : "nan"
+  printf "delay_exponent_up\t%s\t1\tfitted exponent of alpha_snap_up - alpha_c,f against the rate, low-bias series (%s R), where the delay exceeds 10 times the bias shift (%d periods, rates %s): 1/2 up to a logarithmic correction\n", \
+    eup == "nan" ? "nan" : sprintf("%.6g", eup), B[s, 1], m, m ? sprintf("%.3g to %.3g", X[1], X[m]) : "none"
+  if (m >= 2) {
+    sx = sy = sxx = sxy = 0
+    for (k = 1; k <= m; k++) { lx = log(X[k]); yy = Y[k] * Y[k] / X[k]; sx += lx; sy += yy; sxx += lx * lx; sxy += lx * yy }
+    kk = (m * sxy - sx * sy) / (m * sxx - sx * sx)
+    printf "delay_log_slope\t%.6g\teta R / k_out\tthe slope k of delta^2 / r against ln r over the same points (linear theory: 1/s at a pitchfork, 2/s at a transcritical crossing)\n", kk
+    printf "growth_slope\t%.6g\t1 / (eta R / k_out)\ts = d mu / d alpha at alpha_c,f from the linearised constrained dynamics (the run'"'"'s growth_slope)\n", GS[s, 1]
+    printf "delay_log_slope_times_s\t%.6g\t1\tk s (1: the pitchfork estimate, 2: the transcritical one)\n", kk * GS[s, 1]
+  }
+  s = "scan"; m = 0; delete X; delete Y
+  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - AE[s, k]; if (isnum(AU[s, k]) && dl > 0 && dl < acf - AE[s, k]) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
+  e = m >= 2 ? slope(X, Y, 1, m) : "nan"
+  printf "delay_exponent_up_fold\t%s\t1\tfitted exponent of alpha_snap_up - alpha_end_bias against the rate, the scan (bias %s R), where the delay is below the bias shift (%d periods, rates %s): the saddle-node estimate is 2/3\n", \
+    e == "nan" ? "nan" : sprintf("%.6g", e), B[s, 1], m, m ? sprintf("%.3g to %.3g", X[1], X[m]) : "none"
+  m = 0; delete X; delete Y
+  for (k = ns; k >= 1; k--) { dl = ac3 - AD["scan", k]; if (isnum(AD["scan", k]) && dl > 0) { m++; X[m] = RATE["scan", k]; Y[m] = dl } }
+  e = m >= 3 ? steady(X, Y, m) : "nan"
+  printf "delay_exponent_down\t%s\t1\tfitted exponent of alpha_c3,f - alpha_snap_down against the rate (the scan), over its steady range (rates %s; saddle-node estimate 2/3)\n", e == "nan" ? "nan" : sprintf("%.6g", e), e == "nan" ? "none" : sprintf("%.3g to %.3g", X[FLO], X[FHI])
+  # ---- the dependence on the bias at one period ----
+  for (k = 1; k <= n["bias"]; k++) printf "alpha_snap_up_bias_%s\t%.10g\t1\talpha_snap_up at period %s with bias %s R\n", B["bias", k], AU["bias", k], P["bias", k], B["bias", k]
+  for (k = 1; k <= n["bias"]; k++) printf "alpha_end_bias_%s\t%.10g\t1\tthe biased branch'"'"'s end with bias %s R\n", B["bias", k], AE["bias", k], B["bias", k]
+  m = 0; delete X; delete Y
+  for (k = 1; k <= n["bias"]; k++) if (acf - AE["bias", k] > 0) { m++; X[m] = B["bias", k]; Y[m] = acf - AE["bias", k] }
+  if (m >= 2) printf "end_shift_exponent\t%.6g\t1\tfitted exponent of alpha_c,f - alpha_end_bias against the bias (1/2: a transcritical imperfect bifurcation, 2/3: a subcritical pitchfork)\n", slope(X, Y, 1, m)
+  # ---- the slow limit: agreement to 1 % ----
+  s = "lowbias"; Ta = "nan"; Tq = "nan"
+  for (k = n[s]; k >= 1; k--) { if (abs(AU[s, k] - AE[s, k]) / (AE[s, k] - 1) < 0.01) Ta = P[s, k]; else break }
+  for (k = n[s]; k >= 1; k--) { if (abs(NET[s, k] - ninst) / abs(ninst) < 0.01) Tq = P[s, k]; else break }
+  printf "period_alpha_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) alpha_snap_up - 1 agrees with alpha_end_bias - 1 to 1 %% (nan: not in the scan)\n", Ta
+  printf "period_net_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) the net per cycle agrees with the instability reading to 1 %% (nan: not in the scan)\n", Tq
+  Tc = Ta == "nan" ? P[s, n[s]] : Ta; wc = "nan"
+  for (k = 1; k <= n[s]; k++) if (P[s, k] == Tc) wc = WALL[s, k]
+  printf "wall_cycle_continuation\t%.6g\ts\tthe continuation protocol'"'"'s wall time per cycle, same disk and mesh (fig-10-cycles2: two cycles integrated)\n", wcont
+  printf "wall_cycle_dynamic\t%s\ts\tthe dynamic protocol'"'"'s wall time per cycle at period %g (period_alpha_1pc, else the slowest of the low-bias series)\n", wc, Tc
+  if (wc != "nan") printf "cost_ratio_dynamic_continuation\t%.4g\t1\twall_cycle_dynamic / wall_cycle_continuation\n", wc / wcont
+  printf "net_per_cycle_slow_lowbias\t%.10g\tR\tnet per cycle at the low-bias series'"'"' slowest period %s\n", NET[s, n[s]], P[s, n[s]]
+  printf "alpha_snap_up_slow_lowbias\t%.10g\t1\talpha_snap_up there (its biased end: %.10g)\n", AU[s, n[s]], AE[s, n[s]]
+  # ---- eps = 0: the net from the lag alone ----
+  m = 0; delete X; delete Y
+  for (k = 1; k <= n["eps0"]; k++) { m++; X[m] = P["eps0", k]; Y[m] = abs(NET["eps0", k]) }
+  if (m >= 2) printf "net_eps0_order\t%.6g\t1\tthe order of the eps = 0 net per cycle in 1/T (|net| ~ T^-order, least squares over the eps0 series, periods %g to %g)\n", -slope(X, Y, 1, m), X[1], X[m]
+  for (k = 1; k <= n["eps0"]; k++) printf "net_eps0_T%s\t%.10g\tR\tnet per cycle without attraction (eps = 0), period %s\n", P["eps0", k], NET["eps0", k], P["eps0", k]
+  # ---- the one-time seed: the slow passage remembers it ----
+  for (k = 1; k <= n["seed"]; k++) {
+    printf "alpha_snap_up_seed_T%s\t%.10g\t1\tthe first cycle'"'"'s snap up with a one-time seed (%s R at t = 0, no static bias), period %s\n", P["seed", k], AU1["seed", k], B["seed", k], P["seed", k]
+    if (k == 1) printf "alpha_exit_seed\t%.10g\t1\tthe linear entry-exit point of that seed (the integral of the critical mode'"'"'s stiffness from alpha = 1 returns to zero)\n", AX["seed", k]
+  }
+  printf "seed_mirror_alpha\t%.10g\t1\t2 alpha_c,f - 1: the mirror of the seed point about alpha_c,f (the entry-exit point if the stiffness were linear in alpha)\n", 2 * acf - 1
+  if (n["sine"] >= 1) {
+    printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
+    printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
+  }
+}' "$table" "$pub" > "$res.tmp"
+mv "$res.tmp" "$res"
