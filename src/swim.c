@@ -1,4 +1,5 @@
-/* swim: the framed disk as a force-free bead swimmer; Euler and RKF45 (GSL odeiv2) relaxation. */
+/* swim: the framed disk as a force-free bead swimmer; Euler and RKF45 (GSL odeiv2) relaxation, the BDF
+ * snap and the BDF-driven cycle. */
 #include "swim.h"
 
 #include "branch.h"

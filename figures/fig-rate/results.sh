@@ -103,6 +103,11 @@ END {
       w = log(Tp / P["scan", k]) / log(P["scan", k + 1] / P["scan", k]); ap = AU["scan", k] + w * (AU["scan", k + 1] - AU["scan", k]); np = NET["scan", k] + w * (NET["scan", k + 1] - NET["scan", k]) }
     printf "alpha_snap_up_paper_period_%s\t%s\t1\talpha_snap_up at the paper'"'"'s period (Y = %s), interpolated in log T\n", j == 1 ? "Y10kPa" : "Y100kPa", ap == "nan" ? "nan" : sprintf("%.8g", ap), j == 1 ? "10 kPa" : "100 kPa"
     printf "net_per_cycle_paper_period_%s\t%s\tR\tnet per cycle there, interpolated\n", j == 1 ? "Y10kPa" : "Y100kPa", np == "nan" ? "nan" : sprintf("%.6g", np)
+    if (j == 1 && ap != "nan") {
+      printf "delay_fraction_paper_period_Y10kPa\t%.4g\t1\t(alpha_snap_up - alpha_c,f) / (alpha_c,f - 1) at the paper'"'"'s period, Y = 10 kPa\n", (ap - acf) / (acf - 1)
+      printf "net_ratio_paper_period_Y10kPa_instability\t%.4g\t1\tthe net per cycle there over the continuation reading released at alpha_c,f\n", np / ninst
+      printf "net_ratio_paper_period_Y10kPa_max\t%.4g\t1\tthe net per cycle there over the reading released at alpha_max\n", np / nmax
+    }
   }
   # ---- delay laws (against the rate r = d alpha/dt) ----
   # the snap up in its two regimes. Bifurcation regime (the low-bias series, delays > 10 times the
