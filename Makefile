@@ -320,7 +320,8 @@ fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/
 # dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias
 # (1e-10 R: the delay past alpha_c,f itself), bias (four biases at T = 1e7), eps0 (no attraction:
 # the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
-# by the integration's own errors at 1e6), sine (the other profile). RATE_TRACE: the
+# by the integration's own errors at 1e6), sine (the other profile), modes (the bias spread over the
+# flat state's eight lowest modes at alpha_c,f: which shape wins). RATE_TRACE: the
 # periods whose z_CoM over a cycle panel (c) draws. The continuation readings come from fig 10.
 # (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
 # steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
@@ -334,6 +335,7 @@ RATE_LOWB_T := 1e6 1e7 1e8 1e9 1e10
 RATE_EPS0_T := 1e5 1e6 1e7 1e8
 endif
 RATE_SEED_T := 1e5 1e6
+RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
 RATE_TRACE := 1e3 1e5 1e8
 RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
   --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
@@ -352,6 +354,9 @@ $(DATA)/fig-rate-eps0-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 $(DATA)/fig-rate-seed-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=1e-3
+$(DATA)/fig-rate-modes-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias_modes=8
 $(DATA)/fig-rate-sine.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.profile=sine
@@ -362,7 +367,8 @@ RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(T):1e-6:$(DATA)/fig-rate-scan-T$(
   $(foreach T,$(RATE_LOWB_T),lowbias:$(T):1e-10:$(DATA)/fig-rate-lowbias-T$(T).h5) \
   bias:1e7:1e-4:$(DATA)/fig-rate-bias-b1e-4.h5 bias:1e7:1e-6:$(DATA)/fig-rate-scan-T1e7.h5 bias:1e7:1e-8:$(DATA)/fig-rate-bias-b1e-8.h5 \
   bias:1e7:1e-10:$(DATA)/fig-rate-lowbias-T1e7.h5 \
-  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5
+  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5 \
+  $(foreach T,$(RATE_MODES_T),modes:$(T):1e-6:$(DATA)/fig-rate-modes-T$(T).h5)
 RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
 $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk
 	bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)

@@ -170,3 +170,33 @@ done:
     if (info) *info = in;
     return rc;
 }
+
+int sd_modes_spread(const sd_rings *r, int n3, int nev, int ncand, const double *lam, const double *vec, double *v, int *nmodes, char *err, size_t errlen)
+{
+    double *V = malloc(sizeof(double) * (size_t)nev * n3), *cand = malloc(sizeof(double) * (size_t)n3);
+    int rc = 0, used = 0;
+    if (!V || !cand) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    memset(v, 0, sizeof(double) * (size_t)n3);
+    for (int a = 0; a < ncand && a < nev;) {
+        int e = a + 1;
+        while (e < nev && same_cluster(lam[e - 1], lam[e])) e++;
+        const int first = a, size = e - a;
+        a = e;
+        if (e >= nev) break; /* (a cluster that may continue past the computed modes) */
+        memcpy(V, vec + (size_t)first * n3, sizeof(double) * (size_t)size * n3);
+        double ext;
+        if (represent(r, n3, size, V, 1, cand, &ext)) { snprintf(err, errlen, "mode spread: a degenerate basis or out of memory"); rc = 1; goto done; }
+        double sz = 0, az = 0;
+        for (int k = 2; k < n3; k += 3) { sz += cand[k]; az += fabs(cand[k]); }
+        const double sg = fabs(sz) > 1e-8 * az ? sz : dot(n3, r->ref, cand), w = (sg < 0 ? -1.0 : 1.0) * sqrt((double)size);
+        for (int k = 0; k < n3; k++) v[k] += w * cand[k];
+        used += size;
+    }
+    if (used == 0) { snprintf(err, errlen, "mode spread: the %d lowest modes hold no complete cluster below mode %d; ask for more modes", nev, ncand); rc = 1; goto done; }
+    const double nn = sqrt(dot(n3, v, v));
+    for (int k = 0; k < n3; k++) v[k] /= nn;
+done:
+    free(V); free(cand);
+    if (nmodes) *nmodes = used;
+    return rc;
+}

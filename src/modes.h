@@ -72,4 +72,12 @@ typedef struct {
 int sd_seed_select(const sd_rings *r, int n3, int nev, int ncand, const double *lam, const double *vec, sd_seed_rule rule,
                    int unstable_only, double *v, sd_seed_info *info, char *err, size_t errlen);
 
+/* Several modes at once (an imperfection spread over the lowest modes): the sum over the clusters of
+ * the nev lowest modes that begin below ncand and end below nev, of one unit representative each
+ * (a simple mode itself, several the projection of the reference field, as above; signed as above),
+ * weighted by the square root of the cluster's size so that every mode has an equal share. v (n3)
+ * gets the unit sum, *nmodes the number of modes in it (ncand or a little more: a cluster is never
+ * cut). Returns 0, or non-zero with a message. */
+int sd_modes_spread(const sd_rings *r, int n3, int nev, int ncand, const double *lam, const double *vec, double *v, int *nmodes, char *err, size_t errlen);
+
 #endif

@@ -168,6 +168,8 @@ static const pdef params[] = {
      "dynamic: the swelling's time dependence over one period T: \"ramp\": alpha rises linearly from 1 to alpha_max in T/2 and falls back in T/2 (a constant rate 2 (alpha_max - 1)/T); \"sine\": alpha = 1 + (alpha_max - 1)(1 - cos 2 pi t/T)/2."},
     {"swim", "imperfection", PT_ENUM, imperfection_names, OFF(imperfection), 0, NORANGE, 0, 0, "",
      "dynamic: what takes a perfectly symmetric flat disk off the invariant plane z = 0. \"bias\": a static force field along the flat state's critical mode at alpha_c,f (a disk that is never perfectly flat; it acts between disk and frame, so the swimmer stays force-free), of the size that bends the disk at alpha = 1 by swim.bias (linear response, largest bead); \"seed\": no force, the same shape change swim.bias applied once at t = 0 (a check of the integrator: the slow passage then remembers the seed)."},
+    {"swim", "bias_modes", PT_INT, NULL, OFF(bias_modes), 0, INCL(1, 8), 0, 1, "",
+     "dynamic: how many of the flat state's lowest modes at alpha_c,f the imperfection is spread over, at equal shares (a degenerate pair as the projection of a field without symmetry, src/modes.h; a pair is never cut). 1: the critical mode alone; past alpha_c,f more modes turn unstable, and this lets them compete."},
     {"swim", "bias", PT_DOUBLE, NULL, OFF(bias), 0, INCL(0, 0.1), 0, 1e-6, "R_out",
      "dynamic: the imperfection's size, as the largest bead's deflection it produces at alpha = 1 (swim.imperfection). 0: none (the flat state then never leaves z = 0)."},
     {"swim", "snap_jump", PT_DOUBLE, NULL, OFF(snap_jump), 0, EXCL_INCL(0, 1), 0, 0.01, "R_out",

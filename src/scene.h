@@ -92,6 +92,7 @@ typedef struct {
                          *   T_sw, the whole cycle integrated by BDF) */
     int profile;        /* dynamic: alpha(t): 0 "ramp" (linear up and down), 1 "sine" */
     int imperfection;   /* dynamic: 0 "bias" (a static force along the critical mode), 1 "seed" (a shape change at t = 0) */
+    int bias_modes;     /* dynamic: the lowest modes at alpha_c,f the imperfection is spread over, [1, 8], default 1 */
     double bias;        /* dynamic: the imperfection's size, the largest bead deflection it gives at alpha = 1 [R], [0, 0.1], default 1e-6 */
     int release;        /* continuation: where the flat state is released on the way up: 0 "instability"
                          * (alpha_c,f), 1 "alpha" (swim.release_alpha), 2 "max" (alpha_max), 3 "paper"

@@ -83,6 +83,8 @@ typedef struct {
     double *col[D_NCOL];
     double *xs;            /* 3 nv scratch */
     double *xlast;         /* the last frame's shape (snap frames) */
+    int modes_used;        /* modes the imperfection spans */
+    double axi_amax;       /* the axisymmetry of the first cycle's shape at alpha_max */
     char err[512];
 } dyn_t;
 
@@ -132,7 +134,8 @@ static void frame(dyn_t *c, double t, int force)
 }
 
 /* The flat state's instability: alpha_c,f (the root of lambda_min on the flat branch, walked from
- * alpha = 1 in steps da) and its critical mode v (3 nv, largest free coordinate 1, mean z > 0).
+ * alpha = 1 in steps da) and its critical mode v (3 nv, largest free coordinate 1, mean z > 0; with
+ * swim.bias_modes > 1 the lowest modes spread, modes.h).
  * x1 gets the flat state at alpha = 1, xc the one at alpha_c,f. Returns 0 (acf = NAN: stable up to
  * alpha_max), or non-zero. */
 static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *acf, double *v, double *xc)
@@ -165,7 +168,14 @@ static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_ri
     char e[256] = "";
     if (sd_branch_modes_current(bd, x, 9, lam, vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
     sd_seed_info si;
-    if (sd_seed_select(rings, n3, 9, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
+    if (c->p->bias_modes > 1) {
+        int used;
+        if (sd_modes_spread(rings, n3, 9, c->p->bias_modes, lam, vec, v, &used, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the lowest modes at alpha_c,f: %s", e); rc = 1; goto done; }
+        c->modes_used = used;
+    } else if (sd_seed_select(rings, n3, 9, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) {
+        snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done;
+    } else
+        c->modes_used = si.size;
     double vmax = 0;
     for (int k = 0; k < n3; k++) { if (c->md->fixed[k]) v[k] = 0; vmax = fmax(vmax, fabs(v[k])); }
     for (int k = 0; k < n3; k++) v[k] /= vmax;
@@ -367,7 +377,7 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
 int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
-    dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec};
+    dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN};
     const int n3 = c.n3 = 3 * c.m->nv;
     const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
     alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
@@ -401,8 +411,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     int end_fold = -1;
     long newton_it = 0;
     if (critical_mode(&c, &flat, bd, &rings, da, x1, &acf, v, xstart)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
-    if (isfinite(acf)) slope = growth_slope(&c, &flat, acf, xstart, v);
-    if (isfinite(acf) && p->imperfection == SD_IMPERFECTION_SEED) a_exit = entry_exit(&c, &flat, x1, v, da);
+    /* (the growth slope and the entry-exit point are the critical mode's: not for a spread) */
+    if (isfinite(acf) && p->bias_modes == 1) slope = growth_slope(&c, &flat, acf, xstart, v);
+    if (isfinite(acf) && p->bias_modes == 1 && p->imperfection == SD_IMPERFECTION_SEED) a_exit = entry_exit(&c, &flat, x1, v, da);
     if (!isfinite(acf) && p->bias > 0) {
         snprintf(err, errlen, "the flat state stays stable up to alpha_max = %g: it has no critical mode to put the imperfection along "
                  "(swim.bias > 0); raise swim.alpha_max or set swim.bias = 0", p->swim_alpha_max);
@@ -488,6 +499,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
                 if (add_row(&c, t, hs)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
                 if (cy == 0) frame(&c, t, 0);
             }
+            if (cy == 0 && 2 * g == per) c.axi_amax = sd_mode_axisymmetry(&rings, sd_swimmer_shape(c.sw));
             if (cy == 0) {
                 const size_t nv = (size_t)c.m->nv, all = (size_t)(per + 1) * nv;
                 sd_swimmer_positions(c.sw, pos + (size_t)g * n3);
@@ -551,7 +563,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"alpha_end_bias", a_end, "1", "where the biased branch ends (Newton in alpha to a stable state fails: the imperfect bifurcation's fold), from this run"},
             {"end_bias_fold", isfinite(a_end) ? (double)end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium nearby (a fold); 0: it finds one that is unstable (the biased branch loses stability)"},
             {"lambda_end_bias", lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
-            {"critical_mode_axisymmetry", axi, "1", "fraction of the critical mode's z norm in its ring averages"},
+            {"critical_mode_axisymmetry", axi, "1", "fraction of the imperfection's mode's z norm in its ring averages (the critical mode's, or the spread's)"},
+            {"imperfection_modes", (double)c.modes_used, "1", "modes of the flat state at alpha_c,f the imperfection spans (swim.bias_modes, a cluster never cut)"},
+            {"shape_axisymmetry_alpha_max", c.axi_amax, "1", "fraction of the z norm of the first cycle's shape at alpha_max in its ring averages (1: an axisymmetric dome)"},
             {"growth_slope", slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
             {"alpha_exit_seed", a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
             {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},

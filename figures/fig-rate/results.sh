@@ -14,14 +14,14 @@ f10=$d/fig-10-results.tsv
 [ -f "$f10" ] || { echo "figures/fig-rate/results.sh: $f10 is missing" >&2; exit 1; }
 key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
 {
-  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\n'
+  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\n'
   for r in "$@"; do
     IFS=: read -r s T b f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
     "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" '{v[$1] = $2}
       function g(k) {return (k in v) ? v[k] : "nan"}
-      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
-           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope")}'
+      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
+           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max")}'
   done
 } > "$table"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
@@ -53,7 +53,7 @@ function steady(X, Y, n,   i, j, k, m, e, lo, hi, best, ok) {
 FNR == NR {
   if ($1 ~ /^#/) next
   s = $1; T = $2 + 0
-  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16
+  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17
   next
 }
 { if ($1 !~ /^#/) pv[$1] = $2 }
@@ -168,6 +168,14 @@ END {
     if (k == 1) printf "alpha_exit_seed\t%.10g\t1\tthe linear entry-exit point of that seed (the integral of the critical mode'"'"'s stiffness from alpha = 1 returns to zero)\n", AX["seed", k]
   }
   printf "seed_mirror_alpha\t%.10g\t1\t2 alpha_c,f - 1: the mirror of the seed point about alpha_c,f (the entry-exit point if the stiffness were linear in alpha)\n", 2 * acf - 1
+  # ---- which mode wins: the bias spread over the eight lowest modes ----
+  nonaxi = 0
+  for (k = 1; k <= n["modes"]; k++) {
+    printf "modes_shape_axisymmetry_T%s\t%.6g\t1\tthe first cycle'"'"'s shape at alpha_max with the bias spread over the eight lowest modes, period %s (1: the axisymmetric dome)\n", P["modes", k], AXI["modes", k], P["modes", k]
+    printf "modes_net_per_cycle_T%s\t%.10g\tR\tits net per cycle\n", P["modes", k], NET["modes", k]
+    if (AXI["modes", k] < 0.9) nonaxi++
+  }
+  if (n["modes"] >= 1) printf "modes_nonaxisymmetric_periods\t%d\t1\tperiods (of %d) at which the spread bias gives a snapped shape below 0.9 axisymmetric\n", nonaxi, n["modes"]
   if (n["sine"] >= 1) {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
     printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
