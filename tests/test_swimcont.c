@@ -220,7 +220,7 @@ static void flat_close(flat_fix *f)
 
 /* The seed is a function of the eigenspaces, not of the basis the eigensolver returns: every pair of
  * equal eigenvalues rotated by an angle and its signs flipped (as another BLAS kernel may return it)
- * gives the same seed under each rule. */
+ * gives the same seed under each rule, and the same spread over the lowest modes. */
 START_TEST(test_seed_basis_invariance)
 {
     flat_fix F;
@@ -258,6 +258,31 @@ START_TEST(test_seed_basis_invariance)
         ck_assert(worst < 1e-10);
     }
     ck_assert_int_ge(pairs, 2);
+    /* the spread over the eight lowest modes (swim.bias_modes) likewise */
+    int used0, used1;
+    ck_assert_msg(sd_modes_spread(rings, n3, 9, 8, lam, vec, v0, &used0, err, sizeof err) == 0, "%s", err);
+    double worst = 0;
+    for (int trial = 0; trial < 3; trial++) {
+        memcpy(w, vec, sizeof(double) * 9 * n3);
+        for (int k = 0; k + 1 < 9; k++) {
+            if (!(fabs(lam[k + 1] - lam[k]) < 1e-9 * fabs(lam[k]))) continue;
+            const double th = 0.9 + 1.1 * trial + 0.3 * k, c = cos(th), sn = sin(th);
+            for (int q = 0; q < n3; q++) {
+                const double a = vec[(size_t)k * n3 + q], bb = vec[(size_t)(k + 1) * n3 + q];
+                w[(size_t)k * n3 + q] = -(c * a - sn * bb);
+                w[(size_t)(k + 1) * n3 + q] = c * bb + sn * a;
+            }
+            k++;
+        }
+        for (int k = 0; k < 9; k++) if (trial == 2 && k % 2) for (int q = 0; q < n3; q++) w[(size_t)k * n3 + q] = -w[(size_t)k * n3 + q];
+        ck_assert_msg(sd_modes_spread(rings, n3, 9, 8, lam, w, v1, &used1, err, sizeof err) == 0, "%s", err);
+        ck_assert_int_eq(used1, used0);
+        for (int q = 0; q < n3; q++) worst = fmax(worst, fabs(v1[q] - v0[q]));
+    }
+    printf("MEASURED: the spread over the %d lowest modes (axisymmetry %.4f): over 3 rotated and sign-flipped bases it moves by at most %.2e\n",
+           used0, sd_mode_axisymmetry(rings, v0), worst);
+    ck_assert_int_ge(used0, 8);
+    ck_assert(worst < 1e-10);
     free(w); free(v0); free(v1);
     flat_close(&F);
 }
