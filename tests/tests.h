@@ -20,6 +20,7 @@ Suite *suite_robust(void);
 Suite *suite_extremes(void);
 Suite *suite_swimcont(void);
 Suite *suite_swimdyn(void);
+Suite *suite_brownian(void);
 Suite *suite_branch(void);
 Suite *suite_h5damaged(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */

@@ -1,0 +1,252 @@
+/* brownian: Brownian dynamics of the framed disk. See brownian.h. */
+#include "brownian.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stability.h"
+
+extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dpotri_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
+extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void dgetrs_(const char *t, const int *n, const int *nrhs, const double *a, const int *lda, const int *ipiv, double *b, const int *ldb, int *info);
+
+struct sd_bd {
+    sd_swimmer *sw;
+    sd_model *md;
+    sd_stokes st;
+    sd_bd_opts o;
+    int nv, nF, nq, *F, *ipiv, k_chol, have;
+    double *xr, Z[3], *xl, *xref, *M, *R, *LR, *K, *Rd, *g, *rhs, *xi, *work;
+    double dt_k, drift_ratio;
+    long refreshes;
+    sd_hess *h;
+    gsl_rng *rng;
+};
+
+int sd_bd_dim(const sd_bd *b) { return b->nq; }
+long sd_bd_refreshes(const sd_bd *b) { return b->refreshes; }
+double sd_bd_drift_ratio(const sd_bd *b) { return b->drift_ratio; }
+
+void sd_bd_free(sd_bd *b)
+{
+    if (!b) return;
+    free(b->F); free(b->ipiv); free(b->xr); free(b->xl); free(b->xref); free(b->M); free(b->R); free(b->LR); free(b->K);
+    free(b->Rd); free(b->g); free(b->rhs); free(b->xi); free(b->work);
+    sd_hess_free(b->h);
+    if (b->rng) gsl_rng_free(b->rng);
+    free(b);
+}
+
+sd_bd *sd_bd_create(sd_swimmer *sw, const sd_stokes *st, const sd_bd_opts *o, char *err, size_t errlen)
+{
+    sd_bd *b = calloc(1, sizeof *b);
+    if (!b) { snprintf(err, errlen, "out of memory"); return NULL; }
+    b->sw = sw; b->md = sd_swimmer_model(sw); b->st = *st; b->o = *o;
+    const sd_mesh *m = b->md->mesh;
+    b->nv = m->nv;
+    b->nF = sd_swimmer_nfree(sw);
+    b->nq = 3 * b->nF + 3;
+    const size_t n3 = 3 * (size_t)b->nv, nq = (size_t)b->nq;
+    b->F = malloc(sizeof(int) * (size_t)b->nF);
+    b->ipiv = malloc(sizeof(int) * nq);
+    b->xr = malloc(sizeof(double) * n3); b->xl = malloc(sizeof(double) * n3); b->xref = malloc(sizeof(double) * n3);
+    b->g = malloc(sizeof(double) * n3);
+    b->M = o->free_draining ? NULL : malloc(sizeof(double) * n3 * n3);
+    b->R = malloc(sizeof(double) * nq * nq); b->LR = malloc(sizeof(double) * nq * nq); b->K = malloc(sizeof(double) * nq * nq);
+    b->work = malloc(sizeof(double) * nq * nq);
+    b->Rd = calloc(nq, sizeof(double)); b->rhs = malloc(sizeof(double) * nq); b->xi = malloc(sizeof(double) * nq);
+    b->h = sd_hess_create(m);
+    b->rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!b->F || !b->ipiv || !b->xr || !b->xl || !b->xref || !b->g || (!o->free_draining && !b->M) || !b->R || !b->LR || !b->K || !b->work ||
+        !b->Rd || !b->rhs || !b->xi || !b->h || !b->rng) {
+        snprintf(err, errlen, "out of memory for the Brownian dynamics (%d beads)", b->nv);
+        sd_bd_free(b);
+        return NULL;
+    }
+    gsl_rng_set(b->rng, o->seed);
+    int q = 0;
+    for (int i = 0; i < b->nv; i++) if (!b->md->fixed[3 * i]) b->F[q++] = i;
+    if (q != b->nF) { snprintf(err, errlen, "the swimmer's free beads are not the model's unheld vertices"); sd_bd_free(b); return NULL; }
+    return b;
+}
+
+/* R_q = A^T M^-1 A at lab positions xl (nq x nq, column-major, symmetric). Returns 0, or non-zero. */
+static int assemble_R(sd_bd *b, const double *xl, double *R)
+{
+    const int n3 = 3 * b->nv, nq = b->nq, m = 3 * b->nF;
+    memset(R, 0, sizeof(double) * (size_t)nq * nq);
+    if (b->o.free_draining) {
+        const double c = 6.0 * M_PI * b->st.eta * b->st.a;
+        for (int a = 0; a < m; a++) { R[a + (size_t)a * nq] = c; R[a + (size_t)(m + a % 3) * nq] = R[(m + a % 3) + (size_t)a * nq] = c; }
+        for (int c3 = 0; c3 < 3; c3++) R[(m + c3) + (size_t)(m + c3) * nq] = c * b->nv;
+        return 0;
+    }
+    double *M = b->M;
+    sd_stokes_matrix(&b->st, b->nv, xl, M);
+    int info = 0;
+    dpotrf_("L", &n3, M, &n3, &info);
+    if (info) return 1;
+    dpotri_("L", &n3, M, &n3, &info);
+    if (info) return 1;
+    for (int j = 0; j < n3; j++) for (int i = 0; i < j; i++) M[i + (size_t)j * n3] = M[j + (size_t)i * n3];
+    /* row sums of M^-1 per Cartesian component: S[i][c] = sum_j Minv[i, 3j + c] */
+    double *S = b->work; /* (n3 x 3 <= nq x nq) */
+    for (int i = 0; i < n3; i++)
+        for (int c = 0; c < 3; c++) {
+            double s = 0;
+            for (int j = c; j < n3; j += 3) s += M[i + (size_t)j * n3];
+            S[i + (size_t)c * n3] = s;
+        }
+    for (int k = 0; k < b->nF; k++)
+        for (int c = 0; c < 3; c++) {
+            const int a = 3 * k + c, ia = 3 * b->F[k] + c;
+            for (int l = 0; l < b->nF; l++)
+                for (int e = 0; e < 3; e++) R[a + (size_t)(3 * l + e) * nq] = M[ia + (size_t)(3 * b->F[l] + e) * n3];
+            for (int e = 0; e < 3; e++) R[a + (size_t)(m + e) * nq] = R[(m + e) + (size_t)a * nq] = S[ia + (size_t)e * n3];
+        }
+    for (int c = 0; c < 3; c++)
+        for (int e = 0; e < 3; e++) {
+            double s = 0;
+            for (int i = c; i < n3; i += 3) s += S[i + (size_t)e * n3];
+            R[(m + c) + (size_t)(m + e) * nq] = s;
+        }
+    return 0;
+}
+
+static void lab(const sd_bd *b, const double *xr, const double *Z, double *xl)
+{
+    for (int i = 0; i < b->nv; i++) for (int c = 0; c < 3; c++) xl[3 * i + c] = xr[3 * i + c] + Z[c];
+}
+
+/* M_q = R_q^-1 at lab positions xl into Mq */
+static int mobility_at(sd_bd *b, const double *xl, double *Mq)
+{
+    const int nq = b->nq;
+    int info = 0;
+    if (assemble_R(b, xl, Mq)) return 1;
+    dpotrf_("L", &nq, Mq, &nq, &info);
+    if (info) return 1;
+    dpotri_("L", &nq, Mq, &nq, &info);
+    if (info) return 1;
+    for (int j = 0; j < nq; j++) for (int i = 0; i < j; i++) Mq[i + (size_t)j * nq] = Mq[j + (size_t)i * nq];
+    return 0;
+}
+
+int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen)
+{
+    sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    lab(b, b->xr, b->Z, b->xl);
+    if (mobility_at(b, b->xl, Mq)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); return 1; }
+    return 0;
+}
+
+int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen)
+{
+    const int nq = b->nq, m = 3 * b->nF;
+    double *Mp = malloc(sizeof(double) * (size_t)nq * nq * 2), *Mm = Mp ? Mp + (size_t)nq * nq : NULL, *x = malloc(sizeof(double) * 3 * (size_t)b->nv);
+    int rc = 0;
+    if (!Mp || !x) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    lab(b, b->xr, b->Z, x);
+    memset(d, 0, sizeof(double) * (size_t)nq);
+    /* (the Z directions move every bead alike: M_q does not change along them) */
+    for (int a = 0; a < m; a++) {
+        const int ia = 3 * b->F[a / 3] + a % 3;
+        const double x0 = x[ia];
+        x[ia] = x0 + h;
+        int r1 = mobility_at(b, x, Mp);
+        x[ia] = x0 - h;
+        int r2 = mobility_at(b, x, Mm);
+        x[ia] = x0;
+        if (r1 || r2) { snprintf(err, errlen, "the mobility is not positive definite near the state"); rc = 1; goto done; }
+        for (int r = 0; r < nq; r++) d[r] += (Mp[r + (size_t)a * nq] - Mm[r + (size_t)a * nq]) / (2 * h);
+    }
+done:
+    free(Mp); free(x);
+    return rc;
+}
+
+/* R_q, its Cholesky factor, the left-hand side's factor and the drift at the current state */
+static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
+{
+    const int nq = b->nq, m = 3 * b->nF;
+    int info = 0;
+    lab(b, b->xr, b->Z, b->xl);
+    if (assemble_R(b, b->xl, b->R)) { snprintf(err, errlen, "Brownian dynamics: the mobility is not positive definite (overlapping beads?)"); return 1; }
+    memcpy(b->LR, b->R, sizeof(double) * (size_t)nq * nq);
+    dpotrf_("L", &nq, b->LR, &nq, &info);
+    if (info) { snprintf(err, errlen, "Brownian dynamics: R_q is not positive definite"); return 1; }
+    for (int j = 0; j < nq; j++) for (int i = 0; i < j; i++) b->LR[i + (size_t)j * nq] = 0.0;
+    if (sd_hess_compute(b->h, b->md, b->xr, 0.0)) { snprintf(err, errlen, "Brownian dynamics: the Hessian is not finite"); return 1; }
+    memcpy(b->K, b->R, sizeof(double) * (size_t)nq * nq);
+    for (int k = 0; k < b->nF; k++)
+        for (int c = 0; c < 3; c++)
+            for (int l = 0; l < b->nF; l++)
+                for (int e = 0; e < 3; e++)
+                    b->K[(3 * k + c) + (size_t)(3 * l + e) * nq] += b->o.theta * dt * sd_hess_get(b->h, 3 * b->F[k] + c, 3 * b->F[l] + e);
+    memcpy(b->work, b->K, sizeof(double) * (size_t)nq * nq);
+    dpotrf_("L", &nq, b->work, &nq, &info);
+    b->k_chol = info == 0;
+    if (b->k_chol) memcpy(b->K, b->work, sizeof(double) * (size_t)nq * nq);
+    else {
+        dgetrf_(&nq, &nq, b->K, &nq, b->ipiv, &info);
+        if (info) { snprintf(err, errlen, "Brownian dynamics: R_q + theta dt H is singular (dt = %.3g)", dt); return 1; }
+    }
+    memset(b->Rd, 0, sizeof(double) * (size_t)nq);
+    if (b->o.drift && !b->o.free_draining) {
+        double *d = b->rhs; /* (scratch) */
+        if (sd_bd_divergence(b, 1e-6, d, err, errlen)) return 1;
+        for (int r = 0; r < nq; r++) { double s = 0; for (int a = 0; a < nq; a++) s += b->R[r + (size_t)a * nq] * d[a]; b->Rd[r] = b->o.kT * s; }
+        /* |k_BT div M_q| against the deterministic velocity |M_q F_q| at this state */
+        double E = sd_model_energy(b->md, b->xr, b->g, NULL), nd = 0, nv = 0;
+        (void)E;
+        double *y = b->xi;
+        for (int a = 0; a < nq; a++) y[a] = a < m ? -b->g[3 * b->F[a / 3] + a % 3] : 0.0;
+        int one = 1;
+        dpotrs_("L", &nq, &one, b->LR, &nq, y, &nq, &info);
+        for (int a = 0; a < nq; a++) { nd += b->o.kT * b->o.kT * d[a] * d[a]; nv += y[a] * y[a]; }
+        if (nv > 0) b->drift_ratio = fmax(b->drift_ratio, sqrt(nd / nv));
+    }
+    memcpy(b->xref, b->xl, sizeof(double) * 3 * (size_t)b->nv);
+    b->dt_k = dt;
+    b->have = 1;
+    b->refreshes++;
+    return 0;
+}
+
+int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
+{
+    const int nq = b->nq, m = 3 * b->nF, n3 = 3 * b->nv;
+    sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    int need = !b->have || dt != b->dt_k;
+    if (!need) {
+        lab(b, b->xr, b->Z, b->xl);
+        for (int k = 0; k < n3 && !need; k++) if (fabs(b->xl[k] - b->xref[k]) > b->o.refresh) need = 1;
+    }
+    if (need && refresh(b, dt, err, errlen)) return 1;
+    const double E = sd_model_energy(b->md, b->xr, b->g, NULL);
+    if (!isfinite(E)) { snprintf(err, errlen, "Brownian dynamics: the energy is not finite (a vertex in the attraction's wall, or a triangle degenerate)"); return 1; }
+    const double s = sqrt(2.0 * b->o.kT * dt);
+    for (int a = 0; a < nq; a++) b->xi[a] = gsl_ran_gaussian_ziggurat(b->rng, 1.0);
+    for (int r = 0; r < nq; r++) {
+        double v = 0;
+        for (int a = 0; a <= r; a++) v += b->LR[r + (size_t)a * nq] * b->xi[a];
+        b->rhs[r] = (r < m ? -dt * b->g[3 * b->F[r / 3] + r % 3] : 0.0) + dt * b->Rd[r] + s * v;
+    }
+    int info = 0, one = 1;
+    if (b->k_chol) dpotrs_("L", &nq, &one, b->K, &nq, b->rhs, &nq, &info);
+    else dgetrs_("N", &nq, &one, b->K, &nq, b->ipiv, b->rhs, &nq, &info);
+    if (info) { snprintf(err, errlen, "Brownian dynamics: the implicit solve failed"); return 1; }
+    for (int a = 0; a < m; a++) b->xr[3 * b->F[a / 3] + a % 3] += b->rhs[a];
+    for (int c = 0; c < 3; c++) b->Z[c] += b->rhs[m + c];
+    for (int k = 0; k < n3; k++)
+        if (!isfinite(b->xr[k])) { snprintf(err, errlen, "Brownian dynamics: non-finite state (blow-up; lower the step)"); return 1; }
+    sd_swimmer_set_state(b->sw, b->xr, b->Z);
+    return 0;
+}

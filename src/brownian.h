@@ -1,0 +1,67 @@
+/* brownian: Brownian dynamics of the framed disk, the force-free swimmer of swim.h, in a fluid at
+ * temperature k_BT.
+ *
+ * Generalised coordinates q = (x_rel of the free beads, Z): every free bead at x_rel + Z, every
+ * frame bead at its reference position + Z (the frame one rigid body that translates). The lab
+ * velocities are A qdot with A constant, so the exact mobility in q of the constrained bead system
+ * (the rigid-multiblob one of swim.h) is
+ *     M_q = R_q^-1,   R_q = A^T M^-1 A,
+ * M the 3 nv x 3 nv Rotne-Prager mobility of all beads ("hydrodynamic") or 1/(6 pi eta a) per bead
+ * ("free-draining": no hydrodynamic interaction). The energy depends on x_rel alone, so the
+ * generalised force is F_q = (-grad E over the free beads, 0). The Ito equation is
+ *     dq = M_q F_q dt + k_BT div_q M_q dt + sqrt(2 k_BT) M_q^1/2 dW,
+ * whose stationary density is exp(-E / k_BT) (in x_rel; Z diffuses freely). The Rotne-Prager tensor
+ * is divergence-free for free beads; the frame constraint makes M_q depend on q in a way whose
+ * divergence need not vanish, so it is computed: central differences of M_q along every free
+ * coordinate (the Z directions leave M_q unchanged: translation invariance), the deterministic form
+ * of the random finite differences of bead-hydrodynamics codes.
+ *
+ * The step is drift-implicit (linearly implicit) Euler-Maruyama, stable for the stiff in-plane
+ * modes of the spring mesh: with H_q the Hessian (free block),
+ *     (R_q + theta dt H_q) dq = dt F_q(q) + dt k_BT R_q div M_q + sqrt(2 k_BT dt) L_R xi,   L_R L_R^T = R_q,
+ * xi standard normal, weak order 1. theta = 1/2 (the default) is the trapezoidal rule of the
+ * linearised dynamics: for a quadratic energy its stationary distribution is exactly
+ * exp(-E / k_BT) at every dt, whatever M_q (the discrete Lyapunov equation is solved by
+ * k_BT H^-1), and it stays bounded (A-stable) on the stiff modes; theta = 1 (implicit Euler) damps
+ * them and lowers a mode's variance by 1/(1 + dt mu lambda / 2). R_q, L_R,
+ * H_q, the divergence and the factor of the left-hand side are refreshed when some bead has moved
+ * more than `refresh` since they were computed (and when dt changes); between refreshes the forces
+ * are the exact ones at every step (a W-method: the stale matrix only steers the implicit step).
+ *
+ * Units: as swim.h (lengths R, forces k_out R, eta = 1, time eta R / k_out), k_BT in k_out R^2.
+ */
+#ifndef SD_BROWNIAN_H
+#define SD_BROWNIAN_H
+
+#include <stddef.h>
+#include "stokes.h"
+#include "swim.h"
+
+typedef struct {
+    double kT;          /* k_BT [k_out R^2] */
+    int free_draining;  /* 1: M = 1/(6 pi eta a) per bead (no hydrodynamic interaction) */
+    double refresh;     /* refresh the matrices when a bead has moved this far [R] */
+    int drift;          /* 1: include k_BT div M_q (computed); 0: leave it out */
+    double theta;       /* the implicitness: 0.5 trapezoidal (exact equilibrium for a quadratic energy), 1 implicit Euler */
+    unsigned long seed; /* the noise's seed (Mersenne Twister) */
+} sd_bd_opts;
+
+typedef struct sd_bd sd_bd;
+
+/* Brownian dynamics of swimmer sw (its model's alpha as set) with beads st. NULL on failure. */
+sd_bd *sd_bd_create(sd_swimmer *sw, const sd_stokes *st, const sd_bd_opts *o, char *err, size_t errlen);
+void sd_bd_free(sd_bd *b);
+/* One step of length dt from the swimmer's current state (updated). Returns 0, or non-zero with a
+ * message (a non-finite state, a state the energy refuses, a singular matrix). */
+int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen);
+/* The number of generalised coordinates (3 free beads + 3). */
+int sd_bd_dim(const sd_bd *b);
+/* M_q at the swimmer's current state (dim x dim, column-major). Returns 0, or non-zero. */
+int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
+/* div_q M_q at the current state (dim), by central differences of step h [R]. Returns 0, or non-zero. */
+int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
+/* Matrix refreshes so far, and the largest |k_BT div M_q| / |M_q F_q| seen at a refresh (0 without drift). */
+long sd_bd_refreshes(const sd_bd *b);
+double sd_bd_drift_ratio(const sd_bd *b);
+
+#endif
