@@ -490,7 +490,8 @@ typedef struct {
     sd_swimmer *sw;
     sd_hess *h;
     double *P, *J, *vrel;
-    int *cstart, *cpl;  /* the free beads each free bead's Hessian block couples to (CSR over free beads) */
+    int *cstart, *cpl;  /* the free beads each free bead's Hessian block couples to (CSR over free beads; NULL: dense) */
+    double *H;          /* dense: the free block of the Hessian (3 nF x 3 nF) */
     long jac;
     int fail;
     sd_alpha_of_t af;  /* the swelling's time dependence (NULL: alpha fixed) */
@@ -564,6 +565,13 @@ static int snap_jac(double t, const double *y, double *dfdy, double *dfdt, void 
         c->fail = 1;
         return GSL_EBADFUNC;
     }
+    if (!c->cstart) {
+        /* dense: J = -P H by one matrix product */
+        for (int j = 0; j < m; j++)
+            for (int i = 0; i < m; i++) c->H[i + (size_t)j * m] = sd_hess_get(c->h, 3 * sw->F[i / 3] + i % 3, 3 * sw->F[j / 3] + j % 3);
+        const double mone = -1.0, zero = 0.0;
+        dgemm_("N", "N", &dim, &m, &m, &mone, c->P, &dim, c->H, &m, &zero, c->J, &dim);
+    } else
     /* J = -P H, H sparse: column j of J sums the columns of P over the free coordinates coupled to j */
 #pragma omp parallel for schedule(static)
     for (int jb = 0; jb < sw->nF; jb++)
@@ -633,7 +641,9 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     long p0 = sw->products;
     snap_ctx c = {.sw = sw, .h = sd_hess_create(sw->md->mesh)};
     c.P = malloc(sizeof(double) * dim * (size_t)m);
-    coupling_pattern(sw, &c.cstart, &c.cpl);
+    /* (the snap keeps the dense product: its arrival time, the first BDF step within arrive_tol, moves by
+     * a step with rounding, and the dense product's rounding is the one its tolerances were measured with) */
+    c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);
     double *y = malloc(sizeof(double) * dim), *xn = malloc(sizeof(double) * (size_t)n3), *xsad = malloc(sizeof(double) * (size_t)n3);
@@ -642,7 +652,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    if (!c.h || !c.P || !c.cstart || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
     d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
@@ -756,7 +766,7 @@ done:
     info->products = sw->products - p0;
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
-    free(c.P); free(c.cstart); free(c.cpl); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
+    free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
     return rc;
 }
 
