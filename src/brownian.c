@@ -23,7 +23,7 @@ struct sd_bd {
     sd_bd_opts o;
     int nv, nF, nq, *F, *ipiv, k_chol, have;
     double *xr, Z[3], *xl, *xref, *M, *R, *LR, *K, *Rd, *g, *rhs, *xi, *work;
-    double dt_k, drift_ratio;
+    double dt_k, drift_ratio; /* drift_ratio: the largest |k_BT div M_q| */
     long refreshes;
     sd_hess *h;
     gsl_rng *rng;
@@ -31,7 +31,7 @@ struct sd_bd {
 
 int sd_bd_dim(const sd_bd *b) { return b->nq; }
 long sd_bd_refreshes(const sd_bd *b) { return b->refreshes; }
-double sd_bd_drift_ratio(const sd_bd *b) { return b->drift_ratio; }
+double sd_bd_drift_max(const sd_bd *b) { return b->drift_ratio; }
 
 void sd_bd_free(sd_bd *b)
 {
@@ -175,7 +175,7 @@ done:
 /* R_q, its Cholesky factor, the left-hand side's factor and the drift at the current state */
 static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
 {
-    const int nq = b->nq, m = 3 * b->nF;
+    const int nq = b->nq;
     int info = 0;
     lab(b, b->xr, b->Z, b->xl);
     if (assemble_R(b, b->xl, b->R)) { snprintf(err, errlen, "Brownian dynamics: the mobility is not positive definite (overlapping beads?)"); return 1; }
@@ -203,15 +203,10 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
         double *d = b->rhs; /* (scratch) */
         if (sd_bd_divergence(b, 1e-6, d, err, errlen)) return 1;
         for (int r = 0; r < nq; r++) { double s = 0; for (int a = 0; a < nq; a++) s += b->R[r + (size_t)a * nq] * d[a]; b->Rd[r] = b->o.kT * s; }
-        /* |k_BT div M_q| against the deterministic velocity |M_q F_q| at this state */
-        double E = sd_model_energy(b->md, b->xr, b->g, NULL), nd = 0, nv = 0;
-        (void)E;
-        double *y = b->xi;
-        for (int a = 0; a < nq; a++) y[a] = a < m ? -b->g[3 * b->F[a / 3] + a % 3] : 0.0;
-        int one = 1;
-        dpotrs_("L", &nq, &one, b->LR, &nq, y, &nq, &info);
-        for (int a = 0; a < nq; a++) { nd += b->o.kT * b->o.kT * d[a] * d[a]; nv += y[a] * y[a]; }
-        if (nv > 0) b->drift_ratio = fmax(b->drift_ratio, sqrt(nd / nv));
+        /* the largest drift velocity |k_BT div M_q| seen at a refresh */
+        double nd = 0;
+        for (int a = 0; a < nq; a++) nd += b->o.kT * b->o.kT * d[a] * d[a];
+        b->drift_ratio = fmax(b->drift_ratio, sqrt(nd));
     }
     memcpy(b->xref, b->xl, sizeof(double) * 3 * (size_t)b->nv);
     b->dt_k = dt;

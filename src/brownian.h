@@ -60,8 +60,9 @@ int sd_bd_dim(const sd_bd *b);
 int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
 /* div_q M_q at the current state (dim), by central differences of step h [R]. Returns 0, or non-zero. */
 int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
-/* Matrix refreshes so far, and the largest |k_BT div M_q| / |M_q F_q| seen at a refresh (0 without drift). */
+/* Matrix refreshes so far, and the largest drift velocity |k_BT div M_q| seen at a refresh [R per
+ * eta R / k_out] (0 without drift). */
 long sd_bd_refreshes(const sd_bd *b);
-double sd_bd_drift_ratio(const sd_bd *b);
+double sd_bd_drift_max(const sd_bd *b);
 
 #endif

@@ -47,9 +47,10 @@ typedef struct {
 
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
-static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", NULL};
+static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", "brownian", NULL};
 static const char *const profile_names[] = {"ramp", "sine", NULL};
 static const char *const imperfection_names[] = {"bias", "seed", NULL};
+static const char *const fluid_mobility_names[] = {"hydrodynamic", "free_draining", NULL};
 static const char *const seed_mode_names[] = {"axisymmetric", "lowest", "nonaxisymmetric", NULL};
 static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
@@ -198,6 +199,28 @@ static const pdef params[] = {
     {"beads9", "steps", PT_INT, NULL, OFF(b9_steps), 0, INCL(1, 1000000), 0, 200, "",
      "Integration steps per phase (midpoint rule, second order)."},
 
+    {"fluid", "kT", PT_DOUBLE, NULL, OFF(fluid_kT), 0, INCL(0, 1), 0, 0, "k_out R_out^2",
+     "swim.integrator = \"brownian\": the thermal energy k_BT of the fluid (required, > 0)."},
+    {"fluid", "mobility", PT_ENUM, fluid_mobility_names, OFF(fluid_free_draining), 0, NORANGE, 0, 0, "",
+     "brownian: \"hydrodynamic\" (the Rotne-Prager mobility of stokes.mobility, with the frame constraint) or \"free_draining\" (1/(6 pi eta a) per bead, no hydrodynamic interaction: the same equilibrium, other rates)."},
+    {"fluid", "alpha", PT_DOUBLE, NULL, OFF(fluid_alpha), 0, INCL(0.5, 2), 0, 1.0, "",
+     "brownian: the swelling factor, held fixed; the run starts from the flat state there."},
+    {"fluid", "dt", PT_DOUBLE, NULL, OFF(fluid_dt), 0, EXCL_INCL(0, 1e6), 0, 1.0, "eta R_out / k_out",
+     "brownian: the time step of the linearly implicit step (src/brownian.h)."},
+    {"fluid", "duration", PT_DOUBLE, NULL, OFF(fluid_duration), 0, EXCL_INCL(0, 1e13), 0, 1e4, "eta R_out / k_out",
+     "brownian: how long the trajectory runs (unless it escapes first, fluid.stop_at_escape)."},
+    {"fluid", "sample_dt", PT_DOUBLE, NULL, OFF(fluid_sample_dt), 0, EXCL_INCL(0, 1e12), 0, 10.0, "eta R_out / k_out",
+     "brownian: the interval of the rows of the brownian/ series."},
+    {"fluid", "theta", PT_DOUBLE, NULL, OFF(fluid_theta), 0, INCL(0.5, 1), 0, 0.5, "",
+     "brownian: the step's implicitness: 0.5 the trapezoidal rule (the stationary distribution of a quadratic energy exact at any dt), 1 implicit Euler (damps the stiff modes)."},
+    {"fluid", "refresh", PT_DOUBLE, NULL, OFF(fluid_refresh), 0, EXCL_INCL(0, 1), 0, 1e-2, "R_out",
+     "brownian: the mobility, the Hessian and the drift are recomputed when some bead has moved this far since they were."},
+    {"fluid", "drift", PT_BOOL, NULL, OFF(fluid_drift), 0, NORANGE, 0, 1, "",
+     "brownian: include the drift k_BT div M_q that the frame constraint adds (computed by central differences at each refresh)."},
+    {"fluid", "escape_dz", PT_DOUBLE, NULL, OFF(fluid_escape_dz), 0, EXCL_INCL(0, 1), 0, 0.05, "R_out",
+     "brownian: the shape height that counts as escaped from the flat state (result first_passage_time)."},
+    {"fluid", "stop_at_escape", PT_BOOL, NULL, OFF(fluid_stop_at_escape), 0, NORANGE, 0, 0, "",
+     "brownian: end the trajectory at the first escape (a first-passage run)."},
     {"flow", "half_width", PT_DOUBLE, NULL, OFF(flow_half_width), 0, EXCL_INCL(0, 100), 0, 1.5, "R_out",
      "The flow-field grid spans the centre of mass +- half_width in x and z (plane y = 0)."},
     {"flow", "grid", PT_INT, NULL, OFF(flow_grid), 0, INCL(5, 2001), 0, 121, "",
@@ -227,7 +250,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "flow", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "flow", "fluid", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -639,6 +662,11 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         const pdef *d = find_param("", "task");
         return fail(c, L->line[param_index(d)], "frame.clamped", "task \"%s\" simulates the framed disk: it needs frame.clamped = true%s",
                     p->task == SD_TASK_SWIM ? "swim" : "flow", at);
+    }
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && !(p->fluid_kT > 0)) {
+        int ln = L->line[param_index(find_param("fluid", "kT"))];
+        if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
+        return fail(c, ln, "fluid.kT", "swim.integrator = \"brownian\" is Brownian dynamics at the temperature fluid.kT: it needs kT > 0%s", at);
     }
     if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_DYNAMIC && !(p->T_sw > 0)) {
         int ln = L->line[param_index(find_param("swim", "T_sw"))];

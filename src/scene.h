@@ -25,7 +25,7 @@ typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TAS
  * below hold them as int; energy.h, stokes.h and modes.h name swelling.mode, stokes.mobility and
  * swim.seed_mode). */
 typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
-typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4 } sd_swim_integrator;
+typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5 } sd_swim_integrator;
 typedef enum { SD_PROFILE_RAMP = 0, SD_PROFILE_SINE = 1 } sd_swell_profile;
 typedef enum { SD_IMPERFECTION_BIAS = 0, SD_IMPERFECTION_SEED = 1 } sd_imperfection;
 typedef enum { SD_RELEASE_INSTABILITY = 0, SD_RELEASE_ALPHA = 1, SD_RELEASE_MAX = 2, SD_RELEASE_PAPER = 3, SD_RELEASE_FRACTION = 4 } sd_release;
@@ -89,7 +89,8 @@ typedef struct {
                          * 2 "quasistatic" (equilibria + force-free kinematics; the snap by rkf45 dynamics),
                          * 3 "continuation" (branches followed by continuation, snaps released where
                          *   swim.release says and integrated by BDF), 4 "dynamic" (alpha(t) over the period
-                         *   T_sw, the whole cycle integrated by BDF) */
+                         *   T_sw, the whole cycle integrated by BDF), 5 "brownian" (Brownian dynamics at the
+                         *   fixed fluid.alpha and temperature fluid.kT, src/brownian.h) */
     int profile;        /* dynamic: alpha(t): 0 "ramp" (linear up and down), 1 "sine" */
     int imperfection;   /* dynamic: 0 "bias" (a static force along the critical mode), 1 "seed" (a shape change at t = 0) */
     int bias_modes;     /* dynamic: the lowest modes at alpha_c,f the imperfection is spread over, [1, 8], default 1 */
@@ -127,6 +128,19 @@ typedef struct {
     double b9_a;        /* bead radius [R_out], (0, 0.25), default 0.1 */
     double b9_dz;       /* prescribed height step dz [R_out], (0, 2], default 0.5 */
     int b9_steps;       /* integration steps per phase, [1, 1000000], default 200 */
+
+    /* fluid (swim.integrator = "brownian": Brownian dynamics at fixed alpha) */
+    double fluid_kT;        /* k_BT [k_out R^2], [0, 1], default 0 (required > 0) */
+    int fluid_free_draining; /* 0 "hydrodynamic", 1 "free_draining" */
+    double fluid_alpha;     /* the fixed swelling factor, [0.5, 2], default 1 */
+    double fluid_dt;        /* the step [eta R / k_out], default 1 */
+    double fluid_duration;  /* the trajectory's length [eta R / k_out], default 1e4 */
+    double fluid_sample_dt; /* the rows' interval [eta R / k_out], default 10 */
+    double fluid_theta;     /* the implicitness, [0.5, 1], default 0.5 */
+    double fluid_refresh;   /* matrix refresh distance [R], default 1e-2 */
+    int fluid_drift;        /* bool: the drift k_BT div M_q, default true */
+    double fluid_escape_dz; /* the height that counts as escaped [R], default 0.05 */
+    int fluid_stop_at_escape; /* bool: end at the first escape, default false */
 
     /* flow (fig 14, table 1) */
     double flow_half_width; /* grid half width about the CoM [R_out], default 1.5 */

@@ -1,5 +1,5 @@
-/* swim_cont: the swim task's protocols that follow branches and dynamics by BDF: continuation
- * (task_swim_cont.c) and dynamic (task_swim_dyn.c). */
+/* swim_cont: the swim task's protocols that follow branches and dynamics beyond the stepped ones:
+ * continuation (task_swim_cont.c), dynamic (task_swim_dyn.c) and brownian (task_swim_bd.c). */
 #ifndef SD_SWIM_CONT_H
 #define SD_SWIM_CONT_H
 
@@ -29,5 +29,9 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
  * period swim.T_sw, the whole cycle integrated by BDF from the scene's imperfection. Writes swim/,
  * cycles/, shapes_cycle1/, imperfection/ and the results. Returns 0, or non-zero with a message. */
 int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+
+/* One Brownian trajectory at fixed alpha (swim.integrator = "brownian", task_swim_bd.c, src/brownian.h):
+ * writes brownian/, brownian_modes/ and the results. Returns 0, or non-zero with a message. */
+int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 #endif

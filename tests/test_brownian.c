@@ -28,7 +28,7 @@ static sd_params fig10_draft(void)
     return p;
 }
 
-typedef struct { double worst_mode, worst_diff, D[3], D_want[3], D_se[3], drift_ratio, tau0; } eq_stats;
+typedef struct { double worst_mode, worst_diff, D[3], D_want[3], D_se[3], drift_max; } eq_stats;
 
 /* mean and standard error of the NB batch values v */
 static void batch(const double *v, int nb, double *mean, double *se)
@@ -144,7 +144,7 @@ static void equilibrium(int free_draining, long nsteps, double dt, eq_stats *out
         printf("  frame %c: long-time D = %.4e +- %.1e (lag %g) against k_BT / (1^T M^-1 1) = %.4e (ratio %.3f); short-time k_BT (M_q)_ZZ = %.4e\n", "xyz"[c],
                out->D[c], out->D_se[c], L, out->D_want[c], out->D[c] / out->D_want[c], kT * Zblock[c + 3 * c]);
     }
-    out->drift_ratio = sd_bd_drift_ratio(bd);
+    out->drift_max = sd_bd_drift_max(bd);
     sd_bd_free(bd);
     free(x); free(vec); free(xr); free(Mq); free(d);
     sd_branch_free(b);
@@ -172,12 +172,37 @@ START_TEST(test_bd_equilibrium)
 }
 END_TEST
 
+/* the protocol from the command line: a short trajectory writes its series and results; a scene
+ * without a temperature is refused, naming the key, with no output */
+START_TEST(test_bd_protocol)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_cli");
+    snprintf(out, sizeof out, "%s/bd.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian "
+             "--set fluid.kT=1e-10 --set fluid.duration=2000 --set fluid.dt=2 --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double ratio = sd_test_result(out, "variance_ratio_mode0"), dur = sd_test_result(out, "duration"), esc = sd_test_result(out, "escaped");
+    printf("MEASURED: brownian protocol, 1000 steps: duration %g, escaped %g, softest mode's variance / (k_BT/lambda) %.3f (a short run)\n", dur, esc, ratio);
+    ck_assert(dur == 2000 && esc == 0 && ratio > 0.2 && ratio < 5);
+    snprintf(out, sizeof out, "%s/nokT.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --quiet --set swim.integrator=brownian", out);
+    ck_assert(sd_test_run(args, log, sizeof log) != 0);
+    printf("MEASURED: without fluid.kT: %s", log);
+    ck_assert(strstr(log, "fluid.kT") != NULL);
+    FILE *f = fopen(out, "r");
+    ck_assert_ptr_null(f);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 Suite *suite_brownian(void)
 {
     Suite *s = suite_create("brownian");
     TCase *tc = tcase_create("equilibrium");
     tcase_set_timeout(tc, 900);
     tcase_add_test(tc, test_bd_equilibrium);
+    tcase_add_test(tc, test_bd_protocol);
     suite_add_tcase(s, tc);
     return s;
 }
