@@ -18,8 +18,8 @@
  *           -f.x (energy.h), internal to the swimmer (the frame takes its reaction). The cycle
  *           starts from the biased equilibrium at alpha = 1. The bias also moves the static end of
  *           the flat branch: the biased branch (no longer flat) is followed by Newton in alpha
- *           and its end, where Newton fails or lambda_min turns negative, located by bisection
- *           (alpha_end_bias: a fold for a subcritical bifurcation; none for a supercritical one).
+ *           from the tangent predictor to its fold, or to where it loses stability without one,
+ *           located by bisection (alpha_end_bias).
  *   "seed": no force; the shape change b v applied once at t = 0, from the flat state.
  *
  * Output as the other protocols: swim/ (a row at every accepted BDF step and at the grid
@@ -288,13 +288,14 @@ static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const do
     return out;
 }
 
-/* Newton (only the frame held) at alpha from x (updated): converged and stable 0, not converged 1,
- * converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
-static int stable_at(sd_branch *bd, double tol, double alpha, double *x, long *newton_it)
+/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t: converged and
+ * stable 0, not converged 1, converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
+static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
 {
     sd_newton_info ni;
     char e[256];
     double lam;
+    for (int k = 0; k < n3; k++) x[k] = xp[k] + (alpha - ap) * t[k];
     int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
     *newton_it += ni.iter;
     if (r) return 1;
@@ -302,39 +303,56 @@ static int stable_at(sd_branch *bd, double tol, double alpha, double *x, long *n
     return 0;
 }
 
-/* The end of the biased branch above alpha = 1 (x1: its equilibrium at alpha = 1, the workspace's
- * Hessian that of x1): Newton in alpha steps da with the tangent predictor; the first step that
- * does not converge to a stable state brackets the end, located by bisection (Newton from the last
- * stable point, no predictor) to 1e-9. Returns the end, NAN if there is none below alpha_max
- * (*lam_end: lambda_min at the last stable point; *fold: 1 if beyond the end Newton finds no
- * equilibrium nearby (a fold), 0 if it finds one that is unstable (a bifurcation of the biased branch)). */
+/* The end of the biased branch above alpha = 1 (x1: its equilibrium at alpha = 1): natural
+ * continuation in alpha steps da (Newton from the tangent predictor); the first step that does not
+ * reach a stable state brackets the end, located by bisection to 1e-9 (each trial from the last
+ * stable point's tangent predictor). *fold = 1 if beyond the end Newton finds no equilibrium (a
+ * fold: the imperfect bifurcation's), 0 if it finds an unstable one (the biased branch loses
+ * stability to another mode); *lam_end is lambda_min at the last stable point (small at a fold,
+ * ~sqrt of the distance to it). (Pseudo-arclength steps of the dome's size jump across this fold,
+ * which for a small bias is a tight turn between two nearly crossing branches.) Returns the end,
+ * NAN if there is none below alpha_max. */
 static double biased_end(dyn_t *c, sd_branch *bd, const double *x1, double da, double *lam_end, int *fold, long *newton_it)
 {
     const int n3 = c->n3;
     const double amax = c->p->swim_alpha_max, tol = c->p->newton_tol;
-    double *x = malloc(sizeof(double) * (size_t)n3 * 3), *t = x + n3, *xt = t + n3, a = 1.0, end = NAN;
+    double *x = malloc(sizeof(double) * (size_t)n3 * 3), *t = x ? x + n3 : NULL, *xt = x ? t + n3 : NULL, a = 1.0, end = NAN;
     char e[256];
     *lam_end = NAN;
+    *fold = -1;
     if (!x) return NAN;
     memcpy(x, x1, sizeof(double) * (size_t)n3);
+    if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
     while (a < amax) {
         const double an = fmin(amax, a + da);
-        if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) break;
-        for (int k = 0; k < n3; k++) xt[k] = x[k] + (an - a) * t[k];
-        if (!stable_at(bd, tol, an, xt, newton_it)) { memcpy(x, xt, sizeof(double) * (size_t)n3); a = an; continue; }
+        int r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
+        if (!r) {
+            memcpy(x, xt, sizeof(double) * (size_t)n3);
+            a = an;
+            if (sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
+            continue;
+        }
         double lo = a, hi = an;
-        *fold = 1;
+        *fold = r == 1;
+        if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
         while (hi - lo > 1e-9) {
             const double mid = 0.5 * (lo + hi);
-            memcpy(xt, x, sizeof(double) * (size_t)n3);
-            const int r = stable_at(bd, tol, mid, xt, newton_it);
-            if (!r) { memcpy(x, xt, sizeof(double) * (size_t)n3); lo = mid; }
-            else { hi = mid; *fold = r == 1; }
+            r = stable_at(bd, tol, lo, x, t, mid, xt, n3, newton_it);
+            if (!r) {
+                memcpy(x, xt, sizeof(double) * (size_t)n3);
+                lo = mid;
+                if (sd_branch_tangent(bd, lo, x, t, e, sizeof e)) goto done;
+            } else {
+                hi = mid;
+                *fold = r == 1;
+                if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
+            }
         }
         end = 0.5 * (lo + hi);
         if (sd_branch_modes(bd, lo, x, 1, lam_end, NULL, e, sizeof e)) *lam_end = NAN;
         break;
     }
+done:
     free(x);
     return end;
 }
@@ -560,8 +578,8 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"period", p->T_sw, "eta R / k_out", "the swelling period swim.T_sw"},
             {"swelling_rate", rate, "1 / (eta R / k_out)", "d alpha / dt at alpha_c,f's side of the cycle: 2 (alpha_max - 1)/T for the ramp, its largest value pi (alpha_max - 1)/T for the sine"},
             {"alpha_c_f", acf, "1", "where the flat branch (no imperfection) loses stability, from this run's continuation (Brent on lambda_min)"},
-            {"alpha_end_bias", a_end, "1", "where the biased branch ends (Newton in alpha to a stable state fails: the imperfect bifurcation's fold), from this run"},
-            {"end_bias_fold", isfinite(a_end) ? (double)end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium nearby (a fold); 0: it finds one that is unstable (the biased branch loses stability)"},
+            {"alpha_end_bias", a_end, "1", "where the biased branch ends (its fold, or where it loses stability), by natural continuation and bisection in this run"},
+            {"end_bias_fold", isfinite(a_end) ? (double)end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium (a fold); 0: it finds an unstable one (the biased branch loses stability to another mode)"},
             {"lambda_end_bias", lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
             {"critical_mode_axisymmetry", axi, "1", "fraction of the imperfection's mode's z norm in its ring averages (the critical mode's, or the spread's)"},
             {"imperfection_modes", (double)c.modes_used, "1", "modes of the flat state at alpha_c,f the imperfection spans (swim.bias_modes, a cluster never cut)"},

@@ -14,14 +14,15 @@ f10=$d/fig-10-results.tsv
 [ -f "$f10" ] || { echo "figures/fig-rate/results.sh: $f10 is missing" >&2; exit 1; }
 key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
 {
-  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\n'
+  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\n'
   for r in "$@"; do
     IFS=: read -r s T b f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
-    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" '{v[$1] = $2}
+    nt=$(h5dump -a /swim.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
+    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" '{v[$1] = $2}
       function g(k) {return (k in v) ? v[k] : "nan"}
-      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
-           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max")}'
+      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
+           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max"), g("bias_force_max"), nt}'
   done
 } > "$table"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
@@ -53,7 +54,7 @@ function steady(X, Y, n,   i, j, k, m, e, lo, hi, best, ok) {
 FNR == NR {
   if ($1 ~ /^#/) next
   s = $1; T = $2 + 0
-  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17
+  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17; BF[s, k] = $18; NT[s, k] = $19
   next
 }
 { if ($1 !~ /^#/) pv[$1] = $2 }
@@ -141,9 +142,11 @@ END {
   # ---- the dependence on the bias at one period ----
   for (k = 1; k <= n["bias"]; k++) printf "alpha_snap_up_bias_%s\t%.10g\t1\talpha_snap_up at period %s with bias %s R\n", B["bias", k], AU["bias", k], P["bias", k], B["bias", k]
   for (k = 1; k <= n["bias"]; k++) printf "alpha_end_bias_%s\t%.10g\t1\tthe biased branch'"'"'s end with bias %s R\n", B["bias", k], AE["bias", k], B["bias", k]
+  # (only biases whose force is above ten times Newton'"'"'s tolerance: a smaller one is not resolved by
+  # the biased branch'"'"'s continuation)
   m = 0; delete X; delete Y
-  for (k = 1; k <= n["bias"]; k++) if (acf - AE["bias", k] > 0) { m++; X[m] = B["bias", k]; Y[m] = acf - AE["bias", k] }
-  if (m >= 2) printf "end_shift_exponent\t%.6g\t1\tfitted exponent of alpha_c,f - alpha_end_bias against the bias (1/2: a transcritical imperfect bifurcation, 2/3: a subcritical pitchfork)\n", slope(X, Y, 1, m)
+  for (k = 1; k <= n["bias"]; k++) if (acf - AE["bias", k] > 0 && BF["bias", k] > 10 * NT["bias", k]) { m++; X[m] = B["bias", k]; Y[m] = acf - AE["bias", k] }
+  if (m >= 2) printf "end_shift_exponent\t%.6g\t1\tfitted exponent of alpha_c,f - alpha_end_bias against the bias, over the %d biases whose force exceeds 10 times the Newton tolerance (1/2: a transcritical imperfect bifurcation, 2/3: a subcritical pitchfork)\n", slope(X, Y, 1, m), m
   # ---- the slow limit: agreement to 1 % ----
   s = "lowbias"; Ta = "nan"; Tq = "nan"
   for (k = n[s]; k >= 1; k--) { if (abs(AU[s, k] - AE[s, k]) / (AE[s, k] - 1) < 0.01) Ta = P[s, k]; else break }
