@@ -322,7 +322,7 @@ fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/
 # the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
 # by the integration's own errors at 1e6), sine (the other profile), modes (the bias spread over the
 # flat state's eight lowest modes at alpha_c,f: which shape wins). RATE_TRACE: the
-# periods whose z_CoM over a cycle panel (c) draws. The continuation readings come from fig 10.
+# periods whose z_CoM over two cycles panel (c) draws. The continuation readings come from fig 10.
 # (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
 # steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
 ifeq ($(QUALITY),paper)

@@ -22,7 +22,7 @@ struct sd_bd {
     sd_stokes st;
     sd_bd_opts o;
     int nv, nF, nq, *F, *ipiv, k_chol, have;
-    double *xr, Z[3], *xl, *xref, *M, *R, *LR, *K, *Rd, *g, *rhs, *xi, *work;
+    double *xr, Z[3], *xl, *xref /* the shape (relative) at the last refresh */, *M, *R, *LR, *K, *Rd, *g, *rhs, *xi, *work;
     double dt_k, drift_ratio; /* drift_ratio: the largest |k_BT div M_q| */
     long refreshes;
     sd_hess *h;
@@ -208,7 +208,7 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
         for (int a = 0; a < nq; a++) nd += b->o.kT * b->o.kT * d[a] * d[a];
         b->drift_ratio = fmax(b->drift_ratio, sqrt(nd));
     }
-    memcpy(b->xref, b->xl, sizeof(double) * 3 * (size_t)b->nv);
+    memcpy(b->xref, b->xr, sizeof(double) * 3 * (size_t)b->nv);
     b->dt_k = dt;
     b->have = 1;
     b->refreshes++;
@@ -219,11 +219,9 @@ int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
 {
     const int nq = b->nq, m = 3 * b->nF, n3 = 3 * b->nv;
     sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    /* (the shape relative to the frame decides: the matrices do not change when the whole swimmer moves) */
     int need = !b->have || dt != b->dt_k;
-    if (!need) {
-        lab(b, b->xr, b->Z, b->xl);
-        for (int k = 0; k < n3 && !need; k++) if (fabs(b->xl[k] - b->xref[k]) > b->o.refresh) need = 1;
-    }
+    for (int k = 0; k < n3 && !need; k++) if (fabs(b->xr[k] - b->xref[k]) > b->o.refresh) need = 1;
     if (need && refresh(b, dt, err, errlen)) return 1;
     const double E = sd_model_energy(b->md, b->xr, b->g, NULL);
     if (!isfinite(E)) { snprintf(err, errlen, "Brownian dynamics: the energy is not finite (a vertex in the attraction's wall, or a triangle degenerate)"); return 1; }

@@ -25,7 +25,7 @@
  * k_BT H^-1), and it stays bounded (A-stable) on the stiff modes; theta = 1 (implicit Euler) damps
  * them and lowers a mode's variance by 1/(1 + dt mu lambda / 2). R_q, L_R,
  * H_q, the divergence and the factor of the left-hand side are refreshed when some bead has moved
- * more than `refresh` since they were computed (and when dt changes); between refreshes the forces
+ * more than `refresh` relative to the frame since they were computed (and when dt changes); between refreshes the forces
  * are the exact ones at every step (a W-method: the stale matrix only steers the implicit step).
  *
  * Units: as swim.h (lengths R, forces k_out R, eta = 1, time eta R / k_out), k_BT in k_out R^2.

@@ -641,8 +641,9 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     long p0 = sw->products;
     snap_ctx c = {.sw = sw, .h = sd_hess_create(sw->md->mesh)};
     c.P = malloc(sizeof(double) * dim * (size_t)m);
-    /* (the snap keeps the dense product: its arrival time, the first BDF step within arrive_tol, moves by
-     * a step with rounding, and the dense product's rounding is the one its tolerances were measured with) */
+    /* (the snap forms -P H by one dense product: its arrival time, the first BDF step within
+     * arrive_tol, moves by a whole step with the product's rounding, and tests/machine/tolerances.tsv
+     * states the spread of this one) */
     c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);

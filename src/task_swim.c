@@ -310,7 +310,7 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     int rc = 0;
     if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
     const int n3 = 3 * m->nv;
-    if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (the driven mode) needs swim.integrator = \"euler\", \"rkf45\" or \"quasistatic\""); rc = 1; goto done; }
+    if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (a swelling in time) needs swim.integrator = \"euler\", \"rkf45\", \"quasistatic\" or \"dynamic\""); rc = 1; goto done; }
     if (p->snap_frame_dt > 0 && P->frames && (p->T_sw <= 0 || p->integrator == SD_SWIM_DYNAMIC)) {
         /* at most ~64 MB of frames */
         rec.dt = p->snap_frame_dt; rec.n3 = n3;

@@ -118,7 +118,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"dz_max", dzmax, "R", "the largest shape height"},
             {"z_com_end", com[2] - com0[2], "R", "the centre of mass's z at the end, relative to the start"},
             {"lambda_min_start", lam[0], "k_out", "the start's lowest Hessian eigenvalue"},
-            {"variance_ratio_mode0", var[0] / want[0], "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
+            {"variance_ratio_mode0", lam[0] > 0 ? var[0] / want[0] : NAN, "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
             {"matrix_refreshes", (double)sd_bd_refreshes(bd), "1", "refreshes of the mobility, Hessian and drift"},
             {"drift_max", sd_bd_drift_max(bd), "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
             {"wall_dynamics", omp_get_wtime() - w0, "s", "wall time of the trajectory"},

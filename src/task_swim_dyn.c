@@ -11,10 +11,10 @@
  *
  * A perfectly flat, perfectly symmetric disk never leaves the invariant plane z = 0, so the scene
  * states its imperfection (swim.imperfection, swim.bias b):
- *   "bias": a static force field f = b lambda_1 v, v the flat state's critical mode at alpha_c,f
- *           (largest free coordinate 1, mean z > 0: the dome towards +z as the paper assumes) and
- *           lambda_1 = v.H v / v.v its stiffness in the flat state at alpha = 1, so that f bends the
- *           disk at alpha = 1 by about b along v (linear response). It is the energy term
+ *   "bias": a static force field f = b H v, v the flat state's critical mode at alpha_c,f
+ *           (largest free coordinate 1, mean z > 0: the dome towards +z as the paper assumes; or
+ *           the spread over the lowest modes, swim.bias_modes) and H the Hessian of the flat state
+ *           at alpha = 1, so that f bends the disk at alpha = 1 by b v (linear response). It is the energy term
  *           -f.x (energy.h), internal to the swimmer (the frame takes its reaction). The cycle
  *           starts from the biased equilibrium at alpha = 1. The bias also moves the static end of
  *           the flat branch: the biased branch (no longer flat) is followed by Newton in alpha
@@ -142,7 +142,8 @@ static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_ri
 {
     const int n3 = c->n3;
     double *x = malloc(sizeof(double) * (size_t)n3 * 2), *xprev = x + n3;
-    double lam[9], *vec = malloc(sizeof(double) * 9 * (size_t)n3);
+    enum { NEV = 12 };  /* up to 8 modes and enough to close the last cluster */
+    double lam[NEV], *vec = malloc(sizeof(double) * NEV * (size_t)n3);
     int rc = 0;
     *acf = NAN;
     if (!x || !vec) { snprintf(c->err, sizeof c->err, "out of memory"); rc = 1; goto done; }
@@ -166,13 +167,13 @@ static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_ri
     if (!isfinite(*acf)) goto done;
     /* the critical mode: the lowest cluster at alpha_c,f (the full workspace's Hessian is the root's) */
     char e[256] = "";
-    if (sd_branch_modes_current(bd, x, 9, lam, vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
+    if (sd_branch_modes_current(bd, x, NEV, lam, vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
     sd_seed_info si;
     if (c->p->bias_modes > 1) {
         int used;
-        if (sd_modes_spread(rings, n3, 9, c->p->bias_modes, lam, vec, v, &used, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the lowest modes at alpha_c,f: %s", e); rc = 1; goto done; }
+        if (sd_modes_spread(rings, n3, NEV, c->p->bias_modes, lam, vec, v, &used, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the lowest modes at alpha_c,f: %s", e); rc = 1; goto done; }
         c->modes_used = used;
-    } else if (sd_seed_select(rings, n3, 9, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) {
+    } else if (sd_seed_select(rings, n3, NEV, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) {
         snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done;
     } else
         c->modes_used = si.size;
@@ -183,6 +184,22 @@ static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_ri
 done:
     free(x); free(vec);
     return rc;
+}
+
+/* H v at the state x (central differences of the analytic gradient along v; held coordinates 0) */
+static int hess_times(dyn_t *c, const double *x, const double *v, double *hv)
+{
+    const int n3 = c->n3;
+    const double eps = 1e-6;
+    double *xp = calloc((size_t)n3 * 2, sizeof(double)), *gm = xp ? xp + n3 : NULL;
+    if (!xp) return 1;
+    for (int k = 0; k < n3; k++) xp[k] = x[k] + eps * v[k];
+    sd_model_energy(c->md, xp, hv, NULL);
+    for (int k = 0; k < n3; k++) xp[k] = x[k] - eps * v[k];
+    sd_model_energy(c->md, xp, gm, NULL);
+    for (int k = 0; k < n3; k++) hv[k] = c->md->fixed[k] ? 0.0 : (hv[k] - gm[k]) / (2 * eps);
+    free(xp);
+    return 0;
 }
 
 /* v.H v / v.v at the state x (central differences of the analytic gradient along v) */
@@ -295,10 +312,14 @@ static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, con
     sd_newton_info ni;
     char e[256];
     double lam;
-    for (int k = 0; k < n3; k++) x[k] = xp[k] + (alpha - ap) * t[k];
+    double step = 0, moved = 0;
+    for (int k = 0; k < n3; k++) { x[k] = xp[k] + (alpha - ap) * t[k]; step = fmax(step, fabs((alpha - ap) * t[k])); }
     int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
     *newton_it += ni.iter;
     if (r) return 1;
+    /* (a state far from the predictor is another branch, e.g. the dome: no equilibrium nearby) */
+    for (int k = 0; k < n3; k++) moved = fmax(moved, fabs(x[k] - xp[k] - (alpha - ap) * t[k]));
+    if (moved > 10 * step + 1e-6) return 1;
     if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return 2;
     return 0;
 }
@@ -309,9 +330,9 @@ static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, con
  * stable point's tangent predictor). *fold = 1 if beyond the end Newton finds no equilibrium (a
  * fold: the imperfect bifurcation's), 0 if it finds an unstable one (the biased branch loses
  * stability to another mode); *lam_end is lambda_min at the last stable point (small at a fold,
- * ~sqrt of the distance to it). (Pseudo-arclength steps of the dome's size jump across this fold,
- * which for a small bias is a tight turn between two nearly crossing branches.) Returns the end,
- * NAN if there is none below alpha_max. */
+ * ~sqrt of the distance to it). The bisection resolves the fold of a small bias, a tight turn
+ * between two nearly crossing branches that a step of the dome's arclength would step across.
+ * Returns the end, NAN if there is none below alpha_max. */
 static double biased_end(dyn_t *c, sd_branch *bd, const double *x1, double da, double *lam_end, int *fold, long *newton_it)
 {
     const int n3 = c->n3;
@@ -388,6 +409,15 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
         if (rate < worst) { worst = rate; dn = rb; tdn = 0.5 * (tt[ra] + tt[rb]) + (rb <= up ? L->T : 0.0); }
     }
     if (dn < 0) return;
+    /* a snap back flattens the dome: after the fall the height drops to within half the cycle's range
+     * of its lowest (else the disk stays curved, and the fastest fall is only the swelling's turn) */
+    double after = INFINITY;
+    for (int q = 0; q < n; q++) {
+        const int r = r0 + (dn - r0 + q) % n;
+        after = fmin(after, dz[r]);
+        if (r == up - 1) break;
+    }
+    if (!(after < lo + 0.5 * (hi - lo))) return;
     *td = tdn / L->T;
     *ad = alpha_of_t(tdn, L);
 }
@@ -431,7 +461,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (critical_mode(&c, &flat, bd, &rings, da, x1, &acf, v, xstart)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
     /* (the growth slope and the entry-exit point are the critical mode's: not for a spread) */
     if (isfinite(acf) && p->bias_modes == 1) slope = growth_slope(&c, &flat, acf, xstart, v);
-    if (isfinite(acf) && p->bias_modes == 1 && p->imperfection == SD_IMPERFECTION_SEED) a_exit = entry_exit(&c, &flat, x1, v, da);
+    /* (the entry-exit point in alpha holds for a constant rate: the ramp) */
+    if (isfinite(acf) && p->bias_modes == 1 && p->imperfection == SD_IMPERFECTION_SEED && p->profile == SD_PROFILE_RAMP)
+        a_exit = entry_exit(&c, &flat, x1, v, da);
     if (!isfinite(acf) && p->bias > 0) {
         snprintf(err, errlen, "the flat state stays stable up to alpha_max = %g: it has no critical mode to put the imperfection along "
                  "(swim.bias > 0); raise swim.alpha_max or set swim.bias = 0", p->swim_alpha_max);
@@ -444,7 +476,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         if (!(lam1 > 0)) { snprintf(err, errlen, "the critical mode's stiffness at alpha = 1 is %.3g: the flat state at alpha = 1 is not stable", lam1); rc = 1; goto done; }
     }
     if (p->imperfection == SD_IMPERFECTION_BIAS && p->bias > 0) {
-        for (int k = 0; k < n3; k++) { bias[k] = p->bias * lam1 * v[k]; fmax_b = fmax(fmax_b, fabs(bias[k])); }
+        /* f = b H v at the flat state at alpha = 1: its linear response there is the deflection b v */
+        if (hess_times(&c, x1, v, bias)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+        for (int k = 0; k < n3; k++) { bias[k] *= p->bias; fmax_b = fmax(fmax_b, fabs(bias[k])); }
         c.md->bias = bias;
         /* the cycle starts from the biased equilibrium at alpha = 1 */
         sd_newton_info ni = {0};
@@ -454,7 +488,11 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             snprintf(err, errlen, "the biased equilibrium at alpha = 1: Newton did not converge (|g| = %.3g) %s", ni.gnorm, e); rc = 1; goto done;
         }
         newton_it += ni.iter;
-        a_end = biased_end(&c, bd, x1, da, &lam_end, &end_fold, &newton_it);
+        if (fmax_b > 10 * p->newton_tol)
+            a_end = biased_end(&c, bd, x1, da, &lam_end, &end_fold, &newton_it);
+        else
+            fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times swim.newton_tol (%.2g): the biased branch's end is "
+                    "not resolved and not computed; delays are measured from alpha_c,f\n", fmax_b, p->newton_tol);
         sd_model_set_alpha(c.md, 1.0);
     } else if (p->bias > 0) {
         for (int k = 0; k < n3; k++) x1[k] += p->bias * v[k];
@@ -561,7 +599,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             rc = 1;
         free(ci);
         if (!rc && sd_swim_write_shapes(h, c.m, pos, fld, ns, sal, stt)) rc = 1;
-        if (!rc && (sd_h5_series(h, "imperfection/mode", v, (size_t)n3, "1", "the flat state's critical mode at alpha_c,f (largest free coordinate 1, mean z > 0)") ||
+        if (!rc && isfinite(acf) &&
+            (sd_h5_series(h, "imperfection/mode", v, (size_t)n3, "1",
+                          "the imperfection's shape: the flat state's critical mode at alpha_c,f, or the spread over its lowest modes (largest free coordinate 1)") ||
                     (c.md->bias && sd_h5_series(h, "imperfection/force", bias, (size_t)n3, "k_out R", "the static bias force on each coordinate"))))
             rc = 1;
         double dzmax = 0, zmax1 = -INFINITY;
@@ -587,8 +627,8 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"growth_slope", slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
             {"alpha_exit_seed", a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
             {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},
-            {"bias_force_max", c.md->bias ? fmax_b : NAN, "k_out R", "the largest component of the bias force"},
-            {"bias_stiffness", lam1, "k_out", "the critical mode's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * this * v)"},
+            {"bias_force_max", c.md->bias ? fmax_b : NAN, "k_out R", "the largest component of the bias force b H v"},
+            {"bias_stiffness", lam1, "k_out", "the imperfection shape's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * H v)"},
             {"alpha_snap_up", au, "1", "alpha where the shape height rises fastest in the periodic cycle (the snap up)"},
             {"alpha_snap_down", ad, "1", "alpha where it falls fastest after that (the snap down; possibly in the next cycle's rise)"},
             {"phase_snap_up", isfinite(tu) ? tu - pc : NAN, "T_sw", "time of the snap up within the periodic cycle"},

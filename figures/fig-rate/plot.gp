@@ -37,7 +37,7 @@ do for [ti = 1:2] {
   set title '(a) the delay of the snaps' font ''.fnt(8)
   set label 2 sprintf("fitted exponents in the rate:\nup %.3f (bias 10^{-10} R), down %.3f", real(eup), real(edn)) at graph 0.97, graph 0.95 right font ''.fnt(6)
   plot t u 2:(ser('scan', 6) - $4 > 0 ? ser('scan', 6) - $4 : NaN) w lp pt 7 ps 0.8 * psc lc rgb c_blue t 'up − α_{c,f}, bias 10^{-6} R', \
-       t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − biased end, 10^{-6} R', \
+       t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − biased fold, 10^{-6} R', \
        t u 2:(ser('lowbias', 6) - $4 > 0 ? ser('lowbias', 6) - $4 : NaN) w lp pt 5 ps 0.8 * psc lc rgb c_green t 'up − α_{c,f}, bias 10^{-10} R', \
        t u 2:(ac3 - ser('scan', 7) > 0 ? ac3 - ser('scan', 7) : NaN) w lp pt 9 ps 0.8 * psc lc rgb c_red t 'α_{c3,f} − down, 10^{-6} R', \
        half(x) w l dt 2 lc rgb c_grey t 'rate^{1/2}', twothirds(x) w l dt 3 lc rgb c_grey t 'rate^{2/3}'
@@ -47,7 +47,7 @@ do for [ti = 1:2] {
   set title '(b) net per cycle (filled: towards +z, open: −z)' font ''.fnt(8)
   set arrow 1 from tp10, graph 0 to tp10, graph 1 nohead dt 4 lc rgb c_brown
   set arrow 2 from tp100, graph 0 to tp100, graph 1 nohead dt 4 lc rgb c_brown
-  set label 1 'f_{sw} = 5 Hz at Y = 10, 100 kPa' at tp100, graph 0.96 left offset 0.5, 0 font ''.fnt(6) tc rgb c_brown
+  set label 1 "the paper's f_{sw} at Y = 10, 100 kPa" at tp100, graph 0.96 left offset 0.5, 0 font ''.fnt(6) tc rgb c_brown
   plot t u 2:(ser('scan', 8) > 0 ? ser('scan', 8) : NaN) w p pt 7 ps psc lc rgb c_blue t 'bias 10^{-6} R', \
        t u 2:(ser('scan', 8) < 0 ? -ser('scan', 8) : NaN) w p pt 6 ps psc lc rgb c_blue notitle, \
        t u 2:(abs(ser('scan', 8))) w l lc rgb c_blue notitle, \
@@ -60,7 +60,6 @@ do for [ti = 1:2] {
   unset arrow 1; unset arrow 2; unset label 1
   unset logscale y
   set format y '%g'
-  set logscale x
   unset logscale x
   set format x '%g'
   set xlabel 't / T' font ''.fnt(8)

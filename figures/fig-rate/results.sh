@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fig-rate: the dynamic protocol (swim.integrator = "dynamic") on fig 10's disk, against the swelling
 # period. Usage: results.sh DATA_DIR TABLE RESULTS RUN...   with RUN = series:period:bias:file.h5
-# (series: scan, lowbias, bias, eps0, seed). Writes TABLE (a row per run) and RESULTS (the laws).
+# (series: scan, lowbias, bias, eps0, seed, sine, modes). Writes TABLE (a row per run) and RESULTS (the laws).
 # The continuation readings of the same disk and mesh come from fig-10-results.tsv (alpha_c,f, the
 # fold alpha_c3,f, the nets released at alpha_c,f and at alpha_max); the hydrogel's units from
 # data/published.tsv.
@@ -14,15 +14,16 @@ f10=$d/fig-10-results.tsv
 [ -f "$f10" ] || { echo "figures/fig-rate/results.sh: $f10 is missing" >&2; exit 1; }
 key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
 {
-  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\n'
+  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\tphase_snap_up\twall_time_s\n'
   for r in "$@"; do
     IFS=: read -r s T b f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
     nt=$(h5dump -a /swim.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
-    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" '{v[$1] = $2}
+    wt=$(h5dump -a /wall_time_s "$f" | awk '/\(0\)/ {print $2; exit}')
+    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" -v wt="$wt" '{v[$1] = $2}
       function g(k) {return (k in v) ? v[k] : "nan"}
-      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
-           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max"), g("bias_force_max"), nt}'
+      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
+           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max"), g("bias_force_max"), nt, g("phase_snap_up"), wt}'
   done
 } > "$table"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
@@ -33,6 +34,8 @@ wcont=$(h5dump -a /wall_time_s "$d/fig-10-cycles2.h5" | awk '/\(0\)/ {print $2 /
 awk -F'\t' -v wcont="$wcont" -v acf="$acf" -v ac3="$ac3" -v ninst="$ninst" -v nmax="$nmax" -v amax="$amax" -v pub="$pub" '
 function abs(x) {return x < 0 ? -x : x}
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
+# a number as %.10g, or nan (a value that is not a number stays nan in every awk)
+function g10(x) {return isnum(x) ? sprintf("%.10g", x) : "nan"}
 # least-squares slope of log y against log x over points lo..hi of series arrays X, Y (global)
 function slope(X, Y, lo, hi,   i, n, sx, sy, sxx, sxy, lx, ly) {
   n = 0; sx = sy = sxx = sxy = 0
@@ -54,7 +57,9 @@ function steady(X, Y, n,   i, j, k, m, e, lo, hi, best, ok) {
 FNR == NR {
   if ($1 ~ /^#/) next
   s = $1; T = $2 + 0
-  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17; BF[s, k] = $18; NT[s, k] = $19
+  n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17; BF[s, k] = $18; NT[s, k] = $19; PH[s, k] = $20; WT[s, k] = $21; CYC[s, k] = $9
+  # the static snap point: the end of the biased branch, or alpha_c,f where the bias is below what it resolves
+  END_[s, k] = isnum($5) ? $5 : $4
   next
 }
 { if ($1 !~ /^#/) pv[$1] = $2 }
@@ -71,26 +76,29 @@ END {
   ns = n["scan"]
   for (k = 1; k <= ns; k++) { x[k] = P["scan", k] }
   printf "period_slowest\t%.10g\teta R / k_out\tthe slowest period of the scan\n", P["scan", ns]
-  printf "alpha_snap_up_slow\t%.10g\t1\talpha_snap_up at the slowest period of the scan (bias %s R)\n", AU["scan", ns], B["scan", ns]
-  printf "alpha_end_bias\t%.10g\t1\tthe end of the biased branch at the scan'"'"'s bias (its static snap point)\n", AE["scan", ns]
-  printf "net_per_cycle_slow\t%.10g\tR\tnet per cycle at the slowest period of the scan\n", NET["scan", ns]
-  printf "net_per_cycle_fast\t%.10g\tR\tnet per cycle at the fastest period of the scan (%.3g eta R / k_out)\n", NET["scan", 1], P["scan", 1]
+  printf "alpha_snap_up_slow\t%s\t1\talpha_snap_up at the slowest period of the scan (bias %s R)\n", g10(AU["scan", ns]), B["scan", ns]
+  printf "alpha_end_bias\t%s\t1\tthe end of the biased branch at the scan'"'"'s bias (its static snap point)\n", g10(AE["scan", ns])
+  printf "net_per_cycle_slow\t%s\tR\tnet per cycle at the slowest period of the scan\n", g10(NET["scan", ns])
+  printf "net_per_cycle_fast\t%s\tR\tnet per cycle at the fastest period of the scan (%.3g eta R / k_out)\n", g10(NET["scan", 1]), P["scan", 1]
   big = 0; for (k = 1; k <= ns; k++) if (abs(NET["scan", k]) > abs(big)) { big = NET["scan", k]; Tbig = P["scan", k] }
   printf "net_per_cycle_largest\t%.10g\tR\tthe net per cycle of largest magnitude over the scan\n", big
   printf "period_net_largest\t%.10g\teta R / k_out\tthe period where it is found\n", Tbig
   aup = 0; for (k = 1; k <= ns; k++) if (AU["scan", k] > aup) { aup = AU["scan", k]; Taup = P["scan", k] }
   printf "alpha_snap_up_largest\t%.10g\t1\tthe latest snap up over the scan (alpha_max = %s)\n", aup, amax
-  # T*: where the snap up reaches alpha_max (the release-at-alpha_max reading), by log interpolation
+  # T*: where the snap up comes as late as alpha_max, the turning point (phase 1/2 of the cycle), by
+  # log interpolation between the longest period before and the one after
   Ts = "nan"
-  for (k = ns; k > 1; k--) if (AU["scan", k] < amax && AU["scan", k - 1] >= amax) {
-    w = (amax - AU["scan", k]) / (AU["scan", k - 1] - AU["scan", k]); Ts = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))) }
-  printf "period_star\t%s\teta R / k_out\tthe period at which the snap up reaches alpha_max (nan: not within the scan; alpha_snap_up_largest says how far it gets)\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts)
+  for (k = ns; k > 1; k--) if (isnum(PH["scan", k]) && isnum(PH["scan", k - 1]) && PH["scan", k] < 0.5 && PH["scan", k - 1] >= 0.5) {
+    w = (0.5 - PH["scan", k]) / (PH["scan", k - 1] - PH["scan", k]); Ts = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))); break }
+  phmax = 0; for (k = 1; k <= ns; k++) if (isnum(PH["scan", k]) && PH["scan", k] > phmax) phmax = PH["scan", k]
+  printf "phase_snap_up_latest\t%.6g\tT_sw\tthe latest snap up over the scan, as a fraction of the period (alpha_max is at 1/2)\n", phmax
+  printf "period_star\t%s\teta R / k_out\tthe period at which the snap up comes at alpha_max, half a period in (nan: not within the scan; phase_snap_up_latest says how far it gets)\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts)
   printf "period_star_seconds_Y10kPa\t%s\ts\tperiod_star for the hydrogel disk (R = %g um, h = %g um, water), Y = 10 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u10), R * 1e6, h * 1e6
   printf "period_star_seconds_Y100kPa\t%s\ts\tthe same at Y = 100 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u100)
   # where |net| equals the alpha_max reading'"'"'s |net|
   Tn = "nan"
   for (k = ns; k > 1; k--) if (abs(NET["scan", k]) < abs(nmax) && abs(NET["scan", k - 1]) >= abs(nmax)) {
-    w = log(abs(nmax) / abs(NET["scan", k])) / log(abs(NET["scan", k - 1]) / abs(NET["scan", k])); Tn = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))) }
+    w = log(abs(nmax) / abs(NET["scan", k])) / log(abs(NET["scan", k - 1]) / abs(NET["scan", k])); Tn = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))); break }
   printf "period_net_max\t%s\teta R / k_out\tthe longest period at which |net per cycle| reaches that of the alpha_max reading (nan: nowhere in the scan)\n", Tn == "nan" ? "nan" : sprintf("%.6g", Tn)
   printf "time_unit_seconds_Y10kPa\t%.6g\ts\tthe time unit eta R / k_out of the hydrogel disk, Y = 10 kPa (k_out = (sqrt 3/2) Y h)\n", u10
   printf "time_unit_seconds_Y100kPa\t%.6g\ts\tthe same at Y = 100 kPa\n", u100
@@ -118,7 +126,7 @@ END {
   # crossing, from the asymmetry of the attraction): so delta ~ r^1/2 up to that logarithm. Fold regime (the
   # bias of the scan, delays past the biased end below its shift): a saddle-node, delta ~ r^2/3.
   s = "lowbias"; m = 0; delete X; delete Y; delete Q
-  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - acf; if (isnum(AU[s, k]) && dl > 10 * (acf - AE[s, k])) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
+  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - acf; if (isnum(AU[s, k]) && dl > 10 * (acf - END_[s, k])) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
   eup = m >= 2 ? slope(X, Y, 1, m) : "nan"
   printf "delay_exponent_up\t%s\t1\tfitted exponent of alpha_snap_up - alpha_c,f against the rate, low-bias series (%s R), where the delay exceeds 10 times the bias shift (%d periods, rates %s): 1/2 up to a logarithmic correction\n", \
     eup == "nan" ? "nan" : sprintf("%.6g", eup), B[s, 1], m, m ? sprintf("%.3g to %.3g", X[1], X[m]) : "none"
@@ -131,7 +139,7 @@ END {
     printf "delay_log_slope_times_s\t%.6g\t1\tk s (1: the pitchfork estimate, 2: the transcritical one)\n", kk * GS[s, 1]
   }
   s = "scan"; m = 0; delete X; delete Y
-  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - AE[s, k]; if (isnum(AU[s, k]) && dl > 0 && dl < acf - AE[s, k]) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
+  for (k = n[s]; k >= 1; k--) { dl = AU[s, k] - END_[s, k]; if (isnum(AU[s, k]) && dl > 0 && dl < acf - END_[s, k]) { m++; X[m] = RATE[s, k]; Y[m] = dl } }
   e = m >= 2 ? slope(X, Y, 1, m) : "nan"
   printf "delay_exponent_up_fold\t%s\t1\tfitted exponent of alpha_snap_up - alpha_end_bias against the rate, the scan (bias %s R), where the delay is below the bias shift (%d periods, rates %s): the saddle-node estimate is 2/3\n", \
     e == "nan" ? "nan" : sprintf("%.6g", e), B[s, 1], m, m ? sprintf("%.3g to %.3g", X[1], X[m]) : "none"
@@ -149,17 +157,17 @@ END {
   if (m >= 2) printf "end_shift_exponent\t%.6g\t1\tfitted exponent of alpha_c,f - alpha_end_bias against the bias, over the %d biases whose force exceeds 10 times the Newton tolerance (1/2: a transcritical imperfect bifurcation, 2/3: a subcritical pitchfork)\n", slope(X, Y, 1, m), m
   # ---- the slow limit: agreement to 1 % ----
   s = "lowbias"; Ta = "nan"; Tq = "nan"
-  for (k = n[s]; k >= 1; k--) { if (abs(AU[s, k] - AE[s, k]) / (AE[s, k] - 1) < 0.01) Ta = P[s, k]; else break }
+  for (k = n[s]; k >= 1; k--) { if (abs(AU[s, k] - END_[s, k]) / (END_[s, k] - 1) < 0.01) Ta = P[s, k]; else break }
   for (k = n[s]; k >= 1; k--) { if (abs(NET[s, k] - ninst) / abs(ninst) < 0.01) Tq = P[s, k]; else break }
-  printf "period_alpha_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) alpha_snap_up - 1 agrees with alpha_end_bias - 1 to 1 %% (nan: not in the scan)\n", Ta
+  printf "period_alpha_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) alpha_snap_up - 1 agrees to 1 %% with the static snap point - 1 (the biased end, or alpha_c,f where the bias is below what the continuation resolves; nan: not in the scan)\n", Ta
   printf "period_net_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) the net per cycle agrees with the instability reading to 1 %% (nan: not in the scan)\n", Tq
   Tc = Ta == "nan" ? P[s, n[s]] : Ta; wc = "nan"
-  for (k = 1; k <= n[s]; k++) if (P[s, k] == Tc) wc = WALL[s, k]
-  printf "wall_cycle_continuation\t%.6g\ts\tthe continuation protocol'"'"'s wall time per cycle, same disk and mesh (fig-10-cycles2: two cycles integrated)\n", wcont
-  printf "wall_cycle_dynamic\t%s\ts\tthe dynamic protocol'"'"'s wall time per cycle at period %g (period_alpha_1pc, else the slowest of the low-bias series)\n", wc, Tc
+  for (k = 1; k <= n[s]; k++) if (P[s, k] == Tc && isnum(WT[s, k]) && CYC[s, k] > 0) wc = WT[s, k] / CYC[s, k]
+  printf "wall_cycle_continuation\t%.6g\ts\tthe continuation protocol'"'"'s wall time per cycle, same disk and mesh: the whole run (set-up, branches, snaps, output) of fig-10-cycles2 over its two integrated cycles\n", wcont
+  printf "wall_cycle_dynamic\t%s\ts\tthe dynamic protocol'"'"'s wall time per cycle at period %g (period_alpha_1pc, else the slowest of the low-bias series): the whole run over the cycles it integrated\n", wc, Tc
   if (wc != "nan") printf "cost_ratio_dynamic_continuation\t%.4g\t1\twall_cycle_dynamic / wall_cycle_continuation\n", wc / wcont
   printf "net_per_cycle_slow_lowbias\t%.10g\tR\tnet per cycle at the low-bias series'"'"' slowest period %s\n", NET[s, n[s]], P[s, n[s]]
-  printf "alpha_snap_up_slow_lowbias\t%.10g\t1\talpha_snap_up there (its biased end: %.10g)\n", AU[s, n[s]], AE[s, n[s]]
+  printf "alpha_snap_up_slow_lowbias\t%.10g\t1\talpha_snap_up there (its static snap point: %.10g)\n", AU[s, n[s]], END_[s, n[s]]
   # ---- eps = 0: the net from the lag alone ----
   m = 0; delete X; delete Y
   for (k = 1; k <= n["eps0"]; k++) { m++; X[m] = P["eps0", k]; Y[m] = abs(NET["eps0", k]) }
@@ -178,6 +186,7 @@ END {
     printf "modes_net_per_cycle_T%s\t%.10g\tR\tits net per cycle\n", P["modes", k], NET["modes", k]
     if (AXI["modes", k] < 0.9) nonaxi++
   }
+  if (n["modes"] >= 1) printf "modes_shape_axisymmetry_slowest\t%.6g\t1\tthat axisymmetry at the slowest period of the modes series (%s)\n", AXI["modes", n["modes"]], P["modes", n["modes"]]
   if (n["modes"] >= 1) printf "modes_nonaxisymmetric_periods\t%d\t1\tperiods (of %d) at which the spread bias gives a snapped shape below 0.9 axisymmetric\n", nonaxi, n["modes"]
   if (n["sine"] >= 1) {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
