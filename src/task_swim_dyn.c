@@ -409,15 +409,15 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
         if (rate < worst) { worst = rate; dn = rb; tdn = 0.5 * (tt[ra] + tt[rb]) + (rb <= up ? L->T : 0.0); }
     }
     if (dn < 0) return;
-    /* a snap back flattens the dome: after the fall the height drops to within half the cycle's range
-     * of its lowest (else the disk stays curved, and the fastest fall is only the swelling's turn) */
+    /* a snap back flattens the dome: after the fall the height drops below a tenth of the cycle's
+     * largest (else the disk stays curved, and the fastest fall is only the swelling's turn) */
     double after = INFINITY;
     for (int q = 0; q < n; q++) {
         const int r = r0 + (dn - r0 + q) % n;
         after = fmin(after, dz[r]);
         if (r == up - 1) break;
     }
-    if (!(after < lo + 0.5 * (hi - lo))) return;
+    if (!(after < 0.1 * hi)) return;
     *td = tdn / L->T;
     *ad = alpha_of_t(tdn, L);
 }
