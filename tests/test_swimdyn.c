@@ -2,8 +2,8 @@
  *
  * The bias term's gradient against finite differences; the sparsity the BDF's Jacobian -P H relies on
  * (a Hessian entry vanishes between vertices more than two edges apart); and three laws of the whole cycle as dynamics on fig 10's disk
- * at its draft size (n_B = 24): the slow limit (a long period with a small bias snaps at the biased
- * branch's end and swims as the continuation released at alpha_c,f), the delay past alpha_c,f
+ * at its draft size (n_B = 24): the slow limit (a long period with a small bias snaps at the static
+ * snap point and swims as the continuation released at alpha_c,f), the delay past alpha_c,f
  * growing with the rate as a power 0.4..0.6 (linear slow passage: 1/2 up to a logarithm), and the
  * net of the non-hysteretic disk (eps = 0) vanishing as the period grows. Every check prints what it
  * measured. */
@@ -130,13 +130,16 @@ START_TEST(test_dynamic_slow_limit)
     const double au = dyn_run(dir, "slow", "--set swim.T_sw=1e10 --set swim.bias=1e-10", "alpha_snap_up");
     char f[600];
     snprintf(f, sizeof f, "%s/slow.h5", dir);
-    const double aend = sd_test_result(f, "alpha_end_bias"), net = sd_test_result(f, "dz_com_per_cycle"), acf_d = sd_test_result(f, "alpha_c_f");
+    /* (the static snap point: the biased branch's end, or alpha_c,f where the bias force is below what
+     * Newton resolves, as it is for 1e-10 R, and the end is not computed) */
+    const double net = sd_test_result(f, "dz_com_per_cycle"), acf_d = sd_test_result(f, "alpha_c_f"), aend_r = sd_test_result(f, "alpha_end_bias");
+    const double aend = isfinite(aend_r) ? aend_r : acf_d;
     const double cyc = sd_test_result(f, "cycles_to_periodic");
-    printf("MEASURED: slow limit (T = 1e10, bias 1e-10 R): alpha_snap_up %.8f, biased end %.8f, alpha_c,f %.8f (continuation %.8f); "
+    printf("MEASURED: slow limit (T = 1e10, bias 1e-10 R): alpha_snap_up %.8f, static snap point %.8f, alpha_c,f %.8f (continuation %.8f); "
            "(alpha_snap_up - 1)/(alpha_end - 1) - 1 = %.2e (tolerance 1e-2); net %.6e R against the continuation's %.6e R (%.2f %%, tolerance 3 %%); periodic after %g cycle(s)\n",
            au, aend, acf_d, acf, (au - 1) / (aend - 1) - 1, net, ncont, 100 * fabs(net / ncont - 1), cyc);
     ck_assert(fabs(acf_d - acf) < 1e-9);
-    ck_assert(aend <= acf && acf - aend < 1e-5);
+    ck_assert(aend <= acf + 1e-12 && acf - aend < 1e-5);
     ck_assert(au >= aend && fabs((au - 1) / (aend - 1) - 1) < 1e-2);
     ck_assert(fabs(net / ncont - 1) < 0.03);
     sd_test_rmtree(dir);
