@@ -172,6 +172,45 @@ START_TEST(test_bd_equilibrium)
 }
 END_TEST
 
+/* Two formulations of one mobility: the generalised M_q = (A^T M^-1 A)^-1 of brownian.c and the
+ * rigid-multiblob map of swim.c (the frame's constraint forces solved at every evaluation, force on
+ * the free beads in, their co-moving velocities and the frame's velocity out) must agree on the free
+ * columns, at a curved state */
+START_TEST(test_bd_mobility_agrees)
+{
+    sd_params p = fig10_draft();
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+    const int n3 = 3 * m->nv;
+    double *x = malloc(sizeof(double) * n3), Z0[3] = {0.01, -0.02, 0.03};
+    for (int i = 0; i < m->nv; i++) {
+        const double *q = m->x0 + 3 * i, r2 = q[0] * q[0] + q[1] * q[1];
+        x[3 * i] = q[0]; x[3 * i + 1] = q[1];
+        x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.15 * (1 - r2) + 0.01 * sin(5.0 * i);
+    }
+    sd_swimmer_set_state(sw, x, Z0);
+    sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+    sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+    ck_assert_msg(bd != NULL, "%s", err);
+    const int nq = sd_bd_dim(bd), mf = nq - 3;
+    double *Mq = malloc(sizeof(double) * nq * nq), *P = malloc(sizeof(double) * nq * mf);
+    ck_assert_int_eq(sd_bd_mobility(bd, Mq, err, sizeof err), 0);
+    ck_assert_msg(sd_swimmer_mobility_map(sw, P, err, sizeof err) == 0, "%s", err);
+    double worst = 0, big = 0;
+    for (int j = 0; j < mf; j++)
+        for (int i = 0; i < nq; i++) {
+            worst = fmax(worst, fabs(Mq[i + (size_t)j * nq] - P[i + (size_t)j * nq]));
+            big = fmax(big, fabs(P[i + (size_t)j * nq]));
+        }
+    printf("MEASURED: generalised mobility against the rigid-multiblob map at a curved state (%d free coordinates): max difference %.2e of max %.3e\n", mf, worst, big);
+    ck_assert(worst < 1e-10 * big);
+    sd_bd_free(bd);
+    free(x); free(Mq); free(P);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+}
+END_TEST
+
 /* the protocol from the command line: a short trajectory writes its series and results; a scene
  * without a temperature is refused, naming the key, with no output */
 START_TEST(test_bd_protocol)
@@ -203,6 +242,7 @@ Suite *suite_brownian(void)
     tcase_set_timeout(tc, 900);
     tcase_add_test(tc, test_bd_equilibrium);
     tcase_add_test(tc, test_bd_protocol);
+    tcase_add_test(tc, test_bd_mobility_agrees);
     suite_add_tcase(s, tc);
     return s;
 }
