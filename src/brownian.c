@@ -13,6 +13,8 @@
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotri_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
+extern void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a, const int *lda, double *b, const int *ldb,
+                   double *w, double *work, const int *lwork, int *info);
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 extern void dgetrs_(const char *t, const int *n, const int *nrhs, const double *a, const int *lda, const int *ipiv, double *b, const int *ldb, int *info);
 
@@ -242,4 +244,28 @@ int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
         if (!isfinite(b->xr[k])) { snprintf(err, errlen, "Brownian dynamics: non-finite state (blow-up; lower the step)"); return 1; }
     sd_swimmer_set_state(b->sw, b->xr, b->Z);
     return 0;
+}
+
+int sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen)
+{
+    const int nq = b->nq;
+    sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    lab(b, b->xr, b->Z, b->xl);
+    double *A = calloc((size_t)nq * nq, sizeof(double)), *B = malloc(sizeof(double) * (size_t)nq * nq), *w = malloc(sizeof(double) * (size_t)nq);
+    int lwork = 64 * nq, info = 0, one = 1, rc = 0;
+    double *work = malloc(sizeof(double) * (size_t)lwork);
+    if (!A || !B || !w || !work) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (assemble_R(b, b->xl, B)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); rc = 1; goto done; }
+    if (sd_hess_compute(b->h, b->md, b->xr, 0.0)) { snprintf(err, errlen, "the Hessian is not finite"); rc = 1; goto done; }
+    for (int kk = 0; kk < b->nF; kk++)
+        for (int c = 0; c < 3; c++)
+            for (int l = 0; l < b->nF; l++)
+                for (int e = 0; e < 3; e++)
+                    A[(3 * kk + c) + (size_t)(3 * l + e) * nq] = sd_hess_get(b->h, 3 * b->F[kk] + c, 3 * b->F[l] + e);
+    dsygv_(&one, "N", "L", &nq, A, &nq, B, &nq, w, work, &lwork, &info);
+    if (info) { snprintf(err, errlen, "the generalised eigenproblem failed (LAPACK dsygv info %d)", info); rc = 1; goto done; }
+    for (int q = 0; q < k && q < nq; q++) mu[q] = -w[q];
+done:
+    free(A); free(B); free(w); free(work);
+    return rc;
 }

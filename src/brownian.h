@@ -60,6 +60,11 @@ int sd_bd_dim(const sd_bd *b);
 int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
 /* div_q M_q at the current state (dim), by central differences of step h [R]. Returns 0, or non-zero. */
 int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
+/* The k largest growth rates mu of the linearised dynamics dq/dt = -M_q H_q q at the current state
+ * (descending; the frame's free translation gives mu = 0): the generalised symmetric eigenproblem
+ * H_q u = sigma R_q u, mu = -sigma (dense, LAPACK dsygv). A positive mu is an unstable mode's growth
+ * rate, the hydrodynamic prefactor of a Kramers-Langer rate at a saddle. Returns 0, or non-zero. */
+int sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen);
 /* Matrix refreshes so far, and the largest drift velocity |k_BT div M_q| seen at a refresh [R per
  * eta R / k_out] (0 without drift). */
 long sd_bd_refreshes(const sd_bd *b);

@@ -6,7 +6,9 @@
  * long-time diffusion is k_BT times the rigid disk's mobility (1^T M^-1 1)^-1, the Schur complement
  * of the internal modes in M_q, within three standard errors; and its decorrelation is slower with
  * hydrodynamics than without. The divergence of M_q: zero for the free-draining mobility (M_q is
- * constant), and measured for the hydrodynamic one. Every check prints what it measured. */
+ * constant), and measured for the hydrodynamic one. M_q against the swimmer's rigid-multiblob map;
+ * the growth rates of the linearised dynamics against the dynamic protocol's slope. Every check
+ * prints what it measured. */
 #include "tests.h"
 #include "../src/branch.h"
 #include "../src/brownian.h"
@@ -211,6 +213,56 @@ START_TEST(test_bd_mobility_agrees)
 }
 END_TEST
 
+/* The growth rate of the flat state's critical mode just past alpha_c,f, from the generalised
+ * eigenproblem of the Brownian dynamics' mobility, against the dynamic protocol's slope s (its
+ * growth_slope, -lambda_v' |v|^2 / v.P^-1 v from the swimmer's map): mu = s (alpha - alpha_c,f) on both
+ * sides, to first order in the distance (within 5 %) */
+START_TEST(test_bd_growth_rate)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_growth");
+    snprintf(out, sizeof out, "%s/dyn.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=dynamic --set swim.T_sw=10 "
+             "--set swim.cycles=1 --set swim.permeability=false --set swim.snap_frame_dt=0", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double acf = sd_test_result(out, "alpha_c_f"), s = sd_test_result(out, "growth_slope");
+    sd_params p = fig10_draft();
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+    const int n3 = 3 * m->nv;
+    int *held = malloc(sizeof(int) * n3);
+    for (int k = 0; k < n3; k++) held[k] = md->fixed[k] || k % 3 == 2;
+    sd_branch *bf = sd_branch_create(md, held);
+    double *x = malloc(sizeof(double) * n3), Z0[3] = {0, 0, 0}, ratio[2];
+    const double d[2] = {1e-4, -1e-4};
+    for (int q = 0; q < 2; q++) {
+        memcpy(x, m->x0, sizeof(double) * n3);
+        sd_newton_info ni;
+        ck_assert_int_eq(sd_branch_newton(bf, acf + d[q], x, 1e-12, 40, &ni, err, sizeof err), 0);
+        sd_model_set_alpha(md, acf + d[q]);
+        sd_swimmer_set_state(sw, x, Z0);
+        sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+        sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+        ck_assert_msg(bd != NULL, "%s", err);
+        double mu[5];
+        ck_assert_msg(sd_bd_growth_rates(bd, 5, mu, err, sizeof err) == 0, "%s", err);
+        /* (the frame's three free translations have mu = 0 to rounding; the critical mode is the largest other) */
+        double mc = NAN;
+        for (int r = 0; r < 5 && isnan(mc); r++) if (fabs(mu[r]) > 1e-10) mc = mu[r];
+        ratio[q] = mc / (s * d[q]);
+        printf("MEASURED: alpha_c,f %+.0e: largest growth rates %.3e %.3e %.3e %.3e %.3e; the critical mode's %.5e against s (alpha - alpha_c,f) = %.5e (ratio %.4f)\n",
+               d[q], mu[0], mu[1], mu[2], mu[3], mu[4], mc, s * d[q], ratio[q]);
+        sd_bd_free(bd);
+    }
+    ck_assert(fabs(ratio[0] - 1) < 0.05 && fabs(ratio[1] - 1) < 0.05);
+    free(x); free(held);
+    sd_branch_free(bf);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 /* the protocol from the command line: a short trajectory writes its series and results; a scene
  * without a temperature is refused, naming the key, with no output */
 START_TEST(test_bd_protocol)
@@ -243,6 +295,7 @@ Suite *suite_brownian(void)
     tcase_add_test(tc, test_bd_equilibrium);
     tcase_add_test(tc, test_bd_protocol);
     tcase_add_test(tc, test_bd_mobility_agrees);
+    tcase_add_test(tc, test_bd_growth_rate);
     suite_add_tcase(s, tc);
     return s;
 }
