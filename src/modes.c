@@ -127,7 +127,11 @@ int sd_seed_select(const sd_rings *r, int n3, int nev, int ncand, const double *
     double *V = malloc(sizeof(double) * (size_t)nev * n3), *cand = malloc(sizeof(double) * (size_t)n3), *pick = malloc(sizeof(double) * (size_t)n3);
     int rc = 0;
     if (!V || !cand || !pick) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    for (int k = 0; k < ncand && k < nev; k++) if (lam[k] < 0) in.unstable++;
+    /* (an eigenvalue zero to 1e-8 of the largest computed, as at a root alpha_c,f, is marginal: its
+     * sign is rounding) */
+    double lscale = 0;
+    for (int k = 0; k < nev; k++) lscale = fmax(lscale, fabs(lam[k]));
+    for (int k = 0; k < ncand && k < nev; k++) if (lam[k] < -1e-8 * lscale) in.unstable++;
     double best = NAN;
     for (int a = 0; a < ncand && a < nev;) {
         int e = a + 1;

@@ -56,7 +56,7 @@ double sd_mode_axisymmetry(const sd_rings *r, const double *v);
 typedef struct {
     int first, size;      /* the chosen cluster: its first mode and its number of modes */
     int clusters;         /* clusters among the candidates */
-    int unstable;         /* candidate modes with lambda < 0 */
+    int unstable;         /* candidate modes with lambda < 0 (below -1e-8 of the largest |lambda| given: a zero to rounding is marginal) */
     double lambda;        /* the cluster's mean eigenvalue */
     double axisymmetry;   /* of the seed (sd_mode_axisymmetry) */
     double span_axisymmetry; /* the extreme over the cluster's span (largest; non-axisymmetric rule: smallest), relative to the full norm */

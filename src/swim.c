@@ -631,6 +631,32 @@ static double min_area_ratio(const sd_mesh *m, const double *x, const double *A0
     return rmin;
 }
 
+/* the snap's last steps kept for its arrival time */
+#define NHIST 256
+
+/* The arrival time of a snap from its last steps (a ring of nmax, n of them taken; states 3 nv):
+ * where the distance max |x - x*| first fell below arrive_tol for good, interpolated log-linearly
+ * between the two steps around that crossing (the distance is exponential in t on the final
+ * approach). Not the end of the step at which Newton first found x* (the integration's end):
+ * when that is tried depends on the forces, and the BDF's last steps are up to a third of t, so
+ * that time moves by a whole step with rounding. */
+static double arrival_time(const double *ht, const double *hx, long n, int nmax, int n3, const double *xstar, double arrive_tol)
+{
+    const long lo = n > nmax ? n - nmax : 0;
+    double d_in = NAN, t_in = NAN;
+    for (long k = n - 1; k >= lo; k--) {
+        const double *x = hx + (size_t)(k % nmax) * n3;
+        double d = 0;
+        for (int q = 0; q < n3; q++) d = fmax(d, fabs(x[q] - xstar[q]));
+        const double tk = ht[k % nmax];
+        if (d < arrive_tol) { d_in = d; t_in = tk; continue; }
+        /* k is the last step outside: the crossing lies in (t_k, t_in) */
+        if (!(d_in > 0)) return t_in;
+        return tk + (t_in - tk) * log(d / arrive_tol) / log(d / d_in);
+    }
+    return t_in; /* inside for every step kept (or the first step): its time */
+}
+
 int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
@@ -639,11 +665,13 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     memset(info, 0, sizeof *info);
     info->lambda_new = NAN;
     long p0 = sw->products;
+    double t_arrive = NAN;
+    long nhist = 0;
+    double *hist_t = malloc(sizeof(double) * NHIST), *hist_x = malloc(sizeof(double) * NHIST * (size_t)n3);
     snap_ctx c = {.sw = sw, .h = sd_hess_create(sw->md->mesh)};
     c.P = malloc(sizeof(double) * dim * (size_t)m);
-    /* (the snap forms -P H by one dense product: its arrival time, the first BDF step within
-     * arrive_tol, moves by a whole step with the product's rounding, and tests/machine/tolerances.tsv
-     * states the spread of this one) */
+    /* (the snap forms -P H by one dense product: where its BDF steps fall moves with the product's
+     * rounding, and tests/machine/tolerances.tsv states the spread of the arrival time this leaves) */
     c.H = malloc(sizeof(double) * (size_t)m * (size_t)m);
     c.J = malloc(sizeof(double) * dim * (size_t)m);
     c.vrel = malloc(sizeof(double) * (size_t)n3);
@@ -653,7 +681,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
     d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
@@ -679,6 +707,9 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         }
         info->steps++;
         unpack(sw, y);
+        hist_t[nhist % NHIST] = t;
+        memcpy(hist_x + (size_t)(nhist % NHIST) * n3, sw->xr, sizeof(double) * (size_t)n3);
+        nhist++;
         if (t >= 1e12) {
             /* the dynamics has come to rest (the integration's end) without arriving: say where it stopped */
             double away = 0, dist = 0;
@@ -753,6 +784,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
             for (int k = 0; k < n3; k++) dist = fmax(dist, fabs(sw->xr[k] - xstar[k]));
             if (dist < arrive_tol) {
                 info->arrive = dist;
+                t_arrive = arrival_time(hist_t, hist_x, nhist, NHIST, n3, xstar, arrive_tol);
                 break;
             }
         }
@@ -762,12 +794,13 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         rc = sd_swimmer_shape_step(sw, xstar, 1, err, errlen);
     }
 done:
-    info->t = t;
+    info->t = isfinite(t_arrive) ? t_arrive : t;
     info->jacobians = c.jac;
     info->products = sw->products - p0;
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
     free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
+    free(hist_t); free(hist_x);
     return rc;
 }
 

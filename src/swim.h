@@ -109,7 +109,8 @@ int sd_swimmer_nfree(const sd_swimmer *sw);
 long sd_swimmer_products(const sd_swimmer *sw);
 
 typedef struct {
-    double t;          /* hydrodynamic time of the snap [eta R / k_out] */
+    double t;          /* hydrodynamic time of the snap: when it came within arrive_tol of the new state (log-linear
+                        * between the two BDF steps around it) [eta R / k_out] */
     long steps;        /* accepted integrator steps */
     long jacobians;    /* Jacobian evaluations (each a Hessian and a dense mobility map) */
     long products;     /* mobility products (right-hand sides) */

@@ -707,6 +707,10 @@ START_TEST(test_kill_make)
 }
 END_TEST
 
+/* (the resumed sweep at a finer alpha step than the scene's: ~5 s, so that a kill 0.1 s after the
+ * first checkpoints lands mid-run on a fast machine too; the scene's own takes 0.4 s there) */
+#define FINE "--set sweep.d_alpha=0.0005"
+
 /* A sweep killed mid-run (SIGKILL, checkpoints after every point) and continued with --resume gives
  * the dataset of an uninterrupted run (h5diff, all but wall_time_s and created); a checkpoint of
  * another scene (another seed) is not used; no checkpoint remains after success. */
@@ -717,7 +721,7 @@ START_TEST(test_resume)
     snprintf(out, sizeof out, "%s/res.h5", tmpdir);
     snprintf(ck0, sizeof ck0, "%s.ckpt0", out);
     snprintf(ck1, sizeof ck1, "%s.ckpt1", out);
-    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2", ref);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg " FINE " -o '%s' --quiet --threads 2", ref);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     const char *extra[2] = {"--set relax.seed=8", ""};
     for (int pass = 0; pass < 2; pass++) {
@@ -725,11 +729,11 @@ START_TEST(test_resume)
          * overwritten the previous pass's within the wait) */
         remove(ck0);
         remove(ck1);
-        snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), out,
+        snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg " FINE " -o '%s' --quiet --threads 2 --checkpoint-every 0 %s", sd_test_bin(), out,
                  extra[pass]);
         pid_t pid = start_job(cmd);
         ck_assert_msg(wait_for(ck0, 60) && wait_for(ck1, 60), "no checkpoints appeared");
-        usleep(400000);
+        usleep(100000);
         kill(-pid, SIGKILL);
         int st;
         ck_assert_int_eq(waitpid(pid, &st, 0), pid);
@@ -737,7 +741,7 @@ START_TEST(test_resume)
         ck_assert(!sd_test_exists(out));
     }
     /* the seed-8 checkpoints were overwritten by the second (original-scene) run: resume that */
-    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --resume", out);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg " FINE " -o '%s' --quiet --threads 2 --resume", out);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     int resumed = 0, at[2] = {0, 0};
     for (const char *q = log; (q = strstr(q, "resumed from its checkpoint after ")); q++) {
@@ -751,15 +755,15 @@ START_TEST(test_resume)
     strip_copy(out, g1, 0);
     int same = h5diff("", g0, g1);
     /* a checkpoint of another scene: made by a killed seed-8 run, refused by the original scene */
-    snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --checkpoint-every 0 --set relax.seed=8", sd_test_bin(), out);
+    snprintf(cmd, sizeof cmd, "exec %s run tests/scenes/sweep_small.cfg " FINE " -o '%s' --quiet --threads 2 --checkpoint-every 0 --set relax.seed=8", sd_test_bin(), out);
     remove(out);
     pid_t pid = start_job(cmd);
     ck_assert_msg(wait_for(ck0, 60), "no checkpoint appeared");
-    usleep(300000);
+    usleep(100000);
     kill(-pid, SIGKILL);
     int st;
     waitpid(pid, &st, 0);
-    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 2 --resume", out);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg " FINE " -o '%s' --quiet --threads 2 --resume", out);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     int refused = strstr(log, "not a checkpoint of this scene") != NULL && !strstr(log, "resumed from");
     strip_copy(out, g1, 0);
