@@ -47,10 +47,11 @@ typedef struct {
 
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
-static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", "brownian", NULL};
+static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", "brownian", "kramers", NULL};
 static const char *const profile_names[] = {"ramp", "sine", NULL};
 static const char *const imperfection_names[] = {"bias", "seed", NULL};
 static const char *const fluid_mobility_names[] = {"hydrodynamic", "free_draining", NULL};
+static const char *const fluid_escape_names[] = {"height", "saddle", NULL};
 static const char *const seed_mode_names[] = {"axisymmetric", "lowest", "nonaxisymmetric", NULL};
 static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
@@ -200,7 +201,7 @@ static const pdef params[] = {
      "Integration steps per phase (midpoint rule, second order)."},
 
     {"fluid", "kT", PT_DOUBLE, NULL, OFF(fluid_kT), 0, INCL(0, 1), 0, 0, "k_out R_out^2",
-     "swim.integrator = \"brownian\": the thermal energy k_BT of the fluid (required, > 0)."},
+     "swim.integrator = \"brownian\": the thermal energy k_BT of the fluid (required, > 0); \"kramers\": the rates are also given at this k_BT when it is > 0."},
     {"fluid", "mobility", PT_ENUM, fluid_mobility_names, OFF(fluid_free_draining), 0, NORANGE, 0, 0, "",
      "brownian: \"hydrodynamic\" (the Rotne-Prager mobility of stokes.mobility, with the frame constraint) or \"free_draining\" (1/(6 pi eta a) per bead, no hydrodynamic interaction: the same equilibrium, other rates)."},
     {"fluid", "alpha", PT_DOUBLE, NULL, OFF(fluid_alpha), 0, INCL(0.5, 2), 0, 1.0, "",
@@ -221,6 +222,10 @@ static const pdef params[] = {
      "brownian: the shape height that counts as escaped from the flat state (result first_passage_time)."},
     {"fluid", "stop_at_escape", PT_BOOL, NULL, OFF(fluid_stop_at_escape), 0, NORANGE, 0, 0, "",
      "brownian: end the trajectory at the first escape (a first-passage run)."},
+    {"fluid", "escape", PT_ENUM, fluid_escape_names, OFF(fluid_escape), 0, NORANGE, 0, 0, "",
+     "brownian: what counts as escaped: \"height\" (the shape height above fluid.escape_dz) or \"saddle\" (past the saddle between the flat state and the dome at fluid.alpha, halfway on to the dome along the line through them; the run also gives the Kramers-Langer rate there)."},
+    {"fluid", "band_points", PT_INT, NULL, OFF(fluid_band_points), 0, INCL(4, 400), 0, 24, "",
+     "kramers: the alphas spread evenly over the band (alpha_c3,f, alpha_c,f), besides four near each end for the barriers' exponents."},
     {"flow", "half_width", PT_DOUBLE, NULL, OFF(flow_half_width), 0, EXCL_INCL(0, 100), 0, 1.5, "R_out",
      "The flow-field grid spans the centre of mass +- half_width in x and z (plane y = 0)."},
     {"flow", "grid", PT_INT, NULL, OFF(flow_grid), 0, INCL(5, 2001), 0, 121, "",

@@ -25,7 +25,7 @@ typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TAS
  * below hold them as int; energy.h, stokes.h and modes.h name swelling.mode, stokes.mobility and
  * swim.seed_mode). */
 typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
-typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5 } sd_swim_integrator;
+typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5, SD_SWIM_KRAMERS = 6 } sd_swim_integrator;
 typedef enum { SD_PROFILE_RAMP = 0, SD_PROFILE_SINE = 1 } sd_swell_profile;
 typedef enum { SD_IMPERFECTION_BIAS = 0, SD_IMPERFECTION_SEED = 1 } sd_imperfection;
 typedef enum { SD_RELEASE_INSTABILITY = 0, SD_RELEASE_ALPHA = 1, SD_RELEASE_MAX = 2, SD_RELEASE_PAPER = 3, SD_RELEASE_FRACTION = 4 } sd_release;
@@ -90,7 +90,8 @@ typedef struct {
                          * 3 "continuation" (branches followed by continuation, snaps released where
                          *   swim.release says and integrated by BDF), 4 "dynamic" (alpha(t) over the period
                          *   T_sw, the whole cycle integrated by BDF), 5 "brownian" (Brownian dynamics at the
-                         *   fixed fluid.alpha and temperature fluid.kT, src/brownian.h) */
+                         *   fixed fluid.alpha and temperature fluid.kT, src/brownian.h), 6 "kramers" (the
+                         *   Kramers-Langer rates of thermal snapping across the band, src/kramers.h) */
     int profile;        /* dynamic: alpha(t): 0 "ramp" (linear up and down), 1 "sine" */
     int imperfection;   /* dynamic: 0 "bias" (a static force along the critical mode), 1 "seed" (a shape change at t = 0) */
     int bias_modes;     /* dynamic: the lowest modes at alpha_c,f the imperfection is spread over, [1, 8], default 1 */
@@ -141,6 +142,8 @@ typedef struct {
     int fluid_drift;        /* bool: the drift k_BT div M_q, default true */
     double fluid_escape_dz; /* the height that counts as escaped [R], default 0.05 */
     int fluid_stop_at_escape; /* bool: end at the first escape, default false */
+    int fluid_escape;       /* what counts as escaped: 0 "height" (fluid.escape_dz), 1 "saddle" (past the saddle, halfway to the dome) */
+    int fluid_band_points;  /* kramers: alphas spread over the band, [4, 400], default 24 */
 
     /* flow (fig 14, table 1) */
     double flow_half_width; /* grid half width about the CoM [R_out], default 1.5 */

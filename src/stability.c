@@ -587,6 +587,27 @@ int sd_hess_factor(sd_hess *h, char *err, size_t errlen)
     return 0;
 }
 
+int sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen)
+{
+    const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1;
+    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return 1;
+    double s = 0;
+    int sg = 1;
+    for (int j = 0; j < n; j++) {
+        const double u = h->lu[(size_t)(2 * kd) + (size_t)j * ldlu];
+        if (u < 0) sg = -sg;
+        if (h->ipiv[j] != j + 1) sg = -sg;
+        s += log(fabs(u));
+    }
+    /* a held coordinate's row and column hold only its diagonal: det H = det H_free * prod d_held */
+    for (int v = 0; v < h->m->nv; v++)
+        for (int c = 0; c < 3; c++)
+            if (h->held[3 * v + c]) s -= log(h->ab[(size_t)bidx(h, v, c) * (size_t)h->ldab]);
+    *logabs = s;
+    *sign = sg;
+    return 0;
+}
+
 int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen)
 {
     const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1, one = 1;

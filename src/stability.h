@@ -66,6 +66,12 @@ int sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, d
  * (sd_hess_factor, or the first solve). Return 0, or non-zero if H is singular. */
 int sd_hess_factor(sd_hess *h, char *err, size_t errlen);
 int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen);
+/* The determinant of the last Hessian over its free coordinates, det H = sign e^logabs, from the
+ * banded LU (made if not yet): log |det| the sum of log |U_jj| less the held coordinates' diagonal,
+ * sign from U's diagonal and the row exchanges (-1: an odd number of negative eigenvalues). The
+ * ratio of two such determinants is the Kramers-Langer prefactor's. Returns 0, or non-zero
+ * (singular: det = 0). */
+int sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen);
 /* y = H x over the free coordinates (held coordinates of y zero). */
 void sd_hess_apply(const sd_hess *h, const double *x, double *y);
 

@@ -1,5 +1,6 @@
 /* swim_cont: the swim task's protocols that follow branches and dynamics beyond the stepped ones:
- * continuation (task_swim_cont.c), dynamic (task_swim_dyn.c) and brownian (task_swim_bd.c). */
+ * continuation (task_swim_cont.c), dynamic (task_swim_dyn.c), brownian (task_swim_bd.c) and kramers
+ * (task_swim_kl.c). */
 #ifndef SD_SWIM_CONT_H
 #define SD_SWIM_CONT_H
 
@@ -33,5 +34,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 /* One Brownian trajectory at fixed alpha (swim.integrator = "brownian", task_swim_bd.c, src/brownian.h):
  * writes brownian/, brownian_modes/ and the results. Returns 0, or non-zero with a message. */
 int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+
+/* The Kramers-Langer rates across the band (swim.integrator = "kramers", task_swim_kl.c, src/kramers.h):
+ * writes kramers/ and the results; no cycle. Returns 0, or non-zero with a message. */
+int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 #endif

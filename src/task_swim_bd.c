@@ -3,8 +3,10 @@
  * exact constrained mobility, hydrodynamic or free-draining, a linearly implicit step).
  *
  * The trajectory starts from the flat equilibrium at fluid.alpha (Newton, the frame held) and runs
- * for fluid.duration, or until it escapes (its shape height above fluid.escape_dz) with
- * fluid.stop_at_escape: a first-passage run. The seed is relax.seed. Output: brownian/ (t, z_com,
+ * for fluid.duration, or until it escapes with fluid.stop_at_escape: a first-passage run. Escaped is
+ * a shape height above fluid.escape_dz (fluid.escape = "height"), or past the saddle towards the
+ * dome (fluid.escape = "saddle": the band's states at fluid.alpha by kramers.h, whose Kramers-Langer
+ * rate the run then gives beside its first-passage time). The seed is relax.seed. Output: brownian/ (t, z_com,
  * dz, the frame's z and the energy every fluid.sample_dt), the lowest modes of the start and their
  * sampled variances against k_BT / lambda (equipartition), and results.
  */
@@ -16,6 +18,7 @@
 
 #include "branch.h"
 #include "brownian.h"
+#include "kramers.h"
 #include "mesh.h"
 #include "swim.h"
 #include "swim_cont.h"
@@ -40,6 +43,9 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     double lam[NM], s1[NM] = {0}, s2[NM] = {0}, Z[3], Z0[3] = {0, 0, 0}, com0[3];
     sd_branch *b = NULL;
     sd_bd *bd = NULL;
+    sd_kl *kl = NULL;
+    sd_kl_point klp;
+    double *X = NULL, s_norm = NAN, s_escape = NAN;
     if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
@@ -54,6 +60,21 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = 1; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
+    if (p->fluid_escape == 1) {
+        /* escaped once past the saddle, halfway on to the dome: s(x) = (x - x_f).(x_u - x_f) / |x_u - x_f|^2
+         * is 0 at the flat state, 1 at the saddle and s_d at the dome; the threshold (1 + s_d) / 2 */
+        kl = sd_kl_create(env, err, errlen);
+        if (!kl) { rc = 1; goto done; }
+        X = malloc(sizeof(double) * 3 * (size_t)n3);
+        if (!X) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+        if (sd_kl_at(kl, p->fluid_alpha, &klp, X, e, sizeof e)) { snprintf(err, errlen, "the saddle at fluid.alpha = %g: %s", p->fluid_alpha, e); rc = 1; goto done; }
+        double uu = 0, ud = 0;
+        for (int q = 0; q < n3; q++) { const double u = X[n3 + q] - X[q]; uu += u * u; ud += u * (X[2 * n3 + q] - X[q]); }
+        s_norm = uu;
+        s_escape = 0.5 * (1.0 + ud / uu);
+        memcpy(x, X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
+        sd_model_set_alpha(md, p->fluid_alpha);
+    }
     sd_swimmer_set_state(sw, x, Z0);
     sd_swimmer_com(sw, com0);
     sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, (unsigned long)p->seed};
@@ -71,7 +92,12 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         sd_swimmer_get_state(sw, xr, Z);
         const double dz = sd_shape_height(m, xr);
         dzmax = fmax(dzmax, dz);
-        if (isnan(t_escape) && dz > p->fluid_escape_dz) t_escape = k * p->fluid_dt;
+        if (isnan(t_escape) && kl) {
+            double su = 0;
+            for (int q = 0; q < n3; q++) su += (xr[q] - X[q]) * (X[n3 + q] - X[q]);
+            if (su / s_norm > s_escape) t_escape = k * p->fluid_dt;
+        } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
+            t_escape = k * p->fluid_dt;
         if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
             if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
             double com[3];
@@ -112,7 +138,14 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         double com[3];
         sd_swimmer_com(sw, com);
         struct { const char *n; double v; const char *u, *d; } R[] = {
-            {"first_passage_time", t_escape, "eta R / k_out", "the first time the shape height exceeded fluid.escape_dz (not written: no escape)"},
+            {"first_passage_time", t_escape, "eta R / k_out", kl ? "the first time the state passed the saddle, halfway on to the dome (fluid.escape = \"saddle\"; not written: no escape)"
+                                                                 : "the first time the shape height exceeded fluid.escape_dz (not written: no escape)"},
+            {"barrier_flat", kl ? klp.E[1] - klp.E[0] : NAN, "k_out R^2", "fluid.escape = \"saddle\": the barrier out of the flat state at fluid.alpha"},
+            {"barrier_over_kT", kl ? (klp.E[1] - klp.E[0]) / p->fluid_kT : NAN, "1", "the same in k_BT"},
+            {"langer_rate", kl ? sd_kl_prefactor(&klp, 0, p->fluid_free_draining) * exp(-(klp.E[1] - klp.E[0]) / p->fluid_kT) : NAN, "1 / (eta R / k_out)",
+             "the Kramers-Langer rate out of the flat state at fluid.alpha, fluid.kT and the run's mobility (kramers.h)"},
+            {"langer_prefactor", kl ? sd_kl_prefactor(&klp, 0, p->fluid_free_draining) : NAN, "1 / (eta R / k_out)", "its prefactor"},
+            {"escape_coordinate", kl ? s_escape : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
             {"escaped", isfinite(t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
             {"duration", (k > nsteps ? nsteps : k) * p->fluid_dt, "eta R / k_out", "the time integrated"},
             {"dz_max", dzmax, "R", "the largest shape height"},
@@ -129,7 +162,8 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     }
 done:
     for (int c = 0; c < B_NCOL; c++) free(col[c]);
-    free(x); free(xr); free(vec);
+    free(x); free(xr); free(vec); free(X);
+    sd_kl_free(kl);
     sd_bd_free(bd);
     sd_branch_free(b);
     return rc;

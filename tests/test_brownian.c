@@ -287,6 +287,69 @@ START_TEST(test_bd_protocol)
 }
 END_TEST
 
+/* The Kramers-Langer protocol on fig 10's draft disk: every alpha of the band gives its three states,
+ * and the barriers vanish at the band's ends as the normal forms say: out of the flat state as
+ * (alpha_c,f - alpha)^3 with a saddle height ~ (alpha_c,f - alpha) (a transcritical point: the
+ * attraction is not even in z), out of the dome as (alpha - alpha_c3,f)^(3/2) (a fold). */
+START_TEST(test_kramers_band)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_kl");
+    snprintf(out, sizeof out, "%s/kl.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double pb = sd_test_result(out, "barrier_exponent_bifurcation"), qb = sd_test_result(out, "saddle_height_exponent_bifurcation");
+    const double pf = sd_test_result(out, "barrier_exponent_fold"), failed = sd_test_result(out, "band_points_failed");
+    const double acf = sd_test_result(out, "alpha_c_f"), a3 = sd_test_result(out, "alpha_c3_f"), r = sd_test_result(out, "prefactor_ratio_hydro_over_free");
+    printf("MEASURED: kramers, fig 10 draft: band (%.8f, %.8f); barrier exponents %.4f at alpha_c,f (saddle height %.4f), %.4f at the fold; "
+           "%g alphas failed; the prefactor hydrodynamic / free-draining %.4f\n", a3, acf, pb, qb, pf, failed, r);
+    ck_assert(failed == 0);
+    ck_assert_msg(fabs(pb - 3.0) < 0.1 && fabs(qb - 1.0) < 0.05, "bifurcation exponents %g, %g", pb, qb);
+    ck_assert_msg(fabs(pf - 1.5) < 0.1, "fold exponent %g", pf);
+    ck_assert(r > 1.0); /* hydrodynamic interaction speeds up the collective unstable mode */
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* The mean first-passage time over the saddle from 60 Brownian trajectories at 3 k_BT, at the alpha
+ * of the largest prefactor, against the Kramers-Langer time 1/k: within a factor 1.5 (the harmonic
+ * formula's own error at 3 k_BT is of order k_BT / Delta E; 60 passages give a standard error of 13 %).
+ * The step is 0.005 / mu_u. make test-thermal does the 100-trajectory check at 2, 4 and 6 k_BT. */
+START_TEST(test_kramers_first_passage)
+{
+    char dir[256], args[1400], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_mfpt");
+    snprintf(out, sizeof out, "%s/kl.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double a = sd_test_result(out, "alpha_prefactor_max");
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false "
+             "--set fluid.alpha=%.12g", out, a);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double dE = sd_test_result(out, "barrier_flat_at_alpha"), mu = sd_test_result(out, "mu_u_hydro_at_alpha");
+    const double kT = dE / 3.0, dt = 0.005 / mu;
+    enum { NTRAJ = 60 };
+    double s1 = 0, s2 = 0, k = NAN;
+    for (int i = 0; i < NTRAJ; i++) {
+        snprintf(out, sizeof out, "%s/bd%d.h5", dir, i);
+        snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian --set swim.permeability=false "
+                 "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
+                 "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=%d", out, a, kT, dt, 1000 + i);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        const double t = sd_test_result(out, "first_passage_time");
+        ck_assert_msg(isfinite(t), "trajectory %d did not escape", i);
+        s1 += t; s2 += t * t;
+        k = sd_test_result(out, "langer_rate");
+        remove(out);
+    }
+    const double mean = s1 / NTRAJ, se = sqrt((s2 / NTRAJ - mean * mean) / NTRAJ);
+    printf("MEASURED: first passage over the saddle at alpha = %.8f, 3 k_BT, dt = %.3g (mu_u dt = 0.005): mean %.4g +- %.2g (%d trajectories) "
+           "against 1/k_Langer = %.4g: ratio %.3f +- %.3f\n", a, dt, mean, se, NTRAJ, 1 / k, mean * k, se * k);
+    ck_assert_msg(mean * k > 1 / 1.5 && mean * k < 1.5, "MFPT / Langer time = %g", mean * k);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 Suite *suite_brownian(void)
 {
     Suite *s = suite_create("brownian");
@@ -296,6 +359,8 @@ Suite *suite_brownian(void)
     tcase_add_test(tc, test_bd_protocol);
     tcase_add_test(tc, test_bd_mobility_agrees);
     tcase_add_test(tc, test_bd_growth_rate);
+    tcase_add_test(tc, test_kramers_band);
+    tcase_add_test(tc, test_kramers_first_passage);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -183,6 +183,53 @@ START_TEST(test_hessian_local_vs_coloured)
 }
 END_TEST
 
+/* The banded determinant of a framed disk's Hessian over its free coordinates against the dense
+ * spectrum of the same block: log |det| = sum log |w_i|, sign = (-1)^(number of negative w_i), at a
+ * stable flat state and at an unstable one (the flat disk swollen past alpha_c,f, several negative
+ * modes). */
+START_TEST(test_hessian_logdet)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 12, 0.5, err, sizeof err), 0);
+    const int n = 3 * m->nv;
+    sd_model *md = sd_model_create(m, 1.0, 1066.0, 0);
+    ck_assert_int_eq(sd_model_frame(md, 0, 1, 4e-4, 0.01, 0.3, 0), 0);
+    int *F = malloc(sizeof(int) * (size_t)n), nf = 0;
+    for (int k = 0; k < n; k++) if (!md->fixed[k]) F[nf++] = k;
+    const double alphas[2] = {1.0, 1.08};
+    for (int q = 0; q < 2; q++) {
+        sd_model_swell(md, alphas[q], SD_SWELL_INNER_OUTER);
+        sd_hess *hs = sd_hess_create(m);
+        ck_assert_int_eq(sd_hess_compute(hs, md, m->x0, 0), 0);
+        double la;
+        int sg;
+        ck_assert_int_eq(sd_hess_logdet(hs, &la, &sg, err, sizeof err), 0);
+        double *A = malloc(sizeof(double) * (size_t)nf * nf), *w = malloc(sizeof(double) * nf), wq;
+        for (int i = 0; i < nf; i++) for (int j = 0; j < nf; j++) A[(size_t)j * nf + i] = sd_hess_get(hs, F[i], F[j]);
+        int lwork = -1, info;
+        dsyev_("N", "U", &nf, A, &nf, w, &wq, &lwork, &info);
+        lwork = (int)wq;
+        double *work = malloc(sizeof(double) * lwork);
+        dsyev_("N", "U", &nf, A, &nf, w, work, &lwork, &info);
+        ck_assert_int_eq(info, 0);
+        double ld = 0;
+        int neg = 0;
+        for (int i = 0; i < nf; i++) { ld += log(fabs(w[i])); neg += w[i] < 0; }
+        printf("MEASURED: framed disk n_B=12 at alpha = %g (%d free coordinates, %d negative eigenvalues): banded log|det H| %.12g sign %+d; dense %.12g sign %+d\n",
+               alphas[q], nf, neg, la, sg, ld, neg % 2 ? -1 : 1);
+        ck_assert_double_eq_tol(la, ld, 1e-9 * fabs(ld) + 1e-9);
+        ck_assert_int_eq(sg, neg % 2 ? -1 : 1);
+        if (q == 1) ck_assert_int_gt(neg, 0);
+        free(A); free(w); free(work);
+        sd_hess_free(hs);
+    }
+    free(F);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
 Suite *suite_stability(void)
 {
     Suite *s = suite_create("stability");
@@ -191,6 +238,7 @@ Suite *suite_stability(void)
     tcase_add_test(tc, test_hessian_vs_dense);
     tcase_add_test(tc, test_flat_spectrum);
     tcase_add_test(tc, test_hessian_local_vs_coloured);
+    tcase_add_test(tc, test_hessian_logdet);
     suite_add_tcase(s, tc);
     return s;
 }
