@@ -31,6 +31,7 @@
 #include "modes.h"
 #include "swim.h"
 #include "swim_cont.h"
+#include "kramers.h"
 
 enum { C_T, C_ALPHA, C_ZCOM, C_DZ, C_TAU, C_STEPS, C_FSUM, C_LAM, C_BRANCH, C_NCOL };
 static const char *const c_name[C_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum", "lambda_min", "branch"};
@@ -71,6 +72,9 @@ typedef struct {
     sd_rings rings;          /* the axisymmetric part of modes, the seed's tie-break field */
     long newton_it, hessians, bdf_steps, jacobians, snaps, secondary, stalls;
     sd_flat_branch flat;     /* the flat branch (bf for Newton, bd for its tangent and the eigenvalue) */
+    const sd_swim_env *env;  /* (for the band's states of a release below alpha_c,f) */
+    sd_kl *kl;               /* the band, made at the first release over the saddle */
+    double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
     double wall_snap; /* wall time spent in the snaps [s] */
     char err[512];
 } cont_t;
@@ -205,6 +209,86 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     return add_row(c, c->up_phase, si.t, (double)si.steps, si.lambda_new, 2);
 }
 
+/* A release below alpha_c,f, where the flat state x is still stable (inside the band): the disk
+ * crosses the saddle, as thermal noise makes it. The most probable escape path of an overdamped
+ * gradient system (mobility symmetric, any shape dependence) is the time reverse of the relaxation
+ * from the saddle into the well, and a force-free swimmer's displacement depends only on the path
+ * in shape space, so the climb moves the disk by minus the displacement of the relaxation saddle ->
+ * flat. That relaxation is integrated (seeded along the saddle's unstable mode towards the flat
+ * side), its displacement reversed, and the snap saddle -> dome integrated from the other side of
+ * the seed. Returns 0, or non-zero (c->err). */
+static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_new)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    const double a = c->md->alpha;
+    char e[512] = "";
+    double *X = malloc(sizeof(double) * 4 * (size_t)n3), *xr0 = X ? X + 3 * (size_t)n3 : NULL, Z0[3], Z1[3], lam;
+    if (!X) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    int rc = 0;
+    sd_swimmer_get_state(c->sw, xr0, Z0);
+    if (!c->kl) {
+        c->kl = sd_kl_create(c->env, e, sizeof e);
+        if (!c->kl) { snprintf(c->err, sizeof c->err, "the band for a release at alpha = %.8f below alpha_c,f: %s", a, e); rc = 1; goto done; }
+    }
+    sd_kl_point pt;
+    if (sd_kl_at(c->kl, a, &pt, X, e, sizeof e)) {
+        snprintf(c->err, sizeof c->err, "swim.release_alpha = %.8f: the flat state is stable there and %s", a, e); rc = 1; goto done;
+    }
+    sd_model_set_alpha(c->md, a);
+    sd_swimmer_set_state(c->sw, xr0, Z0);
+    c->barrier_rel = pt.E[1] - pt.E[0];
+    if (!isfinite(c->alpha_cf)) c->alpha_cf = sd_kl_alpha_cf(c->kl);
+    const double *xu = X + n3, *xd = X + 2 * n3;
+    double *v = c->vec, vd = 0, vmax = 0;
+    if (sd_branch_modes(c->bd, a, xu, 1, c->lam, v, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the saddle's unstable mode: %s", e); rc = 1; goto done; }
+    c->hessians++;
+    for (int k = 0; k < n3; k++) { vd += v[k] * (xd[k] - xu[k]); vmax = fmax(vmax, fabs(v[k])); }
+    const double sg = vd > 0 ? 1.0 : -1.0;
+    /* the seed: swim.seed_amp, or a hundredth of the saddle's distance from either well if that is
+     * smaller (near alpha_c,f the saddle is close to the flat state) */
+    double duf = 0, dud = 0;
+    for (int k = 0; k < n3; k++) { duf = fmax(duf, fabs(xu[k] - X[k])); dud = fmax(dud, fabs(xd[k] - xu[k])); }
+    const double sa = fmin(p->seed_amp, 0.01 * fmin(duf, dud));
+    sd_snap_info si;
+    const long maxst = p->max_steps < 2000000 ? p->max_steps : 2000000;
+    /* the relaxation saddle -> flat, from the seed on the flat side */
+    for (int k = 0; k < n3; k++) c->t[k] = xu[k] - sg * sa * v[k] / vmax;
+    sd_swimmer_set_state(c->sw, c->t, Z0);
+    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, xu, p->newton_tol, p->arrive_tol, maxst, c->xs, &si, NULL, NULL, e, sizeof e);
+    c->bdf_steps += si.steps; c->jacobians += si.jacobians;
+    if (r) { snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f to the flat state: %s", a, e); rc = 1; goto done; }
+    double back = 0;
+    for (int k = 0; k < n3; k++) back = fmax(back, fabs(c->xs[k] - x[k]));
+    if (back > 1e3 * p->arrive_tol) {
+        snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f came to rest %.3g R from the flat state, not in it", a, back); rc = 1; goto done;
+    }
+    sd_swimmer_get_state(c->sw, c->xs, Z1);
+    /* the climb: the relaxation reversed, from the flat state (at Z0) to the seed's flat side */
+    double Zc[3];
+    for (int q = 0; q < 3; q++) Zc[q] = Z0[q] - (Z1[q] - Z0[q]);
+    c->climb_dz = Zc[2] - Z0[2];
+    sd_swimmer_set_state(c->sw, c->t, Zc);
+    /* through the saddle to the seed's dome side (force-free kinematics), then the snap */
+    for (int k = 0; k < n3; k++) c->t[k] = xu[k] + sg * sa * v[k] / vmax;
+    if (move_to(c, c->t)) { rc = 1; goto done; }
+    if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = a; c->rec->z0 = c->com0[2]; }
+    const double w0 = omp_get_wtime();
+    r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, xu, p->newton_tol, p->arrive_tol, maxst, xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
+    c->wall_snap += omp_get_wtime() - w0;
+    c->bdf_steps += si.steps; c->jacobians += si.jacobians;
+    if (r) { snprintf(c->err, sizeof c->err, "the snap from the saddle at alpha = %.8f to the dome: %s", a, e); rc = 1; goto done; }
+    c->snaps++;
+    c->snap_up_t = si.t;
+    c->n_unstable = 0; c->axi = NAN; c->seed_mult = 1; c->seed_gap = NAN;
+    lam = si.lambda_new;
+    *lam_new = lam;
+    rc = add_row(c, c->up_phase, si.t, (double)si.steps, lam, 2);
+done:
+    free(X);
+    return rc;
+}
+
 static void swap_pt(sd_bpoint *a, sd_bpoint *b) { sd_bpoint t = *a; *a = *b; *b = t; }
 
 /* Branch switching at a pitchfork: P gets the flat state x at alpha a with the tangent along the
@@ -284,9 +368,6 @@ static int cycle(cont_t *c)
                     if (flat_at(c, a, a, x, NULL) || flat_at(c, a, a_rel, x, &lamn)) goto fail;
                     an = a_rel;
                 }
-            } else if (isfinite(a_rel) && a_rel < acf) {
-                snprintf(c->err, sizeof c->err, "swim.release_alpha = %.6f lies below alpha_c,f = %.8f: the flat state is still stable there", a_rel, acf);
-                goto fail;
             }
         }
         sd_model_set_alpha(c->md, an);
@@ -296,8 +377,8 @@ static int cycle(cont_t *c)
         if (add_row(c, 1, 0, 0, lam, 0)) goto fail;
         int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
         if (!go) continue;
-        /* ---- the snap up ---- */
-        int r = snap(c, x, 1, P.x, &lam_d);
+        /* ---- the snap up (over the saddle where the flat state is still stable) ---- */
+        int r = p->release == SD_RELEASE_ALPHA && lam > 0 ? cross_saddle(c, x, P.x, &lam_d) : snap(c, x, 1, P.x, &lam_d);
         if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !retry) {
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
@@ -436,7 +517,7 @@ fail:
 int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
-    cont_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec};
+    cont_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .env = env, .climb_dz = NAN, .barrier_rel = NAN};
     c.n3 = 3 * c.m->nv;
     c.nev = 8;
     c.amax = p->swim_alpha_max;
@@ -533,6 +614,9 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
             {"alpha_c3_f", c.alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
             {"alpha_release", c.alpha_rel, "1", "where the flat state was released (swim.release)"},
             {"alpha_snap", c.alpha_rel, "1", "alpha of the snap up (= alpha_release)"},
+            {"release_over_saddle", c.kl ? 1.0 : 0.0, "1", "1: released below alpha_c,f, where the flat state is stable: the disk crossed the saddle (the climb the relaxation reversed)"},
+            {"climb_dz", c.climb_dz, "R", "release over the saddle: the frame's z displacement of the climb flat -> saddle (minus that of the relaxation saddle -> flat)"},
+            {"barrier_at_release", c.barrier_rel, "k_out R^2", "release over the saddle: the barrier E_saddle - E_flat there"},
             {"dz_snap", c.dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
             {"lambda_fold", c.lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
             {"seed_axisymmetry", c.axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
@@ -558,6 +642,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     }
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
+    sd_kl_free(c.kl);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
     free(c.pos); free(c.fld); free(held); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
     sd_rings_free(&c.rings);

@@ -423,6 +423,37 @@ START_TEST(test_branch_ends_static)
 }
 END_TEST
 
+/* A release below alpha_c,f (swim.release_alpha in the band, the flat state stable) crosses the
+ * saddle: the climb's displacement is the relaxation saddle -> flat reversed. Towards alpha_c,f the
+ * saddle merges with the flat state, so the climb vanishes linearly (transcritical: the saddle's
+ * distance ~ alpha_c,f - alpha) and the net per cycle tends to the release at alpha_c,f itself. */
+START_TEST(test_release_over_saddle)
+{
+    char dir[256], f[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_swimcont_saddle");
+    const double net_inst = swim_run(dir, "inst", "--set swim.cycles=2 --set swim.permeability=false", "dz_com_per_cycle");
+    snprintf(f, sizeof f, "%s/inst.h5", dir);
+    const double acf = sd_test_result(f, "alpha_c_f"), a3 = sd_test_result(f, "alpha_c3_f"), B = acf - a3;
+    const double fr[2] = {0.01, 0.001};
+    double net[2], climb[2];
+    for (int i = 0; i < 2; i++) {
+        char sets[300], tag[16];
+        snprintf(tag, sizeof tag, "s%d", i);
+        snprintf(sets, sizeof sets, "--set swim.cycles=2 --set swim.permeability=false --set swim.release=alpha --set swim.release_alpha=%.12f", acf - fr[i] * B);
+        net[i] = swim_run(dir, tag, sets, "dz_com_per_cycle");
+        snprintf(f, sizeof f, "%s/%s.h5", dir, tag);
+        climb[i] = sd_test_result(f, "climb_dz");
+        ck_assert(sd_test_result(f, "release_over_saddle") == 1);
+    }
+    printf("MEASURED: release over the saddle at alpha_c,f - (0.01, 0.001) of the band: net per cycle %.5e, %.5e against %.5e released at alpha_c,f "
+           "(%.2g, %.2g relative); the climb's displacement %.4e, %.4e R (ratio %.3f)\n", net[0], net[1], net_inst,
+           fabs(net[0] / net_inst - 1), fabs(net[1] / net_inst - 1), climb[0], climb[1], climb[0] / climb[1]);
+    ck_assert_msg(fabs(net[1] / net_inst - 1) < 0.01, "net %g against %g", net[1], net_inst);
+    ck_assert_msg(fabs(climb[0] / climb[1] - 10) < 0.5, "climb ratio %g", climb[0] / climb[1]);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 /* fig 11's 9-bead prefactor: |dz_CoM| = c dz^3 fitted (least squares) for dz <= 0.2 R */
 START_TEST(test_bead9_prefactor)
 {
@@ -460,6 +491,7 @@ Suite *suite_swimcont(void)
     tcase_set_timeout(tp, 1800);
     tcase_add_test(tp, test_reciprocity_and_order);
     tcase_add_test(tp, test_branch_ends_static);
+    tcase_add_test(tp, test_release_over_saddle);
     tcase_add_test(tp, test_bead9_prefactor);
     suite_add_tcase(s, tp);
     return s;
