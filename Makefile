@@ -70,8 +70,9 @@ TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 
 FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 # figures not in the paper: fig-release (the release scan of the swimming disk), fig-rate (the
-# dynamic protocol against the swelling period)
-EXTRA_FIGS := release rate
+# dynamic protocol against the swelling period), fig-thermal (thermal snapping: Kramers-Langer rates,
+# first passages, the hydrogel disk's snap points)
+EXTRA_FIGS := release rate thermal
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -138,7 +139,7 @@ help:
 # paper protocol's snap point (release-c2f), the paper protocol is done, and that run starts then
 # instead of after the whole walk (measured: at 841 s of 1278, where it had started at 1308 of 1355).
 ALL_FIRST := $(DATA)/fig-10-paper.h5
-ALL_ORDER := 5 8 10 14 6 11 release rate 1 4 13 2 3 7 9 12
+ALL_ORDER := 5 8 10 14 6 11 release rate thermal 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
@@ -379,6 +380,42 @@ figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.pn
 	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.pdf figures/fig-rate/$(QUALITY)/fig-rate.pdf
 	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.png figures/fig-rate/$(QUALITY)/fig-rate.png
 fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png
+
+# fig-thermal (not in the paper): thermal snapping of fig 10's disk. The Kramers-Langer rates across
+# the band (swim.integrator = "kramers") at QUALITY's mesh; releases over the saddle at fractions
+# THERMAL_REL_F of the band below alpha_c,f (two cycles, as fig-10-cycles2.h5, the fraction-0 end);
+# the first-passage check at the draft mesh whatever QUALITY: THERMAL_N Brownian trajectories per set
+# of figures/fig-thermal/trajectory.sh (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4:
+# longer steps), each an independent run with its own seed, so make -j and LAUNCH spread them.
+THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
+THERMAL_SETS := h2 h4 h6 f4 s4 t4
+THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
+THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(DATA)/thermal/mfpt-$(s)-$(i).h5))
+KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
+$(DATA)/fig-thermal-kramers.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality $(QUALITY)
+$(DATA)/thermal/kl-small.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality draft
+$(DATA)/thermal/kl-small-at.h5: $(DATA)/thermal/kl-small.h5
+	$(KL_RUN) --quality draft --set fluid.alpha=$$(./bin/snapdisk results $< | awk -F'\t' '$$1 == "alpha_prefactor_max" {print $$2}')
+$(DATA)/thermal/mfpt-%.h5: $(DATA)/thermal/kl-small-at.h5 figures/fig-thermal/trajectory.sh
+	$(LAUNCH) bash figures/fig-thermal/trajectory.sh $* $< $@
+# the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
+$(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
+	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
+THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv results.tsv)
+$(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(DATA)/thermal/kl-small-at.h5 $(THERMAL_MFPT) \
+    $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
+	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
+figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)
+	@mkdir -p figures/fig-thermal/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp
+	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.pdf
+	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.png figures/fig-thermal/$(QUALITY)/fig-thermal.png
+fig-thermal: figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png
 
 # figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
 $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk

@@ -143,6 +143,7 @@ typedef struct {
     double fluid_escape_dz; /* the height that counts as escaped [R], default 0.05 */
     int fluid_stop_at_escape; /* bool: end at the first escape, default false */
     int fluid_escape;       /* what counts as escaped: 0 "height" (fluid.escape_dz), 1 "saddle" (past the saddle, halfway to the dome) */
+    double fluid_alpha_rate; /* brownian: d alpha / dt from fluid.alpha on (a sweep under noise) [1 / (eta R / k_out)], default 0 */
     int fluid_band_points;  /* kramers: alphas spread over the band, [4, 400], default 24 */
 
     /* flow (fig 14, table 1) */

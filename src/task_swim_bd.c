@@ -6,7 +6,8 @@
  * for fluid.duration, or until it escapes with fluid.stop_at_escape: a first-passage run. Escaped is
  * a shape height above fluid.escape_dz (fluid.escape = "height"), or past the saddle towards the
  * dome (fluid.escape = "saddle": the band's states at fluid.alpha by kramers.h, whose Kramers-Langer
- * rate the run then gives beside its first-passage time). The seed is relax.seed. Output: brownian/ (t, z_com,
+ * rate the run then gives beside its first-passage time). With fluid.alpha_rate > 0 alpha rises from
+ * fluid.alpha at that rate (a swelling sweep under noise), and alpha_escape is where the disk snapped. The seed is relax.seed. Output: brownian/ (t, z_com,
  * dz, the frame's z and the energy every fluid.sample_dt), the lowest modes of the start and their
  * sampled variances against k_BT / lambda (equipartition), and results.
  */
@@ -45,7 +46,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     sd_bd *bd = NULL;
     sd_kl *kl = NULL;
     sd_kl_point klp;
-    double *X = NULL, s_norm = NAN, s_escape = NAN;
+    double *X = NULL, s_norm = NAN, s_escape = NAN, a_escape = NAN;
     if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
@@ -60,6 +61,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = 1; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
+    if (p->fluid_escape == 1 && p->fluid_alpha_rate > 0) { snprintf(err, errlen, "fluid.escape = \"saddle\" is the saddle at the fixed fluid.alpha: it needs fluid.alpha_rate = 0 (a sweep escapes by height)"); rc = 1; goto done; }
     if (p->fluid_escape == 1) {
         /* escaped once past the saddle, halfway on to the dome: s(x) = (x - x_f).(x_u - x_f) / |x_u - x_f|^2
          * is 0 at the flat state, 1 at the saddle and s_d at the dome; the threshold (1 + s_d) / 2 */
@@ -88,16 +90,19 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     sd_progress_stage(env->pr, stage, 100);
     int shown = 0;
     for (k = 0; k <= nsteps; k++) {
+        if (k > 0 && p->fluid_alpha_rate > 0) sd_model_set_alpha(md, p->fluid_alpha + p->fluid_alpha_rate * (k - 1) * p->fluid_dt);
         if (k > 0 && sd_bd_step(bd, p->fluid_dt, e, sizeof e)) { snprintf(err, errlen, "t = %.6g eta R/k_out: %s", k * p->fluid_dt, e); rc = 1; goto done; }
         sd_swimmer_get_state(sw, xr, Z);
         const double dz = sd_shape_height(m, xr);
         dzmax = fmax(dzmax, dz);
+        const double a_now = p->fluid_alpha + p->fluid_alpha_rate * k * p->fluid_dt;
         if (isnan(t_escape) && kl) {
             double su = 0;
             for (int q = 0; q < n3; q++) su += (xr[q] - X[q]) * (X[n3 + q] - X[q]);
             if (su / s_norm > s_escape) t_escape = k * p->fluid_dt;
         } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
             t_escape = k * p->fluid_dt;
+        if (isfinite(t_escape) && isnan(a_escape)) a_escape = a_now;
         if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
             if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
             double com[3];
@@ -147,6 +152,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"langer_prefactor", kl ? sd_kl_prefactor(&klp, 0, p->fluid_free_draining) : NAN, "1 / (eta R / k_out)", "its prefactor"},
             {"escape_coordinate", kl ? s_escape : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
             {"escaped", isfinite(t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
+            {"alpha_escape", a_escape, "1", "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; not written: no escape)"},
             {"duration", (k > nsteps ? nsteps : k) * p->fluid_dt, "eta R / k_out", "the time integrated"},
             {"dz_max", dzmax, "R", "the largest shape height"},
             {"z_com_end", com[2] - com0[2], "R", "the centre of mass's z at the end, relative to the start"},

@@ -1,0 +1,206 @@
+#!/usr/bin/env bash
+# fig-thermal: thermal snapping of fig 10's disk.
+# Usage: results.sh DATA_DIR N RATES DIST SNAP MFPT RELEASE RESULTS F...
+#   DATA_DIR/fig-thermal-kramers.h5   the Kramers-Langer rates across the band (QUALITY's mesh)
+#   DATA_DIR/thermal/kl-small-at.h5   the same at the draft mesh, at the alpha of the largest prefactor
+#   DATA_DIR/thermal/mfpt-SET-I.h5    the first-passage trajectories there, I = 1..N (trajectory.sh)
+#   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
+#   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
+# Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
+# points' densities at the paper's period), SNAP (per period and Y: the snap points' mean and spread
+# up and down, and the net per cycle at them), MFPT (per trajectory set), RELEASE (net per cycle
+# against the release point) and RESULTS (the keys). The hydrogel disk: data/published.tsv (diameter,
+# thickness, Y = 10 and 100 kPa, water's viscosity, the swelling frequency), T = 293 K; energy unit
+# k_out R^2 and time unit eta R / k_out with k_out = (sqrt 3 / 2) Y h.
+set -euo pipefail
+d=$1 N=$2 rates=$3 dist=$4 snap=$5 mfpt=$6 rel=$7 res=$8
+shift 8
+sd=./bin/snapdisk
+pub=data/published.tsv
+kl=$d/fig-thermal-kramers.h5 klat=$d/thermal/kl-small-at.h5 inst=$d/fig-10-cycles2.h5
+for f in "$kl" "$klat" "$inst" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv"; do
+  [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }
+done
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$sd" export "$kl" kramers > "$tmp/kramers.dat"
+"$sd" results "$kl" > "$tmp/kl.res"
+"$sd" results "$klat" > "$tmp/klat.res"
+amax=$(h5dump -m %.17g -a /swim.alpha_max "$kl" | awk '/\(0\)/ {print $2; exit}')
+aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
+# the first passages: set, then one time per line (a trajectory that did not escape is an error)
+for s in h2 h4 h6 f4 s4 t4; do
+  for i in $(seq 1 "$N"); do
+    f=$d/thermal/mfpt-$s-$i.h5
+    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("first_passage_time" in v)) {print "figures/fig-thermal/results.sh: " f " did not escape" > "/dev/stderr"; exit 1}
+      printf "%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"]}'
+  done
+done > "$tmp/fpt.tsv"
+# the releases over the saddle: fraction, alpha, net per cycle, climb
+{
+  "$sd" results "$inst" | awk -F'\t' '{v[$1] = $2} END {printf "0\t%s\t%s\t0\n", v["alpha_c_f"], v["dz_com_per_cycle"]}'
+  for F in "$@"; do
+    "$sd" results "$d/fig-thermal-rel-f$F.h5" | awk -F'\t' -v F=$F '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\n", F, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
+  done
+} > "$tmp/rel.tsv"
+awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" '
+function isnum(x) {return x != "nan" && x != "" && x == x + 0}
+function g(x, fmt) {return isnum(x) ? sprintf(fmt, x) : "nan"}
+FILENAME ~ /kramers\.dat$/ {
+  if ($0 ~ /^# alpha/) { n = split(substr($0, 3), h, /[ \t]+/); for (i = 1; i <= n; i++) { c = h[i]; sub(/\[.*/, "", c); col[c] = i }; next }
+  if ($0 ~ /^#/) next
+  nk++; KA[nk] = $col["alpha"]; BF[nk] = $col["barrier_flat"]; BD[nk] = $col["barrier_dome"]
+  PF[nk] = log($col["prefactor_flat_hydro"]); PD[nk] = log($col["prefactor_dome_hydro"]); next
+}
+FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
+FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
+FILENAME ~ /fpt\.tsv$/ { s = $1; NS[s]++; S1[s] += $2; S2[s] += $2 * $2; RATE[s] = $3; NKT[s] = $4; next }
+FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
+FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
+FILENAME ~ /fig-rate-results\.tsv$/ { FR[$1] = $2; next }
+{ if ($1 !~ /^#/) pv[$1] = $2 }
+# linear interpolation of series Y over the kramers rows at alpha a (the end rows beyond the ends)
+function kin(Y, a,   i) {
+  if (a <= KA[1]) return Y[1]
+  if (a >= KA[nk]) return Y[nk]
+  for (i = 1; i < nk && KA[i + 1] < a; i++) ;
+  return Y[i] + (Y[i + 1] - Y[i]) * (a - KA[i]) / (KA[i + 1] - KA[i])
+}
+# the net per cycle released at alpha a, by linear interpolation in the release fraction
+function netat(a,   f, i) {
+  f = (acf - a) / B
+  if (f <= RF[1]) return RN[1]
+  if (f >= RF[nr]) return RN[nr]
+  for (i = 1; i < nr && RF[i + 1] < f; i++) ;
+  return RN[i] + (RN[i + 1] - RN[i]) * (f - RF[i]) / (RF[i + 1] - RF[i])
+}
+# the snap points along a ramp at rate ad [1/s] for energy unit / k_BT = eu and time unit u [s]:
+# up from the fold to alpha_c,f over the flat state barrier, down from alpha_c,f to the fold over
+# the dome barrier; sets MU, SU, XU (the probability of reaching alpha_c,f: no thermal snap up), MD,
+# SD, XD, NETM, NETS (the net per cycle, mean and spread over the up snap point) and, with dens, the densities
+function ramp(ad, eu, u, dens,   M, i, a0, a1, am, H, S, Sn, p, m1, m2, n1, n2, k) {
+  M = 4000; H = 0; S = 1; m1 = m2 = n1 = n2 = 0
+  for (i = 0; i < M; i++) {
+    a0 = ac3 + B * i / M; a1 = ac3 + B * (i + 1) / M; am = 0.5 * (a0 + a1)
+    k = exp(kin(PF, am) - kin(BF, am) * eu) / u
+    H += k / ad * (a1 - a0); Sn = exp(-H); p = S - Sn; S = Sn
+    m1 += p * am; m2 += p * am * am; n1 += p * netat(am); n2 += p * netat(am) ^ 2
+    if (dens) DU[i] = p / (a1 - a0)
+  }
+  XU = S; m1 += S * acf; m2 += S * acf * acf; n1 += S * RN[1]; n2 += S * RN[1] ^ 2
+  MU = m1; SU = sqrt(m2 - m1 * m1 > 0 ? m2 - m1 * m1 : 0); NETM = n1; NETS = sqrt(n2 - n1 * n1 > 0 ? n2 - n1 * n1 : 0)
+  H = 0; S = 1; m1 = m2 = 0
+  for (i = M - 1; i >= 0; i--) {
+    a0 = ac3 + B * i / M; a1 = ac3 + B * (i + 1) / M; am = 0.5 * (a0 + a1)
+    k = exp(kin(PD, am) - kin(BD, am) * eu) / u
+    H += k / ad * (a1 - a0); Sn = exp(-H); p = S - Sn; S = Sn
+    m1 += p * am; m2 += p * am * am
+    if (dens) DD[i] = p / (a1 - a0)
+  }
+  XD = S; m1 += S * ac3; m2 += S * ac3 * ac3
+  MD = m1; SD = sqrt(m2 - m1 * m1 > 0 ? m2 - m1 * m1 : 0)
+}
+END {
+  acf = KL["alpha_c_f"] + 0; ac3 = KL["alpha_c3_f"] + 0; B = acf - ac3
+  R = pv["hydrogel_diameter"] / 2 * 1e-6; hh = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]; kT = 1.380649e-23 * 293
+  Y[1] = pv["hydrogel_Y3D_low"]; Y[2] = pv["hydrogel_Y3D_high"]; YN[1] = "Y10kPa"; YN[2] = "Y100kPa"
+  Tpaper = 1 / pv["hydrogel_f_sw"]
+  for (j = 1; j <= 2; j++) { ko = sqrt(3) / 2 * Y[j] * hh; EU[j] = ko * R * R / kT; U[j] = eta * R / ko }
+  # the rates
+  printf "# alpha\tbarrier_flat_kT_Y10kPa\tbarrier_dome_kT_Y10kPa\trate_flat_Y10kPa[1/s]\trate_dome_Y10kPa[1/s]\tbarrier_flat_kT_Y100kPa\tbarrier_dome_kT_Y100kPa\trate_flat_Y100kPa[1/s]\trate_dome_Y100kPa[1/s]\tband_fraction_from_alpha_c_f\n" > rates
+  for (i = 1; i <= nk; i++) {
+    printf "%.10g", KA[i] > rates
+    for (j = 1; j <= 2; j++) printf "\t%.6g\t%.6g\t%.6g\t%.6g", BF[i] * EU[j], BD[i] * EU[j], exp(PF[i] - BF[i] * EU[j]) / U[j], exp(PD[i] - BD[i] * EU[j]) / U[j] > rates
+    printf "\t%.6g\n", (acf - KA[i]) / B > rates
+  }
+  # the snap points against the period
+  np = split("0.02 0.05 0.1 0.2 0.5 1 2", PER, " ")
+  printf "# period[s]\tY[Pa]\talpha_snap_up_mean\talpha_snap_up_sd\tno_thermal_snap_up\talpha_snap_down_mean\talpha_snap_down_sd\tno_thermal_snap_down\tloop\tnet_per_cycle_thermal[R]\tnet_per_cycle_thermal_sd[R]\n" > snapf
+  for (j = 1; j <= 2; j++) for (q = 1; q <= np; q++) {
+    ramp(2 * (amax - 1) / PER[q], EU[j], U[j], 0)
+    printf "%s\t%g\t%.8f\t%.3g\t%.3g\t%.8f\t%.3g\t%.3g\t%.6g\t%.6g\t%.3g\n", PER[q], Y[j], MU, SU, XU, MD, SD, XD, MU - MD, NETM, NETS > snapf
+  }
+  # at the paper period: the densities, and the keys
+  printf "# alpha\tband_fraction_from_alpha_c_f\tdensity_up_Y10kPa\tdensity_down_Y10kPa\tdensity_up_Y100kPa\tdensity_down_Y100kPa\n" > dist
+  for (j = 1; j <= 2; j++) {
+    ramp(2 * (amax - 1) / Tpaper, EU[j], U[j], 1)
+    for (i = 0; i < 4000; i++) { DEN[j, "u", i] = DU[i]; DEN[j, "d", i] = DD[i] }
+    K["alpha_snap_up_mean_" YN[j]] = MU; K["alpha_snap_up_sd_" YN[j]] = SU; K["no_thermal_snap_up_" YN[j]] = XU
+    K["alpha_snap_down_mean_" YN[j]] = MD; K["alpha_snap_down_sd_" YN[j]] = SD; K["no_thermal_snap_down_" YN[j]] = XD
+    K["net_per_cycle_thermal_" YN[j]] = NETM; K["net_per_cycle_thermal_sd_" YN[j]] = NETS; K["loop_thermal_" YN[j]] = MU - MD
+  }
+  for (i = 0; i < 4000; i += 4) {
+    am = ac3 + B * (i + 0.5) / 4000
+    printf "%.10g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\n", am, (acf - am) / B, DEN[1, "u", i], DEN[1, "d", i], DEN[2, "u", i], DEN[2, "d", i] > dist
+  }
+  # the first passages
+  printf "# set\tmobility\tbarrier_over_kT\tmu_u_dt\ttrajectories\tmfpt[eta R/k_out]\tmfpt_se\tlanger_time[eta R/k_out]\tmfpt_over_langer\tmfpt_over_langer_se\n" > mfptf
+  split("h2 h4 h6 f4 s4 t4", SETS, " "); split("hydrodynamic hydrodynamic hydrodynamic free_draining hydrodynamic hydrodynamic", MOB, " "); split("0.005 0.005 0.005 0.005 0.02 0.08", CDT, " ")
+  for (q = 1; q <= 6; q++) {
+    s = SETS[q]; n = NS[s]; m = S1[s] / n; se = sqrt((S2[s] / n - m * m) / n)
+    MF[s] = m; MS[s] = se
+    printf "%s\t%s\t%.4g\t%s\t%d\t%.6g\t%.3g\t%.6g\t%.4f\t%.4f\n", s, MOB[q], NKT[s], CDT[q], n, m, se, 1 / RATE[s], m * RATE[s], se * RATE[s] > mfptf
+  }
+  printf "# release_fraction_below_alpha_c_f\talpha_release\tdz_com_per_cycle[R]\tclimb_dz[R]\n" > relf
+  for (i = 1; i <= nr; i++) printf "%s\t%s\t%s\t%s\n", RF[i], RA[i], RN[i], RC[i] > relf
+  # results
+  out("alpha_c_f", acf, "%.10g", "1", "the flat state'"'"'s instability (the kramers run)")
+  out("alpha_c3_f", ac3, "%.10g", "1", "the fold: where the dome ends")
+  out("barrier_exponent_bifurcation", KL["barrier_exponent_bifurcation"], "%.4f", "1", "barrier out of the flat state ~ (alpha_c,f - alpha)^p near alpha_c,f: 3 at a transcritical point, 2 at a subcritical pitchfork")
+  out("saddle_height_exponent_bifurcation", KL["saddle_height_exponent_bifurcation"], "%.4f", "1", "the saddle'"'"'s height ~ (alpha_c,f - alpha)^q: 1 transcritical, 1/2 pitchfork")
+  out("barrier_exponent_fold", KL["barrier_exponent_fold"], "%.4f", "1", "barrier out of the dome ~ (alpha - alpha_c3,f)^p near the fold: 3/2")
+  out("rate_prefactor_hydro", KL["rate_prefactor_hydro"], "%.6g", "1 / (eta R / k_out)", "the largest Kramers-Langer prefactor out of the flat state, hydrodynamic mobility")
+  out("rate_prefactor_free_draining", KL["rate_prefactor_free_draining"], "%.6g", "1 / (eta R / k_out)", "the free-draining prefactor at the same alpha")
+  out("prefactor_ratio_hydro_over_free", KL["prefactor_ratio_hydro_over_free"], "%.4f", "1", "their ratio")
+  out("alpha_prefactor_max", KL["alpha_prefactor_max"], "%.10g", "1", "where the prefactor is largest")
+  for (j = 1; j <= 2; j++) {
+    out("barrier_flat_max_kT_" YN[j], KL["barrier_flat_max"] * EU[j], "%.4g", "k_B T", "the largest barrier out of the flat state (at the fold), hydrogel disk")
+    out("barrier_dome_max_kT_" YN[j], KL["barrier_dome_max"] * EU[j], "%.4g", "k_B T", "the largest barrier out of the dome (at alpha_c,f)")
+    out("rate_prefactor_hydro_per_s_" YN[j], KL["rate_prefactor_hydro"] / U[j], "%.4g", "1/s", "the largest prefactor in the hydrogel disk'"'"'s time")
+  }
+  out("mfpt_mesh_n_B", 24, "%d", "1", "the first-passage check'"'"'s mesh (fig 10 draft)")
+  out("mfpt_alpha", aat, "%.10g", "1", "its alpha, where the prefactor of that mesh is largest")
+  out("mfpt_barrier", KLA["barrier_flat_at_alpha"], "%.6g", "k_out R^2", "the barrier there (k_BT = it / 2, 4, 6)")
+  out("mfpt_trajectories", N, "%d", "1", "trajectories per set")
+  out("mfpt_over_langer_2kT", MF["h2"] * RATE["h2"], "%.4f", "1", "mean first-passage time over the Kramers-Langer time 1/k at a barrier of 2 k_BT (hydrodynamic, mu_u dt = 0.005)")
+  out("mfpt_over_langer_2kT_se", MS["h2"] * RATE["h2"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_4kT", MF["h4"] * RATE["h4"], "%.4f", "1", "the same at 4 k_BT")
+  out("mfpt_over_langer_4kT_se", MS["h4"] * RATE["h4"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_6kT", MF["h6"] * RATE["h6"], "%.4f", "1", "the same at 6 k_BT")
+  out("mfpt_over_langer_6kT_se", MS["h6"] * RATE["h6"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_4kT_free_draining", MF["f4"] * RATE["f4"], "%.4f", "1", "the same at 4 k_BT with the free-draining mobility")
+  out("mfpt_over_langer_4kT_free_draining_se", MS["f4"] * RATE["f4"], "%.3f", "1", "its standard error")
+  out("mfpt_ratio_free_over_hydro_4kT", MF["f4"] / MF["h4"], "%.4f", "1", "the mean first-passage times free-draining over hydrodynamic at 4 k_BT")
+  out("mfpt_ratio_free_over_hydro_4kT_se", MF["f4"] / MF["h4"] * sqrt((MS["f4"] / MF["f4"]) ^ 2 + (MS["h4"] / MF["h4"]) ^ 2), "%.3f", "1", "its standard error")
+  out("langer_ratio_free_over_hydro", RATE["h4"] / RATE["f4"], "%.4f", "1", "what the prefactors predict for it (hydrodynamic over free-draining prefactor, the draft mesh)")
+  out("mfpt_over_langer_4kT_dt0.02", MF["s4"] * RATE["s4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.02")
+  out("mfpt_over_langer_4kT_dt0.02_se", MS["s4"] * RATE["s4"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_4kT_dt0.08", MF["t4"] * RATE["t4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.08")
+  out("mfpt_over_langer_4kT_dt0.08_se", MS["t4"] * RATE["t4"], "%.3f", "1", "its standard error")
+  for (j = 1; j <= 2; j++) {
+    yn = YN[j]
+    out("alpha_snap_up_mean_" yn, K["alpha_snap_up_mean_" yn], "%.8f", "1", "the thermal snap up at the paper'"'"'s period 1/f_sw (ramp), mean over the survival along the sweep (hydrogel disk, 293 K)")
+    out("alpha_snap_up_sd_" yn, K["alpha_snap_up_sd_" yn], "%.3g", "1", "its standard deviation")
+    out("snap_up_band_fraction_" yn, (acf - K["alpha_snap_up_mean_" yn]) / B, "%.4f", "1", "(alpha_c,f - mean) / (alpha_c,f - alpha_c3,f): how far into the band noise advances it")
+    out("barrier_kT_at_snap_up_" yn, kin(BF, K["alpha_snap_up_mean_" yn]) * EU[j], "%.3g", "k_B T", "the barrier out of the flat state at the mean snap point (the harmonic formula needs it well above 1; below ~3 it is an estimate)")
+    out("no_thermal_snap_up_" yn, K["no_thermal_snap_up_" yn], "%.3g", "1", "the probability that the flat state survives to alpha_c,f")
+    out("alpha_snap_down_mean_" yn, K["alpha_snap_down_mean_" yn], "%.8f", "1", "the thermal snap down (dome -> flat), mean")
+    out("alpha_snap_down_sd_" yn, K["alpha_snap_down_sd_" yn], "%.3g", "1", "its standard deviation")
+    out("snap_down_band_fraction_" yn, (K["alpha_snap_down_mean_" yn] - ac3) / B, "%.3g", "1", "(mean - alpha_c3,f) / band: how far before the fold")
+    out("loop_thermal_" yn, K["loop_thermal_" yn], "%.4g", "1", "the hysteresis loop that remains: mean snap up - mean snap down (noiseless: alpha_c,f - alpha_c3,f)")
+    out("net_per_cycle_thermal_" yn, K["net_per_cycle_thermal_" yn], "%.4g", "R", "the net per cycle at the thermal snap up (the release over the saddle, averaged over the snap point; the snap down at the fold)")
+    out("net_per_cycle_thermal_sd_" yn, K["net_per_cycle_thermal_sd_" yn], "%.3g", "R", "its spread over the snap point")
+    out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
+    out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
+  }
+  out("net_per_cycle_instability", RN[1], "%.4g", "R", "the release at alpha_c,f (fig 10, two cycles)")
+  out("net_per_cycle_release_max", F10["dz_com_per_cycle_release_max"], "%.4g", "R", "the release at alpha_max (fig 10)")
+  out("net_per_cycle_published", pv["fig10_dz_com_10_cycles_abs"] / 10, "%.4g", "R", "the paper'"'"'s fig 10: just below 1 % of R in ten cycles, per cycle")
+  for (j = 1; j <= 2; j++) {
+    v = K["net_per_cycle_thermal_" YN[j]]; if (v < 0) v = -v
+    out("net_ratio_thermal_over_published_" YN[j], v / (pv["fig10_dz_com_10_cycles_abs"] / 10), "%.3g", "1", "the thermal disk'"'"'s |net per cycle| over the published one")
+  }
+}
+function out(k, v, fmt, u, desc) { printf "%s\t%s\t%s\t%s\n", k, g(v, fmt), u, desc }
+' "$tmp/kramers.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/fpt.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
+mv "$res.tmp" "$res"
