@@ -386,9 +386,10 @@ fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/f
 # THERMAL_REL_F of the band below alpha_c,f (two cycles, as fig-10-cycles2.h5, the fraction-0 end);
 # the first-passage check at the draft mesh whatever QUALITY: THERMAL_N Brownian trajectories per set
 # of figures/fig-thermal/trajectory.sh (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4:
-# longer steps), each an independent run with its own seed, so make -j and LAUNCH spread them.
+# longer steps; w1 w2 w3: swelling sweeps under the hydrogel disk's noise), each an independent run
+# with its own seed, so make -j and LAUNCH spread them.
 THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
-THERMAL_SETS := h2 h4 h6 f4 s4 t4
+THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
 THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
 THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(DATA)/thermal/mfpt-$(s)-$(i).h5))
 KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
@@ -406,7 +407,7 @@ $(DATA)/thermal/mfpt-%.h5: $(DATA)/thermal/kl-small-at.h5 figures/fig-thermal/tr
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
 	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
-THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv results.tsv)
+THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
 $(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(DATA)/thermal/kl-small-at.h5 $(THERMAL_MFPT) \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
 	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)

@@ -46,7 +46,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     sd_bd *bd = NULL;
     sd_kl *kl = NULL;
     sd_kl_point klp;
-    double *X = NULL, s_norm = NAN, s_escape = NAN, a_escape = NAN;
+    double *X = NULL, s_norm = NAN, s_escape = NAN, a_escape = NAN, z_escape = NAN;
     if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
@@ -102,7 +102,11 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             if (su / s_norm > s_escape) t_escape = k * p->fluid_dt;
         } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
             t_escape = k * p->fluid_dt;
-        if (isfinite(t_escape) && isnan(a_escape)) a_escape = a_now;
+        if (isfinite(t_escape) && isnan(a_escape)) {
+            a_escape = a_now;
+            z_escape = 0;
+            for (int i = 0; i < m->nv; i++) z_escape += xr[3 * i + 2] / m->nv;
+        }
         if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
             if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
             double com[3];
@@ -153,6 +157,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             {"escape_coordinate", kl ? s_escape : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
             {"escaped", isfinite(t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
             {"alpha_escape", a_escape, "1", "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; not written: no escape)"},
+            {"z_mean_escape", z_escape, "R", "the vertices' mean z relative to the frame at the first escape: which side the disk went to"},
             {"duration", (k > nsteps ? nsteps : k) * p->fluid_dt, "eta R / k_out", "the time integrated"},
             {"dz_max", dzmax, "R", "the largest shape height"},
             {"z_com_end", com[2] - com0[2], "R", "the centre of mass's z at the end, relative to the start"},

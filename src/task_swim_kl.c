@@ -15,6 +15,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b, const int *ldb, int *info);
+
+#include "brownian.h"
 #include "kramers.h"
 #include "mesh.h"
 #include "swim_cont.h"
@@ -87,6 +90,25 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     for (int c = 0; c < K_NCOL; c++) if (!(col[c] = malloc(sizeof(double) * (size_t)nall))) rc = 1;
     if (rc || !al || !end) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_progress_stage(env->pr, "kramers: the band's branches", 1);
+    /* the rigid disk's mobility along z at the start (the flat reference): 1 / (1^T M^-1 1), the
+     * frame's long-time diffusion coefficient over k_BT (the Z-Z entry of R_q = M_q^-1) */
+    double mob_z = NAN;
+    {
+        sd_bd_opts o = {1.0, 0, 1e-2, 0, 0.5, 1};
+        sd_bd *b = sd_bd_create(env->sw, env->st, &o, err, errlen);
+        if (!b) { rc = 1; goto done; }
+        const int nq = sd_bd_dim(b);
+        double *Mq = malloc(sizeof(double) * (size_t)nq * nq);
+        int *ip = malloc(sizeof(int) * (size_t)nq), info = 0, one = 1;
+        double *rhs = calloc((size_t)nq, sizeof(double));
+        if (!Mq || !ip || !rhs || sd_bd_mobility(b, Mq, err, errlen)) { if (!err[0]) snprintf(err, errlen, "out of memory"); free(Mq); free(ip); free(rhs); sd_bd_free(b); rc = 1; goto done; }
+        /* (R_q e_Z)_Z with M_q x = e_Z: x = R_q e_Z */
+        rhs[nq - 1] = 1.0;
+        dgesv_(&nq, &one, Mq, &nq, ip, rhs, &nq, &info);
+        if (info == 0) mob_z = 1.0 / rhs[nq - 1];
+        free(Mq); free(ip); free(rhs);
+        sd_bd_free(b);
+    }
     sd_kl *k = sd_kl_create(env, err, errlen);
     if (!k) { rc = 1; goto done; }
     const double acf = sd_kl_alpha_cf(k), afo = sd_kl_alpha_fold(k), B = acf - afo;
@@ -179,6 +201,7 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
                 RES("rate_flat_free_draining_at_alpha", sd_kl_prefactor(&qa, 0, 1) * exp(-(qa.E[1] - qa.E[0]) / kT), "1 / (eta R / k_out)", "the same, free-draining");
             }
         }
+        RES("mobility_rigid_z", mob_z, "1 / (eta R)", "the rigid disk's mobility along z, 1 / (1^T M^-1 1) (the frame's long-time diffusion coefficient is k_BT times it)");
         RES("hessians", (double)sd_kl_hessians(k), "1", "Hessians computed");
         RES("wall_kramers", omp_get_wtime() - w0, "s", "wall time of the protocol");
         for (int q = 0; q < nr && !rc; q++)

@@ -1,7 +1,8 @@
 # fig-thermal (not in the paper): fig 10's disk in a thermal fluid, the hydrogel disk of the report.
 # (a) the two barriers (out of the flat state, out of the dome) in k_BT against the position in the
 #     band, and the two Kramers-Langer rates in 1/s, for Y = 10 and 100 kPa;
-# (b) the snap points' densities at the paper's swelling period (ramp), up and down;
+# (b) the snap points' densities at the paper's swelling period (ramp), up and down, from the rates,
+#     and the snap points of the Brownian sweeps at the draft mesh (histograms);
 # (c) the net per cycle at the thermal snap point against the swelling period, with its spread, beside
 #     the continuation readings (released at alpha_c,f, at alpha_max), the noiseless finite-rate disk
 #     (fig-rate) and the paper's fig 10.
@@ -10,6 +11,7 @@ load 'figures/common.gp'
 ra = data.'/fig-thermal-rates.tsv'
 di = data.'/fig-thermal-dist.tsv'
 sn = data.'/fig-thermal-snap.tsv'
+sw = data.'/fig-thermal-sweeps.tsv'
 r = data.'/fig-thermal-results.tsv'
 getr(k) = system(sprintf("awk -F'\t' '$1 == \"%s\" {print $2}' %s", k, r))
 acf = real(getr('alpha_c_f')); ac3 = real(getr('alpha_c3_f')); B = acf - ac3
@@ -18,19 +20,25 @@ nr10 = real(getr('net_per_cycle_rate_only_Y10kPa')); nr100 = real(getr('net_per_
 m4 = getr('mfpt_over_langer_4kT'); m6 = getr('mfpt_over_langer_6kT'); m2 = getr('mfpt_over_langer_2kT')
 pb = getr('barrier_exponent_bifurcation'); pf = getr('barrier_exponent_fold')
 tpaper = 0.2
+drms = real(getr('diffusion_rms_per_cycle'))
+set print $RONLY
+print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
+unset print
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 26, 10); eval cmd
+  cmd = term_cmd(ti, 26, 12); eval cmd
   fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
+  set bmargin 9
   set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, 293 K; QUALITY=%s)", quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   # (a)
+  unset logscale; set format x '%g'; set xrange [0:1]
   set logscale y
   set format y '10^{%T}'
   set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})' font ''.fnt(8)
   set ylabel 'barrier / k_BT;  rate / s^{-1}' font ''.fnt(8)
   set xrange [0:1]
   set yrange [1e-4:1e7]
-  set key top center font ''.fnt(6) samplen 2 box opaque maxrows 4
+  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
   set title '(a) barriers and Kramers–Langer rates' font ''.fnt(8)
   set label 1 sprintf("barrier exponents: %.2f at α_{c,f}, %.2f at the fold\nfirst passage / Langer (n_B = 24): %.2f, %.2f, %.2f at 2, 4, 6 k_BT", real(pb), real(pf), real(m2), real(m4), real(m6)) \
       at graph 0.03, graph 0.05 left font ''.fnt(6)
@@ -43,30 +51,45 @@ do for [ti = 1:2] {
   unset label 1
   # (b)
   unset logscale y; set format y '%g'
-  set autoscale y
+  set yrange [0:*]
   set ylabel 'density of the snap point × band' font ''.fnt(8)
-  set key top center font ''.fnt(6)
+  set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})  (> 1: past α_{c,f})' font ''.fnt(8)
+  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
   set title sprintf('(b) snap points at 1/f_{sw} = %g s', tpaper) font ''.fnt(8)
-  plot di u (($1 - ac3) / B):($3 * B) w l lw 2 lc rgb c_blue t 'up, 10 kPa', \
+  set label 3 sprintf("not snapped by α_{c,f} (rates): %.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
+      real(getr('sweep_fraction_minus_z_Y10kPa_0.2s')), real(getr('sweep_fraction_minus_z_Y100kPa_0.2s'))) at graph 0.03, graph 0.95 left font ''.fnt(6)
+  # the Brownian sweeps (draft mesh) as histograms of their snap points' band positions, bins of 0.05
+  bw = 0.05
+  bin(x) = bw * (floor(x / bw) + 0.5)
+  swc(s) = (strcol(1) eq s && $3 > 0) ? 1.0 / (nsw * bw) : NaN
+  nsw = real(getr('mfpt_trajectories'))
+  set style fill transparent solid 0.25 noborder
+  set xrange [0:*]
+  plot sw u (bin($4)):(swc('w1')) smooth frequency w boxes lc rgb c_sky t 'Brownian sweeps, up, 10 kPa (n_B = 24)', \
+       sw u (bin($4)):(swc('w2')) smooth frequency w boxes lc rgb c_green t '… 100 kPa', \
+       di u (($1 - ac3) / B):($3 * B) w l lw 2 lc rgb c_blue t 'up, 10 kPa (rates)', \
        di u (($1 - ac3) / B):($5 * B) w l dt 2 lw 2 lc rgb c_blue t 'up, 100 kPa', \
        di u (($1 - ac3) / B):($4 * B) w l lw 2 lc rgb c_red t 'down, 10 kPa', \
        di u (($1 - ac3) / B):($6 * B) w l dt 2 lw 2 lc rgb c_red t 'down, 100 kPa'
+  unset label 3
   # (c)
-  set logscale xy
   set xrange [*:*]; set yrange [*:*]
+  set logscale xy
+  set style fill empty
   set format x '%g'; set format y '10^{%T}'
   set xlabel 'swelling period 1/f_{sw} / s' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set key bottom right font ''.fnt(6)
+  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
   set title '(c) net per cycle at the thermal snap' font ''.fnt(8)
   set arrow 1 from tpaper, graph 0 to tpaper, graph 1 nohead dt 4 lc rgb c_brown
   plot sn u ($2 == 1e4 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 7 ps 0.8 * psc lc rgb c_blue t 'thermal, 10 kPa', \
        sn u ($2 == 1e5 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 5 ps 0.8 * psc lc rgb c_green t 'thermal, 100 kPa', \
-       '+' u (tpaper):(abs(nr10)) every ::0::0 w p pt 6 ps 1.2 * psc lc rgb c_blue t 'noiseless at finite rate (fig-rate), 10 kPa', \
-       '+' u (tpaper):(abs(nr100)) every ::0::0 w p pt 4 ps 1.2 * psc lc rgb c_green t '… 100 kPa', \
+       $RONLY u 1:2 w p pt 6 ps 1.2 * psc lc rgb c_blue t 'noiseless at finite rate (fig-rate), 10 kPa', \
+       $RONLY u 1:3 w p pt 4 ps 1.2 * psc lc rgb c_green t '… 100 kPa', \
        abs(ninst) w l dt 2 lc rgb c_black t 'released at α_{c,f}', \
        abs(nmax) w l dt 3 lc rgb c_purple t 'released at α_{max}', \
-       npub w l lw 2 lc rgb c_brown t "the paper's fig 10"
+       npub w l lw 2 lc rgb c_brown t "the paper's fig 10", \
+       drms w l dt 4 lc rgb c_grey t 'Brownian displacement per cycle, rms'
   unset arrow 1
   unset multiplot
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fig-thermal: thermal snapping of fig 10's disk.
-# Usage: results.sh DATA_DIR N RATES DIST SNAP MFPT RELEASE RESULTS F...
+# Usage: results.sh DATA_DIR N RATES DIST SNAP MFPT RELEASE SWEEPS RESULTS F...
 #   DATA_DIR/fig-thermal-kramers.h5   the Kramers-Langer rates across the band (QUALITY's mesh)
 #   DATA_DIR/thermal/kl-small-at.h5   the same at the draft mesh, at the alpha of the largest prefactor
 #   DATA_DIR/thermal/mfpt-SET-I.h5    the first-passage trajectories there, I = 1..N (trajectory.sh)
@@ -9,12 +9,12 @@
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
 # points' densities at the paper's period), SNAP (per period and Y: the snap points' mean and spread
 # up and down, and the net per cycle at them), MFPT (per trajectory set), RELEASE (net per cycle
-# against the release point) and RESULTS (the keys). The hydrogel disk: data/published.tsv (diameter,
+# against the release point), SWEEPS (each sweep's snap point) and RESULTS (the keys). The hydrogel disk: data/published.tsv (diameter,
 # thickness, Y = 10 and 100 kPa, water's viscosity, the swelling frequency), T = 293 K; energy unit
 # k_out R^2 and time unit eta R / k_out with k_out = (sqrt 3 / 2) Y h.
 set -euo pipefail
-d=$1 N=$2 rates=$3 dist=$4 snap=$5 mfpt=$6 rel=$7 res=$8
-shift 8
+d=$1 N=$2 rates=$3 dist=$4 snap=$5 mfpt=$6 rel=$7 sweeps=$8 res=$9
+shift 9
 sd=./bin/snapdisk
 pub=data/published.tsv
 kl=$d/fig-thermal-kramers.h5 klat=$d/thermal/kl-small-at.h5 inst=$d/fig-10-cycles2.h5
@@ -24,8 +24,10 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$sd" export "$kl" kramers > "$tmp/kramers.dat"
+"$sd" export "$d/thermal/kl-small.h5" kramers > "$tmp/small.dat"
 "$sd" results "$kl" > "$tmp/kl.res"
 "$sd" results "$klat" > "$tmp/klat.res"
+"$sd" results "$d/thermal/kl-small.h5" > "$tmp/kls.res"
 amax=$(h5dump -m %.17g -a /swim.alpha_max "$kl" | awk '/\(0\)/ {print $2; exit}')
 aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
 # the first passages: set, then one time per line (a trajectory that did not escape is an error)
@@ -36,6 +38,14 @@ for s in h2 h4 h6 f4 s4 t4; do
       printf "%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"]}'
   done
 done > "$tmp/fpt.tsv"
+# the sweeps under noise: set, alpha_escape
+for s in w1 w2 w3; do
+  for i in $(seq 1 "$N"); do
+    f=$d/thermal/mfpt-$s-$i.h5
+    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("alpha_escape" in v)) {print "figures/fig-thermal/results.sh: the sweep " f " did not snap" > "/dev/stderr"; exit 1}
+      printf "%s\t%s\t%s\n", s, v["alpha_escape"], v["z_mean_escape"]}'
+  done
+done > "$tmp/sweep.tsv"
 # the releases over the saddle: fraction, alpha, net per cycle, climb
 {
   "$sd" results "$inst" | awk -F'\t' '{v[$1] = $2} END {printf "0\t%s\t%s\t0\n", v["alpha_c_f"], v["dz_com_per_cycle"]}'
@@ -43,28 +53,43 @@ done > "$tmp/fpt.tsv"
     "$sd" results "$d/fig-thermal-rel-f$F.h5" | awk -F'\t' -v F=$F '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\n", F, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
   done
 } > "$tmp/rel.tsv"
-awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" '
+awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
 function g(x, fmt) {return isnum(x) ? sprintf(fmt, x) : "nan"}
-FILENAME ~ /kramers\.dat$/ {
+FILENAME ~ /(kramers|small)\.dat$/ {
   if ($0 ~ /^# alpha/) { n = split(substr($0, 3), h, /[ \t]+/); for (i = 1; i <= n; i++) { c = h[i]; sub(/\[.*/, "", c); col[c] = i }; next }
   if ($0 ~ /^#/) next
+  if (FILENAME ~ /small/) { ns++; SA[ns] = $col["alpha"]; SBF[ns] = $col["barrier_flat"]; SPF[ns] = log($col["prefactor_flat_hydro"]); next }
   nk++; KA[nk] = $col["alpha"]; BF[nk] = $col["barrier_flat"]; BD[nk] = $col["barrier_dome"]
   PF[nk] = log($col["prefactor_flat_hydro"]); PD[nk] = log($col["prefactor_dome_hydro"]); next
 }
 FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
 FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
+FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
+FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; NA[$1]++; if ($3 > 0) { NW[$1]++; W[$1, NW[$1]] = $2 } else NM[$1]++; next }
 FILENAME ~ /fpt\.tsv$/ { s = $1; NS[s]++; S1[s] += $2; S2[s] += $2 * $2; RATE[s] = $3; NKT[s] = $4; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
 FILENAME ~ /fig-rate-results\.tsv$/ { FR[$1] = $2; next }
 { if ($1 !~ /^#/) pv[$1] = $2 }
 # linear interpolation of series Y over the kramers rows at alpha a (the end rows beyond the ends)
-function kin(Y, a,   i) {
-  if (a <= KA[1]) return Y[1]
-  if (a >= KA[nk]) return Y[nk]
-  for (i = 1; i < nk && KA[i + 1] < a; i++) ;
-  return Y[i] + (Y[i + 1] - Y[i]) * (a - KA[i]) / (KA[i + 1] - KA[i])
+function kin(Y, a) { return lin(KA, Y, nk, a) }
+function lin(X, Y, n, a,   i) {
+  if (a <= X[1]) return Y[1]
+  if (a >= X[n]) return Y[n]
+  for (i = 1; i < n && X[i + 1] < a; i++) ;
+  return Y[i] + (Y[i + 1] - Y[i]) * (a - X[i]) / (X[i + 1] - X[i])
+}
+# the small mesh: the probability of having crossed the saddle by each alpha of a grid on (sa3, scf)
+# along the ramp (rate ad, energy unit / k_BT eu, time unit u) into CDFS; returns it at alpha_c,f
+function small_cdf(ad, eu, u,   M, i, a0, a1, am, H, k) {
+  M = 4000; H = 0
+  for (i = 0; i < M; i++) {
+    a0 = sa3 + (scf - sa3) * i / M; a1 = sa3 + (scf - sa3) * (i + 1) / M; am = 0.5 * (a0 + a1)
+    k = exp(lin(SA, SPF, ns, am) - lin(SA, SBF, ns, am) * eu) / u
+    H += k / ad * (a1 - a0); CDFS[i] = 1 - exp(-H)
+  }
+  return 1 - exp(-H)
 }
 # the net per cycle released at alpha a, by linear interpolation in the release fraction
 function netat(a,   f, i) {
@@ -141,6 +166,30 @@ END {
     MF[s] = m; MS[s] = se
     printf "%s\t%s\t%.4g\t%s\t%d\t%.6g\t%.3g\t%.6g\t%.4f\t%.4f\n", s, MOB[q], NKT[s], CDT[q], n, m, se, 1 / RATE[s], m * RATE[s], se * RATE[s] > mfptf
   }
+  # the sweeps under noise at the draft mesh against the harmonic rates of the same mesh
+  scf = KLS["alpha_c_f"] + 0; sa3 = KLS["alpha_c3_f"] + 0
+  split("w1 w2 w3", WS, " "); split("1 2 1", WY, " "); split("0.2 0.2 2", WT, " ")
+  for (q = 1; q <= 3; q++) {
+    s = WS[q]; n = NW[s]; m1 = m2 = 0; before = 0
+    for (i = 1; i <= n; i++) { a = W[s, i]; m1 += a / n; m2 += a * a / n; if (a < scf) before++ }
+    WM[s] = m1; WSD[s] = sqrt(m2 - m1 * m1 > 0 ? m2 - m1 * m1 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]
+    # the probability by the harmonic rates of crossing the saddle before alpha_c,f, and the largest
+    # |F_sweeps - F_rates| over alpha < alpha_c,f (Kolmogorov-Smirnov, one sample)
+    WP[s] = small_cdf(2 * (amax - 1) / WT[q], EU[WY[q]], U[WY[q]])
+    D = 0
+    for (i = 0; i < 4000; i++) {
+      a = sa3 + (scf - sa3) * (i + 1) / 4000; c = 0
+      for (k = 1; k <= n; k++) if (W[s, k] <= a) c++
+      dd = c / n - CDFS[i]; if (dd < 0) dd = -dd
+      if (dd > D) D = dd
+    }
+    WD[s] = D
+    lam = (sqrt(n) + 0.12 + 0.11 / sqrt(n)) * D; pk = 0
+    for (k = 1; k <= 100; k++) pk += 2 * (k % 2 ? 1 : -1) * exp(-2 * k * k * lam * lam)
+    WPV[s] = D > 0 ? (pk > 1 ? 1 : (pk < 0 ? 0 : pk)) : 1
+  }
+  printf "# set\talpha_escape\tz_mean_escape[R]\tband_position (alpha - alpha_c3,f) / (alpha_c,f - alpha_c3,f), draft mesh\n" > sweepf
+  for (i = 1; i <= NS_; i++) printf "%s\t%s\t%s\t%.6g\n", SWS[i], SWA[i], SWZ[i], (SWA[i] - sa3) / (scf - sa3) > sweepf
   printf "# release_fraction_below_alpha_c_f\talpha_release\tdz_com_per_cycle[R]\tclimb_dz[R]\n" > relf
   for (i = 1; i <= nr; i++) printf "%s\t%s\t%s\t%s\n", RF[i], RA[i], RN[i], RC[i] > relf
   # results
@@ -193,6 +242,26 @@ END {
     out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
+  split("Y10kPa_0.2s Y100kPa_0.2s Y10kPa_2s", WN, " ")
+  out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of the draft mesh (the sweeps and the first passages)")
+  for (q = 1; q <= 3; q++) {
+    s = WS[q]; wn = WN[q]
+    out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "Brownian sweeps at the draft mesh (n_B = 24) with the hydrogel disk'"'"'s k_BT and ramp rate: the fraction that left the flat state to -z (mean z < 0 when the height passed half the dome'"'"'s), away from the dome the seeded protocols follow")
+    out("sweep_alpha_snap_up_mean_" wn, WM[s], "%.8f", "1", "the sweeps that snapped to the dome (+z): the mean alpha where the height passed half the dome'"'"'s")
+    out("sweep_alpha_snap_up_sd_" wn, WSD[s], "%.3g", "1", "their standard deviation")
+    out("sweep_fraction_before_alpha_c_f_" wn, WB[s], "%.3f", "1", "the fraction of those snapped before alpha_c,f")
+    out("sweep_langer_probability_before_alpha_c_f_" wn, WP[s], "%.3f", "1", "the harmonic rates'"'"' probability of crossing the saddle before alpha_c,f (the same mesh, k_BT and sweep)")
+    out("sweep_ks_distance_" wn, WD[s], "%.3f", "1", "the largest difference below alpha_c,f between the distributions of the sweeps'"'"' snap points and of the rates'"'"' saddle crossings (Kolmogorov-Smirnov)")
+    out("sweep_ks_p_" wn, WPV[s], "%.3g", "1", "its p-value (one sample against the rates'"'"' distribution)")
+  }
+  Dz = 1.380649e-23 * 293 * KL["mobility_rigid_z"] / (eta * R)
+  out("diffusion_coefficient_z", Dz, "%.4g", "m^2/s", "the hydrogel disk'"'"'s diffusion coefficient along z: k_BT times the rigid bead disk'"'"'s mobility (QUALITY'"'"'s mesh)")
+  out("diffusion_rms_per_cycle", sqrt(2 * Dz * Tpaper) / R, "%.4g", "R", "its Brownian displacement along z in one period 1/f_sw, rms: sqrt(2 D / f_sw) (the same at both Y)")
+  for (j = 1; j <= 2; j++) {
+    v = K["net_per_cycle_thermal_" YN[j]]; if (v < 0) v = -v
+    out("cycles_to_outswim_diffusion_" YN[j], 2 * Dz * Tpaper / (v * R) ^ 2, "%.4g", "1", "cycles n after which the thermal disk'"'"'s net n |dz| exceeds its rms diffusion sqrt(2 D n / f_sw)")
+  }
+  out("cycles_to_outswim_diffusion_published", 2 * Dz * Tpaper / (pv["fig10_dz_com_10_cycles_abs"] / 10 * R) ^ 2, "%.4g", "1", "the same for the paper'"'"'s net per cycle")
   out("net_per_cycle_instability", RN[1], "%.4g", "R", "the release at alpha_c,f (fig 10, two cycles)")
   out("net_per_cycle_release_max", F10["dz_com_per_cycle_release_max"], "%.4g", "R", "the release at alpha_max (fig 10)")
   out("net_per_cycle_published", pv["fig10_dz_com_10_cycles_abs"] / 10, "%.4g", "R", "the paper'"'"'s fig 10: just below 1 % of R in ten cycles, per cycle")
@@ -202,5 +271,5 @@ END {
   }
 }
 function out(k, v, fmt, u, desc) { printf "%s\t%s\t%s\t%s\n", k, g(v, fmt), u, desc }
-' "$tmp/kramers.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/fpt.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
+' "$tmp/kramers.dat" "$tmp/small.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/kls.res" "$tmp/fpt.tsv" "$tmp/sweep.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
 mv "$res.tmp" "$res"

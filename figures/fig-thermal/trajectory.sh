@@ -6,10 +6,31 @@
 #   h2 h4 h6   hydrodynamic mobility, k_BT = barrier / 2, 4, 6, step mu_u dt = 0.005
 #   f4         free-draining mobility, k_BT = barrier / 4, the same step
 #   s4 t4      hydrodynamic, barrier / 4, mu_u dt = 0.02 and 0.08 (the step's bias)
+#   w1 w2 w3   a swelling sweep under noise instead (fluid.alpha_rate): the hydrogel disk's k_BT and
+#              ramp rate (data/published.tsv, 293 K) at Y = 10 kPa and 1/f_sw = 0.2 s, at 100 kPa and
+#              0.2 s, at 10 kPa and 2 s; from alpha_c3,f - band / 2 (for at most ten bands) until the height passes half the
+#              dome's at alpha_c,f (result alpha_escape), step 2 eta R / k_out (mu_u dt ~ 0.003)
 # The seed (relax.seed) is SEED; each set has its own range of seeds (1000 apart).
 set -euo pipefail
 tag=$1 kl=$2 out=$3
 set_=${tag%-*} seed=${tag##*-}
+case $set_ in
+  w1|w2|w3)
+    case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;; esac
+    # the band and the dome's height at alpha_c,f from the draft mesh's kramers run beside KL_AT
+    band=${kl%-at.h5}.h5
+    read -r acf B dzd < <(./bin/snapdisk export "$band" kramers | awk -v r="$(./bin/snapdisk results "$band" | awk -F'\t' '$1 == "alpha_c_f" || $1 == "band_width" {printf "%s ", $2}')" \
+      'BEGIN {split(r, v, " ")} !/^#/ {dz = $15} END {print v[1], v[2], dz}')
+    amax=$(h5dump -m %.17g -a /swim.alpha_max "$band" | awk '/\(0\)/ {print $2; exit}')
+    read -r kT rate dur a0 < <(awk -F'\t' -v Yk="hydrogel_Y3D_$Y" -v T=$T -v acf="$acf" -v B="$B" -v amax="$amax" '!/^#/ {pv[$1] = $2}
+      END {R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; ko = sqrt(3) / 2 * pv[Yk] * h
+           u = pv["water_eta"] * R / ko; rate = 2 * (amax - 1) / (T / u); a0 = acf - 1.5 * B
+           printf "%.12g %.12g %.12g %.12f\n", 1.380649e-23 * 293 / (ko * R * R), rate, 10 * B / rate, a0}' data/published.tsv)
+    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --threads 1 --quiet \
+      --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
+      --set fluid.kT="$kT" --set fluid.dt=2 --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
+      --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$((s0 + seed)) ;;
+esac
 case $set_ in
   h2) mob=hydrodynamic n=2 c=0.005 s0=0 ;;
   h4) mob=hydrodynamic n=4 c=0.005 s0=1000 ;;
