@@ -76,7 +76,7 @@ EXTRA_FIGS := release rate thermal
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test test-targets golden test-clients test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
+.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
 
 # The text exports each figure's plot script reads (one per HDF5 group).
 FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
@@ -626,6 +626,12 @@ test-targets: $(BIN)/snapdisk
 REF ?= HEAD
 golden: $(BIN)/snapdisk
 	bash tests/golden-check.sh $(REF)
+
+# make test-thermal: the first-passage check of the Kramers-Langer rates with 100 trajectories per
+# set at the draft mesh (tests/thermal-check.sh; ~15 min on two cores). Not part of make test, whose
+# brownian suite runs 60 at 3 k_BT.
+test-thermal: bin/snapdisk
+	bash tests/thermal-check.sh
 
 test: $(BIN)/snapdisk $(BIN)/run_tests
 	@$(SAN_ENV) SD_BIN=$(BIN)/snapdisk SD_RUN_TESTS=$(BIN)/run_tests bash tests/run.sh
