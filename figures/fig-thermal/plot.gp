@@ -28,7 +28,7 @@ do for [ti = 1:2] {
   cmd = term_cmd(ti, 26, 12); eval cmd
   fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
   set bmargin 9
-  set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, 293 K; QUALITY=%s)", quality) font ''.fnt(10)
+  set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; QUALITY=%s)", real(getr('temperature')), quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   # (a)
   unset logscale; set format x '%g'; set xrange [0:1]
@@ -57,7 +57,7 @@ do for [ti = 1:2] {
   set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
   set title sprintf('(b) snap points at 1/f_{sw} = %g s', tpaper) font ''.fnt(8)
   set label 3 sprintf("not snapped by α_{c,f} (rates): %.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
-      real(getr('sweep_fraction_minus_z_Y10kPa_0.2s')), real(getr('sweep_fraction_minus_z_Y100kPa_0.2s'))) at graph 0.03, graph 0.95 left font ''.fnt(6)
+      real(getr('sweep_fraction_minus_z_Y10kPa_T02s')), real(getr('sweep_fraction_minus_z_Y100kPa_T02s'))) at graph 0.03, graph 0.95 left font ''.fnt(6)
   # the Brownian sweeps (draft mesh) as histograms of their snap points' band positions, bins of 0.05
   bw = 0.05
   bin(x) = bw * (floor(x / bw) + 0.5)

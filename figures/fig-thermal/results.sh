@@ -10,7 +10,7 @@
 # points' densities at the paper's period), SNAP (per period and Y: the snap points' mean and spread
 # up and down, and the net per cycle at them), MFPT (per trajectory set), RELEASE (net per cycle
 # against the release point), SWEEPS (each sweep's snap point) and RESULTS (the keys). The hydrogel disk: data/published.tsv (diameter,
-# thickness, Y = 10 and 100 kPa, water's viscosity, the swelling frequency), T = 293 K; energy unit
+# thickness, Y = 10 and 100 kPa, water's viscosity and temperature, the swelling frequency); energy unit
 # k_out R^2 and time unit eta R / k_out with k_out = (sqrt 3 / 2) Y h.
 set -euo pipefail
 d=$1 N=$2 rates=$3 dist=$4 snap=$5 mfpt=$6 rel=$7 sweeps=$8 res=$9
@@ -104,12 +104,13 @@ function netat(a,   f, i) {
 # the dome barrier; sets MU, SU, XU (the probability of reaching alpha_c,f: no thermal snap up), MD,
 # SD, XD, NETM, NETS (the net per cycle, mean and spread over the up snap point) and, with dens, the densities
 function ramp(ad, eu, u, dens,   M, i, a0, a1, am, H, S, Sn, p, m1, m2, n1, n2, k) {
-  M = 4000; H = 0; S = 1; m1 = m2 = n1 = n2 = 0
+  M = 4000; H = 0; S = 1; m1 = m2 = n1 = n2 = 0; P3 = 0
   for (i = 0; i < M; i++) {
     a0 = ac3 + B * i / M; a1 = ac3 + B * (i + 1) / M; am = 0.5 * (a0 + a1)
     k = exp(kin(PF, am) - kin(BF, am) * eu) / u
     H += k / ad * (a1 - a0); Sn = exp(-H); p = S - Sn; S = Sn
     m1 += p * am; m2 += p * am * am; n1 += p * netat(am); n2 += p * netat(am) ^ 2
+    if (kin(BF, am) * eu > 3) P3 += p
     if (dens) DU[i] = p / (a1 - a0)
   }
   XU = S; m1 += S * acf; m2 += S * acf * acf; n1 += S * RN[1]; n2 += S * RN[1] ^ 2
@@ -127,7 +128,7 @@ function ramp(ad, eu, u, dens,   M, i, a0, a1, am, H, S, Sn, p, m1, m2, n1, n2, 
 }
 END {
   acf = KL["alpha_c_f"] + 0; ac3 = KL["alpha_c3_f"] + 0; B = acf - ac3
-  R = pv["hydrogel_diameter"] / 2 * 1e-6; hh = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]; kT = 1.380649e-23 * 293
+  R = pv["hydrogel_diameter"] / 2 * 1e-6; hh = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]; kT = 1.380649e-23 * pv["water_T"]
   Y[1] = pv["hydrogel_Y3D_low"]; Y[2] = pv["hydrogel_Y3D_high"]; YN[1] = "Y10kPa"; YN[2] = "Y100kPa"
   Tpaper = 1 / pv["hydrogel_f_sw"]
   for (j = 1; j <= 2; j++) { ko = sqrt(3) / 2 * Y[j] * hh; EU[j] = ko * R * R / kT; U[j] = eta * R / ko }
@@ -152,6 +153,10 @@ END {
     for (i = 0; i < 4000; i++) { DEN[j, "u", i] = DU[i]; DEN[j, "d", i] = DD[i] }
     K["alpha_snap_up_mean_" YN[j]] = MU; K["alpha_snap_up_sd_" YN[j]] = SU; K["no_thermal_snap_up_" YN[j]] = XU
     K["alpha_snap_down_mean_" YN[j]] = MD; K["alpha_snap_down_sd_" YN[j]] = SD; K["no_thermal_snap_down_" YN[j]] = XD
+    K["crossing_above_3kT_" YN[j]] = P3
+    # where the barrier out of the flat state is 3 k_BT (the harmonic formula holds on its fold side)
+    a3 = "nan"; for (i = 0; i < 4000; i++) { am = ac3 + B * (i + 0.5) / 4000; if (kin(BF, am) * EU[j] < 3) { a3 = am; break } }
+    K["band_fraction_barrier_3kT_" YN[j]] = a3 == "nan" ? "nan" : (acf - a3) / B
     K["net_per_cycle_thermal_" YN[j]] = NETM; K["net_per_cycle_thermal_sd_" YN[j]] = NETS; K["loop_thermal_" YN[j]] = MU - MD
   }
   for (i = 0; i < 4000; i += 4) {
@@ -193,6 +198,7 @@ END {
   printf "# release_fraction_below_alpha_c_f\talpha_release\tdz_com_per_cycle[R]\tclimb_dz[R]\n" > relf
   for (i = 1; i <= nr; i++) printf "%s\t%s\t%s\t%s\n", RF[i], RA[i], RN[i], RC[i] > relf
   # results
+  out("temperature", pv["water_T"], "%g", "K", "the water'"'"'s temperature (data/published.tsv)")
   out("alpha_c_f", acf, "%.10g", "1", "the flat state'"'"'s instability (the kramers run)")
   out("alpha_c3_f", ac3, "%.10g", "1", "the fold: where the dome ends")
   out("barrier_exponent_bifurcation", KL["barrier_exponent_bifurcation"], "%.4f", "1", "barrier out of the flat state ~ (alpha_c,f - alpha)^p near alpha_c,f: 3 at a transcritical point, 2 at a subcritical pitchfork")
@@ -222,16 +228,17 @@ END {
   out("mfpt_ratio_free_over_hydro_4kT", MF["f4"] / MF["h4"], "%.4f", "1", "the mean first-passage times free-draining over hydrodynamic at 4 k_BT")
   out("mfpt_ratio_free_over_hydro_4kT_se", MF["f4"] / MF["h4"] * sqrt((MS["f4"] / MF["f4"]) ^ 2 + (MS["h4"] / MF["h4"]) ^ 2), "%.3f", "1", "its standard error")
   out("langer_ratio_free_over_hydro", RATE["h4"] / RATE["f4"], "%.4f", "1", "what the prefactors predict for it (hydrodynamic over free-draining prefactor, the draft mesh)")
-  out("mfpt_over_langer_4kT_dt0.02", MF["s4"] * RATE["s4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.02")
-  out("mfpt_over_langer_4kT_dt0.02_se", MS["s4"] * RATE["s4"], "%.3f", "1", "its standard error")
-  out("mfpt_over_langer_4kT_dt0.08", MF["t4"] * RATE["t4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.08")
-  out("mfpt_over_langer_4kT_dt0.08_se", MS["t4"] * RATE["t4"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_4kT_dt002", MF["s4"] * RATE["s4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.02")
+  out("mfpt_over_langer_4kT_dt002_se", MS["s4"] * RATE["s4"], "%.3f", "1", "its standard error")
+  out("mfpt_over_langer_4kT_dt008", MF["t4"] * RATE["t4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.08")
+  out("mfpt_over_langer_4kT_dt008_se", MS["t4"] * RATE["t4"], "%.3f", "1", "its standard error")
   for (j = 1; j <= 2; j++) {
     yn = YN[j]
-    out("alpha_snap_up_mean_" yn, K["alpha_snap_up_mean_" yn], "%.8f", "1", "the thermal snap up at the paper'"'"'s period 1/f_sw (ramp), mean over the survival along the sweep (hydrogel disk, 293 K)")
+    out("alpha_snap_up_mean_" yn, K["alpha_snap_up_mean_" yn], "%.8f", "1", "the thermal snap up at the paper'"'"'s period 1/f_sw (ramp), mean over the survival along the sweep (hydrogel disk)")
     out("alpha_snap_up_sd_" yn, K["alpha_snap_up_sd_" yn], "%.3g", "1", "its standard deviation")
     out("snap_up_band_fraction_" yn, (acf - K["alpha_snap_up_mean_" yn]) / B, "%.4f", "1", "(alpha_c,f - mean) / (alpha_c,f - alpha_c3,f): how far into the band noise advances it")
-    out("barrier_kT_at_snap_up_" yn, kin(BF, K["alpha_snap_up_mean_" yn]) * EU[j], "%.3g", "k_B T", "the barrier out of the flat state at the mean snap point (the harmonic formula needs it well above 1; below ~3 it is an estimate)")
+    out("band_fraction_barrier_3kT_" yn, K["band_fraction_barrier_3kT_" yn], "%.3f", "1", "(alpha_c,f - alpha) / band where the barrier out of the flat state falls to 3 k_BT: closer to alpha_c,f the harmonic rates are estimates")
+    out("crossing_above_3kT_" yn, K["crossing_above_3kT_" yn], "%.3g", "1", "the probability of a thermal snap up where the barrier is above 3 k_BT (where the harmonic formula holds)")
     out("no_thermal_snap_up_" yn, K["no_thermal_snap_up_" yn], "%.3g", "1", "the probability that the flat state survives to alpha_c,f")
     out("alpha_snap_down_mean_" yn, K["alpha_snap_down_mean_" yn], "%.8f", "1", "the thermal snap down (dome -> flat), mean")
     out("alpha_snap_down_sd_" yn, K["alpha_snap_down_sd_" yn], "%.3g", "1", "its standard deviation")
@@ -242,7 +249,7 @@ END {
     out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
-  split("Y10kPa_0.2s Y100kPa_0.2s Y10kPa_2s", WN, " ")
+  split("Y10kPa_T02s Y100kPa_T02s Y10kPa_T2s", WN, " ")
   out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of the draft mesh (the sweeps and the first passages)")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; wn = WN[q]
@@ -254,7 +261,7 @@ END {
     out("sweep_ks_distance_" wn, WD[s], "%.3f", "1", "the largest difference below alpha_c,f between the distributions of the sweeps'"'"' snap points and of the rates'"'"' saddle crossings (Kolmogorov-Smirnov)")
     out("sweep_ks_p_" wn, WPV[s], "%.3g", "1", "its p-value (one sample against the rates'"'"' distribution)")
   }
-  Dz = 1.380649e-23 * 293 * KL["mobility_rigid_z"] / (eta * R)
+  Dz = kT * KL["mobility_rigid_z"] / (eta * R)
   out("diffusion_coefficient_z", Dz, "%.4g", "m^2/s", "the hydrogel disk'"'"'s diffusion coefficient along z: k_BT times the rigid bead disk'"'"'s mobility (QUALITY'"'"'s mesh)")
   out("diffusion_rms_per_cycle", sqrt(2 * Dz * Tpaper) / R, "%.4g", "R", "its Brownian displacement along z in one period 1/f_sw, rms: sqrt(2 D / f_sw) (the same at both Y)")
   for (j = 1; j <= 2; j++) {

@@ -7,7 +7,7 @@
 #   f4         free-draining mobility, k_BT = barrier / 4, the same step
 #   s4 t4      hydrodynamic, barrier / 4, mu_u dt = 0.02 and 0.08 (the step's bias)
 #   w1 w2 w3   a swelling sweep under noise instead (fluid.alpha_rate): the hydrogel disk's k_BT and
-#              ramp rate (data/published.tsv, 293 K) at Y = 10 kPa and 1/f_sw = 0.2 s, at 100 kPa and
+#              ramp rate (data/published.tsv) at Y = 10 kPa and 1/f_sw = 0.2 s, at 100 kPa and
 #              0.2 s, at 10 kPa and 2 s; from alpha_c3,f - band / 2 (for at most ten bands) until the height passes half the
 #              dome's at alpha_c,f (result alpha_escape), step 2 eta R / k_out (mu_u dt ~ 0.003)
 # The seed (relax.seed) is SEED; each set has its own range of seeds (1000 apart).
@@ -25,7 +25,7 @@ case $set_ in
     read -r kT rate dur a0 < <(awk -F'\t' -v Yk="hydrogel_Y3D_$Y" -v T=$T -v acf="$acf" -v B="$B" -v amax="$amax" '!/^#/ {pv[$1] = $2}
       END {R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; ko = sqrt(3) / 2 * pv[Yk] * h
            u = pv["water_eta"] * R / ko; rate = 2 * (amax - 1) / (T / u); a0 = acf - 1.5 * B
-           printf "%.12g %.12g %.12g %.12f\n", 1.380649e-23 * 293 / (ko * R * R), rate, 10 * B / rate, a0}' data/published.tsv)
+           printf "%.12g %.12g %.12g %.12f\n", 1.380649e-23 * pv["water_T"] / (ko * R * R), rate, 10 * B / rate, a0}' data/published.tsv)
     exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --threads 1 --quiet \
       --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
       --set fluid.kT="$kT" --set fluid.dt=2 --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
