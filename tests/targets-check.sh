@@ -12,6 +12,7 @@ declare -A skip=(
   [test-clients]="installs ParaView (env/packages-clients.txt)" [test-cluster]="installs Slurm (env/packages-clients.txt)"
   [bench]="a benchmark (~6 min), rates not checks" [tradeoff]="a benchmark of the accuracy knobs"
   [tradeoff-swim]="a benchmark of up to 1.5 h" [fuzz]="a fuzzing campaign" [fuzz-h5]="a fuzzing campaign"
+  [test-thermal]="a statistical check (600 trajectories, ~15 min), not a build"
   [clean]="removes the outputs the others need" [setup]="installs packages (part of every build)"
   ["golden REF=C"]="compares against another commit (tests/golden-check.sh)"
   [all]="built at draft by tests/paper-check.sh (make QUALITY=draft paper) in make test"
