@@ -675,6 +675,11 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
         return fail(c, ln, "fluid.kT", "swim.integrator = \"brownian\" is Brownian dynamics at the temperature fluid.kT: it needs kT > 0%s", at);
     }
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && p->fluid_escape == 1 && p->fluid_alpha_rate > 0) {
+        int ln = L->line[param_index(find_param("fluid", "escape"))];
+        if (!ln) ln = L->line[param_index(find_param("fluid", "alpha_rate"))];
+        return fail(c, ln, "fluid.escape", "fluid.escape = \"saddle\" is the saddle at the fixed fluid.alpha: it needs fluid.alpha_rate = 0 (a sweep escapes by height, fluid.escape_dz)%s", at);
+    }
     if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_DYNAMIC && !(p->T_sw > 0)) {
         int ln = L->line[param_index(find_param("swim", "T_sw"))];
         if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];

@@ -7,7 +7,8 @@
  * a shape height above fluid.escape_dz (fluid.escape = "height"), or past the saddle towards the
  * dome (fluid.escape = "saddle": the band's states at fluid.alpha by kramers.h, whose Kramers-Langer
  * rate the run then gives beside its first-passage time). With fluid.alpha_rate > 0 alpha rises from
- * fluid.alpha at that rate (a swelling sweep under noise), and alpha_escape is where the disk snapped. The seed is relax.seed. Output: brownian/ (t, z_com,
+ * fluid.alpha at that rate (a swelling sweep under noise; each step taken at the alpha of its start),
+ * and alpha_escape is where the disk snapped. The seed is relax.seed. Output: brownian/ (t, z_com,
  * dz, the frame's z and the energy every fluid.sample_dt), the lowest modes of the start and their
  * sampled variances against k_BT / lambda (equipartition), and results.
  */
@@ -61,7 +62,6 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = 1; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
-    if (p->fluid_escape == 1 && p->fluid_alpha_rate > 0) { snprintf(err, errlen, "fluid.escape = \"saddle\" is the saddle at the fixed fluid.alpha: it needs fluid.alpha_rate = 0 (a sweep escapes by height)"); rc = 1; goto done; }
     if (p->fluid_escape == 1) {
         /* escaped once past the saddle, halfway on to the dome: s(x) = (x - x_f).(x_u - x_f) / |x_u - x_f|^2
          * is 0 at the flat state, 1 at the saddle and s_d at the dome; the threshold (1 + s_d) / 2 */
