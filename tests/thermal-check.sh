@@ -40,6 +40,8 @@ done | awk -F'\t' '
     printf "MEASURED: thermal: free-draining over hydrodynamic first passage at 4 k_BT %.3f +- %.3f; the prefactors predict %.3f (%.1f standard errors)\n", got, gse, want, (got - want) / gse
     if ((got - want) ^ 2 < 9 * gse * gse) pass++; else { fail++; printf "thermal: FAILED the mobility: %.3f against %.3f predicted\n", got, want }
     printf "MEASURED: thermal: at 2 k_BT the harmonic formula departs by %+.0f %% (+- %.0f %%)\n", 100 * (r["h2"] - 1), 100 * rse["h2"]
+    b1 = r["s4"] - r["h4"]; b2 = r["t4"] - r["h4"]
+    if (b1 > 0 && b2 > 0) printf "MEASURED: thermal: the first passage'"'"'s bias against the step at 4 k_BT: %+.3f at mu_u dt = 0.02, %+.3f at 0.08: order %.2f in dt\n", b1, b2, log(b2 / b1) / log(4)
     printf "thermal: %d passed, %d failed\n", pass, fail
     exit fail > 0
   }'

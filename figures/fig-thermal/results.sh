@@ -232,6 +232,8 @@ END {
   out("mfpt_over_langer_4kT_dt002_se", MS["s4"] * RATE["s4"], "%.3f", "1", "its standard error")
   out("mfpt_over_langer_4kT_dt008", MF["t4"] * RATE["t4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.08")
   out("mfpt_over_langer_4kT_dt008_se", MS["t4"] * RATE["t4"], "%.3f", "1", "its standard error")
+  b1 = (MF["s4"] - MF["h4"]) * RATE["h4"]; b2 = (MF["t4"] - MF["h4"]) * RATE["h4"]
+  out("mfpt_step_order", b1 > 0 && b2 > 0 ? log(b2 / b1) / log(4) : "nan", "%.3f", "1", "the first passage'"'"'s bias against the step, p in (MFPT(dt) - MFPT(dt_0)) ~ dt^p from mu_u dt = 0.02 and 0.08 (0.005 the reference; 1/2 is the order of a barrier crossing watched at discrete times)")
   for (j = 1; j <= 2; j++) {
     yn = YN[j]
     out("alpha_snap_up_mean_" yn, K["alpha_snap_up_mean_" yn], "%.8f", "1", "the thermal snap up at the paper'"'"'s period 1/f_sw (ramp), mean over the survival along the sweep (hydrogel disk)")
