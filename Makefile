@@ -389,28 +389,30 @@ fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/f
 # longer steps; w1 w2 w3: swelling sweeps under the hydrogel disk's noise), each an independent run
 # with its own seed, so make -j and LAUNCH spread them.
 THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
+# (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
+THERMAL_DIR := data/thermal
 THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
 THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
-THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(DATA)/thermal/mfpt-$(s)-$(i).h5))
+THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(THERMAL_DIR)/mfpt-$(s)-$(i).h5))
 KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
 $(DATA)/fig-thermal-kramers.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(KL_RUN) --quality $(QUALITY)
-$(DATA)/thermal/kl-small.h5: figures/fig-10/scene.cfg bin/snapdisk
+$(THERMAL_DIR)/kl-small.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(KL_RUN) --quality draft
-$(DATA)/thermal/kl-small-at.h5: $(DATA)/thermal/kl-small.h5
+$(THERMAL_DIR)/kl-small-at.h5: $(THERMAL_DIR)/kl-small.h5
 	$(KL_RUN) --quality draft --set fluid.alpha=$$(./bin/snapdisk results $< | awk -F'\t' '$$1 == "alpha_prefactor_max" {print $$2}')
-$(DATA)/thermal/mfpt-%.h5: $(DATA)/thermal/kl-small-at.h5 figures/fig-thermal/trajectory.sh
+$(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/trajectory.sh
 	$(LAUNCH) bash figures/fig-thermal/trajectory.sh $* $< $@
 # the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
 	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
 THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
-$(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(DATA)/thermal/kl-small-at.h5 $(THERMAL_MFPT) \
+$(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
-	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
+	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
 figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)
 	@mkdir -p figures/fig-thermal/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp
@@ -746,4 +748,4 @@ fuzz-h5-keep: build/fuzz/fuzz_h5 $(H5_SEEDS)/.done
 	@echo "fuzz-h5-keep: $$(ls build/fuzz/keep/corpus-h5 | wc -l) inputs ($$(du -sh build/fuzz/keep/corpus-h5 | cut -f1)) -> tests/fuzz/corpus-h5.tar.xz ($$(du -h tests/fuzz/corpus-h5.tar.xz | cut -f1))"
 
 clean:
-	rm -rf build bin data/draft data/paper figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf
+	rm -rf build bin data/draft data/paper data/thermal figures/*/draft figures/*/paper paper/build paper/draft paper/paper paper/reproduction*.pdf

@@ -8,7 +8,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 N=${SD_THERMAL_N:-100}
-d=data/draft/thermal
+d=data/thermal
 sets="h2 h4 h6 f4 s4 t4"
 files=$(for s in $sets; do for i in $(seq 1 "$N"); do printf '%s/mfpt-%s-%d.h5 ' $d $s $i; done; done)
 t0=$(date +%s)

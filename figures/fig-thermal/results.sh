@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # fig-thermal: thermal snapping of fig 10's disk.
-# Usage: results.sh DATA_DIR N RATES DIST SNAP MFPT RELEASE SWEEPS RESULTS F...
+# Usage: results.sh DATA_DIR THERMAL_DIR N RATES DIST SNAP MFPT RELEASE SWEEPS RESULTS F...
 #   DATA_DIR/fig-thermal-kramers.h5   the Kramers-Langer rates across the band (QUALITY's mesh)
-#   DATA_DIR/thermal/kl-small-at.h5   the same at the draft mesh, at the alpha of the largest prefactor
-#   DATA_DIR/thermal/mfpt-SET-I.h5    the first-passage trajectories there, I = 1..N (trajectory.sh)
+#   THERMAL_DIR/kl-small.h5, kl-small-at.h5   the same at the draft mesh, and at the alpha of its largest prefactor
+#   THERMAL_DIR/mfpt-SET-I.h5         the first-passage trajectories and sweeps there, I = 1..N (trajectory.sh)
 #   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
 #   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
@@ -13,27 +13,27 @@
 # thickness, Y = 10 and 100 kPa, water's viscosity and temperature, the swelling frequency); energy unit
 # k_out R^2 and time unit eta R / k_out with k_out = (sqrt 3 / 2) Y h.
 set -euo pipefail
-d=$1 N=$2 rates=$3 dist=$4 snap=$5 mfpt=$6 rel=$7 sweeps=$8 res=$9
-shift 9
+d=$1 td=$2 N=$3 rates=$4 dist=$5 snap=$6 mfpt=$7 rel=$8 sweeps=$9 res=${10}
+shift 10
 sd=./bin/snapdisk
 pub=data/published.tsv
-kl=$d/fig-thermal-kramers.h5 klat=$d/thermal/kl-small-at.h5 inst=$d/fig-10-cycles2.h5
+kl=$d/fig-thermal-kramers.h5 klat=$td/kl-small-at.h5 inst=$d/fig-10-cycles2.h5
 for f in "$kl" "$klat" "$inst" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv"; do
   [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$sd" export "$kl" kramers > "$tmp/kramers.dat"
-"$sd" export "$d/thermal/kl-small.h5" kramers > "$tmp/small.dat"
+"$sd" export "$td/kl-small.h5" kramers > "$tmp/small.dat"
 "$sd" results "$kl" > "$tmp/kl.res"
 "$sd" results "$klat" > "$tmp/klat.res"
-"$sd" results "$d/thermal/kl-small.h5" > "$tmp/kls.res"
+"$sd" results "$td/kl-small.h5" > "$tmp/kls.res"
 amax=$(h5dump -m %.17g -a /swim.alpha_max "$kl" | awk '/\(0\)/ {print $2; exit}')
 aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
 # the first passages: set, then one time per line (a trajectory that did not escape is an error)
 for s in h2 h4 h6 f4 s4 t4; do
   for i in $(seq 1 "$N"); do
-    f=$d/thermal/mfpt-$s-$i.h5
+    f=$td/mfpt-$s-$i.h5
     "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("first_passage_time" in v)) {print "figures/fig-thermal/results.sh: " f " did not escape" > "/dev/stderr"; exit 1}
       printf "%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"]}'
   done
@@ -41,7 +41,7 @@ done > "$tmp/fpt.tsv"
 # the sweeps under noise: set, alpha_escape
 for s in w1 w2 w3; do
   for i in $(seq 1 "$N"); do
-    f=$d/thermal/mfpt-$s-$i.h5
+    f=$td/mfpt-$s-$i.h5
     "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("alpha_escape" in v)) {print "figures/fig-thermal/results.sh: the sweep " f " did not snap" > "/dev/stderr"; exit 1}
       printf "%s\t%s\t%s\n", s, v["alpha_escape"], v["z_mean_escape"]}'
   done
