@@ -685,7 +685,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
 #define RES(N, V, U, D) do { R[nr].n = (N); R[nr].v = (V); R[nr].u = (U); R[nr].d = (D); nr++; } while (0)
         if (c.framed) {
             RES("alpha_c_f", pf_up, "1", "flat framed state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
-            RES("alpha_c_f_cont", pf_up, "1", "the same (the issue's name)");
+            RES("alpha_c_f_cont", pf_up, "1", "the same, under the name fig-8-results.tsv gives it beside the kick sweep's alpha_c_f");
             RES("alpha_c_f_critical", crit[0], "1", "the same threshold by task critical's root finder (sd_critical_alpha), for comparison");
             RES("alpha_c3_f", f1 ? f1->alpha : NAN, "1", "flat again on decreasing alpha: the fold of the dome branch (where it ends)");
             RES("alpha_c3_f_fold", f1 ? f1->alpha : NAN, "1", "the fold of the branch born at alpha_c_f (dalpha/ds = 0)");
@@ -695,10 +695,10 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             RES("barrier_dome_max", bmax_d, "k_out R^2", "largest barrier from the dome to the unstable branch in the genuine band");
         } else {
             RES("alpha_c_e", pf_up, "1", "flat state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
-            RES("alpha_c_e_cont", pf_up, "1", "the same (the issue's name)");
+            RES("alpha_c_e_cont", pf_up, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_e");
             RES("alpha_c_e_critical", crit[0], "1", "the same threshold by sd_critical_alpha (in-plane relaxed flat state, out-of-plane block)");
             RES("alpha_c_h", pf_dn, "1", "flat state unstable below: the bifurcation point on the continued flat branch");
-            RES("alpha_c_h_cont", pf_dn, "1", "the same (the issue's name)");
+            RES("alpha_c_h_cont", pf_dn, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_h");
             RES("alpha_c_h_critical", crit[1], "1", "the same threshold by sd_critical_alpha");
             for (int g = 0; g < c.ngauge && g < 2; g++) {
                 RES(g ? "gauge_check_lambda_2" : "gauge_check_lambda_1", c.gauge_l[g], "k_out", "lowest eigenvalue of the gauged Hessian at an end of the flat branch");

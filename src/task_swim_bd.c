@@ -31,6 +31,81 @@ static const char *const b_unit[B_NCOL] = {"eta R / k_out", "R", "R", "R", "k_ou
 static const char *const b_desc[B_NCOL] = {"time since the start", "z of the centre of mass (mean bead position), relative to the start",
                                            "shape height max z - min z", "the frame's displacement Z_z", "the elastic and attraction energy"};
 
+/* The escape past the saddle (fluid.escape = "saddle"): the band's states at alpha (kramers.h) and
+ * the coordinate s(x) = (x - x_f).(x_u - x_f) / |x_u - x_f|^2, 0 at the flat state, 1 at the saddle
+ * and s_d at the dome; escaped when s > (1 + s_d) / 2, halfway on to the dome. */
+typedef struct {
+    sd_kl *kl;
+    sd_kl_point pt;
+    double *X;           /* the flat state, the saddle, the dome (3 x 3 nv) */
+    double norm, thr;    /* |x_u - x_f|^2 and the threshold on s */
+    int n3;
+} escape_t;
+
+static int escape_init(escape_t *es, const sd_swim_env *env, double alpha, char *err, size_t errlen)
+{
+    const int n3 = es->n3 = 3 * env->m->nv;
+    char e[512] = "";
+    es->kl = sd_kl_create(env, err, errlen);
+    if (!es->kl) return 1;
+    es->X = malloc(sizeof(double) * 3 * (size_t)n3);
+    if (!es->X) { snprintf(err, errlen, "out of memory"); return 1; }
+    if (sd_kl_at(es->kl, alpha, &es->pt, es->X, e, sizeof e)) { snprintf(err, errlen, "the saddle at fluid.alpha = %g: %s", alpha, e); return 1; }
+    double uu = 0, ud = 0;
+    for (int q = 0; q < n3; q++) { const double u = es->X[n3 + q] - es->X[q]; uu += u * u; ud += u * (es->X[2 * n3 + q] - es->X[q]); }
+    es->norm = uu;
+    es->thr = 0.5 * (1.0 + ud / uu);
+    sd_model_set_alpha(env->md, alpha);
+    return 0;
+}
+
+static int escape_passed(const escape_t *es, const double *xr)
+{
+    const int n3 = es->n3;
+    double su = 0;
+    for (int q = 0; q < n3; q++) su += (xr[q] - es->X[q]) * (es->X[n3 + q] - es->X[q]);
+    return su / es->norm > es->thr;
+}
+
+/* what the results need */
+typedef struct {
+    const sd_params *p;
+    const escape_t *es;  /* NULL: escape by height */
+    double t_escape, a_escape, z_escape, duration, dzmax, dzcom, lam0, var0, want0, w0;
+    const sd_bd *bd;
+} bd_out;
+
+static int write_results(sd_h5 *h, const bd_out *o)
+{
+    const sd_params *p = o->p;
+    const sd_kl_point *k = o->es ? &o->es->pt : NULL;
+    const double dE = k ? k->E[1] - k->E[0] : NAN, pf = k ? sd_kl_prefactor(k, 0, p->fluid_free_draining) : NAN;
+    struct { const char *n; double v; const char *u, *d; } R[] = {
+        {"first_passage_time", o->t_escape, "eta R / k_out", k ? "the first time the state passed the saddle, halfway on to the dome (fluid.escape = \"saddle\"; not written: no escape)"
+                                                               : "the first time the shape height exceeded fluid.escape_dz (not written: no escape)"},
+        {"barrier_flat", dE, "k_out R^2", "fluid.escape = \"saddle\": the barrier out of the flat state at fluid.alpha"},
+        {"barrier_over_kT", dE / p->fluid_kT, "1", "the same in k_BT"},
+        {"langer_rate", pf * exp(-dE / p->fluid_kT), "1 / (eta R / k_out)",
+         "the Kramers-Langer rate out of the flat state at fluid.alpha, fluid.kT and the run's mobility (kramers.h)"},
+        {"langer_prefactor", pf, "1 / (eta R / k_out)", "its prefactor"},
+        {"escape_coordinate", o->es ? o->es->thr : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
+        {"escaped", isfinite(o->t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
+        {"alpha_escape", o->a_escape, "1", "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; not written: no escape)"},
+        {"z_mean_escape", o->z_escape, "R", "the vertices' mean z relative to the frame at the first escape: which side the disk went to"},
+        {"duration", o->duration, "eta R / k_out", "the time integrated"},
+        {"dz_max", o->dzmax, "R", "the largest shape height"},
+        {"z_com_end", o->dzcom, "R", "the centre of mass's z at the end, relative to the start"},
+        {"lambda_min_start", o->lam0, "k_out", "the start's lowest Hessian eigenvalue"},
+        {"variance_ratio_mode0", o->lam0 > 0 ? o->var0 / o->want0 : NAN, "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
+        {"matrix_refreshes", (double)sd_bd_refreshes(o->bd), "1", "refreshes of the mobility, Hessian and drift"},
+        {"drift_max", sd_bd_drift_max(o->bd), "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
+        {"wall_dynamics", omp_get_wtime() - o->w0, "s", "wall time of the trajectory"},
+    };
+    for (size_t q = 0; q < sizeof R / sizeof R[0]; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
+    return 0;
+}
+
 int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     enum { NM = 10 };
@@ -45,9 +120,8 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     double lam[NM], s1[NM] = {0}, s2[NM] = {0}, Z[3], Z0[3] = {0, 0, 0}, com0[3];
     sd_branch *b = NULL;
     sd_bd *bd = NULL;
-    sd_kl *kl = NULL;
-    sd_kl_point klp;
-    double *X = NULL, s_norm = NAN, s_escape = NAN, a_escape = NAN, z_escape = NAN;
+    escape_t es = {0};
+    double a_escape = NAN, z_escape = NAN;
     if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
@@ -63,19 +137,8 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (!(lam[0] > 0))
         fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
     if (p->fluid_escape == 1) {
-        /* escaped once past the saddle, halfway on to the dome: s(x) = (x - x_f).(x_u - x_f) / |x_u - x_f|^2
-         * is 0 at the flat state, 1 at the saddle and s_d at the dome; the threshold (1 + s_d) / 2 */
-        kl = sd_kl_create(env, err, errlen);
-        if (!kl) { rc = 1; goto done; }
-        X = malloc(sizeof(double) * 3 * (size_t)n3);
-        if (!X) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-        if (sd_kl_at(kl, p->fluid_alpha, &klp, X, e, sizeof e)) { snprintf(err, errlen, "the saddle at fluid.alpha = %g: %s", p->fluid_alpha, e); rc = 1; goto done; }
-        double uu = 0, ud = 0;
-        for (int q = 0; q < n3; q++) { const double u = X[n3 + q] - X[q]; uu += u * u; ud += u * (X[2 * n3 + q] - X[q]); }
-        s_norm = uu;
-        s_escape = 0.5 * (1.0 + ud / uu);
-        memcpy(x, X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
-        sd_model_set_alpha(md, p->fluid_alpha);
+        if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = 1; goto done; }
+        memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
     }
     sd_swimmer_set_state(sw, x, Z0);
     sd_swimmer_com(sw, com0);
@@ -96,10 +159,8 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         const double dz = sd_shape_height(m, xr);
         dzmax = fmax(dzmax, dz);
         const double a_now = p->fluid_alpha + p->fluid_alpha_rate * k * p->fluid_dt;
-        if (isnan(t_escape) && kl) {
-            double su = 0;
-            for (int q = 0; q < n3; q++) su += (xr[q] - X[q]) * (X[n3 + q] - X[q]);
-            if (su / s_norm > s_escape) t_escape = k * p->fluid_dt;
+        if (isnan(t_escape) && es.kl) {
+            if (escape_passed(&es, xr)) t_escape = k * p->fluid_dt;
         } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
             t_escape = k * p->fluid_dt;
         if (isfinite(t_escape) && isnan(a_escape)) {
@@ -146,35 +207,15 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             rc = 1;
         double com[3];
         sd_swimmer_com(sw, com);
-        struct { const char *n; double v; const char *u, *d; } R[] = {
-            {"first_passage_time", t_escape, "eta R / k_out", kl ? "the first time the state passed the saddle, halfway on to the dome (fluid.escape = \"saddle\"; not written: no escape)"
-                                                                 : "the first time the shape height exceeded fluid.escape_dz (not written: no escape)"},
-            {"barrier_flat", kl ? klp.E[1] - klp.E[0] : NAN, "k_out R^2", "fluid.escape = \"saddle\": the barrier out of the flat state at fluid.alpha"},
-            {"barrier_over_kT", kl ? (klp.E[1] - klp.E[0]) / p->fluid_kT : NAN, "1", "the same in k_BT"},
-            {"langer_rate", kl ? sd_kl_prefactor(&klp, 0, p->fluid_free_draining) * exp(-(klp.E[1] - klp.E[0]) / p->fluid_kT) : NAN, "1 / (eta R / k_out)",
-             "the Kramers-Langer rate out of the flat state at fluid.alpha, fluid.kT and the run's mobility (kramers.h)"},
-            {"langer_prefactor", kl ? sd_kl_prefactor(&klp, 0, p->fluid_free_draining) : NAN, "1 / (eta R / k_out)", "its prefactor"},
-            {"escape_coordinate", kl ? s_escape : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
-            {"escaped", isfinite(t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
-            {"alpha_escape", a_escape, "1", "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; not written: no escape)"},
-            {"z_mean_escape", z_escape, "R", "the vertices' mean z relative to the frame at the first escape: which side the disk went to"},
-            {"duration", (k > nsteps ? nsteps : k) * p->fluid_dt, "eta R / k_out", "the time integrated"},
-            {"dz_max", dzmax, "R", "the largest shape height"},
-            {"z_com_end", com[2] - com0[2], "R", "the centre of mass's z at the end, relative to the start"},
-            {"lambda_min_start", lam[0], "k_out", "the start's lowest Hessian eigenvalue"},
-            {"variance_ratio_mode0", lam[0] > 0 ? var[0] / want[0] : NAN, "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
-            {"matrix_refreshes", (double)sd_bd_refreshes(bd), "1", "refreshes of the mobility, Hessian and drift"},
-            {"drift_max", sd_bd_drift_max(bd), "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
-            {"wall_dynamics", omp_get_wtime() - w0, "s", "wall time of the trajectory"},
-        };
-        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        const bd_out o = {p, es.kl ? &es : NULL, t_escape, a_escape, z_escape, (k > nsteps ? nsteps : k) * p->fluid_dt, dzmax, com[2] - com0[2],
+                          lam[0], var[0], want[0], w0, bd};
+        if (!rc && write_results(h, &o)) rc = 1;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
     for (int c = 0; c < B_NCOL; c++) free(col[c]);
-    free(x); free(xr); free(vec); free(X);
-    sd_kl_free(kl);
+    free(x); free(xr); free(vec); free(es.X);
+    sd_kl_free(es.kl);
     sd_bd_free(bd);
     sd_branch_free(b);
     return rc;

@@ -77,9 +77,106 @@ static void fill_row(double *row, const sd_kl_point *q, int end, double kT)
     row[K_RDH] = row[K_PDH] * exp(-row[K_BD] / kT); row[K_RDF] = row[K_PDF] * exp(-row[K_BD] / kT);
 }
 
+/* the points near each end of the band, for the exponents */
+enum { NEND = 4 };
+
+/* what the output needs besides the rows */
+typedef struct {
+    double acf, afo, kT, mob_z, w0;
+    int failed, have_a;
+    long hessians;
+    sd_kl_point qa; /* the states at fluid.alpha (have_a) */
+} kl_out;
+
+/* kramers/ (n rows; the rates only at a temperature) and the results. Returns 0, or non-zero. */
+static int write_output(sd_h5 *h, double *const *col, int n, const kl_out *o, char *err, size_t errlen)
+{
+    int rc = 0;
+    char path[80];
+    for (int c = 0; c < K_NCOL && !rc; c++) {
+        if (c >= K_RFH && !isfinite(o->kT)) continue;
+        snprintf(path, sizeof path, "kramers/%s", k_name[c]);
+        if (sd_h5_series(h, path, col[c], (size_t)n, k_unit[c], k_desc[c])) rc = 1;
+    }
+    /* the exponents: barrier_flat against alpha_c,f - alpha near alpha_c,f; barrier_dome against alpha - alpha_c3,f near the fold */
+    double x1[NEND], y1[NEND], z1[NEND], x2[NEND], y2[NEND];
+    int n1 = 0, n2 = 0, imax = -1;
+    double bfmax = 0, bdmax = 0;
+    for (int r = 0; r < n; r++) {
+        if (col[K_END][r] == 1 && n1 < NEND) { x1[n1] = o->acf - col[K_ALPHA][r]; y1[n1] = col[K_BF][r]; z1[n1] = col[K_DZU][r]; n1++; }
+        if (col[K_END][r] == 2 && n2 < NEND) { x2[n2] = col[K_ALPHA][r] - o->afo; y2[n2] = col[K_BD][r]; n2++; }
+        bfmax = fmax(bfmax, col[K_BF][r]); bdmax = fmax(bdmax, col[K_BD][r]);
+        if (col[K_END][r] == 0 && (imax < 0 || col[K_PFH][r] > col[K_PFH][imax])) imax = r;
+    }
+    struct { const char *n; double v; const char *u, *d; } R[32];
+    int nr = 0;
+#define RES(N_, V, U, D) do { R[nr].n = (N_); R[nr].v = (V); R[nr].u = (U); R[nr].d = (D); nr++; } while (0)
+    RES("alpha_c_f", o->acf, "1", "the flat state's instability (root of lambda_min on the flat branch)");
+    RES("alpha_c3_f", o->afo, "1", "the fold of the branch born at alpha_c,f: where the dome ends");
+    RES("band_width", o->acf - o->afo, "1", "alpha_c,f - alpha_c3,f");
+    RES("band_points_failed", o->failed, "1", "alphas whose states could not be found (left out, with a warning)");
+    RES("barrier_flat_max", bfmax, "k_out R^2", "the largest barrier out of the flat state over the rows (near the fold)");
+    RES("barrier_dome_max", bdmax, "k_out R^2", "the largest barrier out of the dome over the rows (near alpha_c,f)");
+    RES("barrier_exponent_bifurcation", log_slope(x1, y1, n1), "1",
+        "p in barrier_flat ~ (alpha_c,f - alpha)^p, fitted over 0.25-2 % of the band from alpha_c,f (3: transcritical, 2: subcritical pitchfork)");
+    RES("saddle_height_exponent_bifurcation", log_slope(x1, z1, n1), "1",
+        "q in dz_saddle ~ (alpha_c,f - alpha)^q over the same points (1: transcritical, 1/2: pitchfork)");
+    RES("barrier_exponent_fold", log_slope(x2, y2, n2), "1", "p in barrier_dome ~ (alpha - alpha_c3,f)^p, fitted over 0.25-2 % of the band from the fold (3/2: a fold)");
+    if (imax >= 0) {
+        RES("rate_prefactor_hydro", col[K_PFH][imax], "1 / (eta R / k_out)", "the largest Kramers-Langer prefactor out of the flat state over the band, hydrodynamic");
+        RES("rate_prefactor_free_draining", col[K_PFF][imax], "1 / (eta R / k_out)", "the free-draining prefactor at the same alpha");
+        RES("prefactor_ratio_hydro_over_free", col[K_PFH][imax] / col[K_PFF][imax], "1", "their ratio (the mobility's only effect on the rate)");
+        RES("alpha_prefactor_max", col[K_ALPHA][imax], "1", "the alpha of the largest prefactor");
+        RES("barrier_flat_at_prefactor_max", col[K_BF][imax], "k_out R^2", "the barrier out of the flat state there");
+    }
+    if (o->have_a) {
+        RES("barrier_flat_at_alpha", o->qa.E[1] - o->qa.E[0], "k_out R^2", "at fluid.alpha: the barrier out of the flat state");
+        RES("barrier_dome_at_alpha", o->qa.E[1] - o->qa.E[2], "k_out R^2", "at fluid.alpha: the barrier out of the dome");
+        RES("prefactor_flat_hydro_at_alpha", sd_kl_prefactor(&o->qa, 0, 0), "1 / (eta R / k_out)", "at fluid.alpha: the prefactor out of the flat state, hydrodynamic");
+        RES("prefactor_flat_free_draining_at_alpha", sd_kl_prefactor(&o->qa, 0, 1), "1 / (eta R / k_out)", "the same, free-draining");
+        RES("mu_u_hydro_at_alpha", o->qa.mu_u[0], "1 / (eta R / k_out)", "at fluid.alpha: the saddle's growth rate, hydrodynamic");
+        RES("dz_saddle_at_alpha", o->qa.dz[1], "R", "at fluid.alpha: the saddle's shape height");
+        if (isfinite(o->kT)) {
+            RES("rate_flat_hydro_at_alpha", sd_kl_prefactor(&o->qa, 0, 0) * exp(-(o->qa.E[1] - o->qa.E[0]) / o->kT), "1 / (eta R / k_out)", "at fluid.alpha and fluid.kT: the rate out of the flat state, hydrodynamic");
+            RES("rate_flat_free_draining_at_alpha", sd_kl_prefactor(&o->qa, 0, 1) * exp(-(o->qa.E[1] - o->qa.E[0]) / o->kT), "1 / (eta R / k_out)", "the same, free-draining");
+        }
+    }
+    RES("mobility_rigid_z", o->mob_z, "1 / (eta R)", "the rigid disk's mobility along z, 1 / (1^T M^-1 1) (the frame's long-time diffusion coefficient is k_BT times it)");
+    RES("hessians", (double)o->hessians, "1", "Hessians computed");
+    RES("wall_kramers", omp_get_wtime() - o->w0, "s", "wall time of the protocol");
+    for (int q = 0; q < nr && !rc; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+    if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+#undef RES
+    return rc;
+}
+
+/* The rigid disk's mobility along z at the swimmer's state: 1 / (1^T M^-1 1), the frame's
+ * long-time diffusion coefficient over k_BT (the Z-Z entry of R_q = M_q^-1). Returns it, or NAN with
+ * a message. */
+static double rigid_mobility_z(const sd_swim_env *env, char *err, size_t errlen)
+{
+    sd_bd_opts o = {1.0, 0, 1e-2, 0, 0.5, 1};
+    sd_bd *b = sd_bd_create(env->sw, env->st, &o, err, errlen);
+    if (!b) return NAN;
+    const int nq = sd_bd_dim(b);
+    double *Mq = malloc(sizeof(double) * (size_t)nq * nq), *rhs = calloc((size_t)nq, sizeof(double)), mob = NAN;
+    int *ip = malloc(sizeof(int) * (size_t)nq), info = 0, one = 1;
+    if (!Mq || !ip || !rhs) snprintf(err, errlen, "out of memory");
+    else if (!sd_bd_mobility(b, Mq, err, errlen)) {
+        /* (R_q e_Z)_Z with M_q x = e_Z: x = R_q e_Z */
+        rhs[nq - 1] = 1.0;
+        dgesv_(&nq, &one, Mq, &nq, ip, rhs, &nq, &info);
+        if (info == 0) mob = 1.0 / rhs[nq - 1];
+        else snprintf(err, errlen, "the generalised mobility is singular (LAPACK dgesv info %d)", info);
+    }
+    free(Mq); free(ip); free(rhs);
+    sd_bd_free(b);
+    return mob;
+}
+
 int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
-    enum { NEND = 4 };
     static const double dfrac[NEND] = {0.0025, 0.005, 0.01, 0.02};
     const sd_params *p = env->p;
     const int N = p->fluid_band_points, nall = N + 2 * NEND;
@@ -90,25 +187,9 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     for (int c = 0; c < K_NCOL; c++) if (!(col[c] = malloc(sizeof(double) * (size_t)nall))) rc = 1;
     if (rc || !al || !end) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     sd_progress_stage(env->pr, "kramers: the band's branches", 1);
-    /* the rigid disk's mobility along z at the start (the flat reference): 1 / (1^T M^-1 1), the
-     * frame's long-time diffusion coefficient over k_BT (the Z-Z entry of R_q = M_q^-1) */
-    double mob_z = NAN;
-    {
-        sd_bd_opts o = {1.0, 0, 1e-2, 0, 0.5, 1};
-        sd_bd *b = sd_bd_create(env->sw, env->st, &o, err, errlen);
-        if (!b) { rc = 1; goto done; }
-        const int nq = sd_bd_dim(b);
-        double *Mq = malloc(sizeof(double) * (size_t)nq * nq);
-        int *ip = malloc(sizeof(int) * (size_t)nq), info = 0, one = 1;
-        double *rhs = calloc((size_t)nq, sizeof(double));
-        if (!Mq || !ip || !rhs || sd_bd_mobility(b, Mq, err, errlen)) { if (!err[0]) snprintf(err, errlen, "out of memory"); free(Mq); free(ip); free(rhs); sd_bd_free(b); rc = 1; goto done; }
-        /* (R_q e_Z)_Z with M_q x = e_Z: x = R_q e_Z */
-        rhs[nq - 1] = 1.0;
-        dgesv_(&nq, &one, Mq, &nq, ip, rhs, &nq, &info);
-        if (info == 0) mob_z = 1.0 / rhs[nq - 1];
-        free(Mq); free(ip); free(rhs);
-        sd_bd_free(b);
-    }
+    /* at the start (the flat reference) */
+    const double mob_z = rigid_mobility_z(env, err, errlen);
+    if (!isfinite(mob_z)) { rc = 1; goto done; }
     sd_kl *k = sd_kl_create(env, err, errlen);
     if (!k) { rc = 1; goto done; }
     const double acf = sd_kl_alpha_cf(k), afo = sd_kl_alpha_fold(k), B = acf - afo;
@@ -144,7 +225,7 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         sd_progress_step(env->pr, what);
     }
     /* at fluid.alpha */
-    sd_kl_point qa;
+    sd_kl_point qa = {0};
     int have_a = 0;
     if (p->fluid_alpha > afo && p->fluid_alpha < acf) {
         char e[512] = "";
@@ -152,62 +233,8 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         have_a = 1;
     }
     {
-        char path[80];
-        for (int c = 0; c < K_NCOL && !rc; c++) {
-            if (c >= K_RFH && !isfinite(kT)) continue;
-            snprintf(path, sizeof path, "kramers/%s", k_name[c]);
-            if (sd_h5_series(h, path, col[c], (size_t)n, k_unit[c], k_desc[c])) rc = 1;
-        }
-        /* the exponents: barrier_flat against alpha_c,f - alpha near alpha_c,f; barrier_dome against alpha - alpha_c3,f near the fold */
-        double x1[NEND], y1[NEND], z1[NEND], x2[NEND], y2[NEND];
-        int n1 = 0, n2 = 0, imax = -1;
-        double bfmax = 0, bdmax = 0;
-        for (int r = 0; r < n; r++) {
-            if (col[K_END][r] == 1 && n1 < NEND) { x1[n1] = acf - col[K_ALPHA][r]; y1[n1] = col[K_BF][r]; z1[n1] = col[K_DZU][r]; n1++; }
-            if (col[K_END][r] == 2 && n2 < NEND) { x2[n2] = col[K_ALPHA][r] - afo; y2[n2] = col[K_BD][r]; n2++; }
-            bfmax = fmax(bfmax, col[K_BF][r]); bdmax = fmax(bdmax, col[K_BD][r]);
-            if (col[K_END][r] == 0 && (imax < 0 || col[K_PFH][r] > col[K_PFH][imax])) imax = r;
-        }
-        struct { const char *n; double v; const char *u, *d; } R[32];
-        int nr = 0;
-#define RES(N_, V, U, D) do { R[nr].n = (N_); R[nr].v = (V); R[nr].u = (U); R[nr].d = (D); nr++; } while (0)
-        RES("alpha_c_f", acf, "1", "the flat state's instability (root of lambda_min on the flat branch)");
-        RES("alpha_c3_f", afo, "1", "the fold of the branch born at alpha_c,f: where the dome ends");
-        RES("band_width", B, "1", "alpha_c,f - alpha_c3,f");
-        RES("band_points_failed", failed, "1", "alphas whose states could not be found (left out, with a warning)");
-        RES("barrier_flat_max", bfmax, "k_out R^2", "the largest barrier out of the flat state over the rows (near the fold)");
-        RES("barrier_dome_max", bdmax, "k_out R^2", "the largest barrier out of the dome over the rows (near alpha_c,f)");
-        RES("barrier_exponent_bifurcation", log_slope(x1, y1, n1), "1",
-            "p in barrier_flat ~ (alpha_c,f - alpha)^p, fitted over 0.25-2 % of the band from alpha_c,f (3: transcritical, 2: subcritical pitchfork)");
-        RES("saddle_height_exponent_bifurcation", log_slope(x1, z1, n1), "1",
-            "q in dz_saddle ~ (alpha_c,f - alpha)^q over the same points (1: transcritical, 1/2: pitchfork)");
-        RES("barrier_exponent_fold", log_slope(x2, y2, n2), "1", "p in barrier_dome ~ (alpha - alpha_c3,f)^p, fitted over 0.25-2 % of the band from the fold (3/2: a fold)");
-        if (imax >= 0) {
-            RES("rate_prefactor_hydro", col[K_PFH][imax], "1 / (eta R / k_out)", "the largest Kramers-Langer prefactor out of the flat state over the band, hydrodynamic");
-            RES("rate_prefactor_free_draining", col[K_PFF][imax], "1 / (eta R / k_out)", "the free-draining prefactor at the same alpha");
-            RES("prefactor_ratio_hydro_over_free", col[K_PFH][imax] / col[K_PFF][imax], "1", "their ratio (the mobility's only effect on the rate)");
-            RES("alpha_prefactor_max", col[K_ALPHA][imax], "1", "the alpha of the largest prefactor");
-            RES("barrier_flat_at_prefactor_max", col[K_BF][imax], "k_out R^2", "the barrier out of the flat state there");
-        }
-        if (have_a) {
-            RES("barrier_flat_at_alpha", qa.E[1] - qa.E[0], "k_out R^2", "at fluid.alpha: the barrier out of the flat state");
-            RES("barrier_dome_at_alpha", qa.E[1] - qa.E[2], "k_out R^2", "at fluid.alpha: the barrier out of the dome");
-            RES("prefactor_flat_hydro_at_alpha", sd_kl_prefactor(&qa, 0, 0), "1 / (eta R / k_out)", "at fluid.alpha: the prefactor out of the flat state, hydrodynamic");
-            RES("prefactor_flat_free_draining_at_alpha", sd_kl_prefactor(&qa, 0, 1), "1 / (eta R / k_out)", "the same, free-draining");
-            RES("mu_u_hydro_at_alpha", qa.mu_u[0], "1 / (eta R / k_out)", "at fluid.alpha: the saddle's growth rate, hydrodynamic");
-            RES("dz_saddle_at_alpha", qa.dz[1], "R", "at fluid.alpha: the saddle's shape height");
-            if (isfinite(kT)) {
-                RES("rate_flat_hydro_at_alpha", sd_kl_prefactor(&qa, 0, 0) * exp(-(qa.E[1] - qa.E[0]) / kT), "1 / (eta R / k_out)", "at fluid.alpha and fluid.kT: the rate out of the flat state, hydrodynamic");
-                RES("rate_flat_free_draining_at_alpha", sd_kl_prefactor(&qa, 0, 1) * exp(-(qa.E[1] - qa.E[0]) / kT), "1 / (eta R / k_out)", "the same, free-draining");
-            }
-        }
-        RES("mobility_rigid_z", mob_z, "1 / (eta R)", "the rigid disk's mobility along z, 1 / (1^T M^-1 1) (the frame's long-time diffusion coefficient is k_BT times it)");
-        RES("hessians", (double)sd_kl_hessians(k), "1", "Hessians computed");
-        RES("wall_kramers", omp_get_wtime() - w0, "s", "wall time of the protocol");
-        for (int q = 0; q < nr && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
-        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-#undef RES
+        const kl_out o = {acf, afo, kT, mob_z, w0, failed, have_a, sd_kl_hessians(k), qa};
+        rc = write_output(h, col, n, &o, err, errlen);
     }
     if (!rc && n < 2) { snprintf(err, errlen, "kramers: only %d of %d alphas gave the three states", n, nall); rc = 1; }
 free_k:

@@ -516,7 +516,8 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         }
         for (int q = 0; q < N && !rc; q++) {
             char name[128], desc[200];
-            /* the naming: alpha_c_e_g<gamma>_k<k_in/k_out>, per n_B and kappa convention when several */
+            /* the results' names: alpha_c_e_g<gamma>_k<k_in/k_out> (framed: alpha_c_f_g<gamma>[_eps<eps>]),
+             * with the kappa convention and n_B appended where the scene scans several */
             int n = p->frame_clamped ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
                                                       : snprintf(name, sizeof name, "alpha_c_f_g%g", col[3][q]))
                                      : snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
