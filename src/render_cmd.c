@@ -234,60 +234,285 @@ static int render_nine_bead(h5r *h, int state, long point, sd_render *r, double 
     return 0;
 }
 
-int sd_cmd_render(int argc, char **argv)
+/* a mesh and one of its shapes, as read from a file */
+typedef struct {
+    int nv, nt;
+    double *x, *x0;
+    int *tri;
+    double R_in, nB, R_c, attr_on, alpha;
+    long point;
+} shape_t;
+
+/* The mesh of the file (mesh/x0, mesh/triangles, the scene's radii and frame) and, with group, the
+ * shape of its row point (negative: from the end) and that row's alpha into S (the caller frees
+ * x, x0, tri). Returns 0, or 1 with the message in h->err. */
+static int read_shape(h5r *h, const char *group, long point, shape_t *S)
 {
-    const char *file = NULL, *out = NULL, *group = NULL, *fill = NULL;
-    long point = -1;
-    double beads = 0, elev = 30, azim = -60, hh = 0.75, alpha_set = NAN, ring_xy[2] = {NAN, NAN}, centre[3];
-    int W = 800, H = 600, rest_pieces = 0, frame = 0, no_mesh = 0, no_springs = 0, nine = -1, have_centre = 0, strain = 0;
-    double srange = 0.02;
+    hsize_t d[2]; int nd;
+    if (rd_dims(h, "mesh/x0", d, &nd) || d[1] != 3) { if (!h->err[0]) snprintf(h->err, sizeof h->err, "%s: mesh/x0 is not N x 3", h->file); return 1; }
+    S->nv = (int)d[0];
+    if (rd_dims(h, "mesh/triangles", d, &nd) || d[1] != 3) { if (!h->err[0]) snprintf(h->err, sizeof h->err, "%s: mesh/triangles is not M x 3", h->file); return 1; }
+    S->nt = (int)d[0];
+    const int nv = S->nv, nt = S->nt;
+    double *x = S->x = malloc(sizeof(double) * 3 * nv), *x0 = S->x0 = malloc(sizeof(double) * 3 * nv);
+    int *tri = S->tri = malloc(sizeof(int) * 3 * nt);
+    if (!x || !x0 || !tri) { snprintf(h->err, sizeof h->err, "out of memory"); return 1; }
+    if (rd(h, "mesh/x0", H5T_NATIVE_DOUBLE, -1, x0) || rd(h, "mesh/triangles", H5T_NATIVE_INT, -1, tri)) return 1;
+    memcpy(x, x0, sizeof(double) * 3 * nv);
+    for (int k = 0; k < 3 * nt; k++) if (tri[k] < 0 || tri[k] >= nv) { snprintf(h->err, sizeof h->err, "%s: triangle index %d out of range", h->file, tri[k]); return 1; }
+    if (rd_attr(h, "mesh.R_in", &S->R_in, 1) || rd_attr(h, "mesh.n_B", &S->nB, 1) || rd_attr(h, "frame.R_c", &S->R_c, 0) ||
+        rd_attr(h, "frame.attraction", &S->attr_on, 0))
+        return 1;
+    if (group) {
+        char path[256];
+        snprintf(path, sizeof path, "%s/positions", group);
+        if (rd_dims(h, path, d, &nd)) return 1;
+        if (d[1] != (hsize_t)3 * nv) { snprintf(h->err, sizeof h->err, "%s: %s has %llu columns, the mesh %d vertices", h->file, path, (unsigned long long)d[1], nv); return 1; }
+        long n = (long)d[0], k = point < 0 ? n + point : point;
+        if (k < 0 || k >= n) { snprintf(h->err, sizeof h->err, "%s: --point %ld out of range (%ld shapes in %s)", h->file, point, n, group); return 1; }
+        if (rd(h, path, H5T_NATIVE_DOUBLE, k, x)) return 1;
+        snprintf(path, sizeof path, "%s/alpha", group);
+        if (H5Lexists(h->f, path, H5P_DEFAULT) > 0) {
+            double *al = malloc(sizeof(double) * n);
+            if (!al || rd(h, path, H5T_NATIVE_DOUBLE, -1, al)) { free(al); return 1; }
+            S->alpha = al[k];
+            free(al);
+        }
+        S->point = k;
+        for (int i = 0; i < 3 * nv; i++)
+            if (!isfinite(x[i])) { snprintf(h->err, sizeof h->err, "%s: %s row %ld holds a non-finite coordinate", h->file, path, k); return 1; }
+    }
+    return 0;
+}
+
+/* The command line of `snapdisk render`. */
+typedef struct {
+    const char *file, *out, *group, *fill;
+    long point;
+    double beads, elev, azim, hh, alpha_set, ring_xy[2], centre[3], srange;
+    int W, H, rest_pieces, frame, no_mesh, no_springs, nine, have_centre, strain;
+} render_opts;
+
+/* Fills o from the command line. Returns -1 to go on, or the exit status (0 after --help, 2 for a
+ * usage error, with its message). */
+static int parse_args(int argc, char **argv, render_opts *o)
+{
+    *o = (render_opts){.point = -1, .elev = 30, .azim = -60, .hh = 0.75, .alpha_set = NAN, .ring_xy = {NAN, NAN}, .srange = 0.02,
+                       .W = 800, .H = 600, .nine = -1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         char *end = NULL;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(render_usage, stdout); return 0; }
-        if (a[0] != '-') { if (file) { fprintf(stderr, "snapdisk render: more than one input file\n%s", render_usage); return 2; } file = a; continue; }
-        if (!strcmp(a, "--rest-pieces")) { rest_pieces = 1; continue; }
-        if (!strcmp(a, "--frame")) { frame = 1; continue; }
-        if (!strcmp(a, "--no-mesh")) { no_mesh = 1; continue; }
-        if (!strcmp(a, "--no-springs")) { no_springs = 1; continue; }
+        if (a[0] != '-') { if (o->file) { fprintf(stderr, "snapdisk render: more than one input file\n%s", render_usage); return 2; } o->file = a; continue; }
+        if (!strcmp(a, "--rest-pieces")) { o->rest_pieces = 1; continue; }
+        if (!strcmp(a, "--frame")) { o->frame = 1; continue; }
+        if (!strcmp(a, "--no-mesh")) { o->no_mesh = 1; continue; }
+        if (!strcmp(a, "--no-springs")) { o->no_springs = 1; continue; }
         if (!v) { fprintf(stderr, "snapdisk render: option %s needs a value\n%s", a, render_usage); return 2; }
         i++;
-        if (!strcmp(a, "-o")) out = v;
-        else if (!strcmp(a, "--group")) group = v;
-        else if (!strcmp(a, "--point")) point = strtol(v, &end, 10);
-        else if (!strcmp(a, "--beads")) beads = strtod(v, &end);
-        else if (!strcmp(a, "--alpha")) alpha_set = strtod(v, &end);
-        else if (!strcmp(a, "--elev")) elev = strtod(v, &end);
-        else if (!strcmp(a, "--azim")) azim = strtod(v, &end);
-        else if (!strcmp(a, "--half-height")) hh = strtod(v, &end);
-        else if (!strcmp(a, "--nine-bead")) nine = (int)strtol(v, &end, 10);
-        else if (!strcmp(a, "--strain")) { srange = strtod(v, &end); strain = 1; if (!(srange > 0)) { fprintf(stderr, "snapdisk render: --strain wants a range > 0, got '%s'\n", v); return 2; } }
+        if (!strcmp(a, "-o")) o->out = v;
+        else if (!strcmp(a, "--group")) o->group = v;
+        else if (!strcmp(a, "--point")) o->point = strtol(v, &end, 10);
+        else if (!strcmp(a, "--beads")) o->beads = strtod(v, &end);
+        else if (!strcmp(a, "--alpha")) o->alpha_set = strtod(v, &end);
+        else if (!strcmp(a, "--elev")) o->elev = strtod(v, &end);
+        else if (!strcmp(a, "--azim")) o->azim = strtod(v, &end);
+        else if (!strcmp(a, "--half-height")) o->hh = strtod(v, &end);
+        else if (!strcmp(a, "--nine-bead")) o->nine = (int)strtol(v, &end, 10);
+        else if (!strcmp(a, "--strain")) { o->srange = strtod(v, &end); o->strain = 1; if (!(o->srange > 0)) { fprintf(stderr, "snapdisk render: --strain wants a range > 0, got '%s'\n", v); return 2; } }
         else if (!strcmp(a, "--fill")) {
             if (strcmp(v, "regions")) { fprintf(stderr, "snapdisk render: --fill knows only 'regions', not '%s'\n", v); return 2; }
-            fill = v;
+            o->fill = v;
         } else if (!strcmp(a, "--size")) {
             char c;
-            if (sscanf(v, "%dx%d%c", &W, &H, &c) != 2) { fprintf(stderr, "snapdisk render: --size wants WxH, got '%s'\n", v); return 2; }
+            if (sscanf(v, "%dx%d%c", &o->W, &o->H, &c) != 2) { fprintf(stderr, "snapdisk render: --size wants WxH, got '%s'\n", v); return 2; }
         } else if (!strcmp(a, "--one-ring")) {
             char c;
-            if (sscanf(v, "%lf,%lf%c", &ring_xy[0], &ring_xy[1], &c) != 2 || !isfinite(ring_xy[0]) || !isfinite(ring_xy[1])) {
+            if (sscanf(v, "%lf,%lf%c", &o->ring_xy[0], &o->ring_xy[1], &c) != 2 || !isfinite(o->ring_xy[0]) || !isfinite(o->ring_xy[1])) {
                 fprintf(stderr, "snapdisk render: --one-ring wants X,Y, got '%s'\n", v);
                 return 2;
             }
         } else if (!strcmp(a, "--centre")) {
             char c;
-            if (sscanf(v, "%lf,%lf,%lf%c", &centre[0], &centre[1], &centre[2], &c) != 3) { fprintf(stderr, "snapdisk render: --centre wants X,Y,Z, got '%s'\n", v); return 2; }
-            have_centre = 1;
+            if (sscanf(v, "%lf,%lf,%lf%c", &o->centre[0], &o->centre[1], &o->centre[2], &c) != 3) { fprintf(stderr, "snapdisk render: --centre wants X,Y,Z, got '%s'\n", v); return 2; }
+            o->have_centre = 1;
         } else { fprintf(stderr, "snapdisk render: unknown option '%s'\n%s", a, render_usage); return 2; }
         if (end && (*end || end == v)) { fprintf(stderr, "snapdisk render: %s wants a number, got '%s'\n", a, v); return 2; }
-        if (!isfinite(beads) || beads < 0 || !isfinite(elev) || !isfinite(azim) || !(hh > 0) || (!isnan(alpha_set) && !(alpha_set > 0 && isfinite(alpha_set)))) {
+        if (!isfinite(o->beads) || o->beads < 0 || !isfinite(o->elev) || !isfinite(o->azim) || !(o->hh > 0) || (!isnan(o->alpha_set) && !(o->alpha_set > 0 && isfinite(o->alpha_set)))) {
             fprintf(stderr, "snapdisk render: %s: value '%s' out of range\n", a, v);
             return 2;
         }
-        if (!strcmp(a, "--nine-bead") && (nine < 0 || nine > 3)) { fprintf(stderr, "snapdisk render: --nine-bead wants 1, 2 or 3 (a state) or 0 (the row --point of beads9/positions), got '%s'\n", v); return 2; }
+        if (!strcmp(a, "--nine-bead") && (o->nine < 0 || o->nine > 3)) { fprintf(stderr, "snapdisk render: --nine-bead wants 1, 2 or 3 (a state) or 0 (the row --point of beads9/positions), got '%s'\n", v); return 2; }
     }
-    if (!file || !out) { fputs(render_usage, stderr); return 2; }
-    if (no_mesh && !frame) { fprintf(stderr, "snapdisk render: --no-mesh goes with --frame\n"); return 2; }
+    if (!o->file || !o->out) { fputs(render_usage, stderr); return 2; }
+    if (o->no_mesh && !o->frame) { fprintf(stderr, "snapdisk render: --no-mesh goes with --frame\n"); return 2; }
+    return -1;
+}
+
+/* Vertex colours vc from the mean relative strain of the springs at each vertex (rest lengths at
+ * the springs' swelling factors es): blue compressed, white, red stretched, saturated at +-srange.
+ * Returns 0, or 1 (out of memory). */
+static int strain_colours(int nv, int nu, const int *edges, const double *x, const double *x0, const double *es, double srange, float *vc)
+{
+    double *sv = calloc((size_t)nv, sizeof(double));
+    int *cn = calloc((size_t)nv, sizeof(int));
+    if (!sv || !cn) { free(sv); free(cn); return 1; }
+    for (int e = 0; e < nu; e++) {
+        int a = edges[2 * e], b = edges[2 * e + 1];
+        double l = 0, l0 = 0;
+        for (int c = 0; c < 3; c++) { l += pow(x[3 * a + c] - x[3 * b + c], 2); l0 += pow(x0[3 * a + c] - x0[3 * b + c], 2); }
+        double eps = sqrt(l) / (es[e] * sqrt(l0)) - 1;
+        sv[a] += eps; sv[b] += eps; cn[a]++; cn[b]++;
+    }
+    for (int i = 0; i < nv; i++) {
+        double u = fmax(-1, fmin(1, (cn[i] ? sv[i] / cn[i] : 0) / srange));
+        /* blue (compressed) - white - red (stretched) */
+        float c3[3] = {u < 0 ? (float)(1 + 0.8 * u) : 1.0f, (float)(1 - 0.8 * fabs(u)), u > 0 ? (float)(1 - 0.8 * u) : 1.0f};
+        set3(vc + 3 * i, c3);
+    }
+    free(sv); free(cn);
+    return 0;
+}
+
+/* The rest pieces: every triangle its own three corners (vertex 3t + k) of the reference x0, scaled
+ * about the centre by its region's factor ts[t]; the inner disk a little above the annulus so their
+ * overlap (alpha > 1) shows. y (9 nt) and ty (3 nt) are the caller's. */
+static void rest_pieces_of(int nt, const double *x0, const int *tri, const double *ts, double alpha, int homog, double *y, int *ty)
+{
+    for (int t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++) {
+            const double *p = x0 + 3 * tri[3 * t + k];
+            y[9 * t + 3 * k] = ts[t] * p[0]; y[9 * t + 3 * k + 1] = ts[t] * p[1];
+            y[9 * t + 3 * k + 2] = ts[t] == alpha && !homog ? 0.003 : 0;
+            ty[3 * t + k] = 3 * t + k;
+        }
+}
+
+/* fig 3: the one-ring of the interior vertex nearest to ring_xy in the flat reference x0, drawn at
+ * x: the star's triangles cyan, the spokes and its rim dark, the angle theta_j of one neighbour as
+ * an arc; the labels' pixel anchors printed for the plot. The camera looks at centre (NULL: the
+ * vertex). Returns 0, or 1 with a message in err (empty: out of memory). */
+static int draw_one_ring(sd_render *r, const char *file, const double *ring_xy, int nv, int nt, const double *x, const double *x0, const int *tri,
+                         const float *vc, float *lc, int nu, const int *edges, double elev, double azim, double hh, const double *centre,
+                         char *err, size_t errlen)
+{
+    int c = -1;
+    double best = INFINITY;
+    for (int i = 0; i < nv; i++) {
+        double r0 = hypot(x0[3 * i], x0[3 * i + 1]), dd = hypot(x0[3 * i] - ring_xy[0], x0[3 * i + 1] - ring_xy[1]);
+        if (r0 < 1 - 1e-9 && dd < best) { best = dd; c = i; }
+    }
+    int *star = malloc(sizeof(int) * 3 * nt), *rest = malloc(sizeof(int) * 3 * nt), ns = 0, nr = 0, nb[64], nn = 0;
+    if (!star || !rest || c < 0) { free(star); free(rest); snprintf(err, errlen, c < 0 ? "no interior vertex" : "out of memory"); return 1; }
+    for (int t = 0; t < nt; t++) {
+        int in = tri[3 * t] == c || tri[3 * t + 1] == c || tri[3 * t + 2] == c;
+        memcpy(in ? star + 3 * ns++ : rest + 3 * nr++, tri + 3 * t, 3 * sizeof(int));
+        if (in)
+            for (int k = 0; k < 3; k++) {
+                int j = tri[3 * t + k], seen = j == c;
+                for (int q = 0; q < nn; q++) seen |= nb[q] == j;
+                if (!seen && nn < 64) nb[nn++] = j;
+            }
+    }
+    /* neighbours in order of their angle about the centre, in the flat reference */
+    double ang[64];
+    for (int q = 0; q < nn; q++) ang[q] = atan2(x0[3 * nb[q] + 1] - x0[3 * c + 1], x0[3 * nb[q]] - x0[3 * c]);
+    for (int q = 1; q < nn; q++)
+        for (int p = q; p > 0 && ang[p - 1] > ang[p]; p--) {
+            double ta = ang[p]; ang[p] = ang[p - 1]; ang[p - 1] = ta;
+            int tb = nb[p]; nb[p] = nb[p - 1]; nb[p - 1] = tb;
+        }
+    float *cc = malloc(sizeof(float) * 3 * nv);
+    if (!cc) { free(star); free(rest); return 1; }
+    for (int i = 0; i < nv; i++) set3(cc + 3 * i, C_CYAN);
+    const double *pc = x + 3 * c;
+    double lmin = INFINITY;
+    for (int q = 0; q < nn; q++) lmin = fmin(lmin, sqrt(pow(x[3 * nb[q]] - pc[0], 2) + pow(x[3 * nb[q] + 1] - pc[1], 2) + pow(x[3 * nb[q] + 2] - pc[2], 2)));
+    double ctr[3];
+    memcpy(ctr, centre ? centre : pc, sizeof ctr);
+    const float bg[3] = {1, 1, 1};
+    sd_render_camera(r, elev, azim, ctr, hh);
+    sd_render_clear(r, bg);
+    sd_render_triangles(r, nv, x, nr, rest, vc);
+    sd_render_triangles(r, nv, x, ns, star, cc);
+    for (int e = 0; e < nu; e++) set3(lc + 3 * e, C_GREY);
+    sd_render_lines(r, x, nu, edges, lc, 1.0f);
+    /* the spokes and the rim of the star, dark; the angle arcs at the centre */
+    enum { NA = 16 };
+    double *ax = malloc(sizeof(double) * 3 * (nn * (NA + 1) + 1));
+    int *sg = malloc(sizeof(int) * 2 * (nn * (NA + 2) + 2 * nn)), nsg = 0;
+    float *sc = malloc(sizeof(float) * 3 * (nn * (NA + 2) + 2 * nn));
+    if (!ax || !sg || !sc) { free(ax); free(sg); free(sc); free(cc); free(star); free(rest); return 1; }
+    const double rho = 0.3 * lmin;
+    int lab = 0; /* the labelled neighbour j: the one whose angle theta_j opens nearest -45 degrees */
+    double lbest = INFINITY;
+    for (int q = 0; q < nn; q++) {
+        double mid = 0.5 * (ang[q] + (q + 1 < nn ? ang[q + 1] : ang[0] + 2 * M_PI)), dd = fabs(remainder(mid + M_PI / 4, 2 * M_PI));
+        if (dd < lbest) { lbest = dd; lab = q; }
+    }
+    for (int q = 0; q < nn; q++) {
+        int j = nb[q], j1 = nb[(q + 1) % nn];
+        sg[2 * nsg] = c; sg[2 * nsg + 1] = j; set3(sc + 3 * nsg++, C_DARK);
+        sg[2 * nsg] = j; sg[2 * nsg + 1] = j1; set3(sc + 3 * nsg++, C_DARK);
+    }
+    sd_render_lines(r, x, nsg, sg, sc, 2.5f);
+    nsg = 0;
+    for (int q = lab; q == lab; q++) {
+        int j = nb[q], j1 = nb[(q + 1) % nn];
+        double u[3], v[3], nu_ = 0, nv_ = 0;
+        for (int k = 0; k < 3; k++) { u[k] = x[3 * j + k] - pc[k]; v[k] = x[3 * j1 + k] - pc[k]; nu_ += u[k] * u[k]; nv_ += v[k] * v[k]; }
+        nu_ = sqrt(nu_); nv_ = sqrt(nv_);
+        double rq = rho;
+        for (int s = 0; s <= NA; s++) {
+            double w = (double)s / NA, p[3], np = 0;
+            for (int k = 0; k < 3; k++) { p[k] = (1 - w) * u[k] / nu_ + w * v[k] / nv_; np += p[k] * p[k]; }
+            np = sqrt(np);
+            for (int k = 0; k < 3; k++) ax[3 * (q * (NA + 1) + s) + k] = pc[k] + rq * p[k] / np;
+            if (s) { sg[2 * nsg] = q * (NA + 1) + s - 1; sg[2 * nsg + 1] = q * (NA + 1) + s; set3(sc + 3 * nsg++, C_ARC); }
+        }
+    }
+    sd_render_lines(r, ax, nsg, sg, sc, 3.0f);
+    float sc2[3 * 65];
+    double sp[3 * 65];
+    memcpy(sp, pc, 3 * sizeof(double));
+    set3(sc2, C_RED);
+    for (int q = 0; q < nn; q++) { memcpy(sp + 3 * (q + 1), x + 3 * nb[q], 3 * sizeof(double)); set3(sc2 + 3 * (q + 1), C_DARK); }
+    sd_render_spheres(r, nn + 1, sp, 0.06 * lmin, sc2);
+    /* label positions for the plot: pixel coordinates from the top-left corner */
+    double px, py, q3[3], mid[3];
+    const int js[2] = {nb[lab], nb[(lab + 1) % nn]};
+    for (int k = 0; k < 3; k++) mid[k] = (x[3 * js[0] + k] + x[3 * js[1] + k]) / 2 - pc[k];
+    double lm = sqrt(mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2]);
+    printf("label\tpx\tpy\t# label anchors; vertex %d of %s (reference r = %.4f), %d neighbours\n", c, file, hypot(x0[3 * c], x0[3 * c + 1]), nn);
+    for (int k = 0; k < 3; k++) q3[k] = pc[k] - 1.1 * rho * mid[k] / lm; /* r_i: on the side away from theta_j */
+    sd_render_project(r, q3, &px, &py);
+    printf("r_i\t%.2f\t%.2f\n", px, py);
+    for (int q = 0; q < 2; q++) {
+        for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.14 * (x[3 * js[q] + k] - pc[k]);
+        sd_render_project(r, q3, &px, &py);
+        printf("%s\t%.2f\t%.2f\n", q ? "r_j1" : "r_j", px, py);
+    }
+    for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.9 * rho * mid[k] / lm;
+    sd_render_project(r, q3, &px, &py);
+    printf("theta_j\t%.2f\t%.2f\n", px, py);
+    int opp = (lab + nn / 2) % nn;
+    for (int k = 0; k < 3; k++) q3[k] = (pc[k] + x[3 * nb[opp] + k] + x[3 * nb[(opp + 1) % nn] + k]) / 3;
+    sd_render_project(r, q3, &px, &py);
+    printf("A_i\t%.2f\t%.2f\n", px, py);
+    free(ax); free(sg); free(sc); free(cc); free(star); free(rest);
+    return 0;
+}
+
+int sd_cmd_render(int argc, char **argv)
+{
+    render_opts opt;
+    const int st = parse_args(argc, argv, &opt);
+    if (st >= 0) return st;
+    const char *file = opt.file, *out = opt.out, *group = opt.group, *fill = opt.fill;
+    long point = opt.point;
+    const double beads = opt.beads, elev = opt.elev, azim = opt.azim, hh = opt.hh, alpha_set = opt.alpha_set, *ring_xy = opt.ring_xy, *centre = opt.centre, srange = opt.srange;
+    const int W = opt.W, H = opt.H, rest_pieces = opt.rest_pieces, frame = opt.frame, no_mesh = opt.no_mesh, no_springs = opt.no_springs, nine = opt.nine,
+              have_centre = opt.have_centre, strain = opt.strain;
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     h5r h = {file, -1, ""};
     sd_readguard_begin(file);
@@ -306,38 +531,11 @@ int sd_cmd_render(int argc, char **argv)
         if (render_nine_bead(&h, nine, point, r, elev, azim, hh, have_centre ? centre : NULL)) goto out;
         goto write;
     }
-    hsize_t d[2]; int nd;
-    if (rd_dims(&h, "mesh/x0", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/x0 is not N x 3", file); goto out; }
-    nv = (int)d[0];
-    if (rd_dims(&h, "mesh/triangles", d, &nd) || d[1] != 3) { if (!h.err[0]) snprintf(h.err, sizeof h.err, "%s: mesh/triangles is not M x 3", file); goto out; }
-    nt = (int)d[0];
-    x = malloc(sizeof(double) * 3 * nv); x0 = malloc(sizeof(double) * 3 * nv); tri = malloc(sizeof(int) * 3 * nt);
-    if (!x || !x0 || !tri) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-    if (rd(&h, "mesh/x0", H5T_NATIVE_DOUBLE, -1, x0) || rd(&h, "mesh/triangles", H5T_NATIVE_INT, -1, tri)) goto out;
-    memcpy(x, x0, sizeof(double) * 3 * nv);
-    for (int k = 0; k < 3 * nt; k++) if (tri[k] < 0 || tri[k] >= nv) { snprintf(h.err, sizeof h.err, "%s: triangle index %d out of range", file, tri[k]); goto out; }
-    if (rd_attr(&h, "mesh.R_in", &R_in, 1) || rd_attr(&h, "mesh.n_B", &nB, 1) || rd_attr(&h, "frame.R_c", &R_c, 0) ||
-        rd_attr(&h, "frame.attraction", &attr_on, 0))
-        goto out;
-    if (group) {
-        char path[256];
-        snprintf(path, sizeof path, "%s/positions", group);
-        if (rd_dims(&h, path, d, &nd)) goto out;
-        if (d[1] != (hsize_t)3 * nv) { snprintf(h.err, sizeof h.err, "%s: %s has %llu columns, the mesh %d vertices", file, path, (unsigned long long)d[1], nv); goto out; }
-        long n = (long)d[0], k = point < 0 ? n + point : point;
-        if (k < 0 || k >= n) { snprintf(h.err, sizeof h.err, "%s: --point %ld out of range (%ld shapes in %s)", file, point, n, group); goto out; }
-        if (rd(&h, path, H5T_NATIVE_DOUBLE, k, x)) goto out;
-        snprintf(path, sizeof path, "%s/alpha", group);
-        if (H5Lexists(h.f, path, H5P_DEFAULT) > 0) {
-            double *al = malloc(sizeof(double) * n);
-            if (!al || rd(&h, path, H5T_NATIVE_DOUBLE, -1, al)) { free(al); goto out; }
-            alpha = al[k];
-            free(al);
-        }
-        point = k;
-        for (int i = 0; i < 3 * nv; i++)
-            if (!isfinite(x[i])) { snprintf(h.err, sizeof h.err, "%s: %s row %ld holds a non-finite coordinate", file, path, k); goto out; }
-    }
+    shape_t S = {.R_in = 0.5, .alpha = 1.0, .R_c = 0.2, .point = point};
+    const int bad = read_shape(&h, group, point, &S);
+    nv = S.nv; nt = S.nt; x = S.x; x0 = S.x0; tri = S.tri;
+    R_in = S.R_in; nB = S.nB; R_c = S.R_c; attr_on = S.attr_on; alpha = S.alpha; point = S.point;
+    if (bad) goto out;
     if (!isnan(alpha_set)) alpha = alpha_set;
     const int homog = attr_is(&h, "swelling.mode", "homogeneous");
     done_reading(&h);
@@ -350,18 +548,10 @@ int sd_cmd_render(int argc, char **argv)
         ts[t] = region_scale(homog, R_in, alpha, m[0], m[1]);
     }
     if (rest_pieces) {
-        /* every triangle gets its own three corners (vertex 3t + k), scaled about the centre by its
-         * region's factor; the inner disk a little above the annulus so their overlap (alpha > 1) shows */
         double *y = malloc(sizeof(double) * 9 * nt);
         int *ty = malloc(sizeof(int) * 3 * nt);
         if (!y || !ty) { free(y); free(ty); snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-        for (int t = 0; t < nt; t++)
-            for (int k = 0; k < 3; k++) {
-                const double *p = x0 + 3 * tri[3 * t + k];
-                y[9 * t + 3 * k] = ts[t] * p[0]; y[9 * t + 3 * k + 1] = ts[t] * p[1];
-                y[9 * t + 3 * k + 2] = ts[t] == alpha && !homog ? 0.003 : 0;
-                ty[3 * t + k] = 3 * t + k;
-            }
+        rest_pieces_of(nt, x0, tri, ts, alpha, homog, y, ty);
         free(x); free(x0); free(tri);
         x = y; x0 = NULL; tri = ty; nv = 3 * nt;
     }
@@ -378,26 +568,8 @@ int sd_cmd_render(int argc, char **argv)
     }
     const double *ref = x0 ? x0 : x; /* reference positions (the rest pieces are their own) */
     for (int i = 0; i < nv; i++) set3(vc + 3 * i, frame && attr_on != 0 && hypot(ref[3 * i], ref[3 * i + 1]) < R_c ? C_ATTR_SURF : C_SURF);
-    if (strain && x0) {
-        /* the mean relative strain of the springs at each vertex, rest lengths at this alpha */
-        double *sv = calloc((size_t)nv, sizeof(double));
-        int *cn = calloc((size_t)nv, sizeof(int));
-        if (!sv || !cn) { free(sv); free(cn); snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
-        for (int e = 0; e < nu; e++) {
-            int a = edges[2 * e], b = edges[2 * e + 1];
-            double l = 0, l0 = 0;
-            for (int c = 0; c < 3; c++) { l += pow(x[3 * a + c] - x[3 * b + c], 2); l0 += pow(x0[3 * a + c] - x0[3 * b + c], 2); }
-            double eps = sqrt(l) / (es[e] * sqrt(l0)) - 1;
-            sv[a] += eps; sv[b] += eps; cn[a]++; cn[b]++;
-        }
-        for (int i = 0; i < nv; i++) {
-            double u = fmax(-1, fmin(1, (cn[i] ? sv[i] / cn[i] : 0) / srange));
-            /* blue (compressed) - white - red (stretched) */
-            float c3[3] = {u < 0 ? (float)(1 + 0.8 * u) : 1.0f, (float)(1 - 0.8 * fabs(u)), u > 0 ? (float)(1 - 0.8 * u) : 1.0f};
-            set3(vc + 3 * i, c3);
-        }
-        free(sv); free(cn);
-    }
+    /* the mean relative strain of the springs at each vertex, rest lengths at this alpha */
+    if (strain && x0 && strain_colours(nv, nu, edges, x, x0, es, srange, vc)) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
     if (fill) { /* one colour per triangle, its region's */
         tc = malloc(sizeof(float) * 3 * nt);
         if (!tc) { snprintf(h.err, sizeof h.err, "out of memory"); goto out; }
@@ -410,108 +582,7 @@ int sd_cmd_render(int argc, char **argv)
     if (!isnan(ring_xy[0])) {
         /* fig 3: the one-ring of an interior vertex */
         if (rest_pieces) { snprintf(h.err, sizeof h.err, "--one-ring and --rest-pieces do not combine"); goto out; }
-        int c = -1;
-        double best = INFINITY;
-        for (int i = 0; i < nv; i++) {
-            double r0 = hypot(x0[3 * i], x0[3 * i + 1]), dd = hypot(x0[3 * i] - ring_xy[0], x0[3 * i + 1] - ring_xy[1]);
-            if (r0 < 1 - 1e-9 && dd < best) { best = dd; c = i; }
-        }
-        int *star = malloc(sizeof(int) * 3 * nt), *rest = malloc(sizeof(int) * 3 * nt), ns = 0, nr = 0, nb[64], nn = 0;
-        if (!star || !rest || c < 0) { free(star); free(rest); snprintf(h.err, sizeof h.err, c < 0 ? "no interior vertex" : "out of memory"); goto out; }
-        for (int t = 0; t < nt; t++) {
-            int in = tri[3 * t] == c || tri[3 * t + 1] == c || tri[3 * t + 2] == c;
-            memcpy(in ? star + 3 * ns++ : rest + 3 * nr++, tri + 3 * t, 3 * sizeof(int));
-            if (in)
-                for (int k = 0; k < 3; k++) {
-                    int j = tri[3 * t + k], seen = j == c;
-                    for (int q = 0; q < nn; q++) seen |= nb[q] == j;
-                    if (!seen && nn < 64) nb[nn++] = j;
-                }
-        }
-        /* neighbours in order of their angle about the centre, in the flat reference */
-        double ang[64];
-        for (int q = 0; q < nn; q++) ang[q] = atan2(x0[3 * nb[q] + 1] - x0[3 * c + 1], x0[3 * nb[q]] - x0[3 * c]);
-        for (int q = 1; q < nn; q++)
-            for (int p = q; p > 0 && ang[p - 1] > ang[p]; p--) {
-                double ta = ang[p]; ang[p] = ang[p - 1]; ang[p - 1] = ta;
-                int tb = nb[p]; nb[p] = nb[p - 1]; nb[p - 1] = tb;
-            }
-        float *cc = malloc(sizeof(float) * 3 * nv);
-        if (!cc) { free(star); free(rest); goto out; }
-        for (int i = 0; i < nv; i++) set3(cc + 3 * i, C_CYAN);
-        const double *pc = x + 3 * c;
-        double lmin = INFINITY;
-        for (int q = 0; q < nn; q++) lmin = fmin(lmin, sqrt(pow(x[3 * nb[q]] - pc[0], 2) + pow(x[3 * nb[q] + 1] - pc[1], 2) + pow(x[3 * nb[q] + 2] - pc[2], 2)));
-        if (!have_centre) memcpy(ctr, pc, sizeof ctr);
-        sd_render_camera(r, elev, azim, ctr, hh);
-        sd_render_clear(r, bg);
-        sd_render_triangles(r, nv, x, nr, rest, vc);
-        sd_render_triangles(r, nv, x, ns, star, cc);
-        for (int e = 0; e < nu; e++) set3(lc + 3 * e, C_GREY);
-        sd_render_lines(r, x, nu, edges, lc, 1.0f);
-        /* the spokes and the rim of the star, dark; the angle arcs at the centre */
-        enum { NA = 16 };
-        double *ax = malloc(sizeof(double) * 3 * (nn * (NA + 1) + 1));
-        int *sg = malloc(sizeof(int) * 2 * (nn * (NA + 2) + 2 * nn)), nsg = 0;
-        float *sc = malloc(sizeof(float) * 3 * (nn * (NA + 2) + 2 * nn));
-        if (!ax || !sg || !sc) { free(ax); free(sg); free(sc); free(cc); free(star); free(rest); goto out; }
-        const double rho = 0.3 * lmin;
-        int lab = 0; /* the labelled neighbour j: the one whose angle theta_j opens nearest -45 degrees */
-        double lbest = INFINITY;
-        for (int q = 0; q < nn; q++) {
-            double mid = 0.5 * (ang[q] + (q + 1 < nn ? ang[q + 1] : ang[0] + 2 * M_PI)), dd = fabs(remainder(mid + M_PI / 4, 2 * M_PI));
-            if (dd < lbest) { lbest = dd; lab = q; }
-        }
-        for (int q = 0; q < nn; q++) {
-            int j = nb[q], j1 = nb[(q + 1) % nn];
-            sg[2 * nsg] = c; sg[2 * nsg + 1] = j; set3(sc + 3 * nsg++, C_DARK);
-            sg[2 * nsg] = j; sg[2 * nsg + 1] = j1; set3(sc + 3 * nsg++, C_DARK);
-        }
-        sd_render_lines(r, x, nsg, sg, sc, 2.5f);
-        nsg = 0;
-        for (int q = lab; q == lab; q++) {
-            int j = nb[q], j1 = nb[(q + 1) % nn];
-            double u[3], v[3], nu_ = 0, nv_ = 0;
-            for (int k = 0; k < 3; k++) { u[k] = x[3 * j + k] - pc[k]; v[k] = x[3 * j1 + k] - pc[k]; nu_ += u[k] * u[k]; nv_ += v[k] * v[k]; }
-            nu_ = sqrt(nu_); nv_ = sqrt(nv_);
-            double rq = rho;
-            for (int s = 0; s <= NA; s++) {
-                double w = (double)s / NA, p[3], np = 0;
-                for (int k = 0; k < 3; k++) { p[k] = (1 - w) * u[k] / nu_ + w * v[k] / nv_; np += p[k] * p[k]; }
-                np = sqrt(np);
-                for (int k = 0; k < 3; k++) ax[3 * (q * (NA + 1) + s) + k] = pc[k] + rq * p[k] / np;
-                if (s) { sg[2 * nsg] = q * (NA + 1) + s - 1; sg[2 * nsg + 1] = q * (NA + 1) + s; set3(sc + 3 * nsg++, C_ARC); }
-            }
-        }
-        sd_render_lines(r, ax, nsg, sg, sc, 3.0f);
-        float sc2[3 * 65];
-        double sp[3 * 65];
-        memcpy(sp, pc, 3 * sizeof(double));
-        set3(sc2, C_RED);
-        for (int q = 0; q < nn; q++) { memcpy(sp + 3 * (q + 1), x + 3 * nb[q], 3 * sizeof(double)); set3(sc2 + 3 * (q + 1), C_DARK); }
-        sd_render_spheres(r, nn + 1, sp, 0.06 * lmin, sc2);
-        /* label positions for the plot: pixel coordinates from the top-left corner */
-        double px, py, q3[3], mid[3];
-        const int js[2] = {nb[lab], nb[(lab + 1) % nn]};
-        for (int k = 0; k < 3; k++) mid[k] = (x[3 * js[0] + k] + x[3 * js[1] + k]) / 2 - pc[k];
-        double lm = sqrt(mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2]);
-        printf("label\tpx\tpy\t# label anchors; vertex %d of %s (reference r = %.4f), %d neighbours\n", c, file, hypot(x0[3 * c], x0[3 * c + 1]), nn);
-        for (int k = 0; k < 3; k++) q3[k] = pc[k] - 1.1 * rho * mid[k] / lm; /* r_i: on the side away from theta_j */
-        sd_render_project(r, q3, &px, &py);
-        printf("r_i\t%.2f\t%.2f\n", px, py);
-        for (int q = 0; q < 2; q++) {
-            for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.14 * (x[3 * js[q] + k] - pc[k]);
-            sd_render_project(r, q3, &px, &py);
-            printf("%s\t%.2f\t%.2f\n", q ? "r_j1" : "r_j", px, py);
-        }
-        for (int k = 0; k < 3; k++) q3[k] = pc[k] + 1.9 * rho * mid[k] / lm;
-        sd_render_project(r, q3, &px, &py);
-        printf("theta_j\t%.2f\t%.2f\n", px, py);
-        int opp = (lab + nn / 2) % nn;
-        for (int k = 0; k < 3; k++) q3[k] = (pc[k] + x[3 * nb[opp] + k] + x[3 * nb[(opp + 1) % nn] + k]) / 3;
-        sd_render_project(r, q3, &px, &py);
-        printf("A_i\t%.2f\t%.2f\n", px, py);
-        free(ax); free(sg); free(sc); free(cc); free(star); free(rest);
+        if (draw_one_ring(r, file, ring_xy, nv, nt, x, x0, tri, vc, lc, nu, edges, elev, azim, hh, have_centre ? centre : NULL, h.err, sizeof h.err)) goto out;
         goto write;
     }
     sd_render_camera(r, elev, azim, ctr, hh);
