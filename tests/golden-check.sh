@@ -18,6 +18,9 @@ git worktree add --detach -q "$tmp/ref" "$ref" || { echo "golden: cannot check o
 (cd "$tmp/ref" && make -s bin/snapdisk > "$tmp/build.log" 2>&1) || { tail -5 "$tmp/build.log"; echo "golden: $ref does not build"; echo "golden: 0 identical, 1 differ"; exit 1; }
 make -s bin/snapdisk > /dev/null || { echo "golden: this tree does not build"; exit 1; }
 volatile='wall_time_s|created|version|blas_core|blas_core_source'
+# SD_GOLDEN_IGNORE: a regular expression of further root attributes to leave out, e.g. the scene
+# keys that this tree adds and REF does not write
+[ -n "${SD_GOLDEN_IGNORE:-}" ] && volatile="$volatile|$SD_GOLDEN_IGNORE"
 # the attributes of every object but the volatile root ones, as text
 attrs() { h5dump -A "$1" | awk -v vol="^($volatile)\$" '
   /^ *GROUP "\/" \{/ {root = 1} /^ *(GROUP|DATASET) "/ && !/"\/"/ {root = 0}
