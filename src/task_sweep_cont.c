@@ -470,6 +470,165 @@ static int nonrigid_lambda(sc_t *c, const sd_model *mfree, double alpha, const d
     return rc;
 }
 
+/* The energy barriers (see the header): at every grid alpha where an unstable curved state separates
+ * a stable flat state from a stable curved one, at the bifurcation points and at the folds of the
+ * branches with an unstable part; ascending alpha. */
+typedef struct {
+    int n;
+    double *alpha, *Eu, *dflat, *ddome; /* alpha, E of the unstable state, Delta E out of the flat state and out of the dome */
+} barriers_t;
+
+static void barriers_free(barriers_t *B) { free(B->alpha); free(B->Eu); free(B->dflat); free(B->ddome); }
+
+/* Returns 0, or 1 (out of memory). */
+static int barriers(const sc_t *c, barriers_t *B)
+{
+    const sd_params *p = c->p;
+    const size_t nbmax = (size_t)c->n + MAX_FOLDS + MAX_PF;
+    int nb = 0;
+    B->alpha = malloc(sizeof(double) * nbmax); B->Eu = malloc(sizeof(double) * nbmax);
+    B->dflat = malloc(sizeof(double) * nbmax); B->ddome = malloc(sizeof(double) * nbmax);
+    if (!B->alpha || !B->Eu || !B->dflat || !B->ddome) return 1;
+    {
+        double *const *C = c->col;
+        for (int r = 0; r < c->n; r++) {
+            /* (an unstable state near the bifurcation point can be lower than dz_flat: it is the
+             * branch, not the height, that tells it from the flat state) */
+            if (C[K_BRANCH][r] < 1 || !C[K_GRID][r] || C[K_STABLE][r]) continue;
+            double a = C[K_ALPHA][r], Eu = C[K_E][r], Ef = NAN, Ed = NAN;
+            int dup = 0;
+            for (int q = 0; q < nb; q++) if (B->alpha[q] == a) { dup = 1; if (Eu < B->Eu[q]) B->Eu[q] = Eu; }
+            if (dup) continue;
+            for (int q = 0; q < c->n; q++) {
+                if (C[K_ALPHA][q] != a || !C[K_GRID][q] || !C[K_STABLE][q]) continue;
+                if (C[K_BRANCH][q] == 0) Ef = C[K_E][q];
+                else if (C[K_DZ][q] > p->dz_flat && !(Ed <= C[K_E][q])) Ed = C[K_E][q];
+            }
+            if (!isfinite(Ef) || !isfinite(Ed)) continue;
+            B->alpha[nb] = a; B->Eu[nb] = Eu; B->dflat[nb] = Ef; B->ddome[nb] = Ed; nb++;
+        }
+        /* the bifurcation points: the unstable state is the flat one itself (Delta E_flat = 0), the
+         * barrier from a stable curved state there is the largest of its side */
+        for (int q = 0; q < c->npf; q++) {
+            double a = c->pf_alpha[q], Ef = NAN, Ed = NAN;
+            for (int r = 0; r < c->n; r++) {
+                if (C[K_ALPHA][r] != a) continue;
+                if (C[K_BRANCH][r] == 0) Ef = C[K_E][r];
+                else if (C[K_GRID][r] == 2 && C[K_STABLE][r] && C[K_DZ][r] > p->dz_flat && !(Ed <= C[K_E][r])) Ed = C[K_E][r];
+            }
+            if (!isfinite(Ef) || !isfinite(Ed) || !(Ed < Ef)) continue;
+            B->alpha[nb] = a; B->Eu[nb] = Ef; B->dflat[nb] = Ef; B->ddome[nb] = Ed; nb++;
+        }
+        /* the folds of the branches with an unstable part: their end points (Delta E_dome = 0 there) */
+        for (int f = 0; f < c->nfold; f++) {
+            int has = 0;
+            for (int r = 0; r < c->n; r++)
+                if (C[K_BRANCH][r] == c->fold[f].branch && !C[K_STABLE][r]) has = 1; /* (any row: a narrow band may hold no grid alpha) */
+            /* ... and a stable flat state there (the nearest flat row) */
+            int nr_ = -1;
+            for (int r = 0; r < c->n; r++)
+                if (C[K_BRANCH][r] == 0 && (nr_ < 0 || fabs(C[K_ALPHA][r] - c->fold[f].alpha) < fabs(C[K_ALPHA][nr_] - c->fold[f].alpha))) nr_ = r;
+            if (!has || nr_ < 0 || !C[K_STABLE][nr_] || !isfinite(c->fold[f].E_flat)) continue;
+            B->alpha[nb] = c->fold[f].alpha; B->Eu[nb] = c->fold[f].E; B->dflat[nb] = c->fold[f].E_flat; B->ddome[nb] = c->fold[f].E; nb++;
+        }
+        /* ascending alpha */
+        for (int i = 1; i < nb; i++)
+            for (int k = i; k > 0 && B->alpha[k] < B->alpha[k - 1]; k--) {
+                double *arr[4] = {B->alpha, B->Eu, B->dflat, B->ddome};
+                for (int q = 0; q < 4; q++) { double t = arr[q][k]; arr[q][k] = arr[q][k - 1]; arr[q][k - 1] = t; }
+            }
+        for (int i = 0; i < nb; i++) { B->dflat[i] = B->Eu[i] - B->dflat[i]; B->ddome[i] = B->Eu[i] - B->ddome[i]; }
+    }
+    B->n = nb;
+    return 0;
+}
+
+/* continuation/, barrier/, mesh/ and the results. Returns 0, or non-zero (message in err). */
+static int write_output(sc_t *c, const sd_mesh *m, const barriers_t *B, sd_h5 *h, char *err, size_t errlen)
+{
+    const sd_params *p = c->p;
+    int rc = 0;
+    {
+        char path[96];
+        for (int k = 0; k < K_NCOL && !rc; k++) {
+            if (k == K_EPOT && !p->attraction) continue;
+            snprintf(path, sizeof path, "continuation/%s", k_name[k]);
+            if (sd_h5_series(h, path, c->col[k], (size_t)c->n, k_unit[k], k_desc[k])) rc = 1;
+        }
+        if (!rc && B->n > 0 &&
+            (sd_h5_series(h, "barrier/alpha", B->alpha, (size_t)B->n, "1", "swelling factor (the sweep grid, and the folds)") ||
+             sd_h5_series(h, "barrier/E_unstable", B->Eu, (size_t)B->n, "k_out R^2", "energy of the lowest unstable curved state at this alpha") ||
+             sd_h5_series(h, "barrier/dE_flat", B->dflat, (size_t)B->n, "k_out R^2", "barrier from the stable flat state: E_unstable - E_flat") ||
+             sd_h5_series(h, "barrier/dE_dome", B->ddome, (size_t)B->n, "k_out R^2", "barrier from the stable curved state: E_unstable - E_dome")))
+            rc = 1;
+        sd_h5_attr_int(h, "mesh", "vertices", m->nv);
+        sd_h5_attr_int(h, "mesh", "edges", m->ne);
+        sd_h5_attr_int(h, "mesh", "triangles", m->nt);
+        sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
+        sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices, counter-clockwise from +z");
+        /* results */
+        double bmax_f = NAN, bmax_d = NAN;
+        for (int i = 0; i < B->n; i++) {
+            if (!(bmax_f >= B->dflat[i])) bmax_f = B->dflat[i];
+            if (!(bmax_d >= B->ddome[i])) bmax_d = B->ddome[i];
+        }
+        /* the thresholds by sd_critical_alpha (task critical), for comparison */
+        double crit[2] = {NAN, NAN};
+        int nfe;
+        char e2[256] = "";
+        if (p->alpha_max > 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &crit[0], &nfe, e2, sizeof e2))
+            fprintf(stderr, "snapdisk: warning: critical alpha (alpha > 1): %s\n", e2), crit[0] = NAN;
+        if (!c->framed && p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &crit[1], &nfe, e2, sizeof e2))
+            fprintf(stderr, "snapdisk: warning: critical alpha (alpha < 1): %s\n", e2), crit[1] = NAN;
+        double pf_up = NAN, pf_dn = NAN;
+        for (int q = 0; q < c->npf; q++) {
+            if (c->pf_side[q] > 0 && !isfinite(pf_up)) pf_up = c->pf_alpha[q];
+            if (c->pf_side[q] < 0 && !isfinite(pf_dn)) pf_dn = c->pf_alpha[q];
+        }
+        /* the fold of branch 1 (framed disk: where the dome ends on decreasing alpha) */
+        const fold_t *f1 = NULL;
+        for (int f = 0; f < c->nfold; f++) if (c->fold[f].branch == 1) { f1 = &c->fold[f]; break; }
+        struct { const char *n; double v; const char *u, *d; } R[32];
+        int nr = 0;
+#define RES(N, V, U, D) do { R[nr].n = (N); R[nr].v = (V); R[nr].u = (U); R[nr].d = (D); nr++; } while (0)
+        if (c->framed) {
+            RES("alpha_c_f", pf_up, "1", "flat framed state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
+            RES("alpha_c_f_cont", pf_up, "1", "the same, under the name fig-8-results.tsv gives it beside the kick sweep's alpha_c_f");
+            RES("alpha_c_f_critical", crit[0], "1", "the same threshold by task critical's root finder (sd_critical_alpha), for comparison");
+            RES("alpha_c3_f", f1 ? f1->alpha : NAN, "1", "flat again on decreasing alpha: the fold of the dome branch (where it ends)");
+            RES("alpha_c3_f_fold", f1 ? f1->alpha : NAN, "1", "the fold of the branch born at alpha_c_f (dalpha/ds = 0)");
+            RES("lambda_fold", f1 ? f1->lam : NAN, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)");
+            RES("dalpha_ds_fold", f1 ? f1->ta : NAN, "1", "alpha component of the unit tangent at the located fold (0 at an exact fold)");
+            RES("barrier_flat_max", bmax_f, "k_out R^2", "largest barrier from the flat state to the unstable branch in the genuine band (at the fold)");
+            RES("barrier_dome_max", bmax_d, "k_out R^2", "largest barrier from the dome to the unstable branch in the genuine band");
+        } else {
+            RES("alpha_c_e", pf_up, "1", "flat state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
+            RES("alpha_c_e_cont", pf_up, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_e");
+            RES("alpha_c_e_critical", crit[0], "1", "the same threshold by sd_critical_alpha (in-plane relaxed flat state, out-of-plane block)");
+            RES("alpha_c_h", pf_dn, "1", "flat state unstable below: the bifurcation point on the continued flat branch");
+            RES("alpha_c_h_cont", pf_dn, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_h");
+            RES("alpha_c_h_critical", crit[1], "1", "the same threshold by sd_critical_alpha");
+            for (int g = 0; g < c->ngauge && g < 2; g++) {
+                RES(g ? "gauge_check_lambda_2" : "gauge_check_lambda_1", c->gauge_l[g], "k_out", "lowest eigenvalue of the gauged Hessian at an end of the flat branch");
+                RES(g ? "gauge_check_lambda_nonrigid_2" : "gauge_check_lambda_nonrigid_1", c->gauge_lnr[g], "k_out", "lambda_nonrigid of the ungauged Hessian at the same state (same sign)");
+            }
+            if (c->nfold > 0) RES("alpha_fold_1", c->fold[0].alpha, "1", "the first fold found on a bifurcating branch");
+        }
+        RES("branches", (double)(c->nbranch + 1), "1", "branches traced (the flat branch and those born at its bifurcation points)");
+        RES("folds", (double)c->nfold, "1", "folds located on the branches");
+        RES("points", (double)c->n, "1", "equilibria written (group continuation)");
+        RES("newton_iterations", (double)(c->newton_it + c->flat.newton_it), "1", "Newton iterations in the whole run");
+        RES("hessians", (double)(c->hessians + c->flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)");
+        RES("d_alpha", p->d_alpha, "1", "sweep grid step (the points comparable with the kick sweep)");
+        RES("dz_flat", p->dz_flat, "R", "height below which a shape counts as flat");
+#undef RES
+        for (int q = 0; q < nr && !rc; q++)
+            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+    }
+    return rc;
+}
+
 int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -584,141 +743,11 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     }
     fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
-    int nb = 0;
-    const size_t nbmax = (size_t)c.n + MAX_FOLDS + MAX_PF;
-    double *ba = malloc(sizeof(double) * nbmax), *bu = malloc(sizeof(double) * nbmax);
-    double *bf_ = malloc(sizeof(double) * nbmax), *bdm = malloc(sizeof(double) * nbmax);
-    if (!ba || !bu || !bf_ || !bdm) { free(ba); free(bu); free(bf_); free(bdm); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    {
-        double **C = c.col;
-        for (int r = 0; r < c.n; r++) {
-            /* (an unstable state near the bifurcation point can be lower than dz_flat: it is the
-             * branch, not the height, that tells it from the flat state) */
-            if (C[K_BRANCH][r] < 1 || !C[K_GRID][r] || C[K_STABLE][r]) continue;
-            double a = C[K_ALPHA][r], Eu = C[K_E][r], Ef = NAN, Ed = NAN;
-            int dup = 0;
-            for (int q = 0; q < nb; q++) if (ba[q] == a) { dup = 1; if (Eu < bu[q]) bu[q] = Eu; }
-            if (dup) continue;
-            for (int q = 0; q < c.n; q++) {
-                if (C[K_ALPHA][q] != a || !C[K_GRID][q] || !C[K_STABLE][q]) continue;
-                if (C[K_BRANCH][q] == 0) Ef = C[K_E][q];
-                else if (C[K_DZ][q] > p->dz_flat && !(Ed <= C[K_E][q])) Ed = C[K_E][q];
-            }
-            if (!isfinite(Ef) || !isfinite(Ed)) continue;
-            ba[nb] = a; bu[nb] = Eu; bf_[nb] = Ef; bdm[nb] = Ed; nb++;
-        }
-        /* the bifurcation points: the unstable state is the flat one itself (Delta E_flat = 0), the
-         * barrier from a stable curved state there is the largest of its side */
-        for (int q = 0; q < c.npf; q++) {
-            double a = c.pf_alpha[q], Ef = NAN, Ed = NAN;
-            for (int r = 0; r < c.n; r++) {
-                if (C[K_ALPHA][r] != a) continue;
-                if (C[K_BRANCH][r] == 0) Ef = C[K_E][r];
-                else if (C[K_GRID][r] == 2 && C[K_STABLE][r] && C[K_DZ][r] > p->dz_flat && !(Ed <= C[K_E][r])) Ed = C[K_E][r];
-            }
-            if (!isfinite(Ef) || !isfinite(Ed) || !(Ed < Ef)) continue;
-            ba[nb] = a; bu[nb] = Ef; bf_[nb] = Ef; bdm[nb] = Ed; nb++;
-        }
-        /* the folds of the branches with an unstable part: their end points (Delta E_dome = 0 there) */
-        for (int f = 0; f < c.nfold; f++) {
-            int has = 0;
-            for (int r = 0; r < c.n; r++)
-                if (C[K_BRANCH][r] == c.fold[f].branch && !C[K_STABLE][r]) has = 1; /* (any row: a narrow band may hold no grid alpha) */
-            /* ... and a stable flat state there (the nearest flat row) */
-            int nr_ = -1;
-            for (int r = 0; r < c.n; r++)
-                if (C[K_BRANCH][r] == 0 && (nr_ < 0 || fabs(C[K_ALPHA][r] - c.fold[f].alpha) < fabs(C[K_ALPHA][nr_] - c.fold[f].alpha))) nr_ = r;
-            if (!has || nr_ < 0 || !C[K_STABLE][nr_] || !isfinite(c.fold[f].E_flat)) continue;
-            ba[nb] = c.fold[f].alpha; bu[nb] = c.fold[f].E; bf_[nb] = c.fold[f].E_flat; bdm[nb] = c.fold[f].E; nb++;
-        }
-        /* ascending alpha */
-        for (int i = 1; i < nb; i++)
-            for (int k = i; k > 0 && ba[k] < ba[k - 1]; k--) {
-                double *arr[4] = {ba, bu, bf_, bdm};
-                for (int q = 0; q < 4; q++) { double t = arr[q][k]; arr[q][k] = arr[q][k - 1]; arr[q][k - 1] = t; }
-            }
-        for (int i = 0; i < nb; i++) { bf_[i] = bu[i] - bf_[i]; bdm[i] = bu[i] - bdm[i]; }
-    }
+    barriers_t Bv = {0};
+    if (barriers(&c, &Bv)) { barriers_free(&Bv); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     /* ---- output ---- */
-    {
-        char path[96];
-        for (int k = 0; k < K_NCOL && !rc; k++) {
-            if (k == K_EPOT && !p->attraction) continue;
-            snprintf(path, sizeof path, "continuation/%s", k_name[k]);
-            if (sd_h5_series(h, path, c.col[k], (size_t)c.n, k_unit[k], k_desc[k])) rc = 1;
-        }
-        if (!rc && nb > 0 &&
-            (sd_h5_series(h, "barrier/alpha", ba, (size_t)nb, "1", "swelling factor (the sweep grid, and the folds)") ||
-             sd_h5_series(h, "barrier/E_unstable", bu, (size_t)nb, "k_out R^2", "energy of the lowest unstable curved state at this alpha") ||
-             sd_h5_series(h, "barrier/dE_flat", bf_, (size_t)nb, "k_out R^2", "barrier from the stable flat state: E_unstable - E_flat") ||
-             sd_h5_series(h, "barrier/dE_dome", bdm, (size_t)nb, "k_out R^2", "barrier from the stable curved state: E_unstable - E_dome")))
-            rc = 1;
-        sd_h5_attr_int(h, "mesh", "vertices", m->nv);
-        sd_h5_attr_int(h, "mesh", "edges", m->ne);
-        sd_h5_attr_int(h, "mesh", "triangles", m->nt);
-        sd_h5_array2(h, "mesh/x0", m->x0, (size_t)m->nv, 3, "R", "flat reference positions");
-        sd_h5_iarray2(h, "mesh/triangles", m->tri, (size_t)m->nt, 3, "vertex indices, counter-clockwise from +z");
-        /* results */
-        double bmax_f = NAN, bmax_d = NAN;
-        for (int i = 0; i < nb; i++) {
-            if (!(bmax_f >= bf_[i])) bmax_f = bf_[i];
-            if (!(bmax_d >= bdm[i])) bmax_d = bdm[i];
-        }
-        /* the thresholds by sd_critical_alpha (task critical), for comparison */
-        double crit[2] = {NAN, NAN};
-        int nfe;
-        char e2[256] = "";
-        if (p->alpha_max > 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &crit[0], &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: critical alpha (alpha > 1): %s\n", e2), crit[0] = NAN;
-        if (!c.framed && p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &crit[1], &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: critical alpha (alpha < 1): %s\n", e2), crit[1] = NAN;
-        double pf_up = NAN, pf_dn = NAN;
-        for (int q = 0; q < c.npf; q++) {
-            if (c.pf_side[q] > 0 && !isfinite(pf_up)) pf_up = c.pf_alpha[q];
-            if (c.pf_side[q] < 0 && !isfinite(pf_dn)) pf_dn = c.pf_alpha[q];
-        }
-        /* the fold of branch 1 (framed disk: where the dome ends on decreasing alpha) */
-        const fold_t *f1 = NULL;
-        for (int f = 0; f < c.nfold; f++) if (c.fold[f].branch == 1) { f1 = &c.fold[f]; break; }
-        struct { const char *n; double v; const char *u, *d; } R[32];
-        int nr = 0;
-#define RES(N, V, U, D) do { R[nr].n = (N); R[nr].v = (V); R[nr].u = (U); R[nr].d = (D); nr++; } while (0)
-        if (c.framed) {
-            RES("alpha_c_f", pf_up, "1", "flat framed state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
-            RES("alpha_c_f_cont", pf_up, "1", "the same, under the name fig-8-results.tsv gives it beside the kick sweep's alpha_c_f");
-            RES("alpha_c_f_critical", crit[0], "1", "the same threshold by task critical's root finder (sd_critical_alpha), for comparison");
-            RES("alpha_c3_f", f1 ? f1->alpha : NAN, "1", "flat again on decreasing alpha: the fold of the dome branch (where it ends)");
-            RES("alpha_c3_f_fold", f1 ? f1->alpha : NAN, "1", "the fold of the branch born at alpha_c_f (dalpha/ds = 0)");
-            RES("lambda_fold", f1 ? f1->lam : NAN, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)");
-            RES("dalpha_ds_fold", f1 ? f1->ta : NAN, "1", "alpha component of the unit tangent at the located fold (0 at an exact fold)");
-            RES("barrier_flat_max", bmax_f, "k_out R^2", "largest barrier from the flat state to the unstable branch in the genuine band (at the fold)");
-            RES("barrier_dome_max", bmax_d, "k_out R^2", "largest barrier from the dome to the unstable branch in the genuine band");
-        } else {
-            RES("alpha_c_e", pf_up, "1", "flat state unstable above: the bifurcation point on the continued flat branch (root of lambda_min)");
-            RES("alpha_c_e_cont", pf_up, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_e");
-            RES("alpha_c_e_critical", crit[0], "1", "the same threshold by sd_critical_alpha (in-plane relaxed flat state, out-of-plane block)");
-            RES("alpha_c_h", pf_dn, "1", "flat state unstable below: the bifurcation point on the continued flat branch");
-            RES("alpha_c_h_cont", pf_dn, "1", "the same, under the name fig-5-results.tsv gives it beside the kick sweep's alpha_c_h");
-            RES("alpha_c_h_critical", crit[1], "1", "the same threshold by sd_critical_alpha");
-            for (int g = 0; g < c.ngauge && g < 2; g++) {
-                RES(g ? "gauge_check_lambda_2" : "gauge_check_lambda_1", c.gauge_l[g], "k_out", "lowest eigenvalue of the gauged Hessian at an end of the flat branch");
-                RES(g ? "gauge_check_lambda_nonrigid_2" : "gauge_check_lambda_nonrigid_1", c.gauge_lnr[g], "k_out", "lambda_nonrigid of the ungauged Hessian at the same state (same sign)");
-            }
-            if (c.nfold > 0) RES("alpha_fold_1", c.fold[0].alpha, "1", "the first fold found on a bifurcating branch");
-        }
-        RES("branches", (double)(c.nbranch + 1), "1", "branches traced (the flat branch and those born at its bifurcation points)");
-        RES("folds", (double)c.nfold, "1", "folds located on the branches");
-        RES("points", (double)c.n, "1", "equilibria written (group continuation)");
-        RES("newton_iterations", (double)(c.newton_it + c.flat.newton_it), "1", "Newton iterations in the whole run");
-        RES("hessians", (double)(c.hessians + c.flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)");
-        RES("d_alpha", p->d_alpha, "1", "sweep grid step (the points comparable with the kick sweep)");
-        RES("dz_flat", p->dz_flat, "R", "height below which a shape counts as flat");
-#undef RES
-        for (int q = 0; q < nr && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
-        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-    }
-    free(ba); free(bu); free(bf_); free(bdm);
+    rc = write_output(&c, m, &Bv, h, err, errlen);
+    barriers_free(&Bv);
     (void)nthreads;
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
