@@ -422,6 +422,68 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
     *ad = alpha_of_t(tdn, L);
 }
 
+/* what the results need besides the run's state */
+typedef struct {
+    const double *cyc;
+    int pc, periodic_cycle, integrated, end_fold;
+    double ret_err, ret_last, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
+    double au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, bead_radius;
+    long newton_it, flat_newton_it, bdf_steps, jacobians;
+} dyn_out;
+
+/* The dynamic protocol's results. Returns 0, or non-zero. */
+static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
+{
+    const sd_params *p = c->p;
+    const double rate = p->profile == SD_PROFILE_SINE ? M_PI * (p->swim_alpha_max - 1.0) / p->T_sw : 2.0 * (p->swim_alpha_max - 1.0) / p->T_sw;
+    struct { const char *n; double v; const char *u, *d; } R[] = {
+        {"dz_com_per_cycle", o->cyc[o->pc], "R", "net displacement per cycle: that of the periodic stroke (the first cycle that returned to its start; else the last cycle), negative = towards -z"},
+        {"dz_com_cycle1", o->cyc[0], "R", "net displacement in the first cycle"},
+        {"dz_com_10_cycles", c->col[D_ZCOM][c->n - 1], "R", "net displacement after all cycles"},
+        {"cycles_to_periodic", o->periodic_cycle >= 0 ? (double)(o->periodic_cycle + 1) : NAN, "1", "the cycle whose shape first returned to its own start to 1e-7 R (1: the first cycle is already the periodic stroke)"},
+        {"periodic_reached", o->periodic_cycle >= 0 ? 1.0 : 0.0, "1", "1: a cycle returned to its start to 1e-7 R; 0: none within swim.cycles (the results are the last cycle's)"},
+        {"cycle_return_error", o->periodic_cycle >= 0 ? o->ret_err : o->ret_last, "R", "largest distance of a bead's shape position after the periodic cycle (else the last) from where it started"},
+        {"cycles_integrated", (double)o->integrated, "1", "cycles integrated (swim.periodic: the others repeat the periodic stroke)"},
+        {"period", p->T_sw, "eta R / k_out", "the swelling period swim.T_sw"},
+        {"swelling_rate", rate, "1 / (eta R / k_out)", "d alpha / dt at alpha_c,f's side of the cycle: 2 (alpha_max - 1)/T for the ramp, its largest value pi (alpha_max - 1)/T for the sine"},
+        {"alpha_c_f", o->acf, "1", "where the flat branch (no imperfection) loses stability, from this run's continuation (Brent on lambda_min)"},
+        {"alpha_end_bias", o->a_end, "1", "where the biased branch ends (its fold, or where it loses stability), by natural continuation and bisection in this run"},
+        {"end_bias_fold", isfinite(o->a_end) ? (double)o->end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium (a fold); 0: it finds an unstable one (the biased branch loses stability to another mode)"},
+        {"lambda_end_bias", o->lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
+        {"critical_mode_axisymmetry", o->axi, "1", "fraction of the imperfection's mode's z norm in its ring averages (the critical mode's, or the spread's)"},
+        {"imperfection_modes", (double)c->modes_used, "1", "modes of the flat state at alpha_c,f the imperfection spans (swim.bias_modes, a cluster never cut)"},
+        {"shape_axisymmetry_alpha_max", c->axi_amax, "1", "fraction of the z norm of the first cycle's shape at alpha_max in its ring averages (1: an axisymmetric dome)"},
+        {"growth_slope", o->slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
+        {"alpha_exit_seed", o->a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
+        {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},
+        {"bias_force_max", c->md->bias ? o->fmax_b : NAN, "k_out R", "the largest component of the bias force b H v"},
+        {"bias_stiffness", o->lam1, "k_out", "the imperfection shape's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * H v)"},
+        {"alpha_snap_up", o->au, "1", "alpha where the shape height rises fastest in the periodic cycle (the snap up)"},
+        {"alpha_snap_down", o->ad, "1", "alpha where it falls fastest after that (the snap down; possibly in the next cycle's rise)"},
+        {"phase_snap_up", isfinite(o->tu) ? o->tu - o->pc : NAN, "T_sw", "time of the snap up within the periodic cycle"},
+        {"phase_snap_down", isfinite(o->td) ? o->td - o->pc : NAN, "T_sw", "time of the snap down within the periodic cycle (> 1: after its end)"},
+        {"alpha_snap", o->au, "1", "alpha of the snap up (= alpha_snap_up)"},
+        {"alpha_snap_up_cycle1", o->au1, "1", "alpha_snap_up of the first cycle (with imperfection = seed: the seed's own passage)"},
+        {"phase_snap_up_cycle1", o->tu1, "T_sw", "its time in the first cycle"},
+        {"alpha_snap_down_cycle1", o->ad1, "1", "alpha_snap_down of the first cycle"},
+        {"delay_up", o->au - o->acf, "1", "alpha_snap_up - alpha_c,f"},
+        {"delay_up_bias", o->au - o->a_end, "1", "alpha_snap_up - alpha_end_bias (the delay past the biased branch's end)"},
+        {"dz_max", o->dzmax, "R", "largest shape height in the first cycle"},
+        {"z_com_max_cycle1", o->zmax1, "R", "largest z_com in the first cycle"},
+        {"bead_radius", o->bead_radius, "R", "bead radius a"},
+        {"bdf_steps", (double)o->bdf_steps, "1", "BDF steps of all integrated cycles"},
+        {"jacobians", (double)o->jacobians, "1", "Jacobians (Hessian and dense mobility map each) of all integrated cycles"},
+        {"newton_iterations", (double)(o->newton_it + o->flat_newton_it), "1", "Newton iterations of the set-up (the flat branch to alpha_c,f, the biased branch)"},
+        {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "mobility products in the whole run"},
+        {"wall_setup", o->w_setup, "s", "wall time of the set-up: the continuation to alpha_c,f, the critical mode, the biased branch"},
+        {"wall_cycle", o->integrated ? o->w_cycles / o->integrated : NAN, "s", "wall time per integrated cycle (the BDF integration)"},
+        {"snap_frames_truncated", c->rec ? (double)c->rec->full : NAN, "1", "1: the snap frames' cap was reached and later frames were dropped"},
+    };
+    for (size_t q = 0; q < sizeof R / sizeof R[0]; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
+    return 0;
+}
+
 int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
@@ -606,52 +668,10 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             rc = 1;
         double dzmax = 0, zmax1 = -INFINITY;
         for (int r = 0; r <= cstart[1]; r++) { dzmax = fmax(dzmax, c.col[D_DZ][r]); zmax1 = fmax(zmax1, c.col[D_ZCOM][r]); }
-        const double rate = p->profile == SD_PROFILE_SINE ? M_PI * (p->swim_alpha_max - 1.0) / p->T_sw : 2.0 * (p->swim_alpha_max - 1.0) / p->T_sw;
-        struct { const char *n; double v; const char *u, *d; } R[] = {
-            {"dz_com_per_cycle", cyc[pc], "R", "net displacement per cycle: that of the periodic stroke (the first cycle that returned to its start; else the last cycle), negative = towards -z"},
-            {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
-            {"dz_com_10_cycles", c.col[D_ZCOM][c.n - 1], "R", "net displacement after all cycles"},
-            {"cycles_to_periodic", periodic_cycle >= 0 ? (double)(periodic_cycle + 1) : NAN, "1", "the cycle whose shape first returned to its own start to 1e-7 R (1: the first cycle is already the periodic stroke)"},
-            {"periodic_reached", periodic_cycle >= 0 ? 1.0 : 0.0, "1", "1: a cycle returned to its start to 1e-7 R; 0: none within swim.cycles (the results are the last cycle's)"},
-            {"cycle_return_error", periodic_cycle >= 0 ? ret_err : ret_last, "R", "largest distance of a bead's shape position after the periodic cycle (else the last) from where it started"},
-            {"cycles_integrated", (double)integrated, "1", "cycles integrated (swim.periodic: the others repeat the periodic stroke)"},
-            {"period", p->T_sw, "eta R / k_out", "the swelling period swim.T_sw"},
-            {"swelling_rate", rate, "1 / (eta R / k_out)", "d alpha / dt at alpha_c,f's side of the cycle: 2 (alpha_max - 1)/T for the ramp, its largest value pi (alpha_max - 1)/T for the sine"},
-            {"alpha_c_f", acf, "1", "where the flat branch (no imperfection) loses stability, from this run's continuation (Brent on lambda_min)"},
-            {"alpha_end_bias", a_end, "1", "where the biased branch ends (its fold, or where it loses stability), by natural continuation and bisection in this run"},
-            {"end_bias_fold", isfinite(a_end) ? (double)end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium (a fold); 0: it finds an unstable one (the biased branch loses stability to another mode)"},
-            {"lambda_end_bias", lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
-            {"critical_mode_axisymmetry", axi, "1", "fraction of the imperfection's mode's z norm in its ring averages (the critical mode's, or the spread's)"},
-            {"imperfection_modes", (double)c.modes_used, "1", "modes of the flat state at alpha_c,f the imperfection spans (swim.bias_modes, a cluster never cut)"},
-            {"shape_axisymmetry_alpha_max", c.axi_amax, "1", "fraction of the z norm of the first cycle's shape at alpha_max in its ring averages (1: an axisymmetric dome)"},
-            {"growth_slope", slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
-            {"alpha_exit_seed", a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
-            {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},
-            {"bias_force_max", c.md->bias ? fmax_b : NAN, "k_out R", "the largest component of the bias force b H v"},
-            {"bias_stiffness", lam1, "k_out", "the imperfection shape's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * H v)"},
-            {"alpha_snap_up", au, "1", "alpha where the shape height rises fastest in the periodic cycle (the snap up)"},
-            {"alpha_snap_down", ad, "1", "alpha where it falls fastest after that (the snap down; possibly in the next cycle's rise)"},
-            {"phase_snap_up", isfinite(tu) ? tu - pc : NAN, "T_sw", "time of the snap up within the periodic cycle"},
-            {"phase_snap_down", isfinite(td) ? td - pc : NAN, "T_sw", "time of the snap down within the periodic cycle (> 1: after its end)"},
-            {"alpha_snap", au, "1", "alpha of the snap up (= alpha_snap_up)"},
-            {"alpha_snap_up_cycle1", au1, "1", "alpha_snap_up of the first cycle (with imperfection = seed: the seed's own passage)"},
-            {"phase_snap_up_cycle1", tu1, "T_sw", "its time in the first cycle"},
-            {"alpha_snap_down_cycle1", ad1, "1", "alpha_snap_down of the first cycle"},
-            {"delay_up", au - acf, "1", "alpha_snap_up - alpha_c,f"},
-            {"delay_up_bias", au - a_end, "1", "alpha_snap_up - alpha_end_bias (the delay past the biased branch's end)"},
-            {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
-            {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle"},
-            {"bead_radius", env->st->a, "R", "bead radius a"},
-            {"bdf_steps", (double)sd_bdf_steps(bdf), "1", "BDF steps of all integrated cycles"},
-            {"jacobians", (double)sd_bdf_jacobians(bdf), "1", "Jacobians (Hessian and dense mobility map each) of all integrated cycles"},
-            {"newton_iterations", (double)(newton_it + flat.newton_it), "1", "Newton iterations of the set-up (the flat branch to alpha_c,f, the biased branch)"},
-            {"mobility_products", (double)sd_swimmer_products(c.sw), "1", "mobility products in the whole run"},
-            {"wall_setup", w_setup, "s", "wall time of the set-up: the continuation to alpha_c,f, the critical mode, the biased branch"},
-            {"wall_cycle", integrated ? w_cycles / integrated : NAN, "s", "wall time per integrated cycle (the BDF integration)"},
-            {"snap_frames_truncated", c.rec ? (double)c.rec->full : NAN, "1", "1: the snap frames' cap was reached and later frames were dropped"},
-        };
-        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        const dyn_out o = {cyc, pc, periodic_cycle, integrated, end_fold, ret_err, ret_last, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1,
+                           au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, env->st->a,
+                           newton_it, flat.newton_it, sd_bdf_steps(bdf), sd_bdf_jacobians(bdf)};
+        if (!rc && write_results(h, &c, &o)) rc = 1;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
