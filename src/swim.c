@@ -631,6 +631,45 @@ static double min_area_ratio(const sd_mesh *m, const double *x, const double *A0
     return rmin;
 }
 
+/* During a snap, before the new state is known: whether the disk has fallen back into the state it
+ * started from (SD_SNAP_DECAYED), or whether Newton from the current shape finds the new stable state
+ * (1, x* in xstar, its lowest eigenvalue in info); else 0. Newton is tried once the forces are small
+ * and the shape is well away from where it started (else it would find the state it leaves); after a
+ * failed try, only when the forces have fallen tenfold more (*next_try). The state found must be
+ * stable and not the start; an unstable one is a stall (info, the last in xsad). */
+static int look_for_new_state(sd_swimmer *sw, sd_branch *br, const double *xfrom, double seed, double newton_tol, double t, double *next_try,
+                              double *xn, double *xsad, double *xstar, sd_snap_info *info)
+{
+    const int n3 = 3 * sw->nv;
+    double gn = grad_norm_free(sw), away = 0;
+    for (int k = 0; k < n3; k++) away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
+    /* a stable state (to this seed) the disk falls back into: no snap here */
+    if (away < 0.1 * seed && gn < newton_tol * 100.0) return SD_SNAP_DECAYED;
+    if (!(away > 2.0 * seed && gn < fmin(*next_try, 1e-3))) return 0;
+    memcpy(xn, sw->xr, sizeof(double) * (size_t)n3);
+    sd_newton_info ni;
+    info->newton_tries++;
+    char e2[256] = "";
+    int r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
+    double lam = NAN, from = 0;
+    for (int k = 0; k < n3; k++) from = fmax(from, fabs(xn[k] - xfrom[k]));
+    if (r == 0 && from > 2.0 * seed && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
+        info->lambda_new = lam;
+        memcpy(xstar, xn, sizeof(double) * (size_t)n3);
+        return 1;
+    }
+    *next_try = 0.1 * gn;
+    if (r == 0 && from > 2.0 * seed && lam <= 0) {
+        /* a stall: an unstable equilibrium within Newton's reach of the path (a new one when farther
+         * than twice the seed from the last) */
+        double d = INFINITY;
+        if (info->stalls) { d = 0; for (int k = 0; k < n3; k++) d = fmax(d, fabs(xn[k] - xsad[k])); }
+        if (d > 2.0 * seed) { info->stalls++; memcpy(xsad, xn, sizeof(double) * (size_t)n3); }
+        if (!(info->stall_force <= gn)) { info->stall_force = gn; info->stall_t = t; info->stall_lambda = lam; }
+    }
+    return 0;
+}
+
 /* the snap's last steps kept for its arrival time */
 #define NHIST 256
 
@@ -737,41 +776,9 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         }
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
         if (!have) {
-            double gn = grad_norm_free(sw), away = 0;
-            for (int k = 0; k < n3; k++) away = fmax(away, fabs(sw->xr[k] - xfrom[k]));
-            if (away < 0.1 * seed && gn < newton_tol * 100.0) {
-                /* a stable state (to this seed) the disk falls back into: no snap here */
-                snprintf(err, errlen, "the seed decays: the disk returns to the state it started from");
-                rc = SD_SNAP_DECAYED;
-                break;
-            }
-            /* Newton once the forces are small and the shape is well away from where it started
-             * (else it would find the state it leaves); after a failed try, only when the forces
-             * have fallen tenfold more. The state found must be stable and not the start. */
-            if (away > 2.0 * seed && gn < fmin(next_try, 1e-3)) {
-                memcpy(xn, sw->xr, sizeof(double) * (size_t)n3);
-                sd_newton_info ni;
-                info->newton_tries++;
-                char e2[256] = "";
-                int r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
-                double lam = NAN, from = 0;
-                for (int k = 0; k < n3; k++) from = fmax(from, fabs(xn[k] - xfrom[k]));
-                if (r == 0 && from > 2.0 * seed && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
-                    have = 1;
-                    info->lambda_new = lam;
-                    memcpy(xstar, xn, sizeof(double) * (size_t)n3);
-                } else {
-                    next_try = 0.1 * gn;
-                    if (r == 0 && from > 2.0 * seed && lam <= 0) {
-                        /* a stall: an unstable equilibrium within Newton's reach of the path (a new one
-                         * when farther than twice the seed from the last) */
-                        double d = INFINITY;
-                        if (info->stalls) { d = 0; for (int k = 0; k < n3; k++) d = fmax(d, fabs(xn[k] - xsad[k])); }
-                        if (d > 2.0 * seed) { info->stalls++; memcpy(xsad, xn, sizeof(double) * (size_t)n3); }
-                        if (!(info->stall_force <= gn)) { info->stall_force = gn; info->stall_t = t; info->stall_lambda = lam; }
-                    }
-                }
-            }
+            const int r = look_for_new_state(sw, br, xfrom, seed, newton_tol, t, &next_try, xn, xsad, xstar, info);
+            if (r == SD_SNAP_DECAYED) { snprintf(err, errlen, "the seed decays: the disk returns to the state it started from"); rc = SD_SNAP_DECAYED; break; }
+            have = r;
         }
         if (sw->pr) {
             char what[160];
