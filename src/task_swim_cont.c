@@ -318,6 +318,74 @@ static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_
     return 0;
 }
 
+/* The dome branch from P (the state just snapped to, at alpha a) up to alpha_max and back down to its
+ * fold, followed by pseudo-arclength steps of at most ds (Q the work point), the swimmer moved along
+ * it; a secondary loss of stability snaps again from there. On return P is the fold state (or the
+ * flat state where the branch came back to it). Returns 0, or 1 (c->err). */
+static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    char e[512] = "";
+    double lam_d;
+    double h = ds;
+    int at_fold = 0;
+    for (int dir = 1; dir >= -1; dir -= 2) {
+        if (dir > 0 && a >= c->amax) continue;
+        c->up_phase = dir > 0;
+        if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); return 1; }
+        for (;;) {
+            sd_newton_info ni;
+            /* step control: a step is refused (and halved) if its corrector fails or the tangent
+             * turns by more than theta_max = min(0.25, 10 / swim.steps), proportional to the step
+             * (so that every chord of the polygon is short or nearly straight and the kinematic rule
+             * keeps its order in the step); a
+             * refused step's length recovers by 1.5 per accepted step */
+            const double cmin = cos(fmin(0.25, 10.0 / p->swim_steps));
+            /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
+            int r = sd_branch_follow_step(c->bd, P, &h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
+                                          &c->newton_it, &c->hessians, e, sizeof e);
+            if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P->alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); return 1; }
+            if (dir > 0 && Q->alpha >= c->amax) {
+                /* land on alpha_max: Newton at alpha_max from the tangent predictor */
+                for (int k = 0; k < n3; k++) Q->x[k] = P->x[k] + (c->amax - P->alpha) / P->ta * P->tx[k];
+                r = sd_branch_newton(c->bd, c->amax, Q->x, p->newton_tol, 40, &ni, e, sizeof e);
+                c->newton_it += ni.iter; c->hessians += ni.hessians;
+                if (r) { snprintf(c->err, sizeof c->err, "dome branch: Newton at alpha_max failed (|g| = %.3g) %s", ni.gnorm, e); return 1; }
+                Q->alpha = c->amax;
+                Q->ta = 0;
+            } else if (dir < 0 && Q->ta > 0) {
+                /* passed the fold: locate it */
+                if (sd_branch_fold(c->bd, P, h, Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); return 1; }
+                c->alpha_c3f = Q->alpha;
+                at_fold = 1;
+            } else if (dir < 0 && Q->alpha <= 1.0) {
+                snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
+                return 1;
+            }
+            sd_model_set_alpha(c->md, Q->alpha);
+            if (move_to(c, Q->x)) return 1;
+            if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return 1; }
+            if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return 1;
+            int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && at_fold);
+            if (!end && lam_d < -1e-8) {
+                /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
+                 * non-axisymmetric mode): the disk snaps again, from here */
+                c->secondary++;
+                if (snap(c, Q->x, 1, P->x, &lam_d)) return 1;
+                P->alpha = Q->alpha;
+                if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); return 1; }
+                h = ds;
+                continue;
+            }
+            swap_pt(P, Q);
+            h = fmin(ds, 1.5 * h);
+            if (end) break;
+        }
+    }
+    return 0;
+}
+
 /* one cycle; c->x holds the flat state at alpha = 1 on entry and on return */
 static int cycle(cont_t *c)
 {
@@ -325,7 +393,6 @@ static int cycle(cont_t *c)
     const int n3 = c->n3;
     const double da = c->dalpha;
     double *x = c->x, lam = 0;
-    char e[512] = "";
     /* ---- the flat branch up ---- */
     c->up_phase = 1;
     double a = 1.0, a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN;
@@ -417,62 +484,7 @@ static int cycle(cont_t *c)
      * size and the swelling range (fig 11 scales alpha_max - 1 with h^2) */
     c->w_dome = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv;
     sd_branch_set_weight(c->bd, c->w_dome);
-    const double ds = sqrt(2.0) * da;
-    double h = ds;
-    int at_fold = 0;
-    for (int dir = 1; dir >= -1; dir -= 2) {
-        if (dir > 0 && a >= c->amax) continue;
-        c->up_phase = dir > 0;
-        if (sd_branch_orient(c->bd, &P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); goto fail2; }
-        for (;;) {
-            sd_newton_info ni;
-            /* step control: a step is refused (and halved) if its corrector fails or the tangent
-             * turns by more than theta_max = min(0.25, 10 / swim.steps), proportional to the step
-             * (so that every chord of the polygon is short or nearly straight and the kinematic rule
-             * keeps its order in the step); a
-             * refused step's length recovers by 1.5 per accepted step */
-            const double cmin = cos(fmin(0.25, 10.0 / p->swim_steps));
-            /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
-            int r = sd_branch_follow_step(c->bd, &P, &h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, &Q, p->newton_tol, &ni,
-                                          &c->newton_it, &c->hessians, e, sizeof e);
-            if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P.alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); goto fail2; }
-            if (dir > 0 && Q.alpha >= c->amax) {
-                /* land on alpha_max: Newton at alpha_max from the tangent predictor */
-                for (int k = 0; k < n3; k++) Q.x[k] = P.x[k] + (c->amax - P.alpha) / P.ta * P.tx[k];
-                r = sd_branch_newton(c->bd, c->amax, Q.x, p->newton_tol, 40, &ni, e, sizeof e);
-                c->newton_it += ni.iter; c->hessians += ni.hessians;
-                if (r) { snprintf(c->err, sizeof c->err, "dome branch: Newton at alpha_max failed (|g| = %.3g) %s", ni.gnorm, e); goto fail2; }
-                Q.alpha = c->amax;
-                Q.ta = 0;
-            } else if (dir < 0 && Q.ta > 0) {
-                /* passed the fold: locate it */
-                if (sd_branch_fold(c->bd, &P, h, &Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); goto fail2; }
-                c->alpha_c3f = Q.alpha;
-                at_fold = 1;
-            } else if (dir < 0 && Q.alpha <= 1.0) {
-                snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
-                goto fail2;
-            }
-            sd_model_set_alpha(c->md, Q.alpha);
-            if (move_to(c, Q.x)) goto fail2;
-            if (sd_branch_modes_current(c->bd, Q.x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); goto fail2; }
-            if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) goto fail2;
-            int end = (dir > 0 && Q.alpha >= c->amax) || (dir < 0 && at_fold);
-            if (!end && lam_d < -1e-8) {
-                /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
-                 * non-axisymmetric mode): the disk snaps again, from here */
-                c->secondary++;
-                if (snap(c, Q.x, 1, P.x, &lam_d)) goto fail2;
-                P.alpha = Q.alpha;
-                if (sd_branch_orient(c->bd, &P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); goto fail2; }
-                h = ds;
-                continue;
-            }
-            swap_pt(&P, &Q);
-            h = fmin(ds, 1.5 * h);
-            if (end) break;
-        }
-    }
+    if (dome_legs(c, a, sqrt(2.0) * da, &P, &Q)) goto fail2;
     a = P.alpha;
     if (sd_shape_height(c->m, P.x) < p->dz_flat) {
         /* the branch came back to the flat state itself (a supercritical bifurcation): nothing snaps */
