@@ -98,7 +98,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;
     for (int c = 0; c < S_NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
     pos = malloc(sizeof(double) * (size_t)(per + 1) * n3); /* the first cycle's shapes */
-    fld = malloc(sizeof(double) * (size_t)(per + 1) * n3);  /* and their strain, force, attraction energy: nv each */
+    fld = malloc(sizeof(double) * (size_t)(per + 1) * n3);  /* and their strain, force, attraction energy: nv each per row */
     gsc = malloc(sizeof(double) * n3);
     cyc = calloc((size_t)p->cycles, sizeof(double));
     tauc = calloc((size_t)p->cycles, sizeof(double));
@@ -175,9 +175,9 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         double row[S_NCOL] = {(double)k / per, alpha, com[2] - com0[2], sd_swimmer_height(sw), inf.t, (double)inf.steps,
                               inf.force_sum};
         if (k <= per) {
-            const size_t nv = (size_t)m->nv, r0 = (size_t)k * nv, all = (size_t)(per + 1) * nv;
+            const size_t nv = (size_t)m->nv, r0 = (size_t)k * n3;
             sd_swimmer_positions(sw, pos + (size_t)k * n3);
-            sd_swim_vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + all + r0, fld + 2 * all + r0);
+            sd_swim_vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
         }
         for (int c = 0; c < S_NCOL; c++) {
             if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = 1; }
@@ -218,29 +218,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
                           sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic relaxation time of this cycle")))
             rc = 1;
         free(ci);
-        if (!rc && sd_h5_array2(h, "shapes_cycle1/positions", pos, (size_t)per + 1, (size_t)n3, "R",
-                                "lab-frame bead positions at the end of every alpha step of the first cycle"))
-            rc = 1;
-        if (!rc && sd_h5_series(h, "shapes_cycle1/alpha", col[S_ALPHA], (size_t)per + 1, "1", "swelling factor of each row of positions"))
-            rc = 1;
-        if (!rc && sd_h5_series(h, "shapes_cycle1/t_over_Tsw", col[S_T], (size_t)per + 1, "T_sw", "swelling time of each row"))
-            rc = 1;
-        {
-            const size_t nv = (size_t)m->nv, all = (size_t)(per + 1) * nv;
-            if (!rc && (sd_h5_array2(h, "shapes_cycle1/strain", fld, (size_t)per + 1, nv, "1",
-                                     "mean relative strain |x_a - x_b| / l_e - 1 of the springs at each vertex (l_e: rest length at this alpha)") ||
-                        sd_h5_array2(h, "shapes_cycle1/force", fld + all, (size_t)per + 1, nv, "k_out R",
-                                     "|dE/dx_i|: the elastic plus attraction force on each vertex (held rim coordinates included)") ||
-                        sd_h5_array2(h, "shapes_cycle1/attraction_energy", fld + 2 * all, (size_t)per + 1, nv, "k_out R^2",
-                                     "w_i v_pot(z_i): each vertex's share of the attraction energy")))
-                rc = 1;
-            /* the displacement from the flat reference, for ParaView's warp filters */
-            for (size_t k = 0; !rc && k <= (size_t)per; k++)
-                for (size_t i = 0; i < (size_t)n3; i++) pos[k * n3 + i] -= m->x0[i];
-            if (!rc && sd_h5_array2(h, "shapes_cycle1/displacement", pos, (size_t)per + 1, (size_t)n3, "R",
-                                    "positions minus the flat reference mesh/x0 (interleaved x, y, z per vertex)"))
-                rc = 1;
-        }
+        if (!rc && sd_swim_write_shapes(h, m, pos, fld, per + 1, col[S_ALPHA], col[S_T])) rc = 1;
         double later = 0;
         for (int c = 1; c < p->cycles; c++) later += cyc[c] / (p->cycles - 1);
         double tau = 0;
