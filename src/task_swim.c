@@ -82,6 +82,48 @@ static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd
 /* The protocols that step alpha (euler, rkf45, quasistatic, and the paper's: quasistatic with the
  * continuation scene's keys): every alpha step of every cycle, the disk relaxed or its snap
  * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. */
+/* what the stepped protocols' results need */
+typedef struct {
+    double *const *col;   /* the swim/ columns, N rows */
+    const double *cyc, *tauc;
+    int N, per, nsnap;
+    long products, steps, unconv;
+    double worst_g, bead_radius;
+} stepped_out;
+
+/* The stepped protocols' results. Returns 0, or non-zero. */
+static int write_stepped_results(sd_h5 *h, const sd_params *p, const stepped_out *o)
+{
+    double later = 0;
+    for (int c = 1; c < p->cycles; c++) later += o->cyc[c] / (p->cycles - 1);
+    double tau = 0;
+    for (int c = 0; c < p->cycles; c++) tau += o->tauc[c] / p->cycles;
+    double zmax1 = -INFINITY, dzmax = 0;
+    for (int k = 0; k <= o->per; k++) { zmax1 = fmax(zmax1, o->col[S_ZCOM][k]); dzmax = fmax(dzmax, o->col[S_DZ][k]); }
+    /* where the first cycle snaps: the first step whose height exceeds 20 times the kicks' (and 1e-3 R) */
+    double a_snap = NAN;
+    for (int k = 1; k <= p->swim_steps; k++)
+        if (o->col[S_DZ][k] > fmax(1e-3, 20 * p->delta_max)) { a_snap = o->col[S_ALPHA][k]; break; }
+    struct { const char *n; double v; const char *u, *d; } R[] = {
+        {"dz_com_per_cycle", p->cycles > 1 ? later : o->cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
+        {"dz_com_cycle1", o->cyc[0], "R", "net displacement in the first cycle"},
+        {"dz_com_10_cycles", o->col[S_ZCOM][o->N - 1], "R", "net displacement after all cycles (ten at the paper's parameters)"},
+        {"tau_h", tau, "eta R / k_out", "hydrodynamic relaxation time per cycle (sum over its alpha steps), mean over cycles"},
+        {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle (after the snap)"},
+        {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
+        {"alpha_snap", a_snap, "1", "alpha of the first cycle's snap (first step with dz > max(1e-3, 20 delta_max))"},
+        {"bead_radius", o->bead_radius, "R", "bead radius a"},
+        {"snaps_integrated", (double)o->nsnap, "1", "quasistatic: alpha steps integrated dynamically as snaps"},
+        {"mobility_products", (double)o->products, "1", "mobility products in the whole run"},
+        {"integrator_steps", (double)o->steps, "1", "integrator steps in the whole run"},
+        {"minimisations_unconverged", (double)o->unconv, "1", "quasistatic: minimisations that stopped above relax.grad_tol (rounding limit or max_iter)"},
+        {"worst_grad_norm", o->worst_g, "k_out R", "quasistatic: the largest residual |grad E| of those (0: all converged)"},
+    };
+    for (size_t q = 0; q < sizeof R / sizeof R[0]; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
+    return 0;
+}
+
 static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
@@ -219,33 +261,8 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
             rc = 1;
         free(ci);
         if (!rc && sd_swim_write_shapes(h, m, pos, fld, per + 1, col[S_ALPHA], col[S_T])) rc = 1;
-        double later = 0;
-        for (int c = 1; c < p->cycles; c++) later += cyc[c] / (p->cycles - 1);
-        double tau = 0;
-        for (int c = 0; c < p->cycles; c++) tau += tauc[c] / p->cycles;
-        double zmax1 = -INFINITY, dzmax = 0;
-        for (int k = 0; k <= per; k++) { zmax1 = fmax(zmax1, col[S_ZCOM][k]); dzmax = fmax(dzmax, col[S_DZ][k]); }
-        /* where the first cycle snaps: the first step whose height exceeds 10 times the kicks' */
-        double a_snap = NAN;
-        for (int k = 1; k <= p->swim_steps; k++)
-            if (col[S_DZ][k] > fmax(1e-3, 20 * p->delta_max)) { a_snap = col[S_ALPHA][k]; break; }
-        struct { const char *n; double v; const char *u, *d; } R[] = {
-            {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
-            {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
-            {"dz_com_10_cycles", col[S_ZCOM][N - 1], "R", "net displacement after all cycles (ten at the paper's parameters)"},
-            {"tau_h", tau, "eta R / k_out", "hydrodynamic relaxation time per cycle (sum over its alpha steps), mean over cycles"},
-            {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle (after the snap)"},
-            {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
-            {"alpha_snap", a_snap, "1", "alpha of the first cycle's snap (first step with dz > max(1e-3, 20 delta_max))"},
-            {"bead_radius", env->st->a, "R", "bead radius a"},
-            {"snaps_integrated", (double)nsnap, "1", "quasistatic: alpha steps integrated dynamically as snaps"},
-            {"mobility_products", (double)total_products, "1", "mobility products in the whole run"},
-            {"integrator_steps", (double)total_steps, "1", "integrator steps in the whole run"},
-            {"minimisations_unconverged", (double)n_unconv, "1", "quasistatic: minimisations that stopped above relax.grad_tol (rounding limit or max_iter)"},
-            {"worst_grad_norm", worst_g, "k_out R", "quasistatic: the largest residual |grad E| of those (0: all converged)"},
-        };
-        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+        const stepped_out o = {col, cyc, tauc, N, per, nsnap, total_products, total_steps, n_unconv, worst_g, env->st->a};
+        if (!rc && write_stepped_results(h, p, &o)) rc = 1;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
