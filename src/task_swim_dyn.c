@@ -602,7 +602,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         const long st0 = sd_bdf_steps(bdf);
         if (cy == 0) {
             sd_swimmer_positions(c.sw, pos);
-            sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld, fld + (size_t)(per + 1) * c.m->nv, fld + 2 * (size_t)(per + 1) * c.m->nv);
+            sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld, fld + c.m->nv, fld + 2 * (size_t)c.m->nv);
             sal[0] = c.md->alpha; stt[0] = 0; ns = 1;
         }
         for (int g = 1; g <= per; g++) {
@@ -619,9 +619,9 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             }
             if (cy == 0 && 2 * g == per) c.axi_amax = sd_mode_axisymmetry(&rings, sd_swimmer_shape(c.sw));
             if (cy == 0) {
-                const size_t nv = (size_t)c.m->nv, all = (size_t)(per + 1) * nv;
-                sd_swimmer_positions(c.sw, pos + (size_t)g * n3);
-                sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld + g * nv, fld + all + g * nv, fld + 2 * all + g * nv);
+                const size_t nv = (size_t)c.m->nv, r0 = (size_t)g * n3;
+                sd_swimmer_positions(c.sw, pos + r0);
+                sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
                 sal[g] = c.md->alpha; stt[g] = (double)g / per; ns = g + 1;
             }
             char what[160];

@@ -12,6 +12,7 @@
 #include "../src/mesh.h"
 #include "../src/stability.h"
 
+#include <hdf5.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -192,12 +193,54 @@ START_TEST(test_dynamic_eps0_vanishes)
 }
 END_TEST
 
+/* The first cycle's per-vertex fields are stored row by row like every protocol's: the attraction
+ * energy of each row is nonzero only at the vertices inside the attraction's radius R_c, and the
+ * strain of the flat start is zero to the relaxation's precision. */
+START_TEST(test_dynamic_shape_fields)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_dyn_fields");
+    snprintf(out, sizeof out, "%s/d.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.permeability=false "
+             "--set swim.integrator=dynamic --set swim.T_sw=1e5 --set swim.cycles=1 --set swim.steps=20 --set swim.periodic=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    hid_t f = H5Fopen(out, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(f >= 0);
+    hid_t dx = H5Dopen2(f, "/mesh/x0", H5P_DEFAULT), de = H5Dopen2(f, "/shapes_cycle1/attraction_energy", H5P_DEFAULT);
+    ck_assert(dx >= 0 && de >= 0);
+    hsize_t d[2];
+    hid_t sp = H5Dget_space(de);
+    H5Sget_simple_extent_dims(sp, d, NULL);
+    H5Sclose(sp);
+    const int rows = (int)d[0], nv = (int)d[1];
+    double *x0 = malloc(sizeof(double) * 3 * nv), *ea = malloc(sizeof(double) * rows * nv);
+    ck_assert(H5Dread(dx, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x0) >= 0 && H5Dread(de, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ea) >= 0);
+    double Rc = NAN;
+    hid_t at = H5Aopen(f, "frame.R_c", H5P_DEFAULT);
+    ck_assert(at >= 0 && H5Aread(at, H5T_NATIVE_DOUBLE, &Rc) >= 0);
+    H5Aclose(at);
+    int outside = 0, inside = 0;
+    for (int r = 0; r < rows; r++)
+        for (int i = 0; i < nv; i++) {
+            const double rr = hypot(x0[3 * i], x0[3 * i + 1]);
+            if (ea[(size_t)r * nv + i] != 0) { if (rr > Rc) outside++; else inside++; }
+        }
+    printf("MEASURED: dynamic protocol, shapes_cycle1/attraction_energy: %d rows x %d vertices; nonzero inside R_c = %g: %d, outside: %d\n", rows, nv, Rc, inside, outside);
+    ck_assert_int_eq(outside, 0);
+    ck_assert_int_gt(inside, 0);
+    free(x0); free(ea);
+    H5Dclose(dx); H5Dclose(de); H5Fclose(f);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 Suite *suite_swimdyn(void)
 {
     Suite *s = suite_create("swimdyn");
     TCase *tc = tcase_create("core");
     tcase_add_test(tc, test_bias_gradient);
     tcase_add_test(tc, test_hessian_pattern);
+    tcase_add_test(tc, test_dynamic_shape_fields);
     suite_add_tcase(s, tc);
     TCase *tl = tcase_create("laws");
     tcase_set_timeout(tl, 900);
