@@ -1,5 +1,5 @@
 # make tradeoff: error against cost, log-log, one panel per observable, from data/tradeoff.tsv
-# (tests/tradeoff-analyse.awk) and the swimming disk's data/tradeoff-swim.tsv. Each knob is one
+# (tests/bench/tradeoff-analyse.awk) and the swimming disk's data/tradeoff-swim.tsv. Each knob is one
 # series; the key gives its observed order p (error ~ h^p). Times: a shared 2-core machine.
 load 'figures/common.gp'
 if (!exists("tsv")) tsv = 'data/tradeoff.tsv'

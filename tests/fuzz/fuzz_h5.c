@@ -9,8 +9,8 @@
  * instrumented: a crash inside it is a finding about the library, reported with its stack;
  * tests/fuzz/triage.py tells those from ours. The library's are kept in tests/fuzz/h5-findings/,
  * which make test replays through the commands; ours are fixed and their inputs kept in
- * tests/fuzz/regress-h5/, which tests/test_h5damaged.c replays in-process as this target does. */
-#include "../../src/io.h"
+ * tests/fuzz/regress-h5/, which tests/unit/test_h5damaged.c replays in-process as this target does. */
+#include "../../src/io/io.h"
 
 #include <hdf5.h>
 

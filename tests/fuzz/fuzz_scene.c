@@ -4,8 +4,8 @@
  * also tried as a --set override on a good scene. The parser must return (no crash, no hang, no
  * leak: the sanitizers see to that) and, when it refuses, give one line that starts with the file
  * name (or "--set"); a violated contract aborts, which libFuzzer reports as a crash. Inputs that
- * once failed are kept in tests/fuzz/regress/ and replayed by `make test` (tests/test_robust.c). */
-#include "../../src/scene.h"
+ * once failed are kept in tests/fuzz/regress/ and replayed by `make test` (tests/unit/test_robust.c). */
+#include "../../src/io/scene.h"
 
 #include <stdint.h>
 #include <stdio.h>

@@ -1,0 +1,418 @@
+# The figures: scene -> HDF5 -> text exports and results -> plots (included by the Makefile).
+
+# The text exports each figure's plot script reads (one per HDF5 group).
+FIG5_GROUPS := sweep_e_up sweep_e_down sweep_h_down sweep_h_up
+FIG6_GROUPS := critical
+FIG8_GROUPS := sweep_e_up sweep_e_down
+FIG10_GROUPS := swim cycles
+FIG13_GROUPS := beads9
+FIG14_GROUPS := $(foreach k,flow beads zeros farfield stream,$(foreach w,disk bead9,$(foreach p,12 23 31,$(k)_$(w)_$(p))))
+# figs 5 and 8 by continuation (sweep.method = "continuation"): every branch, stable and unstable
+# (fig 8 also the energy barriers), drawn over the kick sweep; results fig-N-cont-results.tsv by the
+# pattern rule below
+FIG5C_GROUPS := continuation
+# fig 8's continuation (sweep.method = "continuation"): every branch, stable and unstable, and the
+# energy barriers, drawn over the kick sweep
+FIG8C_GROUPS := continuation barrier
+# fig 8 against the attraction depth, by continuation: the band [fold, bifurcation point] and the
+# largest barriers for each eps (the grid step only sets where the barriers are sampled: the points
+# themselves are located exactly, so a coarser d_alpha serves)
+# (from eps ~ 1.5e-6 on, on the draft mesh, the flat state's first instability is not the
+# axisymmetric dome mode: its +-phi branches are alike and return towards the flat branch, and the
+# dome branch is born at a later bifurcation, which the continuation does not locate)
+# The scene's own eps (7.3e-7) is the row of fig 8's continuation (fig-8-cont.h5, at the scene's finer
+# d_alpha: the same located points, the barriers sampled more densely; a run of its own at 0.002 gave
+# the same alpha_c,f, fold and dome -> flat barrier in every digit and the flat -> dome barrier to 8e-9);
+# FIG8_EPS are the others
+FIG8_EPS := 1e-7 2e-7 4e-7 1e-6
+FIG8_EPS_DALPHA := 0.002
+# fig 8's kick-size table: alpha_c2,f moves with delta_max (pseudo-hysteresis), alpha_c,f and
+# alpha_c3,f do not (genuine hysteresis). Its first row is the scene's own sweep (fig-8.h5, the
+# scene's relax.delta_max = 1e-4); FIG8_DELTAS are the other kick sizes, each a sweep of its own
+# (sweep.hessian = false: the same minimisations, point for point, without the stability analysis)
+FIG8_DELTAS := 3e-4 1e-3
+
+# ---- the pipeline: scene -> HDF5 -> text exports + results -> plots ----------------------
+# snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
+$(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME)
+
+$(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
+	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
+
+define export_rule
+$(DATA)/fig-$(1)-$(2).dat: $(DATA)/fig-$(1).h5 bin/snapdisk
+	./bin/snapdisk export $$< $(2) > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach g,$(FIG5_GROUPS),$(eval $(call export_rule,5,$(g))))
+$(foreach g,$(FIG6_GROUPS),$(eval $(call export_rule,6,$(g))))
+$(foreach g,$(FIG8_GROUPS),$(eval $(call export_rule,8,$(g))))
+$(foreach g,$(FIG8C_GROUPS),$(eval $(call export_rule,8-cont,$(g))))
+$(foreach g,$(FIG5C_GROUPS),$(eval $(call export_rule,5-cont,$(g))))
+$(foreach g,$(FIG10_GROUPS),$(eval $(call export_rule,10,$(g))))
+$(foreach g,$(FIG13_GROUPS),$(eval $(call export_rule,13,$(g))))
+$(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
+
+# fig 10's readings, side by side. The scene's own run (fig-10.h5) is the default reading:
+# continuation, the flat state released at its instability alpha_c,f. The others differ in one key:
+#   release-max   released at alpha_max;
+#   paper         the paper's protocol (kicks before every alpha step, relaxation to sum |f| < force_tol);
+#   release-c2f   released where the paper protocol snaps on the same disk (its alpha_snap: the
+#                 pseudo-hysteresis point alpha_c2,f of its kicks and threshold);
+#   eps0          no attraction (no hysteresis: the scallop theorem's zero);
+#   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
+#   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha);
+#   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
+#                 other modes give). That mode keeps a symmetry of the lattice, and its path runs into
+#                 a saddle of that symmetry: swim.seed_break = 1e-3 adds a symmetry-free part to the
+#                 seed, so that the path leaves the saddle the same way on every machine;
+#   cycles2       two cycles, both integrated (swim.periodic = false): cycle 2 - cycle 1, the check that
+#                 repeating cycle 1 (what the other runs do for cycles 2..N) is what integrating gives.
+FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2
+# (the readings leave out the permeability against n_B: five dense solves, the same for every
+# reading, which the scene's own run computes for the report)
+FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
+# a root attribute (a scene parameter) of an output
+h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
+$(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=max
+$(DATA)/fig-10-max-nonaxi.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=max --set swim.seed_mode=nonaxisymmetric --set swim.seed_break=1e-3 --set swim.cycles=2
+$(DATA)/fig-10-paper.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=paper
+# (alpha_snap read from the paper protocol's output itself, not through its results file: with one
+# prerequisite fewer, make -j starts this run as soon as the paper protocol is done; see ALL_ORDER)
+$(DATA)/fig-10-release-c2f.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10-paper.h5
+	@mkdir -p $(@D)
+	a=$$(./bin/snapdisk results $(DATA)/fig-10-paper.h5 | awk -F'\t' '$$1 == "alpha_snap" {print $$2}') && [ -n "$$a" ] || \
+	  { echo "$(DATA)/fig-10-paper.h5 has no alpha_snap (its run did not snap)" >&2; exit 1; } && \
+	$(FIG10_RUN) --set swim.release=alpha --set swim.release_alpha=$$a
+$(DATA)/fig-10-eps0.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set frame.epsilon=0 --set swim.cycles=2
+$(DATA)/fig-10-cycles2.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false
+$(DATA)/fig-10-eps-area.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set frame.epsilon=5e-8
+$(DATA)/fig-10-da%.h5: figures/fig-10/scene.cfg bin/snapdisk $(DATA)/fig-10.h5
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.steps=$$(( $(call h5attr,$(DATA)/fig-10.h5,swim.steps) / $* ))
+$(DATA)/fig-10-%-swim.dat: $(DATA)/fig-10-%.h5 bin/snapdisk
+	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
+# fig-10-results.tsv: the default run's results and each reading's net per cycle, the observed order in dalpha
+$(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreach r,$(FIG10_READ),$(DATA)/fig-10-$(r).h5) bin/snapdisk
+	bash figures/fig-10/results.sh $(DATA) > $@.tmp && mv $@.tmp $@
+
+# The release scan (not in the paper): fig 10's disk released at nine points from
+# alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap.
+# Its end points are fig 10's own runs: the scene's reading (released at alpha_c,f) and release-max
+# (the same releases: runs of fraction 0 and 1, which the scan used to make, gave results equal to
+# theirs in every digit at draft and paper quality); the seven inner fractions are runs of their own.
+FIGREL_F := 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1
+figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA)/fig-10-release-max.h5,$(DATA)/fig-release-f$(1).h5))
+$(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG10_RUN) --set swim.release=fraction --set swim.release_fraction=$* --set swim.cycles=2
+$(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))) bin/snapdisk
+	@printf '# fraction\talpha_release\tdz_snap[R]\tdz_com_per_cycle[R]\talpha_c_f\talpha_c3_f\tdz_max[R]\n' > $@.tmp
+	set -e; for p in $(foreach f,$(FIGREL_F),$(f):$(call figrel_h5,$(f))); do f=$${p%%:*}; ./bin/snapdisk results $${p#*:} | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
+	  END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", f, v["alpha_release"], v["dz_snap"], v["dz_com_per_cycle"], v["alpha_c_f"], v["alpha_c3_f"], v["dz_max"]}' >> $@.tmp; done
+	mv $@.tmp $@
+$(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png &: \
+    figures/fig-release/plot.gp figures/common.gp $(DATA)/fig-release.tsv
+	@mkdir -p figures/fig-release/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-release/$(QUALITY)/fig-release.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-release-results.tsv.tmp'" figures/fig-release/plot.gp
+	mv $(DATA)/fig-release-results.tsv.tmp $(DATA)/fig-release-results.tsv
+	mv figures/fig-release/$(QUALITY)/fig-release.tmp.pdf figures/fig-release/$(QUALITY)/fig-release.pdf
+	mv figures/fig-release/$(QUALITY)/fig-release.tmp.png figures/fig-release/$(QUALITY)/fig-release.png
+fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png
+
+# fig-rate (not in the paper): fig 10's disk under the dynamic protocol (swim.integrator = "dynamic":
+# alpha(t) over the period T = swim.T_sw, the whole cycle integrated by BDF, the snap where the
+# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias
+# (1e-10 R: the delay past alpha_c,f itself), bias (four biases at T = 1e7), eps0 (no attraction:
+# the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
+# by the integration's own errors at 1e6), sine (the other profile), modes (the bias spread over the
+# flat state's eight lowest modes at alpha_c,f: which shape wins). RATE_TRACE: the
+# periods whose z_CoM over two cycles panel (c) draws. The continuation readings come from fig 10.
+# (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
+# steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
+ifeq ($(QUALITY),paper)
+RATE_SCAN_T := 1e3 1e4 1e5 1e6 1e7 1e8
+RATE_LOWB_T := 1e6 1e7 1e8
+RATE_EPS0_T := 1e6 1e7
+else
+RATE_SCAN_T := 3e2 1e3 1e4 1e5 1e6 1e7 1e8 1e9 1e10
+RATE_LOWB_T := 1e6 1e7 1e8 1e9 1e10
+RATE_EPS0_T := 1e5 1e6 1e7 1e8
+endif
+RATE_SEED_T := 1e5 1e6
+RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
+RATE_TRACE := 1e3 1e5 1e8
+RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
+  --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
+$(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$*
+$(DATA)/fig-rate-lowbias-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=1e-10
+$(DATA)/fig-rate-bias-b%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.bias=$*
+$(DATA)/fig-rate-eps0-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set frame.epsilon=0
+$(DATA)/fig-rate-seed-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=1e-3
+$(DATA)/fig-rate-modes-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias_modes=8
+$(DATA)/fig-rate-sine.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.profile=sine
+$(DATA)/fig-rate-scan-T%-swim.dat: $(DATA)/fig-rate-scan-T%.h5 bin/snapdisk
+	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
+# the runs as series:period:bias:file
+RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(T):1e-6:$(DATA)/fig-rate-scan-T$(T).h5) \
+  $(foreach T,$(RATE_LOWB_T),lowbias:$(T):1e-10:$(DATA)/fig-rate-lowbias-T$(T).h5) \
+  bias:1e7:1e-4:$(DATA)/fig-rate-bias-b1e-4.h5 bias:1e7:1e-6:$(DATA)/fig-rate-scan-T1e7.h5 bias:1e7:1e-8:$(DATA)/fig-rate-bias-b1e-8.h5 \
+  bias:1e7:1e-10:$(DATA)/fig-rate-lowbias-T1e7.h5 \
+  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5 \
+  $(foreach T,$(RATE_MODES_T),modes:$(T):1e-6:$(DATA)/fig-rate-modes-T$(T).h5)
+RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
+$(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk
+	bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)
+figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png &: figures/fig-rate/plot.gp figures/common.gp $(DATA)/fig-rate.tsv \
+    $(DATA)/fig-rate-results.tsv $(foreach T,$(RATE_TRACE),$(DATA)/fig-rate-scan-T$(T)-swim.dat)
+	@mkdir -p figures/fig-rate/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-rate/$(QUALITY)/fig-rate.tmp'; quality='$(QUALITY)'; traces='$(RATE_TRACE)'" figures/fig-rate/plot.gp
+	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.pdf figures/fig-rate/$(QUALITY)/fig-rate.pdf
+	mv figures/fig-rate/$(QUALITY)/fig-rate.tmp.png figures/fig-rate/$(QUALITY)/fig-rate.png
+fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png
+
+# fig-thermal (not in the paper): thermal snapping of fig 10's disk. The Kramers-Langer rates across
+# the band (swim.integrator = "kramers") at QUALITY's mesh; releases over the saddle at fractions
+# THERMAL_REL_F of the band below alpha_c,f (two cycles, as fig-10-cycles2.h5, the fraction-0 end);
+# the first-passage check at the draft mesh whatever QUALITY: THERMAL_N Brownian trajectories per set
+# of figures/fig-thermal/trajectory.sh (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4:
+# longer steps; w1 w2 w3: swelling sweeps under the hydrogel disk's noise), each an independent run
+# with its own seed, so make -j and LAUNCH spread them.
+THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
+# (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
+THERMAL_DIR := data/thermal
+THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
+THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
+THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(THERMAL_DIR)/mfpt-$(s)-$(i).h5))
+KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
+$(DATA)/fig-thermal-kramers.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality $(QUALITY)
+$(THERMAL_DIR)/kl-small.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality draft
+$(THERMAL_DIR)/kl-small-at.h5: $(THERMAL_DIR)/kl-small.h5
+	$(KL_RUN) --quality draft --set fluid.alpha=$$(./bin/snapdisk results $< | awk -F'\t' '$$1 == "alpha_prefactor_max" {print $$2}')
+$(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/trajectory.sh
+	$(LAUNCH) bash figures/fig-thermal/trajectory.sh $* $< $@
+# the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
+$(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
+	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
+	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
+THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
+$(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
+    $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
+	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
+figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)
+	@mkdir -p figures/fig-thermal/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp
+	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.pdf
+	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.png figures/fig-thermal/$(QUALITY)/fig-thermal.png
+fig-thermal: figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png
+
+# figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
+$(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
+# fig-5- and fig-8-results.tsv: the kick sweep's results, then the continuation's located points under
+# the keys the report reads (fig-N-cont-results.tsv keeps all of them); fig 8 adds the largest flat -> dome
+# barrier in k_B T for the report's hydrogel disk (R = diameter / 2, h, Y = 10 and 100 kPa of
+# data/published.tsv; energy unit k_out R^2 with k_out = (sqrt 3 / 2) Y h)
+CONT_KEYS_5 := alpha_c_e_cont alpha_c_h_cont branches
+CONT_KEYS_8 := alpha_c_f_cont alpha_c3_f_fold barrier_flat_max branches
+$(DATA)/fig-8-results.tsv: data/published.tsv
+$(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 $(DATA)/fig-%-cont.h5 bin/snapdisk
+	{ ./bin/snapdisk results $(DATA)/fig-$*.h5 && ./bin/snapdisk results $(DATA)/fig-$*-cont.h5 | \
+	    awk -F'\t' -v OFS='\t' -v keys='$(CONT_KEYS_$*)' -v f=fig-$*-cont.h5 'BEGIN {n = split(keys, k, " "); for (i = 1; i <= n; i++) want[k[i]] = 1} \
+	      $$1 in want {if ($$4 ~ /^the same/) $$4 = "located on the continued flat branch (" f ")"; print}'; } > $@.tmp
+	if [ $* = 8 ]; then awk -F'\t' 'FNR == NR {p[$$1] = $$2; next} $$1 == "barrier_flat_max" {b = $$2} END { \
+	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
+	    ul = sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT; uh = sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT; \
+	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = 10 kPa\n", ul, R * 1e6, h * 1e6; \
+	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = 100 kPa\n", uh; \
+	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = 10 kPa\n", b * ul; \
+	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * uh}' \
+	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2; fi
+	mv $@.tmp $@
+
+$(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
+
+$(DATA)/fig-8-cont-eps-table.tsv: $(DATA)/fig-8-cont.h5 $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
+	@rm -f $@.rows; printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
+	for f in $(filter %.h5,$^); do e=$(call h5attr,$$f,frame.epsilon); [ -n "$$e" ] || { echo "$$f: no frame.epsilon attribute" >&2; exit 1; }; \
+	  ./bin/snapdisk results $$f | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.rows; \
+	  done
+	sort -g $@.rows >> $@.tmp && rm -f $@.rows
+	mv $@.tmp $@
+
+figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png &: figures/fig-8/eps.gp figures/common.gp $(DATA)/fig-8-cont-eps-table.tsv
+	@mkdir -p $(@D)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-8/$(QUALITY)/fig-8-eps.tmp'; quality='$(QUALITY)'" figures/fig-8/eps.gp
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-eps.pdf
+	mv figures/fig-8/$(QUALITY)/fig-8-eps.tmp.png figures/fig-8/$(QUALITY)/fig-8-eps.png
+
+$(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
+
+# the linear theory of the whole-area attraction, for both rim conditions
+$(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.hold=$*
+
+$(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
+	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
+
+figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png &: figures/fig-8/theory.gp figures/common.gp \
+    $(DATA)/fig-8-theory-pinned.dat $(DATA)/fig-8-theory-clamped.dat
+	@mkdir -p $(@D)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-8/$(QUALITY)/fig-8-theory.tmp'; quality='$(QUALITY)'" figures/fig-8/theory.gp
+	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.pdf figures/fig-8/$(QUALITY)/fig-8-theory.pdf
+	mv figures/fig-8/$(QUALITY)/fig-8-theory.tmp.png figures/fig-8/$(QUALITY)/fig-8-theory.png
+
+$(DATA)/fig-8-delta-table.tsv: $(DATA)/fig-8.h5 $(foreach d,$(FIG8_DELTAS),$(DATA)/fig-8-delta-$(d).h5) bin/snapdisk
+	@printf '# delta_max[R]\talpha_c_f\talpha_c2_f\talpha_c3_f\n' > $@.tmp
+	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\n", v["delta_max"], v["alpha_c_f"], v["alpha_c2_f"], v["alpha_c3_f"]}' >> $@.tmp; done
+	mv $@.tmp $@
+
+# One gnuplot run draws both the PDF and the PNG (a grouped target).
+define figure_rule
+figures/fig-$(1)/$(QUALITY)/fig-$(1).pdf figures/fig-$(1)/$(QUALITY)/fig-$(1).png &: figures/fig-$(1)/plot.gp figures/common.gp \
+    $(DATA)/fig-$(1)-results.tsv $(foreach g,$(2),$(DATA)/fig-$(1)-$(g).dat)
+	@mkdir -p figures/fig-$(1)/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp'; quality='$(QUALITY)'" figures/fig-$(1)/plot.gp
+	mv figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp.pdf figures/fig-$(1)/$(QUALITY)/fig-$(1).pdf
+	mv figures/fig-$(1)/$(QUALITY)/fig-$(1).tmp.png figures/fig-$(1)/$(QUALITY)/fig-$(1).png
+endef
+$(eval $(call figure_rule,5,$(FIG5_GROUPS)))
+$(eval $(call figure_rule,6,$(FIG6_GROUPS)))
+$(eval $(call figure_rule,8,$(FIG8_GROUPS)))
+$(eval $(call figure_rule,10,$(FIG10_GROUPS)))
+$(eval $(call figure_rule,13,$(FIG13_GROUPS)))
+$(eval $(call figure_rule,14,$(FIG14_GROUPS)))
+figures/fig-10/$(QUALITY)/fig-10.pdf: $(foreach r,release-max paper release-c2f eps-area,$(DATA)/fig-10-$(r)-swim.dat $(DATA)/fig-10-$(r)-results.tsv)
+figures/fig-8/$(QUALITY)/fig-8.pdf: $(DATA)/fig-8-delta-table.tsv $(DATA)/fig-8-cont-results.tsv $(foreach g,$(FIG8C_GROUPS),$(DATA)/fig-8-cont-$(g).dat)
+figures/fig-6/$(QUALITY)/fig-6.pdf: data/published.tsv
+figures/fig-5/$(QUALITY)/fig-5.pdf: $(DATA)/fig-5-cont-results.tsv $(foreach g,$(FIG5C_GROUPS),$(DATA)/fig-5-cont-$(g).dat)
+
+$(foreach n,$(FIGS),$(eval fig-$(n): figures/fig-$(n)/$(QUALITY)/fig-$(n).pdf figures/fig-$(n)/$(QUALITY)/fig-$(n).png))
+fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-theory.png \
+    figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png
+
+# Fig 11: two swim runs per thickness h/R (the flat state released at alpha_c,f: fig-11-h*; at
+# alpha_max: fig-11-max-h*), one 9-bead run per prescribed height dz
+FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
+FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
+FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
+	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
+# A disk whose snap cannot be followed on its mesh (snapdisk: "the mesh folds over", a triangle collapsing
+# during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
+# RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
+# scene or the program changes. Any other failure stops make.
+FIG11_RUN = echo $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
+	if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1) 2>&1 | tee $@.log >&2; rc=$${PIPESTATUS[0]}; \
+	if [ $$rc -ne 0 ] && grep -q 'the mesh folds over' $@.log; then grep -o 'snap .*folds over.*on this mesh' $@.log > $@.failed; rm -f $@.log; exit 0; fi; \
+	rm -f $@.log $@.failed; exit $$rc
+$(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	@$(call FIG11_RUN,)
+$(DATA)/fig-11-max-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	@$(call FIG11_RUN,--set swim.release=max)
+$(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*
+# one table per reading: h, gamma_FvK, alpha_max, dz right after the snap, net per cycle, cycles 1 and 2, alpha of the snap, largest dz
+define fig11_table
+$(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
+	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
+	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
+	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then echo "fig 11: h = $$$$h has no reading: $$$$(cat $$$$f.failed)" >&2; \
+	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2}' >> $$@.tmp; continue; fi; \
+	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
+	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
+	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"], v["alpha_c_f"]}' >> $$@.tmp; \
+	done; rm -f $$@.row
+	mv $$@.tmp $$@
+endef
+$(eval $(call fig11_table,))
+$(eval $(call fig11_table,-max))
+$(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk
+	@printf '# dz[R]\tdz_com_per_cycle[R]\n' > $@.tmp
+	for d in $(FIG11_DZ); do ./bin/snapdisk results $(DATA)/fig-11-dz$$d.h5 | awk -F'\t' -v d=$$d '$$1 == "dz_com_per_cycle" {printf "%s\t%s\n", d, $$2}' >> $@.tmp; done
+	mv $@.tmp $@
+# the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
+$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
+    $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-disk-max.tsv $(DATA)/fig-11-bead9.tsv
+	@mkdir -p figures/fig-11/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'" figures/fig-11/plot.gp
+	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
+	mv figures/fig-11/$(QUALITY)/fig-11.tmp.pdf figures/fig-11/$(QUALITY)/fig-11.pdf
+	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png
+
+# Figs 4 and 9: off-screen renders (snapdisk render, OSMesa) of fig 4's sweep, composed by gnuplot
+# (its own name: figures/renders.mk, included below, sets RENDER for the other renders)
+FIG4_R := ./bin/snapdisk render $(DATA)/fig-4.h5 --size 900x640 --elev 22 --azim -60 --half-height 0.72
+figures/fig-4/$(QUALITY)/fig-4-flat.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG4_R) -o $@
+figures/fig-4/$(QUALITY)/fig-4-elliptic.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG4_R) -o $@ --group sweep_e_up --point -1
+figures/fig-4/$(QUALITY)/fig-4-hyperbolic.png: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p $(@D)
+	$(FIG4_R) -o $@ --group sweep_h_down --point -1
+figures/fig-4/$(QUALITY)/fig-4.pdf figures/fig-4/$(QUALITY)/fig-4.png &: figures/fig-4/plot.gp figures/common.gp \
+    $(foreach k,flat elliptic hyperbolic,figures/fig-4/$(QUALITY)/fig-4-$(k).png)
+	gnuplot -e "data='$(DATA)'; img='figures/fig-4/$(QUALITY)'; out='figures/fig-4/$(QUALITY)/fig-4.tmp'; quality='$(QUALITY)'" figures/fig-4/plot.gp
+	mv figures/fig-4/$(QUALITY)/fig-4.tmp.pdf figures/fig-4/$(QUALITY)/fig-4.pdf
+	mv figures/fig-4/$(QUALITY)/fig-4.tmp.png figures/fig-4/$(QUALITY)/fig-4.png
+figures/fig-9/$(QUALITY)/fig-9-beads.png $(DATA)/fig-9-results.tsv &: $(DATA)/fig-4.h5 bin/snapdisk
+	@mkdir -p figures/fig-9/$(QUALITY)
+	./bin/snapdisk render $(DATA)/fig-4.h5 --size 1000x760 --elev 35 --azim -60 --half-height 0.8 --beads 0.1 \
+	  -o figures/fig-9/$(QUALITY)/fig-9-beads.png > $(DATA)/fig-9-results.tsv.tmp
+	mv $(DATA)/fig-9-results.tsv.tmp $(DATA)/fig-9-results.tsv
+figures/fig-9/$(QUALITY)/fig-9.pdf figures/fig-9/$(QUALITY)/fig-9.png &: figures/fig-9/plot.gp figures/common.gp \
+    figures/fig-9/$(QUALITY)/fig-9-beads.png $(DATA)/fig-9-results.tsv
+	gnuplot -e "data='$(DATA)'; img='figures/fig-9/$(QUALITY)'; out='figures/fig-9/$(QUALITY)/fig-9.tmp'; quality='$(QUALITY)'" figures/fig-9/plot.gp
+	mv figures/fig-9/$(QUALITY)/fig-9.tmp.pdf figures/fig-9/$(QUALITY)/fig-9.pdf
+	mv figures/fig-9/$(QUALITY)/fig-9.tmp.png figures/fig-9/$(QUALITY)/fig-9.png
+
+# Figs 1, 2, 3, 7, 12: the paper's illustrations, rendered from our outputs
+include figures/renders.mk
+
+# Table 1 (gamma) comes from the same flow run as fig 14
+table-1: $(DATA)/table-1-results.tsv
+$(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv figures/table-1.sh data/published.tsv
+	bash figures/table-1.sh $(DATA)

@@ -1,0 +1,720 @@
+/* The swim task with swim.integrator = "dynamic": the whole swelling cycle as dynamics.
+ *
+ * The swelling factor is a prescribed function of time, alpha(t) over the period T = swim.T_sw
+ * (swim.profile: a linear ramp up and down, or a sine), and every free bead moves by the overdamped
+ * constrained Rotne-Prager dynamics of the force-free swimmer (swim.h) for the whole cycle,
+ * integrated by the variable-order BDF method of the snap (sd_bdf_step, absolute tolerance
+ * swim.snap_tol). Nothing is released: the flat state, stable below alpha_c,f, turns unstable there
+ * and its critical mode grows at a rate that itself grows with alpha - alpha_c,f, so at a finite
+ * swelling rate the disk snaps later than alpha_c,f (a dynamic bifurcation delay); the dome's snap
+ * back at its fold is delayed likewise.
+ *
+ * A perfectly flat, perfectly symmetric disk never leaves the invariant plane z = 0, so the scene
+ * states its imperfection (swim.imperfection, swim.bias b):
+ *   "bias": a static force field f = b H v, v the flat state's critical mode at alpha_c,f
+ *           (largest free coordinate 1, mean z > 0: the dome towards +z as the paper assumes; or
+ *           the spread over the lowest modes, swim.bias_modes) and H the Hessian of the flat state
+ *           at alpha = 1, so that f bends the disk at alpha = 1 by b v (linear response). It is the energy term
+ *           -f.x (energy.h), internal to the swimmer (the frame takes its reaction). The cycle
+ *           starts from the biased equilibrium at alpha = 1. The bias also moves the static end of
+ *           the flat branch: the biased branch (no longer flat) is followed by Newton in alpha
+ *           from the tangent predictor to its fold, or to where it loses stability without one,
+ *           located by bisection (alpha_end_bias).
+ *   "seed": no force; the shape change b v applied once at t = 0, from the flat state.
+ *
+ * Output as the other protocols: swim/ (a row at every accepted BDF step and at the grid
+ * t = k T / (2 swim.steps)), cycles/, shapes_cycle1/ (at the grid points of cycle 1),
+ * snaps_cycle1/ (frames of cycle 1 whenever some bead has moved swim.snap_jump since the last frame,
+ * which resolves the snaps whatever their duration), and results. Cycles are integrated until one
+ * returns to its own start (max |x_end - x_start| < 1e-7 R): that cycle is the periodic stroke, its
+ * net is the net per cycle, and with swim.periodic the remaining cycles repeat it.
+ *
+ * Where the disk snaps in the periodic cycle: where the shape height dz rises fastest
+ * (alpha_snap_up) and, after that, falls fastest (alpha_snap_down; searched cyclically, so a snap
+ * back delayed past the cycle's end is found at the start of the next). A snap is fast against the
+ * swelling, so at all but the shortest periods this is a point inside it.
+ */
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "branch.h"
+#include "mesh.h"
+#include "modes.h"
+#include "swim.h"
+#include "swim_cont.h"
+
+enum { D_T, D_TIME, D_ALPHA, D_ZCOM, D_DZ, D_H, D_GRAD, D_NCOL };
+static const char *const d_name[D_NCOL] = {"t_over_Tsw", "t", "alpha", "z_com", "dz", "h_step", "grad_norm"};
+static const char *const d_unit[D_NCOL] = {"T_sw", "eta R / k_out", "1", "R", "R", "eta R / k_out", "k_out R"};
+static const char *const d_desc[D_NCOL] = {
+    "time in periods (swim.T_sw)",
+    "hydrodynamic time since the start",
+    "swelling factor alpha(t)",
+    "z of the centre of mass (mean bead position), relative to the start",
+    "shape height max z - min z",
+    "the BDF step that ended at this row",
+    "|grad E|_2 over the free beads (the elastic, attraction and bias forces; 0 at an equilibrium)"};
+
+typedef struct { double T, amax; int profile; } alpha_law;
+
+/* alpha(t): 1 -> alpha_max -> 1 in each period */
+static double alpha_of_t(double t, const void *ctx)
+{
+    const alpha_law *L = ctx;
+    double u = t / L->T;
+    u -= floor(u);
+    const double f = L->profile == SD_PROFILE_SINE ? 0.5 * (1.0 - cos(2.0 * M_PI * u)) : (u <= 0.5 ? 2.0 * u : 2.0 - 2.0 * u);
+    return 1.0 + (L->amax - 1.0) * f;
+}
+
+typedef struct {
+    const sd_params *p;
+    const sd_mesh *m;
+    sd_model *md;
+    sd_swimmer *sw;
+    sd_progress *pr;
+    sd_swim_snaprec *rec;
+    int n3;
+    double com0[3];
+    int n, cap;
+    double *col[D_NCOL];
+    double *xs;            /* 3 nv scratch */
+    double *xlast;         /* the last frame's shape (snap frames) */
+    int modes_used;        /* modes the imperfection spans */
+    double axi_amax;       /* the axisymmetry of the first cycle's shape at alpha_max */
+    char err[512];
+} dyn_t;
+
+static double grad_free(dyn_t *c, const double *xr)
+{
+    double g2 = 0;
+    sd_model_energy(c->md, xr, c->xs, NULL);
+    for (int k = 0; k < c->n3; k++) if (!c->md->fixed[k]) g2 += c->xs[k] * c->xs[k];
+    return sqrt(g2);
+}
+
+static int add_row(dyn_t *c, double t, double h)
+{
+    if (sd_columns_reserve(c->col, D_NCOL, c->n, &c->cap, 1024)) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    double com[3];
+    sd_swimmer_com(c->sw, com);
+    const double *xr = sd_swimmer_shape(c->sw);
+    double row[D_NCOL] = {t / c->p->T_sw, t, c->md->alpha, com[2] - c->com0[2], sd_shape_height(c->m, xr), h, grad_free(c, xr)};
+    for (int k = 0; k < D_NCOL; k++) {
+        if (!isfinite(row[k])) { snprintf(c->err, sizeof c->err, "non-finite %s at t = %.6g eta R/k_out", d_name[k], t); return 1; }
+        c->col[k][c->n] = row[k];
+    }
+    c->n++;
+    return 0;
+}
+
+/* a snap frame of cycle 1 when some bead has moved swim.snap_jump since the last one (or at force = 1) */
+static void frame(dyn_t *c, double t, int force)
+{
+    sd_swim_snaprec *r = c->rec;
+    if (!r) return;
+    const double *xr = sd_swimmer_shape(c->sw);
+    double d = 0;
+    for (int k = 0; k < c->n3; k++) d = fmax(d, fabs(xr[k] - c->xlast[k]));
+    if (!force && d < c->p->snap_jump) return;
+    memcpy(c->xlast, xr, sizeof(double) * (size_t)c->n3);
+    if (r->n >= r->cap) { r->full = 1; return; }
+    double com[3];
+    sd_swimmer_com(c->sw, com);
+    sd_swimmer_positions(c->sw, r->x + (size_t)r->n * c->n3);
+    r->t[r->n] = t;
+    r->st[r->n] = c->n - 1;
+    r->al[r->n] = c->md->alpha;
+    r->dz[r->n] = sd_shape_height(c->m, xr);
+    r->zc[r->n] = com[2] - c->com0[2];
+    r->n++;
+}
+
+/* The flat state's instability: alpha_c,f (the root of lambda_min on the flat branch, walked from
+ * alpha = 1 in steps da) and its critical mode v (3 nv, largest free coordinate 1, mean z > 0; with
+ * swim.bias_modes > 1 the lowest modes spread, modes.h).
+ * x1 gets the flat state at alpha = 1, xc the one at alpha_c,f. Returns 0 (acf = NAN: stable up to
+ * alpha_max), or non-zero. */
+static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *acf, double *v, double *xc)
+{
+    const int n3 = c->n3;
+    double *x = malloc(sizeof(double) * (size_t)n3 * 2), *xprev = x + n3;
+    enum { NEV = 12 };  /* up to 8 modes and enough to close the last cluster */
+    double lam[NEV], *vec = malloc(sizeof(double) * NEV * (size_t)n3);
+    int rc = 0;
+    *acf = NAN;
+    if (!x || !vec) { snprintf(c->err, sizeof c->err, "out of memory"); rc = 1; goto done; }
+    memcpy(x, sd_swimmer_shape(c->sw), sizeof(double) * (size_t)n3);
+    double l0, a = 1.0;
+    if (sd_flat_branch_at(f, 1.0, 1.0, x, &l0)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
+    memcpy(x1, x, sizeof(double) * (size_t)n3);
+    const double amax = c->p->swim_alpha_max;
+    while (a < amax) {
+        const double an = fmin(amax, a + da);
+        double ln;
+        memcpy(xprev, x, sizeof(double) * (size_t)n3);
+        if (sd_flat_branch_at(f, a, an, x, &ln)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
+        if (ln < 0 && l0 >= 0) {
+            if (sd_flat_branch_root(f, a, an, xprev, "alpha_c,f", acf, x)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
+            break;
+        }
+        a = an;
+        l0 = ln;
+    }
+    if (!isfinite(*acf)) goto done;
+    /* the critical mode: the lowest cluster at alpha_c,f (the full workspace's Hessian is the root's) */
+    char e[256] = "";
+    if (sd_branch_modes_current(bd, x, NEV, lam, vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
+    sd_seed_info si;
+    if (c->p->bias_modes > 1) {
+        int used;
+        if (sd_modes_spread(rings, n3, NEV, c->p->bias_modes, lam, vec, v, &used, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the lowest modes at alpha_c,f: %s", e); rc = 1; goto done; }
+        c->modes_used = used;
+    } else if (sd_seed_select(rings, n3, NEV, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) {
+        snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done;
+    } else
+        c->modes_used = si.size;
+    double vmax = 0;
+    for (int k = 0; k < n3; k++) { if (c->md->fixed[k]) v[k] = 0; vmax = fmax(vmax, fabs(v[k])); }
+    for (int k = 0; k < n3; k++) v[k] /= vmax;
+    memcpy(xc, x, sizeof(double) * (size_t)n3);
+done:
+    free(x); free(vec);
+    return rc;
+}
+
+/* H v at the state x (central differences of the analytic gradient along v; held coordinates 0) */
+static int hess_times(dyn_t *c, const double *x, const double *v, double *hv)
+{
+    const int n3 = c->n3;
+    const double eps = 1e-6;
+    double *xp = calloc((size_t)n3 * 2, sizeof(double)), *gm = xp ? xp + n3 : NULL;
+    if (!xp) return 1;
+    for (int k = 0; k < n3; k++) xp[k] = x[k] + eps * v[k];
+    sd_model_energy(c->md, xp, hv, NULL);
+    for (int k = 0; k < n3; k++) xp[k] = x[k] - eps * v[k];
+    sd_model_energy(c->md, xp, gm, NULL);
+    for (int k = 0; k < n3; k++) hv[k] = c->md->fixed[k] ? 0.0 : (hv[k] - gm[k]) / (2 * eps);
+    free(xp);
+    return 0;
+}
+
+/* v.H v / v.v at the state x (central differences of the analytic gradient along v) */
+static double rayleigh(dyn_t *c, const double *x, const double *v)
+{
+    const int n3 = c->n3;
+    const double eps = 1e-6;
+    double *xp = calloc((size_t)n3 * 3, sizeof(double)), *gp = xp + n3, *gm = gp + n3, num = 0, den = 0;
+    if (!xp) return NAN;
+    for (int k = 0; k < n3; k++) xp[k] = x[k] + eps * v[k];
+    sd_model_energy(c->md, xp, gp, NULL);
+    for (int k = 0; k < n3; k++) xp[k] = x[k] - eps * v[k];
+    sd_model_energy(c->md, xp, gm, NULL);
+    for (int k = 0; k < n3; k++) if (!c->md->fixed[k]) { num += v[k] * (gp[k] - gm[k]) / (2 * eps); den += v[k] * v[k]; }
+    free(xp);
+    return num / den;
+}
+
+/* The slope s = d mu / d alpha at alpha_c,f of the critical mode's growth rate mu under the constrained
+ * dynamics dx/dt = -P grad E: at a simple zero eigenvalue of H with mode v, the eigenvalue of -P H
+ * through zero moves as mu' = -lambda_v' |v|^2 / (v . P^-1 v) (the generalised problem H u = sigma P^-1 u),
+ * with lambda_v = v.H v / v.v (central differences of the flat states at alpha_c,f +- 1e-5) and P the
+ * free beads' block of the mobility map at the flat state xc. The linear slow-passage estimate of the
+ * delay is then delta^2 / r = (2/s) ln(X / beta) + (1/s) ln(s r / 2 pi), a line in ln r of slope 1/s.
+ * NAN on failure. */
+extern void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb, int *info);
+static double growth_slope(dyn_t *c, sd_flat_branch *f, double acf, const double *xc, const double *v)
+{
+    const int n3 = c->n3, nF = sd_swimmer_nfree(c->sw), m = 3 * nF;
+    const double d = 1e-5;
+    double *xp = malloc(sizeof(double) * (size_t)n3 * 2), *xm = xp ? xp + n3 : NULL;
+    double *P = malloc(sizeof(double) * (size_t)(m + 3) * m), *A = malloc(sizeof(double) * (size_t)m * m), *y = malloc(sizeof(double) * m);
+    int *fi = malloc(sizeof(int) * nF);
+    double out = NAN;
+    if (!xp || !P || !A || !y || !fi) goto done;
+    memcpy(xp, xc, sizeof(double) * (size_t)n3);
+    memcpy(xm, xc, sizeof(double) * (size_t)n3);
+    if (sd_flat_branch_at(f, acf, acf + d, xp, NULL) || sd_flat_branch_at(f, acf, acf - d, xm, NULL)) goto done;
+    sd_model_set_alpha(c->md, acf + d);
+    const double lp = rayleigh(c, xp, v);
+    sd_model_set_alpha(c->md, acf - d);
+    const double lm = rayleigh(c, xm, v);
+    sd_model_set_alpha(c->md, acf);
+    const double Z0[3] = {0, 0, 0};
+    sd_swimmer_set_state(c->sw, xc, Z0);
+    char e[256];
+    if (sd_swimmer_mobility_map(c->sw, P, e, sizeof e)) goto done;
+    /* the free beads in the map's order: the coordinates the frame does not hold, vertex by vertex */
+    int q = 0;
+    for (int i = 0; i < c->m->nv && q < nF; i++) if (!c->md->fixed[3 * i]) fi[q++] = i;
+    double vv = 0;
+    for (int k = 0; k < m; k++) { y[k] = v[3 * fi[k / 3] + k % 3]; vv += y[k] * y[k]; }
+    for (int j = 0; j < m; j++) for (int i = 0; i < m; i++) A[i + (size_t)j * m] = 0.5 * (P[i + (size_t)j * (m + 3)] + P[j + (size_t)i * (m + 3)]);
+    double vy = 0;
+    double *vc = malloc(sizeof(double) * m);
+    if (!vc) goto done;
+    memcpy(vc, y, sizeof(double) * m);
+    int one = 1, info = 0;
+    dposv_("L", &m, &one, A, &m, y, &m, &info);
+    if (info == 0) {
+        for (int k = 0; k < m; k++) vy += vc[k] * y[k];
+        out = -((lp - lm) / (2 * d)) * vv / vy;
+    }
+    free(vc);
+done:
+    free(xp); free(P); free(A); free(y); free(fi);
+    return out;
+}
+
+/* The linear entry-exit point of a one-time seed: the flat branch walked from alpha = 1 to alpha_max in
+ * steps da (x1: its state at alpha = 1), the critical mode's stiffness lambda_v(alpha) = v.H v / v.v
+ * along it, and the alpha > alpha_c,f where its integral from 1 returns to zero: a seed that decayed as
+ * exp(-int mu dt) grows back to its size there (mu = -lambda_v times the mode's mobility, taken constant
+ * along the flat branch; a ramp's dt = d alpha / r). NAN if it does not return below alpha_max. */
+static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const double *v, double da)
+{
+    const int n3 = c->n3;
+    const double amax = c->p->swim_alpha_max;
+    double *x = malloc(sizeof(double) * (size_t)n3), a = 1.0, I = 0, out = NAN;
+    if (!x) return NAN;
+    memcpy(x, x1, sizeof(double) * (size_t)n3);
+    sd_model_set_alpha(c->md, 1.0);
+    double l0 = rayleigh(c, x, v);
+    while (a < amax) {
+        const double an = fmin(amax, a + da);
+        if (sd_flat_branch_at(f, a, an, x, NULL)) break;
+        sd_model_set_alpha(c->md, an);
+        const double ln = rayleigh(c, x, v), In = I + 0.5 * (l0 + ln) * (an - a);
+        if (I > 0 && In <= 0) {
+            /* the integral's zero in (a, an): lambda_v linear over the step */
+            const double A = 0.5 * (ln - l0) / (an - a), B = l0;
+            double u = an - a;
+            if (fabs(A) > 0) {
+                const double disc = B * B - 4 * A * I;
+                if (disc >= 0) { const double u1 = (-B - sqrt(disc)) / (2 * A), u2 = (-B + sqrt(disc)) / (2 * A); u = (u1 >= 0 && u1 <= an - a) ? u1 : u2; }
+            }
+            out = a + u;
+            break;
+        }
+        I = In; l0 = ln; a = an;
+    }
+    free(x);
+    return out;
+}
+
+/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t: converged and
+ * stable 0, not converged 1, converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
+static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
+{
+    sd_newton_info ni;
+    char e[256];
+    double lam;
+    double step = 0, moved = 0;
+    for (int k = 0; k < n3; k++) { x[k] = xp[k] + (alpha - ap) * t[k]; step = fmax(step, fabs((alpha - ap) * t[k])); }
+    int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
+    *newton_it += ni.iter;
+    if (r) return 1;
+    /* (a state far from the predictor is another branch, e.g. the dome: no equilibrium nearby) */
+    for (int k = 0; k < n3; k++) moved = fmax(moved, fabs(x[k] - xp[k] - (alpha - ap) * t[k]));
+    if (moved > 10 * step + 1e-6) return 1;
+    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return 2;
+    return 0;
+}
+
+/* The end of the biased branch above alpha = 1 (x1: its equilibrium at alpha = 1): natural
+ * continuation in alpha steps da (Newton from the tangent predictor); the first step that does not
+ * reach a stable state brackets the end, located by bisection to 1e-9 (each trial from the last
+ * stable point's tangent predictor). *fold = 1 if beyond the end Newton finds no equilibrium (a
+ * fold: the imperfect bifurcation's), 0 if it finds an unstable one (the biased branch loses
+ * stability to another mode); *lam_end is lambda_min at the last stable point (small at a fold,
+ * ~sqrt of the distance to it). The bisection resolves the fold of a small bias, a tight turn
+ * between two nearly crossing branches that a step of the dome's arclength would step across.
+ * Returns the end, NAN if there is none below alpha_max. */
+static double biased_end(dyn_t *c, sd_branch *bd, const double *x1, double da, double *lam_end, int *fold, long *newton_it)
+{
+    const int n3 = c->n3;
+    const double amax = c->p->swim_alpha_max, tol = c->p->newton_tol;
+    double *x = malloc(sizeof(double) * (size_t)n3 * 3), *t = x ? x + n3 : NULL, *xt = x ? t + n3 : NULL, a = 1.0, end = NAN;
+    char e[256];
+    *lam_end = NAN;
+    *fold = -1;
+    if (!x) return NAN;
+    memcpy(x, x1, sizeof(double) * (size_t)n3);
+    if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
+    while (a < amax) {
+        const double an = fmin(amax, a + da);
+        int r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
+        if (!r) {
+            memcpy(x, xt, sizeof(double) * (size_t)n3);
+            a = an;
+            if (sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
+            continue;
+        }
+        double lo = a, hi = an;
+        *fold = r == 1;
+        if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
+        while (hi - lo > 1e-9) {
+            const double mid = 0.5 * (lo + hi);
+            r = stable_at(bd, tol, lo, x, t, mid, xt, n3, newton_it);
+            if (!r) {
+                memcpy(x, xt, sizeof(double) * (size_t)n3);
+                lo = mid;
+                if (sd_branch_tangent(bd, lo, x, t, e, sizeof e)) goto done;
+            } else {
+                hi = mid;
+                *fold = r == 1;
+                if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
+            }
+        }
+        end = 0.5 * (lo + hi);
+        if (sd_branch_modes(bd, lo, x, 1, lam_end, NULL, e, sizeof e)) *lam_end = NAN;
+        break;
+    }
+done:
+    free(x);
+    return end;
+}
+
+/* The snaps of one cycle (rows [r0, r1], r1 its last): the fastest rise of the shape height dz, and
+ * after it (cyclically: a snap back delayed past the cycle's end is found at the start of the
+ * next, the cycle being periodic) its fastest fall, each between two rows (the rate taken at the
+ * midpoint in time); *tu, *td their times (in T, from the start), *au, *ad alpha there; NAN if the
+ * height changes by less than dz_flat in the cycle. */
+static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const alpha_law *L, double *tu, double *au, double *td, double *ad)
+{
+    const double *dz = c->col[D_DZ], *tt = c->col[D_TIME];
+    double lo = INFINITY, hi = -INFINITY, best = 0;
+    *tu = *au = *td = *ad = NAN;
+    for (int r = r0; r <= r1; r++) { lo = fmin(lo, dz[r]); hi = fmax(hi, dz[r]); }
+    if (!(hi - lo > dz_flat)) return;
+    int up = -1;
+    for (int r = r0 + 1; r <= r1; r++) {
+        const double rate = (dz[r] - dz[r - 1]) / (tt[r] - tt[r - 1]);
+        if (rate > best) { best = rate; up = r; }
+    }
+    if (up < 0) return;
+    double tq = 0.5 * (tt[up] + tt[up - 1]);
+    *tu = tq / L->T;
+    *au = alpha_of_t(tq, L);
+    const int n = r1 - r0; /* intervals */
+    int dn = -1;
+    double worst = 0, tdn = 0;
+    for (int q = 1; q < n; q++) {
+        /* the interval ending at row up + q, wrapping from the cycle's end to its start */
+        const int k = (up - r0 - 1 + q) % n, ra = r0 + k, rb = ra + 1;
+        const double rate = (dz[rb] - dz[ra]) / (tt[rb] - tt[ra]);
+        if (rate < worst) { worst = rate; dn = rb; tdn = 0.5 * (tt[ra] + tt[rb]) + (rb <= up ? L->T : 0.0); }
+    }
+    if (dn < 0) return;
+    /* a snap back flattens the dome: after the fall the height drops below a tenth of the cycle's
+     * largest (else the disk stays curved, and the fastest fall is only the swelling's turn) */
+    double after = INFINITY;
+    for (int q = 0; q < n; q++) {
+        const int r = r0 + (dn - r0 + q) % n;
+        after = fmin(after, dz[r]);
+        if (r == up - 1) break;
+    }
+    if (!(after < 0.1 * hi)) return;
+    *td = tdn / L->T;
+    *ad = alpha_of_t(tdn, L);
+}
+
+/* what the results need besides the run's state */
+typedef struct {
+    const double *cyc;
+    int pc, periodic_cycle, integrated, end_fold;
+    double ret_err, ret_last, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
+    double au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, bead_radius;
+    long newton_it, flat_newton_it, bdf_steps, jacobians;
+} dyn_out;
+
+/* The dynamic protocol's results. Returns 0, or non-zero. */
+static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
+{
+    const sd_params *p = c->p;
+    const double rate = p->profile == SD_PROFILE_SINE ? M_PI * (p->swim_alpha_max - 1.0) / p->T_sw : 2.0 * (p->swim_alpha_max - 1.0) / p->T_sw;
+    struct { const char *n; double v; const char *u, *d; } R[] = {
+        {"dz_com_per_cycle", o->cyc[o->pc], "R", "net displacement per cycle: that of the periodic stroke (the first cycle that returned to its start; else the last cycle), negative = towards -z"},
+        {"dz_com_cycle1", o->cyc[0], "R", "net displacement in the first cycle"},
+        {"dz_com_10_cycles", c->col[D_ZCOM][c->n - 1], "R", "net displacement after all cycles"},
+        {"cycles_to_periodic", o->periodic_cycle >= 0 ? (double)(o->periodic_cycle + 1) : NAN, "1", "the cycle whose shape first returned to its own start to 1e-7 R (1: the first cycle is already the periodic stroke)"},
+        {"periodic_reached", o->periodic_cycle >= 0 ? 1.0 : 0.0, "1", "1: a cycle returned to its start to 1e-7 R; 0: none within swim.cycles (the results are the last cycle's)"},
+        {"cycle_return_error", o->periodic_cycle >= 0 ? o->ret_err : o->ret_last, "R", "largest distance of a bead's shape position after the periodic cycle (else the last) from where it started"},
+        {"cycles_integrated", (double)o->integrated, "1", "cycles integrated (swim.periodic: the others repeat the periodic stroke)"},
+        {"period", p->T_sw, "eta R / k_out", "the swelling period swim.T_sw"},
+        {"swelling_rate", rate, "1 / (eta R / k_out)", "d alpha / dt at alpha_c,f's side of the cycle: 2 (alpha_max - 1)/T for the ramp, its largest value pi (alpha_max - 1)/T for the sine"},
+        {"alpha_c_f", o->acf, "1", "where the flat branch (no imperfection) loses stability, from this run's continuation (Brent on lambda_min)"},
+        {"alpha_end_bias", o->a_end, "1", "where the biased branch ends (its fold, or where it loses stability), by natural continuation and bisection in this run"},
+        {"end_bias_fold", isfinite(o->a_end) ? (double)o->end_fold : NAN, "1", "1: beyond alpha_end_bias Newton finds no equilibrium (a fold); 0: it finds an unstable one (the biased branch loses stability to another mode)"},
+        {"lambda_end_bias", o->lam_end, "k_out", "lowest Hessian eigenvalue at the last stable point of the biased branch (0 at an exact fold)"},
+        {"critical_mode_axisymmetry", o->axi, "1", "fraction of the imperfection's mode's z norm in its ring averages (the critical mode's, or the spread's)"},
+        {"imperfection_modes", (double)c->modes_used, "1", "modes of the flat state at alpha_c,f the imperfection spans (swim.bias_modes, a cluster never cut)"},
+        {"shape_axisymmetry_alpha_max", c->axi_amax, "1", "fraction of the z norm of the first cycle's shape at alpha_max in its ring averages (1: an axisymmetric dome)"},
+        {"growth_slope", o->slope, "1 / (eta R / k_out)", "d mu / d alpha at alpha_c,f, mu the critical mode's growth rate under the constrained dynamics (-lambda_v' |v|^2 / v.P^-1 v): the s of the slow-passage estimate"},
+        {"alpha_exit_seed", o->a_exit, "1", "imperfection = seed: the linear entry-exit point, where the integral of the critical mode's stiffness along the flat branch from alpha = 1 returns to zero"},
+        {"bias", p->bias, "R", "the imperfection swim.bias (the largest bead deflection it gives at alpha = 1)"},
+        {"bias_force_max", c->md->bias ? o->fmax_b : NAN, "k_out R", "the largest component of the bias force b H v"},
+        {"bias_stiffness", o->lam1, "k_out", "the imperfection shape's stiffness v.H v / v.v in the flat state at alpha = 1 (the bias force is bias * H v)"},
+        {"alpha_snap_up", o->au, "1", "alpha where the shape height rises fastest in the periodic cycle (the snap up)"},
+        {"alpha_snap_down", o->ad, "1", "alpha where it falls fastest after that (the snap down; possibly in the next cycle's rise)"},
+        {"phase_snap_up", isfinite(o->tu) ? o->tu - o->pc : NAN, "T_sw", "time of the snap up within the periodic cycle"},
+        {"phase_snap_down", isfinite(o->td) ? o->td - o->pc : NAN, "T_sw", "time of the snap down within the periodic cycle (> 1: after its end)"},
+        {"alpha_snap", o->au, "1", "alpha of the snap up (= alpha_snap_up)"},
+        {"alpha_snap_up_cycle1", o->au1, "1", "alpha_snap_up of the first cycle (with imperfection = seed: the seed's own passage)"},
+        {"phase_snap_up_cycle1", o->tu1, "T_sw", "its time in the first cycle"},
+        {"alpha_snap_down_cycle1", o->ad1, "1", "alpha_snap_down of the first cycle"},
+        {"delay_up", o->au - o->acf, "1", "alpha_snap_up - alpha_c,f"},
+        {"delay_up_bias", o->au - o->a_end, "1", "alpha_snap_up - alpha_end_bias (the delay past the biased branch's end)"},
+        {"dz_max", o->dzmax, "R", "largest shape height in the first cycle"},
+        {"z_com_max_cycle1", o->zmax1, "R", "largest z_com in the first cycle"},
+        {"bead_radius", o->bead_radius, "R", "bead radius a"},
+        {"bdf_steps", (double)o->bdf_steps, "1", "BDF steps of all integrated cycles"},
+        {"jacobians", (double)o->jacobians, "1", "Jacobians (Hessian and dense mobility map each) of all integrated cycles"},
+        {"newton_iterations", (double)(o->newton_it + o->flat_newton_it), "1", "Newton iterations of the set-up (the flat branch to alpha_c,f, the biased branch)"},
+        {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "mobility products in the whole run"},
+        {"wall_setup", o->w_setup, "s", "wall time of the set-up: the continuation to alpha_c,f, the critical mode, the biased branch"},
+        {"wall_cycle", o->integrated ? o->w_cycles / o->integrated : NAN, "s", "wall time per integrated cycle (the BDF integration)"},
+        {"snap_frames_truncated", c->rec ? (double)c->rec->full : NAN, "1", "1: the snap frames' cap was reached and later frames were dropped"},
+    };
+    for (size_t q = 0; q < sizeof R / sizeof R[0]; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
+    return 0;
+}
+
+/* The scene's imperfection: the flat state's critical mode v at alpha_c,f (o->acf; xstart receives
+ * the flat state there), the growth slope and entry-exit point where they hold, and the start x1 of
+ * the cycle at alpha = 1: the biased equilibrium (swim.imperfection = "bias", bias the force b H v)
+ * or the flat state plus the one-time seed b v. Fills the imperfection's fields of o. Returns 0, or
+ * non-zero (message in err). */
+static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *v, double *xstart,
+                        double *bias, dyn_out *o, char *err, size_t errlen)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    if (critical_mode(c, f, bd, rings, da, x1, &o->acf, v, xstart)) { snprintf(err, errlen, "%s", c->err); return 1; }
+    /* (the growth slope and the entry-exit point are the critical mode's: not for a spread) */
+    if (isfinite(o->acf) && p->bias_modes == 1) o->slope = growth_slope(c, f, o->acf, xstart, v);
+    /* (the entry-exit point in alpha holds for a constant rate: the ramp) */
+    if (isfinite(o->acf) && p->bias_modes == 1 && p->imperfection == SD_IMPERFECTION_SEED && p->profile == SD_PROFILE_RAMP)
+        o->a_exit = entry_exit(c, f, x1, v, da);
+    if (!isfinite(o->acf) && p->bias > 0) {
+        snprintf(err, errlen, "the flat state stays stable up to alpha_max = %g: it has no critical mode to put the imperfection along "
+                 "(swim.bias > 0); raise swim.alpha_max or set swim.bias = 0", p->swim_alpha_max);
+        return 1;
+    }
+    o->axi = isfinite(o->acf) ? sd_mode_axisymmetry(rings, v) : NAN;
+    sd_model_set_alpha(c->md, 1.0);
+    if (p->bias > 0) {
+        o->lam1 = rayleigh(c, x1, v);
+        if (!(o->lam1 > 0)) { snprintf(err, errlen, "the critical mode's stiffness at alpha = 1 is %.3g: the flat state at alpha = 1 is not stable", o->lam1); return 1; }
+    }
+    if (p->imperfection == SD_IMPERFECTION_BIAS && p->bias > 0) {
+        /* f = b H v at the flat state at alpha = 1: its linear response there is the deflection b v */
+        if (hess_times(c, x1, v, bias)) { snprintf(err, errlen, "out of memory"); return 1; }
+        for (int k = 0; k < n3; k++) { bias[k] *= p->bias; o->fmax_b = fmax(o->fmax_b, fabs(bias[k])); }
+        c->md->bias = bias;
+        /* the cycle starts from the biased equilibrium at alpha = 1 */
+        sd_newton_info ni = {0};
+        char e[256] = "";
+        /* (from the Hessian of the flat state at alpha = 1: the workspace's last one, at alpha_c,f, is singular) */
+        if (sd_branch_hessian(bd, 1.0, x1, e, sizeof e) || sd_branch_newton(bd, 1.0, x1, p->newton_tol, 40, &ni, e, sizeof e)) {
+            snprintf(err, errlen, "the biased equilibrium at alpha = 1: Newton did not converge (|g| = %.3g) %s", ni.gnorm, e); return 1;
+        }
+        o->newton_it += ni.iter;
+        if (o->fmax_b > 10 * p->newton_tol)
+            o->a_end = biased_end(c, bd, x1, da, &o->lam_end, &o->end_fold, &o->newton_it);
+        else
+            fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times swim.newton_tol (%.2g): the biased branch's end is "
+                    "not resolved and not computed; delays are measured from alpha_c,f\n", o->fmax_b, p->newton_tol);
+        sd_model_set_alpha(c->md, 1.0);
+    } else if (p->bias > 0) {
+        for (int k = 0; k < n3; k++) x1[k] += p->bias * v[k];
+    }
+    return 0;
+}
+
+/* Cycle cy as the periodic stroke of cycle pc again (its rows cstart[pc]..cstart[pc + 1]),
+ * translated by its net; per progress steps. Returns 0, or non-zero (out of memory). */
+static int repeat_stroke(dyn_t *c, const int *cstart, int pc, int cy, double *cyc, double *tauc, int per)
+{
+    const sd_params *p = c->p;
+    const int r0 = cstart[pc], r1 = cstart[pc + 1];
+    if (sd_columns_reserve(c->col, D_NCOL, c->n + (r1 - r0), &c->cap, 1024)) return 1;
+    const double dz0 = c->col[D_ZCOM][c->n - 1] - c->col[D_ZCOM][r0];
+    for (int r = r0 + 1; r <= r1; r++, c->n++) {
+        for (int k = 0; k < D_NCOL; k++) c->col[k][c->n] = c->col[k][r];
+        c->col[D_T][c->n] += cy - pc;
+        c->col[D_TIME][c->n] += (cy - pc) * p->T_sw;
+        c->col[D_ZCOM][c->n] += dz0;
+    }
+    const double dZ[3] = {0.0, 0.0, cyc[pc]};
+    sd_swimmer_translate(c->sw, dZ);
+    cyc[cy] = cyc[pc];
+    tauc[cy] = tauc[pc];
+    for (int g = 0; g < per; g++) sd_progress_step(c->pr, "periodic: the stroke repeated");
+    return 0;
+}
+
+/* The dynamic protocol's output: the swim/ columns, cycles/, the first cycle's shapes, the
+ * imperfection and the results (o completed with the first cycle's largest heights). Returns 0, or
+ * non-zero (sd_h5_error). */
+static int write_output(sd_h5 *h, dyn_t *c, dyn_out *o, const int *cstart, const double *tauc, const double *v, const double *bias,
+                        double *pos, const double *fld, int ns, const double *sal, const double *stt)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    char path[64];
+    int rc = 0;
+    for (int k = 0; k < D_NCOL && !rc; k++) {
+        snprintf(path, sizeof path, "swim/%s", d_name[k]);
+        if (sd_h5_series(h, path, c->col[k], (size_t)c->n, d_unit[k], d_desc[k])) rc = 1;
+    }
+    double *ci = malloc(sizeof(double) * p->cycles);
+    for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
+    if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
+                sd_h5_series(h, "cycles/dz_com", o->cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
+                sd_h5_series(h, "cycles/bdf_steps", tauc, p->cycles, "1", "BDF steps of this cycle (a repeated periodic stroke: its own)")))
+        rc = 1;
+    free(ci);
+    if (!rc && sd_swim_write_shapes(h, c->m, pos, fld, ns, sal, stt)) rc = 1;
+    if (!rc && isfinite(o->acf) &&
+        (sd_h5_series(h, "imperfection/mode", v, (size_t)n3, "1",
+                      "the imperfection's shape: the flat state's critical mode at alpha_c,f, or the spread over its lowest modes (largest free coordinate 1)") ||
+                (c->md->bias && sd_h5_series(h, "imperfection/force", bias, (size_t)n3, "k_out R", "the static bias force on each coordinate"))))
+        rc = 1;
+    double dzmax = 0, zmax1 = -INFINITY;
+    for (int r = 0; r <= cstart[1]; r++) { dzmax = fmax(dzmax, c->col[D_DZ][r]); zmax1 = fmax(zmax1, c->col[D_ZCOM][r]); }
+    o->dzmax = dzmax; o->zmax1 = zmax1;
+    if (!rc && write_results(h, c, o)) rc = 1;
+    return rc;
+}
+
+int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+{
+    const sd_params *p = env->p;
+    dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN};
+    const int n3 = c.n3 = 3 * c.m->nv;
+    const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
+    alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
+    int rc = 0, *held = malloc(sizeof(int) * (size_t)n3);
+    sd_branch *bf = NULL, *bd = NULL;
+    sd_bdf *bdf = NULL;
+    sd_rings rings = {0};
+    double *x1 = malloc(sizeof(double) * (size_t)n3), *v = malloc(sizeof(double) * (size_t)n3), *bias = calloc((size_t)n3, sizeof(double));
+    double *tsc = malloc(sizeof(double) * (size_t)n3), *xstart = malloc(sizeof(double) * (size_t)n3);
+    const int per = 2 * p->swim_steps;
+    double *pos = malloc(sizeof(double) * (size_t)(per + 1) * n3), *fld = malloc(sizeof(double) * (size_t)(per + 1) * n3);
+    double *sal = malloc(sizeof(double) * (size_t)(per + 1)), *stt = malloc(sizeof(double) * (size_t)(per + 1));
+    double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
+    int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
+    c.xs = malloc(sizeof(double) * (size_t)n3);
+    c.xlast = malloc(sizeof(double) * (size_t)n3);
+    if (!held || !x1 || !v || !bias || !tsc || !xstart || !pos || !fld || !sal || !stt || !cyc || !tauc || !cstart || !c.xs || !c.xlast ||
+        sd_rings_init(&rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
+        snprintf(err, errlen, "out of memory"); rc = 1; goto done;
+    }
+    for (int k = 0; k < n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
+    bf = sd_branch_create(c.md, held);
+    bd = sd_branch_create(c.md, NULL);
+    if (!bf || !bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    sd_branch_set_final_hessian(bf, 0);
+    sd_flat_branch flat = {.held = bf, .full = bd, .tangent = bd, .nev = 1, .newton_tol = p->newton_tol, .t = tsc};
+    const double w0 = omp_get_wtime();
+
+    /* ---- the imperfection ---- */
+    dyn_out o = {.acf = NAN, .lam1 = NAN, .a_end = NAN, .lam_end = NAN, .slope = NAN, .a_exit = NAN, .end_fold = -1};
+    if (imperfection(&c, &flat, bd, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = 1; goto done; }
+    const double w_setup = omp_get_wtime() - w0;
+    {
+        const double Z0[3] = {0, 0, 0};
+        sd_swimmer_set_state(c.sw, x1, Z0);
+    }
+    sd_swimmer_com(c.sw, c.com0);
+    sd_swimmer_set_progress(c.sw, NULL);
+
+    /* ---- the cycles ---- */
+    bdf = sd_bdf_create(c.sw, alpha_of_t, &L, 0.0, p->snap_tol, err, errlen);
+    if (!bdf) { rc = 1; goto done; }
+    if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    memcpy(c.xlast, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
+    if (c.rec) frame(&c, 0.0, 1);
+    int ns = 0, periodic_cycle = -1, integrated = 0;
+    double ret_err = NAN, ret_last = NAN, w_cycles = 0;
+    const double dgrid = p->T_sw / per;
+    for (int cy = 0; cy < p->cycles; cy++) {
+        cstart[cy] = c.n - 1; /* the row of the cycle's start (the last row of the previous cycle) */
+        if (periodic_cycle >= 0 && p->periodic) {
+            if (repeat_stroke(&c, cstart, periodic_cycle, cy, cyc, tauc, per)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+            continue;
+        }
+        const double wc = omp_get_wtime();
+        memcpy(xstart, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
+        const double z0 = c.col[D_ZCOM][c.n - 1];
+        const long st0 = sd_bdf_steps(bdf);
+        if (cy == 0) {
+            sd_swimmer_positions(c.sw, pos);
+            sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld, fld + c.m->nv, fld + 2 * (size_t)c.m->nv);
+            sal[0] = c.md->alpha; stt[0] = 0; ns = 1;
+        }
+        for (int g = 1; g <= per; g++) {
+            const double tg = (cy * per + g) * dgrid;
+            double t = c.col[D_TIME][c.n - 1], hs;
+            while (t < tg) {
+                char e[512];
+                if (sd_bdf_step(bdf, tg, &t, &hs, e, sizeof e)) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c.md->alpha, e); rc = 1; goto done; }
+                if (sd_bdf_steps(bdf) - st0 > p->max_steps) {
+                    snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); rc = 1; goto done;
+                }
+                if (add_row(&c, t, hs)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+                if (cy == 0) frame(&c, t, 0);
+            }
+            if (cy == 0 && 2 * g == per) c.axi_amax = sd_mode_axisymmetry(&rings, sd_swimmer_shape(c.sw));
+            if (cy == 0) {
+                const size_t nv = (size_t)c.m->nv, r0 = (size_t)g * n3;
+                sd_swimmer_positions(c.sw, pos + r0);
+                sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
+                sal[g] = c.md->alpha; stt[g] = (double)g / per; ns = g + 1;
+            }
+            char what[160];
+            snprintf(what, sizeof what, "cycle %d alpha=%.5f z_com=%.4e dz=%.4f (%ld BDF steps)", cy + 1, c.md->alpha, c.col[D_ZCOM][c.n - 1], c.col[D_DZ][c.n - 1],
+                     sd_bdf_steps(bdf) - st0);
+            sd_progress_step(c.pr, what);
+        }
+        integrated++;
+        w_cycles += omp_get_wtime() - wc;
+        cyc[cy] = c.col[D_ZCOM][c.n - 1] - z0;
+        tauc[cy] = (double)(sd_bdf_steps(bdf) - st0);
+        const double *xe = sd_swimmer_shape(c.sw);
+        double re = 0;
+        for (int k = 0; k < n3; k++) re = fmax(re, fabs(xe[k] - xstart[k]));
+        ret_last = re;
+        if (periodic_cycle < 0 && re < 1e-7) { periodic_cycle = cy; ret_err = re; }
+    }
+    cstart[p->cycles] = c.n - 1;
+    if (periodic_cycle < 0)
+        fprintf(stderr, "snapdisk: warning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
+                "the results are the last cycle's (raise swim.cycles)\n", p->cycles, ret_last);
+    const int pc = periodic_cycle >= 0 ? periodic_cycle : integrated - 1;
+    double tu, au, td, ad, tu1, au1, td1, ad1;
+    snap_points(&c, cstart[pc], cstart[pc + 1], p->dz_flat, &L, &tu, &au, &td, &ad);
+    snap_points(&c, cstart[0], cstart[1], p->dz_flat, &L, &tu1, &au1, &td1, &ad1);
+    {
+        o.cyc = cyc; o.pc = pc; o.periodic_cycle = periodic_cycle; o.integrated = integrated; o.ret_err = ret_err; o.ret_last = ret_last;
+        o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
+        o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
+        o.flat_newton_it = flat.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf);
+        if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+    }
+done:
+    c.md->bias = NULL;
+    sd_bdf_free(bdf);
+    sd_branch_free(bf); sd_branch_free(bd);
+    sd_rings_free(&rings);
+    for (int k = 0; k < D_NCOL; k++) free(c.col[k]);
+    free(held); free(x1); free(v); free(bias); free(tsc); free(xstart); free(pos); free(fld); free(sal); free(stt); free(cyc); free(tauc); free(cstart);
+    free(c.xs); free(c.xlast);
+    return rc;
+}

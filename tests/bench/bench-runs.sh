@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# make bench, whole runs: rates of one 9-bead cycle (fig 13, 400 steps per phase), one disk swelling
+# cycle at n_B = 60 (fig 10's disk, draft-length cycle: 2 x 50 alpha steps), and a fig-5 sweep point
+# (draft and paper meshes, the minimisation and the Hessian at every point), each with the wall time
+# the run records (wall_time_s) and what it counted. Rates, never pass/fail. Appended to bench.tsv.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bin=${SD_BIN:-bin/snapdisk}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+attr() { h5dump -a "/$2" "$1" | awk '/\(0\)/ {print $2; exit}'; }
+printf '# run\tthreads\twall_s\tper_s\twork\n'
+"$bin" run figures/fig-13/scene.cfg -o "$tmp/b.h5" --quiet --threads 1
+w=$(attr "$tmp/b.h5" wall_time_s)
+awk -v w="$w" 'BEGIN {printf "bead9_cycle\t1\t%.4g\t%.4g\tone cycle, 3 phases x 400 steps (cycles per second)\n", w, 1 / w}'
+# one disk cycle at n_B = 60 (2 x 50 alpha steps), the continuation protocol and the paper's (kicks,
+# relaxation; ~3 min), side by side in one run
+for proto in continuation paper; do
+  "$bin" run figures/fig-10/scene.cfg -o "$tmp/d.h5" --quiet --threads 1 --quality draft --set mesh.n_B=60 --set swim.cycles=1 \
+    $([ $proto = paper ] && echo --set swim.release=paper)
+  w=$(attr "$tmp/d.h5" wall_time_s)
+  "$bin" results "$tmp/d.h5" | awk -F'\t' -v w="$w" -v p=$proto '{v[$1] = $2} END {
+    steps = p == "paper" ? v["integrator_steps"] " integrator steps" : v["hessians"] " Hessians, " v["bdf_steps"] " BDF steps, " v["jacobians"] " Jacobians"
+    printf "disk_swelling_cycle_nB60_%s\t1\t%.4g\t%.4g\tone cycle of 2 x 50 alpha steps (cycles per second); %s, %s mobility products\n",
+      p, w, 1 / w, steps, v["mobility_products"]}'
+done
+for q in draft paper; do
+  "$bin" run figures/fig-5/scene.cfg -o "$tmp/s.h5" --quiet --threads 1 --quality $q --set sweep.alpha_max=1.02 --set sweep.alpha_min=1
+  w=$(attr "$tmp/s.h5" wall_time_s)
+  "$bin" export "$tmp/s.h5" sweep_e_up | awk -v w="$w" -v q=$q '!/^#/ {n++; e += $NF} END {}
+    END {printf "fig5_sweep_point_%s\t1\t%.4g\t%.4g\tper sweep point (points per second): kick, minimisation (%.0f evaluations per point), Hessian\n", q, w / (2 * n - 1), (2 * n - 1) / w, e / n}'
+done
+# the OpenBLAS kernel families: one disk cycle at n_B = 60 of the continuation protocol (its snaps
+# factor and multiply dense matrices of ~10^3 unknowns) with the family this machine's OpenBLAS
+# picks and with its oldest x86-64 one (Prescott, what it falls back to on a CPU it does not know;
+# snapdisk then picks a newer one itself, docs/reproducibility.md). Rates and their ratio.
+for k in detected Prescott; do
+  if [ $k = detected ]; then envk=(env -u OPENBLAS_CORETYPE); else envk=(env OPENBLAS_CORETYPE=$k); fi
+  "${envk[@]}" SNAPDISK_BLAS_CORE=openblas "$bin" run figures/fig-10/scene.cfg -o "$tmp/k.h5" --quiet --threads 1 --quality draft \
+    --set mesh.n_B=60 --set swim.cycles=1 --set swim.permeability=false
+  w=$(attr "$tmp/k.h5" wall_time_s); c=$(h5dump -a /blas_core "$tmp/k.h5" | awk -F'"' '/\(0\)/ {print $2}')
+  printf 'blas_kernels_%s\t1\t%.4g\t%.4g\tthe continuation cycle above with the %s kernels (cycles per second)\n' "$c" "$w" "$(awk -v w="$w" 'BEGIN {print 1 / w}')" "$c"
+  [ $k != detected ] && awk -v a="$w0" -v b="$w" -v c="$c0" 'BEGIN {printf "blas_kernels_ratio\t1\t-\t%.3g\twall time with Prescott over %s\n", b / a, c}' || { w0=$w; c0=$c; }
+done

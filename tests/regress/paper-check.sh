@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# make test, the report check: builds the reproduction report from draft-quality data
+# (`make QUALITY=draft paper`, which makes the draft data first if it is missing: ~6 min on a fresh
+# clone) and checks that every figure of the Makefile's FIGS is in it, that every value the report
+# sources name is in the generated macro file, and that a name that is not there stops the build.
+# Prints one "ok"/"FAIL" line per check and last "paper checks: N passed, N failed".
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+pass=0; fail=0
+ok() { echo "paper-check ok: $*"; pass=$((pass + 1)); }
+bad() { echo "paper-check FAIL: $*"; fail=$((fail + 1)); }
+finish() { echo "paper checks: $pass passed, $fail failed"; exit $(( fail > 0 )); }
+
+pdf=paper/reproduction-draft.pdf
+res=paper/draft/results.tex
+log=paper/build/draft/reproduction.log
+out=$(mktemp)
+t0=$(date +%s)
+# (a clean sub-make: variables of the calling make, e.g. SAN=1 or QUALITY=paper, do not leak in)
+if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL nice -n 10 ${MAKE:-make} --no-print-directory QUALITY=draft paper > "$out" 2>&1; then
+  ok "make QUALITY=draft paper ($(( $(date +%s) - t0 )) s): $(grep '^paper/build.sh:' "$out" | tail -n 1)"
+else
+  bad "make QUALITY=draft paper failed; its last lines:"; tail -n 25 "$out" | sed 's/^/    /'
+  rm -f "$out"; finish
+fi
+rm -f "$out"
+[ -s "$pdf" ] && head -c 5 "$pdf" | grep -q '%PDF-' && ok "$pdf is a PDF" || bad "$pdf missing or not a PDF"
+
+# every figure of FIGS is in the report
+figs=$(sed -n 's/^FIGS := //p' Makefile)
+missing=""
+for n in $figs; do grep -q -F "figures/fig-$n/draft/fig-$n.pdf" "$log" || missing="$missing $n"; done
+[ -z "$missing" ] && ok "all $(echo $figs | wc -w) figures of FIGS ($figs) are in the report" || bad "figures not in the report:$missing"
+grep -q -F "\\def\\sdfiglist{$(echo $figs | tr ' ' '\n' | sort -n | paste -sd, -)}" "$res" \
+  && ok "the report's figure list is the Makefile's FIGS" || bad "the figure list in $res is not FIGS ($figs)"
+
+# every value the sources name is defined in the macro file
+names=$(cat paper/reproduction.tex paper/sections/*.tex \
+  | grep -o -E '\\(ours|pub|cmprow)\{[^}]*\}|\\hf\{[^}]*\}\{[^}]*\}|\\runinfo\{[^}]*\}' \
+  | sed -E 's/\\ours\{(.*)\}/\1/; s/\\pub\{(.*)\}/pub\/\1/; s/\\cmprow\{(.*)\}/cmp\/\1\/ours/; s/\\hf\{(.*)\}\{(.*)\}/h5\/\1\/\2/; s/\\runinfo\{(.*)\}/h5\/\1\/version/' \
+  | grep -v '#' | sort -u)
+defined=$(grep -o '^\\sdset{[^}]*}' "$res" | sed 's/^\\sdset{//; s/}$//' | sort -u)
+undef=$(comm -23 <(echo "$names") <(echo "$defined"))
+n=$(echo "$names" | wc -l)
+[ -z "$undef" ] && ok "all $n values named in paper/ are defined in $res" || bad "named in paper/ but not in $res: $(echo $undef)"
+grep -q -E 'undefined|Undefined' "$log" && bad "undefined references in $log" || ok "no undefined reference or citation in $log"
+
+# a value that is not there stops LaTeX (and so the build); a defined one does not
+tmp=$(mktemp -d)
+doc() { printf '%s\n' '\documentclass{article}\usepackage{graphicx,booktabs,array,longtable}' \
+  '\input{paper/preamble.tex}' "\\input{$res}" '\begin{document}' "$1" '\end{document}' > "$tmp/t.tex"
+  pdflatex -interaction=nonstopmode -halt-on-error -output-directory "$tmp" "$tmp/t.tex" > "$tmp/t.out" 2>&1; }
+if doc '\ours{fig-13/dz_com_per_cycle}'; then ok "a defined value typesets"; else bad "a defined value does not typeset"; fi
+if doc '\ours{fig-13/no_such_value}'; then bad "an undefined value did not stop LaTeX"
+elif grep -q "no value named .fig-13/no_such_value" "$tmp/t.log"; then ok "an undefined value stops LaTeX with its name"
+else bad "an undefined value failed LaTeX without naming it"; fi
+# a figure of FIGS that was not made stops the macro script, naming it
+if bash paper/macros.sh draft "4 99" > "$tmp/r.tex" 2> "$tmp/r.err"; then bad "a missing figure (fig 99) did not stop paper/macros.sh"
+elif grep -q "figures/fig-99/draft/fig-99.pdf is missing" "$tmp/r.err"; then ok "a missing figure stops paper/macros.sh with its name"
+else bad "a missing figure failed paper/macros.sh without naming it: $(cat "$tmp/r.err")"; fi
+
+# ---- the report as a referee reads it ----
+# our figure N is numbered N: the label fig:N of every figure of FIGS carries the number N
+fignum_bad() {  # AUXFILE FIGS: prints "fig:N is M" for every mismatch
+  local aux=$1; shift
+  for n in "$@"; do
+    m=$(sed -n "s/^\\\\newlabel{fig:$n}{{\([^}]*\)}.*/\1/p" "$aux" | head -n 1)
+    [ "$m" = "$n" ] || echo "fig:$n is ${m:-missing}"
+  done
+}
+aux=paper/build/draft/reproduction.aux
+bad_n=$(fignum_bad "$aux" $figs)
+[ -z "$bad_n" ] && ok "our figure N is numbered N in the report ($(echo $figs | wc -w) figures)" || bad "figure numbers: $bad_n"
+printf '%s\n' '\newlabel{fig:9}{{10}{12}{x}{figure.10}{}}' '\newlabel{fig:10}{{10}{13}{x}{figure.10}{}}' > "$tmp/bad.aux"
+[ -n "$(fignum_bad "$tmp/bad.aux" 9 10)" ] && ok "a figure-number mismatch is caught (fixture: figure 9 numbered 10)" \
+  || bad "the figure-number check passes a mismatch"
+
+# no raw key, label, unit or repository path in the prose: the text of the report without its
+# figures (graphicx draft mode), up to the software appendix (which lists the runs and files)
+rawhits() {  # TEXTFILE: prints the offending lines
+  grep -n -E '([[:alnum:]_.-]+/[[:alnum:]_.-]+\.(cfg|tsv|h5|sh|gp|dat|md|pdf)\b)|(\.(cfg|tsv|h5|md)\b)|(\b(mesh|material|frame|relax|stokes|swim|flow|sweep|critical|beads9|swelling)\.[a-zA-Z_]+)|(\b[A-Za-z]+_[A-Za-z0-9]+\b)|(\b(fig|tbl|eq|sec):[a-zA-Z])|(\bum\b)|(QUALITY=)' "$1"
+}
+mkdir -p "$tmp/txt"
+for pp in 1 2; do
+  pdflatex -interaction=nonstopmode -halt-on-error -output-directory "$tmp/txt" -jobname prose \
+    "\\PassOptionsToPackage{draft}{graphicx}\\def\\sdresults{$res}\\input{paper/reproduction.tex}" > "$tmp/txt/out" 2>&1 || break
+done
+if [ -s "$tmp/txt/prose.pdf" ] && pdftotext "$tmp/txt/prose.pdf" "$tmp/txt/all.txt" 2> /dev/null; then
+  cut=$(grep -n 'Software and the code behind every figure' "$tmp/txt/all.txt" | tail -n 1 | cut -d: -f1)
+  # (graphicx's draft mode prints each figure's file name in its place: those lines are not prose)
+  head -n "${cut:-999999}" "$tmp/txt/all.txt" | grep -v -E '^[[:space:][:cntrl:]]*figures/[^ ]+\.pdf[[:space:]]*$' > "$tmp/txt/prose.txt"
+  hits=$(rawhits "$tmp/txt/prose.txt")
+  [ -z "$hits" ] && ok "no raw key, label, unit or path in the prose ($(wc -l < "$tmp/txt/prose.txt") lines before the software appendix)" \
+    || bad "raw keys or paths in the prose:$(echo "$hits" | head -n 8 | sed 's/^/\n    /')"
+else
+  bad "could not build or read the text-only report (pdflatex with graphicx draft, pdftotext)"
+fi
+printf '%s\n' 'the scene figures/fig-5/scene.cfg says' 'with swim.snap set' 'kappa from k_out' 'a speed in um/s' > "$tmp/raw.txt"
+[ "$(rawhits "$tmp/raw.txt" | wc -l)" -eq 4 ] && ok "raw paths, scene keys, raw names and units are caught (fixture: 4 of 4 lines)" \
+  || bad "the raw-text check misses a fixture line: $(rawhits "$tmp/raw.txt")"
+
+# every comparison row: both sides in the same unit and both per cycle or both in total; every
+# outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
+rowbad() {  # ROWS.tsv: prints the faulty rows
+  awk -F'\t' 'NR > 1 {
+    if ($4 != $7) printf "%s: unit %s against %s\n", $1, $4, $7
+    if ($5 != $8) printf "%s: %s against %s\n", $1, $5, $8
+    if ($2 == "outcome" && ($9 == "" || $9 == "-")) printf "%s: an outcome without a convergence statement\n", $1
+    if ($2 == "outcome" && ($10 == "" || $10 == "-")) printf "%s: an outcome without its section\n", $1
+  }' "$1"
+}
+rows=paper/draft/compare-rows.tsv
+if [ -s "$rows" ]; then
+  rb=$(rowbad "$rows")
+  [ -z "$rb" ] && ok "all $(($(wc -l < "$rows") - 1)) comparison rows compare like with like (unit, per cycle or total); every outcome row has its section and convergence" \
+    || bad "comparison rows: $rb"
+else bad "$rows missing"; fi
+# a faulty compare table (the old headline row: our per-cycle distance against the published
+# ten-cycle one, and an outcome row without a convergence statement) is caught
+{ head -n 1 <(grep '^key' paper/compare.tsv)
+  printf 'old_dz10\tfig-10/dz_com_per_cycle\tfig10_dz_com_10_cycles_abs\trel\t0.25\toutcome\tsec:fig10\t-\tconverged\t-\tfig 10\n'
+  printf 'old_units\tfig-13/dz_com_per_cycle\ttable1_gamma_bead9_23\trel\t0.25\toutcome\tsec:fig13\t-\tconverged\t-\tunits\n'
+  printf 'no_conv\tfig-11/prefactor_c\tfig11_prefactor_c\trel\t0.25\toutcome\tsec:fig11\t-\t-\t-\tfig 11\n'
+} > "$tmp/cmp.tsv"
+printf "what\tdecided by\tcause\tsection\n" > "$tmp/sum.tsv"
+if SD_COMPARE="$tmp/cmp.tsv" SD_SUMMARY="$tmp/sum.tsv" SD_ROWS_OUT="$tmp/rows.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
+  rb=$(rowbad "$tmp/rows.tsv")
+  echo "$rb" | grep -q '^old_dz10: per cycle against total' && echo "$rb" | grep -q '^old_units: unit R against 1' \
+    && echo "$rb" | grep -q '^no_conv: an outcome without a convergence' \
+    && ok "a per-cycle/total mix, a unit mismatch and a missing convergence statement are caught (fixture rows)" \
+    || bad "the comparison-row check missed a fixture row: $rb"
+else bad "paper/macros.sh failed on the fixture compare table: $(cat "$tmp/m.err")"; fi
+rm -rf "$tmp"
+finish

@@ -1,0 +1,366 @@
+/* brownian: the Brownian dynamics of the framed disk (brownian.h).
+ *
+ * Equilibrium must not depend on the mobility, the dynamics must. In the flat state of fig 10's draft
+ * disk at alpha = 1: the variances of the ten lowest modes equal k_BT / lambda_i within three standard
+ * errors (batch means), with the hydrodynamic and with the free-draining mobility; the frame's
+ * long-time diffusion is k_BT times the rigid disk's mobility (1^T M^-1 1)^-1, the Schur complement
+ * of the internal modes in M_q, within three standard errors; and its decorrelation is slower with
+ * hydrodynamics than without. The divergence of M_q: zero for the free-draining mobility (M_q is
+ * constant), and measured for the hydrodynamic one. M_q against the swimmer's rigid-multiblob map;
+ * the growth rates of the linearised dynamics against the dynamic protocol's slope. Every check
+ * prints what it measured. */
+#include "tests.h"
+#include "branch.h"
+#include "brownian.h"
+#include "swim.h"
+#include "swim_shared.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static sd_params fig10_draft(void)
+{
+    sd_params p;
+    memset(&p, 0, sizeof p);
+    p.n_B = 24; p.R_in = 0.5; p.k_ratio = 1.0; p.gamma_FvK = 1066.0; p.kappa_from_in = 0;
+    p.frame_clamped = 1; p.frame_slope = 0; p.attraction = 1; p.lj_epsilon = 3.979e-7; p.lj_sigma = 0.01; p.R_c = 0.2;
+    p.lj_weight_star = 0; p.swell_mode = 1; p.a_over_l0 = 0.1; p.mobility = 0;
+    return p;
+}
+
+typedef struct { double worst_mode, worst_diff, D[3], D_want[3], D_se[3], drift_max; } eq_stats;
+
+/* mean and standard error of the NB batch values v */
+static void batch(const double *v, int nb, double *mean, double *se)
+{
+    double m = 0, s = 0;
+    for (int q = 0; q < nb; q++) m += v[q] / nb;
+    for (int q = 0; q < nb; q++) s += (v[q] - m) * (v[q] - m) / (nb - 1);
+    *mean = m; *se = sqrt(s / nb);
+}
+
+/* a run at alpha = 1 from the flat equilibrium: the ten lowest modes' variances and the frame's diffusion */
+static void equilibrium(int free_draining, long nsteps, double dt, eq_stats *out)
+{
+    sd_params p = fig10_draft();
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+    enum { NM = 10, NB = 40 };
+    const int n3 = 3 * m->nv;
+    sd_model_set_alpha(md, 1.0);
+    sd_branch *b = sd_branch_create(md, NULL);
+    double *x = malloc(sizeof(double) * n3), lam[NM], *vec = malloc(sizeof(double) * NM * n3), Z0[3] = {0, 0, 0};
+    memcpy(x, m->x0, sizeof(double) * n3);
+    sd_newton_info ni;
+    ck_assert_int_eq(sd_branch_newton(b, 1.0, x, 1e-12, 40, &ni, err, sizeof err), 0);
+    ck_assert_msg(sd_branch_modes(b, 1.0, x, NM, lam, vec, err, sizeof err) == 0, "%s", err);
+    sd_swimmer_set_state(sw, x, Z0);
+    const double kT = 1e-8 * lam[0]; /* the softest mode's amplitude 1e-4 R: linear */
+    sd_bd_opts o = {kT, free_draining, 1e-3, 1, 0.5, 7 + 6 * (unsigned long)free_draining};
+    sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+    ck_assert_msg(bd != NULL, "%s", err);
+    /* the rigid disk's mobility: (1^T M^-1 1)^-1 per component = the Schur complement of the internal
+     * coordinates in M_q, i.e. 1 / R_ZZ (M_q^-1's frame block) */
+    const int nq = sd_bd_dim(bd);
+    double *Mq = malloc(sizeof(double) * nq * nq);
+    ck_assert_int_eq(sd_bd_mobility(bd, Mq, err, sizeof err), 0);
+    double Zblock[9], Rzz[9];
+    for (int c = 0; c < 3; c++) for (int e = 0; e < 3; e++) Zblock[c + 3 * e] = Mq[(nq - 3 + c) + (size_t)(nq - 3 + e) * nq];
+    {
+        /* R = Mq^-1 restricted to Z: invert Mq (small) by Gauss-Jordan */
+        double *A = malloc(sizeof(double) * nq * nq), *I = calloc((size_t)nq * nq, sizeof(double));
+        memcpy(A, Mq, sizeof(double) * nq * nq);
+        for (int k = 0; k < nq; k++) I[k + (size_t)k * nq] = 1;
+        for (int k = 0; k < nq; k++) {
+            int pv = k;
+            for (int r = k + 1; r < nq; r++) if (fabs(A[r + (size_t)k * nq]) > fabs(A[pv + (size_t)k * nq])) pv = r;
+            for (int c = 0; c < nq; c++) { double t = A[k + (size_t)c * nq]; A[k + (size_t)c * nq] = A[pv + (size_t)c * nq]; A[pv + (size_t)c * nq] = t;
+                                            t = I[k + (size_t)c * nq]; I[k + (size_t)c * nq] = I[pv + (size_t)c * nq]; I[pv + (size_t)c * nq] = t; }
+            const double d = A[k + (size_t)k * nq];
+            for (int c = 0; c < nq; c++) { A[k + (size_t)c * nq] /= d; I[k + (size_t)c * nq] /= d; }
+            for (int r = 0; r < nq; r++) {
+                if (r == k) continue;
+                const double f = A[r + (size_t)k * nq];
+                if (f == 0) continue;
+                for (int c = 0; c < nq; c++) { A[r + (size_t)c * nq] -= f * A[k + (size_t)c * nq]; I[r + (size_t)c * nq] -= f * I[k + (size_t)c * nq]; }
+            }
+        }
+        for (int c = 0; c < 3; c++) for (int e = 0; e < 3; e++) Rzz[c + 3 * e] = I[(nq - 3 + c) + (size_t)(nq - 3 + e) * nq];
+        free(A); free(I);
+    }
+    for (int c = 0; c < 3; c++) out->D_want[c] = kT / Rzz[c + 3 * c];
+    /* the divergence of M_q at the start */
+    double *d = malloc(sizeof(double) * nq * 2), dn = 0, dd = 0;
+    ck_assert_int_eq(sd_bd_divergence(bd, 1e-6, d, err, sizeof err), 0);
+    ck_assert_int_eq(sd_bd_divergence(bd, 1e-5, d + nq, err, sizeof err), 0);
+    for (int k = 0; k < nq; k++) { dn = fmax(dn, fabs(d[k])); dd = fmax(dd, fabs(d[k] - d[nq + k])); }
+    out->worst_diff = dn;
+    /* (central differences at two steps agree: the divergence is the mobility's, not the differencing's) */
+    printf("MEASURED: div M_q at steps 1e-6 and 1e-5 R differ by %.1e (max |div| %.2e)\n", dd, dn);
+    ck_assert(dd <= 1e-4 * dn + 1e-12);
+    double *xr = malloc(sizeof(double) * n3), Z[3];
+    static double S1[NM][NB], S2[NM][NB], Zs[3][NB + 1];
+    memset(S1, 0, sizeof S1); memset(S2, 0, sizeof S2);
+    long cnt[NB] = {0};
+    const long burn = nsteps / 20;
+    for (long s = 0; s < nsteps + burn; s++) {
+        ck_assert_msg(sd_bd_step(bd, dt, err, sizeof err) == 0, "%s", err);
+        if (s < burn) continue;
+        const long k = s - burn;
+        const int bt = (int)(k * NB / nsteps);
+        sd_swimmer_get_state(sw, xr, Z);
+        if (k % (nsteps / NB) == 0 && k / (nsteps / NB) <= NB) for (int c = 0; c < 3; c++) Zs[c][k / (nsteps / NB)] = Z[c];
+        for (int i = 0; i < NM; i++) {
+            double a = 0;
+            for (int q = 0; q < n3; q++) a += vec[(size_t)i * n3 + q] * (xr[q] - x[q]);
+            S1[i][bt] += a; S2[i][bt] += a * a;
+        }
+        cnt[bt]++;
+    }
+    sd_swimmer_get_state(sw, xr, Z);
+    for (int c = 0; c < 3; c++) Zs[c][NB] = Z[c];
+    printf("MEASURED: %s mobility, k_BT = %.3g, dt = %g, %ld steps (%ld matrix refreshes), max |div M_q| %.2e:\n", free_draining ? "free-draining" : "hydrodynamic",
+           kT, dt, nsteps, sd_bd_refreshes(bd), dn);
+    out->worst_mode = 0;
+    for (int i = 0; i < NM; i++) {
+        /* each batch's second moment about the whole run's mean (a batch's own mean would bias a slow
+         * mode's variance low by about twice its correlation time over the batch length) */
+        double bm[NB], gm = 0, mean, se;
+        long nall = 0;
+        for (int q = 0; q < NB; q++) { gm += S1[i][q]; nall += cnt[q]; }
+        gm /= nall;
+        for (int q = 0; q < NB; q++) bm[q] = S2[i][q] / cnt[q] - 2 * gm * S1[i][q] / cnt[q] + gm * gm;
+        batch(bm, NB, &mean, &se);
+        const double want = kT / lam[i], z = fabs(mean - want) / se;
+        out->worst_mode = fmax(out->worst_mode, z);
+        printf("  mode %d: lambda %.4e, variance %.4e against k_BT/lambda %.4e (ratio %.3f, %.1f standard errors)\n", i, lam[i], mean, want, mean / want, z);
+    }
+    const double L = dt * (double)(nsteps / NB);
+    for (int c = 0; c < 3; c++) {
+        double Dv[NB];
+        for (int q = 0; q < NB; q++) Dv[q] = pow(Zs[c][q + 1] - Zs[c][q], 2) / (2 * L);
+        batch(Dv, NB, &out->D[c], &out->D_se[c]);
+        printf("  frame %c: long-time D = %.4e +- %.1e (lag %g) against k_BT / (1^T M^-1 1) = %.4e (ratio %.3f); short-time k_BT (M_q)_ZZ = %.4e\n", "xyz"[c],
+               out->D[c], out->D_se[c], L, out->D_want[c], out->D[c] / out->D_want[c], kT * Zblock[c + 3 * c]);
+    }
+    out->drift_max = sd_bd_drift_max(bd);
+    sd_bd_free(bd);
+    free(x); free(vec); free(xr); free(Mq); free(d);
+    sd_branch_free(b);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+}
+
+START_TEST(test_bd_equilibrium)
+{
+    eq_stats h, f;
+    /* (theta = 1/2: the stationary distribution of a quadratic energy is exact at any step, so dt is set
+     * by the statistics: the softest mode decorrelates over ~10^3 time units) */
+    equilibrium(0, 100000, 4.0, &h);
+    equilibrium(1, 100000, 4.0, &f);
+    printf("MEASURED: worst mode deviation %.2f (hydrodynamic), %.2f (free-draining) standard errors; max |div M_q| %.2e (hydrodynamic), %.2e (free-draining)\n",
+           h.worst_mode, f.worst_mode, h.worst_diff, f.worst_diff);
+    ck_assert(h.worst_mode < 3.0 && f.worst_mode < 3.0);
+    for (int c = 0; c < 3; c++) {
+        ck_assert(fabs(h.D[c] - h.D_want[c]) < 3 * h.D_se[c]);
+        ck_assert(fabs(f.D[c] - f.D_want[c]) < 3 * f.D_se[c]);
+    }
+    /* the frame of a free-draining disk diffuses as nv free beads would together (kT mu0 / nv); with
+     * hydrodynamics the disk is a body of size R: a different mobility */
+    ck_assert(fabs(h.D_want[2] / f.D_want[2] - 1) > 0.1);
+    ck_assert(f.worst_diff < 1e-6);
+}
+END_TEST
+
+/* Two formulations of one mobility: the generalised M_q = (A^T M^-1 A)^-1 of brownian.c and the
+ * rigid-multiblob map of swim.c (the frame's constraint forces solved at every evaluation, force on
+ * the free beads in, their co-moving velocities and the frame's velocity out) must agree on the free
+ * columns, at a curved state */
+START_TEST(test_bd_mobility_agrees)
+{
+    sd_params p = fig10_draft();
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+    const int n3 = 3 * m->nv;
+    double *x = malloc(sizeof(double) * n3), Z0[3] = {0.01, -0.02, 0.03};
+    for (int i = 0; i < m->nv; i++) {
+        const double *q = m->x0 + 3 * i, r2 = q[0] * q[0] + q[1] * q[1];
+        x[3 * i] = q[0]; x[3 * i + 1] = q[1];
+        x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.15 * (1 - r2) + 0.01 * sin(5.0 * i);
+    }
+    sd_swimmer_set_state(sw, x, Z0);
+    sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+    sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+    ck_assert_msg(bd != NULL, "%s", err);
+    const int nq = sd_bd_dim(bd), mf = nq - 3;
+    double *Mq = malloc(sizeof(double) * nq * nq), *P = malloc(sizeof(double) * nq * mf);
+    ck_assert_int_eq(sd_bd_mobility(bd, Mq, err, sizeof err), 0);
+    ck_assert_msg(sd_swimmer_mobility_map(sw, P, err, sizeof err) == 0, "%s", err);
+    double worst = 0, big = 0;
+    for (int j = 0; j < mf; j++)
+        for (int i = 0; i < nq; i++) {
+            worst = fmax(worst, fabs(Mq[i + (size_t)j * nq] - P[i + (size_t)j * nq]));
+            big = fmax(big, fabs(P[i + (size_t)j * nq]));
+        }
+    printf("MEASURED: generalised mobility against the rigid-multiblob map at a curved state (%d free coordinates): max difference %.2e of max %.3e\n", mf, worst, big);
+    ck_assert(worst < 1e-10 * big);
+    sd_bd_free(bd);
+    free(x); free(Mq); free(P);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+}
+END_TEST
+
+/* The growth rate of the flat state's critical mode just past alpha_c,f, from the generalised
+ * eigenproblem of the Brownian dynamics' mobility, against the dynamic protocol's slope s (its
+ * growth_slope, -lambda_v' |v|^2 / v.P^-1 v from the swimmer's map): mu = s (alpha - alpha_c,f) on both
+ * sides, to first order in the distance (within 5 %) */
+START_TEST(test_bd_growth_rate)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_growth");
+    snprintf(out, sizeof out, "%s/dyn.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=dynamic --set swim.T_sw=10 "
+             "--set swim.cycles=1 --set swim.permeability=false --set swim.snap_frame_dt=0", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double acf = sd_test_result(out, "alpha_c_f"), s = sd_test_result(out, "growth_slope");
+    sd_params p = fig10_draft();
+    sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+    char err[512];
+    ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+    const int n3 = 3 * m->nv;
+    int *held = malloc(sizeof(int) * n3);
+    for (int k = 0; k < n3; k++) held[k] = md->fixed[k] || k % 3 == 2;
+    sd_branch *bf = sd_branch_create(md, held);
+    double *x = malloc(sizeof(double) * n3), Z0[3] = {0, 0, 0}, ratio[2];
+    const double d[2] = {1e-4, -1e-4};
+    for (int q = 0; q < 2; q++) {
+        memcpy(x, m->x0, sizeof(double) * n3);
+        sd_newton_info ni;
+        ck_assert_int_eq(sd_branch_newton(bf, acf + d[q], x, 1e-12, 40, &ni, err, sizeof err), 0);
+        sd_model_set_alpha(md, acf + d[q]);
+        sd_swimmer_set_state(sw, x, Z0);
+        sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+        sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+        ck_assert_msg(bd != NULL, "%s", err);
+        double mu[5];
+        ck_assert_msg(sd_bd_growth_rates(bd, 5, mu, err, sizeof err) == 0, "%s", err);
+        /* (the frame's three free translations have mu = 0 to rounding; the critical mode is the largest other) */
+        double mc = NAN;
+        for (int r = 0; r < 5 && isnan(mc); r++) if (fabs(mu[r]) > 1e-10) mc = mu[r];
+        ratio[q] = mc / (s * d[q]);
+        printf("MEASURED: alpha_c,f %+.0e: largest growth rates %.3e %.3e %.3e %.3e %.3e; the critical mode's %.5e against s (alpha - alpha_c,f) = %.5e (ratio %.4f)\n",
+               d[q], mu[0], mu[1], mu[2], mu[3], mu[4], mc, s * d[q], ratio[q]);
+        sd_bd_free(bd);
+    }
+    ck_assert(fabs(ratio[0] - 1) < 0.05 && fabs(ratio[1] - 1) < 0.05);
+    free(x); free(held);
+    sd_branch_free(bf);
+    sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* the protocol from the command line: a short trajectory writes its series and results; a scene
+ * without a temperature is refused, naming the key, with no output */
+START_TEST(test_bd_protocol)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_cli");
+    snprintf(out, sizeof out, "%s/bd.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian "
+             "--set fluid.kT=1e-10 --set fluid.duration=2000 --set fluid.dt=2 --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double ratio = sd_test_result(out, "variance_ratio_mode0"), dur = sd_test_result(out, "duration"), esc = sd_test_result(out, "escaped");
+    printf("MEASURED: brownian protocol, 1000 steps: duration %g, escaped %g, softest mode's variance / (k_BT/lambda) %.3f (a short run)\n", dur, esc, ratio);
+    ck_assert(dur == 2000 && esc == 0 && ratio > 0.2 && ratio < 5);
+    snprintf(out, sizeof out, "%s/nokT.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --quiet --set swim.integrator=brownian", out);
+    ck_assert(sd_test_run(args, log, sizeof log) != 0);
+    printf("MEASURED: without fluid.kT: %s", log);
+    ck_assert(strstr(log, "fluid.kT") != NULL);
+    FILE *f = fopen(out, "r");
+    ck_assert_ptr_null(f);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* The Kramers-Langer protocol on fig 10's draft disk: every alpha of the band gives its three states,
+ * and the barriers vanish at the band's ends as the normal forms say: out of the flat state as
+ * (alpha_c,f - alpha)^3 with a saddle height ~ (alpha_c,f - alpha) (a transcritical point: the
+ * attraction is not even in z), out of the dome as (alpha - alpha_c3,f)^(3/2) (a fold). */
+START_TEST(test_kramers_band)
+{
+    char dir[256], args[1024], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_kl");
+    snprintf(out, sizeof out, "%s/kl.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double pb = sd_test_result(out, "barrier_exponent_bifurcation"), qb = sd_test_result(out, "saddle_height_exponent_bifurcation");
+    const double pf = sd_test_result(out, "barrier_exponent_fold"), failed = sd_test_result(out, "band_points_failed");
+    const double acf = sd_test_result(out, "alpha_c_f"), a3 = sd_test_result(out, "alpha_c3_f"), r = sd_test_result(out, "prefactor_ratio_hydro_over_free");
+    printf("MEASURED: kramers, fig 10 draft: band (%.8f, %.8f); barrier exponents %.4f at alpha_c,f (saddle height %.4f), %.4f at the fold; "
+           "%g alphas failed; the prefactor hydrodynamic / free-draining %.4f\n", a3, acf, pb, qb, pf, failed, r);
+    ck_assert(failed == 0);
+    ck_assert_msg(fabs(pb - 3.0) < 0.1 && fabs(qb - 1.0) < 0.05, "bifurcation exponents %g, %g", pb, qb);
+    ck_assert_msg(fabs(pf - 1.5) < 0.1, "fold exponent %g", pf);
+    ck_assert(r > 1.0); /* hydrodynamic interaction speeds up the collective unstable mode */
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* The mean first-passage time over the saddle from 60 Brownian trajectories at 3 k_BT, at the alpha
+ * of the largest prefactor, against the Kramers-Langer time 1/k: within a factor 1.5 (the harmonic
+ * formula's own error at 3 k_BT is of order k_BT / Delta E; 60 passages give a standard error of 13 %).
+ * The step is 0.005 / mu_u. make test-thermal does the 100-trajectory check at 2, 4 and 6 k_BT. */
+START_TEST(test_kramers_first_passage)
+{
+    char dir[256], args[1400], log[8192], out[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_mfpt");
+    snprintf(out, sizeof out, "%s/kl.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false", out);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double a = sd_test_result(out, "alpha_prefactor_max");
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=kramers --set swim.permeability=false "
+             "--set fluid.alpha=%.12g", out, a);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double dE = sd_test_result(out, "barrier_flat_at_alpha"), mu = sd_test_result(out, "mu_u_hydro_at_alpha");
+    const double kT = dE / 3.0, dt = 0.005 / mu;
+    enum { NTRAJ = 60 };
+    double s1 = 0, s2 = 0, k = NAN;
+    for (int i = 0; i < NTRAJ; i++) {
+        snprintf(out, sizeof out, "%s/bd%d.h5", dir, i);
+        snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian --set swim.permeability=false "
+                 "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
+                 "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=%d", out, a, kT, dt, 1000 + i);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        const double t = sd_test_result(out, "first_passage_time");
+        ck_assert_msg(isfinite(t), "trajectory %d did not escape", i);
+        s1 += t; s2 += t * t;
+        k = sd_test_result(out, "langer_rate");
+        remove(out);
+    }
+    const double mean = s1 / NTRAJ, se = sqrt((s2 / NTRAJ - mean * mean) / NTRAJ);
+    printf("MEASURED: first passage over the saddle at alpha = %.8f, 3 k_BT, dt = %.3g (mu_u dt = 0.005): mean %.4g +- %.2g (%d trajectories) "
+           "against 1/k_Langer = %.4g: ratio %.3f +- %.3f\n", a, dt, mean, se, NTRAJ, 1 / k, mean * k, se * k);
+    ck_assert_msg(mean * k > 1 / 1.5 && mean * k < 1.5, "MFPT / Langer time = %g", mean * k);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+Suite *suite_brownian(void)
+{
+    Suite *s = suite_create("brownian");
+    TCase *tc = tcase_create("equilibrium");
+    tcase_set_timeout(tc, 900);
+    tcase_add_test(tc, test_bd_equilibrium);
+    tcase_add_test(tc, test_bd_protocol);
+    tcase_add_test(tc, test_bd_mobility_agrees);
+    tcase_add_test(tc, test_bd_growth_rate);
+    tcase_add_test(tc, test_kramers_band);
+    tcase_add_test(tc, test_kramers_first_passage);
+    suite_add_tcase(s, tc);
+    return s;
+}
