@@ -849,6 +849,42 @@ static int apply_set(const char *set, level *L, char *err, size_t errlen)
     return rc;
 }
 
+/* A scene file's text before libconfig reads it: no NUL byte, not blank. Returns 0, or -1 (the
+ * message in c). */
+static int check_text(ctx *c, const char *text, size_t len)
+{
+    int blank = 1, line = 1;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char ch = (unsigned char)text[i];
+        if (ch == 0) return fail(c, line, NULL, "binary data (NUL byte) in scene file");
+        if (ch == '\n') line++;
+        if (ch != ' ' && ch != '\t' && ch != '\n' && ch != '\r' && ch != '\f' && ch != '\v') blank = 0;
+    }
+    if (blank) return fail(c, 0, NULL, "empty scene file");
+    return 0;
+}
+
+/* Every quality group of the scene (draft = { ... }, ...) applied over base into q and checked;
+ * the one named quality is left in sel. Returns 0, or -1 (the message in c). */
+static int apply_qualities(ctx *c, const config_setting_t *root, const char *text, const level *base, level *q, level *sel, const char *quality)
+{
+    int n = config_setting_length(root);
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *g = config_setting_get_elem(root, (unsigned)i);
+        const char *name = config_setting_name(g);
+        if (!name || in_list(qualities, name) < 0) continue;
+        if (config_setting_type(g) != CONFIG_TYPE_GROUP)
+            return fail(c, config_setting_source_line(g), name, "expected a group { section = { key = value; }; } of overrides, got %s", type_word(g));
+        char prefix[40];
+        snprintf(prefix, sizeof prefix, "%s.", name);
+        *q = *base;
+        if (apply_group(c, g, prefix, text, q)) return -1;
+        if (cross_check(c, q, name)) return -1;
+        if (!strcmp(name, quality)) *sel = *q;
+    }
+    return 0;
+}
+
 int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, const char *const *sets, int nsets,
                       char *err, size_t errlen)
 {
@@ -866,20 +902,7 @@ int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, con
     if (!text) return -1;
 
     /* empty / binary checks before libconfig sees the text */
-    int blank = 1, line = 1;
-    for (size_t i = 0; i < len; i++) {
-        unsigned char ch = (unsigned char)text[i];
-        if (ch == 0) {
-            free(text);
-            return fail(&c, line, NULL, "binary data (NUL byte) in scene file");
-        }
-        if (ch == '\n') line++;
-        if (ch != ' ' && ch != '\t' && ch != '\n' && ch != '\r' && ch != '\f' && ch != '\v') blank = 0;
-    }
-    if (blank) {
-        free(text);
-        return fail(&c, 0, NULL, "empty scene file");
-    }
+    if (check_text(&c, text, len)) { free(text); return -1; }
 
     config_t cf;
     config_init(&cf);
@@ -932,23 +955,7 @@ int sd_scene_load_set(sd_scene **out, const char *path, const char *quality, con
     *sel = *base;
 
     /* every quality group is validated; the selected one is applied */
-    int n = config_setting_length(root);
-    for (int i = 0; i < n; i++) {
-        const config_setting_t *g = config_setting_get_elem(root, (unsigned)i);
-        const char *name = config_setting_name(g);
-        if (!name || in_list(qualities, name) < 0) continue;
-        if (config_setting_type(g) != CONFIG_TYPE_GROUP) {
-            fail(&c, config_setting_source_line(g), name, "expected a group { section = { key = value; }; } of overrides, got %s",
-                 type_word(g));
-            goto done;
-        }
-        char prefix[40];
-        snprintf(prefix, sizeof prefix, "%s.", name);
-        *q = *base;
-        if (apply_group(&c, g, prefix, text, q)) goto done;
-        if (cross_check(&c, q, name)) goto done;
-        if (!strcmp(name, quality)) *sel = *q;
-    }
+    if (apply_qualities(&c, root, text, base, q, sel, quality)) goto done;
     /* command-line overrides, last and strongest */
     for (int k = 0; k < nsets; k++)
         if (apply_set(sets[k], sel, err, errlen)) goto done;

@@ -391,6 +391,38 @@ static int put(sd_h5 *h, int rc, const char *group, const char *name, const doub
     return rc || sd_h5_series(h, d, v, n, units, desc);
 }
 
+/* The evenly spaced streamlines of the in-plane field (u_x, u_z on the ng x ng grid of half
+ * width L about the CoM) into stream_<who>_<phase>; a the bead radius (lines stop in a bead).
+ * Returns 0, or non-zero (message in err). */
+static int write_streamlines(sd_h5 *h, const char *who, int ph, const instant *I, double a, int ng, double L, const double *cux, const double *cuz,
+                             char *err, size_t errlen)
+{
+    bead_ctx bc = {I, a};
+    sd_stream_field F = {ng, -L, -L, 2 * L / (ng - 1), cux, cuz, in_bead, &bc};
+    sd_lines SL;
+    if (sd_stream_lines(&F, 2 * L / 30, 0, &SL)) { snprintf(err, errlen, "out of memory (streamlines)"); return 1; }
+    /* the first point of every line is written twice: a plot breaks the line at the change of
+     * the line number and drops that row (gnuplot draws no line through an undefined point) */
+    const size_t m = (size_t)SL.npts + SL.nlines;
+    double *lx = malloc(sizeof(double) * (m + 1)), *lz = malloc(sizeof(double) * (m + 1)), *ln = malloc(sizeof(double) * (m + 1));
+    if (!lx || !lz || !ln) { free(lx); free(lz); free(ln); sd_lines_free(&SL); snprintf(err, errlen, "out of memory"); return 1; }
+    size_t q = 0;
+    for (int k = 0; k < SL.nlines; k++) {
+        lx[q] = SL.x[SL.start[k]]; lz[q] = SL.z[SL.start[k]]; ln[q] = k; q++;
+        for (int p = SL.start[k]; p < SL.start[k] + SL.len[k]; p++) { lx[q] = SL.x[p]; lz[q] = SL.z[p]; ln[q] = k; q++; }
+    }
+    char gs[96];
+    snprintf(gs, sizeof gs, "stream_%s_%s", who, phase_tag[ph]);
+    int rc = put(h, 0, gs, "x", lx, q, "R", "x - x_CoM of the streamline points (plane y = 0); the first point of each line twice");
+    rc = put(h, rc, gs, "z", lz, q, "R", "z - z_CoM of the streamline points");
+    rc = put(h, rc, gs, "line", ln, q, "1", "the streamline the point belongs to (0, 1, ...)");
+    if (!rc && (sd_h5_attr_int(h, gs, "lines", SL.nlines) || sd_h5_attr_double(h, gs, "separation", 2 * L / 30))) rc = 1;
+    free(ln);
+    free(lx); free(lz); sd_lines_free(&SL);
+    if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
+    return rc;
+}
+
 static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, const char *who, int ph, const instant *I, double ybead,
                          analysis *A, char *err, size_t errlen)
 {
@@ -427,30 +459,7 @@ static int write_instant(sd_h5 *h, const sd_params *p, const sd_stokes *st, cons
         rc = put(h, rc, g, S[q].n, S[q].v, np, S[q].u, S[q].d);
     }
     /* evenly spaced streamlines of the in-plane field */
-    if (!rc) {
-        bead_ctx bc = {I, st->a};
-        sd_stream_field F = {ng, -L, -L, 2 * L / (ng - 1), cux, cuz, in_bead, &bc};
-        sd_lines SL;
-        if (sd_stream_lines(&F, 2 * L / 30, 0, &SL)) { snprintf(err, errlen, "out of memory (streamlines)"); rc = 1; goto out; }
-        /* the first point of every line is written twice: a plot breaks the line at the change of
-         * the line number and drops that row (gnuplot draws no line through an undefined point) */
-        const size_t m = (size_t)SL.npts + SL.nlines;
-        double *lx = malloc(sizeof(double) * (m + 1)), *lz = malloc(sizeof(double) * (m + 1)), *ln = malloc(sizeof(double) * (m + 1));
-        if (!lx || !lz || !ln) { free(lx); free(lz); free(ln); sd_lines_free(&SL); snprintf(err, errlen, "out of memory"); rc = 1; goto out; }
-        size_t q = 0;
-        for (int k = 0; k < SL.nlines; k++) {
-            lx[q] = SL.x[SL.start[k]]; lz[q] = SL.z[SL.start[k]]; ln[q] = k; q++;
-            for (int p = SL.start[k]; p < SL.start[k] + SL.len[k]; p++) { lx[q] = SL.x[p]; lz[q] = SL.z[p]; ln[q] = k; q++; }
-        }
-        char gs[96];
-        snprintf(gs, sizeof gs, "stream_%s_%s", who, phase_tag[ph]);
-        rc = put(h, rc, gs, "x", lx, q, "R", "x - x_CoM of the streamline points (plane y = 0); the first point of each line twice");
-        rc = put(h, rc, gs, "z", lz, q, "R", "z - z_CoM of the streamline points");
-        rc = put(h, rc, gs, "line", ln, q, "1", "the streamline the point belongs to (0, 1, ...)");
-        if (!rc && (sd_h5_attr_int(h, gs, "lines", SL.nlines) || sd_h5_attr_double(h, gs, "separation", 2 * L / 30))) rc = 1;
-        free(ln);
-        free(lx); free(lz); sd_lines_free(&SL);
-    }
+    if (!rc && write_streamlines(h, who, ph, I, st->a, ng, L, cux, cuz, err, errlen)) { rc = 1; goto out; }
     if (!rc && (sd_h5_attr_int(h, g, "grid_points_per_side", ng) || sd_h5_attr_double(h, g, "instant", I->t) ||
                 (isfinite(I->alpha) && sd_h5_attr_double(h, g, "alpha", I->alpha)) || sd_h5_attr_double(h, g, "shape_height", I->height)))
         rc = 1;

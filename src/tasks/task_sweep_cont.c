@@ -629,6 +629,58 @@ static int write_output(sc_t *c, const sd_mesh *m, const barriers_t *B, sd_h5 *h
     return rc;
 }
 
+/* The branches born at the flat branch's bifurcation points, each followed by follow(): both signs
+ * of the critical mode when the attraction breaks the mirror symmetry z -> -z; else one (the other
+ * is its mirror image). x: scratch. Returns 0, or non-zero (message in err). */
+static int bifurcating_branches(sc_t *c, const sd_rings *rings, double *x, char *err, size_t errlen)
+{
+    const sd_params *p = c->p;
+    for (int q = 0; q < c->npf; q++) {
+        double ac = c->pf_alpha[q];
+        /* the flat state at the bifurcation point, and its critical mode */
+        int best = -1;
+        for (int k = 0; k < c->nflat; k++) if (c->flat_a[k] == ac) best = k;
+        memcpy(x, c->flat_x + (size_t)best * c->n3, sizeof(double) * (size_t)c->n3);
+        char e[256] = "";
+        /* the critical cluster of equal eigenvalues (a degenerate pair on the symmetric lattice is
+         * resolved by the fixed rule of modes.h), its mean z positive first (a dome towards +z, as
+         * the paper's); the modes above it only tell where the cluster ends */
+        double lam[CRIT_NEV];
+        sd_seed_info si;
+        if (sd_branch_modes(c->bd, ac, x, CRIT_NEV, lam, c->vec, e, sizeof e) ||
+            sd_seed_select(rings, c->n3, CRIT_NEV, 1, lam, c->vec, SD_SEED_LOWEST, 0, c->vec, &si, e, sizeof e)) {
+            snprintf(err, errlen, "critical mode at alpha = %.8f: %s", ac, e); return 1;
+        }
+        c->hessians++;
+        const double sg = 1.0;
+        int nsides = p->attraction ? 2 : 1;
+        for (int sd = 0; sd < nsides; sd++) {
+            int id = ++c->nbranch;
+            if (follow(c, x, ac, c->vec, sd == 0 ? sg : -sg, id)) { snprintf(err, errlen, "%s", c->err); return 1; }
+        }
+    }
+    return 0;
+}
+
+/* The gauge check on the free disk: at the last flat grid point of each direction (and where the
+ * flat branch crosses alpha = 1) the signs of the gauged lambda_min and of the ungauged
+ * lambda_nonrigid (of mfree) agree; the pairs go to c->gauge_l, c->gauge_lnr. Returns 0, or non-zero. */
+static int gauge_check(sc_t *c, sd_model *mfree, char *err, size_t errlen)
+{
+    for (int k = 0; k < c->nflat && c->ngauge < MAX_PF * 2; k++) {
+        if (k != c->nflat - 1 && !(k + 1 < c->nflat && (c->flat_a[k + 1] - 1.0) * (c->flat_a[k] - 1.0) < 0)) continue;
+        const double *xf = c->flat_x + (size_t)k * c->n3;
+        double lnr, lam[2];
+        char e[256] = "";
+        if (sd_branch_modes(c->bd, c->flat_a[k], xf, 1, lam, NULL, e, sizeof e) || nonrigid_lambda(c, mfree, c->flat_a[k], xf, &lnr)) {
+            snprintf(err, errlen, "%s", c->err[0] ? c->err : e); return 1;
+        }
+        c->gauge_l[c->ngauge] = lam[0];
+        c->gauge_lnr[c->ngauge++] = lnr;
+    }
+    return 0;
+}
+
 int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
@@ -700,47 +752,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             for (int k = i; k > 0 && c.col[K_ALPHA][k] < c.col[K_ALPHA][k - 1]; k--)
                 for (int q = 0; q < K_NCOL; q++) { double t = c.col[q][k]; c.col[q][k] = c.col[q][k - 1]; c.col[q][k - 1] = t; }
     }
-    /* the branches born at its bifurcation points: both signs of the critical mode when the
-     * attraction breaks the mirror symmetry z -> -z; else one (the other is its mirror image) */
-    for (int q = 0; q < c.npf; q++) {
-        double ac = c.pf_alpha[q];
-        /* the flat state at the bifurcation point, and its critical mode */
-        int best = -1;
-        for (int k = 0; k < c.nflat; k++) if (c.flat_a[k] == ac) best = k;
-        memcpy(x, c.flat_x + (size_t)best * c.n3, sizeof(double) * (size_t)c.n3);
-        char e[256] = "";
-        /* the critical cluster of equal eigenvalues (a degenerate pair on the symmetric lattice is
-         * resolved by the fixed rule of modes.h), its mean z positive first (a dome towards +z, as
-         * the paper's); the modes above it only tell where the cluster ends */
-        double lam[CRIT_NEV];
-        sd_seed_info si;
-        if (sd_branch_modes(c.bd, ac, x, CRIT_NEV, lam, c.vec, e, sizeof e) ||
-            sd_seed_select(&rings, c.n3, CRIT_NEV, 1, lam, c.vec, SD_SEED_LOWEST, 0, c.vec, &si, e, sizeof e)) {
-            snprintf(err, errlen, "critical mode at alpha = %.8f: %s", ac, e); rc = 1; goto done;
-        }
-        c.hessians++;
-        const double sg = 1.0;
-        int nsides = p->attraction ? 2 : 1;
-        for (int sd = 0; sd < nsides; sd++) {
-            int id = ++c.nbranch;
-            if (follow(&c, x, ac, c.vec, sd == 0 ? sg : -sg, id)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
-        }
-    }
-    /* the gauge check on the free disk: at the last flat grid point of each direction and at the
-     * branches' end points the signs of the gauged lambda_min and the ungauged lambda_nonrigid agree */
-    if (mfree) {
-        for (int k = 0; k < c.nflat && c.ngauge < MAX_PF * 2; k++) {
-            if (k != c.nflat - 1 && !(k + 1 < c.nflat && (c.flat_a[k + 1] - 1.0) * (c.flat_a[k] - 1.0) < 0)) continue;
-            const double *xf = c.flat_x + (size_t)k * c.n3;
-            double lnr, lam[2];
-            char e[256] = "";
-            if (sd_branch_modes(c.bd, c.flat_a[k], xf, 1, lam, NULL, e, sizeof e) || nonrigid_lambda(&c, mfree, c.flat_a[k], xf, &lnr)) {
-                snprintf(err, errlen, "%s", c.err[0] ? c.err : e); rc = 1; goto done;
-            }
-            c.gauge_l[c.ngauge] = lam[0];
-            c.gauge_lnr[c.ngauge++] = lnr;
-        }
-    }
+    if (bifurcating_branches(&c, &rings, x, err, errlen) || (mfree && gauge_check(&c, mfree, err, errlen))) { rc = 1; goto done; }
     fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
     barriers_t Bv = {0};

@@ -124,6 +124,61 @@ static int write_stepped_results(sd_h5 *h, const sd_params *p, const stepped_out
     return 0;
 }
 
+/* Alpha step k of a stepped protocol, to alpha from aprev: the kick (every step with
+ * swim.kick_every, else the first), then the quasi-static step (quasistatic, and the paper's), the
+ * relaxation by Euler or RKF45, or (swim.T_sw > 0) the swelling driven over T_sw / (2 steps).
+ * xprev, xnew: scratch shapes; the snap frames of the first cycle go to env->rec. Returns 0, or
+ * non-zero (message in e2). */
+static int stepped_step(const sd_swim_env *env, int k, double alpha, double aprev, gsl_rng *rng, double *xprev, double *xnew, int *nsnap,
+                        const double *com0, sd_relax_dyn_info *inf, char *e2, size_t e2len)
+{
+    const sd_params *p = env->p;
+    sd_model *md = env->md;
+    sd_swimmer *sw = env->sw;
+    sd_swim_snaprec *rec = env->rec;
+    const int per = 2 * p->swim_steps, n3 = 3 * env->m->nv;
+    const int qs = p->integrator == SD_SWIM_QUASISTATIC || p->integrator == SD_SWIM_CONTINUATION;
+    if (p->T_sw <= 0) sd_model_set_alpha(md, alpha);
+    if (qs && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
+    if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
+    int r2;
+    if (p->T_sw > 0) {
+        /* driven: alpha ramps from the previous step's value to this one during T_sw / (2 steps) */
+        r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, inf, e2, e2len);
+        if (k == 0) memset(inf, 0, sizeof *inf);
+    } else {
+        int record = rec && k <= per;
+        if (record) { rec->next = 0; rec->step = k; rec->alpha = alpha; rec->z0 = com0[2]; }
+        r2 = qs ? sd_qs_step(sw, md, p, xprev, xnew, inf, nsnap, record ? sd_swim_snap_obs : NULL, rec, e2, e2len)
+                : sd_swimmer_relax(sw, p->integrator == SD_SWIM_RKF45 ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol, p->max_steps, inf,
+                                   e2, e2len);
+    }
+    return r2;
+}
+
+/* The stepped protocols' output: the swim/ columns, cycles/, the first cycle's shapes (pos, fld)
+ * and the results. Returns 0, or non-zero (sd_h5_error). */
+static int write_stepped_output(sd_h5 *h, const sd_swim_env *env, const stepped_out *o, double *pos, const double *fld)
+{
+    const sd_params *p = env->p;
+    char path[64];
+    int rc = 0;
+    for (int c = 0; c < S_NCOL && !rc; c++) {
+        snprintf(path, sizeof path, "swim/%s", s_name[c]);
+        if (sd_h5_series(h, path, o->col[c], (size_t)o->N, s_unit[c], s_desc[c])) rc = 1;
+    }
+    double *ci = malloc(sizeof(double) * p->cycles);
+    for (int c = 0; ci && c < p->cycles; c++) ci[c] = c + 1;
+    if (!rc && ci && (sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
+                      sd_h5_series(h, "cycles/dz_com", o->cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
+                      sd_h5_series(h, "cycles/tau_h", o->tauc, p->cycles, "eta R / k_out", "hydrodynamic relaxation time of this cycle")))
+        rc = 1;
+    free(ci);
+    if (!rc && sd_swim_write_shapes(h, env->m, pos, fld, o->per + 1, o->col[S_ALPHA], o->col[S_T])) rc = 1;
+    if (!rc && write_stepped_results(h, p, o)) rc = 1;
+    return rc;
+}
+
 static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
@@ -146,7 +201,6 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     tauc = calloc((size_t)p->cycles, sizeof(double));
     for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    const int qs = p->integrator == SD_SWIM_QUASISTATIC || p->integrator == SD_SWIM_CONTINUATION;
     double com0[3];
     sd_swimmer_com(sw, com0);
     double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
@@ -189,24 +243,9 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
         double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
         double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
-        if (p->T_sw <= 0) sd_model_set_alpha(md, alpha);
-        if (qs && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
-        if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
         sd_relax_dyn_info inf;
         char e2[256] = "";
-        int r2;
-        if (p->T_sw > 0) {
-            /* driven: alpha ramps from the previous step's value to this one during T_sw / (2 steps) */
-            double aprev = k == 0 ? 1.0 : col[S_ALPHA][k - 1];
-            r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, &inf, e2, sizeof e2);
-            if (k == 0) memset(&inf, 0, sizeof inf);
-        } else {
-            int record = rec && k <= per;
-            if (record) { rec->next = 0; rec->step = k; rec->alpha = alpha; rec->z0 = com0[2]; }
-            r2 = qs ? sd_qs_step(sw, md, p, xprev, xnew, &inf, &nsnap, record ? sd_swim_snap_obs : NULL, rec, e2, sizeof e2)
-                                    : sd_swimmer_relax(sw, p->integrator == SD_SWIM_RKF45 ? SD_INT_RKF45 : SD_INT_EULER, p->dt, p->rk_tol, p->force_tol,
-                                                       p->max_steps, &inf, e2, sizeof e2);
-        }
+        int r2 = stepped_step(env, k, alpha, k == 0 ? 1.0 : col[S_ALPHA][k - 1], rng, xprev, xnew, &nsnap, com0, &inf, e2, sizeof e2);
         if (r2) {
             snprintf(err, errlen, "cycle %d, alpha = %.5f: %s", k / per + 1, alpha, e2);
             rc = 1;
@@ -247,24 +286,8 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         fprintf(stderr, "snapdisk: warning: %ld quasi-static minimisations not converged to relax.grad_tol = %.3g; largest residual |grad E| = %.3g\n",
                 n_unconv, p->grad_tol, worst_g);
     for (int c = 0; c < p->cycles; c++) cyc[c] = col[S_ZCOM][(c + 1) * per] - col[S_ZCOM][c * per];
-    {
-        char path[64];
-        for (int c = 0; c < S_NCOL && !rc; c++) {
-            snprintf(path, sizeof path, "swim/%s", s_name[c]);
-            if (sd_h5_series(h, path, col[c], (size_t)N, s_unit[c], s_desc[c])) rc = 1;
-        }
-        double *ci = malloc(sizeof(double) * p->cycles);
-        for (int c = 0; ci && c < p->cycles; c++) ci[c] = c + 1;
-        if (!rc && ci && (sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
-                          sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
-                          sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic relaxation time of this cycle")))
-            rc = 1;
-        free(ci);
-        if (!rc && sd_swim_write_shapes(h, m, pos, fld, per + 1, col[S_ALPHA], col[S_T])) rc = 1;
-        const stepped_out o = {col, cyc, tauc, N, per, nsnap, total_products, total_steps, n_unconv, worst_g, env->st->a};
-        if (!rc && write_stepped_results(h, p, &o)) rc = 1;
-        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-    }
+    const stepped_out o = {col, cyc, tauc, N, per, nsnap, total_products, total_steps, n_unconv, worst_g, env->st->a};
+    if (write_stepped_output(h, env, &o, pos, fld)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
     free(pos); free(fld); free(gsc); free(cyc); free(tauc);

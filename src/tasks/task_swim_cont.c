@@ -386,6 +386,84 @@ static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
     return 0;
 }
 
+/* The flat branch up from alpha = 1 (x, lam its state and lowest eigenvalue there) to the release
+ * point of swim.release, alpha_c,f located on the way, then the snap up (over the saddle where the
+ * flat state is still stable) into P; or, where the seed decays at alpha_c,f (a supercritical
+ * bifurcation), the switch onto the stable branch born there. *a: the alpha reached; *released: 0
+ * (alpha_max reached below alpha_c,f: nothing snapped), 1 (snapped; P the new state) or 2 (switched;
+ * P the branch's point). Returns 0, or non-zero (c->err). */
+static int flat_up(cont_t *c, double *x, double *xprev, double lam, sd_bpoint *P, sd_bpoint *Q, double *a_io, int *released)
+{
+    const sd_params *p = c->p;
+    const int n3 = c->n3;
+    const double da = c->dalpha;
+    double a = *a_io, a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN, lam_d;
+    int retry = 0; /* the seed decayed at alpha_c,f (a supercritical bifurcation): release at the next unstable point */
+    for (int k = 1; !*released && a < c->amax; k++) {
+        double an = 1.0 + k * da;
+        if (an > c->amax - 1e-12) an = c->amax;
+        if (p->release == SD_RELEASE_FRACTION && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
+        if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
+        if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
+        memcpy(xprev, x, sizeof(double) * (size_t)n3);
+        double lamn;
+        if (flat_at(c, a, an, x, &lamn)) return 1;
+        if (lamn < 0 && lam >= 0 && !isfinite(c->alpha_cf)) {
+            /* the flat state lost stability in (a, an): locate alpha_c,f */
+            double acf;
+            if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
+            c->alpha_cf = acf;
+            if (p->release == SD_RELEASE_INSTABILITY) {
+                memcpy(x, xprev, sizeof(double) * (size_t)n3);
+                if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) return 1;
+                an = acf;
+            } else if (p->release == SD_RELEASE_FRACTION) {
+                a_rel = acf + p->release_fraction * (c->amax - acf);
+                if (an > a_rel) {
+                    /* the release point lies inside this step: solve there instead */
+                    memcpy(x, xprev, sizeof(double) * (size_t)n3);
+                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, a_rel, x, &lamn)) return 1;
+                    an = a_rel;
+                }
+            }
+        }
+        sd_model_set_alpha(c->md, an);
+        if (move_to(c, x)) return 1;
+        a = an;
+        lam = lamn;
+        if (add_row(c, 1, 0, 0, lam, 0)) return 1;
+        int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
+        if (!go) continue;
+        /* ---- the snap up (over the saddle where the flat state is still stable) ---- */
+        int r = p->release == SD_RELEASE_ALPHA && lam > 0 ? cross_saddle(c, x, P->x, &lam_d) : snap(c, x, 1, P->x, &lam_d);
+        if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !retry) {
+            /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
+             * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
+             * arclength step along the mode, alpha free */
+            int sw = switch_branch(c, x, a, P, Q);
+            if (!sw && Q->alpha > a && c->lam[0] > 0) {
+                sd_model_set_alpha(c->md, Q->alpha);
+                if (move_to(c, Q->x) || add_row(c, 1, 0, 0, c->lam[0], 1)) return 1;
+                swap_pt(P, Q);
+                c->alpha_rel = a;
+                a = P->alpha;
+                *released = 2;
+                break;
+            }
+            /* (no stable branch found that way: the next unstable point is released instead) */
+            c->err[0] = 0;
+            retry = 1;
+            continue;
+        }
+        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
+        if (r) return 1;
+        *released = 1;
+        c->alpha_rel = a;
+    }
+    *a_io = a;
+    return 0;
+}
+
 /* one cycle; c->x holds the flat state at alpha = 1 on entry and on return */
 static int cycle(cont_t *c)
 {
@@ -395,13 +473,12 @@ static int cycle(cont_t *c)
     double *x = c->x, lam = 0;
     /* ---- the flat branch up ---- */
     c->up_phase = 1;
-    double a = 1.0, a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN;
+    double a = 1.0;
     if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
     if (move_to(c, x)) return 1;
     if (c->n == 0 && add_row(c, 1, 0, 0, lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
     double *xprev = malloc(sizeof(double) * (size_t)n3);
     if (!xprev) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    int released = 0, retry = 0; /* retry: the seed decayed at alpha_c,f (a supercritical bifurcation): release at the next unstable point */
     double *xd = NULL;
     sd_bpoint P = {0}, Q = {0};
     xd = malloc(sizeof(double) * (size_t)n3 * 4);
@@ -409,67 +486,8 @@ static int cycle(cont_t *c)
     P = (sd_bpoint){0, 0, xd, xd + n3};
     Q = (sd_bpoint){0, 0, xd + 2 * n3, xd + 3 * n3};
     double lam_d;
-    for (int k = 1; !released && a < c->amax; k++) {
-        double an = 1.0 + k * da;
-        if (an > c->amax - 1e-12) an = c->amax;
-        if (p->release == SD_RELEASE_FRACTION && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
-        if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
-        if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
-        memcpy(xprev, x, sizeof(double) * (size_t)n3);
-        double lamn;
-        if (flat_at(c, a, an, x, &lamn)) goto fail;
-        if (lamn < 0 && lam >= 0 && !isfinite(c->alpha_cf)) {
-            /* the flat state lost stability in (a, an): locate alpha_c,f */
-            double acf;
-            if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); goto fail; }
-            c->alpha_cf = acf;
-            if (p->release == SD_RELEASE_INSTABILITY) {
-                memcpy(x, xprev, sizeof(double) * (size_t)n3);
-                if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) goto fail;
-                an = acf;
-            } else if (p->release == SD_RELEASE_FRACTION) {
-                a_rel = acf + p->release_fraction * (c->amax - acf);
-                if (an > a_rel) {
-                    /* the release point lies inside this step: solve there instead */
-                    memcpy(x, xprev, sizeof(double) * (size_t)n3);
-                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, a_rel, x, &lamn)) goto fail;
-                    an = a_rel;
-                }
-            }
-        }
-        sd_model_set_alpha(c->md, an);
-        if (move_to(c, x)) goto fail;
-        a = an;
-        lam = lamn;
-        if (add_row(c, 1, 0, 0, lam, 0)) goto fail;
-        int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
-        if (!go) continue;
-        /* ---- the snap up (over the saddle where the flat state is still stable) ---- */
-        int r = p->release == SD_RELEASE_ALPHA && lam > 0 ? cross_saddle(c, x, P.x, &lam_d) : snap(c, x, 1, P.x, &lam_d);
-        if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !retry) {
-            /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
-             * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
-             * arclength step along the mode, alpha free */
-            int sw = switch_branch(c, x, a, &P, &Q);
-            if (!sw && Q.alpha > a && c->lam[0] > 0) {
-                sd_model_set_alpha(c->md, Q.alpha);
-                if (move_to(c, Q.x) || add_row(c, 1, 0, 0, c->lam[0], 1)) goto fail;
-                swap_pt(&P, &Q);
-                c->alpha_rel = a;
-                a = P.alpha;
-                released = 2;
-                break;
-            }
-            /* (no stable branch found that way: the next unstable point is released instead) */
-            c->err[0] = 0;
-            retry = 1;
-            continue;
-        }
-        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
-        if (r) goto fail;
-        released = 1;
-        c->alpha_rel = a;
-    }
+    int released = 0;
+    if (flat_up(c, x, xprev, lam, &P, &Q, &a, &released)) goto fail;
     free(xprev);
     xprev = NULL;
     if (!released) {
@@ -524,6 +542,72 @@ fail:
     free(xprev);
     free(xd);
     return 1;
+}
+
+/* The continuation protocol's output: the swim/ columns, cycles/ (cyc, tauc), the first cycle's
+ * shapes and the results (row0: the first cycle's rows). Returns 0, or non-zero (sd_h5_error). */
+static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const double *tauc, int row0, int integrated, double ret_err)
+{
+    const sd_params *p = c->p;
+    int rc = 0;
+    char path[64];
+    for (int k = 0; k < C_NCOL && !rc; k++) {
+        snprintf(path, sizeof path, "swim/%s", c_name[k]);
+        if (sd_h5_series(h, path, c->col[k], (size_t)c->n, c_unit[k], c_desc[k])) rc = 1;
+    }
+    double *ci = malloc(sizeof(double) * p->cycles);
+    for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
+    if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
+                sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
+                sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic time of this cycle's snaps")))
+        rc = 1;
+    free(ci);
+    if (!rc && sd_swim_write_shapes(h, c->m, c->pos, c->fld, c->ns, c->col[C_ALPHA], c->col[C_T])) rc = 1;
+    double later = 0;
+    for (int k = 1; k < p->cycles; k++) later += cyc[k] / (p->cycles - 1);
+    double dzmax = 0, tau = 0, zmax1 = -INFINITY;
+    for (int r = 0; r < row0; r++) { dzmax = fmax(dzmax, c->col[C_DZ][r]); zmax1 = fmax(zmax1, c->col[C_ZCOM][r]); }
+    for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
+    struct { const char *n; double v; const char *u, *d; } R[] = {
+        {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
+        {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
+        {"dz_com_cycle2_minus_cycle1", p->cycles > 1 && integrated > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's, both integrated (0 for a deterministic protocol; not written when cycle 2 is cycle 1 repeated)"},
+        {"cycle_return_error", ret_err, "R", "largest distance of a bead's shape position after cycle 1 from where cycle 1 started"},
+        {"cycles_integrated", (double)integrated, "1", "cycles integrated (swim.periodic: the others are cycle 1 translated)"},
+        {"dz_com_10_cycles", c->col[C_ZCOM][c->n - 1], "R", "net displacement after all cycles"},
+        {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
+        {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
+        {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle"},
+        {"bead_radius", p->a_over_l0 * c->m->l0, "R", "bead radius a"},
+        {"alpha_c_f", c->alpha_cf, "1", "where the flat branch loses stability (lambda_min = 0), from this run"},
+        {"alpha_c3_f", c->alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
+        {"alpha_release", c->alpha_rel, "1", "where the flat state was released (swim.release)"},
+        {"alpha_snap", c->alpha_rel, "1", "alpha of the snap up (= alpha_release)"},
+        {"release_over_saddle", c->kl ? 1.0 : 0.0, "1", "1: released below alpha_c,f, where the flat state is stable: the disk crossed the saddle (the climb the relaxation reversed)"},
+        {"climb_dz", c->climb_dz, "R", "release over the saddle: the frame's z displacement of the climb flat -> saddle (minus that of the relaxation saddle -> flat)"},
+        {"barrier_at_release", c->barrier_rel, "k_out R^2", "release over the saddle: the barrier E_saddle - E_flat there"},
+        {"dz_snap", c->dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
+        {"lambda_fold", c->lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
+        {"seed_axisymmetry", c->axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
+        {"seed_multiplicity", (double)c->seed_mult, "1", "modes in the seed's cluster of equal eigenvalues (2: a degenerate pair, resolved by the rule of modes.h)"},
+        {"seed_gap", c->seed_gap, "1", "distance of the seed's eigenvalue to the nearest other computed eigenvalue, relative to its own"},
+        {"unstable_modes_at_release", (double)c->n_unstable, "1", "negative Hessian eigenvalues of the released flat state (of the 8 lowest)"},
+        {"snap_up_time", c->snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
+        {"snap_down_time", c->snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
+        {"points", (double)c->n, "1", "rows written (branch points and snaps, all cycles)"},
+        {"newton_iterations", (double)(c->newton_it + c->flat.newton_it), "1", "Newton iterations in the whole run"},
+        {"hessians", (double)(c->hessians + c->flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
+        {"bdf_steps", (double)c->bdf_steps, "1", "BDF steps of all snaps"},
+        {"snap_stalls", (double)c->stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
+        {"jacobians", (double)c->jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
+        {"wall_snaps", c->wall_snap, "s", "wall time of all snaps (BDF integration; the rest of the run is the branches)"},
+        {"snaps_integrated", (double)c->snaps, "1", "snaps integrated"},
+        {"secondary_snaps", (double)c->secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
+        {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
+    };
+    for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
+    return rc;
 }
 
 int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
@@ -592,66 +676,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
         }
     }
     free(xstart);
-    {
-        char path[64];
-        for (int k = 0; k < C_NCOL && !rc; k++) {
-            snprintf(path, sizeof path, "swim/%s", c_name[k]);
-            if (sd_h5_series(h, path, c.col[k], (size_t)c.n, c_unit[k], c_desc[k])) rc = 1;
-        }
-        double *ci = malloc(sizeof(double) * p->cycles);
-        for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
-        if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
-                    sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
-                    sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic time of this cycle's snaps")))
-            rc = 1;
-        free(ci);
-        if (!rc && sd_swim_write_shapes(h, c.m, c.pos, c.fld, c.ns, c.col[C_ALPHA], c.col[C_T])) rc = 1;
-        double later = 0;
-        for (int k = 1; k < p->cycles; k++) later += cyc[k] / (p->cycles - 1);
-        double dzmax = 0, tau = 0, zmax1 = -INFINITY;
-        for (int r = 0; r < row0; r++) { dzmax = fmax(dzmax, c.col[C_DZ][r]); zmax1 = fmax(zmax1, c.col[C_ZCOM][r]); }
-        for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
-        struct { const char *n; double v; const char *u, *d; } R[] = {
-            {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
-            {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
-            {"dz_com_cycle2_minus_cycle1", p->cycles > 1 && integrated > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's, both integrated (0 for a deterministic protocol; not written when cycle 2 is cycle 1 repeated)"},
-            {"cycle_return_error", ret_err, "R", "largest distance of a bead's shape position after cycle 1 from where cycle 1 started"},
-            {"cycles_integrated", (double)integrated, "1", "cycles integrated (swim.periodic: the others are cycle 1 translated)"},
-            {"dz_com_10_cycles", c.col[C_ZCOM][c.n - 1], "R", "net displacement after all cycles"},
-            {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
-            {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
-            {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle"},
-            {"bead_radius", p->a_over_l0 * c.m->l0, "R", "bead radius a"},
-            {"alpha_c_f", c.alpha_cf, "1", "where the flat branch loses stability (lambda_min = 0), from this run"},
-            {"alpha_c3_f", c.alpha_c3f, "1", "the dome branch's fold (dalpha/ds = 0), from this run"},
-            {"alpha_release", c.alpha_rel, "1", "where the flat state was released (swim.release)"},
-            {"alpha_snap", c.alpha_rel, "1", "alpha of the snap up (= alpha_release)"},
-            {"release_over_saddle", c.kl ? 1.0 : 0.0, "1", "1: released below alpha_c,f, where the flat state is stable: the disk crossed the saddle (the climb the relaxation reversed)"},
-            {"climb_dz", c.climb_dz, "R", "release over the saddle: the frame's z displacement of the climb flat -> saddle (minus that of the relaxation saddle -> flat)"},
-            {"barrier_at_release", c.barrier_rel, "k_out R^2", "release over the saddle: the barrier E_saddle - E_flat there"},
-            {"dz_snap", c.dz_snap, "R", "shape height right after the snap up (the new state at the release alpha)"},
-            {"lambda_fold", c.lam_fold, "k_out", "lowest Hessian eigenvalue at the located fold (0 at an exact fold)"},
-            {"seed_axisymmetry", c.axi, "1", "fraction of the seeded mode's z norm in its ring averages (1: axisymmetric)"},
-            {"seed_multiplicity", (double)c.seed_mult, "1", "modes in the seed's cluster of equal eigenvalues (2: a degenerate pair, resolved by the rule of modes.h)"},
-            {"seed_gap", c.seed_gap, "1", "distance of the seed's eigenvalue to the nearest other computed eigenvalue, relative to its own"},
-            {"unstable_modes_at_release", (double)c.n_unstable, "1", "negative Hessian eigenvalues of the released flat state (of the 8 lowest)"},
-            {"snap_up_time", c.snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
-            {"snap_down_time", c.snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
-            {"points", (double)c.n, "1", "rows written (branch points and snaps, all cycles)"},
-            {"newton_iterations", (double)(c.newton_it + c.flat.newton_it), "1", "Newton iterations in the whole run"},
-            {"hessians", (double)(c.hessians + c.flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
-            {"bdf_steps", (double)c.bdf_steps, "1", "BDF steps of all snaps"},
-            {"snap_stalls", (double)c.stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
-            {"jacobians", (double)c.jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
-            {"wall_snaps", c.wall_snap, "s", "wall time of all snaps (BDF integration; the rest of the run is the branches)"},
-            {"snaps_integrated", (double)c.snaps, "1", "snaps integrated"},
-            {"secondary_snaps", (double)c.secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
-            {"mobility_products", (double)sd_swimmer_products(c.sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
-        };
-        for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
-            if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
-        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-    }
+    if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
     sd_kl_free(c.kl);

@@ -592,6 +592,17 @@ static int write_output(sd_h5 *h, dyn_t *c, dyn_out *o, const int *cstart, const
     return rc;
 }
 
+/* The first cycle's shape at grid point g of per: bead positions, the vertex fields (strain,
+ * force, attraction energy), alpha and t / T. */
+static void save_shape(dyn_t *c, int g, int per, double *pos, double *fld, double *sal, double *stt)
+{
+    const size_t nv = (size_t)c->m->nv, r0 = (size_t)g * c->n3;
+    sd_swimmer_positions(c->sw, pos + r0);
+    sd_swim_vertex_fields(c->md, sd_swimmer_shape(c->sw), c->xs, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
+    sal[g] = c->md->alpha;
+    stt[g] = (double)g / per;
+}
+
 int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
@@ -654,11 +665,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         memcpy(xstart, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
         const double z0 = c.col[D_ZCOM][c.n - 1];
         const long st0 = sd_bdf_steps(bdf);
-        if (cy == 0) {
-            sd_swimmer_positions(c.sw, pos);
-            sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld, fld + c.m->nv, fld + 2 * (size_t)c.m->nv);
-            sal[0] = c.md->alpha; stt[0] = 0; ns = 1;
-        }
+        if (cy == 0) { save_shape(&c, 0, per, pos, fld, sal, stt); ns = 1; }
         for (int g = 1; g <= per; g++) {
             const double tg = (cy * per + g) * dgrid;
             double t = c.col[D_TIME][c.n - 1], hs;
@@ -672,12 +679,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
                 if (cy == 0) frame(&c, t, 0);
             }
             if (cy == 0 && 2 * g == per) c.axi_amax = sd_mode_axisymmetry(&rings, sd_swimmer_shape(c.sw));
-            if (cy == 0) {
-                const size_t nv = (size_t)c.m->nv, r0 = (size_t)g * n3;
-                sd_swimmer_positions(c.sw, pos + r0);
-                sd_swim_vertex_fields(c.md, sd_swimmer_shape(c.sw), c.xs, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
-                sal[g] = c.md->alpha; stt[g] = (double)g / per; ns = g + 1;
-            }
+            if (cy == 0) { save_shape(&c, g, per, pos, fld, sal, stt); ns = g + 1; }
             char what[160];
             snprintf(what, sizeof what, "cycle %d alpha=%.5f z_com=%.4e dz=%.4f (%ld BDF steps)", cy + 1, c.md->alpha, c.col[D_ZCOM][c.n - 1], c.col[D_DZ][c.n - 1],
                      sd_bdf_steps(bdf) - st0);

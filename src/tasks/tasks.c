@@ -261,10 +261,101 @@ static double flatten_point(const leg_t *L, double dz_flat)
     return isfinite(a0) && a0 >= lo && a0 <= hi ? a0 : 0.5 * (lo + hi);
 }
 
-int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+/* The free disk's transitions (figs 5, 6): alpha_c,e and alpha_c,h (ce, ch: the roots of the
+ * flat state's lowest eigenvalue) and what the kick sweep's legs show of them. Returns 0, or
+ * non-zero. */
+static int free_results(sd_h5 *h, const sd_params *p, const leg_t *eu, const leg_t *ed, const leg_t *hd, const leg_t *hu, double ce, double ch)
+{
+    int rc = 0;
+    double v[10] = {
+        ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
+        ch, first_curved(hd, p->dz_flat), flatten_point(hu, p->dz_flat), p->hessian ? lambda_crossing(hd, p->dz_flat) : NAN,
+        p->d_alpha, p->dz_flat};
+    const char *nm[10] = {"alpha_c_e", "alpha_c2_e", "alpha_c_e_flatten", "alpha_c_e_sweep",
+                          "alpha_c_h", "alpha_c2_h", "alpha_c_h_flatten", "alpha_c_h_sweep", "d_alpha", "dz_flat"};
+    const char *un[10] = {"1", "1", "1", "1", "1", "1", "1", "1", "1", "R"};
+    const char *ds[10] = {
+        "flat state unstable above (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+        "snap into the elliptic dome on increasing alpha (first curved sweep point)",
+        "dome flattens on decreasing alpha (dz^2 extrapolated to zero)",
+        "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha>1",
+        "flat state unstable below (root of the flat state's lowest non-rigid Hessian eigenvalue)",
+        "snap into the saddle on decreasing alpha (first curved sweep point)",
+        "saddle flattens on increasing alpha (dz^2 extrapolated to zero)",
+        "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha<1",
+        "sweep resolution in alpha",
+        "height below which a shape counts as flat"};
+    for (int k = 0; k < 10 && !rc; k++)
+        if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+    for (int k = 0; k < 8; k++)
+        if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+    return rc;
+}
+
+/* The framed disk's transitions (fig 8): the snap up, the flat state again on the way down, the
+ * genuine and pseudo-hysteresis bands, from the up leg eu and the down leg ed (ce: alpha_c,f).
+ * Returns 0, or non-zero. */
+static int framed_results(sd_h5 *h, const sd_params *p, const sd_mesh *m, const leg_t *eu, const leg_t *ed, double ce)
+{
+    int rc = 0;
+    /* framed disk (fig 8): snap on the way up, flat again on the way down, and the bands */
+    double c2 = first_curved(eu, p->dz_flat), c3 = NAN, last_curved = NAN;
+    for (int k = 0; k < ed->n; k++) {
+        if (ed->v[C_DZ][k] > p->dz_flat) last_curved = ed->v[C_ALPHA][k];
+        else if (isfinite(last_curved) && !isfinite(c3)) c3 = ed->v[C_ALPHA][k];
+    }
+    /* genuine hysteresis: between c3 and c_f both branches stable (lambda_min > -tol);
+     * pseudo-hysteresis: between c_f and c2 the flat up-branch is unstable */
+    int n_gen = 0, n_gen_stable = 0, n_pse = 0, n_pse_unstable = 0;
+    if (p->hessian) {
+        for (int k = 0; k < eu->n; k++) {
+            double a = eu->v[C_ALPHA][k];
+            if (a >= c3 && a < ce) { n_gen++; n_gen_stable += eu->v[C_LMIN][k] > -p->lambda_tol; }
+            if (a > ce && a < c2) { n_pse++; n_pse_unstable += eu->v[C_LMIN][k] < -p->lambda_tol; }
+        }
+        for (int k = 0; k < ed->n; k++) {
+            double a = ed->v[C_ALPHA][k];
+            if (a >= c3 && a < ce) { n_gen++; n_gen_stable += ed->v[C_LMIN][k] > -p->lambda_tol; }
+        }
+    }
+    /* the up-leg states before the snap that are not flat: a weakly buckled branch */
+    double dz_int = 0.0;
+    for (int k = 0; k < eu->n && eu->v[C_ALPHA][k] < c2; k++) dz_int = fmax(dz_int, eu->v[C_DZ][k]);
+    /* the attracted area sum_i w_i: pi R_c^2 only as far as the mesh resolves the circle r = R_c */
+    if (p->attraction) {
+        sd_model *md = sd_scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+        double A = 0.0;
+        for (int i = 0; md && i < m->nv; i++) A += md->w_att[i];
+        if (md && sd_h5_result(h, "attraction_area", A, "R^2", "sum of the attraction weights w_i (pi R_c^2 in the continuum)")) rc = 1;
+        sd_model_free(md);
+    }
+    double v[10] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
+                    n_pse ? (double)n_pse_unstable / n_pse : NAN, dz_int, p->d_alpha, p->dz_flat, p->delta_max};
+    const char *nm[10] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",
+                          "pseudo_band_unstable_fraction", "pre_snap_dz_max", "d_alpha", "dz_flat", "delta_max"};
+    const char *un[10] = {"1", "1", "1", "1", "1", "1", "R", "1", "R", "R"};
+    const char *ds[10] = {
+        "flat framed state unstable above (root of its lowest Hessian eigenvalue)",
+        "snap into the dome on increasing alpha (first curved sweep point)",
+        "flat again on decreasing alpha (first flat sweep point)",
+        "last curved sweep point on decreasing alpha",
+        "fraction of sweep points in [alpha_c3_f, alpha_c_f) (both branches) with lambda_min > -lambda_tol",
+        "fraction of flat up-sweep points in (alpha_c_f, alpha_c2_f) with lambda_min < -lambda_tol",
+        "largest height on the way up before the snap (a weakly buckled branch if well above the kicks)",
+        "sweep resolution in alpha",
+        "height below which a shape counts as flat",
+        "kick amplitude"};
+    for (int k = 0; k < 10 && !rc; k++)
+        if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(v[k])) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+    return rc;
+}
+
+/* sweep.method = "kicks": the two legs in parallel, then the transitions read off them */
+static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
-    if (p->sweep_method == SD_SWEEP_CONTINUATION) return sd_task_sweep_cont(s, h, pr, nthreads, err, errlen);
     sd_mesh *m;
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
     sweep_dir_t br[2];
@@ -325,82 +416,7 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
             fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
-        if (!p->frame_clamped) {
-            double v[10] = {
-                ce, first_curved(eu, p->dz_flat), flatten_point(ed, p->dz_flat), p->hessian ? lambda_crossing(eu, p->dz_flat) : NAN,
-                ch, first_curved(hd, p->dz_flat), flatten_point(hu, p->dz_flat), p->hessian ? lambda_crossing(hd, p->dz_flat) : NAN,
-                p->d_alpha, p->dz_flat};
-            const char *nm[10] = {"alpha_c_e", "alpha_c2_e", "alpha_c_e_flatten", "alpha_c_e_sweep",
-                                  "alpha_c_h", "alpha_c2_h", "alpha_c_h_flatten", "alpha_c_h_sweep", "d_alpha", "dz_flat"};
-            const char *un[10] = {"1", "1", "1", "1", "1", "1", "1", "1", "1", "R"};
-            const char *ds[10] = {
-                "flat state unstable above (root of the flat state's lowest non-rigid Hessian eigenvalue)",
-                "snap into the elliptic dome on increasing alpha (first curved sweep point)",
-                "dome flattens on decreasing alpha (dz^2 extrapolated to zero)",
-                "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha>1",
-                "flat state unstable below (root of the flat state's lowest non-rigid Hessian eigenvalue)",
-                "snap into the saddle on decreasing alpha (first curved sweep point)",
-                "saddle flattens on increasing alpha (dz^2 extrapolated to zero)",
-                "lambda_nonrigid of the kicked flat sweep states crosses zero (interpolated), alpha<1",
-                "sweep resolution in alpha",
-                "height below which a shape counts as flat"};
-            for (int k = 0; k < 10 && !rc; k++)
-                if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
-            for (int k = 0; k < 8; k++)
-                if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
-        } else {
-            /* framed disk (fig 8): snap on the way up, flat again on the way down, and the bands */
-            double c2 = first_curved(eu, p->dz_flat), c3 = NAN, last_curved = NAN;
-            for (int k = 0; k < ed->n; k++) {
-                if (ed->v[C_DZ][k] > p->dz_flat) last_curved = ed->v[C_ALPHA][k];
-                else if (isfinite(last_curved) && !isfinite(c3)) c3 = ed->v[C_ALPHA][k];
-            }
-            /* genuine hysteresis: between c3 and c_f both branches stable (lambda_min > -tol);
-             * pseudo-hysteresis: between c_f and c2 the flat up-branch is unstable */
-            int n_gen = 0, n_gen_stable = 0, n_pse = 0, n_pse_unstable = 0;
-            if (p->hessian) {
-                for (int k = 0; k < eu->n; k++) {
-                    double a = eu->v[C_ALPHA][k];
-                    if (a >= c3 && a < ce) { n_gen++; n_gen_stable += eu->v[C_LMIN][k] > -p->lambda_tol; }
-                    if (a > ce && a < c2) { n_pse++; n_pse_unstable += eu->v[C_LMIN][k] < -p->lambda_tol; }
-                }
-                for (int k = 0; k < ed->n; k++) {
-                    double a = ed->v[C_ALPHA][k];
-                    if (a >= c3 && a < ce) { n_gen++; n_gen_stable += ed->v[C_LMIN][k] > -p->lambda_tol; }
-                }
-            }
-            /* the up-leg states before the snap that are not flat: a weakly buckled branch */
-            double dz_int = 0.0;
-            for (int k = 0; k < eu->n && eu->v[C_ALPHA][k] < c2; k++) dz_int = fmax(dz_int, eu->v[C_DZ][k]);
-            /* the attracted area sum_i w_i: pi R_c^2 only as far as the mesh resolves the circle r = R_c */
-            if (p->attraction) {
-                sd_model *md = sd_scene_model(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
-                double A = 0.0;
-                for (int i = 0; md && i < m->nv; i++) A += md->w_att[i];
-                if (md && sd_h5_result(h, "attraction_area", A, "R^2", "sum of the attraction weights w_i (pi R_c^2 in the continuum)")) rc = 1;
-                sd_model_free(md);
-            }
-            double v[10] = {ce, c2, c3, last_curved, n_gen ? (double)n_gen_stable / n_gen : NAN,
-                            n_pse ? (double)n_pse_unstable / n_pse : NAN, dz_int, p->d_alpha, p->dz_flat, p->delta_max};
-            const char *nm[10] = {"alpha_c_f", "alpha_c2_f", "alpha_c3_f", "alpha_c3_f_last_curved", "genuine_band_stable_fraction",
-                                  "pseudo_band_unstable_fraction", "pre_snap_dz_max", "d_alpha", "dz_flat", "delta_max"};
-            const char *un[10] = {"1", "1", "1", "1", "1", "1", "R", "1", "R", "R"};
-            const char *ds[10] = {
-                "flat framed state unstable above (root of its lowest Hessian eigenvalue)",
-                "snap into the dome on increasing alpha (first curved sweep point)",
-                "flat again on decreasing alpha (first flat sweep point)",
-                "last curved sweep point on decreasing alpha",
-                "fraction of sweep points in [alpha_c3_f, alpha_c_f) (both branches) with lambda_min > -lambda_tol",
-                "fraction of flat up-sweep points in (alpha_c_f, alpha_c2_f) with lambda_min < -lambda_tol",
-                "largest height on the way up before the snap (a weakly buckled branch if well above the kicks)",
-                "sweep resolution in alpha",
-                "height below which a shape counts as flat",
-                "kick amplitude"};
-            for (int k = 0; k < 10 && !rc; k++)
-                if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
-            for (int k = 0; k < 3; k++)
-                if (!isfinite(v[k])) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
-        }
+        if (!rc) rc = p->frame_clamped ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
@@ -408,20 +424,70 @@ int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, ch
     return rc;
 }
 
+/* The sweep's methods, by sweep.method (the order of its names in scene.c) */
+static int (*const sweep_methods[])(const sd_scene *, sd_h5 *, sd_progress *, int, char *, size_t) = {
+    [SD_SWEEP_KICKS] = sweep_kicks,
+    [SD_SWEEP_CONTINUATION] = sd_task_sweep_cont,
+};
+
+int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+{
+    return sweep_methods[s->p.sweep_method](s, h, pr, nthreads, err, errlen);
+}
+
 /* ---- critical ------------------------------------------------------------------------- */
+
+/* the critical task's columns */
+enum { CRIT_NCOL = 10 };
+
+/* The critical task's output: its columns (critical/) and one result per point, named by what
+ * the scene scans. Returns 0, or non-zero (sd_h5_error). */
+static int write_critical(sd_h5 *h, const sd_params *p, double *const *col, int N)
+{
+    int rc = 0;
+    const char *nm[CRIT_NCOL] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations",
+                            "epsilon", "alpha_c_theory_printed", "alpha_c_theory_plane_stress"};
+    const char *un[CRIT_NCOL] = {"1", "1", "1", "1", "1", "1", "1", "k_out R^-2", "1", "1"};
+    const char *ds[CRIT_NCOL] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
+                            "Foppl-von Karman number", "critical swelling factor (the flat state loses stability)",
+                            "(alpha_c - 1) gamma_FvK; free-disk plate theory: 3.83^2 = 14.67",
+                            "stability evaluations (relaxation + Hessian) used by the root finder",
+                            "attraction depth (0 without attraction)",
+                            "1 + 2 sqrt(kappa_B v''(0))/Y_2D, whole-area attraction, as printed",
+                            "the same with the plane-stress pre-stress Y_2D (alpha-1)/(1-nu)"};
+    char path[64];
+    for (int c = 0; c < CRIT_NCOL && !rc; c++) {
+        if (c >= 7 && !p->attraction) continue;
+        snprintf(path, sizeof path, "critical/%s", nm[c]);
+        if (sd_h5_series(h, path, col[c], (size_t)N, un[c], ds[c])) rc = 1;
+    }
+    for (int q = 0; q < N && !rc; q++) {
+        char name[128], desc[200];
+        /* the results' names: alpha_c_e_g<gamma>_k<k_in/k_out> (framed: alpha_c_f_g<gamma>[_eps<eps>]),
+         * with the kappa convention and n_B appended where the scene scans several */
+        int n = p->frame_clamped ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
+                                                  : snprintf(name, sizeof name, "alpha_c_f_g%g", col[3][q]))
+                                 : snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
+        if (col[2][q] != p->crit_kappa_in[0]) n += snprintf(name + n, sizeof name - n, "_kappa_%s", col[2][q] ? "in" : "out");
+        if (col[0][q] != p->crit_nB[p->n_nB - 1]) snprintf(name + n, sizeof name - n, "_nB%g", col[0][q]);
+        snprintf(desc, sizeof desc, "%s at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g, eps=%g",
+                 p->frame_clamped ? "alpha_c,f" : "alpha_c,e", col[3][q], col[1][q], col[2][q] ? "k_in" : "k_out", col[0][q], col[7][q]);
+        if (sd_h5_result(h, name, col[4][q], "1", desc)) rc = 1;
+    }
+    return rc;
+}
 
 int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     const int neps = p->attraction ? p->n_eps : 1;
     const int N = p->n_nB * p->n_kratio * p->n_kappa * p->n_gamma * neps;
-    enum { NCOL = 10 };
-    double *col[NCOL];
-    for (int c = 0; c < NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
+    double *col[CRIT_NCOL];
+    for (int c = 0; c < CRIT_NCOL; c++) col[c] = calloc((size_t)N, sizeof(double));
     sd_mesh **mesh = calloc((size_t)p->n_nB, sizeof *mesh);
     char *ok = NULL; /* the points done */
     int rc = 0;
-    for (int c = 0; c < NCOL; c++) if (!col[c]) rc = 1;
+    for (int c = 0; c < CRIT_NCOL; c++) if (!col[c]) rc = 1;
     if (rc || !mesh) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     for (int b = 0; b < p->n_nB && !rc; b++)
         if (sd_mesh_disk(&mesh[b], p->crit_nB[b], p->R_in, err, errlen)) rc = 1;
@@ -431,10 +497,10 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
      * point starts afresh from the flat mesh, so the points left give what they would have */
     ok = calloc((size_t)N > 0 ? (size_t)N : 1, 1);
     if (!ok) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    sd_ckpt_part ck[NCOL + 1];
+    sd_ckpt_part ck[CRIT_NCOL + 1];
     ck[0] = (sd_ckpt_part){ok, (size_t)N};
-    for (int c = 0; c < NCOL; c++) ck[c + 1] = (sd_ckpt_part){col[c], sizeof(double) * (size_t)N};
-    long ndone = sd_ckpt_resuming() ? sd_ckpt_load("crit", ck, NCOL + 1) : 0;
+    for (int c = 0; c < CRIT_NCOL; c++) ck[c + 1] = (sd_ckpt_part){col[c], sizeof(double) * (size_t)N};
+    long ndone = sd_ckpt_resuming() ? sd_ckpt_load("crit", ck, CRIT_NCOL + 1) : 0;
     if (ndone > 0) {
         ndone = 0;
         for (int q = 0; q < N; q++) ndone += ok[q] != 0;
@@ -486,7 +552,7 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         {
             ok[q] = 1;
             ndone++;
-            if (ndone < N && sd_ckpt_due(&last_ck)) sd_ckpt_save("crit", ndone, ck, NCOL + 1);
+            if (ndone < N && sd_ckpt_due(&last_ck)) sd_ckpt_save("crit", ndone, ck, CRIT_NCOL + 1);
         }
 #pragma omp critical(progress)
         {
@@ -497,41 +563,10 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
         }
     }
     if (failed) { snprintf(err, errlen, "%s", ferr); rc = 1; goto done; }
-    {
-        const char *nm[NCOL] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations",
-                                "epsilon", "alpha_c_theory_printed", "alpha_c_theory_plane_stress"};
-        const char *un[NCOL] = {"1", "1", "1", "1", "1", "1", "1", "k_out R^-2", "1", "1"};
-        const char *ds[NCOL] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
-                                "Foppl-von Karman number", "critical swelling factor (the flat state loses stability)",
-                                "(alpha_c - 1) gamma_FvK; free-disk plate theory: 3.83^2 = 14.67",
-                                "stability evaluations (relaxation + Hessian) used by the root finder",
-                                "attraction depth (0 without attraction)",
-                                "1 + 2 sqrt(kappa_B v''(0))/Y_2D, whole-area attraction, as printed",
-                                "the same with the plane-stress pre-stress Y_2D (alpha-1)/(1-nu)"};
-        char path[64];
-        for (int c = 0; c < NCOL && !rc; c++) {
-            if (c >= 7 && !p->attraction) continue;
-            snprintf(path, sizeof path, "critical/%s", nm[c]);
-            if (sd_h5_series(h, path, col[c], (size_t)N, un[c], ds[c])) rc = 1;
-        }
-        for (int q = 0; q < N && !rc; q++) {
-            char name[128], desc[200];
-            /* the results' names: alpha_c_e_g<gamma>_k<k_in/k_out> (framed: alpha_c_f_g<gamma>[_eps<eps>]),
-             * with the kappa convention and n_B appended where the scene scans several */
-            int n = p->frame_clamped ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
-                                                      : snprintf(name, sizeof name, "alpha_c_f_g%g", col[3][q]))
-                                     : snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
-            if (col[2][q] != p->crit_kappa_in[0]) n += snprintf(name + n, sizeof name - n, "_kappa_%s", col[2][q] ? "in" : "out");
-            if (col[0][q] != p->crit_nB[p->n_nB - 1]) snprintf(name + n, sizeof name - n, "_nB%g", col[0][q]);
-            snprintf(desc, sizeof desc, "%s at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g, eps=%g",
-                     p->frame_clamped ? "alpha_c,f" : "alpha_c,e", col[3][q], col[1][q], col[2][q] ? "k_in" : "k_out", col[0][q], col[7][q]);
-            if (sd_h5_result(h, name, col[4][q], "1", desc)) rc = 1;
-        }
-        if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
-    }
+    if (write_critical(h, p, col, N)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     free(ok);
-    for (int c = 0; c < NCOL; c++) free(col[c]);
+    for (int c = 0; c < CRIT_NCOL; c++) free(col[c]);
     if (mesh) for (int b = 0; b < p->n_nB; b++) sd_mesh_free(mesh[b]);
     free(mesh);
     return rc;

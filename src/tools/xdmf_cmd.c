@@ -230,6 +230,75 @@ static void flow_group(xctx *c, const char *g, long n)
     c->ngrids++;
 }
 
+/* Every group of the file: the series of saved shapes (a positions dataset of 3 nv columns) in
+ * the order of their earliest times, so that the times ParaView lists (in order of first
+ * appearance) increase (h_down before e_up, shapes before snaps); then the flow fields. */
+static void write_groups(xctx *c, const char *file, off_t fsize, int has_mesh)
+{
+    hsize_t d[3];
+    H5G_info_t gi;
+    H5Gget_info(c->f, &gi);
+    enum { MAXS = 64 };
+    struct { char g[128]; long rows; double tmin; } ser[MAXS];
+    int ns = 0;
+    for (hsize_t k = 0; k < gi.nlinks && has_mesh; k++) {
+        char g[128], path[200];
+        if (H5Lget_name_by_idx(c->f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
+        snprintf(path, sizeof path, "/%s/positions", g);
+        if (dims_of(c->f, path, d) != 2 || (long)d[1] != 3L * c->nv || d[0] == 0 || ns == MAXS) continue;
+        /* rows that cannot be in the file are damage (make fuzz-h5: a flipped bit asked for 2^60
+         * rows): the series is left out, with a word, rather than sized in memory */
+        if (c->nv <= 0 || d[0] > (hsize_t)fsize / (sizeof(double) * 3 * (size_t)c->nv)) {
+            fprintf(stderr, "snapdisk xdmf: %s: %s claims %llu rows, more than the file holds (damaged): left out\n", file, path,
+                    (unsigned long long)d[0]);
+            continue;
+        }
+        double *t = malloc(sizeof(double) * d[0]);
+        if (!t) continue;
+        group_times(c, g, (long)d[0], t);
+        int j = ns++;
+        double tmin = fmin(t[0], t[d[0] - 1]);
+        for (; j > 0 && ser[j - 1].tmin > tmin; j--) ser[j] = ser[j - 1];
+        snprintf(ser[j].g, sizeof ser[j].g, "%s", g);
+        ser[j].rows = (long)d[0];
+        ser[j].tmin = tmin;
+        free(t);
+    }
+    for (int j = 0; j < ns; j++) shapes_group(c, ser[j].g, ser[j].rows);
+    for (hsize_t k = 0; k < gi.nlinks; k++) {
+        char g[128], path[200];
+        if (H5Lget_name_by_idx(c->f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
+        snprintf(path, sizeof path, "/%s/positions", g);
+        if (has_mesh && dims_of(c->f, path, d) == 2 && (long)d[1] == 3L * c->nv && d[0] > 0) continue; /* a series: done */
+        hsize_t dx[3], dz[3], du[3], dw[3];
+        char px[200], pz[200], pu[200], pw[200];
+        snprintf(px, sizeof px, "/%s/x", g); snprintf(pz, sizeof pz, "/%s/z", g);
+        snprintf(pu, sizeof pu, "/%s/u_x", g); snprintf(pw, sizeof pw, "/%s/u_z", g);
+        if (dims_of(c->f, px, dx) == 1 && dims_of(c->f, pz, dz) == 1 && dims_of(c->f, pu, du) == 1 && dims_of(c->f, pw, dw) == 1 &&
+            dx[0] == dz[0] && dx[0] == du[0] && dx[0] == dw[0] && dx[0] > 0)
+            flow_group(c, g, (long)dx[0]);
+    }
+}
+
+/* The flat reference mesh: its own block; beside series only at their first time. */
+static void write_reference(xctx *c)
+{
+    char dims[64];
+    const char *in = c->have_t0 ? "        " : "      ";
+    if (c->have_t0) fprintf(c->o, "    <Grid Name=\"reference\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    fprintf(c->o, "%.*s<Grid Name=\"mesh\" GridType=\"Uniform\">\n", (int)strlen(in) - 2, in);
+    if (c->have_t0) fprintf(c->o, "%s<Time Value=\"%.10g\"/>\n", in, c->t0);
+    topology(c, in);
+    fprintf(c->o, "%s<Geometry GeometryType=\"XYZ\">\n", in);
+    snprintf(dims, sizeof dims, "%d 3", c->nv);
+    char in2[16];
+    snprintf(in2, sizeof in2, "%s  ", in);
+    heavy(c, in2, "/mesh/x0", dims, 0);
+    fprintf(c->o, "%s</Geometry>\n%.*s</Grid>\n", in, (int)strlen(in) - 2, in);
+    if (c->have_t0) fprintf(c->o, "    </Grid>\n");
+    c->ngrids++;
+}
+
 int sd_cmd_xdmf(int argc, char **argv)
 {
     const char *file = NULL, *out = NULL;
@@ -280,67 +349,8 @@ int sd_cmd_xdmf(int argc, char **argv)
     if (!c.o) { fprintf(stderr, "snapdisk xdmf: %s: cannot write\n", tmp); goto done; }
     fprintf(c.o, "<?xml version=\"1.0\" ?>\n");
     fprintf(c.o, "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n  <Domain Name=\"%s\">\n", c.h5name);
-    H5G_info_t gi;
-    H5Gget_info(f, &gi);
-    /* the series first, in the order of their earliest times, so that the times ParaView lists
-     * (in order of first appearance) increase: h_down before e_up, shapes before snaps */
-    enum { MAXS = 64 };
-    struct { char g[128]; long rows; double tmin; } ser[MAXS];
-    int ns = 0;
-    for (hsize_t k = 0; k < gi.nlinks && has_mesh; k++) {
-        char g[128], path[200];
-        if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
-        snprintf(path, sizeof path, "/%s/positions", g);
-        if (dims_of(f, path, d) != 2 || (long)d[1] != 3L * c.nv || d[0] == 0 || ns == MAXS) continue;
-        /* rows that cannot be in the file are damage (make fuzz-h5: a flipped bit asked for 2^60
-         * rows): the series is left out, with a word, rather than sized in memory */
-        if (c.nv <= 0 || d[0] > (hsize_t)fsize / (sizeof(double) * 3 * (size_t)c.nv)) {
-            fprintf(stderr, "snapdisk xdmf: %s: %s claims %llu rows, more than the file holds (damaged): left out\n", file, path,
-                    (unsigned long long)d[0]);
-            continue;
-        }
-        double *t = malloc(sizeof(double) * d[0]);
-        if (!t) continue;
-        group_times(&c, g, (long)d[0], t);
-        int j = ns++;
-        double tmin = fmin(t[0], t[d[0] - 1]);
-        for (; j > 0 && ser[j - 1].tmin > tmin; j--) ser[j] = ser[j - 1];
-        snprintf(ser[j].g, sizeof ser[j].g, "%s", g);
-        ser[j].rows = (long)d[0];
-        ser[j].tmin = tmin;
-        free(t);
-    }
-    for (int j = 0; j < ns; j++) shapes_group(&c, ser[j].g, ser[j].rows);
-    for (hsize_t k = 0; k < gi.nlinks; k++) {
-        char g[128], path[200];
-        if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, k, g, sizeof g, H5P_DEFAULT) < 0 || !strcmp(g, "mesh")) continue;
-        snprintf(path, sizeof path, "/%s/positions", g);
-        if (has_mesh && dims_of(f, path, d) == 2 && (long)d[1] == 3L * c.nv && d[0] > 0) continue; /* a series: done */
-        hsize_t dx[3], dz[3], du[3], dw[3];
-        char px[200], pz[200], pu[200], pw[200];
-        snprintf(px, sizeof px, "/%s/x", g); snprintf(pz, sizeof pz, "/%s/z", g);
-        snprintf(pu, sizeof pu, "/%s/u_x", g); snprintf(pw, sizeof pw, "/%s/u_z", g);
-        if (dims_of(f, px, dx) == 1 && dims_of(f, pz, dz) == 1 && dims_of(f, pu, du) == 1 && dims_of(f, pw, dw) == 1 &&
-            dx[0] == dz[0] && dx[0] == du[0] && dx[0] == dw[0] && dx[0] > 0)
-            flow_group(&c, g, (long)dx[0]);
-    }
-    /* the flat reference mesh: its own block; beside series only at their first time */
-    if (has_mesh) {
-        char dims[64];
-        const char *in = c.have_t0 ? "        " : "      ";
-        if (c.have_t0) fprintf(c.o, "    <Grid Name=\"reference\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-        fprintf(c.o, "%.*s<Grid Name=\"mesh\" GridType=\"Uniform\">\n", (int)strlen(in) - 2, in);
-        if (c.have_t0) fprintf(c.o, "%s<Time Value=\"%.10g\"/>\n", in, c.t0);
-        topology(&c, in);
-        fprintf(c.o, "%s<Geometry GeometryType=\"XYZ\">\n", in);
-        snprintf(dims, sizeof dims, "%d 3", c.nv);
-        char in2[16];
-        snprintf(in2, sizeof in2, "%s  ", in);
-        heavy(&c, in2, "/mesh/x0", dims, 0);
-        fprintf(c.o, "%s</Geometry>\n%.*s</Grid>\n", in, (int)strlen(in) - 2, in);
-        if (c.have_t0) fprintf(c.o, "    </Grid>\n");
-        c.ngrids++;
-    }
+    write_groups(&c, file, fsize, has_mesh);
+    if (has_mesh) write_reference(&c);
     fprintf(c.o, "  </Domain>\n</Xdmf>\n");
     /* the reading is over before the descriptor takes its name */
     H5Fclose(f);
