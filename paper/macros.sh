@@ -101,7 +101,8 @@ function tex(s,   t) {
   return t
 }
 # numbers: integers as they are, |x| in [1e-3, 1e4) with four significant digits (values near 1
-# with three significant digits of x - 1), others as m x 10^e with three digits
+# with three significant digits of x - 1), others as m x 10^e with three digits; every value as it
+# is (a zero to rounding is the business of residue() below)
 function fmt(s,   v, a, e, m, dd, str, n, L, i) {
   if (s ~ /, / && !isnum(s)) {   # a list of numbers ("400, 600, 1000")
     n = split(s, L, /, /); str = ""
@@ -111,8 +112,6 @@ function fmt(s,   v, a, e, m, dd, str, n, L, i) {
   if (!isnum(s)) return tex(s)
   v = s + 0; a = abs_(v)
   if (v == 0) return "\\ensuremath{0}"
-  # below rounding: zero with its bound, not -3.9e-19
-  if (a < 1e-13) return "\\ensuremath{0\\ (|\\cdot|<10^{-13})}"
   if (v == int(v) && a < 1e7) return sprintf("\\ensuremath{%d}", v)
   if (a >= 1e-3 && a < 1e4) {
     if (a > 0.9 && a < 1.1) {
@@ -132,6 +131,18 @@ function fmt2(s,   v, e) {
   v = s + 0; e = floor_(log10_(abs_(v)) + 1e-12)
   return fmt(sprintf("%.10g", sprintf("%.2g", v) + 0))
 }
+# A rounding residue: a quantity that is zero by construction or symmetry and came out as
+# rounding. Decided by the scale of the quantity: in the units of the simulation (R, k_out, eta R /
+# k_out, T_sw, ... and pure numbers) the scale of a quantity is 1, so |x| < 1e-13 is rounding; a
+# quantity in SI units (J, m, s, Pa, Hz, K, ...) has its own scale, and is never one.
+function residue(name, s,   u) {
+  if (!isnum(s) || s + 0 == 0 || abs_(s + 0) >= 1e-13) return 0
+  u = (name in U) ? U[name] : ""
+  if (u == "") return 0
+  return u !~ /(^|[^A-Za-z_])(J|m|mm|um|nm|s|ms|Pa|kPa|MPa|Hz|K|kg|N|W)([^A-Za-z_]|$)/
+}
+# a value for the report: a rounding residue as zero with its bound (NAME/value keeps the number)
+function fmtv(name, s) { return residue(name, s) ? "\\ensuremath{0\\ (|\\cdot|<10^{-13})}" : fmt(s) }
 # a table column header in words (the TSV headers are names with units in brackets)
 function hname(h,   u, t) {
   u = ""; if (h ~ /\[.*\]$/) { u = h; sub(/^[^[]*\[/, "", u); sub(/\]$/, "", u); sub(/\[.*$/, "", h) }
@@ -227,10 +238,16 @@ function table(name, file, target, long,   line, nl, L, k, j, n, nh, m, i, c, hd
   else if (target == "-") { printf "paper/macros.sh: %s is missing or has no header\n", file > "/dev/stderr"; bad = 1 }
   else { put(name, "\\sdnotbuilt{" tex(target) "}"); put(name "/rows", 0) }
 }
-{ V[$1] = $2; hv = ($1 ~ /^h5\//) ? hval($1, $2) : ""; put($1, hv != "" ? hv : ($1 ~ /_err$/ ? fmt2($2) : fmt($2))) }
-END {
+BEGIN {
   while ((getline line < unitsfile) > 0) { split(line, c, "\t"); U[c[1]] = c[2] }
   close(unitsfile)
+}
+{
+  V[$1] = $2; hv = ($1 ~ /^h5\//) ? hval($1, $2) : ""
+  put($1, hv != "" ? hv : ($1 ~ /_err$/ ? fmt2($2) : fmtv($1, $2)))
+  if (hv == "" && residue($1, $2)) put($1 "/value", fmt($2))
+}
+END {
   # ---- derived numbers (formulas stated in the report next to each) ----
   nu = 1 / 3   # Poisson ratio of the triangular spring lattice (Y_2D = 2k/sqrt 3, nu = 1/3)
   # fig 6: (alpha_c,e - 1) gamma_FvK, one material, at the largest gamma_FvK computed
@@ -283,7 +300,9 @@ END {
     U["d/fig10_eps_energy"] = "k_out R^2"
     # the depth the disk feels: eps times the weights actually simulated (fig 8s mesh)
     if ("fig-8/attraction_area" in V) {
-      setd("d/attraction_area_deficit_pct", 100 * (1 - V["fig-8/attraction_area"] / V["d/fig10_A_c"]))
+      # (its size in per cent, and whether the weights of the mesh add up to less or more than pi R_c^2)
+      setd("d/attraction_area_diff_pct", 100 * abs_(1 - V["fig-8/attraction_area"] / V["d/fig10_A_c"]))
+      put("d/attraction_area_less_more", V["fig-8/attraction_area"] < V["d/fig10_A_c"] ? "less" : "more")
       setd("d/fig10_depth_simulated", V["h5/fig-10/frame.epsilon"] * V["fig-8/attraction_area"])
     }
     # the permeability at the n_B of the run, when it was computed there
@@ -366,8 +385,11 @@ END {
   }
   # table 1: every ratio to the published value
   split("bead9_12 bead9_23 bead9_31 disk_12 disk_23 disk_31", PH6, " ")
-  for (i = 1; i <= 6; i++) if (("table-1/gamma_" PH6[i]) in V && need("pub/table1_gamma_" PH6[i]) != 0)
-    setd("d/t1_ratio_" PH6[i], V["table-1/gamma_" PH6[i]] / V["pub/table1_gamma_" PH6[i]])
+  # (ours a rounding residue: no ratio)
+  for (i = 1; i <= 6; i++) if (("table-1/gamma_" PH6[i]) in V && need("pub/table1_gamma_" PH6[i]) != 0) {
+    if (residue("table-1/gamma_" PH6[i], V["table-1/gamma_" PH6[i]])) put("d/t1_ratio_" PH6[i], "--")
+    else setd("d/t1_ratio_" PH6[i], V["table-1/gamma_" PH6[i]] / V["pub/table1_gamma_" PH6[i]])
+  }
   # fig 14: the zeros of the in-plane velocity (x z type bead_distance; type 1 = saddle, 2 = vortex)
   for (i = 1; i <= 6; i++) {
     file = data "/fig-14-zeros_" PH6[i] ".dat"; ns = 0; nv = 0; nb = 0; zl = ""
@@ -488,9 +510,10 @@ END {
     }
     bb = "cmp/" key
     put(bb "/words", c[11] (pd != "" ? "\\newline{\\footnotesize " pd "}" : "")); put(bb "/params", pd == "" ? "--" : pd)
-    put(bb "/ours", fmt(V[o])); put(bb "/pub", fmt(V[p]))
+    put(bb "/ours", fmtv(o, V[o])); put(bb "/pub", fmt(V[p]))
     put(bb "/diff", fmt(abs_(ov - pv) <= 1e-9 * abs_(pv) ? "0" : sprintf("%.10g", ov - pv)))
-    put(bb "/ratio", pv != 0 ? fmt(sprintf("%.10g", ov / pv)) : "--")
+    # (the ratio of a rounding residue to a number says nothing: not printed)
+    put(bb "/ratio", pv != 0 && !residue(o, V[o]) ? fmt(sprintf("%.10g", ov / pv)) : "--")
     put(bb "/tol", tt); put(bb "/ok", ok ? "yes" : "\\textbf{no}")
     put(bb "/conv", conv == "-" ? "--" : conv)
     put(bb "/sec", sec == "-" ? "--" : "\\ref{" sec "}")

@@ -99,6 +99,29 @@ printf '%s\n' 'the scene figures/fig-5/scene.cfg says' 'with swim.snap set' 'kap
 [ "$(rawhits "$tmp/raw.txt" | wc -l)" -eq 4 ] && ok "raw paths, scene keys, raw names and units are caught (fixture: 4 of 4 lines)" \
   || bad "the raw-text check misses a fixture line: $(rawhits "$tmp/raw.txt")"
 
+# a value printed as zero to rounding is a rounding residue: a result or published value in the
+# simulation's units or a pure number (its scale 1), never one in SI units (k_B T in J), a ratio or a
+# derived number (paper/macros.sh: residue())
+zerobad() {  # RESULTS.tex: prints the values wrongly printed as zero
+  grep -o '^\\sdset{[^}]*}{\\ensuremath{0\\ (|\\cdot|<10^{-13})}}' "$1" | sed 's/^\\sdset{//; s/}{.*//' | while read -r name; do
+    case $name in
+      cmp/*/ours) continue ;;
+      *ratio*|d/*|h5/*|cmp/*) echo "$name: not a quantity of its own"; continue ;;
+      pub/*) u=$(awk -F'\t' -v k="${name#pub/}" '$1 == k {print $3}' data/published.tsv) ;;
+      */*) u=$(awk -F'\t' -v k="${name#*/}" '$1 == k {print $3; exit}' "data/draft/${name%%/*}-results.tsv" 2> /dev/null) ;;
+    esac
+    echo "$u" | grep -q -E '(^|[^A-Za-z_])(J|m|mm|um|nm|s|ms|Pa|kPa|MPa|Hz|K|kg|N|W)([^A-Za-z_]|$)' && echo "$name: in $u"
+    [ -z "$u" ] && echo "$name: no unit"
+  done
+}
+zb=$(zerobad "$res")
+[ -z "$zb" ] && ok "every value printed as zero to rounding is a residue of a quantity of scale 1 ($(grep -c '(|\\cdot|<10^{-13})' "$res") values)" \
+  || bad "values printed as zero that are not rounding residues: $(echo $zb)"
+printf '%s\n' '\sdset{pub/kT_room}{\ensuremath{0\ (|\cdot|<10^{-13})}}' '\sdset{d/t1_ratio_bead9_12}{\ensuremath{0\ (|\cdot|<10^{-13})}}' \
+  '\sdset{fig-14/disk_12_force_total}{\ensuremath{0\ (|\cdot|<10^{-13})}}' > "$tmp/zero.tex"
+[ "$(zerobad "$tmp/zero.tex" | wc -l)" -eq 2 ] && ok "k_B T in J and a ratio printed as zero are caught, a force residue is not (fixture)" \
+  || bad "the zero check got the fixture wrong: $(zerobad "$tmp/zero.tex")"
+
 # every comparison row: both sides in the same unit and both per cycle or both in total; every
 # outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
 rowbad() {  # ROWS.tsv: prints the faulty rows
