@@ -62,6 +62,8 @@ void sd_branch_set_weight(sd_branch *b, double w) { b->w = w; }
 void sd_branch_set_final_hessian(sd_branch *b, int on) { b->final_hess = on; }
 sd_hess *sd_branch_hess(sd_branch *b) { return b->h; }
 
+double sd_branch_turn_cos(double n) { return cos(fmin(0.25, 10.0 / n)); }
+
 /* gradient over the free coordinates (held ones zeroed) and its 2-norm; +inf if E is not finite */
 static double grad_free(sd_branch *b, double alpha, const double *x, double *g)
 {

@@ -105,6 +105,14 @@ int sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q,
  * decreasing alpha, whose fold is then located by sd_branch_fold). */
 typedef enum { SD_FOLD_TURN_REFUSE = 0, SD_FOLD_TURN_ANY = 1, SD_FOLD_TURN_TO_POSITIVE = 2 } sd_fold_turn;
 
+/* The turn limit of a followed branch, as the cosine sd_branch_follow_step takes: a step is refused
+ * when the tangent turns by more than theta_max = min(0.25, 10 / n) rad, n the alpha grid steps
+ * over the branch's range (swim.steps; the sweep's range over sweep.d_alpha). The limit is
+ * proportional to the grid step, so that a finer grid follows a curved branch as finely: every
+ * chord of the swimming disk's polygon is short or nearly straight and its kinematic rule keeps its
+ * order in the step, and a finer sweep samples its branches more densely. */
+double sd_branch_turn_cos(double n);
+
 /* One accepted pseudo-arclength step from p into q, refusing and halving: the step *h is tried, and
  * halved (the Hessian recomputed at p) while the corrector does not converge or the tangent turns by
  * more than acos(cmin) (unless fold_turn accepts a fold's turn), down to 1e-6 ds. *h is the length

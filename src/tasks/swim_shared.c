@@ -165,3 +165,9 @@ int sd_swim_write_shapes(sd_h5 *h, const sd_mesh *m, double *pos, const double *
     return rc;
 }
 
+double sd_swim_step_alpha(const sd_params *p, int k)
+{
+    const int per = 2 * p->swim_steps, ph = k % per;
+    const double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
+    return 1.0 + (p->swim_alpha_max - 1.0) * frac;
+}

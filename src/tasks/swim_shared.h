@@ -15,6 +15,10 @@
 /* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
  * beads; on failure everything made so far is left in *m, *md, *sw for the caller to free. */
 int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_stokes *st, char *err, size_t errlen);
+/* The swelling factor at step k of the stepped protocols' cycle (and the flow task's): 1 ->
+ * swim.alpha_max in swim.steps equal steps, then back (k counted over all cycles). */
+double sd_swim_step_alpha(const sd_params *p, int k);
+
 /* One quasi-static alpha step of the swimming disk: the shape was xprev before the
  * kick; minimise; if some bead moves more than swim.snap_jump it is a snap, integrated by RKF45
  * (obs, if not NULL, sees every integrator step); otherwise force-free kinematics along the

@@ -246,8 +246,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
     }
     double last_ck = sd_wall_time();
     for (int k = k0; k <= per && !rc; k++) {
-        double frac = (double)(k <= p->swim_steps ? k : per - k) / p->swim_steps;
-        double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
+        double alpha = sd_swim_step_alpha(p, k);
         sd_model_set_alpha(md, alpha);
         memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
         if (p->kick_every || k == 1) sd_swimmer_kick(sw, p->delta_max, rng);

@@ -15,7 +15,8 @@
  *     transcritical (~ h: the attraction's v_pot is not even in z);
  *   - the bifurcating branches by pseudo-arclength steps y -> y + ds t (y = (x, alpha), metric
  *     w dx.dx' + dalpha dalpha', w = 1/nv), step length at most sqrt(2) d_alpha, halved when the
- *     corrector fails or the tangent turns by more than 0.2 rad; a fold (dalpha/ds changes sign) is
+ *     corrector fails or the tangent turns by more than the turn limit of branch.h (the range's
+ *     grid steps of d_alpha); a fold (dalpha/ds changes sign) is
  *     located by bisection on the step length (sd_branch_fold) and the branch continued through it.
  *     Wherever a step crosses an alpha of the sweep grid, the equilibrium at exactly that alpha is
  *     added (Newton at fixed alpha from the chord), so that every branch can be compared with the
@@ -383,7 +384,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
     sd_bpoint tmp = P; P = Q; Q = tmp;
     memcpy(lamP, lamQ, sizeof lamP);
     h = c->ds_max;
-    const double cmin = cos(0.2);
+    const double cmin = sd_branch_turn_cos((c->amax - c->amin) / p->d_alpha);
     const char *why = "";
     int after_fold = 0; /* the step after a located fold starts at dalpha/ds ~ 0: its sign says nothing */
     const int budget = 3 * (int)((c->amax - c->amin) / p->d_alpha + 1.5) + 100;

@@ -239,10 +239,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     }
     double last_ck = sd_wall_time();
     for (int k = k0; k < N && !rc; k++) {
-        int ph = k % per;
-        /* alpha_k: 1 -> alpha_max in `steps` steps, then back */
-        double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
-        double alpha = 1.0 + (p->swim_alpha_max - 1.0) * frac;
+        double alpha = sd_swim_step_alpha(p, k);
         sd_relax_dyn_info inf;
         char e2[256] = "";
         int r2 = stepped_step(env, k, alpha, k == 0 ? 1.0 : col[S_ALPHA][k - 1], rng, xprev, xnew, &nsnap, com0, &inf, e2, sizeof e2);

@@ -337,11 +337,9 @@ static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
         for (;;) {
             sd_newton_info ni;
             /* step control: a step is refused (and halved) if its corrector fails or the tangent
-             * turns by more than theta_max = min(0.25, 10 / swim.steps), proportional to the step
-             * (so that every chord of the polygon is short or nearly straight and the kinematic rule
-             * keeps its order in the step); a
-             * refused step's length recovers by 1.5 per accepted step */
-            const double cmin = cos(fmin(0.25, 10.0 / p->swim_steps));
+             * turns by more than the turn limit of branch.h (swim.steps grid steps); a refused
+             * step's length recovers by 1.5 per accepted step */
+            const double cmin = sd_branch_turn_cos(p->swim_steps);
             /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
             int r = sd_branch_follow_step(c->bd, P, &h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
                                           &c->newton_it, &c->hessians, e, sizeof e);
