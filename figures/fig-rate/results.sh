@@ -18,7 +18,7 @@ key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$
   for r in "$@"; do
     IFS=: read -r s T b f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
-    nt=$(h5dump -a /swim.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
+    nt=$(h5dump -a /continuation.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
     wt=$(h5dump -a /wall_time_s "$f" | awk '/\(0\)/ {print $2; exit}')
     "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" -v wt="$wt" '{v[$1] = $2}
       function g(k) {return (k in v) ? v[k] : "nan"}

@@ -55,7 +55,7 @@ void sd_swimmer_free(sd_swimmer *sw)
 sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err, size_t errlen)
 {
     const sd_mesh *m = md->mesh;
-    if (!md->fixed) { snprintf(err, errlen, "the swimming disk needs a frame (frame.clamped = true)"); return NULL; }
+    if (!md->fixed) { snprintf(err, errlen, "the swimming disk needs a frame (frame.enabled = true)"); return NULL; }
     sd_swimmer *sw = calloc(1, sizeof *sw);
     if (!sw) { snprintf(err, errlen, "out of memory"); return NULL; }
     sw->md = (sd_model *)md;

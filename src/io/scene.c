@@ -86,8 +86,8 @@ static const pdef params[] = {
     {"swelling", "mode", PT_ENUM, swell_names, OFF(swell_mode), 0, NORANGE, 0, 0, "",
      "\"inner_outer\": rest lengths x alpha on the inner disk, x 1/alpha on the annulus; \"homogeneous\": x alpha everywhere (framed disk)."},
 
-    {"frame", "clamped", PT_BOOL, NULL, OFF(frame_clamped), 0, NORANGE, 0, 0, "",
-     "Hold the rim vertices fixed in a rigid, undeformable frame."},
+    {"frame", "enabled", PT_BOOL, NULL, OFF(framed), 0, NORANGE, 0, 0, "",
+     "A framed disk: its rim held in a rigid, undeformable frame (how: frame.hold)."},
     {"frame", "hold", PT_ENUM, hold_names, OFF(frame_slope), 0, NORANGE, 0, 0, "",
      "What the frame holds: \"pinned\" = the rim vertices' positions (the slope at the rim is free), \"clamped\" = also the next ring of vertices (zero slope)."},
     {"frame", "attraction", PT_BOOL, NULL, OFF(attraction), 0, NORANGE, 0, 0, "",
@@ -126,8 +126,9 @@ static const pdef params[] = {
      "lambda_min below -lambda_tol counts as unstable."},
     {"sweep", "method", PT_ENUM, method_names, OFF(sweep_method), 0, NORANGE, 0, 0, "",
      "\"kicks\": at each alpha a random kick and a minimisation from the previous state (the paper's protocol: the stable states a sweep finds); \"continuation\": every equilibrium branch, stable and unstable, followed by Newton and pseudo-arclength continuation: the flat branch on the alpha grid, its bifurcation points (lowest Hessian eigenvalue = 0) by Brent's method, the branches born there (branch switching along the critical mode), their folds, the energy barriers (group continuation, barrier)."},
-    {"sweep", "newton_tol", PT_DOUBLE, NULL, OFF(sweep_newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-10, "k_out R_out",
-     "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
+
+    {"continuation", "newton_tol", PT_DOUBLE, NULL, OFF(newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-12, "k_out R_out",
+     "Newton iterations (every continuation: the sweep's and the swim's branches, the snaps' new states, the dynamic and kramers protocols' equilibria) stop when |grad E|_2 over the free coordinates is below this."},
 
     {"stokes", "a_over_l0", PT_DOUBLE, NULL, OFF(a_over_l0), 0, EXCL_INCL(0, 1), 0, 0.1, "l0",
      "Bead radius a in units of the mesh spacing l0 = 2 pi R_out / n_B (the paper: a = 2 pi R_out/(10 n_B), i.e. 0.1)."},
@@ -158,8 +159,6 @@ static const pdef params[] = {
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position; dynamic: of the whole cycle's."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},
-    {"swim", "newton_tol", PT_DOUBLE, NULL, OFF(newton_tol), 0, INCL(1e-14, 1e-4), 0, 1e-12, "k_out R_out",
-     "continuation: Newton iterations stop when |grad E|_2 over the free coordinates is below this."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",
      "continuation: the protocol is deterministic and the shape dynamics does not depend on where the swimmer is, so once cycle 1 has returned to its starting shape (checked: cycle_return_error, to 1e-7 R) cycles 2..N repeat it exactly, translated; true writes them as cycle 1's rows shifted by its net displacement (only cycle 1 is integrated), false integrates every cycle. dynamic: cycles are integrated until one returns to its own start (to 1e-7 R; at short periods the shape may still be relaxing when the next cycle begins), and that cycle, the periodic stroke, is repeated for the rest (true) or every cycle is integrated (false)."},
     {"swim", "permeability", PT_BOOL, NULL, OFF(permeability), 0, NORANGE, 0, 0, "",
@@ -257,7 +256,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "stokes", "swim", "beads9", "flow", "fluid", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "continuation", "stokes", "swim", "beads9", "flow", "fluid", "critical", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -350,12 +349,22 @@ static int in_list(const char *const *list, const char *s)
     return -1;
 }
 
-/* " (did you mean 'X'?)" for the nearest full key within edit distance 2, else "". */
+/* Keys that have another name now: the old name, the new one */
+static const char *const renamed[][2] = {
+    {"frame.clamped", "frame.enabled"},
+    {"sweep.newton_tol", "continuation.newton_tol"},
+    {"swim.newton_tol", "continuation.newton_tol"},
+};
+
+/* " (renamed: 'X')" for a key of the table above, else " (did you mean 'X'?)" for the nearest full
+ * key within edit distance 2, else "". */
 static void suggest_key(const char *section, const char *name, char *buf, size_t n)
 {
     char want[160], cand[160], best[160] = "";
     int bestd = 3;
     snprintf(want, sizeof want, "%s%s%s", section, section[0] ? "." : "", name);
+    for (size_t i = 0; i < sizeof renamed / sizeof renamed[0]; i++)
+        if (!strcmp(want, renamed[i][0])) { snprintf(buf, n, " (renamed: '%s')", renamed[i][1]); return; }
     for (int i = 0; i < NPARAMS; i++) {
         full_key(&params[i], cand, sizeof cand);
         int d = levenshtein(want, cand);
@@ -665,9 +674,9 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         return fail(c, line, "sweep.d_alpha", "d_alpha = %g must be smaller than 1 - alpha_min = %g%s", p->d_alpha,
                     1 - p->alpha_min, at);
     }
-    if ((p->task == SD_TASK_SWIM || p->task == SD_TASK_FLOW) && !p->frame_clamped) {
+    if ((p->task == SD_TASK_SWIM || p->task == SD_TASK_FLOW) && !p->framed) {
         const pdef *d = find_param("", "task");
-        return fail(c, L->line[param_index(d)], "frame.clamped", "task \"%s\" simulates the framed disk: it needs frame.clamped = true%s",
+        return fail(c, L->line[param_index(d)], "frame.enabled", "task \"%s\" simulates the framed disk: it needs frame.enabled = true%s",
                     p->task == SD_TASK_SWIM ? "swim" : "flow", at);
     }
     if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && !(p->fluid_kT > 0)) {
@@ -691,9 +700,9 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
             return fail(c, L->line[param_index(d)], "flow.r_far", "radii must be strictly ascending (%g after %g)%s", p->flow_r_far[k],
                         p->flow_r_far[k - 1], at);
         }
-    if (p->attraction && !p->frame_clamped) {
+    if (p->attraction && !p->framed) {
         const pdef *d = find_param("frame", "attraction");
-        return fail(c, L->line[param_index(d)], "frame.attraction", "the attraction acts between disk and frame: it needs frame.clamped = true%s", at);
+        return fail(c, L->line[param_index(d)], "frame.attraction", "the attraction acts between disk and frame: it needs frame.enabled = true%s", at);
     }
     /* a kick must not throw a vertex into the wall of v_pot, which diverges at z = -2^(1/6) sigma */
     if (p->attraction && !(p->delta_max < 0.5 * p->lj_sigma)) {

@@ -49,7 +49,7 @@ typedef struct {
     int swell_mode;   /* 0 "inner_outer": alpha on r <= R_in, 1/alpha outside; 1 "homogeneous": alpha everywhere */
 
     /* frame (the framed disk of the paper's section "Re-establishing hysteresis") */
-    int frame_clamped;  /* bool: the rim vertices are held fixed by a rigid frame, default false */
+    int framed;         /* frame.enabled: the rim held by a rigid frame (how: frame.hold), default false */
     int frame_slope;    /* 0 "pinned": the frame holds the rim vertices' positions (slope free);
                          * 1 "clamped": also the ring next to the rim (slope held flat); default "pinned" */
     int attraction;     /* bool: Lennard-Jones-type attraction of the central region to the frame, default false */
@@ -75,7 +75,6 @@ typedef struct {
     int sweep_method; /* 0 "kicks": a kick and a minimisation per point (the paper's protocol, default);
                        * 1 "continuation": every equilibrium branch, stable and unstable, by Newton and
                        *   pseudo-arclength continuation (task_sweep_cont.c) */
-    double sweep_newton_tol; /* continuation: Newton until |grad E|_2 < this [k_out R], [1e-14, 1e-4], default 1e-10 */
 
     /* stokes (beads in a viscous fluid) */
     double a_over_l0; /* bead radius a in units of l0 = 2 pi R / n_B, (0, 1], default 0.1 */

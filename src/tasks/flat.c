@@ -16,7 +16,7 @@ sd_model *sd_scene_model(const sd_mesh *m, const sd_params *p, double k_ratio, d
     sd_model *md = sd_model_create(m, k_ratio, gamma, kin);
     if (!md) return NULL;
     md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    if (p->frame_clamped && sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
+    if (p->framed && sd_model_frame(md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
         sd_model_free(md);
         return NULL;
     }

@@ -324,7 +324,7 @@ static int grid_points(sc_t *c, const sd_bpoint *P, const sd_bpoint *Q, double h
         memcpy(c->t, c->xw, sizeof(double) * (size_t)c->n3);
         char e[256] = "";
         sd_newton_info ni;
-        int r = sd_branch_newton(c->bd, ag[i], c->xw, c->p->sweep_newton_tol, 30, &ni, e, sizeof e);
+        int r = sd_branch_newton(c->bd, ag[i], c->xw, c->p->newton_tol, 30, &ni, e, sizeof e);
         c->newton_it += ni.iter; c->hessians += ni.hessians;
         if (r) continue;
         if (sd_branch_modes_current(c->bd, c->xw, c->nev, lam, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "stability at alpha = %.8f: %s", ag[i], e); return 1; }
@@ -366,7 +366,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
         if (sd_branch_hessian(c->bd, ac, xc, e, sizeof e)) { r = 2; break; }
         c->hessians++;
         e[0] = 0;
-        r = sd_branch_arc_step(c->bd, &P, h, &Q, p->sweep_newton_tol, &ni, e, sizeof e);
+        r = sd_branch_arc_step(c->bd, &P, h, &Q, p->newton_tol, &ni, e, sizeof e);
         c->newton_it += ni.iter; c->hessians += ni.hessians;
     }
     if (r) {
@@ -393,14 +393,14 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
          * free saddle's in-plane rotation, lambda ~ 1e-9) turns the tangent quickly and the steps
          * crawl in alpha; the branch then ends with a warning rather than take hours */
         if (np > budget) { why = "step budget (3 per grid point of the alpha range) used up: the tangent turns fast here"; break; }
-        r = sd_branch_follow_step(c->bd, &P, &h, c->ds_max, cmin, SD_FOLD_TURN_ANY, &Q, p->sweep_newton_tol, &ni, &c->newton_it, &c->hessians, e, sizeof e);
+        r = sd_branch_follow_step(c->bd, &P, &h, c->ds_max, cmin, SD_FOLD_TURN_ANY, &Q, p->newton_tol, &ni, &c->newton_it, &c->hessians, e, sizeof e);
         if (r) { why = e[0] ? e : "the arclength step did not converge"; break; }
         int end = 0, fold = 0;
         if (Q.alpha > c->amax || Q.alpha < c->amin) {
             /* land on the end of the range: Newton there from the tangent predictor */
             double ae = Q.alpha > c->amax ? c->amax : c->amin;
             for (int k = 0; k < n3; k++) Q.x[k] = P.x[k] + (ae - P.alpha) / P.ta * P.tx[k];
-            r = sd_branch_newton(c->bd, ae, Q.x, p->sweep_newton_tol, 40, &ni, e, sizeof e);
+            r = sd_branch_newton(c->bd, ae, Q.x, p->newton_tol, 40, &ni, e, sizeof e);
             c->newton_it += ni.iter; c->hessians += ni.hessians;
             if (r) { why = "Newton at the end of the alpha range did not converge"; break; }
             Q.alpha = ae;
@@ -408,7 +408,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
             end = 1;
         } else if (P.ta * Q.ta < 0 && !after_fold) {
             /* passed a fold: locate it */
-            if (sd_branch_fold(c->bd, &P, h, &Q, p->sweep_newton_tol, 1e-10, e, sizeof e)) { why = e; break; }
+            if (sd_branch_fold(c->bd, &P, h, &Q, p->newton_tol, 1e-10, e, sizeof e)) { why = e; break; }
             fold = 1;
         }
         if (sd_branch_modes_current(c->bd, Q.x, c->nev, lamQ, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "stability: %s", e); goto fail; }
@@ -694,7 +694,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
     c.m = m;
     c.n3 = 3 * m->nv;
-    c.framed = p->frame_clamped;
+    c.framed = p->framed;
     c.w = 1.0 / m->nv;
     /* the ends of the range: the last grid points (as the kick sweep's) */
     c.amin = p->alpha_min < 1.0 ? 1.0 + floor((1.0 - p->alpha_min) / p->d_alpha + 1e-9) * (-p->d_alpha) : 1.0;
@@ -712,7 +712,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         snprintf(err, errlen, "out of memory"); rc = 1; goto done;
     }
     c.md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    if (p->frame_clamped) {
+    if (p->framed) {
         if (sd_model_frame(c.md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
             snprintf(err, errlen, "out of memory"); rc = 1; goto done;
         }
@@ -732,7 +732,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
     if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bf, .nev = c.nev, .newton_tol = p->sweep_newton_tol, .t = c.t};
+    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bf, .nev = c.nev, .newton_tol = p->newton_tol, .t = c.t};
     sd_branch_set_weight(c.bd, c.w);
     {
         char stage[96];

@@ -527,7 +527,7 @@ static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rin
         if (o->fmax_b > 10 * p->newton_tol)
             o->a_end = biased_end(c, bd, x1, da, &o->lam_end, &o->end_fold, &o->newton_it);
         else
-            fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times swim.newton_tol (%.2g): the biased branch's end is "
+            fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times continuation.newton_tol (%.2g): the biased branch's end is "
                     "not resolved and not computed; delays are measured from alpha_c,f\n", o->fmax_b, p->newton_tol);
         sd_model_set_alpha(c->md, 1.0);
     } else if (p->bias > 0) {

@@ -416,7 +416,7 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
             fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
-        if (!rc) rc = p->frame_clamped ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
+        if (!rc) rc = p->framed ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
@@ -465,13 +465,13 @@ static int write_critical(sd_h5 *h, const sd_params *p, double *const *col, int 
         char name[128], desc[200];
         /* the results' names: alpha_c_e_g<gamma>_k<k_in/k_out> (framed: alpha_c_f_g<gamma>[_eps<eps>]),
          * with the kappa convention and n_B appended where the scene scans several */
-        int n = p->frame_clamped ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
+        int n = p->framed ? (p->attraction ? snprintf(name, sizeof name, "alpha_c_f_g%g_eps%g", col[3][q], col[7][q])
                                                   : snprintf(name, sizeof name, "alpha_c_f_g%g", col[3][q]))
                                  : snprintf(name, sizeof name, "alpha_c_e_g%g_k%g", col[3][q], col[1][q]);
         if (col[2][q] != p->crit_kappa_in[0]) n += snprintf(name + n, sizeof name - n, "_kappa_%s", col[2][q] ? "in" : "out");
         if (col[0][q] != p->crit_nB[p->n_nB - 1]) snprintf(name + n, sizeof name - n, "_nB%g", col[0][q]);
         snprintf(desc, sizeof desc, "%s at gamma_FvK=%g, k_in/k_out=%g, kappa_B from %s, n_B=%g, eps=%g",
-                 p->frame_clamped ? "alpha_c,f" : "alpha_c,e", col[3][q], col[1][q], col[2][q] ? "k_in" : "k_out", col[0][q], col[7][q]);
+                 p->framed ? "alpha_c,f" : "alpha_c,e", col[3][q], col[1][q], col[2][q] ? "k_in" : "k_out", col[0][q], col[7][q]);
         if (sd_h5_result(h, name, col[4][q], "1", desc)) rc = 1;
     }
     return rc;
@@ -492,7 +492,7 @@ int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads,
     for (int b = 0; b < p->n_nB && !rc; b++)
         if (sd_mesh_disk(&mesh[b], p->crit_nB[b], p->R_in, err, errlen)) rc = 1;
     if (rc) goto done;
-    sd_progress_stage(pr, p->frame_clamped ? "critical alpha_c,f" : "critical alpha_c,e", N);
+    sd_progress_stage(pr, p->framed ? "critical alpha_c,f" : "critical alpha_c,e", N);
     /* checkpoint (checkpoint.h, tag "crit"): which points are done and the columns so far; each
      * point starts afresh from the flat mesh, so the points left give what they would have */
     ok = calloc((size_t)N > 0 ? (size_t)N : 1, 1);

@@ -25,7 +25,7 @@ static sd_params fig10_draft(void)
     sd_params p;
     memset(&p, 0, sizeof p);
     p.n_B = 24; p.R_in = 0.5; p.k_ratio = 1.0; p.gamma_FvK = 1066.0; p.kappa_from_in = 0;
-    p.frame_clamped = 1; p.frame_slope = 0; p.attraction = 1; p.lj_epsilon = 3.979e-7; p.lj_sigma = 0.01; p.R_c = 0.2;
+    p.framed = 1; p.frame_slope = 0; p.attraction = 1; p.lj_epsilon = 3.979e-7; p.lj_sigma = 0.01; p.R_c = 0.2;
     p.lj_weight_star = 0; p.swell_mode = 1; p.a_over_l0 = 0.1; p.mobility = 0;
     return p;
 }

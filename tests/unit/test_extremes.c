@@ -418,7 +418,7 @@ START_TEST(test_sigma_small)
     sd_mesh *m = mesh_or_fail(40);
     sd_params p;
     sd_params_defaults(&p);
-    p.n_B = 40; p.frame_clamped = 1; p.attraction = 1; p.swell_mode = 1; p.lj_epsilon = 3.979e-7; p.R_c = 0.2;
+    p.n_B = 40; p.framed = 1; p.attraction = 1; p.swell_mode = 1; p.lj_epsilon = 3.979e-7; p.R_c = 0.2;
     const double sg[3] = {1e-2, 1e-3, 1e-6};
     double ac[3];
     for (int k = 0; k < 3; k++) {

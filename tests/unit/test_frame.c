@@ -91,7 +91,7 @@ static double framed_alpha_c(int nB, int hold_slope, double gamma, double eps, d
     sd_params p;
     sd_params_defaults(&p);
     p.swell_mode = 1;
-    p.frame_clamped = 1;
+    p.framed = 1;
     p.frame_slope = hold_slope;
     p.attraction = eps > 0;
     p.lj_epsilon = eps;

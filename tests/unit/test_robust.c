@@ -498,7 +498,7 @@ START_TEST(test_provenance_names)
     char path[400], out[400], err[1024], cmd[1200];
     snprintf(path, sizeof path, "%s/p.cfg", tmpdir);
     snprintf(out, sizeof out, "%s/p.h5", tmpdir);
-    write_file(path, "task = \"flow\";\nframe = { clamped = true; };\nswim = { integrator = \"quasistatic\"; };\n"
+    write_file(path, "task = \"flow\";\nframe = { enabled = true; };\nswim = { integrator = \"quasistatic\"; };\n"
                      "critical = { kappa_from = [\"k_in\", \"k_out\"]; };\n");
     sd_scene *s = NULL;
     ck_assert_msg(sd_scene_load(&s, path, "paper", err, sizeof err) == 0, "%s", err);

@@ -194,6 +194,7 @@ static const bad_case bad_cases[] = {
     {"unknown_key.cfg", {":4:", "mesh.colour", "unknown key"}},
     {"unknown_section.cfg", {":3:", "'solver'", "unknown section"}},
     {"misspelt_key.cfg", {":4:", "relax.dleta_max", "unknown key", "did you mean 'relax.delta_max'"}},
+    {"renamed_key.cfg", {":3:", "frame.clamped", "unknown key", "renamed: 'frame.enabled'"}},
     {"wrong_type_string.cfg", {":3:", "mesh.R_in", "expected a number, got a string"}},
     {"float_for_int.cfg", {":3:", "mesh.n_B", "expected an integer, got a float"}},
     {"out_of_range.cfg", {":4:", "mesh.R_in", "0.95", "(0.05, 0.95)"}},

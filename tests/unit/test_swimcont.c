@@ -26,7 +26,7 @@ static sd_params fig10_params(void)
     sd_params p;
     memset(&p, 0, sizeof p);
     p.n_B = 24; p.R_in = 0.5; p.k_ratio = 1.0; p.gamma_FvK = 1066.0; p.kappa_from_in = 0;
-    p.frame_clamped = 1; p.frame_slope = 0; p.attraction = 1; p.lj_epsilon = 3.979e-7; p.lj_sigma = 0.01; p.R_c = 0.2;
+    p.framed = 1; p.frame_slope = 0; p.attraction = 1; p.lj_epsilon = 3.979e-7; p.lj_sigma = 0.01; p.R_c = 0.2;
     p.lj_weight_star = 0; p.swell_mode = 1; p.a_over_l0 = 0.1; p.mobility = 0;
     return p;
 }
@@ -407,7 +407,7 @@ START_TEST(test_branch_ends_static)
     ck_assert_ptr_nonnull(fp);
     fprintf(fp, "task = \"sweep\";\nmesh = { n_B = 24; };\nmaterial = { k_in_over_k_out = 1.0; gamma_FvK = 1066.0; };\n"
                 "swelling = { mode = \"homogeneous\"; };\n"
-                "frame = { clamped = true; hold = \"pinned\"; attraction = true; epsilon = 3.979e-7; sigma = 0.01; R_c = 0.2; weight = \"vertex_area\"; };\n"
+                "frame = { enabled = true; hold = \"pinned\"; attraction = true; epsilon = 3.979e-7; sigma = 0.01; R_c = 0.2; weight = \"vertex_area\"; };\n"
                 "relax = { delta_max = 1e-4; seed = 1; grad_tol = 1e-10; };\n"
                 "sweep = { d_alpha = 2e-5; alpha_max = 1.0045; alpha_min = 1.0; hessian = false; save_shapes = false; };\n");
     fclose(fp);
