@@ -143,6 +143,15 @@ function residue(name, s,   u) {
 }
 # a value for the report: a rounding residue as zero with its bound (NAME/value keeps the number)
 function fmtv(name, s) { return residue(name, s) ? "\\ensuremath{0\\ (|\\cdot|<10^{-13})}" : fmt(s) }
+# a unit as printed: k_out R^2 -> $k_\mathrm{out}$ R$^{2}$, um/s -> $\mu$m/s, kg/m^3 -> kg/m$^{3}$
+function utex(u,   t) {
+  t = u
+  gsub(/k_out/, "\001", t); gsub(/k_in/, "\002", t); gsub(/um/, "\003", t)
+  while (match(t, /\^-?[0-9]+/)) t = substr(t, 1, RSTART - 1) "\004" substr(t, RSTART + 1, RLENGTH - 1) "\005" substr(t, RSTART + RLENGTH)
+  gsub(/\001/, "$k_\\mathrm{out}$", t); gsub(/\002/, "$k_\\mathrm{in}$", t); gsub(/\003/, "$\\mu$m", t)
+  gsub(/\004/, "$^{", t); gsub(/\005/, "}$", t)
+  return t
+}
 # a table column header in words (the TSV headers are names with units in brackets)
 function hname(h,   u, t) {
   u = ""; if (h ~ /\[.*\]$/) { u = h; sub(/^[^[]*\[/, "", u); sub(/\]$/, "", u); sub(/\[.*$/, "", h) }
@@ -172,6 +181,7 @@ function hval(name, v) {
   if (name ~ /swim\.integrator$/) return v == "quasistatic" ? "quasi-static" : (v == "euler" ? "explicit Euler" : (v == "rkf45" ? "RKF45" : (v == "continuation" ? "continuation" : tex(v))))
   if (name ~ /swim\.release$/) return v == "instability" ? "at the instability" : (v == "max" ? "at $\\alpha_\\mathrm{max}$" : (v == "paper" ? "the paper protocol" : tex(v)))
   if (name ~ /swim\.snap$/) return v == "tolerance" ? "force threshold" : (v == "arrive" ? "arrival" : tex(v))
+  if (name ~ /swelling\.mode$/) return v == "homogeneous" ? "homogeneously" : (v == "inner_outer" ? "inner disk by $\\alpha$, annulus by $1/\\alpha$" : tex(v))
   return ""
 }
 function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 1 }
@@ -323,13 +333,23 @@ END {
     setu("d/fig10_pub_dz_per_cycle", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles"), "R")
     setd("d/fig10_factor", V["d/fig10_pub_dz_per_cycle"] / V["d/fig10_dz_per_cycle_abs"])
     setd("d/fig10_cycles_in_mean", V["h5/fig-10/swim.cycles"] > 1 ? V["h5/fig-10/swim.cycles"] - 1 : 1)
+    # each reading against the published distance per cycle, in words: "1.22 times" or "a factor 115 less than"
+    split("release_max paper instability", RD, " ")
+    for (i = 1; i <= 3; i++) if (("fig-10/dz_com_per_cycle_" RD[i]) in V) {
+      r = abs_(V["fig-10/dz_com_per_cycle_" RD[i]]) / V["d/fig10_pub_dz_per_cycle"]
+      setu("d/fig10_dz_per_cycle_" RD[i] "_abs", abs_(V["fig-10/dz_com_per_cycle_" RD[i]]), "R")
+      put("d/fig10_vs_pub_" RD[i], r >= 1 ? "$" fmt(sprintf("%.3g", r)) "$ times" : "a factor $" fmt(sprintf("%.3g", 1 / r)) "$ less than")
+    }
+    if ("fig-10/dz_com_per_cycle_release_max" in V && V["fig-10/dz_com_per_cycle_instability"] != 0)
+      setd("d/fig10_release_growth", abs_(V["fig-10/dz_com_per_cycle_release_max"] / V["fig-10/dz_com_per_cycle_instability"]))
     if ("fig-10-eps-area/dz_com_per_cycle" in V) {
       r = V["fig-10-eps-area/dz_com_per_cycle"] / V["fig-10/dz_com_per_cycle"]
       setd("d/fig10_eps_factor", abs_(r) >= 1 ? abs_(r) : 1 / abs_(r))
       put("d/fig10_eps_words", (abs_(r) >= 1 ? "more" : "less") (r < 0 ? ", in the opposite direction" : ""))
     }
-    # the (dz)^3 line at our snapped height
-    cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_max")
+    # the (dz)^3 line at the height right after the scene reading's snap (the one definition of dz
+    # against which a net is set: the report's model choices, point 7)
+    cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_snap")
     setd("d/fig10_cubic_prediction", cc * dz ^ 3)
     setd("d/fig10_ours_c", abs_(need("fig-10/dz_com_per_cycle")) / dz ^ 3)
   }
@@ -570,7 +590,7 @@ END {
     gsub(/fig:swimming_distance/, "fig. 10", src); gsub(/fig:zcom_deltaz/, "fig. 11", src); gsub(/fig:streamplots_combined/, "fig. 14", src)
     gsub(/tbl:gamma/, "table 1", src); gsub(/eq\. alphace/, "the equation of alpha_c,e", src); gsub(/eq\. zcom/, "the (dz)^3 law", src)
     gsub(/eq\. tauh/, "the equation of tau_h", src); gsub(/AMBIGUITIES\.md point 1/, "open choice 1", src)
-    out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " tex(c[3]) " & " tex(src) " \\\\ "; np++
+    out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " utex(c[3]) " & " tex(src) " \\\\ "; np++
   }
   close("data/published.tsv")
   put("tab/published", out); put("tab/published/count", np)

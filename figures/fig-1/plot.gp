@@ -23,7 +23,7 @@ do for [ti = 1:2] {
   set xlabel 'swelling factor α'
   set ylabel 'shape height Δz / R'
   set key at graph 0.98, graph 0.32 right font ''.fnt(8)
-  set title sprintf("one swelling cycle of the framed disk (QUALITY=%s):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8)
+  set title sprintf("one swelling cycle of the framed disk (%s quality):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8)
   set xrange [0.995:1.105]
   set yrange [-0.02:*]
   plot sw using 2:($1 <= 0.5 ? $4 : 1/0) with linespoints ls 1 pt pt_up ps 0.5*psc title 'swelling', \

@@ -17,7 +17,7 @@ acf = resnum(res, 'alpha_c_f'); ac3 = resnum(res, 'alpha_c3_f')
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 21); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
-  set multiplot layout 3,1 title sprintf("Swimming framed disk (QUALITY=%s): where it snaps decides the net motion\nα_{c,f} = %.5f, fold α_{c3,f} = %.5f", quality, acf, ac3) font ''.fnt(9)
+  set multiplot layout 3,1 title sprintf("Swimming framed disk (%s quality): where it snaps decides the net motion\nα_{c,f} = %.5f, fold α_{c3,f} = %.5f", quality, acf, ac3) font ''.fnt(9)
   set grid lc rgb '#dddddd'
   set key outside right top vertical font ''.fnt(7) samplen 1.5 spacing 1.0
   set xlabel 't / T_{sw}' font ''.fnt(8)

@@ -19,9 +19,15 @@ row dz_com_per_cycle_release_max "$(val release-max dz_com_per_cycle)" R "net di
 row dz_com_per_cycle_release_c2f "$(val release-c2f dz_com_per_cycle)" R "net displacement per cycle, released where the paper protocol snaps on this disk (alpha_release_c2f)"
 row dz_com_per_cycle_release_max_nonaxisymmetric "$(val max-nonaxi dz_com_per_cycle)" R "net displacement per cycle, released at alpha_max and seeded along its least axisymmetric unstable mode"
 row seed_axisymmetry_nonaxisymmetric "$(val max-nonaxi seed_axisymmetry)" 1 "the axisymmetric fraction of that seed"
+row seed_axisymmetry_release_max "$(val release-max seed_axisymmetry)" 1 "the axisymmetric fraction of the seed released at alpha_max (the most axisymmetric of its unstable modes)"
+row unstable_modes_release_max "$(val release-max unstable_modes_at_release)" 1 "negative Hessian eigenvalues of the flat state at alpha_max (of the 8 lowest computed)"
+row seed_axisymmetry_release_c2f "$(val release-c2f seed_axisymmetry)" 1 "the axisymmetric fraction of the seed released where the paper protocol snaps"
 row alpha_release_c2f "$(val release-c2f alpha_release)" 1 "the release point of that reading: the paper protocol's alpha_snap"
 row dz_com_per_cycle_paper "$(val paper dz_com_per_cycle)" R "net displacement per cycle, the paper's protocol (kicks, relaxation to sum |f| < force_tol; mean of cycles 2..N)"
 row alpha_snap_paper "$(val paper alpha_snap)" 1 "where the paper protocol's first cycle snaps"
+# the paper protocol's cycles 2..N: their spread (the protocol is kicked: every cycle differs)
+row dz_com_per_cycle_paper_sd "$("$sd" export "$d/fig-10-paper.h5" cycles | awk '!/^#/ && $1 > 1 {n++; s += $2; q += $2 * $2} END {if (n > 1) printf "%.10g", sqrt((q - s * s / n) / (n - 1))}')" R \
+  "standard deviation of the paper protocol's net over cycles 2..N (the spread of dz_com_per_cycle_paper's cycles)"
 row dz_com_per_cycle_eps_area "$(val eps-area dz_com_per_cycle)" R "net displacement per cycle, the other reading of eps (5e-8 per unit area), released at its alpha_c,f"
 for r in release-max release-c2f; do
   row "dz_snap_${r//-/_}" "$(val $r dz_snap)" R "shape height right after the snap up, reading $r"

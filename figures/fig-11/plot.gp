@@ -72,7 +72,7 @@ set print
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 11); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
-  set multiplot layout 1,2 title sprintf("Net distance per cycle against the shape height (QUALITY=%s)", quality) font ''.fnt(10)
+  set multiplot layout 1,2 title sprintf("Net distance per cycle against the shape height (%s quality)", quality) font ''.fnt(10)
   set logscale xy
   set format y '10^{%T}'
   set grid lc rgb '#dddddd'

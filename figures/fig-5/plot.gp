@@ -88,7 +88,7 @@ y2lo = lmin - 0.03 * lspan
 y2hi = lmax + 0.40 * lspan
 
 # title line
-ttl = sprintf("Snapping disk, QUALITY=%s:  R_{in}/R_{out} = 0.5,  γ_{FvK} = 600,  k_{in}/k_{out} = 0.24,  Δα = %s", \
+ttl = sprintf("Snapping disk, %s quality:  R_{in}/R_{out} = 0.5,  γ_{FvK} = 600,  k_{in}/k_{out} = 0.24,  Δα = %s", \
               quality, resval(res, 'd_alpha'))
 
 # energies are plotted in units of 10^{-3} k_out R^2, eigenvalues in 10^{-3} k_out

@@ -35,7 +35,7 @@ y_lo = STATS_min; y_hi = STATS_max
 y_lo = (theory(g_hi * 1.4) < y_lo) ? theory(g_hi * 1.4) : y_lo
 y_hi = (theory(g_lo / 1.4) > y_hi) ? theory(g_lo / 1.4) : y_hi
 
-ttl = sprintf("Critical swelling factor α_{c,e},  QUALITY=%s:  R_{in}/R_{out} = 0.5,  n_B = %d%s", \
+ttl = sprintf("Critical swelling factor α_{c,e},  %s quality:  R_{in}/R_{out} = 0.5,  n_B = %d%s", \
               quality, nB, (words(distinct_col(f, 1)) > 1) ? ' (finest mesh)' : '')
 
 L = 0.13; R = 0.965

@@ -30,7 +30,7 @@ do for [ti = 1:2] {
   unset xlabel
   set ylabel 'α − 1'
   set format y '%g'
-  set title sprintf("Framed disk of fig 8 by continuation, against ε  (QUALITY=%s)", quality) font ''.fnt(9)
+  set title sprintf("Framed disk of fig 8 by continuation, against ε  (%s quality)", quality) font ''.fnt(9)
   set label 1 '(a)' at screen 0.02, graph 1.0 left font fnt(11)
   plot tab u 1:($2-1) w lp pt 7 ps 1.0*psc lw 1.2 lc rgb c_blue t 'bifurcation point α_{c,f} (flat state unstable above)', \
        tab u 1:($3-1) w lp pt 5 ps 1.0*psc lw 1.2 lc rgb c_red t 'fold α_{c3,f} (the dome ends below)'

@@ -161,7 +161,7 @@ ttl2 = addpar(ttl2, par('γ_{FvK} = %s', 'gamma_FvK'))
 ttl2 = addpar(ttl2, par('ε = %s k_{out} per area', 'epsilon'))
 ttl2 = addpar(ttl2, par('σ = %s R_{out}', 'sigma'))
 ttl2 = addpar(ttl2, par('attraction for r < R_c = %s R_{out}', 'R_c'))
-ttl = sprintf("Framed disk with central attraction, QUALITY=%s", quality) . (strlen(ttl1) > 0 ? ':  '.ttl1 : '')
+ttl = sprintf("Framed disk with central attraction, %s quality", quality) . (strlen(ttl1) > 0 ? ':  '.ttl1 : '')
 if (strlen(ttl2) > 0) { ttl = ttl . "\n" . ttl2 }
 
 # panel geometry (screen coordinates), shared x extent so the axes line up

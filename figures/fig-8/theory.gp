@@ -12,7 +12,7 @@ do for [ti = 1:2] {
   set format x '10^{%L}'
   set xlabel 'attraction depth ε  [k_{out} R_{out}^{-2}]'
   set ylabel 'α_{c,f} − 1'
-  set title sprintf("Whole-disk attraction, γ_{FvK} = 10^4, σ = 0.01 R  (QUALITY=%s)", quality) font ''.fnt(9)
+  set title sprintf("Whole-disk attraction, γ_{FvK} = 10^4, σ = 0.01 R  (%s quality)", quality) font ''.fnt(9)
   set key top left font ''.fnt(8) spacing 1.2
   set grid lc rgb '#dddddd'
   plot fp u 8:($9-1) w l lw 1.5 lc rgb c_grey dt 2 t "2√(κ_B v''(0))/Y_{2D}, as printed", \

@@ -27,7 +27,7 @@ set print
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 16, 11); eval cmd
   fscale = font_scale(ti, 16); psc = point_scale(ti, 16)
-  set multiplot layout 1,2 title sprintf("Release scan of fig 10's disk (QUALITY=%s)", quality) font ''.fnt(10)
+  set multiplot layout 1,2 title sprintf("Release scan of fig 10's disk (%s quality)", quality) font ''.fnt(10)
   set logscale xy
   set grid lc rgb '#dddddd'
   set format y '10^{%T}'

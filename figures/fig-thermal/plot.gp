@@ -28,7 +28,7 @@ do for [ti = 1:2] {
   cmd = term_cmd(ti, 26, 12); eval cmd
   fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
   set bmargin 9
-  set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; QUALITY=%s)", real(getr('temperature')), quality) font ''.fnt(10)
+  set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; %s quality)", real(getr('temperature')), quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   # (a)
   unset logscale; set format x '%g'; set xrange [0:1]

@@ -122,6 +122,28 @@ printf '%s\n' '\sdset{pub/kT_room}{\ensuremath{0\ (|\cdot|<10^{-13})}}' '\sdset{
 [ "$(zerobad "$tmp/zero.tex" | wc -l)" -eq 2 ] && ok "k_B T in J and a ratio printed as zero are caught, a force residue is not (fixture)" \
   || bad "the zero check got the fixture wrong: $(zerobad "$tmp/zero.tex")"
 
+# no path outside the project anywhere in the report (a reader has the project, not our machine)
+extpath() { grep -n -E '(^|[[:space:](])(\.\./|/tmp/|/work/|/home/|/root/|/usr/)' "$1"; }
+if pdftotext "$pdf" "$tmp/whole.txt" 2> /dev/null; then
+  ep=$(extpath "$tmp/whole.txt")
+  [ -z "$ep" ] && ok "no path outside the project in the report" || bad "paths outside the project:$(echo "$ep" | head -n 5 | sed 's/^/\n    /')"
+else bad "pdftotext could not read $pdf"; fi
+printf '%s\n' 'the full text used here is ../shared/reference/snapping-disks.tex' 'data/published.tsv holds them' > "$tmp/ep.txt"
+[ "$(extpath "$tmp/ep.txt" | wc -l)" -eq 1 ] && ok "a path outside the project is caught (fixture)" || bad "the outside-path check got the fixture wrong"
+
+# no make variable in a figure: the text of every figure the draft report includes
+makevar() { grep -n -E 'QUALITY=|\$\([A-Z_]+\)|\$\{[A-Z_]+\}' "$1"; }
+mv_hits=""
+nf=0
+for fp in $(grep -o -E 'figures/[^ {}]+/draft/[^ {}]+\.pdf' "$log" | sort -u); do
+  [ -s "$fp" ] || continue
+  nf=$((nf + 1))
+  pdftotext "$fp" "$tmp/fig.txt" 2> /dev/null && h=$(makevar "$tmp/fig.txt") && mv_hits="$mv_hits $fp: $h"
+done
+[ -z "$mv_hits" ] && ok "no make variable in the text of the $nf figures of the report" || bad "make variables in figures:$mv_hits"
+printf '%s\n' 'Swimming framed disk (QUALITY=draft): where it snaps' 'Swimming framed disk (draft quality)' > "$tmp/mv.txt"
+[ "$(makevar "$tmp/mv.txt" | wc -l)" -eq 1 ] && ok "a make variable in a figure title is caught (fixture)" || bad "the make-variable check got the fixture wrong"
+
 # every comparison row: both sides in the same unit and both per cycle or both in total; every
 # outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
 rowbad() {  # ROWS.tsv: prints the faulty rows
