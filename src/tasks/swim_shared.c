@@ -171,3 +171,22 @@ double sd_swim_step_alpha(const sd_params *p, int k)
     const double frac = (double)(ph <= p->swim_steps ? ph : per - ph) / p->swim_steps;
     return 1.0 + (p->swim_alpha_max - 1.0) * frac;
 }
+
+int sd_swim_write_series(sd_h5 *h, int ncol, const char *const *name, const char *const *unit, const char *const *desc, double *const *col,
+                         size_t rows, int cycles, const double *dz, const char *xname, const double *x, const char *xunit, const char *xdesc)
+{
+    char path[96];
+    for (int k = 0; k < ncol; k++) {
+        snprintf(path, sizeof path, "swim/%s", name[k]);
+        if (sd_h5_series(h, path, col[k], rows, unit[k], desc[k])) return 1;
+    }
+    double *ci = malloc(sizeof(double) * (size_t)cycles);
+    if (!ci) return 1;
+    for (int k = 0; k < cycles; k++) ci[k] = k + 1;
+    snprintf(path, sizeof path, "cycles/%s", xname);
+    int rc = sd_h5_series(h, "cycles/cycle", ci, (size_t)cycles, "1", "cycle number") ||
+             sd_h5_series(h, "cycles/dz_com", dz, (size_t)cycles, "R", "net displacement of the centre of mass in this cycle") ||
+             sd_h5_series(h, path, x, (size_t)cycles, xunit, xdesc);
+    free(ci);
+    return rc;
+}

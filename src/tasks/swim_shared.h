@@ -42,6 +42,12 @@ void sd_swim_snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *v
  * g is 3 nv scratch. */
 void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt);
 
+/* What every swim protocol writes of its run: the swim/ columns (ncol series of rows rows: name,
+ * unit and description each) and cycles/ (cycle, dz_com, and the protocol's own per-cycle series
+ * xname: x, xunit, xdesc). Returns 0, or non-zero (sd_h5_error; out of memory too). */
+int sd_swim_write_series(sd_h5 *h, int ncol, const char *const *name, const char *const *unit, const char *const *desc, double *const *col,
+                         size_t rows, int cycles, const double *dz, const char *xname, const double *x, const char *xunit, const char *xdesc);
+
 /* shapes_cycle1/: positions (ns x 3 nv, lab frame), the fields (ns x 3 nv: strain, force, attraction
  * energy, nv each per row), alpha and t of each row, and the displacement from mesh/x0. pos is
  * modified (the displacement is computed in place). Returns 0 or non-zero. */

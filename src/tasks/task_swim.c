@@ -161,19 +161,8 @@ static int stepped_step(const sd_swim_env *env, int k, double alpha, double apre
 static int write_stepped_output(sd_h5 *h, const sd_swim_env *env, const stepped_out *o, double *pos, const double *fld)
 {
     const sd_params *p = env->p;
-    char path[64];
-    int rc = 0;
-    for (int c = 0; c < S_NCOL && !rc; c++) {
-        snprintf(path, sizeof path, "swim/%s", s_name[c]);
-        if (sd_h5_series(h, path, o->col[c], (size_t)o->N, s_unit[c], s_desc[c])) rc = 1;
-    }
-    double *ci = malloc(sizeof(double) * p->cycles);
-    for (int c = 0; ci && c < p->cycles; c++) ci[c] = c + 1;
-    if (!rc && ci && (sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
-                      sd_h5_series(h, "cycles/dz_com", o->cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
-                      sd_h5_series(h, "cycles/tau_h", o->tauc, p->cycles, "eta R / k_out", "hydrodynamic relaxation time of this cycle")))
-        rc = 1;
-    free(ci);
+    int rc = sd_swim_write_series(h, S_NCOL, s_name, s_unit, s_desc, o->col, (size_t)o->N, p->cycles, o->cyc, "tau_h", o->tauc, "eta R / k_out",
+                                  "hydrodynamic relaxation time of this cycle");
     if (!rc && sd_swim_write_shapes(h, env->m, pos, fld, o->per + 1, o->col[S_ALPHA], o->col[S_T])) rc = 1;
     if (!rc && write_stepped_results(h, p, o)) rc = 1;
     return rc;

@@ -547,19 +547,8 @@ fail:
 static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const double *tauc, int row0, int integrated, double ret_err)
 {
     const sd_params *p = c->p;
-    int rc = 0;
-    char path[64];
-    for (int k = 0; k < C_NCOL && !rc; k++) {
-        snprintf(path, sizeof path, "swim/%s", c_name[k]);
-        if (sd_h5_series(h, path, c->col[k], (size_t)c->n, c_unit[k], c_desc[k])) rc = 1;
-    }
-    double *ci = malloc(sizeof(double) * p->cycles);
-    for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
-    if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
-                sd_h5_series(h, "cycles/dz_com", cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
-                sd_h5_series(h, "cycles/tau_h", tauc, p->cycles, "eta R / k_out", "hydrodynamic time of this cycle's snaps")))
-        rc = 1;
-    free(ci);
+    int rc = sd_swim_write_series(h, C_NCOL, c_name, c_unit, c_desc, c->col, (size_t)c->n, p->cycles, cyc, "tau_h", tauc, "eta R / k_out",
+                                  "hydrodynamic time of this cycle's snaps");
     if (!rc && sd_swim_write_shapes(h, c->m, c->pos, c->fld, c->ns, c->col[C_ALPHA], c->col[C_T])) rc = 1;
     double later = 0;
     for (int k = 1; k < p->cycles; k++) later += cyc[k] / (p->cycles - 1);

@@ -566,19 +566,8 @@ static int write_output(sd_h5 *h, dyn_t *c, dyn_out *o, const int *cstart, const
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
-    char path[64];
-    int rc = 0;
-    for (int k = 0; k < D_NCOL && !rc; k++) {
-        snprintf(path, sizeof path, "swim/%s", d_name[k]);
-        if (sd_h5_series(h, path, c->col[k], (size_t)c->n, d_unit[k], d_desc[k])) rc = 1;
-    }
-    double *ci = malloc(sizeof(double) * p->cycles);
-    for (int k = 0; ci && k < p->cycles; k++) ci[k] = k + 1;
-    if (!rc && (!ci || sd_h5_series(h, "cycles/cycle", ci, p->cycles, "1", "cycle number") ||
-                sd_h5_series(h, "cycles/dz_com", o->cyc, p->cycles, "R", "net displacement of the centre of mass in this cycle") ||
-                sd_h5_series(h, "cycles/bdf_steps", tauc, p->cycles, "1", "BDF steps of this cycle (a repeated periodic stroke: its own)")))
-        rc = 1;
-    free(ci);
+    int rc = sd_swim_write_series(h, D_NCOL, d_name, d_unit, d_desc, c->col, (size_t)c->n, p->cycles, o->cyc, "bdf_steps", tauc, "1",
+                                  "BDF steps of this cycle (a repeated periodic stroke: its own)");
     if (!rc && sd_swim_write_shapes(h, c->m, pos, fld, ns, sal, stt)) rc = 1;
     if (!rc && isfinite(o->acf) &&
         (sd_h5_series(h, "imperfection/mode", v, (size_t)n3, "1",
