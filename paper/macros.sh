@@ -297,6 +297,19 @@ END {
     setd("d/fig6_gamma_min", gmin); setd("d/fig6_prefactor_k1_gmin", pmin)
     put("d/fig6_trend", abs_(pmax - th) < abs_(pmin - th) ? "approaches" : "moves away from")
     setd("d/fig6_dev_gmin_pct", 100 * (pmin - th) / th); setd("d/fig6_dev_gmax_pct", 100 * (pmax - th) / th)
+    # what the one-material series does over gamma_FvK: where it crosses the theory, how its last two values differ
+    cw = ""
+    for (i = 2; i <= ng; i++) {
+      p0 = (V["fig-6/alpha_c_e_g" G[i - 1] "_k1"] - 1) * G[i - 1]; p1 = (V["fig-6/alpha_c_e_g" G[i] "_k1"] - 1) * G[i]
+      if ((p0 - th) * (p1 - th) < 0) cw = cw (cw != "" ? " and " : "") "between $\\gamma_\\mathrm{FvK}=" fmt(G[i - 1]) "$ and $" fmt(G[i]) "$"
+    }
+    put("d/fig6_cross_words", cw != "" ? "crosses the theory " cw : "stays on one side of the theory")
+    if (ng >= 2) {
+      plast = (V["fig-6/alpha_c_e_g" G[ng - 1] "_k1"] - 1) * G[ng - 1]
+      setd("d/fig6_last_two_pct", 100 * abs_(pmax - plast) / th)
+      setd("d/fig6_gamma_last2", G[ng - 1])
+      setd("d/fig6_prefactor_k1_last2", plast)
+    }
     for (j = 1; j <= 2; j++) {
       a1 = "fig-6/alpha_c_e_g600_k" KR[j]; a2 = a1 "_kappa_in"
       if ((a1 in V) && (a2 in V)) setd("d/fig6_kappa_ratio_g600_k" KR[j], (V[a1] - 1) / (V[a2] - 1))
@@ -347,8 +360,8 @@ END {
       setd("d/fig10_eps_factor", abs_(r) >= 1 ? abs_(r) : 1 / abs_(r))
       put("d/fig10_eps_words", (abs_(r) >= 1 ? "more" : "less") (r < 0 ? ", in the opposite direction" : ""))
     }
-    # the (dz)^3 line at the height right after the scene reading's snap (the one definition of dz
-    # against which a net is set: the report's model choices, point 7)
+    # the (dz)^3 line at the height right after the snap of the scene reading (the one definition of dz
+    # against which a net is set: the model choices of the report, point 7)
     cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_snap")
     setd("d/fig10_cubic_prediction", cc * dz ^ 3)
     setd("d/fig10_ours_c", abs_(need("fig-10/dz_com_per_cycle")) / dz ^ 3)

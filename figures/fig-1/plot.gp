@@ -22,8 +22,8 @@ do for [ti = 1:2] {
   set lmargin 10; set rmargin 1; set tmargin 3; set bmargin 3.5
   set xlabel 'swelling factor α'
   set ylabel 'shape height Δz / R'
-  set key at graph 0.98, graph 0.32 right font ''.fnt(8)
-  set title sprintf("one swelling cycle of the framed disk (%s quality):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8)
+  set key at graph 0.98, graph 0.32 right font ''.fnt(8.5)
+  set title sprintf("one swelling cycle of the framed disk (%s quality):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8.5)
   set xrange [0.995:1.105]
   set yrange [-0.02:*]
   plot sw using 2:($1 <= 0.5 ? $4 : 1/0) with linespoints ls 1 pt pt_up ps 0.5*psc title 'swelling', \
@@ -39,7 +39,7 @@ do for [ti = 1:2] {
   do for [k = 1:4] {
     s = word("A B T C", k)
     set origin 0.56 + 0.22 * ((k - 1) % 2), 0.5 - 0.48 * int((k - 1) / 2); set size 0.22, 0.48
-    set title sprintf("%s: %s, α = %.4f", s, word("flat compressed transition dome", k), stateval(s, 4)) font ''.fnt(7.5)
+    set title sprintf("%s: %s, α = %.4f", s, word("flat compressed transition dome", k), stateval(s, 4)) font ''.fnt(8.5)
     plot img.'/fig-1-'.s.'.png' binary filetype=png with rgbimage
   }
   set size noratio

@@ -19,7 +19,7 @@ do for [ti = 1:2] {
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
   set multiplot layout 3,1 title sprintf("Swimming framed disk (%s quality): where it snaps decides the net motion\nα_{c,f} = %.5f, fold α_{c3,f} = %.5f", quality, acf, ac3) font ''.fnt(9)
   set grid lc rgb '#dddddd'
-  set key outside right top vertical font ''.fnt(7) samplen 1.5 spacing 1.0
+  set key outside right top vertical font ''.fnt(8) samplen 1.5 spacing 1.0
   set xlabel 't / T_{sw}' font ''.fnt(8)
   set ylabel 'z_{CoM} / R_{out}' font ''.fnt(8)
   set format y '%.2g'
@@ -30,7 +30,7 @@ do for [ti = 1:2] {
        fp u 1:3 w l lw 0.8 lc rgb c_orange t 'paper protocol', \
        fa u 1:3 w l lw 0.6 dt 2 lc rgb c_grey t 'ε per area'
   set xrange [0:1]
-  set y2tics nomirror tc rgb c_grey font ''.fnt(7)
+  set y2tics nomirror tc rgb c_grey font ''.fnt(8)
   set y2label 'α' tc rgb c_grey font ''.fnt(8)
   set ytics nomirror
   set title '(b) the first cycle (points: branch points and snaps)' font ''.fnt(8)

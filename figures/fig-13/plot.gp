@@ -17,9 +17,9 @@ do for [ti = 1:2] {
   unset title; set yrange [*:*]; set xtics autofreq; set format y '%g'
   set xlabel 't / T_{sw}' font ''.fnt(9)
   set ylabel 'z_{CoM} / R_{out}' font ''.fnt(9)
-  set tics font ''.fnt(8)
+  set tics font ''.fnt(9)
   set grid lc rgb '#dddddd'
-  set key bottom center font ''.fnt(8)
+  set key bottom center font ''.fnt(9)
   set object 1 rect from 0, graph 0 to 1.0/3, graph 1 fc rgb '#eef6fb' fs solid noborder behind
   set object 2 rect from 2.0/3, graph 0 to 1, graph 1 fc rgb '#fbeeee' fs solid noborder behind
   set label 1 '1→2' at 1.0/6, graph 0.93 center font ''.fnt(9)
@@ -30,7 +30,7 @@ do for [ti = 1:2] {
   unset object 1; unset object 2; unset label 1; unset label 2; unset label 3
   # stroboscopic panel
   set origin 0.68, 0; set size 0.32, 0.86
-  set title "stroboscopic:\nend of each cycle" font ''.fnt(8.5)
+  set title "stroboscopic:\nend of each cycle" font ''.fnt(9)
   set xlabel 'cycle' font ''.fnt(9)
   set ylabel 'z_{CoM} / R_{out}' font ''.fnt(9) offset 1,0
   set xrange [-0.3:1.3]; set xtics 0, 1, 1

@@ -21,11 +21,11 @@ do for [ti = 1:2] {
   set multiplot layout 3,2 title "Flow in the plane y = 0 at the start of each phase (lab frame)" font ''.fnt(10)
   set size ratio -1
   set palette defined (0 '#0b1d51', 1 '#2c7fb8', 2 '#7fcdbb', 3 '#edf8b1', 4 '#fdae61', 5 '#d7191c')
-  set cbtics font ''.fnt(7.5)
-  set tics font ''.fnt(7.5)
-  set xlabel '(x − x_{CoM}) / R' font ''.fnt(8) offset 0,0.5
-  set ylabel '(z − z_{CoM}) / R' font ''.fnt(8) offset 1.5,0
-  set key below horizontal maxrows 2 width -2 font ''.fnt(7) samplen 1 spacing 0.9
+  set cbtics font ''.fnt(9)
+  set tics font ''.fnt(9)
+  set xlabel '(x − x_{CoM}) / R' font ''.fnt(9) offset 0,0.5
+  set ylabel '(z − z_{CoM}) / R' font ''.fnt(9) offset 1.5,0
+  set key below horizontal maxrows 2 width -2 font ''.fnt(9) samplen 1 spacing 0.9
   do for [r = 1:3] {
     do for [c = 1:2] {
       g = data.'/fig-14-flow_'.who(c).'_'.ph(r).'.dat'
@@ -38,11 +38,11 @@ do for [ti = 1:2] {
       if (c == 1) {
         al = resnum(res, 'disk_alpha_snap_'.(r < 3 ? 'up' : 'down'))
         hh = resnum(res, 'disk_'.ph(r).'_height')
-        set title sprintf("disk, start of %s: α = %.4g, Δz = %.3g R, γ = %.3g", phname(r), al, hh, gam) font ''.fnt(8) offset 0,-0.6
+        set title sprintf("disk, start of %s: α = %.4g, Δz = %.3g R, γ = %.3g", phname(r), al, hh, gam) font ''.fnt(9) offset 0,-0.6
       } else {
-        set title (abs(gam) < 1e-12 ? sprintf("9-bead, start of %s: %s, γ = 0 (to rounding)", phname(r), bead_state(r)) : sprintf("9-bead, start of %s: %s, γ = %.3g", phname(r), bead_state(r), gam)) font ''.fnt(8) offset 0,-0.6
+        set title (abs(gam) < 1e-12 ? sprintf("9-bead, start of %s: %s, γ = 0 (to rounding)", phname(r), bead_state(r)) : sprintf("9-bead, start of %s: %s, γ = %.3g", phname(r), bead_state(r), gam)) font ''.fnt(9) offset 0,-0.6
       }
-      set cblabel (c == 1 ? 'log_{10} |u| [k_{out}/η]' : 'log_{10} |u| [R/T_{sw}]') font ''.fnt(7.5)
+      set cblabel (c == 1 ? 'log_{10} |u| [k_{out}/η]' : 'log_{10} |u| [R/T_{sw}]') font ''.fnt(9)
       set xrange [-L:L]; set yrange [-L:L]
       ns = count(z, 1); nv = count(z, 2); nl = nrows(sl)
       # only what exists is drawn; an empty kind is named in the key (keyentry), not plotted

@@ -11,13 +11,13 @@ do for [ti = 1:2] {
   unset border; unset tics; unset key
   set size ratio -1
   set margins 0, 0, 0, 2.2
-  set title "(a) α = 1.1: inner disk × α, annulus × 1/α,\neach at its rest shape (red swells, blue shrinks)" font ''.fnt(8)
+  set title "(a) α = 1.1: inner disk × α, annulus × 1/α,\neach at its rest shape (red swells, blue shrinks)" font ''.fnt(9.5)
   plot img.'/fig-2-pieces-up.png' binary filetype=png with rgbimage
-  set title "(b) α = 0.9: the inner disk shrinks,\nthe annulus swells: a gap opens" font ''.fnt(8)
+  set title "(b) α = 0.9: the inner disk shrinks,\nthe annulus swells: a gap opens" font ''.fnt(9.5)
   plot img.'/fig-2-pieces-down.png' binary filetype=png with rgbimage
-  set title "relaxed disk at α = 1.1: elliptic dome" font ''.fnt(8)
+  set title "relaxed disk at α = 1.1: elliptic dome" font ''.fnt(9.5)
   plot img.'/fig-2-shape-up.png' binary filetype=png with rgbimage
-  set title "relaxed disk at α = 0.9: hyperbolic saddle" font ''.fnt(8)
+  set title "relaxed disk at α = 0.9: hyperbolic saddle" font ''.fnt(9.5)
   plot img.'/fig-2-shape-down.png' binary filetype=png with rgbimage
   unset multiplot
   unset output

@@ -258,9 +258,9 @@ do for [ti = 1:2] {
   set y2range [y2lo:y2hi]
   # thresholds on the dz axis
   if (ok(dz_flat)) { set arrow 5 from graph 0, first dz_flat to graph 1, first dz_flat nohead dt 3 lw 1 lc rgb c_grey back
-                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.985, first dz_flat right front font fnt(8) tc rgb c_grey offset 0, 0.55 }
+                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.985, first dz_flat right front font fnt(8.5) tc rgb c_grey offset 0, 0.55 }
   if (ok(dmax))    { set arrow 6 from graph 0, first dmax to graph 1, first dmax nohead dt 4 lw 1 lc rgb c_grey back
-                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.985, first dmax right front font fnt(8) tc rgb c_grey offset 0, -0.6 }
+                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.985, first dmax right front font fnt(8.5) tc rgb c_grey offset 0, -0.6 }
   # jumps of the hysteresis loop: up at alpha_c2,f (snap), down at alpha_c3,f
   if (ok(a_c2f) && ok(d_alpha)) { set arrow 7 from a_c2f - 0.5 * d_alpha, graph 0.47 to a_c2f - 0.5 * d_alpha, graph 0.80 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
   if (ok(a_c3f) && ok(d_alpha)) { set arrow 8 from a_c3f + 0.5 * d_alpha, graph 0.72 to a_c3f + 0.5 * d_alpha, graph 0.30 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
@@ -300,9 +300,9 @@ do for [ti = 1:2] {
   set yrange [*:*]
   set key at graph 0.98, graph 0.97 right top vertical width -2 font ''.fnt(9)
   if (ok(a_fold)) { set arrow 21 from a_fold, graph 0 to a_fold, graph 1 nohead dt 1 lw 1 lc rgb c_red back
-                    set label 21 sprintf('fold α_{c3,f} = %.6f', a_fold) at a_fold, graph 0.12 left front font fnt(8) tc rgb c_red offset 0.4, 0 }
+                    set label 21 sprintf('fold α_{c3,f} = %.6f', a_fold) at a_fold, graph 0.12 left front font fnt(8.5) tc rgb c_red offset 0.4, 0 }
   if (ok(a_pf))   { set arrow 22 from a_pf, graph 0 to a_pf, graph 1 nohead dt 1 lw 1 lc rgb c_red back
-                    set label 22 sprintf('bifurcation α_{c,f} = %.6f', a_pf) at a_pf, graph 0.5 left front font fnt(8) tc rgb c_red offset 0.4, 0 }
+                    set label 22 sprintf('bifurcation α_{c,f} = %.6f', a_pf) at a_pf, graph 0.5 left front font fnt(8.5) tc rgb c_red offset 0.4, 0 }
   plot \
     f_b u 1:($3 > 0 ? $3 : NaN) w lp lc rgb c_blue pt 7 ps 0.5*psc lw 1.2 title 'flat → dome: E_u − E_{flat}', \
     f_b u 1:($4 > 0 ? $4 : NaN) w lp lc rgb c_red pt 5 ps 0.5*psc lw 1.2 title 'dome → flat: E_u − E_{dome}'

@@ -10,7 +10,7 @@ do for [ti = 1:2] {
   unset border; unset tics; unset key
   set size ratio -1
   set margins 0, 0, 0, 2
-  set title sprintf("beads of radius a = 2πR/(10 n_B) on the n_B = 40 mesh\ncover %.1f %% of the disk (published: under 5 %%)", 100 * frac) font ''.fnt(8)
+  set title sprintf("beads of radius a = 2πR/(10 n_B) on the n_B = 40 mesh\ncover %.1f %% of the disk (published: under 5 %%)", 100 * frac) font ''.fnt(8.5)
   plot img.'/fig-9-beads.png' binary filetype=png with rgbimage
   unset output
 }

@@ -31,7 +31,7 @@ do for [ti = 1:2] {
   set logscale xy
   set grid lc rgb '#dddddd'
   set format y '10^{%T}'
-  set key top left font ''.fnt(7) samplen 2 box opaque
+  set key top left font ''.fnt(7.5) samplen 2 box opaque
   set xlabel 'Δz / R right after the snap' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
   set title sprintf("c = %.3g ± %.2g (signed fit), free n = %.2f ± %.2f", c, c_err, n, n_err) font ''.fnt(8)

@@ -25,12 +25,13 @@ set print $RONLY
 print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
 unset print
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 26, 12); eval cmd
+  cmd = term_cmd(ti, 17, 10.5); eval cmd
   fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
   set bmargin 9
   set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; %s quality)", real(getr('temperature')), quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   # (a)
+  set tics font ''.fnt(8)
   unset logscale; set format x '%g'; set xrange [0:1]
   set logscale y
   set format y '10^{%T}'
@@ -38,10 +39,10 @@ do for [ti = 1:2] {
   set ylabel 'barrier / k_BT;  rate / s^{-1}' font ''.fnt(8)
   set xrange [0:1]
   set yrange [1e-4:1e7]
-  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
+  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 2 width -3
   set title '(a) barriers and Kramers–Langer rates' font ''.fnt(8)
-  set label 1 sprintf("barrier exponents: %.2f at α_{c,f}, %.2f at the fold\nfirst passage / Langer (n_B = 24): %.2f, %.2f, %.2f at 2, 4, 6 k_BT", real(pb), real(pf), real(m2), real(m4), real(m6)) \
-      at graph 0.03, graph 0.05 left font ''.fnt(6)
+  set label 1 sprintf("barrier exponents:\n%.2f at α_{c,f}, %.2f at the fold\nfirst passage / Langer, n_B = 24:\n%.2f, %.2f, %.2f at 2, 4, 6 k_BT", real(pb), real(pf), real(m2), real(m4), real(m6)) \
+      at graph 0.03, graph 0.97 left font ''.fnt(7)
   plot ra u (($1 - ac3) / B):2 w l lw 2 lc rgb c_blue t 'flat → dome, 10 kPa', \
        ra u (($1 - ac3) / B):3 w l lw 2 lc rgb c_red t 'dome → flat, 10 kPa', \
        ra u (($1 - ac3) / B):6 w l dt 2 lc rgb c_blue t '100 kPa', \
@@ -54,10 +55,10 @@ do for [ti = 1:2] {
   set yrange [0:*]
   set ylabel 'density of the snap point × band' font ''.fnt(8)
   set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})  (> 1: past α_{c,f})' font ''.fnt(8)
-  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
+  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 2 width -3
   set title sprintf('(b) snap points at 1/f_{sw} = %g s', tpaper) font ''.fnt(8)
-  set label 3 sprintf("not snapped by α_{c,f} (rates): %.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
-      real(getr('sweep_fraction_minus_z_Y10kPa_T02s')), real(getr('sweep_fraction_minus_z_Y100kPa_T02s'))) at graph 0.03, graph 0.95 left font ''.fnt(6)
+  set label 3 sprintf("not snapped by α_{c,f} (rates):\n%.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
+      real(getr('sweep_fraction_minus_z_Y10kPa_T02s')), real(getr('sweep_fraction_minus_z_Y100kPa_T02s'))) at graph 0.03, graph 0.95 left font ''.fnt(7)
   # the Brownian sweeps (draft mesh) as histograms of their snap points' band positions, bins of 0.05
   bw = 0.05
   bin(x) = bw * (floor(x / bw) + 0.5)
@@ -79,17 +80,17 @@ do for [ti = 1:2] {
   set format x '%g'; set format y '10^{%T}'
   set xlabel 'swelling period 1/f_{sw} / s' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set key outside below center horizontal font ''.fnt(6) samplen 2 maxcols 2 width -3
+  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 1 width -3
   set title '(c) net per cycle at the thermal snap' font ''.fnt(8)
   set arrow 1 from tpaper, graph 0 to tpaper, graph 1 nohead dt 4 lc rgb c_brown
   plot sn u ($2 == 1e4 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 7 ps 0.8 * psc lc rgb c_blue t 'thermal, 10 kPa', \
        sn u ($2 == 1e5 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 5 ps 0.8 * psc lc rgb c_green t 'thermal, 100 kPa', \
-       $RONLY u 1:2 w p pt 6 ps 1.2 * psc lc rgb c_blue t 'noiseless at finite rate (fig-rate), 10 kPa', \
+       $RONLY u 1:2 w p pt 6 ps 1.2 * psc lc rgb c_blue t 'finite rate, no noise, 10 kPa', \
        $RONLY u 1:3 w p pt 4 ps 1.2 * psc lc rgb c_green t '… 100 kPa', \
        abs(ninst) w l dt 2 lc rgb c_black t 'released at α_{c,f}', \
        abs(nmax) w l dt 3 lc rgb c_purple t 'released at α_{max}', \
        npub w l lw 2 lc rgb c_brown t "the paper's fig 10", \
-       drms w l dt 4 lc rgb c_grey t 'Brownian displacement per cycle, rms'
+       drms w l dt 4 lc rgb c_grey t 'Brownian drift per cycle, rms'
   unset arrow 1
   unset multiplot
 }

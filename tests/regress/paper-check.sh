@@ -144,6 +144,34 @@ done
 printf '%s\n' 'Swimming framed disk (QUALITY=draft): where it snaps' 'Swimming framed disk (draft quality)' > "$tmp/mv.txt"
 [ "$(makevar "$tmp/mv.txt" | wc -l)" -eq 1 ] && ok "a make variable in a figure title is caught (fixture)" || bad "the make-variable check got the fixture wrong"
 
+# no font below 7 pt in a figure at print size: the smallest size its plot script sets (fnt(N);
+# the terminal's 10 pt otherwise) times the scale at which the report includes it (\ourfig: its
+# width of \linewidth = 481.9 pt, at most 0.85 \textheight = 619.2 pt high; \ourfigtall: 0.9
+# \linewidth, at most 0.955 \textheight = 695.7 pt), over the figure's own page size
+smallfonts() {  # QUALITY [TEX...] (default the report's sections): prints "fig-N: P pt" for every figure below 7 pt
+  local q=$1 n w h mn cap; shift
+  local texs=("$@"); [ ${#texs[@]} -gt 0 ] || texs=(paper/sections/*.tex)
+  cat "${texs[@]}" | grep -o -E '\\ourfig(tall)?(\[[^]]*\])?\{[^}]*\}' | sort -u | while read -r spec; do
+    n=$(echo "$spec" | sed -E 's/.*\{([^}]*)\}$/\1/')
+    case $spec in \\ourfigtall*) frac=0.9; cap=695.7 ;;
+      *) frac=$(echo "$spec" | sed -E 's/^\\ourfig(\[([^]]*)\])?.*/\2/; s/\\(linewidth|textwidth)//'); frac=${frac:-0.9}; [ -n "$frac" ] || frac=1; cap=619.2 ;; esac
+    case $spec in *'[\linewidth]'*|*'[\textwidth]'*) frac=1 ;; esac
+    pdf=figures/fig-$n/$q/fig-$n.pdf
+    [ -s "$pdf" ] || { echo "fig-$n: $pdf missing"; continue; }
+    read -r w h < <(pdfinfo "$pdf" | awk '/^Page size:/ {print $3, $5}')
+    mn=$(grep -h -o -E 'fnt\([0-9.]+\)' "figures/fig-$n/plot.gp" | tr -d 'fnt()' | sort -g | head -n 1)
+    awk -v n="$n" -v w="$w" -v h="$h" -v fr="$frac" -v mn="${mn:-10}" -v cap="$cap" 'BEGIN {
+      s = fr * 481.9 / w; if (h * s > cap) s = cap / h; if (mn > 10) mn = 10
+      if (mn * s < 6.95) printf "fig-%s: %.2f pt\n", n, mn * s }'
+  done
+}
+sf=$(smallfonts draft)
+[ -z "$sf" ] && ok "no figure font below 7 pt at print size (plot scripts' sizes, the report's scales)" || bad "figure fonts below 7 pt: $(echo $sf)"
+printf '%s\n' '\ourfig[0.3\linewidth]{2}' '\ourfig[\linewidth]{13}' > "$tmp/small.tex"
+[ "$(smallfonts draft "$tmp/small.tex" | grep -c '^fig-2:')" -eq 1 ] && [ "$(smallfonts draft "$tmp/small.tex" | wc -l)" -eq 1 ] \
+  && ok "a figure whose fonts print below 7 pt is caught (fixture: figure 2 at 0.3 of the line; figure 13 at the full line passes)" \
+  || bad "the font check got the fixture wrong: $(smallfonts draft "$tmp/small.tex")"
+
 # every comparison row: both sides in the same unit and both per cycle or both in total; every
 # outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
 rowbad() {  # ROWS.tsv: prints the faulty rows
