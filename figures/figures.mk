@@ -247,7 +247,7 @@ $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-
 # data/published.tsv; energy unit k_out R^2 with k_out = (sqrt 3 / 2) Y h)
 CONT_KEYS_5 := alpha_c_e_cont alpha_c_h_cont branches
 CONT_KEYS_8 := alpha_c_f_cont alpha_c3_f_fold barrier_flat_max branches
-$(DATA)/fig-8-results.tsv: data/published.tsv
+$(DATA)/fig-8-results.tsv: data/published.tsv $(DATA)/fig-8-cont-kin.h5
 $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 $(DATA)/fig-%-cont.h5 bin/snapdisk
 	{ ./bin/snapdisk results $(DATA)/fig-$*.h5 && ./bin/snapdisk results $(DATA)/fig-$*-cont.h5 | \
 	    awk -F'\t' -v OFS='\t' -v keys='$(CONT_KEYS_$*)' -v f=fig-$*-cont.h5 'BEGIN {n = split(keys, k, " "); for (i = 1; i <= n; i++) want[k[i]] = 1} \
@@ -260,14 +260,23 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = 10 kPa\n", b * ul; \
 	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * uh}' \
 	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2; fi
+	if [ $* = 8 ]; then ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' \
+	    '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" {$$1 = $$1 "_kin"; $$4 = $$4 ", the material of fig 5 (k_in/k_out = 0.24, eps = 7.3e-7 k_in)"; print}' >> $@.tmp; fi
 	mv $@.tmp $@
+
+# fig 8 read as "the same system as fig 5" (the paper's text): k_in/k_out = 0.24 and the caption's
+# eps = 7.3e-7 k_in, i.e. 0.24 x 7.3e-7 k_out per area (the scene reads one material, k_in = k_out)
+$(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation \
+	  --set material.k_in_over_k_out=0.24 --set frame.epsilon=1.752e-7
 
 $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
 
 $(DATA)/fig-8-cont-eps-table.tsv: $(DATA)/fig-8-cont.h5 $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
-	@rm -f $@.rows; printf '# epsilon[k_out R^-2]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
+	@rm -f $@.rows; printf '# epsilon[k_out]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
 	for f in $(filter %.h5,$^); do e=$(call h5attr,$$f,frame.epsilon); [ -n "$$e" ] || { echo "$$f: no frame.epsilon attribute" >&2; exit 1; }; \
 	  ./bin/snapdisk results $$f | awk -F'\t' -v e=$$e '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\n", e, v["alpha_c_f"], v["alpha_c3_f_fold"], v["barrier_flat_max"], v["barrier_dome_max"]}' >> $@.rows; \
 	  done

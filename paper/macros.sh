@@ -199,6 +199,7 @@ function pname(k) {
   if (k == "swim.alpha_max") return "$\\alpha_\\mathrm{max}$"
   if (k == "stokes.a_over_l0") return "$a/l_0$"
   if (k == "material.gamma_FvK") return "$\\gamma_\\mathrm{FvK}$"
+  if (k == "frame.epsilon") return "$\\epsilon$"
   return "\\textbf{unnamed parameter}"
 }
 function need(name) { if (!(name in V)) { printf "paper/macros.sh: no value %s (from data/ or published.tsv)\n", name > "/dev/stderr"; bad = 1; return 0 } return V[name] + 0 }
@@ -353,6 +354,11 @@ END {
       setu("d/fig10_dz_per_cycle_" RD[i] "_abs", abs_(V["fig-10/dz_com_per_cycle_" RD[i]]), "R")
       put("d/fig10_vs_pub_" RD[i], r >= 1 ? "$" fmt(sprintf("%.3g", r)) "$ times" : "a factor $" fmt(sprintf("%.3g", 1 / r)) "$ less than")
     }
+    # the alpha step study: the differences between the runs with 1, 1/2 and 1/4 of the steps
+    if ("fig-10/dz_com_per_cycle_half_steps" in V && "fig-10/dz_com_per_cycle_quarter_steps" in V) {
+      setu("d/fig10_da_diff12", V["fig-10/dz_com_per_cycle"] - V["fig-10/dz_com_per_cycle_half_steps"], "R")
+      setu("d/fig10_da_diff24", V["fig-10/dz_com_per_cycle_half_steps"] - V["fig-10/dz_com_per_cycle_quarter_steps"], "R")
+    }
     if ("fig-10/dz_com_per_cycle_release_max" in V && V["fig-10/dz_com_per_cycle_instability"] != 0)
       setd("d/fig10_release_growth", abs_(V["fig-10/dz_com_per_cycle_release_max"] / V["fig-10/dz_com_per_cycle_instability"]))
     if ("fig-10-eps-area/dz_com_per_cycle" in V) {
@@ -447,14 +453,20 @@ END {
       n = split(line, c, /[ \t]+/); if (n < 3 || c[3] != 2) continue
       best = -1; bx = 1e30
       for (j = 1; j <= nbd; j++) if (abs_(BX[j] - c[1]) < bx) { bx = abs_(BX[j] - c[1]); best = j }
-      if (best > 0 && bx < l0 && abs_(c[2] - BZ[best]) < l0) nin_++; else { non++; if (c[2] + 0 < 0) nbelow_++ }
+      if (best > 0 && bx < l0 && abs_(c[2] - BZ[best]) < l0) nin_++; else { non++; if (c[2] + 0 < 0) { nbelow_++; VX[nbelow_] = c[1] + 0; VZ[nbelow_] = c[2] + 0 } }
     }
     close(file)
+    # a vortex ring cuts the plane y = 0 in two centres mirror to each other (x -> -x, the same z):
+    # the off-sheet centres below the centre of mass that have such a partner, within one spacing
+    tolr = l0 > 0.05 ? l0 : 0.05
+    for (j = 1; j <= nbelow_; j++) for (k = j + 1; k <= nbelow_; k++)
+      if (abs_(VX[j] + VX[k]) < tolr && abs_(VZ[j] - VZ[k]) < tolr && VX[j] * VX[k] < 0 && PH6[i] ~ /^disk/) npair++
     setd("d/fig14_" PH6[i] "_vortices_in_sheet", nin_); setd("d/fig14_" PH6[i] "_vortices_off_sheet", non)
     if (PH6[i] ~ /^disk/) { stag_below += nb; voff += non; vin += nin_; vbelow += nbelow_ }
     nbelow_ = 0
   }
-  setd("d/fig14_stagnation_below", stag_below > 0); setd("d/fig14_vortex_off_sheet", vbelow > 0); setd("d/fig14_disk_vortices_below", vbelow)
+  setd("d/fig14_stagnation_below", stag_below > 0); setd("d/fig14_vortex_off_sheet", npair > 0); setd("d/fig14_disk_vortices_below", vbelow)
+  setd("d/fig14_disk_vortex_pairs_below", npair)
   put("d/fig14_stagnation_words", stag_below > 0 ? "reproduces: a saddle lies below the centre of mass (last column)" : "does not reproduce: no saddle of the in-plane flow lies below the disk at any of the three instants")
   # fig 11: alpha_c,f against h from the eigenvalue root, when the runs record it
   if ("fig-11/exponent_alpha_c_f_h" in V) put("d/fig11_alpha_cf_words", "the root of the flat state\047s eigenvalue gives $\\alpha_{c,f}-1\\propto h^{" fmt(V["fig-11/exponent_alpha_c_f_h"]) "}$")

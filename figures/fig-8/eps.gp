@@ -38,7 +38,7 @@ do for [ti = 1:2] {
   # (b) the barriers
   set tmargin at screen 0.50; set bmargin at screen 0.12
   set format x '10^{%L}'
-  set xlabel 'attraction depth ε  [k_{out} R_{out}^{-2}]'
+  set xlabel 'attraction depth ε, an energy per area  [k_{out} R_{out}^2 / R_{out}^2]'
   set ylabel 'largest barrier ΔE  [k_{out} R_{out}^2]'
   set label 1 '(b)' at screen 0.02, graph 1.0 left font fnt(11)
   set yrange [b_lo:b_hi]

@@ -10,7 +10,7 @@ do for [ti = 1:2] {
   fscale = font_scale(ti, 14); psc = point_scale(ti, 14)
   set logscale xy
   set format x '10^{%L}'
-  set xlabel 'attraction depth ε  [k_{out} R_{out}^{-2}]'
+  set xlabel 'attraction depth ε, an energy per area  [k_{out} R_{out}^2 / R_{out}^2]'
   set ylabel 'α_{c,f} − 1'
   set title sprintf("Whole-disk attraction, γ_{FvK} = 10^4, σ = 0.01 R  (%s quality)", quality) font ''.fnt(9)
   set key top left font ''.fnt(8) spacing 1.2

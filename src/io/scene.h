@@ -53,7 +53,7 @@ typedef struct {
     int frame_slope;    /* 0 "pinned": the frame holds the rim vertices' positions (slope free);
                          * 1 "clamped": also the ring next to the rim (slope held flat); default "pinned" */
     int attraction;     /* bool: Lennard-Jones-type attraction of the central region to the frame, default false */
-    double lj_epsilon;  /* depth of v_pot per unit area [k_out R_out^-2] (AMBIGUITIES 1), [0, 1], default 7.3e-7 */
+    double lj_epsilon;  /* depth of v_pot, an energy per unit area [k_out R_out^2 / R_out^2] (the report's open choice 1), [0, 1], default 7.3e-7 */
     double lj_sigma;    /* range sigma [R_out], (0, 1], default 0.01 */
     double R_c;         /* radius of the attractive region A_c [R_out], (0, 1], default 0.2 */
     int lj_weight_star; /* 0 "vertex_area": w_i = A_i/3 (as the bending energy); 1 "star_area": w_i = A_i (eq. as printed) */

@@ -447,12 +447,12 @@ static int write_critical(sd_h5 *h, const sd_params *p, double *const *col, int 
     int rc = 0;
     const char *nm[CRIT_NCOL] = {"n_B", "k_ratio", "kappa_from_in", "gamma_FvK", "alpha_c", "alpha_c_minus_1_times_gamma", "evaluations",
                             "epsilon", "alpha_c_theory_printed", "alpha_c_theory_plane_stress"};
-    const char *un[CRIT_NCOL] = {"1", "1", "1", "1", "1", "1", "1", "k_out R^-2", "1", "1"};
+    const char *un[CRIT_NCOL] = {"1", "1", "1", "1", "1", "1", "1", "k_out", "1", "1"};
     const char *ds[CRIT_NCOL] = {"boundary vertices", "k_in/k_out", "1 if kappa_B is defined with Y_2D of k_in, 0 if of k_out",
                             "Foppl-von Karman number", "critical swelling factor (the flat state loses stability)",
                             "(alpha_c - 1) gamma_FvK; free-disk plate theory: 3.83^2 = 14.67",
                             "stability evaluations (relaxation + Hessian) used by the root finder",
-                            "attraction depth (0 without attraction)",
+                            "attraction depth, an energy per area (k_out R^2 / R^2; 0 without attraction)",
                             "1 + 2 sqrt(kappa_B v''(0))/Y_2D, whole-area attraction, as printed",
                             "the same with the plane-stress pre-stress Y_2D (alpha-1)/(1-nu)"};
     char path[64];
