@@ -421,7 +421,13 @@ figures/fig-9/$(QUALITY)/fig-9.pdf figures/fig-9/$(QUALITY)/fig-9.png &: figures
 # Figs 1, 2, 3, 7, 12: the paper's illustrations, rendered from our outputs
 include figures/renders.mk
 
-# Table 1 (gamma) comes from the same flow run as fig 14
+# Table 1 (gamma) comes from the same flow run as fig 14, and its disk's state 3 also read at
+# alpha_max (flow.state3 = "alpha_max": the dome as deswelling begins, the paper's "beginning of
+# phase 3->1"; the scene's state 3 is the first instant of the snap back)
+$(DATA)/fig-14-state3max.h5: figures/fig-14/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set flow.state3=alpha_max
 table-1: $(DATA)/table-1-results.tsv
-$(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv figures/table-1.sh data/published.tsv
+$(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv $(DATA)/fig-14-state3max-results.tsv \
+    figures/table-1.sh data/published.tsv
 	bash figures/table-1.sh $(DATA)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Table 1 (tbl:gamma) from the flow task's results: the six gamma values, next to the published
 # ones (data/published.tsv), as results TSV, plain text and a LaTeX fragment for the report.
-#   usage: figures/table-1.sh DATA_DIR   (reads DATA_DIR/fig-14-results.tsv, writes DATA_DIR/table-1*)
+#   usage: figures/table-1.sh DATA_DIR   (reads DATA_DIR/fig-14-results.tsv and, for the disk's state 3
+#   read at alpha_max, DATA_DIR/fig-14-state3max-results.tsv; writes DATA_DIR/table-1*)
 set -euo pipefail
 d=$1
 res=$d/fig-14-results.tsv
@@ -10,6 +11,9 @@ keys="gamma_bead9_12 gamma_bead9_23 gamma_bead9_31 gamma_disk_12 gamma_disk_23 g
 for k in $keys; do grep -q "^$k	" "$res" || { echo "table-1: $res has no $k" >&2; exit 1; }; done
 awk -F'\t' -v keys="$keys" 'BEGIN {n = split(keys, K, " "); for (i = 1; i <= n; i++) want[K[i]] = 1}
   ($1 in want) {print}' "$res" > "$d/table-1-results.tsv.tmp"
+r3=$d/fig-14-state3max-results.tsv
+grep -q "^gamma_disk_31	" "$r3" || { echo "table-1: $r3 has no gamma_disk_31" >&2; exit 1; }
+awk -F'\t' -v OFS='\t' '$1 == "gamma_disk_31" {$1 = "gamma_disk_31_alpha_max"; $4 = $4 ", the disk'"'"'s state 3 at alpha_max (deswelling begins)"; print}' "$r3" >> "$d/table-1-results.tsv.tmp"
 awk -F'\t' 'FNR == NR {if ($1 ~ /^table1_/) pub[substr($1, 8)] = $2; next}
   {ours[$1] = $2}
   END {

@@ -508,6 +508,17 @@ END {
     setd("d/f_max_high", 1 / (C * eta * gp ^ 1.5 / Yhi))
     # Re ~ rho R_out^2 / (eta tau_h) for the R_out = 30 um disk of the paper (it inserts R_out = 30 um)
     R30 = need("pub/hydrogel_diameter") * 1e-6
+    # the snaps: tau_h is the sum of the snap times of a cycle; the fastest motion is the snap up,
+    # whose own time sets the Reynolds number of the fastest flow
+    if ("fig-10/snap_up_time" in V && "fig-10/snap_down_time" in V && T > 0) {
+      Tu = V["fig-10/snap_up_time"]; Cu = Tu * (2 / sqrt(3)) / (sqrt(b) * g)
+      setd("d/tau_up_sim", Tu); setd("d/tau_down_sim", V["fig-10/snap_down_time"])
+      setd("d/tau_down_pct", 100 * V["fig-10/snap_down_time"] / T)
+      setu("d/tau_up_phys_low", Cu * eta * gp ^ 1.5 / Ylo, "s"); setu("d/tau_up_phys_high", Cu * eta * gp ^ 1.5 / Yhi, "s")
+      setd("d/Re_up_low", rho * R30 ^ 2 / (eta * Cu * eta * gp ^ 1.5 / Ylo)); setd("d/Re_up_high", rho * R30 ^ 2 / (eta * Cu * eta * gp ^ 1.5 / Yhi))
+      lo_ = V["d/Re_up_low"] < V["d/Re_up_high"] ? V["d/Re_up_low"] : V["d/Re_up_high"]; hi_ = V["d/Re_up_low"] < V["d/Re_up_high"] ? V["d/Re_up_high"] : V["d/Re_up_low"]
+      put("d/Re_up_words", lo_ > 1 ? "above 1 at both ends of the range of $Y_\\mathrm{3D}$" : (hi_ > 1 ? "above 1 at one end of the range of $Y_\\mathrm{3D}$, below at the other" : "below 1 over the whole range of $Y_\\mathrm{3D}$"))
+    }
     setd("d/Re_low", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Ylo))
     setd("d/Re_high", rho * R30 ^ 2 / (eta * C * eta * gp ^ 1.5 / Yhi))
     lo_ = V["d/Re_low"] < V["d/Re_high"] ? V["d/Re_low"] : V["d/Re_high"]; hi_ = V["d/Re_low"] < V["d/Re_high"] ? V["d/Re_high"] : V["d/Re_low"]

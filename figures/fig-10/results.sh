@@ -45,3 +45,25 @@ awk -v n1="$n1" -v n2="$n2" -v n4="$n4" 'function abs(x) {return x < 0 ? -x : x}
   printf "dalpha_richardson\t%.10g\tR\tRichardson estimate of the net per cycle at dalpha -> 0\n", r
   printf "dalpha_rel_error\t%.10g\t1\t|net - Richardson| / |Richardson| at the scene'"'"'s alpha step\n", abs(n1 - r) / abs(r)
 }'
+# the first cycle's net split by phase (continuation readings): each step between two rows of swim/
+# counted for the phase of the row it ends at: the snap up and the snap down (branch 2, the way up or
+# down), the dome growing and deflating (branch 1, alpha rising or falling), the flat branch (0)
+phases() {  # FILE SUFFIX WORDS
+  "$sd" export "$1" swim | awk -v sfx="$2" -v w="$3" '!/^#/ {
+      t = $1; a = $2; z = $3; b = $9
+      if (t > 1 + 1e-9) next
+      if (n++) {
+        dz = z - zp
+        if (b == 2) p = (t <= 0.5 ? "snap_up" : "snap_down"); else if (b == 1) p = (a > ap ? "dome_up" : "dome_down"); else p = "flat"
+        s[p] += dz
+      }
+      zp = z; ap = a
+    } END {
+      split("snap_up dome_up dome_down snap_down flat", P, " ")
+      split("the snap up|the dome growing to alpha_max|the dome deflating to its fold|the snap down|the flat branch, both ways", D, "|")
+      for (i = 1; i <= 5; i++) printf "dz_phase_%s%s\t%.10g\tR\tthe first cycle'"'"'s net during %s, %s\n", P[i], sfx, s[P[i]] + 0, D[i], w
+    }'
+}
+phases "$d/fig-10.h5" "" "released at alpha_c,f"
+phases "$d/fig-10-release-c2f.h5" _release_c2f "released where the paper protocol snaps"
+phases "$d/fig-10-release-max.h5" _release_max "released at alpha_max"

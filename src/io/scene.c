@@ -56,6 +56,7 @@ static const char *const seed_mode_names[] = {"axisymmetric", "lowest", "nonaxis
 static const char *const release_names[] = {"instability", "alpha", "max", "paper", "fraction", NULL};
 static const char *const kappa_names[] = {"k_out", "k_in", NULL};
 static const char *const swell_names[] = {"inner_outer", "homogeneous", NULL};
+static const char *const state3_names[] = {"snap_back", "alpha_max", NULL};
 static const char *const weight_names[] = {"vertex_area", "star_area", NULL};
 static const char *const hold_names[] = {"pinned", "clamped", NULL};
 static const char *const snap_names[] = {"tolerance", "arrive", NULL};
@@ -235,6 +236,8 @@ static const pdef params[] = {
      "Disk: the start of a snapping phase is the instant its shape height has covered this fraction of the snap's change."},
     {"flow", "snap_mid", PT_DOUBLE, NULL, OFF(flow_snap_mid), 0, EXCL(0, 1), 0, 0.5, "",
      "Disk: state 2 (start of phase 2->3) is the instant the snap-up has covered this fraction of its height change."},
+    {"flow", "state3", PT_ENUM, state3_names, OFF(flow_state3), 0, NORANGE, 0, 0, "",
+     "the disk's state 3, \"the beginning of phase 3->1\": \"snap_back\", the dome at the first instant of its snap back to the flat state; \"alpha_max\", the dome at alpha_max as the deswelling begins (the relaxation velocities of the first alpha step down, the instant the paper's protocol has there)."},
     {"flow", "r_far", PT_DLIST, NULL, OFF(flow_r_far), OFF(n_r_far), INCL(1, 1e6), 0, 80, "R_out",
      "Radii of the spheres (about the centre of mass) on which the radial flow is expanded in Legendre polynomials, ascending; the largest gives p2."},
 

@@ -25,6 +25,8 @@ typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TAS
  * below hold them as int; energy.h, stokes.h and modes.h name swelling.mode, stokes.mobility and
  * swim.seed_mode). */
 typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
+/* flow.state3 (the order of its names in scene.c) */
+typedef enum { SD_STATE3_SNAP_BACK = 0, SD_STATE3_ALPHA_MAX = 1 } sd_flow_state3;
 typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5, SD_SWIM_KRAMERS = 6 } sd_swim_integrator;
 typedef enum { SD_PROFILE_RAMP = 0, SD_PROFILE_SINE = 1 } sd_swell_profile;
 typedef enum { SD_IMPERFECTION_BIAS = 0, SD_IMPERFECTION_SEED = 1 } sd_imperfection;
@@ -150,6 +152,7 @@ typedef struct {
     int flow_grid;          /* grid points per side, [5, 2001], default 121 */
     double flow_snap_start; /* fraction of a snap's height change that marks its start, default 0.05 */
     double flow_snap_mid;   /* fraction that marks state 2 in the snap-up, default 0.5 */
+    int flow_state3;        /* sd_flow_state3: the disk's state 3 */
     int n_r_far; double flow_r_far[SD_MAX_LIST]; /* far-field radii, ascending [R_out] */
 
     /* critical */

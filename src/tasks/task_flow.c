@@ -14,7 +14,8 @@
  *           the way down; state 1 is the instant the snap up's shape height has covered
  *           flow.snap_start of its change, state 2 the instant it has covered flow.snap_mid;
  *           state 3 is "the dome at the beginning of phase 3->1": the first instant of the snap
- *           back (dome -> flat), before the height has changed. Forces are the
+ *           back (dome -> flat), before the height has changed (flow.state3 = "snap_back"), or
+ *           the dome at alpha_max as the first alpha step down begins ("alpha_max"). Forces are the
  *           bead forces of the dynamics (elastic and attraction on free beads, the rigid-body
  *           constraint forces on the frame), velocities in k_out/eta.
  *
@@ -179,8 +180,9 @@ static int disk_snap(sd_swimmer *sw, const sd_params *p, const recorder *rec, in
         alphas[0] = alpha;
         *best_up = dh;
     } else {
-        /* state 3: the dome at the first instant of the snap back, before it flattens */
-        rc = disk_state(sw, rec, 0, alpha, &I[2], err, errlen);
+        /* state 3: the dome at the first instant of the snap back, before it flattens (or, with
+         * flow.state3 = "alpha_max", taken at alpha_max: only the snap back's size is kept) */
+        if (p->flow_state3 == SD_STATE3_SNAP_BACK) rc = disk_state(sw, rec, 0, alpha, &I[2], err, errlen);
         alphas[1] = alpha;
         *best_down = -dh;
     }
@@ -249,6 +251,17 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
         double alpha = sd_swim_step_alpha(p, k);
         sd_model_set_alpha(md, alpha);
         memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
+        if (p->flow_state3 == SD_STATE3_ALPHA_MAX && k == p->swim_steps + 1) {
+            /* state 3 at alpha_max: the dome as the first alpha step down begins */
+            double U[3];
+            if (sd_swimmer_velocity(sw, I[2].v, U, I[2].f, NULL)) { snprintf(err, errlen, "disk velocities at alpha_max failed (energy not finite)"); rc = 1; break; }
+            for (int i = 0; i < m->nv; i++) for (int c = 0; c < 3; c++) I[2].v[3 * i + c] += U[c];
+            sd_swimmer_positions(sw, I[2].x);
+            instant_com(&I[2]);
+            I[2].t = 0;
+            I[2].alpha = alpha;
+            I[2].height = sd_swimmer_height(sw);
+        }
         if (p->kick_every || k == 1) sd_swimmer_kick(sw, p->delta_max, rng);
         sd_relax_dyn_info inf;
         int nsnap = 0;

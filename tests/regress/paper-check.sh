@@ -43,6 +43,8 @@ defined=$(grep -o '^\\sdset{[^}]*}' "$res" | sed 's/^\\sdset{//; s/}$//' | sort 
 undef=$(comm -23 <(echo "$names") <(echo "$defined"))
 n=$(echo "$names" | wc -l)
 [ -z "$undef" ] && ok "all $n values named in paper/ are defined in $res" || bad "named in paper/ but not in $res: $(echo $undef)"
+nov=$(grep -c '^Overfull' "$log")
+[ "$nov" -eq 0 ] && ok "no overfull box in the report" || bad "$nov overfull boxes in $log: $(grep -m 3 '^Overfull' "$log" | tr '\n' ' ')"
 grep -q -E 'undefined|Undefined' "$log" && bad "undefined references in $log" || ok "no undefined reference or citation in $log"
 
 # a value that is not there stops LaTeX (and so the build); a defined one does not
@@ -188,6 +190,29 @@ if [ -s "$rows" ]; then
   [ -z "$rb" ] && ok "all $(($(wc -l < "$rows") - 1)) comparison rows compare like with like (unit, per cycle or total); every outcome row has its section and convergence" \
     || bad "comparison rows: $rb"
 else bad "$rows missing"; fi
+# no conclusion that a comparison contradicts: a sentence saying that no reading gives the published
+# distance while a comparison row of such a reading holds (the claims and their rows below)
+claimbad() {  # PROSE.txt ROWS.tsv: prints each claim the rows contradict
+  local prose=$1 rows=$2
+  while IFS='|' read -r phrase keys; do
+    tr '\n' ' ' < "$prose" | tr -s ' ' | grep -q -i -F "$phrase" || continue
+    for k in $keys; do
+      awk -F'\t' -v k="$k" '$1 == k && $11 == 1 {f = 1} END {exit !f}' "$rows" && echo "\"$phrase\" while $k holds"
+    done
+  done <<'CLAIMS'
+not found a protocol that gives the published distance|fig10_dzcycle fig10_dzcycle_max fig10_dzcycle_paper
+no reading gives the published distance|fig10_dzcycle fig10_dzcycle_max fig10_dzcycle_paper
+does not reproduce the published distance|fig10_dzcycle fig10_dzcycle_max fig10_dzcycle_paper
+CLAIMS
+}
+if [ -s "$rows" ] && [ -s "$tmp/txt/prose.txt" ]; then
+  cb=$(claimbad "$tmp/txt/prose.txt" "$rows")
+  [ -z "$cb" ] && ok "no conclusion in the prose contradicts a comparison row that holds" || bad "conclusions against their rows: $cb"
+else bad "no prose or comparison rows to check the conclusions against"; fi
+printf 'We have not found a protocol that gives the published\ndistance; the paper does not say.\n' > "$tmp/claim.txt"
+printf 'key\tclass\tours\tou\tob\tpub\tpu\tpb\tconv\tsec\tok\nfig10_dzcycle_max\toutcome\td/x\tR\tper cycle\td/y\tR\tper cycle\tc\tsec:fig10\t1\n' > "$tmp/claimrows.tsv"
+[ -n "$(claimbad "$tmp/claim.txt" "$tmp/claimrows.tsv")" ] && ok "a conclusion contradicted by a holding row is caught (fixture)" || bad "the conclusion check passes a contradicted claim"
+
 # a faulty compare table (the old headline row: our per-cycle distance against the published
 # ten-cycle one, and an outcome row without a convergence statement) is caught
 { head -n 1 <(grep '^key' paper/compare.tsv)
