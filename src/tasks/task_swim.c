@@ -1,10 +1,13 @@
-/* The "swim" task (fig 10): quasi-static swelling cycles of the framed disk in a viscous fluid.
+/* The "swim" task (fig 10): swelling cycles of the framed disk in a viscous fluid, by the protocol
+ * swim.integrator names (the table at the end: the stepped protocols of this file, and the
+ * continuation, dynamic, brownian and kramers protocols of swim_cont.h). The driver makes the
+ * swimmer and the snap-frame recorder and writes what every protocol shares.
  *
- * Each cycle steps alpha from 1 to alpha_max and back in swim.steps steps each way. The swelling
- * clock advances T_sw/(2 steps) per step; within a step the disk relaxes by Stokesian dynamics
- * until sum_i |f_i| < force_tol, and the hydrodynamic time this takes is recorded apart
+ * The stepped protocols step alpha from 1 to alpha_max and back in swim.steps steps each way. The
+ * swelling clock advances T_sw/(2 steps) per step; within a step the disk relaxes by Stokesian
+ * dynamics until sum_i |f_i| < force_tol, and the hydrodynamic time this takes is recorded apart
  * (tau_h = its sum over a cycle), since the paper assumes tau_h << T_sw (AMBIGUITIES.md point 12).
- * The snap protocol is explicit (point 16): a zero-mean random kick of size relax.delta_max before
+ * Their snap protocol is explicit (point 16): a zero-mean random kick of size relax.delta_max before
  * every alpha step (or only the first), so where the snap happens depends on the kick size and on
  * force_tol, and both are recorded.
  */
@@ -79,9 +82,6 @@ static int write_common(sd_h5 *h, const sd_params *p, const sd_mesh *m, const sd
     return rc;
 }
 
-/* The protocols that step alpha (euler, rkf45, quasistatic, and the paper's: quasistatic with the
- * continuation scene's keys): every alpha step of every cycle, the disk relaxed or its snap
- * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. */
 /* what the stepped protocols' results need */
 typedef struct {
     double *const *col;   /* the swim/ columns, N rows */
@@ -168,6 +168,9 @@ static int write_stepped_output(sd_h5 *h, const sd_swim_env *env, const stepped_
     return rc;
 }
 
+/* The protocols that step alpha (euler, rkf45, quasistatic, and the paper's: quasistatic with the
+ * continuation scene's keys): every alpha step of every cycle, the disk relaxed or its snap
+ * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. */
 static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
