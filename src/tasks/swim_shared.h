@@ -42,6 +42,36 @@ void sd_swim_snap_obs(void *ctx, const sd_swimmer *sw, double t, const double *v
  * g is 3 nv scratch. */
 void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, double *strain, double *force, double *eatt);
 
+/* The cycles of a protocol that integrates one cycle at a time (continuation, dynamic), run by
+ * sd_swim_cycles: the protocol integrates cycle cy from the swimmer's state, appending rows to its
+ * columns, and gives its own per-cycle quantity; the driver measures the net and the return to
+ * the cycle's start, and once a cycle has returned to its start to 1e-7 R (the periodic stroke),
+ * with swim.periodic the later cycles are that stroke again, its rows translated by its net. */
+typedef struct {
+    void *s;                     /* the protocol's state, for integrate */
+    int (*integrate)(void *s, int cy, double *xc, char *err, size_t errlen); /* 0, or non-zero (err) */
+    double **col;                /* its columns (ncol), *n rows, *cap allocated */
+    int ncol, *n, *cap;
+    int t_col, z_col, time_col;  /* t / T_sw, z_CoM, and the time column (-1: none) */
+    double period;               /* the time a cycle takes in time_col */
+    int first_row_in_cycle;      /* 1: the run's first row belongs to cycle 1 (a repeat copies it too) */
+    int repeat_steps;            /* progress steps a repeated cycle counts */
+    int n3;                      /* the swimmer's shape coordinates (3 nv) */
+} sd_cycler;
+
+typedef struct {
+    int integrated;              /* cycles integrated */
+    int periodic;                /* the periodic stroke's cycle (-1: none returned to its start) */
+    double ret_first, ret_periodic, ret_last; /* return errors of cycle 1, the periodic cycle, the last integrated [R] */
+    int *cstart;                 /* cycles + 1: the row before each cycle's first (cstart[cycles]: the last row) */
+} sd_cycles_info;
+
+/* The p->cycles cycles of C: the nets into cyc, the protocol's quantities into xc (a repeated cycle:
+ * the periodic stroke's), I filled (I->cstart: p->cycles + 1 ints, the caller's). Returns 0, or
+ * non-zero (err). */
+int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd_cycler *C, double *cyc, double *xc, sd_cycles_info *I, char *err,
+                   size_t errlen);
+
 /* What every swim protocol writes of its run: the swim/ columns (ncol series of rows rows: name,
  * unit and description each) and cycles/ (cycle, dz_com, and the protocol's own per-cycle series
  * xname: x, xunit, xdesc). Returns 0, or non-zero (sd_h5_error; out of memory too). */

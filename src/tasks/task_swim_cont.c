@@ -597,6 +597,20 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
     return rc;
 }
 
+/* Cycle cy of the continuation protocol (sd_cycler's integrate); *xc: the hydrodynamic time of its
+ * snaps. Returns 0, or non-zero (err). */
+static int cont_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
+{
+    cont_t *c = s;
+    const int start = c->n;
+    c->cycle = cy;
+    if (cycle(c)) { snprintf(err, errlen, "cycle %d: %s", cy + 1, c->err); return 1; }
+    double tau = 0;
+    for (int r = start; r < c->n; r++) tau += c->col[C_TAU][r];
+    *xc = tau;
+    return 0;
+}
+
 int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
@@ -628,41 +642,14 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     sd_swimmer_set_progress(c.sw, c.pr);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
-    int row0 = 0, integrated = 0;
-    double ret_err = NAN;
-    double *xstart = malloc(sizeof(double) * (size_t)c.n3);
-    if (!xstart) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    memcpy(xstart, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
-    for (c.cycle = 0; c.cycle < p->cycles; c.cycle++) {
-        int start = c.n;
-        double z0 = c.n > 0 ? c.col[C_ZCOM][c.n - 1] : 0.0;
-        if (c.cycle > 0 && p->periodic && ret_err < 1e-7) {
-            /* swim.periodic: the shape is back where cycle 1 started, the protocol has no noise and the
-             * energy and the mobility do not depend on the swimmer's position, so this cycle is cycle 1
-             * again, translated by its net displacement */
-            if (sd_columns_reserve(c.col, C_NCOL, c.n + row0, &c.cap, 512)) { snprintf(err, errlen, "out of memory"); rc = 1; free(xstart); goto done; }
-            for (int r = 0; r < row0; r++) {
-                for (int k = 0; k < C_NCOL; k++) c.col[k][c.n + r] = c.col[k][r];
-                c.col[C_T][c.n + r] += c.cycle;
-                c.col[C_ZCOM][c.n + r] += c.cycle * cyc[0];
-            }
-            c.n += row0;
-            const double dZ[3] = {0.0, 0.0, cyc[0]};
-            sd_swimmer_translate(c.sw, dZ);
-        } else {
-            if (cycle(&c)) { snprintf(err, errlen, "cycle %d: %s", c.cycle + 1, c.err); rc = 1; free(xstart); goto done; }
-            integrated++;
-        }
-        cyc[c.cycle] = c.col[C_ZCOM][c.n - 1] - z0;
-        for (int r = start; r < c.n; r++) tauc[c.cycle] += c.col[C_TAU][r];
-        if (c.cycle == 0) {
-            row0 = c.n;
-            const double *xe = sd_swimmer_shape(c.sw);
-            ret_err = 0;
-            for (int k = 0; k < c.n3; k++) ret_err = fmax(ret_err, fabs(xe[k] - xstart[k]));
-        }
-    }
-    free(xstart);
+    int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
+    if (!cstart) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};
+    sd_cycles_info ci = {.cstart = cstart};
+    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { free(cstart); rc = 1; goto done; }
+    const int row0 = cstart[1] + 1, integrated = ci.integrated;
+    const double ret_err = ci.ret_first;
+    free(cstart);
     if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);

@@ -536,27 +536,6 @@ static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rin
     return 0;
 }
 
-/* Cycle cy as the periodic stroke of cycle pc again (its rows cstart[pc]..cstart[pc + 1]),
- * translated by its net; per progress steps. Returns 0, or non-zero (out of memory). */
-static int repeat_stroke(dyn_t *c, const int *cstart, int pc, int cy, double *cyc, double *tauc, int per)
-{
-    const sd_params *p = c->p;
-    const int r0 = cstart[pc], r1 = cstart[pc + 1];
-    if (sd_columns_reserve(c->col, D_NCOL, c->n + (r1 - r0), &c->cap, 1024)) return 1;
-    const double dz0 = c->col[D_ZCOM][c->n - 1] - c->col[D_ZCOM][r0];
-    for (int r = r0 + 1; r <= r1; r++, c->n++) {
-        for (int k = 0; k < D_NCOL; k++) c->col[k][c->n] = c->col[k][r];
-        c->col[D_T][c->n] += cy - pc;
-        c->col[D_TIME][c->n] += (cy - pc) * p->T_sw;
-        c->col[D_ZCOM][c->n] += dz0;
-    }
-    const double dZ[3] = {0.0, 0.0, cyc[pc]};
-    sd_swimmer_translate(c->sw, dZ);
-    cyc[cy] = cyc[pc];
-    tauc[cy] = tauc[pc];
-    for (int g = 0; g < per; g++) sd_progress_step(c->pr, "periodic: the stroke repeated");
-    return 0;
-}
 
 /* The dynamic protocol's output: the swim/ columns, cycles/, the first cycle's shapes, the
  * imperfection and the results (o completed with the first cycle's largest heights). Returns 0, or
@@ -590,6 +569,52 @@ static void save_shape(dyn_t *c, int g, int per, double *pos, double *fld, doubl
     sd_swim_vertex_fields(c->md, sd_swimmer_shape(c->sw), c->xs, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
     sal[g] = c->md->alpha;
     stt[g] = (double)g / per;
+}
+
+/* what one cycle of the dynamic protocol needs besides its state */
+typedef struct {
+    dyn_t *c;
+    sd_bdf *bdf;
+    const sd_rings *rings;
+    double *pos, *fld, *sal, *stt; /* the first cycle's shapes on the output grid */
+    int ns, per;                   /* shapes saved; grid points per cycle */
+    double dgrid, w_cycles;        /* the grid step in time; the wall time of the integrated cycles */
+} dyn_cycle_t;
+
+/* Cycle cy of the dynamic protocol (sd_cycler's integrate): BDF steps to every grid point of the
+ * cycle, a row per accepted step; the first cycle's shapes and snap frames recorded. *xc: its BDF
+ * steps. Returns 0, or non-zero (err). */
+static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
+{
+    dyn_cycle_t *d = s;
+    dyn_t *c = d->c;
+    const sd_params *p = c->p;
+    const int per = d->per;
+    const double wc = omp_get_wtime();
+    const long st0 = sd_bdf_steps(d->bdf);
+    if (cy == 0) { save_shape(c, 0, per, d->pos, d->fld, d->sal, d->stt); d->ns = 1; }
+    for (int g = 1; g <= per; g++) {
+        const double tg = (cy * per + g) * d->dgrid;
+        double t = c->col[D_TIME][c->n - 1], hs;
+        while (t < tg) {
+            char e[512];
+            if (sd_bdf_step(d->bdf, tg, &t, &hs, e, sizeof e)) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c->md->alpha, e); return 1; }
+            if (sd_bdf_steps(d->bdf) - st0 > p->max_steps) {
+                snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); return 1;
+            }
+            if (add_row(c, t, hs)) { snprintf(err, errlen, "%s", c->err); return 1; }
+            if (cy == 0) frame(c, t, 0);
+        }
+        if (cy == 0 && 2 * g == per) c->axi_amax = sd_mode_axisymmetry(d->rings, sd_swimmer_shape(c->sw));
+        if (cy == 0) { save_shape(c, g, per, d->pos, d->fld, d->sal, d->stt); d->ns = g + 1; }
+        char what[160];
+        snprintf(what, sizeof what, "cycle %d alpha=%.5f z_com=%.4e dz=%.4f (%ld BDF steps)", cy + 1, c->md->alpha, c->col[D_ZCOM][c->n - 1], c->col[D_DZ][c->n - 1],
+                 sd_bdf_steps(d->bdf) - st0);
+        sd_progress_step(c->pr, what);
+    }
+    d->w_cycles += omp_get_wtime() - wc;
+    *xc = (double)(sd_bdf_steps(d->bdf) - st0);
+    return 0;
 }
 
 int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
@@ -641,50 +666,12 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
     memcpy(c.xlast, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
     if (c.rec) frame(&c, 0.0, 1);
-    int ns = 0, periodic_cycle = -1, integrated = 0;
-    double ret_err = NAN, ret_last = NAN, w_cycles = 0;
-    const double dgrid = p->T_sw / per;
-    for (int cy = 0; cy < p->cycles; cy++) {
-        cstart[cy] = c.n - 1; /* the row of the cycle's start (the last row of the previous cycle) */
-        if (periodic_cycle >= 0 && p->periodic) {
-            if (repeat_stroke(&c, cstart, periodic_cycle, cy, cyc, tauc, per)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-            continue;
-        }
-        const double wc = omp_get_wtime();
-        memcpy(xstart, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
-        const double z0 = c.col[D_ZCOM][c.n - 1];
-        const long st0 = sd_bdf_steps(bdf);
-        if (cy == 0) { save_shape(&c, 0, per, pos, fld, sal, stt); ns = 1; }
-        for (int g = 1; g <= per; g++) {
-            const double tg = (cy * per + g) * dgrid;
-            double t = c.col[D_TIME][c.n - 1], hs;
-            while (t < tg) {
-                char e[512];
-                if (sd_bdf_step(bdf, tg, &t, &hs, e, sizeof e)) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c.md->alpha, e); rc = 1; goto done; }
-                if (sd_bdf_steps(bdf) - st0 > p->max_steps) {
-                    snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); rc = 1; goto done;
-                }
-                if (add_row(&c, t, hs)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
-                if (cy == 0) frame(&c, t, 0);
-            }
-            if (cy == 0 && 2 * g == per) c.axi_amax = sd_mode_axisymmetry(&rings, sd_swimmer_shape(c.sw));
-            if (cy == 0) { save_shape(&c, g, per, pos, fld, sal, stt); ns = g + 1; }
-            char what[160];
-            snprintf(what, sizeof what, "cycle %d alpha=%.5f z_com=%.4e dz=%.4f (%ld BDF steps)", cy + 1, c.md->alpha, c.col[D_ZCOM][c.n - 1], c.col[D_DZ][c.n - 1],
-                     sd_bdf_steps(bdf) - st0);
-            sd_progress_step(c.pr, what);
-        }
-        integrated++;
-        w_cycles += omp_get_wtime() - wc;
-        cyc[cy] = c.col[D_ZCOM][c.n - 1] - z0;
-        tauc[cy] = (double)(sd_bdf_steps(bdf) - st0);
-        const double *xe = sd_swimmer_shape(c.sw);
-        double re = 0;
-        for (int k = 0; k < n3; k++) re = fmax(re, fabs(xe[k] - xstart[k]));
-        ret_last = re;
-        if (periodic_cycle < 0 && re < 1e-7) { periodic_cycle = cy; ret_err = re; }
-    }
-    cstart[p->cycles] = c.n - 1;
+    dyn_cycle_t dc = {&c, bdf, &rings, pos, fld, sal, stt, 0, per, p->T_sw / per, 0.0};
+    const sd_cycler C = {&dc, dyn_cycle, c.col, D_NCOL, &c.n, &c.cap, D_T, D_ZCOM, D_TIME, p->T_sw, 0, per, n3};
+    sd_cycles_info ci = {.cstart = cstart};
+    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { rc = 1; goto done; }
+    const int ns = dc.ns, periodic_cycle = ci.periodic, integrated = ci.integrated;
+    const double ret_err = ci.ret_periodic, ret_last = ci.ret_last, w_cycles = dc.w_cycles;
     if (periodic_cycle < 0)
         fprintf(stderr, "snapdisk: warning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
                 "the results are the last cycle's (raise swim.cycles)\n", p->cycles, ret_last);
