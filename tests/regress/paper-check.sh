@@ -2,7 +2,10 @@
 # make test, the report check: builds the reproduction report from draft-quality data
 # (`make QUALITY=draft paper`, which makes the draft data first if it is missing: ~6 min on a fresh
 # clone) and checks that every figure of the Makefile's FIGS is in it, that every value the report
-# sources name is in the generated macro file, and that a name that is not there stops the build.
+# sources name is in the generated macro file, and that a name that is not there stops the build;
+# then what a referee reads (figure numbers, raw text, zeros that are no rounding residue, paths
+# outside the project, make variables and fonts below 7 pt in figures, conclusions a holding row
+# contradicts, comparison rows of unlike sides), each check with a fixture it must catch.
 # Prints one "ok"/"FAIL" line per check and last "paper checks: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/../.."
