@@ -305,6 +305,7 @@ END {
       if ((p0 - th) * (p1 - th) < 0) cw = cw (cw != "" ? " and " : "") "between $\\gamma_\\mathrm{FvK}=" fmt(G[i - 1]) "$ and $" fmt(G[i]) "$"
     }
     put("d/fig6_cross_words", cw != "" ? "crosses the theory " cw : "stays on one side of the theory")
+    if (cw != "") put("d/fig6_trend", "crosses")
     if (ng >= 2) {
       plast = (V["fig-6/alpha_c_e_g" G[ng - 1] "_k1"] - 1) * G[ng - 1]
       setd("d/fig6_last_two_pct", 100 * abs_(pmax - plast) / th)
@@ -370,6 +371,7 @@ END {
     # against which a net is set: the model choices of the report, point 7)
     cc = need("pub/fig11_prefactor_c"); dz = need("fig-10/dz_snap")
     setd("d/fig10_cubic_prediction", cc * dz ^ 3)
+    if ("fig-10/dz_snap_release_max" in V) { setd("d/fig10_cubic_prediction_max", cc * V["fig-10/dz_snap_release_max"] ^ 3); U["d/fig10_cubic_prediction_max"] = "R" }
     setd("d/fig10_ours_c", abs_(need("fig-10/dz_com_per_cycle")) / dz ^ 3)
   }
   # fig 10: cycles whose dome snapped the other way (towards -z, against the papers assumption):
