@@ -85,7 +85,7 @@ tabs=$tmp/tables.tsv
   printf 'tab/tradeoff\t%s\tmake tradeoff\tlong\n' data/tradeoff.tsv
 } > "$tabs"
 
-cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/regress/paper-check.sh points it at a faulty copy)
+cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/paper-check.sh points it at a faulty copy)
 sumfile=${SD_SUMMARY:-paper/summary.tsv}
 rows=$tmp/compare-rows.tsv
 awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v figs="$figs" -v data="$d" '

@@ -15,7 +15,7 @@ declare -A skip=(
   [test-thermal]="a statistical check (600 trajectories, ~15 min), not a build"
   [clean]="removes the outputs the others need" [setup]="installs packages (part of every build)"
   ["golden REF=C"]="compares against another commit (tests/regress/golden-check.sh)"
-  [all]="built at draft by tests/regress/paper-check.sh (make QUALITY=draft paper) in make test"
+  [all]="built at draft by tests/paper-check.sh (make QUALITY=draft paper) in make test"
 )
 mapfile -t targets < <(grep -o '^| `make [^`]*`' docs/targets.md | sed 's/^| `make //; s/`$//')
 pass=0; fail=0; log=$(mktemp); trap 'rm -f "$log"' EXIT

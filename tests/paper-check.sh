@@ -8,7 +8,7 @@
 # contradicts, comparison rows of unlike sides), each check with a fixture it must catch.
 # Prints one "ok"/"FAIL" line per check and last "paper checks: N passed, N failed".
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/.."
 pass=0; fail=0
 ok() { echo "paper-check ok: $*"; pass=$((pass + 1)); }
 bad() { echo "paper-check FAIL: $*"; fail=$((fail + 1)); }
