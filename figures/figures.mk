@@ -112,8 +112,8 @@ $(DATA)/fig-10-results.tsv: figures/fig-10/results.sh $(DATA)/fig-10.h5 $(foreac
 # The release scan (not in the paper): fig 10's disk released at nine points from
 # alpha_c,f (fraction 0) to alpha_max (fraction 1); net per cycle against the height right after the snap.
 # Its end points are fig 10's own runs: the scene's reading (released at alpha_c,f) and release-max
-# (the same releases: runs of fraction 0 and 1, which the scan used to make, gave results equal to
-# theirs in every digit at draft and paper quality); the seven inner fractions are runs of their own.
+# (the same releases: runs of fraction 0 and 1 of their own give results equal to theirs in every
+# digit at draft and paper quality); the seven inner fractions are runs of their own.
 FIGREL_F := 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1
 figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA)/fig-10-release-max.h5,$(DATA)/fig-release-f$(1).h5))
 $(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -259,8 +259,8 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = 100 kPa\n", uh; \
 	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = 10 kPa\n", b * ul; \
 	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * uh}' \
-	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2; fi
-	if [ $* = 8 ]; then ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' \
+	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2 && \
+	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' \
 	    '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" {$$1 = $$1 "_kin"; $$4 = $$4 ", the material of fig 5 (k_in/k_out = 0.24, eps = 7.3e-7 k_in)"; print}' >> $@.tmp; fi
 	mv $@.tmp $@
 

@@ -292,11 +292,11 @@ END {
       if (a2 in V) setu("d/fig6_prefactor_k" KR[j] "_kappa_in", (V[a2] - 1) * gmax, "1")
     }
     U["d/fig6_prefactor_k1"] = "1"
-    # the trend of the one-material value with gamma_FvK: towards the theory or away from it
+    # the trend of the one-material value with gamma_FvK (d/fig6_trend, below): across the theory,
+    # towards it or away from it
     gmin = G[1]; th = need("pub/alpha_c_e_theory_prefactor")
     pmin = (V["fig-6/alpha_c_e_g" gmin "_k1"] - 1) * gmin; pmax = V["d/fig6_prefactor_k1"]
     setd("d/fig6_gamma_min", gmin); setd("d/fig6_prefactor_k1_gmin", pmin)
-    put("d/fig6_trend", abs_(pmax - th) < abs_(pmin - th) ? "approaches" : "moves away from")
     setd("d/fig6_dev_gmin_pct", 100 * (pmin - th) / th); setd("d/fig6_dev_gmax_pct", 100 * (pmax - th) / th)
     # what the one-material series does over gamma_FvK: where it crosses the theory, how its last two values differ
     cw = ""
@@ -305,7 +305,7 @@ END {
       if ((p0 - th) * (p1 - th) < 0) cw = cw (cw != "" ? " and " : "") "between $\\gamma_\\mathrm{FvK}=" fmt(G[i - 1]) "$ and $" fmt(G[i]) "$"
     }
     put("d/fig6_cross_words", cw != "" ? "crosses the theory " cw : "stays on one side of the theory")
-    if (cw != "") put("d/fig6_trend", "crosses")
+    put("d/fig6_trend", cw != "" ? "crosses" : (abs_(pmax - th) < abs_(pmin - th) ? "approaches" : "moves away from"))
     if (ng >= 2) {
       plast = (V["fig-6/alpha_c_e_g" G[ng - 1] "_k1"] - 1) * G[ng - 1]
       setd("d/fig6_last_two_pct", 100 * abs_(pmax - plast) / th)

@@ -158,9 +158,12 @@ smallfonts() {  # QUALITY [TEX...] (default the report's sections): prints "fig-
   local texs=("$@"); [ ${#texs[@]} -gt 0 ] || texs=(paper/sections/*.tex)
   cat "${texs[@]}" | grep -o -E '\\ourfig(tall)?(\[[^]]*\])?\{[^}]*\}' | sort -u | while read -r spec; do
     n=$(echo "$spec" | sed -E 's/.*\{([^}]*)\}$/\1/')
-    case $spec in \\ourfigtall*) frac=0.9; cap=695.7 ;;
-      *) frac=$(echo "$spec" | sed -E 's/^\\ourfig(\[([^]]*)\])?.*/\2/; s/\\(linewidth|textwidth)//'); frac=${frac:-0.9}; [ -n "$frac" ] || frac=1; cap=619.2 ;; esac
-    case $spec in *'[\linewidth]'*|*'[\textwidth]'*) frac=1 ;; esac
+    # the width: \ourfigtall 0.9 of the line; \ourfig its optional [F\linewidth] (F = 1 when bare), else 0.9
+    case $spec in
+      \\ourfigtall*) frac=0.9; cap=695.7 ;;
+      \\ourfig\[*) frac=$(echo "$spec" | sed -E 's/^\\ourfig\[([0-9.]*)\\(linewidth|textwidth)\].*/\1/'); frac=${frac:-1}; cap=619.2 ;;
+      *) frac=0.9; cap=619.2 ;;
+    esac
     pdf=figures/fig-$n/$q/fig-$n.pdf
     [ -s "$pdf" ] || { echo "fig-$n: $pdf missing"; continue; }
     read -r w h < <(pdfinfo "$pdf" | awk '/^Page size:/ {print $3, $5}')

@@ -352,7 +352,7 @@ static int in_list(const char *const *list, const char *s)
     return -1;
 }
 
-/* Keys that have another name now: the old name, the new one */
+/* Former key names, each refused with the key that takes its place */
 static const char *const renamed[][2] = {
     {"frame.clamped", "frame.enabled"},
     {"sweep.newton_tol", "continuation.newton_tol"},

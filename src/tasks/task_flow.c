@@ -143,20 +143,26 @@ static int rec_pick(const recorder *r, double frac)
     return r->len - 1;
 }
 
-/* the instant k of the recording into I (allocated for nv beads) */
-static int disk_state(sd_swimmer *sw, const recorder *r, int k, double alpha, instant *I, char *err, size_t errlen)
+/* the swimmer's present state as an instant I (allocated for its beads): lab velocities, forces,
+ * positions; t, alpha and the shape height as given */
+static int swimmer_instant(sd_swimmer *sw, double t, double alpha, double height, instant *I, char *err, size_t errlen)
 {
-    const int nv = r->n3 / 3;
-    sd_swimmer_set_state(sw, r->xr + (size_t)k * r->n3, r->Z + 3 * k);
     double U[3];
     if (sd_swimmer_velocity(sw, I->v, U, I->f, NULL)) { snprintf(err, errlen, "disk velocities failed (energy not finite)"); return 1; }
-    for (int i = 0; i < nv; i++) for (int c = 0; c < 3; c++) I->v[3 * i + c] += U[c];
+    for (int i = 0; i < I->n; i++) for (int c = 0; c < 3; c++) I->v[3 * i + c] += U[c];
     sd_swimmer_positions(sw, I->x);
     instant_com(I);
-    I->t = r->t[k];
+    I->t = t;
     I->alpha = alpha;
-    I->height = r->h[k];
+    I->height = height;
     return 0;
+}
+
+/* the instant k of the recording into I */
+static int disk_state(sd_swimmer *sw, const recorder *r, int k, double alpha, instant *I, char *err, size_t errlen)
+{
+    sd_swimmer_set_state(sw, r->xr + (size_t)k * r->n3, r->Z + 3 * k);
+    return swimmer_instant(sw, r->t[k], alpha, r->h[k], I, err, errlen);
 }
 
 /* After alpha step k whose integration rec recorded: if it is the steepest rise (way up) or fall
@@ -253,14 +259,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
         memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
         if (p->flow_state3 == SD_STATE3_ALPHA_MAX && k == p->swim_steps + 1) {
             /* state 3 at alpha_max: the dome as the first alpha step down begins */
-            double U[3];
-            if (sd_swimmer_velocity(sw, I[2].v, U, I[2].f, NULL)) { snprintf(err, errlen, "disk velocities at alpha_max failed (energy not finite)"); rc = 1; break; }
-            for (int i = 0; i < m->nv; i++) for (int c = 0; c < 3; c++) I[2].v[3 * i + c] += U[c];
-            sd_swimmer_positions(sw, I[2].x);
-            instant_com(&I[2]);
-            I[2].t = 0;
-            I[2].alpha = alpha;
-            I[2].height = sd_swimmer_height(sw);
+            if (swimmer_instant(sw, 0.0, alpha, sd_swimmer_height(sw), &I[2], err, errlen)) { rc = 1; break; }
         }
         if (p->kick_every || k == 1) sd_swimmer_kick(sw, p->delta_max, rng);
         sd_relax_dyn_info inf;
