@@ -29,8 +29,8 @@ export OMP_WAIT_POLICY
 .DELETE_ON_ERROR:
 .SUFFIXES:
 # Data and figures are never deleted as intermediates (every rule there writes a .tmp and renames
-# it, so nothing half-written can remain). Not `.SECONDARY:`, which made every file intermediate: a
-# lost dataset, export or results table was then not rebuilt while the figure was newer.
+# it, so nothing half-written can remain). Not `.SECONDARY:`, which would make every file
+# intermediate: a lost dataset, export or results table would not be rebuilt while the figure is newer.
 .PRECIOUS: data/% figures/%
 
 SHELL := bash
@@ -72,7 +72,7 @@ help:
 # longest single run, fig 10's paper protocol, is started first (ALL_FIRST), and fig 10 itself
 # comes after figs 5 and 8: at paper quality, by the time the walk reaches the run that needs the
 # paper protocol's snap point (release-c2f), the paper protocol is done, and that run starts then
-# instead of after the whole walk (measured: at 841 s of 1278, where it had started at 1308 of 1355).
+# instead of after the whole walk.
 ALL_FIRST := $(DATA)/fig-10-paper.h5
 ALL_ORDER := 5 8 10 14 6 11 release rate thermal 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
