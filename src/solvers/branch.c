@@ -21,6 +21,7 @@ struct sd_branch {
     int *held;
     double w;
     double *g, *ga, *a, *bv, *xw, *gp;
+    double *yq, *yd; /* 3 nv + 1: the corrector's iterate and step in (x, alpha) */
     int hess_ok;    /* the workspace holds a factored Hessian (of some nearby point) */
     int final_hess; /* Newton ends with the Hessian of its converged point */
 };
@@ -29,7 +30,7 @@ void sd_branch_free(sd_branch *b)
 {
     if (!b) return;
     sd_hess_free(b->h);
-    free(b->held); free(b->g); free(b->ga); free(b->a); free(b->bv); free(b->xw); free(b->gp);
+    free(b->held); free(b->g); free(b->ga); free(b->a); free(b->bv); free(b->xw); free(b->gp); free(b->yq); free(b->yd);
     free(b);
 }
 
@@ -43,9 +44,9 @@ sd_branch *sd_branch_create(sd_model *md, const int *held)
     b->final_hess = 1;
     b->h = sd_hess_create(md->mesh);
     b->held = calloc((size_t)b->n3, sizeof(int));
-    double **v[6] = {&b->g, &b->ga, &b->a, &b->bv, &b->xw, &b->gp};
+    double **v[8] = {&b->g, &b->ga, &b->a, &b->bv, &b->xw, &b->gp, &b->yq, &b->yd};
     int bad = !b->h || !b->held;
-    for (int k = 0; k < 6; k++) { *v[k] = malloc(sizeof(double) * (size_t)b->n3); bad |= !*v[k]; }
+    for (int k = 0; k < 8; k++) { *v[k] = malloc(sizeof(double) * ((size_t)b->n3 + 1)); bad |= !*v[k]; }
     if (bad) { sd_branch_free(b); return NULL; }
     sd_branch_hold(b, held);
     return b;
@@ -104,39 +105,70 @@ static double dotw(const sd_branch *b, const double *u, const double *v)
     return b->w * s;
 }
 
+/* A Newton step d from x along which the merit |F| (F the residual of evaluate) falls: full steps
+ * first, halved down to 2^-10 while |F(x + t d)| > (1 - 1e-4 t) |F(x)| (Armijo on |F|^2 / 2: the
+ * Newton direction of any residual descends it, whatever the Hessian's inertia). On success x and
+ * the residual are those of x + t d; *fall is |F(x + t d)| / |F(x)|. */
+typedef double (*merit_fn)(sd_branch *b, double *xt, void *ctx, int accept);
+
+static int line_search(sd_branch *b, double *x, const double *d, int n, double f0, merit_fn F, void *ctx, double *f1)
+{
+    double t = 1.0;
+    for (int k = 0; k <= 10; k++, t *= 0.5) {
+        for (int q = 0; q < n; q++) b->xw[q] = x[q] + t * d[q];
+        double ft = F(b, b->xw, ctx, 0);
+        if (isfinite(ft) && ft <= (1.0 - 1e-4 * t) * f0) {
+            memcpy(x, b->xw, sizeof(double) * (size_t)n);
+            *f1 = F(b, x, ctx, 1);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+typedef struct { double alpha; } newton_ctx;
+
+/* |g(xt)| at the Newton workspace's alpha; accept = 1 leaves g in b->g */
+static double newton_merit(sd_branch *b, double *xt, void *vp, int accept)
+{
+    const newton_ctx *c = vp;
+    return grad_free(b, c->alpha, xt, accept ? b->g : b->gp);
+}
+
 int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen)
 {
     sd_newton_info in = {0, 0, INFINITY};
-    double gprev = INFINITY;
-    int moved = 1, rc = 1; /* moved: x changed since the last Hessian */
+    newton_ctx nc = {alpha};
+    int rc = 1, fresh = 0;  /* fresh: the workspace's Hessian is that of x */
+    int refresh = !b->hess_ok; /* the chord Hessian is to be recomputed before the next step */
+    double gn = grad_free(b, alpha, x, b->g);
+    if (!isfinite(gn)) { snprintf(err, errlen, "Newton: energy not finite at alpha = %.8f", alpha); rc = 2; goto out; }
     for (;;) {
-        double gn = grad_free(b, alpha, x, b->g);
-        if (!isfinite(gn)) { snprintf(err, errlen, "Newton: energy not finite at alpha = %.8f", alpha); rc = 2; break; }
-        if (gn > 10.0 * gprev && in.iter > 0) {
-            /* the step made things worse: halve it back (damped Newton) */
-            int k;
-            for (k = 0; k < 6 && gn > gprev; k++) {
-                for (int q = 0; q < b->n3; q++) x[q] -= 0.5 * b->bv[q], b->bv[q] *= 0.5;
-                gn = grad_free(b, alpha, x, b->g);
-            }
-        }
         in.gnorm = gn;
         if (gn < tol) { rc = 0; break; }
         if (in.iter >= maxit) break;
-        if (!b->hess_ok || (in.iter > 0 && gn > 0.1 * gprev) || (in.iter == 0 && !moved)) {
+        if (refresh) {
             int r = hessian_at(b, alpha, x, err, errlen);
             if (r) { rc = r; break; }
             in.hessians++;
-            moved = 0;
+            fresh = 1; refresh = 0;
         }
         memcpy(b->bv, b->g, sizeof(double) * (size_t)b->n3);
         if (sd_hess_solve(b->h, b->bv, err, errlen)) { rc = 2; break; }
-        for (int q = 0; q < b->n3; q++) { b->bv[q] = -b->bv[q]; x[q] += b->bv[q]; }
-        moved = 1;
-        gprev = gn;
+        for (int q = 0; q < b->n3; q++) b->bv[q] = -b->bv[q];
+        double g1;
+        if (line_search(b, x, b->bv, b->n3, gn, newton_merit, &nc, &g1)) {
+            if (fresh) break; /* no descent even with x's own Hessian: the best iterate is x */
+            refresh = 1;       /* a chord Hessian of another point: recompute it at x and retry */
+            continue;
+        }
         in.iter++;
+        fresh = 0;
+        refresh = g1 > 0.1 * gn; /* the chord Hessian serves while each step gains tenfold */
+        gn = g1;
     }
-    if (rc == 0 && moved && b->final_hess) {
+out:
+    if (rc == 0 && !fresh && b->final_hess) {
         int r = hessian_at(b, alpha, x, err, errlen);
         if (r) rc = r; else in.hessians++;
     }
@@ -164,44 +196,71 @@ int sd_branch_orient(sd_branch *b, sd_bpoint *p, const sd_bpoint *prev, int dir,
     return 0;
 }
 
+typedef struct { const sd_bpoint *p; double ds, alpha, N; int n3; } arc_ctx;
+
+/* The corrector's residual (g, N) at (xt, alpha + xt[n3]): |g| and the arclength condition N */
+static double arc_merit(sd_branch *b, double *xt, void *vp, int accept)
+{
+    arc_ctx *c = vp;
+    const double a = c->alpha + xt[c->n3];
+    double gn = grad_free(b, a, xt, accept ? b->g : b->gp);
+    double s = 0;
+    for (int k = 0; k < c->n3; k++) s += c->p->tx[k] * (xt[k] - c->p->x[k]);
+    double N = b->w * s + c->p->ta * (a - c->p->alpha) - c->ds;
+    if (accept) { c->alpha = a; xt[c->n3] = 0.0; c->N = N; }
+    return sqrt(gn * gn + N * N);
+}
+
 int sd_branch_arc_step(sd_branch *b, const sd_bpoint *p, double ds, sd_bpoint *q, double tol, sd_newton_info *info,
                        char *err, size_t errlen)
 {
+    /* Newton on (g, N) over y = (x, alpha - alpha_q), the last slot of the workspace's y-vectors
+     * carrying the alpha increment, globalised by the line search on |(g, N)| */
     const int n3 = b->n3, maxit = 25;
     sd_newton_info in = {0, 0, INFINITY};
     for (int k = 0; k < n3; k++) q->x[k] = p->x[k] + ds * p->tx[k];
     q->alpha = p->alpha + ds * p->ta;
-    double rprev = INFINITY;
-    int rc = 1, moved = 1;
+    arc_ctx ac = {p, ds, q->alpha, 0.0, n3};
+    double *y = b->yq, *d = b->yd;
+    memcpy(y, q->x, sizeof(double) * (size_t)n3);
+    y[n3] = 0.0;
+    int rc = 1, fresh = 0, refresh = !b->hess_ok;
+    double f = arc_merit(b, y, &ac, 1);
+    if (!isfinite(f)) { snprintf(err, errlen, "arclength step: energy not finite at alpha = %.8f", ac.alpha); rc = 2; goto out; }
     for (;;) {
-        double gn = grad_free(b, q->alpha, q->x, b->g);
-        if (!isfinite(gn)) { snprintf(err, errlen, "arclength step: energy not finite at alpha = %.8f", q->alpha); rc = 2; break; }
-        for (int k = 0; k < n3; k++) b->xw[k] = q->x[k] - p->x[k];
-        double N = dotw(b, p->tx, b->xw) + p->ta * (q->alpha - p->alpha) - ds;
-        double res = fmax(gn, fabs(N));
-        in.gnorm = gn;
-        if (gn < tol && fabs(N) < tol) { rc = 0; break; }
-        if (in.iter >= maxit || res > 1e3 * rprev) break;
-        if (!b->hess_ok || (in.iter > 0 && res > 0.1 * rprev)) {
-            int r = hessian_at(b, q->alpha, q->x, err, errlen);
+        in.gnorm = sqrt(fmax(0.0, f * f - ac.N * ac.N));
+        if (in.gnorm < tol && fabs(ac.N) < tol) { rc = 0; break; }
+        if (in.iter >= maxit) break;
+        if (refresh) {
+            int r = hessian_at(b, ac.alpha, y, err, errlen);
             if (r) { rc = r; break; }
             in.hessians++;
-            moved = 0;
+            fresh = 1; refresh = 0;
         }
-        sd_branch_galpha(b, q->alpha, q->x, b->a);
+        sd_branch_galpha(b, ac.alpha, y, b->a);
         memcpy(b->bv, b->g, sizeof(double) * (size_t)n3);
         if (sd_hess_solve(b->h, b->a, err, errlen) || sd_hess_solve(b->h, b->bv, err, errlen)) { rc = 2; break; }
         double den = p->ta - dotw(b, p->tx, b->a);
         if (!(fabs(den) > 0)) { snprintf(err, errlen, "arclength step: singular bordered system"); rc = 2; break; }
-        double da = (dotw(b, p->tx, b->bv) - N) / den;
-        for (int k = 0; k < n3; k++) q->x[k] += -b->bv[k] - da * b->a[k];
-        q->alpha += da;
-        moved = 1;
-        rprev = res;
+        double da = (dotw(b, p->tx, b->bv) - ac.N) / den;
+        for (int k = 0; k < n3; k++) d[k] = -b->bv[k] - da * b->a[k];
+        d[n3] = da;
+        double f1;
+        if (line_search(b, y, d, n3 + 1, f, arc_merit, &ac, &f1)) {
+            if (fresh) break;
+            refresh = 1;
+            continue;
+        }
         in.iter++;
+        fresh = 0;
+        refresh = f1 > 0.1 * f;
+        f = f1;
     }
+out:
+    memcpy(q->x, y, sizeof(double) * (size_t)n3);
+    q->alpha = ac.alpha;
     if (rc == 0) {
-        if (moved) {
+        if (!fresh) {
             int r = hessian_at(b, q->alpha, q->x, err, errlen);
             if (r) rc = r; else in.hessians++;
         }
@@ -253,23 +312,129 @@ int sd_branch_hessian(sd_branch *b, double alpha, const double *x, char *err, si
     return hessian_at(b, alpha, x, err, errlen);
 }
 
-int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam)
+/* One flat step from (a0, x) to a1: the tangent predictor (the tangent workspace's Hessian is that of
+ * x at a0) and Newton with z held. Returns 0, or 1 with the Newton message in f->err. */
+static int flat_try(sd_flat_branch *f, double a0, double a1, double *x)
 {
     const int nv = f->held->md->mesh->nv, n3 = 3 * nv;
     char e[256] = "";
-    if (alpha != alpha_prev) {
-        if (sd_branch_tangent(f->tangent, alpha_prev, x, f->t, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat tangent: %s", e); return 1; }
-        for (int k = 0; k < n3; k++) x[k] += (alpha - alpha_prev) * f->t[k];
+    if (a1 != a0) {
+        if (sd_branch_tangent(f->tangent, a0, x, f->t, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat tangent: %s", e); return 1; }
+        for (int k = 0; k < n3; k++) x[k] += (a1 - a0) * f->t[k];
     }
     for (int i = 0; i < nv; i++) x[3 * i + 2] = 0.0;
     sd_newton_info ni;
-    int r = sd_branch_newton(f->held, alpha, x, f->newton_tol, 40, &ni, e, sizeof e);
+    int r = sd_branch_newton(f->held, a1, x, f->newton_tol, 40, &ni, e, sizeof e);
     f->newton_it += ni.iter; f->hessians += ni.hessians;
-    if (r) {
-        snprintf(f->err, sizeof f->err, "flat branch: Newton at alpha = %.8f %s (|g| = %.3g)%s%s", alpha,
-                 r == 1 ? "did not converge" : "failed", ni.gnorm, e[0] ? ": " : "", e);
-        return 1;
+    if (r)
+        snprintf(f->err, sizeof f->err, "Newton at alpha = %.8f %s (|g| = %.3g against continuation.newton_tol = %.3g)%s%s", a1,
+                 r == 1 ? "did not converge" : "failed", ni.gnorm, f->newton_tol, e[0] ? ": " : "", e);
+    return r != 0;
+}
+
+/* The flat step a0 -> a1, refined where Newton does not converge from the predictor: the interval is
+ * halved, each half stepped in turn (the tangent's Hessian recomputed at the midpoint), down to
+ * 2^-depth of it. x0 (3 nv per level, depth + 1 levels) keeps each level's starting state. */
+static int flat_refine(sd_flat_branch *f, double a0, double a1, double *x, double *x0, int depth, double *a_ok)
+{
+    const int n3 = 3 * f->held->md->mesh->nv;
+    memcpy(x0, x, sizeof(double) * (size_t)n3);
+    if (!flat_try(f, a0, a1, x)) return 0;
+    memcpy(x, x0, sizeof(double) * (size_t)n3);
+    *a_ok = a0;
+    if (depth == 0 || a1 == a0) return 1;
+    char e[256] = "";
+    if (sd_branch_hessian(f->tangent, a0, x, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat branch Hessian at alpha = %.8f: %s", a0, e); return 1; }
+    f->hessians++;
+    const double mid = 0.5 * (a0 + a1);
+    if (flat_refine(f, a0, mid, x, x0 + n3, depth - 1, a_ok)) return 1;
+    if (f->tangent != f->held) {
+        if (sd_branch_hessian(f->tangent, mid, x, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat branch Hessian at alpha = %.8f: %s", mid, e); return 1; }
+        f->hessians++;
     }
+    return flat_refine(f, mid, a1, x, x0 + n3, depth - 1, a_ok);
+}
+
+/* The smallest in-plane area of a triangle of x over its reference area, and where it is */
+static double flat_min_area(const sd_mesh *m, const double *x, double *r_at)
+{
+    double amin = INFINITY;
+    for (int t = 0; t < m->nt; t++) {
+        const int *v = m->tri + 3 * t;
+        const double *a = x + 3 * v[0], *b = x + 3 * v[1], *c = x + 3 * v[2];
+        const double *A = m->x0 + 3 * v[0], *B = m->x0 + 3 * v[1], *C = m->x0 + 3 * v[2];
+        double ar = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        double a0 = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+        if (ar / a0 < amin) { amin = ar / a0; *r_at = hypot((A[0] + B[0] + C[0]) / 3, (A[1] + B[1] + C[1]) / 3); }
+    }
+    return amin;
+}
+
+/* Where Newton at fixed alpha does not reach a1 from the flat state (a0, x), the flat branch is
+ * followed by pseudo-arclength steps with z held (they pass where the in-plane state bends sharply
+ * in alpha): either they reach a1 (0: x is the flat state there), or they turn at a fold of the
+ * in-plane problem, which is located (1: f->err says where, and how degenerate the mesh is there). */
+static int flat_arc(sd_flat_branch *f, double a0, double a1, double *x)
+{
+    const int n3 = 3 * f->held->md->mesh->nv;
+    double *buf = malloc(sizeof(double) * (size_t)n3 * 4);
+    char e[256] = "";
+    int rc = 1;
+    if (!buf) { snprintf(f->err, sizeof f->err, "out of memory"); return 1; }
+    sd_bpoint P = {a0, 0, buf, buf + n3}, Q = {a0, 0, buf + 2 * n3, buf + 3 * n3};
+    memcpy(P.x, x, sizeof(double) * (size_t)n3);
+    const double dir = a1 > a0 ? 1.0 : -1.0, ds = fabs(a1 - a0) / 4;
+    sd_newton_info ni;
+    if (sd_branch_hessian(f->held, a0, P.x, e, sizeof e) || sd_branch_orient(f->held, &P, NULL, (int)dir, e, sizeof e)) goto fail;
+    double h = ds;
+    for (int step = 0; step < 400; step++) {
+        int r = sd_branch_follow_step(f->held, &P, &h, ds, cos(0.2), SD_FOLD_TURN_ANY, &Q, f->newton_tol, &ni, &f->newton_it, &f->hessians, e, sizeof e);
+        if (r) goto fail;
+        if (P.ta * Q.ta < 0) {
+            double rat = 0, amin;
+            if (sd_branch_fold(f->held, &P, h, &Q, f->newton_tol, 1e-10, e, sizeof e)) goto fail;
+            amin = flat_min_area(f->held->md->mesh, Q.x, &rat);
+            snprintf(f->err, sizeof f->err, "the flat (in-plane) state has a fold at alpha = %.8f: no flat state of this mesh lies beyond it "
+                     "(there its most compressed triangle, at r = %.3f, has %.2f of its rest area); end the alpha range before it, or use another mesh", Q.alpha, rat, amin);
+            goto done;
+        }
+        if ((Q.alpha - a1) * dir >= 0) {
+            memcpy(x, Q.x, sizeof(double) * (size_t)n3);
+            if (sd_branch_newton(f->held, a1, x, f->newton_tol, 40, &ni, e, sizeof e)) goto fail;
+            rc = 0;
+            goto done;
+        }
+        sd_bpoint T = P; P = Q; Q = T;
+        h = fmin(ds, 1.5 * h);
+    }
+    snprintf(f->err, sizeof f->err, "arclength steps from alpha = %.8f did not reach alpha = %.8f", a0, a1);
+    goto done;
+fail:
+    snprintf(f->err, sizeof f->err, "arclength steps from alpha = %.8f: %s", a0, e[0] ? e : "the corrector did not converge");
+done:
+    free(buf);
+    return rc;
+}
+
+int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam)
+{
+    enum { DEPTH = 6 };
+    const int n3 = 3 * f->held->md->mesh->nv;
+    double *x0 = malloc(sizeof(double) * (size_t)n3 * (DEPTH + 1));
+    if (!x0) { snprintf(f->err, sizeof f->err, "out of memory"); return 1; }
+    double a_ok = alpha_prev;
+    int r = flat_refine(f, alpha_prev, alpha, x, x0, DEPTH, &a_ok);
+    if (r) {
+        r = flat_arc(f, a_ok, alpha, x);
+        if (r) {
+            char why[512];
+            snprintf(why, sizeof why, "%s", f->err);
+            snprintf(f->err, sizeof f->err, "flat branch: no flat state at alpha = %.8f: %.440s", alpha, why);
+        }
+    }
+    free(x0);
+    if (r) return 1;
+    char e[256] = "";
     if (lam) {
         f->hessians++;
         if (sd_branch_modes(f->full, alpha, x, f->nev, lam, NULL, e, sizeof e)) { snprintf(f->err, sizeof f->err, "flat branch stability at alpha = %.8f: %s", alpha, e); return 1; }
