@@ -43,7 +43,7 @@ EXTRA_FIGS := release rate thermal
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
+.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper converge fig-converge $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
@@ -59,6 +59,7 @@ help:
 	@echo "  make clean      remove build outputs (data of all qualities and figures)"
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
+	@echo "  make converge   the compared quantities at four meshes (step counts) each, extrapolated -> data/QUALITY/converge-results.tsv, fig-converge"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
 	@echo "  make test-targets  every target of docs/targets.md built at draft quality (tests/regress/targets-check.sh)"
 	@echo "  make golden REF=C  every draft run of tests/regress/machine/runs.tsv against commit C's program: identical outputs?"

@@ -133,6 +133,23 @@ $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf f
 	mv figures/fig-release/$(QUALITY)/fig-release.tmp.png figures/fig-release/$(QUALITY)/fig-release.png
 fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png
 
+# make converge (not part of make all or make test): every quantity of
+# figures/fig-converge/quantities.tsv at the four levels of its runs (figures/fig-converge/runs.tsv),
+# CONVERGE_JOBS runs at a time, and its limit of infinite resolution (Richardson, extrapolate.awk);
+# fig-converge draws each quantity against 1/level with the extrapolation.
+CONVERGE_JOBS ?= 2
+$(DATA)/converge.tsv $(DATA)/converge-results.tsv &: bin/snapdisk figures/fig-converge/converge.sh figures/fig-converge/runs.tsv \
+    figures/fig-converge/quantities.tsv figures/fig-converge/extrapolate.awk
+	bash figures/fig-converge/converge.sh $(QUALITY) $(CONVERGE_JOBS)
+figures/fig-converge/$(QUALITY)/fig-converge.pdf figures/fig-converge/$(QUALITY)/fig-converge.png &: figures/fig-converge/plot.gp figures/common.gp \
+    $(DATA)/converge.tsv $(DATA)/converge-results.tsv
+	@mkdir -p figures/fig-converge/$(QUALITY)
+	awk -F'\t' -f figures/fig-converge/panels.awk $(DATA)/converge.tsv $(DATA)/converge-results.tsv > $(DATA)/converge-plot.dat.tmp && mv $(DATA)/converge-plot.dat.tmp $(DATA)/converge-plot.dat
+	gnuplot -e "data='$(DATA)'; out='figures/fig-converge/$(QUALITY)/fig-converge.tmp'; quality='$(QUALITY)'" figures/fig-converge/plot.gp
+	mv figures/fig-converge/$(QUALITY)/fig-converge.tmp.pdf figures/fig-converge/$(QUALITY)/fig-converge.pdf
+	mv figures/fig-converge/$(QUALITY)/fig-converge.tmp.png figures/fig-converge/$(QUALITY)/fig-converge.png
+converge fig-converge: figures/fig-converge/$(QUALITY)/fig-converge.pdf figures/fig-converge/$(QUALITY)/fig-converge.png
+
 # fig-rate (not in the paper): fig 10's disk under the dynamic protocol (swim.integrator = "dynamic":
 # alpha(t) over the period T = swim.T_sw, the whole cycle integrated by BDF, the snap where the
 # dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# make converge: the compared quantities at four resolutions each, and their n_B -> infinity limits.
+# Usage: figures/fig-converge/converge.sh QUALITY [JOBS]
+#   runs every row of figures/fig-converge/runs.tsv at each level of QUALITY (JOBS at a time, one
+#   thread each; default 2), into data/QUALITY/converge/RUN-LEVEL.h5 (an output newer than the program,
+#   its scene and the tables is kept: a second make converge reruns only what changed). A run that
+#   fails leaves RUN-LEVEL.h5.failed with its message: its quantities have no value at that level.
+#   Then computes every quantity of quantities.tsv at each level (data/QUALITY/converge.tsv: key,
+#   level, value) and extrapolates it (extrapolate.awk) into data/QUALITY/converge-results.tsv.
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+q=${1:?usage: converge.sh QUALITY [JOBS]}
+jobs=${2:-2}
+case $q in draft|paper) ;; *) echo "converge.sh: quality must be draft or paper, not '$q'" >&2; exit 2 ;; esac
+here=figures/fig-converge
+bin=${SD_BIN:-bin/snapdisk}
+dir=data/$q/converge
+mkdir -p "$dir"
+col=$([ "$q" = draft ] && echo 4 || echo 5)
+
+# ---- the runs ----
+joblist=$(mktemp)
+trap 'rm -f "$joblist"' EXIT
+while IFS=$'\t' read -r run scene res dl pl x set; do
+  levels=$([ "$q" = draft ] && echo "$dl" || echo "$pl")
+  [ "$levels" = - ] && continue
+  [ -f "$scene" ] || { echo "converge.sh: $here/runs.tsv: run $run: no scene $scene" >&2; exit 2; }
+  for l in $levels; do
+    out=$dir/$run-$l.h5
+    fresh=1
+    for dep in "$bin" "$scene" "$here/runs.tsv"; do
+      [ -f "$out" ] && [ "$out" -nt "$dep" ] || { [ -f "$out.failed" ] && [ "$out.failed" -nt "$dep" ]; } || fresh=0
+    done
+    [ $fresh = 1 ] && continue
+    rm -f "$out" "$out.failed"
+    # shellcheck disable=SC2059
+    printf '%s\t%s\t%s\n' "$out" "$scene" "--set $(printf "$res" "$l") $([ "$set" = - ] || echo "$set")" >> "$joblist"
+  done
+done < <(grep -v '^#' $here/runs.tsv | tail -n +2)
+n=$(wc -l < "$joblist")
+echo "converge.sh: $q: $n runs to do, $jobs at a time (outputs in $dir)"
+run_one() {
+  IFS=$'\t' read -r out scene over <<< "$1"
+  local t0=$SECONDS
+  # shellcheck disable=SC2086
+  if "$bin" run "$scene" -o "$out" --quality "$Q" --threads 1 --quiet $over 2> "$out.log"; then
+    echo "converge.sh: $out ($((SECONDS - t0)) s)"
+  else
+    tail -n 1 "$out.log" > "$out.failed"
+    echo "converge.sh: $out failed ($((SECONDS - t0)) s): $(cat "$out.failed")"
+  fi
+}
+export -f run_one
+export Q=$q bin
+tr '\n' '\0' < "$joblist" | xargs -0 -r -P "$jobs" -I{} bash -c 'run_one "$1"' _ {}
+
+# ---- the quantities at each level ----
+vals=data/$q/converge.tsv
+{
+  printf '# key\tlevel\tvalue\truns_with_a_reading\n'
+  while IFS=$'\t' read -r key qual runs how cmp words; do
+    [ "$qual" = - ] || [ "$qual" = "$q" ] || continue
+    first=${runs%% *}
+    levels=$(awk -F'\t' -v r="$first" -v c=$col '!/^#/ && $1 == r {print $c}' $here/runs.tsv)
+    for l in $levels; do
+      # every run's results at this level, as "run<TAB>x<TAB>name<TAB>value" lines
+      for r in $runs; do
+        f=$dir/$r-$l.h5
+        xr=$(awk -F'\t' -v r="$r" '!/^#/ && $1 == r {print $6}' $here/runs.tsv)
+        if [ -f "$f" ]; then "$bin" results "$f" | awk -F'\t' -v r="$r" -v x="$xr" '{printf "%s\t%s\t%s\t%s\n", r, x, $1, $2}'
+        else printf '%s\t%s\tnone\tnan\n' "$r" "$xr"; fi
+      done | awk -F'\t' -v how="$how" -v key="$key" -v l="$l" -v nruns="$(wc -w <<< "$runs")" '
+        function isnum(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+        { V[$1 SUBSEP $3] = $4; X[$1] = $2; R[$1] = 1 }
+        END {
+          split(how, h, ":"); v = "nan"; got = 0
+          if (h[1] == "value" || h[1] == "pref") {
+            name = h[1] == "value" ? h[2] : h[3]
+            for (r in R) if ((r SUBSEP name) in V && isnum(V[r SUBSEP name])) { v = V[r SUBSEP name] + 0; got = 1 }
+            if (got && h[1] == "pref") v = (v - 1) * h[2]
+          } else if (h[1] == "fit3" || h[1] == "afit3") {
+            sxy = 0; sxx = 0
+            for (r in R) {
+              xv = h[2] == "@x" ? X[r] : V[r SUBSEP h[2]]; yv = V[r SUBSEP h[3]]
+              if (!isnum(xv) || !isnum(yv)) continue
+              yv = h[1] == "fit3" ? -yv : (yv < 0 ? -yv : yv)
+              sxy += xv ^ 3 * yv; sxx += xv ^ 6; got++
+            }
+            if (got) v = sxy / sxx
+          }
+          printf "%s\t%s\t%s\t%d\n", key, l, (got ? sprintf("%.12g", v) : "nan"), (h[1] ~ /fit3/ ? got : nruns * got)
+        }'
+    done
+  done < <(grep -v '^#' $here/quantities.tsv | tail -n +2)
+} > "$vals.tmp" && mv "$vals.tmp" "$vals"
+awk -F'\t' -f $here/extrapolate.awk "$vals" > "data/$q/converge-results.tsv.tmp" && mv "data/$q/converge-results.tsv.tmp" "data/$q/converge-results.tsv"
+nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "data/$q/converge-results.tsv" | wc -l)
+nq=$(awk -F'\t' '$1 ~ /_converged$/' "data/$q/converge-results.tsv" | wc -l)
+echo "converge.sh: $q: $nq quantities, $nc converged (data/$q/converge-results.tsv)"
