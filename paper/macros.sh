@@ -83,12 +83,14 @@ tabs=$tmp/tables.tsv
   printf 'tab/tradeoff-swim\t%s\tmake tradeoff-swim\n' data/tradeoff-swim.tsv
   printf 'tab/tradeoff-swim-fig10\t%s\tmake tradeoff-swim\n' data/tradeoff-swim-fig10-draft.tsv
   printf 'tab/tradeoff\t%s\tmake tradeoff\tlong\n' data/tradeoff.tsv
+  printf 'tab/converge\t%s\tmake converge\n' "$d/converge-table.tsv"
 } > "$tabs"
 
 cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/paper-check.sh points it at a faulty copy)
 sumfile=${SD_SUMMARY:-paper/summary.tsv}
 rows=$tmp/compare-rows.tsv
-awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v figs="$figs" -v data="$d" '
+awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v figs="$figs" -v data="$d" \
+    -v qual="$q" -v convq=figures/fig-converge/quantities.tsv -v convfig="$([ -s figures/fig-converge/$q/fig-converge.pdf ] && echo 1 || echo 0)" '
 function floor_(x) { return (x == int(x)) ? x : (x < 0 ? int(x) - 1 : int(x)) }
 function abs_(x) { return x < 0 ? -x : x }
 function log10_(x) { return log(x) / log(10) }
@@ -539,6 +541,17 @@ END {
   # counted: the outcome rows only; inputs, the papers own arithmetic, rows that follow from
   # another and alternatives not chosen are shown in their own table
   ncmp = 0; nfail = 0; nin = 0; ninok = 0; outs = ""; ins = ""
+  # the n_B -> infinity column: the quantity of make converge for each row (figures/fig-converge/quantities.tsv:
+  # its cmp column names the rows, :abs where a row compares the magnitude)
+  while ((getline line < convq) > 0) {
+    if (line ~ /^#/ || line ~ /^key\t/) continue
+    n = split(line, c, "\t"); if (n < 5 || c[5] == "-" || (c[2] != "-" && c[2] != qual)) continue
+    nr_ = split(c[5], RR, ",")
+    for (i = 1; i <= nr_; i++) { split(RR[i], KA, ":"); CQ[KA[1]] = c[1]; CQABS[KA[1]] = (KA[2] == "abs") }
+  }
+  close(convq)
+  conv_built = ("converge/" "dz_com_per_cycle_bead9_converged") in V
+  put("fig/converge/built", convfig)
   printf "key\tclass\tours\tours_unit\tours_basis\tpublished\tpub_unit\tpub_basis\tconverged\tsection\tok\n" > rowsfile
   while ((getline line < cmpfile) > 0) {
     if (line ~ /^#/ || line ~ /^key\t/) continue
@@ -549,11 +562,29 @@ END {
     if (!(p in V)) { printf "paper/macros.sh: %s: %s: no published value %s\n", cmpfile, key, c[3] > "/dev/stderr"; bad = 1; continue }
     if (!(o in V) || !isnum(V[o])) continue   # that figure is not built: \cmprow{key} will stop the build if used
     ov = V[o] + 0; pv = V[p] + 0
-    if (kind == "exact") { ok = (abs_(ov - pv) <= 1e-9 * abs_(pv)); tt = "equal" }
-    else if (kind == "rel") { ok = (abs_(ov - pv) <= tol * abs_(pv)); tt = "$\\pm" (tol * 100) "\\,\\%$" }
-    else if (kind == "max") { ok = (ov <= pv); tt = "$\\le$ published" }
-    else if (kind == "absdiff") { ok = (abs_(ov - pv) <= tol); tt = "$\\pm" tol "$" }
-    else if (kind == "factor") { ok = (pv != 0 && ov / pv >= 1 / tol && ov / pv <= tol); tt = "factor " tol }
+    # the extrapolated value where the quantity converged: the verdict is decided on it
+    inf_txt = "--"; at_inf = 0; od = ov
+    if (key in CQ) {
+      ck = "converge/" CQ[key]
+      if (!((ck "_converged") in V)) inf_txt = conv_built ? "--" : "not built"
+      else if (V[ck "_converged"] == 1) {
+        iv = V[ck "_inf"] + 0; if (CQABS[key]) iv = abs_(iv)
+        inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(V[ck "_inf_err"]); od = iv; at_inf = 1
+      } else {
+        lv = ""
+        for (kk in V) if (index(kk, ck "_") == 1 && substr(kk, length(ck) + 2) ~ /^[0-9]+$/) LV[substr(kk, length(ck) + 2) + 0] = V[kk]
+        nl_ = 0; for (lk in LV) LL[++nl_] = lk + 0
+        for (i = 1; i <= nl_; i++) for (j = i + 1; j <= nl_; j++) if (LL[j] < LL[i]) { t = LL[i]; LL[i] = LL[j]; LL[j] = t }
+        for (i = 1; i <= nl_; i++) lv = lv (i > 1 ? ", " : "") fmt(CQABS[key] && isnum(LV[LL[i]]) ? sprintf("%.10g", abs_(LV[LL[i]])) : LV[LL[i]])
+        delete LV; delete LL
+        inf_txt = "not converged{\\footnotesize\\newline " lv "}"
+      }
+    }
+    if (kind == "exact") { ok = (abs_(od - pv) <= 1e-9 * abs_(pv)); tt = "equal" }
+    else if (kind == "rel") { ok = (abs_(od - pv) <= tol * abs_(pv)); tt = "$\\pm" (tol * 100) "\\,\\%$" }
+    else if (kind == "max") { ok = (od <= pv); tt = "$\\le$ published" }
+    else if (kind == "absdiff") { ok = (abs_(od - pv) <= tol); tt = "$\\pm" tol "$" }
+    else if (kind == "factor") { ok = (pv != 0 && od / pv >= 1 / tol && od / pv <= tol); tt = "factor " tol }
     else { printf "paper/macros.sh: %s: %s: unknown kind %s\n", cmpfile, key, kind > "/dev/stderr"; bad = 1; continue }
     # the parameters of our run that differ from the papers, named on the row itself
     pd = ""
@@ -574,6 +605,7 @@ END {
     put(bb "/ratio", pv != 0 && !residue(o, V[o]) ? fmt(sprintf("%.10g", ov / pv)) : "--")
     put(bb "/tol", tt); put(bb "/ok", ok ? "yes" : "\\textbf{no}")
     put(bb "/conv", conv == "-" ? "--" : conv)
+    put(bb "/inf", inf_txt); put(bb "/at_inf", at_inf)
     put(bb "/sec", sec == "-" ? "--" : "\\ref{" sec "}")
     OKR[key] = ok; CLS[key] = cls
     ou = (o in U) ? U[o] : ucol; pu = (p in U) ? U[p] : ucol

@@ -403,24 +403,45 @@ void sd_inv3(const double *A, double *Ai)
     Ai[6] = (A[3] * A[7] - A[4] * A[6]) / d; Ai[7] = (A[1] * A[6] - A[0] * A[7]) / d; Ai[8] = (A[0] * A[4] - A[1] * A[3]) / d;
 }
 
+extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
+
+/* The dense mobility of the rigid translation and its Cholesky factor: kept per thread between calls
+ * (a swimming disk calls once per chord; at n_B = 120 the matrix is 137 MB, whose pages a fresh
+ * allocation faults in every time). */
+static _Thread_local double *rt_M;
+static _Thread_local size_t rt_cap;
+
+/* OpenBLAS runs with one thread (src/main.c); a factorisation of this size or more gains from the
+ * run's threads (at 3 n = 4143, n_B = 120: 0.50 s on one core, about half on two) */
+enum { RT_THREADED_N = 2048 };
+
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen)
 {
     const int N = 3 * n;
-    double *M = malloc(sizeof(double) * (size_t)N * N), *R = calloc((size_t)N * 4, sizeof(double));
-    if (!M || !R) { free(M); free(R); snprintf(err, errlen, "out of memory"); return 1; }
+    if ((size_t)N * N > rt_cap) {
+        free(rt_M);
+        rt_cap = (size_t)N * N;
+        rt_M = malloc(sizeof(double) * rt_cap);
+        if (!rt_M) rt_cap = 0;
+    }
+    double *M = rt_M, *R = calloc((size_t)N * 4, sizeof(double));
+    if (!M || !R) { free(R); snprintf(err, errlen, "out of memory"); return 1; }
     sd_stokes_matrix(s, n, x, M);
     for (int k = 0; k < N; k++) {
         R[k] = dx[k];
         R[(size_t)(1 + k % 3) * N + k] = 1.0;
     }
     int info, four = 4;
+    const int threaded = N >= RT_THREADED_N && s->nthreads > 1;
+    if (threaded) openblas_set_num_threads(s->nthreads);
     dpotrf_("L", &N, M, &N, &info);
+    if (info == 0) dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+    if (threaded) openblas_set_num_threads(1);
     if (info != 0) {
         snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
-        free(M); free(R);
+        free(R);
         return 1;
     }
-    dpotrs_("L", &N, &four, M, &N, R, &N, &info);
     double S[9] = {0}, b[3] = {0}, Si[9];
     for (int k = 0; k < N; k++) {
         b[k % 3] += R[k];
@@ -428,7 +449,7 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
     }
     sd_inv3(S, Si);
     for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
-    free(M); free(R);
+    free(R);
     return 0;
 }
 
