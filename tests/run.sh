@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make test: the Check runner (unit, command-line and physics checks), then the machine-independence
 # check (tests/regress/machine-check.sh; SD_SKIP_MACHINE=1 leaves it out) and the report check
-# (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out), each counted
+# (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out) and the check of make
+# converge's extrapolation (tests/regress/converge-check.sh), each counted
 # into the summary. The last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +24,7 @@ add() {
   if [ -n "${p:-}" ]; then np=$((np + p)); nf=$((nf + f)); else rc=1; nf=$((nf + 1)); echo "($1 printed no summary)"; fi
 }
 [ "${SD_SKIP_MACHINE:-0}" = 1 ] || add tests/regress/machine-check.sh "${SD_BIN:-bin/snapdisk}"
+add tests/regress/converge-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"

@@ -99,13 +99,13 @@ awk -F'\t' 'FNR == 1 { file++ }
   file == 1 && !/^#/ && NF >= 3 { if (!($1 in N)) K[++nk] = $1; N[$1]++; L[$1, N[$1]] = $2; F[$1, N[$1]] = $3 }
   file == 2 { R[$1] = $2; W[$1] = $4 }
   END {
-    printf "# quantity\tlevels\tcoarsest\t\t\tfinest\torder\tlimit\terror\tconverged\n"
+    printf "# quantity\tlevels\tcoarsest\t\t\tfinest\tspread\torder\tlimit\terror\tconverged\n"
     for (j = 1; j <= nk; j++) {
       k = K[j]; lv = ""; for (i = 1; i <= N[k]; i++) lv = lv (i > 1 ? " " : "") L[k, i]
       printf "%s\t%s", k, lv
       for (i = 1; i <= N[k]; i++) printf "\t%s", F[k, i]
       c = R[k "_converged"] == 1
-      printf "\t%s\t%s\t%s\t%s\n", R[k "_order"], c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
+      printf "\t%s\t%s\t%s\t%s\t%s\n", R[k "_spread"], R[k "_order"], c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
     }
   }' "$vals" "data/$q/converge-results.tsv" > "data/$q/converge-table.tsv.tmp" && mv "data/$q/converge-table.tsv.tmp" "data/$q/converge-table.tsv"
 nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "data/$q/converge-results.tsv" | wc -l)

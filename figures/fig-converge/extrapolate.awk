@@ -6,7 +6,7 @@
 #   f_inf = f3 + (f3 - f2) h3^p / (h2^p - h3^p) from each triple; KEY_inf is the finest triple's,
 #   KEY_inf_err the difference between the two triples' extrapolations.
 # Not converged (KEY_converged = 0, KEY_inf and KEY_inf_err nan, the values at each level still
-# written): a level without a value, a fit whose set of runs changes with the level, a sequence
+# written, and KEY_spread, half their range): a level without a value, a fit whose set of runs changes with the level, a sequence
 # that is not monotone, no order in that range, or orders of the two triples more than a factor
 # 1.5 apart. Output: the results format (name, value, unit, words).
 function ratio(p, h1, h2, h3) { return (h1 ^ p - h2 ^ p) / (h2 ^ p - h3 ^ p) }
@@ -47,6 +47,10 @@ END {
       if (why == "" && (pa == "nan" || pb == "nan")) why = "no order between 0.05 and 12"
       if (why == "" && (pb / pa > 1.5 || pa / pb > 1.5)) why = sprintf("the order is not stable (%.3g from the coarse triple, %.3g from the fine)", pa, pb)
     }
+    # the spread over the levels (half their range), beside the limit or in its place
+    lo = hi = ""
+    for (i = 1; i <= n; i++) if (F[k, i] != "nan") { v = F[k, i] + 0; if (lo == "" || v < lo) lo = v; if (hi == "" || v > hi) hi = v }
+    printf "%s_spread\t%s\t-\thalf the range of %s over the levels\n", k, (lo == "" ? "nan" : sprintf("%.3g", (hi - lo) / 2)), k
     conv = (why == "")
     inf = err = "nan"
     if (conv) {

@@ -391,11 +391,16 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     if (!rc) { /* a minimisation that did not converge says so, with its residual */
         int nmi = br[0].n_maxiter + br[1].n_maxiter, nro = br[0].n_rounding + br[1].n_rounding;
         int w = br[1].worst_g > br[0].worst_g;
+        /* what to change: more iterations for the first kind; for the second, whose energy differences
+         * fall below the energy's rounding, a tolerance the minimiser can reach, or Newton */
         if (nmi + nro > 0)
             fprintf(stderr, "snapdisk: warning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
                     "relax.max_iter = %d, %d at the rounding limit of the line search); largest residual |grad E| = %.3g at "
-                    "alpha = %.6g (the grad_norm series has every point's)\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
-                    nro, br[w].worst_g, br[w].worst_alpha);
+                    "alpha = %.6g (the grad_norm series has every point's)%s%s\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
+                    nro, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
+                    nro ? "; at the rounding limit the energy's differences are below its rounding, so L-BFGS cannot reduce "
+                          "|grad E| further on this mesh: a relax.grad_tol at or above that residual accepts these points, "
+                          "sweep.method = \"continuation\" converges every point by Newton to continuation.newton_tol" : "");
     }
     if (!rc) {
         for (int d = 0; d < 2 && !rc; d++)

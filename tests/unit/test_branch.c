@@ -187,6 +187,29 @@ START_TEST(test_tangent_fd)
 }
 END_TEST
 
+/* A flat branch that cannot reach the end of its range says where it ends and why: fig 11's thickest
+ * disk (h = 0.14 R, gamma_FvK = 544.2, alpha_max = 1.196) on an n_B = 32 mesh has no flat state beyond
+ * a fold of its in-plane problem at alpha = 1.16119 (a triangle of the compressed mesh collapsing);
+ * Newton at the next alpha step diverges there. The run fails, names the fold, the mesh's most
+ * compressed triangle and what to change, and writes no output. */
+START_TEST(test_flat_fold_reported)
+{
+    char log[8192];
+    const char *out = sd_test_tmp("/tmp/flat_fold.h5");
+    char args[1024];
+    snprintf(args, sizeof args, "run figures/fig-11/scene.cfg -o '%s' --quality draft --quiet --threads 1 --set mesh.n_B=32 "
+             "--set material.gamma_FvK=544.21769 --set swim.alpha_max=1.196 --set swim.release=max", out);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 1);
+    const char *at = strstr(log, "the flat (in-plane) state has a fold at alpha = ");
+    ck_assert_msg(at != NULL, "no fold named: %s", log);
+    double af = atof(at + strlen("the flat (in-plane) state has a fold at alpha = "));
+    printf("MEASURED: flat branch fold at alpha = %.8f (n_B = 32, h = 0.14 R)\n", af);
+    ck_assert_msg(fabs(af - 1.16119) < 1e-4, "fold at %.8f", af);
+    ck_assert_msg(strstr(log, "most compressed triangle") && strstr(log, "end the alpha range before it"), "%s", log);
+    ck_assert(!sd_test_exists(out));
+}
+END_TEST
+
 Suite *suite_branch(void)
 {
     Suite *s = suite_create("branch");
@@ -195,6 +218,7 @@ Suite *suite_branch(void)
     tcase_add_test(tc, test_tangent_fd);
     tcase_add_test(tc, test_cont_framed);
     tcase_add_test(tc, test_cont_free);
+    tcase_add_test(tc, test_flat_fold_reported);
     suite_add_tcase(s, tc);
     return s;
 }
