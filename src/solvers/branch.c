@@ -105,10 +105,11 @@ static double dotw(const sd_branch *b, const double *u, const double *v)
     return b->w * s;
 }
 
-/* A Newton step d from x along which the merit |F| (F the residual of evaluate) falls: full steps
- * first, halved down to 2^-10 while |F(x + t d)| > (1 - 1e-4 t) |F(x)| (Armijo on |F|^2 / 2: the
- * Newton direction of any residual descends it, whatever the Hessian's inertia). On success x and
- * the residual are those of x + t d; *fall is |F(x + t d)| / |F(x)|. */
+/* The step x + t d along the Newton direction d at which the merit |F| falls (F(b, x, ctx, accept)
+ * the residual's norm, f0 = |F(x)|): the full step first, halved down to 2^-10 while
+ * |F(x + t d)| > (1 - 1e-4 t) f0 (Armijo on |F|^2 / 2: the Newton direction of any residual
+ * descends it, whatever the Hessian's inertia). Returns 0 with x moved to x + t d and *f1 its
+ * residual, or 1 (no descent; x unchanged). */
 typedef double (*merit_fn)(sd_branch *b, double *xt, void *ctx, int accept);
 
 static int line_search(sd_branch *b, double *x, const double *d, int n, double f0, merit_fn F, void *ctx, double *f1)

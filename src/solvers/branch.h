@@ -47,7 +47,10 @@ typedef struct {
 } sd_newton_info;
 
 /* Newton at fixed alpha from x (updated): converged when |g|_2 < tol within maxit iterations.
- * The Hessian is recomputed at every iteration. Returns 0 (converged), 1 (not converged: x is the
+ * Each step goes as far along the Newton direction as |g| falls (a backtracking line search from
+ * the full step); the Hessian of the last point serves while each step reduces |g| tenfold, and is
+ * recomputed at the iterate when it does not, or when it gives no descent. Returns 0 (converged),
+ * 1 (not converged: no descent even with the iterate's own Hessian, or maxit reached; x is the
  * best iterate) or 2 (energy not finite, singular Hessian; message in err). On return the
  * workspace's Hessian is that of x (unless sd_branch_set_final_hessian turned it off). */
 int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen);
@@ -72,9 +75,10 @@ typedef struct {
 int sd_branch_orient(sd_branch *b, sd_bpoint *p, const sd_bpoint *prev, int dir, char *err, size_t errlen);
 
 /* One pseudo-arclength step of length ds from p to q (q's arrays are filled; q may not alias p):
- * tangent predictor, chord-Newton corrector on the bordered system to |g|_2 < tol (the Hessian is
- * refreshed when the residual does not fall tenfold per iteration), and q's unit tangent oriented
- * along p's. Returns 0, 1 (not converged: try a smaller ds), 2 (error). On return the workspace's
+ * tangent predictor, chord-Newton corrector on the bordered system to |g|_2 < tol, each step
+ * globalised by the line search on |(g, N)| as in sd_branch_newton (the Hessian is refreshed when
+ * the residual does not fall tenfold per iteration or gives no descent), and q's unit tangent
+ * oriented along p's. Returns 0, 1 (not converged: try a smaller ds), 2 (error). On return the workspace's
  * Hessian is that of q. */
 int sd_branch_arc_step(sd_branch *b, const sd_bpoint *p, double ds, sd_bpoint *q, double tol, sd_newton_info *info,
                        char *err, size_t errlen);
@@ -138,7 +142,11 @@ typedef struct {
 } sd_flat_branch;
 
 /* The flat state at alpha from the one at alpha_prev in x (x is updated; alpha = alpha_prev: Newton
- * alone); lam (nev, or NULL: not computed) its lowest eigenvalues. Returns 0, or non-zero (f->err). */
+ * alone); lam (nev, or NULL: not computed) its lowest eigenvalues. Where Newton does not converge
+ * from the predictor, the step is halved (down to 1/64), and where that fails too the flat branch
+ * is followed by pseudo-arclength steps with z held, which reach alpha or stop at a fold of the
+ * in-plane problem (f->err then names the fold and the mesh's most compressed triangle there).
+ * Returns 0, or non-zero (f->err). */
 int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam);
 
 /* The root of lambda_min(alpha) of the flat state in (a_lo, a_hi) (either order; x_lo the flat state
