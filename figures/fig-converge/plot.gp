@@ -5,7 +5,8 @@
 load 'figures/common.gp'
 f = data.'/converge-plot.dat'
 n = int(system(sprintf("grep -c '^# ' %s", f)))
-title(i) = system(sprintf("grep '^# ' %s | sed -n %dp | cut -c3-", f, i))
+title(i) = system(sprintf("grep '^# ' %s | sed -n %dp | cut -c3- | cut -d: -f1", f, i)) . "\n" . \
+           system(sprintf("grep '^# ' %s | sed -n %dp | cut -d: -f2- | cut -c2-", f, i))
 cols = 3
 rows = int((n + cols - 1) / cols)
 do for [ti = 1:2] {
