@@ -94,20 +94,21 @@ vals=data/$q/converge.tsv
   done < <(grep -v '^#' $here/quantities.tsv | tail -n +2)
 } > "$vals.tmp" && mv "$vals.tmp" "$vals"
 awk -F'\t' -f $here/extrapolate.awk "$vals" > "data/$q/converge-results.tsv.tmp" && mv "data/$q/converge-results.tsv.tmp" "data/$q/converge-results.tsv"
-# the report's table: a row per quantity (its levels' values, the order, the limit or why not)
-awk -F'\t' 'FNR == 1 { file++ }
+# the report's table: a row per quantity in words (its levels' values, the order, the limit or why not)
+awk -F'\t' -v q="$q" 'FNR == 1 { file++ }
   file == 1 && !/^#/ && NF >= 3 { if (!($1 in N)) K[++nk] = $1; N[$1]++; L[$1, N[$1]] = $2; F[$1, N[$1]] = $3 }
   file == 2 { R[$1] = $2; W[$1] = $4 }
+  file == 3 && !/^#/ && ($2 == "-" || $2 == q) { WD[$1] = $6 }
   END {
     printf "# quantity\tlevels\tcoarsest\t\t\tfinest\tspread\torder\tlimit\terror\tconverged\n"
     for (j = 1; j <= nk; j++) {
       k = K[j]; lv = ""; for (i = 1; i <= N[k]; i++) lv = lv (i > 1 ? " " : "") L[k, i]
-      printf "%s\t%s", k, lv
+      printf "%s\t%s", (k in WD ? WD[k] : k), lv
       for (i = 1; i <= N[k]; i++) printf "\t%s", F[k, i]
       c = R[k "_converged"] == 1
       printf "\t%s\t%s\t%s\t%s\t%s\n", R[k "_spread"], R[k "_order"], c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
     }
-  }' "$vals" "data/$q/converge-results.tsv" > "data/$q/converge-table.tsv.tmp" && mv "data/$q/converge-table.tsv.tmp" "data/$q/converge-table.tsv"
+  }' "$vals" "data/$q/converge-results.tsv" $here/quantities.tsv > "data/$q/converge-table.tsv.tmp" && mv "data/$q/converge-table.tsv.tmp" "data/$q/converge-table.tsv"
 nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "data/$q/converge-results.tsv" | wc -l)
 nq=$(awk -F'\t' '$1 ~ /_converged$/' "data/$q/converge-results.tsv" | wc -l)
 echo "converge.sh: $q: $nq quantities, $nc converged (data/$q/converge-results.tsv)"
