@@ -412,7 +412,7 @@ static _Thread_local double *rt_M;
 static _Thread_local size_t rt_cap;
 
 /* OpenBLAS runs with one thread (src/main.c); a factorisation of this size or more gains from the
- * run's threads (at 3 n = 4143, n_B = 120, one factorisation takes 0.50 s on one core) */
+ * run's threads (at 3 n = 4143, n_B = 120: 0.50 s on one core, about half on two) */
 enum { RT_THREADED_N = 2048 };
 
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen)
