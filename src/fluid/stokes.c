@@ -411,45 +411,169 @@ extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
 static _Thread_local double *rt_M;
 static _Thread_local size_t rt_cap;
 
-/* OpenBLAS runs with one thread (src/main.c); a factorisation of this size or more gains from the
- * run's threads (at 3 n = 4143, n_B = 120: 0.50 s on one core, about half on two) */
-enum { RT_THREADED_N = 2048 };
+/* The iteration: converged at a residual of RT_TOL of the right-hand side's norm; the factor is
+ * renewed after a solve that needed more than RT_RENEW iterations, and at once when one does not
+ * converge within RT_MAXIT. */
+#define RT_TOL 1e-13
+enum { RT_RENEW = 8, RT_MAXIT = 16 };
+/* this thread's iterative state: the factor's size (0: none) and whether it is to be renewed, the
+ * last solutions (the next call's start), the products' workspace, iterations and factorisations */
+static _Thread_local int rt_fac_n, rt_fac_stale;
+static _Thread_local double *rt_w, *rt_work;
+static _Thread_local sd_stokes_ws *rt_ws;
+static _Thread_local int rt_ws_n, rt_ws_nth, rt_w_n;
+static _Thread_local long rt_iters, rt_solves, rt_factors;
+
+void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations)
+{
+    if (solves) *solves = rt_solves;
+    if (iterations) *iterations = rt_iters;
+    if (factorisations) *factorisations = rt_factors;
+}
+
+/* rt_M = M(x) factored (L L^T, dpotrf); returns LAPACK's info (0: positive definite) */
+static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded)
+{
+    const int N = 3 * n;
+    int info;
+    sd_stokes_matrix(s, n, x, rt_M);
+    if (threaded) openblas_set_num_threads(s->nthreads);
+    dpotrf_("L", &N, rt_M, &N, &info);
+    if (threaded) openblas_set_num_threads(1);
+    rt_factors++;
+    rt_fac_n = info == 0 ? N : 0;
+    rt_fac_stale = 0;
+    return info;
+}
+
+/* The three solutions w_c = M^-1 e_c (e_c: the unit vector c on every bead; W is 3 x N) by
+ * conjugate gradients, matrix-free products of sd_stokes_apply, preconditioned by rt_M, the Cholesky
+ * factor of M at an earlier shape of this thread's last factorisation, and started from this
+ * thread's last solutions. Along a branch consecutive chords change the shape by little, and such a
+ * factor stays a preconditioner whose CG converges in a handful of iterations (each three O(n^2)
+ * products and a triangular solve, where a factorisation is O(n^3)). Returns 0 (converged), 1 (not
+ * within RT_MAXIT, or a breakdown: the caller factors M itself), -1 (out of memory). */
+static int rt_iterative(const sd_stokes *s, int n, const double *x, double *W)
+{
+    const int N = 3 * n, three = 3;
+    if (!rt_ws || rt_ws_n != n || rt_ws_nth != s->nthreads) {
+        sd_stokes_ws_free(rt_ws);
+        rt_ws = sd_stokes_ws_create(n, s->nthreads);
+        rt_ws_n = n; rt_ws_nth = s->nthreads;
+        if (!rt_ws) { rt_ws_n = 0; return -1; }
+    }
+    double *R = rt_work, *Z = R + 3 * (size_t)N, *P = Z + 3 * (size_t)N, *Q = P + 3 * (size_t)N;
+    double rz[3], bn = sqrt((double)n);
+    int info;
+    for (int c = 0; c < 3; c++) {
+        double *w = W + (size_t)c * N, *r = R + (size_t)c * N;
+        sd_stokes_apply(s, rt_ws, n, x, w, r);
+        for (int k = 0; k < N; k++) r[k] = (k % 3 == c) - r[k];
+    }
+    for (int it = 0;; it++) {
+        double worst = 0;
+        for (int c = 0; c < 3; c++) {
+            double rr = 0;
+            const double *r = R + (size_t)c * N;
+            for (int k = 0; k < N; k++) rr += r[k] * r[k];
+            worst = fmax(worst, sqrt(rr) / bn);
+        }
+        if (!isfinite(worst)) return 1;
+        if (worst < RT_TOL) {
+            rt_iters += it;
+            if (it > RT_RENEW) rt_fac_stale = 1;
+            return 0;
+        }
+        if (it == RT_MAXIT) { rt_iters += it; return 1; }
+        memcpy(Z, R, sizeof(double) * 3 * (size_t)N);
+        dpotrs_("L", &N, &three, rt_M, &N, Z, &N, &info);
+        for (int c = 0; c < 3; c++) {
+            double *p = P + (size_t)c * N;
+            const double *z = Z + (size_t)c * N, *r = R + (size_t)c * N;
+            double r2 = 0;
+            for (int k = 0; k < N; k++) r2 += r[k] * z[k];
+            if (it == 0) memcpy(p, z, sizeof(double) * (size_t)N);
+            else for (int k = 0; k < N; k++) p[k] = z[k] + r2 / rz[c] * p[k];
+            rz[c] = r2;
+        }
+        for (int c = 0; c < 3; c++) {
+            double *p = P + (size_t)c * N, *q = Q + (size_t)c * N, *w = W + (size_t)c * N, *r = R + (size_t)c * N;
+            sd_stokes_apply(s, rt_ws, n, x, p, q);
+            double pq = 0;
+            for (int k = 0; k < N; k++) pq += p[k] * q[k];
+            if (!(pq > 0) || !(rz[c] > 0)) return 1; /* (not positive definite, or rounding: factored instead) */
+            const double a = rz[c] / pq;
+            for (int k = 0; k < N; k++) { w[k] += a * p[k]; r[k] -= a * q[k]; }
+        }
+    }
+}
 
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen)
 {
-    const int N = 3 * n;
+    const int N = 3 * n, iterative = N >= SD_DENSE_LARGE_N;
     if ((size_t)N * N > rt_cap) {
         free(rt_M);
         rt_cap = (size_t)N * N;
         rt_M = malloc(sizeof(double) * rt_cap);
         if (!rt_M) rt_cap = 0;
-    }
-    double *M = rt_M, *R = calloc((size_t)N * 4, sizeof(double));
-    if (!M || !R) { free(R); snprintf(err, errlen, "out of memory"); return 1; }
-    sd_stokes_matrix(s, n, x, M);
-    for (int k = 0; k < N; k++) {
-        R[k] = dx[k];
-        R[(size_t)(1 + k % 3) * N + k] = 1.0;
-    }
-    int info, four = 4;
-    const int threaded = N >= RT_THREADED_N && s->nthreads > 1;
-    if (threaded) openblas_set_num_threads(s->nthreads);
-    dpotrf_("L", &N, M, &N, &info);
-    if (info == 0) dpotrs_("L", &N, &four, M, &N, R, &N, &info);
-    if (threaded) openblas_set_num_threads(1);
-    if (info != 0) {
-        snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
-        free(R);
-        return 1;
+        rt_fac_n = 0;
     }
     double S[9] = {0}, b[3] = {0}, Si[9];
-    for (int k = 0; k < N; k++) {
-        b[k % 3] += R[k];
-        for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
+    int info = 0;
+    if (iterative) {
+        /* dZ = -S^-1 b with S_cd = e_c . w_d and b_c = w_c . dx (M symmetric) */
+        if (!rt_M) { snprintf(err, errlen, "out of memory"); return 1; }
+        if (rt_w_n != N) {
+            free(rt_w); free(rt_work);
+            rt_w = calloc((size_t)N * 3, sizeof(double));
+            rt_work = malloc(sizeof(double) * 12 * (size_t)N);
+            rt_w_n = rt_w && rt_work ? N : 0;
+            if (!rt_w_n) { snprintf(err, errlen, "out of memory"); return 1; }
+            rt_fac_n = 0;
+        }
+        int r = rt_fac_n == N && !rt_fac_stale ? rt_iterative(s, n, x, rt_w) : 1;
+        if (r < 0) { snprintf(err, errlen, "out of memory"); return 1; }
+        if (r) {
+            int three = 3;
+            info = rt_factor(s, n, x, s->nthreads > 1);
+            if (info == 0) {
+                memset(rt_w, 0, sizeof(double) * 3 * (size_t)N);
+                for (int k = 0; k < N; k++) rt_w[(size_t)(k % 3) * N + k] = 1.0;
+                dpotrs_("L", &N, &three, rt_M, &N, rt_w, &N, &info);
+            }
+        }
+        rt_solves++;
+        if (info == 0) {
+            for (int c = 0; c < 3; c++) {
+                const double *w = rt_w + (size_t)c * N;
+                for (int k = 0; k < N; k++) { b[c] += w[k] * dx[k]; S[3 * (k % 3) + c] += w[k]; }
+            }
+        }
+    } else {
+        double *M = rt_M, *R = calloc((size_t)N * 4, sizeof(double));
+        if (!M || !R) { free(R); snprintf(err, errlen, "out of memory"); return 1; }
+        sd_stokes_matrix(s, n, x, M);
+        for (int k = 0; k < N; k++) {
+            R[k] = dx[k];
+            R[(size_t)(1 + k % 3) * N + k] = 1.0;
+        }
+        int four = 4;
+        dpotrf_("L", &N, M, &N, &info);
+        if (info == 0) dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+        rt_fac_n = 0;
+        if (info == 0)
+            for (int k = 0; k < N; k++) {
+                b[k % 3] += R[k];
+                for (int d = 0; d < 3; d++) S[3 * (k % 3) + d] += R[(size_t)(1 + d) * N + k];
+            }
+        free(R);
+    }
+    if (info != 0) {
+        snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
+        return 1;
     }
     sd_inv3(S, Si);
     for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
-    free(R);
     return 0;
 }
 

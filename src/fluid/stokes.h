@@ -54,11 +54,23 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
 void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double *f, const double *c0, double r, double c[3]);
 /* Force-free kinematics of a prescribed deformation: beads at x (3n, the shape at the middle of
  * the step) change shape by dx (3n); the rigid translation that keeps the total force zero is
- *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1   (M assembled, Cholesky; O(n^3)).
+ *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1.
+ * Below 2048 unknowns (3n) M is assembled and factored (Cholesky, O(n^3)) at every call. From 2048
+ * on, the three solutions M^-1 1 are found by preconditioned conjugate gradients to a residual of
+ * 1e-13 (stokes.c: rt_iterative), with the factor of an earlier call of the same thread as the
+ * preconditioner and that call's solutions as the start, the factor renewed when the iteration
+ * slows; a result then depends on the calls before it at that tolerance, not bit for bit.
  * Adding any uniform vector to dx changes dZ by minus that vector: the lab motion does not depend
  * on the reference point of the relative coordinates. Returns 0, or non-zero (message in err) if
  * M is not positive definite. */
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
+/* The calling thread's iterative rigid translations so far: solves, CG iterations, factorisations. */
+void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations);
+
+/* Dense systems of this many unknowns or more (n_B of about 80 and up) run their OpenBLAS
+ * factorisations and products on the run's threads (OpenBLAS has one thread otherwise, src/main.c:
+ * below this size a second thread only waited), and the rigid translation above is iterative. */
+enum { SD_DENSE_LARGE_N = 2048 };
 
 /* Inverse of a 3x3 matrix (row-major). */
 void sd_inv3(const double *A, double *Ai);

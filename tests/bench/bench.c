@@ -3,7 +3,8 @@
  *   mobility product v = M f (matrix-free pair sum), 1 and 2 threads, against a plain reference
  *   pair sum compiled with the same flags in the same run (the machine's practical limit for this
  *   loop, cf. ../shared/design/PERFORMANCE.md: ~1.4e9 pairs/s per thread);
- *   the energy gradient (all terms) per vertex. */
+ *   the energy gradient (all terms) per vertex;
+ *   the rigid translation of a chord at n_B = 120, iterative against direct. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -143,6 +144,56 @@ static void stage_costs(void)
     }
 }
 
+
+extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+extern void openblas_set_num_threads(int);
+
+/* The rigid translation of a chord (sd_stokes_rigid_translation) at n_B = 120 (4143 unknowns),
+ * along twelve shapes a chord apart (a dome growing by 2e-3 R, the disk swelling by 5e-4 per chord):
+ * the iterative solve (CG preconditioned by an earlier factor) per call, against the direct one it
+ * replaces above 2048 unknowns, the matrix assembled and factored per call on one and on two
+ * threads. */
+static void rigid_translation_cost(void)
+{
+    char err[256];
+    sd_mesh *m;
+    if (sd_mesh_disk(&m, 120, 0.5, err, sizeof err)) { fprintf(stderr, "%s\n", err); return; }
+    const int n = m->nv, N = 3 * n, K = 12;
+    double *x = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N), *M = malloc(sizeof(double) * (size_t)N * N);
+    sd_stokes st = {0.1 * m->l0, 1.0, SD_MOB_RPY, 2};
+    double t_direct[3] = {0, 0, 0}, t_it = 0;
+    long s0, i0, f0, s1, i1, f1;
+    sd_stokes_rt_stats(&s0, &i0, &f0);
+    for (int k = 0; k < K; k++) {
+        for (int i = 0; i < n; i++) {
+            const double X = m->x0[3 * i], Y = m->x0[3 * i + 1], r2 = X * X + Y * Y, sc = 1.0 + 5e-4 * k;
+            x[3 * i] = sc * X; x[3 * i + 1] = sc * Y; x[3 * i + 2] = 2e-3 * k * (1.0 - r2);
+            dx[3 * i] = 5e-4 * X; dx[3 * i + 1] = 5e-4 * Y; dx[3 * i + 2] = 2e-3 * (1.0 - r2);
+        }
+        double dZ[3], t0 = omp_get_wtime();
+        sd_stokes_rigid_translation(&st, n, x, dx, dZ, err, sizeof err);
+        if (k > 0) t_it += omp_get_wtime() - t0; /* (the first call factors) */
+        for (int th = 1; th <= 2 && k < 3; th++) {
+            int info;
+            t0 = omp_get_wtime();
+            sd_stokes_matrix(&st, n, x, M);
+            openblas_set_num_threads(th);
+            dpotrf_("L", &N, M, &N, &info);
+            openblas_set_num_threads(1);
+            t_direct[th] += (omp_get_wtime() - t0) / 3;
+        }
+    }
+    sd_stokes_rt_stats(&s1, &i1, &f1);
+    t_it /= K - 1;
+    printf("# rigid translation per chord\tn_B\tunknowns\tseconds\tratio_to_direct_1thread\twork\n");
+    printf("rigid_translation_direct\t120\t%d\t%.4e\t1.00\tassembled and factored, 1 thread\n", N, t_direct[1]);
+    printf("rigid_translation_direct\t120\t%d\t%.4e\t%.2f\tassembled and factored, 2 threads\n", N, t_direct[2], t_direct[2] / t_direct[1]);
+    printf("rigid_translation_iterative\t120\t%d\t%.4e\t%.2f\t%.1f CG iterations per call, %ld factorisations in %ld calls (2 threads)\n", N, t_it,
+           t_it / t_direct[1], (double)(i1 - i0) / (double)(s1 - s0), f1 - f0, s1 - s0);
+    free(x); free(dx); free(M);
+    sd_mesh_free(m);
+}
+
 int main(void)
 {
     const int sizes[2] = {1381, 4000};
@@ -203,6 +254,7 @@ int main(void)
         sd_model_free(md);
         sd_mesh_free(m);
     }
+    rigid_translation_cost();
     stage_costs();
     return 0;
 }

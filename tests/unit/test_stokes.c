@@ -427,6 +427,71 @@ START_TEST(test_driven_approaches_quasistatic)
 }
 END_TEST
 
+
+/* The rigid translation of a large disk (3n >= 2048 unknowns: conjugate gradients preconditioned by
+ * an earlier factor) along a sequence of shapes like a branch's chords (a dome growing, the disk
+ * swelling), then a jump to the mirrored dome (a snap's change), against the direct solve of the
+ * assembled matrix at each shape: dZ agrees to 1e-10 of |dZ|, a uniform part of dx comes back as
+ * minus itself, and most calls reuse a factor. */
+START_TEST(test_rigid_translation_iterative)
+{
+    char err[256];
+    sd_mesh *m = NULL;
+    ck_assert_int_eq(sd_mesh_disk(&m, 100, 0.5, err, sizeof err), 0);
+    const int n = m->nv, N = 3 * n, four = 4;
+    ck_assert_int_ge(N, 2048);
+    sd_stokes s = {0.1 * m->l0, 1.0, SD_MOB_RPY, 2};
+    double *x = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N), *M = malloc(sizeof(double) * (size_t)N * N),
+           *R = malloc(sizeof(double) * 4 * (size_t)N);
+    long s0, i0, f0, s1, i1, f1;
+    sd_stokes_rt_stats(&s0, &i0, &f0);
+    double worst = 0, worst_shift = 0;
+    const int K = 14;
+    for (int k = 0; k < K; k++) {
+        /* chord k: dome height 0.004 k R (mirrored at the last), swelling 1 + 5e-4 k */
+        const double h = (k == K - 1 ? -1.0 : 1.0) * 0.004 * k, sc = 1.0 + 5e-4 * k;
+        for (int i = 0; i < n; i++) {
+            const double X = m->x0[3 * i], Y = m->x0[3 * i + 1], r2 = X * X + Y * Y;
+            x[3 * i] = sc * X; x[3 * i + 1] = sc * Y; x[3 * i + 2] = h * (1.0 - r2);
+            dx[3 * i] = 5e-4 * X; dx[3 * i + 1] = 5e-4 * Y; dx[3 * i + 2] = 0.004 * (1.0 - r2) + 1e-4 * X;
+        }
+        double dZ[3], dZs[3], ref[3], S[9] = {0}, b[3] = {0}, Si[9];
+        ck_assert_int_eq(sd_stokes_rigid_translation(&s, n, x, dx, dZ, err, sizeof err), 0);
+        /* the direct solve, written out */
+        sd_stokes_matrix(&s, n, x, M);
+        memset(R, 0, sizeof(double) * 4 * (size_t)N);
+        for (int q = 0; q < N; q++) { R[q] = dx[q]; R[(size_t)(1 + q % 3) * N + q] = 1.0; }
+        int info;
+        dpotrf_("L", &N, M, &N, &info);
+        ck_assert_int_eq(info, 0);
+        dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+        for (int q = 0; q < N; q++) {
+            b[q % 3] += R[q];
+            for (int d = 0; d < 3; d++) S[3 * (q % 3) + d] += R[(size_t)(1 + d) * N + q];
+        }
+        sd_inv3(S, Si);
+        for (int c = 0; c < 3; c++) ref[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
+        const double nr = sqrt(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]);
+        for (int c = 0; c < 3; c++) worst = fmax(worst, fabs(dZ[c] - ref[c]) / nr);
+        /* a uniform u added to dx: dZ - u */
+        const double u[3] = {1e-3, -2e-3, 3e-3};
+        for (int q = 0; q < N; q++) dx[q] += u[q % 3];
+        ck_assert_int_eq(sd_stokes_rigid_translation(&s, n, x, dx, dZs, err, sizeof err), 0);
+        for (int c = 0; c < 3; c++) worst_shift = fmax(worst_shift, fabs(dZs[c] - (dZ[c] - u[c])) / nr);
+    }
+    sd_stokes_rt_stats(&s1, &i1, &f1);
+    printf("MEASURED: rigid translation, n_B = 100 (%d unknowns), %d shapes: largest difference from the direct solve %.2e of |dZ|, "
+           "uniform shift returned to %.2e; %ld solves, %.1f CG iterations per solve, %ld factorisations\n",
+           N, K, worst, worst_shift, s1 - s0, (double)(i1 - i0) / (double)(s1 - s0), f1 - f0);
+    ck_assert_double_le(worst, 1e-10);
+    ck_assert_double_le(worst_shift, 1e-10);
+    ck_assert_int_eq(s1 - s0, 2 * K);
+    ck_assert_int_lt(f1 - f0, (s1 - s0) / 2);
+    free(x); free(dx); free(M); free(R);
+    sd_mesh_free(m);
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
     Suite *s = suite_create("stokes");
@@ -438,6 +503,7 @@ Suite *suite_stokes(void)
     tcase_add_test(tc, test_flow_pipeline);
     tcase_add_test(tc, test_disk_drag);
     tcase_add_test(tc, test_swimmer_force_free);
+    tcase_add_test(tc, test_rigid_translation_iterative);
     tcase_add_test(tc, test_scallop_and_kinematics);
     tcase_add_test(tc, test_permeability);
     tcase_add_test(tc, test_swim_pipeline);
