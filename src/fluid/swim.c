@@ -426,6 +426,7 @@ int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, dou
 
 int sd_swimmer_nfree(const sd_swimmer *sw) { return sw->nF; }
 long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
+void sd_swimmer_set_products(sd_swimmer *sw, long n) { sw->products = n; }
 
 int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 {

@@ -10,8 +10,8 @@
  * state, the series so far, counters), so that a resumed run gives the uninterrupted run's output.
  *
  * The tags in use: "0", "1" (the sweep's two directions), "crit" (critical), "flow" (flow), "swim" (the swim
- * task's alpha-step protocols: euler, rkf45, quasistatic and release = "paper"; the continuation protocol
- * integrates one cycle, under a minute at paper quality, and writes none).
+ * task's alpha-step protocols: euler, rkf45, quasistatic and release = "paper"), "cont" (the swim task's
+ * continuation protocol, at a branch point).
  * sd_ckpt_clear removes them all (every OUT.h5.ckpt*) once the output is committed.
  *
  * Usage (one step of a loop; `done` counts the steps finished):
@@ -47,6 +47,11 @@ int sd_ckpt_save(const char *tag, long done, const sd_ckpt_part *parts, int npar
 /* Restore the parts from a matching checkpoint: returns its `done`, or 0 (no checkpoint, or a
  * refused one, said on stderr; the parts are then untouched). */
 long sd_ckpt_load(const char *tag, sd_ckpt_part *parts, int nparts);
+/* The first nhead of the nparts parts of a matching checkpoint, for a state whose later parts have
+ * sizes the first ones say (rows so far): returns its `done` with those parts read, or 0 (no
+ * checkpoint, or a refused one, said on stderr; the parts are then untouched). sd_ckpt_load with
+ * all the parts, sized from them, then reads the whole and checks its length. */
+long sd_ckpt_load_head(const char *tag, sd_ckpt_part *parts, int nhead, int nparts);
 /* Remove every checkpoint of the output, OUT.h5.ckpt* (after the output is committed). */
 void sd_ckpt_clear(void);
 

@@ -23,6 +23,7 @@ struct sd_branch {
     double *g, *ga, *a, *bv, *xw, *gp;
     double *yq, *yd; /* 3 nv + 1: the corrector's iterate and step in (x, alpha) */
     int hess_ok;    /* the workspace holds a factored Hessian (of some nearby point) */
+    double h_alpha, *h_x; /* the point (alpha, x) of that Hessian */
     int final_hess; /* Newton ends with the Hessian of its converged point */
 };
 
@@ -30,7 +31,7 @@ void sd_branch_free(sd_branch *b)
 {
     if (!b) return;
     sd_hess_free(b->h);
-    free(b->held); free(b->g); free(b->ga); free(b->a); free(b->bv); free(b->xw); free(b->gp); free(b->yq); free(b->yd);
+    free(b->held); free(b->g); free(b->ga); free(b->a); free(b->bv); free(b->xw); free(b->gp); free(b->yq); free(b->yd); free(b->h_x);
     free(b);
 }
 
@@ -44,9 +45,9 @@ sd_branch *sd_branch_create(sd_model *md, const int *held)
     b->final_hess = 1;
     b->h = sd_hess_create(md->mesh);
     b->held = calloc((size_t)b->n3, sizeof(int));
-    double **v[8] = {&b->g, &b->ga, &b->a, &b->bv, &b->xw, &b->gp, &b->yq, &b->yd};
+    double **v[9] = {&b->g, &b->ga, &b->a, &b->bv, &b->xw, &b->gp, &b->yq, &b->yd, &b->h_x};
     int bad = !b->h || !b->held;
-    for (int k = 0; k < 8; k++) { *v[k] = malloc(sizeof(double) * ((size_t)b->n3 + 1)); bad |= !*v[k]; }
+    for (int k = 0; k < 9; k++) { *v[k] = malloc(sizeof(double) * ((size_t)b->n3 + 1)); bad |= !*v[k]; }
     if (bad) { sd_branch_free(b); return NULL; }
     sd_branch_hold(b, held);
     return b;
@@ -62,6 +63,15 @@ void sd_branch_hold(sd_branch *b, const int *held)
 void sd_branch_set_weight(sd_branch *b, double w) { b->w = w; }
 void sd_branch_set_final_hessian(sd_branch *b, int on) { b->final_hess = on; }
 sd_hess *sd_branch_hess(sd_branch *b) { return b->h; }
+double sd_branch_weight(const sd_branch *b) { return b->w; }
+
+int sd_branch_hessian_point(const sd_branch *b, double *alpha, double *x)
+{
+    if (!b->hess_ok) return 0;
+    *alpha = b->h_alpha;
+    memcpy(x, b->h_x, sizeof(double) * (size_t)b->n3);
+    return 1;
+}
 
 double sd_branch_turn_cos(double n) { return cos(fmin(0.25, 10.0 / n)); }
 
@@ -86,6 +96,8 @@ static int hessian_at(sd_branch *b, double alpha, const double *x, char *err, si
     if (sd_hess_compute_held(b->h, b->md, x, 0.0, b->held)) { snprintf(err, errlen, "Hessian: energy not finite near the state (alpha = %.8f)", alpha); return 2; }
     if (sd_hess_factor(b->h, err, errlen)) return 2;
     b->hess_ok = 1;
+    b->h_alpha = alpha;
+    memcpy(b->h_x, x, sizeof(double) * (size_t)b->n3);
     return 0;
 }
 

@@ -37,8 +37,14 @@ void sd_branch_hold(sd_branch *b, const int *held);
 void sd_branch_set_final_hessian(sd_branch *b, int on);
 /* The metric weight w of the x part in pseudo-arclength steps (default 1/nv). */
 void sd_branch_set_weight(sd_branch *b, double w);
+/* The metric weight in use. */
+double sd_branch_weight(const sd_branch *b);
 /* The Hessian workspace (the Hessian of the last point computed, over the free coordinates). */
 sd_hess *sd_branch_hess(sd_branch *b);
+/* The point whose Hessian the workspace holds (factored): returns 1 with its alpha and x (3 nv), or
+ * 0 (none yet). The Hessian is a function of that point (and of the held set), so sd_branch_hessian
+ * there gives a workspace the same Hessian again: what a resumed run restores. */
+int sd_branch_hessian_point(const sd_branch *b, double *alpha, double *x);
 
 typedef struct {
     int iter;          /* Newton iterations of the last call */

@@ -195,39 +195,48 @@ int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd
                    size_t errlen)
 {
     const int n3 = C->n3;
-    double *xstart = malloc(sizeof(double) * (size_t)n3);
+    double *xstart = I->xstart ? I->xstart : malloc(sizeof(double) * (size_t)n3);
     if (!xstart) { snprintf(err, errlen, "out of memory"); return 1; }
-    I->integrated = 0;
-    I->periodic = -1;
-    I->ret_first = I->ret_periodic = I->ret_last = NAN;
+    const int cy0 = I->resume ? I->cycle : 0;
+    if (!I->resume) {
+        I->integrated = 0;
+        I->periodic = -1;
+        I->ret_first = I->ret_periodic = I->ret_last = NAN;
+    }
     int rc = 0;
-    for (int cy = 0; cy < p->cycles && !rc; cy++) {
-        const int n0 = *C->n;
-        I->cstart[cy] = cy == 0 && C->first_row_in_cycle ? -1 : n0 - 1;
-        const double z0 = n0 > 0 ? C->col[C->z_col][n0 - 1] : 0.0;
-        if (I->periodic >= 0 && p->periodic) {
-            /* the periodic stroke again: its rows, shifted by whole cycles and translated by its net */
-            const int pc = I->periodic, r0 = I->cstart[pc] + 1, r1 = I->cstart[pc + 1];
-            if (sd_columns_reserve(C->col, C->ncol, n0 + (r1 - r0 + 1), C->cap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; break; }
-            for (int r = r0; r <= r1; r++) {
-                const int q = *C->n + (r - r0);
-                for (int k = 0; k < C->ncol; k++) C->col[k][q] = C->col[k][r];
-                C->col[C->t_col][q] += cy - pc;
-                if (C->time_col >= 0) C->col[C->time_col][q] += (cy - pc) * C->period;
-                C->col[C->z_col][q] += (cy - pc) * cyc[pc];
+    for (int cy = cy0; cy < p->cycles && !rc; cy++) {
+        /* (a resumed cycle: its start is restored, and the protocol goes on where it was) */
+        const int resumed = I->resume && cy == cy0;
+        I->resume = 0;
+        I->cycle = cy;
+        if (!resumed) {
+            const int n0 = *C->n;
+            I->cstart[cy] = cy == 0 && C->first_row_in_cycle ? -1 : n0 - 1;
+            I->z0 = n0 > 0 ? C->col[C->z_col][n0 - 1] : 0.0;
+            if (I->periodic >= 0 && p->periodic) {
+                /* the periodic stroke again: its rows, shifted by whole cycles and translated by its net */
+                const int pc = I->periodic, r0 = I->cstart[pc] + 1, r1 = I->cstart[pc + 1];
+                if (sd_columns_reserve(C->col, C->ncol, n0 + (r1 - r0 + 1), C->cap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; break; }
+                for (int r = r0; r <= r1; r++) {
+                    const int q = *C->n + (r - r0);
+                    for (int k = 0; k < C->ncol; k++) C->col[k][q] = C->col[k][r];
+                    C->col[C->t_col][q] += cy - pc;
+                    if (C->time_col >= 0) C->col[C->time_col][q] += (cy - pc) * C->period;
+                    C->col[C->z_col][q] += (cy - pc) * cyc[pc];
+                }
+                *C->n += r1 - r0 + 1;
+                const double dZ[3] = {0.0, 0.0, cyc[pc]};
+                sd_swimmer_translate(sw, dZ);
+                cyc[cy] = cyc[pc];
+                xc[cy] = xc[pc];
+                for (int g = 0; g < C->repeat_steps; g++) sd_progress_step(pr, "periodic: the stroke repeated");
+                continue;
             }
-            *C->n += r1 - r0 + 1;
-            const double dZ[3] = {0.0, 0.0, cyc[pc]};
-            sd_swimmer_translate(sw, dZ);
-            cyc[cy] = cyc[pc];
-            xc[cy] = xc[pc];
-            for (int g = 0; g < C->repeat_steps; g++) sd_progress_step(pr, "periodic: the stroke repeated");
-            continue;
+            memcpy(xstart, sd_swimmer_shape(sw), sizeof(double) * (size_t)n3);
         }
-        memcpy(xstart, sd_swimmer_shape(sw), sizeof(double) * (size_t)n3);
         if (C->integrate(C->s, cy, &xc[cy], err, errlen)) { rc = 1; break; }
         I->integrated++;
-        cyc[cy] = C->col[C->z_col][*C->n - 1] - z0;
+        cyc[cy] = C->col[C->z_col][*C->n - 1] - I->z0;
         const double *xe = sd_swimmer_shape(sw);
         double re = 0;
         for (int k = 0; k < n3; k++) re = fmax(re, fabs(xe[k] - xstart[k]));
@@ -236,6 +245,6 @@ int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd
         if (I->periodic < 0 && re < 1e-7) { I->periodic = cy; I->ret_periodic = re; }
     }
     I->cstart[p->cycles] = *C->n - 1;
-    free(xstart);
+    if (xstart != I->xstart) free(xstart);
     return rc;
 }

@@ -64,6 +64,12 @@ typedef struct {
     int periodic;                /* the periodic stroke's cycle (-1: none returned to its start) */
     double ret_first, ret_periodic, ret_last; /* return errors of cycle 1, the periodic cycle, the last integrated [R] */
     int *cstart;                 /* cycles + 1: the row before each cycle's first (cstart[cycles]: the last row) */
+    /* the cycle being integrated: its number, z_CoM before it and its starting shape (xstart: 3 nv,
+     * the caller's, or NULL: the driver's own), what a protocol's checkpoint saves with the fields
+     * above, cyc and xc; resume = 1: the driver starts in cycle `cycle` with all of that restored,
+     * and the protocol's integrate continues that cycle from its own checkpoint */
+    int cycle, resume;
+    double z0, *xstart;
 } sd_cycles_info;
 
 /* The p->cycles cycles of C: the nets into cyc, the protocol's quantities into xc (a repeated cycle:

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "branch.h"
+#include "checkpoint.h"
 #include "mesh.h"
 #include "modes.h"
 #include "swim.h"
@@ -46,6 +47,31 @@ static const char *const c_desc[C_NCOL] = {
     "|grad E|_2 over the free beads at this point (the equilibrium's residual)",
     "lowest eigenvalue of the Hessian at this point (free coordinates)",
     "0: flat branch, 1: dome branch, 2: the state right after a snap"};
+
+/* Where a cycle is at a branch point (the top of a branch's loop, its last point written as a row):
+ * the stage and what the loops carry from one point to the next. With the fields of cont_t, the
+ * swimmer and the branch workspaces' Hessians, it is the state a checkpoint saves. */
+enum { ST_FLAT_UP, ST_DOME, ST_FLAT_DOWN };
+typedef struct {
+    int stage;          /* ST_FLAT_UP, ST_DOME or ST_FLAT_DOWN */
+    int k;              /* flat branches: the alpha grid index of the next point */
+    int retry;          /* flat up: the seed decayed at alpha_c,f, release at the next unstable point */
+    int released;       /* flat up: 0 (not yet), 1 (snapped up) or 2 (switched onto a branch born at alpha_c,f) */
+    int dir, at_fold;   /* dome: +1 up to alpha_max, -1 down to the fold; the fold located */
+    double a, lam;      /* flat branches: the alpha of the last point and its lowest eigenvalue */
+    double a_rel;       /* flat up: the release alpha (NAN: not known yet) */
+    double h;           /* dome: the arclength step */
+} cont_pos;
+
+/* What a checkpoint holds besides cont_t's own fields: the swimmer's shape and frame position, its
+ * mobility products, the model's alpha, the points whose Hessians the flat (0) and dome (1)
+ * workspaces hold (recomputed there on resume: a Hessian is a function of its point), the dome
+ * workspace's metric weight and the snap recorder's overflow flag. */
+typedef struct {
+    double *xr, *hx[2], Z[3], alpha, ha[2], w;
+    long products;
+    int hok[2], rec_full;
+} cont_ck;
 
 typedef struct {
     const sd_params *p;
@@ -76,6 +102,18 @@ typedef struct {
     sd_kl *kl;               /* the band, made at the first release over the saddle */
     double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
     double wall_snap; /* wall time spent in the snaps [s] */
+    /* where the cycle is; the branch points P (the current one) and Q (work), 4 n3 in xd; xprev (n3) */
+    cont_pos at;
+    sd_bpoint P, Q;
+    double *xd, *xprev;
+    int row0;                /* the first row of the cycle being integrated */
+    /* checkpoints (tag "cont"): the driver's state (sd_swim_cycles), the extra state, the last one's
+     * wall time; resume: the run goes on from a checkpoint's point (cleared when it is reached) */
+    sd_cycles_info *ci;
+    double *cyc, *tauc;
+    cont_ck ck;
+    double last_ck;
+    int resume;
     char err[512];
 } cont_t;
 
@@ -127,6 +165,129 @@ static int move_to(cont_t *c, const double *x)
     char e[256];
     if (sd_swimmer_shape_step(c->sw, x, 1, e, sizeof e)) { snprintf(c->err, sizeof c->err, "kinematics: %s", e); return 1; }
     return 0;
+}
+
+/* ---- checkpoints (snapdisk run --resume, checkpoint.h; tag "cont") ----
+ * Taken at a branch point, the top of a branch's loop (ckpt_point), when one is due: the rows, the
+ * first cycle's shapes and snap frames, the found values and counters, where the cycle is (cont_pos,
+ * the branch point P, the flat state c->x), the swimmer, the Hessians, and the driver's state (its
+ * cycle, its start and the cycles done). Not while the band of a release over the saddle exists
+ * (c->kl: its states are not saved). The head says the sizes of the rest. */
+typedef struct { long n, ns, rec_n; } ck_head;
+enum { CK_MAXPARTS = 96 };
+#define CKP(v) ((sd_ckpt_part){&(v), sizeof(v)})
+
+/* the parts of the checkpoint, hd its sizes; returns their count (the same whatever the sizes) */
+static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
+{
+    const size_t n3 = (size_t)c->n3, nc = (size_t)c->p->cycles, rn = (size_t)hd->rec_n, nr = (size_t)hd->n, ns = (size_t)hd->ns;
+    sd_cycles_info *I = c->ci;
+    sd_swim_snaprec *r = c->rec;
+    cont_ck *k = &c->ck;
+    int n = 0;
+    pt[n++] = CKP(*hd);
+    pt[n++] = CKP(c->at);
+    pt[n++] = CKP(c->cycle); pt[n++] = CKP(c->up_phase); pt[n++] = CKP(c->row0); pt[n++] = CKP(c->n_unstable); pt[n++] = CKP(c->seed_mult);
+    double *dv[] = {&c->alpha_cf, &c->alpha_c3f, &c->alpha_rel, &c->w_dome, &c->dz_snap, &c->axi, &c->seed_gap, &c->lam_fold, &c->snap_up_t,
+                    &c->snap_dn_t, &c->climb_dz, &c->barrier_rel, &c->wall_snap, &c->P.alpha, &c->P.ta};
+    for (size_t q = 0; q < sizeof dv / sizeof dv[0]; q++) pt[n++] = (sd_ckpt_part){dv[q], sizeof(double)};
+    long *lv[] = {&c->newton_it, &c->hessians, &c->bdf_steps, &c->jacobians, &c->snaps, &c->secondary, &c->stalls, &c->flat.newton_it, &c->flat.hessians};
+    for (size_t q = 0; q < sizeof lv / sizeof lv[0]; q++) pt[n++] = (sd_ckpt_part){lv[q], sizeof(long)};
+    pt[n++] = (sd_ckpt_part){c->P.x, sizeof(double) * n3};
+    pt[n++] = (sd_ckpt_part){c->P.tx, sizeof(double) * n3};
+    pt[n++] = (sd_ckpt_part){c->x, sizeof(double) * n3};
+    pt[n++] = (sd_ckpt_part){k->xr, sizeof(double) * n3};
+    pt[n++] = CKP(k->Z); pt[n++] = CKP(k->alpha); pt[n++] = CKP(k->products); pt[n++] = CKP(k->hok); pt[n++] = CKP(k->ha); pt[n++] = CKP(k->w);
+    pt[n++] = CKP(k->rec_full);
+    for (int q = 0; q < 2; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
+    pt[n++] = CKP(I->integrated); pt[n++] = CKP(I->periodic); pt[n++] = CKP(I->ret_first); pt[n++] = CKP(I->ret_periodic); pt[n++] = CKP(I->ret_last);
+    pt[n++] = CKP(I->cycle); pt[n++] = CKP(I->z0);
+    pt[n++] = (sd_ckpt_part){I->cstart, sizeof(int) * (nc + 1)};
+    pt[n++] = (sd_ckpt_part){I->xstart, sizeof(double) * n3};
+    pt[n++] = (sd_ckpt_part){c->cyc, sizeof(double) * nc};
+    pt[n++] = (sd_ckpt_part){c->tauc, sizeof(double) * nc};
+    for (int q = 0; q < C_NCOL; q++) pt[n++] = (sd_ckpt_part){c->col[q], sizeof(double) * nr};
+    pt[n++] = (sd_ckpt_part){c->pos, sizeof(double) * ns * n3};
+    pt[n++] = (sd_ckpt_part){c->fld, sizeof(double) * ns * n3};
+    pt[n++] = (sd_ckpt_part){r ? r->x : NULL, sizeof(double) * rn * n3};
+    double *rf[5] = {r ? r->t : NULL, r ? r->al : NULL, r ? r->st : NULL, r ? r->dz : NULL, r ? r->zc : NULL};
+    for (int q = 0; q < 5; q++) pt[n++] = (sd_ckpt_part){rf[q], sizeof(double) * rn};
+    return n;
+}
+
+/* A branch point, the top of a branch's loop: where a resumed run takes up its checkpoint (and the
+ * resumption ends), and where a checkpoint is written when one is due. */
+static void ckpt_point(cont_t *c)
+{
+    if (c->resume) { c->resume = 0; return; }
+    if (c->kl || !sd_ckpt_enabled() || !sd_ckpt_due(&c->last_ck)) return;
+    cont_ck *k = &c->ck;
+    sd_swimmer_get_state(c->sw, k->xr, k->Z);
+    k->products = sd_swimmer_products(c->sw);
+    k->alpha = c->md->alpha;
+    sd_branch *b[2] = {c->bf, c->bd};
+    for (int q = 0; q < 2; q++) k->hok[q] = sd_branch_hessian_point(b[q], &k->ha[q], k->hx[q]);
+    k->w = sd_branch_weight(c->bd);
+    k->rec_full = c->rec ? c->rec->full : 0;
+    ck_head hd = {c->n, c->ns, c->rec ? c->rec->n : 0};
+    sd_ckpt_part pt[CK_MAXPARTS];
+    const int np = ck_parts(c, &hd, pt);
+    sd_ckpt_save("cont", c->n, pt, np);
+}
+
+/* Restore a checkpoint of this run, if there is one that fits: returns 1 (c and the driver's state
+ * restored, c->resume set), 0 (none: the run starts afresh) or -1 (c->err: a Hessian failed again). */
+static int ckpt_resume(cont_t *c)
+{
+    ck_head hd = {0, 0, 0};
+    sd_ckpt_part pt[CK_MAXPARTS];
+    int np = ck_parts(c, &hd, pt);
+    if (!sd_ckpt_load_head("cont", pt, 1, np)) return 0;
+    const long rcap = c->rec ? c->rec->cap : 0;
+    if (hd.n < 1 || hd.n > 100000000 || hd.ns < 0 || hd.ns > hd.n || hd.rec_n < 0 || hd.rec_n > rcap) {
+        fprintf(stderr, "snapdisk: the checkpoint of the continuation (%ld rows, %ld shapes, %ld snap frames) does not fit this run: not used\n", hd.n, hd.ns,
+                hd.rec_n);
+        return 0;
+    }
+    /* room for the rows and shapes it holds */
+    while (c->cap <= hd.n)
+        if (sd_columns_reserve(c->col, C_NCOL, c->cap, &c->cap, 512)) { fprintf(stderr, "snapdisk: out of memory for the checkpoint: not used\n"); return 0; }
+    if (hd.ns > c->scap) {
+        double *q = realloc(c->pos, sizeof(double) * (size_t)hd.ns * c->n3), *f = q ? realloc(c->fld, sizeof(double) * (size_t)hd.ns * c->n3) : NULL;
+        if (q) c->pos = q;
+        if (f) c->fld = f;
+        if (!q || !f) { fprintf(stderr, "snapdisk: out of memory for the checkpoint: not used\n"); return 0; }
+        c->scap = (int)hd.ns;
+    }
+    np = ck_parts(c, &hd, pt);
+    if (!sd_ckpt_load("cont", pt, np)) return 0;
+    c->n = (int)hd.n;
+    c->ns = (int)hd.ns;
+    if (c->rec) { c->rec->n = (int)hd.rec_n; c->rec->full = c->ck.rec_full; }
+    cont_ck *k = &c->ck;
+    sd_swimmer_set_state(c->sw, k->xr, k->Z);
+    sd_swimmer_set_products(c->sw, k->products);
+    sd_branch *b[2] = {c->bf, c->bd};
+    char e[256] = "";
+    for (int q = 0; q < 2; q++)
+        if (k->hok[q] && sd_branch_hessian(b[q], k->ha[q], k->hx[q], e, sizeof e)) {
+            snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the %s branch's Hessian at alpha = %.8f: %s", q ? "dome" : "flat", k->ha[q], e);
+            return -1;
+        }
+    sd_branch_set_weight(c->bd, k->w);
+    sd_model_set_alpha(c->md, k->alpha);
+    c->resume = 1;
+    c->ci->resume = 1;
+    static const char *const where[3] = {"on the flat branch up", "on the dome branch", "on the flat branch down"};
+    for (int r = 0; r < c->n; r++) {
+        char what[96];
+        const int br = (int)c->col[C_BRANCH][r];
+        snprintf(what, sizeof what, "%s alpha=%.5f (checkpoint)", br == 2 ? "snap" : br ? "dome" : "flat", c->col[C_ALPHA][r]);
+        sd_progress_step(c->pr, what);
+    }
+    fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d rows, in cycle %d of %d (%s)\n", c->n, c->cycle + 1, c->p->cycles,
+            where[c->at.stage >= 0 && c->at.stage < 3 ? c->at.stage : 0]);
+    return 1;
 }
 
 /* Newton on the flat branch at alpha from c->x (the flat state at alpha_prev, whose Hessian bf
@@ -318,30 +479,35 @@ static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_
     return 0;
 }
 
-/* The dome branch from P (the state just snapped to, at alpha a) up to alpha_max and back down to its
- * fold, followed by pseudo-arclength steps of at most ds (Q the work point), the swimmer moved along
- * it; a secondary loss of stability snaps again from there. On return P is the fold state (or the
- * flat state where the branch came back to it). Returns 0, or 1 (c->err). */
-static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
+/* The dome branch from c->P (the state just snapped to) up to alpha_max and back down to its fold,
+ * followed by pseudo-arclength steps of at most ds (c->Q the work point), the swimmer moved along
+ * it; a secondary loss of stability snaps again from there. On return c->P is the fold state (or
+ * the flat state where the branch came back to it). Returns 0, or 1 (c->err). */
+static int dome_legs(cont_t *c, double ds)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
+    cont_pos *s = &c->at;
+    sd_bpoint *P = &c->P, *Q = &c->Q;
     char e[512] = "";
     double lam_d;
-    double h = ds;
-    int at_fold = 0;
-    for (int dir = 1; dir >= -1; dir -= 2) {
-        if (dir > 0 && a >= c->amax) continue;
-        c->up_phase = dir > 0;
-        if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); return 1; }
+    if (!c->resume) { s->h = ds; s->at_fold = 0; s->dir = 1; }
+    for (; s->dir >= -1; s->dir -= 2) {
+        if (!c->resume) {
+            if (s->dir > 0 && P->alpha >= c->amax) continue;
+            c->up_phase = s->dir > 0;
+            if (sd_branch_orient(c->bd, P, NULL, s->dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); return 1; }
+        }
+        const int dir = s->dir;
         for (;;) {
+            ckpt_point(c);
             sd_newton_info ni;
             /* step control: a step is refused (and halved) if its corrector fails or the tangent
              * turns by more than the turn limit of branch.h (swim.steps grid steps); a refused
              * step's length recovers by 1.5 per accepted step */
             const double cmin = sd_branch_turn_cos(p->swim_steps);
             /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
-            int r = sd_branch_follow_step(c->bd, P, &h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
+            int r = sd_branch_follow_step(c->bd, P, &s->h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
                                           &c->newton_it, &c->hessians, e, sizeof e);
             if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P->alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); return 1; }
             if (dir > 0 && Q->alpha >= c->amax) {
@@ -354,9 +520,9 @@ static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
                 Q->ta = 0;
             } else if (dir < 0 && Q->ta > 0) {
                 /* passed the fold: locate it */
-                if (sd_branch_fold(c->bd, P, h, Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); return 1; }
+                if (sd_branch_fold(c->bd, P, s->h, Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); return 1; }
                 c->alpha_c3f = Q->alpha;
-                at_fold = 1;
+                s->at_fold = 1;
             } else if (dir < 0 && Q->alpha <= 1.0) {
                 snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
                 return 1;
@@ -365,7 +531,7 @@ static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
             if (move_to(c, Q->x)) return 1;
             if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return 1; }
             if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return 1;
-            int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && at_fold);
+            int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && s->at_fold);
             if (!end && lam_d < -1e-8) {
                 /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
                  * non-axisymmetric mode): the disk snaps again, from here */
@@ -373,40 +539,49 @@ static int dome_legs(cont_t *c, double a, double ds, sd_bpoint *P, sd_bpoint *Q)
                 if (snap(c, Q->x, 1, P->x, &lam_d)) return 1;
                 P->alpha = Q->alpha;
                 if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); return 1; }
-                h = ds;
+                s->h = ds;
                 continue;
             }
             swap_pt(P, Q);
-            h = fmin(ds, 1.5 * h);
+            s->h = fmin(ds, 1.5 * s->h);
             if (end) break;
         }
     }
     return 0;
 }
 
-/* The flat branch up from alpha = 1 (x, lam its state and lowest eigenvalue there) to the release
- * point of swim.release, alpha_c,f located on the way, then the snap up (over the saddle where the
- * flat state is still stable) into P; or, where the seed decays at alpha_c,f (a supercritical
- * bifurcation), the switch onto the stable branch born there. *a: the alpha reached; *released: 0
- * (alpha_max reached below alpha_c,f: nothing snapped), 1 (snapped; P the new state) or 2 (switched;
- * P the branch's point). Returns 0, or non-zero (c->err). */
-static int flat_up(cont_t *c, double *x, double *xprev, double lam, sd_bpoint *P, sd_bpoint *Q, double *a_io, int *released)
+/* The flat branch up from the flat state c->x at alpha = c->at.a (lowest eigenvalue c->at.lam) to the
+ * release point of swim.release, alpha_c,f located on the way, then the snap up (over the saddle where
+ * the flat state is still stable) into c->P; or, where the seed decays at alpha_c,f (a supercritical
+ * bifurcation), the switch onto the stable branch born there. On return c->at.a is the alpha reached
+ * and c->at.released 0 (alpha_max reached below alpha_c,f: nothing snapped), 1 (snapped; c->P the
+ * new state) or 2 (switched; c->P the branch's point). Returns 0, or non-zero (c->err). */
+static int flat_up(cont_t *c)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
     const double da = c->dalpha;
-    double a = *a_io, a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN, lam_d;
-    int retry = 0; /* the seed decayed at alpha_c,f (a supercritical bifurcation): release at the next unstable point */
-    for (int k = 1; !*released && a < c->amax; k++) {
-        double an = 1.0 + k * da;
+    cont_pos *s = &c->at;
+    sd_bpoint *P = &c->P, *Q = &c->Q;
+    double *x = c->x, *xprev = c->xprev, lam_d;
+    if (!c->resume) {
+        s->a_rel = p->release == SD_RELEASE_ALPHA ? p->release_alpha : p->release == SD_RELEASE_MAX ? c->amax : NAN;
+        s->retry = 0;
+        s->released = 0;
+        s->k = 1;
+    }
+    for (; !s->released && s->a < c->amax; s->k++) {
+        ckpt_point(c);
+        const double a = s->a;
+        double an = 1.0 + s->k * da;
         if (an > c->amax - 1e-12) an = c->amax;
-        if (p->release == SD_RELEASE_FRACTION && isfinite(c->alpha_cf)) a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
-        if (isfinite(a_rel) && an > a_rel - 1e-12) an = a_rel;
-        if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
+        if (p->release == SD_RELEASE_FRACTION && isfinite(c->alpha_cf)) s->a_rel = c->alpha_cf + p->release_fraction * (c->amax - c->alpha_cf);
+        if (isfinite(s->a_rel) && an > s->a_rel - 1e-12) an = s->a_rel;
+        if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !s->retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
         double lamn;
         if (flat_at(c, a, an, x, &lamn)) return 1;
-        if (lamn < 0 && lam >= 0 && !isfinite(c->alpha_cf)) {
+        if (lamn < 0 && s->lam >= 0 && !isfinite(c->alpha_cf)) {
             /* the flat state lost stability in (a, an): locate alpha_c,f */
             double acf;
             if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
@@ -416,130 +591,124 @@ static int flat_up(cont_t *c, double *x, double *xprev, double lam, sd_bpoint *P
                 if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) return 1;
                 an = acf;
             } else if (p->release == SD_RELEASE_FRACTION) {
-                a_rel = acf + p->release_fraction * (c->amax - acf);
-                if (an > a_rel) {
+                s->a_rel = acf + p->release_fraction * (c->amax - acf);
+                if (an > s->a_rel) {
                     /* the release point lies inside this step: solve there instead */
                     memcpy(x, xprev, sizeof(double) * (size_t)n3);
-                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, a_rel, x, &lamn)) return 1;
-                    an = a_rel;
+                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, s->a_rel, x, &lamn)) return 1;
+                    an = s->a_rel;
                 }
             }
         }
         sd_model_set_alpha(c->md, an);
         if (move_to(c, x)) return 1;
-        a = an;
-        lam = lamn;
-        if (add_row(c, 1, 0, 0, lam, 0)) return 1;
-        int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (retry ? lam < 0 : a >= c->alpha_cf)) || (isfinite(a_rel) && a >= a_rel);
+        s->a = an;
+        s->lam = lamn;
+        if (add_row(c, 1, 0, 0, s->lam, 0)) return 1;
+        int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (s->retry ? s->lam < 0 : s->a >= c->alpha_cf)) ||
+                 (isfinite(s->a_rel) && s->a >= s->a_rel);
         if (!go) continue;
         /* ---- the snap up (over the saddle where the flat state is still stable) ---- */
-        int r = p->release == SD_RELEASE_ALPHA && lam > 0 ? cross_saddle(c, x, P->x, &lam_d) : snap(c, x, 1, P->x, &lam_d);
-        if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !retry) {
+        int r = p->release == SD_RELEASE_ALPHA && s->lam > 0 ? cross_saddle(c, x, P->x, &lam_d) : snap(c, x, 1, P->x, &lam_d);
+        if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !s->retry) {
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
              * arclength step along the mode, alpha free */
-            int sw = switch_branch(c, x, a, P, Q);
-            if (!sw && Q->alpha > a && c->lam[0] > 0) {
+            int sw = switch_branch(c, x, s->a, P, Q);
+            if (!sw && Q->alpha > s->a && c->lam[0] > 0) {
                 sd_model_set_alpha(c->md, Q->alpha);
                 if (move_to(c, Q->x) || add_row(c, 1, 0, 0, c->lam[0], 1)) return 1;
                 swap_pt(P, Q);
-                c->alpha_rel = a;
-                a = P->alpha;
-                *released = 2;
+                c->alpha_rel = s->a;
+                s->a = P->alpha;
+                s->released = 2;
                 break;
             }
             /* (no stable branch found that way: the next unstable point is released instead) */
             c->err[0] = 0;
-            retry = 1;
+            s->retry = 1;
             continue;
         }
-        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", a);
+        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", s->a);
         if (r) return 1;
-        *released = 1;
-        c->alpha_rel = a;
+        s->released = 1;
+        c->alpha_rel = s->a;
     }
-    *a_io = a;
     return 0;
 }
 
-/* one cycle; c->x holds the flat state at alpha = 1 on entry and on return */
+/* One cycle; c->x holds the flat state at alpha = 1 on entry and on return. The stages follow one
+ * another through c->at.stage, so that a resumed run (c->resume) enters the stage of its checkpoint
+ * and skips what leads into it. */
 static int cycle(cont_t *c)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
     const double da = c->dalpha;
-    double *x = c->x, lam = 0;
-    /* ---- the flat branch up ---- */
-    c->up_phase = 1;
-    double a = 1.0;
-    if (flat_at(c, 1.0, 1.0, x, &lam)) return 1;
-    if (move_to(c, x)) return 1;
-    if (c->n == 0 && add_row(c, 1, 0, 0, lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
-    double *xprev = malloc(sizeof(double) * (size_t)n3);
-    if (!xprev) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    double *xd = NULL;
-    sd_bpoint P = {0}, Q = {0};
-    xd = malloc(sizeof(double) * (size_t)n3 * 4);
-    if (!xd) { snprintf(c->err, sizeof c->err, "out of memory"); goto fail; }
-    P = (sd_bpoint){0, 0, xd, xd + n3};
-    Q = (sd_bpoint){0, 0, xd + 2 * n3, xd + 3 * n3};
-    double lam_d;
-    int released = 0;
-    if (flat_up(c, x, xprev, lam, &P, &Q, &a, &released)) goto fail;
-    free(xprev);
-    xprev = NULL;
-    if (!released) {
+    cont_pos *s = &c->at;
+    double *x = c->x, lam_d;
+    if (!c->resume) {
+        /* ---- the flat branch up ---- */
+        c->up_phase = 1;
+        s->stage = ST_FLAT_UP;
+        s->a = 1.0;
+        if (flat_at(c, 1.0, 1.0, x, &s->lam)) return 1;
+        if (move_to(c, x)) return 1;
+        if (c->n == 0 && add_row(c, 1, 0, 0, s->lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
+    }
+    if (s->stage == ST_FLAT_UP) {
+        if (flat_up(c)) return 1;
         /* never released (alpha_max below alpha_c,f): the flat branch back down, nothing snaps */
-        goto flat_down;
-    }
-    P.alpha = a;
-    if (released == 1) c->dz_snap = sd_shape_height(c->m, P.x);
-    /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
-    /* the metric of the arclength: the x part weighted by ((alpha_max - 1) / 0.1)^2 / nv, so that
-     * alpha across the cycle and an rms bead displacement of 0.1 R count alike, whatever the mesh
-     * size and the swelling range (fig 11 scales alpha_max - 1 with h^2) */
-    c->w_dome = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv;
-    sd_branch_set_weight(c->bd, c->w_dome);
-    if (dome_legs(c, a, sqrt(2.0) * da, &P, &Q)) goto fail2;
-    a = P.alpha;
-    if (sd_shape_height(c->m, P.x) < p->dz_flat) {
-        /* the branch came back to the flat state itself (a supercritical bifurcation): nothing snaps */
-        memcpy(x, P.x, sizeof(double) * (size_t)n3);
-    } else {
-        /* ---- the snap down, from the fold ---- */
-        c->up_phase = 0;
-        int r = snap(c, P.x, 0, x, &lam_d);
-        if (r == SD_SNAP_DECAYED) {
-            /* which side of a fold is the flat one is clear for a dome, not for a shape whose mean z
-             * vanishes: the other side of the critical mode, once */
-            c->down_flip = 1;
-            r = snap(c, P.x, 0, x, &lam_d);
-            c->down_flip = 0;
+        s->stage = s->released ? ST_DOME : ST_FLAT_DOWN;
+        if (s->released) {
+            c->P.alpha = s->a;
+            if (s->released == 1) c->dz_snap = sd_shape_height(c->m, c->P.x);
+            /* the metric of the arclength: the x part weighted by ((alpha_max - 1) / 0.1)^2 / nv, so that
+             * alpha across the cycle and an rms bead displacement of 0.1 R count alike, whatever the mesh
+             * size and the swelling range (fig 11 scales alpha_max - 1 with h^2) */
+            c->w_dome = pow((c->amax - 1.0) / 0.1, 2) / c->m->nv;
+            sd_branch_set_weight(c->bd, c->w_dome);
         }
-        if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", a);
-        if (r) goto fail2;
     }
-flat_down:
-    c->up_phase = 0;
+    if (s->stage == ST_DOME) {
+        /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
+        if (dome_legs(c, sqrt(2.0) * da)) return 1;
+        s->a = c->P.alpha;
+        if (sd_shape_height(c->m, c->P.x) < p->dz_flat) {
+            /* the branch came back to the flat state itself (a supercritical bifurcation): nothing snaps */
+            memcpy(x, c->P.x, sizeof(double) * (size_t)n3);
+        } else {
+            /* ---- the snap down, from the fold ---- */
+            c->up_phase = 0;
+            int r = snap(c, c->P.x, 0, x, &lam_d);
+            if (r == SD_SNAP_DECAYED) {
+                /* which side of a fold is the flat one is clear for a dome, not for a shape whose mean z
+                 * vanishes: the other side of the critical mode, once */
+                c->down_flip = 1;
+                r = snap(c, c->P.x, 0, x, &lam_d);
+                c->down_flip = 0;
+            }
+            if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", s->a);
+            if (r) return 1;
+        }
+        s->stage = ST_FLAT_DOWN;
+    }
     /* ---- the flat branch down to alpha = 1 ---- */
-    if (flat_at(c, a, a, x, NULL)) goto fail2;
-    for (int k = (int)ceil((a - 1.0) / da - 1e-9) - 1; k >= 0; k--) {
-        double an = 1.0 + k * da;
-        if (flat_at(c, a, an, x, &lam)) goto fail2;
-        sd_model_set_alpha(c->md, an);
-        if (move_to(c, x)) goto fail2;
-        if (add_row(c, 0, 0, 0, lam, 0)) goto fail2;
-        a = an;
+    if (!c->resume) {
+        c->up_phase = 0;
+        if (flat_at(c, s->a, s->a, x, NULL)) return 1;
+        s->k = (int)ceil((s->a - 1.0) / da - 1e-9) - 1;
     }
-    free(xd);
+    for (; s->k >= 0; s->k--) {
+        ckpt_point(c);
+        const double an = 1.0 + s->k * da;
+        if (flat_at(c, s->a, an, x, &s->lam)) return 1;
+        sd_model_set_alpha(c->md, an);
+        if (move_to(c, x)) return 1;
+        if (add_row(c, 0, 0, 0, s->lam, 0)) return 1;
+        s->a = an;
+    }
     return 0;
-fail2:
-    free(xd);
-    return 1;
-fail:
-    free(xprev);
-    free(xd);
-    return 1;
 }
 
 /* The continuation protocol's output: the swim/ columns, cycles/ (cyc, tauc), the first cycle's
@@ -602,11 +771,11 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
 static int cont_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
 {
     cont_t *c = s;
-    const int start = c->n;
+    if (!c->resume) c->row0 = c->n;
     c->cycle = cy;
     if (cycle(c)) { snprintf(err, errlen, "cycle %d: %s", cy + 1, c->err); return 1; }
     double tau = 0;
-    for (int r = start; r < c->n; r++) tau += c->col[C_TAU][r];
+    for (int r = c->row0; r < c->n; r++) tau += c->col[C_TAU][r];
     *xc = tau;
     return 0;
 }
@@ -629,7 +798,19 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.vec = malloc(sizeof(double) * (size_t)(c.nev + 1) * c.n3);
     int rings_bad = sd_rings_init(&c.rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4);
     double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
-    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    c.xprev = malloc(sizeof(double) * (size_t)c.n3);
+    c.xd = malloc(sizeof(double) * (size_t)c.n3 * 4);
+    c.ck.xr = malloc(sizeof(double) * (size_t)c.n3 * 4); /* the swimmer's shape, the two Hessians' points, the cycle's start */
+    int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
+    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
+        snprintf(err, errlen, "out of memory");
+        rc = 1;
+        goto done;
+    }
+    c.P = (sd_bpoint){0, 0, c.xd, c.xd + c.n3};
+    c.Q = (sd_bpoint){0, 0, c.xd + 2 * c.n3, c.xd + 3 * c.n3};
+    c.ck.hx[0] = c.ck.xr + c.n3;
+    c.ck.hx[1] = c.ck.xr + 2 * c.n3;
     for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
@@ -642,20 +823,21 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     sd_swimmer_set_progress(c.sw, c.pr);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
-    int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
-    if (!cstart) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};
-    sd_cycles_info ci = {.cstart = cstart};
-    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { free(cstart); rc = 1; goto done; }
+    sd_cycles_info ci = {.cstart = cstart, .xstart = c.ck.xr + 3 * c.n3}; /* (the driver's cycle start: in the checkpoint) */
+    c.ci = &ci; c.cyc = cyc; c.tauc = tauc;
+    if (sd_ckpt_resuming() && ckpt_resume(&c) < 0) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    c.last_ck = sd_wall_time();
+    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { rc = 1; goto done; }
     const int row0 = cstart[1] + 1, integrated = ci.integrated;
     const double ret_err = ci.ret_first;
-    free(cstart);
     if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
     sd_kl_free(c.kl);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
     free(c.pos); free(c.fld); free(held); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
+    free(c.xprev); free(c.xd); free(c.ck.xr); free(cstart);
     sd_rings_free(&c.rings);
     return rc;
 }
