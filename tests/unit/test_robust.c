@@ -826,6 +826,98 @@ START_TEST(test_resume_tasks)
 }
 END_TEST
 
+/* Wait up to `secs` for `n` lines of the file that contain `what`. */
+static int wait_lines(const char *path, const char *what, int n, double secs)
+{
+    char line[512];
+    for (int i = 0; i < (int)(secs * 50); i++) {
+        int c = 0;
+        FILE *f = fopen(path, "r");
+        if (f) {
+            while (fgets(line, sizeof line, f)) c += strstr(line, what) != NULL;
+            fclose(f);
+        }
+        if (c >= n) return 1;
+        usleep(20000);
+    }
+    return 0;
+}
+
+/* Delete one result (a dataset of /results) from a file. */
+static void drop_result(const char *path, const char *name)
+{
+    char obj[200];
+    snprintf(obj, sizeof obj, "results/%s", name);
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    ck_assert_int_ge(f, 0);
+    if (H5Lexists(f, obj, H5P_DEFAULT) > 0) ck_assert_int_ge(H5Ldelete(f, obj, H5P_DEFAULT), 0);
+    H5Fclose(f);
+}
+
+/* The continuation protocol (fig 10's scene, swim.integrator = "continuation") killed mid-cycle
+ * (SIGKILL; checkpoints at every branch point) and continued with --resume: the log says from
+ * where, the dataset is the uninterrupted run's, no checkpoint remains. A small mesh (n_B = 20),
+ * 50 alpha steps, two cycles both integrated (swim.periodic = false: with it, cycle 2 would be cycle
+ * 1 repeated); ~350 rows, under a second on an idle machine. Two kills: on cycle 1's dome branch,
+ * after the snap up (its snap frames and found values, the dome workspace's Hessian, the flat
+ * branch's chord Hessian and the cycle's start are restored), and on cycle 2's flat branch up (cycle
+ * 1's net and return error, the driver in its second cycle). The kill waits for the rows the run
+ * traces (SD_SWIM_TRACE), so it lands there whatever the machine's speed. The comparison is h5diff
+ * of the whole files but for wall_time_s and created (strip_copy) and the result wall_snaps: the
+ * wall time of the snaps, which differs from run to run. */
+START_TEST(test_resume_continuation)
+{
+    const char *scene = "figures/fig-10/scene.cfg";
+    const char *sets = "--set mesh.n_B=20 --set swim.steps=50 --set swim.cycles=2 --set swim.periodic=false --set swim.permeability=false";
+    char ref[400], out[400], ck[420], trace[400], cmd[2000], args[1400], log[4096], g0[400], g1[400];
+    snprintf(ref, sizeof ref, "%s/cont-ref.h5", tmpdir);
+    snprintf(out, sizeof out, "%s/cont-res.h5", tmpdir);
+    snprintf(ck, sizeof ck, "%s.ckptcont", out);
+    snprintf(trace, sizeof trace, "%s/cont-trace.txt", tmpdir);
+    snprintf(g0, sizeof g0, "%s/cont-g0.h5", tmpdir);
+    snprintf(g1, sizeof g1, "%s/cont-g1.h5", tmpdir);
+    snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 %s", scene, ref, sets);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    strip_copy(ref, g0, 0);
+    drop_result(g0, "wall_snaps");
+    /* the rows to wait for (SD_SWIM_TRACE prints "cycle C flat|snap|dome alpha=..." per row), and where
+     * the resumed run must then say it continues */
+    const char *row[2] = {"cycle 1 dome", "cycle 2 flat"}, *where[2] = {"in cycle 1 of 2 (on the dome branch)", "in cycle 2 of 2"};
+    const int nrows[2] = {40, 1};
+    for (int k = 0; k < 2; k++) {
+        remove(out);
+        remove(ck);
+        remove(trace);
+        snprintf(cmd, sizeof cmd, "exec env SD_SWIM_TRACE=1 %s run %s -o '%s' --quiet --threads 2 --checkpoint-every 0 %s 2> '%s'", sd_test_bin(), scene,
+                 out, sets, trace);
+        pid_t pid = start_job(cmd);
+        int seen = wait_lines(trace, row[k], nrows[k], 300);
+        kill(-pid, SIGKILL);
+        int st;
+        ck_assert_int_eq(waitpid(pid, &st, 0), pid);
+        ck_assert_msg(seen, "the run traced no %d rows \"%s\"", nrows[k], row[k]);
+        ck_assert_msg(WIFSIGNALED(st), "the continuation run was over before the kill");
+        ck_assert(!sd_test_exists(out) && sd_test_exists(ck));
+        snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 --resume %s", scene, out, sets);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        const char *key = "resumed from its checkpoint after ", *q = strstr(log, key);
+        int at = q ? atoi(q + strlen(key)) : 0;
+        char said[160] = "";
+        if (q) snprintf(said, sizeof said, "%.*s", (int)strcspn(q, "\n"), q);
+        strip_copy(out, g1, 0);
+        drop_result(g1, "wall_snaps");
+        int same = h5diff("", g0, g1);
+        printf("MEASURED: resume: the continuation (%s, n_B = 20, 2 cycles) killed by SIGKILL after %d rows \"%s\": %s; h5diff against the "
+               "uninterrupted run (wall_snaps left out): %s, checkpoint %s\n", scene, nrows[k], row[k], q ? said : "NOT RESUMED",
+               same == 0 ? "identical" : "DIFFERENT", sd_test_exists(ck) ? "LEFT" : "removed");
+        ck_assert_msg(at > 0, "nothing was resumed: %s", log);
+        ck_assert_msg(strstr(log, where[k]), "resumed elsewhere than %s: %s", where[k], log);
+        ck_assert_int_eq(same, 0);
+        ck_assert(!sd_test_exists(ck));
+    }
+}
+END_TEST
+
 /* `make QUALITY=draft` of fig 6's run (the critical task) and of fig 10's paper-protocol reading (the
  * swim task) killed with SIGKILL once the run has a checkpoint (RESUME adds --checkpoint-every 0 to the
  * Makefile's --resume), in a copy of the pipeline: the next make continues the run, says from where,
@@ -924,6 +1016,7 @@ Suite *suite_robust(void)
     tcase_add_test(tc, test_kill_make);
     tcase_add_test(tc, test_resume);
     tcase_add_test(tc, test_resume_tasks);
+    tcase_add_test(tc, test_resume_continuation);
     tcase_add_test(tc, test_kill_make_resume);
     tcase_add_test(tc, test_valgrind);
     suite_add_tcase(s, tc);
