@@ -58,8 +58,8 @@ static void usage(FILE *f)
             "                      --set relax.delta_max=3e-4 (validated like the file; recorded in the output)\n"
             "  -t, --threads N     OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
             "      --resume        continue a killed run from its checkpoints OUT.h5.ckpt* (sweep, critical,\n"
-            "                      flow; same scene, quality, overrides and version; the result is the\n"
-            "                      uninterrupted run's); without a checkpoint the run starts afresh\n"
+            "                      flow, swim; same scene, quality, overrides and version; the result is\n"
+            "                      the uninterrupted run's); without a checkpoint the run starts afresh\n"
             "      --checkpoint-every S  checkpoints every S seconds (default 60; 0: after every step)\n"
             "      --quiet         no progress on stderr\n"
             "\n"
@@ -127,9 +127,8 @@ static int cmd_run(int argc, char **argv)
      * spin-waiting took 14 s of system time in a 36 s fig-10 run (30 s wall with one BLAS thread) */
     openblas_set_num_threads(1);
     sd_ckpt_setup(s, out, resume, ck_every);
-    /* (the continuation protocol and beads9 write no checkpoints: the first integrates one cycle, 33 s at
-     * paper quality for fig 10, the second takes well under a second; --resume, which the Makefile passes
-     * to every run, simply runs them) */
+    /* (beads9 and the swim task's dynamic, brownian and kramers protocols write no checkpoints; --resume,
+     * which the Makefile passes to every run, simply runs them) */
     double t0 = sd_wall_time();
     int rc = sd_scene_write_h5(s, h, "/");
     if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
