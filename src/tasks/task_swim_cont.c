@@ -19,6 +19,11 @@
  * the paper assumes) and is integrated by BDF until it arrives at the Newton-converged new state
  * (sd_swimmer_snap). On the way down the fold state is seeded along its critical mode towards the
  * flat side.
+ *
+ * A long run checkpoints (tag "cont", checkpoint.h) at branch points, when one is due: the cycle's
+ * stages (flat branch up, dome branch, flat branch down) are entered through cont_pos, so that
+ * `snapdisk run --resume` enters the stage of the checkpoint at the point it was taken and goes on
+ * with the same state, Hessians included, to the uninterrupted run's dataset.
  */
 #include <math.h>
 #include <omp.h>
