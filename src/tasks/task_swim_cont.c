@@ -70,12 +70,15 @@ typedef struct {
 
 /* What a checkpoint holds besides cont_t's own fields: the swimmer's shape and frame position, its
  * mobility products, the model's alpha, the points whose Hessians the flat (0) and dome (1)
- * workspaces hold (recomputed there on resume: a Hessian is a function of its point), the dome
- * workspace's metric weight and the snap recorder's overflow flag. */
+ * workspaces hold and, once a release over the saddle has made the band, its flat (2) and full (3)
+ * ones (recomputed there on resume: a Hessian is a function of its point), the dome workspace's
+ * metric weight, whether the band exists (made again on resume: it is a function of the scene) and
+ * the snap recorder's overflow flag. */
+enum { CK_NB = 4 };
 typedef struct {
-    double *xr, *hx[2], Z[3], alpha, ha[2], w;
+    double *xr, *hx[CK_NB], Z[3], alpha, ha[CK_NB], w;
     long products;
-    int hok[2], rec_full;
+    int hok[CK_NB], kl, rec_full;
 } cont_ck;
 
 typedef struct {
@@ -176,8 +179,7 @@ static int move_to(cont_t *c, const double *x)
  * Taken at a branch point, the top of a branch's loop (ckpt_point), when one is due: the rows, the
  * first cycle's shapes and snap frames, the found values and counters, where the cycle is (cont_pos,
  * the branch point P, the flat state c->x), the swimmer, the Hessians, and the driver's state (its
- * cycle, its start and the cycles done). Not while the band of a release over the saddle exists
- * (c->kl: its states are not saved). The head says the sizes of the rest. */
+ * cycle, its start and the cycles done). The head says the sizes of the rest. */
 typedef struct { long n, ns, rec_n; } ck_head;
 enum { CK_MAXPARTS = 96 };
 #define CKP(v) ((sd_ckpt_part){&(v), sizeof(v)})
@@ -203,8 +205,8 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     pt[n++] = (sd_ckpt_part){c->x, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->xr, sizeof(double) * n3};
     pt[n++] = CKP(k->Z); pt[n++] = CKP(k->alpha); pt[n++] = CKP(k->products); pt[n++] = CKP(k->hok); pt[n++] = CKP(k->ha); pt[n++] = CKP(k->w);
-    pt[n++] = CKP(k->rec_full);
-    for (int q = 0; q < 2; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
+    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full);
+    for (int q = 0; q < CK_NB; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
     pt[n++] = CKP(I->integrated); pt[n++] = CKP(I->periodic); pt[n++] = CKP(I->ret_first); pt[n++] = CKP(I->ret_periodic); pt[n++] = CKP(I->ret_last);
     pt[n++] = CKP(I->cycle); pt[n++] = CKP(I->z0);
     pt[n++] = (sd_ckpt_part){I->cstart, sizeof(int) * (nc + 1)};
@@ -225,13 +227,15 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
 static void ckpt_point(cont_t *c)
 {
     if (c->resume) { c->resume = 0; return; }
-    if (c->kl || !sd_ckpt_enabled() || !sd_ckpt_due(&c->last_ck)) return;
+    if (!sd_ckpt_enabled() || !sd_ckpt_due(&c->last_ck)) return;
     cont_ck *k = &c->ck;
     sd_swimmer_get_state(c->sw, k->xr, k->Z);
     k->products = sd_swimmer_products(c->sw);
     k->alpha = c->md->alpha;
-    sd_branch *b[2] = {c->bf, c->bd};
-    for (int q = 0; q < 2; q++) k->hok[q] = sd_branch_hessian_point(b[q], &k->ha[q], k->hx[q]);
+    sd_branch *b[CK_NB] = {c->bf, c->bd, NULL, NULL};
+    if (c->kl) sd_kl_branches(c->kl, &b[2], &b[3]);
+    k->kl = c->kl != NULL;
+    for (int q = 0; q < CK_NB; q++) k->hok[q] = b[q] && sd_branch_hessian_point(b[q], &k->ha[q], k->hx[q]);
     k->w = sd_branch_weight(c->bd);
     k->rec_full = c->rec ? c->rec->full : 0;
     ck_head hd = {c->n, c->ns, c->rec ? c->rec->n : 0};
@@ -270,15 +274,22 @@ static int ckpt_resume(cont_t *c)
     c->ns = (int)hd.ns;
     if (c->rec) { c->rec->n = (int)hd.rec_n; c->rec->full = c->ck.rec_full; }
     cont_ck *k = &c->ck;
-    sd_swimmer_set_state(c->sw, k->xr, k->Z);
-    sd_swimmer_set_products(c->sw, k->products);
-    sd_branch *b[2] = {c->bf, c->bd};
-    char e[256] = "";
-    for (int q = 0; q < 2; q++)
-        if (k->hok[q] && sd_branch_hessian(b[q], k->ha[q], k->hx[q], e, sizeof e)) {
-            snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the %s branch's Hessian at alpha = %.8f: %s", q ? "dome" : "flat", k->ha[q], e);
+    char e[512] = "";
+    sd_branch *b[CK_NB] = {c->bf, c->bd, NULL, NULL};
+    if (k->kl) {
+        /* the band of the release over the saddle, as the release made it */
+        c->kl = sd_kl_create(c->env, e, sizeof e);
+        if (!c->kl) { snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the band of the release over the saddle: %s", e); return -1; }
+        sd_kl_branches(c->kl, &b[2], &b[3]);
+    }
+    static const char *const wsname[CK_NB] = {"flat branch's", "dome branch's", "band's flat", "band's full"};
+    for (int q = 0; q < CK_NB; q++)
+        if (k->hok[q] && (!b[q] || sd_branch_hessian(b[q], k->ha[q], k->hx[q], e, sizeof e))) {
+            snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the %s Hessian at alpha = %.8f: %s", wsname[q], k->ha[q], b[q] ? e : "no workspace");
             return -1;
         }
+    sd_swimmer_set_state(c->sw, k->xr, k->Z);
+    sd_swimmer_set_products(c->sw, k->products);
     sd_branch_set_weight(c->bd, k->w);
     sd_model_set_alpha(c->md, k->alpha);
     c->resume = 1;
@@ -805,7 +816,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
     c.xprev = malloc(sizeof(double) * (size_t)c.n3);
     c.xd = malloc(sizeof(double) * (size_t)c.n3 * 4);
-    c.ck.xr = malloc(sizeof(double) * (size_t)c.n3 * 4); /* the swimmer's shape, the two Hessians' points, the cycle's start */
+    c.ck.xr = malloc(sizeof(double) * (size_t)c.n3 * (CK_NB + 2)); /* the swimmer's shape, the Hessians' points, the cycle's start */
     int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
     if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
@@ -814,8 +825,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     }
     c.P = (sd_bpoint){0, 0, c.xd, c.xd + c.n3};
     c.Q = (sd_bpoint){0, 0, c.xd + 2 * c.n3, c.xd + 3 * c.n3};
-    c.ck.hx[0] = c.ck.xr + c.n3;
-    c.ck.hx[1] = c.ck.xr + 2 * c.n3;
+    for (int q = 0; q < CK_NB; q++) c.ck.hx[q] = c.ck.xr + (size_t)(q + 1) * c.n3;
     for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
@@ -829,7 +839,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};
-    sd_cycles_info ci = {.cstart = cstart, .xstart = c.ck.xr + 3 * c.n3}; /* (the driver's cycle start: in the checkpoint) */
+    sd_cycles_info ci = {.cstart = cstart, .xstart = c.ck.xr + (size_t)(CK_NB + 1) * c.n3}; /* (the driver's cycle start: in the checkpoint) */
     c.ci = &ci; c.cyc = cyc; c.tauc = tauc;
     if (sd_ckpt_resuming() && ckpt_resume(&c) < 0) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
     c.last_ck = sd_wall_time();
