@@ -858,33 +858,42 @@ static void drop_result(const char *path, const char *name)
  * (SIGKILL; checkpoints at every branch point) and continued with --resume: the log says from
  * where, the dataset is the uninterrupted run's, no checkpoint remains. A small mesh (n_B = 20),
  * 50 alpha steps, two cycles both integrated (swim.periodic = false: with it, cycle 2 would be cycle
- * 1 repeated); ~350 rows, under a second on an idle machine. Two kills: on cycle 1's dome branch,
+ * 1 repeated); ~350 rows, under a second on an idle machine. Three kills: on cycle 1's dome branch,
  * after the snap up (its snap frames and found values, the dome workspace's Hessian, the flat
- * branch's chord Hessian and the cycle's start are restored), and on cycle 2's flat branch up (cycle
- * 1's net and return error, the driver in its second cycle). The kill waits for the rows the run
- * traces (SD_SWIM_TRACE), so it lands there whatever the machine's speed. The comparison is h5diff
- * of the whole files but for wall_time_s and created (strip_copy) and the result wall_snaps: the
- * wall time of the snaps, which differs from run to run. */
+ * branch's chord Hessian and the cycle's start are restored); on cycle 2's flat branch up (cycle
+ * 1's net and return error, the driver in its second cycle); and, released below alpha_c,f =
+ * 1.00389 (the fold is at 1.00270: swim.release_alpha = 1.0034 crosses the saddle), on cycle 2's
+ * flat branch up again (the band made again). The kill waits for the rows the run traces
+ * (SD_SWIM_TRACE), so it lands there whatever the machine's speed. The comparison is h5diff of the
+ * whole files but for wall_time_s and created (strip_copy) and the result wall_snaps: the wall time
+ * of the snaps, which differs from run to run. */
 START_TEST(test_resume_continuation)
 {
     const char *scene = "figures/fig-10/scene.cfg";
-    const char *sets = "--set mesh.n_B=20 --set swim.steps=50 --set swim.cycles=2 --set swim.periodic=false --set swim.permeability=false";
-    char ref[400], out[400], ck[420], trace[400], cmd[2000], args[1400], log[4096], g0[400], g1[400];
+    const char *base = "--set mesh.n_B=20 --set swim.steps=50 --set swim.cycles=2 --set swim.periodic=false --set swim.permeability=false";
+    char ref[400], out[400], ck[420], trace[400], cmd[2400], args[1800], log[4096], g0[400], g1[400];
     snprintf(ref, sizeof ref, "%s/cont-ref.h5", tmpdir);
     snprintf(out, sizeof out, "%s/cont-res.h5", tmpdir);
     snprintf(ck, sizeof ck, "%s.ckptcont", out);
     snprintf(trace, sizeof trace, "%s/cont-trace.txt", tmpdir);
     snprintf(g0, sizeof g0, "%s/cont-g0.h5", tmpdir);
     snprintf(g1, sizeof g1, "%s/cont-g1.h5", tmpdir);
-    snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 %s", scene, ref, sets);
-    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-    strip_copy(ref, g0, 0);
-    drop_result(g0, "wall_snaps");
-    /* the rows to wait for (SD_SWIM_TRACE prints "cycle C flat|snap|dome alpha=..." per row), and where
-     * the resumed run must then say it continues */
-    const char *row[2] = {"cycle 1 dome", "cycle 2 flat"}, *where[2] = {"in cycle 1 of 2 (on the dome branch)", "in cycle 2 of 2"};
-    const int nrows[2] = {40, 1};
-    for (int k = 0; k < 2; k++) {
+    /* per kill: the release, the rows to wait for (SD_SWIM_TRACE prints "cycle C flat|snap|dome
+     * alpha=..." per row), and where the resumed run must then say it continues */
+    const char *rel[3] = {"", "", "--set swim.release=alpha --set swim.release_alpha=1.0034"};
+    const char *row[3] = {"cycle 1 dome", "cycle 2 flat", "cycle 2 flat"};
+    const char *where[3] = {"in cycle 1 of 2 (on the dome branch)", "in cycle 2 of 2", "in cycle 2 of 2"};
+    const int nrows[3] = {40, 1, 1};
+    for (int k = 0; k < 3; k++) {
+        char sets[600];
+        snprintf(sets, sizeof sets, "%s %s", base, rel[k]);
+        if (k == 0 || strcmp(rel[k], rel[k - 1])) {
+            snprintf(args, sizeof args, "run %s -o '%s' --quiet --threads 2 %s", scene, ref, sets);
+            ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+            strip_copy(ref, g0, 0);
+            drop_result(g0, "wall_snaps");
+            if (rel[k][0]) ck_assert_msg(sd_test_result(ref, "release_over_saddle") == 1.0, "%s: not released over the saddle", rel[k]);
+        }
         remove(out);
         remove(ck);
         remove(trace);
@@ -907,9 +916,9 @@ START_TEST(test_resume_continuation)
         strip_copy(out, g1, 0);
         drop_result(g1, "wall_snaps");
         int same = h5diff("", g0, g1);
-        printf("MEASURED: resume: the continuation (%s, n_B = 20, 2 cycles) killed by SIGKILL after %d rows \"%s\": %s; h5diff against the "
-               "uninterrupted run (wall_snaps left out): %s, checkpoint %s\n", scene, nrows[k], row[k], q ? said : "NOT RESUMED",
-               same == 0 ? "identical" : "DIFFERENT", sd_test_exists(ck) ? "LEFT" : "removed");
+        printf("MEASURED: resume: the continuation (%s, n_B = 20, 2 cycles%s) killed by SIGKILL after %d rows \"%s\": %s; h5diff against the "
+               "uninterrupted run (wall_snaps left out): %s, checkpoint %s\n", scene, rel[k][0] ? ", released over the saddle" : "", nrows[k], row[k],
+               q ? said : "NOT RESUMED", same == 0 ? "identical" : "DIFFERENT", sd_test_exists(ck) ? "LEFT" : "removed");
         ck_assert_msg(at > 0, "nothing was resumed: %s", log);
         ck_assert_msg(strstr(log, where[k]), "resumed elsewhere than %s: %s", where[k], log);
         ck_assert_int_eq(same, 0);
