@@ -815,9 +815,10 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     int rings_bad = sd_rings_init(&c.rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4);
     double *cyc = calloc((size_t)p->cycles, sizeof(double)), *tauc = calloc((size_t)p->cycles, sizeof(double));
     c.xprev = malloc(sizeof(double) * (size_t)c.n3);
-    c.xd = malloc(sizeof(double) * (size_t)c.n3 * 4);
-    c.ck.xr = malloc(sizeof(double) * (size_t)c.n3 * (CK_NB + 2)); /* the swimmer's shape, the Hessians' points, the cycle's start */
-    int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
+    /* (zeroed: a checkpoint writes them whole, before they are all set) */
+    c.xd = calloc((size_t)c.n3 * 4, sizeof(double));
+    c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 2), sizeof(double)); /* the swimmer's shape, the Hessians' points, the cycle's start */
+    int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
     if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
         rc = 1;
