@@ -68,6 +68,8 @@ static void usage(FILE *f)
             SD_VERSION);
 }
 
+static char **main_argv; /* (for a re-execution: sd_threads_choose) */
+
 static int cmd_run(int argc, char **argv)
 {
     static const struct option opts[] = {{"output", required_argument, 0, 'o'}, {"quality", required_argument, 0, 'q'},
@@ -113,6 +115,9 @@ static int cmd_run(int argc, char **argv)
     char err[512] = "";
     sd_scene *s;
     if (sd_scene_load_set(&s, path, quality, sets, nsets, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); return 2; }
+    /* the snaps of a continuation at n_B >= 85 (3 nv + 3 >= 2048 unknowns, nv ~ 0.096 n_B^2) run on
+     * OpenBLAS's threads (swim.c): OpenMP's threads then wait passively (blaskernel.h) */
+    sd_threads_choose(main_argv, s->p.task == SD_TASK_SWIM && s->p.integrator == SD_SWIM_CONTINUATION && s->p.n_B >= 85 && nthreads > 1);
     snprintf(tmp_path, sizeof tmp_path, "%s.tmp", out);
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
@@ -169,6 +174,7 @@ int sd_cmd_xdmf(int argc, char **argv);   /* xdmf_cmd.c */
 
 int main(int argc, char **argv)
 {
+    main_argv = argv;
     sd_blas_choose(argv);        /* OpenBLAS's kernels for a CPU it does not know (blaskernel.h) */
     gsl_set_error_handler_off(); /* GSL reports through return codes; we never abort on them */
     if (argc < 2) { usage(stderr); return 2; }

@@ -419,7 +419,7 @@ enum { RT_RENEW = 8, RT_MAXIT = 16 };
 /* this thread's iterative state: the factor's size (0: none) and whether it is to be renewed, the
  * last solutions (the next call's start), the products' workspace, iterations and factorisations */
 static _Thread_local int rt_fac_n, rt_fac_stale;
-static _Thread_local double *rt_w, *rt_work;
+static _Thread_local double *rt_w, *rt_work, *rt_xf; /* (rt_xf: the shape of the factor, 3n) */
 static _Thread_local sd_stokes_ws *rt_ws;
 static _Thread_local int rt_ws_n, rt_ws_nth, rt_w_n;
 static _Thread_local long rt_iters, rt_solves, rt_factors;
@@ -431,11 +431,56 @@ void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations)
     if (factorisations) *factorisations = rt_factors;
 }
 
+static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded);
+
+/* the iterative state's buffers for N unknowns (kept while N stays); returns 0, or 1 (out of memory) */
+static int rt_alloc(int N)
+{
+    if (rt_w_n == N) return 0;
+    free(rt_w); free(rt_work); free(rt_xf);
+    rt_w = calloc((size_t)N * 3, sizeof(double));
+    rt_work = malloc(sizeof(double) * 12 * (size_t)N);
+    rt_xf = malloc(sizeof(double) * (size_t)N);
+    rt_w_n = rt_w && rt_work && rt_xf ? N : 0;
+    rt_fac_n = 0;
+    return !rt_w_n;
+}
+
+void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2])
+{
+    const int N = 3 * n, have = rt_fac_n == N && rt_w_n == N;
+    flags[0] = have;
+    flags[1] = have && rt_fac_stale;
+    if (have) {
+        memcpy(xf, rt_xf, sizeof(double) * (size_t)N);
+        memcpy(w, rt_w, sizeof(double) * 3 * (size_t)N);
+    }
+}
+
+int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *w, const int flags[2], char *err, size_t errlen)
+{
+    const int N = 3 * n;
+    if (!flags[0]) { rt_fac_n = 0; return 0; }
+    if ((size_t)N * N > rt_cap) {
+        free(rt_M);
+        rt_cap = (size_t)N * N;
+        rt_M = malloc(sizeof(double) * rt_cap);
+        if (!rt_M) rt_cap = 0;
+    }
+    if (!rt_M || rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
+    const int info = rt_factor(s, n, xf, s->nthreads > 1);
+    if (info) { snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info); return 1; }
+    rt_fac_stale = flags[1];
+    memcpy(rt_w, w, sizeof(double) * 3 * (size_t)N);
+    return 0;
+}
+
 /* rt_M = M(x) factored (L L^T, dpotrf); returns LAPACK's info (0: positive definite) */
 static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded)
 {
     const int N = 3 * n;
     int info;
+    memcpy(rt_xf, x, sizeof(double) * (size_t)N);
     sd_stokes_matrix(s, n, x, rt_M);
     if (threaded) openblas_set_num_threads(s->nthreads);
     dpotrf_("L", &N, rt_M, &N, &info);
@@ -523,14 +568,7 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
     if (iterative) {
         /* dZ = -S^-1 b with S_cd = e_c . w_d and b_c = w_c . dx (M symmetric) */
         if (!rt_M) { snprintf(err, errlen, "out of memory"); return 1; }
-        if (rt_w_n != N) {
-            free(rt_w); free(rt_work);
-            rt_w = calloc((size_t)N * 3, sizeof(double));
-            rt_work = malloc(sizeof(double) * 12 * (size_t)N);
-            rt_w_n = rt_w && rt_work ? N : 0;
-            if (!rt_w_n) { snprintf(err, errlen, "out of memory"); return 1; }
-            rt_fac_n = 0;
-        }
+        if (rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
         int r = rt_fac_n == N && !rt_fac_stale ? rt_iterative(s, n, x, rt_w) : 1;
         if (r < 0) { snprintf(err, errlen, "out of memory"); return 1; }
         if (r) {

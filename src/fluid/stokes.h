@@ -66,6 +66,13 @@ void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
 /* The calling thread's iterative rigid translations so far: solves, CG iterations, factorisations. */
 void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations);
+/* The calling thread's iterative state for n beads, for a checkpoint: flags[0] whether it holds a
+ * preconditioner for 3n unknowns (then xf, 3n, the shape it was factored at and w, 9n, the last
+ * solutions are copied out), flags[1] whether it is to be renewed. sd_stokes_rt_set makes that state
+ * again (the factor computed at xf), so that a resumed run solves as the uninterrupted one did.
+ * Returns 0, or non-zero (message in err). */
+void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2]);
+int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *w, const int flags[2], char *err, size_t errlen);
 
 /* Dense systems of this many unknowns or more (n_B of about 80 and up) run their OpenBLAS
  * factorisations and products on the run's threads (OpenBLAS has one thread otherwise, src/main.c:

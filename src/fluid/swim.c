@@ -427,6 +427,7 @@ int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, dou
 
 int sd_swimmer_nfree(const sd_swimmer *sw) { return sw->nF; }
 long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
+const sd_stokes *sd_swimmer_stokes(const sd_swimmer *sw) { return &sw->st; }
 void sd_swimmer_set_products(sd_swimmer *sw, long n) { sw->products = n; }
 
 int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
@@ -722,7 +723,8 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
     int rc = 0, have = 0;
-    /* the Jacobian's dense product and the BDF's LU factorisations on the run's threads, for a large system */
+    /* the Jacobian's dense product and the BDF's LU factorisations (most of the snap's time) on the
+     * run's threads, for a large system (with OpenMP's threads waiting passively: blaskernel.h) */
     const int blas_threads = dim >= SD_DENSE_LARGE_N && sw->st.nthreads > 1;
     if (blas_threads) openblas_set_num_threads(sw->st.nthreads);
     if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }

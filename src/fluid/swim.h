@@ -107,6 +107,8 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 /* The number of free beads (the co-moving state has 3 nF + 3 unknowns: free bead positions and Z). */
 int sd_swimmer_nfree(const sd_swimmer *sw);
 long sd_swimmer_products(const sd_swimmer *sw);
+/* The swimmer's mobility (its rigid translations: sd_stokes_rigid_translation). */
+const sd_stokes *sd_swimmer_stokes(const sd_swimmer *sw);
 /* Set the count of mobility products (a resumed run restores its checkpoint's). */
 void sd_swimmer_set_products(sd_swimmer *sw, long n);
 

@@ -53,3 +53,12 @@ void sd_blas_choose(char **argv)
     unsetenv("OPENBLAS_CORETYPE");
     unsetenv(CHOSEN_ENV);
 }
+
+void sd_threads_choose(char **argv, int dense_large)
+{
+    const char *wp = getenv("OMP_WAIT_POLICY"), *off = getenv("SNAPDISK_OMP_WAIT");
+    if (!dense_large || (wp && *wp) || (off && !strcmp(off, "default"))) return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 1)) return;
+    execv("/proc/self/exe", argv);
+    unsetenv("OMP_WAIT_POLICY"); /* (not re-executed: the default policy) */
+}

@@ -72,13 +72,16 @@ typedef struct {
  * mobility products, the model's alpha, the points whose Hessians the flat (0) and dome (1)
  * workspaces hold and, once a release over the saddle has made the band, its flat (2) and full (3)
  * ones (recomputed there on resume: a Hessian is a function of its point), the dome workspace's
- * metric weight, whether the band exists (made again on resume: it is a function of the scene) and
- * the snap recorder's overflow flag. */
+ * metric weight, whether the band exists (made again on resume: it is a function of the scene), the
+ * snap recorder's overflow flag and the rigid translation's iterative state (stokes.h, from 2048
+ * unknowns on: the shape its preconditioner was factored at, factored again on resume, and its last
+ * solutions). */
 enum { CK_NB = 4 };
 typedef struct {
     double *xr, *hx[CK_NB], Z[3], alpha, ha[CK_NB], w;
+    double *rt_xf, *rt_w;
     long products;
-    int hok[CK_NB], kl, rec_full;
+    int hok[CK_NB], kl, rec_full, rt_flags[2];
 } cont_ck;
 
 typedef struct {
@@ -205,7 +208,9 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     pt[n++] = (sd_ckpt_part){c->x, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->xr, sizeof(double) * n3};
     pt[n++] = CKP(k->Z); pt[n++] = CKP(k->alpha); pt[n++] = CKP(k->products); pt[n++] = CKP(k->hok); pt[n++] = CKP(k->ha); pt[n++] = CKP(k->w);
-    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full);
+    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags);
+    pt[n++] = (sd_ckpt_part){k->rt_xf, sizeof(double) * n3};
+    pt[n++] = (sd_ckpt_part){k->rt_w, sizeof(double) * 3 * n3};
     for (int q = 0; q < CK_NB; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
     pt[n++] = CKP(I->integrated); pt[n++] = CKP(I->periodic); pt[n++] = CKP(I->ret_first); pt[n++] = CKP(I->ret_periodic); pt[n++] = CKP(I->ret_last);
     pt[n++] = CKP(I->cycle); pt[n++] = CKP(I->z0);
@@ -238,6 +243,7 @@ static void ckpt_point(cont_t *c)
     for (int q = 0; q < CK_NB; q++) k->hok[q] = b[q] && sd_branch_hessian_point(b[q], &k->ha[q], k->hx[q]);
     k->w = sd_branch_weight(c->bd);
     k->rec_full = c->rec ? c->rec->full : 0;
+    sd_stokes_rt_get(c->m->nv, k->rt_xf, k->rt_w, k->rt_flags);
     ck_head hd = {c->n, c->ns, c->rec ? c->rec->n : 0};
     sd_ckpt_part pt[CK_MAXPARTS];
     const int np = ck_parts(c, &hd, pt);
@@ -288,6 +294,10 @@ static int ckpt_resume(cont_t *c)
             snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the %s Hessian at alpha = %.8f: %s", wsname[q], k->ha[q], b[q] ? e : "no workspace");
             return -1;
         }
+    if (sd_stokes_rt_set(sd_swimmer_stokes(c->sw), c->m->nv, k->rt_xf, k->rt_w, k->rt_flags, e, sizeof e)) {
+        snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the rigid translation's preconditioner: %s", e);
+        return -1;
+    }
     sd_swimmer_set_state(c->sw, k->xr, k->Z);
     sd_swimmer_set_products(c->sw, k->products);
     sd_branch_set_weight(c->bd, k->w);
@@ -817,7 +827,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.xprev = malloc(sizeof(double) * (size_t)c.n3);
     /* (zeroed: a checkpoint writes them whole, before they are all set) */
     c.xd = calloc((size_t)c.n3 * 4, sizeof(double));
-    c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 2), sizeof(double)); /* the swimmer's shape, the Hessians' points, the cycle's start */
+    /* the swimmer's shape, the Hessians' points, the cycle's start, the rigid translation's shape and solutions */
+    c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 6), sizeof(double));
     int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
     if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
@@ -827,6 +838,8 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.P = (sd_bpoint){0, 0, c.xd, c.xd + c.n3};
     c.Q = (sd_bpoint){0, 0, c.xd + 2 * c.n3, c.xd + 3 * c.n3};
     for (int q = 0; q < CK_NB; q++) c.ck.hx[q] = c.ck.xr + (size_t)(q + 1) * c.n3;
+    c.ck.rt_xf = c.ck.xr + (size_t)(CK_NB + 2) * c.n3;
+    c.ck.rt_w = c.ck.rt_xf + c.n3;
     for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
