@@ -74,7 +74,7 @@ void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations);
 void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2]);
 int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *w, const int flags[2], char *err, size_t errlen);
 
-/* Dense systems of this many unknowns or more (n_B of about 80 and up) run their OpenBLAS
+/* Dense systems of this many unknowns or more (n_B of about 85 and up) run their OpenBLAS
  * factorisations and products on the run's threads (OpenBLAS has one thread otherwise, src/main.c:
  * below this size a second thread only waited), and the rigid translation above is iterative. */
 enum { SD_DENSE_LARGE_N = 2048 };

@@ -3,6 +3,7 @@
 
 #include <gsl/gsl_randist.h>
 #include <lbfgs.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,6 +127,13 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
     info->E = E;
     free(g); free(map); lbfgs_free(v);
     return st;
+}
+
+double sd_relax_floor(const double parts[SD_NTERMS], double lam_max)
+{
+    double sa = 0;
+    for (int t = 0; t < SD_NTERMS; t++) sa += fabs(parts[t]);
+    return sqrt(2.0 * lam_max * DBL_EPSILON * sa);
 }
 
 void sd_kick(double *x, int nv, double delta_max, gsl_rng *rng, const int *fixed)

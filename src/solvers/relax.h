@@ -35,4 +35,16 @@ void sd_kick(double *x, int nv, double delta_max, gsl_rng *rng, const int *fixed
 
 const char *sd_relax_status_name(sd_relax_status s);
 
+/* The rounding floor of a minimisation: the |grad E| below which a line search on the energy
+ * cannot tell a decrease from rounding,
+ *     g_floor = sqrt(2 lam_max eps sum_t |E_t|),
+ * the gradient at which the best step along it, g^2 / (2 lam_max), lowers the energy by its
+ * rounding eps sum_t |E_t| (eps the double precision, E_t the energy's terms at the state,
+ * lam_max an upper bound of the Hessian's largest eigenvalue, sd_hess_gershgorin). L-BFGS at its
+ * rounding limit ends within a few times of it (2.5 to 6 at n_B = 40 to 120, fig 5's disk). */
+double sd_relax_floor(const double parts[SD_NTERMS], double lam_max);
+/* A minimisation that ends at the rounding limit with |grad E| below SD_RELAX_FLOOR_FACTOR times
+ * its floor has gone as far as double precision takes it. */
+#define SD_RELAX_FLOOR_FACTOR 10.0
+
 #endif

@@ -347,6 +347,24 @@ double sd_hess_get(const sd_hess *h, int i, int j)
 }
 
 int sd_hess_bandwidth(const sd_hess *h) { return h->kd; }
+
+double sd_hess_gershgorin(const sd_hess *h)
+{
+    double *rs = calloc((size_t)h->n, sizeof(double)), mx = 0;
+    if (!rs) return NAN;
+    for (int s = 0; s < h->n; s++)
+        for (int d = 0; d <= h->kd && s + d < h->n; d++) {
+            const double a = fabs(h->ab[(size_t)d + (size_t)s * (size_t)h->ldab]);
+            rs[s + d] += a;
+            if (d) rs[s] += a;
+        }
+    /* (a held coordinate's row holds only its diagonal, set far above the spectrum: left out) */
+    for (int v = 0; v < h->m->nv; v++)
+        for (int c = 0; c < 3; c++)
+            if (!h->held[3 * v + c]) mx = fmax(mx, rs[bidx(h, v, c)]);
+    free(rs);
+    return mx;
+}
 int sd_hess_colours(const sd_hess *h) { return h->ncol; }
 long sd_hess_nfev(const sd_hess *h) { return h->nfev; }
 

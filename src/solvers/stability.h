@@ -78,6 +78,9 @@ void sd_hess_apply(const sd_hess *h, const double *x, double *y);
 /* Entry (i, j) of the last Hessian, in the original coordinate numbering (3*vertex + c). */
 double sd_hess_get(const sd_hess *h, int i, int j);
 int sd_hess_bandwidth(const sd_hess *h);
+/* An upper bound of the largest eigenvalue of the last Hessian over its free coordinates: its
+ * largest absolute row sum (Gershgorin). */
+double sd_hess_gershgorin(const sd_hess *h);
 int sd_hess_colours(const sd_hess *h);
 /* Gradient evaluations of the last sd_hess_compute. */
 long sd_hess_nfev(const sd_hess *h);

@@ -82,6 +82,7 @@ typedef struct {
     char err[256];
     long done;
     int n_maxiter, n_rounding; /* points whose minimisation did not reach relax.grad_tol */
+    int n_floor;               /* ... of them, at the rounding limit within reach of its floor (relax.h) */
     double worst_g, worst_alpha;
     int d; /* which direction (0: alpha > 1, 1: alpha < 1): names its checkpoint file */
 } sweep_dir_t;
@@ -91,7 +92,7 @@ typedef struct {
  * state, the series so far and the convergence counters. That is all a point depends on (the
  * minimiser, Hessian and ARPACK start afresh at each point), so a resumed run gives the same
  * dataset as an uninterrupted one. */
-enum { CK_NPARTS = 6 + 2 * (C_NCOL + 1) };
+enum { CK_NPARTS = 7 + 2 * (C_NCOL + 1) };
 
 /* the parts of a direction's checkpoint; returns their count */
 static int ck_parts(sweep_dir_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
@@ -99,6 +100,7 @@ static int ck_parts(sweep_dir_t *b, gsl_rng *rng, double *x, sd_ckpt_part *pt)
     int n = 0;
     pt[n++] = (sd_ckpt_part){&b->n_maxiter, sizeof b->n_maxiter};
     pt[n++] = (sd_ckpt_part){&b->n_rounding, sizeof b->n_rounding};
+    pt[n++] = (sd_ckpt_part){&b->n_floor, sizeof b->n_floor};
     pt[n++] = (sd_ckpt_part){&b->worst_g, sizeof b->worst_g};
     pt[n++] = (sd_ckpt_part){&b->worst_alpha, sizeof b->worst_alpha};
     pt[n++] = (sd_ckpt_part){gsl_rng_state(rng), gsl_rng_size(rng)};
@@ -123,10 +125,6 @@ static int sweep_point(sweep_dir_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, 
                  md->w_att ? " (a vertex reached the singular wall of v_pot below the frame)" : "");
         return 1;
     }
-    if (info.gnorm >= p->grad_tol) {
-        if (st == SD_RELAX_MAXITER) b->n_maxiter++; else b->n_rounding++;
-        if (info.gnorm > b->worst_g) { b->worst_g = info.gnorm; b->worst_alpha = alpha; }
-    }
     double parts[SD_NTERMS];
     double E = sd_model_energy(md, x, NULL, parts);
     double lmin = NAN, lnr = NAN;
@@ -135,6 +133,17 @@ static int sweep_point(sweep_dir_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, 
         if (sd_hess_compute(hs, md, x, 0.0) || sd_hess_lowest(hs, x, &lmin, &lnr, e2, sizeof e2)) {
             snprintf(b->err, sizeof b->err, "Hessian at alpha = %.6g: %s", alpha, e2[0] ? e2 : "energy not finite");
             return 1;
+        }
+    }
+    if (info.gnorm >= p->grad_tol) {
+        /* a point at the line search's rounding limit within SD_RELAX_FLOOR_FACTOR of its rounding
+         * floor (relax.h; with the Hessian's bound on its largest eigenvalue) went as far as double
+         * precision takes L-BFGS: counted apart, not warned of; the others are */
+        if (st == SD_RELAX_NOPROGRESS && p->hessian && info.gnorm < SD_RELAX_FLOOR_FACTOR * sd_relax_floor(parts, sd_hess_gershgorin(hs)))
+            b->n_floor++;
+        else {
+            if (st == SD_RELAX_MAXITER) b->n_maxiter++; else b->n_rounding++;
+            if (info.gnorm > b->worst_g) { b->worst_g = info.gnorm; b->worst_alpha = alpha; }
         }
     }
     double row[C_NCOL] = {alpha, E, parts[SD_TERM_STRETCH], parts[SD_TERM_BEND_H], parts[SD_TERM_BEND_K],
@@ -392,12 +401,14 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         int nmi = br[0].n_maxiter + br[1].n_maxiter, nro = br[0].n_rounding + br[1].n_rounding;
         int w = br[1].worst_g > br[0].worst_g;
         /* what to change: more iterations for the first kind; for the second, whose energy differences
-         * fall below the energy's rounding, a tolerance the minimiser can reach, or Newton */
+         * fall below the energy's rounding, a tolerance the minimiser can reach, or Newton (the points
+         * within reach of their rounding floor are not among them: n_floor) */
         if (nmi + nro > 0)
             fprintf(stderr, "snapdisk: warning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
-                    "relax.max_iter = %d, %d at the rounding limit of the line search); largest residual |grad E| = %.3g at "
+                    "relax.max_iter = %d, %d at the rounding limit of the line search above 10 times its rounding floor; "
+                    "%d more within it are accepted, results/points_at_rounding_floor); largest residual |grad E| = %.3g at "
                     "alpha = %.6g (the grad_norm series has every point's)%s%s\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
-                    nro, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
+                    nro, br[0].n_floor + br[1].n_floor, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
                     nro ? "; at the rounding limit the energy's differences are below its rounding, so L-BFGS cannot reduce "
                           "|grad E| further on this mesh: a relax.grad_tol at or above that residual accepts these points, "
                           "sweep.method = \"continuation\" converges every point by Newton to continuation.newton_tol" : "");
@@ -422,6 +433,11 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
         if (!rc) rc = p->framed ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
+        if (!rc && p->hessian &&
+            sd_h5_result(h, "points_at_rounding_floor", (double)(br[0].n_floor + br[1].n_floor), "1",
+                         "sweep points whose minimisation ended at the line search's rounding limit above relax.grad_tol but within 10 times "
+                         "the rounding floor sqrt(2 lambda_max eps sum_t |E_t|) (relax.h): converged as far as double precision takes L-BFGS"))
+            rc = 1;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }

@@ -6,6 +6,7 @@
 #include "flat.h"
 #include "tasks.h"
 
+#include <gsl/gsl_rng.h>
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -230,6 +231,69 @@ START_TEST(test_hessian_logdet)
 }
 END_TEST
 
+
+/* The rounding floor of a minimisation (relax.h): L-BFGS driven to its rounding limit (grad_tol
+ * 1e-14, out of reach) on fig 5's disk (k_in/k_out = 0.24, gamma_FvK = 600), flat at alpha = 1.03
+ * and curved at 1.06, stops within [0.1, SD_RELAX_FLOOR_FACTOR] times sqrt(2 lambda_max eps
+ * sum |E_t|) at n_B = 24 to 80; and the Gershgorin bound lies at or above the largest eigenvalue of
+ * the dense Hessian (LAPACK), within a factor of 3. */
+START_TEST(test_rounding_floor)
+{
+    const int nbs[3] = {24, 40, 80};
+    for (int k = 0; k < 3; k++)
+        for (int curved = 0; curved < 2; curved++) {
+            char err[256];
+            sd_mesh *m = NULL;
+            ck_assert_int_eq(sd_mesh_disk(&m, nbs[k], 0.5, err, sizeof err), 0);
+            sd_model *md = sd_model_create(m, 0.24, 600, 0);
+            const double alpha = curved ? 1.06 : 1.03;
+            double *x = curved ? curved_state(m, md, alpha) : malloc(sizeof(double) * 3 * (size_t)m->nv);
+            if (!curved) {
+                sd_model_swell(md, alpha, SD_SWELL_INNER_OUTER);
+                memcpy(x, m->x0, sizeof(double) * 3 * (size_t)m->nv);
+                gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+                gsl_rng_set(rng, 1);
+                sd_kick(x, m->nv, 1e-4, rng, NULL);
+                gsl_rng_free(rng);
+            }
+            sd_relax_info ri;
+            const sd_relax_status st = sd_relax(md, x, NULL, 1e-14, 200000, &ri);
+            double parts[SD_NTERMS];
+            sd_model_energy(md, x, NULL, parts);
+            sd_hess *hs = sd_hess_create(m);
+            ck_assert_int_eq(sd_hess_compute(hs, md, x, 0.0), 0);
+            const double lmax = sd_hess_gershgorin(hs), fl = sd_relax_floor(parts, lmax), ratio = ri.gnorm / fl;
+            double dz = 0;
+            for (int i = 0; i < m->nv; i++) dz = fmax(dz, fabs(x[3 * i + 2]));
+            printf("MEASURED: rounding floor, n_B = %d, alpha = %.2f (max |z| %.3f): L-BFGS %s at |grad E| = %.3e after %d iterations, floor %.3e "
+                   "(lambda_max <= %.3g), ratio %.2f\n", nbs[k], alpha, dz, sd_relax_status_name(st), ri.gnorm, ri.iter, fl, lmax, ratio);
+            ck_assert_int_eq(st, SD_RELAX_NOPROGRESS);
+            ck_assert_msg(ratio >= 0.1 && ratio <= SD_RELAX_FLOOR_FACTOR, "ratio %.3g", ratio);
+            if (k == 0) {
+                /* the bound against the dense spectrum */
+                const int n = 3 * m->nv;
+                double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n), wq;
+                for (int i = 0; i < n; i++)
+                    for (int j = 0; j < n; j++) A[(size_t)i * n + j] = sd_hess_get(hs, i, j);
+                int lwork = -1, info;
+                dsyev_("N", "U", &n, A, &n, w, &wq, &lwork, &info);
+                lwork = (int)wq;
+                double *work = malloc(sizeof(double) * lwork);
+                dsyev_("N", "U", &n, A, &n, w, work, &lwork, &info);
+                ck_assert_int_eq(info, 0);
+                printf("MEASURED: Gershgorin bound %.4g against the largest eigenvalue %.4g (n_B = %d)\n", lmax, w[n - 1], nbs[k]);
+                ck_assert_double_ge(lmax, w[n - 1] * (1 - 1e-12));
+                ck_assert_double_le(lmax, 3 * w[n - 1]);
+                free(A); free(w); free(work);
+            }
+            sd_hess_free(hs);
+            free(x);
+            sd_model_free(md);
+            sd_mesh_free(m);
+        }
+}
+END_TEST
+
 Suite *suite_stability(void)
 {
     Suite *s = suite_create("stability");
@@ -239,6 +303,7 @@ Suite *suite_stability(void)
     tcase_add_test(tc, test_flat_spectrum);
     tcase_add_test(tc, test_hessian_local_vs_coloured);
     tcase_add_test(tc, test_hessian_logdet);
+    tcase_add_test(tc, test_rounding_floor);
     suite_add_tcase(s, tc);
     return s;
 }
