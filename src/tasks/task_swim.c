@@ -204,7 +204,11 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
      * output depend on, so that a resumed run writes the uninterrupted run's dataset */
     double Zc[3];
     struct swim_ck { long k, products, steps, unconv, nsnap, rec_n, rec_full; double worst_g; } ckc = {0};
-    enum { NCK = S_NCOL + 13 };
+    /* (and the rigid translation's iterative state, stokes.h: from 2048 unknowns on) */
+    int rt_flags[2] = {0, 0};
+    double *rt_xf = calloc((size_t)n3 * 4, sizeof(double)), *rt_w = rt_xf ? rt_xf + n3 : NULL;
+    if (!rt_xf) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    enum { NCK = S_NCOL + 16 };
     sd_ckpt_part ck[NCK];
     int nck = 0;
     ck[nck++] = (sd_ckpt_part){xprev, sizeof(double) * n3}; /* the shape (xprev is free between steps) */
@@ -215,6 +219,9 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     ck[nck++] = (sd_ckpt_part){pos, sizeof(double) * (size_t)(per + 1) * n3};
     ck[nck++] = (sd_ckpt_part){fld, sizeof(double) * (size_t)(per + 1) * n3};
     ck[nck++] = (sd_ckpt_part){tauc, sizeof(double) * (size_t)p->cycles};
+    ck[nck++] = (sd_ckpt_part){rt_flags, sizeof rt_flags};
+    ck[nck++] = (sd_ckpt_part){rt_xf, sizeof(double) * n3};
+    ck[nck++] = (sd_ckpt_part){rt_w, sizeof(double) * 3 * n3};
     if (rec) {
         ck[nck++] = (sd_ckpt_part){rec->x, sizeof(double) * (size_t)rec->cap * n3};
         double *rf[5] = {rec->t, rec->al, rec->st, rec->dz, rec->zc};
@@ -226,6 +233,13 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         k0 = (int)ckc.k;
         total_products = ckc.products; total_steps = ckc.steps; n_unconv = ckc.unconv; nsnap = (int)ckc.nsnap; worst_g = ckc.worst_g;
         if (rec) { rec->n = (int)ckc.rec_n; rec->full = (int)ckc.rec_full; }
+        char e2[256];
+        if (sd_stokes_rt_set(sd_swimmer_stokes(sw), m->nv, rt_xf, rt_w, rt_flags, e2, sizeof e2)) {
+            snprintf(err, errlen, "resuming from the checkpoint: the rigid translation's preconditioner: %s", e2);
+            free(xprev); free(xnew); free(rt_xf);
+            rc = 1;
+            goto done;
+        }
         for (int k = 0; k < k0; k++) sd_progress_step(pr, "resumed");
         fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d of %d alpha steps (in cycle %d)\n", k0, N, k0 / per + 1);
     }
@@ -263,12 +277,14 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         sd_progress_step(pr, what);
         if (!rc && k + 1 < N && sd_ckpt_due(&last_ck)) {
             sd_swimmer_get_state(sw, xprev, Zc);
+            sd_stokes_rt_get(m->nv, rt_xf, rt_w, rt_flags);
             ckc = (struct swim_ck){k + 1, total_products, total_steps, n_unconv, nsnap, rec ? rec->n : 0, rec ? rec->full : 0, worst_g};
             sd_ckpt_save("swim", k + 1, ck, nck);
         }
     }
     free(xprev);
     free(xnew);
+    free(rt_xf);
     if (rc) goto done;
     /* a minimisation that did not converge says so, with its residual */
     if (n_unconv > 0)
