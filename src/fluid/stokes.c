@@ -404,6 +404,7 @@ void sd_inv3(const double *A, double *Ai)
 }
 
 extern void openblas_set_num_threads(int); /* OpenBLAS (we link -lopenblas) */
+extern int openblas_get_num_threads(void);
 
 /* The dense mobility of the rigid translation and its Cholesky factor: kept per thread between calls
  * (a swimming disk calls once per chord; at n_B = 120 the matrix is 137 MB, whose pages a fresh
@@ -482,9 +483,10 @@ static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded)
     int info;
     memcpy(rt_xf, x, sizeof(double) * (size_t)N);
     sd_stokes_matrix(s, n, x, rt_M);
+    const int blas0 = openblas_get_num_threads();
     if (threaded) openblas_set_num_threads(s->nthreads);
     dpotrf_("L", &N, rt_M, &N, &info);
-    if (threaded) openblas_set_num_threads(1);
+    if (threaded) openblas_set_num_threads(blas0);
     rt_factors++;
     rt_fac_n = info == 0 ? N : 0;
     rt_fac_stale = 0;

@@ -16,6 +16,7 @@
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void openblas_set_num_threads(int); /* (we link -lopenblas) */
+extern int openblas_get_num_threads(void);
 extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha, const double *a,
                    const int *lda, const double *b, const int *ldb, const double *beta, double *c, const int *ldc);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b,
@@ -725,7 +726,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     int rc = 0, have = 0;
     /* the Jacobian's dense product and the BDF's LU factorisations (most of the snap's time) on the
      * run's threads, for a large system (with OpenMP's threads waiting passively: blaskernel.h) */
-    const int blas_threads = dim >= SD_DENSE_LARGE_N && sw->st.nthreads > 1;
+    const int blas_threads = dim >= SD_DENSE_LARGE_N && sw->st.nthreads > 1, blas0 = openblas_get_num_threads();
     if (blas_threads) openblas_set_num_threads(sw->st.nthreads);
     if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
@@ -811,7 +812,7 @@ done:
     info->t = isfinite(t_arrive) ? t_arrive : t;
     info->jacobians = c.jac;
     info->products = sw->products - p0;
-    if (blas_threads) openblas_set_num_threads(1);
+    if (blas_threads) openblas_set_num_threads(blas0);
     if (d) gsl_odeiv2_driver_free(d);
     sd_hess_free(c.h);
     free(c.P); free(c.H); free(c.J); free(c.vrel); free(y); free(xn); free(xsad); free(A0);
