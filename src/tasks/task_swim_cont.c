@@ -8,7 +8,8 @@
  * rigid translation produced by the shape change (sd_stokes_rigid_translation), integrated on the
  * polygon of the branch points with the mobility at each chord's midpoint: a rule of second order
  * in the step, whatever the parametrisation, and exactly reversible (a path walked back through the
- * same points returns exactly).
+ * same points returns exactly; from 2048 unknowns on to the iterative rigid translation's tolerance,
+ * stokes.h).
  *
  * The branch ends are computed: going up, the flat branch loses stability where the lowest Hessian
  * eigenvalue lambda_min crosses zero (alpha_c,f, Brent's method on lambda_min(alpha) to 1e-10);
