@@ -41,7 +41,10 @@ const char *sd_relax_status_name(sd_relax_status s);
  * the gradient at which the best step along it, g^2 / (2 lam_max), lowers the energy by its
  * rounding eps sum_t |E_t| (eps the double precision, E_t the energy's terms at the state,
  * lam_max an upper bound of the Hessian's largest eigenvalue, sd_hess_gershgorin). L-BFGS at its
- * rounding limit ends within a few times of it (2.5 to 6 at n_B = 40 to 120, fig 5's disk). */
+ * rounding limit ends within a few times of it on fig 5's disk (1.6 to 6 times from kicked flat
+ * states at n_B = 24 to 120, below it from relaxed domes: test_rounding_floor). Where the energy
+ * vanishes (the unswollen disk) L-BFGS stops far above this floor: its scale does not see the
+ * rounding of terms evaluated as differences of O(1) quantities (the angle sums). */
 double sd_relax_floor(const double parts[SD_NTERMS], double lam_max);
 /* A minimisation that ends at the rounding limit with |grad E| below SD_RELAX_FLOOR_FACTOR times
  * its floor has gone as far as double precision takes it. */
