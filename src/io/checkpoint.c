@@ -78,18 +78,22 @@ int sd_ckpt_save(const char *tag, long done, const sd_ckpt_part *parts, int npar
     return 0;
 }
 
-long sd_ckpt_load(const char *tag, sd_ckpt_part *parts, int nparts)
+/* Read a checkpoint of nparts parts into the first nread of them. whole: the file must have
+ * exactly the length the parts announce (a full load); else only its beginning is read (the head).
+ * The whole read comes first: the parts are overwritten only when every check has passed. */
+static long ck_read(const char *tag, sd_ckpt_part *parts, int nread, int nparts, int whole)
 {
     if (!ck_prefix[0]) return 0;
     char path[4200];
     ck_path(path, sizeof path, tag);
     FILE *f = fopen(path, "rb");
     if (!f) return 0;
-    /* the whole file first: the parts are overwritten only when every check has passed */
-    size_t hl = 8 + sizeof(uint64_t) + 2 * sizeof(int64_t) + (size_t)nparts * sizeof(uint64_t), want = hl;
-    for (int k = 0; k < nparts; k++) want += parts[k].n;
-    char *buf = malloc(want + 1);
-    size_t got = buf ? fread(buf, 1, want + 1, f) : 0;
+    const size_t hl = 8 + sizeof(uint64_t) + 2 * sizeof(int64_t) + (size_t)nparts * sizeof(uint64_t);
+    size_t want = hl;
+    for (int k = 0; k < nread; k++) want += parts[k].n;
+    /* (a whole load reads one byte more than it wants: a longer file is refused too) */
+    char *buf = nread <= nparts ? malloc(want + 1) : NULL;
+    size_t got = buf ? fread(buf, 1, want + (size_t)whole, f) : 0;
     fclose(f);
     long done = 0;
     if (buf && got == want && !memcmp(buf, ck_magic, 8)) {
@@ -98,14 +102,14 @@ long sd_ckpt_load(const char *tag, sd_ckpt_part *parts, int nparts)
         memcpy(&key, buf + 8, sizeof key);
         memcpy(hdr, buf + 8 + sizeof key, sizeof hdr);
         int ok = key == ck_key && hdr[0] > 0 && hdr[1] == nparts;
-        for (int k = 0; k < nparts && ok; k++) {
+        for (int k = 0; k < nread && ok; k++) {
             uint64_t n;
             memcpy(&n, buf + 8 + sizeof key + sizeof hdr + k * sizeof n, sizeof n);
             ok = n == parts[k].n;
         }
         if (ok) {
             size_t off = hl;
-            for (int k = 0; k < nparts; k++) {
+            for (int k = 0; k < nread; k++) {
                 if (parts[k].n) memcpy(parts[k].p, buf + off, parts[k].n);
                 off += parts[k].n;
             }
@@ -120,48 +124,9 @@ long sd_ckpt_load(const char *tag, sd_ckpt_part *parts, int nparts)
     return done;
 }
 
-long sd_ckpt_load_head(const char *tag, sd_ckpt_part *parts, int nhead, int nparts)
-{
-    if (!ck_prefix[0]) return 0;
-    char path[4200];
-    ck_path(path, sizeof path, tag);
-    FILE *f = fopen(path, "rb");
-    if (!f) return 0;
-    /* the header, the sizes of all parts, then the first nhead parts */
-    const size_t hl = 8 + sizeof(uint64_t) + 2 * sizeof(int64_t) + (size_t)nparts * sizeof(uint64_t);
-    size_t want = hl;
-    for (int k = 0; k < nhead; k++) want += parts[k].n;
-    char *buf = nhead <= nparts ? malloc(want) : NULL;
-    size_t got = buf ? fread(buf, 1, want, f) : 0;
-    fclose(f);
-    long done = 0;
-    if (buf && got == want && !memcmp(buf, ck_magic, 8)) {
-        uint64_t key;
-        int64_t hdr[2];
-        memcpy(&key, buf + 8, sizeof key);
-        memcpy(hdr, buf + 8 + sizeof key, sizeof hdr);
-        int ok = key == ck_key && hdr[0] > 0 && hdr[1] == nparts;
-        for (int k = 0; k < nhead && ok; k++) {
-            uint64_t n;
-            memcpy(&n, buf + 8 + sizeof key + sizeof hdr + k * sizeof n, sizeof n);
-            ok = n == parts[k].n;
-        }
-        if (ok) {
-            size_t off = hl;
-            for (int k = 0; k < nhead; k++) {
-                if (parts[k].n) memcpy(parts[k].p, buf + off, parts[k].n);
-                off += parts[k].n;
-            }
-            done = (long)hdr[0];
-        }
-    }
-    free(buf);
-    if (!done) {
-#pragma omp critical(progress)
-        fprintf(stderr, "snapdisk: %s is not a checkpoint of this scene, quality, overrides and version: not used\n", path);
-    }
-    return done;
-}
+long sd_ckpt_load(const char *tag, sd_ckpt_part *parts, int nparts) { return ck_read(tag, parts, nparts, nparts, 1); }
+
+long sd_ckpt_load_head(const char *tag, sd_ckpt_part *parts, int nhead, int nparts) { return ck_read(tag, parts, nhead, nparts, 0); }
 
 /* every OUT.h5.ckpt* beside the output (of any tag, and a .tmp a kill left) */
 void sd_ckpt_clear(void)

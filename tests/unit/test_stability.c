@@ -16,6 +16,20 @@
 extern void dsyev_(const char *jobz, const char *uplo, const int *n, double *a, const int *lda, double *w, double *work,
                    const int *lwork, int *info);
 
+/* The eigenvalues (ascending, into w) of the symmetric n x n matrix A (overwritten), by LAPACK's
+ * dsyev; returns its info (0: done). */
+static int dense_eigenvalues(double *A, int n, double *w)
+{
+    int lwork = -1, info;
+    double wq;
+    dsyev_("N", "U", &n, A, &n, w, &wq, &lwork, &info);
+    lwork = (int)wq;
+    double *work = malloc(sizeof(double) * lwork);
+    dsyev_("N", "U", &n, A, &n, w, work, &lwork, &info);
+    free(work);
+    return info;
+}
+
 /* relaxed curved state of a small disk: swollen beyond threshold, kicked, minimised */
 static double *curved_state(const sd_mesh *m, sd_model *md, double alpha)
 {
@@ -70,14 +84,9 @@ START_TEST(test_hessian_vs_dense)
     ck_assert_msg(dmax < 1e-9 * hmax, "band and dense Hessians differ by %.3e", dmax);
     ck_assert_msg(asym < 1e-6 * hmax, "FD Hessian asymmetric by %.3e", asym);
     /* dense eigenvalues of the symmetrised matrix */
-    double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n), wq;
+    double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n);
     for (int i = 0; i < n; i++) for (int j = 0; j < n; j++) A[(size_t)j * n + i] = 0.5 * (H[(size_t)j * n + i] + H[(size_t)i * n + j]);
-    int lwork = -1, info;
-    dsyev_("N", "U", &n, A, &n, w, &wq, &lwork, &info);
-    lwork = (int)wq;
-    double *work = malloc(sizeof(double) * lwork);
-    dsyev_("N", "U", &n, A, &n, w, work, &lwork, &info);
-    ck_assert_int_eq(info, 0);
+    ck_assert_int_eq(dense_eigenvalues(A, n, w), 0);
     int nzero = 0;
     for (int i = 0; i < n; i++) nzero += fabs(w[i]) < 1e-7 * w[n - 1];
     double lmin, lnr;
@@ -89,7 +98,7 @@ START_TEST(test_hessian_vs_dense)
     ck_assert_int_eq(nzero, 6);
     ck_assert_double_eq_tol(lmin, w[0], 1e-8 * w[n - 1]);
     ck_assert_double_eq_tol(lnr, l7, 1e-8 * fabs(l7) + 1e-10 * w[n - 1]);
-    free(A); free(w); free(work); free(H); free(x);
+    free(A); free(w); free(H); free(x);
     sd_hess_free(hs);
     sd_model_free(md);
     sd_mesh_free(m);
@@ -206,14 +215,9 @@ START_TEST(test_hessian_logdet)
         double la;
         int sg;
         ck_assert_int_eq(sd_hess_logdet(hs, &la, &sg, err, sizeof err), 0);
-        double *A = malloc(sizeof(double) * (size_t)nf * nf), *w = malloc(sizeof(double) * nf), wq;
+        double *A = malloc(sizeof(double) * (size_t)nf * nf), *w = malloc(sizeof(double) * nf);
         for (int i = 0; i < nf; i++) for (int j = 0; j < nf; j++) A[(size_t)j * nf + i] = sd_hess_get(hs, F[i], F[j]);
-        int lwork = -1, info;
-        dsyev_("N", "U", &nf, A, &nf, w, &wq, &lwork, &info);
-        lwork = (int)wq;
-        double *work = malloc(sizeof(double) * lwork);
-        dsyev_("N", "U", &nf, A, &nf, w, work, &lwork, &info);
-        ck_assert_int_eq(info, 0);
+        ck_assert_int_eq(dense_eigenvalues(A, nf, w), 0);
         double ld = 0;
         int neg = 0;
         for (int i = 0; i < nf; i++) { ld += log(fabs(w[i])); neg += w[i] < 0; }
@@ -222,7 +226,7 @@ START_TEST(test_hessian_logdet)
         ck_assert_double_eq_tol(la, ld, 1e-9 * fabs(ld) + 1e-9);
         ck_assert_int_eq(sg, neg % 2 ? -1 : 1);
         if (q == 1) ck_assert_int_gt(neg, 0);
-        free(A); free(w); free(work);
+        free(A); free(w);
         sd_hess_free(hs);
     }
     free(F);
@@ -272,19 +276,14 @@ START_TEST(test_rounding_floor)
             if (k == 0) {
                 /* the bound against the dense spectrum */
                 const int n = 3 * m->nv;
-                double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n), wq;
+                double *A = malloc(sizeof(double) * (size_t)n * n), *w = malloc(sizeof(double) * n);
                 for (int i = 0; i < n; i++)
                     for (int j = 0; j < n; j++) A[(size_t)i * n + j] = sd_hess_get(hs, i, j);
-                int lwork = -1, info;
-                dsyev_("N", "U", &n, A, &n, w, &wq, &lwork, &info);
-                lwork = (int)wq;
-                double *work = malloc(sizeof(double) * lwork);
-                dsyev_("N", "U", &n, A, &n, w, work, &lwork, &info);
-                ck_assert_int_eq(info, 0);
+                ck_assert_int_eq(dense_eigenvalues(A, n, w), 0);
                 printf("MEASURED: Gershgorin bound %.4g against the largest eigenvalue %.4g (n_B = %d)\n", lmax, w[n - 1], nbs[k]);
                 ck_assert_double_ge(lmax, w[n - 1] * (1 - 1e-12));
                 ck_assert_double_le(lmax, 3 * w[n - 1]);
-                free(A); free(w); free(work);
+                free(A); free(w);
             }
             sd_hess_free(hs);
             free(x);
