@@ -505,7 +505,10 @@ END {
     setd("d/tau_sim", T); setd("d/gamma_sim", g); setd("d/h_over_R_sim", sqrt(b / g))
     setd("d/tau_prefactor_C", C)
     setd("d/tau_h_phys_low", C * eta * gp ^ 1.5 / Ylo)
-    setu("d/tau_h_phys_high", C * eta * gp ^ 1.5 / Yhi, "s")
+    # seconds per eta R / k_out at Y_3D = 100 kPa: the one factor that turns T into tau_h, also for
+    # the limit of T from make converge (the n_B -> infinity column of the row hg_tau)
+    setd("d/tau_h_s_per_unit_high", C / T * eta * gp ^ 1.5 / Yhi)
+    setu("d/tau_h_phys_high", T * V["d/tau_h_s_per_unit_high"], "s")
     setd("d/tau_h_paper_formula_low", eta * gp ^ 1.5 / Ylo)
     setd("d/tau_h_paper_formula_high", eta * gp ^ 1.5 / Yhi)
     setd("d/f_max_low", 1 / (C * eta * gp ^ 1.5 / Ylo))
@@ -542,12 +545,19 @@ END {
   # another and alternatives not chosen are shown in their own table
   ncmp = 0; nfail = 0; nin = 0; ninok = 0; outs = ""; ins = ""
   # the n_B -> infinity column: the quantity of make converge for each row (figures/fig-converge/quantities.tsv:
-  # its cmp column names the rows, :abs where a row compares the magnitude)
+  # its cmp column names the rows, :abs where a row compares the magnitude, :x:KEY where the row is
+  # the quantity times the factor KEY)
   while ((getline line < convq) > 0) {
     if (line ~ /^#/ || line ~ /^key\t/) continue
     n = split(line, c, "\t"); if (n < 5 || c[5] == "-" || (c[2] != "-" && c[2] != qual)) continue
     nr_ = split(c[5], RR, ",")
-    for (i = 1; i <= nr_; i++) { split(RR[i], KA, ":"); CQ[KA[1]] = c[1]; CQABS[KA[1]] = (KA[2] == "abs") }
+    for (i = 1; i <= nr_; i++) {
+      split(RR[i], KA, ":"); CQ[KA[1]] = c[1]; CQABS[KA[1]] = (KA[2] == "abs"); CQX[KA[1]] = 1
+      if (KA[2] == "x") {
+        # (the factor comes from the results of a figure: without them the row has no value either)
+        if ((KA[3] in V) && isnum(V[KA[3]])) CQX[KA[1]] = V[KA[3]] + 0; else delete CQ[KA[1]]
+      }
+    }
   }
   close(convq)
   conv_built = ("converge/" "dz_com_per_cycle_bead9_converged") in V
@@ -568,14 +578,18 @@ END {
       ck = "converge/" CQ[key]
       if (!((ck "_converged") in V)) inf_txt = conv_built ? "--" : "not built"
       else if (V[ck "_converged"] == 1) {
-        iv = V[ck "_inf"] + 0; if (CQABS[key]) iv = abs_(iv)
-        inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(V[ck "_inf_err"]); od = iv; at_inf = 1
+        iv = (V[ck "_inf"] + 0) * CQX[key]; if (CQABS[key]) iv = abs_(iv)
+        inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(sprintf("%.10g", (V[ck "_inf_err"] + 0) * abs_(CQX[key]))); od = iv; at_inf = 1
       } else {
         lv = ""
         for (kk in V) if (index(kk, ck "_") == 1 && substr(kk, length(ck) + 2) ~ /^[0-9]+$/) LV[substr(kk, length(ck) + 2) + 0] = V[kk]
         nl_ = 0; for (lk in LV) LL[++nl_] = lk + 0
         for (i = 1; i <= nl_; i++) for (j = i + 1; j <= nl_; j++) if (LL[j] < LL[i]) { t = LL[i]; LL[i] = LL[j]; LL[j] = t }
-        for (i = 1; i <= nl_; i++) lv = lv (i > 1 ? ", " : "") fmt(CQABS[key] && isnum(LV[LL[i]]) ? sprintf("%.10g", abs_(LV[LL[i]])) : LV[LL[i]])
+        for (i = 1; i <= nl_; i++) {
+          lvi = LV[LL[i]]
+          if (isnum(lvi)) { lvi = (lvi + 0) * CQX[key]; if (CQABS[key]) lvi = abs_(lvi); lvi = sprintf("%.10g", lvi) }
+          lv = lv (i > 1 ? ", " : "") fmt(lvi)
+        }
         delete LV; delete LL
         inf_txt = "not converged{\\footnotesize\\newline " lv "}"
       }

@@ -9,6 +9,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,10 +37,12 @@ struct sd_swimmer {
     double *g, *fa, *xl, *v, *w; /* work */
     double *map_M, *map_K, *map_MFB, *map_AU; /* sd_swimmer_mobility_map's work, allocated at its first call */
     long products;
+    double bdf_hold;    /* the BDF step grows only by at least this factor (sd_swimmer_set_bdf_hold) */
     sd_progress *pr;    /* not owned: where long snaps say how far they are (NULL: silent) */
 };
 
 void sd_swimmer_set_progress(sd_swimmer *sw, sd_progress *pr) { sw->pr = pr; }
+void sd_swimmer_set_bdf_hold(sd_swimmer *sw, double hold) { sw->bdf_hold = hold; }
 
 sd_model *sd_swimmer_model(sd_swimmer *sw) { return sw->md; }
 
@@ -62,6 +65,7 @@ sd_swimmer *sd_swimmer_create(const sd_model *md, const sd_stokes *st, char *err
     if (!sw) { snprintf(err, errlen, "out of memory"); return NULL; }
     sw->md = (sd_model *)md;
     sw->st = *st;
+    sw->bdf_hold = 1.0;
     sw->nv = m->nv;
     const int n3 = 3 * m->nv;
     sw->B = malloc(sizeof(int) * m->nv);
@@ -489,6 +493,64 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
     return rc;
 }
 
+/* ---- the BDF's step-size control ----
+ * The absolute error test of every component against tol, as GSL's standard control makes it
+ * (gsl_odeiv2_control_y_new: a step whose largest error exceeds 1.1 tol is retried shorter, by
+ * 0.9 (tol/err)^(1/q), at most 5 times; below 0.5 tol the next step may grow by 0.9
+ * (tol/err)^(1/(q+1)), at most 5 times), with one difference: the step grows only when it may grow
+ * by at least the factor hold, else it is kept. The BDF's iteration matrix I - gamma J is factored
+ * again whenever gamma (the step over the method's leading coefficient) has moved by 20 % (GSL's
+ * msbdf), so a step that creeps up by small factors costs an LU factorisation each time; a held step
+ * reuses it. hold = 1 is GSL's standard control exactly. */
+typedef struct { double tol, hold; long changes; } held_ctl;
+static void *held_alloc(void) { return calloc(1, sizeof(held_ctl)); }
+static int held_init(void *vs, double eps_abs, double eps_rel, double a_y, double a_dydt)
+{
+    (void)eps_rel; (void)a_y; (void)a_dydt;
+    if (!(eps_abs > 0)) return GSL_EINVAL;
+    ((held_ctl *)vs)->tol = eps_abs;
+    return GSL_SUCCESS;
+}
+static int held_hadjust(void *vs, size_t dim, unsigned int ord, const double y[], const double yerr[], const double yp[], double *h)
+{
+    held_ctl *s = vs;
+    (void)y; (void)yp;
+    double e = DBL_MIN;
+    for (size_t i = 0; i < dim; i++) e = fmax(e, fabs(yerr[i]) / s->tol);
+    if (e > 1.1) { *h *= fmax(0.9 / pow(e, 1.0 / ord), 0.2); s->changes++; return GSL_ODEIV_HADJ_DEC; }
+    if (e < 0.5) {
+        const double r = fmin(0.9 / pow(e, 1.0 / (ord + 1.0)), 5.0);
+        if (r >= s->hold && r > 1.0) { *h *= r; s->changes++; return GSL_ODEIV_HADJ_INC; }
+    }
+    return GSL_ODEIV_HADJ_NIL;
+}
+static int held_errlevel(void *vs, const double y, const double dydt, const double h, const size_t ind, double *errlev)
+{
+    (void)y; (void)dydt; (void)h; (void)ind;
+    *errlev = ((const held_ctl *)vs)->tol;
+    return GSL_SUCCESS;
+}
+static int held_set_driver(void *vs, const gsl_odeiv2_driver *d) { (void)vs; (void)d; return GSL_SUCCESS; }
+static void held_free(void *vs) { free(vs); }
+static const gsl_odeiv2_control_type held_type = {"held", held_alloc, held_init, held_hadjust, held_errlevel, held_set_driver, held_free};
+
+/* GSL's msbdf driver at absolute tolerance tol with the held control; NULL when out of memory */
+static gsl_odeiv2_driver *bdf_driver(gsl_odeiv2_system *sys, double tol, double hold)
+{
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
+    gsl_odeiv2_control *c = d ? gsl_odeiv2_control_alloc(&held_type) : NULL;
+    if (!c || gsl_odeiv2_control_init(c, tol, 0.0, 1.0, 0.0)) {
+        if (c) gsl_odeiv2_control_free(c);
+        if (d) gsl_odeiv2_driver_free(d);
+        return NULL;
+    }
+    ((held_ctl *)c->state)->hold = hold;
+    gsl_odeiv2_control_free(d->c);
+    d->c = c;
+    gsl_odeiv2_control_set_driver(c, d);
+    return d;
+}
+
 /* ---- the snap by BDF ---- */
 typedef struct {
     sd_swimmer *sw;
@@ -730,7 +792,7 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     if (blas_threads) openblas_set_num_threads(sw->st.nthreads);
     if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
-    d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
+    d = bdf_driver(&sys, tol, sw->bdf_hold);
     if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     memcpy(y + m, sw->Z, 3 * sizeof(double));
@@ -854,7 +916,7 @@ sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double
     b->A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt);
     b->sys = (gsl_odeiv2_system){snap_rhs, snap_jac, dim, &b->c};
     if (b->c.h && b->c.P && b->c.cstart && b->c.J && b->c.vrel && b->y && b->A0)
-        b->d = gsl_odeiv2_driver_alloc_y_new(&b->sys, gsl_odeiv2_step_msbdf, 1e-3, tol, 0.0);
+        b->d = bdf_driver(&b->sys, tol, sw->bdf_hold);
     if (!b->d) { snprintf(err, errlen, "out of memory for the BDF integrator (%d beads)", sw->nv); sd_bdf_free(b); return NULL; }
     tri_areas2(mesh, mesh->x0, b->A0);
     for (int k = 0; k < sw->nF; k++) memcpy(b->y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
@@ -895,4 +957,5 @@ int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_
 }
 
 long sd_bdf_jacobians(const sd_bdf *b) { return b->c.jac; }
+long sd_bdf_step_changes(const sd_bdf *b) { return ((const held_ctl *)b->d->c->state)->changes; }
 long sd_bdf_steps(const sd_bdf *b) { return b->steps; }

@@ -158,11 +158,17 @@ int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const doub
  * leaves the state in the swimmer and alpha in its model; *t is the time reached, *hstep the step.
  * Returns 0, or non-zero with a message (a failed step, a non-finite state, a triangle collapsing:
  * the mesh folding over). */
+/* The BDF's step-size control (the snap's and the driven dynamics'): a step grows only when the error
+ * allows a step at least hold times longer, else it is kept, so the factored iteration matrix is
+ * reused (swim.bdf_hold, whose default is 3; 1: GSL's standard control, the step grows whenever it
+ * may). A swimmer starts with 1. */
+void sd_swimmer_set_bdf_hold(sd_swimmer *sw, double hold);
 typedef double (*sd_alpha_of_t)(double t, const void *ctx);
 typedef struct sd_bdf sd_bdf;
 sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double t0, double tol, char *err, size_t errlen);
 int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen);
 long sd_bdf_jacobians(const sd_bdf *b);
+long sd_bdf_step_changes(const sd_bdf *b); /* steps the control lengthened or retried shorter */
 long sd_bdf_steps(const sd_bdf *b);
 void sd_bdf_free(sd_bdf *b);
 

@@ -158,6 +158,8 @@ static const pdef params[] = {
      "continuation: which unstable mode seeds a snap when several are unstable: \"axisymmetric\" (the one with the largest axisymmetric part: the dome), \"lowest\" (the most unstable, whatever its shape) or \"nonaxisymmetric\" (the one with the smallest axisymmetric part, to see what the others give). Modes of equal eigenvalue (pairs, on the symmetric lattice) count as one, represented by the projection of a field without symmetry (src/solvers/modes.h), so the seed is the same on every machine."},
     {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-10, "R_out",
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position; dynamic: of the whole cycle's."},
+    {"swim", "bdf_hold", PT_DOUBLE, NULL, OFF(bdf_hold), 0, INCL(1, 5), 0, 3, "",
+     "continuation, dynamic: the BDF integration's step grows only when its error estimate allows a step at least this factor longer, else the step is kept, and with it the factored iteration matrix (GSL's msbdf factors I - gamma J again whenever the step has changed by 20 %). 1: GSL's standard control, which lets the step grow whenever it may. The results move within the error tolerance swim.snap_tol."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",

@@ -107,6 +107,7 @@ typedef struct {
     int seed_mode;      /* continuation: 0 "axisymmetric" (the unstable mode with the largest axisymmetric part), 1 "lowest",
                          * 2 "nonaxisymmetric" (the smallest axisymmetric part) */
     double snap_tol;    /* continuation, dynamic: BDF absolute error tolerance [R], default 1e-10 */
+    double bdf_hold;    /* continuation, dynamic: the BDF step grows only by at least this factor */
     double arrive_tol;  /* continuation: the snap has arrived when max |x - x*| < arrive_tol [R], default 1e-6 */
     int periodic;       /* continuation: cycles 2..N as cycle 1 translated once it returned to its start (1, default) or integrated (0) */
     int permeability;   /* also compute the bead disk's permeability against n_B (1) or not (0, default) */

@@ -22,6 +22,7 @@ int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, 
     sd_stokes s = {p->a_over_l0 * (*m)->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
     *st = s;
     *sw = sd_swimmer_create(*md, st, err, errlen);
+    if (*sw) sd_swimmer_set_bdf_hold(*sw, p->bdf_hold);
     return *sw == NULL;
 }
 

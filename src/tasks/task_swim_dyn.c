@@ -428,7 +428,7 @@ typedef struct {
     int pc, periodic_cycle, integrated, end_fold;
     double ret_err, ret_last, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
     double au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, bead_radius;
-    long newton_it, flat_newton_it, bdf_steps, jacobians;
+    long newton_it, flat_newton_it, bdf_steps, jacobians, step_changes;
 } dyn_out;
 
 /* The dynamic protocol's results. Returns 0, or non-zero. */
@@ -473,6 +473,7 @@ static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
         {"bead_radius", o->bead_radius, "R", "bead radius a"},
         {"bdf_steps", (double)o->bdf_steps, "1", "BDF steps of all integrated cycles"},
         {"jacobians", (double)o->jacobians, "1", "Jacobians (Hessian and dense mobility map each) of all integrated cycles"},
+        {"bdf_step_changes", (double)o->step_changes, "1", "BDF steps after which the step size changed (lengthened, or retried shorter): each moves the iteration matrix, which GSL's msbdf then factors again (swim.bdf_hold)"},
         {"newton_iterations", (double)(o->newton_it + o->flat_newton_it), "1", "Newton iterations of the set-up (the flat branch to alpha_c,f, the biased branch)"},
         {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "mobility products in the whole run"},
         {"wall_setup", o->w_setup, "s", "wall time of the set-up: the continuation to alpha_c,f, the critical mode, the biased branch"},
@@ -683,7 +684,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         o.cyc = cyc; o.pc = pc; o.periodic_cycle = periodic_cycle; o.integrated = integrated; o.ret_err = ret_err; o.ret_last = ret_last;
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
         o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
-        o.flat_newton_it = flat.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf);
+        o.flat_newton_it = flat.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
         if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
     }
 done:

@@ -24,6 +24,18 @@ for proto in continuation paper; do
     printf "disk_swelling_cycle_nB60_%s\t1\t%.4g\t%.4g\tone cycle of 2 x 50 alpha steps (cycles per second); %s, %s mobility products\n",
       p, w, 1 / w, steps, v["mobility_products"]}'
 done
+# one cycle of the dynamic protocol at n_B = 60 (fig-rate's disk and tolerance, T = 1e5): GSL's
+# standard step control (swim.bdf_hold = 1) and the held one (the scene's default), and their ratio
+for hold in 1 default; do
+  "$bin" run figures/fig-10/scene.cfg -o "$tmp/y.h5" --quiet --threads 1 --quality draft --set mesh.n_B=60 --set swim.permeability=false \
+    --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=1 --set swim.snap_frame_dt=0 --set swim.steps=50 --set swim.T_sw=1e5 \
+    $([ $hold = default ] || echo --set swim.bdf_hold=$hold)
+  w=$(attr "$tmp/y.h5" wall_time_s)
+  "$bin" results "$tmp/y.h5" | awk -F'\t' -v w="$w" -v hd=$hold '{v[$1] = $2} END {
+    printf "dynamic_cycle_nB60_hold_%s\t1\t%.4g\t%.4g\tone cycle of the dynamic protocol (cycles per second); %s BDF steps, %s step changes, %s Jacobians\n",
+      hd, w, 1 / w, v["bdf_steps"], v["bdf_step_changes"], v["jacobians"]}'
+  [ $hold = default ] && awk -v a="$wd1" -v b="$w" 'BEGIN {printf "dynamic_cycle_hold_ratio\t1\t-\t%.3g\twall time with the standard control of GSL over the held one\n", a / b}' || wd1=$w
+done
 for q in draft paper; do
   "$bin" run figures/fig-5/scene.cfg -o "$tmp/s.h5" --quiet --threads 1 --quality $q --set sweep.alpha_max=1.02 --set sweep.alpha_min=1
   w=$(attr "$tmp/s.h5" wall_time_s)

@@ -193,6 +193,43 @@ START_TEST(test_dynamic_eps0_vanishes)
 }
 END_TEST
 
+/* The held step control (swim.bdf_hold): fig 10's draft disk under the dynamic protocol at T = 1e5,
+ * tolerance 1e-12 R, with the step grown whenever it may (hold 1, GSL's standard control) and only by
+ * 1.5 or 3 at a time: the step changes (each a new factorisation of the iteration matrix) fall, and
+ * every run stays as close to the integration at a tolerance ten times tighter (hold 1) as the
+ * tolerance allows: the snap up to 2e-6 in alpha, the snap down (located between rows, so to the
+ * rows' spacing) to 1e-5, the net per cycle to 1e-4 relative. */
+START_TEST(test_bdf_hold)
+{
+    char dir[256], f[600];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_swimdyn_hold");
+    const double hold[4] = {1, 1.5, 3, 1}, tol[4] = {1e-12, 1e-12, 1e-12, 1e-13};
+    double net[4], au[4], ad[4], ch[4], st[4];
+    for (int k = 0; k < 4; k++) {
+        char sets[200], tag[16];
+        snprintf(sets, sizeof sets, "--set swim.T_sw=1e5 --set swim.steps=50 --set swim.bdf_hold=%g --set swim.snap_tol=%g", hold[k], tol[k]);
+        snprintf(tag, sizeof tag, "h%d", k);
+        net[k] = dyn_run(dir, tag, sets, "dz_com_per_cycle");
+        snprintf(f, sizeof f, "%s/%s.h5", dir, tag);
+        au[k] = sd_test_result(f, "alpha_snap_up");
+        ad[k] = sd_test_result(f, "alpha_snap_down");
+        ch[k] = sd_test_result(f, "bdf_step_changes");
+        st[k] = sd_test_result(f, "bdf_steps");
+    }
+    for (int k = 0; k < 4; k++)
+        printf("MEASURED: dynamic protocol T = 1e5, snap_tol %g, swim.bdf_hold = %g: %g steps, %g step changes, alpha_snap_up %.9f, alpha_snap_down %.9f, "
+               "net %.9e R (against tolerance 1e-13: %.1e, %.1e, %.1e relative)\n",
+               tol[k], hold[k], st[k], ch[k], au[k], ad[k], net[k], au[k] - au[3], ad[k] - ad[3], net[k] / net[3] - 1);
+    for (int k = 0; k < 3; k++) {
+        if (k) ck_assert(ch[k] < ch[k - 1]);
+        ck_assert(fabs(au[k] - au[3]) < 2e-6 && fabs(ad[k] - ad[3]) < 1e-5);
+        ck_assert(fabs(net[k] / net[3] - 1) < 1e-4);
+    }
+    ck_assert(ch[2] < 0.25 * ch[0]);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 /* The first cycle's per-vertex fields are stored row by row like every protocol's: the attraction
  * energy of each row is nonzero only at the vertices inside the attraction's radius R_c, and the
  * strain of the flat start is zero to the relaxation's precision. */
@@ -247,6 +284,7 @@ Suite *suite_swimdyn(void)
     tcase_add_test(tl, test_dynamic_slow_limit);
     tcase_add_test(tl, test_dynamic_delay_exponent);
     tcase_add_test(tl, test_dynamic_eps0_vanishes);
+    tcase_add_test(tl, test_bdf_hold);
     suite_add_tcase(s, tl);
     return s;
 }
