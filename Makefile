@@ -15,10 +15,6 @@ endif
 # LAUNCH prefixes every simulation command (`snapdisk run`), e.g. on a Slurm cluster
 #   make -j64 all LAUNCH='srun -n1 -c8'   (each run's threads follow OMP_NUM_THREADS)
 LAUNCH ?=
-# Each run's OpenMP threads (env/run-threads.sh): OMP_NUM_THREADS when it is set, else the cores
-# shared among make's jobs, so that make -j2 on two cores runs two one-thread runs side by side
-# instead of two two-thread runs that wait for each other at every parallel region.
-RUN_THREADS = OMP_NUM_THREADS=$$(bash env/run-threads.sh)
 # Every run continues from its checkpoints (OUT.h5.ckpt*, written every 60 s) when a killed make
 # left some: a checkpoint of another scene, quality, --set or program version is refused and the
 # run starts afresh. RESUME= runs everything from the start.

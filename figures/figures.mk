@@ -36,7 +36,7 @@ FIG8_DELTAS := 3e-4 1e-3
 # snapdisk writes OUT.h5.tmp and renames it only on success; exports and plots do the same.
 $(DATA)/fig-%.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME)
 
 $(DATA)/fig-%-results.tsv: $(DATA)/fig-%.h5 bin/snapdisk
 	./bin/snapdisk results $< > $@.tmp && mv $@.tmp $@
@@ -72,7 +72,7 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cycles2
 # (the readings leave out the permeability against n_B: five dense solves, the same for every
 # reading, which the scene's own run computes for the report)
-FIG10_RUN = $(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
+FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
 # a root attribute (a scene parameter) of an output
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -172,7 +172,7 @@ endif
 RATE_SEED_T := 1e5 1e6
 RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
 RATE_TRACE := 1e3 1e5 1e8
-RATE_RUN = $(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
+RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
   --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
 $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -228,7 +228,7 @@ THERMAL_DIR := data/thermal
 THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
 THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
 THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(THERMAL_DIR)/mfpt-$(s)-$(i).h5))
-KL_RUN = $(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
+KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
 $(DATA)/fig-thermal-kramers.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(KL_RUN) --quality $(QUALITY)
@@ -257,7 +257,7 @@ fig-thermal: figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/
 # figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
 $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation
 # fig-5- and fig-8-results.tsv: the kick sweep's results, then the continuation's located points under
 # the keys the report reads (fig-N-cont-results.tsv keeps all of them); fig 8 adds the largest flat -> dome
 # barrier in k_B T for the report's hydrogel disk (R = diameter / 2, h, Y = 10 and 100 kPa of
@@ -285,12 +285,12 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 # eps = 7.3e-7 k_in, i.e. 0.24 x 7.3e-7 k_out per area (the scene reads one material, k_in = k_out)
 $(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation \
 	  --set material.k_in_over_k_out=0.24 --set frame.epsilon=1.752e-7
 
 $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation --set frame.epsilon=$* --set sweep.d_alpha=$(FIG8_EPS_DALPHA)
 
 $(DATA)/fig-8-cont-eps-table.tsv: $(DATA)/fig-8-cont.h5 $(foreach e,$(FIG8_EPS),$(DATA)/fig-8-cont-eps-$(e).h5) bin/snapdisk
 	@rm -f $@.rows; printf '# epsilon[k_out]\talpha_c_f\talpha_c3_f_fold\tbarrier_flat_max[k_out R^2]\tbarrier_dome_max[k_out R^2]\n' > $@.tmp
@@ -308,12 +308,12 @@ figures/fig-8/$(QUALITY)/fig-8-eps.pdf figures/fig-8/$(QUALITY)/fig-8-eps.png &:
 
 $(DATA)/fig-8-delta-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set relax.delta_max=$* --set sweep.hessian=false
 
 # the linear theory of the whole-area attraction, for both rim conditions
 $(DATA)/fig-8-theory-%.h5: figures/fig-8/theory.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.hold=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set frame.hold=$*
 
 $(DATA)/fig-8-theory-%.dat: $(DATA)/fig-8-theory-%.h5 bin/snapdisk
 	./bin/snapdisk export $< critical > $@.tmp && mv $@.tmp $@
@@ -364,9 +364,9 @@ FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 
 # during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
 # RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
 # scene or the program changes. Any other failure stops make.
-FIG11_RUN = echo $(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
+FIG11_RUN = echo $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
 	if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1) 2>&1 | tee $@.log >&2; rc=$${PIPESTATUS[0]}; \
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1) 2>&1 | tee $@.log >&2; rc=$${PIPESTATUS[0]}; \
 	if [ $$rc -ne 0 ] && grep -q 'the mesh folds over' $@.log; then grep -o 'snap .*folds over.*on this mesh' $@.log > $@.failed; rm -f $@.log; exit 0; fi; \
 	rm -f $@.log $@.failed; exit $$rc
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
@@ -377,7 +377,7 @@ $(DATA)/fig-11-max-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@$(call FIG11_RUN,--set swim.release=max)
 $(DATA)/fig-11-dz%.h5: figures/fig-13/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set beads9.dz=$*
 # one table per reading: h, gamma_FvK, alpha_max, dz right after the snap, net per cycle, cycles 1 and 2, alpha of the snap, largest dz
 define fig11_table
 $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
@@ -443,7 +443,7 @@ include figures/renders.mk
 # phase 3->1"; the scene's state 3 is the first instant of the snap back)
 $(DATA)/fig-14-state3max.h5: figures/fig-14/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RUN_THREADS) $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set flow.state3=alpha_max
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set flow.state3=alpha_max
 table-1: $(DATA)/table-1-results.tsv
 $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv $(DATA)/fig-14-state3max-results.tsv \
     figures/table-1.sh data/published.tsv

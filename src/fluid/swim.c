@@ -495,10 +495,10 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 
 /* ---- the BDF's step-size control ----
  * The absolute error test of every component against tol, as GSL's standard control makes it
- * (gsl_odeiv2_control_y_new: a step whose largest error exceeds 1.1 tol is retried shorter, by
- * 0.9 (tol/err)^(1/q), at most 5 times; below 0.5 tol the next step may grow by 0.9
- * (tol/err)^(1/(q+1)), at most 5 times), with one difference: the step grows only when it may grow
- * by at least the factor hold, else it is kept. The BDF's iteration matrix I - gamma J is factored
+ * (gsl_odeiv2_control_y_new: a step whose largest error exceeds 1.1 tol is retried shorter, by the
+ * factor 0.9 (tol/err)^(1/q), no smaller than 1/5; below 0.5 tol the next step may grow by 0.9
+ * (tol/err)^(1/(q+1)), no more than 5 times), with one difference: the step grows only when it may
+ * grow by at least the factor hold, else it is kept. The BDF's iteration matrix I - gamma J is factored
  * again whenever gamma (the step over the method's leading coefficient) has moved by 20 % (GSL's
  * msbdf), so a step that creeps up by small factors costs an LU factorisation each time; a held step
  * reuses it. hold = 1 is GSL's standard control exactly. */
