@@ -119,7 +119,9 @@ static double dyn_run(const char *dir, const char *tag, const char *sets, const 
 }
 
 /* the slow limit: at T = 1e10 eta R/k_out with bias 1e-10 R the snap comes at the biased branch's end
- * (alpha - 1 to 1 %) and the net per cycle is the continuation's, released at alpha_c,f (to 3 %) */
+ * (alpha - 1 to 1 %) and the net per cycle is the continuation's, released at alpha_c,f (to 3 %).
+ * Integrated at snap_tol 1e-13: the net of so slow a cycle is a small difference of long paths, and
+ * at 1e-12 its integration error is 1-2 % (docs/continuation.md), which is not what is tested here */
 START_TEST(test_dynamic_slow_limit)
 {
     char dir[256], args[1024], log[8192], out[512];
@@ -128,7 +130,7 @@ START_TEST(test_dynamic_slow_limit)
     snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.permeability=false --set swim.cycles=1", out);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
     const double ncont = sd_test_result(out, "dz_com_per_cycle"), acf = sd_test_result(out, "alpha_c_f");
-    const double au = dyn_run(dir, "slow", "--set swim.T_sw=1e10 --set swim.bias=1e-10", "alpha_snap_up");
+    const double au = dyn_run(dir, "slow", "--set swim.T_sw=1e10 --set swim.bias=1e-10 --set swim.snap_tol=1e-13", "alpha_snap_up");
     char f[600];
     snprintf(f, sizeof f, "%s/slow.h5", dir);
     /* (the static snap point: the biased branch's end, or alpha_c,f where the bias force is below what
@@ -136,7 +138,7 @@ START_TEST(test_dynamic_slow_limit)
     const double net = sd_test_result(f, "dz_com_per_cycle"), acf_d = sd_test_result(f, "alpha_c_f"), aend_r = sd_test_result(f, "alpha_end_bias");
     const double aend = isfinite(aend_r) ? aend_r : acf_d;
     const double cyc = sd_test_result(f, "cycles_to_periodic");
-    printf("MEASURED: slow limit (T = 1e10, bias 1e-10 R): alpha_snap_up %.8f, static snap point %.8f, alpha_c,f %.8f (continuation %.8f); "
+    printf("MEASURED: slow limit (T = 1e10, bias 1e-10 R, snap_tol 1e-13): alpha_snap_up %.8f, static snap point %.8f, alpha_c,f %.8f (continuation %.8f); "
            "(alpha_snap_up - 1)/(alpha_end - 1) - 1 = %.2e (tolerance 1e-2); net %.6e R against the continuation's %.6e R (%.2f %%, tolerance 3 %%); periodic after %g cycle(s)\n",
            au, aend, acf_d, acf, (au - 1) / (aend - 1) - 1, net, ncont, 100 * fabs(net / ncont - 1), cyc);
     ck_assert(fabs(acf_d - acf) < 1e-9);
