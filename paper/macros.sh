@@ -507,7 +507,7 @@ END {
     setd("d/tau_h_phys_low", C * eta * gp ^ 1.5 / Ylo)
     # seconds per eta R / k_out at Y_3D = 100 kPa: the one factor that turns T into tau_h, also for
     # the limit of T from make converge (the n_B -> infinity column of the row hg_tau)
-    setd("d/tau_h_s_per_unit_high", C / T * eta * gp ^ 1.5 / Yhi)
+    setd("d/tau_h_s_per_unit_high", (2 / sqrt(3)) / (sqrt(b) * g) * eta * gp ^ 1.5 / Yhi)
     setu("d/tau_h_phys_high", T * V["d/tau_h_s_per_unit_high"], "s")
     setd("d/tau_h_paper_formula_low", eta * gp ^ 1.5 / Ylo)
     setd("d/tau_h_paper_formula_high", eta * gp ^ 1.5 / Yhi)

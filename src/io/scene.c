@@ -159,7 +159,7 @@ static const pdef params[] = {
     {"swim", "snap_tol", PT_DOUBLE, NULL, OFF(snap_tol), 0, INCL(1e-14, 1e-2), 0, 1e-10, "R_out",
      "continuation: absolute error tolerance of the BDF integration of a snap, on every bead coordinate and the frame's position; dynamic: of the whole cycle's."},
     {"swim", "bdf_hold", PT_DOUBLE, NULL, OFF(bdf_hold), 0, INCL(1, 5), 0, 3, "",
-     "continuation, dynamic: the BDF integration's step grows only when its error estimate allows a step at least this factor longer, else the step is kept, and with it the factored iteration matrix (GSL's msbdf factors I - gamma J again whenever the step has changed by 20 %). 1: GSL's standard control, which lets the step grow whenever it may. The results move within the error tolerance swim.snap_tol."},
+     "continuation, dynamic: the BDF integration's step grows only when its error estimate allows a step at least this factor longer, else the step is kept, and with it the factored iteration matrix (GSL's msbdf factors I - gamma J again whenever the step has changed by 20 %). 1: GSL's standard control, which lets the step grow whenever it may. It moves the results as much as the error tolerance swim.snap_tol lets them move (docs/accuracy.md)."},
     {"swim", "arrive_tol", PT_DOUBLE, NULL, OFF(arrive_tol), 0, EXCL_INCL(0, 0.1), 0, 1e-6, "R_out",
      "continuation: a snap has arrived when no bead is farther than this from the Newton-converged new state; the rest is bridged by force-free kinematics."},
     {"swim", "periodic", PT_BOOL, NULL, OFF(periodic), 0, NORANGE, 0, 1, "",
