@@ -405,10 +405,10 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
          * within reach of their rounding floor are not among them: n_floor) */
         if (nmi + nro > 0)
             fprintf(stderr, "snapdisk: warning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
-                    "relax.max_iter = %d, %d at the rounding limit of the line search above 10 times its rounding floor; "
+                    "relax.max_iter = %d, %d at the rounding limit of the line search above %g times its rounding floor; "
                     "%d more within it are accepted, results/points_at_rounding_floor); largest residual |grad E| = %.3g at "
                     "alpha = %.6g (the grad_norm series has every point's)%s%s\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
-                    nro, br[0].n_floor + br[1].n_floor, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
+                    nro, SD_RELAX_FLOOR_FACTOR, br[0].n_floor + br[1].n_floor, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
                     nro ? "; at the rounding limit the energy's differences are below its rounding, so L-BFGS cannot reduce "
                           "|grad E| further on this mesh: a relax.grad_tol at or above that residual accepts these points, "
                           "sweep.method = \"continuation\" converges every point by Newton to continuation.newton_tol" : "");
@@ -433,11 +433,13 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
             fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
         if (!rc) rc = p->framed ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
-        if (!rc && p->hessian &&
-            sd_h5_result(h, "points_at_rounding_floor", (double)(br[0].n_floor + br[1].n_floor), "1",
-                         "sweep points whose minimisation ended at the line search's rounding limit above relax.grad_tol but within 10 times "
-                         "the rounding floor sqrt(2 lambda_max eps sum_t |E_t|) (relax.h): converged as far as double precision takes L-BFGS"))
-            rc = 1;
+        if (!rc && p->hessian) {
+            char what[300];
+            snprintf(what, sizeof what, "sweep points whose minimisation ended at the line search's rounding limit above relax.grad_tol but within %g "
+                     "times the rounding floor sqrt(2 lambda_max eps sum_t |E_t|) (relax.h): converged as far as double precision takes L-BFGS",
+                     SD_RELAX_FLOOR_FACTOR);
+            if (sd_h5_result(h, "points_at_rounding_floor", (double)(br[0].n_floor + br[1].n_floor), "1", what)) rc = 1;
+        }
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
