@@ -6,22 +6,21 @@
 
 #include "branch.h"
 #include "brownian.h"
+#include "flatinst.h"
 #include "kramers.h"
 #include "mesh.h"
 
 struct sd_kl {
-    const sd_params *p;
+    sd_kl_input in;
     const sd_mesh *m;
     sd_model *md;
     sd_swimmer *sw;
     int n3;
-    sd_branch *bf, *bd;     /* the flat branch's workspace (z and frame held), the full one (frame held) */
-    sd_flat_branch flat;
+    sd_flatinst *fi;        /* the flat branch */
+    sd_branch *bf, *bd;     /* its workspaces (fi's): z and frame held, the full one (frame held) */
     sd_bd *mob[2];          /* hydrodynamic and free-draining mobility, for the growth rates */
     double acf, afold;
-    /* the flat branch's walk from alpha = 1: nw states at alphas wa (ascending, below alpha_c,f) */
-    int nw;
-    double *wa, *wx;
+    sd_flat_path walk;      /* the flat branch's walk from alpha = 1: the states below alpha_c,f */
     /* the kept points of the branch born at alpha_c,f: alpha, dalpha/ds, lambda_min, x, the unit tangent's x part */
     int np, cap, ifold;     /* ifold: the index of the located fold */
     double *pa, *pta, *plam, *px, *ptx;
@@ -31,17 +30,17 @@ struct sd_kl {
 
 double sd_kl_alpha_cf(const sd_kl *k) { return k->acf; }
 double sd_kl_alpha_fold(const sd_kl *k) { return k->afold; }
-long sd_kl_hessians(const sd_kl *k) { return k->hessians + k->flat.hessians; }
+long sd_kl_hessians(const sd_kl *k) { return k->hessians + k->fi->fb.hessians; }
 void sd_kl_branches(sd_kl *k, sd_branch **bf, sd_branch **bd) { *bf = k->bf; *bd = k->bd; }
 
 void sd_kl_free(sd_kl *k)
 {
     if (!k) return;
-    sd_branch_free(k->bf); sd_branch_free(k->bd);
+    sd_flatinst_free(k->fi);
     sd_bd_free(k->mob[0]); sd_bd_free(k->mob[1]);
-    free(k->wa); free(k->wx);
+    sd_flat_path_free(&k->walk);
     free(k->pa); free(k->pta); free(k->plam); free(k->px); free(k->ptx);
-    free(k->scratch); free(k->flat.t);
+    free(k->scratch);
     free(k);
 }
 
@@ -61,55 +60,25 @@ static int keep(sd_kl *k, const sd_bpoint *q, double lam)
     return 0;
 }
 
-/* the flat branch from alpha = 1 to its instability; xc gets the flat state there, phi its critical mode */
+/* the flat branch from alpha = 1 (the mesh's reference) to its instability, every state below it
+ * kept; xc gets the flat state there, phi its lowest mode */
 static int walk(sd_kl *k, double *xc, double *phi, char *err, size_t errlen)
 {
-    const sd_params *p = k->p;
-    const int n3 = k->n3;
-    const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
-    const int cap = p->swim_steps + 2;
-    k->wa = malloc(sizeof(double) * (size_t)cap);
-    k->wx = malloc(sizeof(double) * (size_t)cap * n3);
-    double *x = malloc(sizeof(double) * (size_t)n3);
-    if (!k->wa || !k->wx || !x) { free(x); snprintf(err, errlen, "out of memory"); return 1; }
-    memcpy(x, k->m->x0, sizeof(double) * (size_t)n3);
-    double a = 1.0, l0, ln;
-    int rc = 0;
-    k->acf = NAN;
-    if (sd_flat_branch_at(&k->flat, 1.0, 1.0, x, &l0)) { snprintf(err, errlen, "%s", k->flat.err); rc = 1; goto done; }
-    while (a < p->swim_alpha_max && k->nw < cap) {
-        k->wa[k->nw] = a;
-        memcpy(k->wx + (size_t)k->nw * n3, x, sizeof(double) * (size_t)n3);
-        k->nw++;
-        const double an = fmin(p->swim_alpha_max, a + da);
-        if (sd_flat_branch_at(&k->flat, a, an, x, &ln)) { snprintf(err, errlen, "%s", k->flat.err); rc = 1; goto done; }
-        if (ln < 0 && l0 >= 0) {
-            const double *xprev = k->wx + (size_t)(k->nw - 1) * n3;
-            if (sd_flat_branch_root(&k->flat, a, an, xprev, "alpha_c,f", &k->acf, xc)) { snprintf(err, errlen, "%s", k->flat.err); rc = 1; goto done; }
-            break;
-        }
-        a = an;
-        l0 = ln;
+    const double da = (k->in.alpha_max - 1.0) / k->in.steps;
+    const sd_status st = sd_flatinst_walk(k->fi, k->m->x0, da, k->in.alpha_max, NULL, xc, &k->acf, &k->walk);
+    if (st == SD_RANGE_END) {
+        snprintf(err, errlen, "the flat state stays stable up to swim.alpha_max = %g: there is no band to escape across", k->in.alpha_max);
+        return 1;
     }
-    if (!isfinite(k->acf)) {
-        snprintf(err, errlen, "the flat state stays stable up to swim.alpha_max = %g: there is no band to escape across", p->swim_alpha_max);
-        rc = 1; goto done;
-    }
-    double lam;
-    char e[256] = "";
-    if (sd_branch_modes_current(k->bd, xc, 1, &lam, phi, e, sizeof e)) { snprintf(err, errlen, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
-    for (int q = 0; q < n3; q++) if (k->md->fixed[q]) phi[q] = 0;
-done:
-    free(x);
-    return rc;
+    if (st != SD_OK || sd_flatinst_lowest_mode(k->fi, xc, phi)) { snprintf(err, errlen, "%s", k->fi->fb.err); return 1; }
+    return 0;
 }
 
 /* the branch born at alpha_c,f on the side where alpha falls, through its fold and up the dome */
 static int follow(sd_kl *k, const double *xc, const double *phi, char *err, size_t errlen)
 {
-    const sd_params *p = k->p;
     const int n3 = k->n3;
-    const double da = (p->swim_alpha_max - 1.0) / p->swim_steps, ds_max = sqrt(2.0) * da / 10.0, w = 1.0 / k->m->nv;
+    const double tol = k->in.newton_tol, da = (k->in.alpha_max - 1.0) / k->in.steps, ds_max = sqrt(2.0) * da / 10.0, w = 1.0 / k->m->nv;
     double *buf = malloc(sizeof(double) * (size_t)n3 * 4);
     if (!buf) { snprintf(err, errlen, "out of memory"); return 1; }
     sd_bpoint P = {0, 0, buf, buf + n3}, Q = {0, 0, buf + 2 * n3, buf + 3 * n3};
@@ -132,7 +101,7 @@ static int follow(sd_kl *k, const double *xc, const double *phi, char *err, size
             for (int q = 0; q < n3; q++) P.tx[q] = sg * phi[q] / (n2 * sqrt(w));
             if (sd_branch_hessian(k->bd, k->acf, xc, e, sizeof e)) { r = 2; break; }
             k->hessians++;
-            r = sd_branch_arc_step(k->bd, &P, h, &Q, p->newton_tol, &ni, e, sizeof e);
+            r = sd_branch_arc_step(k->bd, &P, h, &Q, tol, &ni, e, sizeof e);
             k->hessians += ni.hessians;
         }
         if (!r && Q.alpha < k->acf) side = sg;
@@ -154,11 +123,11 @@ static int follow(sd_kl *k, const double *xc, const double *phi, char *err, size
     long nit = 0, nh = 0;
     for (int step = 0;; step++) {
         if (step > 4000) { snprintf(err, errlen, "the branch born at alpha_c,f: 4000 steps without passing alpha_c,f on the dome"); rc = 1; goto done; }
-        int r = sd_branch_follow_step(k->bd, &P, &h, ds_max, cos(0.2), SD_FOLD_TURN_ANY, &Q, p->newton_tol, &ni, &nit, &nh, e, sizeof e);
+        int r = sd_branch_follow_step(k->bd, &P, &h, ds_max, cos(0.2), SD_FOLD_TURN_ANY, &Q, tol, &ni, &nit, &nh, e, sizeof e);
         if (r) { snprintf(err, errlen, "the branch born at alpha_c,f, at alpha = %.8f: %s", P.alpha, e[0] ? e : "the step did not converge"); rc = 1; goto done; }
         int fold = 0;
         if (k->ifold < 0 && P.ta * Q.ta < 0 && !after_fold) {
-            if (sd_branch_fold(k->bd, &P, h, &Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(err, errlen, "the fold: %s", e); rc = 1; goto done; }
+            if (sd_branch_fold(k->bd, &P, h, &Q, tol, 1e-10, e, sizeof e)) { snprintf(err, errlen, "the fold: %s", e); rc = 1; goto done; }
             fold = 1;
         }
         if (sd_branch_modes_current(k->bd, Q.x, 1, &lam, NULL, e, sizeof e) || keep(k, &Q, lam)) {
@@ -178,33 +147,30 @@ done:
     return rc;
 }
 
-sd_kl *sd_kl_create(const sd_swim_env *env, char *err, size_t errlen)
+sd_kl *sd_kl_create(const sd_kl_input *in, char *err, size_t errlen)
 {
     sd_kl *k = calloc(1, sizeof *k);
     if (!k) { snprintf(err, errlen, "out of memory"); return NULL; }
-    k->p = env->p; k->m = env->m; k->md = env->md; k->sw = env->sw;
-    const int n3 = k->n3 = 3 * env->m->nv;
-    int *held = malloc(sizeof(int) * (size_t)n3);
+    k->in = *in;
+    k->m = in->m; k->md = in->md; k->sw = in->sw;
+    const int n3 = k->n3 = 3 * in->m->nv;
     double *xc = malloc(sizeof(double) * (size_t)n3 * 2), *phi = xc ? xc + n3 : NULL;
     k->scratch = malloc(sizeof(double) * (size_t)n3);
-    k->flat.t = malloc(sizeof(double) * (size_t)n3);
-    if (!held || !xc || !k->scratch || !k->flat.t) { snprintf(err, errlen, "out of memory"); goto fail; }
-    for (int q = 0; q < n3; q++) held[q] = k->md->fixed[q] || q % 3 == 2;
-    k->bf = sd_branch_create(k->md, held);
-    k->bd = sd_branch_create(k->md, NULL);
-    if (!k->bf || !k->bd) { snprintf(err, errlen, "out of memory"); goto fail; }
-    k->flat.held = k->bf; k->flat.full = k->bd; k->flat.tangent = k->bf;
-    k->flat.nev = 1; k->flat.newton_tol = k->p->newton_tol;
+    /* the flat branch: its tangent from the held workspace's Hessian, one eigenvalue per point */
+    k->fi = sd_flatinst_create(k->md, SD_FLAT_TANGENT_HELD, 1, in->newton_tol);
+    if (!xc || !k->scratch || !k->fi) { snprintf(err, errlen, "out of memory"); goto fail; }
+    k->bf = k->fi->fb.held;
+    k->bd = k->fi->fb.full;
     for (int mob = 0; mob < 2; mob++) {
         sd_bd_opts o = {1.0, mob, 1e-2, 0, 0.5, 1};
-        k->mob[mob] = sd_bd_create(k->sw, env->st, &o, err, errlen);
+        k->mob[mob] = sd_bd_create(k->sw, in->st, &o, err, errlen);
         if (!k->mob[mob]) goto fail;
     }
     if (walk(k, xc, phi, err, errlen) || follow(k, xc, phi, err, errlen)) goto fail;
-    free(held); free(xc);
+    free(xc);
     return k;
 fail:
-    free(held); free(xc);
+    free(xc);
     sd_kl_free(k);
     return NULL;
 }
@@ -225,7 +191,7 @@ static int solve_from_branch(sd_kl *k, double alpha, int i0, int i1, int want, d
         const double c = attempt == 0 && fabs(k->pta[best]) > 1e-3 ? (alpha - k->pa[best]) / k->pta[best] : 0.0;
         if (attempt == 1 && fabs(k->pta[best]) <= 1e-3) break;
         for (int q = 0; q < n3; q++) x[q] = xb[q] + c * tb[q];
-        int r = sd_branch_newton(k->bd, alpha, x, k->p->newton_tol, 40, &ni, e, sizeof e);
+        int r = sd_branch_newton(k->bd, alpha, x, k->in.newton_tol, 40, &ni, e, sizeof e);
         k->hessians += ni.hessians;
         if (!r) return 0;
     }
@@ -248,12 +214,12 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
     char e[256] = "";
     /* the flat state: from the walk's last state below alpha */
     int iw = 0;
-    for (int i = 0; i < k->nw; i++) if (k->wa[i] <= alpha) iw = i;
+    for (int i = 0; i < k->walk.n; i++) if (k->walk.alpha[i] <= alpha) iw = i;
     double *xf = X, *xu = X + n3, *xd = X + 2 * n3;
-    memcpy(xf, k->wx + (size_t)iw * n3, sizeof(double) * (size_t)n3);
+    memcpy(xf, k->walk.x + (size_t)iw * n3, sizeof(double) * (size_t)n3);
     sd_newton_info ni;
-    if (sd_branch_newton(k->bf, k->wa[iw], xf, k->p->newton_tol, 40, &ni, e, sizeof e) || sd_flat_branch_at(&k->flat, k->wa[iw], alpha, xf, NULL)) {
-        snprintf(err, errlen, "the flat state at alpha = %.8f: %s", alpha, e[0] ? e : k->flat.err); rc = 1; goto done;
+    if (sd_branch_newton(k->bf, k->walk.alpha[iw], xf, k->in.newton_tol, 40, &ni, e, sizeof e) || sd_flat_branch_at(&k->fi->fb, k->walk.alpha[iw], alpha, xf, NULL)) {
+        snprintf(err, errlen, "the flat state at alpha = %.8f: %s", alpha, e[0] ? e : k->fi->fb.err); rc = 1; goto done;
     }
     if (solve_from_branch(k, alpha, 0, k->ifold, -1, xu, err, errlen) || solve_from_branch(k, alpha, k->ifold + 1, k->np, +1, xd, err, errlen)) { rc = 1; goto done; }
     static const char *const what[3] = {"flat state", "saddle", "dome"};

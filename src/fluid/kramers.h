@@ -12,9 +12,9 @@
  * the only place the fluid enters). It holds for Delta E >> k_BT.
  *
  * The band is found once: the flat branch walked from alpha = 1 in steps (swim.alpha_max - 1) /
- * swim.steps to its instability alpha_c,f (Brent on lambda_min), the branch born there reached by one
- * pseudo-arclength step along the critical mode on the side where alpha falls, and followed by
- * pseudo-arclength steps (from 1e-5 R up to a tenth of the walk's step) through its fold alpha_c3,f and back up the
+ * swim.steps to its instability alpha_c,f (Brent on lambda_min; flatinst.h), the branch born there
+ * reached by one pseudo-arclength step along the critical mode on the side where alpha falls, and
+ * followed by pseudo-arclength steps (from 1e-5 R up to a tenth of the walk's step) through its fold alpha_c3,f and back up the
  * dome past alpha_c,f; every point is kept. The states at any alpha of the band are then Newton
  * solutions from the nearest kept point of the right stability (tangent predictor), each checked
  * (flat and dome stable, the saddle with one negative eigenvalue).
@@ -25,15 +25,27 @@
 #define SD_KRAMERS_H
 
 #include <stddef.h>
+#include "mesh.h"
+#include "stokes.h"
 #include "swim.h"
-#include "swim_cont.h"
 
 typedef struct sd_kl sd_kl;
 
-/* The band of the swimmer env->sw (its model's alpha is changed by every call). NULL with a message
- * when the flat state stays stable up to swim.alpha_max, or when the branch born at alpha_c,f does
- * not turn back (a supercritical bifurcation: no band, nothing to escape from). */
-sd_kl *sd_kl_create(const sd_swim_env *env, char *err, size_t errlen);
+/* What the band is made from: the swimmer and its model, and the scene's numbers it needs. */
+typedef struct {
+    const sd_mesh *m;
+    sd_model *md;           /* the swimmer's model (its alpha is changed by every call) */
+    sd_swimmer *sw;
+    const sd_stokes *st;    /* the beads, for the growth rates' mobilities */
+    double alpha_max;       /* swim.alpha_max: the flat branch's walk ends there */
+    int steps;              /* swim.steps: the walk's step is (alpha_max - 1) / steps */
+    double newton_tol;      /* continuation.newton_tol */
+} sd_kl_input;
+
+/* The band of the swimmer in->sw (the input is copied). NULL with a message when the flat state
+ * stays stable up to swim.alpha_max, or when the branch born at alpha_c,f does not turn back (a
+ * supercritical bifurcation: no band, nothing to escape from). */
+sd_kl *sd_kl_create(const sd_kl_input *in, char *err, size_t errlen);
 void sd_kl_free(sd_kl *k);
 double sd_kl_alpha_cf(const sd_kl *k);   /* alpha_c,f: the flat state's instability */
 double sd_kl_alpha_fold(const sd_kl *k); /* alpha_c3,f: the fold, where the dome ends */

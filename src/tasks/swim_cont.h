@@ -5,6 +5,7 @@
 #define SD_SWIM_CONT_H
 
 #include "io.h"
+#include "kramers.h"
 #include "progress.h"
 #include "scene.h"
 #include "swim.h"
@@ -21,6 +22,12 @@ typedef struct {
     sd_swim_snaprec *rec;   /* NULL: no snap frames */
     const sd_stokes *st;    /* the beads */
 } sd_swim_env;
+
+/* What the band (kramers.h) of the env's swimmer is made from. */
+static inline sd_kl_input sd_swim_kl_input(const sd_swim_env *env)
+{
+    return (sd_kl_input){env->m, env->md, env->sw, env->st, env->p->swim_alpha_max, env->p->swim_steps, env->p->newton_tol};
+}
 
 /* The cycles of the continuation protocol (swim.integrator = "continuation"): writes swim/, cycles/,
  * shapes_cycle1/ and the results. Returns 0, or non-zero with a message. */

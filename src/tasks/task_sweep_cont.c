@@ -49,6 +49,7 @@
 
 #include "branch.h"
 #include "flat.h"
+#include "flatinst.h"
 #include "mesh.h"
 #include "modes.h"
 #include "tasks.h"
@@ -90,7 +91,7 @@ typedef struct {
     const sd_params *p;
     const sd_mesh *m;
     sd_model *md;
-    sd_branch *bf, *bd;        /* flat branch (z held), full */
+    sd_branch *bf, *bd;        /* flat's workspaces: the flat branch (z held), the full one */
     int n3, framed, nev;
     double w, amin, amax, ds_max;
     /* rows of the group "continuation" */
@@ -109,8 +110,8 @@ typedef struct {
     double gauge_l[MAX_PF * 2], gauge_lnr[MAX_PF * 2];
     int ngauge;
     long newton_it, hessians;
-    sd_flat_branch flat;     /* the flat branch (bf for Newton and its tangent, bd for the eigenvalues) */
-    double *xw, *xw2, *t, *lam, *vec;
+    sd_flatinst *flat;       /* the flat branch (bf for Newton and its tangent, bd for the eigenvalues) */
+    double *xw, *xw2, *t, *lam, *vec, *xc;
     sd_progress *pr;
     char err[512];
 } sc_t;
@@ -182,7 +183,7 @@ static int add_row(sc_t *c, double alpha, const double *x, double ta, const doub
 /* the flat state at alpha from the one at alpha_prev (branch.h's flat branch), lam its nev lowest eigenvalues */
 static int flat_at(sc_t *c, double alpha_prev, double alpha, double *x, double *lam)
 {
-    if (sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
+    if (sd_flat_branch_at(&c->flat->fb, alpha_prev, alpha, x, lam)) { snprintf(c->err, sizeof c->err, "%s", c->flat->fb.err); return 1; }
     return 0;
 }
 
@@ -249,18 +250,19 @@ static int flat_leg(sc_t *c, double a_end, double *x)
                 return 0;
             }
         }
-        if (lam[0] < -p->lambda_tol && lam_prev[0] >= -p->lambda_tol && c->npf < MAX_PF) {
-            /* the flat state lost stability in (a, an): the bifurcation point, then the grid point again */
-            double ac;
-            double *xc = malloc(sizeof(double) * (size_t)c->n3), lc[2];
-            if (!xc) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-            if (sd_flat_branch_root(&c->flat, a, an, xprev, "bifurcation point", &ac, xc)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); free(xc); return 1; }
+        /* where the flat state lost stability in (a, an) (below -sweep.lambda_tol): the bifurcation
+         * point, then the grid point again */
+        double ac;
+        const sd_status cr = c->npf < MAX_PF ? sd_flatinst_crossing(c->flat, a, lam_prev[0], an, lam[0], p->lambda_tol, xprev, "bifurcation point", &ac, c->xc)
+                                             : SD_RANGE_END;
+        if (cr == SD_ERROR) { snprintf(c->err, sizeof c->err, "%s", c->flat->fb.err); return 1; }
+        if (cr == SD_OK) {
+            double *xc = c->xc, lc[2];
             if (sd_branch_modes(c->bd, ac, xc, c->nev, lc, NULL, c->err, sizeof c->err) || add_row(c, ac, xc, da > 0 ? 1.0 : -1.0, lc, 0, 0) ||
-                keep_flat(c, ac, xc)) { free(xc); return 1; }
+                keep_flat(c, ac, xc)) return 1;
             c->pf_alpha[c->npf] = ac;
             c->pf_side[c->npf++] = da > 0 ? 1 : -1;
             fprintf(stderr, "snapdisk: continuation: bifurcation point of the flat branch at alpha = %.10f\n", ac);
-            free(xc);
             memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
             if (flat_at(c, a, a, x, NULL) || flat_at(c, a, an, x, lam)) return 1;
         }
@@ -618,8 +620,8 @@ static int write_output(sc_t *c, const sd_mesh *m, const barriers_t *B, sd_h5 *h
         RES("branches", (double)(c->nbranch + 1), "1", "branches traced (the flat branch and those born at its bifurcation points)");
         RES("folds", (double)c->nfold, "1", "folds located on the branches");
         RES("points", (double)c->n, "1", "equilibria written (group continuation)");
-        RES("newton_iterations", (double)(c->newton_it + c->flat.newton_it), "1", "Newton iterations in the whole run");
-        RES("hessians", (double)(c->hessians + c->flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)");
+        RES("newton_iterations", (double)(c->newton_it + c->flat->fb.newton_it), "1", "Newton iterations in the whole run");
+        RES("hessians", (double)(c->hessians + c->flat->fb.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)");
         RES("d_alpha", p->d_alpha, "1", "sweep grid step (the points comparable with the kick sweep)");
         RES("dz_flat", p->dz_flat, "R", "height below which a shape counts as flat");
 #undef RES
@@ -688,7 +690,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     sc_t c = {.p = p, .pr = pr, .nev = 2};
     sd_mesh *m = NULL;
     sd_model *mfree = NULL;
-    int rc = 0, *held = NULL;
+    int rc = 0;
     double *x = NULL;
     sd_rings rings = {0};
     if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
@@ -701,14 +703,14 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     c.amax = p->alpha_max > 1.0 ? 1.0 + floor((p->alpha_max - 1.0) / p->d_alpha + 1e-9) * p->d_alpha : 1.0;
     c.ds_max = sqrt(2.0) * p->d_alpha;
     c.md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
-    held = calloc((size_t)c.n3, sizeof(int));
     x = malloc(sizeof(double) * (size_t)c.n3);
     c.xw = malloc(sizeof(double) * (size_t)c.n3);
     c.xw2 = malloc(sizeof(double) * (size_t)c.n3);
     c.t = malloc(sizeof(double) * (size_t)c.n3);
     c.lam = malloc(sizeof(double) * 4);
     c.vec = malloc(sizeof(double) * (size_t)c.n3 * CRIT_NEV);
-    if (!c.md || !held || !x || !c.xw || !c.xw2 || !c.t || !c.lam || !c.vec || sd_rings_init(&rings, m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
+    c.xc = malloc(sizeof(double) * (size_t)c.n3);
+    if (!c.md || !x || !c.xw || !c.xw2 || !c.t || !c.lam || !c.vec || !c.xc || sd_rings_init(&rings, m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
         snprintf(err, errlen, "out of memory"); rc = 1; goto done;
     }
     c.md->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
@@ -728,11 +730,12 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
         mfree->swell = c.md->swell;
         for (int k = 0; k < 6; k++) c.md->fixed[gi[k]] = 1;
     }
-    for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
-    c.bf = sd_branch_create(c.md, held);
-    c.bd = sd_branch_create(c.md, NULL);
-    if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bf, .nev = c.nev, .newton_tol = p->newton_tol, .t = c.t};
+    /* the flat branch: its tangent from the held workspace's Hessian, nev eigenvalues per point; bd also
+     * follows the bifurcating branches */
+    c.flat = sd_flatinst_create(c.md, SD_FLAT_TANGENT_HELD, c.nev, p->newton_tol);
+    if (!c.flat) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    c.bf = c.flat->fb.held;
+    c.bd = c.flat->fb.full;
     sd_branch_set_weight(c.bd, c.w);
     {
         char stage[96];
@@ -754,7 +757,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
                 for (int q = 0; q < K_NCOL; q++) { double t = c.col[q][k]; c.col[q][k] = c.col[q][k - 1]; c.col[q][k - 1] = t; }
     }
     if (bifurcating_branches(&c, &rings, x, err, errlen) || (mfree && gauge_check(&c, mfree, err, errlen))) { rc = 1; goto done; }
-    fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat.hessians, sd_wall_time() - t0);
+    fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat->fb.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
     barriers_t Bv = {0};
     if (barriers(&c, &Bv)) { barriers_free(&Bv); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
@@ -763,9 +766,9 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     barriers_free(&Bv);
     (void)nthreads;
 done:
-    sd_branch_free(c.bf); sd_branch_free(c.bd);
+    sd_flatinst_free(c.flat);
     for (int k = 0; k < K_NCOL; k++) free(c.col[k]);
-    free(c.flat_x); free(c.flat_a); free(held); free(x); free(c.xw); free(c.xw2); free(c.t); free(c.lam); free(c.vec);
+    free(c.flat_x); free(c.flat_a); free(x); free(c.xw); free(c.xw2); free(c.t); free(c.lam); free(c.vec); free(c.xc);
     sd_rings_free(&rings);
     sd_model_free(c.md);
     sd_model_free(mfree);

@@ -46,7 +46,8 @@ static int escape_init(escape_t *es, const sd_swim_env *env, double alpha, char 
 {
     const int n3 = es->n3 = 3 * env->m->nv;
     char e[512] = "";
-    es->kl = sd_kl_create(env, err, errlen);
+    const sd_kl_input in = sd_swim_kl_input(env);
+    es->kl = sd_kl_create(&in, err, errlen);
     if (!es->kl) return 1;
     es->X = malloc(sizeof(double) * 3 * (size_t)n3);
     if (!es->X) { snprintf(err, errlen, "out of memory"); return 1; }

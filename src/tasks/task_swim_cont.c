@@ -34,6 +34,7 @@
 
 #include "branch.h"
 #include "checkpoint.h"
+#include "flatinst.h"
 #include "mesh.h"
 #include "modes.h"
 #include "swim.h"
@@ -90,7 +91,7 @@ typedef struct {
     const sd_mesh *m;
     sd_model *md;
     sd_swimmer *sw;
-    sd_branch *bf, *bd;      /* flat branch (frame and z held), dome branch (frame held) */
+    sd_branch *bf, *bd;      /* flat's workspaces: the flat branch (frame and z held), the dome branch (frame held) */
     int n3, nev, cycle, up_phase; /* up_phase: alpha is rising (the swelling clock's first half) */
     double dalpha, amax, com0[3];
     /* rows */
@@ -109,7 +110,7 @@ typedef struct {
     int down_flip;           /* the snap down seeds the fold's critical mode away from the flat side */
     sd_rings rings;          /* the axisymmetric part of modes, the seed's tie-break field */
     long newton_it, hessians, bdf_steps, jacobians, snaps, secondary, stalls;
-    sd_flat_branch flat;     /* the flat branch (bf for Newton, bd for its tangent and the eigenvalue) */
+    sd_flatinst *flat;       /* the flat branch (bf for Newton, bd for its tangent and the eigenvalue) */
     const sd_swim_env *env;  /* (for the band's states of a release below alpha_c,f) */
     sd_kl *kl;               /* the band, made at the first release over the saddle */
     double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
@@ -202,7 +203,7 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     double *dv[] = {&c->alpha_cf, &c->alpha_c3f, &c->alpha_rel, &c->w_dome, &c->dz_snap, &c->axi, &c->seed_gap, &c->lam_fold, &c->snap_up_t,
                     &c->snap_dn_t, &c->climb_dz, &c->barrier_rel, &c->wall_snap, &c->P.alpha, &c->P.ta};
     for (size_t q = 0; q < sizeof dv / sizeof dv[0]; q++) pt[n++] = (sd_ckpt_part){dv[q], sizeof(double)};
-    long *lv[] = {&c->newton_it, &c->hessians, &c->bdf_steps, &c->jacobians, &c->snaps, &c->secondary, &c->stalls, &c->flat.newton_it, &c->flat.hessians};
+    long *lv[] = {&c->newton_it, &c->hessians, &c->bdf_steps, &c->jacobians, &c->snaps, &c->secondary, &c->stalls, &c->flat->fb.newton_it, &c->flat->fb.hessians};
     for (size_t q = 0; q < sizeof lv / sizeof lv[0]; q++) pt[n++] = (sd_ckpt_part){lv[q], sizeof(long)};
     pt[n++] = (sd_ckpt_part){c->P.x, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){c->P.tx, sizeof(double) * n3};
@@ -285,7 +286,8 @@ static int ckpt_resume(cont_t *c)
     sd_branch *b[CK_NB] = {c->bf, c->bd, NULL, NULL};
     if (k->kl) {
         /* the band of the release over the saddle, as the release made it */
-        c->kl = sd_kl_create(c->env, e, sizeof e);
+        const sd_kl_input in = sd_swim_kl_input(c->env);
+        c->kl = sd_kl_create(&in, e, sizeof e);
         if (!c->kl) { snprintf(c->err, sizeof c->err, "resuming from the checkpoint: the band of the release over the saddle: %s", e); return -1; }
         sd_kl_branches(c->kl, &b[2], &b[3]);
     }
@@ -322,7 +324,7 @@ static int ckpt_resume(cont_t *c)
 /* the flat state at alpha from the one at alpha_prev (branch.h's flat branch), *lam_out its lowest eigenvalue */
 static int flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double *lam_out)
 {
-    if (sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam_out)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
+    if (sd_flat_branch_at(&c->flat->fb, alpha_prev, alpha, x, lam_out)) { snprintf(c->err, sizeof c->err, "%s", c->flat->fb.err); return 1; }
     return 0;
 }
 
@@ -416,7 +418,8 @@ static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_ne
     int rc = 0;
     sd_swimmer_get_state(c->sw, xr0, Z0);
     if (!c->kl) {
-        c->kl = sd_kl_create(c->env, e, sizeof e);
+        const sd_kl_input in = sd_swim_kl_input(c->env);
+        c->kl = sd_kl_create(&in, e, sizeof e);
         if (!c->kl) { snprintf(c->err, sizeof c->err, "the band for a release at alpha = %.8f below alpha_c,f: %s", a, e); rc = 1; goto done; }
     }
     sd_kl_point pt;
@@ -608,10 +611,11 @@ static int flat_up(cont_t *c)
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
         double lamn;
         if (flat_at(c, a, an, x, &lamn)) return 1;
-        if (lamn < 0 && s->lam >= 0 && !isfinite(c->alpha_cf)) {
-            /* the flat state lost stability in (a, an): locate alpha_c,f */
-            double acf;
-            if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
+        double acf;
+        const sd_status cr = isfinite(c->alpha_cf) ? SD_RANGE_END : sd_flatinst_crossing(c->flat, a, s->lam, an, lamn, 0.0, xprev, "alpha_c,f", &acf, NULL);
+        if (cr == SD_ERROR) { snprintf(c->err, sizeof c->err, "%s", c->flat->fb.err); return 1; }
+        if (cr == SD_OK) {
+            /* the flat state lost stability in (a, an): alpha_c,f located */
             c->alpha_cf = acf;
             if (p->release == SD_RELEASE_INSTABILITY) {
                 memcpy(x, xprev, sizeof(double) * (size_t)n3);
@@ -778,8 +782,8 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
         {"snap_up_time", c->snap_up_t, "eta R / k_out", "hydrodynamic duration of the snap up (from the seed to arrival)"},
         {"snap_down_time", c->snap_dn_t, "eta R / k_out", "hydrodynamic duration of the snap down"},
         {"points", (double)c->n, "1", "rows written (branch points and snaps, all cycles)"},
-        {"newton_iterations", (double)(c->newton_it + c->flat.newton_it), "1", "Newton iterations in the whole run"},
-        {"hessians", (double)(c->hessians + c->flat.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
+        {"newton_iterations", (double)(c->newton_it + c->flat->fb.newton_it), "1", "Newton iterations in the whole run"},
+        {"hessians", (double)(c->hessians + c->flat->fb.hessians), "1", "Hessians computed (the term-by-term Hessian of stability.h)"},
         {"bdf_steps", (double)c->bdf_steps, "1", "BDF steps of all snaps"},
         {"snap_stalls", (double)c->stalls, "1", "unstable equilibria the snaps passed within Newton's reach of (0: every snap went straight to a stable state)"},
         {"jacobians", (double)c->jacobians, "1", "Jacobians of all snaps (Hessian and dense mobility map each)"},
@@ -817,7 +821,6 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.dalpha = (p->swim_alpha_max - 1.0) / p->swim_steps;
     c.alpha_cf = c.alpha_c3f = c.alpha_rel = c.dz_snap = c.axi = c.seed_gap = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
     int rc = 0;
-    int *held = malloc(sizeof(int) * (size_t)c.n3);
     c.x = malloc(sizeof(double) * (size_t)c.n3);
     c.t = malloc(sizeof(double) * (size_t)c.n3);
     c.xs = malloc(sizeof(double) * (size_t)c.n3);
@@ -831,7 +834,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     /* the swimmer's shape, the Hessians' points, the cycle's start, the rigid translation's shape and solutions */
     c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 6), sizeof(double));
     int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
-    if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
+    if (!c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
         rc = 1;
         goto done;
@@ -841,15 +844,13 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     for (int q = 0; q < CK_NB; q++) c.ck.hx[q] = c.ck.xr + (size_t)(q + 1) * c.n3;
     c.ck.rt_xf = c.ck.xr + (size_t)(CK_NB + 2) * c.n3;
     c.ck.rt_w = c.ck.rt_xf + c.n3;
-    for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
-    c.bf = sd_branch_create(c.md, held);
-    c.bd = sd_branch_create(c.md, NULL);
-    if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    /* the tangent from the full Hessian of the last flat point (bd's: at a flat state it is block-diagonal,
-     * and g_alpha has no z part, so the tangent stays in the plane) */
-    c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bd, .nev = 1, .newton_tol = p->newton_tol, .t = c.t};
-    /* the flat branch's own Hessian only steers its Newton (chord); tangents and eigenvalues come from bd's */
-    sd_branch_set_final_hessian(c.bf, 0);
+    /* the flat branch's tangent from the full Hessian of the last flat point (bd's: at a flat state it is
+     * block-diagonal, and g_alpha has no z part, so the tangent stays in the plane); its own Hessian only
+     * steers its Newton (chord); one eigenvalue per point. bd also follows the dome branch. */
+    c.flat = sd_flatinst_create(c.md, SD_FLAT_TANGENT_FULL, 1, p->newton_tol);
+    if (!c.flat) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    c.bf = c.flat->fb.held;
+    c.bd = c.flat->fb.full;
     sd_swimmer_set_progress(c.sw, c.pr);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
@@ -863,10 +864,10 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     const double ret_err = ci.ret_first;
     if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
 done:
-    sd_branch_free(c.bf); sd_branch_free(c.bd);
+    sd_flatinst_free(c.flat);
     sd_kl_free(c.kl);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
-    free(c.pos); free(c.fld); free(held); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
+    free(c.pos); free(c.fld); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
     free(c.xprev); free(c.xd); free(c.ck.xr); free(cstart);
     sd_rings_free(&c.rings);
     return rc;

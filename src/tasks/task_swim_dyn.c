@@ -41,6 +41,8 @@
 #include <string.h>
 
 #include "branch.h"
+#include "flatinst.h"
+#include "growth.h"
 #include "mesh.h"
 #include "modes.h"
 #include "swim.h"
@@ -133,59 +135,6 @@ static void frame(dyn_t *c, double t, int force)
     r->n++;
 }
 
-/* The flat state's instability: alpha_c,f (the root of lambda_min on the flat branch, walked from
- * alpha = 1 in steps da) and its critical mode v (3 nv, largest free coordinate 1, mean z > 0; with
- * swim.bias_modes > 1 the lowest modes spread, modes.h).
- * x1 gets the flat state at alpha = 1, xc the one at alpha_c,f. Returns 0 (acf = NAN: stable up to
- * alpha_max), or non-zero. */
-static int critical_mode(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *acf, double *v, double *xc)
-{
-    const int n3 = c->n3;
-    double *x = malloc(sizeof(double) * (size_t)n3 * 2), *xprev = x + n3;
-    enum { NEV = 12 };  /* up to 8 modes and enough to close the last cluster */
-    double lam[NEV], *vec = malloc(sizeof(double) * NEV * (size_t)n3);
-    int rc = 0;
-    *acf = NAN;
-    if (!x || !vec) { snprintf(c->err, sizeof c->err, "out of memory"); rc = 1; goto done; }
-    memcpy(x, sd_swimmer_shape(c->sw), sizeof(double) * (size_t)n3);
-    double l0, a = 1.0;
-    if (sd_flat_branch_at(f, 1.0, 1.0, x, &l0)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
-    memcpy(x1, x, sizeof(double) * (size_t)n3);
-    const double amax = c->p->swim_alpha_max;
-    while (a < amax) {
-        const double an = fmin(amax, a + da);
-        double ln;
-        memcpy(xprev, x, sizeof(double) * (size_t)n3);
-        if (sd_flat_branch_at(f, a, an, x, &ln)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
-        if (ln < 0 && l0 >= 0) {
-            if (sd_flat_branch_root(f, a, an, xprev, "alpha_c,f", acf, x)) { snprintf(c->err, sizeof c->err, "%s", f->err); rc = 1; goto done; }
-            break;
-        }
-        a = an;
-        l0 = ln;
-    }
-    if (!isfinite(*acf)) goto done;
-    /* the critical mode: the lowest cluster at alpha_c,f (the full workspace's Hessian is the root's) */
-    char e[256] = "";
-    if (sd_branch_modes_current(bd, x, NEV, lam, vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done; }
-    sd_seed_info si;
-    if (c->p->bias_modes > 1) {
-        int used;
-        if (sd_modes_spread(rings, n3, NEV, c->p->bias_modes, lam, vec, v, &used, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the lowest modes at alpha_c,f: %s", e); rc = 1; goto done; }
-        c->modes_used = used;
-    } else if (sd_seed_select(rings, n3, NEV, 8, lam, vec, SD_SEED_LOWEST, 0, v, &si, e, sizeof e)) {
-        snprintf(c->err, sizeof c->err, "the critical mode at alpha_c,f: %s", e); rc = 1; goto done;
-    } else
-        c->modes_used = si.size;
-    double vmax = 0;
-    for (int k = 0; k < n3; k++) { if (c->md->fixed[k]) v[k] = 0; vmax = fmax(vmax, fabs(v[k])); }
-    for (int k = 0; k < n3; k++) v[k] /= vmax;
-    memcpy(xc, x, sizeof(double) * (size_t)n3);
-done:
-    free(x); free(vec);
-    return rc;
-}
-
 /* H v at the state x (central differences of the analytic gradient along v; held coordinates 0) */
 static int hess_times(dyn_t *c, const double *x, const double *v, double *hv)
 {
@@ -202,73 +151,6 @@ static int hess_times(dyn_t *c, const double *x, const double *v, double *hv)
     return 0;
 }
 
-/* v.H v / v.v at the state x (central differences of the analytic gradient along v) */
-static double rayleigh(dyn_t *c, const double *x, const double *v)
-{
-    const int n3 = c->n3;
-    const double eps = 1e-6;
-    double *xp = calloc((size_t)n3 * 3, sizeof(double)), *gp = xp + n3, *gm = gp + n3, num = 0, den = 0;
-    if (!xp) return NAN;
-    for (int k = 0; k < n3; k++) xp[k] = x[k] + eps * v[k];
-    sd_model_energy(c->md, xp, gp, NULL);
-    for (int k = 0; k < n3; k++) xp[k] = x[k] - eps * v[k];
-    sd_model_energy(c->md, xp, gm, NULL);
-    for (int k = 0; k < n3; k++) if (!c->md->fixed[k]) { num += v[k] * (gp[k] - gm[k]) / (2 * eps); den += v[k] * v[k]; }
-    free(xp);
-    return num / den;
-}
-
-/* The slope s = d mu / d alpha at alpha_c,f of the critical mode's growth rate mu under the constrained
- * dynamics dx/dt = -P grad E: at a simple zero eigenvalue of H with mode v, the eigenvalue of -P H
- * through zero moves as mu' = -lambda_v' |v|^2 / (v . P^-1 v) (the generalised problem H u = sigma P^-1 u),
- * with lambda_v = v.H v / v.v (central differences of the flat states at alpha_c,f +- 1e-5) and P the
- * free beads' block of the mobility map at the flat state xc. The linear slow-passage estimate of the
- * delay is then delta^2 / r = (2/s) ln(X / beta) + (1/s) ln(s r / 2 pi), a line in ln r of slope 1/s.
- * NAN on failure. */
-extern void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb, int *info);
-static double growth_slope(dyn_t *c, sd_flat_branch *f, double acf, const double *xc, const double *v)
-{
-    const int n3 = c->n3, nF = sd_swimmer_nfree(c->sw), m = 3 * nF;
-    const double d = 1e-5;
-    double *xp = malloc(sizeof(double) * (size_t)n3 * 2), *xm = xp ? xp + n3 : NULL;
-    double *P = malloc(sizeof(double) * (size_t)(m + 3) * m), *A = malloc(sizeof(double) * (size_t)m * m), *y = malloc(sizeof(double) * m);
-    int *fi = malloc(sizeof(int) * nF);
-    double out = NAN;
-    if (!xp || !P || !A || !y || !fi) goto done;
-    memcpy(xp, xc, sizeof(double) * (size_t)n3);
-    memcpy(xm, xc, sizeof(double) * (size_t)n3);
-    if (sd_flat_branch_at(f, acf, acf + d, xp, NULL) || sd_flat_branch_at(f, acf, acf - d, xm, NULL)) goto done;
-    sd_model_set_alpha(c->md, acf + d);
-    const double lp = rayleigh(c, xp, v);
-    sd_model_set_alpha(c->md, acf - d);
-    const double lm = rayleigh(c, xm, v);
-    sd_model_set_alpha(c->md, acf);
-    const double Z0[3] = {0, 0, 0};
-    sd_swimmer_set_state(c->sw, xc, Z0);
-    char e[256];
-    if (sd_swimmer_mobility_map(c->sw, P, e, sizeof e)) goto done;
-    /* the free beads in the map's order: the coordinates the frame does not hold, vertex by vertex */
-    int q = 0;
-    for (int i = 0; i < c->m->nv && q < nF; i++) if (!c->md->fixed[3 * i]) fi[q++] = i;
-    double vv = 0;
-    for (int k = 0; k < m; k++) { y[k] = v[3 * fi[k / 3] + k % 3]; vv += y[k] * y[k]; }
-    for (int j = 0; j < m; j++) for (int i = 0; i < m; i++) A[i + (size_t)j * m] = 0.5 * (P[i + (size_t)j * (m + 3)] + P[j + (size_t)i * (m + 3)]);
-    double vy = 0;
-    double *vc = malloc(sizeof(double) * m);
-    if (!vc) goto done;
-    memcpy(vc, y, sizeof(double) * m);
-    int one = 1, info = 0;
-    dposv_("L", &m, &one, A, &m, y, &m, &info);
-    if (info == 0) {
-        for (int k = 0; k < m; k++) vy += vc[k] * y[k];
-        out = -((lp - lm) / (2 * d)) * vv / vy;
-    }
-    free(vc);
-done:
-    free(xp); free(P); free(A); free(y); free(fi);
-    return out;
-}
-
 /* The linear entry-exit point of a one-time seed: the flat branch walked from alpha = 1 to alpha_max in
  * steps da (x1: its state at alpha = 1), the critical mode's stiffness lambda_v(alpha) = v.H v / v.v
  * along it, and the alpha > alpha_c,f where its integral from 1 returns to zero: a seed that decayed as
@@ -282,12 +164,12 @@ static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const do
     if (!x) return NAN;
     memcpy(x, x1, sizeof(double) * (size_t)n3);
     sd_model_set_alpha(c->md, 1.0);
-    double l0 = rayleigh(c, x, v);
+    double l0 = sd_mode_stiffness(c->md, x, v);
     while (a < amax) {
         const double an = fmin(amax, a + da);
         if (sd_flat_branch_at(f, a, an, x, NULL)) break;
         sd_model_set_alpha(c->md, an);
-        const double ln = rayleigh(c, x, v), In = I + 0.5 * (l0 + ln) * (an - a);
+        const double ln = sd_mode_stiffness(c->md, x, v), In = I + 0.5 * (l0 + ln) * (an - a);
         if (I > 0 && In <= 0) {
             /* the integral's zero in (a, an): lambda_v linear over the step */
             const double A = 0.5 * (ln - l0) / (an - a), B = l0;
@@ -303,79 +185,6 @@ static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const do
     }
     free(x);
     return out;
-}
-
-/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t: converged and
- * stable 0, not converged 1, converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
-static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
-{
-    sd_newton_info ni;
-    char e[256];
-    double lam;
-    double step = 0, moved = 0;
-    for (int k = 0; k < n3; k++) { x[k] = xp[k] + (alpha - ap) * t[k]; step = fmax(step, fabs((alpha - ap) * t[k])); }
-    int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
-    *newton_it += ni.iter;
-    if (r) return 1;
-    /* (a state far from the predictor is another branch, e.g. the dome: no equilibrium nearby) */
-    for (int k = 0; k < n3; k++) moved = fmax(moved, fabs(x[k] - xp[k] - (alpha - ap) * t[k]));
-    if (moved > 10 * step + 1e-6) return 1;
-    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return 2;
-    return 0;
-}
-
-/* The end of the biased branch above alpha = 1 (x1: its equilibrium at alpha = 1): natural
- * continuation in alpha steps da (Newton from the tangent predictor); the first step that does not
- * reach a stable state brackets the end, located by bisection to 1e-9 (each trial from the last
- * stable point's tangent predictor). *fold = 1 if beyond the end Newton finds no equilibrium (a
- * fold: the imperfect bifurcation's), 0 if it finds an unstable one (the biased branch loses
- * stability to another mode); *lam_end is lambda_min at the last stable point (small at a fold,
- * ~sqrt of the distance to it). The bisection resolves the fold of a small bias, a tight turn
- * between two nearly crossing branches that a step of the dome's arclength would step across.
- * Returns the end, NAN if there is none below alpha_max. */
-static double biased_end(dyn_t *c, sd_branch *bd, const double *x1, double da, double *lam_end, int *fold, long *newton_it)
-{
-    const int n3 = c->n3;
-    const double amax = c->p->swim_alpha_max, tol = c->p->newton_tol;
-    double *x = malloc(sizeof(double) * (size_t)n3 * 3), *t = x ? x + n3 : NULL, *xt = x ? t + n3 : NULL, a = 1.0, end = NAN;
-    char e[256];
-    *lam_end = NAN;
-    *fold = -1;
-    if (!x) return NAN;
-    memcpy(x, x1, sizeof(double) * (size_t)n3);
-    if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
-    while (a < amax) {
-        const double an = fmin(amax, a + da);
-        int r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
-        if (!r) {
-            memcpy(x, xt, sizeof(double) * (size_t)n3);
-            a = an;
-            if (sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
-            continue;
-        }
-        double lo = a, hi = an;
-        *fold = r == 1;
-        if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
-        while (hi - lo > 1e-9) {
-            const double mid = 0.5 * (lo + hi);
-            r = stable_at(bd, tol, lo, x, t, mid, xt, n3, newton_it);
-            if (!r) {
-                memcpy(x, xt, sizeof(double) * (size_t)n3);
-                lo = mid;
-                if (sd_branch_tangent(bd, lo, x, t, e, sizeof e)) goto done;
-            } else {
-                hi = mid;
-                *fold = r == 1;
-                if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
-            }
-        }
-        end = 0.5 * (lo + hi);
-        if (sd_branch_modes(bd, lo, x, 1, lam_end, NULL, e, sizeof e)) *lam_end = NAN;
-        break;
-    }
-done:
-    free(x);
-    return end;
 }
 
 /* The snaps of one cycle (rows [r0, r1], r1 its last): the fastest rise of the shape height dz, and
@@ -485,22 +294,26 @@ static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
     return 0;
 }
 
-/* The scene's imperfection: the flat state's critical mode v at alpha_c,f (o->acf; xstart receives
- * the flat state there), the growth slope and entry-exit point where they hold, and the start x1 of
- * the cycle at alpha = 1: the biased equilibrium (swim.imperfection = "bias", bias the force b H v)
- * or the flat state plus the one-time seed b v. Fills the imperfection's fields of o. Returns 0, or
- * non-zero (message in err). */
-static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rings *rings, double da, double *x1, double *v, double *xstart,
+/* The scene's imperfection: the flat state's critical mode v at alpha_c,f (o->acf, by the flat
+ * branch's walk from the swimmer's shape in steps da; xstart receives the flat state there), the
+ * growth slope and entry-exit point where they hold, and the start x1 of the cycle at alpha = 1: the
+ * biased equilibrium (swim.imperfection = "bias", bias the force b H v) or the flat state plus the
+ * one-time seed b v. Fills the imperfection's fields of o. Returns 0, or non-zero (message in err). */
+static int imperfection(dyn_t *c, sd_flatinst *fi, const sd_rings *rings, double da, double *x1, double *v, double *xstart,
                         double *bias, dyn_out *o, char *err, size_t errlen)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
-    if (critical_mode(c, f, bd, rings, da, x1, &o->acf, v, xstart)) { snprintf(err, errlen, "%s", c->err); return 1; }
+    sd_branch *bd = fi->fb.full;
+    const sd_status st = sd_flatinst_walk(fi, sd_swimmer_shape(c->sw), da, p->swim_alpha_max, x1, xstart, &o->acf, NULL);
+    if (st == SD_ERROR || (st == SD_OK && sd_flatinst_critical_mode(fi, xstart, rings, p->bias_modes, v, &c->modes_used))) {
+        snprintf(err, errlen, "%s", fi->fb.err); return 1;
+    }
     /* (the growth slope and the entry-exit point are the critical mode's: not for a spread) */
-    if (isfinite(o->acf) && p->bias_modes == 1) o->slope = growth_slope(c, f, o->acf, xstart, v);
+    if (isfinite(o->acf) && p->bias_modes == 1) o->slope = sd_flat_growth_slope(fi, c->sw, o->acf, xstart, v);
     /* (the entry-exit point in alpha holds for a constant rate: the ramp) */
     if (isfinite(o->acf) && p->bias_modes == 1 && p->imperfection == SD_IMPERFECTION_SEED && p->profile == SD_PROFILE_RAMP)
-        o->a_exit = entry_exit(c, f, x1, v, da);
+        o->a_exit = entry_exit(c, &fi->fb, x1, v, da);
     if (!isfinite(o->acf) && p->bias > 0) {
         snprintf(err, errlen, "the flat state stays stable up to alpha_max = %g: it has no critical mode to put the imperfection along "
                  "(swim.bias > 0); raise swim.alpha_max or set swim.bias = 0", p->swim_alpha_max);
@@ -509,7 +322,7 @@ static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rin
     o->axi = isfinite(o->acf) ? sd_mode_axisymmetry(rings, v) : NAN;
     sd_model_set_alpha(c->md, 1.0);
     if (p->bias > 0) {
-        o->lam1 = rayleigh(c, x1, v);
+        o->lam1 = sd_mode_stiffness(c->md, x1, v);
         if (!(o->lam1 > 0)) { snprintf(err, errlen, "the critical mode's stiffness at alpha = 1 is %.3g: the flat state at alpha = 1 is not stable", o->lam1); return 1; }
     }
     if (p->imperfection == SD_IMPERFECTION_BIAS && p->bias > 0) {
@@ -525,9 +338,10 @@ static int imperfection(dyn_t *c, sd_flat_branch *f, sd_branch *bd, const sd_rin
             snprintf(err, errlen, "the biased equilibrium at alpha = 1: Newton did not converge (|g| = %.3g) %s", ni.gnorm, e); return 1;
         }
         o->newton_it += ni.iter;
-        if (o->fmax_b > 10 * p->newton_tol)
-            o->a_end = biased_end(c, bd, x1, da, &o->lam_end, &o->end_fold, &o->newton_it);
-        else
+        if (o->fmax_b > 10 * p->newton_tol) {
+            if (sd_flatinst_biased_end(fi, x1, da, p->swim_alpha_max, &o->a_end, &o->lam_end, &o->end_fold, &o->newton_it) == SD_ERROR)
+                fprintf(stderr, "snapdisk: warning: dynamic: the biased branch's end is not computed: %s\n", fi->fb.err);
+        } else
             fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times continuation.newton_tol (%.2g): the biased branch's end is "
                     "not resolved and not computed; delays are measured from alpha_c,f\n", o->fmax_b, p->newton_tol);
         sd_model_set_alpha(c->md, 1.0);
@@ -625,12 +439,12 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     const int n3 = c.n3 = 3 * c.m->nv;
     const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
     alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
-    int rc = 0, *held = malloc(sizeof(int) * (size_t)n3);
-    sd_branch *bf = NULL, *bd = NULL;
+    int rc = 0;
+    sd_flatinst *fi = NULL;
     sd_bdf *bdf = NULL;
     sd_rings rings = {0};
     double *x1 = malloc(sizeof(double) * (size_t)n3), *v = malloc(sizeof(double) * (size_t)n3), *bias = calloc((size_t)n3, sizeof(double));
-    double *tsc = malloc(sizeof(double) * (size_t)n3), *xstart = malloc(sizeof(double) * (size_t)n3);
+    double *xstart = malloc(sizeof(double) * (size_t)n3);
     const int per = 2 * p->swim_steps;
     double *pos = malloc(sizeof(double) * (size_t)(per + 1) * n3), *fld = malloc(sizeof(double) * (size_t)(per + 1) * n3);
     double *sal = malloc(sizeof(double) * (size_t)(per + 1)), *stt = malloc(sizeof(double) * (size_t)(per + 1));
@@ -638,21 +452,18 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     int *cstart = malloc(sizeof(int) * (size_t)(p->cycles + 1));
     c.xs = malloc(sizeof(double) * (size_t)n3);
     c.xlast = malloc(sizeof(double) * (size_t)n3);
-    if (!held || !x1 || !v || !bias || !tsc || !xstart || !pos || !fld || !sal || !stt || !cyc || !tauc || !cstart || !c.xs || !c.xlast ||
+    if (!x1 || !v || !bias || !xstart || !pos || !fld || !sal || !stt || !cyc || !tauc || !cstart || !c.xs || !c.xlast ||
         sd_rings_init(&rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
         snprintf(err, errlen, "out of memory"); rc = 1; goto done;
     }
-    for (int k = 0; k < n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
-    bf = sd_branch_create(c.md, held);
-    bd = sd_branch_create(c.md, NULL);
-    if (!bf || !bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    sd_branch_set_final_hessian(bf, 0);
-    sd_flat_branch flat = {.held = bf, .full = bd, .tangent = bd, .nev = 1, .newton_tol = p->newton_tol, .t = tsc};
+    /* the flat branch: its tangent from the full Hessian, one eigenvalue per point */
+    fi = sd_flatinst_create(c.md, SD_FLAT_TANGENT_FULL, 1, p->newton_tol);
+    if (!fi) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     const double w0 = omp_get_wtime();
 
     /* ---- the imperfection ---- */
     dyn_out o = {.acf = NAN, .lam1 = NAN, .a_end = NAN, .lam_end = NAN, .slope = NAN, .a_exit = NAN, .end_fold = -1};
-    if (imperfection(&c, &flat, bd, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = 1; goto done; }
+    if (imperfection(&c, fi, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = 1; goto done; }
     const double w_setup = omp_get_wtime() - w0;
     {
         const double Z0[3] = {0, 0, 0};
@@ -684,16 +495,16 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         o.cyc = cyc; o.pc = pc; o.periodic_cycle = periodic_cycle; o.integrated = integrated; o.ret_err = ret_err; o.ret_last = ret_last;
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
         o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
-        o.flat_newton_it = flat.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
+        o.flat_newton_it = fi->fb.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
         if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
     }
 done:
     c.md->bias = NULL;
     sd_bdf_free(bdf);
-    sd_branch_free(bf); sd_branch_free(bd);
+    sd_flatinst_free(fi);
     sd_rings_free(&rings);
     for (int k = 0; k < D_NCOL; k++) free(c.col[k]);
-    free(held); free(x1); free(v); free(bias); free(tsc); free(xstart); free(pos); free(fld); free(sal); free(stt); free(cyc); free(tauc); free(cstart);
+    free(x1); free(v); free(bias); free(xstart); free(pos); free(fld); free(sal); free(stt); free(cyc); free(tauc); free(cstart);
     free(c.xs); free(c.xlast);
     return rc;
 }

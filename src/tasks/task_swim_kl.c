@@ -190,7 +190,8 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     /* at the start (the flat reference) */
     const double mob_z = rigid_mobility_z(env, err, errlen);
     if (!isfinite(mob_z)) { rc = 1; goto done; }
-    sd_kl *k = sd_kl_create(env, err, errlen);
+    const sd_kl_input in = sd_swim_kl_input(env);
+    sd_kl *k = sd_kl_create(&in, err, errlen);
     if (!k) { rc = 1; goto done; }
     const double acf = sd_kl_alpha_cf(k), afo = sd_kl_alpha_fold(k), B = acf - afo;
     fprintf(stderr, "snapdisk: kramers: band (%.8f, %.8f), width %.3g; %.1f s\n", afo, acf, B, omp_get_wtime() - w0);
