@@ -61,7 +61,7 @@ $(foreach g,$(FIG14_GROUPS),$(eval $(call export_rule,14,$(g))))
 #   release-c2f   released where the paper protocol snaps on the same disk (its alpha_snap: the
 #                 pseudo-hysteresis point alpha_c2,f of its kicks and threshold);
 #   eps0          no attraction (no hysteresis: the scallop theorem's zero);
-#   eps-area      the other reading of eps (AMBIGUITIES.md point 1): 5e-8 per unit area;
+#   eps-area      the other reading of eps (model choice 1, docs/model-choices.md): 5e-8 per unit area;
 #   da2, da4      the default reading with 1/2 and 1/4 of the alpha steps (the order in dalpha);
 #   max-nonaxi    released at alpha_max, seeded along its least axisymmetric unstable mode (what the
 #                 other modes give). That mode keeps a symmetry of the lattice, and its path runs into

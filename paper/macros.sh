@@ -673,7 +673,7 @@ END {
     gsub(/fig:energyplot/, "fig. 5", src); gsub(/fig:energies_fixedFrame/, "fig. 8", src); gsub(/fig:sphere_mesh/, "fig. 9", src)
     gsub(/fig:swimming_distance/, "fig. 10", src); gsub(/fig:zcom_deltaz/, "fig. 11", src); gsub(/fig:streamplots_combined/, "fig. 14", src)
     gsub(/tbl:gamma/, "table 1", src); gsub(/eq\. alphace/, "the equation of alpha_c,e", src); gsub(/eq\. zcom/, "the (dz)^3 law", src)
-    gsub(/eq\. tauh/, "the equation of tau_h", src); gsub(/AMBIGUITIES\.md point 1/, "open choice 1", src)
+    gsub(/eq\. tauh/, "the equation of tau_h", src)
     out = out "\\texttt{" tex(c[1]) "} & " fmt(c[2]) " & " utex(c[3]) " & " tex(src) " \\\\ "; np++
   }
   close("data/published.tsv")

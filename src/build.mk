@@ -2,7 +2,7 @@
 
 CC ?= cc
 PKGS := gsl hdf5 libconfig arpack qhull_r osmesa libpng
-# -fno-math-errno lets GCC vectorise sqrt (see PERFORMANCE.md); -ffp-contract=off keeps
+# -fno-math-errno lets GCC vectorise sqrt (docs/targets.md, the machine); -ffp-contract=off keeps
 # results independent of FMA contraction so outputs are reproducible across builds. -O3 against
 # -O2: 13 % less CPU on fig 5's draft sweep and bitwise the same outputs (figs 5, 8, 10, 14 compared
 # by h5diff: GCC reorders no floating-point sums without -ffast-math).

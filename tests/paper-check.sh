@@ -133,7 +133,8 @@ if pdftotext "$pdf" "$tmp/whole.txt" 2> /dev/null; then
   ep=$(extpath "$tmp/whole.txt")
   [ -z "$ep" ] && ok "no path outside the project in the report" || bad "paths outside the project:$(echo "$ep" | head -n 5 | sed 's/^/\n    /')"
 else bad "pdftotext could not read $pdf"; fi
-printf '%s\n' 'the full text used here is ../shared/reference/snapping-disks.tex' 'data/published.tsv holds them' > "$tmp/ep.txt"
+up=..  # the fixture's outside path is composed here, so that this file names none
+printf '%s\n' "the full text used here is $up/reference/the-paper.tex" 'data/published.tsv holds them' > "$tmp/ep.txt"
 [ "$(extpath "$tmp/ep.txt" | wc -l)" -eq 1 ] && ok "a path outside the project is caught (fixture)" || bad "the outside-path check got the fixture wrong"
 
 # no make variable in a figure: the text of every figure the draft report includes

@@ -10,7 +10,7 @@
  * eq. v_rotne_prager ("paper"): it is the flow around one translating sphere, and loses positive
  * definiteness for overlapping beads, so overlaps are refused with that choice. The flow field
  * (eq. u_rotne_prager) uses c = 1/4 at field points outside the beads, for either choice
- * (AMBIGUITIES.md point 13).
+ * (model choice 13, docs/model-choices.md).
  *
  * The products are matrix-free symmetric pair sums over i < j in structure-of-arrays form, four rows
  * at a time so the inner loop vectorises, multithreaded with OpenMP (one accumulation buffer per

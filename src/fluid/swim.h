@@ -7,7 +7,7 @@
  * constraint forces lambda_b on the frame beads are the ones that make all frame beads move with
  * U while the frame as a whole feels the force F_Z = -sum_free f_i (the reaction to everything the
  * disk and the attraction do), so the swimmer is force-free (rigid-multiblob formulation,
- * AMBIGUITIES.md point 6):
+ * model choice 6 of docs/model-choices.md):
  *     M_BB lambda + M_BF f_F = U 1,   1^T lambda = F_Z
  *   => U = S^-1 (F_Z + G^T w),  lambda = G U - M_BB^-1 w,  G = M_BB^-1 1, S = 1^T G, w = M_BF f_F.
  * M_BB is constant (the frame is rigid), so its Cholesky factor is computed once.

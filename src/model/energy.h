@@ -15,11 +15,11 @@
  *              z = -2^(1/6) sigma). A_c = vertices whose reference radius is < R_c. w_i is a fixed area
  *              of the frame, from the flat reference mesh: A_i/3 ("vertex_area", so that E_pot
  *              approximates the integral of v_pot over A_c) or A_i ("star_area", the paper's formula as
- *              printed); AMBIGUITIES.md point 2. eps is an energy per unit area (point 1). Below
+ *              printed); model choice 2 (docs/model-choices.md). eps is an energy per unit area (choice 1). Below
  *              s = 0.5 (z = -0.62 sigma, where v_pot ~ 4000 eps) the term returns +inf, so the singular
  *              point is never evaluated and a minimiser's line search backs off.
  *
- * Boundary treatment (AMBIGUITIES.md point 4): the bending sums run over interior vertices
+ * Boundary treatment (model choice 4, docs/model-choices.md): the bending sums run over interior vertices
  * only. A rim vertex has a nonzero in-plane area gradient and an angle deficit pi - sum(theta)
  * = 2 pi / n_B even when the disk is flat; leaving it out makes a flat disk's E_B vanish (to
  * rounding) while the rim still resists bending through the stars of its interior neighbours,
@@ -104,7 +104,7 @@ double sd_attract_hessian_zz(const sd_model *md, const double *x, int i);
  * K_i = (2 pi - sum theta_j)/(A_i/3). For tests against analytic surfaces. */
 void sd_vertex_curvatures(const sd_mesh *m, const double *x, double *H, double *K);
 
-/* Height of the shape: max z - min z over all vertices (AMBIGUITIES.md point 7). */
+/* Height of the shape: max z - min z over all vertices (model choice 7, docs/model-choices.md). */
 double sd_shape_height(const sd_mesh *m, const double *x);
 
 #endif

@@ -2,7 +2,7 @@
  *
  * Geometry (units of R_out = 1): n_B vertices on the rim r = 1, a ring of vertices on
  * r = R_in (so the interface between inner disk and annulus is resolved by mesh edges,
- * AMBIGUITIES.md point 5), concentric rings in between at a radial spacing close to
+ * model choice 5, docs/model-choices.md), concentric rings in between at a radial spacing close to
  * (sqrt(3)/2) l0 and about 2 pi r / l0 vertices each, l0 = 2 pi R / n_B, and one vertex
  * at the centre. Successive rings are rotated by half a spacing so that no four points are
  * cocircular and the triangles come out near-equilateral. The triangulation itself is

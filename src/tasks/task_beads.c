@@ -55,7 +55,7 @@ int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, c
         order = log(fabs((n4 - n2) / (n2 - net))) / log(2.0);
     }
     sd_progress_step(pr, "convergence");
-    /* the other mobility, for AMBIGUITIES.md point 13 */
+    /* the other mobility, for model choice 13 (docs/model-choices.md) */
     sd_stokes so = st;
     so.kind = st.kind == SD_MOB_RPY ? SD_MOB_PAPER : SD_MOB_RPY;
     double net_other;

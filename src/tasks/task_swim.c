@@ -6,10 +6,10 @@
  * The stepped protocols step alpha from 1 to alpha_max and back in swim.steps steps each way. The
  * swelling clock advances T_sw/(2 steps) per step; within a step the disk relaxes by Stokesian
  * dynamics until sum_i |f_i| < force_tol, and the hydrodynamic time this takes is recorded apart
- * (tau_h = its sum over a cycle), since the paper assumes tau_h << T_sw (AMBIGUITIES.md point 12).
- * Their snap protocol is explicit (point 16): a zero-mean random kick of size relax.delta_max before
- * every alpha step (or only the first), so where the snap happens depends on the kick size and on
- * force_tol, and both are recorded.
+ * (tau_h = its sum over a cycle), since the paper assumes tau_h << T_sw (model choice 12 of
+ * docs/model-choices.md). Their snap protocol is explicit (choice 16): a zero-mean random kick of
+ * size relax.delta_max before every alpha step (or only the first), so where the snap happens
+ * depends on the kick size and on force_tol, and both are recorded.
  */
 #include <gsl/gsl_rng.h>
 #include <math.h>

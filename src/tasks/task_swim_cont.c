@@ -1,5 +1,5 @@
 /* The swim task with swim.integrator = "continuation": the swelling cycle as a sequence of
- * equilibrium branches joined by snaps (AMBIGUITIES.md point 16).
+ * equilibrium branches joined by snaps (model choice 16, docs/model-choices.md).
  *
  * Between snaps the disk sits on a stable branch x*(alpha). It is followed exactly: the flat branch
  * by Newton at each alpha step with the tangent predictor x + dalpha t, t = dx^* / dalpha (in-plane, z held:

@@ -2,7 +2,7 @@
  *   the machine limit: the AVX-512 FMA peak on 1 and 2 threads, measured here;
  *   mobility product v = M f (matrix-free pair sum), 1 and 2 threads, against a plain reference
  *   pair sum compiled with the same flags in the same run (the machine's practical limit for this
- *   loop, cf. ../shared/design/PERFORMANCE.md: ~1.4e9 pairs/s per thread);
+ *   loop: ~0.7e9 unique pairs/s per thread on the machine of docs/targets.md, 1.4e9 ordered);
  *   the energy gradient (all terms) per vertex;
  *   the rigid translation of a chord at n_B = 120, iterative against direct. */
 #include <math.h>

@@ -34,7 +34,7 @@ START_TEST(test_alpha_c_refinement)
     printf("MEASURED: (alpha_c,e-1) gamma at gamma=600, k_in=k_out: n_B=20 %.4f, 40 %.4f, 80 %.4f; order %.2f; extrapolated %.4f;"
            " ratio to 3.83^2 = %.4f\n", C[0], C[1], C[2], order, Cinf, Cinf / (3.8317 * 3.8317));
     /* measured: first-order convergence (the rim strip of width ~l0 carries no bending terms,
-     * AMBIGUITIES point 4); require convergence and a consistent order */
+     * model choice 4, docs/model-choices.md); require convergence and a consistent order */
     ck_assert_msg(fabs(d2) < fabs(d1), "no convergence with n_B");
     ck_assert_msg(order > 0.5 && order < 3.0, "order of convergence %.2f", order);
     ck_assert_msg(fabs(Cinf - C[2]) < 0.1 * Cinf, "n_B=80 is %.1f %% from the extrapolated value", 100 * fabs(Cinf - C[2]) / Cinf);
