@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # make test: the Check runner (unit, command-line and physics checks), then the machine-independence
 # check (tests/regress/machine-check.sh; SD_SKIP_MACHINE=1 leaves it out) and the report check
-# (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out) and the check of make
-# converge's extrapolation (tests/regress/converge-check.sh), each counted
-# into the summary. The last line printed is that summary: "tests: N passed, N failed".
+# (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out), the check of make
+# converge's extrapolation (tests/regress/converge-check.sh), the check that the repository stands on
+# its own (tests/regress/selfcontained-check.sh: no reference outside it, every docs link resolves,
+# docs/layout.md lists src/) and the check of src/'s layers (tests/regress/layering-check.sh), each
+# counted into the summary. The last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export CK_DEFAULT_TIMEOUT=${CK_DEFAULT_TIMEOUT:-600}
@@ -25,6 +27,8 @@ add() {
 }
 [ "${SD_SKIP_MACHINE:-0}" = 1 ] || add tests/regress/machine-check.sh "${SD_BIN:-bin/snapdisk}"
 add tests/regress/converge-check.sh
+add tests/regress/selfcontained-check.sh
+add tests/regress/layering-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"

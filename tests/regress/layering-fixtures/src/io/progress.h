@@ -1,0 +1,1 @@
+/* the one io header the layers below the tasks may use */

@@ -1,0 +1,2 @@
+/* io: the model is not its to use */
+#include "shape.h"
