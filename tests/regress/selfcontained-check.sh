@@ -17,7 +17,7 @@
 #               under GitHub's rule (the heading's text lowercased, code-span backticks and link
 #               targets dropped, punctuation removed but for `-` and `_`, each space a `-`, a
 #               repeated heading suffixed -1, -2, ...) or an <a id="..."> in it. Non-ASCII bytes are
-#               kept as letters, except the dashes, quotes, dots, arrows and operators listed in
+#               kept as letters (not lowercased), except the dashes, quotes, dots, arrows and operators listed in
 #               UPUNCT below, which GitHub removes too.
 #   layout      every src/**/*.c and *.h is listed in docs/layout.md (a table row `file` under the
 #               heading of its folder, or its path src/... in the text), and every file listed
@@ -108,7 +108,9 @@ build_outputs() {
 # the files of a tree: ROOT -> paths relative to ROOT (the repository: what git tracks or would, but
 # the fixtures; a fixture: every file)
 tree_files() {
-  if [ "$1" = . ]; then git ls-files -co --exclude-standard | grep -v "^$FIXTURES/"
+  if [ "$1" = . ]; then
+    { git ls-files -co --exclude-standard 2> /dev/null ||
+      find . -type f -not -path './.git/*' -not -path './build/*' -not -path './bin/*' | sed 's|^\./||' | sort; } | grep -v "^$FIXTURES/"
   else (cd "$1" && find . -type f | sed 's|^\./||' | sort); fi
 }
 
@@ -202,8 +204,7 @@ if [ -d "$fx" ]; then
 else bad "no fixture folder $fx"; fi
 
 # ---- the repository
-git ls-files -co --exclude-standard -- src figures tests docs data paper README.md Makefile '*.mk' env .ci |
-  grep -v "^$FIXTURES/" | while read -r f; do [ -f "$f" ] && grep -Iq '' "$f" && echo "$f"; done > "$tmp/files"
+tree_files . | grep -E '^(src|figures|tests|docs|data|paper|env|\.ci)/|^(README\.md|Makefile)$|\.mk$' | tr '\n' '\0' | xargs -0 -r grep -Il '' -- 2> /dev/null > "$tmp/files"
 nfiles=$(wc -l < "$tmp/files")
 mapfile -t files < "$tmp/files"
 r=$(outside_refs "${files[@]}")
