@@ -18,7 +18,7 @@
 #               targets dropped, punctuation removed but for `-` and `_`, each space a `-`, a
 #               repeated heading suffixed -1, -2, ...) or an <a id="..."> in it. Non-ASCII bytes are
 #               kept as letters (not lowercased), except the dashes, quotes, dots, arrows and operators listed in
-#               UPUNCT below, which GitHub removes too.
+#               SC_UPUNCT below, which GitHub removes too.
 #   layout      every src/**/*.c and *.h is listed in docs/layout.md (a table row `file` under the
 #               heading of its folder, or its path src/... in the text), and every file listed
 #               there exists.
