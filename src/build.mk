@@ -1,15 +1,37 @@
 # The program, its library and the test and benchmark programs (included by the Makefile).
 
 CC ?= cc
-PKGS := gsl hdf5 libconfig arpack qhull_r osmesa libpng
+# hdf5-serial, not hdf5: Debian's hdf5.pc is an alternative that an MPI package (libhdf5-openmpi-dev)
+# switches to the parallel library
+H5PKG := hdf5-serial
+PKGS := gsl $(H5PKG) libconfig arpack qhull_r osmesa libpng
+# the Debian package (env/packages.txt) that provides each pkg-config name, for the message of a
+# missing one
+PKG_DEBIAN := gsl:libgsl-dev hdf5-serial:libhdf5-dev libconfig:libconfig-dev arpack:libarpack2-dev \
+  qhull_r:libqhull-dev osmesa:libosmesa6-dev libpng:libpng-dev check:check
 # -fno-math-errno lets GCC vectorise sqrt (see PERFORMANCE.md); -ffp-contract=off keeps
 # results independent of FMA contraction so outputs are reproducible across builds. -O3 against
 # -O2: 13 % less CPU on fig 5's draft sweep and bitwise the same outputs (figs 5, 8, 10, 14 compared
 # by h5diff: GCC reorders no floating-point sums without -ffast-math).
 OPTFLAGS ?= -O3 -fno-math-errno -ffp-contract=off
-CFLAGS_ALL = -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter $(OPTFLAGS) -fopenmp \
-  $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -DSD_VERSION='"$(VERSION)"' $(SANFLAGS)
-LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) 2>/dev/null | sed 's/-lgslcblas//') -llbfgs -lopenblas -llapack -lm -fopenmp $(SANFLAGS)
+CFLAGS_BASE = -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter $(OPTFLAGS) -fopenmp \
+  $(shell pkg-config --cflags $(PKGS)) $(SANFLAGS)
+CFLAGS_ALL = $(CFLAGS_BASE) -DSD_VERSION='"$(VERSION)"'
+LDLIBS_ALL = $(shell pkg-config --libs $(PKGS) | sed 's/-lgslcblas//') -llbfgs -lopenblas -llapack -lm -fopenmp $(SANFLAGS)
+# $(call sd_cstring,TEXT): TEXT as a C string literal inside shell single quotes, for -DNAME=...
+# (backslashes and double quotes escaped for C, single quotes for the shell)
+sd_cstring = '"$(subst ','\'',$(subst ",\",$(subst \,\\,$(strip $(1)))))"'
+# Every pkg-config name must be found before anything is compiled: otherwise pkg-config's own
+# message, and the Debian package that provides the name. After the machine check (build/.setup),
+# which installs them.
+pkgs_found = pkg-config --print-errors --exists $(1) || { for p in $(1); do pkg-config --exists $$p && continue; \
+  d=; for m in $(PKG_DEBIAN); do [ "$${m%%:*}" = "$$p" ] && d=$${m\#*:}; done; \
+  echo "build: pkg-config finds no $$p$${d:+: install the Debian package $$d (env/packages.txt; make setup)}" >&2; done; exit 1; }
+.PHONY: pkgs-found pkgs-found-check
+pkgs-found: build/.setup
+	@$(call pkgs_found,$(PKGS))
+pkgs-found-check: build/.setup
+	@$(call pkgs_found,check)
 # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer. Its objects and programs live apart, in
 # build/san/ (so a sanitized object never mixes with a normal one); `make test SAN=1` runs them.
 ifeq ($(SAN),1)
@@ -45,12 +67,15 @@ TEST_OBJ := $(patsubst tests/%.c,$(O)/tests/%.o,$(TEST_SRC))
 # which changes with every commit and only main.o uses)
 FLAGS_STAMP := $(O)/.flags
 $(shell mkdir -p $(O) && (echo '$(CC) $(OPTFLAGS) $(SANFLAGS)' | cmp -s - $(FLAGS_STAMP) || echo '$(CC) $(OPTFLAGS) $(SANFLAGS)' > $(FLAGS_STAMP)))
-$(O)/%.o: src/%.c $(SRC_H) build/.setup $(FLAGS_STAMP)
+$(O)/%.o: src/%.c $(SRC_H) build/.setup $(FLAGS_STAMP) | pkgs-found
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(SRC_INC) -c $< -o $@
-$(O)/tests/%.o: tests/%.c $(SRC_H) tests/unit/*.h build/.setup $(FLAGS_STAMP)
+$(O)/tests/%.o: tests/%.c $(SRC_H) tests/unit/*.h build/.setup $(FLAGS_STAMP) | pkgs-found pkgs-found-check
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(shell pkg-config --cflags check) $(SRC_INC) -Itests/unit -c $< -o $@
+
+# the flags every object is compiled with, recorded in every output (root attribute cflags)
+$(O)/io/buildinfo.o: CFLAGS_ALL += -DSD_CFLAGS=$(call sd_cstring,$(CFLAGS_BASE))
 
 $(O)/libsnapdisk.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^

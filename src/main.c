@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "blaskernel.h"
+#include "buildinfo.h"
 #include "checkpoint.h"
 #include "io.h"
 #include "progress.h"
@@ -126,6 +127,7 @@ static int cmd_run(int argc, char **argv)
     if (!h) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_progress pr;
     sd_progress_init(&pr, quiet);
+    sd_progress_label(&pr, out);
     omp_set_num_threads(nthreads); /* the Hessian's stars and the pair sums share these threads */
     /* OpenBLAS's own threads: our parallel work is in the OpenMP regions; the LAPACK calls between them
      * (banded and dense factorisations of ~10^3 unknowns) gain little from a second thread, and its
@@ -153,7 +155,8 @@ static int cmd_run(int argc, char **argv)
         rc = sd_h5_attr_str(h, "/", "version", SD_VERSION) || sd_h5_attr_int(h, "/", "seed", s->p.seed) ||
              sd_h5_attr_int(h, "/", "threads", nthreads) || sd_h5_attr_double(h, "/", "wall_time_s", sd_wall_time() - t0) ||
              sd_h5_attr_str(h, "/", "created", date) || sd_h5_attr_str(h, "/", "program", "snapdisk") ||
-             sd_h5_attr_str(h, "/", "blas_core", sd_blas_core()) || sd_h5_attr_str(h, "/", "blas_core_source", sd_blas_core_source());
+             sd_h5_attr_str(h, "/", "blas_core", sd_blas_core()) || sd_h5_attr_str(h, "/", "blas_core_source", sd_blas_core_source()) ||
+             sd_build_write(h);
         if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
     }
     if (rc) {
@@ -180,7 +183,11 @@ int main(int argc, char **argv)
     if (argc < 2) { usage(stderr); return 2; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
-    if (!strcmp(cmd, "--version")) { printf("snapdisk %s (OpenBLAS kernels: %s, chosen by %s)\n", SD_VERSION, sd_blas_core(), sd_blas_core_source()); return 0; }
+    if (!strcmp(cmd, "--version")) {
+        printf("snapdisk %s (OpenBLAS kernels: %s, chosen by %s)\n", SD_VERSION, sd_blas_core(), sd_blas_core_source());
+        sd_build_print(stdout); /* the build and the machine, as every output's root attributes */
+        return fflush(stdout) ? 1 : 0;
+    }
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "keys")) { sd_scene_print_keys(stdout); return 0; }
     /* the read-only commands: a crash of libhdf5 on a damaged file becomes a message and exit 1

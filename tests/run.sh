@@ -2,7 +2,8 @@
 # make test: the Check runner (unit, command-line and physics checks), then the machine-independence
 # check (tests/regress/machine-check.sh; SD_SKIP_MACHINE=1 leaves it out) and the report check
 # (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out) and the check of make
-# converge's extrapolation (tests/regress/converge-check.sh), each counted
+# converge's extrapolation (tests/regress/converge-check.sh) and the check of the build's libraries
+# (tests/regress/build-check.sh), each counted
 # into the summary. The last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -25,6 +26,7 @@ add() {
 }
 [ "${SD_SKIP_MACHINE:-0}" = 1 ] || add tests/regress/machine-check.sh "${SD_BIN:-bin/snapdisk}"
 add tests/regress/converge-check.sh
+add tests/regress/build-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"

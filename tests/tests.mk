@@ -87,7 +87,7 @@ FUZZ_SEEDS := $(wildcard figures/*/*.cfg tests/scenes/*.cfg tests/scenes/bad/*.c
 build/fuzz/fuzz_scene: tests/fuzz/fuzz_scene.c src/io/scene.c src/io/io.c src/io/scene.h src/io/io.h build/.setup
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
-	  $(SRC_INC) $(shell pkg-config --cflags hdf5 libconfig) tests/fuzz/fuzz_scene.c src/io/scene.c src/io/io.c -o $@ $(shell pkg-config --libs hdf5 libconfig)
+	  $(SRC_INC) $(shell pkg-config --cflags $(H5PKG) libconfig) tests/fuzz/fuzz_scene.c src/io/scene.c src/io/io.c -o $@ $(shell pkg-config --libs $(H5PKG) libconfig)
 build/fuzz/scene.dict: bin/snapdisk
 	@mkdir -p $(@D)
 	./bin/snapdisk keys | awk 'NR > 1 && $$1 ~ /^[a-z]/ { n = split($$1, a, "."); for (i = 1; i <= n; i++) w[a[i]] = 1; \
@@ -129,7 +129,7 @@ H5_ASAN := quarantine_size_mb=4:symbolize=0
 build/fuzz/fuzz_h5: tests/fuzz/fuzz_h5.c src/io/io.c src/tools/xdmf_cmd.c src/io/readguard.c src/io/io.h src/io/readguard.h build/.setup
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -std=c17 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
-	  $(SRC_INC) $(shell pkg-config --cflags hdf5) tests/fuzz/fuzz_h5.c src/io/io.c src/tools/xdmf_cmd.c src/io/readguard.c -o $@ $(shell pkg-config --libs hdf5) -lm
+	  $(SRC_INC) $(shell pkg-config --cflags $(H5PKG)) tests/fuzz/fuzz_h5.c src/io/io.c src/tools/xdmf_cmd.c src/io/readguard.c -o $@ $(shell pkg-config --libs $(H5PKG)) -lm
 # The flow seed is five groups of a flow output (h5copy): the whole file is ~0.7 MB, mostly
 # streamlines, and the fuzzer's speed goes with the size of what it mutates.
 $(H5_SEEDS)/.done: bin/snapdisk tests/scenes/sweep_small.cfg tests/scenes/critical_small.cfg tests/scenes/flow_small.cfg tests/scenes/swim_small.cfg figures/fig-13/scene.cfg

@@ -18,6 +18,14 @@ void sd_progress_init(sd_progress *p, int quiet)
     p->tty = isatty(2);
     p->quiet = quiet;
     p->t0 = p->last = sd_wall_time();
+    snprintf(p->label, sizeof p->label, "snapdisk");
+}
+
+void sd_progress_label(sd_progress *p, const char *path)
+{
+    const char *base = path ? strrchr(path, '/') : NULL;
+    base = base ? base + 1 : path;
+    if (base && *base) snprintf(p->label, sizeof p->label, "%s", base);
 }
 
 void sd_progress_stage(sd_progress *p, const char *stage, long total)
@@ -26,7 +34,7 @@ void sd_progress_stage(sd_progress *p, const char *stage, long total)
     snprintf(p->stage, sizeof p->stage, "%s", stage);
     p->total = total;
     p->done = 0;
-    if (!p->quiet && !p->tty) fprintf(stderr, "snapdisk: %s (%ld steps, %.1f s elapsed)\n", stage, total, sd_wall_time() - p->t0);
+    if (!p->quiet && !p->tty) fprintf(stderr, "%s: %s (%ld steps, %.1f s elapsed)\n", p->label, stage, total, sd_wall_time() - p->t0);
 }
 
 void sd_progress_step(sd_progress *p, const char *what)
@@ -41,7 +49,7 @@ void sd_progress_step(sd_progress *p, const char *what)
         fprintf(stderr, "\r\033[K%s %ld/%ld  %s  elapsed %.0fs  left ~%.0fs", p->stage, p->done, p->total, what, el, left);
     } else if (now - p->last > 30.0) {
         p->last = now;
-        fprintf(stderr, "snapdisk: %s %ld/%ld %s (%.0f s elapsed)\n", p->stage, p->done, p->total, what, el);
+        fprintf(stderr, "%s: %s %ld/%ld %s (%.0f s elapsed)\n", p->label, p->stage, p->done, p->total, what, el);
     }
 }
 
@@ -55,5 +63,5 @@ void sd_progress_note(sd_progress *p, const char *what)
 void sd_progress_end(sd_progress *p)
 {
     if (!p->quiet && p->tty && p->stage[0]) fputc('\n', stderr);
-    if (!p->quiet) fprintf(stderr, "snapdisk: done in %.1f s\n", sd_wall_time() - p->t0);
+    if (!p->quiet) fprintf(stderr, "%s: done in %.1f s\n", p->tty ? "snapdisk" : p->label, sd_wall_time() - p->t0);
 }
