@@ -4,7 +4,9 @@
 # tests/regress/machine/runs.tsv with it and with this tree's bin/snapdisk (one thread, the same OpenBLAS
 # kernels, each tree's own scene files), and compares the outputs: every dataset and every
 # attribute with h5diff, all but the root attributes that record the run rather than the result
-# (wall_time_s, created, version, blas_core, blas_core_source) and the results that are wall
+# (wall_time_s, created, version, blas_core, blas_core_source, and those of the build and the
+# machine: openblas_version, openblas_config, gsl_version, hdf5_version, libconfig_version,
+# compiler, cflags, cpu_model) and the results that are wall
 # times (/results/wall_*). The last line reads
 # "golden: N identical, M differ". The runs: those of tests/regress/machine/runs.tsv and
 # tests/regress/golden-runs.tsv (the protocols the machine check leaves out); SD_GOLDEN_RUNS names
@@ -19,7 +21,7 @@ trap cleanup EXIT
 git worktree add --detach -q "$tmp/ref" "$ref" || { echo "golden: cannot check out $ref"; echo "golden: 0 identical, 1 differ"; exit 1; }
 (cd "$tmp/ref" && make -s bin/snapdisk > "$tmp/build.log" 2>&1) || { tail -5 "$tmp/build.log"; echo "golden: $ref does not build"; echo "golden: 0 identical, 1 differ"; exit 1; }
 make -s bin/snapdisk > /dev/null || { echo "golden: this tree does not build"; exit 1; }
-volatile='wall_time_s|created|version|blas_core|blas_core_source'
+volatile='wall_time_s|created|version|blas_core|blas_core_source|openblas_version|openblas_config|gsl_version|hdf5_version|libconfig_version|compiler|cflags|cpu_model'
 # SD_GOLDEN_IGNORE: a regular expression of further root attributes to leave out, e.g. the scene
 # keys that this tree adds and REF does not write
 [ -n "${SD_GOLDEN_IGNORE:-}" ] && volatile="$volatile|$SD_GOLDEN_IGNORE"

@@ -2,6 +2,11 @@
  * small sweep (pitchfork consistency, shape types, determinism). Needs bin/snapdisk. */
 #include "tests.h"
 #include "blaskernel.h"
+#include "buildinfo.h"
+#include "progress.h"
+
+#include <fcntl.h>
+#include <hdf5.h>
 
 #include <dirent.h>
 #include <math.h>
@@ -183,6 +188,105 @@ START_TEST(test_blas_kernel)
 }
 END_TEST
 
+/* A root string attribute of file (malloc'ed; NULL if absent or not a string). */
+static char *root_attr_str(const char *file, const char *name)
+{
+    char *v = NULL;
+    hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return NULL;
+    if (H5Aexists(f, name) > 0) {
+        hid_t a = H5Aopen(f, name, H5P_DEFAULT), t = H5Aget_type(a);
+        if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
+            size_t n = H5Tget_size(t);
+            v = calloc(n + 1, 1);
+            if (H5Aread(a, t, v) < 0) { free(v); v = NULL; }
+        }
+        H5Tclose(t);
+        H5Aclose(a);
+    }
+    H5Fclose(f);
+    return v;
+}
+
+/* The build and the machine behind an output (buildinfo.h): every entry is a root attribute of a
+ * run's output, non-empty, and `snapdisk --version` prints the same value on a line of its own. */
+START_TEST(test_provenance)
+{
+    const sd_build_item *it;
+    int n = sd_build_info(&it);
+    const char *want[] = {"openblas_version", "openblas_config", "gsl_version", "hdf5_version", "libconfig_version", "compiler", "cflags", "cpu_model"};
+    ck_assert_int_eq(n, (int)(sizeof want / sizeof *want));
+    for (int i = 0; i < n; i++) {
+        ck_assert_str_eq(it[i].name, want[i]);
+        ck_assert_msg(it[i].value && it[i].value[0], "%s is empty", it[i].name);
+    }
+    ck_assert_msg(strstr(it[6].value, "-std=c17") != NULL, "cflags: %s", it[6].value);
+    char ver[8192], log[4096], args[1200], a[400];
+    ck_assert_int_eq(sd_test_run("--version", ver, sizeof ver), 0);
+    snprintf(a, sizeof a, "%s/prov.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s' --quiet --threads 1", a);
+    int rc = sd_test_run(args, log, sizeof log);
+    ck_assert_msg(rc == 0, "%s", log);
+    for (int i = 0; i < n; i++) {
+        char *v = root_attr_str(a, it[i].name);
+        ck_assert_msg(v && v[0], "the output has no root attribute %s", it[i].name);
+        char line[1200];
+        snprintf(line, sizeof line, "\n  %-18s %s\n", it[i].name, v);
+        ck_assert_msg(strstr(ver, line) != NULL, "--version does not print %s = '%s':\n%s", it[i].name, v, ver);
+        if (i != 1 && i != 6) printf("MEASURED: provenance %s = %s\n", it[i].name, v);
+        free(v);
+    }
+}
+END_TEST
+
+/* Outside a terminal every progress line starts with the run's label: in process (stderr to a
+ * file; the 30 s line forced by moving the last print back), and bin/snapdisk with stderr to a pipe,
+ * whose lines all name its output file. */
+START_TEST(test_progress_label)
+{
+    char path[400], buf[4096];
+    snprintf(path, sizeof path, "%s/progress.txt", tmpdir);
+    fflush(stderr);
+    int saved = dup(2), fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ck_assert_int_ge(fd, 0);
+    dup2(fd, 2);
+    close(fd);
+    sd_progress p;
+    sd_progress_init(&p, 0);
+    sd_progress_label(&p, "data/draft/fig-10.h5");
+    sd_progress_stage(&p, "sweep", 3);
+    p.last -= 31;
+    sd_progress_step(&p, "alpha=1.1");
+    p.last -= 31;
+    sd_progress_note(&p, "within a step");
+    sd_progress_end(&p);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    FILE *f = fopen(path, "r");
+    ck_assert_ptr_nonnull(f);
+    int lines = 0;
+    while (fgets(buf, sizeof buf, f)) {
+        ck_assert_msg(!strncmp(buf, "fig-10.h5: ", 11), "line without the label: %s", buf);
+        lines++;
+    }
+    fclose(f);
+    ck_assert_int_eq(lines, 4); /* the stage, the step, the note, done */
+    char log[8192], args[1200];
+    snprintf(args, sizeof args, "run tests/scenes/sweep_small.cfg -o '%s/small-run.h5' --threads 1 2>&1 | cat", tmpdir);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
+    snprintf(path, sizeof path, "%s/small-run.h5", tmpdir);
+    ck_assert_msg(sd_test_exists(path), "the run failed: %s", log);
+    lines = 0;
+    for (char *l = strtok(log, "\n"); l; l = strtok(NULL, "\n")) {
+        ck_assert_msg(!strncmp(l, "small-run.h5: ", 14), "a line of the run without its output's name: %s", l);
+        lines++;
+    }
+    printf("MEASURED: progress outside a terminal: 4 of 4 lines in process and %d of %d lines of a run start with the output's name\n", lines, lines);
+    ck_assert_int_ge(lines, 2);
+}
+END_TEST
+
 Suite *suite_cli(void)
 {
     Suite *s = suite_create("cli");
@@ -193,6 +297,8 @@ Suite *suite_cli(void)
     tcase_add_test(tc, test_bad_usage);
     tcase_add_test(tc, test_small_sweep);
     tcase_add_test(tc, test_blas_kernel);
+    tcase_add_test(tc, test_provenance);
+    tcase_add_test(tc, test_progress_label);
     suite_add_tcase(s, tc);
     return s;
 }
