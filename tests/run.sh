@@ -4,8 +4,9 @@
 # (tests/paper-check.sh: make QUALITY=draft paper; SD_SKIP_PAPER=1 leaves it out), the check of make
 # converge's extrapolation (tests/regress/converge-check.sh), the check that the repository stands on
 # its own (tests/regress/selfcontained-check.sh: no reference outside it, every docs link resolves,
-# docs/layout.md lists src/) and the check of src/'s layers (tests/regress/layering-check.sh), each
-# counted into the summary. The last line printed is that summary: "tests: N passed, N failed".
+# docs/layout.md lists src/), the check of src/'s layers (tests/regress/layering-check.sh) and the
+# check of the build's libraries (tests/regress/build-check.sh), each counted into the summary. The
+# last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export CK_DEFAULT_TIMEOUT=${CK_DEFAULT_TIMEOUT:-600}
@@ -29,6 +30,7 @@ add() {
 add tests/regress/converge-check.sh
 add tests/regress/selfcontained-check.sh
 add tests/regress/layering-check.sh
+add tests/regress/build-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"
