@@ -190,7 +190,7 @@ function put(name, text) { printf "\\sdset{%s}{%s}\n", name, text; have[name] = 
 function setd(name, v) { V[name] = v; put(name, fmt(sprintf("%.10g", v))) }
 function setu(name, v, unit) { setd(name, v); U[name] = unit }
 # a comparison rows basis, read from the values name: per cycle, in total (all cycles), or neither
-function basis(name) { return name ~ /per_cycle/ ? "per cycle" : (name ~ /(10|all)_cycles|_total$/ ? "total" : "-") }
+function basis(name) { return name ~ /per_cycle/ ? "per cycle" : (name ~ /all_cycles|_total$/ ? "total" : "-") }
 function nunit(u) { gsub(/ /, "", u); return (u == "" || u == "-") ? "1" : u }
 # the reports name of a scene parameter that a comparison row lists when it differs from the papers
 function pname(k) {
@@ -347,7 +347,7 @@ END {
     for (i = 1; i <= 4; i++) if (("fig-10/dz_com_per_cycle_" VR[i]) in V)
       vt = vt (vt != "" ? "; " : "") VW[i] ": $" fmt(V["fig-10/dz_com_per_cycle_" VR[i]]) "R$"
     put("d/fig10_variants", vt != "" ? "Per cycle with the other snap definitions: " vt "." : "")
-    setu("d/fig10_pub_dz_per_cycle", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles"), "R")
+    setu("d/fig10_pub_dz_per_cycle", need("pub/fig10_dz_com_all_cycles_abs") / need("pub/fig10_cycles"), "R")
     setd("d/fig10_factor", V["d/fig10_pub_dz_per_cycle"] / V["d/fig10_dz_per_cycle_abs"])
     setd("d/fig10_cycles_in_mean", V["h5/fig-10/swim.cycles"] > 1 ? V["h5/fig-10/swim.cycles"] - 1 : 1)
     # each reading against the published distance per cycle, in words: "1.22 times" or "a factor 115 less than"
@@ -494,7 +494,7 @@ END {
     Ylo = need("pub/hydrogel_Y3D_low"); Yhi = need("pub/hydrogel_Y3D_high"); gp = need("pub/hydrogel_gamma_FvK")
     # speed = |dz_CoM per cycle| R f
     setd("d/hydrogel_R_um", Rum)
-    setu("d/hydrogel_speed_paper", need("pub/fig10_dz_com_10_cycles_abs") / need("pub/fig10_cycles") * Rum * f, "um/s")
+    setu("d/hydrogel_speed_paper", need("pub/fig10_dz_com_all_cycles_abs") / need("pub/fig10_cycles") * Rum * f, "um/s")
     setu("d/hydrogel_speed", abs_(need("fig-10/dz_com_per_cycle")) * Rum * f, "um/s")
     setd("d/hydrogel_dist_cycle_nm", abs_(V["fig-10/dz_com_per_cycle"]) * Rum * 1000)
     # tau_h: our run gives tau_h = T eta R / k_out (T = fig-10/tau_h); with k_out = (sqrt3/2) Y_3D h

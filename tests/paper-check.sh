@@ -219,17 +219,17 @@ printf 'We have not found a protocol that gives the published\ndistance; the pap
 printf 'key\tclass\tours\tou\tob\tpub\tpu\tpb\tconv\tsec\tok\nfig10_dzcycle_max\toutcome\td/x\tR\tper cycle\td/y\tR\tper cycle\tc\tsec:fig10\t1\n' > "$tmp/claimrows.tsv"
 [ -n "$(claimbad "$tmp/claim.txt" "$tmp/claimrows.tsv")" ] && ok "a conclusion contradicted by a holding row is caught (fixture)" || bad "the conclusion check passes a contradicted claim"
 
-# a faulty compare table (the old headline row: our per-cycle distance against the published
-# ten-cycle one, and an outcome row without a convergence statement) is caught
+# a faulty compare table (a headline row of our per-cycle distance against the published
+# distance after all cycles, and an outcome row without a convergence statement) is caught
 { head -n 1 <(grep '^key' paper/compare.tsv)
-  printf 'old_dz10\tfig-10/dz_com_per_cycle\tfig10_dz_com_10_cycles_abs\trel\t0.25\toutcome\tsec:fig10\t-\tconverged\t-\tfig 10\n'
+  printf 'old_dz_all\tfig-10/dz_com_per_cycle\tfig10_dz_com_all_cycles_abs\trel\t0.25\toutcome\tsec:fig10\t-\tconverged\t-\tfig 10\n'
   printf 'old_units\tfig-13/dz_com_per_cycle\ttable1_gamma_bead9_23\trel\t0.25\toutcome\tsec:fig13\t-\tconverged\t-\tunits\n'
   printf 'no_conv\tfig-11/prefactor_c\tfig11_prefactor_c\trel\t0.25\toutcome\tsec:fig11\t-\t-\t-\tfig 11\n'
 } > "$tmp/cmp.tsv"
 printf "what\tdecided by\tcause\tsection\n" > "$tmp/sum.tsv"
 if SD_COMPARE="$tmp/cmp.tsv" SD_SUMMARY="$tmp/sum.tsv" SD_ROWS_OUT="$tmp/rows.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
   rb=$(rowbad "$tmp/rows.tsv")
-  echo "$rb" | grep -q '^old_dz10: per cycle against total' && echo "$rb" | grep -q '^old_units: unit R against 1' \
+  echo "$rb" | grep -q '^old_dz_all: per cycle against total' && echo "$rb" | grep -q '^old_units: unit R against 1' \
     && echo "$rb" | grep -q '^no_conv: an outcome without a convergence' \
     && ok "a per-cycle/total mix, a unit mismatch and a missing convergence statement are caught (fixture rows)" \
     || bad "the comparison-row check missed a fixture row: $rb"

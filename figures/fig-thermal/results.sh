@@ -270,13 +270,13 @@ END {
     v = K["net_per_cycle_thermal_" YN[j]]; if (v < 0) v = -v
     out("cycles_to_outswim_diffusion_" YN[j], 2 * Dz * Tpaper / (v * R) ^ 2, "%.4g", "1", "cycles n after which the thermal disk'"'"'s net n |dz| exceeds its rms diffusion sqrt(2 D n / f_sw)")
   }
-  out("cycles_to_outswim_diffusion_published", 2 * Dz * Tpaper / (pv["fig10_dz_com_10_cycles_abs"] / 10 * R) ^ 2, "%.4g", "1", "the same for the paper'"'"'s net per cycle")
+  out("cycles_to_outswim_diffusion_published", 2 * Dz * Tpaper / (pv["fig10_dz_com_all_cycles_abs"] / pv["fig10_cycles"] * R) ^ 2, "%.4g", "1", "the same for the paper'"'"'s net per cycle")
   out("net_per_cycle_instability", RN[1], "%.4g", "R", "the release at alpha_c,f (fig 10, two cycles)")
   out("net_per_cycle_release_max", F10["dz_com_per_cycle_release_max"], "%.4g", "R", "the release at alpha_max (fig 10)")
-  out("net_per_cycle_published", pv["fig10_dz_com_10_cycles_abs"] / 10, "%.4g", "R", "the paper'"'"'s fig 10: just below 1 % of R in ten cycles, per cycle")
+  out("net_per_cycle_published", pv["fig10_dz_com_all_cycles_abs"] / pv["fig10_cycles"], "%.4g", "R", "the paper'"'"'s fig 10: the distance after its fig10_cycles cycles (data/published.tsv), per cycle")
   for (j = 1; j <= 2; j++) {
     v = K["net_per_cycle_thermal_" YN[j]]; if (v < 0) v = -v
-    out("net_ratio_thermal_over_published_" YN[j], v / (pv["fig10_dz_com_10_cycles_abs"] / 10), "%.3g", "1", "the thermal disk'"'"'s |net per cycle| over the published one")
+    out("net_ratio_thermal_over_published_" YN[j], v / (pv["fig10_dz_com_all_cycles_abs"] / pv["fig10_cycles"]), "%.3g", "1", "the thermal disk'"'"'s |net per cycle| over the published one")
   }
 }
 function out(k, v, fmt, u, desc) { printf "%s\t%s\t%s\t%s\n", k, g(v, fmt), u, desc }

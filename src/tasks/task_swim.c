@@ -107,7 +107,7 @@ static int write_stepped_results(sd_h5 *h, const sd_params *p, const stepped_out
     struct { const char *n; double v; const char *u, *d; } R[] = {
         {"dz_com_per_cycle", p->cycles > 1 ? later : o->cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
         {"dz_com_cycle1", o->cyc[0], "R", "net displacement in the first cycle"},
-        {"dz_com_10_cycles", o->col[S_ZCOM][o->N - 1], "R", "net displacement after all cycles (ten at the paper's parameters)"},
+        {"dz_com_all_cycles", o->col[S_ZCOM][o->N - 1], "R", "net displacement after all swim.cycles cycles"},
         {"tau_h", tau, "eta R / k_out", "hydrodynamic relaxation time per cycle (sum over its alpha steps), mean over cycles"},
         {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle (after the snap)"},
         {"dz_max", dzmax, "R", "largest shape height in the first cycle"},

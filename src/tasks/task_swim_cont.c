@@ -757,7 +757,7 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
         {"dz_com_cycle2_minus_cycle1", p->cycles > 1 && integrated > 1 ? cyc[1] - cyc[0] : NAN, "R", "cycle 2's net displacement minus cycle 1's, both integrated (0 for a deterministic protocol; not written when cycle 2 is cycle 1 repeated)"},
         {"cycle_return_error", ret_err, "R", "largest distance of a bead's shape position after cycle 1 from where cycle 1 started"},
         {"cycles_integrated", (double)integrated, "1", "cycles integrated (swim.periodic: the others are cycle 1 translated)"},
-        {"dz_com_10_cycles", c->col[C_ZCOM][c->n - 1], "R", "net displacement after all cycles"},
+        {"dz_com_all_cycles", c->col[C_ZCOM][c->n - 1], "R", "net displacement after all swim.cycles cycles"},
         {"tau_h", tau, "eta R / k_out", "hydrodynamic time of the snaps per cycle, mean over cycles"},
         {"dz_max", dzmax, "R", "largest shape height in the first cycle"},
         {"z_com_max_cycle1", zmax1, "R", "largest z_com in the first cycle"},

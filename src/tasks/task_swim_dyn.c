@@ -439,7 +439,7 @@ static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
     struct { const char *n; double v; const char *u, *d; } R[] = {
         {"dz_com_per_cycle", o->cyc[o->pc], "R", "net displacement per cycle: that of the periodic stroke (the first cycle that returned to its start; else the last cycle), negative = towards -z"},
         {"dz_com_cycle1", o->cyc[0], "R", "net displacement in the first cycle"},
-        {"dz_com_10_cycles", c->col[D_ZCOM][c->n - 1], "R", "net displacement after all cycles"},
+        {"dz_com_all_cycles", c->col[D_ZCOM][c->n - 1], "R", "net displacement after all swim.cycles cycles"},
         {"cycles_to_periodic", o->periodic_cycle >= 0 ? (double)(o->periodic_cycle + 1) : NAN, "1", "the cycle whose shape first returned to its own start to 1e-7 R (1: the first cycle is already the periodic stroke)"},
         {"periodic_reached", o->periodic_cycle >= 0 ? 1.0 : 0.0, "1", "1: a cycle returned to its start to 1e-7 R; 0: none within swim.cycles (the results are the last cycle's)"},
         {"cycle_return_error", o->periodic_cycle >= 0 ? o->ret_err : o->ret_last, "R", "largest distance of a bead's shape position after the periodic cycle (else the last) from where it started"},
