@@ -152,11 +152,12 @@ converge fig-converge: figures/fig-converge/$(QUALITY)/fig-converge.pdf figures/
 
 # fig-rate (not in the paper): fig 10's disk under the dynamic protocol (swim.integrator = "dynamic":
 # alpha(t) over the period T = swim.T_sw, the whole cycle integrated by BDF, the snap where the
-# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias
-# (1e-10 R: the delay past alpha_c,f itself), bias (four biases at T = 1e7), eps0 (no attraction:
-# the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
-# by the integration's own errors at 1e6), sine (the other profile), modes (the bias spread over the
-# flat state's eight lowest modes at alpha_c,f: which shape wins). RATE_TRACE: the
+# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias swim.bias), lowbias
+# (RATE_LOWBIAS: the delay past alpha_c,f itself), bias (the scene's, RATE_LOWBIAS and RATE_BIAS_B at
+# T = RATE_BIAS_T), eps0 (no attraction: the lag alone), seed (a one-time seed of RATE_SEED instead
+# of a bias: remembered at T = 1e5, erased by the integration's own errors at 1e6), sine (the other
+# profile, T = RATE_SINE_T), modes (the bias spread over the flat state's eight lowest modes at
+# alpha_c,f: which shape wins). RATE_TRACE: the
 # periods whose z_CoM over two cycles panel (c) draws. The continuation readings come from fig 10.
 # (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
 # steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
@@ -170,6 +171,11 @@ RATE_LOWB_T := 1e6 1e7 1e8 1e9 1e10
 RATE_EPS0_T := 1e5 1e6 1e7 1e8
 endif
 RATE_SEED_T := 1e5 1e6
+RATE_LOWBIAS := 1e-10
+RATE_SEED := 1e-3
+RATE_BIAS_T := 1e7
+RATE_BIAS_B := 1e-4 1e-8
+RATE_SINE_T := 1e7
 RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
 RATE_TRACE := 1e3 1e5 1e8
 RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
@@ -179,31 +185,32 @@ $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	$(RATE_RUN) --set swim.T_sw=$*
 $(DATA)/fig-rate-lowbias-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=1e-10
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=$(RATE_LOWBIAS)
 $(DATA)/fig-rate-bias-b%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.bias=$*
+	$(RATE_RUN) --set swim.T_sw=$(RATE_BIAS_T) --set swim.bias=$*
 $(DATA)/fig-rate-eps0-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$* --set frame.epsilon=0
 $(DATA)/fig-rate-seed-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=1e-3
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=$(RATE_SEED)
 $(DATA)/fig-rate-modes-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias_modes=8
 $(DATA)/fig-rate-sine.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.profile=sine
+	$(RATE_RUN) --set swim.T_sw=$(RATE_SINE_T) --set swim.profile=sine
 $(DATA)/fig-rate-scan-T%-swim.dat: $(DATA)/fig-rate-scan-T%.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
-# the runs as series:period:bias:file
-RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(T):1e-6:$(DATA)/fig-rate-scan-T$(T).h5) \
-  $(foreach T,$(RATE_LOWB_T),lowbias:$(T):1e-10:$(DATA)/fig-rate-lowbias-T$(T).h5) \
-  bias:1e7:1e-4:$(DATA)/fig-rate-bias-b1e-4.h5 bias:1e7:1e-6:$(DATA)/fig-rate-scan-T1e7.h5 bias:1e7:1e-8:$(DATA)/fig-rate-bias-b1e-8.h5 \
-  bias:1e7:1e-10:$(DATA)/fig-rate-lowbias-T1e7.h5 \
-  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5 \
-  $(foreach T,$(RATE_MODES_T),modes:$(T):1e-6:$(DATA)/fig-rate-modes-T$(T).h5)
+# the runs as series:file, the bias series in decreasing bias (results.sh reads each run's period and
+# bias from its own attributes)
+RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(DATA)/fig-rate-scan-T$(T).h5) \
+  $(foreach T,$(RATE_LOWB_T),lowbias:$(DATA)/fig-rate-lowbias-T$(T).h5) \
+  bias:$(DATA)/fig-rate-bias-b$(word 1,$(RATE_BIAS_B)).h5 bias:$(DATA)/fig-rate-scan-T$(RATE_BIAS_T).h5 \
+  bias:$(DATA)/fig-rate-bias-b$(word 2,$(RATE_BIAS_B)).h5 bias:$(DATA)/fig-rate-lowbias-T$(RATE_BIAS_T).h5 \
+  $(foreach T,$(RATE_EPS0_T),eps0:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(DATA)/fig-rate-seed-T$(T).h5) sine:$(DATA)/fig-rate-sine.h5 \
+  $(foreach T,$(RATE_MODES_T),modes:$(DATA)/fig-rate-modes-T$(T).h5)
 RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
 $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk
 	bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)

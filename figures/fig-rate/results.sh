@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # fig-rate: the dynamic protocol (swim.integrator = "dynamic") on fig 10's disk, against the swelling
-# period. Usage: results.sh DATA_DIR TABLE RESULTS RUN...   with RUN = series:period:bias:file.h5
-# (series: scan, lowbias, bias, eps0, seed, sine, modes). Writes TABLE (a row per run) and RESULTS (the laws).
+# period. Usage: results.sh DATA_DIR TABLE RESULTS RUN...   with RUN = series:file.h5
+# (series: scan, lowbias, bias, eps0, seed, sine, modes). Each run's period and imperfection are its own
+# recorded attributes swim.T_sw and swim.bias, written in the table as mantissa e exponent (1e7, 3e2,
+# 1e-10; the names of the results that carry them too). Writes TABLE (a row per run) and RESULTS (the laws).
 # The continuation readings of the same disk and mesh come from fig-10-results.tsv (alpha_c,f, the
 # fold alpha_c3,f, the nets released at alpha_c,f and at alpha_max); the hydrogel's units from
 # data/published.tsv.
@@ -12,12 +14,17 @@ sd=./bin/snapdisk
 pub=data/published.tsv
 f10=$d/fig-10-results.tsv
 [ -f "$f10" ] || { echo "figures/fig-rate/results.sh: $f10 is missing" >&2; exit 1; }
+# a root attribute (a scene parameter the run used), every digit
+attr() { h5dump -m %.17g -a "/$2" "$1" | awk '/\(0\)/ {print $2; f = 1; exit} END {if (!f) exit 1}' || { echo "figures/fig-rate/results.sh: no attribute $2 in $1" >&2; exit 1; }; }
+# a number as mantissa e exponent, the mantissa without trailing zeros: 1e+07 -> 1e7, 300 -> 3e2
+sci() { awk -v x="$1" 'BEGIN {s = sprintf("%.12e", x); split(s, p, "e"); m = p[1]; if (m ~ /\./) { sub(/0+$/, "", m); sub(/\.$/, "", m) }; printf "%se%d\n", m, p[2] + 0}'; }
 key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
 {
   printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\tphase_snap_up\twall_time_s\n'
   for r in "$@"; do
-    IFS=: read -r s T b f <<< "$r"
+    IFS=: read -r s f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
+    T=$(sci "$(attr "$f" swim.T_sw)"); b=$(sci "$(attr "$f" swim.bias)")
     nt=$(h5dump -a /continuation.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
     wt=$(h5dump -a /wall_time_s "$f" | awk '/\(0\)/ {print $2; exit}')
     "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" -v wt="$wt" '{v[$1] = $2}
@@ -29,8 +36,9 @@ key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
 ninst=$(key "$f10" dz_com_per_cycle_instability); nmax=$(key "$f10" dz_com_per_cycle_release_max)
 amax=$(h5dump -a /swim.alpha_max "$d/fig-10.h5" | awk '/\(0\)/ {print $2; exit}')
-# the continuation's cost per cycle: fig 10's two-cycle run, both integrated (no permeability)
-wcont=$(h5dump -a /wall_time_s "$d/fig-10-cycles2.h5" | awk '/\(0\)/ {print $2 / 2; exit}')
+# the continuation's cost per cycle: fig 10's run of swim.cycles cycles, every one integrated (no permeability)
+c2=$d/fig-10-cycles2.h5
+wcont=$(awk -v w="$(attr "$c2" wall_time_s)" -v n="$(attr "$c2" swim.cycles)" 'BEGIN {printf "%.10g", w / n}')
 awk -F'\t' -v wcont="$wcont" -v acf="$acf" -v ac3="$ac3" -v ninst="$ninst" -v nmax="$nmax" -v amax="$amax" -v pub="$pub" '
 function abs(x) {return x < 0 ? -x : x}
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
