@@ -73,8 +73,9 @@ FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cyc
 # (the readings leave out the permeability against n_B: five dense solves, the same for every
 # reading, which the scene's own run computes for the report)
 FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
-# a root attribute (a scene parameter) of an output
+# a root attribute (a scene parameter) of an output; h5attr_all: with every digit (%.17g)
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
+h5attr_all = $$(h5dump -m %.17g -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=max
@@ -365,8 +366,14 @@ fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-
 # alpha_max: fig-11-max-h*), one 9-bead run per prescribed height dz
 FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
-FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
-	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
+# gamma_FvK(h) = 12 (1 - nu^2) / h^2 (nu = 1/3) and alpha_max(h), as awk expressions in h: the one place
+# of each formula (the runs get them through FIG11_SET; the tables read them back from each run's
+# attributes, and evaluate them here only for a thickness without a run)
+FIG11_GAMMA := 12 * (1 - 1 / 9.0) / (h * h)
+FIG11_AMAX := 1 + 0.1 * (h / 0.1) ^ 2
+fig11_eval = $$(awk -v h=$(1) 'BEGIN {printf "%.8g", $(2)}')
+FIG11_SET = --set material.gamma_FvK=$(call fig11_eval,$(1),$(FIG11_GAMMA)) \
+	  --set swim.alpha_max=$(call fig11_eval,$(1),$(FIG11_AMAX))
 # A disk whose snap cannot be followed on its mesh (snapdisk: "the mesh folds over", a triangle collapsing
 # during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
 # RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
@@ -391,10 +398,11 @@ $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5)
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
 	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then echo "fig 11: h = $$$$h has no reading: $$$$(cat $$$$f.failed)" >&2; \
-	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2}' >> $$@.tmp; continue; fi; \
+	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, $(FIG11_GAMMA), $(FIG11_AMAX)}' >> $$@.tmp; continue; fi; \
 	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
-	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
-	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" -v g="$$$$(h5dump -m %.17g -a /material.gamma_FvK $$$$f | awk '/\(0\)/ {print $$$$2; exit}')" \
+	    -v am="$$$$(h5dump -m %.17g -a /swim.alpha_max $$$$f | awk '/\(0\)/ {print $$$$2; exit}')" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
+	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, g, am, \
 	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"], v["alpha_c_f"]}' >> $$@.tmp; \
 	done; rm -f $$@.row
 	mv $$@.tmp $$@
@@ -403,7 +411,7 @@ $(eval $(call fig11_table,))
 $(eval $(call fig11_table,-max))
 $(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk
 	@printf '# dz[R]\tdz_com_per_cycle[R]\n' > $@.tmp
-	for d in $(FIG11_DZ); do ./bin/snapdisk results $(DATA)/fig-11-dz$$d.h5 | awk -F'\t' -v d=$$d '$$1 == "dz_com_per_cycle" {printf "%s\t%s\n", d, $$2}' >> $@.tmp; done
+	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' -v d=$(call h5attr_all,$$f,beads9.dz) '$$1 == "dz_com_per_cycle" {printf "%.10g\t%s\n", d, $$2}' >> $@.tmp; done
 	mv $@.tmp $@
 # the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
 $(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
