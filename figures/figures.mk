@@ -280,21 +280,28 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	if [ $* = 8 ]; then awk -F'\t' 'FNR == NR {p[$$1] = $$2; next} $$1 == "barrier_flat_max" {b = $$2} END { \
 	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
 	    ul = sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT; uh = sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT; \
-	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = 10 kPa\n", ul, R * 1e6, h * 1e6; \
-	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = 100 kPa\n", uh; \
-	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = 10 kPa\n", b * ul; \
-	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * uh}' \
+	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = %g kPa\n", ul, R * 1e6, h * 1e6, p["hydrogel_Y3D_low"] / 1e3; \
+	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = %g kPa\n", uh, p["hydrogel_Y3D_high"] / 1e3; \
+	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = %g kPa\n", b * ul, p["hydrogel_Y3D_low"] / 1e3; \
+	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = %g kPa\n", b * uh, p["hydrogel_Y3D_high"] / 1e3}' \
 	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2 && \
-	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' \
-	    '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" {$$1 = $$1 "_kin"; $$4 = $$4 ", the material of fig 5 (k_in/k_out = 0.24, eps = 7.3e-7 k_in)"; print}' >> $@.tmp; fi
+	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' -v r=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,material.k_in_over_k_out) \
+	    -v e=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,frame.epsilon) '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" \
+	    {x = sprintf("%.6g", e / r); sub(/e-0/, "e-", x); $$1 = $$1 "_kin"; $$4 = $$4 sprintf(", the material of fig 5 (k_in/k_out = %.6g, eps = %s k_in)", r, x); print}' >> $@.tmp; fi
 	mv $@.tmp $@
 
-# fig 8 read as "the same system as fig 5" (the paper's text): k_in/k_out = 0.24 and the caption's
-# eps = 7.3e-7 k_in, i.e. 0.24 x 7.3e-7 k_out per area (the scene reads one material, k_in = k_out)
-$(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg bin/snapdisk
+# a key of a scene file's top-level group: $(call scene_key,FILE,GROUP,KEY) (a group written on one
+# line, "GROUP = { ... KEY = VALUE; ... };", as the scenes write theirs)
+scene_key = $(or $(shell sed -n 's/^$(2) = {\(.*[ {]\)\{0,1\}$(3) = \([^;]*\);.*/\2/p' $(1)),$(error $(1): no $(2).$(3)))
+# fig 8 read as "the same system as fig 5" (the paper's text): fig 5's k_in/k_out and the caption's
+# eps (fig 8's scene) per k_in, i.e. k_in/k_out x eps per area in k_out (the scene reads one
+# material, k_in = k_out)
+FIG8_KIN_RATIO = $(call scene_key,figures/fig-5/scene.cfg,material,k_in_over_k_out)
+FIG8_KIN_EPS = $(call scene_key,figures/fig-8/scene.cfg,frame,epsilon)
+$(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg figures/fig-5/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation \
-	  --set material.k_in_over_k_out=0.24 --set frame.epsilon=1.752e-7
+	  --set material.k_in_over_k_out=$(FIG8_KIN_RATIO) --set frame.epsilon=$$(awk 'BEGIN {printf "%.8g", $(FIG8_KIN_RATIO) * $(FIG8_KIN_EPS)}')
 
 $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
