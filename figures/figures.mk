@@ -120,9 +120,13 @@ figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA
 $(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=fraction --set swim.release_fraction=$* --set swim.cycles=2
+# (each row's fraction is its run's own: swim.release_fraction, 0 for swim.release = "instability", 1 for "max")
 $(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))) bin/snapdisk
 	@printf '# fraction\talpha_release\tdz_snap[R]\tdz_com_per_cycle[R]\talpha_c_f\talpha_c3_f\tdz_max[R]\n' > $@.tmp
-	set -e; for p in $(foreach f,$(FIGREL_F),$(f):$(call figrel_h5,$(f))); do f=$${p%%:*}; ./bin/snapdisk results $${p#*:} | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
+	set -e; for h in $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))); do r=$$(h5dump -a /swim.release $$h | awk -F'"' '/\(0\)/ {print $$2; exit}'); \
+	  case $$r in instability) f=0 ;; max) f=1 ;; fraction) f=$$(h5dump -m %.17g -a /swim.release_fraction $$h | awk '/\(0\)/ {printf "%.10g", $$2; exit}') ;; \
+	    *) echo "$$h: swim.release = '$$r' is not a point of the release scan" >&2; exit 1 ;; esac; \
+	  ./bin/snapdisk results $$h | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
 	  END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", f, v["alpha_release"], v["dz_snap"], v["dz_com_per_cycle"], v["alpha_c_f"], v["alpha_c3_f"], v["dz_max"]}' >> $@.tmp; done
 	mv $@.tmp $@
 $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png &: \
