@@ -425,10 +425,11 @@ $(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/
 	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' -v d=$(call h5attr_all,$$f,beads9.dz) '$$1 == "dz_com_per_cycle" {printf "%.10g\t%s\n", d, $$2}' >> $@.tmp; done
 	mv $@.tmp $@
 # the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
-$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
+$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp data/published.tsv \
     $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-disk-max.tsv $(DATA)/fig-11-bead9.tsv
 	@mkdir -p figures/fig-11/$(QUALITY)
-	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'" figures/fig-11/plot.gp
+	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'; \
+	  pubc=$$(awk -F'\t' '$$1 == "fig11_prefactor_c" {print $$2}' data/published.tsv)" figures/fig-11/plot.gp
 	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.pdf figures/fig-11/$(QUALITY)/fig-11.pdf
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png

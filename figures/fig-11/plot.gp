@@ -10,6 +10,8 @@ if (!exists("res")) res = '/tmp/fig-11-results.tsv'
 disk = data.'/fig-11-disk.tsv'
 dmax = data.'/fig-11-disk-max.tsv'
 bead = data.'/fig-11-bead9.tsv'
+# pubc: the published prefactor c (fig11_prefactor_c of data/published.tsv, passed by the Makefile)
+if (!exists("pubc")) pubc = NaN
 # disk columns: 1 h 2 gamma_FvK 3 alpha_max 4 dz_snap 5 net/cycle 6 cycle1 7 cycle2 8 alpha_snap 9 dz_max
 set fit quiet errorvariables
 set fit logfile '/dev/null'
@@ -45,7 +47,7 @@ nposm = STATS_sum; ndm = STATS_records
 stats dmax u 1 nooutput
 ntot = STATS_records
 set print res
-print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), framed disks released at alpha_c,f, dz right after the snap (published 0.022)", c)
+print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), framed disks released at alpha_c,f, dz right after the snap (published: fig11_prefactor_c of data/published.tsv)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tstandard error of c (residual-scaled)", c_err)
 print sprintf("exponent_free\t%.10g\t1\tfree exponent n in |dz_CoM| = b dz^n, disks released at alpha_c,f", n)
 print sprintf("exponent_free_err\t%.10g\t1\tits standard error", n_err)
@@ -89,7 +91,7 @@ do for [ti = 1:2] {
        abs(c) * x**3 w l lw 1.3 lc rgb c_blue notitle, \
        abs(cm) * x**3 w l lw 1.3 lc rgb c_red notitle, \
        cb * x**3 w l lw 1.0 dt 2 lc rgb '#333333' notitle, \
-       0.022 * x**3 w l lw 1.0 dt 3 lc rgb '#555555' t 'published 0.022 (Δz)^3'
+       pubc * x**3 w l lw 1.0 dt 3 lc rgb '#555555' t sprintf('published %g (Δz)^3', pubc)
   set xlabel 'h / R'
   set ylabel ''
   set format y '10^{%T}'

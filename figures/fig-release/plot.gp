@@ -17,7 +17,7 @@ npts = STATS_records
 stats t u ($4 > 0 ? 1 : 0) nooutput
 npos = STATS_sum
 set print res
-print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), dz the height right after the snap (published fig-11 value: 0.022)", c)
+print sprintf("prefactor_c\t%.10g\t1\tleast-squares c in dz_CoM/R = -c (dz/R)^3 (c > 0: towards -z), dz the height right after the snap (published: fig11_prefactor_c of data/published.tsv)", c)
 print sprintf("prefactor_c_err\t%.10g\t1\tstandard error of c (residual-scaled)", c_err)
 print sprintf("exponent_free\t%.10g\t1\tfree exponent n in |dz_CoM| = b dz^n (log-log least squares)", n)
 print sprintf("exponent_free_err\t%.10g\t1\tits standard error", n_err)
