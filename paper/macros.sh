@@ -272,15 +272,18 @@ END {
     # the fig 6 table: (alpha_c,e - 1) gamma_FvK for every gamma, k_in/k_out and convention
     ng = 0; for (k in V) if (k ~ /^fig-6\/alpha_c_e_g[0-9]+_k1$/) { g = k; sub(/^fig-6\/alpha_c_e_g/, "", g); sub(/_k1$/, "", g); G[++ng] = g + 0 }
     for (i = 1; i <= ng; i++) for (j = i + 1; j <= ng; j++) if (G[j] < G[i]) { t = G[i]; G[i] = G[j]; G[j] = t }
-    split("0.24 0.5 1", KR, " ")
-    out = "\\fittable{\\begin{tabular}{rrrrrrr}\\toprule $\\gamma_\\mathrm{FvK}$"
-    for (j = 1; j <= 3; j++) out = out " & \\multicolumn{2}{c}{$k_\\mathrm{in}/k_\\mathrm{out}=" KR[j] "$}"
+    # the materials k_in/k_out of the runs, from the result names (alpha_c_e_gG_kK), ascending
+    nk_ = 0; for (k in V) if (k ~ /^fig-6\/alpha_c_e_g[0-9]+_k[0-9.]+$/) { kr = k; sub(/^.*_k/, "", kr); if (!(kr in KSEEN)) { KSEEN[kr] = 1; KR[++nk_] = kr } }
+    for (i = 1; i <= nk_; i++) for (j = i + 1; j <= nk_; j++) if (KR[j] + 0 < KR[i] + 0) { t = KR[i]; KR[i] = KR[j]; KR[j] = t }
+    cs_ = "r"; for (j = 1; j <= nk_; j++) cs_ = cs_ "rr"
+    out = "\\fittable{\\begin{tabular}{" cs_ "}\\toprule $\\gamma_\\mathrm{FvK}$"
+    for (j = 1; j <= nk_; j++) out = out " & \\multicolumn{2}{c}{$k_\\mathrm{in}/k_\\mathrm{out}=" KR[j] "$}"
     out = out " \\\\ $\\kappa_B$ from:"
-    for (j = 1; j <= 3; j++) out = out " & $k_\\mathrm{out}$ & $k_\\mathrm{in}$"
+    for (j = 1; j <= nk_; j++) out = out " & $k_\\mathrm{out}$ & $k_\\mathrm{in}$"
     out = out " \\\\\\midrule "
     for (i = 1; i <= ng; i++) {
       out = out fmt(G[i])
-      for (j = 1; j <= 3; j++) {
+      for (j = 1; j <= nk_; j++) {
         a1 = "fig-6/alpha_c_e_g" G[i] "_k" KR[j]; a2 = a1 "_kappa_in"
         out = out " & " ((a1 in V) ? fmt(sprintf("%.4g", (V[a1] - 1) * G[i])) : "--") " & " ((a2 in V) ? fmt(sprintf("%.4g", (V[a2] - 1) * G[i])) : "--")
       }
@@ -288,7 +291,7 @@ END {
     }
     put("tab/fig-6", out "\\bottomrule\\end{tabular}}")
     # every material at the largest gamma_FvK, both conventions (the paper: "good agreement" for k_in/k_out < 1)
-    for (j = 1; j <= 3; j++) {
+    for (j = 1; j <= nk_; j++) {
       a1 = "fig-6/alpha_c_e_g" gmax "_k" KR[j]; a2 = a1 "_kappa_in"
       if (a1 in V) setu("d/fig6_prefactor_k" KR[j], (V[a1] - 1) * gmax, "1")
       if (a2 in V) setu("d/fig6_prefactor_k" KR[j] "_kappa_in", (V[a2] - 1) * gmax, "1")
@@ -314,7 +317,7 @@ END {
       setd("d/fig6_gamma_last2", G[ng - 1])
       setd("d/fig6_prefactor_k1_last2", plast)
     }
-    for (j = 1; j <= 2; j++) {
+    for (j = 1; j <= nk_; j++) if (KR[j] + 0 != 1) {
       a1 = "fig-6/alpha_c_e_g600_k" KR[j]; a2 = a1 "_kappa_in"
       if ((a1 in V) && (a2 in V)) setd("d/fig6_kappa_ratio_g600_k" KR[j], (V[a1] - 1) / (V[a2] - 1))
       setd("d/fig6_inv_k" KR[j], 1 / KR[j])

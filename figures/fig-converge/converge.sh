@@ -21,7 +21,7 @@ col=$([ "$q" = draft ] && echo 4 || echo 5)
 # ---- the runs ----
 joblist=$(mktemp)
 trap 'rm -f "$joblist"' EXIT
-while IFS=$'\t' read -r run scene res dl pl x set; do
+while IFS=$'\t' read -r run scene res dl pl set; do
   levels=$([ "$q" = draft ] && echo "$dl" || echo "$pl")
   [ "$levels" = - ] && continue
   [ -f "$scene" ] || { echo "converge.sh: $here/runs.tsv: run $run: no scene $scene" >&2; exit 2; }
@@ -63,25 +63,31 @@ vals=data/$q/converge.tsv
     first=${runs%% *}
     levels=$(awk -F'\t' -v r="$first" -v c=$col '!/^#/ && $1 == r {print $c}' $here/runs.tsv)
     for l in $levels; do
-      # every run's results at this level, as "run<TAB>x<TAB>name<TAB>value" lines
+      # every run's results at this level, and the root attributes @KEY that HOW names, as
+      # "run<TAB>name<TAB>value" lines (an attribute as written, a list "400, 600" as it is)
       for r in $runs; do
         f=$dir/$r-$l.h5
-        xr=$(awk -F'\t' -v r="$r" '!/^#/ && $1 == r {print $6}' $here/runs.tsv)
-        if [ -f "$f" ]; then "$bin" results "$f" | awk -F'\t' -v r="$r" -v x="$xr" '{printf "%s\t%s\t%s\t%s\n", r, x, $1, $2}'
-        else printf '%s\t%s\tnone\tnan\n' "$r" "$xr"; fi
+        if [ -f "$f" ]; then
+          "$bin" results "$f" | awk -F'\t' -v r="$r" '{printf "%s\t%s\t%s\n", r, $1, $2}'
+          for a in $(tr ':' '\n' <<< "$how" | grep '^@'); do
+            printf '%s\t%s\t%s\n' "$r" "$a" "$(h5dump -m %.17g -a "/${a#@}" "$f" | awk '/\(0\)/ {v = $0; sub(/^ *\(0\): /, "", v); gsub(/"/, "", v); print v; exit}')"
+          done
+        else printf '%s\tnone\tnan\n' "$r"; fi
       done | awk -F'\t' -v how="$how" -v key="$key" -v l="$l" -v nruns="$(wc -w <<< "$runs")" '
         function isnum(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
-        { V[$1 SUBSEP $3] = $4; X[$1] = $2; R[$1] = 1 }
+        # the largest number of a list "400, 600, 8000" (or of one number)
+        function largest(s,   n, L, i, m) { n = split(s, L, /, */); m = L[1] + 0; for (i = 2; i <= n; i++) if (L[i] + 0 > m) m = L[i] + 0; return m }
+        { V[$1 SUBSEP $2] = $3; R[$1] = 1 }
         END {
           split(how, h, ":"); v = "nan"; got = 0
           if (h[1] == "value" || h[1] == "pref") {
             name = h[1] == "value" ? h[2] : h[3]
-            for (r in R) if ((r SUBSEP name) in V && isnum(V[r SUBSEP name])) { v = V[r SUBSEP name] + 0; got = 1 }
-            if (got && h[1] == "pref") v = (v - 1) * h[2]
+            for (r in R) if ((r SUBSEP name) in V && isnum(V[r SUBSEP name])) { v = V[r SUBSEP name] + 0; G = largest(V[r SUBSEP h[2]]); got = 1 }
+            if (got && h[1] == "pref") v = (v - 1) * G
           } else if (h[1] == "fit3" || h[1] == "afit3") {
             sxy = 0; sxx = 0
             for (r in R) {
-              xv = h[2] == "@x" ? X[r] : V[r SUBSEP h[2]]; yv = V[r SUBSEP h[3]]
+              xv = V[r SUBSEP h[2]]; yv = V[r SUBSEP h[3]]
               if (!isnum(xv) || !isnum(yv)) continue
               yv = h[1] == "fit3" ? -yv : (yv < 0 ? -yv : yv)
               sxy += xv ^ 3 * yv; sxx += xv ^ 6; got++

@@ -30,30 +30,39 @@ trap 'rm -rf "$tmp"' EXIT
 "$sd" results "$td/kl-small.h5" > "$tmp/kls.res"
 amax=$(h5dump -m %.17g -a /swim.alpha_max "$kl" | awk '/\(0\)/ {print $2; exit}')
 aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
-# the first passages: set, then one time per line (a trajectory that did not escape is an error)
+# root attributes of a run (the scene keys it used), every digit, on one line in the order asked
+attrs() { local f=$1 k a=(); shift; for k in "$@"; do a+=(-a "/$k"); done
+  h5dump -m %.17g "${a[@]}" "$f" | awk -F'"' -v f="$f" -v n=$# '/^ *\(0\): / {v = $0; sub(/^ *\(0\): /, "", v); gsub(/"/, "", v); o = o (m++ ? "\t" : "") v}
+    END {if (m != n) {print "figures/fig-thermal/results.sh: " f " lacks an attribute" > "/dev/stderr"; exit 1}; print o}'; }
+# the first passages: set, one time per line, and the run's mobility and step (fluid.mobility,
+# fluid.dt; a trajectory that did not escape is an error)
 for s in h2 h4 h6 f4 s4 t4; do
   for i in $(seq 1 "$N"); do
     f=$td/mfpt-$s-$i.h5
-    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("first_passage_time" in v)) {print "figures/fig-thermal/results.sh: " f " did not escape" > "/dev/stderr"; exit 1}
-      printf "%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"]}'
+    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" -v at="$(attrs "$f" fluid.mobility fluid.dt)" '{v[$1] = $2} END {if (!("first_passage_time" in v)) {print "figures/fig-thermal/results.sh: " f " did not escape" > "/dev/stderr"; exit 1}
+      printf "%s\t%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"], at}'
   done
 done > "$tmp/fpt.tsv"
-# the sweeps under noise: set, alpha_escape
+# the sweeps under noise: set, alpha_escape, and the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate)
 for s in w1 w2 w3; do
   for i in $(seq 1 "$N"); do
     f=$td/mfpt-$s-$i.h5
-    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" '{v[$1] = $2} END {if (!("alpha_escape" in v)) {print "figures/fig-thermal/results.sh: the sweep " f " did not snap" > "/dev/stderr"; exit 1}
-      printf "%s\t%s\t%s\n", s, v["alpha_escape"], v["z_mean_escape"]}'
+    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" -v at="$(attrs "$f" fluid.kT fluid.alpha_rate)" '{v[$1] = $2} END {if (!("alpha_escape" in v)) {print "figures/fig-thermal/results.sh: the sweep " f " did not snap" > "/dev/stderr"; exit 1}
+      printf "%s\t%s\t%s\t%s\n", s, v["alpha_escape"], v["z_mean_escape"], at}'
   done
 done > "$tmp/sweep.tsv"
+nbs=$(attrs "$klat" mesh.n_B)
 # the releases over the saddle: fraction, alpha, net per cycle, climb
 {
   "$sd" results "$inst" | awk -F'\t' '{v[$1] = $2} END {printf "0\t%s\t%s\t0\n", v["alpha_c_f"], v["dz_com_per_cycle"]}'
+  # (each release's fraction F from its own release point swim.release_alpha = alpha_c,f - F band)
   for F in "$@"; do
-    "$sd" results "$d/fig-thermal-rel-f$F.h5" | awk -F'\t' -v F=$F '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\n", F, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
+    f=$d/fig-thermal-rel-f$F.h5
+    "$sd" results "$f" | awk -F'\t' -v ra="$(attrs "$f" swim.release_alpha)" -v acf="$(awk -F'\t' '$1 == "alpha_c_f" {print $2}' "$tmp/kl.res")" \
+      -v B="$(awk -F'\t' '$1 == "band_width" {print $2}' "$tmp/kl.res")" '{v[$1] = $2} END {printf "%.6g\t%s\t%s\t%s\n", (acf - ra) / B, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
   done
 } > "$tmp/rel.tsv"
-awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
+awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v nbs="$nbs" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
 function g(x, fmt) {return isnum(x) ? sprintf(fmt, x) : "nan"}
 FILENAME ~ /(kramers|small)\.dat$/ {
@@ -66,8 +75,8 @@ FILENAME ~ /(kramers|small)\.dat$/ {
 FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
 FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
 FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
-FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; NA[$1]++; if ($3 > 0) { NW[$1]++; W[$1, NW[$1]] = $2 } else NM[$1]++; next }
-FILENAME ~ /fpt\.tsv$/ { s = $1; NS[s]++; S1[s] += $2; S2[s] += $2 * $2; RATE[s] = $3; NKT[s] = $4; next }
+FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; NA[$1]++; if ($3 > 0) { NW[$1]++; W[$1, NW[$1]] = $2 } else NM[$1]++; next }
+FILENAME ~ /fpt\.tsv$/ { s = $1; NS[s]++; S1[s] += $2; S2[s] += $2 * $2; RATE[s] = $3; NKT[s] = $4; MOB[s] = $5; DT[s] = $6; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
 FILENAME ~ /fig-rate-results\.tsv$/ { FR[$1] = $2; next }
@@ -129,7 +138,7 @@ function ramp(ad, eu, u, dens,   M, i, a0, a1, am, H, S, Sn, p, m1, m2, n1, n2, 
 END {
   acf = KL["alpha_c_f"] + 0; ac3 = KL["alpha_c3_f"] + 0; B = acf - ac3
   R = pv["hydrogel_diameter"] / 2 * 1e-6; hh = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]; kT = 1.380649e-23 * pv["water_T"]
-  Y[1] = pv["hydrogel_Y3D_low"]; Y[2] = pv["hydrogel_Y3D_high"]; YN[1] = "Y10kPa"; YN[2] = "Y100kPa"
+  Y[1] = pv["hydrogel_Y3D_low"]; Y[2] = pv["hydrogel_Y3D_high"]; YN[1] = yname(Y[1]); YN[2] = yname(Y[2])
   Tpaper = 1 / pv["hydrogel_f_sw"]
   for (j = 1; j <= 2; j++) { ko = sqrt(3) / 2 * Y[j] * hh; EU[j] = ko * R * R / kT; U[j] = eta * R / ko }
   # the rates
@@ -165,22 +174,35 @@ END {
   }
   # the first passages
   printf "# set\tmobility\tbarrier_over_kT\tmu_u_dt\ttrajectories\tmfpt[eta R/k_out]\tmfpt_se\tlanger_time[eta R/k_out]\tmfpt_over_langer\tmfpt_over_langer_se\n" > mfptf
-  split("h2 h4 h6 f4 s4 t4", SETS, " "); split("hydrodynamic hydrodynamic hydrodynamic free_draining hydrodynamic hydrodynamic", MOB, " "); split("0.005 0.005 0.005 0.005 0.02 0.08", CDT, " ")
+  # the step of each set in the growth time of the saddle, mu_u dt: fluid.dt of its runs times mu_u
+  # under their mobility (the free-draining one scaled by the ratio of the prefactors, as trajectory.sh sets it)
+  split("h2 h4 h6 f4 s4 t4", SETS, " ")
   for (q = 1; q <= 6; q++) {
     s = SETS[q]; n = NS[s]; m = S1[s] / n; se = sqrt((S2[s] / n - m * m) / n)
     MF[s] = m; MS[s] = se
-    printf "%s\t%s\t%.4g\t%s\t%d\t%.6g\t%.3g\t%.6g\t%.4f\t%.4f\n", s, MOB[q], NKT[s], CDT[q], n, m, se, 1 / RATE[s], m * RATE[s], se * RATE[s] > mfptf
+    CDT[s] = sprintf("%.4g", DT[s] * KLA["mu_u_hydro_at_alpha"] * (MOB[s] == "free_draining" ? KLA["prefactor_flat_free_draining_at_alpha"] / KLA["prefactor_flat_hydro_at_alpha"] : 1))
+    printf "%s\t%s\t%.4g\t%s\t%d\t%.6g\t%.3g\t%.6g\t%.4f\t%.4f\n", s, MOB[s], NKT[s], CDT[s], n, m, se, 1 / RATE[s], m * RATE[s], se * RATE[s] > mfptf
   }
+  # the names of the sets'"'"' keys: the barrier in k_BT, the mobility where not hydrodynamic, the step
+  # where it is not the reference set h4'"'"'s (0.02 -> dt002)
+  for (q = 1; q <= 6; q++) { s = SETS[q]; KN[s] = "mfpt_over_langer_" ktname(NKT[s]) (MOB[s] != "hydrodynamic" ? "_" MOB[s] : "") (CDT[s] != CDT["h4"] ? "_dt" dtname(CDT[s]) : "") }
   # the sweeps under noise at the draft mesh against the harmonic rates of the same mesh
   scf = KLS["alpha_c_f"] + 0; sa3 = KLS["alpha_c3_f"] + 0
-  split("w1 w2 w3", WS, " "); split("1 2 1", WY, " "); split("0.2 0.2 2", WT, " ")
+  # each sweep'"'"'s k_BT and ramp rate are its run'"'"'s (fluid.kT in k_out R^2, fluid.alpha_rate per eta R / k_out);
+  # its name says the hydrogel disk'"'"'s Y and period 1/f_sw they stand for (k_out = k_BT / (fluid.kT R^2),
+  # period 2 (alpha_max - 1) (eta R / k_out) / fluid.alpha_rate)
+  split("w1 w2 w3", WS, " ")
+  for (q = 1; q <= 3; q++) {
+    s = WS[q]; ko = kT / (SKT[s] * R * R)
+    WN[q] = yname(ko / (sqrt(3) / 2 * hh)) "_T" dtname(sprintf("%.4g", 2 * (amax - 1) * eta * R / ko / SAR[s])) "s"
+  }
   for (q = 1; q <= 3; q++) {
     s = WS[q]; n = NW[s]; m1 = m2 = 0; before = 0
     for (i = 1; i <= n; i++) { a = W[s, i]; m1 += a / n; m2 += a * a / n; if (a < scf) before++ }
     WM[s] = m1; WSD[s] = sqrt(m2 - m1 * m1 > 0 ? m2 - m1 * m1 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]
     # the probability by the harmonic rates of crossing the saddle before alpha_c,f, and the largest
     # |F_sweeps - F_rates| over alpha < alpha_c,f (Kolmogorov-Smirnov, one sample)
-    WP[s] = small_cdf(2 * (amax - 1) / WT[q], EU[WY[q]], U[WY[q]])
+    WP[s] = small_cdf(SAR[s], 1 / SKT[s], 1)
     D = 0
     for (i = 0; i < 4000; i++) {
       a = sa3 + (scf - sa3) * (i + 1) / 4000; c = 0
@@ -213,27 +235,25 @@ END {
     out("barrier_dome_max_kT_" YN[j], KL["barrier_dome_max"] * EU[j], "%.4g", "k_B T", "the largest barrier out of the dome (at alpha_c,f)")
     out("rate_prefactor_hydro_per_s_" YN[j], KL["rate_prefactor_hydro"] / U[j], "%.4g", "1/s", "the largest prefactor in the hydrogel disk'"'"'s time")
   }
-  out("mfpt_mesh_n_B", 24, "%d", "1", "the first-passage check'"'"'s mesh (fig 10 draft)")
+  out("mfpt_mesh_n_B", nbs, "%d", "1", "the first-passage check'"'"'s mesh (fig 10 draft)")
   out("mfpt_alpha", aat, "%.10g", "1", "its alpha, where the prefactor of that mesh is largest")
   out("mfpt_barrier", KLA["barrier_flat_at_alpha"], "%.6g", "k_out R^2", "the barrier there (k_BT = it / 2, 4, 6)")
   out("mfpt_trajectories", N, "%d", "1", "trajectories per set")
-  out("mfpt_over_langer_2kT", MF["h2"] * RATE["h2"], "%.4f", "1", "mean first-passage time over the Kramers-Langer time 1/k at a barrier of 2 k_BT (hydrodynamic, mu_u dt = 0.005)")
-  out("mfpt_over_langer_2kT_se", MS["h2"] * RATE["h2"], "%.3f", "1", "its standard error")
-  out("mfpt_over_langer_4kT", MF["h4"] * RATE["h4"], "%.4f", "1", "the same at 4 k_BT")
-  out("mfpt_over_langer_4kT_se", MS["h4"] * RATE["h4"], "%.3f", "1", "its standard error")
-  out("mfpt_over_langer_6kT", MF["h6"] * RATE["h6"], "%.4f", "1", "the same at 6 k_BT")
-  out("mfpt_over_langer_6kT_se", MS["h6"] * RATE["h6"], "%.3f", "1", "its standard error")
-  out("mfpt_over_langer_4kT_free_draining", MF["f4"] * RATE["f4"], "%.4f", "1", "the same at 4 k_BT with the free-draining mobility")
-  out("mfpt_over_langer_4kT_free_draining_se", MS["f4"] * RATE["f4"], "%.3f", "1", "its standard error")
-  out("mfpt_ratio_free_over_hydro_4kT", MF["f4"] / MF["h4"], "%.4f", "1", "the mean first-passage times free-draining over hydrodynamic at 4 k_BT")
-  out("mfpt_ratio_free_over_hydro_4kT_se", MF["f4"] / MF["h4"] * sqrt((MS["f4"] / MF["f4"]) ^ 2 + (MS["h4"] / MF["h4"]) ^ 2), "%.3f", "1", "its standard error")
-  out("langer_ratio_free_over_hydro", RATE["h4"] / RATE["f4"], "%.4f", "1", "what the prefactors predict for it (hydrodynamic over free-draining prefactor, the draft mesh)")
-  out("mfpt_over_langer_4kT_dt002", MF["s4"] * RATE["s4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.02")
-  out("mfpt_over_langer_4kT_dt002_se", MS["s4"] * RATE["s4"], "%.3f", "1", "its standard error")
-  out("mfpt_over_langer_4kT_dt008", MF["t4"] * RATE["t4"], "%.4f", "1", "4 k_BT with mu_u dt = 0.08")
-  out("mfpt_over_langer_4kT_dt008_se", MS["t4"] * RATE["t4"], "%.3f", "1", "its standard error")
+  Q = "'"'"'"
+  for (q = 1; q <= 6; q++) {
+    s = SETS[q]; k = KN[s]
+    if (s == "h2") w = "mean first-passage time over the Kramers-Langer time 1/k at a barrier of " NKT[s] + 0 " k_BT (" MOB[s] ", mu_u dt = " CDT[s] ")"
+    else w = "the same at " NKT[s] + 0 " k_BT" (MOB[s] != MOB["h2"] ? " with the " words(MOB[s]) " mobility" : "") (CDT[s] != CDT["h2"] ? " with mu_u dt = " CDT[s] : "")
+    out(k, MF[s] * RATE[s], "%.4f", "1", w)
+    out(k "_se", MS[s] * RATE[s], "%.3f", "1", "its standard error")
+    if (s == "f4") {
+      out("mfpt_ratio_free_over_hydro_" ktname(NKT["f4"]), MF["f4"] / MF["h4"], "%.4f", "1", "the mean first-passage times free-draining over hydrodynamic at " NKT["f4"] + 0 " k_BT")
+      out("mfpt_ratio_free_over_hydro_" ktname(NKT["f4"]) "_se", MF["f4"] / MF["h4"] * sqrt((MS["f4"] / MF["f4"]) ^ 2 + (MS["h4"] / MF["h4"]) ^ 2), "%.3f", "1", "its standard error")
+      out("langer_ratio_free_over_hydro", RATE["h4"] / RATE["f4"], "%.4f", "1", "what the prefactors predict for it (hydrodynamic over free-draining prefactor, the draft mesh)")
+    }
+  }
   b1 = (MF["s4"] - MF["h4"]) * RATE["h4"]; b2 = (MF["t4"] - MF["h4"]) * RATE["h4"]
-  out("mfpt_step_order", b1 > 0 && b2 > 0 ? log(b2 / b1) / log(4) : "nan", "%.3f", "1", "the first passage'"'"'s bias against the step, p in (MFPT(dt) - MFPT(dt_0)) ~ dt^p from mu_u dt = 0.02 and 0.08 (0.005 the reference; 1/2 is the order of a barrier crossing watched at discrete times)")
+  out("mfpt_step_order", b1 > 0 && b2 > 0 ? log(b2 / b1) / log(CDT["t4"] / CDT["s4"]) : "nan", "%.3f", "1", "the first passage" Q "s bias against the step, p in (MFPT(dt) - MFPT(dt_0)) ~ dt^p from mu_u dt = " CDT["s4"] " and " CDT["t4"] " (" CDT["h4"] " the reference; 1/2 is the order of a barrier crossing watched at discrete times)")
   for (j = 1; j <= 2; j++) {
     yn = YN[j]
     out("alpha_snap_up_mean_" yn, K["alpha_snap_up_mean_" yn], "%.8f", "1", "the thermal snap up at the paper'"'"'s period 1/f_sw (ramp), mean over the survival along the sweep (hydrogel disk)")
@@ -251,11 +271,10 @@ END {
     out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
-  split("Y10kPa_T02s Y100kPa_T02s Y10kPa_T2s", WN, " ")
   out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of the draft mesh (the sweeps and the first passages)")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; wn = WN[q]
-    out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "Brownian sweeps at the draft mesh (n_B = 24) with the hydrogel disk'"'"'s k_BT and ramp rate: the fraction that left the flat state to -z (mean z < 0 when the height passed half the dome'"'"'s), away from the dome the seeded protocols follow")
+    out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "Brownian sweeps at the draft mesh (n_B = " nbs ") with the hydrogel disk'"'"'s k_BT and ramp rate: the fraction that left the flat state to -z (mean z < 0 when the height passed half the dome'"'"'s), away from the dome the seeded protocols follow")
     out("sweep_alpha_snap_up_mean_" wn, WM[s], "%.8f", "1", "the sweeps that snapped to the dome (+z): the mean alpha where the height passed half the dome'"'"'s")
     out("sweep_alpha_snap_up_sd_" wn, WSD[s], "%.3g", "1", "their standard deviation")
     out("sweep_fraction_before_alpha_c_f_" wn, WB[s], "%.3f", "1", "the fraction of those snapped before alpha_c,f")
@@ -279,6 +298,11 @@ END {
     out("net_ratio_thermal_over_published_" YN[j], v / (pv["fig10_dz_com_all_cycles_abs"] / pv["fig10_cycles"]), "%.3g", "1", "the thermal disk'"'"'s |net per cycle| over the published one")
   }
 }
+# the names that carry a value: Y in kPa (Y10kPa), a barrier in k_BT (4kT), a number without its point (0.02 -> 002)
+function yname(y) { return sprintf("Y%gkPa", sprintf("%.6g", y / 1e3)) }
+function ktname(n) { return sprintf("%gkT", sprintf("%.6g", n)) }
+function words(x) { gsub(/_/, "-", x); return x }
+function dtname(x,   t) { t = sprintf("%g", x); gsub(/\./, "", t); return t }
 function out(k, v, fmt, u, desc) { printf "%s\t%s\t%s\t%s\n", k, g(v, fmt), u, desc }
 ' "$tmp/kramers.dat" "$tmp/small.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/kls.res" "$tmp/fpt.tsv" "$tmp/sweep.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
 mv "$res.tmp" "$res"
