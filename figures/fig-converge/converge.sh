@@ -25,10 +25,16 @@ while IFS=$'\t' read -r run scene res dl pl set; do
   levels=$([ "$q" = draft ] && echo "$dl" || echo "$pl")
   [ "$levels" = - ] && continue
   [ -f "$scene" ] || { echo "converge.sh: $here/runs.tsv: run $run: no scene $scene" >&2; exit 2; }
+  # overrides written as Make text (fig 11's $(call FIG11_SET,H)): expanded by make with the Makefile
+  deps=("$bin" "$scene" "$here/runs.tsv")
+  if [[ $set == *'$('* ]]; then
+    set=$(MAKEFLAGS= make -s --no-print-directory QUALITY="$q" --eval "sd-converge-expand: ; @echo $set" sd-converge-expand) || { echo "converge.sh: run $run: cannot expand its overrides" >&2; exit 2; }
+    deps+=(figures/figures.mk)
+  fi
   for l in $levels; do
     out=$dir/$run-$l.h5
     fresh=1
-    for dep in "$bin" "$scene" "$here/runs.tsv"; do
+    for dep in "${deps[@]}"; do
       [ -f "$out" ] && [ "$out" -nt "$dep" ] || { [ -f "$out.failed" ] && [ "$out.failed" -nt "$dep" ]; } || fresh=0
     done
     [ $fresh = 1 ] && continue
