@@ -285,9 +285,9 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
 	    ul = sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT; uh = sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT; \
 	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = %g kPa\n", ul, R * 1e6, h * 1e6, p["hydrogel_Y3D_low"] / 1e3; \
-	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = %g kPa\n", uh, p["hydrogel_Y3D_high"] / 1e3; \
+	    printf "barrier_kT_unit_hydrogel_Y%gkPa\t%.10g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, uh, p["hydrogel_Y3D_high"] / 1e3; \
 	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = %g kPa\n", b * ul, p["hydrogel_Y3D_low"] / 1e3; \
-	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = %g kPa\n", b * uh, p["hydrogel_Y3D_high"] / 1e3}' \
+	    printf "barrier_kT_hydrogel_Y%gkPa\t%.6g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, b * uh, p["hydrogel_Y3D_high"] / 1e3}' \
 	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2 && \
 	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' -v r=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,material.k_in_over_k_out) \
 	    -v e=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,frame.epsilon) '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" \

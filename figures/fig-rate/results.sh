@@ -76,6 +76,9 @@ END {
   R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]
   u10 = eta * R / (sqrt(3) / 2 * pv["hydrogel_Y3D_low"] * h); u100 = eta * R / (sqrt(3) / 2 * pv["hydrogel_Y3D_high"] * h)
   Tpaper = 1 / pv["hydrogel_f_sw"]
+  # the names and words of the two stiffnesses: Y10kPa, "10 kPa"
+  YL = sprintf("%g", sprintf("%.6g", pv["hydrogel_Y3D_low"] / 1e3)); YH = sprintf("%g", sprintf("%.6g", pv["hydrogel_Y3D_high"] / 1e3))
+  NL = "Y" YL "kPa"; NH = "Y" YH "kPa"
   printf "alpha_c_f\t%.10g\t1\tthe flat state'"'"'s instability, from the continuation of the same disk and mesh (fig-10)\n", acf
   printf "alpha_c3_f\t%.10g\t1\tthe dome'"'"'s fold, from the same continuation\n", ac3
   printf "net_per_cycle_instability\t%.10g\tR\tthe continuation reading released at alpha_c,f (fig-10)\n", ninst
@@ -101,29 +104,29 @@ END {
   phmax = 0; for (k = 1; k <= ns; k++) if (isnum(PH["scan", k]) && PH["scan", k] > phmax) phmax = PH["scan", k]
   printf "phase_snap_up_latest\t%.6g\tT_sw\tthe latest snap up over the scan, as a fraction of the period (alpha_max is at 1/2)\n", phmax
   printf "period_star\t%s\teta R / k_out\tthe period at which the snap up comes at alpha_max, half a period in (nan: not within the scan; phase_snap_up_latest says how far it gets)\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts)
-  printf "period_star_seconds_Y10kPa\t%s\ts\tperiod_star for the hydrogel disk (R = %g um, h = %g um, water), Y = 10 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u10), R * 1e6, h * 1e6
-  printf "period_star_seconds_Y100kPa\t%s\ts\tthe same at Y = 100 kPa\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u100)
+  printf "period_star_seconds_%s\t%s\ts\tperiod_star for the hydrogel disk (R = %g um, h = %g um, water), Y = %s kPa\n", NL, Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u10), R * 1e6, h * 1e6, YL
+  printf "period_star_seconds_%s\t%s\ts\tthe same at Y = %s kPa\n", NH, Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u100), YH
   # where |net| equals the alpha_max reading'"'"'s |net|
   Tn = "nan"
   for (k = ns; k > 1; k--) if (abs(NET["scan", k]) < abs(nmax) && abs(NET["scan", k - 1]) >= abs(nmax)) {
     w = log(abs(nmax) / abs(NET["scan", k])) / log(abs(NET["scan", k - 1]) / abs(NET["scan", k])); Tn = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))); break }
   printf "period_net_max\t%s\teta R / k_out\tthe longest period at which |net per cycle| reaches that of the alpha_max reading (nan: nowhere in the scan)\n", Tn == "nan" ? "nan" : sprintf("%.6g", Tn)
-  printf "time_unit_seconds_Y10kPa\t%.6g\ts\tthe time unit eta R / k_out of the hydrogel disk, Y = 10 kPa (k_out = (sqrt 3/2) Y h)\n", u10
-  printf "time_unit_seconds_Y100kPa\t%.6g\ts\tthe same at Y = 100 kPa\n", u100
-  printf "period_paper_Y10kPa\t%.6g\teta R / k_out\tthe paper'"'"'s swelling period 1/f_sw = %g s in the simulation'"'"'s unit, Y = 10 kPa\n", Tpaper / u10, Tpaper
-  printf "period_paper_Y100kPa\t%.6g\teta R / k_out\tthe same at Y = 100 kPa\n", Tpaper / u100
-  printf "tau_h_paper_units_Y10kPa\t%.6g\teta R / k_out\tthe paper'"'"'s tau_h = %g s in the simulation'"'"'s unit, Y = 10 kPa\n", pv["hydrogel_tau_h"] / u10, pv["hydrogel_tau_h"]
+  printf "time_unit_seconds_%s\t%.6g\ts\tthe time unit eta R / k_out of the hydrogel disk, Y = %s kPa (k_out = (sqrt 3/2) Y h)\n", NL, u10, YL
+  printf "time_unit_seconds_%s\t%.6g\ts\tthe same at Y = %s kPa\n", NH, u100, YH
+  printf "period_paper_%s\t%.6g\teta R / k_out\tthe paper'"'"'s swelling period 1/f_sw = %g s in the simulation'"'"'s unit, Y = %s kPa\n", NL, Tpaper / u10, Tpaper, YL
+  printf "period_paper_%s\t%.6g\teta R / k_out\tthe same at Y = %s kPa\n", NH, Tpaper / u100, YH
+  printf "tau_h_paper_units_%s\t%.6g\teta R / k_out\tthe paper'"'"'s tau_h = %g s in the simulation'"'"'s unit, Y = %s kPa\n", NL, pv["hydrogel_tau_h"] / u10, pv["hydrogel_tau_h"], YL
   # the snap at the paper'"'"'s period (log interpolation in the scan)
   for (j = 1; j <= 2; j++) {
     Tp = Tpaper / (j == 1 ? u10 : u100); ap = "nan"; np = "nan"
     for (k = 1; k < ns; k++) if (P["scan", k] <= Tp && P["scan", k + 1] >= Tp) {
       w = log(Tp / P["scan", k]) / log(P["scan", k + 1] / P["scan", k]); ap = AU["scan", k] + w * (AU["scan", k + 1] - AU["scan", k]); np = NET["scan", k] + w * (NET["scan", k + 1] - NET["scan", k]) }
-    printf "alpha_snap_up_paper_period_%s\t%s\t1\talpha_snap_up at the paper'"'"'s period (Y = %s), interpolated in log T\n", j == 1 ? "Y10kPa" : "Y100kPa", ap == "nan" ? "nan" : sprintf("%.8g", ap), j == 1 ? "10 kPa" : "100 kPa"
-    printf "net_per_cycle_paper_period_%s\t%s\tR\tnet per cycle there, interpolated\n", j == 1 ? "Y10kPa" : "Y100kPa", np == "nan" ? "nan" : sprintf("%.6g", np)
+    printf "alpha_snap_up_paper_period_%s\t%s\t1\talpha_snap_up at the paper'"'"'s period (Y = %s), interpolated in log T\n", j == 1 ? NL : NH, ap == "nan" ? "nan" : sprintf("%.8g", ap), j == 1 ? YL " kPa" : YH " kPa"
+    printf "net_per_cycle_paper_period_%s\t%s\tR\tnet per cycle there, interpolated\n", j == 1 ? NL : NH, np == "nan" ? "nan" : sprintf("%.6g", np)
     if (j == 1 && ap != "nan") {
-      printf "delay_fraction_paper_period_Y10kPa\t%.4g\t1\t(alpha_snap_up - alpha_c,f) / (alpha_c,f - 1) at the paper'"'"'s period, Y = 10 kPa\n", (ap - acf) / (acf - 1)
-      printf "net_ratio_paper_period_Y10kPa_instability\t%.4g\t1\tthe net per cycle there over the continuation reading released at alpha_c,f\n", np / ninst
-      printf "net_ratio_paper_period_Y10kPa_max\t%.4g\t1\tthe net per cycle there over the reading released at alpha_max\n", np / nmax
+      printf "delay_fraction_paper_period_%s\t%.4g\t1\t(alpha_snap_up - alpha_c,f) / (alpha_c,f - 1) at the paper'"'"'s period, Y = %s kPa\n", NL, (ap - acf) / (acf - 1), YL
+      printf "net_ratio_paper_period_%s_instability\t%.4g\t1\tthe net per cycle there over the continuation reading released at alpha_c,f\n", NL, np / ninst
+      printf "net_ratio_paper_period_%s_max\t%.4g\t1\tthe net per cycle there over the reading released at alpha_max\n", NL, np / nmax
     }
   }
   # ---- delay laws (against the rate r = d alpha/dt) ----
