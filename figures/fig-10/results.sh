@@ -20,7 +20,7 @@ row dz_com_per_cycle_release_c2f "$(val release-c2f dz_com_per_cycle)" R "net di
 row dz_com_per_cycle_release_max_nonaxisymmetric "$(val max-nonaxi dz_com_per_cycle)" R "net displacement per cycle, released at alpha_max and seeded along its least axisymmetric unstable mode"
 row seed_axisymmetry_nonaxisymmetric "$(val max-nonaxi seed_axisymmetry)" 1 "the axisymmetric fraction of that seed"
 row seed_axisymmetry_release_max "$(val release-max seed_axisymmetry)" 1 "the axisymmetric fraction of the seed released at alpha_max (the most axisymmetric of its unstable modes)"
-row unstable_modes_release_max "$(val release-max unstable_modes_at_release)" 1 "negative Hessian eigenvalues of the flat state at alpha_max (of the 8 lowest computed)"
+row unstable_modes_release_max "$(val release-max unstable_modes_at_release)" 1 "negative Hessian eigenvalues of the flat state at alpha_max (of the $(val release-max modes_computed) lowest computed)"
 row seed_axisymmetry_release_c2f "$(val release-c2f seed_axisymmetry)" 1 "the axisymmetric fraction of the seed released where the paper protocol snaps"
 row alpha_release_c2f "$(val release-c2f alpha_release)" 1 "the release point of that reading: the paper protocol's alpha_snap"
 row dz_com_per_cycle_paper "$(val paper dz_com_per_cycle)" R "net displacement per cycle, the paper's protocol (kicks, relaxation to sum |f| < force_tol; mean of cycles 2..N)"
