@@ -73,8 +73,9 @@ FIG10_READ := release-max paper release-c2f eps0 eps-area da2 da4 max-nonaxi cyc
 # (the readings leave out the permeability against n_B: five dense solves, the same for every
 # reading, which the scene's own run computes for the report)
 FIG10_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RESUME) --set swim.permeability=false
-# a root attribute (a scene parameter) of an output
+# a root attribute (a scene parameter) of an output; h5attr_all: with every digit (%.17g)
 h5attr = $$(h5dump -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
+h5attr_all = $$(h5dump -m %.17g -a /$(2) $(1) | awk '/\(0\)/ {print $$2; exit}')
 $(DATA)/fig-10-release-max.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=max
@@ -119,9 +120,13 @@ figrel_h5 = $(if $(filter 0,$(1)),$(DATA)/fig-10.h5,$(if $(filter 1,$(1)),$(DATA
 $(DATA)/fig-release-f%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(FIG10_RUN) --set swim.release=fraction --set swim.release_fraction=$* --set swim.cycles=2
+# (each row's fraction is its run's own: swim.release_fraction, 0 for swim.release = "instability", 1 for "max")
 $(DATA)/fig-release.tsv: $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))) bin/snapdisk
 	@printf '# fraction\talpha_release\tdz_snap[R]\tdz_com_per_cycle[R]\talpha_c_f\talpha_c3_f\tdz_max[R]\n' > $@.tmp
-	set -e; for p in $(foreach f,$(FIGREL_F),$(f):$(call figrel_h5,$(f))); do f=$${p%%:*}; ./bin/snapdisk results $${p#*:} | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
+	set -e; for h in $(foreach f,$(FIGREL_F),$(call figrel_h5,$(f))); do r=$$(h5dump -a /swim.release $$h | awk -F'"' '/\(0\)/ {print $$2; exit}'); \
+	  case $$r in instability) f=0 ;; max) f=1 ;; fraction) f=$$(h5dump -m %.17g -a /swim.release_fraction $$h | awk '/\(0\)/ {printf "%.10g", $$2; exit}') ;; \
+	    *) echo "$$h: swim.release = '$$r' is not a point of the release scan" >&2; exit 1 ;; esac; \
+	  ./bin/snapdisk results $$h | awk -F'\t' -v f=$$f '{v[$$1] = $$2} \
 	  END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", f, v["alpha_release"], v["dz_snap"], v["dz_com_per_cycle"], v["alpha_c_f"], v["alpha_c3_f"], v["dz_max"]}' >> $@.tmp; done
 	mv $@.tmp $@
 $(DATA)/fig-release-results.tsv figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/$(QUALITY)/fig-release.png &: \
@@ -152,11 +157,12 @@ converge fig-converge: figures/fig-converge/$(QUALITY)/fig-converge.pdf figures/
 
 # fig-rate (not in the paper): fig 10's disk under the dynamic protocol (swim.integrator = "dynamic":
 # alpha(t) over the period T = swim.T_sw, the whole cycle integrated by BDF, the snap where the
-# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias, 1e-6 R), lowbias
-# (1e-10 R: the delay past alpha_c,f itself), bias (four biases at T = 1e7), eps0 (no attraction:
-# the lag alone), seed (a one-time seed of 1e-3 R instead of a bias: remembered at T = 1e5, erased
-# by the integration's own errors at 1e6), sine (the other profile), modes (the bias spread over the
-# flat state's eight lowest modes at alpha_c,f: which shape wins). RATE_TRACE: the
+# dynamics makes it) against T [eta R / k_out]. Series: scan (the scene's bias swim.bias), lowbias
+# (RATE_LOWBIAS: the delay past alpha_c,f itself), bias (the scene's, RATE_LOWBIAS and RATE_BIAS_B at
+# T = RATE_BIAS_T), eps0 (no attraction: the lag alone), seed (a one-time seed of RATE_SEED instead
+# of a bias: remembered at T = 1e5, erased by the integration's own errors at 1e6), sine (the other
+# profile, T = RATE_SINE_T), modes (the bias spread over the flat state's eight lowest modes at
+# alpha_c,f: which shape wins). RATE_TRACE: the
 # periods whose z_CoM over two cycles panel (c) draws. The continuation readings come from fig 10.
 # (a run at n_B = 60 takes 1-3 minutes: GSL's BDF factors its 1146 x 1146 iteration matrix at most
 # steps, so the paper quality scans fewer periods; swim.steps = 50 sets only the output grid)
@@ -170,6 +176,11 @@ RATE_LOWB_T := 1e6 1e7 1e8 1e9 1e10
 RATE_EPS0_T := 1e5 1e6 1e7 1e8
 endif
 RATE_SEED_T := 1e5 1e6
+RATE_LOWBIAS := 1e-10
+RATE_SEED := 1e-3
+RATE_BIAS_T := 1e7
+RATE_BIAS_B := 1e-4 1e-8
+RATE_SINE_T := 1e7
 RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
 RATE_TRACE := 1e3 1e5 1e8
 RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
@@ -179,31 +190,32 @@ $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	$(RATE_RUN) --set swim.T_sw=$*
 $(DATA)/fig-rate-lowbias-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=1e-10
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias=$(RATE_LOWBIAS)
 $(DATA)/fig-rate-bias-b%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.bias=$*
+	$(RATE_RUN) --set swim.T_sw=$(RATE_BIAS_T) --set swim.bias=$*
 $(DATA)/fig-rate-eps0-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$* --set frame.epsilon=0
 $(DATA)/fig-rate-seed-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=1e-3
+	$(RATE_RUN) --set swim.T_sw=$* --set swim.imperfection=seed --set swim.bias=$(RATE_SEED)
 $(DATA)/fig-rate-modes-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$* --set swim.bias_modes=8
 $(DATA)/fig-rate-sine.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
-	$(RATE_RUN) --set swim.T_sw=1e7 --set swim.profile=sine
+	$(RATE_RUN) --set swim.T_sw=$(RATE_SINE_T) --set swim.profile=sine
 $(DATA)/fig-rate-scan-T%-swim.dat: $(DATA)/fig-rate-scan-T%.h5 bin/snapdisk
 	./bin/snapdisk export $< swim > $@.tmp && mv $@.tmp $@
-# the runs as series:period:bias:file
-RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(T):1e-6:$(DATA)/fig-rate-scan-T$(T).h5) \
-  $(foreach T,$(RATE_LOWB_T),lowbias:$(T):1e-10:$(DATA)/fig-rate-lowbias-T$(T).h5) \
-  bias:1e7:1e-4:$(DATA)/fig-rate-bias-b1e-4.h5 bias:1e7:1e-6:$(DATA)/fig-rate-scan-T1e7.h5 bias:1e7:1e-8:$(DATA)/fig-rate-bias-b1e-8.h5 \
-  bias:1e7:1e-10:$(DATA)/fig-rate-lowbias-T1e7.h5 \
-  $(foreach T,$(RATE_EPS0_T),eps0:$(T):1e-6:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(T):1e-3:$(DATA)/fig-rate-seed-T$(T).h5) sine:1e7:1e-6:$(DATA)/fig-rate-sine.h5 \
-  $(foreach T,$(RATE_MODES_T),modes:$(T):1e-6:$(DATA)/fig-rate-modes-T$(T).h5)
+# the runs as series:file, the bias series in decreasing bias (results.sh reads each run's period and
+# bias from its own attributes)
+RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(DATA)/fig-rate-scan-T$(T).h5) \
+  $(foreach T,$(RATE_LOWB_T),lowbias:$(DATA)/fig-rate-lowbias-T$(T).h5) \
+  bias:$(DATA)/fig-rate-bias-b$(word 1,$(RATE_BIAS_B)).h5 bias:$(DATA)/fig-rate-scan-T$(RATE_BIAS_T).h5 \
+  bias:$(DATA)/fig-rate-bias-b$(word 2,$(RATE_BIAS_B)).h5 bias:$(DATA)/fig-rate-lowbias-T$(RATE_BIAS_T).h5 \
+  $(foreach T,$(RATE_EPS0_T),eps0:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(DATA)/fig-rate-seed-T$(T).h5) sine:$(DATA)/fig-rate-sine.h5 \
+  $(foreach T,$(RATE_MODES_T),modes:$(DATA)/fig-rate-modes-T$(T).h5)
 RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
 $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk
 	bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)
@@ -272,21 +284,28 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	if [ $* = 8 ]; then awk -F'\t' 'FNR == NR {p[$$1] = $$2; next} $$1 == "barrier_flat_max" {b = $$2} END { \
 	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
 	    ul = sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT; uh = sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT; \
-	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = 10 kPa\n", ul, R * 1e6, h * 1e6; \
-	    printf "barrier_kT_unit_hydrogel_Y100kPa\t%.10g\tk_B T\tthe same at Y = 100 kPa\n", uh; \
-	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = 10 kPa\n", b * ul; \
-	    printf "barrier_kT_hydrogel_Y100kPa\t%.6g\tk_B T\tthe same at Y = 100 kPa\n", b * uh}' \
+	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = %g kPa\n", ul, R * 1e6, h * 1e6, p["hydrogel_Y3D_low"] / 1e3; \
+	    printf "barrier_kT_unit_hydrogel_Y%gkPa\t%.10g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, uh, p["hydrogel_Y3D_high"] / 1e3; \
+	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = %g kPa\n", b * ul, p["hydrogel_Y3D_low"] / 1e3; \
+	    printf "barrier_kT_hydrogel_Y%gkPa\t%.6g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, b * uh, p["hydrogel_Y3D_high"] / 1e3}' \
 	    data/published.tsv $@.tmp >> $@.tmp2 && cat $@.tmp2 >> $@.tmp && rm -f $@.tmp2 && \
-	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' \
-	    '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" {$$1 = $$1 "_kin"; $$4 = $$4 ", the material of fig 5 (k_in/k_out = 0.24, eps = 7.3e-7 k_in)"; print}' >> $@.tmp; fi
+	  ./bin/snapdisk results $(DATA)/fig-8-cont-kin.h5 | awk -F'\t' -v OFS='\t' -v r=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,material.k_in_over_k_out) \
+	    -v e=$(call h5attr_all,$(DATA)/fig-8-cont-kin.h5,frame.epsilon) '$$1 == "alpha_c_f" || $$1 == "alpha_c3_f_fold" || $$1 == "barrier_flat_max" \
+	    {x = sprintf("%.6g", e / r); sub(/e-0/, "e-", x); $$1 = $$1 "_kin"; $$4 = $$4 sprintf(", the material of fig 5 (k_in/k_out = %.6g, eps = %s k_in)", r, x); print}' >> $@.tmp; fi
 	mv $@.tmp $@
 
-# fig 8 read as "the same system as fig 5" (the paper's text): k_in/k_out = 0.24 and the caption's
-# eps = 7.3e-7 k_in, i.e. 0.24 x 7.3e-7 k_out per area (the scene reads one material, k_in = k_out)
-$(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg bin/snapdisk
+# a key of a scene file's top-level group: $(call scene_key,FILE,GROUP,KEY) (a group written on one
+# line, "GROUP = { ... KEY = VALUE; ... };", as the scenes write theirs)
+scene_key = $(or $(shell sed -n 's/^$(2) = {\(.*[ {]\)\{0,1\}$(3) = \([^;]*\);.*/\2/p' $(1)),$(error $(1): no $(2).$(3)))
+# fig 8 read as "the same system as fig 5" (the paper's text): fig 5's k_in/k_out and the caption's
+# eps (fig 8's scene) per k_in, i.e. k_in/k_out x eps per area in k_out (the scene reads one
+# material, k_in = k_out)
+FIG8_KIN_RATIO = $(call scene_key,figures/fig-5/scene.cfg,material,k_in_over_k_out)
+FIG8_KIN_EPS = $(call scene_key,figures/fig-8/scene.cfg,frame,epsilon)
+$(DATA)/fig-8-cont-kin.h5: figures/fig-8/scene.cfg figures/fig-5/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) --set sweep.method=continuation \
-	  --set material.k_in_over_k_out=0.24 --set frame.epsilon=1.752e-7
+	  --set material.k_in_over_k_out=$(FIG8_KIN_RATIO) --set frame.epsilon=$$(awk 'BEGIN {printf "%.8g", $(FIG8_KIN_RATIO) * $(FIG8_KIN_EPS)}')
 
 $(DATA)/fig-8-cont-eps-%.h5: figures/fig-8/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -358,8 +377,14 @@ fig-8: figures/fig-8/$(QUALITY)/fig-8-theory.pdf figures/fig-8/$(QUALITY)/fig-8-
 # alpha_max: fig-11-max-h*), one 9-bead run per prescribed height dz
 FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
-FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
-	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
+# gamma_FvK(h) = 12 (1 - nu^2) / h^2 (nu = 1/3) and alpha_max(h), as awk expressions in h: the one place
+# of each formula (the runs get them through FIG11_SET; the tables read them back from each run's
+# attributes, and evaluate them here only for a thickness without a run)
+FIG11_GAMMA := 12 * (1 - 1 / 9.0) / (h * h)
+FIG11_AMAX := 1 + 0.1 * (h / 0.1) ^ 2
+fig11_eval = $$(awk -v h=$(1) 'BEGIN {printf "%.8g", $(2)}')
+FIG11_SET = --set material.gamma_FvK=$(call fig11_eval,$(1),$(FIG11_GAMMA)) \
+	  --set swim.alpha_max=$(call fig11_eval,$(1),$(FIG11_AMAX))
 # A disk whose snap cannot be followed on its mesh (snapdisk: "the mesh folds over", a triangle collapsing
 # during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
 # RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
@@ -384,10 +409,11 @@ $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5)
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
 	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then echo "fig 11: h = $$$$h has no reading: $$$$(cat $$$$f.failed)" >&2; \
-	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2}' >> $$@.tmp; continue; fi; \
+	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, $(FIG11_GAMMA), $(FIG11_AMAX)}' >> $$@.tmp; continue; fi; \
 	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
-	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
-	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2, \
+	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" -v g="$$$$(h5dump -m %.17g -a /material.gamma_FvK $$$$f | awk '/\(0\)/ {print $$$$2; exit}')" \
+	    -v am="$$$$(h5dump -m %.17g -a /swim.alpha_max $$$$f | awk '/\(0\)/ {print $$$$2; exit}')" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \
+	    printf "%s\t%.8g\t%.8g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", h, g, am, \
 	      v["dz_snap"], v["dz_com_per_cycle"], r[1], r[2], v["alpha_snap"], v["dz_max"], v["alpha_c_f"]}' >> $$@.tmp; \
 	done; rm -f $$@.row
 	mv $$@.tmp $$@
@@ -396,13 +422,14 @@ $(eval $(call fig11_table,))
 $(eval $(call fig11_table,-max))
 $(DATA)/fig-11-bead9.tsv: $(foreach d,$(FIG11_DZ),$(DATA)/fig-11-dz$(d).h5) bin/snapdisk
 	@printf '# dz[R]\tdz_com_per_cycle[R]\n' > $@.tmp
-	for d in $(FIG11_DZ); do ./bin/snapdisk results $(DATA)/fig-11-dz$$d.h5 | awk -F'\t' -v d=$$d '$$1 == "dz_com_per_cycle" {printf "%s\t%s\n", d, $$2}' >> $@.tmp; done
+	for f in $(filter %.h5,$^); do ./bin/snapdisk results $$f | awk -F'\t' -v d=$(call h5attr_all,$$f,beads9.dz) '$$1 == "dz_com_per_cycle" {printf "%.10g\t%s\n", d, $$2}' >> $@.tmp; done
 	mv $@.tmp $@
 # the fits (gnuplot's nonlinear least squares) write the results; one gnuplot run draws both outputs
-$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp \
+$(DATA)/fig-11-results.tsv figures/fig-11/$(QUALITY)/fig-11.pdf figures/fig-11/$(QUALITY)/fig-11.png &: figures/fig-11/plot.gp figures/common.gp data/published.tsv \
     $(DATA)/fig-11-disk.tsv $(DATA)/fig-11-disk-max.tsv $(DATA)/fig-11-bead9.tsv
 	@mkdir -p figures/fig-11/$(QUALITY)
-	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'" figures/fig-11/plot.gp
+	gnuplot -e "data='$(DATA)'; out='figures/fig-11/$(QUALITY)/fig-11.tmp'; quality='$(QUALITY)'; res='$(DATA)/fig-11-results.tsv.tmp'; \
+	  pubc=$$(awk -F'\t' '$$1 == "fig11_prefactor_c" {print $$2}' data/published.tsv)" figures/fig-11/plot.gp
 	mv $(DATA)/fig-11-results.tsv.tmp $(DATA)/fig-11-results.tsv
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.pdf figures/fig-11/$(QUALITY)/fig-11.pdf
 	mv figures/fig-11/$(QUALITY)/fig-11.tmp.png figures/fig-11/$(QUALITY)/fig-11.png
