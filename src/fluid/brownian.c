@@ -140,20 +140,20 @@ static int mobility_at(sd_bd *b, const double *xl, double *Mq)
     return 0;
 }
 
-int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen)
+sd_status sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen)
 {
     sd_swimmer_get_state(b->sw, b->xr, b->Z);
     lab(b, b->xr, b->Z, b->xl);
-    if (mobility_at(b, b->xl, Mq)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); return 1; }
-    return 0;
+    if (mobility_at(b, b->xl, Mq)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); return SD_ERROR; }
+    return SD_OK;
 }
 
-int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen)
+sd_status sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen)
 {
     const int nq = b->nq, m = 3 * b->nF;
     double *Mp = malloc(sizeof(double) * (size_t)nq * nq * 2), *Mm = Mp ? Mp + (size_t)nq * nq : NULL, *x = malloc(sizeof(double) * 3 * (size_t)b->nv);
-    int rc = 0;
-    if (!Mp || !x) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    sd_status rc = SD_OK;
+    if (!Mp || !x) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     sd_swimmer_get_state(b->sw, b->xr, b->Z);
     lab(b, b->xr, b->Z, x);
     memset(d, 0, sizeof(double) * (size_t)nq);
@@ -166,7 +166,7 @@ int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen)
         x[ia] = x0 - h;
         int r2 = mobility_at(b, x, Mm);
         x[ia] = x0;
-        if (r1 || r2) { snprintf(err, errlen, "the mobility is not positive definite near the state"); rc = 1; goto done; }
+        if (r1 || r2) { snprintf(err, errlen, "the mobility is not positive definite near the state"); rc = SD_ERROR; goto done; }
         for (int r = 0; r < nq; r++) d[r] += (Mp[r + (size_t)a * nq] - Mm[r + (size_t)a * nq]) / (2 * h);
     }
 done:
@@ -217,16 +217,16 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
     return 0;
 }
 
-int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
+sd_status sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
 {
     const int nq = b->nq, m = 3 * b->nF, n3 = 3 * b->nv;
     sd_swimmer_get_state(b->sw, b->xr, b->Z);
     /* (the shape relative to the frame decides: the matrices do not change when the whole swimmer moves) */
     int need = !b->have || dt != b->dt_k;
     for (int k = 0; k < n3 && !need; k++) if (fabs(b->xr[k] - b->xref[k]) > b->o.refresh) need = 1;
-    if (need && refresh(b, dt, err, errlen)) return 1;
+    if (need && refresh(b, dt, err, errlen)) return SD_ERROR;
     const double E = sd_model_energy(b->md, b->xr, b->g, NULL);
-    if (!isfinite(E)) { snprintf(err, errlen, "Brownian dynamics: the energy is not finite (a vertex in the attraction's wall, or a triangle degenerate)"); return 1; }
+    if (!isfinite(E)) { snprintf(err, errlen, "Brownian dynamics: the energy is not finite (a vertex in the attraction's wall, or a triangle degenerate)"); return SD_ERROR; }
     const double s = sqrt(2.0 * b->o.kT * dt);
     for (int a = 0; a < nq; a++) b->xi[a] = gsl_ran_gaussian_ziggurat(b->rng, 1.0);
     for (int r = 0; r < nq; r++) {
@@ -237,33 +237,34 @@ int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
     int info = 0, one = 1;
     if (b->k_chol) dpotrs_("L", &nq, &one, b->K, &nq, b->rhs, &nq, &info);
     else dgetrs_("N", &nq, &one, b->K, &nq, b->ipiv, b->rhs, &nq, &info);
-    if (info) { snprintf(err, errlen, "Brownian dynamics: the implicit solve failed"); return 1; }
+    if (info) { snprintf(err, errlen, "Brownian dynamics: the implicit solve failed"); return SD_ERROR; }
     for (int a = 0; a < m; a++) b->xr[3 * b->F[a / 3] + a % 3] += b->rhs[a];
     for (int c = 0; c < 3; c++) b->Z[c] += b->rhs[m + c];
     for (int k = 0; k < n3; k++)
-        if (!isfinite(b->xr[k])) { snprintf(err, errlen, "Brownian dynamics: non-finite state (blow-up; lower the step)"); return 1; }
+        if (!isfinite(b->xr[k])) { snprintf(err, errlen, "Brownian dynamics: non-finite state (blow-up; lower the step)"); return SD_ERROR; }
     sd_swimmer_set_state(b->sw, b->xr, b->Z);
-    return 0;
+    return SD_OK;
 }
 
-int sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen)
+sd_status sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen)
 {
     const int nq = b->nq;
     sd_swimmer_get_state(b->sw, b->xr, b->Z);
     lab(b, b->xr, b->Z, b->xl);
     double *A = calloc((size_t)nq * nq, sizeof(double)), *B = malloc(sizeof(double) * (size_t)nq * nq), *w = malloc(sizeof(double) * (size_t)nq);
-    int lwork = 64 * nq, info = 0, one = 1, rc = 0;
+    int lwork = 64 * nq, info = 0, one = 1;
+    sd_status rc = SD_OK;
     double *work = malloc(sizeof(double) * (size_t)lwork);
-    if (!A || !B || !w || !work) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    if (assemble_R(b, b->xl, B)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); rc = 1; goto done; }
-    if (sd_hess_compute(b->h, b->md, b->xr, 0.0)) { snprintf(err, errlen, "the Hessian is not finite"); rc = 1; goto done; }
+    if (!A || !B || !w || !work) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    if (assemble_R(b, b->xl, B)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); rc = SD_ERROR; goto done; }
+    if (sd_hess_compute(b->h, b->md, b->xr, 0.0)) { snprintf(err, errlen, "the Hessian is not finite"); rc = SD_ERROR; goto done; }
     for (int kk = 0; kk < b->nF; kk++)
         for (int c = 0; c < 3; c++)
             for (int l = 0; l < b->nF; l++)
                 for (int e = 0; e < 3; e++)
                     A[(3 * kk + c) + (size_t)(3 * l + e) * nq] = sd_hess_get(b->h, 3 * b->F[kk] + c, 3 * b->F[l] + e);
     dsygv_(&one, "N", "L", &nq, A, &nq, B, &nq, w, work, &lwork, &info);
-    if (info) { snprintf(err, errlen, "the generalised eigenproblem failed (LAPACK dsygv info %d)", info); rc = 1; goto done; }
+    if (info) { snprintf(err, errlen, "the generalised eigenproblem failed (LAPACK dsygv info %d)", info); rc = SD_ERROR; goto done; }
     for (int q = 0; q < k && q < nq; q++) mu[q] = -w[q];
 done:
     free(A); free(B); free(w); free(work);

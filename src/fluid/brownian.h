@@ -51,20 +51,20 @@ typedef struct sd_bd sd_bd;
 /* Brownian dynamics of swimmer sw (its model's alpha as set) with beads st. NULL on failure. */
 sd_bd *sd_bd_create(sd_swimmer *sw, const sd_stokes *st, const sd_bd_opts *o, char *err, size_t errlen);
 void sd_bd_free(sd_bd *b);
-/* One step of length dt from the swimmer's current state (updated). Returns 0, or non-zero with a
+/* One step of length dt from the swimmer's current state (updated). Returns SD_OK, or SD_ERROR with a
  * message (a non-finite state, a state the energy refuses, a singular matrix). */
-int sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen);
+sd_status sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen);
 /* The number of generalised coordinates (3 free beads + 3). */
 int sd_bd_dim(const sd_bd *b);
-/* M_q at the swimmer's current state (dim x dim, column-major). Returns 0, or non-zero. */
-int sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
-/* div_q M_q at the current state (dim), by central differences of step h [R]. Returns 0, or non-zero. */
-int sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
+/* M_q at the swimmer's current state (dim x dim, column-major). Returns SD_OK, or SD_ERROR. */
+sd_status sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
+/* div_q M_q at the current state (dim), by central differences of step h [R]. Returns SD_OK, or SD_ERROR. */
+sd_status sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
 /* The k largest growth rates mu of the linearised dynamics dq/dt = -M_q H_q q at the current state
  * (descending; the frame's free translation gives mu = 0): the generalised symmetric eigenproblem
  * H_q u = sigma R_q u, mu = -sigma (dense, LAPACK dsygv). A positive mu is an unstable mode's growth
- * rate, the hydrodynamic prefactor of a Kramers-Langer rate at a saddle. Returns 0, or non-zero. */
-int sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen);
+ * rate, the hydrodynamic prefactor of a Kramers-Langer rate at a saddle. Returns SD_OK, or SD_ERROR. */
+sd_status sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errlen);
 /* Matrix refreshes so far, and the largest drift velocity |k_BT div M_q| seen at a refresh [R per
  * eta R / k_out] (0 without drift). */
 long sd_bd_refreshes(const sd_bd *b);

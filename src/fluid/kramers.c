@@ -125,12 +125,12 @@ static int follow(sd_kl *k, const double *xc, const double *phi, char *err, size
     double h0 = 1e-5 * sqrt(w) * n2 / ninf;
     for (int sg = 1; sg >= -1 && !side; sg -= 2) {
         double h = h0;
-        int r = 1;
+        sd_status r = SD_NOT_CONVERGED;
         for (int tries = 0; r && tries < 8; tries++, h *= 0.5) {
             memcpy(P.x, xc, sizeof(double) * (size_t)n3);
             P.alpha = k->acf; P.ta = 0;
             for (int q = 0; q < n3; q++) P.tx[q] = sg * phi[q] / (n2 * sqrt(w));
-            if (sd_branch_hessian(k->bd, k->acf, xc, e, sizeof e)) { r = 2; break; }
+            if (sd_branch_hessian(k->bd, k->acf, xc, e, sizeof e)) { r = SD_ERROR; break; }
             k->hessians++;
             r = sd_branch_arc_step(k->bd, &P, h, &Q, p->newton_tol, &ni, e, sizeof e);
             k->hessians += ni.hessians;
@@ -210,14 +210,15 @@ fail:
 }
 
 /* Newton at alpha from the kept point nearest in alpha among [i0, i1) whose lambda_min has the sign
- * want (-1 or +1): the tangent predictor first, the point itself if that fails. */
-static int solve_from_branch(sd_kl *k, double alpha, int i0, int i1, int want, double *x, char *err, size_t errlen)
+ * want (-1 or +1): the tangent predictor first, the point itself if that fails. Returns SD_OK,
+ * SD_NOT_CONVERGED (Newton from both) or SD_ERROR (no such point). */
+static sd_status solve_from_branch(sd_kl *k, double alpha, int i0, int i1, int want, double *x, char *err, size_t errlen)
 {
     const int n3 = k->n3;
     int best = -1;
     for (int i = i0; i < i1; i++)
         if ((want < 0 ? k->plam[i] < 0 : k->plam[i] > 0) && (best < 0 || fabs(k->pa[i] - alpha) < fabs(k->pa[best] - alpha))) best = i;
-    if (best < 0) { snprintf(err, errlen, "no kept point of the %s part of the branch", want < 0 ? "unstable" : "stable"); return 1; }
+    if (best < 0) { snprintf(err, errlen, "no kept point of the %s part of the branch", want < 0 ? "unstable" : "stable"); return SD_ERROR; }
     const double *xb = k->px + (size_t)best * n3, *tb = k->ptx + (size_t)best * n3;
     sd_newton_info ni;
     char e[256] = "";
@@ -225,26 +226,26 @@ static int solve_from_branch(sd_kl *k, double alpha, int i0, int i1, int want, d
         const double c = attempt == 0 && fabs(k->pta[best]) > 1e-3 ? (alpha - k->pa[best]) / k->pta[best] : 0.0;
         if (attempt == 1 && fabs(k->pta[best]) <= 1e-3) break;
         for (int q = 0; q < n3; q++) x[q] = xb[q] + c * tb[q];
-        int r = sd_branch_newton(k->bd, alpha, x, k->p->newton_tol, 40, &ni, e, sizeof e);
+        sd_status r = sd_branch_newton(k->bd, alpha, x, k->p->newton_tol, 40, &ni, e, sizeof e);
         k->hessians += ni.hessians;
-        if (!r) return 0;
+        if (r == SD_OK) return SD_OK;
     }
     snprintf(err, errlen, "Newton at alpha = %.8f from the branch point at %.8f did not converge (|g| = %.3g) %s", alpha, k->pa[best], ni.gnorm, e);
-    return 1;
+    return SD_NOT_CONVERGED;
 }
 
-int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, size_t errlen)
+sd_status sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, size_t errlen)
 {
     const int n3 = k->n3;
     if (!(alpha > k->afold && alpha < k->acf)) {
-        snprintf(err, errlen, "alpha = %.8f lies outside the band (%.8f, %.8f)", alpha, k->afold, k->acf); return 1;
+        snprintf(err, errlen, "alpha = %.8f lies outside the band (%.8f, %.8f)", alpha, k->afold, k->acf); return SD_RANGE_END;
     }
     double *buf = xout ? NULL : malloc(sizeof(double) * 3 * (size_t)n3);
     double *X = xout ? xout : buf;
-    if (!X) { snprintf(err, errlen, "out of memory"); return 1; }
+    if (!X) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
     memset(pt, 0, sizeof *pt);
     pt->alpha = alpha;
-    int rc = 0;
+    sd_status rc = SD_OK;
     char e[256] = "";
     /* the flat state: from the walk's last state below alpha */
     int iw = 0;
@@ -252,10 +253,10 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
     double *xf = X, *xu = X + n3, *xd = X + 2 * n3;
     memcpy(xf, k->wx + (size_t)iw * n3, sizeof(double) * (size_t)n3);
     sd_newton_info ni;
-    if (sd_branch_newton(k->bf, k->wa[iw], xf, k->p->newton_tol, 40, &ni, e, sizeof e) || sd_flat_branch_at(&k->flat, k->wa[iw], alpha, xf, NULL)) {
-        snprintf(err, errlen, "the flat state at alpha = %.8f: %s", alpha, e[0] ? e : k->flat.err); rc = 1; goto done;
+    if ((rc = sd_branch_newton(k->bf, k->wa[iw], xf, k->p->newton_tol, 40, &ni, e, sizeof e)) || (rc = sd_flat_branch_at(&k->flat, k->wa[iw], alpha, xf, NULL))) {
+        snprintf(err, errlen, "the flat state at alpha = %.8f: %s", alpha, e[0] ? e : k->flat.err); goto done;
     }
-    if (solve_from_branch(k, alpha, 0, k->ifold, -1, xu, err, errlen) || solve_from_branch(k, alpha, k->ifold + 1, k->np, +1, xd, err, errlen)) { rc = 1; goto done; }
+    if ((rc = solve_from_branch(k, alpha, 0, k->ifold, -1, xu, err, errlen)) || (rc = solve_from_branch(k, alpha, k->ifold + 1, k->np, +1, xd, err, errlen))) goto done;
     static const char *const what[3] = {"flat state", "saddle", "dome"};
     for (int s = 0; s < 3; s++) {
         const double *xs = X + (size_t)s * n3;
@@ -264,7 +265,7 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
         sd_hess *hs = sd_branch_hess(k->bd);
         if (sd_branch_hessian(k->bd, alpha, xs, e, sizeof e) || sd_hess_logdet(hs, &pt->logdet[s], &sign, e, sizeof e) ||
             sd_branch_modes_current(k->bd, xs, 2, lam, NULL, e, sizeof e)) {
-            snprintf(err, errlen, "the %s at alpha = %.8f: %s", what[s], alpha, e); rc = 1; goto done;
+            snprintf(err, errlen, "the %s at alpha = %.8f: %s", what[s], alpha, e); rc = SD_ERROR; goto done;
         }
         k->hessians++;
         pt->lam[s] = lam[0];
@@ -272,7 +273,7 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
         if (s == 1 ? !(lam[0] < 0 && lam[1] > 0 && sign < 0) : !(lam[0] > 0 && sign > 0)) {
             snprintf(err, errlen, "the %s at alpha = %.8f has the lowest eigenvalues %.3g, %.3g (determinant sign %+d): not %s", what[s], alpha, lam[0], lam[1], sign,
                      s == 1 ? "a saddle of index 1" : "stable");
-            rc = 1; goto done;
+            rc = SD_ERROR; goto done;
         }
         sd_model_set_alpha(k->md, alpha);
         pt->E[s] = sd_model_energy(k->md, xs, NULL, NULL);
@@ -281,7 +282,7 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
     if (!(pt->dz[1] > pt->dz[0] && pt->dz[2] > pt->dz[1])) {
         snprintf(err, errlen, "at alpha = %.8f the heights of the flat state, saddle and dome are %.3g, %.3g, %.3g: not in that order (a state on another branch)",
                  alpha, pt->dz[0], pt->dz[1], pt->dz[2]);
-        rc = 1; goto done;
+        rc = SD_ERROR; goto done;
     }
     /* the saddle's growth rate under each mobility */
     {
@@ -290,9 +291,9 @@ int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *xout, char *err, s
         sd_swimmer_set_state(k->sw, xu, Z0);
         for (int mob = 0; mob < 2; mob++) {
             double mu[2];
-            if (sd_bd_growth_rates(k->mob[mob], 2, mu, e, sizeof e)) { snprintf(err, errlen, "the saddle's growth rate at alpha = %.8f: %s", alpha, e); rc = 1; goto done; }
+            if (sd_bd_growth_rates(k->mob[mob], 2, mu, e, sizeof e)) { snprintf(err, errlen, "the saddle's growth rate at alpha = %.8f: %s", alpha, e); rc = SD_ERROR; goto done; }
             pt->mu_u[mob] = mu[0];
-            if (!(mu[0] > 0)) { snprintf(err, errlen, "the saddle at alpha = %.8f has no growing mode (largest rate %.3g)", alpha, mu[0]); rc = 1; goto done; }
+            if (!(mu[0] > 0)) { snprintf(err, errlen, "the saddle at alpha = %.8f has no growing mode (largest rate %.3g)", alpha, mu[0]); rc = SD_ERROR; goto done; }
         }
     }
 done:

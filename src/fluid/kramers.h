@@ -54,9 +54,10 @@ typedef struct {
 } sd_kl_point;
 
 /* The states at alpha (inside the band) into x (3 x 3 nv: flat, saddle, dome; NULL: not kept) and pt.
- * Returns 0, or non-zero with a message (alpha outside the band, a Newton solve that did not
- * converge, a state of the wrong stability). */
-int sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *x, char *err, size_t errlen);
+ * Returns SD_OK; SD_RANGE_END (alpha outside the band: no saddle there); SD_NOT_CONVERGED (a Newton
+ * solve that did not converge) or the flat state's code (sd_flat_branch_at); SD_ERROR (a state of
+ * the wrong stability or order, a failed Hessian or growth rate); a message in err. */
+sd_status sd_kl_at(sd_kl *k, double alpha, sd_kl_point *pt, double *x, char *err, size_t errlen);
 
 /* The Kramers-Langer prefactor k0 = mu_u / 2 pi sqrt(det H_well / |det H_u|) out of the flat state
  * (well 0) or the dome (well 2) with mobility mob (0 hydrodynamic, 1 free-draining). */

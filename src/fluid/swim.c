@@ -141,11 +141,11 @@ void sd_swimmer_set_state(sd_swimmer *sw, const double *xr, const double *Z)
     memcpy(sw->Z, Z, sizeof sw->Z);
 }
 
-int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err)
+sd_status sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err)
 {
     const int nv = sw->nv, nb3 = 3 * sw->nB;
     double E = sd_model_energy(sw->md, sw->xr, sw->g, NULL);
-    if (!isfinite(E)) return 1;
+    if (!isfinite(E)) return SD_ERROR;
     double *fa = f_all ? f_all : sw->fa;
     memset(fa, 0, sizeof(double) * 3 * nv);
     double FZ[3] = {0, 0, 0};
@@ -171,7 +171,7 @@ int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, 
             for (int d = 0; d < 3; d++) lam += sw->G[(size_t)d * nb3 + 3 * k + c] * U[d];
             fa[3 * sw->B[k] + c] = lam;
         }
-    if (sd_stokes_apply(&sw->st, sw->ws, nv, sw->xl, fa, sw->v)) return 2;
+    if (sd_stokes_apply(&sw->st, sw->ws, nv, sw->xl, fa, sw->v)) return SD_ERROR; /* (the energy is finite: beads overlap) */
     sw->products++;
     double ce = 0;
     for (int k = 0; k < sw->nB; k++)
@@ -180,7 +180,7 @@ int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, 
     memset(vrel, 0, sizeof(double) * 3 * nv);
     for (int k = 0; k < sw->nF; k++)
         for (int c = 0; c < 3; c++) vrel[3 * sw->F[k] + c] = sw->v[3 * sw->F[k] + c] - U[c];
-    return 0;
+    return SD_OK;
 }
 
 static double force_sum(const sd_swimmer *sw)
@@ -195,13 +195,13 @@ static double force_sum(const sd_swimmer *sw)
 
 double *sd_swimmer_shape(sd_swimmer *sw) { return sw->xr; }
 
-int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen)
+sd_status sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen)
 {
     const int nv = sw->nv, N = 3 * nv;
     if (nsub < 1) nsub = 1;
     double *x0 = malloc(sizeof(double) * N), *xm = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N);
-    int rc = 0;
-    if (!x0 || !xm || !dx) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    sd_status rc = SD_OK;
+    if (!x0 || !xm || !dx) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; }
     if (!rc) memcpy(x0, sw->xr, sizeof(double) * N);
     for (int q = 0; q < nsub && !rc; q++) {
         /* midpoint rule on each of nsub equal pieces of the straight path */
@@ -211,7 +211,7 @@ int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *
             dx[k] = (xr_new[k] - x0[k]) / nsub;
         }
         double dZ[3];
-        rc = sd_stokes_rigid_translation(&sw->st, nv, xm, dx, dZ, err, errlen);
+        rc = sd_stokes_rigid_translation(&sw->st, nv, xm, dx, dZ, err, errlen) ? SD_ERROR : SD_OK;
         for (int c = 0; !rc && c < 3; c++) sw->Z[c] += dZ[c];
     }
     if (!rc) memcpy(sw->xr, xr_new, sizeof(double) * N);
@@ -255,13 +255,13 @@ static int ode_rhs(double t, const double *y, double *dydt, void *p)
     return GSL_SUCCESS;
 }
 
-int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+sd_status sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen)
 {
     return sd_swimmer_relax_observed(sw, integ, dt, rk_tol, force_tol, max_steps, info, NULL, NULL, err, errlen);
 }
 
-int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+sd_status sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                               sd_relax_dyn_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
     const int n3 = 3 * sw->nv;
@@ -269,32 +269,37 @@ int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, do
     memset(info, 0, sizeof *info);
     long p0 = sw->products;
     double *vrel = malloc(sizeof(double) * n3), U[3];
-    if (!vrel) { snprintf(err, errlen, "out of memory"); return 1; }
-    int rc = 0;
+    if (!vrel) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
+    sd_status rc = SD_OK;
     if (integ == SD_INT_EULER) {
         double Eold = INFINITY;
         for (;;) {
-            int r = sd_swimmer_velocity(sw, vrel, U, NULL, NULL);
-            if (r) { snprintf(err, errlen, r == 2 ? "beads overlap under the printed mobility" : "energy not finite (blow-up)"); rc = 1; break; }
+            if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) {
+                /* (a finite energy: the mobility refused the positions) */
+                const int finite = isfinite(sd_model_energy(sw->md, sw->xr, NULL, NULL));
+                snprintf(err, errlen, finite ? "beads overlap under the printed mobility" : "energy not finite (blow-up)");
+                rc = SD_ERROR;
+                break;
+            }
             if (obs) obs(ctx, sw, info->t, vrel, U);
             double E = sd_model_energy(sw->md, sw->xr, NULL, NULL), fs = force_sum(sw);
             info->force_sum = fs;
-            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces after %ld steps (blow-up)", info->steps); rc = 1; break; }
+            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces after %ld steps (blow-up)", info->steps); rc = SD_ERROR; break; }
             if (fs < force_tol) break;
             if (E > Eold * (1 + 1e-12) + 1e-18) {
                 snprintf(err, errlen, "energy rose from %.10g to %.10g in explicit Euler step %ld (dt = %g beyond the stability limit; "
                          "reduce swim.dt or use swim.integrator = \"rkf45\")", Eold, E, info->steps, dt);
-                rc = 1;
+                rc = SD_ERROR;
                 break;
             }
             Eold = E;
-            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_DYN_NOT_RELAXED; break; }
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_NOT_CONVERGED; break; }
             double vmax = 0;
             for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
             for (int c = 0; c < 3; c++) vmax = fmax(vmax, fabs(U[c]));
             if (vmax * dt > lmax) {
                 snprintf(err, errlen, "time step too large: a bead would move %.3g > l0/4 in one step (dt = %g)", vmax * dt, dt);
-                rc = 1;
+                rc = SD_ERROR;
                 break;
             }
             for (int k = 0; k < sw->nF; k++) for (int c = 0; c < 3; c++) sw->xr[3 * sw->F[k] + c] += dt * vrel[3 * sw->F[k] + c];
@@ -310,26 +315,26 @@ int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, do
         gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, dim);
         gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(rk_tol, 0.0);
         gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(dim);
-        if (!y || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = 1; }
+        if (!y || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; }
         for (int k = 0; !rc && k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
         if (!rc) memcpy(y + 3 * sw->nF, sw->Z, 3 * sizeof(double));
         double t = 0, h = dt;
         while (!rc) {
             unpack(sw, y);
-            if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = 1; break; }
+            if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = SD_ERROR; break; }
             if (obs) obs(ctx, sw, t, vrel, U);
             double fs = force_sum(sw);
             info->force_sum = fs;
-            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces (blow-up)"); rc = 1; break; }
+            if (!isfinite(fs)) { snprintf(err, errlen, "non-finite forces (blow-up)"); rc = SD_ERROR; break; }
             if (fs < force_tol) break;
-            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_DYN_NOT_RELAXED; break; }
+            if (info->steps >= max_steps) { snprintf(err, errlen, "not relaxed after %ld steps (sum |f| = %.3g > %.3g)", max_steps, fs, force_tol); rc = SD_NOT_CONVERGED; break; }
             /* one adaptive step, its length bounded so no bead jumps by more than l0/4 */
             double vmax = 1e-300;
             for (int k = 0; k < n3; k++) vmax = fmax(vmax, fabs(vrel[k]));
             double hmax = lmax / vmax;
             if (h > hmax) h = hmax;
             int st = gsl_odeiv2_evolve_apply(ev, ctl, s, &sys, &t, t + hmax * 4, &h, y);
-            if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = 1; break; }
+            if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = SD_ERROR; break; }
             info->steps++;
         }
         if (!rc) unpack(sw, y);
@@ -383,7 +388,7 @@ done:
     return ratio;
 }
 
-int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
+sd_status sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen)
 {
     const size_t dim = 3 * (size_t)sw->nF + 3;
@@ -396,23 +401,23 @@ int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, dou
     gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(dim);
     ode_ctx c = {sw, vrel, 0, 1, T, alpha0, alpha1};
     gsl_odeiv2_system sys = {ode_rhs, NULL, dim, &c};
-    int rc = 0;
-    if (!y || !vrel || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    sd_status rc = SD_OK;
+    if (!y || !vrel || !s || !ctl || !ev) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; }
     for (int k = 0; !rc && k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     if (!rc) memcpy(y + 3 * sw->nF, sw->Z, 3 * sizeof(double));
     double t = 0, h = dt;
     while (!rc && t < T) {
-        if (info->steps >= max_steps) { snprintf(err, errlen, "driven interval not finished after %ld steps", max_steps); rc = 1; break; }
+        if (info->steps >= max_steps) { snprintf(err, errlen, "driven interval not finished after %ld steps", max_steps); rc = SD_NOT_CONVERGED; break; }
         /* bound the step so no bead jumps more than l0/4 */
         unpack(sw, y);
         sd_model_set_alpha(sw->md, alpha0 + (alpha1 - alpha0) * t / T);
         double U[3];
-        if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = 1; break; }
+        if (sd_swimmer_velocity(sw, vrel, U, NULL, NULL)) { snprintf(err, errlen, "energy not finite (blow-up)"); rc = SD_ERROR; break; }
         double vmax = 1e-300;
         for (int k = 0; k < 3 * sw->nv; k++) vmax = fmax(vmax, fabs(vrel[k]));
         if (h > lmax / vmax) h = lmax / vmax;
         int st = gsl_odeiv2_evolve_apply(ev, ctl, s, &sys, &t, T, &h, y);
-        if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = 1; break; }
+        if (st != GSL_SUCCESS || c.fail) { snprintf(err, errlen, "RKF45 step failed (GSL status %d): blow-up", st); rc = SD_ERROR; break; }
         info->steps++;
     }
     if (!rc) {
@@ -435,7 +440,7 @@ long sd_swimmer_products(const sd_swimmer *sw) { return sw->products; }
 const sd_stokes *sd_swimmer_stokes(const sd_swimmer *sw) { return &sw->st; }
 void sd_swimmer_set_products(sd_swimmer *sw, long n) { sw->products = n; }
 
-int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
+sd_status sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
 {
     const int nv = sw->nv, N = 3 * nv, nb3 = 3 * sw->nB, m = 3 * sw->nF, dim = m + 3;
     /* kept between calls (one per Jacobian of a BDF snap): the 3nv x 3nv matrix is 87 MB at paper
@@ -451,9 +456,9 @@ int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen)
         free(sw->map_M); free(sw->map_K); free(sw->map_MFB); free(sw->map_AU);
         sw->map_M = sw->map_K = sw->map_MFB = sw->map_AU = NULL;
         snprintf(err, errlen, "out of memory for the mobility map (%d beads)", nv);
-        return 1;
+        return SD_ERROR;
     }
-    int rc = 0;
+    sd_status rc = SD_OK;
     sd_swimmer_positions(sw, sw->xl);
     sd_stokes_matrix(&sw->st, nv, sw->xl, M); /* symmetric */
 #define GB(r) (3 * sw->B[(r) / 3] + (r) % 3)
@@ -699,7 +704,7 @@ static double min_area_ratio(const sd_mesh *m, const double *x, const double *A0
 
 /* During a snap, before the new state is known: whether the disk has fallen back into the state it
  * started from (SD_SNAP_DECAYED), or whether Newton from the current shape finds the new stable state
- * (1, x* in xstar, its lowest eigenvalue in info); else 0. Newton is tried once the forces are small
+ * (1, x* in xstar, its lowest eigenvalue in info); else 0 (neither yet). Newton is tried once the forces are small
  * and the shape is well away from where it started (else it would find the state it leaves); after a
  * failed try, only when the forces have fallen tenfold more (*next_try). The state found must be
  * stable and not the start; an unstable one is a stall (info, the last in xsad). */
@@ -716,16 +721,16 @@ static int look_for_new_state(sd_swimmer *sw, sd_branch *br, const double *xfrom
     sd_newton_info ni;
     info->newton_tries++;
     char e2[256] = "";
-    int r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
+    sd_status r = sd_branch_newton(br, sw->md->alpha, xn, newton_tol, 30, &ni, e2, sizeof e2);
     double lam = NAN, from = 0;
     for (int k = 0; k < n3; k++) from = fmax(from, fabs(xn[k] - xfrom[k]));
-    if (r == 0 && from > 2.0 * seed && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == 0 && lam > 0) {
+    if (r == SD_OK && from > 2.0 * seed && sd_branch_modes_current(br, xn, 1, &lam, NULL, e2, sizeof e2) == SD_OK && lam > 0) {
         info->lambda_new = lam;
         memcpy(xstar, xn, sizeof(double) * (size_t)n3);
         return 1;
     }
     *next_try = 0.1 * gn;
-    if (r == 0 && from > 2.0 * seed && lam <= 0) {
+    if (r == SD_OK && from > 2.0 * seed && lam <= 0) {
         /* a stall: an unstable equilibrium within Newton's reach of the path (a new one when farther
          * than twice the seed from the last) */
         double d = INFINITY;
@@ -762,7 +767,7 @@ static double arrival_time(const double *ht, const double *hx, long n, int nmax,
     return t_in; /* inside for every step kept (or the first step): its time */
 }
 
-int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
+sd_status sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
     const int n3 = 3 * sw->nv, m = 3 * sw->nF;
@@ -785,15 +790,16 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
     double *A0 = malloc(sizeof(double) * 2 * (size_t)mesh->nt); /* reference areas, then scratch */
     gsl_odeiv2_system sys = {snap_rhs, snap_jac, dim, &c};
     gsl_odeiv2_driver *d = NULL;
-    int rc = 0, have = 0;
+    sd_status rc = SD_OK;
+    int have = 0;
     /* the Jacobian's dense product and the BDF's LU factorisations (most of the snap's time) on the
      * run's threads, for a large system (with OpenMP's threads waiting passively: blaskernel.h) */
     const int blas_threads = dim >= SD_DENSE_LARGE_N && sw->st.nthreads > 1, blas0 = openblas_get_num_threads();
     if (blas_threads) openblas_set_num_threads(sw->st.nthreads);
-    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = 1; goto done; }
+    if (!c.h || !c.P || !c.H || !c.J || !c.vrel || !y || !xn || !xsad || !A0 || !hist_t || !hist_x) { snprintf(err, errlen, "out of memory for the snap (%d beads)", sw->nv); rc = SD_ERROR; goto done; }
     tri_areas2(mesh, mesh->x0, A0);
     d = bdf_driver(&sys, tol, sw->bdf_hold);
-    if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = 1; goto done; }
+    if (!d) { snprintf(err, errlen, "out of memory for the BDF integrator"); rc = SD_ERROR; goto done; }
     for (int k = 0; k < sw->nF; k++) memcpy(y + 3 * k, sw->xr + 3 * sw->F[k], 3 * sizeof(double));
     memcpy(y + m, sw->Z, 3 * sizeof(double));
     double t = 0, h = 1e-3, next_try = INFINITY, seed = 0;
@@ -804,14 +810,14 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
         if (info->steps >= max_steps) {
             snprintf(err, errlen, "the snap did not arrive within %ld BDF steps (t = %.4g eta R/k_out, %s)", max_steps, t,
                      have ? "the new state was found" : "no new stable state found yet");
-            rc = 1;
+            rc = SD_NOT_CONVERGED;
             break;
         }
         int st = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sys, &t, 1e12, &h, y);
         if (st != GSL_SUCCESS || c.fail) {
             snprintf(err, errlen, "BDF step failed at t = %.4g (GSL status %d%s%s): blow-up or a state the energy refuses", t, st,
                      c.err[0] ? ": " : "", c.err);
-            rc = 1;
+            rc = SD_ERROR;
             break;
         }
         info->steps++;
@@ -831,17 +837,17 @@ int sd_swimmer_snap(sd_swimmer *sw, sd_branch *br, double tol, const double *xfr
             else
                 snprintf(err, errlen, "the snap came to rest %.3g R from where it started, within 2 swim.seed_amp = %.3g R of it, so no new "
                          "state was accepted: the seed is not small against the snap; lower swim.seed_amp", away, 2.0 * seed);
-            rc = 1;
+            rc = SD_NOT_CONVERGED;
             break;
         }
         for (size_t k = 0; k < dim; k++)
-            if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = 1; goto done; }
+            if (!isfinite(y[k])) { snprintf(err, errlen, "non-finite state in the snap (blow-up) at t = %.4g", t); rc = SD_ERROR; goto done; }
         int tq = -1;
         double ar = min_area_ratio(mesh, sw->xr, A0, A0 + mesh->nt, &tq);
         if (ar < 1e-3) {
             snprintf(err, errlen, "the mesh folds over at t = %.4g eta R/k_out of the snap: triangle %d has shrunk to %.1e of its reference area "
                      "(BDF step %.1e); the discrete bending energy is singular there and this snap cannot be followed on this mesh", t, tq, ar, h);
-            rc = 1;
+            rc = SD_MESH_FOLDED;
             goto done;
         }
         if (obs) { double U[3]; if (!sd_swimmer_velocity(sw, c.vrel, U, NULL, NULL)) obs(ctx, sw, t, c.vrel, U); }
@@ -927,7 +933,7 @@ sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double
     return b;
 }
 
-int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen)
+sd_status sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen)
 {
     sd_swimmer *sw = b->c.sw;
     const sd_mesh *mesh = sw->md->mesh;
@@ -937,10 +943,10 @@ int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_
     if (st != GSL_SUCCESS || b->c.fail) {
         snprintf(err, errlen, "BDF step failed at t = %.6g eta R/k_out (GSL status %d%s%s): blow-up or a state the energy refuses", b->t, st,
                  b->c.err[0] ? ": " : "", b->c.err);
-        return 1;
+        return SD_ERROR;
     }
     for (size_t k = 0; k < dim; k++)
-        if (!isfinite(b->y[k])) { snprintf(err, errlen, "non-finite state in the BDF integration (blow-up) at t = %.6g eta R/k_out", b->t); return 1; }
+        if (!isfinite(b->y[k])) { snprintf(err, errlen, "non-finite state in the BDF integration (blow-up) at t = %.6g eta R/k_out", b->t); return SD_ERROR; }
     unpack(sw, b->y);
     if (b->c.af) sd_model_set_alpha(sw->md, b->c.af(b->t, b->c.actx));
     int tq = -1;
@@ -948,12 +954,12 @@ int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_
     if (ar < 1e-3) {
         snprintf(err, errlen, "the mesh folds over at t = %.6g eta R/k_out: triangle %d has shrunk to %.1e of its reference area; the discrete "
                  "bending energy is singular there and this motion cannot be followed on this mesh", b->t, tq, ar);
-        return 1;
+        return SD_MESH_FOLDED;
     }
     b->steps++;
     *t = b->t;
     if (hstep) *hstep = b->t - t_before;
-    return 0;
+    return SD_OK;
 }
 
 long sd_bdf_jacobians(const sd_bdf *b) { return b->c.jac; }

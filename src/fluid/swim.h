@@ -20,6 +20,7 @@
 #include "energy.h"
 #include "stokes.h"
 #include "progress.h"
+#include "status.h"
 
 typedef struct sd_swimmer sd_swimmer;
 
@@ -35,9 +36,9 @@ void sd_swimmer_free(sd_swimmer *sw);
 
 /* Velocities at the current state: vrel (3 nv; zero on frame beads) and U (3). Also the bead
  * forces used (3 nv, frame beads get lambda) and the largest violation of the frame constraint
- * |v_b - U| (for tests). Returns 0, or non-zero if the energy is not finite or beads overlap
- * under the printed mobility. */
-int sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err);
+ * |v_b - U| (for tests). Returns SD_OK, or SD_ERROR if the energy is not finite or (the energy
+ * finite) beads overlap under the printed mobility. */
+sd_status sd_swimmer_velocity(sd_swimmer *sw, double *vrel, double *U, double *f_all, double *cons_err);
 
 typedef struct {
     double t;          /* hydrodynamic time spent [eta R / k_out] */
@@ -48,38 +49,37 @@ typedef struct {
     double worst_g;    /* and their largest residual |grad E| */
 } sd_relax_dyn_info;
 
-/* What the relaxation returns besides 0: a failure (blow-up, a state the energy refuses) or the
- * force threshold not reached within max_steps (the state is then wherever the dynamics got to). */
-enum { SD_DYN_FAILED = 1, SD_DYN_NOT_RELAXED = 2 };
-
 /* Run the overdamped dynamics until sum_i |f_i| < force_tol (free beads), at most max_steps.
  * Euler uses the fixed step dt; RKF45 adapts its step to the error tolerance rk_tol (dt = first
- * step). Detects blow-up (non-finite state, displacement per step above l0/4, energy rising under
- * Euler) and returns SD_DYN_FAILED, or SD_DYN_NOT_RELAXED after max_steps, with a message in err. */
-int sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+ * step). Returns SD_OK (relaxed); SD_ERROR on a blow-up (non-finite state, displacement per step
+ * above l0/4, energy rising under Euler), a state the energy or the mobility refuses, or no memory;
+ * SD_NOT_CONVERGED after max_steps (the state is then wherever the dynamics got to); a message in
+ * err. */
+sd_status sd_swimmer_relax(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen);
 
 /* The same, calling obs(ctx, sw, t, vrel, U) at every integrator step (t the hydrodynamic time
  * since the start, vrel and U the velocities of the current state, as sd_swimmer_velocity). */
 typedef void (*sd_relax_observer)(void *ctx, const sd_swimmer *sw, double t, const double *vrel, const double *U);
-int sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
+sd_status sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double dt, double rk_tol, double force_tol, long max_steps,
                               sd_relax_dyn_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 
 /* Quasi-static step: move the co-moving shape to xr_new (frame beads unchanged) along the straight
  * line from the current shape, and translate the swimmer as force-freeness demands:
  *     dZ = -S^-1 1^T M^-1 dx,  S = 1^T M^-1 1,
  * with M assembled at the midpoint of each of nsub equal sub-steps (midpoint rule, error
- * O(|dx|^3) per sub-step). Returns 0, or non-zero if M is not positive definite. The CoM moves
+ * O(|dx|^3) per sub-step). Returns SD_OK, or SD_ERROR if M is not positive definite. The CoM moves
  * by the mean of dx plus dZ. */
-int sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen);
+sd_status sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen);
 /* The co-moving positions (3 nv, frame beads at their reference positions); writable. */
 double *sd_swimmer_shape(sd_swimmer *sw);
 
 /* Driven dynamics: integrate from time 0 to T with alpha changing linearly from alpha0 to alpha1
  * during the interval (RKF45 with absolute tolerance rk_tol, first step dt). The swelling
  * continues while the disk moves: the continuously driven mode, whose T_sw/tau_h -> infinity limit
- * is the quasi-static cycle. */
-int sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
+ * is the quasi-static cycle. Returns SD_OK, SD_NOT_CONVERGED (the interval not finished within
+ * max_steps) or SD_ERROR (a blow-up), with a message in err. */
+sd_status sd_swimmer_drive(sd_swimmer *sw, double T, double alpha0, double alpha1, double dt, double rk_tol, long max_steps,
                      sd_relax_dyn_info *info, char *err, size_t errlen);
 
 /* Zero-mean random kick of the free beads (|delta| <= dmax each, mean removed so the kick does not
@@ -102,8 +102,9 @@ void sd_swimmer_translate(sd_swimmer *sw, const double *d);
 /* The dense linear map from the free beads' forces f_F (3 nF) to the co-moving velocities of the
  * free beads and the frame's velocity at the current state: P = [Vrel; A_U], (3 nF + 3) x 3 nF,
  * column-major, as sd_swimmer_velocity computes them one force at a time (it is linear in f for
- * fixed positions). O(nv^2) to assemble M, O(nF^2 nB) for the frame solve. Returns 0, or non-zero. */
-int sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen);
+ * fixed positions). O(nv^2) to assemble M, O(nF^2 nB) for the frame solve. Returns SD_OK, or
+ * SD_ERROR (no memory). */
+sd_status sd_swimmer_mobility_map(sd_swimmer *sw, double *P, char *err, size_t errlen);
 /* The number of free beads (the co-moving state has 3 nF + 3 unknowns: free bead positions and Z). */
 int sd_swimmer_nfree(const sd_swimmer *sw);
 long sd_swimmer_products(const sd_swimmer *sw);
@@ -137,17 +138,18 @@ typedef struct {
  * |grad E| < newton_tol) into x* (3 nv, written to xstar); if x* is stable the integration goes on
  * until max |x - x*| < arrive_tol and the rest of the way is bridged by force-free kinematics. obs
  * (if not NULL) sees every accepted step; x* must be stable and farther from xfrom than twice the
- * seed. Returns 0; SD_SNAP_DECAYED if the seed decays (the forces vanish within a tenth of the seed of xfrom:
- * the state is stable to this seed, nothing snaps;
- * the shape is then wherever the dynamics left it); or another non-zero code with a message
- * (blow-up, no arrival within max_steps).
+ * seed. Returns SD_OK; SD_SNAP_DECAYED if the seed decays (the forces vanish within a tenth of the
+ * seed of xfrom: the state is stable to this seed, nothing snaps; the shape is then wherever the
+ * dynamics left it); SD_MESH_FOLDED if a triangle collapses (below 1e-3 of its reference area: the
+ * spring mesh folds over, the discrete bending energy is singular; the shape is the last accepted
+ * step's); SD_NOT_CONVERGED if the snap does not arrive within max_steps or comes to rest without
+ * arriving; SD_ERROR on a blow-up or a failed step; a message in err for each but SD_OK.
  * A path that passes close to an unstable equilibrium (a saddle: Newton from the path converges to a
  * state with lambda <= 0) counts in info->stalls: where the path leaves such a state is decided by
  * whatever perturbation it carries, down to rounding, so its outcome is not a function of the seed
  * alone (a seed that keeps a symmetry of the lattice runs into the saddles of that symmetry). */
 struct sd_branch;
-enum { SD_SNAP_DECAYED = 3 };
-int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
+sd_status sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const double *xfrom, double newton_tol, double arrive_tol,
                     long max_steps, double *xstar, sd_snap_info *info, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 
 /* Driven dynamics by BDF: the overdamped Stokesian dynamics of the swimmer with alpha a prescribed
@@ -156,8 +158,8 @@ int sd_swimmer_snap(sd_swimmer *sw, struct sd_branch *br, double tol, const doub
  * frame's position. Create from the swimmer's current state at time t0 (alpha is set to af(t0)).
  * sd_bdf_step takes one accepted step towards t1, never beyond it (so t1 is reached exactly), and
  * leaves the state in the swimmer and alpha in its model; *t is the time reached, *hstep the step.
- * Returns 0, or non-zero with a message (a failed step, a non-finite state, a triangle collapsing:
- * the mesh folding over). */
+ * Returns SD_OK; SD_MESH_FOLDED (a triangle collapsing: the mesh folding over) or SD_ERROR (a failed
+ * step, a non-finite state), with a message. */
 /* The BDF's step-size control (the snap's and the driven dynamics'): a step grows only when the error
  * allows a step at least hold times longer, else it is kept, so the factored iteration matrix is
  * reused (swim.bdf_hold, whose default is 3; 1: GSL's standard control, the step grows whenever it
@@ -166,7 +168,7 @@ void sd_swimmer_set_bdf_hold(sd_swimmer *sw, double hold);
 typedef double (*sd_alpha_of_t)(double t, const void *ctx);
 typedef struct sd_bdf sd_bdf;
 sd_bdf *sd_bdf_create(sd_swimmer *sw, sd_alpha_of_t af, const void *actx, double t0, double tol, char *err, size_t errlen);
-int sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen);
+sd_status sd_bdf_step(sd_bdf *b, double t1, double *t, double *hstep, char *err, size_t errlen);
 long sd_bdf_jacobians(const sd_bdf *b);
 long sd_bdf_step_changes(const sd_bdf *b); /* steps the control lengthened or retried shorter */
 long sd_bdf_steps(const sd_bdf *b);

@@ -22,6 +22,7 @@
 
 #include "energy.h"
 #include "stability.h"
+#include "status.h"
 
 typedef struct sd_branch sd_branch;
 
@@ -55,18 +56,18 @@ typedef struct {
 /* Newton at fixed alpha from x (updated): converged when |g|_2 < tol within maxit iterations.
  * Each step goes as far along the Newton direction as |g| falls (a backtracking line search from
  * the full step); the Hessian of the last point serves while each step reduces |g| tenfold, and is
- * recomputed at the iterate when it does not, or when it gives no descent. Returns 0 (converged),
- * 1 (not converged: no descent even with the iterate's own Hessian, or maxit reached; x is the
- * best iterate) or 2 (energy not finite, singular Hessian; message in err). On return the
- * workspace's Hessian is that of x (unless sd_branch_set_final_hessian turned it off). */
-int sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen);
+ * recomputed at the iterate when it does not, or when it gives no descent. Returns SD_OK
+ * (converged), SD_NOT_CONVERGED (no descent even with the iterate's own Hessian, or maxit reached;
+ * x is the best iterate) or SD_ERROR (energy not finite, singular Hessian; message in err). On
+ * return the workspace's Hessian is that of x (unless sd_branch_set_final_hessian turned it off). */
+sd_status sd_branch_newton(sd_branch *b, double alpha, double *x, double tol, int maxit, sd_newton_info *info, char *err, size_t errlen);
 
 /* g_alpha = dg/dalpha at fixed x (central difference, step 1e-6), free coordinates only. */
 void sd_branch_galpha(sd_branch *b, double alpha, const double *x, double *ga);
 
 /* The natural tangent dx/dalpha at the equilibrium x, with the workspace's current Hessian (call
- * after sd_branch_newton at the same point). Returns 0, or non-zero (singular H). */
-int sd_branch_tangent(sd_branch *b, double alpha, const double *x, double *t, char *err, size_t errlen);
+ * after sd_branch_newton at the same point). Returns SD_OK, or SD_ERROR (singular H). */
+sd_status sd_branch_tangent(sd_branch *b, double alpha, const double *x, double *t, char *err, size_t errlen);
 
 /* A point of a branch: alpha, x (3 nv), the unit tangent (tx 3 nv, ta) in the metric, oriented
  * along the direction of travel. The arrays are the caller's. */
@@ -77,37 +78,37 @@ typedef struct {
 
 /* The unit tangent at the equilibrium p (the workspace's Hessian must be that of p->x), oriented
  * so that its alpha component has the sign of dir (dir = +1 or -1) when dir != 0, else so that it
- * agrees with prev's (prev must not be NULL then). Returns 0, or non-zero. */
-int sd_branch_orient(sd_branch *b, sd_bpoint *p, const sd_bpoint *prev, int dir, char *err, size_t errlen);
+ * agrees with prev's (prev must not be NULL then). Returns SD_OK, or SD_ERROR. */
+sd_status sd_branch_orient(sd_branch *b, sd_bpoint *p, const sd_bpoint *prev, int dir, char *err, size_t errlen);
 
 /* One pseudo-arclength step of length ds from p to q (q's arrays are filled; q may not alias p):
  * tangent predictor, chord-Newton corrector on the bordered system to |g|_2 < tol, each step
  * globalised by the line search on |(g, N)| as in sd_branch_newton (the Hessian is refreshed when
  * the residual does not fall tenfold per iteration or gives no descent), and q's unit tangent
- * oriented along p's. Returns 0, 1 (not converged: try a smaller ds), 2 (error). On return the workspace's
- * Hessian is that of q. */
-int sd_branch_arc_step(sd_branch *b, const sd_bpoint *p, double ds, sd_bpoint *q, double tol, sd_newton_info *info,
-                       char *err, size_t errlen);
+ * oriented along p's. Returns SD_OK, SD_NOT_CONVERGED (try a smaller ds) or SD_ERROR. On return the
+ * workspace's Hessian is that of q. */
+sd_status sd_branch_arc_step(sd_branch *b, const sd_bpoint *p, double ds, sd_bpoint *q, double tol, sd_newton_info *info,
+                             char *err, size_t errlen);
 
-/* Compute (and factor) the workspace's Hessian at x. Returns 0, or non-zero. */
-int sd_branch_hessian(sd_branch *b, double alpha, const double *x, char *err, size_t errlen);
+/* Compute (and factor) the workspace's Hessian at x. Returns SD_OK, or SD_ERROR. */
+sd_status sd_branch_hessian(sd_branch *b, double alpha, const double *x, char *err, size_t errlen);
 
 /* The cosine of the angle between the unit tangents of p and q, in the metric. */
 double sd_branch_tangent_cos(const sd_branch *b, const sd_bpoint *p, const sd_bpoint *q);
 
 /* The nev lowest eigenvalues (ascending) of the Hessian at x, and optionally their eigenvectors
- * (nev x 3 nv). Computes the Hessian at x. Returns 0, or non-zero. */
-int sd_branch_modes(sd_branch *b, double alpha, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+ * (nev x 3 nv). Computes the Hessian at x. Returns SD_OK, or SD_ERROR. */
+sd_status sd_branch_modes(sd_branch *b, double alpha, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
 
 /* The same with the workspace's current Hessian (no recomputation). */
-int sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+sd_status sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
 
 /* Locate a fold between p (before, ta of the direction of travel) and the step ds_hi that passed it
  * (the tangent's alpha component changed sign): bisection on the step length from p until the
- * alpha of two bracketing points agree to alpha_tol. q receives the fold point. Returns 0, or
- * non-zero. */
-int sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q, double tol, double alpha_tol,
-                   char *err, size_t errlen);
+ * alpha of two bracketing points agree to alpha_tol. q receives the fold point. Returns SD_OK, or
+ * the failed arc step's SD_NOT_CONVERGED or SD_ERROR. */
+sd_status sd_branch_fold(sd_branch *b, const sd_bpoint *p, double ds_hi, sd_bpoint *q, double tol, double alpha_tol,
+                         char *err, size_t errlen);
 
 /* How sd_branch_follow_step treats a turn of the tangent at a fold (its alpha component changes sign
  * within one step): refuse it like any sharp turn, accept it once the step is below 1e-3 ds when the
@@ -127,9 +128,10 @@ double sd_branch_turn_cos(double n);
  * halved (the Hessian recomputed at p) while the corrector does not converge or the tangent turns by
  * more than acos(cmin) (unless fold_turn accepts a fold's turn), down to 1e-6 ds. *h is the length
  * taken, *info the last arc step's corrector; Newton iterations and Hessians are added to *newton_it
- * and *hessians. Returns 0, or the last arc step's code (1: not converged, 2: error; message in err). */
-int sd_branch_follow_step(sd_branch *b, const sd_bpoint *p, double *h, double ds, double cmin, sd_fold_turn fold_turn, sd_bpoint *q,
-                          double tol, sd_newton_info *info, long *newton_it, long *hessians, char *err, size_t errlen);
+ * and *hessians. Returns SD_OK, or SD_NOT_CONVERGED (the step shrank below 1e-6 ds) or SD_ERROR
+ * (message in err). */
+sd_status sd_branch_follow_step(sd_branch *b, const sd_bpoint *p, double *h, double ds, double cmin, sd_fold_turn fold_turn, sd_bpoint *q,
+                                double tol, sd_newton_info *info, long *newton_it, long *hessians, char *err, size_t errlen);
 
 /* The flat branch: the in-plane equilibria x*(alpha) (z = 0, an exact solution by mirror symmetry)
  * of a disk, followed in alpha by the tangent predictor x + (alpha - alpha_prev) t and Newton with z
@@ -152,13 +154,15 @@ typedef struct {
  * from the predictor, the step is halved (down to 1/64), and where that fails too the flat branch
  * is followed by pseudo-arclength steps with z held, which reach alpha or stop at a fold of the
  * in-plane problem (f->err then names the fold and the mesh's most compressed triangle there).
- * Returns 0, or non-zero (f->err). */
-int sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam);
+ * Returns SD_OK; SD_FOLD (that fold of the in-plane problem: no flat state at alpha); or
+ * SD_NOT_CONVERGED or SD_ERROR (f->err). */
+sd_status sd_flat_branch_at(sd_flat_branch *f, double alpha_prev, double alpha, double *x, double *lam);
 
 /* The root of lambda_min(alpha) of the flat state in (a_lo, a_hi) (either order; x_lo the flat state
  * at a_lo) by Brent's method to 1e-11. With x_root, the flat state at the root itself is left there
- * (and the full workspace's Hessian is its). what names the point in a message. Returns 0, or
- * non-zero (f->err). */
-int sd_flat_branch_root(sd_flat_branch *f, double a_lo, double a_hi, const double *x_lo, const char *what, double *ac, double *x_root);
+ * (and the full workspace's Hessian is its). what names the point in a message. Returns SD_OK, or
+ * the code of the flat state that failed (sd_flat_branch_at), SD_ERROR where lambda_min does not
+ * change sign in the interval (f->err). */
+sd_status sd_flat_branch_root(sd_flat_branch *f, double a_lo, double a_hi, const double *x_lo, const char *what, double *ac, double *x_root);
 
 #endif

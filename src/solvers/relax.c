@@ -43,12 +43,11 @@ static int progress(void *p, const lbfgsfloatval_t *v, const lbfgsfloatval_t *gv
     return gnorm < c->tol; /* non-zero stops the minimiser: our convergence test */
 }
 
-const char *sd_relax_status_name(sd_relax_status s)
+const char *sd_relax_stop_name(const sd_relax_info *info)
 {
-    switch (s) {
-    case SD_RELAX_CONVERGED: return "converged";
-    case SD_RELAX_MAXITER: return "max_iter reached";
-    case SD_RELAX_NOPROGRESS: return "rounding limit";
+    switch (info->status) {
+    case SD_OK: return "converged";
+    case SD_NOT_CONVERGED: return info->rounding ? "rounding limit" : "max_iter reached";
     default: return "error";
     }
 }
@@ -63,8 +62,7 @@ static double gnorm_free(const ctx_t *c, const double *x, int n3, const int *fix
     return sqrt(s);
 }
 
-sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double grad_tol, int max_iter,
-                         sd_relax_info *info)
+sd_status sd_relax(const sd_model *md, double *x, const int *fixed, double grad_tol, int max_iter, sd_relax_info *info)
 {
     const int n3 = 3 * md->mesh->nv;
     sd_relax_info dummy;
@@ -80,17 +78,18 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
     }
     if (!g || !v || (fixed && !map)) {
         free(g); free(map); lbfgs_free(v);
-        return info->status = SD_RELAX_ERROR;
+        return info->status = SD_ERROR;
     }
     for (int k = 0; k < nf; k++) v[k] = x[map ? map[k] : k];
     ctx_t c = {md, x, g, map, grad_tol, 0, 0, 0, INFINITY};
     double E; /* the energy at x, from each gnorm_free */
     c.gnorm = gnorm_free(&c, x, n3, fixed, &E);
-    sd_relax_status st;
+    sd_status st;
+    int rounding = 0;
     if (!isfinite(c.gnorm)) {
-        st = SD_RELAX_ERROR;
+        st = SD_ERROR;
     } else if (c.gnorm < grad_tol || nf == 0) {
-        st = SD_RELAX_CONVERGED;
+        st = SD_OK;
     } else {
         lbfgs_parameter_t par;
         lbfgs_parameter_init(&par);
@@ -112,15 +111,17 @@ sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double
             for (int k = 0; k < nf; k++) x[map ? map[k] : k] = v[k];
             c.gnorm = gnorm_free(&c, x, n3, fixed, &E);
             c.iter0 = c.iter;
-            if (c.gnorm < grad_tol) st = SD_RELAX_CONVERGED;
-            else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_RELAX_MAXITER;
-            else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_RELAX_ERROR;
-            else st = SD_RELAX_NOPROGRESS;
-            if (st != SD_RELAX_NOPROGRESS || attempt >= 20 || !(E < f_prev)) break;
+            rounding = 0;
+            if (c.gnorm < grad_tol) st = SD_OK;
+            else if (rc == LBFGSERR_MAXIMUMITERATION) st = SD_NOT_CONVERGED;
+            else if (!isfinite(c.gnorm) || rc == LBFGSERR_OUTOFMEMORY || rc == LBFGSERR_INVALID_N) st = SD_ERROR;
+            else { st = SD_NOT_CONVERGED; rounding = 1; }
+            if (!rounding || attempt >= 20 || !(E < f_prev)) break;
             f_prev = E;
         }
     }
     info->status = st;
+    info->rounding = rounding;
     info->iter = c.iter;
     info->nfev = c.nfev;
     info->gnorm = c.gnorm;

@@ -14,11 +14,11 @@
 #include <gsl/gsl_rng.h>
 
 #include "energy.h"
-
-typedef enum { SD_RELAX_CONVERGED = 0, SD_RELAX_MAXITER = 1, SD_RELAX_NOPROGRESS = 2, SD_RELAX_ERROR = 3 } sd_relax_status;
+#include "status.h"
 
 typedef struct {
-    sd_relax_status status;
+    sd_status status;  /* SD_OK (converged), SD_NOT_CONVERGED (max_iter, or the rounding limit) or SD_ERROR */
+    int rounding;      /* 1: SD_NOT_CONVERGED at the rounding limit (the line search no longer lowers the energy) */
     int iter;        /* iterations taken */
     long nfev;       /* energy + gradient evaluations */
     double gnorm;    /* final |grad E|_2 over free coordinates */
@@ -26,14 +26,16 @@ typedef struct {
 } sd_relax_info;
 
 /* Minimise the model energy from x (3*nv, updated in place). fixed: NULL or 3*nv flags of
- * coordinates held fixed. Returns the status (also in info). */
-sd_relax_status sd_relax(const sd_model *md, double *x, const int *fixed, double grad_tol, int max_iter,
-                         sd_relax_info *info);
+ * coordinates held fixed. Returns SD_OK (|grad E| < grad_tol), SD_NOT_CONVERGED (max_iter reached,
+ * or the rounding limit: info->rounding) or SD_ERROR (energy not finite, out of memory); also in
+ * info->status. */
+sd_status sd_relax(const sd_model *md, double *x, const int *fixed, double grad_tol, int max_iter, sd_relax_info *info);
 
 /* Random kick: every free vertex moves by a vector drawn uniformly from the ball |delta| <= delta_max. */
 void sd_kick(double *x, int nv, double delta_max, gsl_rng *rng, const int *fixed);
 
-const char *sd_relax_status_name(sd_relax_status s);
+/* How the minimisation stopped, for messages: "converged", "max_iter reached", "rounding limit" or "error". */
+const char *sd_relax_stop_name(const sd_relax_info *info);
 
 /* The rounding floor of a minimisation: the |grad E| below which a line search on the energy
  * cannot tell a decrease from rounding,

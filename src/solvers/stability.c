@@ -159,7 +159,7 @@ static inline void band_add(sd_hess *h, int r, int s, double val)
     h->ab[(size_t)(r - s) + (size_t)s * (size_t)h->ldab] += val;
 }
 
-int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step)
+sd_status sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step)
 {
     return sd_hess_compute_held(h, md, x, fd_step, md->fixed);
 }
@@ -313,7 +313,7 @@ static int compute_local(sd_hess *h, const sd_model *md, const double *x, double
 
 void sd_hess_set_method(sd_hess *h, sd_hess_method method) { h->method = method; }
 
-int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
+sd_status sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed)
 {
     const sd_mesh *m = h->m;
     const int coloured = h->method == SD_HESS_COLOURED;
@@ -322,7 +322,7 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
     h->lu_ok = 0;
     h->nfev = 0;
     int bad = coloured ? compute_coloured(h, md, x, step, fixed) : compute_local(h, md, x, step, fixed);
-    if (bad) return 1;
+    if (bad) return SD_ERROR;
     /* Coordinates held by the frame are not degrees of freedom: their rows and columns stay zero
      * and a diagonal far above the spectrum keeps them out of the lowest eigenvalues. */
     h->has_fixed = fixed != NULL;
@@ -335,7 +335,7 @@ int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double
             for (int d = 0; d < 3; d++)
                 if (fixed[3 * v + d]) h->ab[(size_t)bidx(h, v, d) * (size_t)h->ldab] = 10.0 * dmax + 1.0;
     }
-    return 0;
+    return SD_OK;
 }
 
 double sd_hess_get(const sd_hess *h, int i, int j)
@@ -514,27 +514,27 @@ static int place_shift(sd_hess *h, double *sigma_out, char *err, size_t errlen)
     return 0;
 }
 
-int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen)
+sd_status sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen)
 {
     const int n = h->n;
     double sigma;
-    if (place_shift(h, &sigma, err, errlen)) return 1;
+    if (place_shift(h, &sigma, err, errlen)) return SD_ERROR;
     double mu, *Q = NULL;
-    int rc = 0;
+    sd_status rc = SD_OK;
     if (h->has_fixed && !h->rigid && lambda_nonrigid) {
         /* a clamped disk has no rigid modes: both numbers are the lowest eigenvalue */
         double l;
 #pragma omp critical(sd_arpack)
-        rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen);
+        rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen) ? SD_ERROR : SD_OK;
         if (rc) return rc;
         l = sigma + 1.0 / mu;
         if (lambda_min) *lambda_min = l;
         *lambda_nonrigid = l;
-        return 0;
+        return SD_OK;
     }
     if (lambda_nonrigid) {
         Q = malloc(sizeof(double) * 6 * (size_t)n);
-        if (!Q) { snprintf(err, errlen, "out of memory"); return 1; }
+        if (!Q) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
         rigid_basis(h, x, Q);
     }
     /* ARPACK keeps its state in Fortran SAVE variables: it is not re-entrant, so threads
@@ -542,11 +542,11 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
 #pragma omp critical(sd_arpack)
     {
         if (lambda_min) {
-            rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen);
+            rc = arpack_top(h, NULL, 2, 1, &mu, NULL, err, errlen) ? SD_ERROR : SD_OK;
             if (!rc) *lambda_min = sigma + 1.0 / mu;
         }
         if (!rc && lambda_nonrigid) {
-            rc = arpack_top(h, Q, 2, 1, &mu, NULL, err, errlen);
+            rc = arpack_top(h, Q, 2, 1, &mu, NULL, err, errlen) ? SD_ERROR : SD_OK;
             if (!rc) *lambda_nonrigid = sigma + 1.0 / mu;
         }
     }
@@ -554,17 +554,17 @@ int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lamb
     return rc;
 }
 
-int sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen)
+sd_status sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen)
 {
     const int n = h->n;
     double sigma, *mu = malloc(sizeof(double) * (size_t)nev), *Z = vec ? malloc(sizeof(double) * (size_t)n * (size_t)nev) : NULL;
     double *Q = h->rigid ? malloc(sizeof(double) * 6 * (size_t)n) : NULL;
-    int rc = 0;
-    if (!mu || (vec && !Z) || (h->rigid && !Q)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
-    if (place_shift(h, &sigma, err, errlen)) { rc = 1; goto done; }
+    sd_status rc = SD_OK;
+    if (!mu || (vec && !Z) || (h->rigid && !Q)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    if (place_shift(h, &sigma, err, errlen)) { rc = SD_ERROR; goto done; }
     if (Q) rigid_basis(h, x, Q);
 #pragma omp critical(sd_arpack)
-    rc = arpack_top(h, Q, nev + 1 > 2 ? nev + 1 : 2, nev, mu, Z, err, errlen);
+    rc = arpack_top(h, Q, nev + 1 > 2 ? nev + 1 : 2, nev, mu, Z, err, errlen) ? SD_ERROR : SD_OK;
     if (rc) goto done;
     for (int k = 0; k < nev; k++) {
         lambda[k] = sigma + 1.0 / mu[k];
@@ -581,13 +581,13 @@ done:
     return rc;
 }
 
-int sd_hess_factor(sd_hess *h, char *err, size_t errlen)
+sd_status sd_hess_factor(sd_hess *h, char *err, size_t errlen)
 {
     const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1;
     if (!h->lu) {
         h->lu = malloc(sizeof(double) * (size_t)ldlu * (size_t)n);
         h->ipiv = malloc(sizeof(int) * (size_t)n);
-        if (!h->lu || !h->ipiv) { free(h->lu); free(h->ipiv); h->lu = NULL; h->ipiv = NULL; snprintf(err, errlen, "out of memory"); return 1; }
+        if (!h->lu || !h->ipiv) { free(h->lu); free(h->ipiv); h->lu = NULL; h->ipiv = NULL; snprintf(err, errlen, "out of memory"); return SD_ERROR; }
     }
     /* general band storage: A(i, j) at row kl + ku + i - j of column j (kl = ku = kd), the top kd
      * rows left for the fill-in of partial pivoting */
@@ -600,15 +600,15 @@ int sd_hess_factor(sd_hess *h, char *err, size_t errlen)
         }
     int info;
     dgbtrf_(&n, &n, &kd, &kd, h->lu, &ldlu, h->ipiv, &info);
-    if (info != 0) { snprintf(err, errlen, "the Hessian is singular (banded LU, LAPACK info %d)", info); return 1; }
+    if (info != 0) { snprintf(err, errlen, "the Hessian is singular (banded LU, LAPACK info %d)", info); return SD_ERROR; }
     h->lu_ok = 1;
-    return 0;
+    return SD_OK;
 }
 
-int sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen)
+sd_status sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen)
 {
     const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1;
-    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return 1;
+    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return SD_ERROR;
     double s = 0;
     int sg = 1;
     for (int j = 0; j < n; j++) {
@@ -623,13 +623,13 @@ int sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errl
             if (h->held[3 * v + c]) s -= log(h->ab[(size_t)bidx(h, v, c) * (size_t)h->ldab]);
     *logabs = s;
     *sign = sg;
-    return 0;
+    return SD_OK;
 }
 
-int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen)
+sd_status sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen)
 {
     const int n = h->n, kd = h->kd, ldlu = 3 * kd + 1, one = 1;
-    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return 1;
+    if (!h->lu_ok && sd_hess_factor(h, err, errlen)) return SD_ERROR;
     double *w = h->xw;
     for (int v = 0; v < h->m->nv; v++)
         for (int c = 0; c < 3; c++) w[bidx(h, v, c)] = h->held[3 * v + c] ? 0.0 : b[3 * v + c];
@@ -638,8 +638,8 @@ int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen)
     for (int v = 0; v < h->m->nv; v++)
         for (int c = 0; c < 3; c++) b[3 * v + c] = h->held[3 * v + c] ? 0.0 : w[bidx(h, v, c)];
     for (int k = 0; k < n; k++)
-        if (!isfinite(b[k])) { snprintf(err, errlen, "the Hessian solve gave a non-finite result"); return 1; }
-    return 0;
+        if (!isfinite(b[k])) { snprintf(err, errlen, "the Hessian solve gave a non-finite result"); return SD_ERROR; }
+    return SD_OK;
 }
 
 void sd_hess_apply(const sd_hess *h, const double *x, double *y)

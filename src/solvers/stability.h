@@ -25,6 +25,7 @@
 #define SD_STABILITY_H
 
 #include "energy.h"
+#include "status.h"
 
 typedef struct sd_hess sd_hess;
 
@@ -42,36 +43,37 @@ void sd_hess_set_method(sd_hess *h, sd_hess_method method);
 
 /* Hessian at x (the method set by sd_hess_set_method) with difference step fd_step [R_out] (0 = default
  * 1e-4 l0; the coloured method, which differences the attraction too, at most 3e-3 sigma), over the
- * coordinates not fixed by md->fixed. Returns 0, or non-zero if the energy
+ * coordinates not fixed by md->fixed. Returns SD_OK, or SD_ERROR if the energy
  * is not finite near x. */
-int sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
+sd_status sd_hess_compute(sd_hess *h, const sd_model *md, const double *x, double fd_step);
 
 /* The same with an explicit set of held coordinates (3 nv flags) instead of md->fixed; rigid modes
  * are still deflated by sd_hess_lowest when the model itself is free (md->fixed == NULL). */
-int sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed);
+sd_status sd_hess_compute_held(sd_hess *h, const sd_model *md, const double *x, double fd_step, const int *fixed);
 
 /* Lowest eigenvalues of the last computed Hessian at positions x: lambda_min (all modes) and
  * lambda_nonrigid (rigid translations/rotations excluded). Either pointer may be NULL.
- * Returns 0, or non-zero if ARPACK or LAPACK failed (message in err). */
-int sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen);
+ * Returns SD_OK, or SD_ERROR if ARPACK or LAPACK failed (message in err). */
+sd_status sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double *lambda_nonrigid, char *err, size_t errlen);
 
 /* The nev lowest eigenvalues (ascending) of the last computed Hessian, rigid modes deflated for a
  * free disk, and, if vec is not NULL, their unit eigenvectors (nev x 3 nv, original numbering,
- * held coordinates zero). Returns 0, or non-zero (message in err). */
-int sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+ * held coordinates zero). Returns SD_OK, or SD_ERROR (message in err). */
+sd_status sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
 
 /* Linear solves with the last Hessian over its free coordinates (banded LU with partial pivoting,
  * LAPACK dgbtrf/dgbtrs, so indefinite Hessians of unstable branches are fine): b (3 nv, original
  * numbering) is overwritten by H^-1 b, held coordinates zero. The factor is made once per Hessian
- * (sd_hess_factor, or the first solve). Return 0, or non-zero if H is singular. */
-int sd_hess_factor(sd_hess *h, char *err, size_t errlen);
-int sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen);
+ * (sd_hess_factor, or the first solve). Return SD_OK, or SD_ERROR if H is singular (or the solve
+ * not finite). */
+sd_status sd_hess_factor(sd_hess *h, char *err, size_t errlen);
+sd_status sd_hess_solve(sd_hess *h, double *b, char *err, size_t errlen);
 /* The determinant of the last Hessian over its free coordinates, det H = sign e^logabs, from the
  * banded LU (made if not yet): log |det| the sum of log |U_jj| less the held coordinates' diagonal,
  * sign from U's diagonal and the row exchanges (-1: an odd number of negative eigenvalues). The
- * ratio of two such determinants is the Kramers-Langer prefactor's. Returns 0, or non-zero
+ * ratio of two such determinants is the Kramers-Langer prefactor's. Returns SD_OK, or SD_ERROR
  * (singular: det = 0). */
-int sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen);
+sd_status sd_hess_logdet(sd_hess *h, double *logabs, int *sign, char *err, size_t errlen);
 /* y = H x over the free coordinates (held coordinates of y zero). */
 void sd_hess_apply(const sd_hess *h, const double *x, double *y);
 

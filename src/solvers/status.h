@@ -14,10 +14,12 @@ typedef enum {
     SD_FOLD = 2,          /* a fold of the followed branch was reached: no equilibrium beyond it nearby */
     SD_RANGE_END = 3,     /* the parameter's range ended before the sought point (e.g. stable up to alpha_max) */
     SD_MESH_FOLDED = 4,   /* a triangle of the mesh collapsed: the discrete model has no state beyond */
-    SD_ERROR = 5          /* a failure: out of memory, a library error, bad input (the message says which) */
+    SD_ERROR = 5,         /* a failure: out of memory, a library error, bad input (the message says which) */
+    SD_SNAP_DECAYED = 6   /* the seed of a snap decayed: the state is stable to it, nothing snapped */
 } sd_status;
 
-/* the outcome's name as recorded: "ok", "not_converged", "fold", "range_end", "mesh_folded", "error" */
+/* the outcome's name as recorded: "ok", "not_converged", "fold", "range_end", "mesh_folded", "error",
+ * "snap_decayed" */
 static inline const char *sd_status_name(sd_status s)
 {
     switch (s) {
@@ -27,6 +29,7 @@ static inline const char *sd_status_name(sd_status s)
     case SD_RANGE_END: return "range_end";
     case SD_MESH_FOLDED: return "mesh_folded";
     case SD_ERROR: return "error";
+    case SD_SNAP_DECAYED: return "snap_decayed";
     }
     return "error";
 }

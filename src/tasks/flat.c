@@ -35,7 +35,7 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
     if (md->fixed) for (int k = 0; k < 3 * m->nv; k++) fixed[k] |= md->fixed[k];
     sd_model_set_alpha(md, alpha);
     sd_relax_info info;
-    if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_RELAX_ERROR) {
+    if (sd_relax(md, x, fixed, grad_tol, max_iter, &info) == SD_ERROR) {
         snprintf(err, errlen, "in-plane relaxation failed at alpha = %.6g", alpha);
         rc = 1;
         goto done;
@@ -54,14 +54,14 @@ int sd_flat_lambda(sd_model *md, double alpha, double *x, double grad_tol, int m
     const double aref = 0.05 * m->l0 * m->l0; /* a near-equilateral triangle has ~0.43 l0^2 */
     /* (a stop at the line search's rounding limit is accepted up to |grad E| = 1e-6: tight tolerances
      * such as 1e-11 end there near 1e-8 on fine meshes, a collapsing lattice far above) */
-    const int stuck = info.status == SD_RELAX_MAXITER ? info.gnorm > 100.0 * grad_tol
-                      : info.status != SD_RELAX_CONVERGED && info.gnorm > fmax(100.0 * grad_tol, 1e-6);
+    const int maxiter = info.status == SD_NOT_CONVERGED && !info.rounding;
+    const int stuck = maxiter ? info.gnorm > 100.0 * grad_tol : info.status != SD_OK && info.gnorm > fmax(100.0 * grad_tol, 1e-6);
     if (stuck || amin < aref) {
         snprintf(err, errlen, "no flat state at alpha = %.6g: the in-plane relaxation stopped (%s) at |grad E| = %.3g "
-                 "(relax.grad_tol = %.3g) with smallest triangle area %.3g l0^2; %s", alpha, sd_relax_status_name(info.status),
+                 "(relax.grad_tol = %.3g) with smallest triangle area %.3g l0^2; %s", alpha, sd_relax_stop_name(&info),
                  info.gnorm, grad_tol, amin / (m->l0 * m->l0),
                  amin < aref ? "the compressed flat lattice is unstable in its plane before it buckles"
-                 : info.status == SD_RELAX_MAXITER ? "raise relax.max_iter" : "the minimiser cannot get closer in floating point");
+                 : maxiter ? "raise relax.max_iter" : "the minimiser cannot get closer in floating point");
         rc = 1;
         goto done;
     }

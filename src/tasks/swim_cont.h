@@ -23,20 +23,23 @@ typedef struct {
 } sd_swim_env;
 
 /* The cycles of the continuation protocol (swim.integrator = "continuation"): writes swim/, cycles/,
- * shapes_cycle1/ and the results. Returns 0, or non-zero with a message. */
-int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+ * shapes_cycle1/ and the results. Returns SD_OK; SD_MESH_FOLDED (a snap's mesh folded over: nothing
+ * written, the message in err); or another failure's code with a message. */
+sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 /* The cycles of the dynamic protocol (swim.integrator = "dynamic", task_swim_dyn.c): alpha(t) over the
  * period swim.T_sw, the whole cycle integrated by BDF from the scene's imperfection. Writes swim/,
- * cycles/, shapes_cycle1/, imperfection/ and the results. Returns 0, or non-zero with a message. */
-int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+ * cycles/, shapes_cycle1/, imperfection/ and the results. Returns SD_OK; SD_MESH_FOLDED (the mesh
+ * folded over during the integration: nothing written, the message in err); or another failure's
+ * code with a message. */
+sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 /* One Brownian trajectory at fixed alpha (swim.integrator = "brownian", task_swim_bd.c, src/fluid/brownian.h):
- * writes brownian/, brownian_modes/ and the results. Returns 0, or non-zero with a message. */
-int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+ * writes brownian/, brownian_modes/ and the results. Returns SD_OK, or SD_ERROR with a message. */
+sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 /* The Kramers-Langer rates across the band (swim.integrator = "kramers", task_swim_kl.c, src/fluid/kramers.h):
- * writes kramers/ and the results; no cycle. Returns 0, or non-zero with a message. */
-int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+ * writes kramers/ and the results; no cycle. Returns SD_OK, or SD_ERROR with a message. */
+sd_status sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
 #endif

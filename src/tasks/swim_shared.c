@@ -34,16 +34,16 @@ static void offset_obs(void *ctx, const sd_swimmer *sw, double t, const double *
     o->obs(o->ctx, sw, o->t0 + t, vrel, U);
 }
 
-int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+sd_status sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
                int *nsnap, sd_relax_observer obs, void *ctx, char *err, size_t errlen)
 {
     const int n3 = 3 * md->mesh->nv;
     memset(inf, 0, sizeof *inf);
     memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
     sd_relax_info ri;
-    if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_RELAX_ERROR) {
+    if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_ERROR) {
         snprintf(err, errlen, "minimisation failed (energy not finite)");
-        return 1;
+        return SD_ERROR;
     }
     if (ri.gnorm >= p->grad_tol) { inf->unconverged++; inf->worst_g = fmax(inf->worst_g, ri.gnorm); }
     double jump = 0;
@@ -62,10 +62,10 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
             sd_relax_dyn_info r1;
             /* the extra rounds get a budget of steps; running out of it ends the refinement, not the run */
             long budget = round == 0 ? p->max_steps : (p->max_steps < 20000 ? p->max_steps : 20000);
-            int r = sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, budget, &r1, obs ? offset_obs : NULL, &oo, err, errlen);
+            sd_status r = sd_swimmer_relax_observed(sw, SD_INT_RKF45, p->dt, p->rk_tol, tol, budget, &r1, obs ? offset_obs : NULL, &oo, err, errlen);
             inf->t += r1.t; inf->steps += r1.steps; inf->products += r1.products;
             if (r) {
-                if (round == 0 || r != SD_DYN_NOT_RELAXED) return 1;
+                if (round == 0 || r != SD_NOT_CONVERGED) return r;
                 err[0] = 0;
                 break;
             }
@@ -78,9 +78,9 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
             dprev = dist;
         }
         memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
-        if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_RELAX_ERROR) {
+        if (sd_relax(md, xnew, md->fixed, p->grad_tol, p->max_iter, &ri) == SD_ERROR) {
             snprintf(err, errlen, "minimisation after the snap failed");
-            return 1;
+            return SD_ERROR;
         }
         if (ri.gnorm >= p->grad_tol) { inf->unconverged++; inf->worst_g = fmax(inf->worst_g, ri.gnorm); }
         double rest = 0;
@@ -89,7 +89,7 @@ int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *x
          * dynamics is right, and the disk stays where it settled */
         if (p->snap_arrive && rest > p->snap_jump) {
             memcpy(xnew, sd_swimmer_shape(sw), sizeof(double) * n3);
-            return 0;
+            return SD_OK;
         }
         return sd_swimmer_shape_step(sw, xnew, 1 + (int)(rest / (0.2 * md->mesh->l0)), err, errlen);
     }
@@ -192,19 +192,19 @@ int sd_swim_write_series(sd_h5 *h, int ncol, const char *const *name, const char
     return rc;
 }
 
-int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd_cycler *C, double *cyc, double *xc, sd_cycles_info *I, char *err,
+sd_status sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd_cycler *C, double *cyc, double *xc, sd_cycles_info *I, char *err,
                    size_t errlen)
 {
     const int n3 = C->n3;
     double *xstart = I->xstart ? I->xstart : malloc(sizeof(double) * (size_t)n3);
-    if (!xstart) { snprintf(err, errlen, "out of memory"); return 1; }
+    if (!xstart) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
     const int cy0 = I->resume ? I->cycle : 0;
     if (!I->resume) {
         I->integrated = 0;
         I->periodic = -1;
         I->ret_first = I->ret_periodic = I->ret_last = NAN;
     }
-    int rc = 0;
+    sd_status rc = SD_OK;
     for (int cy = cy0; cy < p->cycles && !rc; cy++) {
         /* (a resumed cycle: its start is restored, and the protocol goes on where it was) */
         const int resumed = I->resume && cy == cy0;
@@ -217,7 +217,7 @@ int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd
             if (I->periodic >= 0 && p->periodic) {
                 /* the periodic stroke again: its rows, shifted by whole cycles and translated by its net */
                 const int pc = I->periodic, r0 = I->cstart[pc] + 1, r1 = I->cstart[pc + 1];
-                if (sd_columns_reserve(C->col, C->ncol, n0 + (r1 - r0 + 1), C->cap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; break; }
+                if (sd_columns_reserve(C->col, C->ncol, n0 + (r1 - r0 + 1), C->cap, 1024)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; break; }
                 for (int r = r0; r <= r1; r++) {
                     const int q = *C->n + (r - r0);
                     for (int k = 0; k < C->ncol; k++) C->col[k][q] = C->col[k][r];
@@ -235,7 +235,7 @@ int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd
             }
             memcpy(xstart, sd_swimmer_shape(sw), sizeof(double) * (size_t)n3);
         }
-        if (C->integrate(C->s, cy, &xc[cy], err, errlen)) { rc = 1; break; }
+        if ((rc = C->integrate(C->s, cy, &xc[cy], err, errlen))) break;
         I->integrated++;
         cyc[cy] = C->col[C->z_col][*C->n - 1] - I->z0;
         const double *xe = sd_swimmer_shape(sw);

@@ -22,8 +22,10 @@ double sd_swim_step_alpha(const sd_params *p, int k);
 /* One quasi-static alpha step of the swimming disk: the shape was xprev before the
  * kick; minimise; if some bead moves more than swim.snap_jump it is a snap, integrated by RKF45
  * (obs, if not NULL, sees every integrator step); otherwise force-free kinematics along the
- * straight path. xnew gets the new equilibrium. nsnap counts snaps. */
-int sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
+ * straight path. xnew gets the new equilibrium. nsnap counts snaps. Returns SD_OK, or the failure's
+ * code with a message in err: SD_ERROR (a minimisation's energy not finite, a failed kinematic
+ * step), or the snap's integration's (sd_swimmer_relax). */
+sd_status sd_qs_step(sd_swimmer *sw, sd_model *md, const sd_params *p, const double *xprev, double *xnew, sd_relax_dyn_info *inf,
                int *nsnap, sd_relax_observer obs, void *ctx, char *err, size_t errlen);
 
 /* Frames of the first cycle's snaps for movies and fig 1: lab-frame bead positions every
@@ -49,7 +51,7 @@ void sd_swim_vertex_fields(const sd_model *md, const double *xr, double *g, doub
  * with swim.periodic the later cycles are that stroke again, its rows translated by its net. */
 typedef struct {
     void *s;                     /* the protocol's state, for integrate */
-    int (*integrate)(void *s, int cy, double *xc, char *err, size_t errlen); /* 0, or non-zero (err) */
+    sd_status (*integrate)(void *s, int cy, double *xc, char *err, size_t errlen); /* SD_OK, or how the cycle failed (err) */
     double **col;                /* its columns (ncol), *n rows, *cap allocated */
     int ncol, *n, *cap;
     int t_col, z_col, time_col;  /* t / T_sw, z_CoM, and the time column (-1: none) */
@@ -73,9 +75,9 @@ typedef struct {
 } sd_cycles_info;
 
 /* The p->cycles cycles of C: the nets into cyc, the protocol's quantities into xc (a repeated cycle:
- * the periodic stroke's), I filled (I->cstart: p->cycles + 1 ints, the caller's). Returns 0, or
- * non-zero (err). */
-int sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd_cycler *C, double *cyc, double *xc, sd_cycles_info *I, char *err,
+ * the periodic stroke's), I filled (I->cstart: p->cycles + 1 ints, the caller's). Returns SD_OK,
+ * or the failed cycle's code (its integrate's; SD_ERROR: out of memory), with err. */
+sd_status sd_swim_cycles(const sd_params *p, sd_swimmer *sw, sd_progress *pr, const sd_cycler *C, double *cyc, double *xc, sd_cycles_info *I, char *err,
                    size_t errlen);
 
 /* What every swim protocol writes of its run: the swim/ columns (ncol series of rows rows: name,

@@ -33,14 +33,14 @@ static int write_states(sd_h5 *h, double dz, int K, const double *z)
     return rc;
 }
 
-int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     const int K = p->b9_steps, n = 3 * K + 1;
     sd_stokes st = {p->b9_a, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, 1};
     double *z = malloc(sizeof(double) * n), *t = malloc(sizeof(double) * n), dph[3], net;
     int rc = 0;
-    if (!z || !t) { free(z); free(t); snprintf(err, errlen, "out of memory"); return 1; }
+    if (!z || !t) { free(z); free(t); snprintf(err, errlen, "out of memory"); return SD_ERROR; }
     sd_progress_stage(pr, "9-bead swimmer", 4);
     if (sd_bead9_cycle(&st, p->b9_dz, K, z, dph, &net, err, errlen)) { rc = 1; goto done; }
     sd_progress_step(pr, "cycle");
@@ -86,5 +86,5 @@ int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, c
     sd_progress_step(pr, "written");
 done:
     free(z); free(t);
-    return rc;
+    return rc ? SD_ERROR : SD_OK;
 }

@@ -533,7 +533,7 @@ out:
     return rc;
 }
 
-int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     instant B[3], D[3];
@@ -601,5 +601,5 @@ int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     if (rc && !err[0]) snprintf(err, errlen, "%s", sd_h5_error(h));
 done:
     for (int k = 0; k < 3; k++) { instant_free(&B[k]); instant_free(&D[k]); }
-    return rc;
+    return rc ? SD_ERROR : SD_OK;
 }

@@ -682,7 +682,7 @@ static int gauge_check(sc_t *c, sd_model *mfree, char *err, size_t errlen)
     return 0;
 }
 
-int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     sc_t c = {.p = p, .pr = pr, .nev = 2};
@@ -691,7 +691,7 @@ int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     int rc = 0, *held = NULL;
     double *x = NULL;
     sd_rings rings = {0};
-    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
+    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return SD_ERROR;
     c.m = m;
     c.n3 = 3 * m->nv;
     c.framed = p->framed;
@@ -770,5 +770,5 @@ done:
     sd_model_free(c.md);
     sd_model_free(mfree);
     sd_mesh_free(m);
-    return rc;
+    return rc ? SD_ERROR : SD_OK;
 }

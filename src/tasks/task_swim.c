@@ -127,9 +127,9 @@ static int write_stepped_results(sd_h5 *h, const sd_params *p, const stepped_out
 /* Alpha step k of a stepped protocol, to alpha from aprev: the kick (every step with
  * swim.kick_every, else the first), then the quasi-static step (quasistatic, and the paper's), the
  * relaxation by Euler or RKF45, or (swim.T_sw > 0) the swelling driven over T_sw / (2 steps).
- * xprev, xnew: scratch shapes; the snap frames of the first cycle go to env->rec. Returns 0, or
- * non-zero (message in e2). */
-static int stepped_step(const sd_swim_env *env, int k, double alpha, double aprev, gsl_rng *rng, double *xprev, double *xnew, int *nsnap,
+ * xprev, xnew: scratch shapes; the snap frames of the first cycle go to env->rec. Returns SD_OK, or
+ * the step's failure (sd_qs_step's, sd_swimmer_relax's, sd_swimmer_drive's; message in e2). */
+static sd_status stepped_step(const sd_swim_env *env, int k, double alpha, double aprev, gsl_rng *rng, double *xprev, double *xnew, int *nsnap,
                         const double *com0, sd_relax_dyn_info *inf, char *e2, size_t e2len)
 {
     const sd_params *p = env->p;
@@ -141,10 +141,10 @@ static int stepped_step(const sd_swim_env *env, int k, double alpha, double apre
     if (p->T_sw <= 0) sd_model_set_alpha(md, alpha);
     if (qs && p->T_sw <= 0) memcpy(xprev, sd_swimmer_shape(sw), sizeof(double) * n3);
     if (p->kick_every || k == 0) sd_swimmer_kick(sw, p->delta_max, rng);
-    int r2;
+    sd_status r2;
     if (p->T_sw > 0) {
         /* driven: alpha ramps from the previous step's value to this one during T_sw / (2 steps) */
-        r2 = k == 0 ? 0 : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, inf, e2, e2len);
+        r2 = k == 0 ? SD_OK : sd_swimmer_drive(sw, p->T_sw / per, aprev, alpha, p->dt, p->rk_tol, p->max_steps, inf, e2, e2len);
         if (k == 0) memset(inf, 0, sizeof *inf);
     } else {
         int record = rec && k <= per;
@@ -170,8 +170,9 @@ static int write_stepped_output(sd_h5 *h, const sd_swim_env *env, const stepped_
 
 /* The protocols that step alpha (euler, rkf45, quasistatic, and the paper's: quasistatic with the
  * continuation scene's keys): every alpha step of every cycle, the disk relaxed or its snap
- * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. */
-static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+ * integrated at that step; swim/, cycles/, shapes_cycle1/ and their results. Returns SD_OK, or the
+ * failure's code (a step's; SD_ERROR) with a message. */
+static sd_status run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
     const sd_mesh *m = env->m;
@@ -181,7 +182,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     sd_swim_snaprec *rec = env->rec;
     gsl_rng *rng = NULL;
     double *col[S_NCOL] = {0}, *pos = NULL, *cyc = NULL, *tauc = NULL, *fld = NULL, *gsc = NULL;
-    int rc = 0;
+    sd_status rc = SD_OK;
     rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, (unsigned long)p->seed);
     const int per = 2 * p->swim_steps, N = p->cycles * per + 1, n3 = 3 * m->nv;
@@ -191,13 +192,13 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     gsc = malloc(sizeof(double) * n3);
     cyc = calloc((size_t)p->cycles, sizeof(double));
     tauc = calloc((size_t)p->cycles, sizeof(double));
-    for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = 1;
-    if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    for (int c = 0; c < S_NCOL; c++) if (!col[c]) rc = SD_ERROR;
+    if (rc || !pos || !fld || !gsc || !cyc || !tauc || !rng) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     double com0[3];
     sd_swimmer_com(sw, com0);
     double *xprev = malloc(sizeof(double) * n3), *xnew = malloc(sizeof(double) * n3);
     int nsnap = 0;
-    if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!xprev || !xnew) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     long total_products = 0, total_steps = 0, n_unconv = 0;
     double worst_g = 0;
     /* checkpoints (tag "swim", after an alpha step when one is due): everything the next step and the
@@ -207,7 +208,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
     /* (and the rigid translation's iterative state, stokes.h: from 2048 unknowns on) */
     int rt_flags[2] = {0, 0};
     double *rt_xf = calloc((size_t)n3 * 4, sizeof(double)), *rt_w = rt_xf ? rt_xf + n3 : NULL;
-    if (!rt_xf) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!rt_xf) { free(xprev); free(xnew); snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     enum { NCK = S_NCOL + 16 };
     sd_ckpt_part ck[NCK];
     int nck = 0;
@@ -237,7 +238,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         if (sd_stokes_rt_set(sd_swimmer_stokes(sw), m->nv, rt_xf, rt_w, rt_flags, e2, sizeof e2)) {
             snprintf(err, errlen, "resuming from the checkpoint: the rigid translation's preconditioner: %s", e2);
             free(xprev); free(xnew); free(rt_xf);
-            rc = 1;
+            rc = SD_ERROR;
             goto done;
         }
         for (int k = 0; k < k0; k++) sd_progress_step(pr, "resumed");
@@ -248,10 +249,10 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
         double alpha = sd_swim_step_alpha(p, k);
         sd_relax_dyn_info inf;
         char e2[256] = "";
-        int r2 = stepped_step(env, k, alpha, k == 0 ? 1.0 : col[S_ALPHA][k - 1], rng, xprev, xnew, &nsnap, com0, &inf, e2, sizeof e2);
+        sd_status r2 = stepped_step(env, k, alpha, k == 0 ? 1.0 : col[S_ALPHA][k - 1], rng, xprev, xnew, &nsnap, com0, &inf, e2, sizeof e2);
         if (r2) {
             snprintf(err, errlen, "cycle %d, alpha = %.5f: %s", k / per + 1, alpha, e2);
-            rc = 1;
+            rc = r2;
             break;
         }
         double com[3];
@@ -264,7 +265,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
             sd_swim_vertex_fields(md, sd_swimmer_shape(sw), gsc, fld + r0, fld + r0 + nv, fld + r0 + 2 * nv);
         }
         for (int c = 0; c < S_NCOL; c++) {
-            if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = 1; }
+            if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at step %d", s_name[c], k); rc = SD_ERROR; }
             col[c][k] = row[c];
         }
         if (k > 0) tauc[(k - 1) / per] += inf.t;
@@ -292,7 +293,7 @@ static int run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t errle
                 n_unconv, p->grad_tol, worst_g);
     for (int c = 0; c < p->cycles; c++) cyc[c] = col[S_ZCOM][(c + 1) * per] - col[S_ZCOM][c * per];
     const stepped_out o = {col, cyc, tauc, N, per, nsnap, total_products, total_steps, n_unconv, worst_g, env->st->a};
-    if (write_stepped_output(h, env, &o, pos, fld)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+    if (write_stepped_output(h, env, &o, pos, fld)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
 done:
     for (int c = 0; c < S_NCOL; c++) free(col[c]);
     free(pos); free(fld); free(gsc); free(cyc); free(tauc);
@@ -305,7 +306,7 @@ done:
  * own results; the driver writes what all share (write_common). */
 typedef struct {
     const char *name;
-    int (*run)(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+    sd_status (*run)(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
     int frames;    /* records the first cycle's integrated snaps (snaps_cycle1) when swim.snap_frame_dt > 0 */
     int driven;    /* can follow a prescribed swelling (swim.T_sw > 0) */
 } swim_protocol;
@@ -322,7 +323,7 @@ static const swim_protocol protocols[] = {
 /* swim.integrator = "continuation" with swim.release = "paper": the quasi-static protocol */
 static const swim_protocol paper_protocol = {"paper", run_stepped, 1, 0};
 
-int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     const swim_protocol *P = p->integrator == SD_SWIM_CONTINUATION && p->release == SD_RELEASE_PAPER ? &paper_protocol : &protocols[p->integrator];
@@ -331,10 +332,10 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
     sd_swimmer *sw = NULL;
     sd_swim_snaprec rec = {0};
     sd_stokes st;
-    int rc = 0;
-    if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = 1; goto done; }
+    sd_status rc = SD_OK;
+    if (sd_swim_setup(p, nthreads, &m, &md, &sw, &st, err, errlen)) { rc = SD_ERROR; goto done; }
     const int n3 = 3 * m->nv;
-    if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (a swelling in time) needs swim.integrator = \"euler\", \"rkf45\", \"quasistatic\" or \"dynamic\""); rc = 1; goto done; }
+    if (!P->driven && p->T_sw > 0) { snprintf(err, errlen, "swim.T_sw > 0 (a swelling in time) needs swim.integrator = \"euler\", \"rkf45\", \"quasistatic\" or \"dynamic\""); rc = SD_ERROR; goto done; }
     if (p->snap_frame_dt > 0 && P->frames && (p->T_sw <= 0 || p->integrator == SD_SWIM_DYNAMIC)) {
         /* at most ~64 MB of frames */
         rec.dt = p->snap_frame_dt; rec.n3 = n3;
@@ -342,15 +343,15 @@ int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, cha
         rec.x = malloc(sizeof(double) * (size_t)rec.cap * n3);
         double **f[5] = {&rec.t, &rec.al, &rec.st, &rec.dz, &rec.zc};
         for (int q = 0; q < 5; q++) *f[q] = malloc(sizeof(double) * (size_t)rec.cap);
-        for (int q = 0; q < 5; q++) if (!*f[q]) rc = 1;
-        if (rc || !rec.x) { snprintf(err, errlen, "out of memory for %d snap frames", rec.cap); rc = 1; goto done; }
+        for (int q = 0; q < 5; q++) if (!*f[q]) rc = SD_ERROR;
+        if (rc || !rec.x) { snprintf(err, errlen, "out of memory for %d snap frames", rec.cap); rc = SD_ERROR; goto done; }
     }
     char stage[96];
     snprintf(stage, sizeof stage, "swim n_B=%d (%d beads), %d cycles", p->n_B, m->nv, p->cycles);
     sd_progress_stage(pr, stage, p->cycles * 2 * p->swim_steps + 1);
     sd_swim_env env = {p, m, md, sw, pr, rec.x ? &rec : NULL, &st};
     rc = P->run(&env, h, err, errlen);
-    if (!rc && write_common(h, p, m, &st, &rec, nthreads)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+    if (!rc && write_common(h, p, m, &st, &rec, nthreads)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
 done:
     free(rec.x); free(rec.t); free(rec.al); free(rec.st); free(rec.dz); free(rec.zc);
     sd_swimmer_free(sw);

@@ -106,7 +106,7 @@ static int write_results(sd_h5 *h, const bd_out *o)
     return 0;
 }
 
-int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     enum { NM = 10 };
     const sd_params *p = env->p;
@@ -114,7 +114,8 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     sd_model *md = env->md;
     sd_swimmer *sw = env->sw;
     const int n3 = 3 * m->nv;
-    int rc = 0, ncap = 0, n = 0;
+    sd_status rc = SD_OK;
+    int ncap = 0, n = 0;
     double *col[B_NCOL] = {0};
     double *x = malloc(sizeof(double) * (size_t)n3), *xr = malloc(sizeof(double) * (size_t)n3), *vec = malloc(sizeof(double) * NM * (size_t)n3);
     double lam[NM], s1[NM] = {0}, s2[NM] = {0}, Z[3], Z0[3] = {0, 0, 0}, com0[3];
@@ -122,29 +123,29 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     sd_bd *bd = NULL;
     escape_t es = {0};
     double a_escape = NAN, z_escape = NAN;
-    if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
-    if (!b) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!b) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     memcpy(x, m->x0, sizeof(double) * (size_t)n3);
     sd_newton_info ni;
     char e[512] = "";
     if (sd_branch_newton(b, p->fluid_alpha, x, p->newton_tol, 40, &ni, e, sizeof e)) {
-        snprintf(err, errlen, "the flat equilibrium at fluid.alpha = %g: Newton did not converge (|g| = %.3g) %s", p->fluid_alpha, ni.gnorm, e); rc = 1; goto done;
+        snprintf(err, errlen, "the flat equilibrium at fluid.alpha = %g: Newton did not converge (|g| = %.3g) %s", p->fluid_alpha, ni.gnorm, e); rc = SD_ERROR; goto done;
     }
     const int nm = NM < 3 * sd_swimmer_nfree(sw) ? NM : 3 * sd_swimmer_nfree(sw);
-    if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = 1; goto done; }
+    if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = SD_ERROR; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
     if (p->fluid_escape == 1) {
-        if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = 1; goto done; }
+        if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = SD_ERROR; goto done; }
         memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
     }
     sd_swimmer_set_state(sw, x, Z0);
     sd_swimmer_com(sw, com0);
     sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, (unsigned long)p->seed};
     bd = sd_bd_create(sw, env->st, &o, err, errlen);
-    if (!bd) { rc = 1; goto done; }
+    if (!bd) { rc = SD_ERROR; goto done; }
     const long nsteps = (long)ceil(p->fluid_duration / p->fluid_dt - 1e-9), every = (long)fmax(1.0, floor(p->fluid_sample_dt / p->fluid_dt + 0.5));
     double t_escape = NAN, dzmax = 0, w0 = omp_get_wtime();
     long samples = 0, k = 0;
@@ -154,7 +155,7 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     int shown = 0;
     for (k = 0; k <= nsteps; k++) {
         if (k > 0 && p->fluid_alpha_rate > 0) sd_model_set_alpha(md, p->fluid_alpha + p->fluid_alpha_rate * (k - 1) * p->fluid_dt);
-        if (k > 0 && sd_bd_step(bd, p->fluid_dt, e, sizeof e)) { snprintf(err, errlen, "t = %.6g eta R/k_out: %s", k * p->fluid_dt, e); rc = 1; goto done; }
+        if (k > 0 && sd_bd_step(bd, p->fluid_dt, e, sizeof e)) { snprintf(err, errlen, "t = %.6g eta R/k_out: %s", k * p->fluid_dt, e); rc = SD_ERROR; goto done; }
         sd_swimmer_get_state(sw, xr, Z);
         const double dz = sd_shape_height(m, xr);
         dzmax = fmax(dzmax, dz);
@@ -169,12 +170,12 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
             for (int i = 0; i < m->nv; i++) z_escape += xr[3 * i + 2] / m->nv;
         }
         if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
-            if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+            if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
             double com[3];
             sd_swimmer_com(sw, com);
             const double row[B_NCOL] = {k * p->fluid_dt, com[2] - com0[2], dz, Z[2], sd_model_energy(md, xr, NULL, NULL)};
             for (int c = 0; c < B_NCOL; c++) {
-                if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at t = %.6g", b_name[c], row[0]); rc = 1; goto done; }
+                if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at t = %.6g", b_name[c], row[0]); rc = SD_ERROR; goto done; }
                 col[c][n] = row[c];
             }
             n++;
@@ -197,19 +198,19 @@ int sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         char path[64];
         for (int c = 0; c < B_NCOL && !rc; c++) {
             snprintf(path, sizeof path, "brownian/%s", b_name[c]);
-            if (sd_h5_series(h, path, col[c], (size_t)n, b_unit[c], b_desc[c])) rc = 1;
+            if (sd_h5_series(h, path, col[c], (size_t)n, b_unit[c], b_desc[c])) rc = SD_ERROR;
         }
         double var[NM], want[NM];
         for (int i = 0; i < nm; i++) { var[i] = s2[i] / samples - pow(s1[i] / samples, 2); want[i] = p->fluid_kT / lam[i]; }
         if (!rc && (sd_h5_series(h, "brownian_modes/lambda", lam, (size_t)nm, "k_out", "the lowest Hessian eigenvalues of the start (the frame held)") ||
                     sd_h5_series(h, "brownian_modes/variance", var, (size_t)nm, "R^2", "the sampled variance of each mode's amplitude (every row)") ||
                     sd_h5_series(h, "brownian_modes/kT_over_lambda", want, (size_t)nm, "R^2", "k_BT / lambda: equipartition's variance")))
-            rc = 1;
+            rc = SD_ERROR;
         double com[3];
         sd_swimmer_com(sw, com);
         const bd_out o = {p, es.kl ? &es : NULL, t_escape, a_escape, z_escape, (k > nsteps ? nsteps : k) * p->fluid_dt, dzmax, com[2] - com0[2],
                           lam[0], var[0], want[0], w0, bd};
-        if (!rc && write_results(h, &o)) rc = 1;
+        if (!rc && write_results(h, &o)) rc = SD_ERROR;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:

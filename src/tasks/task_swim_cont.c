@@ -320,15 +320,18 @@ static int ckpt_resume(cont_t *c)
 /* Newton on the flat branch at alpha from c->x (the flat state at alpha_prev, whose Hessian bf
  * holds): tangent predictor, z held at 0. Then the lowest eigenvalue of the full Hessian. */
 /* the flat state at alpha from the one at alpha_prev (branch.h's flat branch), *lam_out its lowest eigenvalue */
-static int flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double *lam_out)
+static sd_status flat_at(cont_t *c, double alpha_prev, double alpha, double *x, double *lam_out)
 {
-    if (sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam_out)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
-    return 0;
+    sd_status r = sd_flat_branch_at(&c->flat, alpha_prev, alpha, x, lam_out);
+    if (r) snprintf(c->err, sizeof c->err, "%s", c->flat.err);
+    return r;
 }
 
 /* Seed the state x (alpha, Hessian of bd at x) along its unstable mode and integrate the snap.
- * up: the flat state released (dome to +z); else the fold state (towards the flat side). */
-static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_new)
+ * up: the flat state released (dome to +z); else the fold state (towards the flat side). Returns
+ * SD_OK, SD_SNAP_DECAYED (the swimmer is back in its state before the seed), or the failure's code
+ * (sd_swimmer_snap's, e.g. SD_MESH_FOLDED; SD_ERROR) with c->err. */
+static sd_status snap(cont_t *c, const double *x, int up, double *xnew, double *lam_new)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
@@ -337,14 +340,14 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
      * is complete), the seed chosen by swim.seed_mode among the unstable clusters (modes.h); down:
      * the fold's critical mode, a simple eigenvalue */
     const int nev = up ? c->nev + 1 : 1;
-    if (sd_branch_modes(c->bd, c->md->alpha, x, nev, c->lam, c->vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "snap: modes: %s", e); return 1; }
+    if (sd_branch_modes(c->bd, c->md->alpha, x, nev, c->lam, c->vec, e, sizeof e)) { snprintf(c->err, sizeof c->err, "snap: modes: %s", e); return SD_ERROR; }
     c->hessians++;
     double *v = c->vec, vs = 0, vmax = 0;
     if (up) {
         sd_seed_info si;
         if (sd_seed_select(&c->rings, n3, nev, c->nev, c->lam, c->vec, (sd_seed_rule)p->seed_mode, 1, c->xs, &si, e, sizeof e)) {
             snprintf(c->err, sizeof c->err, "snap at alpha = %.8f: %s", c->md->alpha, e);
-            return 1;
+            return SD_ERROR;
         }
         v = c->xs;
         c->n_unstable = si.unstable; c->axi = si.axisymmetry; c->seed_mult = si.size; c->seed_gap = si.gap;
@@ -367,13 +370,13 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     /* (the state before the seed, to undo a seed that decays: there the seed was only a probe of
      * the bifurcation, and a noiseless disk does not move) */
     double *xr0 = malloc(sizeof(double) * (size_t)n3), Z0[3];
-    if (!xr0) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
+    if (!xr0) { snprintf(c->err, sizeof c->err, "out of memory"); return SD_ERROR; }
     sd_swimmer_get_state(c->sw, xr0, Z0);
-    if (move_to(c, c->t)) { free(xr0); return 1; }
+    if (move_to(c, c->t)) { free(xr0); return SD_ERROR; }
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = c->md->alpha; c->rec->z0 = c->com0[2]; }
     sd_snap_info si;
     const double w0 = omp_get_wtime();
-    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
+    sd_status r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, x, p->newton_tol, p->arrive_tol, p->max_steps < 2000000 ? p->max_steps : 2000000,
                             xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
     if (si.stalls) {
@@ -391,10 +394,10 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
     free(xr0);
     if (r == SD_SNAP_DECAYED) return SD_SNAP_DECAYED;
     c->snaps++;
-    if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return 1; }
+    if (r) { snprintf(c->err, sizeof c->err, "snap %s at alpha = %.8f: %s", up ? "up" : "down", c->md->alpha, e); return r; }
     if (up) c->snap_up_t = si.t; else c->snap_dn_t = si.t;
     *lam_new = si.lambda_new;
-    return add_row(c, c->up_phase, si.t, (double)si.steps, si.lambda_new, 2);
+    return add_row(c, c->up_phase, si.t, (double)si.steps, si.lambda_new, 2) ? SD_ERROR : SD_OK;
 }
 
 /* A release below alpha_c,f, where the flat state x is still stable (inside the band): the disk
@@ -404,24 +407,24 @@ static int snap(cont_t *c, const double *x, int up, double *xnew, double *lam_ne
  * in shape space, so the climb moves the disk by minus the displacement of the relaxation saddle ->
  * flat. That relaxation is integrated (seeded along the saddle's unstable mode towards the flat
  * side), its displacement reversed, and the snap saddle -> dome integrated from the other side of
- * the seed. Returns 0, or non-zero (c->err). */
-static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_new)
+ * the seed. Returns SD_OK, or the failure's code (a snap's, as sd_swimmer_snap; SD_ERROR) with c->err. */
+static sd_status cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_new)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
     const double a = c->md->alpha;
     char e[512] = "";
     double *X = malloc(sizeof(double) * 4 * (size_t)n3), *xr0 = X ? X + 3 * (size_t)n3 : NULL, Z0[3], Z1[3], lam;
-    if (!X) { snprintf(c->err, sizeof c->err, "out of memory"); return 1; }
-    int rc = 0;
+    if (!X) { snprintf(c->err, sizeof c->err, "out of memory"); return SD_ERROR; }
+    sd_status rc = SD_OK;
     sd_swimmer_get_state(c->sw, xr0, Z0);
     if (!c->kl) {
         c->kl = sd_kl_create(c->env, e, sizeof e);
-        if (!c->kl) { snprintf(c->err, sizeof c->err, "the band for a release at alpha = %.8f below alpha_c,f: %s", a, e); rc = 1; goto done; }
+        if (!c->kl) { snprintf(c->err, sizeof c->err, "the band for a release at alpha = %.8f below alpha_c,f: %s", a, e); rc = SD_ERROR; goto done; }
     }
     sd_kl_point pt;
     if (sd_kl_at(c->kl, a, &pt, X, e, sizeof e)) {
-        snprintf(c->err, sizeof c->err, "swim.release_alpha = %.8f: the flat state is stable there and %s", a, e); rc = 1; goto done;
+        snprintf(c->err, sizeof c->err, "swim.release_alpha = %.8f: the flat state is stable there and %s", a, e); rc = SD_ERROR; goto done;
     }
     sd_model_set_alpha(c->md, a);
     sd_swimmer_set_state(c->sw, xr0, Z0);
@@ -429,7 +432,7 @@ static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_ne
     if (!isfinite(c->alpha_cf)) c->alpha_cf = sd_kl_alpha_cf(c->kl);
     const double *xu = X + n3, *xd = X + 2 * n3;
     double *v = c->vec, vd = 0, vmax = 0;
-    if (sd_branch_modes(c->bd, a, xu, 1, c->lam, v, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the saddle's unstable mode: %s", e); rc = 1; goto done; }
+    if (sd_branch_modes(c->bd, a, xu, 1, c->lam, v, e, sizeof e)) { snprintf(c->err, sizeof c->err, "the saddle's unstable mode: %s", e); rc = SD_ERROR; goto done; }
     c->hessians++;
     for (int k = 0; k < n3; k++) { vd += v[k] * (xd[k] - xu[k]); vmax = fmax(vmax, fabs(v[k])); }
     const double sg = vd > 0 ? 1.0 : -1.0;
@@ -443,13 +446,13 @@ static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_ne
     /* the relaxation saddle -> flat, from the seed on the flat side */
     for (int k = 0; k < n3; k++) c->t[k] = xu[k] - sg * sa * v[k] / vmax;
     sd_swimmer_set_state(c->sw, c->t, Z0);
-    int r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, xu, p->newton_tol, p->arrive_tol, maxst, c->xs, &si, NULL, NULL, e, sizeof e);
+    sd_status r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, xu, p->newton_tol, p->arrive_tol, maxst, c->xs, &si, NULL, NULL, e, sizeof e);
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
-    if (r) { snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f to the flat state: %s", a, e); rc = 1; goto done; }
+    if (r) { snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f to the flat state: %s", a, e); rc = r; goto done; }
     double back = 0;
     for (int k = 0; k < n3; k++) back = fmax(back, fabs(c->xs[k] - x[k]));
     if (back > 1e3 * p->arrive_tol) {
-        snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f came to rest %.3g R from the flat state, not in it", a, back); rc = 1; goto done;
+        snprintf(c->err, sizeof c->err, "the relaxation from the saddle at alpha = %.8f came to rest %.3g R from the flat state, not in it", a, back); rc = SD_ERROR; goto done;
     }
     sd_swimmer_get_state(c->sw, c->xs, Z1);
     /* the climb: the relaxation reversed, from the flat state (at Z0) to the seed's flat side */
@@ -459,19 +462,19 @@ static int cross_saddle(cont_t *c, const double *x, double *xnew, double *lam_ne
     sd_swimmer_set_state(c->sw, c->t, Zc);
     /* through the saddle to the seed's dome side (force-free kinematics), then the snap */
     for (int k = 0; k < n3; k++) c->t[k] = xu[k] + sg * sa * v[k] / vmax;
-    if (move_to(c, c->t)) { rc = 1; goto done; }
+    if (move_to(c, c->t)) { rc = SD_ERROR; goto done; }
     if (c->rec && c->cycle == 0) { c->rec->next = 0; c->rec->step = c->n; c->rec->alpha = a; c->rec->z0 = c->com0[2]; }
     const double w0 = omp_get_wtime();
     r = sd_swimmer_snap(c->sw, c->bd, p->snap_tol, xu, p->newton_tol, p->arrive_tol, maxst, xnew, &si, c->rec && c->cycle == 0 ? sd_swim_snap_obs : NULL, c->rec, e, sizeof e);
     c->wall_snap += omp_get_wtime() - w0;
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
-    if (r) { snprintf(c->err, sizeof c->err, "the snap from the saddle at alpha = %.8f to the dome: %s", a, e); rc = 1; goto done; }
+    if (r) { snprintf(c->err, sizeof c->err, "the snap from the saddle at alpha = %.8f to the dome: %s", a, e); rc = r; goto done; }
     c->snaps++;
     c->snap_up_t = si.t;
     c->n_unstable = 0; c->axi = NAN; c->seed_mult = 1; c->seed_gap = NAN;
     lam = si.lambda_new;
     *lam_new = lam;
-    rc = add_row(c, c->up_phase, si.t, (double)si.steps, lam, 2);
+    rc = add_row(c, c->up_phase, si.t, (double)si.steps, lam, 2) ? SD_ERROR : SD_OK;
 done:
     free(X);
     return rc;
@@ -509,8 +512,9 @@ static int switch_branch(cont_t *c, const double *x, double a, sd_bpoint *P, sd_
 /* The dome branch from c->P (the state just snapped to) up to alpha_max and back down to its fold,
  * followed by pseudo-arclength steps of at most ds (c->Q the work point), the swimmer moved along
  * it; a secondary loss of stability snaps again from there. On return c->P is the fold state (or
- * the flat state where the branch came back to it). Returns 0, or 1 (c->err). */
-static int dome_legs(cont_t *c, double ds)
+ * the flat state where the branch came back to it). Returns SD_OK, or the failure's code (a step's,
+ * a secondary snap's) with c->err. */
+static sd_status dome_legs(cont_t *c, double ds)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
@@ -523,7 +527,7 @@ static int dome_legs(cont_t *c, double ds)
         if (!c->resume) {
             if (s->dir > 0 && P->alpha >= c->amax) continue;
             c->up_phase = s->dir > 0;
-            if (sd_branch_orient(c->bd, P, NULL, s->dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); return 1; }
+            if (sd_branch_orient(c->bd, P, NULL, s->dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome tangent: %s", e); return SD_ERROR; }
         }
         const int dir = s->dir;
         for (;;) {
@@ -534,38 +538,38 @@ static int dome_legs(cont_t *c, double ds)
              * step's length recovers by 1.5 per accepted step */
             const double cmin = sd_branch_turn_cos(p->swim_steps);
             /* (going down, the fold's own turn of the tangent is accepted: sd_branch_fold locates it) */
-            int r = sd_branch_follow_step(c->bd, P, &s->h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
+            sd_status r = sd_branch_follow_step(c->bd, P, &s->h, ds, cmin, dir < 0 ? SD_FOLD_TURN_TO_POSITIVE : SD_FOLD_TURN_REFUSE, Q, p->newton_tol, &ni,
                                           &c->newton_it, &c->hessians, e, sizeof e);
-            if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P->alpha, r == 1 ? "did not converge" : "failed", e[0] ? ": " : "", e); return 1; }
+            if (r) { snprintf(c->err, sizeof c->err, "dome branch at alpha = %.8f: arclength step %s%s%s", P->alpha, r == SD_NOT_CONVERGED ? "did not converge" : "failed", e[0] ? ": " : "", e); return r; }
             if (dir > 0 && Q->alpha >= c->amax) {
                 /* land on alpha_max: Newton at alpha_max from the tangent predictor */
                 for (int k = 0; k < n3; k++) Q->x[k] = P->x[k] + (c->amax - P->alpha) / P->ta * P->tx[k];
                 r = sd_branch_newton(c->bd, c->amax, Q->x, p->newton_tol, 40, &ni, e, sizeof e);
                 c->newton_it += ni.iter; c->hessians += ni.hessians;
-                if (r) { snprintf(c->err, sizeof c->err, "dome branch: Newton at alpha_max failed (|g| = %.3g) %s", ni.gnorm, e); return 1; }
+                if (r) { snprintf(c->err, sizeof c->err, "dome branch: Newton at alpha_max failed (|g| = %.3g) %s", ni.gnorm, e); return r; }
                 Q->alpha = c->amax;
                 Q->ta = 0;
             } else if (dir < 0 && Q->ta > 0) {
                 /* passed the fold: locate it */
-                if (sd_branch_fold(c->bd, P, s->h, Q, p->newton_tol, 1e-10, e, sizeof e)) { snprintf(c->err, sizeof c->err, "fold: %s", e); return 1; }
+                if ((r = sd_branch_fold(c->bd, P, s->h, Q, p->newton_tol, 1e-10, e, sizeof e))) { snprintf(c->err, sizeof c->err, "fold: %s", e); return r; }
                 c->alpha_c3f = Q->alpha;
                 s->at_fold = 1;
             } else if (dir < 0 && Q->alpha <= 1.0) {
                 snprintf(c->err, sizeof c->err, "the dome branch reaches alpha = 1 without a fold: the disk does not flatten again in this cycle");
-                return 1;
+                return SD_ERROR;
             }
             sd_model_set_alpha(c->md, Q->alpha);
-            if (move_to(c, Q->x)) return 1;
-            if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return 1; }
-            if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return 1;
+            if (move_to(c, Q->x)) return SD_ERROR;
+            if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return SD_ERROR; }
+            if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return SD_ERROR;
             int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && s->at_fold);
             if (!end && lam_d < -1e-8) {
                 /* the followed branch lost stability without a fold (a secondary bifurcation, e.g. to a
                  * non-axisymmetric mode): the disk snaps again, from here */
                 c->secondary++;
-                if (snap(c, Q->x, 1, P->x, &lam_d)) return 1;
+                if ((r = snap(c, Q->x, 1, P->x, &lam_d))) return r;
                 P->alpha = Q->alpha;
-                if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); return 1; }
+                if (sd_branch_orient(c->bd, P, NULL, dir, e, sizeof e)) { snprintf(c->err, sizeof c->err, "tangent after a secondary snap: %s", e); return SD_ERROR; }
                 s->h = ds;
                 continue;
             }
@@ -574,7 +578,7 @@ static int dome_legs(cont_t *c, double ds)
             if (end) break;
         }
     }
-    return 0;
+    return SD_OK;
 }
 
 /* The flat branch up from the flat state c->x at alpha = c->at.a (lowest eigenvalue c->at.lam) to the
@@ -582,8 +586,9 @@ static int dome_legs(cont_t *c, double ds)
  * the flat state is still stable) into c->P; or, where the seed decays at alpha_c,f (a supercritical
  * bifurcation), the switch onto the stable branch born there. On return c->at.a is the alpha reached
  * and c->at.released 0 (alpha_max reached below alpha_c,f: nothing snapped), 1 (snapped; c->P the
- * new state) or 2 (switched; c->P the branch's point). Returns 0, or non-zero (c->err). */
-static int flat_up(cont_t *c)
+ * new state) or 2 (switched; c->P the branch's point). Returns SD_OK, or the failure's code (the
+ * flat branch's, the snap's; SD_SNAP_DECAYED where nothing snaps) with c->err. */
+static sd_status flat_up(cont_t *c)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
@@ -607,36 +612,37 @@ static int flat_up(cont_t *c)
         if (isfinite(c->alpha_cf) && p->release == SD_RELEASE_INSTABILITY && !s->retry && an > c->alpha_cf - 1e-12 && a < c->alpha_cf) an = c->alpha_cf;
         memcpy(xprev, x, sizeof(double) * (size_t)n3);
         double lamn;
-        if (flat_at(c, a, an, x, &lamn)) return 1;
+        sd_status r = flat_at(c, a, an, x, &lamn);
+        if (r) return r;
         if (lamn < 0 && s->lam >= 0 && !isfinite(c->alpha_cf)) {
             /* the flat state lost stability in (a, an): locate alpha_c,f */
             double acf;
-            if (sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL)) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return 1; }
+            if ((r = sd_flat_branch_root(&c->flat, a, an, xprev, "alpha_c,f", &acf, NULL))) { snprintf(c->err, sizeof c->err, "%s", c->flat.err); return r; }
             c->alpha_cf = acf;
             if (p->release == SD_RELEASE_INSTABILITY) {
                 memcpy(x, xprev, sizeof(double) * (size_t)n3);
-                if (flat_at(c, a, a, x, NULL) || flat_at(c, a, acf, x, &lamn)) return 1;
+                if ((r = flat_at(c, a, a, x, NULL)) || (r = flat_at(c, a, acf, x, &lamn))) return r;
                 an = acf;
             } else if (p->release == SD_RELEASE_FRACTION) {
                 s->a_rel = acf + p->release_fraction * (c->amax - acf);
                 if (an > s->a_rel) {
                     /* the release point lies inside this step: solve there instead */
                     memcpy(x, xprev, sizeof(double) * (size_t)n3);
-                    if (flat_at(c, a, a, x, NULL) || flat_at(c, a, s->a_rel, x, &lamn)) return 1;
+                    if ((r = flat_at(c, a, a, x, NULL)) || (r = flat_at(c, a, s->a_rel, x, &lamn))) return r;
                     an = s->a_rel;
                 }
             }
         }
         sd_model_set_alpha(c->md, an);
-        if (move_to(c, x)) return 1;
+        if (move_to(c, x)) return SD_ERROR;
         s->a = an;
         s->lam = lamn;
-        if (add_row(c, 1, 0, 0, s->lam, 0)) return 1;
+        if (add_row(c, 1, 0, 0, s->lam, 0)) return SD_ERROR;
         int go = (p->release == SD_RELEASE_INSTABILITY && isfinite(c->alpha_cf) && (s->retry ? s->lam < 0 : s->a >= c->alpha_cf)) ||
                  (isfinite(s->a_rel) && s->a >= s->a_rel);
         if (!go) continue;
         /* ---- the snap up (over the saddle where the flat state is still stable) ---- */
-        int r = p->release == SD_RELEASE_ALPHA && s->lam > 0 ? cross_saddle(c, x, P->x, &lam_d) : snap(c, x, 1, P->x, &lam_d);
+        r = p->release == SD_RELEASE_ALPHA && s->lam > 0 ? cross_saddle(c, x, P->x, &lam_d) : snap(c, x, 1, P->x, &lam_d);
         if (r == SD_SNAP_DECAYED && p->release == SD_RELEASE_INSTABILITY && !s->retry) {
             /* the seed decayed at alpha_c,f: the bifurcation is supercritical, a stable branch is
              * born there. Switch onto it along the critical mode (c->t - x is the seed) with one
@@ -644,7 +650,7 @@ static int flat_up(cont_t *c)
             int sw = switch_branch(c, x, s->a, P, Q);
             if (!sw && Q->alpha > s->a && c->lam[0] > 0) {
                 sd_model_set_alpha(c->md, Q->alpha);
-                if (move_to(c, Q->x) || add_row(c, 1, 0, 0, c->lam[0], 1)) return 1;
+                if (move_to(c, Q->x) || add_row(c, 1, 0, 0, c->lam[0], 1)) return SD_ERROR;
                 swap_pt(P, Q);
                 c->alpha_rel = s->a;
                 s->a = P->alpha;
@@ -657,34 +663,35 @@ static int flat_up(cont_t *c)
             continue;
         }
         if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the flat state at alpha = %.8f is stable to the seed: nothing snaps", s->a);
-        if (r) return 1;
+        if (r) return r;
         s->released = 1;
         c->alpha_rel = s->a;
     }
-    return 0;
+    return SD_OK;
 }
 
 /* One cycle; c->x holds the flat state at alpha = 1 on entry and on return. The stages follow one
  * another through c->at.stage, so that a resumed run (c->resume) enters the stage of its checkpoint
- * and skips what leads into it. */
-static int cycle(cont_t *c)
+ * and skips what leads into it. Returns SD_OK, or the failure's code (c->err). */
+static sd_status cycle(cont_t *c)
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
     const double da = c->dalpha;
     cont_pos *s = &c->at;
     double *x = c->x, lam_d;
+    sd_status r;
     if (!c->resume) {
         /* ---- the flat branch up ---- */
         c->up_phase = 1;
         s->stage = ST_FLAT_UP;
         s->a = 1.0;
-        if (flat_at(c, 1.0, 1.0, x, &s->lam)) return 1;
-        if (move_to(c, x)) return 1;
-        if (c->n == 0 && add_row(c, 1, 0, 0, s->lam, 0)) return 1; /* (a later cycle starts where the last one ended) */
+        if ((r = flat_at(c, 1.0, 1.0, x, &s->lam))) return r;
+        if (move_to(c, x)) return SD_ERROR;
+        if (c->n == 0 && add_row(c, 1, 0, 0, s->lam, 0)) return SD_ERROR; /* (a later cycle starts where the last one ended) */
     }
     if (s->stage == ST_FLAT_UP) {
-        if (flat_up(c)) return 1;
+        if ((r = flat_up(c))) return r;
         /* never released (alpha_max below alpha_c,f): the flat branch back down, nothing snaps */
         s->stage = s->released ? ST_DOME : ST_FLAT_DOWN;
         if (s->released) {
@@ -699,7 +706,7 @@ static int cycle(cont_t *c)
     }
     if (s->stage == ST_DOME) {
         /* ---- the dome branch: up to alpha_max, then down to its fold ---- */
-        if (dome_legs(c, sqrt(2.0) * da)) return 1;
+        if ((r = dome_legs(c, sqrt(2.0) * da))) return r;
         s->a = c->P.alpha;
         if (sd_shape_height(c->m, c->P.x) < p->dz_flat) {
             /* the branch came back to the flat state itself (a supercritical bifurcation): nothing snaps */
@@ -707,7 +714,7 @@ static int cycle(cont_t *c)
         } else {
             /* ---- the snap down, from the fold ---- */
             c->up_phase = 0;
-            int r = snap(c, c->P.x, 0, x, &lam_d);
+            r = snap(c, c->P.x, 0, x, &lam_d);
             if (r == SD_SNAP_DECAYED) {
                 /* which side of a fold is the flat one is clear for a dome, not for a shape whose mean z
                  * vanishes: the other side of the critical mode, once */
@@ -716,26 +723,26 @@ static int cycle(cont_t *c)
                 c->down_flip = 0;
             }
             if (r == SD_SNAP_DECAYED) snprintf(c->err, sizeof c->err, "the fold state at alpha = %.8f is stable to the seed, on both sides of its critical mode", s->a);
-            if (r) return 1;
+            if (r) return r;
         }
         s->stage = ST_FLAT_DOWN;
     }
     /* ---- the flat branch down to alpha = 1 ---- */
     if (!c->resume) {
         c->up_phase = 0;
-        if (flat_at(c, s->a, s->a, x, NULL)) return 1;
+        if ((r = flat_at(c, s->a, s->a, x, NULL))) return r;
         s->k = (int)ceil((s->a - 1.0) / da - 1e-9) - 1;
     }
     for (; s->k >= 0; s->k--) {
         ckpt_point(c);
         const double an = 1.0 + s->k * da;
-        if (flat_at(c, s->a, an, x, &s->lam)) return 1;
+        if ((r = flat_at(c, s->a, an, x, &s->lam))) return r;
         sd_model_set_alpha(c->md, an);
-        if (move_to(c, x)) return 1;
-        if (add_row(c, 0, 0, 0, s->lam, 0)) return 1;
+        if (move_to(c, x)) return SD_ERROR;
+        if (add_row(c, 0, 0, 0, s->lam, 0)) return SD_ERROR;
         s->a = an;
     }
-    return 0;
+    return SD_OK;
 }
 
 /* The continuation protocol's output: the swim/ columns, cycles/ (cyc, tauc), the first cycle's
@@ -794,20 +801,21 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
 }
 
 /* Cycle cy of the continuation protocol (sd_cycler's integrate); *xc: the hydrodynamic time of its
- * snaps. Returns 0, or non-zero (err). */
-static int cont_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
+ * snaps. Returns SD_OK, or the cycle's failure (err). */
+static sd_status cont_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
 {
     cont_t *c = s;
     if (!c->resume) c->row0 = c->n;
     c->cycle = cy;
-    if (cycle(c)) { snprintf(err, errlen, "cycle %d: %s", cy + 1, c->err); return 1; }
+    sd_status r = cycle(c);
+    if (r) { snprintf(err, errlen, "cycle %d: %s", cy + 1, c->err); return r; }
     double tau = 0;
     for (int r = c->row0; r < c->n; r++) tau += c->col[C_TAU][r];
     *xc = tau;
-    return 0;
+    return SD_OK;
 }
 
-int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
     cont_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .env = env, .climb_dz = NAN, .barrier_rel = NAN};
@@ -816,7 +824,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     c.amax = p->swim_alpha_max;
     c.dalpha = (p->swim_alpha_max - 1.0) / p->swim_steps;
     c.alpha_cf = c.alpha_c3f = c.alpha_rel = c.dz_snap = c.axi = c.seed_gap = c.lam_fold = c.snap_up_t = c.snap_dn_t = NAN;
-    int rc = 0;
+    sd_status rc = SD_OK;
     int *held = malloc(sizeof(int) * (size_t)c.n3);
     c.x = malloc(sizeof(double) * (size_t)c.n3);
     c.t = malloc(sizeof(double) * (size_t)c.n3);
@@ -833,7 +841,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
     if (!held || !c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
-        rc = 1;
+        rc = SD_ERROR;
         goto done;
     }
     c.P = (sd_bpoint){0, 0, c.xd, c.xd + c.n3};
@@ -844,7 +852,7 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     for (int k = 0; k < c.n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     c.bf = sd_branch_create(c.md, held);
     c.bd = sd_branch_create(c.md, NULL);
-    if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!c.bf || !c.bd) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     /* the tangent from the full Hessian of the last flat point (bd's: at a flat state it is block-diagonal,
      * and g_alpha has no z part, so the tangent stays in the plane) */
     c.flat = (sd_flat_branch){.held = c.bf, .full = c.bd, .tangent = c.bd, .nev = 1, .newton_tol = p->newton_tol, .t = c.t};
@@ -856,12 +864,12 @@ int sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size_t err
     const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};
     sd_cycles_info ci = {.cstart = cstart, .xstart = c.ck.xr + (size_t)(CK_NB + 1) * c.n3}; /* (the driver's cycle start: in the checkpoint) */
     c.ci = &ci; c.cyc = cyc; c.tauc = tauc;
-    if (sd_ckpt_resuming() && ckpt_resume(&c) < 0) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (sd_ckpt_resuming() && ckpt_resume(&c) < 0) { snprintf(err, errlen, "%s", c.err); rc = SD_ERROR; goto done; }
     c.last_ck = sd_wall_time();
-    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { rc = 1; goto done; }
+    if ((rc = sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen))) goto done;
     const int row0 = cstart[1] + 1, integrated = ci.integrated;
     const double ret_err = ci.ret_first;
-    if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+    if (write_output(h, &c, cyc, tauc, row0, integrated, ret_err)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
 done:
     sd_branch_free(c.bf); sd_branch_free(c.bd);
     sd_kl_free(c.kl);

@@ -305,23 +305,27 @@ static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const do
     return out;
 }
 
-/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t: converged and
- * stable 0, not converged 1, converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
-static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
+/* What stable_at finds at alpha: a stable equilibrium; none near the predictor (Newton did not
+ * converge, or converged far from it: beyond a fold); an equilibrium with lambda_min <= 0 (or no
+ * eigenvalue) */
+typedef enum { BR_STABLE = 0, BR_NONE = 1, BR_UNSTABLE = 2 } branch_find;
+
+/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t */
+static branch_find stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
 {
     sd_newton_info ni;
     char e[256];
     double lam;
     double step = 0, moved = 0;
     for (int k = 0; k < n3; k++) { x[k] = xp[k] + (alpha - ap) * t[k]; step = fmax(step, fabs((alpha - ap) * t[k])); }
-    int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
+    sd_status r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
     *newton_it += ni.iter;
-    if (r) return 1;
+    if (r) return BR_NONE;
     /* (a state far from the predictor is another branch, e.g. the dome: no equilibrium nearby) */
     for (int k = 0; k < n3; k++) moved = fmax(moved, fabs(x[k] - xp[k] - (alpha - ap) * t[k]));
-    if (moved > 10 * step + 1e-6) return 1;
-    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return 2;
-    return 0;
+    if (moved > 10 * step + 1e-6) return BR_NONE;
+    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return BR_UNSTABLE;
+    return BR_STABLE;
 }
 
 /* The end of the biased branch above alpha = 1 (x1: its equilibrium at alpha = 1): natural
@@ -346,26 +350,26 @@ static double biased_end(dyn_t *c, sd_branch *bd, const double *x1, double da, d
     if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
     while (a < amax) {
         const double an = fmin(amax, a + da);
-        int r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
-        if (!r) {
+        branch_find r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
+        if (r == BR_STABLE) {
             memcpy(x, xt, sizeof(double) * (size_t)n3);
             a = an;
             if (sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto done;
             continue;
         }
         double lo = a, hi = an;
-        *fold = r == 1;
+        *fold = r == BR_NONE;
         if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
         while (hi - lo > 1e-9) {
             const double mid = 0.5 * (lo + hi);
             r = stable_at(bd, tol, lo, x, t, mid, xt, n3, newton_it);
-            if (!r) {
+            if (r == BR_STABLE) {
                 memcpy(x, xt, sizeof(double) * (size_t)n3);
                 lo = mid;
                 if (sd_branch_tangent(bd, lo, x, t, e, sizeof e)) goto done;
             } else {
                 hi = mid;
-                *fold = r == 1;
+                *fold = r == BR_NONE;
                 if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto done;
             }
         }
@@ -584,8 +588,9 @@ typedef struct {
 
 /* Cycle cy of the dynamic protocol (sd_cycler's integrate): BDF steps to every grid point of the
  * cycle, a row per accepted step; the first cycle's shapes and snap frames recorded. *xc: its BDF
- * steps. Returns 0, or non-zero (err). */
-static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
+ * steps. Returns SD_OK, or the failure's code (a BDF step's, e.g. SD_MESH_FOLDED; SD_NOT_CONVERGED:
+ * more than swim.max_steps; SD_ERROR) with err. */
+static sd_status dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
 {
     dyn_cycle_t *d = s;
     dyn_t *c = d->c;
@@ -599,11 +604,12 @@ static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
         double t = c->col[D_TIME][c->n - 1], hs;
         while (t < tg) {
             char e[512];
-            if (sd_bdf_step(d->bdf, tg, &t, &hs, e, sizeof e)) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c->md->alpha, e); return 1; }
+            sd_status r = sd_bdf_step(d->bdf, tg, &t, &hs, e, sizeof e);
+            if (r) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c->md->alpha, e); return r; }
             if (sd_bdf_steps(d->bdf) - st0 > p->max_steps) {
-                snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); return 1;
+                snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); return SD_NOT_CONVERGED;
             }
-            if (add_row(c, t, hs)) { snprintf(err, errlen, "%s", c->err); return 1; }
+            if (add_row(c, t, hs)) { snprintf(err, errlen, "%s", c->err); return SD_ERROR; }
             if (cy == 0) frame(c, t, 0);
         }
         if (cy == 0 && 2 * g == per) c->axi_amax = sd_mode_axisymmetry(d->rings, sd_swimmer_shape(c->sw));
@@ -615,17 +621,18 @@ static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
     }
     d->w_cycles += omp_get_wtime() - wc;
     *xc = (double)(sd_bdf_steps(d->bdf) - st0);
-    return 0;
+    return SD_OK;
 }
 
-int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
     dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN};
     const int n3 = c.n3 = 3 * c.m->nv;
     const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
     alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
-    int rc = 0, *held = malloc(sizeof(int) * (size_t)n3);
+    sd_status rc = SD_OK;
+    int *held = malloc(sizeof(int) * (size_t)n3);
     sd_branch *bf = NULL, *bd = NULL;
     sd_bdf *bdf = NULL;
     sd_rings rings = {0};
@@ -640,19 +647,19 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     c.xlast = malloc(sizeof(double) * (size_t)n3);
     if (!held || !x1 || !v || !bias || !tsc || !xstart || !pos || !fld || !sal || !stt || !cyc || !tauc || !cstart || !c.xs || !c.xlast ||
         sd_rings_init(&rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
-        snprintf(err, errlen, "out of memory"); rc = 1; goto done;
+        snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done;
     }
     for (int k = 0; k < n3; k++) held[k] = c.md->fixed[k] || k % 3 == 2;
     bf = sd_branch_create(c.md, held);
     bd = sd_branch_create(c.md, NULL);
-    if (!bf || !bd) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!bf || !bd) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     sd_branch_set_final_hessian(bf, 0);
     sd_flat_branch flat = {.held = bf, .full = bd, .tangent = bd, .nev = 1, .newton_tol = p->newton_tol, .t = tsc};
     const double w0 = omp_get_wtime();
 
     /* ---- the imperfection ---- */
     dyn_out o = {.acf = NAN, .lam1 = NAN, .a_end = NAN, .lam_end = NAN, .slope = NAN, .a_exit = NAN, .end_fold = -1};
-    if (imperfection(&c, &flat, bd, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = 1; goto done; }
+    if (imperfection(&c, &flat, bd, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = SD_ERROR; goto done; }
     const double w_setup = omp_get_wtime() - w0;
     {
         const double Z0[3] = {0, 0, 0};
@@ -663,14 +670,14 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 
     /* ---- the cycles ---- */
     bdf = sd_bdf_create(c.sw, alpha_of_t, &L, 0.0, p->snap_tol, err, errlen);
-    if (!bdf) { rc = 1; goto done; }
-    if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (!bdf) { rc = SD_ERROR; goto done; }
+    if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = SD_ERROR; goto done; }
     memcpy(c.xlast, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
     if (c.rec) frame(&c, 0.0, 1);
     dyn_cycle_t dc = {&c, bdf, &rings, pos, fld, sal, stt, 0, per, p->T_sw / per, 0.0};
     const sd_cycler C = {&dc, dyn_cycle, c.col, D_NCOL, &c.n, &c.cap, D_T, D_ZCOM, D_TIME, p->T_sw, 0, per, n3};
     sd_cycles_info ci = {.cstart = cstart};
-    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { rc = 1; goto done; }
+    if ((rc = sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen))) goto done;
     const int ns = dc.ns, periodic_cycle = ci.periodic, integrated = ci.integrated;
     const double ret_err = ci.ret_periodic, ret_last = ci.ret_last, w_cycles = dc.w_cycles;
     if (periodic_cycle < 0)
@@ -685,7 +692,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
         o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
         o.flat_newton_it = flat.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
-        if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+        if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
     }
 done:
     c.md->bias = NULL;

@@ -175,23 +175,24 @@ static double rigid_mobility_z(const sd_swim_env *env, char *err, size_t errlen)
     return mob;
 }
 
-int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+sd_status sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     static const double dfrac[NEND] = {0.0025, 0.005, 0.01, 0.02};
     const sd_params *p = env->p;
     const int N = p->fluid_band_points, nall = N + 2 * NEND;
     const double kT = p->fluid_kT > 0 ? p->fluid_kT : NAN, w0 = omp_get_wtime();
-    int rc = 0, n = 0, failed = 0;
+    sd_status rc = SD_OK;
+    int n = 0, failed = 0;
     double *col[K_NCOL] = {0}, *al = malloc(sizeof(double) * (size_t)nall);
     int *end = malloc(sizeof(int) * (size_t)nall);
-    for (int c = 0; c < K_NCOL; c++) if (!(col[c] = malloc(sizeof(double) * (size_t)nall))) rc = 1;
-    if (rc || !al || !end) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    for (int c = 0; c < K_NCOL; c++) if (!(col[c] = malloc(sizeof(double) * (size_t)nall))) rc = SD_ERROR;
+    if (rc || !al || !end) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     sd_progress_stage(env->pr, "kramers: the band's branches", 1);
     /* at the start (the flat reference) */
     const double mob_z = rigid_mobility_z(env, err, errlen);
-    if (!isfinite(mob_z)) { rc = 1; goto done; }
+    if (!isfinite(mob_z)) { rc = SD_ERROR; goto done; }
     sd_kl *k = sd_kl_create(env, err, errlen);
-    if (!k) { rc = 1; goto done; }
+    if (!k) { rc = SD_ERROR; goto done; }
     const double acf = sd_kl_alpha_cf(k), afo = sd_kl_alpha_fold(k), B = acf - afo;
     fprintf(stderr, "snapdisk: kramers: band (%.8f, %.8f), width %.3g; %.1f s\n", afo, acf, B, omp_get_wtime() - w0);
     for (int j = 0; j < N; j++) { al[j] = afo + B * (j + 0.5) / N; end[j] = 0; }
@@ -229,14 +230,14 @@ int sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     int have_a = 0;
     if (p->fluid_alpha > afo && p->fluid_alpha < acf) {
         char e[512] = "";
-        if (sd_kl_at(k, p->fluid_alpha, &qa, NULL, e, sizeof e)) { snprintf(err, errlen, "at fluid.alpha = %g: %s", p->fluid_alpha, e); rc = 1; goto free_k; }
+        if (sd_kl_at(k, p->fluid_alpha, &qa, NULL, e, sizeof e)) { snprintf(err, errlen, "at fluid.alpha = %g: %s", p->fluid_alpha, e); rc = SD_ERROR; goto free_k; }
         have_a = 1;
     }
     {
         const kl_out o = {acf, afo, kT, mob_z, w0, failed, have_a, sd_kl_hessians(k), qa};
-        rc = write_output(h, col, n, &o, err, errlen);
+        rc = write_output(h, col, n, &o, err, errlen) ? SD_ERROR : SD_OK;
     }
-    if (!rc && n < 2) { snprintf(err, errlen, "kramers: only %d of %d alphas gave the three states", n, nall); rc = 1; }
+    if (!rc && n < 2) { snprintf(err, errlen, "kramers: only %d of %d alphas gave the three states", n, nall); rc = SD_ERROR; }
 free_k:
     sd_kl_free(k);
 done:

@@ -119,8 +119,8 @@ static int sweep_point(sweep_dir_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, 
     sd_model_set_alpha(md, alpha);
     sd_kick(x, b->m->nv, p->delta_max, rng, md->fixed);
     sd_relax_info info;
-    sd_relax_status st = sd_relax(md, x, md->fixed, p->grad_tol, p->max_iter, &info);
-    if (st == SD_RELAX_ERROR) {
+    sd_status st = sd_relax(md, x, md->fixed, p->grad_tol, p->max_iter, &info);
+    if (st == SD_ERROR) {
         snprintf(b->err, sizeof b->err, "minimisation failed at alpha = %.6g: energy not finite%s", alpha,
                  md->w_att ? " (a vertex reached the singular wall of v_pot below the frame)" : "");
         return 1;
@@ -139,10 +139,10 @@ static int sweep_point(sweep_dir_t *b, sd_model *md, sd_hess *hs, gsl_rng *rng, 
         /* a point at the line search's rounding limit within SD_RELAX_FLOOR_FACTOR of its rounding
          * floor (relax.h; with the Hessian's bound on its largest eigenvalue) went as far as double
          * precision takes L-BFGS: counted apart, not warned of; the others are */
-        if (st == SD_RELAX_NOPROGRESS && p->hessian && info.gnorm < SD_RELAX_FLOOR_FACTOR * sd_relax_floor(parts, sd_hess_gershgorin(hs)))
+        if (info.rounding && p->hessian && info.gnorm < SD_RELAX_FLOOR_FACTOR * sd_relax_floor(parts, sd_hess_gershgorin(hs)))
             b->n_floor++;
         else {
-            if (st == SD_RELAX_MAXITER) b->n_maxiter++; else b->n_rounding++;
+            if (!info.rounding) b->n_maxiter++; else b->n_rounding++;
             if (info.gnorm > b->worst_g) { b->worst_g = info.gnorm; b->worst_alpha = alpha; }
         }
     }
@@ -362,11 +362,11 @@ static int framed_results(sd_h5 *h, const sd_params *p, const sd_mesh *m, const 
 }
 
 /* sweep.method = "kicks": the two legs in parallel, then the transitions read off them */
-static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+static sd_status sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     sd_mesh *m;
-    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return 1;
+    if (sd_mesh_disk(&m, p->n_B, p->R_in, err, errlen)) return SD_ERROR;
     sweep_dir_t br[2];
     memset(br, 0, sizeof br);
     const double ends[2] = {p->alpha_max, p->alpha_min};
@@ -444,16 +444,16 @@ static int sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthread
     }
     for (int d = 0; d < 2; d++) { leg_free(&br[d].out); leg_free(&br[d].back); }
     sd_mesh_free(m);
-    return rc;
+    return rc ? SD_ERROR : SD_OK;
 }
 
 /* The sweep's methods, by sweep.method (the order of its names in scene.c) */
-static int (*const sweep_methods[])(const sd_scene *, sd_h5 *, sd_progress *, int, char *, size_t) = {
+static sd_status (*const sweep_methods[])(const sd_scene *, sd_h5 *, sd_progress *, int, char *, size_t) = {
     [SD_SWEEP_KICKS] = sweep_kicks,
     [SD_SWEEP_CONTINUATION] = sd_task_sweep_cont,
 };
 
-int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     return sweep_methods[s->p.sweep_method](s, h, pr, nthreads, err, errlen);
 }
@@ -500,7 +500,7 @@ static int write_critical(sd_h5 *h, const sd_params *p, double *const *col, int 
     return rc;
 }
 
-int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
+sd_status sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen)
 {
     const sd_params *p = &s->p;
     const int neps = p->attraction ? p->n_eps : 1;
@@ -592,5 +592,5 @@ done:
     for (int c = 0; c < CRIT_NCOL; c++) free(col[c]);
     if (mesh) for (int b = 0; b < p->n_nB; b++) sd_mesh_free(mesh[b]);
     free(mesh);
-    return rc;
+    return rc ? SD_ERROR : SD_OK;
 }

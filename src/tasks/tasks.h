@@ -1,6 +1,9 @@
 /* tasks: what a scene's `task` key runs. Each task reads its parameters from the scene, writes its
  * series and derived numbers (the /results group) into an open HDF5 file, and reports progress.
- * Returns 0, or non-zero with a message in err (nothing is committed then).
+ * Returns SD_OK, or how the run ended short of its output with a message in err: SD_MESH_FOLDED
+ * (the swim task: a triangle collapsed during a snap or the driven dynamics; nothing of the task is
+ * written, the caller records the outcome, sd_run_outcome) or another failure's code (SD_ERROR for
+ * the sweep, critical, beads9 and flow tasks; nothing is committed then).
  *
  *  sweep    quasi-static alpha sweeps of the free or framed disk (figs 5, 8; tasks.c): from the flat
  *           disk at alpha = 1 up to alpha_max and back down to 1 (legs e_up, e_down), and from 1 down
@@ -23,15 +26,16 @@
 #include "io.h"
 #include "progress.h"
 #include "scene.h"
+#include "status.h"
 
-int sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_sweep(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 /* The sweep with sweep.method = "continuation" (task_sweep_cont.c): every equilibrium branch,
  * stable and unstable (group continuation), the bifurcation points and folds, the energy barriers
  * (group barrier). Called by sd_task_sweep. */
-int sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
-int sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
-int sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
-int sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
-int sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_swim(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
+sd_status sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 
 #endif

@@ -100,7 +100,7 @@ static void stage_costs(void)
         sd_relax(md, x, NULL, 1e-8, 20000, &ri);
         t[2][k] = omp_get_wtime() - t0;
         printf("stage_cost\t%s\t%d\t%d\t%.4e\t%d iterations, %ld evaluations, |grad E| %.1e (%s)\n", stage[2], nbs[k], m->nv, t[2][k], ri.iter,
-               ri.nfev, ri.gnorm, sd_relax_status_name(ri.status));
+               ri.nfev, ri.gnorm, sd_relax_stop_name(&ri));
         sd_hess *hs = sd_hess_create(m);
         double lmin, lnr;
         t0 = omp_get_wtime();

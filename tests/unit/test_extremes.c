@@ -66,7 +66,7 @@ static void buckled_below_flat(sd_model *md, double alpha, const char *what, int
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 3);
     sd_kick(x, m->nv, 1e-3, rng, NULL);
-    sd_relax_status st = sd_relax(md, x, NULL, 1e-9, 200000, &bi);
+    sd_status st = sd_relax(md, x, NULL, 1e-9, 200000, &bi);
     double dz = sd_shape_height(m, x), lmin = NAN, lnr = NAN;
     char err[256] = "";
     sd_hess *hs = sd_hess_create(m);
@@ -89,7 +89,7 @@ static void buckled_below_flat(sd_model *md, double alpha, const char *what, int
     }
     printf("MEASURED: %s, alpha = %g: flat E = %.6e (|grad| %.1e), relaxed E = %.6e (%s, |grad| %.1e, %d iterations), dz = %.4f R, "
            "lambda_nonrigid = %.3e, smallest cos between neighbouring normals %.3f\n",
-           what, alpha, fi.E, fi.gnorm, bi.E, sd_relax_status_name(st), bi.gnorm, bi.iter, dz, lnr, cmin);
+           what, alpha, fi.E, fi.gnorm, bi.E, sd_relax_stop_name(&bi), bi.gnorm, bi.iter, dz, lnr, cmin);
     ck_assert_msg(isfinite(bi.E) && isfinite(dz), "%s: non-finite result", what);
     ck_assert_msg(bi.gnorm < 1e-6, "%s: not relaxed (|grad E| = %g)", what, bi.gnorm);
     if (!require_buckled) /* the flat state itself may be the minimum: then the kick must relax back to it */
@@ -196,7 +196,7 @@ START_TEST(test_kratio_extremes)
             }
         rr /= nr;
         printf("MEASURED: k_in/k_out = %g, homogeneous alpha = 1.05: relaxed E = %.3e (%s, %d iterations), rim radius %.8f (exact 1.05)\n",
-               kr[k], ri.E, sd_relax_status_name(ri.status), ri.iter, rr);
+               kr[k], ri.E, sd_relax_stop_name(&ri), ri.iter, rr);
         ck_assert_msg(ri.E < 1e-12 && fabs(rr - 1.05) < 1e-6, "k ratio %g: stress-free state not found (E %g, r %g)", kr[k], ri.E, rr);
         sd_model_free(md);
 

@@ -271,7 +271,7 @@ START_TEST(test_frame_holds_and_guard)
         x[2] = -0.8 * 0.01; /* the centre vertex, r = 0 < R_c */
         double E = sd_model_energy(md, x, NULL, NULL);
         ck_assert_msg(isinf(E) && E > 0, "energy below the wall: %g", E);
-        ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-9, 1000, &info), SD_RELAX_ERROR);
+        ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-9, 1000, &info), SD_ERROR);
         for (int k = 0; k < n; k++) ck_assert(!isnan(x[k]));
         gsl_rng_free(rng);
         free(x);

@@ -261,7 +261,7 @@ START_TEST(test_rounding_floor)
                 gsl_rng_free(rng);
             }
             sd_relax_info ri;
-            const sd_relax_status st = sd_relax(md, x, NULL, 1e-14, 200000, &ri);
+            const sd_status st = sd_relax(md, x, NULL, 1e-14, 200000, &ri);
             double parts[SD_NTERMS];
             sd_model_energy(md, x, NULL, parts);
             sd_hess *hs = sd_hess_create(m);
@@ -270,8 +270,8 @@ START_TEST(test_rounding_floor)
             double dz = 0;
             for (int i = 0; i < m->nv; i++) dz = fmax(dz, fabs(x[3 * i + 2]));
             printf("MEASURED: rounding floor, n_B = %d, alpha = %.2f (max |z| %.3f): L-BFGS %s at |grad E| = %.3e after %d iterations, floor %.3e "
-                   "(lambda_max <= %.3g), ratio %.2f\n", nbs[k], alpha, dz, sd_relax_status_name(st), ri.gnorm, ri.iter, fl, lmax, ratio);
-            ck_assert_int_eq(st, SD_RELAX_NOPROGRESS);
+                   "(lambda_max <= %.3g), ratio %.2f\n", nbs[k], alpha, dz, sd_relax_stop_name(&ri), ri.gnorm, ri.iter, fl, lmax, ratio);
+            ck_assert(st == SD_NOT_CONVERGED && ri.rounding);
             ck_assert_msg(ratio >= 0.1 && ratio <= SD_RELAX_FLOOR_FACTOR, "ratio %.3g", ratio);
             if (k == 0) {
                 /* the bound against the dense spectrum */

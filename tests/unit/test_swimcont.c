@@ -47,7 +47,7 @@ START_TEST(test_branch_tangent)
         x[3 * i] = m->x0[3 * i]; x[3 * i + 1] = m->x0[3 * i + 1]; x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.2 * (1 - r2);
     }
     sd_newton_info ni;
-    ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-6, 20000, &(sd_relax_info){0}) == SD_RELAX_ERROR, 0);
+    ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-6, 20000, &(sd_relax_info){0}) == SD_ERROR, 0);
     ck_assert_int_eq(sd_branch_newton(b, a, x, 1e-11, 30, &ni, err, sizeof err), 0);
     printf("MEASURED: Newton from an L-BFGS state (|g| < 1e-6) to |g| = %.2e in %d iterations, %d Hessians\n", ni.gnorm, ni.iter, ni.hessians);
     ck_assert_int_le(ni.iter, 6);
