@@ -360,15 +360,18 @@ FIG11_H := 0.02 0.04 0.06 0.08 0.10 0.12 0.14
 FIG11_DZ := 0.05 0.1 0.15 0.2 0.3 0.4 0.5
 FIG11_SET = --set material.gamma_FvK=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 12 * (1 - 1 / 9.0) / (h * h)}') \
 	  --set swim.alpha_max=$$(awk -v h=$(1) 'BEGIN {printf "%.8g", 1 + 0.1 * (h / 0.1) ^ 2}')
-# A disk whose snap cannot be followed on its mesh (snapdisk: "the mesh folds over", a triangle collapsing
-# during the snap; it writes nothing) is a reading to report, not a broken pipeline: the reason goes to
-# RUN.h5.failed, the table gives that thickness NaN (make prints the reason), and the run is not retried until the
-# scene or the program changes. Any other failure stops make.
+# A disk whose snap cannot be followed on its mesh (a triangle collapsing during the snap) is a reading
+# to report, not a broken pipeline: snapdisk writes RUN.h5 with results/outcome = mesh_folded (and
+# results/outcome_message, the reason) and exits 3; the run is then done like any other, so make does
+# not retry it until the scene or the program changes, and the table gives that thickness NaN (make
+# prints the reason). Any other failure stops make.
+# (FIG11_OUTCOME FILE NAME: the string result NAME of FILE, from `snapdisk results`)
+FIG11_OUTCOME = ./bin/snapdisk results $(1) | awk -F'\t' '$$1 == "$(2)" {print $$2}'
 FIG11_RUN = echo $(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); \
-	if [ -f $@.failed ] && [ $@.failed -nt $< ] && [ $@.failed -nt bin/snapdisk ]; then cat $@.failed >&2; exit 0; fi; \
-	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1) 2>&1 | tee $@.log >&2; rc=$${PIPESTATUS[0]}; \
-	if [ $$rc -ne 0 ] && grep -q 'the mesh folds over' $@.log; then grep -o 'snap .*folds over.*on this mesh' $@.log > $@.failed; rm -f $@.log; exit 0; fi; \
-	rm -f $@.log $@.failed; exit $$rc
+	$(LAUNCH) ./bin/snapdisk run $< -o $@ --quality $(QUALITY) $(RESUME) $(call FIG11_SET,$*) $(1); rc=$$?; \
+	if [ $$rc -eq 3 ] && [ "$$($(call FIG11_OUTCOME,$@,outcome))" = mesh_folded ]; then \
+	  echo "fig 11: $@: no reading: $$($(call FIG11_OUTCOME,$@,outcome_message))" >&2; exit 0; fi; \
+	exit $$rc
 $(DATA)/fig-11-h%.h5: figures/fig-11/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	@$(call FIG11_RUN,)
@@ -383,7 +386,8 @@ define fig11_table
 $(DATA)/fig-11-disk$(1).tsv: $(foreach h,$(FIG11_H),$(DATA)/fig-11$(1)-h$(h).h5) bin/snapdisk
 	@printf '# h_over_R\tgamma_FvK\talpha_max\tdz_snap[R]\tdz_com_per_cycle[R]\tdz_com_cycle1[R]\tdz_com_cycle2[R]\talpha_snap\tdz_max[R]\talpha_c_f\n' > $$@.tmp
 	for h in $(FIG11_H); do f=$(DATA)/fig-11$(1)-h$$$$h.h5; \
-	  if [ ! -f $$$$f ] && [ -f $$$$f.failed ]; then echo "fig 11: h = $$$$h has no reading: $$$$(cat $$$$f.failed)" >&2; \
+	  if [ "$$$$(./bin/snapdisk results $$$$f | awk -F'\t' '$$$$1 == "outcome" {print $$$$2}')" = mesh_folded ]; then \
+	    echo "fig 11: h = $$$$h has no reading: $$$$(./bin/snapdisk results $$$$f | awk -F'\t' '$$$$1 == "outcome_message" {print $$$$2}')" >&2; \
 	    awk -v h=$$$$h 'BEGIN {printf "%s\t%.8g\t%.8g\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\tNaN\n", h, 12 * (1 - 1 / 9.0) / (h * h), 1 + 0.1 * (h / 0.1) ^ 2}' >> $$@.tmp; continue; fi; \
 	  ./bin/snapdisk export $$$$f cycles | awk '!/^#/ {c[$$$$1] = $$$$2} END {printf "%s\t%s", c[1], c[2]}' > $$@.row; \
 	  ./bin/snapdisk results $$$$f | awk -F'\t' -v h=$$$$h -v row="$$$$(cat $$@.row)" '{v[$$$$1] = $$$$2} END {split(row, r, "\t"); \

@@ -42,7 +42,8 @@ static void usage(FILE *f)
             "\n"
             "usage:\n"
             "  snapdisk run SCENE.cfg -o OUT.h5 [--quality Q] [--set KEY=VALUE]... [--threads N] [--quiet]\n"
-            "      simulate the scene; the HDF5 file appears only when the run succeeds\n"
+            "      simulate the scene; the HDF5 file appears only when the run succeeds or ends with a\n"
+            "      recorded outcome (results/outcome)\n"
             "  snapdisk export FILE.h5 GROUP     the 1-D series of GROUP as text columns (gnuplot)\n"
             "  snapdisk render FILE.h5 -o OUT.png [--group G --point K --beads A ...]  the mesh in 3D, off-screen (OSMesa); render --help\n"
             "  snapdisk xdmf FILE.h5 [-o OUT.xmf]   an XDMF descriptor beside FILE.h5, so ParaView opens its meshes and time series\n"
@@ -63,8 +64,10 @@ static void usage(FILE *f)
             "      --checkpoint-every S  checkpoints every S seconds (default 60; 0: after every step)\n"
             "      --quiet         no progress on stderr\n"
             "\n"
-            "Units: lengths in R_out, energies in k_out R_out^2. Exit status 0 on success, 1 on a\n"
-            "simulation or I/O error, 2 on bad usage or a bad scene file.\n",
+            "Units: lengths in R_out, energies in k_out R_out^2. Exit status 0 on success (results/outcome\n"
+            "= ok), 1 on a simulation or I/O error (no output), 2 on bad usage or a bad scene file, 3 when\n"
+            "the run ended early with its outcome recorded in the output (results/outcome = mesh_folded:\n"
+            "a snap's mesh folded over; the output holds the scene and results/outcome_message).\n",
             SD_VERSION);
 }
 
@@ -136,6 +139,7 @@ static int cmd_run(int argc, char **argv)
      * which the Makefile passes to every run, simply runs them) */
     double t0 = sd_wall_time();
     int rc = sd_scene_write_h5(s, h, "/");
+    sd_status outcome = SD_ERROR;
     if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
     if (!rc) {
         switch (s->p.task) {
@@ -144,6 +148,12 @@ static int cmd_run(int argc, char **argv)
         case SD_TASK_SWIM: rc = sd_task_swim(s, h, &pr, nthreads, err, sizeof err); break;
         case SD_TASK_BEADS9: rc = sd_task_beads9(s, h, &pr, nthreads, err, sizeof err); break;
         case SD_TASK_FLOW: rc = sd_task_flow(s, h, &pr, nthreads, err, sizeof err); break;
+        }
+        outcome = (sd_status)rc;
+        /* an outcome that is a reading (sd_outcome_recorded) is written like a result */
+        if (sd_outcome_recorded(outcome)) {
+            rc = sd_run_outcome(h, outcome, err);
+            if (rc) snprintf(err, sizeof err, "%s", sd_h5_error(h));
         }
     }
     if (!rc) {
@@ -162,10 +172,16 @@ static int cmd_run(int argc, char **argv)
         sd_scene_free(s);
         return 1;
     }
+    char why[512];
+    snprintf(why, sizeof why, "%s", err);
     if (sd_h5_commit(h, err, sizeof err)) { fprintf(stderr, "snapdisk: %s\n", err); sd_scene_free(s); return 1; }
     sd_ckpt_clear();
     sd_progress_end(&pr);
     sd_scene_free(s);
+    if (outcome != SD_OK) {
+        fprintf(stderr, "snapdisk: %s: %s (outcome %s recorded in %s)\n", path, why, sd_status_name(outcome), out);
+        return 3;
+    }
     return 0;
 }
 

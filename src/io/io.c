@@ -429,6 +429,43 @@ done:
     return rc;
 }
 
+int sd_h5_result_str(sd_h5 *h, const char *name, const char *value, const char *desc)
+{
+    if (!h) return -1;
+    if (h->file < 0) { HERR(h, "file is not open"); return -1; }
+    if (!name || !*name || strchr(name, '/')) {
+        HERR(h, "bad result name '%s'", name ? name : "(null)");
+        return -1;
+    }
+    if (!value) value = "";
+    char *path = malloc(strlen(name) + 9);
+    if (!path) { HERR(h, "out of memory"); return -1; }
+    sprintf(path, "results/%s", name);
+    int rc = -1;
+    hid_t t = -1, s = -1, d = -1;
+    struct h5msg m;
+    if (ensure_groups(h, path, 0) != 0) goto done;
+    if (H5Lexists(h->file, path, H5P_DEFAULT) != 0) { HERR(h, "result '%s' already exists", name); goto done; }
+    t = H5Tcopy(H5T_C_S1);
+    if (t < 0 || H5Tset_size(t, strlen(value) + 1) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0 || H5Tset_cset(t, H5T_CSET_UTF8) < 0) goto fail;
+    s = H5Screate(H5S_SCALAR);
+    if (s < 0) goto fail;
+    d = H5Dcreate2(h->file, path, t, s, h->lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    if (d < 0 || H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, value) < 0) goto fail;
+    if (put_attr_str(h, d, path, "units", "") != 0) goto done;
+    if (put_attr_str(h, d, path, "description", desc) != 0) goto done;
+    rc = 0;
+    goto done;
+fail:
+    HERR(h, "cannot write '%s' to '%s': %s", path, h->tmp, h5_reason(&m));
+done:
+    if (d >= 0) H5Dclose(d);
+    if (s >= 0) H5Sclose(s);
+    if (t >= 0) H5Tclose(t);
+    free(path);
+    return rc;
+}
+
 static void free_handle(sd_h5 *h)
 {
     if (h->gcpl >= 0) H5Pclose(h->gcpl);
@@ -542,6 +579,30 @@ done:
 }
 
 /* Print s with tabs and newlines replaced by spaces (keeps lines and TSV columns intact). */
+/* The scalar string dataset d of type t (fixed-length or variable), malloc'd; NULL on failure */
+static char *get_dset_str(hid_t d, hid_t t)
+{
+    char *out = NULL;
+    hid_t mt = H5Tcopy(t); /* same character set: HDF5 does not convert between ASCII and UTF-8 */
+    if (mt < 0) return NULL;
+    htri_t vl = H5Tis_variable_str(t);
+    if (vl > 0) {
+        char *p = NULL;
+        if (H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) >= 0 && p) {
+            out = xstrdup(p);
+            H5free_memory(p);
+        }
+    } else if (vl == 0) {
+        size_t sz = H5Tget_size(t);
+        if (H5Tset_size(mt, sz + 1) >= 0 && H5Tset_strpad(mt, H5T_STR_NULLTERM) >= 0) {
+            out = calloc(sz + 2, 1);
+            if (out && H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) { free(out); out = NULL; }
+        }
+    }
+    H5Tclose(mt);
+    return out;
+}
+
 static void put_clean(FILE *out, const char *s, const char *dflt)
 {
     if (!s || !*s) s = dflt;
@@ -770,13 +831,21 @@ int sd_h5_export_results(const char *file, FILE *out, char *err, size_t errlen)
         }
         if (H5Iget_type(d) != H5I_DATASET) { H5Oclose(d); continue; }
         hid_t s = H5Dget_space(d), t = H5Dget_type(d);
-        int ok = s >= 0 && t >= 0 && H5Sget_simple_extent_npoints(s) == 1 &&
-                 (H5Tget_class(t) == H5T_FLOAT || H5Tget_class(t) == H5T_INTEGER);
+        const int one = s >= 0 && t >= 0 && H5Sget_simple_extent_npoints(s) == 1;
+        const int num = one && (H5Tget_class(t) == H5T_FLOAT || H5Tget_class(t) == H5T_INTEGER);
+        const int str = one && H5Tget_class(t) == H5T_STRING;
         if (s >= 0) H5Sclose(s);
-        if (t >= 0) H5Tclose(t);
         double v = 0;
-        if (!ok) { H5Dclose(d); continue; }
-        if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0) {
+        char *sv = NULL;
+        if (str) sv = get_dset_str(d, t);
+        if (t >= 0) H5Tclose(t);
+        if (str && !sv) {
+            seterr(err, errlen, "'%s': cannot read 'results/%s' as a string", file, nm.v[i]);
+            H5Dclose(d);
+            goto done;
+        }
+        if (!num && !str) { H5Dclose(d); continue; }
+        if (num && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0) {
             struct h5msg m;
             seterr(err, errlen, "'%s': cannot read 'results/%s': %s", file, nm.v[i], h5_reason(&m));
             H5Dclose(d);
@@ -786,7 +855,14 @@ int sd_h5_export_results(const char *file, FILE *out, char *err, size_t errlen)
         char *desc = get_attr_str(d, "description");
         H5Dclose(d);
         put_clean(out, nm.v[i], "");
-        fprintf(out, "\t%.10g\t", v);
+        if (sv) {
+            fputc('\t', out);
+            put_clean(out, sv, "");
+            fputc('\t', out);
+            free(sv);
+        } else {
+            fprintf(out, "\t%.10g\t", v);
+        }
         put_clean(out, units, "");
         fputc('\t', out);
         put_clean(out, desc, "");

@@ -30,6 +30,9 @@ int sd_h5_attr_int(sd_h5 *h, const char *obj, const char *name, long val);
 /* A derived number: stored as scalar dataset /results/<name> with attributes units, description;
  * the results group keeps creation order, so the TSV export lists them as written. */
 int sd_h5_result(sd_h5 *h, const char *name, double value, const char *units, const char *desc);
+/* A derived word or message: a scalar string dataset /results/<name> (units "", description desc),
+ * e.g. the run's outcome. */
+int sd_h5_result_str(sd_h5 *h, const char *name, const char *value, const char *desc);
 /* Close and rename <path>.tmp -> <path>. Frees h whatever the outcome. */
 int sd_h5_commit(sd_h5 *h, char *err, size_t errlen);
 /* Close and delete <path>.tmp. Frees h. */
@@ -41,7 +44,7 @@ const char *sd_h5_error(const sd_h5 *h);
  * version and scene path. Returns 0 on success, message in err otherwise. */
 int sd_h5_export_group(const char *file, const char *group, FILE *out, char *err, size_t errlen);
 /* The /results group as TSV: name<TAB>value<TAB>unit<TAB>description, one per line, in
- * creation order, %.10g for the value. */
+ * creation order, %.10g for a number's value, a string's as it is (tabs and newlines as spaces). */
 int sd_h5_export_results(const char *file, FILE *out, char *err, size_t errlen);
 
 /* Room for row n in ncol growable columns of doubles (col[k], capacity *cap rows; doubled, starting

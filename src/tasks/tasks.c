@@ -594,3 +594,14 @@ done:
     free(mesh);
     return rc ? SD_ERROR : SD_OK;
 }
+
+int sd_outcome_recorded(sd_status o) { return o == SD_OK || o == SD_MESH_FOLDED; }
+
+int sd_run_outcome(sd_h5 *h, sd_status o, const char *message)
+{
+    if (sd_h5_result_str(h, "outcome", sd_status_name(o),
+                         "how the run ended: ok, or mesh_folded (a triangle collapsed during a snap: no value on this mesh, only the scene and this outcome written)"))
+        return 1;
+    if (o != SD_OK && sd_h5_result_str(h, "outcome_message", message, "why the run ended as its outcome says")) return 1;
+    return 0;
+}

@@ -38,4 +38,12 @@ sd_status sd_task_beads9(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthre
 sd_status sd_task_flow(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 sd_status sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nthreads, char *err, size_t errlen);
 
+/* Whether a run that ends with outcome o writes its output: SD_OK, and SD_MESH_FOLDED (a reading of
+ * the scene that has no value on its mesh: the output holds the scene and the outcome, not the
+ * task's series). Every other outcome is a failure that writes nothing. */
+int sd_outcome_recorded(sd_status o);
+/* The run's outcome as results: outcome (sd_status_name(o)) and, unless o is SD_OK, outcome_message
+ * (the message that says why). Returns 0, or non-zero (sd_h5_error). */
+int sd_run_outcome(sd_h5 *h, sd_status o, const char *message);
+
 #endif

@@ -2,6 +2,9 @@
  * small sweep (pitchfork consistency, shape types, determinism). Needs bin/snapdisk. */
 #include "tests.h"
 #include "blaskernel.h"
+#include "io.h"
+#include "status.h"
+#include "tasks.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -183,6 +186,38 @@ START_TEST(test_blas_kernel)
 }
 END_TEST
 
+/* Every output records how its run ended: an ordinary run results/outcome = ok (exit 0, no
+ * outcome_message); the outcome writer, forced to mesh_folded, the name and the message as string
+ * results that `snapdisk results` prints in its value column. */
+START_TEST(test_outcome)
+{
+    char out[400], args[1200], log[8192], s[1024];
+    snprintf(out, sizeof out, "%s/ok.h5", tmpdir);
+    snprintf(args, sizeof args, "run tests/scenes/swim_small.cfg -o '%s' --threads 1 --quiet", out);
+    int rc = sd_test_run(args, log, sizeof log);
+    ck_assert_msg(rc == 0, "exit %d: %s", rc, log);
+    sd_test_result_str(out, "outcome", s, sizeof s);
+    ck_assert_str_eq(s, "ok");
+    sd_test_result_str(out, "outcome_message", s, sizeof s);
+    ck_assert_str_eq(s, "");
+    ck_assert(isfinite(sd_test_result(out, "dz_com_per_cycle")));
+
+    char err[512] = "";
+    snprintf(out, sizeof out, "%s/forced.h5", tmpdir);
+    sd_h5 *h = sd_h5_create(out, err, sizeof err);
+    ck_assert_ptr_nonnull(h);
+    ck_assert(sd_outcome_recorded(SD_OK) && sd_outcome_recorded(SD_MESH_FOLDED) && !sd_outcome_recorded(SD_ERROR) && !sd_outcome_recorded(SD_NOT_CONVERGED));
+    ck_assert_int_eq(sd_run_outcome(h, SD_MESH_FOLDED, "snap up at alpha = 1.2: the mesh folds over\tthere"), 0);
+    ck_assert_int_ne(sd_h5_result_str(h, "outcome", "ok", ""), 0); /* (a result is written once) */
+    ck_assert_int_eq(sd_h5_commit(h, err, sizeof err), 0);
+    sd_test_result_str(out, "outcome", s, sizeof s);
+    ck_assert_str_eq(s, "mesh_folded");
+    sd_test_result_str(out, "outcome_message", s, sizeof s);
+    ck_assert_str_eq(s, "snap up at alpha = 1.2: the mesh folds over there");
+    for (int o = SD_OK; o <= SD_SNAP_DECAYED; o++) ck_assert(strchr(sd_status_name((sd_status)o), ' ') == NULL);
+}
+END_TEST
+
 Suite *suite_cli(void)
 {
     Suite *s = suite_create("cli");
@@ -193,6 +228,7 @@ Suite *suite_cli(void)
     tcase_add_test(tc, test_bad_usage);
     tcase_add_test(tc, test_small_sweep);
     tcase_add_test(tc, test_blas_kernel);
+    tcase_add_test(tc, test_outcome);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -66,7 +66,7 @@ static void buckled_below_flat(sd_model *md, double alpha, const char *what, int
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 3);
     sd_kick(x, m->nv, 1e-3, rng, NULL);
-    sd_status st = sd_relax(md, x, NULL, 1e-9, 200000, &bi);
+    sd_relax(md, x, NULL, 1e-9, 200000, &bi);
     double dz = sd_shape_height(m, x), lmin = NAN, lnr = NAN;
     char err[256] = "";
     sd_hess *hs = sd_hess_create(m);
@@ -516,8 +516,9 @@ END_TEST
 /* The most violent snap of fig 11: the thickest disk (h/R = 0.14, gamma_FvK = 544) released at its
  * alpha_max = 1.196, far inside the unstable range (lambda_min = -2.2), at the paper's n_B = 60. During
  * the snap a triangle collapses (the mesh folds over), where the discrete bending energy is singular:
- * the run must say so, exit non-zero and leave no output, rather than let the BDF step shrink forever
- * (it used to stall at t = 0.42 with steps of 1e-8 for hours). */
+ * the run must say so rather than let the BDF step shrink forever, and record it as its outcome:
+ * exit 3, an output with results/outcome = mesh_folded, the message in results/outcome_message,
+ * and none of the task's series (the snap's state there is no result). */
 START_TEST(test_snap_fold_over)
 {
     char out[400], args[1400], log[8192];
@@ -528,9 +529,18 @@ START_TEST(test_snap_fold_over)
     const char *q = strstr(log, "the mesh folds over");
     printf("MEASURED: h/R = 0.14 released at alpha_max = 1.196 (n_B = 60): exit %d, output %s; %.160s\n", rc,
            sd_test_exists(out) ? "WRITTEN" : "none", q ? q : "(no fold-over message)");
-    ck_assert_int_ne(rc, 0);
+    ck_assert_msg(rc == 3, "exit %d (want 3): %s", rc, log);
     ck_assert_msg(q != NULL, "no fold-over message: %s", log);
-    ck_assert(!sd_test_exists(out));
+    ck_assert(sd_test_exists(out));
+    char outcome[64], msg[1024], cmd[1200];
+    sd_test_result_str(out, "outcome", outcome, sizeof outcome);
+    sd_test_result_str(out, "outcome_message", msg, sizeof msg);
+    ck_assert_str_eq(outcome, "mesh_folded");
+    ck_assert_msg(strstr(msg, "the mesh folds over") != NULL, "outcome_message: '%s'", msg);
+    /* only the scene and the outcome: no series, no derived number of the run */
+    ck_assert(isnan(sd_test_result(out, "dz_com_per_cycle")) && isnan(sd_test_result(out, "alpha_c_f")));
+    snprintf(cmd, sizeof cmd, "h5ls '%s' | grep -v '^results '", out);
+    ck_assert_msg(sd_test_sh(cmd, log, sizeof log) != 0, "groups besides results: %s", log);
 }
 END_TEST
 

@@ -32,6 +32,21 @@ double sd_test_result(const char *file, const char *name)
     return v;
 }
 
+void sd_test_result_str(const char *file, const char *name, char *buf, size_t n)
+{
+    char cmd[800], line[4096];
+    snprintf(cmd, sizeof cmd, "%s results '%s'", sd_test_bin(), file);
+    FILE *f = popen(cmd, "r");
+    size_t nl = strlen(name);
+    buf[0] = 0;
+    while (f && fgets(line, sizeof line, f))
+        if (!strncmp(line, name, nl) && line[nl] == '\t') {
+            const char *v = line + nl + 1;
+            snprintf(buf, n, "%.*s", (int)strcspn(v, "\t\n"), v);
+        }
+    if (f) pclose(f);
+}
+
 int sd_test_sh(const char *cmd, char *log, size_t logn)
 {
     char path[] = "/tmp/sd_test_log_XXXXXX", full[4096];

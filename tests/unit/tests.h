@@ -39,4 +39,6 @@ void sd_test_rmtree(const char *dir);
 const char *sd_test_tmp(const char *s);
 /* A derived number from `snapdisk results FILE` (NAN if absent). */
 double sd_test_result(const char *file, const char *name);
+/* A string result (the value column) from `snapdisk results FILE` into buf (n bytes; "" if absent). */
+void sd_test_result_str(const char *file, const char *name, char *buf, size_t n);
 #endif
