@@ -8,7 +8,10 @@
 # times (/results/wall_*). The last line reads
 # "golden: N identical, M differ". The runs: those of tests/regress/machine/runs.tsv and
 # tests/regress/golden-runs.tsv (the protocols the machine check leaves out); SD_GOLDEN_RUNS names
-# another table instead.
+# another table instead. SD_GOLDEN_NEW_RESULTS: a regular expression (extended, matched against the
+# whole name) of results that this tree adds: a /results/NAME it matches that REF's output does not
+# have is left out of both comparisons (its dataset and its attributes), e.g.
+# SD_GOLDEN_NEW_RESULTS='outcome|outcome_message'; a result REF writes too is compared as ever.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 ref=${1:-HEAD}
@@ -23,8 +26,13 @@ volatile='wall_time_s|created|version|blas_core|blas_core_source'
 # SD_GOLDEN_IGNORE: a regular expression of further root attributes to leave out, e.g. the scene
 # keys that this tree adds and REF does not write
 [ -n "${SD_GOLDEN_IGNORE:-}" ] && volatile="$volatile|$SD_GOLDEN_IGNORE"
-# the attributes of every object but the volatile root ones, as text
-attrs() { h5dump -A "$1" | awk -v vol="^($volatile)\$" '
+# the attributes of every object but the volatile root ones, as text; $2: a regular expression of
+# /results datasets left out whole ("": none)
+attrs() { h5dump -A "$1" | awk -v vol="^($volatile)\$" -v newres="${2:-}" '
+  /^ *GROUP "/ {inres = $0 ~ /^ *GROUP "results" \{/}
+  newres != "" && inres && /^ *DATASET "/ {match($0, /"[^"]*"/); n = substr($0, RSTART + 1, RLENGTH - 2)
+    if (n ~ ("^(" newres ")$")) {drop = 1; ddepth = 0}}
+  drop { if ($0 ~ /\{/) ddepth++; if ($0 ~ /\}/) { ddepth--; if (ddepth <= 0) drop = 0 } next }
   /^ *GROUP "\/" \{/ {root = 1} /^ *(GROUP|DATASET) "/ && !/"\/"/ {root = 0}
   /^ *ATTRIBUTE "/ {match($0, /"[^"]*"/); n = substr($0, RSTART + 1, RLENGTH - 2); skip = root && n ~ vol; depth = 0}
   skip { if ($0 ~ /\{/) depth++; if ($0 ~ /\}/) { depth--; if (depth <= 0) skip = 0 } next }
@@ -41,8 +49,15 @@ while IFS=$'\t' read -r tag scene over; do
   if [ ! -f "$tmp/$tag.ref.h5" ] || [ ! -f "$tmp/$tag.new.h5" ]; then differ=$((differ + 1)); continue; fi
   ex=()
   for w in $(h5ls "$tmp/$tag.new.h5/results" 2>/dev/null | awk '$1 ~ /^wall_/ {print $1}'); do ex+=(--exclude-path "/results/$w"); done
+  newonly=""
+  if [ -n "${SD_GOLDEN_NEW_RESULTS:-}" ]; then
+    for w in $(h5ls "$tmp/$tag.new.h5/results" 2>/dev/null | awk '{print $1}' | grep -E "^(${SD_GOLDEN_NEW_RESULTS})\$"); do
+      h5ls "$tmp/$tag.ref.h5/results/$w" > /dev/null 2>&1 && continue
+      ex+=(--exclude-path "/results/$w"); newonly="${newonly:+$newonly|}$w"
+    done
+  fi
   if h5diff --exclude-attribute / "${ex[@]}" "$tmp/$tag.ref.h5" "$tmp/$tag.new.h5" > "$tmp/d.txt" 2>&1 &&
-     diff <(attrs "$tmp/$tag.ref.h5") <(attrs "$tmp/$tag.new.h5") > "$tmp/a.txt"; then
+     diff <(attrs "$tmp/$tag.ref.h5") <(attrs "$tmp/$tag.new.h5" "$newonly") > "$tmp/a.txt"; then
     same=$((same + 1))
   else
     differ=$((differ + 1))
