@@ -158,14 +158,14 @@ START_TEST(test_snap_bdf_euler)
     sd_swimmer_get_state(sw, xr0, Zr);
     sd_swimmer_com(sw, com0);
     sd_snap_info si;
-    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    sd_status r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     sd_swimmer_com(sw, com1);
     /* Euler from the same start until the forces are small, then Newton and the same bridge */
     sd_swimmer_set_state(sw, xr0, Zr);
     sd_relax_dyn_info di;
     r = sd_swimmer_relax(sw, SD_INT_EULER, 0.02, 1e-7, 1e-9, 100000000, &di, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     ck_assert_int_eq(sd_swimmer_shape_step(sw, xs, 1, err, sizeof err), 0);
     sd_swimmer_com(sw, com2);
     const double dz_bdf = com1[2] - com0[2], dz_eul = com2[2] - com0[2];
@@ -298,8 +298,8 @@ static double snap_from(sd_swimmer *sw, sd_branch *b, const double *x, const dou
     memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
     sd_swimmer_com(sw, c0);
     ck_assert_int_eq(sd_swimmer_shape_step(sw, x1, 1, err, sizeof err), 0);
-    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, si, NULL, NULL, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    sd_status r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, si, NULL, NULL, err, sizeof err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     sd_swimmer_com(sw, c1);
     free(x1); free(xs);
     return c1[2] - c0[2];
