@@ -159,23 +159,27 @@ double sd_mode_stiffness(const sd_model *md, const double *x, const double *v)
     return num / den;
 }
 
-/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t: converged and
- * stable 0, not converged 1, converged to a state with lambda_min <= 0 (or no eigenvalue) 2 */
-static int stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
+/* What stable_at finds at alpha: a stable equilibrium; none near the predictor (Newton did not
+ * converge, or converged far from it: beyond a fold); an equilibrium with lambda_min <= 0 (or no
+ * eigenvalue) */
+typedef enum { BR_STABLE = 0, BR_NONE = 1, BR_UNSTABLE = 2 } branch_find;
+
+/* Newton (only the frame held) at alpha into x, from the predictor xp + (alpha - ap) t */
+static branch_find stable_at(sd_branch *bd, double tol, double ap, const double *xp, const double *t, double alpha, double *x, int n3, long *newton_it)
 {
     sd_newton_info ni;
     char e[256];
     double lam;
     double step = 0, moved = 0;
     for (int k = 0; k < n3; k++) { x[k] = xp[k] + (alpha - ap) * t[k]; step = fmax(step, fabs((alpha - ap) * t[k])); }
-    int r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
+    const sd_status r = sd_branch_newton(bd, alpha, x, tol, 40, &ni, e, sizeof e);
     *newton_it += ni.iter;
-    if (r) return 1;
+    if (r != SD_OK) return BR_NONE;
     /* (a state far from the predictor is another branch, e.g. the dome: no equilibrium nearby) */
     for (int k = 0; k < n3; k++) moved = fmax(moved, fabs(x[k] - xp[k] - (alpha - ap) * t[k]));
-    if (moved > 10 * step + 1e-6) return 1;
-    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return 2;
-    return 0;
+    if (moved > 10 * step + 1e-6) return BR_NONE;
+    if (sd_branch_modes_current(bd, x, 1, &lam, NULL, e, sizeof e) || !(lam > 0)) return BR_UNSTABLE;
+    return BR_STABLE;
 }
 
 sd_status sd_flatinst_biased_end(sd_flatinst *fi, const double *x1, double da, double alpha_max, double *a_end, double *lam_end, int *fold,
@@ -195,26 +199,26 @@ sd_status sd_flatinst_biased_end(sd_flatinst *fi, const double *x1, double da, d
     if (sd_branch_hessian(bd, a, x, e, sizeof e) || sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto fail;
     while (a < alpha_max) {
         const double an = fmin(alpha_max, a + da);
-        int r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
-        if (!r) {
+        branch_find r = stable_at(bd, tol, a, x, t, an, xt, n3, newton_it);
+        if (r == BR_STABLE) {
             memcpy(x, xt, sizeof(double) * (size_t)n3);
             a = an;
             if (sd_branch_tangent(bd, a, x, t, e, sizeof e)) goto fail;
             continue;
         }
         double lo = a, hi = an;
-        *fold = r == 1;
+        *fold = r == BR_NONE;
         if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto fail;
         while (hi - lo > 1e-9) {
             const double mid = 0.5 * (lo + hi);
             r = stable_at(bd, tol, lo, x, t, mid, xt, n3, newton_it);
-            if (!r) {
+            if (r == BR_STABLE) {
                 memcpy(x, xt, sizeof(double) * (size_t)n3);
                 lo = mid;
                 if (sd_branch_tangent(bd, lo, x, t, e, sizeof e)) goto fail;
             } else {
                 hi = mid;
-                *fold = r == 1;
+                *fold = r == BR_NONE;
                 if (sd_branch_hessian(bd, lo, x, e, sizeof e)) goto fail;
             }
         }

@@ -398,8 +398,9 @@ typedef struct {
 
 /* Cycle cy of the dynamic protocol (sd_cycler's integrate): BDF steps to every grid point of the
  * cycle, a row per accepted step; the first cycle's shapes and snap frames recorded. *xc: its BDF
- * steps. Returns 0, or non-zero (err). */
-static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
+ * steps. Returns SD_OK, or the failure's code (a BDF step's, e.g. SD_MESH_FOLDED; SD_NOT_CONVERGED:
+ * more than swim.max_steps; SD_ERROR) with err. */
+static sd_status dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
 {
     dyn_cycle_t *d = s;
     dyn_t *c = d->c;
@@ -413,11 +414,12 @@ static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
         double t = c->col[D_TIME][c->n - 1], hs;
         while (t < tg) {
             char e[512];
-            if (sd_bdf_step(d->bdf, tg, &t, &hs, e, sizeof e)) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c->md->alpha, e); return 1; }
+            sd_status r = sd_bdf_step(d->bdf, tg, &t, &hs, e, sizeof e);
+            if (r) { snprintf(err, errlen, "cycle %d, t = %.5f T, alpha = %.6f: %s", cy + 1, t / p->T_sw, c->md->alpha, e); return r; }
             if (sd_bdf_steps(d->bdf) - st0 > p->max_steps) {
-                snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); return 1;
+                snprintf(err, errlen, "cycle %d: more than swim.max_steps = %ld BDF steps", cy + 1, p->max_steps); return SD_NOT_CONVERGED;
             }
-            if (add_row(c, t, hs)) { snprintf(err, errlen, "%s", c->err); return 1; }
+            if (add_row(c, t, hs)) { snprintf(err, errlen, "%s", c->err); return SD_ERROR; }
             if (cy == 0) frame(c, t, 0);
         }
         if (cy == 0 && 2 * g == per) c->axi_amax = sd_mode_axisymmetry(d->rings, sd_swimmer_shape(c->sw));
@@ -429,17 +431,17 @@ static int dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen)
     }
     d->w_cycles += omp_get_wtime() - wc;
     *xc = (double)(sd_bdf_steps(d->bdf) - st0);
-    return 0;
+    return SD_OK;
 }
 
-int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
+sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
     dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN};
     const int n3 = c.n3 = 3 * c.m->nv;
     const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
     alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
-    int rc = 0;
+    sd_status rc = SD_OK;
     sd_flatinst *fi = NULL;
     sd_bdf *bdf = NULL;
     sd_rings rings = {0};
@@ -454,16 +456,16 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
     c.xlast = malloc(sizeof(double) * (size_t)n3);
     if (!x1 || !v || !bias || !xstart || !pos || !fld || !sal || !stt || !cyc || !tauc || !cstart || !c.xs || !c.xlast ||
         sd_rings_init(&rings, c.m, p->n_B / 4 > 4 ? p->n_B / 4 : 4)) {
-        snprintf(err, errlen, "out of memory"); rc = 1; goto done;
+        snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done;
     }
     /* the flat branch: its tangent from the full Hessian, one eigenvalue per point */
     fi = sd_flatinst_create(c.md, SD_FLAT_TANGENT_FULL, 1, p->newton_tol);
-    if (!fi) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
+    if (!fi) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     const double w0 = omp_get_wtime();
 
     /* ---- the imperfection ---- */
     dyn_out o = {.acf = NAN, .lam1 = NAN, .a_end = NAN, .lam_end = NAN, .slope = NAN, .a_exit = NAN, .end_fold = -1};
-    if (imperfection(&c, fi, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = 1; goto done; }
+    if (imperfection(&c, fi, &rings, da, x1, v, xstart, bias, &o, err, errlen)) { rc = SD_ERROR; goto done; }
     const double w_setup = omp_get_wtime() - w0;
     {
         const double Z0[3] = {0, 0, 0};
@@ -474,14 +476,14 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 
     /* ---- the cycles ---- */
     bdf = sd_bdf_create(c.sw, alpha_of_t, &L, 0.0, p->snap_tol, err, errlen);
-    if (!bdf) { rc = 1; goto done; }
-    if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = 1; goto done; }
+    if (!bdf) { rc = SD_ERROR; goto done; }
+    if (add_row(&c, 0.0, 0.0)) { snprintf(err, errlen, "%s", c.err); rc = SD_ERROR; goto done; }
     memcpy(c.xlast, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
     if (c.rec) frame(&c, 0.0, 1);
     dyn_cycle_t dc = {&c, bdf, &rings, pos, fld, sal, stt, 0, per, p->T_sw / per, 0.0};
     const sd_cycler C = {&dc, dyn_cycle, c.col, D_NCOL, &c.n, &c.cap, D_T, D_ZCOM, D_TIME, p->T_sw, 0, per, n3};
     sd_cycles_info ci = {.cstart = cstart};
-    if (sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen)) { rc = 1; goto done; }
+    if ((rc = sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen))) goto done;
     const int ns = dc.ns, periodic_cycle = ci.periodic, integrated = ci.integrated;
     const double ret_err = ci.ret_periodic, ret_last = ci.ret_last, w_cycles = dc.w_cycles;
     if (periodic_cycle < 0)
@@ -496,7 +498,7 @@ int sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
         o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
         o.flat_newton_it = fi->fb.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
-        if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = 1; }
+        if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
     }
 done:
     c.md->bias = NULL;

@@ -47,7 +47,7 @@ START_TEST(test_branch_tangent)
         x[3 * i] = m->x0[3 * i]; x[3 * i + 1] = m->x0[3 * i + 1]; x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.2 * (1 - r2);
     }
     sd_newton_info ni;
-    ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-6, 20000, &(sd_relax_info){0}) == SD_RELAX_ERROR, 0);
+    ck_assert_int_eq(sd_relax(md, x, md->fixed, 1e-6, 20000, &(sd_relax_info){0}) == SD_ERROR, 0);
     ck_assert_int_eq(sd_branch_newton(b, a, x, 1e-11, 30, &ni, err, sizeof err), 0);
     printf("MEASURED: Newton from an L-BFGS state (|g| < 1e-6) to |g| = %.2e in %d iterations, %d Hessians\n", ni.gnorm, ni.iter, ni.hessians);
     ck_assert_int_le(ni.iter, 6);
@@ -158,14 +158,14 @@ START_TEST(test_snap_bdf_euler)
     sd_swimmer_get_state(sw, xr0, Zr);
     sd_swimmer_com(sw, com0);
     sd_snap_info si;
-    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    sd_status r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, &si, NULL, NULL, err, sizeof err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     sd_swimmer_com(sw, com1);
     /* Euler from the same start until the forces are small, then Newton and the same bridge */
     sd_swimmer_set_state(sw, xr0, Zr);
     sd_relax_dyn_info di;
     r = sd_swimmer_relax(sw, SD_INT_EULER, 0.02, 1e-7, 1e-9, 100000000, &di, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     ck_assert_int_eq(sd_swimmer_shape_step(sw, xs, 1, err, sizeof err), 0);
     sd_swimmer_com(sw, com2);
     const double dz_bdf = com1[2] - com0[2], dz_eul = com2[2] - com0[2];
@@ -298,8 +298,8 @@ static double snap_from(sd_swimmer *sw, sd_branch *b, const double *x, const dou
     memcpy(sd_swimmer_shape(sw), x, sizeof(double) * n3);
     sd_swimmer_com(sw, c0);
     ck_assert_int_eq(sd_swimmer_shape_step(sw, x1, 1, err, sizeof err), 0);
-    int r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, si, NULL, NULL, err, sizeof err);
-    ck_assert_msg(r == 0, "%s", err);
+    sd_status r = sd_swimmer_snap(sw, b, 1e-10, x, 1e-10, 1e-7, 1000000, xs, si, NULL, NULL, err, sizeof err);
+    ck_assert_msg(r == SD_OK, "%s", err);
     sd_swimmer_com(sw, c1);
     free(x1); free(xs);
     return c1[2] - c0[2];
