@@ -2,7 +2,7 @@
  *
  * The flat branch is the family of in-plane equilibria x*(alpha) (z = 0; branch.h's sd_flat_branch)
  * followed from alpha = 1; it loses stability at alpha_c,f, the root of the lowest eigenvalue
- * lambda_min of the full Hessian on it. This room holds the one workspace for both: the flat branch's
+ * lambda_min of the full Hessian on it. This module holds the one workspace for both: the flat branch's
  * two sd_branch workspaces (Newton with z and the frame held; the eigenvalues with only the frame
  * held) and its tangent scratch, and on it
  *   - the test of a step for a loss of stability (lambda_min crossing below -tol) and its root by

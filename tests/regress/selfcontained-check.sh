@@ -23,7 +23,7 @@
 #               heading of its folder, or its path src/... in the text), and every file listed
 #               there exists.
 # Each of the three also runs on a small fake tree (tests/regress/selfcontained-fixtures/: one
-# outside reference of each kind, one broken link, one broken anchor, a missing and an unlisted
+# outside reference of each kind, filled into a copy of notes.sh.in at run time, one broken link, one broken anchor, a missing and an unlisted
 # source file) and must find exactly what it holds; that folder is left out of the real scan.
 # Last line: "selfcontained: N passed, N failed".
 set -uo pipefail
@@ -182,8 +182,11 @@ layout_mismatch() {
 }
 
 # ---- the fixtures: each check must find exactly what the fake tree holds
-fx=$FIXTURES
-if [ -d "$fx" ]; then
+# (a copy in $tmp, its notes.sh made from notes.sh.in with the outside names filled in, so that no
+# tracked file holds them)
+fx=$tmp/fixture
+if [ -d "$FIXTURES" ] && cp -r "$FIXTURES" "$fx" && rm -f "$fx/notes.sh.in" &&
+   sed -e "s|@SHARED@|$SC_SHARED|; s|@OPEN@|$SC_OPEN|; s|@PERF@|$SC_PERF|; s|@WORK@|$SC_WORK|" "$FIXTURES/notes.sh.in" > "$fx/notes.sh"; then
   list=$(tree_files "$fx")
   r=$(cd "$fx" && outside_refs $list)
   want="notes.sh:3 notes.sh:4 notes.sh:5 notes.sh:6 notes.sh:7 docs/guide.md:3"
@@ -201,7 +204,7 @@ if [ -d "$fx" ]; then
   [ "$(echo "$r" | grep -c .)" -eq 2 ] && grep -q '^src/model/unlisted.c: not listed' <<< "$r" && grep -q '^src/model/gone.h: listed.*no such file' <<< "$r" &&
     ok "layout: the fixture's unlisted source file and listed missing file are found" ||
     bad "layout: on the fixture, expected src/model/unlisted.c and src/model/gone.h, got:$(echo; echo "$r" | sed 's/^/    /')"
-else bad "no fixture folder $fx"; fi
+else bad "no fixture folder $FIXTURES (or it cannot be copied)"; fi
 
 # ---- the repository
 tree_files . | grep -E '^(src|figures|tests|docs|data|paper|env|\.ci)/|^(README\.md|Makefile)$|\.mk$' | tr '\n' '\0' | xargs -0 -r grep -Il '' -- 2> /dev/null > "$tmp/files"
