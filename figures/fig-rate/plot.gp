@@ -26,7 +26,7 @@ half(x) = exp(L_mean_y) * (x / exp(L_mean_x))**(-0.5)
 twothirds(x) = exp(D_mean_y) * (x / exp(D_mean_x))**(-2.0 / 3)
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 9); eval cmd
-  fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
+  fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
   set multiplot layout 1,3 title sprintf("Fig 10's disk swollen at a finite rate: the dynamic protocol (%s quality)", quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   set logscale xy

@@ -26,7 +26,7 @@ print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
 unset print
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 10.5); eval cmd
-  fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
+  fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
   set bmargin 9
   set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; %s quality)", real(getr('temperature')), quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
