@@ -86,7 +86,7 @@ rawhits() {  # TEXTFILE: prints the offending lines
   grep -n -E '([[:alnum:]_.-]+/[[:alnum:]_.-]+\.(cfg|tsv|h5|sh|gp|dat|md|pdf)\b)|(\.(cfg|tsv|h5|md)\b)|(\b(mesh|material|frame|relax|stokes|swim|flow|sweep|critical|beads9|swelling)\.[a-zA-Z_]+)|(\b[A-Za-z]+_[A-Za-z0-9]+\b)|(\b(fig|tbl|eq|sec):[a-zA-Z])|(\bum\b)|(QUALITY=)' "$1"
 }
 mkdir -p "$tmp/txt"
-for pp in 1 2; do
+for pp in 1 2 3; do
   pdflatex -interaction=nonstopmode -halt-on-error -output-directory "$tmp/txt" -jobname prose \
     "\\PassOptionsToPackage{draft}{graphicx}\\def\\sdresults{$res}\\input{paper/reproduction.tex}" > "$tmp/txt/out" 2>&1 || break
 done
@@ -150,36 +150,92 @@ done
 printf '%s\n' 'Swimming framed disk (QUALITY=draft): where it snaps' 'Swimming framed disk (draft quality)' > "$tmp/mv.txt"
 [ "$(makevar "$tmp/mv.txt" | wc -l)" -eq 1 ] && ok "a make variable in a figure title is caught (fixture)" || bad "the make-variable check got the fixture wrong"
 
-# no font below 7 pt in a figure at print size: the smallest size its plot script sets (fnt(N);
-# the terminal's 10 pt otherwise) times the scale at which the report includes it (\ourfig: its
-# width of \linewidth = 481.9 pt, at most 0.85 \textheight = 619.2 pt high; \ourfigtall: 0.9
-# \linewidth, at most 0.955 \textheight = 695.7 pt), over the figure's own page size
-smallfonts() {  # QUALITY [TEX...] (default the report's sections): prints "fig-N: P pt" for every figure below 7 pt
-  local q=$1 n w h mn cap; shift
-  local texs=("$@"); [ ${#texs[@]} -gt 0 ] || texs=(paper/sections/*.tex)
-  cat "${texs[@]}" | grep -o -E '\\ourfig(tall)?(\[[^]]*\])?\{[^}]*\}' | sort -u | while read -r spec; do
-    n=$(echo "$spec" | sed -E 's/.*\{([^}]*)\}$/\1/')
-    # the width: \ourfigtall 0.9 of the line; \ourfig its optional [F\linewidth] (F = 1 when bare), else 0.9
-    case $spec in
-      \\ourfigtall*) frac=0.9; cap=695.7 ;;
-      \\ourfig\[*) frac=$(echo "$spec" | sed -E 's/^\\ourfig\[([0-9.]*)\\(linewidth|textwidth)\].*/\1/'); frac=${frac:-1}; cap=619.2 ;;
-      *) frac=0.9; cap=619.2 ;;
-    esac
-    pdf=figures/fig-$n/$q/fig-$n.pdf
-    [ -s "$pdf" ] || { echo "fig-$n: $pdf missing"; continue; }
-    read -r w h < <(pdfinfo "$pdf" | awk '/^Page size:/ {print $3, $5}')
-    mn=$(grep -h -o -E 'fnt\([0-9.]+\)' "figures/fig-$n/plot.gp" | tr -d 'fnt()' | sort -g | head -n 1)
-    awk -v n="$n" -v w="$w" -v h="$h" -v fr="$frac" -v mn="${mn:-10}" -v cap="$cap" 'BEGIN {
-      s = fr * 481.9 / w; if (h * s > cap) s = cap / h; if (mn > 10) mn = 10
-      if (mn * s < 6.95) printf "fig-%s: %.2f pt\n", n, mn * s }'
-  done
+# no font below 7 pt in a figure as the report prints it: the words of the report that its text-only
+# build (graphicx draft: the same pages, each figure a framed box with its file name) does not have
+# are the figures' words, at the scale the report includes them; a word's printed size is the
+# thickness of its box over box_ratio (DejaVu Sans' ascent + descent: a pdfcairo word box is 1.163
+# times its font size, calibrated on a figure drawn at a known 10 pt), its figure the nearest framed
+# box on its page. An enhanced-text sub- or superscript (0.8 of the word it touches) counts at the
+# size of that word: 7 pt text with 5.6 pt indices passes, as LaTeX's 10 pt text has 7 pt ones.
+box_ratio=1.163
+figwords() {  # REPORT.pdf TEXTONLY.pdf: prints "FIGURE<TAB>POINTS<TAB>BASE<TAB>PAGE<TAB>WORD" per figure word
+  local d; d=$(mktemp -d)
+  pdftotext -tsv "$1" "$d/r.tsv" && pdftotext -tsv "$2" "$d/t.tsv" || { rm -rf "$d"; return 1; }
+  awk -F'\t' -v OFS='\t' -v ratio="$box_ratio" '
+    function nchar(s,  t) { t = s; gsub(/[\200-\277]/, "", t); return length(t) }
+    FNR == 1 { f++ }
+    f == 1 && $1 == 5 {
+      inT[$2 SUBSEP $7 SUBSEP $8 SUBSEP $12] = 1
+      if ($12 ~ /^figures\/.*\.pdf$/) { k = ++nfig[$2]; fname[$2, k] = $12; fy[$2, k] = $8 + $10 / 2 }
+      next }
+    f == 2 && $1 == 4 { flush(); next }
+    f == 2 && $1 == 5 { n++; P[n] = $2; L[n] = $7; T[n] = $8; W[n] = $9; H[n] = $10; X[n] = $12; next }
+    # a line of rotated text has its words one above the other, and a word is then as thick as its
+    # box is wide; a word alone on its line is rotated when its box is implausibly narrow or wide for
+    # its characters as upright text (below 0.15 or above 1.1 em each)
+    function flush(  i, h, v, vert, pu, k, best, bd, dd) {
+      if (n == 0) return
+      h = 0; v = 0
+      for (i = 2; i <= n; i++) if ((T[i] - T[i-1])^2 > (L[i] - L[i-1])^2) v++; else h++
+      if (n > 1) vert = (v > h)
+      else { pu = W[1] / nchar(X[1]) / (H[1] / ratio); vert = (pu > 1.1 || pu < 0.15) }
+      for (i = 1; i <= n; i++) {
+        if ((P[i] SUBSEP L[i] SUBSEP T[i] SUBSEP X[i]) in inT || !(P[i] in nfig)) continue
+        best = ""; bd = 1e9
+        for (k = 1; k <= nfig[P[i]]; k++) { dd = (T[i] - fy[P[i], k])^2; if (dd < bd) { bd = dd; best = fname[P[i], k] } }
+        m++; F[m] = best; Pg[m] = P[i]; Wd[m] = X[i]; V[m] = vert; S[m] = (vert ? W[i] : H[i]) / ratio
+        x0[m] = L[i]; x1[m] = L[i] + W[i]; y0[m] = T[i]; y1[m] = T[i] + H[i]
+      }
+      n = 0 }
+    function near(a, b) { return (a - b)^2 < 0.8^2 }
+    function script(j, i) {  # j a sub- or superscript of i: 0.8 of its size, touching it along the text
+      if (Pg[i] != Pg[j] || V[i] != V[j] || (S[j] - 0.8 * S[i])^2 > (0.04 * S[i])^2) return 0
+      if (!V[j]) return (near(x0[j], x1[i]) || near(x1[j], x0[i])) && y0[j] < y1[i] && y1[j] > y0[i]
+      return (near(y0[j], y1[i]) || near(y1[j], y0[i])) && x0[j] < x1[i] && x1[j] > x0[i] }
+    END { flush()
+      for (j = 1; j <= m; j++) {
+        b = S[j]
+        if (b < 7) for (i = 1; i <= m; i++) if (i != j && script(j, i)) { b = S[i]; break }
+        print F[j], sprintf("%.2f", S[j]), sprintf("%.2f", b), Pg[j], Wd[j] } }
+  ' "$d/t.tsv" "$d/r.tsv"
+  rm -rf "$d"
 }
-sf=$(smallfonts draft)
-[ -z "$sf" ] && ok "no figure font below 7 pt at print size (plot scripts' sizes, the report's scales)" || bad "figure fonts below 7 pt: $(echo $sf)"
-printf '%s\n' '\ourfig[0.3\linewidth]{2}' '\ourfig[\linewidth]{13}' > "$tmp/small.tex"
-[ "$(smallfonts draft "$tmp/small.tex" | grep -c '^fig-2:')" -eq 1 ] && [ "$(smallfonts draft "$tmp/small.tex" | wc -l)" -eq 1 ] \
-  && ok "a figure whose fonts print below 7 pt is caught (fixture: figure 2 at 0.3 of the line; figure 13 at the full line passes)" \
-  || bad "the font check got the fixture wrong: $(smallfonts draft "$tmp/small.tex")"
+smallfonts() {  # FIGWORDS: "FIGURE: P pt (WORD, page N)" for each figure whose smallest text is below 7 pt
+  sort -t$'\t' -k1,1 -k3,3g "$1" | awk -F'\t' '!($1 in s) { s[$1] = 1; if ($3 < 6.95) printf "%s: %.1f pt (\"%s\", page %s)\n", $1, $3, $5, $4 }'
+}
+fontsum() {  # FIGWORDS: "N figures, smallest text P pt (FIGURE)"
+  awk -F'\t' '!($1 in s) { s[$1] = 1; n++ } m == "" || $3 < m { m = $3; f = $1 } END { printf "%d figures, the smallest text %.1f pt (%s)", n, m, f }' "$1"
+}
+if [ -s "$tmp/txt/prose.pdf" ] && figwords "$pdf" "$tmp/txt/prose.pdf" > "$tmp/fw.tsv" && [ -s "$tmp/fw.tsv" ]; then
+  # (the two builds must share their pages: nearly every word of the text-only build is in the report)
+  nt=$(pdftotext -tsv "$tmp/txt/prose.pdf" - | awk -F'\t' '$1 == 5 && $12 !~ /^figures\//' | wc -l)
+  nfw=$(cut -f 1 "$tmp/fw.tsv" | sort -u | wc -l)
+  nin=$(grep -o -E 'figures/[^ {}<>]+\.pdf' "$log" | sort -u | wc -l)
+  sf=$(smallfonts "$tmp/fw.tsv")
+  if [ "$nfw" -ne "$nin" ]; then bad "the font check found the words of $nfw of the $nin included figures"
+  elif [ -z "$sf" ]; then ok "no figure font below 7 pt as the report prints it ($(fontsum "$tmp/fw.tsv"); $nt words of text besides)"
+  else bad "figure fonts below 7 pt as printed:$(echo "$sf" | sed 's/^/\n    /')"; fi
+else bad "could not read the figures' words from $pdf and its text-only build"; fi
+# fixture: a figure that declares 7 pt but is included at 5/7 of its width (printed at 5 pt) fails;
+# one drawn at 8 pt and included at its own width passes, measured at 8 pt
+mkdir -p "$tmp/ff/figures"
+for spec in "small 7" "true 8"; do
+  set -- $spec
+  gnuplot -e "set terminal pdfcairo enhanced size 10cm,6cm font 'DejaVu Sans,$2' fontscale 0.75; set output '$tmp/ff/figures/$1.pdf'; \
+    set xlabel 'swelling factor α'; set ylabel 'z_{CoM} / R'; set title 'Where it snaps'; plot sin(x) title 'the sine'" 2> /dev/null
+done
+printf '%s\n' '\documentclass{article}\usepackage[margin=2cm]{geometry}\usepackage{graphicx}\begin{document}' \
+  'Two figures.\par\includegraphics[width=71.43mm]{figures/small.pdf}\par\includegraphics{figures/true.pdf}\end{document}' > "$tmp/ff/f.tex"
+(cd "$tmp/ff" && pdflatex -interaction=nonstopmode -halt-on-error f.tex > /dev/null 2>&1 \
+  && pdflatex -interaction=nonstopmode -halt-on-error -jobname t '\PassOptionsToPackage{draft}{graphicx}\input{f.tex}' > /dev/null 2>&1)
+if figwords "$tmp/ff/f.pdf" "$tmp/ff/t.pdf" > "$tmp/ff/fw.tsv" 2> /dev/null; then
+  fsf=$(smallfonts "$tmp/ff/fw.tsv")
+  t8=$(awk -F'\t' '$1 ~ /true/ && (m == "" || $3 < m) { m = $3 } END { print m }' "$tmp/ff/fw.tsv")
+  s5=$(awk -F'\t' '$1 ~ /small/ && (m == "" || $3 < m) { m = $3 } END { print m }' "$tmp/ff/fw.tsv")
+  if echo "$fsf" | grep -q 'small.pdf' && ! echo "$fsf" | grep -q 'true.pdf' && awk -v a="$t8" -v b="$s5" 'BEGIN { exit !(a > 7.9 && a < 8.1 && b > 4.9 && b < 5.1) }'; then
+    ok "a figure declaring 7 pt that prints at 5 pt is caught, one at a true 8 pt passes (fixture: measured $s5 and $t8 pt)"
+  else bad "the font check got the fixture wrong (7 pt at 5/7 of its width: ${s5:-none} pt; 8 pt: ${t8:-none} pt): $fsf"; fi
+else bad "could not build or read the font fixture"; fi
 
 # every comparison row: both sides in the same unit and both per cycle or both in total; every
 # outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
