@@ -360,6 +360,18 @@ END {
       setu("d/fig10_dz_per_cycle_" RD[i] "_abs", abs_(V["fig-10/dz_com_per_cycle_" RD[i]]), "R")
       put("d/fig10_vs_pub_" RD[i], r >= 1 ? "$" fmt(sprintf("%.3g", r)) "$ times" : "a factor $" fmt(sprintf("%.3g", 1 / r)) "$ less than")
     }
+    # the phase table: the net of the first cycle split by phase, each part and the net in 10^-6 R with
+    # three decimals (10^-9 R), fine enough that the printed parts add up to the printed net within
+    # their rounding (the parts are 10^5 times the net)
+    split("snap_up dome_up dome_down snap_down flat", PH, " ")
+    split(":fig-10 _release_c2f:fig-10-release-c2f _release_max:fig-10-release-max", RR, " ")
+    for (i = 1; i <= 3; i++) {
+      split(RR[i], rr, ":")
+      if (!((rr[2] "/dz_com_cycle1") in V)) continue
+      for (k = 1; k <= 5; k++) if (("fig-10/dz_phase_" PH[k] rr[1]) in V)
+        put("d/fig10_phase_" PH[k] rr[1] "_uR", "\\ensuremath{" sprintf("%.3f", V["fig-10/dz_phase_" PH[k] rr[1]] * 1e6) "}")
+      put("d/fig10_phase_net" rr[1] "_uR", "\\ensuremath{" sprintf("%.3f", V[rr[2] "/dz_com_cycle1"] * 1e6) "}")
+    }
     # the alpha step study: the differences between the runs with 1, 1/2 and 1/4 of the steps
     if ("fig-10/dz_com_per_cycle_half_steps" in V && "fig-10/dz_com_per_cycle_quarter_steps" in V) {
       setu("d/fig10_da_diff12", V["fig-10/dz_com_per_cycle"] - V["fig-10/dz_com_per_cycle_half_steps"], "R")

@@ -3,9 +3,11 @@
 # (`make QUALITY=draft paper`, which makes the draft data first if it is missing: ~6 min on a fresh
 # clone) and checks that every figure of the Makefile's FIGS is in it, that every value the report
 # sources name is in the generated macro file, and that a name that is not there stops the build;
-# then what a referee reads (figure numbers, raw text, zeros that are no rounding residue, paths
-# outside the project, make variables and fonts below 7 pt in figures, conclusions a holding row
-# contradicts, comparison rows of unlike sides), each check with a fixture it must catch.
+# then what a referee reads (figure numbers, raw text, repository paths and doubled words in the
+# prose, zeros that are no rounding residue, values printed as nan, paths outside the project, make
+# variables in figures, figure fonts below 7 pt as printed, tables whose parts do not add up to their
+# total, conclusions a holding row contradicts, comparison rows of unlike sides), each check with a
+# fixture it must catch.
 # Prints one "ok"/"FAIL" line per check and last "paper checks: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -136,6 +138,88 @@ else bad "pdftotext could not read $pdf"; fi
 up=..  # the fixture's outside path is composed here, so that this file names none
 printf '%s\n' "the full text used here is $up/reference/the-paper.tex" 'data/published.tsv holds them' > "$tmp/ep.txt"
 [ "$(extpath "$tmp/ep.txt" | wc -l)" -eq 1 ] && ok "a path outside the project is caught (fixture)" || bad "the outside-path check got the fixture wrong"
+
+# no value printed as nan or inf anywhere in the report (its figures and tables too)
+nanhits() { grep -n -E '(^|[^[:alnum:]_])-?(nan|inf)([^[:alnum:]_]|$)' "$1"; }
+if [ -s "$tmp/whole.txt" ]; then
+  nh=$(nanhits "$tmp/whole.txt")
+  [ -z "$nh" ] && ok "no value printed as nan or inf in the report" || bad "values printed as nan or inf:$(echo "$nh" | head -n 5 | sed 's/^/\n    /')"
+else bad "no text of $pdf to look for nan in"; fi
+printf '%s\n' 'from T = nan on' 'the rate is -nan' 'a NaN row stays empty; the infinite-period limit' > "$tmp/nan.txt"
+[ "$(nanhits "$tmp/nan.txt" | wc -l)" -eq 2 ] && ok "a value printed as nan is caught, the word NaN is not (fixture)" || bad "the nan check got the fixture wrong: $(nanhits "$tmp/nan.txt")"
+
+# no word doubled ("the the"), also across a line break: the text of the report without its figures
+# (the text-only build above) before the software appendix, in its layout (pdftotext -layout), where
+# table cells stand apart by more than one space
+doubled() {  # LAYOUT.txt: prints each doubled word
+  sed -E 's/^[[:space:]]+//; s/[[:space:]]+$//' "$1" | awk '{ printf "%s%s", (NR > 1 ? " " : ""), $0 } END { print "" }' \
+    | grep -o -i -E '(^|[^[:alnum:]_-])([[:alpha:]]{2,}) \2([^[:alnum:]_-]|$)' | sed -E 's/^[^[:alpha:]]//; s/[^[:alpha:]]$//'
+}
+if [ -s "$tmp/txt/prose.pdf" ] && pdftotext -layout "$tmp/txt/prose.pdf" "$tmp/lay.txt" 2> /dev/null; then
+  cut=$(grep -n 'Software and the code behind every figure' "$tmp/lay.txt" | tail -n 1 | cut -d: -f1)
+  head -n "${cut:-999999}" "$tmp/lay.txt" > "$tmp/laymain.txt"
+  dw=$(doubled "$tmp/laymain.txt")
+  [ -z "$dw" ] && ok "no word doubled in the report before the software appendix" || bad "doubled words: $(echo "$dw" | sort | uniq -c | tr -s ' ' | paste -sd, -)"
+else bad "could not read the text-only report in its layout"; fi
+printf '%s\n' 'we fit the the exponent' 'and then a line ends with the' 'the next one starts with it' 'a table row:   yes    yes' 'the cycle and the thermal cycle' > "$tmp/dw.txt"
+[ "$(doubled "$tmp/dw.txt" | paste -sd' ' -)" = "the the the the" ] && ok "a doubled word is caught, also across a line break; table cells apart and repeats apart are not (fixture: 2 of 2)" \
+  || bad "the doubled-word check got the fixture wrong: $(doubled "$tmp/dw.txt" | paste -sd' ' -)"
+
+# no repository path in the prose (a folder of the project followed by a name: the raw-text check
+# above catches a file with its suffix, this one a folder or a file without)
+repopath() { grep -n -E '(^|[^[:alnum:]_./-])(src|figures|data|paper|tests|docs|bin|build|env|\.ci)/[[:alnum:]_.-]' "$1"; }
+if [ -s "$tmp/txt/prose.txt" ]; then
+  rp=$(repopath "$tmp/txt/prose.txt")
+  [ -z "$rp" ] && ok "no repository path in the prose" || bad "repository paths in the prose:$(echo "$rp" | head -n 5 | sed 's/^/\n    /')"
+else bad "no prose text to look for repository paths in"; fi
+printf '%s\n' 'the runs of figures/fig-10/ are' 'see src/fluid for the mobility' 'in the data and the figures' > "$tmp/rp.txt"
+[ "$(repopath "$tmp/rp.txt" | wc -l)" -eq 2 ] && ok "a repository path in the prose is caught (fixture)" || bad "the repository-path check got the fixture wrong: $(repopath "$tmp/rp.txt")"
+
+# a table whose last column is its net or total: in each row the printed parts add up to the printed
+# total within their rounding (half a unit of each one's last digit), and that rounding is below a
+# tenth of the total, so that the parts resolve it
+sumbad() {  # RESULTS.tex TEX...: prints each row whose parts do not add up to its total
+  local res=$1; shift
+  awk '
+    FNR == 1 { f++ }
+    f == 1 && /^\\sdset\{/ { n = $0; sub(/^\\sdset\{/, "", n); t = n; sub(/\}.*/, "", n); sub(/^[^}]*\}\{/, "", t); sub(/\}$/, "", t); val[n] = t; next }
+    f == 1 { next }
+    /\\toprule/ { head = 1; sums = 0; next }
+    head { if ($0 ~ /&[[:space:]]*(net|total)[[:space:]]*\\\\/) sums = 1; if ($0 ~ /\\midrule/) head = 0; next }
+    /\\bottomrule/ { sums = 0; next }
+    sums && /\\ours\{/ { row(FILENAME ":" FNR, $0) }
+    # the value and half a unit of its last printed digit
+    function num(t,   m, e, d) {
+      gsub(/\\ensuremath\{|\}$/, "", t)
+      if (t ~ /^0\\ \(\|\\cdot\|<10\^\{-13\}\)/) { H = 1e-13; return 0 }
+      m = t; sub(/\\times.*/, "", m); e = 0
+      if (t ~ /\\times10\^/) { e = t; sub(/.*\\times10\^\{?/, "", e); sub(/\}.*/, "", e) }
+      d = 0; if (m ~ /\./) { d = m; sub(/.*\./, "", d); d = length(d) }
+      H = 0.5 * 10 ^ (e - d); return (m + 0) * 10 ^ e }
+    function row(where, s,   names, k, nm, v, sum, h, tot, ht) {
+      k = 0
+      while (match(s, /\\ours\{[^}]*\}/)) { names[++k] = substr(s, RSTART + 6, RLENGTH - 7); s = substr(s, RSTART + RLENGTH) }
+      if (k < 2) return
+      sum = 0; h = 0
+      for (i = 1; i < k; i++) { if (!(names[i] in val)) return; sum += num(val[names[i]]); h += H }
+      if (!(names[k] in val)) return
+      tot = num(val[names[k]]); ht = H
+      if ((sum - tot)^2 > (h + ht)^2) printf "%s: the parts add up to %.4g, the total is %.4g (rounding %.2g)\n", where, sum, tot, h + ht
+      else if (h > 0.1 * (tot < 0 ? -tot : tot)) printf "%s: the parts are rounded to %.2g, more than a tenth of the total %.4g\n", where, h, tot }
+  ' "$res" "$@"
+}
+sb=$(sumbad "$res" paper/sections/*.tex)
+nst=$(cat paper/sections/*.tex | grep -c -E '&[[:space:]]*(net|total)[[:space:]]*\\\\')
+[ -z "$sb" ] && ok "in the $nst table(s) with a net or total column, each row's parts add up to it within their rounding" || bad "tables whose parts do not add up:$(echo "$sb" | sed 's/^/\n    /')"
+{ printf '%s\n' '\begin{tabular}{lrrrrrr}\toprule' 'released at & snap up & dome grows & dome deflates & snap down & flat & net\\\midrule'
+  printf '%s\n' 'a & \ours{fig-10/dz_phase_snap_up} & \ours{fig-10/dz_phase_dome_up} & \ours{fig-10/dz_phase_dome_down} & \ours{fig-10/dz_phase_snap_down} & \ours{fig-10/dz_phase_flat} & \ours{fig-10/dz_com_cycle1}\\'
+  printf '%s\n' 'b & \ours{d/fig10_phase_snap_up_uR} & \ours{d/fig10_phase_dome_up_uR} & \ours{d/fig10_phase_dome_down_uR} & \ours{d/fig10_phase_snap_down_uR} & \ours{d/fig10_phase_flat_uR} & \ours{d/fig10_phase_net_release_max_uR}\\'
+  printf '%s\n' 'c & \ours{d/fig10_phase_snap_up_uR} & \ours{d/fig10_phase_dome_up_uR} & \ours{d/fig10_phase_dome_down_uR} & \ours{d/fig10_phase_snap_down_uR} & \ours{d/fig10_phase_flat_uR} & \ours{d/fig10_phase_net_uR}\\'
+  printf '%s\n' '\bottomrule\end{tabular}'; } > "$tmp/sum.tex"
+fsb=$(sumbad "$res" "$tmp/sum.tex")
+[ "$(echo "$fsb" | grep -c -E 'sum.tex:(3|4):')" -eq 2 ] && [ "$(echo "$fsb" | grep -c .)" -eq 2 ] \
+  && ok "a phase table rounded coarser than its net, and one whose net is not its parts' sum, are caught (fixture)" \
+  || bad "the table-sum check got the fixture wrong: $fsb"
 
 # no make variable in a figure: the text of every figure the draft report includes
 makevar() { grep -n -E 'QUALITY=|\$\([A-Z_]+\)|\$\{[A-Z_]+\}' "$1"; }
