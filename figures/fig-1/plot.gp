@@ -22,24 +22,24 @@ do for [ti = 1:2] {
   set lmargin 10; set rmargin 1; set tmargin 3; set bmargin 3.5
   set xlabel 'swelling factor α'
   set ylabel 'shape height Δz / R'
-  set key at graph 0.98, graph 0.32 right font ''.fnt(8.5)
+  set key top left font ''.fnt(8.5)
   set title sprintf("one swelling cycle of the framed disk (%s quality):\nsnap up at α = %.4f, down at α = %.4f", quality, aup, adown) font ''.fnt(8.5)
   set xrange [0.995:1.105]
-  set yrange [-0.02:*]
+  set yrange [-0.02:0.52]; set ytics 0.1
   plot sw using 2:($1 <= 0.5 ? $4 : 1/0) with linespoints ls 1 pt pt_up ps 0.5*psc title 'swelling', \
        sw using 2:($1 >= 0.5 && $1 <= 1 ? $4 : 1/0) with linespoints ls 2 dt 2 pt pt_down ps 0.5*psc title 'deswelling', \
-       sn using 3:4 with points pt 7 ps 0.15*psc lc rgb c_sky title 'within a snap (Stokesian dynamics)', \
+       sn using 3:4 with points pt 7 ps 0.15*psc lc rgb c_sky title 'within a snap (Stokesian)', \
        st using 4:5 with points pt 6 ps 1.6*psc lc rgb c_blue notitle, \
        st using 4:5:1 with labels offset 1.2, 0.9 font ''.fnt(10) tc rgb c_blue notitle
   # the four shapes
   unset border; unset tics; unset key; unset xlabel; unset ylabel
   set xrange [*:*]; set yrange [*:*]
-  set margins 0, 0, 0, 1.8
+  set margins 0, 0, 0, 3.2
   set size ratio -1
   do for [k = 1:4] {
     s = word("A B T C", k)
     set origin 0.56 + 0.22 * ((k - 1) % 2), 0.5 - 0.48 * int((k - 1) / 2); set size 0.22, 0.48
-    set title sprintf("%s: %s, α = %.4f", s, word("flat compressed transition dome", k), stateval(s, 4)) font ''.fnt(8.5)
+    set title sprintf("%s: %s\nα = %.4f", s, word("flat compressed transition dome", k), stateval(s, 4)) font ''.fnt(8.5)
     plot img.'/fig-1-'.s.'.png' binary filetype=png with rgbimage
   }
   set size noratio

@@ -10,14 +10,14 @@ do for [ti = 1:2] {
   set multiplot layout 2,2
   unset border; unset tics; unset key
   set size ratio -1
-  set margins 0, 0, 0, 2.2
-  set title "(a) α = 1.1: inner disk × α, annulus × 1/α,\neach at its rest shape (red swells, blue shrinks)" font ''.fnt(9.5)
+  set margins 0, 0, 0, 3.6
+  set title "(a) α = 1.1, each at its rest shape:\ninner disk × α (red: swells),\nannulus × 1/α (blue: shrinks)" font ''.fnt(8)
   plot img.'/fig-2-pieces-up.png' binary filetype=png with rgbimage
-  set title "(b) α = 0.9: the inner disk shrinks,\nthe annulus swells: a gap opens" font ''.fnt(9.5)
+  set title "(b) α = 0.9: the inner disk\nshrinks, the annulus swells:\na gap opens" font ''.fnt(8)
   plot img.'/fig-2-pieces-down.png' binary filetype=png with rgbimage
-  set title "relaxed disk at α = 1.1: elliptic dome" font ''.fnt(9.5)
+  set title "(c) relaxed disk at α = 1.1:\nelliptic dome" font ''.fnt(8)
   plot img.'/fig-2-shape-up.png' binary filetype=png with rgbimage
-  set title "relaxed disk at α = 0.9: hyperbolic saddle" font ''.fnt(9.5)
+  set title "(d) relaxed disk at α = 0.9:\nhyperbolic saddle" font ''.fnt(8)
   plot img.'/fig-2-shape-down.png' binary filetype=png with rgbimage
   unset multiplot
   unset output
