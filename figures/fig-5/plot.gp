@@ -120,7 +120,7 @@ do for [ti = 1:2] {
   unset y2tics; unset y2label
   set xtics 0.02 nomirror
   set mxtics 2
-  set key at graph 0.5, graph 0.975 center top vertical maxrows 4 width -4 font ''.fnt(8.5)
+  set key at graph 0.5, graph 0.975 center top vertical maxrows 4 width -2 font ''.fnt(8.5)
   set yrange [*:*]
   plot \
     f_eu u 1:($2*eS) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
@@ -152,12 +152,11 @@ do for [ti = 1:2] {
     keyentry w p ls 5 pt 5 ps 0.7*psc title 'E_B = E_H + E_K', \
     keyentry w l lc rgb c_black lw 1.2 title 'E, continuation: stable', \
     keyentry w l lc rgb c_black lw 1.2 dt 2 title 'E, continuation: unstable', \
-    keyentry w l lc rgb c_blue lw 1 title '(b): −λ_{min} continued (gauge held)', \
     0 w l lc rgb '#999999' lw 0.5 notitle
   unset label
 
   # ------------------------------------------------------------ (b) dz and -lambda_min
-  set tmargin at screen 0.53; set bmargin at screen 0.165
+  set tmargin at screen 0.53; set bmargin at screen 0.185
   set label 20 '(b)' at screen 0.012, graph 0.97 left front font fnt(12)
   set format x '%.2f'
   set xlabel 'swelling factor α'
@@ -169,7 +168,7 @@ do for [ti = 1:2] {
   set my2tics 2
   set border 11
   set y2range [y2lo:y2hi]
-  set key at screen 0.5, screen 0.004 center bottom horizontal maxrows 2 width -3 font ''.fnt(9)
+  set key at screen 0.5, screen 0.004 center bottom vertical maxrows 4 width -7 font ''.fnt(8.5)
   plot \
     f_eu u 1:7 w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_hu u 1:7 w p ls 1 pt pt_up ps ps_up*psc   notitle, \
@@ -185,6 +184,7 @@ do for [ti = 1:2] {
     f_c u 1:($15 < 0.5 ? -$8*lS : NaN) axes x1y2 w l lc rgb c_blue lw 1 dt 2 notitle, \
     keyentry w p ls 1 pt 5 ps 0.7*psc title 'Δz (left axis)', \
     keyentry w p ls 6 pt 5 ps 0.7*psc title '−λ_{min}, rigid modes excluded (right axis)', \
+    keyentry w l lc rgb c_blue lw 1 title '−λ_{min} continued (gauge held)', \
     keyentry w p ls 1 pt pt_up ps ps_up*psc   title 'increasing α (×)', \
     keyentry w p ls 1 pt pt_down ps ps_down*psc title 'decreasing α (○)', \
     keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved', \
