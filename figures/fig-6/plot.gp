@@ -83,10 +83,10 @@ do for [ti = 1:2] {
   set mytics 2
   set ylabel '(α_{c,e} − 1) γ_{FvK}'
   set label 20 '(b)' at screen 0.012, graph 0.97 left front font fnt(12)
-  set label 21 sprintf('j_{1,1}^2 = %.4g', j11sq) at graph 0.02, first j11sq left offset 0, 0.7 front font fnt(9)
-  unset key
+  set yrange [0:35]
+  set key at graph 0.98, graph 0.98 right top font ''.fnt(9)
   plot \
-    j11sq w l lc rgb c_black lw 2 notitle, \
+    j11sq w l lc rgb c_black lw 2 title sprintf('plate theory j_{1,1}^2 = %.4g', j11sq), \
     for [i=1:nk] series(word(klist, i), 0) u 4:6 w lp lc rgb kcol(i) lw 0.8 pt pt_fill(i) ps ps_fill*psc notitle, \
     for [i=1:nk] series(word(klist, i), 1) u 4:6 w lp lc rgb kcol(i) lw 0.8 dt 2 pt pt_open(i) ps ps_open*psc notitle
   unset label
