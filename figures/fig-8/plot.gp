@@ -1,7 +1,7 @@
 # Fig 8 (paper fig:energies_fixedFrame): the framed (rim-clamped) disk with a
 # Lennard-Jones-type attraction in its centre.  Energies (a), height dz and
 # -lambda_min (b) against the swelling factor alpha, alpha swept up from 1 past
-# the snap and back down; a table of the critical alphas for three kick sizes.
+# the snap and back down (the thresholds against the kick size are the report's table).
 # Over the sweep's points (the paper's reading) the continuation's branches
 # (sweep.method = "continuation", fig-8-cont.h5): stable solid, unstable dashed;
 # panel (c) the energy barriers to the unstable branch from the flat state and
@@ -12,7 +12,6 @@
 load 'figures/common.gp'
 
 res  = data.'/fig-8-results.tsv'
-tab  = data.'/fig-8-delta-table.tsv'
 f_up = data.'/fig-8-sweep_e_up.dat'
 f_dn = data.'/fig-8-sweep_e_down.dat'
 # the continuation: every branch (columns 1 alpha 2 E ... 8 dz 9 lambda_min 12 branch 13 on_grid
@@ -23,8 +22,6 @@ f_b  = data.'/fig-8-cont-barrier.dat'
 resc = data.'/fig-8-cont-results.tsv'
 a_pf   = resnum(resc, 'alpha_c_f')        # the bifurcation point (continued flat branch)
 a_fold = resnum(resc, 'alpha_c3_f_fold')  # the fold of the branch born there
-b_fmax = resnum(resc, 'barrier_flat_max')
-b_dmax = resnum(resc, 'barrier_dome_max')
 # columns: 1 alpha 2 E 3 E_s 4 E_H 5 E_K 6 E_B 7 E_pot 8 dz 9 lambda_min
 #          10 lambda_nonrigid 11 grad_norm 12 iterations 13 evaluations
 
@@ -38,9 +35,6 @@ a_c2f = resnum(res, 'alpha_c2_f')    # snap into the dome going up
 a_c3f = resnum(res, 'alpha_c3_f')    # flat again going down
 dz_flat = resnum(res, 'dz_flat')
 dmax    = resnum(res, 'delta_max')
-dz_pre  = resnum(res, 'pre_snap_dz_max')
-fr_gen  = resnum(res, 'genuine_band_stable_fraction')
-fr_pse  = resnum(res, 'pseudo_band_unstable_fraction')
 d_alpha = resnum(res, 'd_alpha')
 
 # x range: the whole sweep, with a small margin
@@ -113,36 +107,6 @@ set_crit_labels = \
   "if (ok(a_cf))  { set arrow 12 from a_cf,  graph 1 to a_cf,  graph 1.12 nohead dt 2 lw 1 lc rgb lcrit }; " . \
   "if (ok(a_c2f)) { set arrow 11 from a_c2f, graph 1 to a_c2f, graph 1.025 nohead dt 2 lw 1 lc rgb lcrit }"
 
-# ---------------------------------------------------------------- kick-size table
-# one label per column (so the columns line up in a proportional font)
-tab_ok = file_exists(tab)
-tab_col(c, fmt) = system(sprintf("awk -F'\\t' '!/^#/ && NF { if ($%d == \"\" || $%d == \"nan\") print \"–\"; else printf \"%s\\n\", $%d }' '%s' 2>/dev/null", c, c, fmt, c, tab))
-if (tab_ok) {
-  t_d   = tab_col(1, '%g')
-  t_cf  = tab_col(2, '%.4f')
-  t_c2f = tab_col(3, '%.4f')
-  t_c3f = tab_col(4, '%.4f')
-  tab_ok = strlen(t_d) > 0
-}
-
-# a few derived numbers for the info text under the table
-info = ''
-if (ok(fr_gen)) {
-  info = info . sprintf("yellow band: λ_{min} > 0 at %.0f%% of the points\n", 100 * fr_gen)
-}
-if (ok(fr_pse)) {
-  info = info . sprintf("red band: flat up-branch has λ_{min} < 0 at %.0f%%\n", 100 * fr_pse)
-}
-if (ok(a_pf) && ok(a_fold)) {
-  info = info . sprintf("continuation: bifurcation α_{c,f} = %.6f,\n    fold α_{c3,f} = %.6f\n", a_pf, a_fold)
-}
-if (ok(b_fmax) && ok(b_dmax)) {
-  info = info . sprintf("largest barriers [k_{out}R_{out}^2]: flat → dome %.2g,\n    dome → flat %.2g\n", b_fmax, b_dmax)
-}
-if (ok(dz_pre)) {
-  info = info . sprintf("largest pre-snap height Δz = %s R_{out}", sci(real(sprintf("%.2g", dz_pre))))
-}
-
 # title: physical parameters read from the scene file (first 'key = value;'),
 # sweep parameters from the results file; anything missing is left out
 scene = 'figures/fig-8/scene.cfg'
@@ -156,22 +120,20 @@ if (ok(dmax)) {
 if (ok(d_alpha)) {
   ttl1 = addpar(ttl1, sprintf('Δα = %g', d_alpha))
 }
+ttl1 = addpar(ttl1, par('γ_{FvK} = %s', 'gamma_FvK'))
 ttl2 = ''
-ttl2 = addpar(ttl2, par('γ_{FvK} = %s', 'gamma_FvK'))
 ttl2 = addpar(ttl2, par('ε = %s k_{out} per area', 'epsilon'))
 ttl2 = addpar(ttl2, par('σ = %s R_{out}', 'sigma'))
 ttl2 = addpar(ttl2, par('attraction for r < R_c = %s R_{out}', 'R_c'))
-ttl = sprintf("Framed disk with central attraction, %s quality", quality) . (strlen(ttl1) > 0 ? ':  '.ttl1 : '')
+ttl = sprintf("Framed disk with central attraction, %s quality", quality) . (strlen(ttl1) > 0 ? "\n".ttl1 : '')
 if (strlen(ttl2) > 0) { ttl = ttl . "\n" . ttl2 }
 
 # panel geometry (screen coordinates), shared x extent so the axes line up
 L = 0.115; R = 0.875
 ps_up = 0.55; ps_down = 0.9
-W = 17; H = 30
-# the layout was drawn for a 25 cm page; panel (c) is inserted below (b): sy maps the upper part,
-# sb the lower part (the table and keys) onto the taller page
-sy(y) = 1 - (1 - y) * 25.0 / H
-sb(y) = y * 25.0 / H
+W = 17; H = 28
+# sy(d): the screen height d cm below the top of the page
+sy(d) = 1 - d / H
 
 do for [ti = 1:2] {
   cmd = term_cmd(ti, W, H); eval cmd
@@ -181,16 +143,16 @@ do for [ti = 1:2] {
   eval set_bands
   set xrange [xlo:xhi]
   set border 3; set xtics; set ytics
-  set label 30 ttl at screen 0.5, screen sy(0.982) center front
+  set label 30 ttl at screen 0.5, screen sy(0.55) center front
 
   # ------------------------------------------------------------ (a) energies
   set lmargin at screen L; set rmargin at screen R
-  set tmargin at screen sy(0.870); set bmargin at screen sy(0.670)
+  set tmargin at screen sy(3.6); set bmargin at screen sy(8.4)
   eval set_crit_labels
-  set label 20 '(a)' at screen 0.012, graph 1.04 left front font fnt(12)
+  set label 20 '(a)' at screen 0.012, graph 1.0 left front font fnt(11)
   set format x ''
   unset xlabel
-  set ylabel 'energy  [10^{-3} k_{out} R_{out}^2]'
+  set ylabel 'E  [10^{-3} k_{out} R_{out}^2]'
   set ytics auto
   set mytics 2
   unset y2tics; unset y2label
@@ -198,6 +160,7 @@ do for [ti = 1:2] {
   set mxtics 5
   set key at graph 0.02, graph 0.97 left top vertical maxrows 5 width -2 font ''.fnt(9)
   set yrange [*:*]
+  set offsets 0, 0, graph 0.75, 0
   plot \
     f_up u 1:($2*eS) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($2*eS) w p ls 1 pt pt_down ps ps_down*psc notitle, \
@@ -225,7 +188,8 @@ do for [ti = 1:2] {
   unset label
 
   # ------------------------------------------------------------ (a) lower strip: E_pot
-  set tmargin at screen sy(0.655); set bmargin at screen sy(0.565)
+  set offsets 0, 0, 0, 0
+  set tmargin at screen sy(8.75); set bmargin at screen sy(10.9)
   set ylabel 'E_{pot}' tc rgb c_orange
   set ytics auto tc rgb c_orange
   set yrange [pmin - 0.12 * pspan : pmax + 0.25 * pspan]
@@ -243,9 +207,9 @@ do for [ti = 1:2] {
   set ytics auto tc default
 
   # ------------------------------------------------------------ (b) dz and -lambda_min
-  set tmargin at screen sy(0.530); set bmargin at screen sy(0.275)
-  set label 20 '(b)' at screen 0.012, graph 1.04 left front font fnt(12)
-  set ylabel 'height Δz  [R_{out}]  (log scale)'
+  set tmargin at screen sy(11.7); set bmargin at screen sy(17.5)
+  set label 20 '(b)' at screen 0.012, graph 1.0 left front font fnt(11)
+  set ylabel 'height Δz  [R_{out}]'
   set logscale y
   set yrange [zlo:zhi]
   set format y '10^{%L}'
@@ -264,7 +228,7 @@ do for [ti = 1:2] {
   # jumps of the hysteresis loop: up at alpha_c2,f (snap), down at alpha_c3,f
   if (ok(a_c2f) && ok(d_alpha)) { set arrow 7 from a_c2f - 0.5 * d_alpha, graph 0.47 to a_c2f - 0.5 * d_alpha, graph 0.80 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
   if (ok(a_c3f) && ok(d_alpha)) { set arrow 8 from a_c3f + 0.5 * d_alpha, graph 0.72 to a_c3f + 0.5 * d_alpha, graph 0.30 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
-  set key at screen 0.03, screen sb(0.006) left bottom vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.03, screen 0.004 left bottom vertical maxrows 4 width -1 font ''.fnt(8.5)
   plot \
     f_up u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_up ps ps_up*psc   notitle, \
     f_dn u 1:($8 > 0 ? $8 : NaN) w p ls 1 pt pt_down ps ps_down*psc notitle, \
@@ -288,8 +252,8 @@ do for [ti = 1:2] {
   # ------------------------------------------------------------ (c) energy barriers
   # from the flat state (E_u - E_flat: 0 at the bifurcation point, largest at the fold) and from
   # the dome (E_u - E_dome: 0 at the fold, largest at the bifurcation point), log scale
-  set tmargin at screen sy(0.245); set bmargin at screen sb(0.275)
-  set label 20 '(c)' at screen 0.012, graph 1.04 left front font fnt(12)
+  set tmargin at screen sy(18.3); set bmargin at screen sy(23.3)
+  set label 20 '(c)' at screen 0.012, graph 1.0 left front font fnt(11)
   set format x '%.3f'
   set xlabel 'swelling factor α' offset 0, 0.2
   set ylabel 'barrier ΔE  [k_{out} R_{out}^2]'
@@ -300,9 +264,9 @@ do for [ti = 1:2] {
   set yrange [*:*]
   set key at graph 0.98, graph 0.97 right top vertical width -2 font ''.fnt(9)
   if (ok(a_fold)) { set arrow 21 from a_fold, graph 0 to a_fold, graph 1 nohead dt 1 lw 1 lc rgb c_red back
-                    set label 21 sprintf('fold α_{c3,f} = %.6f', a_fold) at a_fold, graph 0.12 left front font fnt(8.5) tc rgb c_red offset 0.4, 0 }
+                    set label 21 sprintf('fold α_{c3,f} = %.6f', a_fold) at graph 0.98, graph 0.12 right front font fnt(8.5) tc rgb c_red }
   if (ok(a_pf))   { set arrow 22 from a_pf, graph 0 to a_pf, graph 1 nohead dt 1 lw 1 lc rgb c_red back
-                    set label 22 sprintf('bifurcation α_{c,f} = %.6f', a_pf) at a_pf, graph 0.5 left front font fnt(8.5) tc rgb c_red offset 0.4, 0 }
+                    set label 22 sprintf('bifurcation α_{c,f} = %.6f', a_pf) at graph 0.98, graph 0.27 right front font fnt(8.5) tc rgb c_red }
   plot \
     f_b u 1:($3 > 0 ? $3 : NaN) w lp lc rgb c_blue pt 7 ps 0.5*psc lw 1.2 title 'flat → dome: E_u − E_{flat}', \
     f_b u 1:($4 > 0 ? $4 : NaN) w lp lc rgb c_red pt 5 ps 0.5*psc lw 1.2 title 'dome → flat: E_u − E_{dome}'
@@ -310,35 +274,20 @@ do for [ti = 1:2] {
   unset logscale y; set format y '%g'; set yrange [*:*]
   set format x ''; unset xlabel
 
-  # ------------------------------------------------------------ kick-size table (text)
-  # drawn on an empty plot covering the bottom-right corner
-  set lmargin at screen 0.04; set rmargin at screen 0.50
-  set tmargin at screen sb(0.215); set bmargin at screen sb(0.105)
+  # ------------------------------------------------------------ the bands' key, on an empty plot
+  set lmargin at screen 0.04; set rmargin at screen 0.96
+  set tmargin at screen 0.08; set bmargin at screen 0.004
+  set lmargin at screen 0.5
   unset border; unset xtics; unset ytics; unset mxtics; unset mytics
   unset xlabel; unset ylabel
   unset object; unset arrow
-  set key at screen 0.97, screen sb(0.006) right bottom vertical maxrows 4 width -1 font ''.fnt(9)
+  set key at screen 0.97, screen 0.004 right bottom vertical maxcols 1 width -1 font ''.fnt(8.5)
   set xrange [0:1]; set yrange [0:1]
-  if (tab_ok) {
-    set label 40 'Critical α for three kick sizes δ_{max}:' at graph 0.0, graph 0.95 left font fnt(9)
-    set label 41 'δ_{max} [R_{out}]' at graph 0.22, graph 0.70 right font fnt(9)
-    set label 42 'α_{c,f}'     at graph 0.47, graph 0.70 right font fnt(9)
-    set label 43 'α_{c2,f}'    at graph 0.72, graph 0.70 right font fnt(9)
-    set label 44 'α_{c3,f}'    at graph 0.97, graph 0.70 right font fnt(9)
-    set label 45 t_d   at graph 0.22, graph 0.47 right font fnt(9) noenhanced
-    set label 46 t_cf  at graph 0.47, graph 0.47 right font fnt(9) noenhanced
-    set label 47 t_c2f at graph 0.72, graph 0.47 right font fnt(9) noenhanced
-    set label 48 t_c3f at graph 0.97, graph 0.47 right font fnt(9) noenhanced
-    set arrow 41 from graph 0.02, graph 0.585 to graph 0.98, graph 0.585 nohead lw 0.7 lc rgb c_grey
-  } else {
-    set label 40 '(kick-size table missing)' at graph 0.0, graph 0.98 left font fnt(9) tc rgb c_grey
-  }
-  if (strlen(info) > 0) { set label 49 info at screen 0.55, screen sb(0.178) left font fnt(8.5) tc rgb '#333333' }
   plot NaN notitle, \
-    keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'always flat (α < α_{c3,f})', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_genuine title 'genuine hysteresis (α_{c3,f}..α_{c,f})', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'α_{c,f}..α_{c2,f} (pseudo-hysteresis in the paper)', \
-    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'always curved (α > α_{c2,f})'
+    keyentry w boxes fs solid 1.0 border lc rgb '#BBBBBB' fc rgb '#FFFFFF' title 'α < α_{c3,f}: always flat', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_genuine title 'α_{c3,f}..α_{c,f}: genuine hysteresis', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_hyst title 'α_{c,f}..α_{c2,f}: pseudo-hysteresis (paper)', \
+    keyentry w boxes fs solid 1.0 noborder fc rgb c_band_curved title 'α > α_{c2,f}: always curved'
   unset label; unset arrow
   set border 3; set xtics; set ytics
 
