@@ -13,7 +13,7 @@ do for [ti = 1:2] {
   set xlabel 'attraction depth ε, an energy per area  [k_{out} R_{out}^2 / R_{out}^2]'
   set ylabel 'α_{c,f} − 1'
   set title sprintf("Whole-disk attraction, γ_{FvK} = 10^4, σ = 0.01 R  (%s quality)", quality) font ''.fnt(9)
-  set key top left font ''.fnt(8) spacing 1.2
+  set key bottom right font ''.fnt(8) spacing 1.2
   set grid lc rgb '#dddddd'
   plot fp u 8:($9-1) w l lw 1.5 lc rgb c_grey dt 2 t "2√(κ_B v''(0))/Y_{2D}, as printed", \
        fp u 8:($10-1) w l lw 1.5 lc rgb c_black t "same, pre-stress Y_{2D}(α−1)/(1−ν)", \
