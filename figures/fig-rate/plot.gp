@@ -25,9 +25,10 @@ stats t u (strcol(1) eq 'scan' && ac3 > $7 ? log($2) : NaN):(strcol(1) eq 'scan'
 half(x) = exp(L_mean_y) * (x / exp(L_mean_x))**(-0.5)
 twothirds(x) = exp(D_mean_y) * (x / exp(D_mean_x))**(-2.0 / 3)
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 17, 9); eval cmd
+  cmd = term_cmd(ti, 17, 16); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
-  set multiplot layout 1,3 title sprintf("Fig 10's disk swollen at a finite rate: the dynamic protocol (%s quality)", quality) font ''.fnt(10)
+  set multiplot layout 2,2 title sprintf("Fig 10's disk swollen at a finite rate: the dynamic protocol (%s quality)", quality) font ''.fnt(10) \
+      margins 0.125, 0.97, 0.1, 0.9 spacing 0.13, 0.16
   set grid lc rgb '#dddddd'
   set logscale xy
   set format x '10^{%T}'; set format y '10^{%T}'
@@ -35,9 +36,9 @@ do for [ti = 1:2] {
   set xtics 100
   set xlabel 'period T / (η R / k_{out})' font ''.fnt(8)
   set ylabel 'delay in α' font ''.fnt(8)
-  set key bottom left font ''.fnt(7) samplen 2 box opaque
+  set key at screen 0.97, screen 0.43 right top vertical maxcols 1 font ''.fnt(7) samplen 2 nobox title '(a)' left
   set title '(a) the delay of the snaps' font ''.fnt(8)
-  set label 2 sprintf("exponents in the rate:\nup %.3f (bias 10^{-10} R), down %.3f", real(eup), real(edn)) at graph 0.98, graph 0.96 right font ''.fnt(7)
+  set label 2 sprintf("exponents in the rate:\nup %.3f (bias 10^{-10} R), down %.3f", real(eup), real(edn)) at graph 0.03, graph 0.1 left font ''.fnt(7)
   plot t u 2:(ser('scan', 6) - $4 > 0 ? ser('scan', 6) - $4 : NaN) w lp pt 7 ps 0.8 * psc lc rgb c_blue t 'up − α_{c,f}, bias 10^{-6} R', \
        t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − biased fold, 10^{-6} R', \
        t u 2:(ser('lowbias', 6) - $4 > 0 ? ser('lowbias', 6) - $4 : NaN) w lp pt 5 ps 0.8 * psc lc rgb c_green t 'up − α_{c,f}, bias 10^{-10} R', \
@@ -45,11 +46,11 @@ do for [ti = 1:2] {
        half(x) w l dt 2 lc rgb c_grey t 'rate^{1/2}', twothirds(x) w l dt 3 lc rgb c_grey t 'rate^{2/3}'
   unset label 2
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set key bottom left font ''.fnt(7)
+  set key at screen 0.97, screen 0.27 right top vertical maxcols 1 font ''.fnt(7) nobox title '(b)' left
   set title '(b) net per cycle (filled: towards +z, open: −z)' font ''.fnt(8)
   set arrow 1 from tp10, graph 0 to tp10, graph 1 nohead dt 4 lc rgb c_brown
   set arrow 2 from tp100, graph 0 to tp100, graph 1 nohead dt 4 lc rgb c_brown
-  set label 1 "the paper's f_{sw} at Y = 10, 100 kPa" at tp100, graph 0.96 left offset 0.5, 0 font ''.fnt(7) tc rgb c_brown
+  set label 1 "the paper's f_{sw}\nat Y = 10, 100 kPa" at tp100, graph 0.6 left offset 0.5, 0 font ''.fnt(7) tc rgb c_brown
   plot t u 2:(ser('scan', 8) > 0 ? ser('scan', 8) : NaN) w p pt 7 ps psc lc rgb c_blue t 'bias 10^{-6} R', \
        t u 2:(ser('scan', 8) < 0 ? -ser('scan', 8) : NaN) w p pt 6 ps psc lc rgb c_blue notitle, \
        t u 2:(abs(ser('scan', 8))) w l lc rgb c_blue notitle, \
@@ -67,7 +68,7 @@ do for [ti = 1:2] {
   set xtics autofreq
   set xlabel 't / T' font ''.fnt(8)
   set ylabel 'z_{CoM} / R' font ''.fnt(8)
-  set key top right font ''.fnt(7)
+  set key at screen 0.97, screen 0.125 right top vertical maxcols 1 font ''.fnt(7) nobox title '(c)' left
   set title '(c) z_{CoM} over two cycles' font ''.fnt(8)
   set xrange [0:2]
   plot for [i = 1:words(traces)] data.'/fig-rate-scan-T'.word(traces, i).'-swim.dat' u 1:4 w l lw 1.2 lc rgb word(c_blue.' '.c_green.' '.c_red, i) t 'T = '.word(traces, i)
