@@ -1,6 +1,6 @@
 # fig-thermal (not in the paper): fig 10's disk in a thermal fluid, the hydrogel disk of the report.
 # (a) the two barriers (out of the flat state, out of the dome) in k_BT against the position in the
-#     band, and the two Kramers-Langer rates in 1/s, for Y = 10 and 100 kPa;
+#     band (left axis), and the two Kramers-Langer rates in 1/s (right axis), for Y = 10 and 100 kPa;
 # (b) the snap points' densities at the paper's swelling period (ramp), up and down, from the rates,
 #     and the snap points of the Brownian sweeps at the draft mesh (histograms);
 # (c) the net per cycle at the thermal snap point against the swelling period, with its spread, beside
@@ -25,10 +25,10 @@ set print $RONLY
 print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
 unset print
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 17, 10.5); eval cmd
+  cmd = term_cmd(ti, 17, 20); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
-  set bmargin 9
-  set multiplot layout 1,3 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; %s quality)", real(getr('temperature')), quality) font ''.fnt(10)
+  # (a), (b) above, (c) below left, the three keys below right
+  set multiplot layout 2,2 margins 0.11, 0.89, 0.08, 0.91 spacing 0.2, 0.12 title sprintf("Fig 10's disk in a thermal fluid: where it snaps (hydrogel disk, %g K; %s quality)", real(getr('temperature')), quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   # (a)
   set tics font ''.fnt(8)
@@ -36,10 +36,14 @@ do for [ti = 1:2] {
   set logscale y
   set format y '10^{%T}'
   set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})' font ''.fnt(8)
-  set ylabel 'barrier / k_BT;  rate / s^{-1}' font ''.fnt(8)
+  set ylabel 'barrier / k_BT' font ''.fnt(8)
+  set y2label 'rate / s^{-1}' font ''.fnt(8)
   set xrange [0:1]
   set yrange [1e-4:1e7]
-  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 2 width -3
+  set logscale y2; set y2range [1e-4:1e7]; set format y2 '10^{%T}'
+  set ytics nomirror; set y2tics font ''.fnt(8)
+  set border 11
+  set key at screen 0.89, screen 0.455 right top vertical maxcols 1 font ''.fnt(7) samplen 2 nobox title '(a)' left
   set title '(a) barriers and Kramers–Langer rates' font ''.fnt(8)
   set label 1 sprintf("barrier exponents:\n%.2f at α_{c,f}, %.2f at the fold\nfirst passage / Langer, n_B = 24:\n%.2f, %.2f, %.2f at 2, 4, 6 k_BT", real(pb), real(pf), real(m2), real(m4), real(m6)) \
       at graph 0.03, graph 0.97 left font ''.fnt(7)
@@ -47,15 +51,17 @@ do for [ti = 1:2] {
        ra u (($1 - ac3) / B):3 w l lw 2 lc rgb c_red t 'dome → flat, 10 kPa', \
        ra u (($1 - ac3) / B):6 w l dt 2 lc rgb c_blue t '100 kPa', \
        ra u (($1 - ac3) / B):7 w l dt 2 lc rgb c_red t '100 kPa', \
-       ra u (($1 - ac3) / B):4 w l lc rgb c_sky t 'rate flat → dome, 10 kPa', \
-       ra u (($1 - ac3) / B):5 w l lc rgb c_orange t 'rate dome → flat, 10 kPa'
+       ra u (($1 - ac3) / B):4 axes x1y2 w l lc rgb c_sky t 'rate flat → dome, 10 kPa (right axis)', \
+       ra u (($1 - ac3) / B):5 axes x1y2 w l lc rgb c_orange t 'rate dome → flat, 10 kPa (right axis)'
   unset label 1
+  unset logscale y2; unset y2tics; unset y2label; set border 3
   # (b)
   unset logscale y; set format y '%g'
   set yrange [0:*]
   set ylabel 'density of the snap point × band' font ''.fnt(8)
-  set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})  (> 1: past α_{c,f})' font ''.fnt(8)
-  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 2 width -3
+  set xlabel "(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})\n(> 1: past α_{c,f})" font ''.fnt(8)
+  set xtics 0.5
+  set key at screen 0.89, screen 0.33 right top vertical maxcols 1 font ''.fnt(7) samplen 2 nobox title '(b)' left
   set title sprintf('(b) snap points at 1/f_{sw} = %g s', tpaper) font ''.fnt(8)
   set label 3 sprintf("not snapped by α_{c,f} (rates):\n%.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
       real(getr('sweep_fraction_minus_z_Y10kPa_T02s')), real(getr('sweep_fraction_minus_z_Y100kPa_T02s'))) at graph 0.03, graph 0.95 left font ''.fnt(7)
@@ -75,12 +81,13 @@ do for [ti = 1:2] {
   unset label 3
   # (c)
   set xrange [*:*]; set yrange [*:*]
+  set xtics autofreq
   set logscale xy
   set style fill empty
   set format x '%g'; set format y '10^{%T}'
   set xlabel 'swelling period 1/f_{sw} / s' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set key outside below center horizontal font ''.fnt(7) samplen 2 maxcols 1 width -3
+  set key at screen 0.89, screen 0.2 right top vertical maxcols 1 font ''.fnt(7) samplen 2 nobox title '(c)' left
   set title '(c) net per cycle at the thermal snap' font ''.fnt(8)
   set arrow 1 from tpaper, graph 0 to tpaper, graph 1 nohead dt 4 lc rgb c_brown
   plot sn u ($2 == 1e4 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 7 ps 0.8 * psc lc rgb c_blue t 'thermal, 10 kPa', \
