@@ -20,7 +20,7 @@ nr10 = real(getr('net_per_cycle_rate_only_Y10kPa')); nr100 = real(getr('net_per_
 m4 = getr('mfpt_over_langer_4kT'); m6 = getr('mfpt_over_langer_6kT'); m2 = getr('mfpt_over_langer_2kT')
 pb = getr('barrier_exponent_bifurcation'); pf = getr('barrier_exponent_fold')
 tpaper = 0.2
-drms = real(getr('diffusion_rms_per_cycle'))
+drms = real(getr('diffusion_rms_per_cycle'))   # at the period tpaper; it grows as the period's square root
 set print $RONLY
 print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
 unset print
@@ -97,7 +97,7 @@ do for [ti = 1:2] {
        abs(ninst) w l dt 2 lc rgb c_black t 'released at α_{c,f}', \
        abs(nmax) w l dt 3 lc rgb c_purple t 'released at α_{max}', \
        npub w l lw 2 lc rgb c_brown t "the paper's fig 10", \
-       drms w l dt 4 lc rgb c_grey t 'Brownian drift per cycle, rms'
+       drms * sqrt(x / tpaper) w l dt 4 lc rgb c_grey t 'rms Brownian displacement per cycle'
   unset arrow 1
   unset multiplot
 }
