@@ -23,6 +23,7 @@ do for [ti = 1:2] {
   set xlabel 't / T_{sw}' font ''.fnt(8)
   set ylabel 'z_{CoM} / R_{out}' font ''.fnt(8)
   set format y '%.2g'
+  set ytics 0.005 nomirror
   set title '(a) all cycles' font ''.fnt(8)
   plot f0 u 1:3 w l lw 1.4 lc rgb c_blue t 'released at α_{c,f}', \
        fc u 1:3 w l lw 1.0 lc rgb c_green t sprintf('at α = %.4f', ac2), \
@@ -35,19 +36,19 @@ do for [ti = 1:2] {
   set ytics nomirror
   set title '(b) the first cycle (points: branch points and snaps)' font ''.fnt(8)
   plot f0 u 1:3 w lp pt 7 ps 0.25*psc lw 1.2 lc rgb c_blue t 'at α_{c,f}', \
-       fc u 1:3 w l lw 1.0 lc rgb c_green t 'at α_{c2,f}', \
+       fc u 1:3 w l lw 1.0 lc rgb c_green t sprintf('at α = %.4f', ac2), \
        fm u 1:3 w l lw 1.0 lc rgb c_red t 'at α_{max}', \
        fp u 1:3 w l lw 0.8 lc rgb c_orange t 'paper', \
        f0 u 1:2 axes x1y2 w l lw 0.8 dt 2 lc rgb c_grey t 'α(t)'
   unset y2tics; unset y2label; unset xrange
-  set ytics mirror
+  set ytics nomirror autofreq
   set title '(c) stroboscopic: z_{CoM} at the end of cycle n over the net per cycle' font ''.fnt(8)
   set xlabel 'cycle n' font ''.fnt(8)
-  set ylabel 'z_{CoM}(n T_{sw}) / |net per cycle|' font ''.fnt(8)
+  set ylabel "z_{CoM}(n T_{sw})\n/ |net per cycle|" font ''.fnt(8)
   set format y '%g'
   set xrange [-0.2:*]
   plot f0 u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(n0) : NaN) w lp pt 7 ps 0.6*psc lc rgb c_blue t sprintf('α_{c,f}: %.3g R/cycle', n0), \
-       fc u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(nc) : NaN) w lp pt 5 ps 0.6*psc lc rgb c_green t sprintf('α_{c2,f}: %.3g R/cycle', nc), \
+       fc u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(nc) : NaN) w lp pt 5 ps 0.6*psc lc rgb c_green t sprintf('α = %.4f: %.3g R/cycle', ac2, nc), \
        fm u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(nm) : NaN) w lp pt 9 ps 0.6*psc lc rgb c_red t sprintf('α_{max}: %.3g R/cycle', nm), \
        fp u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(np) : NaN) w lp pt 11 ps 0.6*psc lc rgb c_orange t sprintf('paper: %.3g R/cycle', np), \
        fa u 1:(abs($1 - floor($1 + 0.5)) < 1e-9 ? $3 / abs(na) : NaN) w lp pt 13 ps 0.5*psc lc rgb c_grey t sprintf('ε per area: %.3g R/cycle', na)
