@@ -25,16 +25,17 @@ print sprintf("points\t%d\t1\trelease points", npts)
 print sprintf("points_positive\t%d\t1\trelease points whose net motion is towards +z (the dome's tip)", npos)
 set print
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 16, 11); eval cmd
+  cmd = term_cmd(ti, 16, 12); eval cmd
   fscale = font_scale(ti, 16); psc = point_scale(ti, 16)
   set multiplot layout 1,2 title sprintf("Release scan of fig 10's disk (%s quality)", quality) font ''.fnt(10)
   set logscale xy
   set grid lc rgb '#dddddd'
   set format y '10^{%T}'
-  set key top left font ''.fnt(7.5) samplen 2 box opaque
+  set key top left font ''.fnt(7.5) samplen 2 width -3 box opaque
   set xlabel 'Δz / R right after the snap' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set title sprintf("c = %.3g ± %.2g (signed fit), free n = %.2f ± %.2f", c, c_err, n, n_err) font ''.fnt(8)
+  set title sprintf("(a) c = %.3g ± %.2g (signed fit),\nfree n = %.2f ± %.2f", c, c_err, n, n_err) font ''.fnt(8)
+  set yrange [*:1]
   plot t u 3:($4 > 0 ? $4 : NaN) w p pt 7 ps 1.1 * psc lc rgb c_blue t 'towards +z (the tip)', \
        t u 3:($4 < 0 ? -$4 : NaN) w p pt 6 ps 1.1 * psc lc rgb c_red t 'towards −z (the opening)', \
        abs(c) * x**3 w l lw 1.4 lc rgb c_blue t 'c (Δz)^3', \
@@ -42,12 +43,15 @@ do for [ti = 1:2] {
        0.022 * x**3 w l lw 1.0 dt 3 lc rgb '#555555' t '0.022 (Δz)^3 (published, fig 11)'
   unset logscale
   set logscale y
+  set yrange [*:*]
+  set xtics 0.02; set format x '%.2f'
   set xlabel 'release α' font ''.fnt(8)
   set ylabel ''
-  set title 'net per cycle and snap height against the release point' font ''.fnt(8)
-  set key top left
+  set title "(b) net per cycle and snap height\nagainst the release point" font ''.fnt(8)
+  set key bottom right
   plot t u 2:(abs($4)) w lp pt 7 ps psc lc rgb c_blue t '|Δz_{CoM}| / R per cycle', \
        t u 2:3 w lp pt 5 ps psc lc rgb c_green t 'Δz / R after the snap'
   unset multiplot
+  set xtics autofreq; set format x '%g'
   unset output
 }
