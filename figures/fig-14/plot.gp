@@ -21,11 +21,12 @@ do for [ti = 1:2] {
   set multiplot layout 3,2 title "Flow in the plane y = 0 at the start of each phase (lab frame)" font ''.fnt(10)
   set size ratio -1
   set palette defined (0 '#0b1d51', 1 '#2c7fb8', 2 '#7fcdbb', 3 '#edf8b1', 4 '#fdae61', 5 '#d7191c')
-  set cbtics font ''.fnt(9)
+  set cbtics 0.5 font ''.fnt(9)
   set tics font ''.fnt(9)
+  set xtics 1; set ytics 1
   set xlabel '(x − x_{CoM}) / R' font ''.fnt(9) offset 0,0.5
   set ylabel '(z − z_{CoM}) / R' font ''.fnt(9) offset 1.5,0
-  set key below horizontal maxrows 2 width -2 font ''.fnt(9) samplen 1 spacing 0.9
+  set key below vertical maxrows 4 width -2 font ''.fnt(8) samplen 1 spacing 0.9
   do for [r = 1:3] {
     do for [c = 1:2] {
       g = data.'/fig-14-flow_'.who(c).'_'.ph(r).'.dat'
@@ -38,9 +39,9 @@ do for [ti = 1:2] {
       if (c == 1) {
         al = resnum(res, 'disk_alpha_snap_'.(r < 3 ? 'up' : 'down'))
         hh = resnum(res, 'disk_'.ph(r).'_height')
-        set title sprintf("disk, start of %s: α = %.4g, Δz = %.3g R, γ = %.3g", phname(r), al, hh, gam) font ''.fnt(9) offset 0,-0.6
+        set title sprintf("disk, start of %s: α = %.4g,\nΔz = %.3g R, γ = %.3g", phname(r), al, hh, gam) font ''.fnt(8.5)
       } else {
-        set title (abs(gam) < 1e-12 ? sprintf("9-bead, start of %s: %s, γ = 0 (to rounding)", phname(r), bead_state(r)) : sprintf("9-bead, start of %s: %s, γ = %.3g", phname(r), bead_state(r), gam)) font ''.fnt(9) offset 0,-0.6
+        set title (abs(gam) < 1e-12 ? sprintf("9-bead, start of %s:\n%s, γ = 0 (to rounding)", phname(r), bead_state(r)) : sprintf("9-bead, start of %s:\n%s, γ = %.3g", phname(r), bead_state(r), gam)) font ''.fnt(8.5)
       }
       set cblabel (c == 1 ? 'log_{10} |u| [k_{out}/η]' : 'log_{10} |u| [R/T_{sw}]') font ''.fnt(9)
       set xrange [-L:L]; set yrange [-L:L]
@@ -48,7 +49,7 @@ do for [ti = 1:2] {
       # only what exists is drawn; an empty kind is named in the key (keyentry), not plotted
       pl = -1
       P = "plot g u 1:2:(log10($5 + 1e-300)) w image notitle"
-      P = P.(nl > 0 ? ", sl u 1:(brk = ($3 != pl), pl = $3, brk ? NaN : $2) w l lw 0.5 lc rgb '#ffffff' t 'streamlines'" : ", keyentry w l lc rgb '#ffffff' t 'no streamline'")
+      P = P.(nl > 0 ? ", sl u 1:(brk = ($3 != pl), pl = $3, brk ? NaN : $2) w l lw 0.5 lc rgb '#ffffff' notitle, keyentry w l lw 1 lc rgb '#aaaaaa' t 'streamlines (white)'" : ", keyentry w l lc rgb '#aaaaaa' t 'no streamline'")
       P = P.", b u 1:2 w p pt 7 ps 0.3 * psc lc rgb '#000000' t 'beads (cross-section)'"
       P = P.(ns > 0 ? sprintf(", z u 1:($3 == 1 ? $2 : NaN) w p pt 2 ps 1.3 * psc lw 2 lc rgb '#ff00ff' t 'stagnation point (%d)'", ns) \
                     : ", keyentry w p pt 2 ps 1.3 * psc lw 2 lc rgb '#ff00ff' t 'no stagnation point found'")
