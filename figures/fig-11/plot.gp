@@ -72,13 +72,14 @@ print sprintf("exponent_alpha_snap_h\t%.10g\t1\talpha_snap - 1 ~ h^p: p (the tex
 print sprintf("exponent_dz_com_h\t%.10g\t1\t|dz_CoM| ~ h^q: q (the text: 3), released at alpha_c,f", q)
 set print
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 17, 11); eval cmd
+  cmd = term_cmd(ti, 17, 13); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
-  set multiplot layout 1,2 title sprintf("Net distance per cycle against the shape height (%s quality)", quality) font ''.fnt(10)
+  set multiplot layout 1,2 title sprintf("Net distance per cycle against the shape height (%s quality)", quality) font ''.fnt(10) \
+      margins 0.11, 0.97, 0.3, 0.84 spacing 0.1, 0
   set logscale xy
   set format y '10^{%T}'
   set grid lc rgb '#dddddd'
-  set key bottom right font ''.fnt(7) samplen 2 spacing 0.9 box opaque
+  set key at screen 0.05, screen 0.01 left bottom vertical maxcols 1 font ''.fnt(7) samplen 2 spacing 0.9 nobox
   set xlabel 'Δz / R' font ''.fnt(8)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
   set title sprintf("released at α_{c,f}: c = %.3g ± %.2g, n = %.2f\nat α_{max}: c = %.3g ± %.2g, n = %.2f;  9-bead (Δz ≤ 0.2 R): c = %.3g", \
@@ -96,7 +97,7 @@ do for [ti = 1:2] {
   set ylabel ''
   set format y '10^{%T}'
   set title sprintf("thickness dependence (released at α_{c,f})\nα_{snap} − 1 ∝ h^{%.2f}, |Δz_{CoM}| ∝ h^{%.2f}", pa, q) font ''.fnt(7)
-  set key bottom right
+  set key at screen 0.6, screen 0.01 left bottom vertical maxcols 1
   plot disk u 1:($10 - 1) w lp pt 7 ps psc lc rgb c_green t sprintf('α_{c,f} − 1 ∝ h^{%.2f}', pc), \
        disk u 1:(abs($5)) w lp pt 5 ps psc lc rgb c_blue t '|Δz_{CoM}| / R per cycle', \
        dmax u 1:(abs($5)) w lp pt 9 ps psc lc rgb c_red t '... released at α_{max}', \
