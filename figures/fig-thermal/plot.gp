@@ -58,6 +58,7 @@ do for [ti = 1:2] {
   # (b)
   unset logscale y; set format y '%g'
   set yrange [0:*]
+  set offsets 0, 0, graph 0.5, 0   # room above the densities for the label
   set ylabel 'density of the snap point × band' font ''.fnt(8)
   set xlabel "(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})\n(> 1: past α_{c,f})" font ''.fnt(8)
   set xtics 0.5
@@ -79,6 +80,7 @@ do for [ti = 1:2] {
        di u (($1 - ac3) / B):($4 * B) w l lw 2 lc rgb c_red t 'down, 10 kPa', \
        di u (($1 - ac3) / B):($6 * B) w l dt 2 lw 2 lc rgb c_red t 'down, 100 kPa'
   unset label 3
+  set offsets 0, 0, 0, 0
   # (c)
   set xrange [*:*]; set yrange [*:*]
   set xtics autofreq
