@@ -168,6 +168,8 @@ static const pdef params[] = {
      "also compute the permeability |j_S/j_P| of the flat bead disk translating broadside (eq. jS) at n_B = 40, 60, 80, 100, 120 with this scene's a/l0 and mobility (results permeability_nB*, series permeability/*): five dense solves of up to 4143 unknowns, a few seconds, the same for every run of a scene; fig 10's own run computes it for the report."},
     {"swim", "T_sw", PT_DOUBLE, NULL, OFF(T_sw), 0, INCL(0, 1e13), 0, 0, "eta R_out / k_out",
      "The swelling period. euler, rkf45, quasistatic: 0 = quasi-static alpha steps (the paper's protocol); > 0: continuously driven mode, one cycle lasts T_sw and alpha changes during the dynamics (RKF45), kicks at the same alpha steps. dynamic: the period of alpha(t) (required, > 0)."},
+    {"swim", "rest", PT_DOUBLE, NULL, OFF(rest), 0, INCL(0, 1e13), 0, 0, "eta R_out / k_out",
+     "dynamic: a rest at alpha = 1 of this length after each swelling period T_sw, so that a cycle lasts T_sw + rest: long enough, each cycle starts from the rest state (the stroke from rest; the run checks that the first cycle returned to its start to 1e-7 R: rest_return_error, cycles_to_periodic = 1). 0: the cycles back to back (the periodic stroke, reached after a few cycles at short periods)."},
     {"swim", "profile", PT_ENUM, profile_names, OFF(profile), 0, NORANGE, 0, 0, "",
      "dynamic: the swelling's time dependence over one period T: \"ramp\": alpha rises linearly from 1 to alpha_max in T/2 and falls back in T/2 (a constant rate 2 (alpha_max - 1)/T); \"sine\": alpha = 1 + (alpha_max - 1)(1 - cos 2 pi t/T)/2."},
     {"swim", "imperfection", PT_ENUM, imperfection_names, OFF(imperfection), 0, NORANGE, 0, 0, "",
@@ -698,6 +700,10 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         int ln = L->line[param_index(find_param("swim", "T_sw"))];
         if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
         return fail(c, ln, "swim.T_sw", "swim.integrator = \"dynamic\" prescribes alpha(t) over the period swim.T_sw: it needs T_sw > 0%s", at);
+    }
+    if (p->rest > 0 && !(p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_DYNAMIC)) {
+        int ln = L->line[param_index(find_param("swim", "rest"))];
+        return fail(c, ln, "swim.rest", "swim.rest = %g is the dynamic protocol's rest at alpha = 1 between swelling periods: it needs task = \"swim\" and swim.integrator = \"dynamic\"%s", p->rest, at);
     }
     for (int k = 1; k < p->n_r_far; k++)
         if (!(p->flow_r_far[k] > p->flow_r_far[k - 1])) {

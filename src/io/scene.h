@@ -126,6 +126,7 @@ typedef struct {
     int kick_every;     /* bool: zero-mean kick of size relax.delta_max before every alpha step, default true */
     double T_sw;        /* the swelling period [eta R / k_out], [0, 1e13], default 0. euler, rkf45, quasistatic: 0 quasi-static
                          * steps (the paper's protocol), > 0 continuously driven (alpha ramps during the dynamics); dynamic: > 0 */
+    double rest;        /* dynamic: a rest at alpha = 1 after each swelling period [eta R / k_out], [0, 1e13], default 0 (cycles back to back) */
 
     /* beads9 (the 9-bead swimmer, fig 13) */
     double b9_a;        /* bead radius [R_out], (0, 0.25), default 0.1 */

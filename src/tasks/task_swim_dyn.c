@@ -48,11 +48,14 @@
 #include "swim.h"
 #include "swim_cont.h"
 
+/* the rest's grid points per cycle (swim.rest > 0) */
+#define SD_DYN_REST_POINTS 20
+
 enum { D_T, D_TIME, D_ALPHA, D_ZCOM, D_DZ, D_H, D_GRAD, D_NCOL };
 static const char *const d_name[D_NCOL] = {"t_over_Tsw", "t", "alpha", "z_com", "dz", "h_step", "grad_norm"};
 static const char *const d_unit[D_NCOL] = {"T_sw", "eta R / k_out", "1", "R", "R", "eta R / k_out", "k_out R"};
 static const char *const d_desc[D_NCOL] = {
-    "time in periods (swim.T_sw)",
+    "time in cycles (swim.T_sw, plus swim.rest where there is one)",
     "hydrodynamic time since the start",
     "swelling factor alpha(t)",
     "z of the centre of mass (mean bead position), relative to the start",
@@ -60,14 +63,21 @@ static const char *const d_desc[D_NCOL] = {
     "the BDF step that ended at this row",
     "|grad E|_2 over the free beads (the elastic, attraction and bias forces; 0 at an equilibrium)"};
 
-typedef struct { double T, amax; int profile; } alpha_law;
+typedef struct { double T, amax, rest; int profile; } alpha_law;
 
-/* alpha(t): 1 -> alpha_max -> 1 in each period */
+/* alpha(t): 1 -> alpha_max -> 1 in each period, then (swim.rest) alpha = 1 for the rest */
 static double alpha_of_t(double t, const void *ctx)
 {
     const alpha_law *L = ctx;
-    double u = t / L->T;
-    u -= floor(u);
+    double u;
+    if (L->rest > 0) {
+        const double tc = L->T + L->rest, tau = t - floor(t / tc) * tc;
+        if (tau >= L->T) return 1.0;
+        u = tau / L->T;
+    } else {
+        u = t / L->T;
+        u -= floor(u);
+    }
     const double f = L->profile == SD_PROFILE_SINE ? 0.5 * (1.0 - cos(2.0 * M_PI * u)) : (u <= 0.5 ? 2.0 * u : 2.0 - 2.0 * u);
     return 1.0 + (L->amax - 1.0) * f;
 }
@@ -87,6 +97,7 @@ typedef struct {
     double *xlast;         /* the last frame's shape (snap frames) */
     int modes_used;        /* modes the imperfection spans */
     double axi_amax;       /* the axisymmetry of the first cycle's shape at alpha_max */
+    double zc_swell1;      /* z_com at the end of the first cycle's swelling (t = T_sw) */
     char err[512];
 } dyn_t;
 
@@ -104,7 +115,7 @@ static int add_row(dyn_t *c, double t, double h)
     double com[3];
     sd_swimmer_com(c->sw, com);
     const double *xr = sd_swimmer_shape(c->sw);
-    double row[D_NCOL] = {t / c->p->T_sw, t, c->md->alpha, com[2] - c->com0[2], sd_shape_height(c->m, xr), h, grad_free(c, xr)};
+    double row[D_NCOL] = {t / (c->p->T_sw + c->p->rest), t, c->md->alpha, com[2] - c->com0[2], sd_shape_height(c->m, xr), h, grad_free(c, xr)};
     for (int k = 0; k < D_NCOL; k++) {
         if (!isfinite(row[k])) { snprintf(c->err, sizeof c->err, "non-finite %s at t = %.6g eta R/k_out", d_name[k], t); return 1; }
         c->col[k][c->n] = row[k];
@@ -192,7 +203,7 @@ static double entry_exit(dyn_t *c, sd_flat_branch *f, const double *x1, const do
  * next, the cycle being periodic) its fastest fall, each between two rows (the rate taken at the
  * midpoint in time); *tu, *td their times (in T, from the start), *au, *ad alpha there; NAN if the
  * height changes by less than dz_flat in the cycle. */
-static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const alpha_law *L, double *tu, double *au, double *td, double *ad)
+static void snap_points(const dyn_t *c, int cy, int r0, int r1, double dz_flat, const alpha_law *L, double *tu, double *au, double *td, double *ad)
 {
     const double *dz = c->col[D_DZ], *tt = c->col[D_TIME];
     double lo = INFINITY, hi = -INFINITY, best = 0;
@@ -206,7 +217,7 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
     }
     if (up < 0) return;
     double tq = 0.5 * (tt[up] + tt[up - 1]);
-    *tu = tq / L->T;
+    *tu = (tq - cy * L->rest) / L->T;
     *au = alpha_of_t(tq, L);
     const int n = r1 - r0; /* intervals */
     int dn = -1;
@@ -215,7 +226,7 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
         /* the interval ending at row up + q, wrapping from the cycle's end to its start */
         const int k = (up - r0 - 1 + q) % n, ra = r0 + k, rb = ra + 1;
         const double rate = (dz[rb] - dz[ra]) / (tt[rb] - tt[ra]);
-        if (rate < worst) { worst = rate; dn = rb; tdn = 0.5 * (tt[ra] + tt[rb]) + (rb <= up ? L->T : 0.0); }
+        if (rate < worst) { worst = rate; dn = rb; tdn = 0.5 * (tt[ra] + tt[rb]) + (rb <= up ? L->T + L->rest : 0.0); }
     }
     if (dn < 0) return;
     /* a snap back flattens the dome: after the fall the height drops below a tenth of the cycle's
@@ -227,7 +238,7 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
         if (r == up - 1) break;
     }
     if (!(after < 0.1 * hi)) return;
-    *td = tdn / L->T;
+    *td = (tdn - cy * L->rest) / L->T;
     *ad = alpha_of_t(tdn, L);
 }
 
@@ -235,7 +246,7 @@ static void snap_points(const dyn_t *c, int r0, int r1, double dz_flat, const al
 typedef struct {
     const double *cyc;
     int pc, periodic_cycle, integrated, end_fold;
-    double ret_err, ret_last, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
+    double ret_err, ret_last, ret_first, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
     double au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, bead_radius;
     long newton_it, flat_newton_it, bdf_steps, jacobians, step_changes;
 } dyn_out;
@@ -254,6 +265,9 @@ static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
         {"cycle_return_error", o->periodic_cycle >= 0 ? o->ret_err : o->ret_last, "R", "largest distance of a bead's shape position after the periodic cycle (else the last) from where it started"},
         {"cycles_integrated", (double)o->integrated, "1", "cycles integrated (swim.periodic: the others repeat the periodic stroke)"},
         {"period", p->T_sw, "eta R / k_out", "the swelling period swim.T_sw"},
+        {"rest", p->rest > 0 ? p->rest : NAN, "eta R / k_out", "swim.rest: the rest at alpha = 1 after each swelling period (a cycle lasts period + rest)"},
+        {"rest_return_error", p->rest > 0 ? o->ret_first : NAN, "R", "swim.rest: the largest distance of a bead's shape position at the end of the first cycle's rest from where the cycle started (below 1e-7 R: every cycle starts from the rest state)"},
+        {"dz_com_swell_cycle1", p->rest > 0 ? c->zc_swell1 : NAN, "R", "swim.rest: the displacement of the first cycle's swelling period alone (the rest moves the disk by dz_com_cycle1 minus this)"},
         {"swelling_rate", rate, "1 / (eta R / k_out)", "d alpha / dt at alpha_c,f's side of the cycle: 2 (alpha_max - 1)/T for the ramp, its largest value pi (alpha_max - 1)/T for the sine"},
         {"alpha_c_f", o->acf, "1", "where the flat branch (no imperfection) loses stability, from this run's continuation (Brent on lambda_min)"},
         {"alpha_end_bias", o->a_end, "1", "where the biased branch ends (its fold, or where it loses stability), by natural continuation and bisection in this run"},
@@ -409,8 +423,11 @@ static sd_status dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen
     const double wc = omp_get_wtime();
     const long st0 = sd_bdf_steps(d->bdf);
     if (cy == 0) { save_shape(c, 0, per, d->pos, d->fld, d->sal, d->stt); d->ns = 1; }
-    for (int g = 1; g <= per; g++) {
-        const double tg = (cy * per + g) * d->dgrid;
+    const int nrest = p->rest > 0 ? SD_DYN_REST_POINTS : 0;
+    for (int g = 1; g <= per + nrest; g++) {
+        /* (the swelling's grid, then the rest's: nrest equal steps from T_sw to T_sw + rest) */
+        const double tg = nrest == 0 ? (cy * per + g) * d->dgrid
+                          : cy * (p->T_sw + p->rest) + (g <= per ? g * d->dgrid : p->T_sw + p->rest * (g - per) / nrest);
         double t = c->col[D_TIME][c->n - 1], hs;
         while (t < tg) {
             char e[512];
@@ -423,6 +440,8 @@ static sd_status dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen
             if (cy == 0) frame(c, t, 0);
         }
         if (cy == 0 && 2 * g == per) c->axi_amax = sd_mode_axisymmetry(d->rings, sd_swimmer_shape(c->sw));
+        if (cy == 0 && g == per) c->zc_swell1 = c->col[D_ZCOM][c->n - 1];
+        if (g > per) continue; /* (the rest: no shapes, no progress steps) */
         if (cy == 0) { save_shape(c, g, per, d->pos, d->fld, d->sal, d->stt); d->ns = g + 1; }
         char what[160];
         snprintf(what, sizeof what, "cycle %d alpha=%.5f z_com=%.4e dz=%.4f (%ld BDF steps)", cy + 1, c->md->alpha, c->col[D_ZCOM][c->n - 1], c->col[D_DZ][c->n - 1],
@@ -437,10 +456,10 @@ static sd_status dyn_cycle(void *s, int cy, double *xc, char *err, size_t errlen
 sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
     const sd_params *p = env->p;
-    dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN};
+    dyn_t c = {.p = p, .m = env->m, .md = env->md, .sw = env->sw, .pr = env->pr, .rec = env->rec, .axi_amax = NAN, .zc_swell1 = NAN};
     const int n3 = c.n3 = 3 * c.m->nv;
     const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
-    alpha_law L = {p->T_sw, p->swim_alpha_max, p->profile};
+    alpha_law L = {p->T_sw, p->swim_alpha_max, p->rest, p->profile};
     sd_status rc = SD_OK;
     sd_flatinst *fi = NULL;
     sd_bdf *bdf = NULL;
@@ -481,18 +500,22 @@ sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t er
     memcpy(c.xlast, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)n3);
     if (c.rec) frame(&c, 0.0, 1);
     dyn_cycle_t dc = {&c, bdf, &rings, pos, fld, sal, stt, 0, per, p->T_sw / per, 0.0};
-    const sd_cycler C = {&dc, dyn_cycle, c.col, D_NCOL, &c.n, &c.cap, D_T, D_ZCOM, D_TIME, p->T_sw, 0, per, n3};
+    const sd_cycler C = {&dc, dyn_cycle, c.col, D_NCOL, &c.n, &c.cap, D_T, D_ZCOM, D_TIME, p->T_sw + p->rest, 0, per, n3};
     sd_cycles_info ci = {.cstart = cstart};
     if ((rc = sd_swim_cycles(p, c.sw, c.pr, &C, cyc, tauc, &ci, err, errlen))) goto done;
     const int ns = dc.ns, periodic_cycle = ci.periodic, integrated = ci.integrated;
     const double ret_err = ci.ret_periodic, ret_last = ci.ret_last, w_cycles = dc.w_cycles;
+    o.ret_first = ci.ret_first;
+    if (p->rest > 0 && !(ci.ret_first < 1e-7))
+        fprintf(stderr, "snapdisk: warning: dynamic: after the rest swim.rest = %g the shape is %.3g R from the cycle's start (more than 1e-7 R): "
+                "the cycles do not start from the rest state (raise swim.rest)\n", p->rest, ci.ret_first);
     if (periodic_cycle < 0)
         fprintf(stderr, "snapdisk: warning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
                 "the results are the last cycle's (raise swim.cycles)\n", p->cycles, ret_last);
     const int pc = periodic_cycle >= 0 ? periodic_cycle : integrated - 1;
     double tu, au, td, ad, tu1, au1, td1, ad1;
-    snap_points(&c, cstart[pc], cstart[pc + 1], p->dz_flat, &L, &tu, &au, &td, &ad);
-    snap_points(&c, cstart[0], cstart[1], p->dz_flat, &L, &tu1, &au1, &td1, &ad1);
+    snap_points(&c, pc, cstart[pc], cstart[pc + 1], p->dz_flat, &L, &tu, &au, &td, &ad);
+    snap_points(&c, 0, cstart[0], cstart[1], p->dz_flat, &L, &tu1, &au1, &td1, &ad1);
     {
         o.cyc = cyc; o.pc = pc; o.periodic_cycle = periodic_cycle; o.integrated = integrated; o.ret_err = ret_err; o.ret_last = ret_last;
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
