@@ -248,6 +248,7 @@ typedef struct {
     int pc, periodic_cycle, integrated, end_fold;
     double ret_err, ret_last, ret_first, acf, a_end, lam_end, axi, slope, a_exit, fmax_b, lam1;
     double au, ad, tu, td, au1, tu1, ad1, dzmax, zmax1, w_setup, w_cycles, bead_radius;
+    double pdz_lo, pdz_hi, pdz_top, pdz_end, spread_lo, spread_hi; /* the periodic cycle's heights; the nets' range (no periodic cycle) */
     long newton_it, flat_newton_it, bdf_steps, jacobians, step_changes;
 } dyn_out;
 
@@ -292,6 +293,12 @@ static int write_results(sd_h5 *h, const dyn_t *c, const dyn_out *o)
         {"delay_up", o->au - o->acf, "1", "alpha_snap_up - alpha_c,f"},
         {"delay_up_bias", o->au - o->a_end, "1", "alpha_snap_up - alpha_end_bias (the delay past the biased branch's end)"},
         {"dz_max", o->dzmax, "R", "largest shape height in the first cycle"},
+        {"dz_min_periodic", o->pdz_lo, "R", "smallest shape height in the periodic cycle (else the last): above a tenth of dz_max_periodic the dome never flattens"},
+        {"dz_max_periodic", o->pdz_hi, "R", "largest shape height in the periodic cycle (else the last)"},
+        {"dz_top_periodic", o->pdz_top, "R", "shape height at the periodic cycle's top, alpha = alpha_max (t = T_sw / 2 into it)"},
+        {"dz_end_periodic", o->pdz_end, "R", "shape height at the periodic cycle's end (its start: alpha = 1)"},
+        {"dz_com_cycles_min", o->spread_lo, "R", "no periodic cycle within swim.cycles: the smallest net of the second half of the integrated cycles"},
+        {"dz_com_cycles_max", o->spread_hi, "R", "the largest net of the same cycles (their spread)"},
         {"z_com_max_cycle1", o->zmax1, "R", "largest z_com in the first cycle"},
         {"bead_radius", o->bead_radius, "R", "bead radius a"},
         {"bdf_steps", (double)o->bdf_steps, "1", "BDF steps of all integrated cycles"},
@@ -520,6 +527,20 @@ sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t er
         o.cyc = cyc; o.pc = pc; o.periodic_cycle = periodic_cycle; o.integrated = integrated; o.ret_err = ret_err; o.ret_last = ret_last;
         o.au = au; o.ad = ad; o.tu = tu; o.td = td; o.au1 = au1; o.tu1 = tu1; o.ad1 = ad1;
         o.w_setup = w_setup; o.w_cycles = w_cycles; o.bead_radius = env->st->a;
+        /* the periodic cycle's heights: its range, at its top and at its end */
+        const double *dz = c.col[D_DZ], *tt = c.col[D_TIME];
+        const double ttop = tt[cstart[pc]] + 0.5 * p->T_sw;
+        o.pdz_lo = INFINITY; o.pdz_hi = -INFINITY; o.pdz_top = NAN; o.pdz_end = dz[cstart[pc + 1]];
+        for (int r = cstart[pc] + 1; r <= cstart[pc + 1]; r++) {
+            o.pdz_lo = fmin(o.pdz_lo, dz[r]); o.pdz_hi = fmax(o.pdz_hi, dz[r]);
+            if (isnan(o.pdz_top) && tt[r] >= ttop - 1e-9 * p->T_sw) o.pdz_top = dz[r];
+        }
+        o.spread_lo = o.spread_hi = NAN;
+        if (periodic_cycle < 0)
+            for (int k = integrated / 2; k < integrated; k++) {
+                o.spread_lo = isnan(o.spread_lo) ? cyc[k] : fmin(o.spread_lo, cyc[k]);
+                o.spread_hi = isnan(o.spread_hi) ? cyc[k] : fmax(o.spread_hi, cyc[k]);
+            }
         o.flat_newton_it = fi->fb.newton_it; o.bdf_steps = sd_bdf_steps(bdf); o.jacobians = sd_bdf_jacobians(bdf); o.step_changes = sd_bdf_step_changes(bdf);
         if (write_output(h, &c, &o, cstart, tauc, v, bias, pos, fld, ns, sal, stt)) { snprintf(err, errlen, "%s", sd_h5_error(h)); rc = SD_ERROR; }
     }
