@@ -20,17 +20,19 @@ attr() { h5dump -m %.17g -a "/$2" "$1" | awk '/\(0\)/ {print $2; f = 1; exit} EN
 sci() { awk -v x="$1" 'BEGIN {s = sprintf("%.12e", x); split(s, p, "e"); m = p[1]; if (m ~ /\./) { sub(/0+$/, "", m); sub(/\.$/, "", m) }; printf "%se%d\n", m, p[2] + 0}'; }
 key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$1" || { echo "figures/fig-rate/results.sh: no $2 in $1" >&2; exit 1; }; }
 {
-  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\tphase_snap_up\twall_time_s\n'
+  printf '# series\tperiod\tbias\talpha_c_f\talpha_end_bias\talpha_snap_up\talpha_snap_down\tdz_com_per_cycle\tcycles_to_periodic\twall_cycle\tbdf_steps\tdz_max\tswelling_rate\talpha_snap_up_cycle1\talpha_exit_seed\tgrowth_slope\tshape_axisymmetry_alpha_max\tbias_force_max\tnewton_tol\tphase_snap_up\twall_time_s\tphase_snap_up_cycle1\tdz_min_periodic\tdz_max_periodic\tdz_top_periodic\tdz_end_periodic\tperiodic_reached\tdz_com_cycles_min\tdz_com_cycles_max\trest_return_error\tprofile\n'
   for r in "$@"; do
     IFS=: read -r s f <<< "$r"
     [ -f "$f" ] || { echo "figures/fig-rate/results.sh: $f is missing" >&2; exit 1; }
     T=$(sci "$(attr "$f" swim.T_sw)"); b=$(sci "$(attr "$f" swim.bias)")
     nt=$(h5dump -a /continuation.newton_tol "$f" | awk '/\(0\)/ {print $2; exit}')
     wt=$(h5dump -a /wall_time_s "$f" | awk '/\(0\)/ {print $2; exit}')
-    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" -v wt="$wt" '{v[$1] = $2}
+    pr=$(h5dump -a /swim.profile "$f" | awk -F'"' '/\(0\)/ {print $2; exit}')
+    "$sd" results "$f" | awk -F'\t' -v s="$s" -v T="$T" -v b="$b" -v nt="$nt" -v wt="$wt" -v pr="$pr" '{v[$1] = $2}
       function g(k) {return (k in v) ? v[k] : "nan"}
-      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
-           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max"), g("bias_force_max"), nt, g("phase_snap_up"), wt}'
+      END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, T, b, g("alpha_c_f"), g("alpha_end_bias"), g("alpha_snap_up"), g("alpha_snap_down"),
+           g("dz_com_per_cycle"), g("cycles_to_periodic"), g("wall_cycle"), g("bdf_steps"), g("dz_max"), g("swelling_rate"), g("alpha_snap_up_cycle1"), g("alpha_exit_seed"), g("growth_slope"), g("shape_axisymmetry_alpha_max"), g("bias_force_max"), nt, g("phase_snap_up"), wt,
+           g("phase_snap_up_cycle1"), g("dz_min_periodic"), g("dz_max_periodic"), g("dz_top_periodic"), g("dz_end_periodic"), g("periodic_reached"), g("dz_com_cycles_min"), g("dz_com_cycles_max"), g("rest_return_error"), pr}'
   done
 } > "$table"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
@@ -39,8 +41,16 @@ amax=$(h5dump -a /swim.alpha_max "$d/fig-10.h5" | awk '/\(0\)/ {print $2; exit}'
 # the continuation's cost per cycle: fig 10's run of swim.cycles cycles, every one integrated (no permeability)
 c2=$d/fig-10-cycles2.h5
 wcont=$(awk -v w="$(attr "$c2" wall_time_s)" -v n="$(attr "$c2" swim.cycles)" 'BEGIN {printf "%.10g", w / n}')
-awk -F'\t' -v wcont="$wcont" -v acf="$acf" -v ac3="$ac3" -v ninst="$ninst" -v nmax="$nmax" -v amax="$amax" -v pub="$pub" '
+awk -F'\t' -v pubf="$pub" -v nft="${RATE_NF_T:-nan}" -v wcont="$wcont" -v acf="$acf" -v ac3="$ac3" -v ninst="$ninst" -v nmax="$nmax" -v amax="$amax" -v pub="$pub" '
 function abs(x) {return x < 0 ? -x : x}
+# exchange runs i and j of series s (the columns the fast end reads)
+function swap(s, i, j,   t) {
+  t = P[s, i]; P[s, i] = P[s, j]; P[s, j] = t; t = NET[s, i]; NET[s, i] = NET[s, j]; NET[s, j] = t; t = DZ[s, i]; DZ[s, i] = DZ[s, j]; DZ[s, j] = t
+  t = PH[s, i]; PH[s, i] = PH[s, j]; PH[s, j] = t; t = PH1[s, i]; PH1[s, i] = PH1[s, j]; PH1[s, j] = t; t = CYC[s, i]; CYC[s, i] = CYC[s, j]; CYC[s, j] = t
+  t = DZLO[s, i]; DZLO[s, i] = DZLO[s, j]; DZLO[s, j] = t; t = DZHI[s, i]; DZHI[s, i] = DZHI[s, j]; DZHI[s, j] = t; t = DZTOP[s, i]; DZTOP[s, i] = DZTOP[s, j]; DZTOP[s, j] = t
+  t = DZEND[s, i]; DZEND[s, i] = DZEND[s, j]; DZEND[s, j] = t; t = PER[s, i]; PER[s, i] = PER[s, j]; PER[s, j] = t; t = SPLO[s, i]; SPLO[s, i] = SPLO[s, j]; SPLO[s, j] = t
+  t = SPHI[s, i]; SPHI[s, i] = SPHI[s, j]; SPHI[s, j] = t; t = RRET[s, i]; RRET[s, i] = RRET[s, j]; RRET[s, j] = t; t = AU[s, i]; AU[s, i] = AU[s, j]; AU[s, j] = t
+}
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
 # a number as %.10g, or nan (a value that is not a number stays nan in every awk)
 function g10(x) {return isnum(x) ? sprintf("%.10g", x) : "nan"}
@@ -68,9 +78,12 @@ FNR == NR {
   n[s]++; k = n[s]; P[s, k] = T; B[s, k] = $3; AE[s, k] = $5; AU[s, k] = $6; AD[s, k] = $7; NET[s, k] = $8; RATE[s, k] = $13; DZ[s, k] = $12; WALL[s, k] = $10; AU1[s, k] = $14; AX[s, k] = $15; GS[s, k] = $16; AXI[s, k] = $17; BF[s, k] = $18; NT[s, k] = $19; PH[s, k] = $20; WT[s, k] = $21; CYC[s, k] = $9
   # the static snap point: the end of the biased branch, or alpha_c,f where the bias is below what it resolves
   END_[s, k] = isnum($5) ? $5 : $4
+  PH1[s, k] = $22; DZLO[s, k] = $23; DZHI[s, k] = $24; DZTOP[s, k] = $25; DZEND[s, k] = $26; PER[s, k] = $27; SPLO[s, k] = $28; SPHI[s, k] = $29; RRET[s, k] = $30
   next
 }
-{ if ($1 !~ /^#/) pv[$1] = $2 }
+FILENAME ~ /star-rest\.tsv$/ { if ($1 == "star") { SR = $2; SRE = $3; SRN = $4 } next }
+FILENAME ~ /star-restb\.tsv$/ { if ($1 == "star") { SB = $2; SBE = $3 } next }
+FILENAME == pubf { if ($1 !~ /^#/) pv[$1] = $2; next }
 END {
   # units of the hydrogel disk: eta R / k_out, k_out = (sqrt 3 / 2) Y h
   R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; eta = pv["water_eta"]
@@ -199,9 +212,74 @@ END {
   }
   if (n["modes"] >= 1) printf "modes_shape_axisymmetry_slowest\t%.6g\t1\tthat axisymmetry at the slowest period of the modes series (%s)\n", AXI["modes", n["modes"]], P["modes", n["modes"]]
   if (n["modes"] >= 1) printf "modes_nonaxisymmetric_periods\t%d\t1\tperiods (of %d) at which the spread bias gives a snapped shape below 0.9 axisymmetric\n", nonaxi, n["modes"]
+  # ---- the fast end: the two strokes ----
+  # sort each fast series by period (the table is in the order of the runs)
+  split("rest periodic sinerest", FS_, " ")
+  for (q = 1; q <= 3; q++) { s = FS_[q]; for (i = 1; i <= n[s]; i++) for (j = i + 1; j <= n[s]; j++) if (P[s, j] < P[s, i]) swap(s, i, j) }
+  # from rest: a cycle snaps if its largest height exceeds a tenth of the largest over the series
+  s = "rest"; href = 0; rmax = 0
+  for (k = 1; k <= n[s]; k++) { if (DZ[s, k] > href) href = DZ[s, k]; if (RRET[s, k] + 0 > rmax) rmax = RRET[s, k] + 0 }
+  printf "rest_length\t%s\teta R / k_out\tswim.rest of the stroke from rest: the rest at alpha = 1 after each swelling period\n", ENVIRON["RATE_REST"]
+  printf "rest_return_error_max\t%.3g\tR\tthe largest distance of the shape after the rest from the rest state, over the stroke-from-rest runs (below 1e-7 R: each cycle starts from rest)\n", rmax
+  Tns = "nan"; Tsn = "nan"
+  for (k = n[s]; k >= 1; k--) if (!(DZ[s, k] > 0.1 * href)) { Tns = P[s, k]; if (k < n[s]) Tsn = P[s, k + 1]; break }
+  printf "period_no_snap_rest\t%s\teta R / k_out\tthe longest period of the scan at which the stroke from rest does not snap (its largest height below a tenth of the dome'"'"'s, %.3g R)\n", Tns, href
+  printf "period_fastest_snap_rest\t%s\teta R / k_out\tthe next slower period of the scan, the fastest at which it snaps\n", Tsn
+  printf "period_star_rest\t%s\teta R / k_out\tthe period at which the stroke from rest snaps up at alpha_max (half a period in), by bisection in log T (figures/fig-rate/star.sh); faster, it snaps on the way down or not at all\n", SR
+  printf "period_star_rest_error\t%s\t1\tits relative error from the bisection (half the final bracket)\n", SRE
+  printf "net_per_cycle_star_rest\t%s\tR\tthe net per cycle of the stroke from rest at period_star_rest (interpolated in log T between the bracket'"'"'s ends)\n", SRN
+  printf "period_star_rest_bias10\t%s\teta R / k_out\tperiod_star_rest with ten times the bias (%s R)\n", SB, ENVIRON["RATE_RESTB"]
+  printf "period_star_rest_bias_shift\t%s\t1\tthe relative change of period_star_rest with a tenfold bias: the snap comes when the mode has grown from the bias to the dome, so T* moves with the logarithm of the bias\n", isnum(SB) && isnum(SR) ? sprintf("%.3g", SB / SR - 1) : "nan"
+  printf "period_star_rest_seconds_%s\t%s\ts\tperiod_star_rest for the hydrogel disk, Y = %s kPa\n", NL, isnum(SR) ? sprintf("%.4g", SR * u10) : "nan", YL
+  printf "period_star_rest_seconds_%s\t%s\ts\tthe same at Y = %s kPa\n", NH, isnum(SR) ? sprintf("%.4g", SR * u100) : "nan", YH
+  big = 0; Tb = "nan"; for (k = 1; k <= n[s]; k++) if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] }
+  printf "net_per_cycle_max_rest\t%.6g\tR\tthe net per cycle of largest magnitude of the stroke from rest over the scan\n", big
+  printf "period_net_max_rest\t%s\teta R / k_out\tthe period of the scan where it is found\n", Tb
+  pbig = 0; for (k = 1; k <= n[s]; k++) if (NET[s, k] > pbig) { pbig = NET[s, k]; Tpb = P[s, k] }
+  if (pbig > 0) printf "net_per_cycle_max_positive_rest\t%.6g\tR\tthe largest net towards +z of the stroke from rest (period %s)\n", pbig, Tpb
+  if (isnum(Tb)) printf "period_net_max_rest_seconds_%s\t%.4g\ts\tperiod_net_max_rest for the hydrogel disk, Y = %s kPa\n", NL, Tb * u10, YL
+  # the sine profile from rest beside it
+  s = "sinerest"; big = 0; Tb = "nan"; for (k = 1; k <= n[s]; k++) if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] }
+  if (n[s]) printf "net_per_cycle_max_sine_rest\t%.6g\tR\tthe same with the sine profile (its periods %s to %s)\n", big, P[s, 1], P[s, n[s]]
+  if (n[s]) printf "period_net_max_sine_rest\t%s\teta R / k_out\tits period\n", Tb
+  for (k = 1; k <= n[s]; k++) printf "phase_snap_up_sine_rest_T%s\t%s\tT_sw\tthe snap up from rest with the sine profile, period %s (alpha_max at 1/2)\n", P[s, k], PH1[s, k], P[s, k]
+  # periodic: back to back
+  s = "periodic"; big = 0; Tb = "nan"; np_ = 0
+  for (k = 1; k <= n[s]; k++) if (PER[s, k] == 1) { np_++; if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] } }
+  printf "net_per_cycle_max_periodic\t%.6g\tR\tthe net per cycle of largest magnitude of the periodic stroke over the fast end of the scan (periods %s to %s)\n", big, P[s, 1], P[s, n[s]]
+  printf "period_net_max_periodic\t%s\teta R / k_out\tits period\n", Tb
+  nrep = 0; for (k = 1; k <= n[s]; k++) if (PER[s, k] != 1) { nrep++; printf "net_spread_periodic_T%s\t%s .. %s\tR\tno cycle of %s repeated at period %s: the range of the later half of the cycles'"'"' nets\n", P[s, k], SPLO[s, k], SPHI[s, k], ENVIRON["RATE_PCYCLES"], P[s, k] }
+  printf "periods_not_periodic\t%d\t1\tperiods of the fast end at which no cycle repeated within the bound\n", nrep
+  # where the dome never flattens: the smallest height of the periodic cycle above a tenth of its largest
+  Tnf = "nan"
+  for (k = n[s]; k >= 1; k--) if (isnum(DZLO[s, k]) && DZLO[s, k] > 0.1 * DZHI[s, k]) {
+    Tnf = P[s, k]
+    if (k < n[s] && isnum(DZLO[s, k + 1])) { r0 = DZLO[s, k] / DZHI[s, k]; r1 = DZLO[s, k + 1] / DZHI[s, k + 1]
+      if (r1 > 0 && r1 < 0.1) Tnf = exp(log(P[s, k]) + log(r0 / 0.1) / log(r0 / r1) * log(P[s, k + 1] / P[s, k])) }
+    break }
+  printf "period_never_flat\t%s\teta R / k_out\tthe period below which the periodic stroke never flattens (its smallest height above a tenth of its largest; log interpolation of that ratio between the scan'"'"'s periods)\n", isnum(Tnf) ? sprintf("%.4g", Tnf) : "nan"
+  if (isnum(Tnf)) printf "period_never_flat_seconds_%s\t%.4g\ts\tperiod_never_flat for the hydrogel disk, Y = %s kPa\n", NL, Tnf * u10, YL
+  # T* of the periodic stroke: among its periods that flatten, the snap up at or after alpha_max
+  Tsp = "nan"; phl = 0
+  for (k = 1; k <= n[s]; k++) if (isnum(DZLO[s, k]) && DZLO[s, k] <= 0.1 * DZHI[s, k] && isnum(PH[s, k])) { if (PH[s, k] > phl) phl = PH[s, k]; if (PH[s, k] >= 0.5) Tsp = P[s, k] }
+  printf "period_star_periodic\t%s\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (nan: at every period where it flattens, i.e. snaps through, it snaps up before the top, at phase_snap_up_latest_periodic; below period_never_flat it does not snap)\n", Tsp
+  printf "phase_snap_up_latest_periodic\t%.4g\tT_sw\tthe latest snap up of the periodic stroke where it flattens\n", phl
+  # the never-flat stroke at RATE_NF_T and its checks
+  kn = 0; for (k = 1; k <= n[s]; k++) if (P[s, k] == nft + 0) kn = k
+  if (kn) {
+    printf "net_per_cycle_never_flat\t%.6g\tR\tthe net per cycle of the periodic stroke at period %s, where the dome never flattens (repeating after %s cycles)\n", NET[s, kn], nft, CYC[s, kn]
+    printf "dz_top_never_flat\t%.4g\tR\tthere: the shape height at alpha_max\n", DZTOP[s, kn]
+    printf "dz_end_never_flat\t%.4g\tR\tthere: the shape height at alpha = 1 (the cycle'"'"'s start and end)\n", DZEND[s, kn]
+    printf "dz_range_never_flat\t%.4g .. %.4g\tR\tthere: the smallest and largest shape height over the cycle\n", DZLO[s, kn], DZHI[s, kn]
+    if (n["nftol"]) printf "net_per_cycle_never_flat_tol_half\t%.6g\tR\tthe same at half the BDF tolerance (relative change %.3g)\n", NET["nftol", 1], NET["nftol", 1] / NET[s, kn] - 1
+    if (n["nfnb"]) printf "net_per_cycle_never_flat_nB%s\t%.6g\tR\tthe same at n_B = %s (relative change %.3g)\n", ENVIRON["RATE_NF_NB"], NET["nfnb", 1], ENVIRON["RATE_NF_NB"], NET["nfnb", 1] / NET[s, kn] - 1
+  }
+  # the hydrogel'"'"'s own swelling time: poroelastic, h^2 / D
+  printf "hydrogel_swelling_time_s\t%.3g\ts\th^2 / D for the hydrogel disk (h = %g um) at the upper end of the diffusivity range, D = %g m^2/s (data/published.tsv): the fastest it swells\n", h * h / pv["hydrogel_D_high"], h * 1e6, pv["hydrogel_D_high"]
+  printf "hydrogel_swelling_time_slow_s\t%.3g\ts\tthe same at D = %g m^2/s\n", h * h / pv["hydrogel_D_low"], pv["hydrogel_D_low"]
   if (n["sine"] >= 1) {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
     printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
   }
-}' "$table" "$pub" > "$res.tmp"
+}' "$table" "$pub" "$d/fig-rate-star-rest.tsv" "$d/fig-rate-star-restb.tsv" > "$res.tmp"
 mv "$res.tmp" "$res"
