@@ -4,10 +4,13 @@
 #     slow-passage estimates (delay ~ rate^1/2 at a bifurcation, ~ rate^2/3 at a saddle-node);
 # (b) the net per cycle against T, with the continuation readings (released at alpha_c,f, at alpha_max)
 #     as horizontal lines and the paper's swelling period for the hydrogel disk as vertical lines;
-# (c) z_CoM over the first two cycles at three periods (traces).
+# (c) z_CoM over the first two cycles at three periods (traces);
+# (d) z_CoM over the periodic stroke's cycles at nft, where the dome never flattens.
+# The fast end: the stroke from rest (series rest) and the periodic stroke (periodic) in (a) and (b).
 # Inputs: data/fig-rate.tsv (a row per run), fig-rate-results.tsv, fig-rate-scan-T<T>-swim.dat.
 load 'figures/common.gp'
 if (!exists("traces")) traces = '1e3 1e5 1e8'
+if (!exists("nft")) nft = '30'
 t = data.'/fig-rate.tsv'
 r = data.'/fig-rate-results.tsv'
 # columns of t: 1 series 2 period 3 bias 4 alpha_c_f 5 alpha_end_bias 6 alpha_snap_up 7 alpha_snap_down 8 net 9 cycles 10 wall 11 bdf 12 dz_max 13 rate
@@ -25,9 +28,9 @@ stats t u (strcol(1) eq 'scan' && ac3 > $7 ? log($2) : NaN):(strcol(1) eq 'scan'
 half(x) = exp(L_mean_y) * (x / exp(L_mean_x))**(-0.5)
 twothirds(x) = exp(D_mean_y) * (x / exp(D_mean_x))**(-2.0 / 3)
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 17, 9); eval cmd
+  cmd = term_cmd(ti, 22, 9); eval cmd
   fscale = font_scale(ti, 26); psc = point_scale(ti, 26)
-  set multiplot layout 1,3 title sprintf("Fig 10's disk swollen at a finite rate: the dynamic protocol (%s quality)", quality) font ''.fnt(10)
+  set multiplot layout 1,4 title sprintf("Fig 10's disk swollen at a finite rate: the dynamic protocol (%s quality)", quality) font ''.fnt(10)
   set grid lc rgb '#dddddd'
   set logscale xy
   set format x '10^{%T}'; set format y '10^{%T}'
@@ -42,6 +45,8 @@ do for [ti = 1:2] {
        t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − biased fold, 10^{-6} R', \
        t u 2:(ser('lowbias', 6) - $4 > 0 ? ser('lowbias', 6) - $4 : NaN) w lp pt 5 ps 0.8 * psc lc rgb c_green t 'up − α_{c,f}, bias 10^{-10} R', \
        t u 2:(ac3 - ser('scan', 7) > 0 ? ac3 - ser('scan', 7) : NaN) w lp pt 9 ps 0.8 * psc lc rgb c_red t 'α_{c3,f} − down, 10^{-6} R', \
+       t u 2:(ser('rest', 14) - $4 > 0 ? ser('rest', 14) - $4 : NaN) w lp pt 13 ps 0.8 * psc lc rgb c_purple t 'up − α_{c,f}, from rest', \
+       t u 2:(ser('periodic', 6) - $4 > 0 ? ser('periodic', 6) - $4 : NaN) w lp pt 11 ps 0.8 * psc lc rgb c_brown t 'up − α_{c,f}, periodic', \
        half(x) w l dt 2 lc rgb c_grey t 'rate^{1/2}', twothirds(x) w l dt 3 lc rgb c_grey t 'rate^{2/3}'
   unset label 2
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
@@ -57,6 +62,10 @@ do for [ti = 1:2] {
        t u 2:(ser('lowbias', 8) < 0 ? -ser('lowbias', 8) : NaN) w p pt 4 ps psc lc rgb c_green notitle, \
        t u 2:(ser('eps0', 8) > 0 ? ser('eps0', 8) : NaN) w lp pt 9 ps psc lc rgb c_red t 'ε = 0 (no hysteresis)', \
        t u 2:(ser('eps0', 8) < 0 ? -ser('eps0', 8) : NaN) w p pt 8 ps psc lc rgb c_red notitle, \
+       t u 2:(ser('rest', 8) > 0 ? ser('rest', 8) : NaN) w p pt 13 ps psc lc rgb c_purple t 'from rest', \
+       t u 2:(ser('rest', 8) < 0 ? -ser('rest', 8) : NaN) w p pt 12 ps psc lc rgb c_purple notitle, \
+       t u 2:(ser('periodic', 8) > 0 ? ser('periodic', 8) : NaN) w p pt 11 ps psc lc rgb c_brown t 'periodic', \
+       t u 2:(ser('periodic', 8) < 0 ? -ser('periodic', 8) : NaN) w p pt 10 ps psc lc rgb c_brown notitle, \
        abs(ninst) w l dt 2 lc rgb c_black t 'continuation, released at α_{c,f}', \
        abs(nmax) w l dt 3 lc rgb c_purple t 'continuation, released at α_{max}'
   unset arrow 1; unset arrow 2; unset label 1
@@ -72,6 +81,11 @@ do for [ti = 1:2] {
   set xrange [0:2]
   plot for [i = 1:words(traces)] data.'/fig-rate-scan-T'.word(traces, i).'-swim.dat' u 1:4 w l lw 1.2 lc rgb word(c_blue.' '.c_green.' '.c_red, i) t 'T = '.word(traces, i)
   unset xrange
+  set title sprintf('(d) periodic, T = %s: never flat', nft) font ''.fnt(8)
+  set xlabel 't / T' font ''.fnt(8)
+  set autoscale x
+  plot data.'/fig-rate-periodic-T'.nft.'-swim.dat' u 1:4 w l lw 1.2 lc rgb c_brown t 'z_{CoM}', \
+       '' u 1:5 axes x1y1 w l lw 0.8 lc rgb c_grey t 'height dz'
   unset multiplot
   unset output
 }

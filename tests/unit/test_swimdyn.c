@@ -273,6 +273,56 @@ START_TEST(test_dynamic_shape_fields)
 }
 END_TEST
 
+/* The stroke from rest at the fast end: one cycle (swim.rest = 2000, long enough to return to the rest
+ * state) at period T with bias b; returns phase_snap_up_cycle1, alpha there in *au, the largest height in *dz */
+static double rest_phase(const char *dir, int k, double T, double b, double *au, double *dz)
+{
+    char sets[256], tag[32], f[600];
+    snprintf(sets, sizeof sets, "--set swim.T_sw=%.9g --set swim.bias=%g --set swim.rest=2000 --set swim.cycles=1 --set swim.steps=50", T, b);
+    snprintf(tag, sizeof tag, "rest%d", k);
+    const double ph = dyn_run(dir, tag, sets, "phase_snap_up_cycle1");
+    snprintf(f, sizeof f, "%s/%s.h5", dir, tag);
+    *au = sd_test_result(f, "alpha_snap_up_cycle1");
+    *dz = sd_test_result(f, "dz_max");
+    ck_assert(sd_test_result(f, "rest_return_error") < 1e-7);
+    return ph;
+}
+
+/* T* from rest by bisection in log T on the snap's phase (1/2: alpha_max) between 40 and 160, to 2 % */
+static double star_rest(const char *dir, double b, int *k)
+{
+    double ta = 40, tb = 160, au, dz;
+    ck_assert(!(rest_phase(dir, (*k)++, ta, b, &au, &dz) < 0.5) || dz < 0.04);
+    ck_assert(rest_phase(dir, (*k)++, tb, b, &au, &dz) < 0.5);
+    while (tb / ta > 1.02) {
+        const double tm = sqrt(ta * tb), ph = rest_phase(dir, (*k)++, tm, b, &au, &dz);
+        if (isnan(ph) || ph >= 0.5) ta = tm; else tb = tm;
+    }
+    return sqrt(ta * tb);
+}
+
+/* the stated band of period_star_rest against a tenfold change of the bias (docs/continuation.md) */
+#define STAR_BIAS_BAND 0.25
+
+/* the fast end from rest: at period_star_rest the first cycle snaps up within 1e-2 of alpha_max, and a
+ * tenfold bias moves period_star_rest by less than its stated band */
+START_TEST(test_dynamic_star_rest)
+{
+    char dir[256];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_swimdyn_star");
+    int k = 0;
+    const double t6 = star_rest(dir, 1e-6, &k), t5 = star_rest(dir, 1e-5, &k);
+    double au, dz;
+    const double ph = rest_phase(dir, k++, t6, 1e-6, &au, &dz);
+    printf("MEASURED: period_star_rest (draft, ramp, rest 2000) %.4g at bias 1e-6 R, %.4g at 1e-5 R (%.1f %%, band %.0f %%); "
+           "at %.4g the first cycle snaps up at alpha %.5f (phase %.4f; alpha_max 1.1), largest height %.3g R (%d runs)\n",
+           t6, t5, 100 * (t5 / t6 - 1), 100 * STAR_BIAS_BAND, t6, au, ph, dz, k);
+    ck_assert(fabs(au - 1.1) < 1e-2);
+    ck_assert(fabs(t5 / t6 - 1) < STAR_BIAS_BAND);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 Suite *suite_swimdyn(void)
 {
     Suite *s = suite_create("swimdyn");
@@ -287,6 +337,7 @@ Suite *suite_swimdyn(void)
     tcase_add_test(tl, test_dynamic_delay_exponent);
     tcase_add_test(tl, test_dynamic_eps0_vanishes);
     tcase_add_test(tl, test_bdf_hold);
+    tcase_add_test(tl, test_dynamic_star_rest);
     suite_add_tcase(s, tl);
     return s;
 }
