@@ -183,24 +183,43 @@ RATE_BIAS_B := 1e-4 1e-8
 RATE_SINE_T := 1e7
 RATE_MODES_T := $(if $(filter paper,$(QUALITY)),1e4 1e6,1e3 1e5 1e8)
 RATE_TRACE := 1e3 1e5 1e8
-# The fast end (T below 1e4, 3 periods a decade or more, down to where the stroke from rest no longer
-# snaps) in two strokes: from rest (rest: each cycle followed by a rest of RATE_REST at alpha = 1, long
-# enough for the shape to return to the rest state to 1e-7 R: one cycle is the stroke) and periodic
-# (periodic: back to back for up to RATE_PCYCLES cycles, until one repeats). RATE_STAR_TOL: the
-# bisection for T* (figures/fig-rate/star.sh) stops at a bracket of this ratio - 1; restb: the stroke
-# from rest at ten times the bias (the bisection again, T*'s dependence on the bias). sinerest: the
-# sine profile from rest. nf: the periodic stroke at RATE_NF_T, where the dome never flattens, at half
-# the BDF tolerance (tol) and at n_B = RATE_NF_NB (nb).
-RATE_FAST_T := $(if $(filter paper,$(QUALITY)),20 50 100 200 500 2e3 5e3,20 30 50 70 100 150 200 300 500 700 2e3 5e3)
-RATE_REST_T := $(RATE_FAST_T) 1e3 1e4 1e5
-RATE_REST := 2000
+# The fast end (T below 1e4 at 3 periods a decade, 1-2-5, down to where the stroke from rest no
+# longer snaps) in two strokes: from rest (rest: each cycle followed by a rest of RATE_REST at alpha =
+# 1, long enough for the shape to return to the rest state to 1e-7 R: one cycle is the stroke) and
+# periodic (periodic: back to back for up to RATE_PCYCLES cycles, until one repeats; where none does,
+# the results give the later cycles' spread). The periodic series also reads the scan's runs at 1e3
+# and 1e4. RATE_STAR_TOL: the bisection for T* (figures/fig-rate/star.sh) stops at a bracket of this
+# ratio - 1 (T*'s error is half of it). restb (draft): the stroke from rest at ten times the bias,
+# bisected again, T*'s dependence on the bias (the swimdyn test checks it too). sinerest (draft): the
+# sine profile from rest. nf: the periodic stroke at RATE_NF_T, where the dome never flattens, at half the
+# BDF tolerance (tol, draft) and at n_B = RATE_NF_NB (nb). At paper quality (a cycle at n_B = 60
+# costs 5-15 s; docs/targets.md has the cost) the stroke from rest runs from 50, where it no longer
+# snaps, to 5e3; the periodic series runs from 50 to 200 around its largest net (its net is smooth
+# beyond, and the scan's 1e3 and 1e4 continue it), bounded at 8 cycles; the bisection stops at a
+# bracket of 1.2 (T* to 10 %).
+ifeq ($(QUALITY),paper)
+RATE_REST_T := 50 100 200 500 1e3 2e3 5e3
+RATE_PER_T := 50 100 200
+RATE_PCYCLES := 8
+RATE_STAR_TOL := 0.2
+RATE_RESTB_T :=
+RATE_SINEREST_T :=
+RATE_NF_T := 100
+RATE_NF_NB := 40
+RATE_NF_RUNS := nfnb
+else
+RATE_REST_T := 20 30 50 70 100 150 200 300 500 700 1e3 2e3 5e3 1e4 1e5
+RATE_PER_T := 20 30 50 70 100 150 200 300 500 700 2e3 5e3
 RATE_PCYCLES := 24
-RATE_STAR_TOL := $(if $(filter paper,$(QUALITY)),0.03,0.01)
-RATE_RESTB := 1e-5
+RATE_STAR_TOL := 0.01
 RATE_RESTB_T := 50 100
-RATE_SINEREST_T := $(if $(filter paper,$(QUALITY)),50 100,30 50 70 100 200)
-RATE_NF_T := $(if $(filter paper,$(QUALITY)),100,30)
-RATE_NF_NB := $(if $(filter paper,$(QUALITY)),48,32)
+RATE_SINEREST_T := 30 50 70 100 200
+RATE_NF_T := 30
+RATE_NF_NB := 32
+RATE_NF_RUNS := nftol nfnb
+endif
+RATE_REST := 2000
+RATE_RESTB := 1e-5
 RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
   --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
 $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
@@ -252,6 +271,7 @@ $(DATA)/fig-rate-star-rest.tsv: figures/fig-rate/star.sh $(foreach T,$(RATE_REST
 	bash figures/fig-rate/star.sh $@ $(DATA)/fig-rate-star-rest $(RATE_STAR_TOL) $(filter %.h5,$^) -- $(RATE_REST_RUN) --quiet
 $(DATA)/fig-rate-star-restb.tsv: figures/fig-rate/star.sh $(foreach T,$(RATE_RESTB_T),$(DATA)/fig-rate-restb-T$(T).h5)
 	bash figures/fig-rate/star.sh $@ $(DATA)/fig-rate-star-restb $(RATE_STAR_TOL) $(filter %.h5,$^) -- $(RATE_REST_RUN) --quiet --set swim.bias=$(RATE_RESTB)
+RATE_STARS := $(DATA)/fig-rate-star-rest.tsv $(if $(RATE_RESTB_T),$(DATA)/fig-rate-star-restb.tsv)
 # the runs as series:file, the bias series in decreasing bias (results.sh reads each run's period and
 # bias from its own attributes)
 RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(DATA)/fig-rate-scan-T$(T).h5) \
@@ -260,13 +280,14 @@ RATE_RUNS := $(foreach T,$(RATE_SCAN_T),scan:$(DATA)/fig-rate-scan-T$(T).h5) \
   bias:$(DATA)/fig-rate-bias-b$(word 2,$(RATE_BIAS_B)).h5 bias:$(DATA)/fig-rate-lowbias-T$(RATE_BIAS_T).h5 \
   $(foreach T,$(RATE_EPS0_T),eps0:$(DATA)/fig-rate-eps0-T$(T).h5) $(foreach T,$(RATE_SEED_T),seed:$(DATA)/fig-rate-seed-T$(T).h5) sine:$(DATA)/fig-rate-sine.h5 \
   $(foreach T,$(RATE_MODES_T),modes:$(DATA)/fig-rate-modes-T$(T).h5) \
-  $(foreach T,$(RATE_REST_T),rest:$(DATA)/fig-rate-rest-T$(T).h5) $(foreach T,$(RATE_FAST_T),periodic:$(DATA)/fig-rate-periodic-T$(T).h5) \
+  $(foreach T,$(RATE_REST_T),rest:$(DATA)/fig-rate-rest-T$(T).h5) $(foreach T,$(RATE_PER_T),periodic:$(DATA)/fig-rate-periodic-T$(T).h5) \
   $(foreach T,$(RATE_RESTB_T),restb:$(DATA)/fig-rate-restb-T$(T).h5) $(foreach T,$(RATE_SINEREST_T),sinerest:$(DATA)/fig-rate-sinerest-T$(T).h5) \
-  periodic:$(DATA)/fig-rate-scan-T1e3.h5 periodic:$(DATA)/fig-rate-scan-T1e4.h5 nftol:$(DATA)/fig-rate-nf-tol.h5 nfnb:$(DATA)/fig-rate-nf-nb.h5
+  periodic:$(DATA)/fig-rate-scan-T1e3.h5 periodic:$(DATA)/fig-rate-scan-T1e4.h5 \
+  $(if $(filter nftol,$(RATE_NF_RUNS)),nftol:$(DATA)/fig-rate-nf-tol.h5) nfnb:$(DATA)/fig-rate-nf-nb.h5
 RATE_H5 := $(foreach r,$(RATE_RUNS),$(lastword $(subst :, ,$(r))))
 $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv &: figures/fig-rate/results.sh $(sort $(RATE_H5)) $(DATA)/fig-10-results.tsv $(DATA)/fig-10-cycles2.h5 data/published.tsv bin/snapdisk \
-    $(DATA)/fig-rate-star-rest.tsv $(DATA)/fig-rate-star-restb.tsv
-	RATE_NF_T=$(RATE_NF_T) RATE_REST=$(RATE_REST) RATE_RESTB=$(RATE_RESTB) RATE_NF_NB=$(RATE_NF_NB) RATE_PCYCLES=$(RATE_PCYCLES) bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)
+    $(RATE_STARS)
+	RATE_NF_T=$(RATE_NF_T) RATE_REST=$(RATE_REST) RATE_RESTB=$(RATE_RESTB) RATE_NF_NB=$(RATE_NF_NB) RATE_PCYCLES=$(RATE_PCYCLES) RATE_STARS='$(RATE_STARS)' bash figures/fig-rate/results.sh $(DATA) $(DATA)/fig-rate.tsv $(DATA)/fig-rate-results.tsv $(RATE_RUNS)
 figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/fig-rate.png &: figures/fig-rate/plot.gp figures/common.gp $(DATA)/fig-rate.tsv \
     $(DATA)/fig-rate-results.tsv $(foreach T,$(RATE_TRACE),$(DATA)/fig-rate-scan-T$(T)-swim.dat) $(DATA)/fig-rate-periodic-T$(RATE_NF_T)-swim.dat
 	@mkdir -p figures/fig-rate/$(QUALITY)

@@ -6,7 +6,8 @@
 # 1e-10; the names of the results that carry them too). Writes TABLE (a row per run) and RESULTS (the laws).
 # The continuation readings of the same disk and mesh come from fig-10-results.tsv (alpha_c,f, the
 # fold alpha_c3,f, the nets released at alpha_c,f and at alpha_max); the hydrogel's units from
-# data/published.tsv.
+# data/published.tsv; T* from the bisections named in RATE_STARS (fig-rate-star-rest.tsv, and
+# fig-rate-star-restb.tsv at ten times the bias where there is one).
 set -euo pipefail
 d=$1 table=$2 res=$3
 shift 3
@@ -109,16 +110,8 @@ END {
   printf "period_net_largest\t%.10g\teta R / k_out\tthe period where it is found\n", Tbig
   aup = 0; for (k = 1; k <= ns; k++) if (AU["scan", k] > aup) { aup = AU["scan", k]; Taup = P["scan", k] }
   printf "alpha_snap_up_largest\t%.10g\t1\tthe latest snap up over the scan (alpha_max = %s)\n", aup, amax
-  # T*: where the snap up comes as late as alpha_max, the turning point (phase 1/2 of the cycle), by
-  # log interpolation between the longest period before and the one after
-  Ts = "nan"
-  for (k = ns; k > 1; k--) if (isnum(PH["scan", k]) && isnum(PH["scan", k - 1]) && PH["scan", k] < 0.5 && PH["scan", k - 1] >= 0.5) {
-    w = (0.5 - PH["scan", k]) / (PH["scan", k - 1] - PH["scan", k]); Ts = exp(log(P["scan", k]) + w * (log(P["scan", k - 1]) - log(P["scan", k]))); break }
   phmax = 0; for (k = 1; k <= ns; k++) if (isnum(PH["scan", k]) && PH["scan", k] > phmax) phmax = PH["scan", k]
-  printf "phase_snap_up_latest\t%.6g\tT_sw\tthe latest snap up over the scan, as a fraction of the period (alpha_max is at 1/2)\n", phmax
-  printf "period_star\t%s\teta R / k_out\tthe period at which the snap up comes at alpha_max, half a period in (nan: not within the scan; phase_snap_up_latest says how far it gets)\n", Ts == "nan" ? "nan" : sprintf("%.6g", Ts)
-  printf "period_star_seconds_%s\t%s\ts\tperiod_star for the hydrogel disk (R = %g um, h = %g um, water), Y = %s kPa\n", NL, Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u10), R * 1e6, h * 1e6, YL
-  printf "period_star_seconds_%s\t%s\ts\tthe same at Y = %s kPa\n", NH, Ts == "nan" ? "nan" : sprintf("%.6g", Ts * u100), YH
+  printf "phase_snap_up_latest\t%.6g\tT_sw\tthe latest snap up over the scan (back to back, the scene'"'"'s bias), as a fraction of the period (alpha_max is at 1/2; T* is that of the stroke from rest, period_star_rest)\n", phmax
   # where |net| equals the alpha_max reading'"'"'s |net|
   Tn = "nan"
   for (k = ns; k > 1; k--) if (abs(NET["scan", k]) < abs(nmax) && abs(NET["scan", k - 1]) >= abs(nmax)) {
@@ -228,8 +221,8 @@ END {
   printf "period_star_rest\t%s\teta R / k_out\tthe period at which the stroke from rest snaps up at alpha_max (half a period in), by bisection in log T (figures/fig-rate/star.sh); faster, it snaps on the way down or not at all\n", SR
   printf "period_star_rest_error\t%s\t1\tits relative error from the bisection (half the final bracket)\n", SRE
   printf "net_per_cycle_star_rest\t%s\tR\tthe net per cycle of the stroke from rest at period_star_rest (interpolated in log T between the bracket'"'"'s ends)\n", SRN
-  printf "period_star_rest_bias10\t%s\teta R / k_out\tperiod_star_rest with ten times the bias (%s R)\n", SB, ENVIRON["RATE_RESTB"]
-  printf "period_star_rest_bias_shift\t%s\t1\tthe relative change of period_star_rest with a tenfold bias: the snap comes when the mode has grown from the bias to the dome, so T* moves with the logarithm of the bias\n", isnum(SB) && isnum(SR) ? sprintf("%.3g", SB / SR - 1) : "nan"
+  if (isnum(SB)) printf "period_star_rest_bias10\t%s\teta R / k_out\tperiod_star_rest with ten times the bias (%s R)\n", SB, ENVIRON["RATE_RESTB"]
+  if (isnum(SB)) printf "period_star_rest_bias_shift\t%s\t1\tthe relative change of period_star_rest with a tenfold bias: the snap comes when the mode has grown from the bias to the dome, so T* moves with the logarithm of the bias\n", isnum(SB) && isnum(SR) ? sprintf("%.3g", SB / SR - 1) : "nan"
   printf "period_star_rest_seconds_%s\t%s\ts\tperiod_star_rest for the hydrogel disk, Y = %s kPa\n", NL, isnum(SR) ? sprintf("%.4g", SR * u10) : "nan", YL
   printf "period_star_rest_seconds_%s\t%s\ts\tthe same at Y = %s kPa\n", NH, isnum(SR) ? sprintf("%.4g", SR * u100) : "nan", YH
   big = 0; Tb = "nan"; for (k = 1; k <= n[s]; k++) if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] }
@@ -257,13 +250,20 @@ END {
     if (k < n[s] && isnum(DZLO[s, k + 1])) { r0 = DZLO[s, k] / DZHI[s, k]; r1 = DZLO[s, k + 1] / DZHI[s, k + 1]
       if (r1 > 0 && r1 < 0.1) Tnf = exp(log(P[s, k]) + log(r0 / 0.1) / log(r0 / r1) * log(P[s, k + 1] / P[s, k])) }
     break }
-  printf "period_never_flat\t%s\teta R / k_out\tthe period below which the periodic stroke never flattens (its smallest height above a tenth of its largest; log interpolation of that ratio between the scan'"'"'s periods)\n", isnum(Tnf) ? sprintf("%.4g", Tnf) : "nan"
+  printf "period_never_flat\t%s\teta R / k_out\tthe period below which the periodic stroke never flattens: it does not snap back, its smallest height stays above a tenth of its largest (log interpolation of that ratio between the scan'"'"'s periods); it still snaps up, from a shallow dome to the deep one\n", isnum(Tnf) ? sprintf("%.4g", Tnf) : "nan"
   if (isnum(Tnf)) printf "period_never_flat_seconds_%s\t%.4g\ts\tperiod_never_flat for the hydrogel disk, Y = %s kPa\n", NL, Tnf * u10, YL
-  # T* of the periodic stroke: among its periods that flatten, the snap up at or after alpha_max
-  Tsp = "nan"; phl = 0
-  for (k = 1; k <= n[s]; k++) if (isnum(DZLO[s, k]) && DZLO[s, k] <= 0.1 * DZHI[s, k] && isnum(PH[s, k])) { if (PH[s, k] > phl) phl = PH[s, k]; if (PH[s, k] >= 0.5) Tsp = P[s, k] }
-  printf "period_star_periodic\t%s\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (nan: at every period where it flattens, i.e. snaps through, it snaps up before the top, at phase_snap_up_latest_periodic; below period_never_flat it does not snap)\n", Tsp
-  printf "phase_snap_up_latest_periodic\t%.4g\tT_sw\tthe latest snap up of the periodic stroke where it flattens\n", phl
+  # T* of the periodic stroke: a period at which its snap up (the height'"'"'s fastest rise) crosses the
+  # top of the stroke, phase 1/2 (log interpolation); where none does, the latest phase and its period
+  Tsp = "nan"; phl = 0; Tphl = "nan"; phf = 0
+  for (k = 1; k < n[s]; k++) if (isnum(PH[s, k]) && isnum(PH[s, k + 1]) && PH[s, k] >= 0.5 && PH[s, k + 1] < 0.5) {
+    w = (PH[s, k] - 0.5) / (PH[s, k] - PH[s, k + 1]); Tsp = exp(log(P[s, k]) + w * (log(P[s, k + 1]) - log(P[s, k]))) }
+  for (k = 1; k <= n[s]; k++) if (isnum(PH[s, k])) {
+    if (PH[s, k] > phl) { phl = PH[s, k]; Tphl = P[s, k] }
+    if (isnum(DZLO[s, k]) && DZLO[s, k] <= 0.1 * DZHI[s, k] && PH[s, k] > phf) phf = PH[s, k] }
+  if (isnum(Tsp)) printf "period_star_periodic\t%.4g\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (its snap up crosses phase 1/2; log interpolation)\n", Tsp
+  printf "phase_snap_up_latest_periodic\t%.4g\tT_sw\tthe latest snap up of the periodic stroke over the scan (alpha_max at 1/2)%s\n", phl, isnum(Tsp) ? "" : ": no period of the scan makes it snap up at alpha_max, so it has no T*"
+  printf "period_snap_up_latest_periodic\t%s\teta R / k_out\tthe period where it is found\n", Tphl
+  printf "phase_snap_up_latest_periodic_flattening\t%.4g\tT_sw\tthe latest snap up of the periodic stroke where it flattens (period_never_flat and slower): it snaps up early, from the residue of the last dome\n", phf
   # the never-flat stroke at RATE_NF_T and its checks
   kn = 0; for (k = 1; k <= n[s]; k++) if (P[s, k] == nft + 0) kn = k
   if (kn) {
@@ -281,5 +281,5 @@ END {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
     printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
   }
-}' "$table" "$pub" "$d/fig-rate-star-rest.tsv" "$d/fig-rate-star-restb.tsv" > "$res.tmp"
+}' "$table" "$pub" ${RATE_STARS:-$d/fig-rate-star-rest.tsv} > "$res.tmp"
 mv "$res.tmp" "$res"
