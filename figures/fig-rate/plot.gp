@@ -38,36 +38,39 @@ do for [ti = 1:2] {
   set xtics 100
   set xlabel 'period T / (η R / k_{out})' font ''.fnt(8)
   set ylabel 'delay in α' font ''.fnt(8)
-  set key bottom left font ''.fnt(7) samplen 2 box opaque
+  # the keys sit in a band above the data (offsets: the autoscaled range grows upwards)
+  set key top right font ''.fnt(7) samplen 2 spacing 0.9 box opaque
+  set offsets 0, 0, graph 0.75, 0
   set title '(a) the delay of the snaps' font ''.fnt(8)
-  set label 2 sprintf("exponents in the rate:\nup %.3f (bias 10^{-10} R), down %.3f", real(eup), real(edn)) at graph 0.98, graph 0.96 right font ''.fnt(7)
-  plot t u 2:(ser('scan', 6) - $4 > 0 ? ser('scan', 6) - $4 : NaN) w lp pt 7 ps 0.8 * psc lc rgb c_blue t 'up − α_{c,f}, bias 10^{-6} R', \
-       t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − biased fold, 10^{-6} R', \
-       t u 2:(ser('lowbias', 6) - $4 > 0 ? ser('lowbias', 6) - $4 : NaN) w lp pt 5 ps 0.8 * psc lc rgb c_green t 'up − α_{c,f}, bias 10^{-10} R', \
-       t u 2:(ac3 - ser('scan', 7) > 0 ? ac3 - ser('scan', 7) : NaN) w lp pt 9 ps 0.8 * psc lc rgb c_red t 'α_{c3,f} − down, 10^{-6} R', \
+  set label 2 sprintf("exponents in the rate:\nup %.3f (bias 10^{-10} R), down %.3f", real(eup), real(edn)) at graph 0.03, graph 0.1 left font ''.fnt(7)
+  plot t u 2:(ser('scan', 6) - $4 > 0 ? ser('scan', 6) - $4 : NaN) w lp pt 7 ps 0.8 * psc lc rgb c_blue t 'up − α_{c,f}, b = 10^{-6}', \
+       t u 2:(ser('scan', 6) - $5 > 0 ? ser('scan', 6) - $5 : NaN) w lp pt 6 ps 0.8 * psc lc rgb c_sky t 'up − fold of b = 10^{-6}', \
+       t u 2:(ser('lowbias', 6) - $4 > 0 ? ser('lowbias', 6) - $4 : NaN) w lp pt 5 ps 0.8 * psc lc rgb c_green t 'up − α_{c,f}, b = 10^{-10}', \
+       t u 2:(ac3 - ser('scan', 7) > 0 ? ac3 - ser('scan', 7) : NaN) w lp pt 9 ps 0.8 * psc lc rgb c_red t 'α_{c3,f} − down', \
        t u 2:(ser('rest', 14) - $4 > 0 ? ser('rest', 14) - $4 : NaN) w lp pt 13 ps 0.8 * psc lc rgb c_purple t 'up − α_{c,f}, from rest', \
        t u 2:(ser('periodic', 6) - $4 > 0 ? ser('periodic', 6) - $4 : NaN) w lp pt 11 ps 0.8 * psc lc rgb c_brown t 'up − α_{c,f}, periodic', \
-       half(x) w l dt 2 lc rgb c_grey t 'rate^{1/2}', twothirds(x) w l dt 3 lc rgb c_grey t 'rate^{2/3}'
+       half(x) w l dt 2 lc rgb c_grey t 'r^{1/2}', twothirds(x) w l dt 3 lc rgb c_grey t 'r^{2/3}'
   unset label 2
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
-  set key bottom left font ''.fnt(7)
+  set key top right font ''.fnt(7) spacing 0.9
+  set offsets 0, 0, graph 0.9, 0
   set title '(b) net per cycle (filled: towards +z, open: −z)' font ''.fnt(8)
   set arrow 1 from tp10, graph 0 to tp10, graph 1 nohead dt 4 lc rgb c_brown
   set arrow 2 from tp100, graph 0 to tp100, graph 1 nohead dt 4 lc rgb c_brown
-  set label 1 "the paper's f_{sw} at Y = 10, 100 kPa" at tp100, graph 0.96 left offset 0.5, 0 font ''.fnt(7) tc rgb c_brown
-  plot t u 2:(ser('scan', 8) > 0 ? ser('scan', 8) : NaN) w p pt 7 ps psc lc rgb c_blue t 'bias 10^{-6} R', \
+  set label 1 "paper's f_{sw},\n10, 100 kPa" at tp100, graph 0.36 left offset 0.3, 0 font ''.fnt(7) tc rgb c_brown
+  plot t u 2:(ser('scan', 8) > 0 ? ser('scan', 8) : NaN) w p pt 7 ps psc lc rgb c_blue t 'b = 10^{-6} R', \
        t u 2:(ser('scan', 8) < 0 ? -ser('scan', 8) : NaN) w p pt 6 ps psc lc rgb c_blue notitle, \
        t u 2:(abs(ser('scan', 8))) w l lc rgb c_blue notitle, \
-       t u 2:(ser('lowbias', 8) > 0 ? ser('lowbias', 8) : NaN) w p pt 5 ps psc lc rgb c_green t 'bias 10^{-10} R', \
+       t u 2:(ser('lowbias', 8) > 0 ? ser('lowbias', 8) : NaN) w p pt 5 ps psc lc rgb c_green t 'b = 10^{-10} R', \
        t u 2:(ser('lowbias', 8) < 0 ? -ser('lowbias', 8) : NaN) w p pt 4 ps psc lc rgb c_green notitle, \
-       t u 2:(ser('eps0', 8) > 0 ? ser('eps0', 8) : NaN) w lp pt 9 ps psc lc rgb c_red t 'ε = 0 (no hysteresis)', \
+       t u 2:(ser('eps0', 8) > 0 ? ser('eps0', 8) : NaN) w lp pt 9 ps psc lc rgb c_red t 'ε = 0', \
        t u 2:(ser('eps0', 8) < 0 ? -ser('eps0', 8) : NaN) w p pt 8 ps psc lc rgb c_red notitle, \
        t u 2:(ser('rest', 8) > 0 ? ser('rest', 8) : NaN) w p pt 13 ps psc lc rgb c_purple t 'from rest', \
        t u 2:(ser('rest', 8) < 0 ? -ser('rest', 8) : NaN) w p pt 12 ps psc lc rgb c_purple notitle, \
        t u 2:(ser('periodic', 8) > 0 ? ser('periodic', 8) : NaN) w p pt 11 ps psc lc rgb c_brown t 'periodic', \
        t u 2:(ser('periodic', 8) < 0 ? -ser('periodic', 8) : NaN) w p pt 10 ps psc lc rgb c_brown notitle, \
-       abs(ninst) w l dt 2 lc rgb c_black t 'continuation, released at α_{c,f}', \
-       abs(nmax) w l dt 3 lc rgb c_purple t 'continuation, released at α_{max}'
+       abs(ninst) w l dt 2 lc rgb c_black t 'released at α_{c,f}', \
+       abs(nmax) w l dt 3 lc rgb c_purple t 'released at α_{max}'
   unset arrow 1; unset arrow 2; unset label 1
   unset logscale y
   set format y '%g'
@@ -77,6 +80,7 @@ do for [ti = 1:2] {
   set xlabel 't / T' font ''.fnt(8)
   set ylabel 'z_{CoM} / R' font ''.fnt(8)
   set key top right font ''.fnt(7)
+  set offsets 0, 0, graph 0.3, 0
   set title '(c) z_{CoM} over two cycles' font ''.fnt(8)
   set xrange [0:2]
   plot for [i = 1:words(traces)] data.'/fig-rate-scan-T'.word(traces, i).'-swim.dat' u 1:4 w l lw 1.2 lc rgb word(c_blue.' '.c_green.' '.c_red, i) t 'T = '.word(traces, i)
