@@ -176,8 +176,11 @@ END {
   s = "lowbias"; Ta = "nan"; Tq = "nan"
   for (k = n[s]; k >= 1; k--) { if (abs(AU[s, k] - END_[s, k]) / (END_[s, k] - 1) < 0.01) Ta = P[s, k]; else break }
   for (k = n[s]; k >= 1; k--) { if (abs(NET[s, k] - ninst) / abs(ninst) < 0.01) Tq = P[s, k]; else break }
-  printf "period_alpha_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) alpha_snap_up - 1 agrees to 1 %% with the static snap point - 1 (the biased end, or alpha_c,f where the bias is below what the continuation resolves; nan: not in the scan)\n", Ta
-  printf "period_net_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) the net per cycle agrees with the instability reading to 1 %% (nan: not in the scan)\n", Tq
+  # (each only where the scan reaches it; the deviations at the slowest period say how near it comes)
+  if (Ta != "nan") printf "period_alpha_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) alpha_snap_up - 1 agrees to 1 %% with the static snap point - 1 (the biased end, or alpha_c,f where the bias is below what the continuation resolves)\n", Ta
+  if (Tq != "nan") printf "period_net_1pc\t%s\teta R / k_out\tthe shortest period from which on (low-bias series) the net per cycle agrees with the instability reading to 1 %%\n", Tq
+  printf "alpha_deviation_slow_lowbias\t%.3g\t1\t|alpha_snap_up - static snap point| / (static snap point - 1) at the low-bias series'"'"' slowest period\n", abs(AU[s, n[s]] - END_[s, n[s]]) / (END_[s, n[s]] - 1)
+  printf "net_deviation_slow_lowbias\t%.3g\t1\t|net - instability reading| / |instability reading| at the low-bias series'"'"' slowest period\n", abs(NET[s, n[s]] - ninst) / abs(ninst)
   Tc = Ta == "nan" ? P[s, n[s]] : Ta; wc = "nan"
   for (k = 1; k <= n[s]; k++) if (P[s, k] == Tc && isnum(WT[s, k]) && CYC[s, k] > 0) wc = WT[s, k] / CYC[s, k]
   printf "wall_cycle_continuation\t%.6g\ts\tthe continuation protocol'"'"'s wall time per cycle, same disk and mesh: the whole run (set-up, branches, snaps, output) of fig-10-cycles2 over its two integrated cycles\n", wcont
@@ -226,6 +229,7 @@ END {
   printf "period_star_rest_seconds_%s\t%s\ts\tperiod_star_rest for the hydrogel disk, Y = %s kPa\n", NL, isnum(SR) ? sprintf("%.4g", SR * u10) : "nan", YL
   printf "period_star_rest_seconds_%s\t%s\ts\tthe same at Y = %s kPa\n", NH, isnum(SR) ? sprintf("%.4g", SR * u100) : "nan", YH
   big = 0; Tb = "nan"; for (k = 1; k <= n[s]; k++) if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] }
+  NMR = big; TMR = Tb
   printf "net_per_cycle_max_rest\t%.6g\tR\tthe net per cycle of largest magnitude of the stroke from rest over the scan\n", big
   printf "period_net_max_rest\t%s\teta R / k_out\tthe period of the scan where it is found\n", Tb
   pbig = 0; for (k = 1; k <= n[s]; k++) if (NET[s, k] > pbig) { pbig = NET[s, k]; Tpb = P[s, k] }
@@ -241,6 +245,7 @@ END {
   for (k = 1; k <= n[s]; k++) if (PER[s, k] == 1) { np_++; if (abs(NET[s, k]) > abs(big)) { big = NET[s, k]; Tb = P[s, k] } }
   printf "net_per_cycle_max_periodic\t%.6g\tR\tthe net per cycle of largest magnitude of the periodic stroke over the fast end of the scan (periods %s to %s)\n", big, P[s, 1], P[s, n[s]]
   printf "period_net_max_periodic\t%s\teta R / k_out\tits period\n", Tb
+  NMP = big
   nrep = 0; for (k = 1; k <= n[s]; k++) if (PER[s, k] != 1) { nrep++; printf "net_spread_periodic_T%s\t%s .. %s\tR\tno cycle of %s repeated at period %s: the range of the later half of the cycles'"'"' nets\n", P[s, k], SPLO[s, k], SPHI[s, k], ENVIRON["RATE_PCYCLES"], P[s, k] }
   printf "periods_not_periodic\t%d\t1\tperiods of the fast end at which no cycle repeated within the bound\n", nrep
   # where the dome never flattens: the smallest height of the periodic cycle above a tenth of its largest
@@ -271,12 +276,33 @@ END {
     printf "dz_top_never_flat\t%.4g\tR\tthere: the shape height at alpha_max\n", DZTOP[s, kn]
     printf "dz_end_never_flat\t%.4g\tR\tthere: the shape height at alpha = 1 (the cycle'"'"'s start and end)\n", DZEND[s, kn]
     printf "dz_range_never_flat\t%.4g .. %.4g\tR\tthere: the smallest and largest shape height over the cycle\n", DZLO[s, kn], DZHI[s, kn]
+    printf "period_never_flat_check\t%s\teta R / k_out\tthe period of the never-flat checks (RATE_NF_T)\n", nft
     if (n["nftol"]) printf "net_per_cycle_never_flat_tol_half\t%.6g\tR\tthe same at half the BDF tolerance (relative change %.3g)\n", NET["nftol", 1], NET["nftol", 1] / NET[s, kn] - 1
-    if (n["nfnb"]) printf "net_per_cycle_never_flat_nB%s\t%.6g\tR\tthe same at n_B = %s (relative change %.3g)\n", ENVIRON["RATE_NF_NB"], NET["nfnb", 1], ENVIRON["RATE_NF_NB"], NET["nfnb", 1] / NET[s, kn] - 1
+    if (n["nfnb"]) {
+      printf "never_flat_check_nB\t%s\t1\tthe n_B of the mesh check (RATE_NF_NB; the scene'"'"'s mesh is that of the quality)\n", ENVIRON["RATE_NF_NB"]
+      printf "net_per_cycle_never_flat_nB\t%.6g\tR\tthe net per cycle of the never-flat stroke at n_B = %s\n", NET["nfnb", 1], ENVIRON["RATE_NF_NB"]
+      printf "net_per_cycle_never_flat_nB_change\t%.3g\t1\tits relative change against the scene'"'"'s mesh\n", NET["nfnb", 1] / NET[s, kn] - 1
+      # it stands if the other mesh keeps its sign and changes it by less than half
+      ok = NET["nfnb", 1] * NET[s, kn] > 0 && abs(NET["nfnb", 1] / NET[s, kn] - 1) < 0.5
+      printf "never_flat_net_verdict\t%s\t-\twhat the mesh check says of the never-flat net (it stands if the other mesh keeps its sign and changes it by less than half)\n", ok ? "keeps its sign and its size to within half: the mesh resolves it" : "does not keep its sign and size: the mesh does not resolve it"
+    }
   }
   # the hydrogel'"'"'s own swelling time: poroelastic, h^2 / D
   printf "hydrogel_swelling_time_s\t%.3g\ts\th^2 / D for the hydrogel disk (h = %g um) at the upper end of the diffusivity range, D = %g m^2/s (data/published.tsv): the fastest it swells\n", h * h / pv["hydrogel_D_high"], h * 1e6, pv["hydrogel_D_high"]
   printf "hydrogel_swelling_time_slow_s\t%.3g\ts\tthe same at D = %g m^2/s\n", h * h / pv["hydrogel_D_low"], pv["hydrogel_D_low"]
+  tsw = h * h / pv["hydrogel_D_high"]
+  printf "hydrogel_swelling_period_units_%s\t%.4g\teta R / k_out\thydrogel_swelling_time_s in the simulation'"'"'s unit, Y = %s kPa: the shortest period a swelling hydrogel disk can have\n", NL, tsw / u10, YL
+  printf "period_paper_seconds\t%.4g\ts\tthe paper'"'"'s swelling period 1/f_sw\n", Tpaper
+  if (isnum(SR)) {
+    printf "period_star_rest_over_paper_%s\t%.3g\t1\tperiod_star_rest_seconds_%s over the paper'"'"'s period 1/f_sw\n", NL, SR * u10 / Tpaper, NL
+    printf "hydrogel_swelling_time_over_period_star_rest_%s\t%.3g\t1\thydrogel_swelling_time_s over period_star_rest_seconds_%s: how much faster than the fastest hydrogel the swelling would have to be\n", NL, tsw / (SR * u10), NL
+  }
+  # the paper'"'"'s distance per cycle (fig 10: |z_CoM| after its cycles)
+  npap = pv["fig10_dz_com_all_cycles_abs"] / pv["fig10_cycles"]
+  printf "net_per_cycle_paper_fig10\t%.3g\tR\tthe paper'"'"'s distance per cycle in fig 10 (|z_CoM| %g R after %g cycles, data/published.tsv)\n", npap, pv["fig10_dz_com_all_cycles_abs"], pv["fig10_cycles"]
+  printf "net_ratio_max_rest_paper\t%.3g\t1\t|net_per_cycle_max_rest| over the paper'"'"'s distance per cycle\n", abs(NMR) / npap
+  printf "net_ratio_max_periodic_paper\t%.3g\t1\t|net_per_cycle_max_periodic| over the paper'"'"'s distance per cycle\n", abs(NMP) / npap
+  printf "net_ratio_max_rest_release_max\t%.3g\t1\t|net_per_cycle_max_rest| over the continuation reading released at alpha_max\n", abs(NMR) / abs(nmax)
   if (n["sine"] >= 1) {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
     printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
