@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # fig-rate: the dynamic protocol (swim.integrator = "dynamic") on fig 10's disk, against the swelling
 # period. Usage: results.sh DATA_DIR TABLE RESULTS RUN...   with RUN = series:file.h5
-# (series: scan, lowbias, bias, eps0, seed, sine, modes). Each run's period and imperfection are its own
-# recorded attributes swim.T_sw and swim.bias, written in the table as mantissa e exponent (1e7, 3e2,
-# 1e-10; the names of the results that carry them too). Writes TABLE (a row per run) and RESULTS (the laws).
+# (series: scan, lowbias, bias, eps0, seed, sine, modes, and at the fast end rest, periodic, restb,
+# sinerest, nftol, nfnb). Each run's period and imperfection are its own recorded attributes
+# swim.T_sw and swim.bias, written in the table as mantissa e exponent (1e7, 3e2, 1e-10; the names
+# of the results that carry them too). Writes TABLE (a row per run) and RESULTS (the laws).
 # The continuation readings of the same disk and mesh come from fig-10-results.tsv (alpha_c,f, the
 # fold alpha_c3,f, the nets released at alpha_c,f and at alpha_max); the hydrogel's units from
 # data/published.tsv; T* from the bisections named in RATE_STARS (fig-rate-star-rest.tsv, and
