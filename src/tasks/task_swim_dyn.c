@@ -55,7 +55,7 @@ enum { D_T, D_TIME, D_ALPHA, D_ZCOM, D_DZ, D_H, D_GRAD, D_NCOL };
 static const char *const d_name[D_NCOL] = {"t_over_Tsw", "t", "alpha", "z_com", "dz", "h_step", "grad_norm"};
 static const char *const d_unit[D_NCOL] = {"T_sw", "eta R / k_out", "1", "R", "R", "eta R / k_out", "k_out R"};
 static const char *const d_desc[D_NCOL] = {
-    "time in cycles (swim.T_sw, plus swim.rest where there is one)",
+    "time in periods (swim.T_sw)",
     "hydrodynamic time since the start",
     "swelling factor alpha(t)",
     "z of the centre of mass (mean bead position), relative to the start",
@@ -381,7 +381,11 @@ static int write_output(sd_h5 *h, dyn_t *c, dyn_out *o, const int *cstart, const
 {
     const sd_params *p = c->p;
     const int n3 = c->n3;
-    int rc = sd_swim_write_series(h, D_NCOL, d_name, d_unit, d_desc, c->col, (size_t)c->n, p->cycles, o->cyc, "bdf_steps", tauc, "1",
+    /* with a rest a cycle is the period and the rest */
+    const char *desc[D_NCOL];
+    for (int k = 0; k < D_NCOL; k++) desc[k] = d_desc[k];
+    if (p->rest > 0) desc[D_T] = "time in cycles (swim.T_sw plus swim.rest)";
+    int rc = sd_swim_write_series(h, D_NCOL, d_name, d_unit, desc, c->col, (size_t)c->n, p->cycles, o->cyc, "bdf_steps", tauc, "1",
                                   "BDF steps of this cycle (a repeated periodic stroke: its own)");
     if (!rc && sd_swim_write_shapes(h, c->m, pos, fld, ns, sal, stt)) rc = 1;
     if (!rc && isfinite(o->acf) &&
