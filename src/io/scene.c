@@ -228,6 +228,8 @@ static const pdef params[] = {
      "brownian: what counts as escaped: \"height\" (the shape height above fluid.escape_dz) or \"saddle\" (past the saddle between the flat state and the dome at fluid.alpha, halfway on to the dome along the line through them; the run also gives the Kramers-Langer rate there)."},
     {"fluid", "alpha_rate", PT_DOUBLE, NULL, OFF(fluid_alpha_rate), 0, INCL(0, 1), 0, 0.0, "1 / (eta R_out / k_out)",
      "brownian: alpha rises from fluid.alpha at this rate (a swelling sweep under noise; with fluid.escape = \"height\" the result alpha_escape is where the disk snapped); 0: alpha fixed."},
+    {"fluid", "trajectories", PT_INT, NULL, OFF(fluid_trajectories), 0, INCL(0, 100000), 0, 0, "",
+     "brownian: 0 one trajectory (seed relax.seed, the brownian/ series); N > 0 an ensemble of N independent trajectories from one set-up, trajectory k with seed relax.seed + k, run on the run's threads (trajectories/: one row each, the results their mean first passage)."},
     {"fluid", "band_points", PT_INT, NULL, OFF(fluid_band_points), 0, INCL(4, 400), 0, 24, "",
      "kramers: the alphas spread evenly over the band (alpha_c3,f, alpha_c,f), besides four near each end for the barriers' exponents."},
     {"flow", "half_width", PT_DOUBLE, NULL, OFF(flow_half_width), 0, EXCL_INCL(0, 100), 0, 1.5, "R_out",

@@ -147,6 +147,7 @@ typedef struct {
     int fluid_escape;       /* what counts as escaped: 0 "height" (fluid.escape_dz), 1 "saddle" (past the saddle, halfway to the dome) */
     double fluid_alpha_rate; /* brownian: d alpha / dt from fluid.alpha on (a sweep under noise) [1 / (eta R / k_out)], default 0 */
     int fluid_band_points;  /* kramers: alphas spread over the band, [4, 400], default 24 */
+    int fluid_trajectories; /* brownian: 0 one trajectory (seed relax.seed), N an ensemble of N (seeds relax.seed + 1..N), [0, 100000], default 0 */
 
     /* flow (fig 14, table 1) */
     double flow_half_width; /* grid half width about the CoM [R_out], default 1.5 */

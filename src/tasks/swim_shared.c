@@ -13,14 +13,20 @@ int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, 
 {
     *m = NULL; *md = NULL; *sw = NULL;
     if (sd_mesh_disk(m, p->n_B, p->R_in, err, errlen)) return 1;
-    *md = sd_model_create(*m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
+    sd_stokes s = {p->a_over_l0 * (*m)->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
+    *st = s;
+    return sd_swim_model(p, *m, st, md, sw, err, errlen);
+}
+
+int sd_swim_model(const sd_params *p, const sd_mesh *m, const sd_stokes *st, sd_model **md, sd_swimmer **sw, char *err, size_t errlen)
+{
+    *md = NULL; *sw = NULL;
+    *md = sd_model_create(m, p->k_ratio, p->gamma_FvK, p->kappa_from_in);
     if (!*md || sd_model_frame(*md, p->frame_slope, p->attraction, p->lj_epsilon, p->lj_sigma, p->R_c, p->lj_weight_star)) {
         snprintf(err, errlen, "out of memory");
         return 1;
     }
     (*md)->swell = p->swell_mode ? SD_SWELL_HOMOGENEOUS : SD_SWELL_INNER_OUTER;
-    sd_stokes s = {p->a_over_l0 * (*m)->l0, 1.0, p->mobility ? SD_MOB_PAPER : SD_MOB_RPY, nthreads};
-    *st = s;
     *sw = sd_swimmer_create(*md, st, err, errlen);
     if (*sw) sd_swimmer_set_bdf_hold(*sw, p->bdf_hold);
     return *sw == NULL;

@@ -15,6 +15,10 @@
 /* The framed disk of the scene as a swimmer: mesh, model (frame, attraction, swelling mode) and
  * beads; on failure everything made so far is left in *m, *md, *sw for the caller to free. */
 int sd_swim_setup(const sd_params *p, int nthreads, sd_mesh **m, sd_model **md, sd_swimmer **sw, sd_stokes *st, char *err, size_t errlen);
+/* The model and the swimmer of sd_swim_setup on a mesh made already, with beads st (another
+ * swimmer of the same disk: an ensemble's trajectories each have their own); on failure what was
+ * made is left in *md, *sw for the caller to free. */
+int sd_swim_model(const sd_params *p, const sd_mesh *m, const sd_stokes *st, sd_model **md, sd_swimmer **sw, char *err, size_t errlen);
 /* The swelling factor at step k of the stepped protocols' cycle (and the flow task's): 1 ->
  * swim.alpha_max in swim.steps equal steps, then back (k counted over all cycles). */
 double sd_swim_step_alpha(const sd_params *p, int k);

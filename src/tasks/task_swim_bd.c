@@ -11,6 +11,13 @@
  * and alpha_escape is where the disk snapped. The seed is relax.seed. Output: brownian/ (t, z_com,
  * dz, the frame's z and the energy every fluid.sample_dt), the lowest modes of the start and their
  * sampled variances against k_BT / lambda (equipartition), and results.
+ *
+ * With fluid.trajectories = N > 0 the run is an ensemble: the set-up (the flat state, its modes, the
+ * band's states) is made once and N independent trajectories run from it on the run's threads, one
+ * trajectory per thread at a time, each with its own model, swimmer and noise (trajectory k, 1..N,
+ * seeded relax.seed + k: the single run with that seed, step for step, whatever the thread count).
+ * Output: trajectories/ (one row per trajectory), brownian_modes/ (the start's) and the set's results
+ * (the mean first passage and its standard error, the counts).
  */
 #include <math.h>
 #include <omp.h>
@@ -24,6 +31,7 @@
 #include "mesh.h"
 #include "swim.h"
 #include "swim_cont.h"
+#include "swim_shared.h"
 
 enum { B_T, B_ZCOM, B_DZ, B_ZF, B_E, B_NCOL };
 static const char *const b_name[B_NCOL] = {"t", "z_com", "dz", "frame_z", "energy"};
@@ -68,20 +76,126 @@ static int escape_passed(const escape_t *es, const double *xr)
     return su / es->norm > es->thr;
 }
 
-/* what the results need */
+enum { NM = 10 };
+
+/* what every trajectory shares: the scene, the start (the flat state at fluid.alpha) and its lowest
+ * modes, the escape past the saddle (NULL: by height) */
 typedef struct {
     const sd_params *p;
-    const escape_t *es;  /* NULL: escape by height */
-    double t_escape, a_escape, z_escape, duration, dzmax, dzcom, lam0, var0, want0, w0;
-    const sd_bd *bd;
-} bd_out;
+    const sd_mesh *m;
+    const double *x, *vec, *lam;
+    int nm;
+    const escape_t *es;
+} bd_setup;
 
-static int write_results(sd_h5 *h, const bd_out *o)
+/* one trajectory's outcome */
+typedef struct {
+    double t_escape, a_escape, z_escape, duration, dzmax, dzcom, var[NM], wall, drift_max;
+    long refreshes;
+} bd_traj;
+
+/* the brownian/ columns of a single run (n rows, ncap allocated) */
+typedef struct { double *col[B_NCOL]; int n, ncap; } bd_series;
+
+/* One trajectory from the start of S on model md and swimmer sw (their own), beads st, seed seed.
+ * ser: the brownian/ rows (NULL: none); pr: the per-step progress (NULL: none). Returns SD_OK, or
+ * SD_ERROR with a message. */
+static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, const sd_stokes *st, unsigned long seed, bd_series *ser, sd_progress *pr,
+                            bd_traj *T, char *err, size_t errlen)
 {
-    const sd_params *p = o->p;
-    const sd_kl_point *k = o->es ? &o->es->pt : NULL;
-    const double dE = k ? k->E[1] - k->E[0] : NAN, pf = k ? sd_kl_prefactor(k, 0, p->fluid_free_draining) : NAN;
-    struct { const char *n; double v; const char *u, *d; } R[] = {
+    const sd_params *p = S->p;
+    const sd_mesh *m = S->m;
+    const int n3 = 3 * m->nv, nm = S->nm;
+    const double w0 = omp_get_wtime();
+    double *xr = malloc(sizeof(double) * (size_t)n3), s1[NM] = {0}, s2[NM] = {0}, Z[3], Z0[3] = {0, 0, 0}, com0[3];
+    sd_bd *bd = NULL;
+    sd_status rc = SD_OK;
+    char e[512] = "";
+    if (!xr) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
+    sd_model_set_alpha(md, p->fluid_alpha);
+    sd_swimmer_set_state(sw, S->x, Z0);
+    sd_swimmer_com(sw, com0);
+    sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, seed};
+    bd = sd_bd_create(sw, st, &o, err, errlen);
+    if (!bd) { free(xr); return SD_ERROR; }
+    const long nsteps = (long)ceil(p->fluid_duration / p->fluid_dt - 1e-9), every = (long)fmax(1.0, floor(p->fluid_sample_dt / p->fluid_dt + 0.5));
+    double t_escape = NAN, a_escape = NAN, z_escape = NAN, dzmax = 0;
+    long samples = 0, k = 0;
+    int shown = 0;
+    for (k = 0; k <= nsteps; k++) {
+        if (k > 0 && p->fluid_alpha_rate > 0) sd_model_set_alpha(md, p->fluid_alpha + p->fluid_alpha_rate * (k - 1) * p->fluid_dt);
+        if (k > 0 && sd_bd_step(bd, p->fluid_dt, e, sizeof e)) { snprintf(err, errlen, "t = %.6g eta R/k_out: %s", k * p->fluid_dt, e); rc = SD_ERROR; goto done; }
+        sd_swimmer_get_state(sw, xr, Z);
+        const double dz = sd_shape_height(m, xr);
+        dzmax = fmax(dzmax, dz);
+        const double a_now = p->fluid_alpha + p->fluid_alpha_rate * k * p->fluid_dt;
+        if (isnan(t_escape) && S->es) {
+            if (escape_passed(S->es, xr)) t_escape = k * p->fluid_dt;
+        } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
+            t_escape = k * p->fluid_dt;
+        if (isfinite(t_escape) && isnan(a_escape)) {
+            a_escape = a_now;
+            z_escape = 0;
+            for (int i = 0; i < m->nv; i++) z_escape += xr[3 * i + 2] / m->nv;
+        }
+        if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
+            if (ser) {
+                if (sd_columns_reserve(ser->col, B_NCOL, ser->n, &ser->ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+                double com[3];
+                sd_swimmer_com(sw, com);
+                const double row[B_NCOL] = {k * p->fluid_dt, com[2] - com0[2], dz, Z[2], sd_model_energy(md, xr, NULL, NULL)};
+                for (int c = 0; c < B_NCOL; c++) {
+                    if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at t = %.6g", b_name[c], row[0]); rc = SD_ERROR; goto done; }
+                    ser->col[c][ser->n] = row[c];
+                }
+                ser->n++;
+            }
+            for (int i = 0; i < nm; i++) {
+                double a = 0;
+                for (int q = 0; q < n3; q++) a += S->vec[(size_t)i * n3 + q] * (xr[q] - S->x[q]);
+                s1[i] += a; s2[i] += a * a;
+            }
+            samples++;
+        }
+        while (pr && shown < 100 && k * 100 >= (shown + 1) * nsteps) {
+            char what[128];
+            snprintf(what, sizeof what, "t = %.4g, dz = %.3g R%s", k * p->fluid_dt, dz, isfinite(t_escape) ? ", escaped" : "");
+            sd_progress_step(pr, what);
+            shown++;
+        }
+        if (p->fluid_stop_at_escape && isfinite(t_escape)) break;
+    }
+    double com[3];
+    sd_swimmer_com(sw, com);
+    T->t_escape = t_escape; T->a_escape = a_escape; T->z_escape = z_escape;
+    T->duration = (k > nsteps ? nsteps : k) * p->fluid_dt;
+    T->dzmax = dzmax; T->dzcom = com[2] - com0[2];
+    for (int i = 0; i < nm; i++) T->var[i] = s2[i] / samples - pow(s1[i] / samples, 2);
+    T->refreshes = sd_bd_refreshes(bd); T->drift_max = sd_bd_drift_max(bd);
+    T->wall = omp_get_wtime() - w0;
+done:
+    free(xr);
+    sd_bd_free(bd);
+    return rc;
+}
+
+/* the results of a run or a set that depend on the start and the escape alone */
+typedef struct { const char *n; double v; const char *u, *d; } bd_result;
+
+static int put_results(sd_h5 *h, const bd_result *R, size_t n)
+{
+    for (size_t q = 0; q < n; q++)
+        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
+    return 0;
+}
+
+/* the single trajectory's results */
+static int write_results(sd_h5 *h, const bd_setup *S, const bd_traj *o, double want0, double w0)
+{
+    const sd_params *p = S->p;
+    const sd_kl_point *k = S->es ? &S->es->pt : NULL;
+    const double dE = k ? k->E[1] - k->E[0] : NAN, pf = k ? sd_kl_prefactor(k, 0, p->fluid_free_draining) : NAN, lam0 = S->lam[0];
+    const bd_result R[] = {
         {"first_passage_time", o->t_escape, "eta R / k_out", k ? "the first time the state passed the saddle, halfway on to the dome (fluid.escape = \"saddle\"; not written: no escape)"
                                                                : "the first time the shape height exceeded fluid.escape_dz (not written: no escape)"},
         {"barrier_flat", dE, "k_out R^2", "fluid.escape = \"saddle\": the barrier out of the flat state at fluid.alpha"},
@@ -89,42 +203,164 @@ static int write_results(sd_h5 *h, const bd_out *o)
         {"langer_rate", pf * exp(-dE / p->fluid_kT), "1 / (eta R / k_out)",
          "the Kramers-Langer rate out of the flat state at fluid.alpha, fluid.kT and the run's mobility (kramers.h)"},
         {"langer_prefactor", pf, "1 / (eta R / k_out)", "its prefactor"},
-        {"escape_coordinate", o->es ? o->es->thr : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
+        {"escape_coordinate", S->es ? S->es->thr : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
         {"escaped", isfinite(o->t_escape) ? 1.0 : 0.0, "1", "1: the trajectory escaped from the flat state"},
         {"alpha_escape", o->a_escape, "1", "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; not written: no escape)"},
         {"z_mean_escape", o->z_escape, "R", "the vertices' mean z relative to the frame at the first escape: which side the disk went to"},
         {"duration", o->duration, "eta R / k_out", "the time integrated"},
         {"dz_max", o->dzmax, "R", "the largest shape height"},
         {"z_com_end", o->dzcom, "R", "the centre of mass's z at the end, relative to the start"},
-        {"lambda_min_start", o->lam0, "k_out", "the start's lowest Hessian eigenvalue"},
-        {"variance_ratio_mode0", o->lam0 > 0 ? o->var0 / o->want0 : NAN, "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
-        {"matrix_refreshes", (double)sd_bd_refreshes(o->bd), "1", "refreshes of the mobility, Hessian and drift"},
-        {"drift_max", sd_bd_drift_max(o->bd), "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
-        {"wall_dynamics", omp_get_wtime() - o->w0, "s", "wall time of the trajectory"},
+        {"lambda_min_start", lam0, "k_out", "the start's lowest Hessian eigenvalue"},
+        {"variance_ratio_mode0", lam0 > 0 ? o->var[0] / want0 : NAN, "1", "the softest mode's sampled variance over k_BT / lambda (1: equipartition; a short run samples a slow mode poorly)"},
+        {"matrix_refreshes", (double)o->refreshes, "1", "refreshes of the mobility, Hessian and drift"},
+        {"drift_max", o->drift_max, "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
+        {"wall_dynamics", omp_get_wtime() - w0, "s", "wall time of the trajectory"},
     };
-    for (size_t q = 0; q < sizeof R / sizeof R[0]; q++)
-        if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) return 1;
-    return 0;
+    return put_results(h, R, sizeof R / sizeof R[0]);
+}
+
+/* The ensemble's N trajectories on the run's threads into T (N rows). Returns SD_OK, or the first
+ * failed trajectory's SD_ERROR with its message. */
+static sd_status run_ensemble(const sd_swim_env *env, const bd_setup *S, int N, bd_traj *T, char *err, size_t errlen)
+{
+    const sd_params *p = env->p;
+    sd_stokes st1 = *env->st;
+    st1.nthreads = 1; /* (a trajectory is one thread's work) */
+    int failed = 0;
+    const int nth = env->st->nthreads < N ? env->st->nthreads : N;
+#pragma omp parallel num_threads(nth)
+    {
+        sd_model *md = NULL;
+        sd_swimmer *sw = NULL;
+        char e[512] = "";
+        int bad = sd_swim_model(p, env->m, &st1, &md, &sw, e, sizeof e);
+        if (bad) {
+#pragma omp critical(sd_bd_ensemble)
+            if (!failed) { failed = 1; snprintf(err, errlen, "a trajectory's swimmer: %s", e); }
+        }
+#pragma omp for schedule(dynamic, 1)
+        for (int t = 0; t < N; t++) {
+            int stop;
+#pragma omp atomic read
+            stop = failed;
+            if (bad || stop) continue;
+            const unsigned long seed = (unsigned long)p->seed + (unsigned long)t + 1;
+            if (trajectory(S, md, sw, &st1, seed, NULL, NULL, &T[t], e, sizeof e)) {
+#pragma omp critical(sd_bd_ensemble)
+                if (!failed) { failed = 1; snprintf(err, errlen, "trajectory %d (seed %lu): %s", t + 1, seed, e); }
+                continue;
+            }
+#pragma omp critical(sd_bd_ensemble)
+            {
+                char what[128];
+                snprintf(what, sizeof what, "trajectory %d: %s", t + 1, isfinite(T[t].t_escape) ? "escaped" : "did not escape");
+                sd_progress_step(env->pr, what);
+            }
+        }
+        sd_swimmer_free(sw);
+        sd_model_free(md);
+    }
+    return failed ? SD_ERROR : SD_OK;
+}
+
+/* The ensemble's output: trajectories/ and the set's results */
+static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, double want0, double wall)
+{
+    const sd_params *p = S->p;
+    const sd_kl_point *k = S->es ? &S->es->pt : NULL;
+    const double dE = k ? k->E[1] - k->E[0] : NAN, pf = k ? sd_kl_prefactor(k, 0, p->fluid_free_draining) : NAN, lam0 = S->lam[0];
+    const double rate = pf * exp(-dE / p->fluid_kT);
+    enum { C_SEED, C_ESC, C_FPT, C_AESC, C_ZESC, C_DUR, C_DZMAX, C_ZCOM, C_VAR0, C_REF, C_DRIFT, C_WALL, C_N };
+    static const char *const cn[C_N] = {"seed", "escaped", "first_passage_time", "alpha_escape", "z_mean_escape", "duration", "dz_max", "z_com_end",
+                                        "variance_ratio_mode0", "matrix_refreshes", "drift_max", "wall_time"};
+    static const char *const cu[C_N] = {"1", "1", "eta R / k_out", "1", "R", "eta R / k_out", "R", "R", "1", "1", "R / (eta R / k_out)", "s"};
+    const char *const cd[C_N] = {
+        "the trajectory's seed, relax.seed + its number (1, 2, ...)",
+        "1: it escaped from the flat state (0: it ran for fluid.duration)",
+        k ? "the first time the state passed the saddle, halfway on to the dome (escaped = 0: the time integrated)"
+          : "the first time the shape height exceeded fluid.escape_dz (escaped = 0: the time integrated)",
+        "alpha at the first escape (fluid.alpha_rate > 0: where the sweep snapped; escaped = 0: at the end)",
+        "the vertices' mean z relative to the frame at the first escape: which side the disk went to (escaped = 0: at the end)",
+        "the time integrated",
+        "the largest shape height",
+        "the centre of mass's z at the end, relative to the start",
+        "the softest mode's sampled variance over k_BT / lambda (a short run samples a slow mode poorly)",
+        "refreshes of the mobility, Hessian and drift",
+        "the largest drift velocity |k_BT div M_q| at a refresh (0: not computed)",
+        "wall time of the trajectory (one thread)"};
+    double *c[C_N] = {0};
+    int rc = 0;
+    for (int q = 0; q < C_N; q++) if (!(c[q] = malloc(sizeof(double) * (size_t)N))) rc = 1;
+    /* (the sums in trajectory order: the same whatever thread ran which) */
+    double s1 = 0, s2 = 0, a1 = 0, a2 = 0, tw = 0;
+    long refr = 0;
+    int ne = 0;
+    double dmax = 0;
+    for (int t = 0; t < N && !rc; t++) {
+        const bd_traj *o = &T[t];
+        const int esc = isfinite(o->t_escape);
+        c[C_SEED][t] = (double)((unsigned long)p->seed + (unsigned long)t + 1);
+        c[C_ESC][t] = esc;
+        c[C_FPT][t] = esc ? o->t_escape : o->duration;
+        c[C_AESC][t] = esc ? o->a_escape : p->fluid_alpha + p->fluid_alpha_rate * o->duration;
+        c[C_ZESC][t] = esc ? o->z_escape : NAN;
+        c[C_DUR][t] = o->duration; c[C_DZMAX][t] = o->dzmax; c[C_ZCOM][t] = o->dzcom;
+        c[C_VAR0][t] = lam0 > 0 ? o->var[0] / want0 : 0;
+        c[C_REF][t] = (double)o->refreshes; c[C_DRIFT][t] = o->drift_max; c[C_WALL][t] = o->wall;
+        if (esc) { ne++; s1 += o->t_escape; s2 += o->t_escape * o->t_escape; a1 += o->a_escape; a2 += o->a_escape * o->a_escape; }
+        refr += o->refreshes; dmax = fmax(dmax, o->drift_max); tw += o->wall;
+    }
+    /* (z_mean_escape of a trajectory that did not escape: its mean z at the end, which the
+     * trajectory does not keep; 0 marks it, with escaped = 0) */
+    for (int t = 0; t < N && !rc; t++) if (!isfinite(c[C_ZESC][t])) c[C_ZESC][t] = 0;
+    for (int q = 0; q < C_N && !rc; q++) {
+        char path[64];
+        snprintf(path, sizeof path, "trajectories/%s", cn[q]);
+        if (sd_h5_series(h, path, c[q], (size_t)N, cu[q], cd[q])) rc = 1;
+    }
+    const double m = ne ? s1 / ne : NAN, se = ne ? sqrt(fmax(0.0, s2 / ne - m * m) / ne) : NAN;
+    const double am = ne ? a1 / ne : NAN, asd = ne ? sqrt(fmax(0.0, a2 / ne - am * am)) : NAN;
+    const bd_result R[] = {
+        {"trajectories", (double)N, "1", "the ensemble's trajectories (fluid.trajectories; trajectory k seeded relax.seed + k)"},
+        {"escaped", (double)ne, "1", "how many escaped from the flat state"},
+        {"not_escaped", (double)(N - ne), "1", "how many ran for fluid.duration without escaping"},
+        {"first_passage_time_mean", m, "eta R / k_out", k ? "the mean first passage past the saddle over the escaped trajectories" : "the mean first passage over fluid.escape_dz over the escaped trajectories"},
+        {"first_passage_time_se", se, "eta R / k_out", "its standard error: the trajectories' standard deviation (normalised by their number) over the square root of their number"},
+        {"mfpt_over_langer", m * rate, "1", "the mean first passage times the Kramers-Langer rate (1: the rate holds)"},
+        {"mfpt_over_langer_se", se * rate, "1", "its standard error"},
+        {"alpha_escape_mean", am, "1", "alpha at the first escape, mean over the escaped trajectories (fluid.alpha_rate > 0: where the sweeps snapped)"},
+        {"alpha_escape_sd", asd, "1", "its standard deviation over them"},
+        {"barrier_flat", dE, "k_out R^2", "fluid.escape = \"saddle\": the barrier out of the flat state at fluid.alpha"},
+        {"barrier_over_kT", dE / p->fluid_kT, "1", "the same in k_BT"},
+        {"langer_rate", rate, "1 / (eta R / k_out)", "the Kramers-Langer rate out of the flat state at fluid.alpha, fluid.kT and the run's mobility (kramers.h)"},
+        {"langer_prefactor", pf, "1 / (eta R / k_out)", "its prefactor"},
+        {"escape_coordinate", S->es ? S->es->thr : NAN, "1", "the escape threshold on s = (x - x_f).(x_u - x_f) / |x_u - x_f|^2 (0 flat, 1 saddle)"},
+        {"lambda_min_start", lam0, "k_out", "the start's lowest Hessian eigenvalue"},
+        {"matrix_refreshes", (double)refr, "1", "refreshes of the mobility, Hessian and drift, summed over the trajectories"},
+        {"drift_max", dmax, "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh of any trajectory (0: not computed)"},
+        {"wall_dynamics", wall, "s", "wall time of the trajectories (all threads together)"},
+        {"wall_trajectories_sum", tw, "s", "the trajectories' wall times summed (one thread each)"},
+    };
+    if (!rc) rc = put_results(h, R, sizeof R / sizeof R[0]);
+    for (int q = 0; q < C_N; q++) free(c[q]);
+    return rc;
 }
 
 sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen)
 {
-    enum { NM = 10 };
     const sd_params *p = env->p;
     const sd_mesh *m = env->m;
     sd_model *md = env->md;
     sd_swimmer *sw = env->sw;
-    const int n3 = 3 * m->nv;
+    const int n3 = 3 * m->nv, N = p->fluid_trajectories;
     sd_status rc = SD_OK;
-    int ncap = 0, n = 0;
-    double *col[B_NCOL] = {0};
-    double *x = malloc(sizeof(double) * (size_t)n3), *xr = malloc(sizeof(double) * (size_t)n3), *vec = malloc(sizeof(double) * NM * (size_t)n3);
-    double lam[NM], s1[NM] = {0}, s2[NM] = {0}, Z[3], Z0[3] = {0, 0, 0}, com0[3];
+    double *x = malloc(sizeof(double) * (size_t)n3), *vec = malloc(sizeof(double) * NM * (size_t)n3);
+    double lam[NM];
     sd_branch *b = NULL;
-    sd_bd *bd = NULL;
     escape_t es = {0};
-    double a_escape = NAN, z_escape = NAN;
-    if (!x || !xr || !vec) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    bd_series ser = {{0}, 0, 0};
+    bd_traj *T = NULL;
+    if (!x || !vec) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
     if (!b) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
@@ -142,83 +378,52 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
         if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = SD_ERROR; goto done; }
         memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
     }
-    sd_swimmer_set_state(sw, x, Z0);
-    sd_swimmer_com(sw, com0);
-    sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, (unsigned long)p->seed};
-    bd = sd_bd_create(sw, env->st, &o, err, errlen);
-    if (!bd) { rc = SD_ERROR; goto done; }
-    const long nsteps = (long)ceil(p->fluid_duration / p->fluid_dt - 1e-9), every = (long)fmax(1.0, floor(p->fluid_sample_dt / p->fluid_dt + 0.5));
-    double t_escape = NAN, dzmax = 0, w0 = omp_get_wtime();
-    long samples = 0, k = 0;
-    char stage[128];
-    snprintf(stage, sizeof stage, "brownian n_B=%d (%d beads), k_BT = %.3g, %ld steps", p->n_B, m->nv, p->fluid_kT, nsteps);
-    sd_progress_stage(env->pr, stage, 100);
-    int shown = 0;
-    for (k = 0; k <= nsteps; k++) {
-        if (k > 0 && p->fluid_alpha_rate > 0) sd_model_set_alpha(md, p->fluid_alpha + p->fluid_alpha_rate * (k - 1) * p->fluid_dt);
-        if (k > 0 && sd_bd_step(bd, p->fluid_dt, e, sizeof e)) { snprintf(err, errlen, "t = %.6g eta R/k_out: %s", k * p->fluid_dt, e); rc = SD_ERROR; goto done; }
-        sd_swimmer_get_state(sw, xr, Z);
-        const double dz = sd_shape_height(m, xr);
-        dzmax = fmax(dzmax, dz);
-        const double a_now = p->fluid_alpha + p->fluid_alpha_rate * k * p->fluid_dt;
-        if (isnan(t_escape) && es.kl) {
-            if (escape_passed(&es, xr)) t_escape = k * p->fluid_dt;
-        } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
-            t_escape = k * p->fluid_dt;
-        if (isfinite(t_escape) && isnan(a_escape)) {
-            a_escape = a_now;
-            z_escape = 0;
-            for (int i = 0; i < m->nv; i++) z_escape += xr[3 * i + 2] / m->nv;
+    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL};
+    double want[NM];
+    for (int i = 0; i < nm; i++) want[i] = p->fluid_kT / lam[i];
+    const double w0 = omp_get_wtime();
+    if (N > 0) {
+        char stage[160];
+        snprintf(stage, sizeof stage, "brownian n_B=%d (%d beads), k_BT = %.3g, %d trajectories on %d threads", p->n_B, m->nv, p->fluid_kT, N,
+                 env->st->nthreads < N ? env->st->nthreads : N);
+        sd_progress_stage(env->pr, stage, N);
+        T = calloc((size_t)N, sizeof *T);
+        if (!T) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+        rc = run_ensemble(env, &S, N, T, err, errlen);
+        if (!rc && (write_ensemble(h, &S, N, T, want[0], omp_get_wtime() - w0) ||
+                    sd_h5_series(h, "brownian_modes/lambda", lam, (size_t)nm, "k_out", "the lowest Hessian eigenvalues of the start (the frame held)") ||
+                    sd_h5_series(h, "brownian_modes/kT_over_lambda", want, (size_t)nm, "R^2", "k_BT / lambda: equipartition's variance"))) {
+            snprintf(err, errlen, "%s", sd_h5_error(h));
+            rc = SD_ERROR;
         }
-        if (k % every == 0 || (p->fluid_stop_at_escape && isfinite(t_escape))) {
-            if (sd_columns_reserve(col, B_NCOL, n, &ncap, 1024)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
-            double com[3];
-            sd_swimmer_com(sw, com);
-            const double row[B_NCOL] = {k * p->fluid_dt, com[2] - com0[2], dz, Z[2], sd_model_energy(md, xr, NULL, NULL)};
-            for (int c = 0; c < B_NCOL; c++) {
-                if (!isfinite(row[c])) { snprintf(err, errlen, "non-finite %s at t = %.6g", b_name[c], row[0]); rc = SD_ERROR; goto done; }
-                col[c][n] = row[c];
-            }
-            n++;
-            for (int i = 0; i < nm; i++) {
-                double a = 0;
-                for (int q = 0; q < n3; q++) a += vec[(size_t)i * n3 + q] * (xr[q] - x[q]);
-                s1[i] += a; s2[i] += a * a;
-            }
-            samples++;
-        }
-        while (shown < 100 && k * 100 >= (shown + 1) * nsteps) {
-            char what[128];
-            snprintf(what, sizeof what, "t = %.4g, dz = %.3g R%s", k * p->fluid_dt, dz, isfinite(t_escape) ? ", escaped" : "");
-            sd_progress_step(env->pr, what);
-            shown++;
-        }
-        if (p->fluid_stop_at_escape && isfinite(t_escape)) break;
+        goto done;
     }
+    {
+        const long nsteps = (long)ceil(p->fluid_duration / p->fluid_dt - 1e-9);
+        char stage[128];
+        snprintf(stage, sizeof stage, "brownian n_B=%d (%d beads), k_BT = %.3g, %ld steps", p->n_B, m->nv, p->fluid_kT, nsteps);
+        sd_progress_stage(env->pr, stage, 100);
+    }
+    bd_traj o;
+    rc = trajectory(&S, md, sw, env->st, (unsigned long)p->seed, &ser, env->pr, &o, err, errlen);
+    if (rc) goto done;
     {
         char path[64];
         for (int c = 0; c < B_NCOL && !rc; c++) {
             snprintf(path, sizeof path, "brownian/%s", b_name[c]);
-            if (sd_h5_series(h, path, col[c], (size_t)n, b_unit[c], b_desc[c])) rc = SD_ERROR;
+            if (sd_h5_series(h, path, ser.col[c], (size_t)ser.n, b_unit[c], b_desc[c])) rc = SD_ERROR;
         }
-        double var[NM], want[NM];
-        for (int i = 0; i < nm; i++) { var[i] = s2[i] / samples - pow(s1[i] / samples, 2); want[i] = p->fluid_kT / lam[i]; }
         if (!rc && (sd_h5_series(h, "brownian_modes/lambda", lam, (size_t)nm, "k_out", "the lowest Hessian eigenvalues of the start (the frame held)") ||
-                    sd_h5_series(h, "brownian_modes/variance", var, (size_t)nm, "R^2", "the sampled variance of each mode's amplitude (every row)") ||
+                    sd_h5_series(h, "brownian_modes/variance", o.var, (size_t)nm, "R^2", "the sampled variance of each mode's amplitude (every row)") ||
                     sd_h5_series(h, "brownian_modes/kT_over_lambda", want, (size_t)nm, "R^2", "k_BT / lambda: equipartition's variance")))
             rc = SD_ERROR;
-        double com[3];
-        sd_swimmer_com(sw, com);
-        const bd_out o = {p, es.kl ? &es : NULL, t_escape, a_escape, z_escape, (k > nsteps ? nsteps : k) * p->fluid_dt, dzmax, com[2] - com0[2],
-                          lam[0], var[0], want[0], w0, bd};
-        if (!rc && write_results(h, &o)) rc = SD_ERROR;
+        if (!rc && write_results(h, &S, &o, want[0], w0)) rc = SD_ERROR;
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
-    for (int c = 0; c < B_NCOL; c++) free(col[c]);
-    free(x); free(xr); free(vec); free(es.X);
+    for (int c = 0; c < B_NCOL; c++) free(ser.col[c]);
+    free(x); free(vec); free(es.X); free(T);
     sd_kl_free(es.kl);
-    sd_bd_free(bd);
     sd_branch_free(b);
     return rc;
 }

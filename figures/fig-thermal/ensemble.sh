@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# One first-passage trajectory of fig-thermal's check: fig 10's disk at the draft mesh, Brownian
-# dynamics at the alpha of the largest Kramers-Langer prefactor (the kramers run KL_AT was made
-# there), from the flat state until it has passed the saddle (fluid.escape = "saddle").
-# Usage: trajectory.sh SET-SEED KL_AT OUT.h5, SET one of
+# One set of fig-thermal's first-passage check as one ensemble run (fluid.trajectories = N): fig 10's
+# disk at the draft mesh, Brownian dynamics at the alpha of the largest Kramers-Langer prefactor (the
+# kramers run KL_AT was made there), each trajectory from the flat state until it has passed the
+# saddle (fluid.escape = "saddle"), the N trajectories on the run's threads.
+# Usage: ensemble.sh SET-nN KL_AT OUT.h5, SET one of
 #   h2 h4 h6   hydrodynamic mobility, k_BT = barrier / 2, 4, 6, step mu_u dt = 0.005
 #   f4         free-draining mobility, k_BT = barrier / 4, the same step
 #   s4 t4      hydrodynamic, barrier / 4, mu_u dt = 0.02 and 0.08 (the step's bias)
@@ -10,10 +11,12 @@
 #              ramp rate (data/published.tsv) at Y = 10 kPa and 1/f_sw = 0.2 s, at 100 kPa and
 #              0.2 s, at 10 kPa and 2 s; from alpha_c3,f - band / 2 (for at most ten bands) until the height passes half the
 #              dome's at alpha_c,f (result alpha_escape), step 2 eta R / k_out (mu_u dt ~ 0.003)
-# The seed (relax.seed) is SEED; each set has its own range of seeds (1000 apart).
+# Trajectory k (1..N) has the seed relax.seed + k with relax.seed the set's base (src/tasks/task_swim_bd.c);
+# each set has its own range of seeds (1000 apart).
 set -euo pipefail
 tag=$1 kl=$2 out=$3
-set_=${tag%-*} seed=${tag##*-}
+set_=${tag%-n*} N=${tag##*-n}
+[[ $tag == *-n* && $N =~ ^[1-9][0-9]*$ ]] || { echo "figures/fig-thermal/ensemble.sh: '$tag' is not SET-nN" >&2; exit 2; }
 case $set_ in
   w1|w2|w3)
     case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;; esac
@@ -26,10 +29,10 @@ case $set_ in
       END {R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; ko = sqrt(3) / 2 * pv[Yk] * h
            u = pv["water_eta"] * R / ko; rate = 2 * (amax - 1) / (T / u); a0 = acf - 1.5 * B
            printf "%.12g %.12g %.12g %.12f\n", 1.380649e-23 * pv["water_T"] / (ko * R * R), rate, 10 * B / rate, a0}' data/published.tsv)
-    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --threads 1 --quiet \
+    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --quiet --set fluid.trajectories="$N" \
       --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
       --set fluid.kT="$kT" --set fluid.dt=2 --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
-      --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$((s0 + seed)) ;;
+      --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 ;;
 esac
 case $set_ in
   h2) mob=hydrodynamic n=2 c=0.005 s0=0 ;;
@@ -38,10 +41,10 @@ case $set_ in
   f4) mob=free_draining n=4 c=0.005 s0=3000 ;;
   s4) mob=hydrodynamic n=4 c=0.02 s0=4000 ;;
   t4) mob=hydrodynamic n=4 c=0.08 s0=5000 ;;
-  *) echo "figures/fig-thermal/trajectory.sh: unknown set '$set_' in '$tag'" >&2; exit 2 ;;
+  *) echo "figures/fig-thermal/ensemble.sh: unknown set '$set_' in '$tag'" >&2; exit 2 ;;
 esac
 res=$(./bin/snapdisk results "$kl")
-val() { awk -F'\t' -v k="$1" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' <<< "$res" || { echo "figures/fig-thermal/trajectory.sh: no $1 in $kl" >&2; exit 1; }; }
+val() { awk -F'\t' -v k="$1" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' <<< "$res" || { echo "figures/fig-thermal/ensemble.sh: no $1 in $kl" >&2; exit 1; }; }
 a=$(h5dump -m %.17g -a /fluid.alpha "$kl" | awk '/\(0\)/ {print $2; exit}')
 dE=$(val barrier_flat_at_alpha)
 # the step from the saddle's growth rate under this set's mobility (the free-draining one is slower)
@@ -49,7 +52,7 @@ mu=$(val mu_u_hydro_at_alpha)
 [ $mob = free_draining ] && mu=$(awk -v m="$mu" -v ph="$(val prefactor_flat_hydro_at_alpha)" -v pf="$(val prefactor_flat_free_draining_at_alpha)" 'BEGIN {printf "%.12g", m * pf / ph}')
 kT=$(awk -v e="$dE" -v n=$n 'BEGIN {printf "%.12g", e / n}')
 dt=$(awk -v c=$c -v m="$mu" 'BEGIN {printf "%.12g", c / m}')
-exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --threads 1 --quiet \
+exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --quiet --set fluid.trajectories="$N" \
   --set swim.permeability=false --set swim.integrator=brownian --set fluid.mobility=$mob \
   --set fluid.alpha="$a" --set fluid.kT="$kT" --set fluid.dt="$dt" --set fluid.escape=saddle --set fluid.stop_at_escape=true \
-  --set fluid.duration=1e12 --set fluid.sample_dt=1e9 --set relax.seed=$((s0 + seed))
+  --set fluid.duration=1e12 --set fluid.sample_dt=1e9 --set relax.seed=$s0
