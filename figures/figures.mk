@@ -231,15 +231,16 @@ fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/f
 # the band (swim.integrator = "kramers") at QUALITY's mesh; releases over the saddle at fractions
 # THERMAL_REL_F of the band below alpha_c,f (two cycles, as fig-10-cycles2.h5, the fraction-0 end);
 # the first-passage check at the draft mesh whatever QUALITY: THERMAL_N Brownian trajectories per set
-# of figures/fig-thermal/trajectory.sh (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4:
-# longer steps; w1 w2 w3: swelling sweeps under the hydrogel disk's noise), each an independent run
-# with its own seed, so make -j and LAUNCH spread them.
+# (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4: longer steps; w1 w2 w3: swelling
+# sweeps under the hydrogel disk's noise), each set one ensemble run of figures/fig-thermal/ensemble.sh
+# (fluid.trajectories = THERMAL_N: one set-up, the trajectories on the run's threads, each with its own
+# seed), data/thermal/mfpt-SET-nN.h5.
 THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
 # (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
 THERMAL_DIR := data/thermal
 THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
 THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
-THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(foreach i,$(shell seq 1 $(THERMAL_N)),$(THERMAL_DIR)/mfpt-$(s)-$(i).h5))
+THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(THERMAL_DIR)/mfpt-$(s)-n$(THERMAL_N).h5)
 KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
 $(DATA)/fig-thermal-kramers.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
@@ -249,8 +250,8 @@ $(THERMAL_DIR)/kl-small.h5: figures/fig-10/scene.cfg bin/snapdisk
 	$(KL_RUN) --quality draft
 $(THERMAL_DIR)/kl-small-at.h5: $(THERMAL_DIR)/kl-small.h5
 	$(KL_RUN) --quality draft --set fluid.alpha=$$(./bin/snapdisk results $< | awk -F'\t' '$$1 == "alpha_prefactor_max" {print $$2}')
-$(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/trajectory.sh
-	$(LAUNCH) bash figures/fig-thermal/trajectory.sh $* $< $@
+$(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/ensemble.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh $* $< $@
 # the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \

@@ -3,7 +3,7 @@
 # Usage: results.sh DATA_DIR THERMAL_DIR N RATES DIST SNAP MFPT RELEASE SWEEPS RESULTS F...
 #   DATA_DIR/fig-thermal-kramers.h5   the Kramers-Langer rates across the band (QUALITY's mesh)
 #   THERMAL_DIR/kl-small.h5, kl-small-at.h5   the same at the draft mesh, and at the alpha of its largest prefactor
-#   THERMAL_DIR/mfpt-SET-I.h5         the first-passage trajectories and sweeps there, I = 1..N (trajectory.sh)
+#   THERMAL_DIR/mfpt-SET-nN.h5        the first-passage trajectories and sweeps there, each set one ensemble run of N (ensemble.sh)
 #   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
 #   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
@@ -34,22 +34,27 @@ aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
 attrs() { local f=$1 k a=(); shift; for k in "$@"; do a+=(-a "/$k"); done
   h5dump -m %.17g "${a[@]}" "$f" | awk -F'"' -v f="$f" -v n=$# '/^ *\(0\): / {v = $0; sub(/^ *\(0\): /, "", v); gsub(/"/, "", v); o = o (m++ ? "\t" : "") v}
     END {if (m != n) {print "figures/fig-thermal/results.sh: " f " lacks an attribute" > "/dev/stderr"; exit 1}; print o}'; }
-# the first passages: set, one time per line, and the run's mobility and step (fluid.mobility,
-# fluid.dt; a trajectory that did not escape is an error)
+# a dataset of a run, one value per line with every digit
+column() { local o=$tmp/column.$BASHPID; h5dump -m %.17g -y -w 0 -d "$2" -o "$o" "$1" > /dev/null && tr ',' '\n' < "$o" | awk 'NF {print $1}'; rm -f "$o"; }
+# the first passages: per set, the ensemble's mean and its standard error, its trajectories, rate and
+# barrier, and the run's mobility and step (fluid.mobility, fluid.dt; a trajectory that did not escape is an error)
 for s in h2 h4 h6 f4 s4 t4; do
-  for i in $(seq 1 "$N"); do
-    f=$td/mfpt-$s-$i.h5
-    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" -v at="$(attrs "$f" fluid.mobility fluid.dt)" '{v[$1] = $2} END {if (!("first_passage_time" in v)) {print "figures/fig-thermal/results.sh: " f " did not escape" > "/dev/stderr"; exit 1}
-      printf "%s\t%s\t%s\t%s\t%s\n", s, v["first_passage_time"], v["langer_rate"], v["barrier_over_kT"], at}'
-  done
+  f=$td/mfpt-$s-n$N.h5
+  "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" -v N="$N" -v at="$(attrs "$f" fluid.mobility fluid.dt fluid.trajectories)" '{v[$1] = $2}
+    END {split(at, A, "\t"); if (A[3] != N) {print "figures/fig-thermal/results.sh: " f " holds " A[3] " trajectories, not " N > "/dev/stderr"; exit 1}
+      if (v["not_escaped"] != 0 || v["escaped"] != N) {print "figures/fig-thermal/results.sh: " v["not_escaped"] " trajectories of " f " did not escape" > "/dev/stderr"; exit 1}
+      printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, v["first_passage_time_mean"], v["first_passage_time_se"], v["escaped"], v["langer_rate"], v["barrier_over_kT"], A[1], A[2]}'
 done > "$tmp/fpt.tsv"
-# the sweeps under noise: set, alpha_escape, and the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate)
+# the sweeps under noise: set, alpha_escape and z_mean_escape of each trajectory (as the results print
+# them: ten digits), and the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate)
 for s in w1 w2 w3; do
-  for i in $(seq 1 "$N"); do
-    f=$td/mfpt-$s-$i.h5
-    "$sd" results "$f" | awk -F'\t' -v s=$s -v f="$f" -v at="$(attrs "$f" fluid.kT fluid.alpha_rate)" '{v[$1] = $2} END {if (!("alpha_escape" in v)) {print "figures/fig-thermal/results.sh: the sweep " f " did not snap" > "/dev/stderr"; exit 1}
-      printf "%s\t%s\t%s\t%s\n", s, v["alpha_escape"], v["z_mean_escape"], at}'
-  done
+  f=$td/mfpt-$s-n$N.h5
+  at=$(attrs "$f" fluid.kT fluid.alpha_rate fluid.trajectories)
+  paste <(column "$f" /trajectories/escaped) <(column "$f" /trajectories/alpha_escape) <(column "$f" /trajectories/z_mean_escape) |
+    awk -F'\t' -v s=$s -v f="$f" -v N="$N" -v at="$at" 'BEGIN {split(at, A, "\t")}
+      {n++; if ($1 != 1) {print "figures/fig-thermal/results.sh: the sweep " n " of " f " did not snap" > "/dev/stderr"; exit 1}
+       printf "%s\t%.10g\t%.10g\t%s\t%s\n", s, $2, $3, A[1], A[2]}
+      END {if (n != N || A[3] != N) {print "figures/fig-thermal/results.sh: " f " holds " n " sweeps, not " N > "/dev/stderr"; exit 1}}'
 done > "$tmp/sweep.tsv"
 nbs=$(attrs "$klat" mesh.n_B)
 # the releases over the saddle: fraction, alpha, net per cycle, climb
@@ -76,7 +81,7 @@ FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
 FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
 FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
 FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; NA[$1]++; if ($3 > 0) { NW[$1]++; W[$1, NW[$1]] = $2 } else NM[$1]++; next }
-FILENAME ~ /fpt\.tsv$/ { s = $1; NS[s]++; S1[s] += $2; S2[s] += $2 * $2; RATE[s] = $3; NKT[s] = $4; MOB[s] = $5; DT[s] = $6; next }
+FILENAME ~ /fpt\.tsv$/ { s = $1; MF[s] = $2; MS[s] = $3; NS[s] = $4; RATE[s] = $5; NKT[s] = $6; MOB[s] = $7; DT[s] = $8; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
 FILENAME ~ /fig-rate-results\.tsv$/ { FR[$1] = $2; next }
@@ -175,11 +180,10 @@ END {
   # the first passages
   printf "# set\tmobility\tbarrier_over_kT\tmu_u_dt\ttrajectories\tmfpt[eta R/k_out]\tmfpt_se\tlanger_time[eta R/k_out]\tmfpt_over_langer\tmfpt_over_langer_se\n" > mfptf
   # the step of each set in the growth time of the saddle, mu_u dt: fluid.dt of its runs times mu_u
-  # under their mobility (the free-draining one scaled by the ratio of the prefactors, as trajectory.sh sets it)
+  # under their mobility (the free-draining one scaled by the ratio of the prefactors, as ensemble.sh sets it)
   split("h2 h4 h6 f4 s4 t4", SETS, " ")
   for (q = 1; q <= 6; q++) {
-    s = SETS[q]; n = NS[s]; m = S1[s] / n; se = sqrt((S2[s] / n - m * m) / n)
-    MF[s] = m; MS[s] = se
+    s = SETS[q]; n = NS[s]; m = MF[s]; se = MS[s]
     CDT[s] = sprintf("%.4g", DT[s] * KLA["mu_u_hydro_at_alpha"] * (MOB[s] == "free_draining" ? KLA["prefactor_flat_free_draining_at_alpha"] / KLA["prefactor_flat_hydro_at_alpha"] : 1))
     printf "%s\t%s\t%.4g\t%s\t%d\t%.6g\t%.3g\t%.6g\t%.4f\t%.4f\n", s, MOB[s], NKT[s], CDT[s], n, m, se, 1 / RATE[s], m * RATE[s], se * RATE[s] > mfptf
   }
