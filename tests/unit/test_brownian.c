@@ -7,14 +7,16 @@
  * of the internal modes in M_q, within three standard errors; and its decorrelation is slower with
  * hydrodynamics than without. The divergence of M_q: zero for the free-draining mobility (M_q is
  * constant), and measured for the hydrodynamic one. M_q against the swimmer's rigid-multiblob map;
- * the growth rates of the linearised dynamics against the dynamic protocol's slope. Every check
- * prints what it measured. */
+ * the growth rates of the linearised dynamics against the dynamic protocol's slope. An ensemble
+ * (fluid.trajectories) on two threads: each trajectory the single run with its seed, to the bit.
+ * Every check prints what it measured. */
 #include "tests.h"
 #include "branch.h"
 #include "brownian.h"
 #include "swim.h"
 #include "swim_shared.h"
 
+#include <hdf5.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -311,7 +313,7 @@ START_TEST(test_kramers_band)
 }
 END_TEST
 
-/* The mean first-passage time over the saddle from 60 Brownian trajectories at 3 k_BT, at the alpha
+/* The mean first-passage time over the saddle from 60 Brownian trajectories (one ensemble run) at 3 k_BT, at the alpha
  * of the largest prefactor, against the Kramers-Langer time 1/k: within a factor 1.5 (the harmonic
  * formula's own error at 3 k_BT is of order k_BT / Delta E; 60 passages give a standard error of 13 %).
  * The step is 0.005 / mu_u. make test-thermal does the 100-trajectory check at 2, 4 and 6 k_BT. */
@@ -329,23 +331,91 @@ START_TEST(test_kramers_first_passage)
     const double dE = sd_test_result(out, "barrier_flat_at_alpha"), mu = sd_test_result(out, "mu_u_hydro_at_alpha");
     const double kT = dE / 3.0, dt = 0.005 / mu;
     enum { NTRAJ = 60 };
-    double s1 = 0, s2 = 0, k = NAN;
-    for (int i = 0; i < NTRAJ; i++) {
-        snprintf(out, sizeof out, "%s/bd%d.h5", dir, i);
-        snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian --set swim.permeability=false "
-                 "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
-                 "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=%d", out, a, kT, dt, 1000 + i);
-        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-        const double t = sd_test_result(out, "first_passage_time");
-        ck_assert_msg(isfinite(t), "trajectory %d did not escape", i);
-        s1 += t; s2 += t * t;
-        k = sd_test_result(out, "langer_rate");
-        remove(out);
-    }
-    const double mean = s1 / NTRAJ, se = sqrt((s2 / NTRAJ - mean * mean) / NTRAJ);
+    /* one ensemble: trajectory i + 1 seeded 999 + (i + 1) = 1000 + i */
+    snprintf(out, sizeof out, "%s/bd.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --quiet --set swim.integrator=brownian --set swim.permeability=false "
+             "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
+             "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=999 --set fluid.trajectories=%d", out, a, kT, dt, NTRAJ);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    ck_assert_msg(sd_test_result(out, "not_escaped") == 0, "%g trajectories did not escape", sd_test_result(out, "not_escaped"));
+    const double k = sd_test_result(out, "langer_rate");
+    /* a trajectory past the saddle: the single run with its seed, bitwise */
+    char one[300];
+    snprintf(one, sizeof one, "%s/one.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=brownian --set swim.permeability=false "
+             "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
+             "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=1001", one, a, kT, dt);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double t2 = dataset_row(out, "trajectories/first_passage_time", 1), t2one = sd_test_result(one, "first_passage_time");
+    printf("MEASURED: first passage of the ensemble's trajectory 2 %.17g, of the single run with seed 1001 %.17g\n", t2, t2one);
+    ck_assert(t2 == t2one);
+    const double mean = sd_test_result(out, "first_passage_time_mean"), se = sd_test_result(out, "first_passage_time_se");
     printf("MEASURED: first passage over the saddle at alpha = %.8f, 3 k_BT, dt = %.3g (mu_u dt = 0.005): mean %.4g +- %.2g (%d trajectories) "
            "against 1/k_Langer = %.4g: ratio %.3f +- %.3f\n", a, dt, mean, se, NTRAJ, 1 / k, mean * k, se * k);
     ck_assert_msg(mean * k > 1 / 1.5 && mean * k < 1.5, "MFPT / Langer time = %g", mean * k);
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* Row k of the 1-D dataset dset of file (NAN if absent or short). */
+static double dataset_row(const char *file, const char *dset, int k)
+{
+    double v = NAN;
+    hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return v;
+    if (H5Lexists(f, "trajectories", H5P_DEFAULT) > 0 && H5Lexists(f, dset, H5P_DEFAULT) > 0) {
+        hid_t d = H5Dopen(f, dset, H5P_DEFAULT), sp = H5Dget_space(d);
+        hssize_t n = H5Sget_simple_extent_npoints(sp);
+        if (k >= 0 && k < n) {
+            double *buf = malloc(sizeof(double) * (size_t)n);
+            if (buf && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0) v = buf[k];
+            free(buf);
+        }
+        H5Sclose(sp);
+        H5Dclose(d);
+    }
+    H5Fclose(f);
+    return v;
+}
+
+/* An ensemble (fluid.trajectories = 3) of swelling sweeps under noise (fig-thermal's w1 set: its k_BT
+ * and ramp rate) on two threads against the single runs with the seeds relax.seed + k: the same
+ * escape time, alpha and side, bitwise; the set's mean is the trajectories' */
+START_TEST(test_bd_ensemble_identity)
+{
+    char dir[256], args[1400], log[8192], out[300], one[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_ens");
+    const char *common = "figures/fig-10/scene.cfg --quality draft --quiet --set swim.integrator=brownian --set swim.permeability=false "
+                         "--set fluid.alpha=1.001876806 --set fluid.alpha_rate=3.464101615e-07 --set fluid.kT=4.152099467e-10 --set fluid.dt=2 --set fluid.duration=36213 "
+                         "--set fluid.escape_dz=0.0255064 --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9";
+    enum { NT = 3, SEED = 40 };
+    snprintf(out, sizeof out, "%s/ens.h5", dir);
+    snprintf(args, sizeof args, "run %s -o %s --threads 2 --set fluid.trajectories=%d --set relax.seed=%d", common, out, NT, SEED);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    ck_assert(sd_test_result(out, "trajectories") == NT);
+    double s1 = 0;
+    int ne = 0;
+    for (int k = 1; k <= NT; k++) {
+        snprintf(one, sizeof one, "%s/one%d.h5", dir, k);
+        snprintf(args, sizeof args, "run %s -o %s --threads 1 --set relax.seed=%d", common, one, SEED + k);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+        const double esc = sd_test_result(one, "escaped"), t1 = sd_test_result(one, "first_passage_time"), a1 = sd_test_result(one, "alpha_escape");
+        const double z1 = sd_test_result(one, "z_mean_escape"), d1 = sd_test_result(one, "duration");
+        const double te = dataset_row(out, "trajectories/first_passage_time", k - 1), ae = dataset_row(out, "trajectories/alpha_escape", k - 1);
+        const double ze = dataset_row(out, "trajectories/z_mean_escape", k - 1), de = dataset_row(out, "trajectories/duration", k - 1);
+        const double ee = dataset_row(out, "trajectories/escaped", k - 1), se = dataset_row(out, "trajectories/seed", k - 1);
+        printf("MEASURED: ensemble trajectory %d (seed %g): escaped %g, first passage %.17g, alpha %.17g; the single run: escaped %g, %.17g, %.17g\n", k, se, ee,
+               te, ae, esc, t1, a1);
+        ck_assert(se == SEED + k && ee == esc && de == d1);
+        if (esc == 1) {
+            ck_assert_msg(te == t1 && ae == a1 && ze == z1, "trajectory %d differs from the single run", k);
+            s1 += t1; ne++;
+        }
+    }
+    ck_assert_msg(ne > 0, "no sweep snapped: the check compares no escape");
+    ck_assert(sd_test_result(out, "escaped") == ne);
+    const double m = sd_test_result(out, "first_passage_time_mean");
+    ck_assert_msg(fabs(m - s1 / ne) <= 1e-9 * fabs(m), "mean %.17g against %.17g", m, s1 / ne);
     sd_test_rmtree(dir);
 }
 END_TEST
@@ -357,6 +427,7 @@ Suite *suite_brownian(void)
     tcase_set_timeout(tc, 900);
     tcase_add_test(tc, test_bd_equilibrium);
     tcase_add_test(tc, test_bd_protocol);
+    tcase_add_test(tc, test_bd_ensemble_identity);
     tcase_add_test(tc, test_bd_mobility_agrees);
     tcase_add_test(tc, test_bd_growth_rate);
     tcase_add_test(tc, test_kramers_band);
