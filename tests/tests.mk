@@ -47,8 +47,20 @@ REF ?= HEAD
 golden: $(BIN)/snapdisk
 	bash tests/regress/golden-check.sh $(REF)
 
+# make costs: the cost table of a make all of QUALITY from its runs' wall_time_s, grouped by figure,
+# with the critical path and a two-slot schedule (tests/bench/costs.sh) -> data/QUALITY/costs.md;
+# make costs-doc puts the draft table into docs/targets.md (#make-costs). Reads the outputs; runs nothing.
+.PHONY: costs cost costs-doc
+costs:
+	@mkdir -p $(DATA)
+	bash tests/bench/costs.sh $(QUALITY) > $(DATA)/costs.md.tmp && mv $(DATA)/costs.md.tmp $(DATA)/costs.md
+	@cat $(DATA)/costs.md
+cost: costs
+costs-doc:
+	bash tests/bench/costs.sh draft --into docs/targets.md
+
 # make test-thermal: the first-passage check of the Kramers-Langer rates with 100 trajectories per
-# set at the draft mesh (tests/regress/thermal-check.sh; ~15 min on two cores). Not part of make test, whose
+# set at the draft mesh, one ensemble run per set (tests/regress/thermal-check.sh). Not part of make test, whose
 # brownian suite runs 60 at 3 k_BT.
 test-thermal: bin/snapdisk
 	bash tests/regress/thermal-check.sh
