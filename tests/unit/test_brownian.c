@@ -289,6 +289,31 @@ START_TEST(test_bd_protocol)
 }
 END_TEST
 
+/* Row k of the dataset dset of file, every bit (a result: "results/NAME", row 0); NAN if absent or short. */
+static double dataset_row(const char *file, const char *dset, int k)
+{
+    double v = NAN;
+    char grp[128];
+    snprintf(grp, sizeof grp, "%s", dset);
+    char *slash = strchr(grp, '/');
+    if (slash) *slash = 0;
+    hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return v;
+    if (H5Lexists(f, grp, H5P_DEFAULT) > 0 && H5Lexists(f, dset, H5P_DEFAULT) > 0) {
+        hid_t d = H5Dopen(f, dset, H5P_DEFAULT), sp = H5Dget_space(d);
+        hssize_t n = H5Sget_simple_extent_npoints(sp);
+        if (k >= 0 && k < n) {
+            double *buf = malloc(sizeof(double) * (size_t)n);
+            if (buf && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0) v = buf[k];
+            free(buf);
+        }
+        H5Sclose(sp);
+        H5Dclose(d);
+    }
+    H5Fclose(f);
+    return v;
+}
+
 /* The Kramers-Langer protocol on fig 10's draft disk: every alpha of the band gives its three states,
  * and the barriers vanish at the band's ends as the normal forms say: out of the flat state as
  * (alpha_c,f - alpha)^3 with a saddle height ~ (alpha_c,f - alpha) (a transcritical point: the
@@ -346,7 +371,7 @@ START_TEST(test_kramers_first_passage)
              "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
              "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=1001", one, a, kT, dt);
     ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-    const double t2 = dataset_row(out, "trajectories/first_passage_time", 1), t2one = sd_test_result(one, "first_passage_time");
+    const double t2 = dataset_row(out, "trajectories/first_passage_time", 1), t2one = dataset_row(one, "results/first_passage_time", 0);
     printf("MEASURED: first passage of the ensemble's trajectory 2 %.17g, of the single run with seed 1001 %.17g\n", t2, t2one);
     ck_assert(t2 == t2one);
     const double mean = sd_test_result(out, "first_passage_time_mean"), se = sd_test_result(out, "first_passage_time_se");
@@ -356,27 +381,6 @@ START_TEST(test_kramers_first_passage)
     sd_test_rmtree(dir);
 }
 END_TEST
-
-/* Row k of the 1-D dataset dset of file (NAN if absent or short). */
-static double dataset_row(const char *file, const char *dset, int k)
-{
-    double v = NAN;
-    hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) return v;
-    if (H5Lexists(f, "trajectories", H5P_DEFAULT) > 0 && H5Lexists(f, dset, H5P_DEFAULT) > 0) {
-        hid_t d = H5Dopen(f, dset, H5P_DEFAULT), sp = H5Dget_space(d);
-        hssize_t n = H5Sget_simple_extent_npoints(sp);
-        if (k >= 0 && k < n) {
-            double *buf = malloc(sizeof(double) * (size_t)n);
-            if (buf && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0) v = buf[k];
-            free(buf);
-        }
-        H5Sclose(sp);
-        H5Dclose(d);
-    }
-    H5Fclose(f);
-    return v;
-}
 
 /* An ensemble (fluid.trajectories = 3) of swelling sweeps under noise (fig-thermal's w1 set: its k_BT
  * and ramp rate) on two threads against the single runs with the seeds relax.seed + k: the same
@@ -399,8 +403,8 @@ START_TEST(test_bd_ensemble_identity)
         snprintf(one, sizeof one, "%s/one%d.h5", dir, k);
         snprintf(args, sizeof args, "run %s -o %s --threads 1 --set relax.seed=%d", common, one, SEED + k);
         ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
-        const double esc = sd_test_result(one, "escaped"), t1 = sd_test_result(one, "first_passage_time"), a1 = sd_test_result(one, "alpha_escape");
-        const double z1 = sd_test_result(one, "z_mean_escape"), d1 = sd_test_result(one, "duration");
+        const double esc = dataset_row(one, "results/escaped", 0), t1 = dataset_row(one, "results/first_passage_time", 0), a1 = dataset_row(one, "results/alpha_escape", 0);
+        const double z1 = dataset_row(one, "results/z_mean_escape", 0), d1 = dataset_row(one, "results/duration", 0);
         const double te = dataset_row(out, "trajectories/first_passage_time", k - 1), ae = dataset_row(out, "trajectories/alpha_escape", k - 1);
         const double ze = dataset_row(out, "trajectories/z_mean_escape", k - 1), de = dataset_row(out, "trajectories/duration", k - 1);
         const double ee = dataset_row(out, "trajectories/escaped", k - 1), se = dataset_row(out, "trajectories/seed", k - 1);
@@ -414,8 +418,8 @@ START_TEST(test_bd_ensemble_identity)
     }
     ck_assert_msg(ne > 0, "no sweep snapped: the check compares no escape");
     ck_assert(sd_test_result(out, "escaped") == ne);
-    const double m = sd_test_result(out, "first_passage_time_mean");
-    ck_assert_msg(fabs(m - s1 / ne) <= 1e-9 * fabs(m), "mean %.17g against %.17g", m, s1 / ne);
+    const double m = dataset_row(out, "results/first_passage_time_mean", 0);
+    ck_assert_msg(m == s1 / ne, "mean %.17g against %.17g", m, s1 / ne); /* (the same sum in the same order) */
     sd_test_rmtree(dir);
 }
 END_TEST
