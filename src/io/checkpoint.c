@@ -72,7 +72,7 @@ int sd_ckpt_save(const char *tag, long done, const sd_ckpt_part *parts, int npar
     if (bad || rename(tmp, path)) {
         unlink(tmp);
 #pragma omp critical(progress)
-        fprintf(stderr, "snapdisk: warning: cannot write the checkpoint %s\n", path);
+        fprintf(stderr, "%swarning: cannot write the checkpoint %s\n", sd_msg_prefix(), path);
         return 1;
     }
     return 0;
@@ -119,7 +119,7 @@ static long ck_read(const char *tag, sd_ckpt_part *parts, int nread, int nparts,
     free(buf);
     if (!done) {
 #pragma omp critical(progress)
-        fprintf(stderr, "snapdisk: %s is not a checkpoint of this scene, quality, overrides and version: not used\n", path);
+        fprintf(stderr, "%s%s is not a checkpoint of this scene, quality, overrides and version: not used\n", sd_msg_prefix(), path);
     }
     return done;
 }

@@ -21,11 +21,18 @@ void sd_progress_init(sd_progress *p, int quiet)
     snprintf(p->label, sizeof p->label, "snapdisk");
 }
 
+static char msg_prefix[160] = "snapdisk: ";
+
+const char *sd_msg_prefix(void) { return msg_prefix; }
+
 void sd_progress_label(sd_progress *p, const char *path)
 {
     const char *base = path ? strrchr(path, '/') : NULL;
     base = base ? base + 1 : path;
-    if (base && *base) snprintf(p->label, sizeof p->label, "%s", base);
+    if (base && *base) {
+        snprintf(p->label, sizeof p->label, "%s", base);
+        snprintf(msg_prefix, sizeof msg_prefix, "snapdisk: %s: ", p->label);
+    }
 }
 
 void sd_progress_stage(sd_progress *p, const char *stage, long total)

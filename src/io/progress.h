@@ -17,6 +17,10 @@ typedef struct {
 void sd_progress_init(sd_progress *p, int quiet);
 /* The label of the lines printed outside a terminal: the base name of `path` (the run's -o file). */
 void sd_progress_label(sd_progress *p, const char *path);
+/* The prefix of the run's own messages on stderr (warnings, notes): "snapdisk: " and, once a run's
+ * label is set by sd_progress_label, "snapdisk: LABEL: ", so that a warning of one of several runs
+ * sharing a log says whose it is. Set once per process, before any thread starts. */
+const char *sd_msg_prefix(void);
 /* A new stage with `total` steps. */
 void sd_progress_stage(sd_progress *p, const char *stage, long total);
 /* One more step done; `what` says where we are (e.g. "alpha=1.0234 E=1.2e-3"). */

@@ -45,6 +45,7 @@
 #include "stream.h"
 #include "swim_shared.h"
 #include "tasks.h"
+#include "progress.h"
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
@@ -249,7 +250,7 @@ static int disk_instants(const sd_params *p, int nthreads, sd_progress *pr, inst
     if (done > 0 && done < per) {
         sd_swimmer_set_state(sw, save_xr, Zc);
         k0 = (int)done + 1;
-        fprintf(stderr, "snapdisk: flow: resumed from its checkpoint after %ld of %d alpha steps\n", done, per);
+        fprintf(stderr, "%sflow: resumed from its checkpoint after %ld of %d alpha steps\n", sd_msg_prefix(), done, per);
         for (int k = 1; k < k0; k++) sd_progress_step(pr, "(checkpoint)");
     }
     double last_ck = sd_wall_time();

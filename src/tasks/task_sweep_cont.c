@@ -53,6 +53,7 @@
 #include "mesh.h"
 #include "modes.h"
 #include "tasks.h"
+#include "progress.h"
 
 /* modes computed at a bifurcation point: the critical one and two more, to tell where its cluster ends */
 #define CRIT_NEV 3
@@ -244,7 +245,7 @@ static int flat_leg(sc_t *c, double a_end, double *x)
             memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
             double ah = 0.5 * (a + an);
             if (flat_at(c, a, a, x, NULL) || flat_at(c, a, ah, x, NULL) || flat_at(c, ah, an, x, lam)) {
-                fprintf(stderr, "snapdisk: warning: the flat branch ends at alpha = %.8f: %s\n", a, why);
+                fprintf(stderr, "%swarning: the flat branch ends at alpha = %.8f: %s\n", sd_msg_prefix(), a, why);
                 c->err[0] = 0;
                 memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
                 return 0;
@@ -262,7 +263,7 @@ static int flat_leg(sc_t *c, double a_end, double *x)
                 keep_flat(c, ac, xc)) return 1;
             c->pf_alpha[c->npf] = ac;
             c->pf_side[c->npf++] = da > 0 ? 1 : -1;
-            fprintf(stderr, "snapdisk: continuation: bifurcation point of the flat branch at alpha = %.10f\n", ac);
+            fprintf(stderr, "%scontinuation: bifurcation point of the flat branch at alpha = %.10f\n", sd_msg_prefix(), ac);
             memcpy(x, xprev, sizeof(double) * (size_t)c->n3);
             if (flat_at(c, a, a, x, NULL) || flat_at(c, a, an, x, lam)) return 1;
         }
@@ -372,7 +373,7 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
         c->newton_it += ni.iter; c->hessians += ni.hessians;
     }
     if (r) {
-        fprintf(stderr, "snapdisk: warning: branch switching at alpha = %.8f (%s side): %s\n", ac, sgn > 0 ? "+" : "-", e[0] ? e : "the corrector did not converge");
+        fprintf(stderr, "%swarning: branch switching at alpha = %.8f (%s side): %s\n", sd_msg_prefix(), ac, sgn > 0 ? "+" : "-", e[0] ? e : "the corrector did not converge");
         free(buf);
         return 0;
     }
@@ -422,19 +423,19 @@ static int follow(sc_t *c, const double *xc, double ac, const double *phi, doubl
             fold_t *f = &c->fold[c->nfold++];
             f->branch = id; f->alpha = Q.alpha; f->lam = lamQ[0]; f->ta = Q.ta; f->E = c->col[K_E][c->n - 1];
             if (flat_energy(c, Q.alpha, &f->E_flat)) goto fail;
-            fprintf(stderr, "snapdisk: continuation: fold of branch %d at alpha = %.10f (lambda_min = %.3g, dalpha/ds = %.3g)\n", id, Q.alpha, lamQ[0], Q.ta);
+            fprintf(stderr, "%scontinuation: fold of branch %d at alpha = %.10f (lambda_min = %.3g, dalpha/ds = %.3g)\n", sd_msg_prefix(), id, Q.alpha, lamQ[0], Q.ta);
         }
         double dz = height(c, Q.x);
         dzmax = fmax(dzmax, dz);
         if (end) break;
-        if (dzmax > 4.0 * dz0 && dz < dz0) { why = ""; fprintf(stderr, "snapdisk: continuation: branch %d returns to the flat state near alpha = %.8f\n", id, Q.alpha); break; }
+        if (dzmax > 4.0 * dz0 && dz < dz0) { why = ""; fprintf(stderr, "%scontinuation: branch %d returns to the flat state near alpha = %.8f\n", sd_msg_prefix(), id, Q.alpha); break; }
         tmp = P; P = Q; Q = tmp;
         memcpy(lamP, lamQ, sizeof lamP);
         after_fold = fold;
         /* (after a fold the step restarts from at least 1e-3 ds_max: the bisection's last step is tiny) */
         h = fmax(fmin(c->ds_max, 1.5 * h), fold ? 1e-3 * c->ds_max : 0.0);
     }
-    if (why[0]) fprintf(stderr, "snapdisk: warning: branch %d ends at alpha = %.8f: %s\n", id, P.alpha, why);
+    if (why[0]) fprintf(stderr, "%swarning: branch %d ends at alpha = %.8f: %s\n", sd_msg_prefix(), id, P.alpha, why);
     free(buf);
     return 0;
 fail:
@@ -580,9 +581,9 @@ static int write_output(sc_t *c, const sd_mesh *m, const barriers_t *B, sd_h5 *h
         int nfe;
         char e2[256] = "";
         if (p->alpha_max > 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &crit[0], &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: critical alpha (alpha > 1): %s\n", e2), crit[0] = NAN;
+            fprintf(stderr, "%swarning: critical alpha (alpha > 1): %s\n", sd_msg_prefix(), e2), crit[0] = NAN;
         if (!c->framed && p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &crit[1], &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: critical alpha (alpha < 1): %s\n", e2), crit[1] = NAN;
+            fprintf(stderr, "%swarning: critical alpha (alpha < 1): %s\n", sd_msg_prefix(), e2), crit[1] = NAN;
         double pf_up = NAN, pf_dn = NAN;
         for (int q = 0; q < c->npf; q++) {
             if (c->pf_side[q] > 0 && !isfinite(pf_up)) pf_up = c->pf_alpha[q];
@@ -757,7 +758,7 @@ sd_status sd_task_sweep_cont(const sd_scene *s, sd_h5 *h, sd_progress *pr, int n
                 for (int q = 0; q < K_NCOL; q++) { double t = c.col[q][k]; c.col[q][k] = c.col[q][k - 1]; c.col[q][k - 1] = t; }
     }
     if (bifurcating_branches(&c, &rings, x, err, errlen) || (mfree && gauge_check(&c, mfree, err, errlen))) { rc = 1; goto done; }
-    fprintf(stderr, "snapdisk: continuation: %d branches, %d points, %ld Hessians in %.1f s\n", c.nbranch + 1, c.n, c.hessians + c.flat->fb.hessians, sd_wall_time() - t0);
+    fprintf(stderr, "%scontinuation: %d branches, %d points, %ld Hessians in %.1f s\n", sd_msg_prefix(), c.nbranch + 1, c.n, c.hessians + c.flat->fb.hessians, sd_wall_time() - t0);
     /* ---- barriers ---- */
     barriers_t Bv = {0};
     if (barriers(&c, &Bv)) { barriers_free(&Bv); snprintf(err, errlen, "out of memory"); rc = 1; goto done; }

@@ -24,6 +24,7 @@
 #include "swim_cont.h"
 #include "swim_shared.h"
 #include "tasks.h"
+#include "progress.h"
 
 enum { S_T, S_ALPHA, S_ZCOM, S_DZ, S_TAU, S_STEPS, S_FSUM, S_NCOL };
 static const char *const s_name[S_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum"};
@@ -242,7 +243,7 @@ static sd_status run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t
             goto done;
         }
         for (int k = 0; k < k0; k++) sd_progress_step(pr, "resumed");
-        fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d of %d alpha steps (in cycle %d)\n", k0, N, k0 / per + 1);
+        fprintf(stderr, "%sswim: resumed from its checkpoint after %d of %d alpha steps (in cycle %d)\n", sd_msg_prefix(), k0, N, k0 / per + 1);
     }
     double last_ck = sd_wall_time();
     for (int k = k0; k < N && !rc; k++) {
@@ -289,7 +290,7 @@ static sd_status run_stepped(const sd_swim_env *env, sd_h5 *h, char *err, size_t
     if (rc) goto done;
     /* a minimisation that did not converge says so, with its residual */
     if (n_unconv > 0)
-        fprintf(stderr, "snapdisk: warning: %ld quasi-static minimisations not converged to relax.grad_tol = %.3g; largest residual |grad E| = %.3g\n",
+        fprintf(stderr, "%swarning: %ld quasi-static minimisations not converged to relax.grad_tol = %.3g; largest residual |grad E| = %.3g\n", sd_msg_prefix(),
                 n_unconv, p->grad_tol, worst_g);
     for (int c = 0; c < p->cycles; c++) cyc[c] = col[S_ZCOM][(c + 1) * per] - col[S_ZCOM][c * per];
     const stepped_out o = {col, cyc, tauc, N, per, nsnap, total_products, total_steps, n_unconv, worst_g, env->st->a};

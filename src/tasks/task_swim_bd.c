@@ -32,6 +32,7 @@
 #include "swim.h"
 #include "swim_cont.h"
 #include "swim_shared.h"
+#include "progress.h"
 
 enum { B_T, B_ZCOM, B_DZ, B_ZF, B_E, B_NCOL };
 static const char *const b_name[B_NCOL] = {"t", "z_com", "dz", "frame_z", "energy"};
@@ -373,7 +374,7 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     const int nm = NM < 3 * sd_swimmer_nfree(sw) ? NM : 3 * sd_swimmer_nfree(sw);
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = SD_ERROR; goto done; }
     if (!(lam[0] > 0))
-        fprintf(stderr, "snapdisk: warning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", p->fluid_alpha, lam[0]);
+        fprintf(stderr, "%swarning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", sd_msg_prefix(), p->fluid_alpha, lam[0]);
     if (p->fluid_escape == 1) {
         if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = SD_ERROR; goto done; }
         memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */

@@ -40,6 +40,7 @@
 #include "swim.h"
 #include "swim_cont.h"
 #include "kramers.h"
+#include "progress.h"
 
 enum { C_T, C_ALPHA, C_ZCOM, C_DZ, C_TAU, C_STEPS, C_FSUM, C_LAM, C_BRANCH, C_NCOL };
 static const char *const c_name[C_NCOL] = {"t_over_Tsw", "alpha", "z_com", "dz", "tau_h_step", "steps", "force_sum", "lambda_min", "branch"};
@@ -262,18 +263,18 @@ static int ckpt_resume(cont_t *c)
     if (!sd_ckpt_load_head("cont", pt, 1, np)) return 0;
     const long rcap = c->rec ? c->rec->cap : 0;
     if (hd.n < 1 || hd.n > 100000000 || hd.ns < 0 || hd.ns > hd.n || hd.rec_n < 0 || hd.rec_n > rcap) {
-        fprintf(stderr, "snapdisk: the checkpoint of the continuation (%ld rows, %ld shapes, %ld snap frames) does not fit this run: not used\n", hd.n, hd.ns,
+        fprintf(stderr, "%sthe checkpoint of the continuation (%ld rows, %ld shapes, %ld snap frames) does not fit this run: not used\n", sd_msg_prefix(), hd.n, hd.ns,
                 hd.rec_n);
         return 0;
     }
     /* room for the rows and shapes it holds */
     while (c->cap <= hd.n)
-        if (sd_columns_reserve(c->col, C_NCOL, c->cap, &c->cap, 512)) { fprintf(stderr, "snapdisk: out of memory for the checkpoint: not used\n"); return 0; }
+        if (sd_columns_reserve(c->col, C_NCOL, c->cap, &c->cap, 512)) { fprintf(stderr, "%sout of memory for the checkpoint: not used\n", sd_msg_prefix()); return 0; }
     if (hd.ns > c->scap) {
         double *q = realloc(c->pos, sizeof(double) * (size_t)hd.ns * c->n3), *f = q ? realloc(c->fld, sizeof(double) * (size_t)hd.ns * c->n3) : NULL;
         if (q) c->pos = q;
         if (f) c->fld = f;
-        if (!q || !f) { fprintf(stderr, "snapdisk: out of memory for the checkpoint: not used\n"); return 0; }
+        if (!q || !f) { fprintf(stderr, "%sout of memory for the checkpoint: not used\n", sd_msg_prefix()); return 0; }
         c->scap = (int)hd.ns;
     }
     np = ck_parts(c, &hd, pt);
@@ -314,7 +315,7 @@ static int ckpt_resume(cont_t *c)
         snprintf(what, sizeof what, "%s alpha=%.5f (checkpoint)", br == 2 ? "snap" : br ? "dome" : "flat", c->col[C_ALPHA][r]);
         sd_progress_step(c->pr, what);
     }
-    fprintf(stderr, "snapdisk: swim: resumed from its checkpoint after %d rows, in cycle %d of %d (%s)\n", c->n, c->cycle + 1, c->p->cycles,
+    fprintf(stderr, "%sswim: resumed from its checkpoint after %d rows, in cycle %d of %d (%s)\n", sd_msg_prefix(), c->n, c->cycle + 1, c->p->cycles,
             where[c->at.stage >= 0 && c->at.stage < 3 ? c->at.stage : 0]);
     return 1;
 }
@@ -383,8 +384,8 @@ static sd_status snap(cont_t *c, const double *x, int up, double *xnew, double *
     c->bdf_steps += si.steps; c->jacobians += si.jacobians;
     if (si.stalls) {
         if (!c->stalls)
-            fprintf(stderr, "snapdisk: %s the snap %s at alpha = %.8f passed close to an unstable equilibrium (lambda_min = %.3g; "
-                    "|grad E| = %.2g at t = %.4g eta R/k_out)%s\n", up && p->seed_break > 0 ? "note:" : "warning:", up ? "up" : "down", c->md->alpha,
+            fprintf(stderr, "%s%s the snap %s at alpha = %.8f passed close to an unstable equilibrium (lambda_min = %.3g; "
+                    "|grad E| = %.2g at t = %.4g eta R/k_out)%s\n", sd_msg_prefix(), up && p->seed_break > 0 ? "note:" : "warning:", up ? "up" : "down", c->md->alpha,
                     si.stall_lambda, si.stall_force, si.stall_t,
                     up && p->seed_break > 0 ? "; it leaves it along the seed's symmetry-free part (swim.seed_break)"
                                             : ": where it leaves it may be set by rounding rather than by the seed, and differ between machines "

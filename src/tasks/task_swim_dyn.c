@@ -47,6 +47,7 @@
 #include "modes.h"
 #include "swim.h"
 #include "swim_cont.h"
+#include "progress.h"
 
 /* the rest's grid points per cycle (swim.rest > 0) */
 #define SD_DYN_REST_POINTS 20
@@ -361,10 +362,10 @@ static int imperfection(dyn_t *c, sd_flatinst *fi, const sd_rings *rings, double
         o->newton_it += ni.iter;
         if (o->fmax_b > 10 * p->newton_tol) {
             if (sd_flatinst_biased_end(fi, x1, da, p->swim_alpha_max, &o->a_end, &o->lam_end, &o->end_fold, &o->newton_it) == SD_ERROR)
-                fprintf(stderr, "snapdisk: warning: dynamic: the biased branch's end is not computed: %s\n", fi->fb.err);
+                fprintf(stderr, "%swarning: dynamic: the biased branch's end is not computed: %s\n", sd_msg_prefix(), fi->fb.err);
         } else
-            fprintf(stderr, "snapdisk: note: dynamic: the bias force (%.2g) is below ten times continuation.newton_tol (%.2g): the biased branch's end is "
-                    "not resolved and not computed; delays are measured from alpha_c,f\n", o->fmax_b, p->newton_tol);
+            fprintf(stderr, "%snote: dynamic: the bias force (%.2g) is below ten times continuation.newton_tol (%.2g): the biased branch's end is "
+                    "not resolved and not computed; delays are measured from alpha_c,f\n", sd_msg_prefix(), o->fmax_b, p->newton_tol);
         sd_model_set_alpha(c->md, 1.0);
     } else if (p->bias > 0) {
         for (int k = 0; k < n3; k++) x1[k] += p->bias * v[k];
@@ -518,11 +519,11 @@ sd_status sd_swim_dynamic(const sd_swim_env *env, sd_h5 *h, char *err, size_t er
     const double ret_err = ci.ret_periodic, ret_last = ci.ret_last, w_cycles = dc.w_cycles;
     o.ret_first = ci.ret_first;
     if (p->rest > 0 && !(ci.ret_first < 1e-7))
-        fprintf(stderr, "snapdisk: warning: dynamic: after the rest swim.rest = %g the shape is %.3g R from the cycle's start (more than 1e-7 R): "
-                "the cycles do not start from the rest state (raise swim.rest)\n", p->rest, ci.ret_first);
+        fprintf(stderr, "%swarning: dynamic: after the rest swim.rest = %g the shape is %.3g R from the cycle's start (more than 1e-7 R): "
+                "the cycles do not start from the rest state (raise swim.rest)\n", sd_msg_prefix(), p->rest, ci.ret_first);
     if (periodic_cycle < 0)
-        fprintf(stderr, "snapdisk: warning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
-                "the results are the last cycle's (raise swim.cycles)\n", p->cycles, ret_last);
+        fprintf(stderr, "%swarning: dynamic: no cycle of %d returned to its start to 1e-7 R (the last by %.3g R): the stroke is not yet periodic; "
+                "the results are the last cycle's (raise swim.cycles)\n", sd_msg_prefix(), p->cycles, ret_last);
     const int pc = periodic_cycle >= 0 ? periodic_cycle : integrated - 1;
     double tu, au, td, ad, tu1, au1, td1, ad1;
     snap_points(&c, pc, cstart[pc], cstart[pc + 1], p->dz_flat, &L, &tu, &au, &td, &ad);

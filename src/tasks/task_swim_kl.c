@@ -21,6 +21,7 @@ extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int
 #include "kramers.h"
 #include "mesh.h"
 #include "swim_cont.h"
+#include "progress.h"
 
 enum { K_ALPHA, K_END, K_EF, K_EU, K_ED, K_BF, K_BD, K_LDF, K_LDU, K_LDD, K_LF, K_LU, K_LD, K_DZU, K_DZD, K_MUH, K_MUF,
        K_PFH, K_PFF, K_PDH, K_PDF, K_RFH, K_RFF, K_RDH, K_RDF, K_NCOL };
@@ -195,7 +196,7 @@ sd_status sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t er
     sd_kl *k = sd_kl_create(&in, err, errlen);
     if (!k) { rc = SD_ERROR; goto done; }
     const double acf = sd_kl_alpha_cf(k), afo = sd_kl_alpha_fold(k), B = acf - afo;
-    fprintf(stderr, "snapdisk: kramers: band (%.8f, %.8f), width %.3g; %.1f s\n", afo, acf, B, omp_get_wtime() - w0);
+    fprintf(stderr, "%skramers: band (%.8f, %.8f), width %.3g; %.1f s\n", sd_msg_prefix(), afo, acf, B, omp_get_wtime() - w0);
     for (int j = 0; j < N; j++) { al[j] = afo + B * (j + 0.5) / N; end[j] = 0; }
     for (int j = 0; j < NEND; j++) {
         al[N + j] = acf - B * dfrac[j]; end[N + j] = 1;
@@ -214,7 +215,7 @@ sd_status sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t er
         sd_kl_point q;
         char e[512] = "";
         if (sd_kl_at(k, al[i], &q, NULL, e, sizeof e)) {
-            fprintf(stderr, "snapdisk: warning: kramers: %s (the point is left out)\n", e);
+            fprintf(stderr, "%swarning: kramers: %s (the point is left out)\n", sd_msg_prefix(), e);
             failed++;
         } else {
             double row[K_NCOL];

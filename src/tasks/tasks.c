@@ -17,6 +17,7 @@
 #include "mesh.h"
 #include "relax.h"
 #include "stability.h"
+#include "progress.h"
 
 
 /* ---- sweep ---------------------------------------------------------------------------- */
@@ -186,7 +187,7 @@ static void run_branch(sweep_dir_t *b, sd_progress *pr)
     if (start > npts) start = 0;
     if (start > 0) {
 #pragma omp critical(progress)
-        fprintf(stderr, "snapdisk: %s: resumed from its checkpoint after %ld of %d points\n", b->out.name, start, npts);
+        fprintf(stderr, "%s%s: resumed from its checkpoint after %ld of %d points\n", sd_msg_prefix(), b->out.name, start, npts);
     }
     double last_ck = sd_wall_time();
     for (int g = 0; g < npts && !b->failed; g++) {
@@ -297,7 +298,7 @@ static int free_results(sd_h5 *h, const sd_params *p, const leg_t *eu, const leg
     for (int k = 0; k < 10 && !rc; k++)
         if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
     for (int k = 0; k < 8; k++)
-        if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+        if (!isfinite(v[k]) && k != 3 && k != 7) fprintf(stderr, "%swarning: %s not found in the sweep range\n", sd_msg_prefix(), nm[k]);
     return rc;
 }
 
@@ -357,7 +358,7 @@ static int framed_results(sd_h5 *h, const sd_params *p, const sd_mesh *m, const 
     for (int k = 0; k < 10 && !rc; k++)
         if (isfinite(v[k]) && sd_h5_result(h, nm[k], v[k], un[k], ds[k])) rc = 1;
     for (int k = 0; k < 3; k++)
-        if (!isfinite(v[k])) fprintf(stderr, "snapdisk: warning: %s not found in the sweep range\n", nm[k]);
+        if (!isfinite(v[k])) fprintf(stderr, "%swarning: %s not found in the sweep range\n", sd_msg_prefix(), nm[k]);
     return rc;
 }
 
@@ -404,10 +405,10 @@ static sd_status sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int n
          * fall below the energy's rounding, a tolerance the minimiser can reach, or Newton (the points
          * within reach of their rounding floor are not among them: n_floor) */
         if (nmi + nro > 0)
-            fprintf(stderr, "snapdisk: warning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
+            fprintf(stderr, "%swarning: %d of %ld sweep points not converged to relax.grad_tol = %.3g (%d stopped at "
                     "relax.max_iter = %d, %d at the rounding limit of the line search above %g times its rounding floor; "
                     "%d more within it are accepted, results/points_at_rounding_floor); largest residual |grad E| = %.3g at "
-                    "alpha = %.6g (the grad_norm series has every point's)%s%s\n", nmi + nro, total, p->grad_tol, nmi, p->max_iter,
+                    "alpha = %.6g (the grad_norm series has every point's)%s%s\n", sd_msg_prefix(), nmi + nro, total, p->grad_tol, nmi, p->max_iter,
                     nro, SD_RELAX_FLOOR_FACTOR, br[0].n_floor + br[1].n_floor, br[w].worst_g, br[w].worst_alpha, nmi ? "; a larger relax.max_iter lets the first ones go on" : "",
                     nro ? "; at the rounding limit the energy's differences are below its rounding, so L-BFGS cannot reduce "
                           "|grad E| further on this mesh: a relax.grad_tol at or above that residual accepts these points, "
@@ -429,9 +430,9 @@ static sd_status sweep_kicks(const sd_scene *s, sd_h5 *h, sd_progress *pr, int n
         int nfe;
         char e2[256] = "";
         if (p->alpha_max > 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_max, &ce, &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: alpha_c_e: %s\n", e2), ce = NAN;
+            fprintf(stderr, "%swarning: alpha_c_e: %s\n", sd_msg_prefix(), e2), ce = NAN;
         if (p->alpha_min < 1.0 && sd_critical_alpha(m, p, p->k_ratio, p->gamma_FvK, p->kappa_from_in, p->alpha_min, &ch, &nfe, e2, sizeof e2))
-            fprintf(stderr, "snapdisk: warning: alpha_c_h: %s\n", e2), ch = NAN;
+            fprintf(stderr, "%swarning: alpha_c_h: %s\n", sd_msg_prefix(), e2), ch = NAN;
         if (!rc) rc = p->framed ? framed_results(h, p, m, eu, ed, ce) : free_results(h, p, eu, ed, hd, hu, ce, ch);
         if (!rc && p->hessian) {
             char what[300];
@@ -527,7 +528,7 @@ sd_status sd_task_critical(const sd_scene *s, sd_h5 *h, sd_progress *pr, int nth
     if (ndone > 0) {
         ndone = 0;
         for (int q = 0; q < N; q++) ndone += ok[q] != 0;
-        fprintf(stderr, "snapdisk: critical: resumed from its checkpoint after %ld of %d points\n", ndone, N);
+        fprintf(stderr, "%scritical: resumed from its checkpoint after %ld of %d points\n", sd_msg_prefix(), ndone, N);
     }
     double last_ck = sd_wall_time();
     int failed = 0;

@@ -242,7 +242,7 @@ START_TEST(test_provenance)
 }
 END_TEST
 
-/* Outside a terminal every progress line starts with the run's label: in process (stderr to a
+/* Outside a terminal every progress line starts with the run's label, and the run's own messages name it (sd_msg_prefix): in process (stderr to a
  * file; the 30 s line forced by moving the last print back), and bin/snapdisk with stderr to a pipe,
  * whose lines all name its output file. */
 START_TEST(test_progress_label)
@@ -257,6 +257,7 @@ START_TEST(test_progress_label)
     sd_progress p;
     sd_progress_init(&p, 0);
     sd_progress_label(&p, "data/draft/fig-10.h5");
+    ck_assert_str_eq(sd_msg_prefix(), "snapdisk: fig-10.h5: "); /* the run's warnings and notes carry it too */
     sd_progress_stage(&p, "sweep", 3);
     p.last -= 31;
     sd_progress_step(&p, "alpha=1.1");
