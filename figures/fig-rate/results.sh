@@ -37,6 +37,20 @@ key() { awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {if (!f) exit 1}' "$
            g("phase_snap_up_cycle1"), g("dz_min_periodic"), g("dz_max_periodic"), g("dz_top_periodic"), g("dz_end_periodic"), g("periodic_reached"), g("dz_com_cycles_min"), g("dz_com_cycles_max"), g("rest_return_error"), pr}'
   done
 } > "$table"
+# the periodic stroke's rises (series periodic): its last cycle's shape height dz(t), the fastest rise
+# rate r_max and its sharpness S = r_max T / (dz range): a height that follows the triangle drive
+# across its range in half a period has S = 2 (a sine 3.1), a snap (the instability's own fast rise)
+# S >> 2 (from rest at T = 1e5: 124). One row per run: period, S.
+sharp=$res.sharp.tmp
+for r in "$@"; do
+  IFS=: read -r s f <<< "$r"
+  [ "$s" = periodic ] || continue
+  T=$(sci "$(attr "$f" swim.T_sw)")
+  N=$("$sd" results "$f" | awk -F'\t' '$1 == "cycles_integrated" {print $2}')
+  "$sd" export "$f" swim | awk -v N="$N" -v T="$T" '!/^#/ && $1 >= N - 1 - 1e-12 && $1 <= N + 1e-12 {n++; t[n] = $2; z[n] = $5}
+    END {lo = z[1]; hi = z[1]; b = 0; for (i = 2; i <= n; i++) {if (z[i] < lo) lo = z[i]; if (z[i] > hi) hi = z[i]; r = (z[i] - z[i - 1]) / (t[i] - t[i - 1]); if (r > b) b = r}
+      printf "sharp\t%s\t%.6g\n", T, hi > lo ? b * T / (hi - lo) : 0}'
+done > "$sharp"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
 ninst=$(key "$f10" dz_com_per_cycle_instability); nmax=$(key "$f10" dz_com_per_cycle_release_max)
 amax=$(h5dump -a /swim.alpha_max "$d/fig-10.h5" | awk '/\(0\)/ {print $2; exit}')
@@ -83,6 +97,7 @@ FNR == NR {
   PH1[s, k] = $22; DZLO[s, k] = $23; DZHI[s, k] = $24; DZTOP[s, k] = $25; DZEND[s, k] = $26; PER[s, k] = $27; SPLO[s, k] = $28; SPHI[s, k] = $29; RRET[s, k] = $30
   next
 }
+FILENAME ~ /sharp\.tmp$/ { SH[$2 + 0] = $3; next }
 FILENAME ~ /star-rest\.tsv$/ { if ($1 == "star") { SR = $2; SRE = $3; SRN = $4 } next }
 FILENAME ~ /star-restb\.tsv$/ { if ($1 == "star") { SB = $2; SBE = $3 } next }
 FILENAME == pubf { if ($1 !~ /^#/) pv[$1] = $2; next }
@@ -258,16 +273,32 @@ END {
     break }
   printf "period_never_flat\t%s\teta R / k_out\tthe period below which the periodic stroke never flattens: it does not snap back, its smallest height stays above a tenth of its largest (log interpolation of that ratio between the scan'"'"'s periods); it still snaps up, from a shallow dome to the deep one\n", isnum(Tnf) ? sprintf("%.4g", Tnf) : "nan"
   if (isnum(Tnf)) printf "period_never_flat_seconds_%s\t%.4g\ts\tperiod_never_flat for the hydrogel disk, Y = %s kPa\n", NL, Tnf * u10, YL
-  # T* of the periodic stroke: a period at which its snap up (the height'"'"'s fastest rise) crosses the
-  # top of the stroke, phase 1/2 (log interpolation); where none does, the latest phase and its period
+  # T* of the periodic stroke: a period at which its snap up crosses the top of the stroke, phase 1/2
+  # (log interpolation), counted only where the rise is a snap: not at the kink of the ramp (the
+  # fastest rise within 1e-3 of phase 1/2, where alpha(t) turns: the rate peaks there because the
+  # drive reverses, and falls at once after it) and sharp (S >= SNAPS = 10, five times a height
+  # that follows the drive). Where none does, the latest phase before the kink and its period.
+  SNAPS = 10
+  for (k = 1; k <= n[s]; k++) { KINK[k] = isnum(PH[s, k]) && abs(PH[s, k] - 0.5) < 1e-3; SNAP[k] = isnum(PH[s, k]) && !KINK[k] && (P[s, k] + 0 in SH) && SH[P[s, k] + 0] >= SNAPS }
   Tsp = "nan"; phl = 0; Tphl = "nan"; phf = 0
-  for (k = 1; k < n[s]; k++) if (isnum(PH[s, k]) && isnum(PH[s, k + 1]) && PH[s, k] >= 0.5 && PH[s, k + 1] < 0.5) {
+  for (k = 1; k < n[s]; k++) if (SNAP[k] && SNAP[k + 1] && PH[s, k] >= 0.5 && PH[s, k + 1] < 0.5) {
     w = (PH[s, k] - 0.5) / (PH[s, k] - PH[s, k + 1]); Tsp = exp(log(P[s, k]) + w * (log(P[s, k + 1]) - log(P[s, k]))) }
-  for (k = 1; k <= n[s]; k++) if (isnum(PH[s, k])) {
+  for (k = 1; k <= n[s]; k++) if (isnum(PH[s, k]) && !KINK[k]) {
     if (PH[s, k] > phl) { phl = PH[s, k]; Tphl = P[s, k] }
     if (isnum(DZLO[s, k]) && DZLO[s, k] <= 0.1 * DZHI[s, k] && PH[s, k] > phf) phf = PH[s, k] }
+  # the kink: the slowest period whose fastest rise sits at it, and the next slower one (before it)
+  Tk = "nan"; Tk2 = "nan"; for (k = 1; k <= n[s]; k++) if (KINK[k]) { Tk = P[s, k]; Tk2 = k < n[s] ? P[s, k + 1] : "nan" }
+  # where it stops snapping: S falls below SNAPS (log interpolation in T between the periods of the scan)
+  Tns = "nan"; smin = 1e300; smax = 0
+  for (k = 1; k <= n[s]; k++) if (P[s, k] + 0 in SH) { v = SH[P[s, k] + 0]; if (v < smin) smin = v; if (v > smax) smax = v }
+  for (k = n[s]; k > 1; k--) { a = P[s, k - 1] + 0; b = P[s, k] + 0
+    if ((a in SH) && (b in SH) && SH[b] >= SNAPS && SH[a] < SNAPS) { Tns = exp(log(a) + log(SNAPS / SH[a]) / log(SH[b] / SH[a]) * log(b / a)); break } }
   if (isnum(Tsp)) printf "period_star_periodic\t%.4g\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (its snap up crosses phase 1/2; log interpolation)\n", Tsp
-  printf "phase_snap_up_latest_periodic\t%.4g\tT_sw\tthe latest snap up of the periodic stroke over the scan (alpha_max at 1/2)%s\n", phl, isnum(Tsp) ? "" : ": no period of the scan makes it snap up at alpha_max, so it has no T*"
+  printf "period_star_periodic_exists\t%d\t1\t1 if the periodic stroke has a T* (a snap up, not the ramp's kink, crossing phase 1/2 over the scan), else 0: its fastest rise reaches phase 1/2 only as the kink of the ramp, where alpha(t) turns, and there it is no snap\n", isnum(Tsp)
+  printf "period_kink_periodic\t%s\teta R / k_out\tthe slowest period of the scan at which the periodic stroke'"'"'s fastest rise sits at the kink of the ramp (phase 1/2 to 1e-3: the rate peaks where the drive reverses and falls at once after it), and all faster ones do; the next slower period (%s) rises fastest before it\n", Tk, Tk2
+  printf "rise_sharpness_range_periodic\t%.3g .. %.3g\t1\tthe sharpness S = r_max T / (dz range) of the periodic stroke'"'"'s fastest rise over the scan (a height following the ramp: S = 2; a snap: S >> 2, from rest at slow periods above 100)\n", smin, smax
+  printf "period_no_snap_periodic\t%s\teta R / k_out\tthe period below which the periodic stroke no longer snaps: its fastest rise is not sharp (S below %d, log interpolation between the scan'"'"'s periods); faster, the dome deepens and shallows with the ramp and its lag, never flattening\n", isnum(Tns) ? sprintf("%.4g", Tns) : "nan", SNAPS
+  printf "phase_snap_up_latest_periodic\t%.4g\tT_sw\tthe latest fastest rise of the periodic stroke over the scan before the kink at 1/2 (alpha_max)%s\n", phl, isnum(Tsp) ? "" : ": no period of the scan makes it snap up at alpha_max, so it has no T*"
   printf "period_snap_up_latest_periodic\t%s\teta R / k_out\tthe period where it is found\n", Tphl
   printf "phase_snap_up_latest_periodic_flattening\t%.4g\tT_sw\tthe latest snap up of the periodic stroke where it flattens (period_never_flat and slower): it snaps up early, from the residue of the last dome\n", phf
   # the never-flat stroke at RATE_NF_T and its checks
@@ -308,5 +339,6 @@ END {
     printf "alpha_snap_up_sine\t%.10g\t1\talpha_snap_up with the sine profile, period %s\n", AU["sine", 1], P["sine", 1]
     printf "net_per_cycle_sine\t%.10g\tR\tits net per cycle\n", NET["sine", 1]
   }
-}' "$table" "$pub" ${RATE_STARS:-$d/fig-rate-star-rest.tsv} > "$res.tmp"
+}' "$table" "$pub" ${RATE_STARS:-$d/fig-rate-star-rest.tsv} "$sharp" > "$res.tmp"
+rm -f "$sharp"
 mv "$res.tmp" "$res"
