@@ -49,7 +49,7 @@ for r in "$@"; do
   N=$("$sd" results "$f" | awk -F'\t' '$1 == "cycles_integrated" {print $2}')
   "$sd" export "$f" swim | awk -v N="$N" -v T="$T" '!/^#/ && $1 >= N - 1 - 1e-12 && $1 <= N + 1e-12 {n++; t[n] = $2; z[n] = $5}
     END {lo = z[1]; hi = z[1]; b = 0; for (i = 2; i <= n; i++) {if (z[i] < lo) lo = z[i]; if (z[i] > hi) hi = z[i]; r = (z[i] - z[i - 1]) / (t[i] - t[i - 1]); if (r > b) b = r}
-      printf "sharp\t%s\t%.6g\n", T, hi > lo ? b * T / (hi - lo) : 0}'
+      printf "sharp\t%s\t%.6g\n", T, (hi > lo ? b * T / (hi - lo) : 0)}'
 done > "$sharp"
 acf=$(key "$f10" alpha_c_f); ac3=$(key "$f10" alpha_c3_f)
 ninst=$(key "$f10" dz_com_per_cycle_instability); nmax=$(key "$f10" dz_com_per_cycle_release_max)
@@ -294,7 +294,7 @@ END {
   for (k = n[s]; k > 1; k--) { a = P[s, k - 1] + 0; b = P[s, k] + 0
     if ((a in SH) && (b in SH) && SH[b] >= SNAPS && SH[a] < SNAPS) { Tns = exp(log(a) + log(SNAPS / SH[a]) / log(SH[b] / SH[a]) * log(b / a)); break } }
   if (isnum(Tsp)) printf "period_star_periodic\t%.4g\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (its snap up crosses phase 1/2; log interpolation)\n", Tsp
-  printf "period_star_periodic_exists\t%d\t1\t1 if the periodic stroke has a T* (a snap up, not the ramp's kink, crossing phase 1/2 over the scan), else 0: its fastest rise reaches phase 1/2 only as the kink of the ramp, where alpha(t) turns, and there it is no snap\n", isnum(Tsp)
+  printf "period_star_periodic_exists\t%d\t1\t1 if the periodic stroke has a T* (a snap up, not the kink of the ramp, crossing phase 1/2 over the scan), else 0: its fastest rise reaches phase 1/2 only as the kink of the ramp, where alpha(t) turns, and there it is no snap\n", isnum(Tsp)
   printf "period_kink_periodic\t%s\teta R / k_out\tthe slowest period of the scan at which the periodic stroke'"'"'s fastest rise sits at the kink of the ramp (phase 1/2 to 1e-3: the rate peaks where the drive reverses and falls at once after it), and all faster ones do; the next slower period (%s) rises fastest before it\n", Tk, Tk2
   printf "rise_sharpness_range_periodic\t%.3g .. %.3g\t1\tthe sharpness S = r_max T / (dz range) of the periodic stroke'"'"'s fastest rise over the scan (a height following the ramp: S = 2; a snap: S >> 2, from rest at slow periods above 100)\n", smin, smax
   printf "period_no_snap_periodic\t%s\teta R / k_out\tthe period below which the periodic stroke no longer snaps: its fastest rise is not sharp (S below %d, log interpolation between the scan'"'"'s periods); faster, the dome deepens and shallows with the ramp and its lag, never flattening\n", isnum(Tns) ? sprintf("%.4g", Tns) : "nan", SNAPS
