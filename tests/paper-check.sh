@@ -45,9 +45,13 @@ names=$(cat paper/reproduction.tex paper/sections/*.tex \
   | sed -E 's/\\ours\{(.*)\}/\1/; s/\\pub\{(.*)\}/pub\/\1/; s/\\cmprow\{(.*)\}/cmp\/\1\/ours/; s/\\hf\{(.*)\}\{(.*)\}/h5\/\1\/\2/; s/\\runinfo\{(.*)\}/h5\/\1\/version/' \
   | grep -v '#' | sort -u)
 defined=$(grep -o '^\\sdset{[^}]*}' "$res" | sed 's/^\\sdset{//; s/}$//' | sort -u)
-undef=$(comm -23 <(echo "$names") <(echo "$defined"))
+# a value the text names only under \ifcsname sd@NAME\endcsname (written by its results script
+# only where the run reaches it) may be undefined: the text has its other branch
+guarded=$(cat paper/reproduction.tex paper/sections/*.tex | grep -o -E '\\ifcsname sd@[^\\]*\\endcsname' \
+  | sed -E 's/\\ifcsname sd@(.*)\\endcsname/\1/' | sort -u)
+undef=$(comm -23 <(echo "$names") <(echo "$defined") | comm -23 - <(echo "$guarded"))
 n=$(echo "$names" | wc -l)
-[ -z "$undef" ] && ok "all $n values named in paper/ are defined in $res" || bad "named in paper/ but not in $res: $(echo $undef)"
+[ -z "$undef" ] && ok "all $n values named in paper/ are defined in $res, or named only under \\ifcsname" || bad "named in paper/ but not in $res: $(echo $undef)"
 nov=$(grep -c '^Overfull' "$log")
 [ "$nov" -eq 0 ] && ok "no overfull box in the report" || bad "$nov overfull boxes in $log: $(grep -m 3 '^Overfull' "$log" | tr '\n' ' ')"
 grep -q -E 'undefined|Undefined' "$log" && bad "undefined references in $log" || ok "no undefined reference or citation in $log"
