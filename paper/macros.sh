@@ -89,7 +89,8 @@ tabs=$tmp/tables.tsv
 cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/paper-check.sh points it at a faulty copy)
 sumfile=${SD_SUMMARY:-paper/summary.tsv}
 rows=$tmp/compare-rows.tsv
-awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v figs="$figs" -v data="$d" \
+verd=$tmp/verdict-rows.tsv
+awk -F'\t' -v tabs="$tabs" -v cmpfile="$cmpfile" -v sumfile="$sumfile" -v unitsfile="$units" -v rowsfile="$rows" -v verdfile="$verd" -v figs="$figs" -v data="$d" \
     -v qual="$q" -v convq=figures/fig-converge/quantities.tsv -v convfig="$([ -s figures/fig-converge/$q/fig-converge.pdf ] && echo 1 || echo 0)" '
 function floor_(x) { return (x == int(x)) ? x : (x < 0 ? int(x) - 1 : int(x)) }
 function abs_(x) { return x < 0 ? -x : x }
@@ -420,6 +421,13 @@ END {
     setd("d/fig5_genuine", V["fig-5/alpha_c_e"] - V["fig-5/alpha_c_e_flatten"] > V["fig-5/d_alpha"])
     setd("d/fig5_pseudo_band", V["fig-5/alpha_c2_e"] - V["fig-5/alpha_c_e"])
   }
+  # the features the paper describes for its swimming disk (the feature values of the summary): after the
+  # snap the dome "slowly continues to grow" (a growth phase: the dome-up phase moves the disk), and
+  # the flat state is released at its instability (at most one unstable mode when it snaps)
+  if ("fig-10/dz_phase_dome_up" in V) setd("d/fig10_growth", abs_(V["fig-10/dz_phase_dome_up"]) > 0)
+  if ("fig-10/dz_phase_dome_up_release_max" in V) setd("d/fig10_growth_release_max", abs_(V["fig-10/dz_phase_dome_up_release_max"]) > 0)
+  if ("fig-10/unstable_modes_at_release" in V) setd("d/fig10_at_instability", V["fig-10/unstable_modes_at_release"] <= 1)
+  if ("fig-10/unstable_modes_release_max" in V) setd("d/fig10_at_instability_release_max", V["fig-10/unstable_modes_release_max"] <= 1)
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
   # the pseudo-hysteresis band holds no sweep point when the sweep snaps at its first point above alpha_c,f
   if ("fig-8/pseudo_band_unstable_fraction" in V) put("d/fig8_pseudo_band", "a fraction $" fmt(V["fig-8/pseudo_band_unstable_fraction"]) "$ of the flat points is unstable (pseudo-hysteresis)")
@@ -645,27 +653,52 @@ END {
   close(cmpfile); close(rowsfile)
   put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail)
   put("cmp/outcomes", outs); put("cmp/inputs", ins); put("cmp/inputs_count", nin); put("cmp/inputs_ok", ninok)
-  # ---- the summary: each figure and claim of the paper, reproduced yes / partly / no ----
-  # (paper/summary.tsv: what, the outcome rows or derived 0/1 values that decide it, the cause)
-  sm = ""; nyes = 0; npart = 0; nno = 0
+  # ---- the summary: each figure and claim of the paper, reproduced yes / upper bound / partly / no ----
+  # (paper/summary.tsv: what, the outcome rows or derived 0/1 values that decide it, the features
+  # the paper describes for that reading, the place of the paper that makes the claim, the cause)
+  # The rule (printed in the report, \ours{verdict/rule}):
+  #   yes          every deciding row holds (the published value within its stated tolerance) and
+  #                the reading shows every feature the paper describes for it (the same mechanism)
+  #   upper bound  every deciding row holds, but the reading lacks a feature the paper describes
+  #                (e.g. the growth phase after the snap): not a reproduction
+  #   partly       some deciding rows hold;  no: none holds
+  # A deciding value !d/NAME holds when d/NAME is 0 (a claim of an absence). Every row
+  # names the place of the paper that makes its claim; a row without one is refused, not scored.
+  put("verdict/rule", "\\emph{yes}: every row that decides the claim holds (the published value within its stated tolerance) and our reading shows every feature the paper describes for it (the same mechanism); \\emph{upper bound}: the rows hold but the reading lacks a feature the paper describes (such as the growth phase after the snap), so it is not a reproduction; \\emph{partly}: some of the rows hold; \\emph{no}: none holds.  Each verdict scores a claim the paper makes, at the place of the paper it names; where the paper\047s claim is an absence (no genuine hysteresis of the free disk), the verdict scores that absence")
+  sm = ""; nyes = 0; npart = 0; nno = 0; nub = 0
+  printf "what\tclaim\tverdict\tdeciding_held\tdeciding\tfeatures_held\tfeatures\n" > verdfile
   while ((getline line < sumfile) > 0) {
     if (line ~ /^#/ || line ~ /^what\t/) continue
-    n = split(line, c, "\t"); if (n < 4) continue
+    n = split(line, c, "\t"); if (n < 6) { if (n > 1) { printf "paper/macros.sh: %s: a row with %d columns, not 6: %s\n", sumfile, n, c[1] > "/dev/stderr"; bad = 1 } continue }
+    if (c[4] == "" || c[4] == "-" || tolower(c[4]) ~ /^(none|not claimed)$/) {
+      printf "paper/macros.sh: %s: %s: names no claim of the paper (its place in the paper): not scored\n", sumfile, c[1] > "/dev/stderr"; bad = 1; continue
+    }
+    good = 0; tot = 0; fgood = 0; ftot = 0
     if (c[2] == "-") verdict = "illustration"
     else {
-      nk = split(c[2], KK, " "); good = 0; tot = 0
+      nk = split(c[2], KK, " ")
       for (i = 1; i <= nk; i++) {
-        if (KK[i] ~ /^d\//) { if (!(KK[i] in V)) { printf "paper/macros.sh: %s: no value %s\n", sumfile, KK[i] > "/dev/stderr"; bad = 1; continue }; tot++; if (V[KK[i]] + 0) good++ }
-        else if (KK[i] in OKR) { if (CLS[KK[i]] != "outcome") { printf "paper/macros.sh: %s: %s is not an outcome row\n", sumfile, KK[i] > "/dev/stderr"; bad = 1 }; tot++; if (OKR[KK[i]]) good++ }
-        else { printf "paper/macros.sh: %s: no comparison row %s\n", sumfile, KK[i] > "/dev/stderr"; bad = 1 }
+        neg = (KK[i] ~ /^!/); kk = neg ? substr(KK[i], 2) : KK[i]
+        if (kk ~ /^d\//) { if (!(kk in V)) { printf "paper/macros.sh: %s: no value %s\n", sumfile, kk > "/dev/stderr"; bad = 1; continue }; tot++; if ((V[kk] + 0 != 0) != neg) good++ }
+        else if (neg) { printf "paper/macros.sh: %s: %s: only a derived value d/NAME can be negated\n", sumfile, KK[i] > "/dev/stderr"; bad = 1 }
+        else if (kk in OKR) { if (CLS[kk] != "outcome") { printf "paper/macros.sh: %s: %s is not an outcome row\n", sumfile, kk > "/dev/stderr"; bad = 1 }; tot++; if (OKR[kk]) good++ }
+        else { printf "paper/macros.sh: %s: no comparison row %s\n", sumfile, kk > "/dev/stderr"; bad = 1 }
       }
-      verdict = (tot && good == tot) ? "yes" : (good ? "partly" : "no")
+      if (c[3] != "-" && c[3] != "") {
+        nf = split(c[3], FF, " ")
+        for (i = 1; i <= nf; i++) {
+          if (FF[i] !~ /^d\// || !(FF[i] in V)) { printf "paper/macros.sh: %s: no feature value %s\n", sumfile, FF[i] > "/dev/stderr"; bad = 1; continue }
+          ftot++; if (V[FF[i]] + 0) fgood++
+        }
+      }
+      verdict = (tot && good == tot) ? (fgood == ftot ? "yes" : "upper bound") : (good ? "partly" : "no")
     }
-    if (verdict == "yes") nyes++; else if (verdict == "partly") npart++; else if (verdict == "no") nno++
-    sm = sm c[1] " & " (verdict == "no" ? "\\textbf{no}" : verdict) " & " (verdict == "yes" || verdict == "illustration" ? "--" : c[3]) " & \\ref{" c[4] "} \\\\ "
+    if (verdict == "yes") nyes++; else if (verdict == "upper bound") nub++; else if (verdict == "partly") npart++; else if (verdict == "no") nno++
+    printf "%s\t%s\t%s\t%d\t%d\t%d\t%d\n", c[1], c[4], verdict, good, tot, fgood, ftot > verdfile
+    sm = sm c[1] " & " (verdict == "no" ? "\\textbf{no}" : verdict) " & " (verdict == "yes" || verdict == "illustration" ? "--" : c[5]) " & " c[4] " & \\ref{" c[6] "} \\\\ "
   }
-  close(sumfile)
-  put("tab/summary", sm); put("sum/yes", nyes); put("sum/partly", npart); put("sum/no", nno)
+  close(sumfile); close(verdfile)
+  put("tab/summary", sm); put("sum/yes", nyes); put("sum/upper", nub); put("sum/partly", npart); put("sum/no", nno)
   # ---- tables ----
   while ((getline line < tabs) > 0) { n = split(line, c, "\t"); table(c[1], c[2], c[3], n >= 4 && c[4] == "long") }
   # every run: file, code version, quality, threads, wall time, date
@@ -700,6 +733,8 @@ END {
 }' "$vals" > "$tmp/out.tex"
 rowsout=${SD_ROWS_OUT:-paper/$q/compare-rows.tsv}
 cp "$rows" "$rowsout.tmp" && mv "$rowsout.tmp" "$rowsout"
+verdout=${SD_VERDICTS_OUT:-paper/$q/verdict-rows.tsv}
+cp "$verd" "$verdout.tmp" && mv "$verdout.tmp" "$verdout"
 {
   echo "% generated by paper/macros.sh $q \"$figs\" -- do not edit"
   echo "\\def\\sdquality{$q}"
