@@ -6,7 +6,8 @@
 # then what a referee reads (figure numbers, raw text, repository paths and doubled words in the
 # prose, zeros that are no rounding residue, values printed as nan, paths outside the project, make
 # variables in figures, figure fonts below 7 pt as printed, tables whose parts do not add up to their
-# total, conclusions a holding row contradicts, comparison rows of unlike sides), each check with a
+# total, conclusions a holding row contradicts, comparison rows of unlike sides, verdicts that score
+# no claim of the paper or say yes without a feature the paper describes), each check with a
 # fixture it must catch.
 # Prints one "ok"/"FAIL" line per check and last "paper checks: N passed, N failed".
 set -uo pipefail
@@ -372,12 +373,49 @@ printf 'key\tclass\tours\tou\tob\tpub\tpu\tpb\tconv\tsec\tok\nfig10_dzcycle_max\
   printf 'no_conv\tfig-11/prefactor_c\tfig11_prefactor_c\trel\t0.25\toutcome\tsec:fig11\t-\t-\t-\tfig 11\n'
 } > "$tmp/cmp.tsv"
 printf "what\tdecided by\tcause\tsection\n" > "$tmp/sum.tsv"
-if SD_COMPARE="$tmp/cmp.tsv" SD_SUMMARY="$tmp/sum.tsv" SD_ROWS_OUT="$tmp/rows.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
+if SD_COMPARE="$tmp/cmp.tsv" SD_SUMMARY="$tmp/sum.tsv" SD_ROWS_OUT="$tmp/rows.tsv" SD_VERDICTS_OUT="$tmp/verd0.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/m.err"; then
   rb=$(rowbad "$tmp/rows.tsv")
   echo "$rb" | grep -q '^old_dz_all: per cycle against total' && echo "$rb" | grep -q '^old_units: unit R against 1' \
     && echo "$rb" | grep -q '^no_conv: an outcome without a convergence' \
     && ok "a per-cycle/total mix, a unit mismatch and a missing convergence statement are caught (fixture rows)" \
     || bad "the comparison-row check missed a fixture row: $rb"
 else bad "paper/macros.sh failed on the fixture compare table: $(cat "$tmp/m.err")"; fi
+
+# the verdicts of the summary: each scores a claim the paper makes (names its place in the paper),
+# and "yes" only for a reading that shows every feature the paper describes for it (the rule of
+# paper/macros.sh, printed in the report)
+verdictbad() {  # VERDICTS.tsv: prints each faulty verdict row
+  awk -F'\t' 'NR > 1 {
+    if ($3 != "illustration" && ($2 == "" || $2 == "-" || tolower($2) ~ /^(none|not claimed)$/)) printf "%s: a verdict that names no claim of the paper\n", $1
+    if ($3 == "yes" && $6 < $7) printf "%s: yes without a feature the paper describes (%d of %d)\n", $1, $6, $7
+  }' "$1"
+}
+verd=paper/draft/verdict-rows.tsv
+if [ -s "$verd" ]; then
+  vb=$(verdictbad "$verd")
+  [ -z "$vb" ] && ok "all $(($(wc -l < "$verd") - 1)) verdicts name the paper's claim they score; none is yes without a feature the paper describes" \
+    || bad "verdicts: $vb"
+else bad "$verd missing"; fi
+{ printf 'what\tclaim\tverdict\tdeciding_held\tdeciding\tfeatures_held\tfeatures\n'
+  printf 'Fig. 5: genuine hysteresis of the free disk\tnone\tno\t0\t1\t0\t0\n'
+  printf 'Fig. 10: released at alpha_max\tSec. 4.3, fig. 10\tyes\t1\t1\t0\t2\n'
+} > "$tmp/verd.tsv"
+[ "$(verdictbad "$tmp/verd.tsv" | wc -l)" -eq 2 ] \
+  && ok "a claim the paper does not make scored no, and a reading without the paper's growth phase scored yes, are caught (fixture rows)" \
+  || bad "the verdict check got the fixture wrong: $(verdictbad "$tmp/verd.tsv")"
+# the same two through paper/macros.sh: a summary row that names no claim of the paper is refused;
+# a holding row whose reading lacks the growth phase is scored upper bound, not yes
+hs=$(printf 'what\tdecided by\tfeatures\tclaim\tcause\tsection')
+printf '%s\nFig. 5: genuine hysteresis of the free disk\td/fig5_genuine\t-\t-\tx\tsec:fig5\n' "$hs" > "$tmp/sumc.tsv"
+if SD_SUMMARY="$tmp/sumc.tsv" SD_ROWS_OUT="$tmp/rowsc.tsv" SD_VERDICTS_OUT="$tmp/verdc.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/mc.err"; then
+  bad "paper/macros.sh scores a summary row that names no claim of the paper (fixture)"
+else grep -q 'names no claim of the paper' "$tmp/mc.err" && ok "paper/macros.sh refuses a summary row that names no claim of the paper (fixture)" \
+  || bad "paper/macros.sh failed on the claim fixture for another reason: $(head -c 300 "$tmp/mc.err")"; fi
+printf '%s\nFig. 10: released at alpha_max\tfig10_perm\td/fig10_growth_release_max\tSec. 4.3, fig. 10\tx\tsec:fig10\n' "$hs" > "$tmp/sumg.tsv"
+if SD_SUMMARY="$tmp/sumg.tsv" SD_ROWS_OUT="$tmp/rowsg.tsv" SD_VERDICTS_OUT="$tmp/verdg.tsv" bash paper/macros.sh draft "$figs" > /dev/null 2> "$tmp/mg.err"; then
+  vg=$(awk -F'\t' 'NR == 2 {print $3 " (rows " $4 " of " $5 ", features " $6 " of " $7 ")"}' "$tmp/verdg.tsv")
+  case "$vg" in "upper bound (rows 1 of 1, features 0 of 1)") ok "a holding reading without the paper's growth phase is scored upper bound, not yes (fixture)";;
+    *) bad "the verdict rule scored a reading without the growth phase: ${vg:-nothing}";; esac
+else bad "paper/macros.sh failed on the growth-phase fixture: $(head -c 300 "$tmp/mg.err")"; fi
 rm -rf "$tmp"
 finish
