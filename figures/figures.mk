@@ -300,14 +300,20 @@ fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/f
 # the band (swim.integrator = "kramers") at QUALITY's mesh; releases over the saddle at fractions
 # THERMAL_REL_F of the band below alpha_c,f (two cycles, as fig-10-cycles2.h5, the fraction-0 end);
 # the first-passage check at the draft mesh whatever QUALITY: THERMAL_N Brownian trajectories per set
-# (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4: longer steps; w1 w2 w3: swelling
-# sweeps under the hydrogel disk's noise), each set one ensemble run of figures/fig-thermal/ensemble.sh
-# (fluid.trajectories = THERMAL_N: one set-up, the trajectories on the run's threads, each with its own
-# seed), data/thermal/mfpt-SET-nN.h5.
+# (h2 h4 h6: barrier / k_BT = 2, 4, 6; f4: free-draining; s4, t4: longer steps), each set one ensemble
+# run of figures/fig-thermal/ensemble.sh (fluid.trajectories = THERMAL_N: one set-up, the trajectories
+# on the run's threads, each with its own seed), data/thermal/mfpt-SET-nN.h5. The swelling sweeps under
+# the hydrogel disk's noise and ramp (w1 w2 w3, each trajectory carried on through its cycle) at the
+# mesh SWEEP_NB, with the kramers run of that mesh beside them (the rates they are compared with):
+# $(DATA)/fig-thermal-sweep-SET-nN.h5, N = SWEEP_N (w3, the slower ramp, SWEEP_N3).
 THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
+SWEEP_NB := $(if $(filter paper,$(QUALITY)),40,24)
+SWEEP_N := $(if $(filter paper,$(QUALITY)),100,20)
+SWEEP_N3 := $(if $(filter paper,$(QUALITY)),40,20)
+SWEEP_RUNS := $(DATA)/fig-thermal-sweep-w1-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w2-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w3-n$(SWEEP_N3).h5
 # (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
 THERMAL_DIR := data/thermal
-THERMAL_SETS := h2 h4 h6 f4 s4 t4 w1 w2 w3
+THERMAL_SETS := h2 h4 h6 f4 s4 t4
 THERMAL_REL_F := 0.02 0.1 0.25 0.5 0.75 0.95
 THERMAL_MFPT := $(foreach s,$(THERMAL_SETS),$(THERMAL_DIR)/mfpt-$(s)-n$(THERMAL_N).h5)
 KL_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --set swim.permeability=false --set swim.integrator=kramers
@@ -321,14 +327,20 @@ $(THERMAL_DIR)/kl-small-at.h5: $(THERMAL_DIR)/kl-small.h5
 	$(KL_RUN) --quality draft --set fluid.alpha=$$(./bin/snapdisk results $< | awk -F'\t' '$$1 == "alpha_prefactor_max" {print $$2}')
 $(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/ensemble.sh
 	$(LAUNCH) bash figures/fig-thermal/ensemble.sh $* $< $@
+$(DATA)/fig-thermal-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB)
+$(DATA)/fig-thermal-sweep-%.h5: $(DATA)/fig-thermal-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh $* $< $@ $(QUALITY) $(SWEEP_NB)
 # the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
 	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
 THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
 $(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
+    $(DATA)/fig-thermal-kramers-sweep.h5 $(SWEEP_RUNS) \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
-	bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
+	SWEEP_FILES='$(SWEEP_RUNS)' bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
 figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)
 	@mkdir -p figures/fig-thermal/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp

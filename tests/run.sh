@@ -32,6 +32,7 @@ add tests/regress/selfcontained-check.sh
 add tests/regress/layering-check.sh
 add tests/regress/build-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
+[ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/regress/sweep-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"
 exit "$rc"

@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
-# One set of fig-thermal's first-passage check as one ensemble run (fluid.trajectories = N): fig 10's
-# disk at the draft mesh, Brownian dynamics at the alpha of the largest Kramers-Langer prefactor (the
-# kramers run KL_AT was made there), each trajectory from the flat state until it has passed the
-# saddle (fluid.escape = "saddle"), the N trajectories on the run's threads.
-# Usage: ensemble.sh SET-nN KL_AT OUT.h5, SET one of
+# One set of fig-thermal's Brownian runs as one ensemble run (fluid.trajectories = N: one set-up, the
+# N trajectories on the run's threads, trajectory k seeded relax.seed + k with relax.seed the set's base,
+# each set its own range of seeds, 1000 apart).
+# Usage: ensemble.sh SET-nN KL OUT.h5 [QUALITY N_B]
+#   the first-passage sets, fig 10's disk at the draft mesh, at the alpha of the largest Kramers-Langer
+#   prefactor (the kramers run KL was made there), each trajectory from the flat state until it has
+#   passed the saddle (fluid.escape = "saddle"):
 #   h2 h4 h6   hydrodynamic mobility, k_BT = barrier / 2, 4, 6, step mu_u dt = 0.005
 #   f4         free-draining mobility, k_BT = barrier / 4, the same step
 #   s4 t4      hydrodynamic, barrier / 4, mu_u dt = 0.02 and 0.08 (the step's bias)
-#   w1 w2 w3   a swelling sweep under noise instead (fluid.alpha_rate): the hydrogel disk's k_BT and
-#              ramp rate (data/published.tsv) at Y = 10 kPa and 1/f_sw = 0.2 s, at 100 kPa and
-#              0.2 s, at 10 kPa and 2 s; from alpha_c3,f - band / 2 (for at most ten bands) until the height passes half the
-#              dome's at alpha_c,f (result alpha_escape), step 2 eta R / k_out (mu_u dt ~ 0.003)
-# Trajectory k (1..N) has the seed relax.seed + k with relax.seed the set's base (src/tasks/task_swim_bd.c);
-# each set has its own range of seeds (1000 apart).
+#   the swelling sweeps under noise (fluid.alpha_rate), fig 10's disk at QUALITY and mesh N_B (KL the
+#   kramers run of that mesh: its band and the dome's height at alpha_c,f), the hydrogel disk's k_BT and
+#   ramp rate (data/published.tsv):
+#   w1 w2 w3   Y = 10 kPa and 1/f_sw = 0.2 s, 100 kPa and 0.2 s, 10 kPa and 2 s; from alpha_c,f - 1.5
+#              bands (half a band below the fold, where the flat state alone exists) for at most ten
+#              bands. The snap is counted at one event, the crossing of the saddle at the current alpha
+#              (fluid.escape = "saddle": halfway from the saddle on to the dome; past alpha_c,f, where
+#              there is no saddle, the height passing half the dome's at alpha_c,f, fluid.escape_dz), and
+#              the height event is recorded beside it (alpha_height). Each snapped state is carried on
+#              without noise through the rest of its cycle (fluid.carry: the dome phase and the snap
+#              down, whose barriers are 1e4 k_BT and more): every trajectory has its own net per cycle.
+#              The divergence of the mobility is computed once at the start (fluid.drift_hold). The step:
+#              2 eta R / k_out at w1's ramp rate (mu_u dt ~ 0.003), and at the other rates the same alpha
+#              per step (2 eta R / k_out times w1's rate over the set's).
 set -euo pipefail
 tag=$1 kl=$2 out=$3
 set_=${tag%-n*} N=${tag##*-n}
@@ -20,19 +30,21 @@ set_=${tag%-n*} N=${tag##*-n}
 case $set_ in
   w1|w2|w3)
     case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;; esac
-    # the band and the dome's height at alpha_c,f from the draft mesh's kramers run beside KL_AT
-    band=${kl%-at.h5}.h5
+    q=${4:?ensemble.sh: a sweep set needs QUALITY and N_B} nb=${5:?ensemble.sh: a sweep set needs QUALITY and N_B}
+    band=$kl
     read -r acf B dzd < <(./bin/snapdisk export "$band" kramers | awk -v r="$(./bin/snapdisk results "$band" | awk -F'\t' '$1 == "alpha_c_f" || $1 == "band_width" {printf "%s ", $2}')" \
       'BEGIN {split(r, v, " ")} !/^#/ {dz = $15} END {print v[1], v[2], dz}')
     amax=$(h5dump -m %.17g -a /swim.alpha_max "$band" | awk '/\(0\)/ {print $2; exit}')
-    read -r kT rate dur a0 < <(awk -F'\t' -v Yk="hydrogel_Y3D_$Y" -v T=$T -v acf="$acf" -v B="$B" -v amax="$amax" '!/^#/ {pv[$1] = $2}
+    read -r kT rate dur a0 dt < <(awk -F'\t' -v Yk="hydrogel_Y3D_$Y" -v T=$T -v acf="$acf" -v B="$B" -v amax="$amax" '!/^#/ {pv[$1] = $2}
       END {R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; ko = sqrt(3) / 2 * pv[Yk] * h
            u = pv["water_eta"] * R / ko; rate = 2 * (amax - 1) / (T / u); a0 = acf - 1.5 * B
-           printf "%.12g %.12g %.12g %.12f\n", 1.380649e-23 * pv["water_T"] / (ko * R * R), rate, 10 * B / rate, a0}' data/published.tsv)
-    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality draft --quiet --set fluid.trajectories="$N" \
+           k1 = sqrt(3) / 2 * pv["hydrogel_Y3D_low"] * h; r1 = 2 * (amax - 1) / (0.2 / (pv["water_eta"] * R / k1))
+           printf "%.12g %.12g %.12g %.12f %.12g\n", 1.380649e-23 * pv["water_T"] / (ko * R * R), rate, 10 * B / rate, a0, 2 * r1 / rate}' data/published.tsv)
+    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality "$q" --set mesh.n_B="$nb" --quiet --set fluid.trajectories="$N" \
       --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
-      --set fluid.kT="$kT" --set fluid.dt=2 --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
-      --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 ;;
+      --set fluid.kT="$kT" --set fluid.dt="$dt" --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
+      --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 \
+      --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true ;;
 esac
 case $set_ in
   h2) mob=hydrodynamic n=2 c=0.005 s0=0 ;;

@@ -1,9 +1,11 @@
 # fig-thermal (not in the paper): fig 10's disk in a thermal fluid, the hydrogel disk of the report.
 # (a) the two barriers (out of the flat state, out of the dome) in k_BT against the position in the
 #     band (left axis), and the two Kramers-Langer rates in 1/s (right axis), for Y = 10 and 100 kPa;
-# (b) the snap points' densities at the paper's swelling period (ramp), up and down, from the rates,
-#     and the snap points of the Brownian sweeps at the draft mesh (histograms);
-# (c) the net per cycle at the thermal snap point against the swelling period, with its spread, beside
+# (b) at the mesh of the Brownian sweeps (sweep_n_B): the density of the saddle crossing at the paper's
+#     swelling period (ramp) from the rates of that mesh, and the sweeps' snap points (histograms);
+# (c) the net per cycle at the thermal snap point against the swelling period, with its spread (the
+#     rates at QUALITY's mesh), the Brownian sweeps carried on through their cycles (mean and standard
+#     error, the sweeps' mesh), beside
 #     the continuation readings (released at alpha_c,f, at alpha_max), the noiseless finite-rate disk
 #     (fig-rate) and the paper's fig 10.
 # Inputs: data/fig-thermal-{rates,dist,snap,results}.tsv.
@@ -23,6 +25,12 @@ tpaper = 0.2
 drms = real(getr('diffusion_rms_per_cycle'))   # at the period tpaper; it grows as the period's square root
 set print $RONLY
 print sprintf("%g\t%g\t%g", tpaper, abs(nr10), abs(nr100))
+unset print
+# the Brownian sweeps carried on through their cycles: period, |mean net|, its standard error, the sign
+set print $SWEEPNET
+print sprintf("%g\t%g\t%g\t%g", tpaper, abs(real(getr('net_per_cycle_noise_rate_Y10kPa'))), real(getr('net_per_cycle_noise_rate_Y10kPa_err')), 10)
+print sprintf("%g\t%g\t%g\t%g", tpaper, abs(real(getr('net_per_cycle_noise_rate_Y100kPa'))), real(getr('net_per_cycle_noise_rate_Y100kPa_err')), 100)
+print sprintf("%g\t%g\t%g\t%g", 10 * tpaper, abs(real(getr('net_per_cycle_noise_rate_Y10kPa_T2s'))), real(getr('net_per_cycle_noise_rate_Y10kPa_T2s_err')), 10)
 unset print
 do for [ti = 1:2] {
   cmd = term_cmd(ti, 17, 20); eval cmd
@@ -60,25 +68,26 @@ do for [ti = 1:2] {
   set yrange [0:*]
   set offsets 0, 0, graph 0.5, 0   # room above the densities for the label
   set ylabel 'density of the snap point × band' font ''.fnt(8)
-  set xlabel "(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})\n(> 1: past α_{c,f})" font ''.fnt(8)
+  set xlabel "(α − α_{c3,f}) / (α_{c,f} − α_{c3,f}) at the sweeps' mesh\n(> 1: past α_{c,f})" font ''.fnt(8)
   set xtics 0.5
   set key at screen 0.89, screen 0.33 right top vertical maxcols 1 font ''.fnt(7) samplen 2 nobox title '(b)' left
   set title sprintf('(b) snap points at 1/f_{sw} = %g s', tpaper) font ''.fnt(8)
-  set label 3 sprintf("not snapped by α_{c,f} (rates):\n%.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f", real(getr('no_thermal_snap_up_Y10kPa')), real(getr('no_thermal_snap_up_Y100kPa')), \
-      real(getr('sweep_fraction_minus_z_Y10kPa_T02s')), real(getr('sweep_fraction_minus_z_Y100kPa_T02s'))) at graph 0.03, graph 0.95 left font ''.fnt(7)
-  # the Brownian sweeps (draft mesh) as histograms of their snap points' band positions, bins of 0.05
+  nbs = real(getr('sweep_n_B'))
+  set label 3 sprintf("n_B = %d (the sweeps' mesh)\nnot crossed by α_{c,f} (rates):\n%.2f at 10 kPa, %.2f at 100 kPa\nsweeps to −z: %.2f, %.2f\nlog-rank p: %.2g, %.2g", nbs, \
+      1 - real(getr('sweep_langer_probability_before_alpha_c_f_Y10kPa')), 1 - real(getr('sweep_langer_probability_before_alpha_c_f_Y100kPa')), \
+      real(getr('sweep_fraction_minus_z_Y10kPa')), real(getr('sweep_fraction_minus_z_Y100kPa')), \
+      real(getr('sweep_vs_rate_p_value_Y10kPa')), real(getr('sweep_vs_rate_p_value_Y100kPa'))) at graph 0.03, graph 0.95 left font ''.fnt(7)
+  # the Brownian sweeps as histograms of their snap points' band positions (to +z), bins of 0.05
   bw = 0.05
   bin(x) = bw * (floor(x / bw) + 0.5)
-  swc(s) = (strcol(1) eq s && $3 > 0) ? 1.0 / (nsw * bw) : NaN
-  nsw = real(getr('mfpt_trajectories'))
+  swc(s, n) = (strcol(1) eq s && $3 > 0) ? 1.0 / (n * bw) : NaN
+  n1 = real(system(sprintf("awk -F'\t' '$1 == \"w1\"' %s | wc -l", sw))); n2 = real(system(sprintf("awk -F'\t' '$1 == \"w2\"' %s | wc -l", sw)))
   set style fill transparent solid 0.25 noborder
   set xrange [0:*]
-  plot sw u (bin($4)):(swc('w1')) smooth frequency w boxes lc rgb c_sky t 'Brownian sweeps, up, 10 kPa (n_B = 24)', \
-       sw u (bin($4)):(swc('w2')) smooth frequency w boxes lc rgb c_green t '… 100 kPa', \
-       di u (($1 - ac3) / B):($3 * B) w l lw 2 lc rgb c_blue t 'up, 10 kPa (rates)', \
-       di u (($1 - ac3) / B):($5 * B) w l dt 2 lw 2 lc rgb c_blue t 'up, 100 kPa', \
-       di u (($1 - ac3) / B):($4 * B) w l lw 2 lc rgb c_red t 'down, 10 kPa', \
-       di u (($1 - ac3) / B):($6 * B) w l dt 2 lw 2 lc rgb c_red t 'down, 100 kPa'
+  plot sw u (bin($4)):(swc('w1', n1)) smooth frequency w boxes lc rgb c_sky t 'Brownian sweeps, up, 10 kPa', \
+       sw u (bin($4)):(swc('w2', n2)) smooth frequency w boxes lc rgb c_green t '… 100 kPa', \
+       di u 8:9 w l lw 2 lc rgb c_blue t 'saddle crossing, 10 kPa (rates)', \
+       di u 8:10 w l dt 2 lw 2 lc rgb c_blue t '… 100 kPa'
   unset label 3
   set offsets 0, 0, 0, 0
   # (c)
@@ -94,6 +103,8 @@ do for [ti = 1:2] {
   set arrow 1 from tpaper, graph 0 to tpaper, graph 1 nohead dt 4 lc rgb c_brown
   plot sn u ($2 == 1e4 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 7 ps 0.8 * psc lc rgb c_blue t 'thermal, 10 kPa', \
        sn u ($2 == 1e5 ? $1 : NaN):(abs($10)):(abs($11)) w yerrorlines pt 5 ps 0.8 * psc lc rgb c_green t 'thermal, 100 kPa', \
+       $SWEEPNET u ($4 == 10 ? $1 : NaN):2:3 w yerrorbars pt 9 ps 1.4 * psc lc rgb c_blue t sprintf('noise and rate (sweeps, n_B = %d), 10 kPa', nbs), \
+       $SWEEPNET u ($4 == 100 ? $1 : NaN):2:3 w yerrorbars pt 11 ps 1.4 * psc lc rgb c_green t '… 100 kPa', \
        $RONLY u 1:2 w p pt 6 ps 1.2 * psc lc rgb c_blue t 'finite rate, no noise, 10 kPa', \
        $RONLY u 1:3 w p pt 4 ps 1.2 * psc lc rgb c_green t '… 100 kPa', \
        abs(ninst) w l dt 2 lc rgb c_black t 'released at α_{c,f}', \

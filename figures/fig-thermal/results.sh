@@ -3,7 +3,9 @@
 # Usage: results.sh DATA_DIR THERMAL_DIR N RATES DIST SNAP MFPT RELEASE SWEEPS RESULTS F...
 #   DATA_DIR/fig-thermal-kramers.h5   the Kramers-Langer rates across the band (QUALITY's mesh)
 #   THERMAL_DIR/kl-small.h5, kl-small-at.h5   the same at the draft mesh, and at the alpha of its largest prefactor
-#   THERMAL_DIR/mfpt-SET-nN.h5        the first-passage trajectories and sweeps there, each set one ensemble run of N (ensemble.sh)
+#   THERMAL_DIR/mfpt-SET-nN.h5        the first-passage trajectories there, each set one ensemble run of N (ensemble.sh)
+#   DATA_DIR/fig-thermal-kramers-sweep.h5   the rates at the sweeps' mesh
+#   $SWEEP_FILES                      the swelling sweeps under noise w1 w2 w3 at that mesh (ensemble.sh), in that order
 #   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
 #   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
@@ -24,10 +26,14 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$sd" export "$kl" kramers > "$tmp/kramers.dat"
-"$sd" export "$td/kl-small.h5" kramers > "$tmp/small.dat"
+ksw=$d/fig-thermal-kramers-sweep.h5
+read -r -a swf <<< "${SWEEP_FILES:?results.sh: SWEEP_FILES (the sweeps w1 w2 w3) is not set}"
+[ ${#swf[@]} = 3 ] || { echo "figures/fig-thermal/results.sh: SWEEP_FILES names ${#swf[@]} files, not 3 (w1 w2 w3)" >&2; exit 1; }
+for f in "$ksw" "${swf[@]}"; do [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }; done
+"$sd" export "$ksw" kramers > "$tmp/small.dat"
 "$sd" results "$kl" > "$tmp/kl.res"
 "$sd" results "$klat" > "$tmp/klat.res"
-"$sd" results "$td/kl-small.h5" > "$tmp/kls.res"
+"$sd" results "$ksw" > "$tmp/kls.res"
 amax=$(h5dump -m %.17g -a /swim.alpha_max "$kl" | awk '/\(0\)/ {print $2; exit}')
 aat=$(h5dump -m %.17g -a /fluid.alpha "$klat" | awk '/\(0\)/ {print $2; exit}')
 # root attributes of a run (the scene keys it used), every digit, on one line in the order asked
@@ -45,17 +51,21 @@ for s in h2 h4 h6 f4 s4 t4; do
       if (v["not_escaped"] != 0 || v["escaped"] != N) {print "figures/fig-thermal/results.sh: " v["not_escaped"] " trajectories of " f " did not escape" > "/dev/stderr"; exit 1}
       printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, v["first_passage_time_mean"], v["first_passage_time_se"], v["escaped"], v["langer_rate"], v["barrier_over_kT"], A[1], A[2]}'
 done > "$tmp/fpt.tsv"
-# the sweeps under noise: set, alpha_escape and z_mean_escape of each trajectory (as the results print
-# them: ten digits), and the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate)
-for s in w1 w2 w3; do
-  f=$td/mfpt-$s-n$N.h5
-  at=$(attrs "$f" fluid.kT fluid.alpha_rate fluid.trajectories)
-  paste <(column "$f" /trajectories/escaped) <(column "$f" /trajectories/alpha_escape) <(column "$f" /trajectories/z_mean_escape) |
-    awk -F'\t' -v s=$s -v f="$f" -v N="$N" -v at="$at" 'BEGIN {split(at, A, "\t")}
+# the sweeps under noise: per trajectory the set, alpha at the escape (the saddle crossing; past
+# alpha_c,f the height), the side (z_mean_escape), the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate),
+# the carried net per cycle and alpha at the height event (every digit)
+for q in 0 1 2; do
+  s=w$((q + 1)) f=${swf[$q]}
+  at=$(attrs "$f" fluid.kT fluid.alpha_rate fluid.trajectories fluid.carry fluid.escape)
+  paste <(column "$f" /trajectories/escaped) <(column "$f" /trajectories/alpha_escape) <(column "$f" /trajectories/z_mean_escape) \
+        <(column "$f" /trajectories/net_per_cycle) <(column "$f" /trajectories/alpha_height) |
+    awk -F'\t' -v s=$s -v f="$f" -v at="$at" 'BEGIN {split(at, A, "\t")
+        if (A[4] != "true" && A[4] != 1 || A[5] != "saddle") {print "figures/fig-thermal/results.sh: " f " is not a carried sweep counted at the saddle (fluid.carry " A[4] ", fluid.escape " A[5] ")" > "/dev/stderr"; exit 1}}
       {n++; if ($1 != 1) {print "figures/fig-thermal/results.sh: the sweep " n " of " f " did not snap" > "/dev/stderr"; exit 1}
-       printf "%s\t%.10g\t%.10g\t%s\t%s\n", s, $2, $3, A[1], A[2]}
-      END {if (n != N || A[3] != N) {print "figures/fig-thermal/results.sh: " f " holds " n " sweeps, not " N > "/dev/stderr"; exit 1}}'
+       printf "%s\t%.17g\t%.17g\t%s\t%s\t%.17g\t%.17g\n", s, $2, $3, A[1], A[2], $4, $5}
+      END {if (n != A[3]) {print "figures/fig-thermal/results.sh: " f " holds " n " sweeps, not " A[3] > "/dev/stderr"; exit 1}}'
 done > "$tmp/sweep.tsv"
+nsw=$(attrs "$ksw" mesh.n_B)
 nbs=$(attrs "$klat" mesh.n_B)
 # the releases over the saddle: fraction, alpha, net per cycle, climb
 {
@@ -67,7 +77,7 @@ nbs=$(attrs "$klat" mesh.n_B)
       -v B="$(awk -F'\t' '$1 == "band_width" {print $2}' "$tmp/kl.res")" '{v[$1] = $2} END {printf "%.6g\t%s\t%s\t%s\n", (acf - ra) / B, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
   done
 } > "$tmp/rel.tsv"
-awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v nbs="$nbs" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
+awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v nbs="$nbs" -v nsw="$nsw" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
 function g(x, fmt) {return isnum(x) ? sprintf(fmt, x) : "nan"}
 FILENAME ~ /(kramers|small)\.dat$/ {
@@ -80,7 +90,8 @@ FILENAME ~ /(kramers|small)\.dat$/ {
 FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
 FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
 FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
-FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; NA[$1]++; if ($3 > 0) { NW[$1]++; W[$1, NW[$1]] = $2 } else NM[$1]++; next }
+FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; SWN[NS_] = $6; SWH[NS_] = $7
+  NA[$1]++; if ($3 < 0) NM[$1]++; next }
 FILENAME ~ /fpt\.tsv$/ { s = $1; MF[s] = $2; MS[s] = $3; NS[s] = $4; RATE[s] = $5; NKT[s] = $6; MOB[s] = $7; DT[s] = $8; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
@@ -105,6 +116,23 @@ function small_cdf(ad, eu, u,   M, i, a0, a1, am, H, k) {
   }
   return 1 - exp(-H)
 }
+# at the mesh of the sweeps: the cumulative hazard of crossing the saddle along the ramp (rate ad, energy unit
+# / k_BT eu) at alpha a, integrated from the fold (below it there is no saddle) up to a <= alpha_c,f,
+# by the harmonic rates; split at a3 (where the barrier falls to 3 k_BT) into HLO (below a3) and HHI
+function cumh(ad, eu, a, a3,   M, i, a0, a1, am, H, k) {
+  M = 2000; H = 0; HHI = 0
+  if (a > scf) a = scf
+  for (i = 0; i < M && sa3 + (a - sa3) * i / M < a; i++) {
+    a0 = sa3 + (a - sa3) * i / M; a1 = sa3 + (a - sa3) * (i + 1) / M; am = 0.5 * (a0 + a1)
+    k = exp(lin(SA, SPF, ns, am) - lin(SA, SBF, ns, am) * eu)
+    H += k / ad * (a1 - a0); if (am < a3) HHI += k / ad * (a1 - a0)
+  }
+  HLO = H - HHI
+  return H
+}
+# the two-sided p-value of a standard normal deviate z (erfc by Abramowitz and Stegun 7.1.26, |error| < 1.5e-7)
+function pnorm2(z,   x, t) { x = (z < 0 ? -z : z) / sqrt(2); t = 1 / (1 + 0.3275911 * x)
+  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) * exp(-x * x) }
 # the net per cycle released at alpha a, by linear interpolation in the release fraction
 function netat(a,   f, i) {
   f = (acf - a) / B
@@ -161,7 +189,7 @@ END {
     printf "%s\t%g\t%.8f\t%.3g\t%.3g\t%.8f\t%.3g\t%.3g\t%.6g\t%.6g\t%.3g\n", PER[q], Y[j], MU, SU, XU, MD, SD, XD, MU - MD, NETM, NETS > snapf
   }
   # at the paper period: the densities, and the keys
-  printf "# alpha\tband_fraction_from_alpha_c_f\tdensity_up_Y10kPa\tdensity_down_Y10kPa\tdensity_up_Y100kPa\tdensity_down_Y100kPa\n" > dist
+  printf "# alpha\tband_fraction_from_alpha_c_f\tdensity_up_Y10kPa\tdensity_down_Y10kPa\tdensity_up_Y100kPa\tdensity_down_Y100kPa\talpha_sweep_mesh\tband_position_sweep_mesh (alpha - alpha_c3,f) / band there\tdensity_up_times_band_sweep_mesh_Y10kPa\tdensity_up_times_band_sweep_mesh_Y100kPa (the crossing of the saddle by the rates at the mesh of the sweeps, sweep_n_B)\n" > dist
   for (j = 1; j <= 2; j++) {
     ramp(2 * (amax - 1) / Tpaper, EU[j], U[j], 1)
     for (i = 0; i < 4000; i++) { DEN[j, "u", i] = DU[i]; DEN[j, "d", i] = DD[i] }
@@ -173,9 +201,21 @@ END {
     K["band_fraction_barrier_3kT_" YN[j]] = a3 == "nan" ? "nan" : (acf - a3) / B
     K["net_per_cycle_thermal_" YN[j]] = NETM; K["net_per_cycle_thermal_sd_" YN[j]] = NETS; K["loop_thermal_" YN[j]] = MU - MD
   }
+  # and at the mesh of the sweeps, for the sweeps w1 and w2 (their own k_BT and ramp rate): the
+  # density of the saddle crossing up to alpha_c,f, on 1000 alphas across the band of that mesh
+  scf = KLS["alpha_c_f"] + 0; sa3 = KLS["alpha_c3_f"] + 0
+  for (j = 1; j <= 2; j++) {
+    s = "w" j; Hs = 0; Ss = 1
+    for (i = 0; i < 1000; i++) {
+      a0 = sa3 + (scf - sa3) * i / 1000; a1 = sa3 + (scf - sa3) * (i + 1) / 1000; am = 0.5 * (a0 + a1)
+      k = exp(lin(SA, SPF, ns, am) - lin(SA, SBF, ns, am) / SKT[s])
+      Hs += k / SAR[s] * (a1 - a0); Sn = exp(-Hs); SDEN[j, i] = (Ss - Sn) / (a1 - a0); Ss = Sn
+    }
+  }
   for (i = 0; i < 4000; i += 4) {
-    am = ac3 + B * (i + 0.5) / 4000
-    printf "%.10g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\n", am, (acf - am) / B, DEN[1, "u", i], DEN[1, "d", i], DEN[2, "u", i], DEN[2, "d", i] > dist
+    am = ac3 + B * (i + 0.5) / 4000; as = sa3 + (scf - sa3) * (i / 4 + 0.5) / 1000
+    printf "%.10g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.10g\t%.6g\t%.6g\t%.6g\n", am, (acf - am) / B, DEN[1, "u", i], DEN[1, "d", i], DEN[2, "u", i], DEN[2, "d", i],
+      as, (as - sa3) / (scf - sa3), SDEN[1, i / 4] * (scf - sa3), SDEN[2, i / 4] * (scf - sa3) > dist
   }
   # the first passages
   printf "# set\tmobility\tbarrier_over_kT\tmu_u_dt\ttrajectories\tmfpt[eta R/k_out]\tmfpt_se\tlanger_time[eta R/k_out]\tmfpt_over_langer\tmfpt_over_langer_se\n" > mfptf
@@ -198,29 +238,33 @@ END {
   split("w1 w2 w3", WS, " ")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; ko = kT / (SKT[s] * R * R)
-    WN[q] = yname(ko / (sqrt(3) / 2 * hh)) "_T" dtname(sprintf("%.4g", 2 * (amax - 1) * eta * R / ko / SAR[s])) "s"
+    # (the period 1/f_sw of the paper carries no period in the name)
+    Tq = sprintf("%.4g", 2 * (amax - 1) * eta * R / ko / SAR[s])
+    WN[q] = yname(ko / (sqrt(3) / 2 * hh)) (Tq + 0 == sprintf("%.4g", Tpaper) + 0 ? "" : "_T" dtname(Tq) "s")
   }
   for (q = 1; q <= 3; q++) {
-    s = WS[q]; n = NW[s]; m1 = m2 = 0; before = 0
-    for (i = 1; i <= n; i++) { a = W[s, i]; m1 += a / n; m2 += a * a / n; if (a < scf) before++ }
-    WM[s] = m1; WSD[s] = sqrt(m2 - m1 * m1 > 0 ? m2 - m1 * m1 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]
-    # the probability by the harmonic rates of crossing the saddle before alpha_c,f, and the largest
-    # |F_sweeps - F_rates| over alpha < alpha_c,f (Kolmogorov-Smirnov, one sample)
-    WP[s] = small_cdf(SAR[s], 1 / SKT[s], 1)
-    D = 0
-    for (i = 0; i < 4000; i++) {
-      a = sa3 + (scf - sa3) * (i + 1) / 4000; c = 0
-      for (k = 1; k <= n; k++) if (W[s, k] <= a) c++
-      dd = c / n - CDFS[i]; if (dd < 0) dd = -dd
-      if (dd > D) D = dd
+    s = WS[q]; eu = 1 / SKT[s]
+    # where the barrier at the mesh of the sweeps falls to 3 k_BT
+    A3[s] = scf; for (i = 0; i < 4000; i++) { am = sa3 + (scf - sa3) * (i + 0.5) / 4000; if (lin(SA, SBF, ns, am) * eu < 3) { A3[s] = am; break } }
+    n = 0; m1 = m2 = 0; before = 0; n1 = n2 = 0; O = E = OHI = EHI = 0; l1 = 0; nl = 0
+    for (i = 1; i <= NS_; i++) {
+      if (SWS[i] != s) continue
+      a = SWA[i]; n++; m1 += a; m2 += a * a; n1 += SWN[i]; n2 += SWN[i] * SWN[i]
+      # one-sample log-rank: each trajectory at risk from the fold to its escape or, past alpha_c,f
+      # where the harmonic rates end, censored there; the expected events its cumulative hazard
+      E += cumh(SAR[s], eu, a, A3[s]); EHI += HHI
+      if (a < scf) { before++; O++; if (a < A3[s]) OHI++; if (SWH[i] > 0) { l1 += SWH[i] - a; nl++ } }
     }
-    WD[s] = D
-    lam = (sqrt(n) + 0.12 + 0.11 / sqrt(n)) * D; pk = 0
-    for (k = 1; k <= 100; k++) pk += 2 * (k % 2 ? 1 : -1) * exp(-2 * k * k * lam * lam)
-    WPV[s] = D > 0 ? (pk > 1 ? 1 : (pk < 0 ? 0 : pk)) : 1
+    WN_[s] = n; WM[s] = m1 / n; WSD[s] = sqrt(m2 / n - WM[s] ^ 2 > 0 ? m2 / n - WM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]
+    NETM_[s] = n1 / n; NETSD_[s] = n > 1 ? sqrt((n2 - n * NETM_[s] ^ 2) / (n - 1) > 0 ? (n2 - n * NETM_[s] ^ 2) / (n - 1) : 0) : "nan"
+    NETSE_[s] = n > 1 ? NETSD_[s] / sqrt(n) : "nan"
+    WP[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s]))
+    LO[s] = O; LE[s] = E; LZ[s] = E > 0 ? (O - E) / sqrt(E) : "nan"; LP[s] = E > 0 ? pnorm2(LZ[s]) : "nan"
+    LOH[s] = OHI; LEH[s] = EHI; LOL[s] = O - OHI; LEL[s] = E - EHI
+    LAG[s] = nl ? l1 / nl : "nan"
   }
-  printf "# set\talpha_escape\tz_mean_escape[R]\tband_position (alpha - alpha_c3,f) / (alpha_c,f - alpha_c3,f), draft mesh\n" > sweepf
-  for (i = 1; i <= NS_; i++) printf "%s\t%s\t%s\t%.6g\n", SWS[i], SWA[i], SWZ[i], (SWA[i] - sa3) / (scf - sa3) > sweepf
+  printf "# set\talpha_escape\tz_mean_escape[R]\tband_position (alpha - alpha_c3,f) / (alpha_c,f - alpha_c3,f), the sweeps'"'"' mesh (n_B = %d)\tnet_per_cycle[R]\talpha_height\n", nsw > sweepf
+  for (i = 1; i <= NS_; i++) printf "%s\t%.10g\t%.6g\t%.6g\t%.6g\t%.10g\n", SWS[i], SWA[i], SWZ[i], (SWA[i] - sa3) / (scf - sa3), SWN[i], SWH[i] > sweepf
   printf "# release_fraction_below_alpha_c_f\talpha_release\tdz_com_per_cycle[R]\tclimb_dz[R]\n" > relf
   for (i = 1; i <= nr; i++) printf "%s\t%s\t%s\t%s\n", RF[i], RA[i], RN[i], RC[i] > relf
   # results
@@ -275,16 +319,28 @@ END {
     out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
-  out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of the draft mesh (the sweeps and the first passages)")
+  out("sweep_n_B", nsw, "%d", "1", "the mesh of the swelling sweeps under noise and of the rates they are compared with")
+  out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of that mesh")
+  out("sweep_alpha_c3_f", sa3, "%.10g", "1", "alpha_c3,f of that mesh")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; wn = WN[q]
-    out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "Brownian sweeps at the draft mesh (n_B = " nbs ") with the hydrogel disk'"'"'s k_BT and ramp rate: the fraction that left the flat state to -z (mean z < 0 when the height passed half the dome'"'"'s), away from the dome the seeded protocols follow")
-    out("sweep_alpha_snap_up_mean_" wn, WM[s], "%.8f", "1", "the sweeps that snapped to the dome (+z): the mean alpha where the height passed half the dome'"'"'s")
-    out("sweep_alpha_snap_up_sd_" wn, WSD[s], "%.3g", "1", "their standard deviation")
-    out("sweep_fraction_before_alpha_c_f_" wn, WB[s], "%.3f", "1", "the fraction of those snapped before alpha_c,f")
-    out("sweep_langer_probability_before_alpha_c_f_" wn, WP[s], "%.3f", "1", "the harmonic rates'"'"' probability of crossing the saddle before alpha_c,f (the same mesh, k_BT and sweep)")
-    out("sweep_ks_distance_" wn, WD[s], "%.3f", "1", "the largest difference below alpha_c,f between the distributions of the sweeps'"'"' snap points and of the rates'"'"' saddle crossings (Kolmogorov-Smirnov)")
-    out("sweep_ks_p_" wn, WPV[s], "%.3g", "1", "its p-value (one sample against the rates'"'"' distribution)")
+    pre = "Brownian sweeps of fig 10" Q "s disk at n_B = " nsw " with the hydrogel disk" Q "s k_BT and ramp rate (" WN_[s] " trajectories, each carried on through its cycle): "
+    out("net_per_cycle_noise_rate_" wn, NETM_[s], "%.4g", "R", pre "the net per cycle, mean over the trajectories (noise and rate together)")
+    out("net_per_cycle_noise_rate_" wn "_err", NETSE_[s], "%.3g", "R", "its standard error")
+    out("net_per_cycle_noise_rate_sd_" wn, NETSD_[s], "%.3g", "R", "the trajectories" Q " spread")
+    out("alpha_snap_up_noise_rate_" wn, WM[s], "%.8f", "1", "the snap up, mean over them (the saddle crossing at the current alpha, halfway on to the dome; past alpha_c,f the height passing half the dome" Q "s)")
+    out("alpha_snap_up_noise_rate_sd_" wn, WSD[s], "%.3g", "1", "its spread")
+    out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "the fraction that left the flat state to -z (mean z < 0 at the escape), away from the dome the seeded protocols follow")
+    out("sweep_fraction_before_alpha_c_f_" wn, WB[s], "%.3f", "1", "the fraction that crossed the saddle before alpha_c,f")
+    out("sweep_langer_probability_before_alpha_c_f_" wn, WP[s], "%.3f", "1", "the harmonic rates" Q " probability of crossing the saddle before alpha_c,f (the same mesh, k_BT and sweep)")
+    out("sweep_logrank_observed_" wn, LO[s], "%d", "1", "one-sample log-rank test of the sweeps against the harmonic rates below alpha_c,f: the crossings observed (a trajectory that reached alpha_c,f unsnapped is censored there)")
+    out("sweep_logrank_expected_" wn, LE[s], "%.4g", "1", "the crossings the rates expect: the trajectories" Q " cumulative hazards up to their crossing or alpha_c,f")
+    out("sweep_vs_rate_p_value_" wn, LP[s], "%.3g", "1", "its two-sided p-value, (O - E) / sqrt(E) against a standard normal")
+    out("sweep_logrank_observed_above_3kT_" wn, LOH[s], "%d", "1", "the crossings observed where the barrier is above 3 k_BT (the harmonic formula" Q "s range)")
+    out("sweep_logrank_expected_above_3kT_" wn, LEH[s], "%.4g", "1", "those the rates expect there")
+    out("sweep_logrank_observed_below_3kT_" wn, LOL[s], "%d", "1", "the crossings observed where the barrier is below 3 k_BT")
+    out("sweep_logrank_expected_below_3kT_" wn, LEL[s], "%.4g", "1", "those the rates expect there")
+    out("sweep_height_lag_" wn, LAG[s], "%.3g", "1", "alpha at the height event (half the dome" Q "s height at alpha_c,f) minus alpha at the saddle crossing, mean over the crossings before alpha_c,f: the lag of the height count")
   }
   Dz = kT * KL["mobility_rigid_z"] / (eta * R)
   out("diffusion_coefficient_z", Dz, "%.4g", "m^2/s", "the hydrogel disk'"'"'s diffusion coefficient along z: k_BT times the rigid bead disk'"'"'s mobility (QUALITY'"'"'s mesh)")

@@ -1,6 +1,7 @@
 /* brownian: Brownian dynamics of the framed disk. See brownian.h. */
 #include "brownian.h"
 
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
@@ -24,8 +25,9 @@ struct sd_bd {
     sd_stokes st;
     sd_bd_opts o;
     int nv, nF, nq, *F, *ipiv, k_chol, have;
-    double *xr, Z[3], *xl, *xref /* the shape (relative) at the last refresh */, *M, *R, *LR, *LRt /* L_R by rows */, *K, *Rd, *g, *rhs, *xi, *work;
+    double *xr, Z[3], *xl, *xref /* the shape (relative) at the last refresh */, *M, *R, *LR, *LRt /* L_R by rows */, *K, *Rd, *g, *rhs, *xi, *work, *div_held;
     double dt_k, drift_ratio; /* drift_ratio: the largest |k_BT div M_q| */
+    double RZZi[9], zswim[3]; /* (R_q's frame block)^-1 at the refresh; the frame's displacement less the thermal force on it */
     long refreshes;
     sd_hess *h;
     gsl_rng *rng;
@@ -34,12 +36,13 @@ struct sd_bd {
 int sd_bd_dim(const sd_bd *b) { return b->nq; }
 long sd_bd_refreshes(const sd_bd *b) { return b->refreshes; }
 double sd_bd_drift_max(const sd_bd *b) { return b->drift_ratio; }
+void sd_bd_swim_displacement(const sd_bd *b, double *d) { for (int c = 0; c < 3; c++) d[c] = b->zswim[c]; }
 
 void sd_bd_free(sd_bd *b)
 {
     if (!b) return;
     free(b->F); free(b->ipiv); free(b->xr); free(b->xl); free(b->xref); free(b->M); free(b->R); free(b->LR); free(b->LRt); free(b->K);
-    free(b->Rd); free(b->g); free(b->rhs); free(b->xi); free(b->work);
+    free(b->Rd); free(b->g); free(b->rhs); free(b->xi); free(b->work); free(b->div_held);
     sd_hess_free(b->h);
     if (b->rng) gsl_rng_free(b->rng);
     free(b);
@@ -72,6 +75,11 @@ sd_bd *sd_bd_create(sd_swimmer *sw, const sd_stokes *st, const sd_bd_opts *o, ch
         return NULL;
     }
     gsl_rng_set(b->rng, o->seed);
+    b->o.div = NULL;
+    if (o->drift_hold && o->div) {
+        if (!(b->div_held = malloc(sizeof(double) * nq))) { snprintf(err, errlen, "out of memory"); sd_bd_free(b); return NULL; }
+        memcpy(b->div_held, o->div, sizeof(double) * nq);
+    }
     int q = 0;
     for (int i = 0; i < b->nv; i++) if (!b->md->fixed[3 * i]) b->F[q++] = i;
     if (q != b->nF) { snprintf(err, errlen, "the swimmer's free beads are not the model's unheld vertices"); sd_bd_free(b); return NULL; }
@@ -204,12 +212,29 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
     memset(b->Rd, 0, sizeof(double) * (size_t)nq);
     if (b->o.drift && !b->o.free_draining) {
         double *d = b->rhs; /* (scratch) */
-        if (sd_bd_divergence(b, 1e-6, d, err, errlen)) return 1;
+        if (b->o.drift_hold && b->div_held) memcpy(d, b->div_held, sizeof(double) * (size_t)nq);
+        else if (sd_bd_divergence(b, 1e-6, d, err, errlen)) return 1;
+        if (b->o.drift_hold && !b->div_held) {
+            if (!(b->div_held = malloc(sizeof(double) * (size_t)nq))) { snprintf(err, errlen, "out of memory"); return 1; }
+            memcpy(b->div_held, d, sizeof(double) * (size_t)nq);
+        }
         for (int r = 0; r < nq; r++) { double s = 0; for (int a = 0; a < nq; a++) s += b->R[r + (size_t)a * nq] * d[a]; b->Rd[r] = b->o.kT * s; }
         /* the largest drift velocity |k_BT div M_q| seen at a refresh */
         double nd = 0;
         for (int a = 0; a < nq; a++) nd += b->o.kT * b->o.kT * d[a] * d[a];
         b->drift_ratio = fmax(b->drift_ratio, sqrt(nd));
+    }
+    {
+        /* the frame block of R_q (3 x 3, symmetric positive definite) inverted */
+        const int m = 3 * b->nF;
+        gsl_matrix *A = gsl_matrix_alloc(3, 3), *Ai = gsl_matrix_alloc(3, 3);
+        gsl_permutation *pm = gsl_permutation_alloc(3);
+        int sg = 0, bad = !A || !Ai || !pm;
+        for (int i = 0; i < 3 && !bad; i++) for (int j = 0; j < 3; j++) gsl_matrix_set(A, i, j, b->R[(m + i) + (size_t)(m + j) * nq]);
+        if (!bad) bad = gsl_linalg_LU_decomp(A, pm, &sg) || gsl_linalg_LU_invert(A, pm, Ai);
+        for (int i = 0; i < 3 && !bad; i++) for (int j = 0; j < 3; j++) b->RZZi[i + 3 * j] = gsl_matrix_get(Ai, i, j);
+        gsl_matrix_free(A); gsl_matrix_free(Ai); gsl_permutation_free(pm);
+        if (bad) { snprintf(err, errlen, "Brownian dynamics: the frame's block of R_q is singular"); return 1; }
     }
     memcpy(b->xref, b->xr, sizeof(double) * 3 * (size_t)b->nv);
     b->dt_k = dt;
@@ -237,12 +262,22 @@ sd_status sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
         for (int a = 0; a <= r; a++) v += Lr[a] * b->xi[a];
         b->rhs[r] = (r < m ? -dt * b->g[3 * b->F[r / 3] + r % 3] : 0.0) + dt * b->Rd[r] + s * v;
     }
+    double fZ[3]; /* the thermal force on the frame's rows */
+    for (int c = 0; c < 3; c++) {
+        const double *Lr = b->LRt + (size_t)(m + c) * nq;
+        double v = 0;
+        for (int a = 0; a <= m + c; a++) v += Lr[a] * b->xi[a];
+        fZ[c] = s * v;
+    }
     int info = 0, one = 1;
     if (b->k_chol) dpotrs_("L", &nq, &one, b->K, &nq, b->rhs, &nq, &info);
     else dgetrs_("N", &nq, &one, b->K, &nq, b->ipiv, b->rhs, &nq, &info);
     if (info) { snprintf(err, errlen, "Brownian dynamics: the implicit solve failed"); return SD_ERROR; }
     for (int a = 0; a < m; a++) b->xr[3 * b->F[a / 3] + a % 3] += b->rhs[a];
     for (int c = 0; c < 3; c++) b->Z[c] += b->rhs[m + c];
+    /* (the frame's row of the step: R_Zs dx + R_ZZ dZ = dt k_BT (R div M)_Z + f_Z; less R_ZZ^-1 f_Z,
+     * the displacement that the shape's own path and the drift give) */
+    for (int c = 0; c < 3; c++) b->zswim[c] += b->rhs[m + c] - (b->RZZi[c] * fZ[0] + b->RZZi[c + 3] * fZ[1] + b->RZZi[c + 6] * fZ[2]);
     for (int k = 0; k < n3; k++)
         if (!isfinite(b->xr[k])) { snprintf(err, errlen, "Brownian dynamics: non-finite state (blow-up; lower the step)"); return SD_ERROR; }
     sd_swimmer_set_state(b->sw, b->xr, b->Z);

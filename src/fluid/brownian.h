@@ -27,6 +27,9 @@
  * H_q, the divergence and the factor of the left-hand side are refreshed when some bead has moved
  * more than `refresh` relative to the frame since they were computed (and when dt changes); between refreshes the forces
  * are the exact ones at every step (a W-method: the stale matrix only steers the implicit step).
+ * With drift_hold the divergence (2 dim dense mobility inversions, the refresh's largest cost) is
+ * computed once, at the first refresh or given, and held: for a trajectory that stays near its
+ * start (the flat state before a snap) the drift hardly changes, and it is itself small.
  *
  * Units: as swim.h (lengths R, forces k_out R, eta = 1, time eta R / k_out), k_BT in k_out R^2.
  */
@@ -44,6 +47,8 @@ typedef struct {
     int drift;          /* 1: include k_BT div M_q (computed); 0: leave it out */
     double theta;       /* the implicitness: 0.5 trapezoidal (exact equilibrium for a quadratic energy), 1 implicit Euler */
     unsigned long seed; /* the noise's seed (Mersenne Twister) */
+    int drift_hold;     /* 1: div M_q computed once, at the first refresh (or given by div), and held */
+    const double *div;  /* with drift_hold: div M_q given (sd_bd_dim entries, copied), NULL: computed at the first refresh */
 } sd_bd_opts;
 
 typedef struct sd_bd sd_bd;
@@ -68,6 +73,13 @@ sd_status sd_bd_growth_rates(sd_bd *b, int k, double *mu, char *err, size_t errl
 /* Matrix refreshes so far, and the largest drift velocity |k_BT div M_q| seen at a refresh [R per
  * eta R / k_out] (0 without drift). */
 long sd_bd_refreshes(const sd_bd *b);
+/* The frame's displacement since sd_bd_create less the part the thermal force on the frame gives:
+ * the step's frame row R_Zs dx + R_ZZ dZ = dt k_BT (R_q div M_q)_Z + f_Z (f_Z the noise of the frame's
+ * rows, zero mean and independent of the state) leaves dZ - R_ZZ^-1 f_Z, the displacement that the
+ * shape's own path (the force-free swimmer's kinematics) and the drift give. Its mean equals the
+ * frame's mean displacement; it lacks the frame's free diffusion (variance 2 k_BT t / (1^T M^-1 1)),
+ * which swamps a net per cycle. d: 3 entries [R]. */
+void sd_bd_swim_displacement(const sd_bd *b, double *d);
 double sd_bd_drift_max(const sd_bd *b);
 
 #endif

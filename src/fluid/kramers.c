@@ -162,7 +162,7 @@ sd_kl *sd_kl_create(const sd_kl_input *in, char *err, size_t errlen)
     k->bf = k->fi->fb.held;
     k->bd = k->fi->fb.full;
     for (int mob = 0; mob < 2; mob++) {
-        sd_bd_opts o = {1.0, mob, 1e-2, 0, 0.5, 1};
+        sd_bd_opts o = {1.0, mob, 1e-2, 0, 0.5, 1, 0, NULL};
         k->mob[mob] = sd_bd_create(k->sw, in->st, &o, err, errlen);
         if (!k->mob[mob]) goto fail;
     }

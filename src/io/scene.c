@@ -222,12 +222,16 @@ static const pdef params[] = {
      "brownian: the mobility, the Hessian and the drift are recomputed when some bead has moved this far since they were."},
     {"fluid", "drift", PT_BOOL, NULL, OFF(fluid_drift), 0, NORANGE, 0, 1, "",
      "brownian: include the drift k_BT div M_q that the frame constraint adds (computed by central differences at each refresh)."},
+    {"fluid", "drift_hold", PT_BOOL, NULL, OFF(fluid_drift_hold), 0, NORANGE, 0, 0, "",
+     "brownian: compute the drift's divergence div M_q once, at the start (an ensemble's set-up), and hold it, instead of at every refresh (where it is the refresh's largest cost: two dense mobility inversions per free coordinate)."},
+    {"fluid", "carry", PT_BOOL, NULL, OFF(fluid_carry), 0, NORANGE, 0, 0, "",
+     "brownian sweeps (fluid.alpha_rate > 0, fluid.stop_at_escape): after the escape, carry the state on without noise (the dynamic protocol's BDF, swim.snap_tol) through the rest of the linear swelling cycle of period T = 2 (swim.alpha_max - 1) / fluid.alpha_rate, to alpha = 1 at t = T; each trajectory then has its own net per cycle (results net_per_cycle_mean, _se)."},
     {"fluid", "escape_dz", PT_DOUBLE, NULL, OFF(fluid_escape_dz), 0, EXCL_INCL(0, 1), 0, 0.05, "R_out",
      "brownian: the shape height that counts as escaped from the flat state (result first_passage_time)."},
     {"fluid", "stop_at_escape", PT_BOOL, NULL, OFF(fluid_stop_at_escape), 0, NORANGE, 0, 0, "",
      "brownian: end the trajectory at the first escape (a first-passage run)."},
     {"fluid", "escape", PT_ENUM, fluid_escape_names, OFF(fluid_escape), 0, NORANGE, 0, 0, "",
-     "brownian: what counts as escaped: \"height\" (the shape height above fluid.escape_dz) or \"saddle\" (past the saddle between the flat state and the dome at fluid.alpha, halfway on to the dome along the line through them; the run also gives the Kramers-Langer rate there)."},
+     "brownian: what counts as escaped: \"height\" (the shape height above fluid.escape_dz) or \"saddle\" (past the saddle between the flat state and the dome at fluid.alpha, halfway on to the dome along the line through them; the run also gives the Kramers-Langer rate there; in a sweep, fluid.alpha_rate > 0, the band's states at the current alpha, interpolated between fluid.band_points alphas, halfway from the saddle on to the dome along the line from the flat state to the dome, and past alpha_c,f the height)."},
     {"fluid", "alpha_rate", PT_DOUBLE, NULL, OFF(fluid_alpha_rate), 0, INCL(0, 1), 0, 0.0, "1 / (eta R_out / k_out)",
      "brownian: alpha rises from fluid.alpha at this rate (a swelling sweep under noise; with fluid.escape = \"height\" the result alpha_escape is where the disk snapped); 0: alpha fixed."},
     {"fluid", "trajectories", PT_INT, NULL, OFF(fluid_trajectories), 0, INCL(0, 100000), 0, 0, "",
@@ -693,10 +697,13 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
         return fail(c, ln, "fluid.kT", "swim.integrator = \"brownian\" is Brownian dynamics at the temperature fluid.kT: it needs kT > 0%s", at);
     }
-    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && p->fluid_escape == 1 && p->fluid_alpha_rate > 0) {
-        int ln = L->line[param_index(find_param("fluid", "escape"))];
-        if (!ln) ln = L->line[param_index(find_param("fluid", "alpha_rate"))];
-        return fail(c, ln, "fluid.escape", "fluid.escape = \"saddle\" is the saddle at the fixed fluid.alpha: it needs fluid.alpha_rate = 0 (a sweep escapes by height, fluid.escape_dz)%s", at);
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && p->fluid_carry && !(p->fluid_alpha_rate > 0 && p->fluid_stop_at_escape)) {
+        int ln = L->line[param_index(find_param("fluid", "carry"))];
+        return fail(c, ln, "fluid.carry", "fluid.carry carries a sweep's escaped state on through its cycle: it needs fluid.alpha_rate > 0 and fluid.stop_at_escape = true%s", at);
+    }
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && p->fluid_carry && !(p->fluid_alpha < p->swim_alpha_max)) {
+        int ln = L->line[param_index(find_param("fluid", "alpha"))];
+        return fail(c, ln, "fluid.alpha", "fluid.carry: the sweep starts on the swelling stroke, below swim.alpha_max = %g: fluid.alpha = %g%s", p->swim_alpha_max, p->fluid_alpha, at);
     }
     if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_DYNAMIC && !(p->T_sw > 0)) {
         int ln = L->line[param_index(find_param("swim", "T_sw"))];

@@ -77,6 +77,71 @@ static int escape_passed(const escape_t *es, const double *xr)
     return su / es->norm > es->thr;
 }
 
+/* The escape in a sweep (fluid.escape = "saddle", fluid.alpha_rate > 0): the band's states (flat,
+ * saddle, dome) at G alphas at the centres of G equal parts of (alpha_c3,f, alpha_c,f), linearly
+ * interpolated at the current alpha (clamped to the outer two beyond them), and the coordinate
+ * p(x) = (x - x_f).(x_d - x_f) / |x_d - x_f|^2 along the line from the flat state to the dome, 0 at
+ * the flat state, p_s at the saddle and 1 at the dome; escaped when p > (p_s + 1) / 2, halfway
+ * from the saddle on to the dome. This surface is defined across the whole band (at alpha_c,f the
+ * saddle meets the flat state and it is halfway to the dome; at the fold the saddle meets the dome);
+ * past alpha_c,f there is no saddle and the height counts (fluid.escape_dz). */
+typedef struct {
+    int G, n3;
+    double afold, acf, *alpha, *X; /* X: G x 3 x n3 */
+} sweep_band;
+
+static int sweep_band_init(sweep_band *sb, const sd_swim_env *env, int G, char *err, size_t errlen)
+{
+    const int n3 = sb->n3 = 3 * env->m->nv;
+    const sd_kl_input in = sd_swim_kl_input(env);
+    sd_kl *kl = sd_kl_create(&in, err, errlen);
+    if (!kl) return 1;
+    sb->G = G;
+    sb->afold = sd_kl_alpha_fold(kl); sb->acf = sd_kl_alpha_cf(kl);
+    sb->alpha = malloc(sizeof(double) * (size_t)G);
+    sb->X = malloc(sizeof(double) * 3 * (size_t)n3 * (size_t)G);
+    int rc = 0;
+    if (!sb->alpha || !sb->X) { snprintf(err, errlen, "out of memory"); rc = 1; }
+    if (!rc && !(sb->acf > sb->afold)) { snprintf(err, errlen, "fluid.escape = \"saddle\" in a sweep: the scene's disk has no band (alpha_c3,f %.6g, alpha_c,f %.6g)", sb->afold, sb->acf); rc = 1; }
+    for (int g = 0; g < G && !rc; g++) {
+        sd_kl_point pt;
+        char e[512] = "";
+        sb->alpha[g] = sb->afold + (sb->acf - sb->afold) * (g + 0.5) / G;
+        if (sd_kl_at(kl, sb->alpha[g], &pt, sb->X + (size_t)g * 3 * n3, e, sizeof e)) {
+            snprintf(err, errlen, "the band's states at alpha = %.8g (fluid.escape = \"saddle\" in a sweep): %s", sb->alpha[g], e); rc = 1;
+        }
+    }
+    sd_kl_free(kl);
+    sd_model_set_alpha(env->md, env->p->fluid_alpha);
+    return rc;
+}
+
+static int sweep_passed(const sweep_band *sb, double alpha, const double *xr)
+{
+    const int n3 = sb->n3, G = sb->G;
+    int g = 0;
+    while (g < G - 2 && alpha > sb->alpha[g + 1]) g++;
+    const double w = G > 1 ? (alpha - sb->alpha[g]) / (sb->alpha[g + 1] - sb->alpha[g]) : 0.0, w1 = G > 1 ? fmin(1.0, fmax(0.0, w)) : 0.0;
+    const double *A = sb->X + (size_t)g * 3 * n3, *B = G > 1 ? A + 3 * (size_t)n3 : A;
+    double dd = 0, sd = 0, xd = 0;
+    for (int q = 0; q < n3; q++) {
+        const double f = (1 - w1) * A[q] + w1 * B[q], sa = (1 - w1) * A[n3 + q] + w1 * B[n3 + q], d = (1 - w1) * A[2 * n3 + q] + w1 * B[2 * n3 + q] - f;
+        dd += d * d; sd += (sa - f) * d; xd += (xr[q] - f) * d;
+    }
+    return xd / dd > 0.5 * (sd / dd + 1.0);
+}
+
+/* the linear swelling cycle of a sweep: alpha = 1 + r t up to alpha_max at T / 2, down to 1 at T */
+typedef struct { double r, amax, T; } sweep_law;
+
+static double sweep_alpha(double t, const void *ctx)
+{
+    const sweep_law *L = ctx;
+    if (t <= 0.5 * L->T) return 1.0 + L->r * t;
+    if (t <= L->T) return L->amax - L->r * (t - 0.5 * L->T);
+    return 1.0;
+}
+
 enum { NM = 10 };
 
 /* what every trajectory shares: the scene, the start (the flat state at fluid.alpha) and its lowest
@@ -87,16 +152,72 @@ typedef struct {
     const double *x, *vec, *lam;
     int nm;
     const escape_t *es;
+    const sweep_band *sb; /* the escape in a sweep past the band's saddles (NULL: by height) */
+    const double *div;    /* fluid.drift_hold: div M_q at the start (NULL: each trajectory computes it) */
 } bd_setup;
 
 /* one trajectory's outcome */
 typedef struct {
     double t_escape, a_escape, z_escape, duration, dzmax, dzcom, var[NM], wall, drift_max;
     long refreshes;
+    /* fluid.carry: the height event (fluid.escape_dz passed; 0: never), the net per cycle (z_com at
+     * the cycle's end minus at the escape), where the height fell below fluid.escape_dz after
+     * alpha_max (0: never), the height at the end, the BDF steps and the carry's wall time */
+    double a_height, net, a_down, dz_end, carry_steps, carry_wall;
+    int carried;
+    double frame_z, frame_z_swim; /* the frame's z at the end of the noisy phase, and its part without the thermal force's (sd_bd_swim_displacement) */
 } bd_traj;
 
 /* the brownian/ columns of a single run (n rows, ncap allocated) */
 typedef struct { double *col[B_NCOL]; int n, ncap; } bd_series;
+
+/* fluid.carry: the escaped state of swimmer sw (model md) carried on without noise through the rest
+ * of the sweep's swelling cycle (sweep_law, period T = 2 (alpha_max - 1) / fluid.alpha_rate) by the
+ * dynamic protocol's BDF (tolerance swim.snap_tol), from the escape's alpha a_esc on the way up to
+ * alpha = 1 at t = T: the dome phase and the snap down, whose barriers are many k_BT, deterministic.
+ * The net per cycle is pre + z_com(T) - z_com(escape), pre the noisy phase's part: the frame's
+ * displacement less the thermal force's (sd_bd_swim_displacement: the same mean, without the
+ * frame's free diffusion) plus the change of the shape's own mean z (relative to the frame) from
+ * the start to the escape. a_height: the height event in the noisy phase (NAN: not yet). Returns
+ * SD_OK, or the failure's code. */
+static sd_status carry(const bd_setup *S, sd_model *md, sd_swimmer *sw, double a_esc, double a_height, double pre, bd_traj *T, char *err, size_t errlen)
+{
+    const sd_params *p = S->p;
+    const sd_mesh *m = S->m;
+    const double w0 = omp_get_wtime(), r = p->fluid_alpha_rate;
+    const sweep_law L = {r, p->swim_alpha_max, 2.0 * (p->swim_alpha_max - 1.0) / r};
+    double com0[3], com[3], t = (a_esc - 1.0) / r, hs = 0;
+    char e[512] = "";
+    sd_swimmer_com(sw, com0);
+    sd_bdf *bdf = sd_bdf_create(sw, sweep_alpha, &L, t, p->snap_tol, e, sizeof e);
+    if (!bdf) { snprintf(err, errlen, "the carry's integrator: %s", e); return SD_ERROR; }
+    double a_down = NAN;
+    sd_status rc = SD_OK;
+    /* (to the turning point, then to the end: no BDF step across the kink of alpha(t)) */
+    const double tg[2] = {0.5 * L.T, L.T};
+    for (int g = 0; g < 2 && !rc; g++)
+        while (t < tg[g]) {
+            rc = sd_bdf_step(bdf, tg[g], &t, &hs, e, sizeof e);
+            if (rc) { snprintf(err, errlen, "the carry at t = %.5f T, alpha = %.6f: %s", t / L.T, md->alpha, e); break; }
+            if (sd_bdf_steps(bdf) > p->max_steps) { snprintf(err, errlen, "the carry: more than swim.max_steps = %ld BDF steps", p->max_steps); rc = SD_NOT_CONVERGED; break; }
+            const double dz = sd_shape_height(m, sd_swimmer_shape(sw)), a = sweep_alpha(t, &L);
+            if (isnan(a_height) && dz > p->fluid_escape_dz) a_height = a;
+            if (g == 1 && isnan(a_down) && dz < p->fluid_escape_dz) a_down = a;
+        }
+    if (!rc) {
+        sd_swimmer_com(sw, com);
+        T->carried = 1;
+        T->net = pre + com[2] - com0[2];
+        T->a_height = a_height;
+        T->a_down = a_down;
+        T->dz_end = sd_shape_height(m, sd_swimmer_shape(sw));
+        T->carry_steps = (double)sd_bdf_steps(bdf);
+        if (!isfinite(T->net)) { snprintf(err, errlen, "the carry: a non-finite centre of mass"); rc = SD_ERROR; }
+    }
+    T->carry_wall = omp_get_wtime() - w0;
+    sd_bdf_free(bdf);
+    return rc;
+}
 
 /* One trajectory from the start of S on model md and swimmer sw (their own), beads st, seed seed.
  * ser: the brownian/ rows (NULL: none); pr: the per-step progress (NULL: none). Returns SD_OK, or
@@ -116,11 +237,11 @@ static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, con
     sd_model_set_alpha(md, p->fluid_alpha);
     sd_swimmer_set_state(sw, S->x, Z0);
     sd_swimmer_com(sw, com0);
-    sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, seed};
+    sd_bd_opts o = {p->fluid_kT, p->fluid_free_draining, p->fluid_refresh, p->fluid_drift, p->fluid_theta, seed, p->fluid_drift_hold, S->div};
     bd = sd_bd_create(sw, st, &o, err, errlen);
     if (!bd) { free(xr); return SD_ERROR; }
     const long nsteps = (long)ceil(p->fluid_duration / p->fluid_dt - 1e-9), every = (long)fmax(1.0, floor(p->fluid_sample_dt / p->fluid_dt + 0.5));
-    double t_escape = NAN, a_escape = NAN, z_escape = NAN, dzmax = 0;
+    double t_escape = NAN, a_escape = NAN, z_escape = NAN, dzmax = 0, a_height = NAN;
     long samples = 0, k = 0;
     int shown = 0;
     for (k = 0; k <= nsteps; k++) {
@@ -130,8 +251,11 @@ static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, con
         const double dz = sd_shape_height(m, xr);
         dzmax = fmax(dzmax, dz);
         const double a_now = p->fluid_alpha + p->fluid_alpha_rate * k * p->fluid_dt;
+        if (isnan(a_height) && dz > p->fluid_escape_dz) a_height = a_now;
         if (isnan(t_escape) && S->es) {
             if (escape_passed(S->es, xr)) t_escape = k * p->fluid_dt;
+        } else if (isnan(t_escape) && S->sb && a_now < S->sb->acf) {
+            if (a_now > S->sb->afold && sweep_passed(S->sb, a_now, xr)) t_escape = k * p->fluid_dt;
         } else if (isnan(t_escape) && dz > p->fluid_escape_dz)
             t_escape = k * p->fluid_dt;
         if (isfinite(t_escape) && isnan(a_escape)) {
@@ -173,6 +297,21 @@ static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, con
     T->dzmax = dzmax; T->dzcom = com[2] - com0[2];
     for (int i = 0; i < nm; i++) T->var[i] = s2[i] / samples - pow(s1[i] / samples, 2);
     T->refreshes = sd_bd_refreshes(bd); T->drift_max = sd_bd_drift_max(bd);
+    T->a_height = a_height;
+    T->carried = 0;
+    {
+        double zs[3];
+        sd_bd_swim_displacement(bd, zs);
+        T->frame_z = Z[2]; T->frame_z_swim = zs[2];
+    }
+    if (p->fluid_carry && isfinite(t_escape)) {
+        double zs[3], ce[3];
+        sd_bd_swim_displacement(bd, zs);
+        sd_swimmer_com(sw, ce);
+        sd_swimmer_get_state(sw, xr, Z);
+        rc = carry(S, md, sw, a_escape, a_height, zs[2] + (ce[2] - Z[2]) - (com0[2] - Z0[2]), T, err, errlen);
+        if (rc) goto done;
+    }
     T->wall = omp_get_wtime() - w0;
 done:
     free(xr);
@@ -217,7 +356,14 @@ static int write_results(sd_h5 *h, const bd_setup *S, const bd_traj *o, double w
         {"drift_max", o->drift_max, "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh (the frame constraint's; 0: not computed)"},
         {"wall_dynamics", omp_get_wtime() - w0, "s", "wall time of the trajectory"},
     };
-    return put_results(h, R, sizeof R / sizeof R[0]);
+    const bd_result C[] = {
+        {"net_per_cycle", o->net, "R", "fluid.carry: z_com at the cycle's end (alpha back to 1) minus z_com at the escape, the rest of the cycle carried on without noise"},
+        {"alpha_height", o->a_height, "1", "fluid.carry: alpha where the shape height first exceeded fluid.escape_dz (the height event; the escape may count another)"},
+        {"alpha_snap_down", o->a_down, "1", "fluid.carry: alpha where the height fell below fluid.escape_dz after alpha_max (the snap down)"},
+        {"dz_end", o->dz_end, "R", "fluid.carry: the shape height at the cycle's end"},
+        {"carry_steps", o->carry_steps, "1", "fluid.carry: the BDF steps of the carry"},
+    };
+    return put_results(h, R, sizeof R / sizeof R[0]) || (o->carried && put_results(h, C, sizeof C / sizeof C[0]));
 }
 
 /* The ensemble's N trajectories on the run's threads into T (N rows). Returns SD_OK, or the first
@@ -264,6 +410,66 @@ static sd_status run_ensemble(const sd_swim_env *env, const bd_setup *S, int N, 
     return failed ? SD_ERROR : SD_OK;
 }
 
+/* fluid.carry: the ensemble's per-trajectory nets (trajectories/) and their mean with its standard
+ * error over the carried trajectories (those that escaped) */
+static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
+{
+    enum { K_NET, K_AH, K_AD, K_DZE, K_STEPS, K_WALL, K_N };
+    static const char *const kn[K_N] = {"net_per_cycle", "alpha_height", "alpha_snap_down", "dz_end", "carry_steps", "carry_wall_time"};
+    static const char *const ku[K_N] = {"R", "1", "1", "R", "1", "s"};
+    static const char *const kd[K_N] = {
+        "z_com at the cycle's end (alpha back to 1) minus z_com at the escape, the rest of the cycle carried on without noise (0: not escaped, not carried)",
+        "alpha where the shape height first exceeded fluid.escape_dz (the height event; 0: never)",
+        "alpha where the height fell below fluid.escape_dz after alpha_max (the snap down; 0: never)",
+        "the shape height at the cycle's end (0: not carried)",
+        "BDF steps of the carry (0: not carried)",
+        "wall time of the carry (one thread)"};
+    double *c[K_N] = {0};
+    int rc = 0;
+    for (int q = 0; q < K_N; q++) if (!(c[q] = malloc(sizeof(double) * (size_t)N))) rc = 1;
+    double n1 = 0, n2 = 0, l1 = 0, l2 = 0, d1 = 0, dzmax = 0, st = 0, wsum = 0;
+    int nc = 0, nl = 0, nd = 0, nminus = 0;
+    for (int t = 0; t < N && !rc; t++) {
+        const bd_traj *o = &T[t];
+        c[K_NET][t] = o->carried ? o->net : 0;
+        c[K_AH][t] = o->carried && isfinite(o->a_height) ? o->a_height : 0;
+        c[K_AD][t] = o->carried && isfinite(o->a_down) ? o->a_down : 0;
+        c[K_DZE][t] = o->carried ? o->dz_end : 0;
+        c[K_STEPS][t] = o->carried ? o->carry_steps : 0;
+        c[K_WALL][t] = o->carried ? o->carry_wall : 0;
+        if (!o->carried) continue;
+        nc++; n1 += o->net; n2 += o->net * o->net; st += o->carry_steps; wsum += o->carry_wall;
+        dzmax = fmax(dzmax, o->dz_end);
+        if (o->z_escape < 0) nminus++;
+        if (isfinite(o->a_height)) { nl++; l1 += o->a_height - o->a_escape; l2 += pow(o->a_height - o->a_escape, 2); }
+        if (isfinite(o->a_down)) { nd++; d1 += o->a_down; }
+    }
+    for (int q = 0; q < K_N && !rc; q++) {
+        char path[64];
+        snprintf(path, sizeof path, "trajectories/%s", kn[q]);
+        if (sd_h5_series(h, path, c[q], (size_t)N, ku[q], kd[q])) rc = 1;
+    }
+    const double nm = nc ? n1 / nc : NAN, nsd = nc > 1 ? sqrt(fmax(0.0, (n2 - nc * nm * nm) / (nc - 1))) : NAN;
+    const double lm = nl ? l1 / nl : NAN, lsd = nl > 1 ? sqrt(fmax(0.0, (l2 - nl * lm * lm) / (nl - 1))) : NAN;
+    const bd_result R[] = {
+        {"carried", (double)nc, "1", "trajectories carried on through the cycle (those that escaped)"},
+        {"net_per_cycle_mean", nm, "R", "the net per cycle, mean over the carried trajectories (each its own snap point, noise and rate together)"},
+        {"net_per_cycle_sd", nsd, "R", "its standard deviation over them (normalised by their number less one)"},
+        {"net_per_cycle_se", nc > 1 ? nsd / sqrt((double)nc) : NAN, "R", "the mean's standard error: the standard deviation over the square root of their number"},
+        {"fraction_minus_z", nc ? (double)nminus / nc : NAN, "1", "the fraction of them that left the flat state to -z (a snap to the mirror dome swims the other way)"},
+        {"alpha_height_lag_mean", lm, "1", "alpha_height - alpha_escape, mean over them: how far past the counted escape the height passes fluid.escape_dz"},
+        {"alpha_height_lag_sd", lsd, "1", "its standard deviation"},
+        {"alpha_snap_down_mean", nd ? d1 / nd : NAN, "1", "where the height fell below fluid.escape_dz after alpha_max (the snap down), mean"},
+        {"dz_end_max", dzmax, "R", "the largest shape height at a cycle's end (small: each cycle returned to the flat state)"},
+        {"carry_steps_mean", nc ? st / nc : NAN, "1", "BDF steps per carry, mean"},
+        {"wall_carry_sum", wsum, "s", "the carries' wall times summed (one thread each)"},
+        {"cycle_period", 2.0 * (p->swim_alpha_max - 1.0) / p->fluid_alpha_rate, "eta R / k_out", "the carried cycle's period T = 2 (swim.alpha_max - 1) / fluid.alpha_rate"},
+    };
+    if (!rc) rc = put_results(h, R, sizeof R / sizeof R[0]);
+    for (int q = 0; q < K_N; q++) free(c[q]);
+    return rc;
+}
+
 /* The ensemble's output: trajectories/ and the set's results */
 static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, double want0, double wall)
 {
@@ -271,10 +477,10 @@ static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, 
     const sd_kl_point *k = S->es ? &S->es->pt : NULL;
     const double dE = k ? k->E[1] - k->E[0] : NAN, pf = k ? sd_kl_prefactor(k, 0, p->fluid_free_draining) : NAN, lam0 = S->lam[0];
     const double rate = pf * exp(-dE / p->fluid_kT);
-    enum { C_SEED, C_ESC, C_FPT, C_AESC, C_ZESC, C_DUR, C_DZMAX, C_ZCOM, C_VAR0, C_REF, C_DRIFT, C_WALL, C_N };
+    enum { C_SEED, C_ESC, C_FPT, C_AESC, C_ZESC, C_DUR, C_DZMAX, C_ZCOM, C_FZ, C_FZS, C_VAR0, C_REF, C_DRIFT, C_WALL, C_N };
     static const char *const cn[C_N] = {"seed", "escaped", "first_passage_time", "alpha_escape", "z_mean_escape", "duration", "dz_max", "z_com_end",
-                                        "variance_ratio_mode0", "matrix_refreshes", "drift_max", "wall_time"};
-    static const char *const cu[C_N] = {"1", "1", "eta R / k_out", "1", "R", "eta R / k_out", "R", "R", "1", "1", "R / (eta R / k_out)", "s"};
+                                        "frame_z_end", "frame_z_swim_end", "variance_ratio_mode0", "matrix_refreshes", "drift_max", "wall_time"};
+    static const char *const cu[C_N] = {"1", "1", "eta R / k_out", "1", "R", "eta R / k_out", "R", "R", "R", "R", "1", "1", "R / (eta R / k_out)", "s"};
     const char *const cd[C_N] = {
         "the trajectory's seed, relax.seed + its number (1, 2, ...)",
         "1: it escaped from the flat state (0: it ran for fluid.duration)",
@@ -285,6 +491,8 @@ static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, 
         "the time integrated",
         "the largest shape height",
         "the centre of mass's z at the end, relative to the start",
+        "the frame's displacement along z at the end of the noisy phase (the escape with fluid.stop_at_escape)",
+        "its part without the thermal force on the frame (src/fluid/brownian.h, sd_bd_swim_displacement): the same mean, without the frame's free diffusion",
         "the softest mode's sampled variance over k_BT / lambda (a short run samples a slow mode poorly)",
         "refreshes of the mobility, Hessian and drift",
         "the largest drift velocity |k_BT div M_q| at a refresh (0: not computed)",
@@ -305,7 +513,7 @@ static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, 
         c[C_FPT][t] = esc ? o->t_escape : o->duration;
         c[C_AESC][t] = esc ? o->a_escape : p->fluid_alpha + p->fluid_alpha_rate * o->duration;
         c[C_ZESC][t] = esc ? o->z_escape : NAN;
-        c[C_DUR][t] = o->duration; c[C_DZMAX][t] = o->dzmax; c[C_ZCOM][t] = o->dzcom;
+        c[C_DUR][t] = o->duration; c[C_DZMAX][t] = o->dzmax; c[C_ZCOM][t] = o->dzcom; c[C_FZ][t] = o->frame_z; c[C_FZS][t] = o->frame_z_swim;
         c[C_VAR0][t] = lam0 > 0 ? o->var[0] / want0 : 0;
         c[C_REF][t] = (double)o->refreshes; c[C_DRIFT][t] = o->drift_max; c[C_WALL][t] = o->wall;
         if (esc) { ne++; s1 += o->t_escape; s2 += o->t_escape * o->t_escape; a1 += o->a_escape; a2 += o->a_escape * o->a_escape; }
@@ -343,6 +551,7 @@ static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, 
         {"wall_trajectories_sum", tw, "s", "the trajectories' wall times summed (one thread each)"},
     };
     if (!rc) rc = put_results(h, R, sizeof R / sizeof R[0]);
+    if (!rc && p->fluid_carry) rc = write_carry(h, p, N, T);
     for (int q = 0; q < C_N; q++) free(c[q]);
     return rc;
 }
@@ -359,6 +568,8 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     double lam[NM];
     sd_branch *b = NULL;
     escape_t es = {0};
+    sweep_band sb = {0};
+    double *div = NULL;
     bd_series ser = {{0}, 0, 0};
     bd_traj *T = NULL;
     if (!x || !vec) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
@@ -375,11 +586,26 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = SD_ERROR; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "%swarning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", sd_msg_prefix(), p->fluid_alpha, lam[0]);
-    if (p->fluid_escape == 1) {
+    if (p->fluid_escape == 1 && !(p->fluid_alpha_rate > 0)) {
         if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = SD_ERROR; goto done; }
         memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
     }
-    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL};
+    if (p->fluid_escape == 1 && p->fluid_alpha_rate > 0 && sweep_band_init(&sb, env, p->fluid_band_points, err, errlen)) { rc = SD_ERROR; goto done; }
+    /* fluid.drift_hold: the divergence at the start, once for all trajectories */
+    if (N > 0 && p->fluid_drift_hold && p->fluid_drift && !p->fluid_free_draining) {
+        const double Z0[3] = {0, 0, 0};
+        sd_model_set_alpha(md, p->fluid_alpha);
+        sd_swimmer_set_state(sw, x, Z0);
+        sd_bd_opts o = {p->fluid_kT, 0, p->fluid_refresh, 1, p->fluid_theta, 0, 1, NULL};
+        sd_bd *bd = sd_bd_create(sw, env->st, &o, err, errlen);
+        if (!bd || !(div = malloc(sizeof(double) * (size_t)sd_bd_dim(bd))) || sd_bd_divergence(bd, 1e-6, div, err, errlen)) {
+            if (bd && !div) snprintf(err, errlen, "out of memory");
+            sd_bd_free(bd);
+            rc = SD_ERROR; goto done;
+        }
+        sd_bd_free(bd);
+    }
+    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL, sb.X ? &sb : NULL, div};
     double want[NM];
     for (int i = 0; i < nm; i++) want[i] = p->fluid_kT / lam[i];
     const double w0 = omp_get_wtime();
@@ -423,7 +649,7 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     }
 done:
     for (int c = 0; c < B_NCOL; c++) free(ser.col[c]);
-    free(x); free(vec); free(es.X); free(T);
+    free(x); free(vec); free(es.X); free(T); free(sb.alpha); free(sb.X); free(div);
     sd_kl_free(es.kl);
     sd_branch_free(b);
     return rc;

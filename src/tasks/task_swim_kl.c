@@ -157,7 +157,7 @@ static int write_output(sd_h5 *h, double *const *col, int n, const kl_out *o, ch
  * a message. */
 static double rigid_mobility_z(const sd_swim_env *env, char *err, size_t errlen)
 {
-    sd_bd_opts o = {1.0, 0, 1e-2, 0, 0.5, 1};
+    sd_bd_opts o = {1.0, 0, 1e-2, 0, 0.5, 1, 0, NULL};
     sd_bd *b = sd_bd_create(env->sw, env->st, &o, err, errlen);
     if (!b) return NAN;
     const int nq = sd_bd_dim(b);

@@ -61,7 +61,7 @@ static void equilibrium(int free_draining, long nsteps, double dt, eq_stats *out
     ck_assert_msg(sd_branch_modes(b, 1.0, x, NM, lam, vec, err, sizeof err) == 0, "%s", err);
     sd_swimmer_set_state(sw, x, Z0);
     const double kT = 1e-8 * lam[0]; /* the softest mode's amplitude 1e-4 R: linear */
-    sd_bd_opts o = {kT, free_draining, 1e-3, 1, 0.5, 7 + 6 * (unsigned long)free_draining};
+    sd_bd_opts o = {kT, free_draining, 1e-3, 1, 0.5, 7 + 6 * (unsigned long)free_draining, 0, NULL};
     sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
     ck_assert_msg(bd != NULL, "%s", err);
     /* the rigid disk's mobility: (1^T M^-1 1)^-1 per component = the Schur complement of the internal
@@ -194,7 +194,7 @@ START_TEST(test_bd_mobility_agrees)
         x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.15 * (1 - r2) + 0.01 * sin(5.0 * i);
     }
     sd_swimmer_set_state(sw, x, Z0);
-    sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+    sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1, 0, NULL};
     sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
     ck_assert_msg(bd != NULL, "%s", err);
     const int nq = sd_bd_dim(bd), mf = nq - 3;
@@ -244,7 +244,7 @@ START_TEST(test_bd_growth_rate)
         ck_assert_int_eq(sd_branch_newton(bf, acf + d[q], x, 1e-12, 40, &ni, err, sizeof err), 0);
         sd_model_set_alpha(md, acf + d[q]);
         sd_swimmer_set_state(sw, x, Z0);
-        sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1};
+        sd_bd_opts o = {1e-9, 0, 1e-2, 0, 0.5, 1, 0, NULL};
         sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
         ck_assert_msg(bd != NULL, "%s", err);
         double mu[5];
@@ -383,15 +383,16 @@ START_TEST(test_kramers_first_passage)
 END_TEST
 
 /* An ensemble (fluid.trajectories = 3) of swelling sweeps under noise (fig-thermal's w1 set: its k_BT
- * and ramp rate) on two threads against the single runs with the seeds relax.seed + k: the same
- * escape time, alpha and side, bitwise; the set's mean is the trajectories' */
+ * and ramp rate, the snap counted at the saddle and carried on through the cycle) on two threads
+ * against the single runs with the seeds relax.seed + k: the same escape time, alpha, side and net
+ * per cycle, bitwise; the set's mean is the trajectories' */
 START_TEST(test_bd_ensemble_identity)
 {
     char dir[256], args[1400], log[8192], out[300], one[300];
     sd_test_mkdtemp(dir, sizeof dir, "sd_bd_ens");
     const char *common = "figures/fig-10/scene.cfg --quality draft --quiet --set swim.integrator=brownian --set swim.permeability=false "
                          "--set fluid.alpha=1.001876806 --set fluid.alpha_rate=3.464101615e-07 --set fluid.kT=4.152099467e-10 --set fluid.dt=2 --set fluid.duration=36213 "
-                         "--set fluid.escape_dz=0.0255064 --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9";
+                         "--set fluid.escape_dz=0.0255064 --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set fluid.escape=saddle --set fluid.carry=true";
     enum { NT = 3, SEED = 40 };
     snprintf(out, sizeof out, "%s/ens.h5", dir);
     snprintf(args, sizeof args, "run %s -o %s --threads 2 --set fluid.trajectories=%d --set relax.seed=%d", common, out, NT, SEED);
@@ -412,7 +413,9 @@ START_TEST(test_bd_ensemble_identity)
                te, ae, esc, t1, a1);
         ck_assert(se == SEED + k && ee == esc && de == d1);
         if (esc == 1) {
-            ck_assert_msg(te == t1 && ae == a1 && ze == z1, "trajectory %d differs from the single run", k);
+            const double n1 = dataset_row(one, "results/net_per_cycle", 0), nen = dataset_row(out, "trajectories/net_per_cycle", k - 1);
+            printf("MEASURED: trajectory %d: net per cycle %.17g (ensemble), %.17g (single run)\n", k, nen, n1);
+            ck_assert_msg(te == t1 && ae == a1 && ze == z1 && nen == n1, "trajectory %d differs from the single run", k);
             s1 += t1; ne++;
         }
     }
@@ -420,6 +423,42 @@ START_TEST(test_bd_ensemble_identity)
     ck_assert(sd_test_result(out, "escaped") == ne);
     const double m = dataset_row(out, "results/first_passage_time_mean", 0);
     ck_assert_msg(m == s1 / ne, "mean %.17g against %.17g", m, s1 / ne); /* (the same sum in the same order) */
+    sd_test_rmtree(dir);
+}
+END_TEST
+
+/* The frame's displacement without the thermal force on it (sd_bd_swim_displacement), which the
+ * carried sweeps' net per cycle uses: at a fixed alpha where the flat state is stable, over an
+ * ensemble of 40, the frame's displacement along z has the variance of free diffusion,
+ * 2 k_BT t / (1^T M^-1 1) (the kramers run's mobility_rigid_z), within the sampling error of 40 (the
+ * ratio's relative error sqrt(2/39) = 0.23: within 0.4 to 1.8), and the part without the thermal
+ * force a variance below 1 % of it (its mean, the same as the frame's, is zero by symmetry) */
+START_TEST(test_bd_frame_diffusion)
+{
+    char dir[256], args[1400], log[8192], out[300], kl[300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_diff");
+    snprintf(kl, sizeof kl, "%s/kl.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg --quality draft --quiet -o %s --set swim.integrator=kramers --set swim.permeability=false", kl);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    const double mz = sd_test_result(kl, "mobility_rigid_z"), kT = 1e-7, t = 2000;
+    enum { NT = 40 };
+    snprintf(out, sizeof out, "%s/ens.h5", dir);
+    snprintf(args, sizeof args,
+             "run figures/fig-10/scene.cfg --quality draft --quiet -o %s --threads 2 --set swim.integrator=brownian --set swim.permeability=false "
+             "--set fluid.alpha=1.0 --set fluid.kT=%g --set fluid.dt=2 --set fluid.duration=%g --set fluid.sample_dt=1e9 --set fluid.trajectories=%d "
+             "--set fluid.escape_dz=0.5 --set relax.seed=70",
+             out, kT, t, NT);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    double z1 = 0, z2 = 0, s1 = 0, s2 = 0;
+    for (int k = 0; k < NT; k++) {
+        const double z = dataset_row(out, "trajectories/frame_z_end", k), w = dataset_row(out, "trajectories/frame_z_swim_end", k);
+        z1 += z; z2 += z * z; s1 += w; s2 += w * w;
+    }
+    const double vz = (z2 - z1 * z1 / NT) / (NT - 1), vs = (s2 - s1 * s1 / NT) / (NT - 1), want = 2 * kT * t * mz;
+    printf("MEASURED: frame z variance %.4g against free diffusion 2 k_BT t m_z = %.4g (ratio %.3f); without the thermal force %.4g (%.2g of it)\n", vz, want, vz / want, vs,
+           vs / vz);
+    ck_assert_msg(vz / want > 0.4 && vz / want < 1.8, "the frame's variance %g is not free diffusion's %g", vz, want);
+    ck_assert_msg(vs < 0.01 * vz, "the displacement without the thermal force varies as much (%g) as the frame's (%g)", vs, vz);
     sd_test_rmtree(dir);
 }
 END_TEST
@@ -432,6 +471,7 @@ Suite *suite_brownian(void)
     tcase_add_test(tc, test_bd_equilibrium);
     tcase_add_test(tc, test_bd_protocol);
     tcase_add_test(tc, test_bd_ensemble_identity);
+    tcase_add_test(tc, test_bd_frame_diffusion);
     tcase_add_test(tc, test_bd_mobility_agrees);
     tcase_add_test(tc, test_bd_growth_rate);
     tcase_add_test(tc, test_kramers_band);
