@@ -325,6 +325,34 @@ $(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/ense
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
 	  --set swim.release_alpha=$$(./bin/snapdisk results $< | awk -F'\t' -v f=$* '{v[$$1] = $$2} END {printf "%.12f", v["alpha_c_f"] - f * v["band_width"]}')
+# The hydrogel disk at its own geometry (model choice 19, docs/model-choices.md): fig 10's disk at
+# gamma_FvK = 12 (1 - nu^2) (R/h)^2 of data/published.tsv's disk (R = diameter / 2, h, nu = 1/3 of the
+# spring network), computed by figures/fig-thermal/hydrogel.sh, in the four readings fig 10's disk has:
+#   hg-kramers      the Kramers-Langer run: the band alpha_c3,f .. alpha_c,f and its barriers;
+#   hg-instability  released at alpha_c,f (two integrated cycles, as fig-10-cycles2.h5);
+#   hg-release-max  released at alpha_max (two integrated cycles);
+#   hg-rate-YNkPa   the dynamic protocol at the paper's period 1/f_sw in eta R / k_out of Y = N kPa (as
+#                   fig-rate's runs: RATE_RUN), for each published Y (HG_Y).
+# fig-thermal-hg-results.tsv (figures/fig-thermal/hg-results.sh) reads them.
+HG := bash figures/fig-thermal/hydrogel.sh
+HG_Y := $(shell $(HG) young_kPa)
+HG_GAMMA_SET = g=$$($(HG) gamma) && echo "gamma_FvK = $$g (figures/fig-thermal/hydrogel.sh gamma)" &&
+HG_DEPS := figures/fig-10/scene.cfg bin/snapdisk figures/fig-thermal/hydrogel.sh data/published.tsv
+HG_H5 := $(addprefix $(DATA)/fig-thermal-hg-,kramers.h5 instability.h5 release-max.h5 $(foreach y,$(HG_Y),rate-Y$(y)kPa.h5))
+$(DATA)/fig-thermal-hg-kramers.h5: $(HG_DEPS)
+	@mkdir -p $(@D)
+	$(HG_GAMMA_SET) $(KL_RUN) --quality $(QUALITY) --set material.gamma_FvK=$$g
+$(DATA)/fig-thermal-hg-instability.h5: $(HG_DEPS)
+	@mkdir -p $(@D)
+	$(HG_GAMMA_SET) $(FIG10_RUN) --set material.gamma_FvK=$$g --set swim.cycles=2 --set swim.periodic=false
+$(DATA)/fig-thermal-hg-release-max.h5: $(HG_DEPS)
+	@mkdir -p $(@D)
+	$(HG_GAMMA_SET) $(FIG10_RUN) --set material.gamma_FvK=$$g --set swim.cycles=2 --set swim.periodic=false --set swim.release=max
+$(DATA)/fig-thermal-hg-rate-Y%kPa.h5: $(HG_DEPS)
+	@mkdir -p $(@D)
+	$(HG_GAMMA_SET) T=$$($(HG) period $*) && $(RATE_RUN) --set material.gamma_FvK=$$g --set swim.T_sw=$$T
+$(DATA)/fig-thermal-hg-results.tsv: figures/fig-thermal/hg-results.sh figures/fig-thermal/hydrogel.sh data/published.tsv $(HG_H5) bin/snapdisk
+	bash figures/fig-thermal/hg-results.sh $(DATA) > $@.tmp && mv $@.tmp $@
 THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
 $(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
@@ -334,7 +362,7 @@ figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fi
 	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp
 	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.pdf
 	mv figures/fig-thermal/$(QUALITY)/fig-thermal.tmp.png figures/fig-thermal/$(QUALITY)/fig-thermal.png
-fig-thermal: figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png
+fig-thermal: figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png $(DATA)/fig-thermal-hg-results.tsv
 
 # figs 5 and 8 by continuation (their results: fig-N-cont-results.tsv, by the pattern rule above)
 $(DATA)/fig-5-cont.h5 $(DATA)/fig-8-cont.h5: $(DATA)/fig-%-cont.h5: figures/fig-%/scene.cfg bin/snapdisk
