@@ -310,7 +310,8 @@ THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
 SWEEP_NB := $(if $(filter paper,$(QUALITY)),40,24)
 SWEEP_N := $(if $(filter paper,$(QUALITY)),100,20)
 SWEEP_N3 := $(if $(filter paper,$(QUALITY)),40,20)
-SWEEP_RUNS := $(DATA)/fig-thermal-sweep-w1-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w2-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w3-n$(SWEEP_N3).h5
+SWEEP_RUNS := $(DATA)/fig-thermal-sweep-w1-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w2-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w3-n$(SWEEP_N3).h5 \
+  $(DATA)/fig-thermal-sweep-g1-n$(SWEEP_N3).h5
 # (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
 THERMAL_DIR := data/thermal
 THERMAL_SETS := h2 h4 h6 f4 s4 t4
@@ -330,8 +331,14 @@ $(THERMAL_DIR)/mfpt-%.h5: $(THERMAL_DIR)/kl-small-at.h5 figures/fig-thermal/ense
 $(DATA)/fig-thermal-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB)
-$(DATA)/fig-thermal-sweep-%.h5: $(DATA)/fig-thermal-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
-	$(LAUNCH) bash figures/fig-thermal/ensemble.sh $* $< $@ $(QUALITY) $(SWEEP_NB)
+$(DATA)/fig-thermal-sweep-w%.h5: $(DATA)/fig-thermal-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh w$* $< $@ $(QUALITY) $(SWEEP_NB)
+# the hydrogel disk at its own geometry (gamma_FvK of figures/fig-thermal/hydrogel.sh): its band at the sweeps' mesh, its sweep g1
+$(DATA)/fig-thermal-hg-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-thermal/hydrogel.sh data/published.tsv
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB) --set material.gamma_FvK=$$(bash figures/fig-thermal/hydrogel.sh gamma)
+$(DATA)/fig-thermal-sweep-g%.h5: $(DATA)/fig-thermal-hg-kramers-sweep.h5 figures/fig-thermal/ensemble.sh figures/fig-thermal/hydrogel.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh g$* $< $@ $(QUALITY) $(SWEEP_NB)
 # the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \
@@ -366,7 +373,7 @@ $(DATA)/fig-thermal-hg-results.tsv: figures/fig-thermal/hg-results.sh figures/fi
 	bash figures/fig-thermal/hg-results.sh $(DATA) > $@.tmp && mv $@.tmp $@
 THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
 $(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
-    $(DATA)/fig-thermal-kramers-sweep.h5 $(SWEEP_RUNS) \
+    $(DATA)/fig-thermal-kramers-sweep.h5 $(SWEEP_RUNS) figures/fig-thermal/hydrogel.sh \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
 	SWEEP_FILES='$(SWEEP_RUNS)' bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
 figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)

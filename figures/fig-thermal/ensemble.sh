@@ -12,7 +12,8 @@
 #   the swelling sweeps under noise (fluid.alpha_rate), fig 10's disk at QUALITY and mesh N_B (KL the
 #   kramers run of that mesh: its band and the dome's height at alpha_c,f), the hydrogel disk's k_BT and
 #   ramp rate (data/published.tsv):
-#   w1 w2 w3   Y = 10 kPa and 1/f_sw = 0.2 s, 100 kPa and 0.2 s, 10 kPa and 2 s; from alpha_c,f - 1.5
+#   w1 w2 w3   Y = 10 kPa and 1/f_sw = 0.2 s, 100 kPa and 0.2 s, 10 kPa and 2 s (g1: w1 for the hydrogel
+#              disk at its own geometry, gamma_FvK of figures/fig-thermal/hydrogel.sh; KL that disk's); from alpha_c,f - 1.5
 #              bands (half a band below the fold, where the flat state alone exists) for at most ten
 #              bands. The snap is counted at one event, the crossing of the saddle at the current alpha
 #              (fluid.escape = "saddle": halfway from the saddle on to the dome; past alpha_c,f, where
@@ -28,8 +29,10 @@ tag=$1 kl=$2 out=$3
 set_=${tag%-n*} N=${tag##*-n}
 [[ $tag == *-n* && $N =~ ^[1-9][0-9]*$ ]] || { echo "figures/fig-thermal/ensemble.sh: '$tag' is not SET-nN" >&2; exit 2; }
 case $set_ in
-  w1|w2|w3)
-    case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;; esac
+  w1|w2|w3|g1)
+    extra=()
+    case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;;
+      g1) Y=low T=0.2 s0=9000 extra=(--set material.gamma_FvK="$(bash figures/fig-thermal/hydrogel.sh gamma)") ;; esac
     q=${4:?ensemble.sh: a sweep set needs QUALITY and N_B} nb=${5:?ensemble.sh: a sweep set needs QUALITY and N_B}
     band=$kl
     read -r acf B dzd < <(./bin/snapdisk export "$band" kramers | awk -v r="$(./bin/snapdisk results "$band" | awk -F'\t' '$1 == "alpha_c_f" || $1 == "band_width" {printf "%s ", $2}')" \
@@ -44,7 +47,7 @@ case $set_ in
       --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
       --set fluid.kT="$kT" --set fluid.dt="$dt" --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
       --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 \
-      --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true ;;
+      --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true "${extra[@]}" ;;
 esac
 case $set_ in
   h2) mob=hydrodynamic n=2 c=0.005 s0=0 ;;

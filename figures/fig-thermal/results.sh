@@ -5,7 +5,8 @@
 #   THERMAL_DIR/kl-small.h5, kl-small-at.h5   the same at the draft mesh, and at the alpha of its largest prefactor
 #   THERMAL_DIR/mfpt-SET-nN.h5        the first-passage trajectories there, each set one ensemble run of N (ensemble.sh)
 #   DATA_DIR/fig-thermal-kramers-sweep.h5   the rates at the sweeps' mesh
-#   $SWEEP_FILES                      the swelling sweeps under noise w1 w2 w3 at that mesh (ensemble.sh), in that order
+#   $SWEEP_FILES                      the swelling sweeps under noise w1 w2 w3 at that mesh (ensemble.sh), and g1
+#                                     (w1 for the hydrogel disk at its own geometry), in that order
 #   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
 #   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
@@ -28,7 +29,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$sd" export "$kl" kramers > "$tmp/kramers.dat"
 ksw=$d/fig-thermal-kramers-sweep.h5
 read -r -a swf <<< "${SWEEP_FILES:?results.sh: SWEEP_FILES (the sweeps w1 w2 w3) is not set}"
-[ ${#swf[@]} = 3 ] || { echo "figures/fig-thermal/results.sh: SWEEP_FILES names ${#swf[@]} files, not 3 (w1 w2 w3)" >&2; exit 1; }
+[ ${#swf[@]} = 4 ] || { echo "figures/fig-thermal/results.sh: SWEEP_FILES names ${#swf[@]} files, not 4 (w1 w2 w3 g1)" >&2; exit 1; }
 for f in "$ksw" "${swf[@]}"; do [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }; done
 "$sd" export "$ksw" kramers > "$tmp/small.dat"
 "$sd" results "$kl" > "$tmp/kl.res"
@@ -53,19 +54,21 @@ for s in h2 h4 h6 f4 s4 t4; do
 done > "$tmp/fpt.tsv"
 # the sweeps under noise: per trajectory the set, alpha at the escape (the saddle crossing; past
 # alpha_c,f the height), the side (z_mean_escape), the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate),
-# the carried net per cycle and alpha at the height event (every digit)
-for q in 0 1 2; do
-  s=w$((q + 1)) f=${swf[$q]}
+# the carried net per cycle, alpha at the height event (every digit) and whether it escaped within the
+# sweep (one that did not is carried on from the sweep's end, and censored at alpha_c,f like the others)
+for q in 0 1 2 3; do
+  s=$([ $q = 3 ] && echo g1 || echo w$((q + 1))) f=${swf[$q]}
   at=$(attrs "$f" fluid.kT fluid.alpha_rate fluid.trajectories fluid.carry fluid.escape)
   paste <(column "$f" /trajectories/escaped) <(column "$f" /trajectories/alpha_escape) <(column "$f" /trajectories/z_mean_escape) \
         <(column "$f" /trajectories/net_per_cycle) <(column "$f" /trajectories/alpha_height) |
     awk -F'\t' -v s=$s -v f="$f" -v at="$at" 'BEGIN {split(at, A, "\t")
         if (A[4] != "true" && A[4] != 1 || A[5] != "saddle") {print "figures/fig-thermal/results.sh: " f " is not a carried sweep counted at the saddle (fluid.carry " A[4] ", fluid.escape " A[5] ")" > "/dev/stderr"; exit 1}}
-      {n++; if ($1 != 1) {print "figures/fig-thermal/results.sh: the sweep " n " of " f " did not snap" > "/dev/stderr"; exit 1}
-       printf "%s\t%.17g\t%.17g\t%s\t%s\t%.17g\t%.17g\n", s, $2, $3, A[1], A[2], $4, $5}
+      {n++; printf "%s\t%.17g\t%.17g\t%s\t%s\t%.17g\t%.17g\t%d\n", s, $2, $3, A[1], A[2], $4, $5, $1}
       END {if (n != A[3]) {print "figures/fig-thermal/results.sh: " f " holds " n " sweeps, not " A[3] > "/dev/stderr"; exit 1}}'
 done > "$tmp/sweep.tsv"
 nsw=$(attrs "$ksw" mesh.n_B)
+read -r ghg gnb < <(attrs "${swf[3]}" material.gamma_FvK mesh.n_B)
+[ "$gnb" = "$nsw" ] || { echo "figures/fig-thermal/results.sh: ${swf[3]} has n_B = $gnb, the other sweeps $nsw" >&2; exit 1; }
 nbs=$(attrs "$klat" mesh.n_B)
 # the releases over the saddle: fraction, alpha, net per cycle, climb
 {
@@ -77,7 +80,7 @@ nbs=$(attrs "$klat" mesh.n_B)
       -v B="$(awk -F'\t' '$1 == "band_width" {print $2}' "$tmp/kl.res")" '{v[$1] = $2} END {printf "%.6g\t%s\t%s\t%s\n", (acf - ra) / B, v["alpha_release"], v["dz_com_per_cycle"], v["climb_dz"]}'
   done
 } > "$tmp/rel.tsv"
-awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v nbs="$nbs" -v nsw="$nsw" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
+awk -F'\t' -v amax="$amax" -v aat="$aat" -v N="$N" -v nbs="$nbs" -v nsw="$nsw" -v ghg="$ghg" -v rates="$rates" -v dist="$dist" -v snapf="$snap" -v mfptf="$mfpt" -v relf="$rel" -v sweepf="$sweeps" '
 function isnum(x) {return x != "nan" && x != "" && x == x + 0}
 function g(x, fmt) {return isnum(x) ? sprintf(fmt, x) : "nan"}
 FILENAME ~ /(kramers|small)\.dat$/ {
@@ -91,7 +94,7 @@ FILENAME ~ /kl\.res$/ { KL[$1] = $2; next }
 FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
 FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
 FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; SWN[NS_] = $6; SWH[NS_] = $7
-  NA[$1]++; if ($3 < 0) NM[$1]++; next }
+  NA[$1]++; if ($8 != 1) NU[$1]++; else if ($3 < 0) NM[$1]++; next }
 FILENAME ~ /fpt\.tsv$/ { s = $1; MF[s] = $2; MS[s] = $3; NS[s] = $4; RATE[s] = $5; NKT[s] = $6; MOB[s] = $7; DT[s] = $8; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
@@ -255,7 +258,7 @@ END {
       E += cumh(SAR[s], eu, a, A3[s]); EHI += HHI
       if (a < scf) { before++; O++; if (a < A3[s]) OHI++; if (SWH[i] > 0) { l1 += SWH[i] - a; nl++ } }
     }
-    WN_[s] = n; WM[s] = m1 / n; WSD[s] = sqrt(m2 / n - WM[s] ^ 2 > 0 ? m2 / n - WM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]
+    WN_[s] = n; WM[s] = m1 / n; WSD[s] = sqrt(m2 / n - WM[s] ^ 2 > 0 ? m2 / n - WM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]; WNU[s] = NU[s] + 0
     NETM_[s] = n1 / n; NETSD_[s] = n > 1 ? sqrt((n2 - n * NETM_[s] ^ 2) / (n - 1) > 0 ? (n2 - n * NETM_[s] ^ 2) / (n - 1) : 0) : "nan"
     NETSE_[s] = n > 1 ? NETSD_[s] / sqrt(n) : "nan"
     WP[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s]))
@@ -319,6 +322,14 @@ END {
     out("net_per_cycle_rate_only_" yn, FR["net_per_cycle_paper_period_" yn], "%.4g", "R", "beside it: the noiseless disk at the same period (fig-rate, the dynamic protocol)")
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
+  # the hydrogel disk at its own geometry: the sweep g1 (w1'"'"'s k_BT and ramp, its gamma_FvK)
+  n = n1 = n2 = m1 = 0
+  for (i = 1; i <= NS_; i++) if (SWS[i] == "g1") { n++; n1 += SWN[i]; n2 += SWN[i] ^ 2; m1 += SWA[i] }
+  gm = n1 / n; gse = n > 1 ? sqrt((n2 - n * gm * gm) / (n - 1) > 0 ? (n2 - n * gm * gm) / (n - 1) : 0) / sqrt(n) : "nan"
+  out("hydrogel_gamma_FvK", ghg, "%.6g", "1", "the hydrogel disk" Q "s gamma_FvK at its own geometry, 12 (1 - nu^2) (R/h)^2 with nu = 1/3 (figures/fig-thermal/hydrogel.sh), as its sweep ran")
+  out("net_per_cycle_noise_rate_hydrogel_geometry", gm, "%.4g", "R", "the net per cycle of that disk, noise and rate together at 10 kPa and 1/f_sw (Brownian sweeps at n_B = " nsw ", " n " trajectories carried on through their cycles)")
+  out("net_per_cycle_noise_rate_hydrogel_geometry_err", gse, "%.3g", "R", "its standard error")
+  out("alpha_snap_up_noise_rate_hydrogel_geometry", m1 / n, "%.8f", "1", "its snap up, mean over the trajectories")
   out("sweep_n_B", nsw, "%d", "1", "the mesh of the swelling sweeps under noise and of the rates they are compared with")
   out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of that mesh")
   out("sweep_alpha_c3_f", sa3, "%.10g", "1", "alpha_c3,f of that mesh")
@@ -331,6 +342,7 @@ END {
     out("alpha_snap_up_noise_rate_" wn, WM[s], "%.8f", "1", "the snap up, mean over them (the saddle crossing at the current alpha, halfway on to the dome; past alpha_c,f the height passing half the dome" Q "s)")
     out("alpha_snap_up_noise_rate_sd_" wn, WSD[s], "%.3g", "1", "its spread")
     out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "the fraction that left the flat state to -z (mean z < 0 at the escape), away from the dome the seeded protocols follow")
+    out("sweep_not_snapped_" wn, WNU[s], "%d", "1", "trajectories not escaped by the sweep" Q "s end (ten bands), carried on from there")
     out("sweep_fraction_before_alpha_c_f_" wn, WB[s], "%.3f", "1", "the fraction that crossed the saddle before alpha_c,f")
     out("sweep_langer_probability_before_alpha_c_f_" wn, WP[s], "%.3f", "1", "the harmonic rates" Q " probability of crossing the saddle before alpha_c,f (the same mesh, k_BT and sweep)")
     out("sweep_logrank_observed_" wn, LO[s], "%d", "1", "one-sample log-rank test of the sweeps against the harmonic rates below alpha_c,f: the crossings observed (a trajectory that reached alpha_c,f unsnapped is censored there)")

@@ -225,7 +225,7 @@ static const pdef params[] = {
     {"fluid", "drift_hold", PT_BOOL, NULL, OFF(fluid_drift_hold), 0, NORANGE, 0, 0, "",
      "brownian: compute the drift's divergence div M_q once, at the start (an ensemble's set-up), and hold it, instead of at every refresh (where it is the refresh's largest cost: two dense mobility inversions per free coordinate)."},
     {"fluid", "carry", PT_BOOL, NULL, OFF(fluid_carry), 0, NORANGE, 0, 0, "",
-     "brownian sweeps (fluid.alpha_rate > 0, fluid.stop_at_escape): after the escape, carry the state on without noise (the dynamic protocol's BDF, swim.snap_tol) through the rest of the linear swelling cycle of period T = 2 (swim.alpha_max - 1) / fluid.alpha_rate, to alpha = 1 at t = T; each trajectory then has its own net per cycle (results net_per_cycle_mean, _se)."},
+     "brownian sweeps (fluid.alpha_rate > 0, fluid.stop_at_escape): after the escape (or, unescaped, at the sweep's end), carry the state on without noise (the dynamic protocol's BDF, swim.snap_tol) through the rest of the linear swelling cycle of period T = 2 (swim.alpha_max - 1) / fluid.alpha_rate, to alpha = 1 at t = T; each trajectory then has its own net per cycle (results net_per_cycle_mean, _se)."},
     {"fluid", "escape_dz", PT_DOUBLE, NULL, OFF(fluid_escape_dz), 0, EXCL_INCL(0, 1), 0, 0.05, "R_out",
      "brownian: the shape height that counts as escaped from the flat state (result first_passage_time)."},
     {"fluid", "stop_at_escape", PT_BOOL, NULL, OFF(fluid_stop_at_escape), 0, NORANGE, 0, 0, "",

@@ -304,12 +304,18 @@ static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, con
         sd_bd_swim_displacement(bd, zs);
         T->frame_z = Z[2]; T->frame_z_swim = zs[2];
     }
-    if (p->fluid_carry && isfinite(t_escape)) {
+    if (p->fluid_carry) {
+        /* (from the escape, or from the sweep's end where the trajectory did not escape within it) */
+        const double a_from = isfinite(t_escape) ? a_escape : p->fluid_alpha + p->fluid_alpha_rate * (double)nsteps * p->fluid_dt;
         double zs[3], ce[3];
+        if (!(a_from < p->swim_alpha_max)) {
+            snprintf(err, errlen, "fluid.carry: the sweep reached alpha = %.6g, past swim.alpha_max = %g, unescaped: shorten fluid.duration", a_from, p->swim_alpha_max);
+            rc = SD_ERROR; goto done;
+        }
         sd_bd_swim_displacement(bd, zs);
         sd_swimmer_com(sw, ce);
         sd_swimmer_get_state(sw, xr, Z);
-        rc = carry(S, md, sw, a_escape, a_height, zs[2] + (ce[2] - Z[2]) - (com0[2] - Z0[2]), T, err, errlen);
+        rc = carry(S, md, sw, a_from, a_height, zs[2] + (ce[2] - Z[2]) - (com0[2] - Z0[2]), T, err, errlen);
         if (rc) goto done;
     }
     T->wall = omp_get_wtime() - w0;
@@ -418,7 +424,7 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
     static const char *const kn[K_N] = {"net_per_cycle", "alpha_height", "alpha_snap_down", "dz_end", "carry_steps", "carry_wall_time"};
     static const char *const ku[K_N] = {"R", "1", "1", "R", "1", "s"};
     static const char *const kd[K_N] = {
-        "z_com at the cycle's end (alpha back to 1) minus z_com at the escape, the rest of the cycle carried on without noise (0: not escaped, not carried)",
+        "the net per cycle: z_com at the cycle's end (alpha back to 1) less at the start, the noisy phase without the thermal force on the frame, the rest of the cycle (from the escape, or the sweep's end) carried on without noise",
         "alpha where the shape height first exceeded fluid.escape_dz (the height event; 0: never)",
         "alpha where the height fell below fluid.escape_dz after alpha_max (the snap down; 0: never)",
         "the shape height at the cycle's end (0: not carried)",
@@ -428,7 +434,7 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
     int rc = 0;
     for (int q = 0; q < K_N; q++) if (!(c[q] = malloc(sizeof(double) * (size_t)N))) rc = 1;
     double n1 = 0, n2 = 0, l1 = 0, l2 = 0, d1 = 0, dzmax = 0, st = 0, wsum = 0;
-    int nc = 0, nl = 0, nd = 0, nminus = 0;
+    int nc = 0, nl = 0, nd = 0, nminus = 0, nun = 0;
     for (int t = 0; t < N && !rc; t++) {
         const bd_traj *o = &T[t];
         c[K_NET][t] = o->carried ? o->net : 0;
@@ -440,7 +446,8 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
         if (!o->carried) continue;
         nc++; n1 += o->net; n2 += o->net * o->net; st += o->carry_steps; wsum += o->carry_wall;
         dzmax = fmax(dzmax, o->dz_end);
-        if (o->z_escape < 0) nminus++;
+        if (!isfinite(o->t_escape)) nun++;
+        else if (o->z_escape < 0) nminus++;
         if (isfinite(o->a_height)) { nl++; l1 += o->a_height - o->a_escape; l2 += pow(o->a_height - o->a_escape, 2); }
         if (isfinite(o->a_down)) { nd++; d1 += o->a_down; }
     }
@@ -452,11 +459,12 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
     const double nm = nc ? n1 / nc : NAN, nsd = nc > 1 ? sqrt(fmax(0.0, (n2 - nc * nm * nm) / (nc - 1))) : NAN;
     const double lm = nl ? l1 / nl : NAN, lsd = nl > 1 ? sqrt(fmax(0.0, (l2 - nl * lm * lm) / (nl - 1))) : NAN;
     const bd_result R[] = {
-        {"carried", (double)nc, "1", "trajectories carried on through the cycle (those that escaped)"},
+        {"carried", (double)nc, "1", "trajectories carried on through the cycle: every one, from its escape or, unescaped, from the sweep's end"},
+        {"carried_unescaped", (double)nun, "1", "of them, those that had not escaped by the sweep's end (fluid.duration)"},
         {"net_per_cycle_mean", nm, "R", "the net per cycle, mean over the carried trajectories (each its own snap point, noise and rate together)"},
         {"net_per_cycle_sd", nsd, "R", "its standard deviation over them (normalised by their number less one)"},
         {"net_per_cycle_se", nc > 1 ? nsd / sqrt((double)nc) : NAN, "R", "the mean's standard error: the standard deviation over the square root of their number"},
-        {"fraction_minus_z", nc ? (double)nminus / nc : NAN, "1", "the fraction of them that left the flat state to -z (a snap to the mirror dome swims the other way)"},
+        {"fraction_minus_z", nc - nun ? (double)nminus / (nc - nun) : NAN, "1", "the fraction of the escaped ones that left the flat state to -z"},
         {"alpha_height_lag_mean", lm, "1", "alpha_height - alpha_escape, mean over them: how far past the counted escape the height passes fluid.escape_dz"},
         {"alpha_height_lag_sd", lsd, "1", "its standard deviation"},
         {"alpha_snap_down_mean", nd ? d1 / nd : NAN, "1", "where the height fell below fluid.escape_dz after alpha_max (the snap down), mean"},
