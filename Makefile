@@ -43,7 +43,7 @@ EXTRA_FIGS := release rate thermal
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper converge fig-converge $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
+.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper converge converge-headline fig-converge $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
@@ -60,6 +60,7 @@ help:
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
 	@echo "  make converge   the compared quantities at four meshes (step counts) each, extrapolated -> data/QUALITY/converge-results.tsv, fig-converge"
+	@echo "  make converge-headline  the headline quantities only (part of make all) -> data/QUALITY/converge-headline-results.tsv"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
 	@echo "  make test-targets  every target of docs/targets.md built at draft quality (tests/regress/targets-check.sh)"
 	@echo "  make golden REF=C  every draft run of tests/regress/machine/runs.tsv against commit C's program: identical outputs?"
@@ -79,7 +80,7 @@ ALL_ORDER := 5 8 10 14 6 11 release rate thermal 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif
-all: $(ALL_FIRST) $(addprefix fig-,$(ALL_ORDER)) table-1 paper
+all: $(ALL_FIRST) $(addprefix fig-,$(ALL_ORDER)) table-1 converge-headline paper
 
 # The machine check: a stamp that depends on the package list, so a new package re-runs setup.
 build/.setup: env/packages.txt env/setup.sh

@@ -142,9 +142,19 @@ fig-release: figures/fig-release/$(QUALITY)/fig-release.pdf figures/fig-release/
 # figures/fig-converge/quantities.tsv at the four levels of its runs (figures/fig-converge/runs.tsv),
 # CONVERGE_JOBS runs at a time, and its limit of infinite resolution (Richardson, extrapolate.awk);
 # fig-converge draws each quantity against 1/level with the extrapolation.
+# make converge-headline (part of make all, through the report): the same for the headline
+# quantities only (quantities.tsv's column headline) and their runs, into converge-headline*.tsv.
+# Both sets run into data/QUALITY/converge/ and share the runs they have in common (the same run
+# at the same level is one file): make converge comes after the headline set and reuses its runs,
+# so that one make never runs a file twice at once. The report takes the headline quantities from
+# converge-headline-results.tsv and the others from converge-results.tsv where make converge has run.
 CONVERGE_JOBS ?= 2
-$(DATA)/converge.tsv $(DATA)/converge-results.tsv &: bin/snapdisk figures/fig-converge/converge.sh figures/fig-converge/runs.tsv \
-    figures/fig-converge/quantities.tsv figures/fig-converge/extrapolate.awk
+CONVERGE_DEPS := bin/snapdisk figures/fig-converge/converge.sh figures/fig-converge/runs.tsv figures/fig-converge/quantities.tsv \
+  figures/fig-converge/extrapolate.awk figures/figures.mk figures/fig-rate/period-paper.awk data/published.tsv
+$(DATA)/converge-headline.tsv $(DATA)/converge-headline-results.tsv $(DATA)/converge-headline-table.tsv &: $(CONVERGE_DEPS)
+	bash figures/fig-converge/converge.sh $(QUALITY) $(CONVERGE_JOBS) headline
+converge-headline: $(DATA)/converge-headline-results.tsv $(DATA)/converge-headline-table.tsv
+$(DATA)/converge.tsv $(DATA)/converge-results.tsv $(DATA)/converge-table.tsv &: $(CONVERGE_DEPS) $(DATA)/converge-headline-results.tsv
 	bash figures/fig-converge/converge.sh $(QUALITY) $(CONVERGE_JOBS)
 figures/fig-converge/$(QUALITY)/fig-converge.pdf figures/fig-converge/$(QUALITY)/fig-converge.png &: figures/fig-converge/plot.gp figures/common.gp \
     $(DATA)/converge.tsv $(DATA)/converge-results.tsv
@@ -220,8 +230,13 @@ RATE_NF_RUNS := nftol nfnb
 endif
 RATE_REST := 2000
 RATE_RESTB := 1e-5
-RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) --set swim.permeability=false \
-  --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 --set swim.snap_frame_dt=0 --set swim.steps=50
+# (RATE_KEYS: the dynamic protocol's keys, also those of make converge's run swim-rate-Y10kPa)
+RATE_KEYS := --set swim.permeability=false --set swim.integrator=dynamic --set swim.snap_tol=1e-12 --set swim.cycles=6 \
+  --set swim.snap_frame_dt=0 --set swim.steps=50
+RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality $(QUALITY) $(RATE_KEYS)
+# the paper's swelling period at Y = 10 kPa in eta R / k_out, from data/published.tsv (the value of
+# fig-rate-results.tsv's period_paper_Y10kPa): make converge's headline run swim-rate-Y10kPa
+RATE_T_PAPER_Y10KPA = $(shell awk -F'\t' -f figures/fig-rate/period-paper.awk data/published.tsv)
 $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$*

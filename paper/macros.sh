@@ -84,6 +84,7 @@ tabs=$tmp/tables.tsv
   printf 'tab/tradeoff-swim-fig10\t%s\tmake tradeoff-swim\n' data/tradeoff-swim-fig10-draft.tsv
   printf 'tab/tradeoff\t%s\tmake tradeoff\tlong\n' data/tradeoff.tsv
   printf 'tab/converge\t%s\tmake converge\n' "$d/converge-table.tsv"
+  printf 'tab/converge-headline\t%s\tmake converge-headline\n' "$d/converge-headline-table.tsv"
 } > "$tabs"
 
 cmpfile=${SD_COMPARE:-paper/compare.tsv}   # (tests/paper-check.sh points it at a faulty copy)
@@ -569,13 +570,16 @@ END {
   ncmp = 0; nfail = 0; nin = 0; ninok = 0; outs = ""; ins = ""
   # the n_B -> infinity column: the quantity of make converge for each row (figures/fig-converge/quantities.tsv:
   # its cmp column names the rows, :abs where a row compares the magnitude, :x:KEY where the row is
-  # the quantity times the factor KEY)
+  # the quantity times the factor KEY). A headline quantity (its column headline yes) is read from
+  # converge-headline-results.tsv, which make all builds; the others from converge-results.tsv
+  # (make converge), and where that has not run at this quality the cell is a dagger, its reason
+  # (cmp/inf/note) said once beside the table.
   while ((getline line < convq) > 0) {
     if (line ~ /^#/ || line ~ /^key\t/) continue
-    n = split(line, c, "\t"); if (n < 5 || c[5] == "-" || (c[2] != "-" && c[2] != qual)) continue
+    n = split(line, c, "\t"); if (n < 7 || c[5] == "-" || (c[2] != "-" && c[2] != qual)) continue
     nr_ = split(c[5], RR, ",")
     for (i = 1; i <= nr_; i++) {
-      split(RR[i], KA, ":"); CQ[KA[1]] = c[1]; CQABS[KA[1]] = (KA[2] == "abs"); CQX[KA[1]] = 1
+      split(RR[i], KA, ":"); CQ[KA[1]] = c[1]; CQH[KA[1]] = (c[6] == "yes"); CQABS[KA[1]] = (KA[2] == "abs"); CQX[KA[1]] = 1
       if (KA[2] == "x") {
         # (the factor comes from the results of a figure: without them the row has no value either)
         if ((KA[3] in V) && isnum(V[KA[3]])) CQX[KA[1]] = V[KA[3]] + 0; else delete CQ[KA[1]]
@@ -584,6 +588,7 @@ END {
   }
   close(convq)
   conv_built = ("converge/" "dz_com_per_cycle_bead9_converged") in V
+  ndag = 0
   put("fig/converge/built", convfig)
   printf "key\tclass\tours\tours_unit\tours_basis\tpublished\tpub_unit\tpub_basis\tconverged\tsection\tok\n" > rowsfile
   while ((getline line < cmpfile) > 0) {
@@ -598,8 +603,11 @@ END {
     # the extrapolated value where the quantity converged: the verdict is decided on it
     inf_txt = "--"; at_inf = 0; od = ov
     if (key in CQ) {
-      ck = "converge/" CQ[key]
-      if (!((ck "_converged") in V)) inf_txt = conv_built ? "--" : "not built"
+      ck = (CQH[key] ? "converge-headline/" : "converge/") CQ[key]
+      if (!((ck "_converged") in V)) {
+        if (CQH[key]) { printf "paper/macros.sh: %s: no %s_converged in %s/converge-headline-results.tsv (make QUALITY=%s converge-headline)\n", key, CQ[key], data, qual > "/dev/stderr"; bad = 1 }
+        if (CQH[key] || conv_built) inf_txt = "--"; else { inf_txt = "$^\\dagger$"; ndag++ }
+      }
       else if (V[ck "_converged"] == 1) {
         iv = (V[ck "_inf"] + 0) * CQX[key]; if (CQABS[key]) iv = abs_(iv)
         inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(sprintf("%.10g", (V[ck "_inf_err"] + 0) * abs_(CQX[key]))); od = iv; at_inf = 1
@@ -651,6 +659,8 @@ END {
     else { nin++; if (ok) ninok++; ins = ins "\\cmprowin{" key "}{" (cls == "input" ? "input" : cls == "arith" ? "the paper\047s arithmetic" : cls == "follows" ? "follows from another row" : "not chosen") "}" }
   }
   close(cmpfile); close(rowsfile)
+  put("cmp/inf/note", ndag ? "  $^\\dagger$: converged by \\texttt{make converge}, not part of \\texttt{make all}: its cost." : "")
+  put("cmp/inf/daggers", ndag)
   put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail)
   put("cmp/outcomes", outs); put("cmp/inputs", ins); put("cmp/inputs_count", nin); put("cmp/inputs_ok", ninok)
   # ---- the summary: each figure and claim of the paper, reproduced yes / upper bound / partly / no ----

@@ -1,22 +1,34 @@
 #!/usr/bin/env bash
 # make converge: the compared quantities at four resolutions each, and their n_B -> infinity limits.
-# Usage: figures/fig-converge/converge.sh QUALITY [JOBS]
-#   runs every row of figures/fig-converge/runs.tsv at each level of QUALITY (JOBS at a time, one
-#   thread each; default 2), into data/QUALITY/converge/RUN-LEVEL.h5 (an output newer than the program,
-#   its scene and the tables is kept: a second make converge reruns only what changed). A run that
-#   fails leaves RUN-LEVEL.h5.failed with its message: its quantities have no value at that level.
-#   Then computes every quantity of quantities.tsv at each level (data/QUALITY/converge.tsv: key,
-#   level, value) and extrapolates it (extrapolate.awk) into data/QUALITY/converge-results.tsv.
+# Usage: figures/fig-converge/converge.sh QUALITY [JOBS [SET]]
+#   SET all (the default, make converge): every quantity of figures/fig-converge/quantities.tsv and
+#   every row of runs.tsv; SET headline (make all): only the quantities whose column headline is yes,
+#   and only the runs they are computed from.
+#   Runs those runs at each level of QUALITY (JOBS at a time, one thread each; default 2), into
+#   data/QUALITY/converge/RUN-LEVEL.h5 (both sets share these files; an output newer than the program,
+#   its scene and the tables is kept: a second make converge reruns only what changed, and make
+#   converge reuses the headline set's runs). A run that fails leaves RUN-LEVEL.h5.failed with its
+#   message: its quantities have no value at that level.
+#   Then computes each quantity at each level (data/QUALITY/converge.tsv: key, level, value) and
+#   extrapolates it (extrapolate.awk) into data/QUALITY/converge-results.tsv, with the report's table
+#   data/QUALITY/converge-table.tsv; the headline set writes converge-headline.tsv,
+#   converge-headline-results.tsv and converge-headline-table.tsv instead.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-q=${1:?usage: converge.sh QUALITY [JOBS]}
+q=${1:?usage: converge.sh QUALITY [JOBS [SET]]}
 jobs=${2:-2}
+set_=${3:-all}
 case $q in draft|paper) ;; *) echo "converge.sh: quality must be draft or paper, not '$q'" >&2; exit 2 ;; esac
+case $set_ in all) base=converge ;; headline) base=converge-headline ;; *) echo "converge.sh: the set must be all or headline, not '$set_'" >&2; exit 2 ;; esac
 here=figures/fig-converge
 bin=${SD_BIN:-bin/snapdisk}
 dir=data/$q/converge
 mkdir -p "$dir"
 col=$([ "$q" = draft ] && echo 4 || echo 5)
+# the quantities of the set at this quality (quantities.tsv without its comments and header), and
+# the runs they are computed from
+quants=$(grep -v '^#' $here/quantities.tsv | tail -n +2 | awk -F'\t' -v q="$q" -v s="$set_" '($2 == "-" || $2 == q) && (s == "all" || $6 == "yes")')
+wanted=" $(cut -f3 <<< "$quants" | tr ' ' '\n' | sort -u | tr '\n' ' ')"
 
 # ---- the runs ----
 joblist=$(mktemp)
@@ -24,12 +36,13 @@ trap 'rm -f "$joblist"' EXIT
 while IFS=$'\t' read -r run scene res dl pl set; do
   levels=$([ "$q" = draft ] && echo "$dl" || echo "$pl")
   [ "$levels" = - ] && continue
+  [ "$set_" = all ] || [[ $wanted == *" $run "* ]] || continue
   [ -f "$scene" ] || { echo "converge.sh: $here/runs.tsv: run $run: no scene $scene" >&2; exit 2; }
   # overrides written as Make text (fig 11's $(call FIG11_SET,H)): expanded by make with the Makefile
   deps=("$bin" "$scene" "$here/runs.tsv")
   if [[ $set == *'$('* ]]; then
     set=$(MAKEFLAGS= make -s --no-print-directory QUALITY="$q" --eval "sd-converge-expand: ; @echo $set" sd-converge-expand) || { echo "converge.sh: run $run: cannot expand its overrides" >&2; exit 2; }
-    deps+=(figures/figures.mk)
+    deps+=(figures/figures.mk data/published.tsv)
   fi
   for l in $levels; do
     out=$dir/$run-$l.h5
@@ -44,7 +57,7 @@ while IFS=$'\t' read -r run scene res dl pl set; do
   done
 done < <(grep -v '^#' $here/runs.tsv | tail -n +2)
 n=$(wc -l < "$joblist")
-echo "converge.sh: $q: $n runs to do, $jobs at a time (outputs in $dir)"
+echo "converge.sh: $q, $set_: $n runs to do, $jobs at a time (outputs in $dir)"
 run_one() {
   IFS=$'\t' read -r out scene over <<< "$1"
   local t0=$SECONDS
@@ -61,11 +74,10 @@ export Q=$q bin
 tr '\n' '\0' < "$joblist" | xargs -0 -r -P "$jobs" -I{} bash -c 'run_one "$1"' _ {}
 
 # ---- the quantities at each level ----
-vals=data/$q/converge.tsv
+vals=data/$q/$base.tsv
 {
   printf '# key\tlevel\tvalue\truns_with_a_reading\n'
-  while IFS=$'\t' read -r key qual runs how cmp words; do
-    [ "$qual" = - ] || [ "$qual" = "$q" ] || continue
+  while IFS=$'\t' read -r key qual runs how cmp hl words; do
     first=${runs%% *}
     levels=$(awk -F'\t' -v r="$first" -v c=$col '!/^#/ && $1 == r {print $c}' $here/runs.tsv)
     for l in $levels; do
@@ -90,6 +102,8 @@ vals=data/$q/converge.tsv
             name = h[1] == "value" ? h[2] : h[3]
             for (r in R) if ((r SUBSEP name) in V && isnum(V[r SUBSEP name])) { v = V[r SUBSEP name] + 0; G = largest(V[r SUBSEP h[2]]); got = 1 }
             if (got && h[1] == "pref") v = (v - 1) * G
+          } else if (h[1] == "diff") {
+            for (r in R) if ((r SUBSEP h[2]) in V && (r SUBSEP h[3]) in V && isnum(V[r SUBSEP h[2]]) && isnum(V[r SUBSEP h[3]])) { v = V[r SUBSEP h[2]] - V[r SUBSEP h[3]]; got = 1 }
           } else if (h[1] == "fit3" || h[1] == "afit3") {
             sxy = 0; sxx = 0
             for (r in R) {
@@ -103,14 +117,15 @@ vals=data/$q/converge.tsv
           printf "%s\t%s\t%s\t%d\n", key, l, (got ? sprintf("%.12g", v) : "nan"), (h[1] ~ /fit3/ ? got : nruns * got)
         }'
     done
-  done < <(grep -v '^#' $here/quantities.tsv | tail -n +2)
+  done <<< "$quants"
 } > "$vals.tmp" && mv "$vals.tmp" "$vals"
-awk -F'\t' -f $here/extrapolate.awk "$vals" > "data/$q/converge-results.tsv.tmp" && mv "data/$q/converge-results.tsv.tmp" "data/$q/converge-results.tsv"
+res=data/$q/$base-results.tsv tab=data/$q/$base-table.tsv
+awk -F'\t' -f $here/extrapolate.awk "$vals" > "$res.tmp" && mv "$res.tmp" "$res"
 # the report's table: a row per quantity in words (its levels' values, the order, the limit or why not)
 awk -F'\t' -v q="$q" 'FNR == 1 { file++ }
   file == 1 && !/^#/ && NF >= 3 { if (!($1 in N)) K[++nk] = $1; N[$1]++; L[$1, N[$1]] = $2; F[$1, N[$1]] = $3 }
   file == 2 { R[$1] = $2; W[$1] = $4 }
-  file == 3 && !/^#/ && ($2 == "-" || $2 == q) { WD[$1] = $6 }
+  file == 3 && !/^#/ && ($2 == "-" || $2 == q) { WD[$1] = $7 }
   END {
     printf "# quantity\tlevels\tcoarsest\t\t\tfinest\tspread\torder\tlimit\terror\tconverged\n"
     for (j = 1; j <= nk; j++) {
@@ -120,7 +135,7 @@ awk -F'\t' -v q="$q" 'FNR == 1 { file++ }
       c = R[k "_converged"] == 1
       printf "\t%s\t%s\t%s\t%s\t%s\n", R[k "_spread"], R[k "_order"], c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
     }
-  }' "$vals" "data/$q/converge-results.tsv" $here/quantities.tsv > "data/$q/converge-table.tsv.tmp" && mv "data/$q/converge-table.tsv.tmp" "data/$q/converge-table.tsv"
-nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "data/$q/converge-results.tsv" | wc -l)
-nq=$(awk -F'\t' '$1 ~ /_converged$/' "data/$q/converge-results.tsv" | wc -l)
-echo "converge.sh: $q: $nq quantities, $nc converged (data/$q/converge-results.tsv)"
+  }' "$vals" "$res" $here/quantities.tsv > "$tab.tmp" && mv "$tab.tmp" "$tab"
+nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "$res" | wc -l)
+nq=$(awk -F'\t' '$1 ~ /_converged$/' "$res" | wc -l)
+echo "converge.sh: $q, $set_: $nq quantities, $nc converged ($res)"
