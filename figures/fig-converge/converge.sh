@@ -121,8 +121,10 @@ vals=data/$q/$base.tsv
 } > "$vals.tmp" && mv "$vals.tmp" "$vals"
 res=data/$q/$base-results.tsv tab=data/$q/$base-table.tsv
 awk -F'\t' -f $here/extrapolate.awk "$vals" > "$res.tmp" && mv "$res.tmp" "$res"
-# the report's table: a row per quantity in words (its levels' values, the order, the limit or why not)
-awk -F'\t' -v q="$q" 'FNR == 1 { file++ }
+# the report's table: a row per quantity in words (its levels' values, the order, the limit or why not;
+# a value that does not exist, nan in the results, as --)
+awk -F'\t' -v q="$q" 'function nn(x) { return x == "nan" || x == "" ? "--" : x }
+  FNR == 1 { file++ }
   file == 1 && !/^#/ && NF >= 3 { if (!($1 in N)) K[++nk] = $1; N[$1]++; L[$1, N[$1]] = $2; F[$1, N[$1]] = $3 }
   file == 2 { R[$1] = $2; W[$1] = $4 }
   file == 3 && !/^#/ && ($2 == "-" || $2 == q) { WD[$1] = $7 }
@@ -131,9 +133,9 @@ awk -F'\t' -v q="$q" 'FNR == 1 { file++ }
     for (j = 1; j <= nk; j++) {
       k = K[j]; lv = ""; for (i = 1; i <= N[k]; i++) lv = lv (i > 1 ? " " : "") L[k, i]
       printf "%s\t%s", (k in WD ? WD[k] : k), lv
-      for (i = 1; i <= N[k]; i++) printf "\t%s", F[k, i]
+      for (i = 1; i <= N[k]; i++) printf "\t%s", nn(F[k, i])
       c = R[k "_converged"] == 1
-      printf "\t%s\t%s\t%s\t%s\t%s\n", R[k "_spread"], R[k "_order"], c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
+      printf "\t%s\t%s\t%s\t%s\t%s\n", nn(R[k "_spread"]), nn(R[k "_order"]), c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
     }
   }' "$vals" "$res" $here/quantities.tsv > "$tab.tmp" && mv "$tab.tmp" "$tab"
 nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "$res" | wc -l)
