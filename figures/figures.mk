@@ -237,6 +237,19 @@ RATE_RUN = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg -o $@ --quality
 # the paper's swelling period at Y = 10 kPa in eta R / k_out, from data/published.tsv (the value of
 # fig-rate-results.tsv's period_paper_Y10kPa): make converge's headline run swim-rate-Y10kPa
 RATE_T_PAPER_Y10KPA = $(shell awk -F'\t' -f figures/fig-rate/period-paper.awk data/published.tsv)
+# make converge's noise-and-rate run swim-sweep-Y10kPa: fig-thermal's sweep w1 (the hydrogel disk's
+# k_BT and ramp rate at Y = 10 kPa and 1/f_sw, counted at the saddle, carried on through the cycle) as
+# SWEEP_CONV_N trajectories from alpha = 1.001 (below the fold at every level) for an alpha range of
+# 0.012, the height event at 0.02 R (fixed: past alpha_c,f, where it counts, the height grows through
+# it within a small fraction of the band); fig 10's alpha_max read from its scene
+FIG10_AMAX = $(shell awk '/^swim *=/ && match($$0, /alpha_max *= *[0-9.eE+-]+/) {v = substr($$0, RSTART, RLENGTH); sub(/.*= */, "", v); print v}' figures/fig-10/scene.cfg)
+SWEEP_CONV_N := 20
+SWEEP_CONV_KEYS = --set swim.permeability=false --set swim.integrator=brownian --set fluid.trajectories=$(SWEEP_CONV_N) \
+  --set fluid.alpha=1.001 --set fluid.alpha_rate=$(shell awk -v a=$(FIG10_AMAX) -v T=$(RATE_T_PAPER_Y10KPA) 'BEGIN {printf "%.10g", 2 * (a - 1) / T}') \
+  --set fluid.kT=$(shell awk -v e=$$(bash figures/fig-thermal/hydrogel.sh energy_kT 10) 'BEGIN {printf "%.10g", 1 / e}') --set fluid.dt=2 \
+  --set fluid.duration=$(shell awk -v a=$(FIG10_AMAX) -v T=$(RATE_T_PAPER_Y10KPA) 'BEGIN {printf "%.10g", 0.012 / (2 * (a - 1) / T)}') \
+  --set fluid.escape_dz=0.02 --set fluid.stop_at_escape=true --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true \
+  --set fluid.sample_dt=1e9 --set relax.seed=6000
 $(DATA)/fig-rate-scan-T%.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(RATE_RUN) --set swim.T_sw=$*
