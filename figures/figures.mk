@@ -333,13 +333,14 @@ fig-rate: figures/fig-rate/$(QUALITY)/fig-rate.pdf figures/fig-rate/$(QUALITY)/f
 # on the run's threads, each with its own seed), data/thermal/mfpt-SET-nN.h5. The swelling sweeps under
 # the hydrogel disk's noise and ramp (w1 w2 w3, each trajectory carried on through its cycle) at the
 # mesh SWEEP_NB, with the kramers run of that mesh beside them (the rates they are compared with):
-# $(DATA)/fig-thermal-sweep-SET-nN.h5, N = SWEEP_N (w3, the slower ramp, SWEEP_N3).
+# $(DATA)/fig-thermal-sweep-SET-nN.h5, N = SWEEP_N (w3, the slower ramp, and the readings g1, e1 of the
+# hydrogel disk's geometry and of eps: SWEEP_N3).
 THERMAL_N := $(if $(filter paper,$(QUALITY)),100,20)
 SWEEP_NB := $(if $(filter paper,$(QUALITY)),40,24)
 SWEEP_N := $(if $(filter paper,$(QUALITY)),100,20)
-SWEEP_N3 := $(if $(filter paper,$(QUALITY)),40,20)
+SWEEP_N3 := 20
 SWEEP_RUNS := $(DATA)/fig-thermal-sweep-w1-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w2-n$(SWEEP_N).h5 $(DATA)/fig-thermal-sweep-w3-n$(SWEEP_N3).h5 \
-  $(DATA)/fig-thermal-sweep-g1-n$(SWEEP_N3).h5
+  $(DATA)/fig-thermal-sweep-g1-n$(SWEEP_N3).h5 $(DATA)/fig-thermal-sweep-e1-n$(SWEEP_N3).h5
 # (the draft mesh's runs whatever QUALITY: one directory for both qualities and make test-thermal)
 THERMAL_DIR := data/thermal
 THERMAL_SETS := h2 h4 h6 f4 s4 t4
@@ -367,6 +368,12 @@ $(DATA)/fig-thermal-hg-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk f
 	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB) --set material.gamma_FvK=$$(bash figures/fig-thermal/hydrogel.sh gamma)
 $(DATA)/fig-thermal-sweep-g%.h5: $(DATA)/fig-thermal-hg-kramers-sweep.h5 figures/fig-thermal/ensemble.sh figures/fig-thermal/hydrogel.sh
 	$(LAUNCH) bash figures/fig-thermal/ensemble.sh g$* $< $@ $(QUALITY) $(SWEEP_NB)
+# the other reading of eps (5e-8 per unit area, as fig-10-eps-area): its band at the sweeps' mesh, its sweep e1
+$(DATA)/fig-thermal-eps-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB) --set frame.epsilon=5e-8
+$(DATA)/fig-thermal-sweep-e%.h5: $(DATA)/fig-thermal-eps-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh e$* $< $@ $(QUALITY) $(SWEEP_NB)
 # the release at alpha_c,f - F (alpha_c,f - alpha_c3,f), the band from the kramers run
 $(DATA)/fig-thermal-rel-f%.h5: $(DATA)/fig-thermal-kramers.h5
 	$(FIG10_RUN) --set swim.cycles=2 --set swim.periodic=false --set swim.release=alpha \

@@ -429,6 +429,13 @@ END {
   if ("fig-10/dz_phase_dome_up_release_max" in V) setd("d/fig10_growth_release_max", abs_(V["fig-10/dz_phase_dome_up_release_max"]) > 0)
   if ("fig-10/unstable_modes_at_release" in V) setd("d/fig10_at_instability", V["fig-10/unstable_modes_at_release"] <= 1)
   if ("fig-10/unstable_modes_release_max" in V) setd("d/fig10_at_instability_release_max", V["fig-10/unstable_modes_release_max"] <= 1)
+  # the claim that the distance per cycle does not depend on T_sw while the swelling is slow (low
+  # Reynolds number): the dynamic protocol at the period of the paper (hydrogel disk, 10 kPa, many tau_h)
+  # within 10 % of the net at its slowest period (the low-bias series)
+  if ("fig-rate/net_per_cycle_paper_period_Y10kPa" in V && "fig-rate/net_per_cycle_slow_lowbias" in V && V["fig-rate/net_per_cycle_slow_lowbias"] != 0) {
+    setd("d/rate_paper_over_slow", V["fig-rate/net_per_cycle_paper_period_Y10kPa"] / V["fig-rate/net_per_cycle_slow_lowbias"])
+    setd("d/rate_quasistatic", abs_(V["fig-rate/net_per_cycle_paper_period_Y10kPa"] / V["fig-rate/net_per_cycle_slow_lowbias"] - 1) < 0.1)
+  }
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
   # the pseudo-hysteresis band holds no sweep point when the sweep snaps at its first point above alpha_c,f
   if ("fig-8/pseudo_band_unstable_fraction" in V) put("d/fig8_pseudo_band", "a fraction $" fmt(V["fig-8/pseudo_band_unstable_fraction"]) "$ of the flat points is unstable (pseudo-hysteresis)")

@@ -13,7 +13,8 @@
 #   kramers run of that mesh: its band and the dome's height at alpha_c,f), the hydrogel disk's k_BT and
 #   ramp rate (data/published.tsv):
 #   w1 w2 w3   Y = 10 kPa and 1/f_sw = 0.2 s, 100 kPa and 0.2 s, 10 kPa and 2 s (g1: w1 for the hydrogel
-#              disk at its own geometry, gamma_FvK of figures/fig-thermal/hydrogel.sh; KL that disk's); from alpha_c,f - 1.5
+#              disk at its own geometry, gamma_FvK of figures/fig-thermal/hydrogel.sh; e1: w1 with the other
+#              reading of eps, 5e-8 per unit area, model choice 1 of docs/model-choices.md; KL that disk's); from alpha_c,f - 1.5
 #              bands (half a band below the fold, where the flat state alone exists) for at most ten
 #              bands. The snap is counted at one event, the crossing of the saddle at the current alpha
 #              (fluid.escape = "saddle": halfway from the saddle on to the dome; past alpha_c,f, where
@@ -29,10 +30,11 @@ tag=$1 kl=$2 out=$3
 set_=${tag%-n*} N=${tag##*-n}
 [[ $tag == *-n* && $N =~ ^[1-9][0-9]*$ ]] || { echo "figures/fig-thermal/ensemble.sh: '$tag' is not SET-nN" >&2; exit 2; }
 case $set_ in
-  w1|w2|w3|g1)
+  w1|w2|w3|g1|e1)
     extra=()
     case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;;
-      g1) Y=low T=0.2 s0=9000 extra=(--set material.gamma_FvK="$(bash figures/fig-thermal/hydrogel.sh gamma)") ;; esac
+      g1) Y=low T=0.2 s0=9000 extra=(--set material.gamma_FvK="$(bash figures/fig-thermal/hydrogel.sh gamma)") ;;
+      e1) Y=low T=0.2 s0=10000 extra=(--set frame.epsilon=5e-8) ;; esac
     q=${4:?ensemble.sh: a sweep set needs QUALITY and N_B} nb=${5:?ensemble.sh: a sweep set needs QUALITY and N_B}
     band=$kl
     read -r acf B dzd < <(./bin/snapdisk export "$band" kramers | awk -v r="$(./bin/snapdisk results "$band" | awk -F'\t' '$1 == "alpha_c_f" || $1 == "band_width" {printf "%s ", $2}')" \

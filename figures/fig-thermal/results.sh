@@ -6,7 +6,7 @@
 #   THERMAL_DIR/mfpt-SET-nN.h5        the first-passage trajectories there, each set one ensemble run of N (ensemble.sh)
 #   DATA_DIR/fig-thermal-kramers-sweep.h5   the rates at the sweeps' mesh
 #   $SWEEP_FILES                      the swelling sweeps under noise w1 w2 w3 at that mesh (ensemble.sh), and g1
-#                                     (w1 for the hydrogel disk at its own geometry), in that order
+#                                     (w1 for the hydrogel disk at its own geometry), e1 (w1 with eps 5e-8 per unit area), in that order
 #   DATA_DIR/fig-thermal-rel-fF.h5    releases over the saddle at alpha_c,f - F (alpha_c,f - alpha_c3,f)
 #   DATA_DIR/fig-10-cycles2.h5        the release at alpha_c,f itself (the F = 0 end, two cycles as those)
 # Writes RATES (per alpha: barriers in k_B T and rates in 1/s of the hydrogel disk), DIST (the snap
@@ -29,7 +29,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$sd" export "$kl" kramers > "$tmp/kramers.dat"
 ksw=$d/fig-thermal-kramers-sweep.h5
 read -r -a swf <<< "${SWEEP_FILES:?results.sh: SWEEP_FILES (the sweeps w1 w2 w3) is not set}"
-[ ${#swf[@]} = 4 ] || { echo "figures/fig-thermal/results.sh: SWEEP_FILES names ${#swf[@]} files, not 4 (w1 w2 w3 g1)" >&2; exit 1; }
+[ ${#swf[@]} = 5 ] || { echo "figures/fig-thermal/results.sh: SWEEP_FILES names ${#swf[@]} files, not 5 (w1 w2 w3 g1 e1)" >&2; exit 1; }
 for f in "$ksw" "${swf[@]}"; do [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }; done
 "$sd" export "$ksw" kramers > "$tmp/small.dat"
 "$sd" results "$kl" > "$tmp/kl.res"
@@ -56,8 +56,8 @@ done > "$tmp/fpt.tsv"
 # alpha_c,f the height), the side (z_mean_escape), the run's k_BT and ramp rate (fluid.kT, fluid.alpha_rate),
 # the carried net per cycle, alpha at the height event (every digit) and whether it escaped within the
 # sweep (one that did not is carried on from the sweep's end, and censored at alpha_c,f like the others)
-for q in 0 1 2 3; do
-  s=$([ $q = 3 ] && echo g1 || echo w$((q + 1))) f=${swf[$q]}
+for q in 0 1 2 3 4; do
+  s=$(case $q in 3) echo g1 ;; 4) echo e1 ;; *) echo w$((q + 1)) ;; esac) f=${swf[$q]}
   at=$(attrs "$f" fluid.kT fluid.alpha_rate fluid.trajectories fluid.carry fluid.escape)
   paste <(column "$f" /trajectories/escaped) <(column "$f" /trajectories/alpha_escape) <(column "$f" /trajectories/z_mean_escape) \
         <(column "$f" /trajectories/net_per_cycle) <(column "$f" /trajectories/alpha_height) |
@@ -330,12 +330,20 @@ END {
   out("net_per_cycle_noise_rate_hydrogel_geometry", gm, "%.4g", "R", "the net per cycle of that disk, noise and rate together at 10 kPa and 1/f_sw (Brownian sweeps at n_B = " nsw ", " n " trajectories carried on through their cycles)")
   out("net_per_cycle_noise_rate_hydrogel_geometry_err", gse, "%.3g", "R", "its standard error")
   out("alpha_snap_up_noise_rate_hydrogel_geometry", m1 / n, "%.8f", "1", "its snap up, mean over the trajectories")
+  # the other reading of eps: the sweep e1 (w1 with frame.epsilon = 5e-8 per unit area)
+  n = n1 = n2 = m1 = 0
+  for (i = 1; i <= NS_; i++) if (SWS[i] == "e1") { n++; n1 += SWN[i]; n2 += SWN[i] ^ 2; m1 += SWA[i] }
+  em = n1 / n; ese = n > 1 ? sqrt((n2 - n * em * em) / (n - 1) > 0 ? (n2 - n * em * em) / (n - 1) : 0) / sqrt(n) : "nan"
+  out("net_per_cycle_noise_rate_eps_area", em, "%.4g", "R", "the net per cycle, noise and rate together at 10 kPa and 1/f_sw, with the other reading of eps (5e-8 k_out per unit area; " n " sweeps at n_B = " nsw ")")
+  out("net_per_cycle_noise_rate_eps_area_err", ese, "%.3g", "R", "its standard error")
+  out("alpha_snap_up_noise_rate_eps_area", m1 / n, "%.8f", "1", "its snap up, mean over the trajectories")
   out("sweep_n_B", nsw, "%d", "1", "the mesh of the swelling sweeps under noise and of the rates they are compared with")
   out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of that mesh")
   out("sweep_alpha_c3_f", sa3, "%.10g", "1", "alpha_c3,f of that mesh")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; wn = WN[q]
     pre = "Brownian sweeps of fig 10" Q "s disk at n_B = " nsw " with the hydrogel disk" Q "s k_BT and ramp rate (" WN_[s] " trajectories, each carried on through its cycle): "
+    out("sweep_trajectories_" wn, WN_[s], "%d", "1", pre "their number")
     out("net_per_cycle_noise_rate_" wn, NETM_[s], "%.4g", "R", pre "the net per cycle, mean over the trajectories (noise and rate together)")
     out("net_per_cycle_noise_rate_" wn "_err", NETSE_[s], "%.3g", "R", "its standard error")
     out("net_per_cycle_noise_rate_sd_" wn, NETSD_[s], "%.3g", "R", "the trajectories" Q " spread")
