@@ -362,6 +362,13 @@ $(DATA)/fig-thermal-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk
 	$(KL_RUN) --quality $(QUALITY) --set mesh.n_B=$(SWEEP_NB)
 $(DATA)/fig-thermal-sweep-w%.h5: $(DATA)/fig-thermal-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
 	$(LAUNCH) bash figures/fig-thermal/ensemble.sh w$* $< $@ $(QUALITY) $(SWEEP_NB)
+# first passages at fixed alpha in the upper band (barriers of a few k_BT or less) at the sweeps' mesh and
+# the hydrogel disk's k_BT at 10 kPa (r1a..r1d) and 100 kPa (r2a..r2d): the rate measured where the
+# harmonic formula is outside its range, FPT_N trajectories each
+FPT_N := 20
+FPT_RUNS := $(foreach s,r1a r1b r1c r1d r2a r2b r2c r2d,$(DATA)/fig-thermal-fpt-$(s)-n$(FPT_N).h5)
+$(DATA)/fig-thermal-fpt-%.h5: $(DATA)/fig-thermal-kramers-sweep.h5 figures/fig-thermal/ensemble.sh
+	$(LAUNCH) bash figures/fig-thermal/ensemble.sh $* $< $@ $(QUALITY) $(SWEEP_NB)
 # the hydrogel disk at its own geometry (gamma_FvK of figures/fig-thermal/hydrogel.sh): its band at the sweeps' mesh, its sweep g1
 $(DATA)/fig-thermal-hg-kramers-sweep.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-thermal/hydrogel.sh data/published.tsv
 	@mkdir -p $(@D)
@@ -408,9 +415,9 @@ $(DATA)/fig-thermal-hg-results.tsv: figures/fig-thermal/hg-results.sh figures/fi
 	bash figures/fig-thermal/hg-results.sh $(DATA) > $@.tmp && mv $@.tmp $@
 THERMAL_TABLES := $(addprefix $(DATA)/fig-thermal-,rates.tsv dist.tsv snap.tsv mfpt.tsv release.tsv sweeps.tsv results.tsv)
 $(THERMAL_TABLES) &: figures/fig-thermal/results.sh $(DATA)/fig-thermal-kramers.h5 $(THERMAL_DIR)/kl-small-at.h5 $(THERMAL_MFPT) \
-    $(DATA)/fig-thermal-kramers-sweep.h5 $(SWEEP_RUNS) figures/fig-thermal/hydrogel.sh \
+    $(DATA)/fig-thermal-kramers-sweep.h5 $(SWEEP_RUNS) $(FPT_RUNS) figures/fig-thermal/hydrogel.sh \
     $(foreach f,$(THERMAL_REL_F),$(DATA)/fig-thermal-rel-f$(f).h5) $(DATA)/fig-10-cycles2.h5 $(DATA)/fig-10-results.tsv $(DATA)/fig-rate-results.tsv data/published.tsv
-	SWEEP_FILES='$(SWEEP_RUNS)' bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
+	SWEEP_FILES='$(SWEEP_RUNS)' FPT_FILES='$(FPT_RUNS)' bash figures/fig-thermal/results.sh $(DATA) $(THERMAL_DIR) $(THERMAL_N) $(THERMAL_TABLES) $(THERMAL_REL_F)
 figures/fig-thermal/$(QUALITY)/fig-thermal.pdf figures/fig-thermal/$(QUALITY)/fig-thermal.png &: figures/fig-thermal/plot.gp figures/common.gp $(THERMAL_TABLES)
 	@mkdir -p figures/fig-thermal/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-thermal/$(QUALITY)/fig-thermal.tmp'; quality='$(QUALITY)'" figures/fig-thermal/plot.gp

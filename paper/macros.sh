@@ -362,6 +362,20 @@ END {
       setu("d/fig10_dz_per_cycle_" RD[i] "_abs", abs_(V["fig-10/dz_com_per_cycle_" RD[i]]), "R")
       put("d/fig10_vs_pub_" RD[i], r >= 1 ? "$" fmt(sprintf("%.3g", r)) "$ times" : "a factor $" fmt(sprintf("%.3g", 1 / r)) "$ less than")
     }
+    # the thermal disk (noise and rate together) against the published distance per cycle: the factor
+    # short at 10 kPa, and the smallest and largest factor over its readings (10 and 100 kPa, the
+    # hydrogel geometry, the other reading of eps)
+    if ("fig-thermal/net_per_cycle_noise_rate_Y10kPa" in V) {
+      setd("d/noise_rate_factor", sprintf("%.3g", V["d/fig10_pub_dz_per_cycle"] / abs_(V["fig-thermal/net_per_cycle_noise_rate_Y10kPa"])))
+      fmin = ""; fmax = ""
+      split("Y10kPa Y100kPa hydrogel_geometry eps_area", NRR, " ")
+      for (i = 1; i <= 4; i++) if (("fig-thermal/net_per_cycle_noise_rate_" NRR[i]) in V && V["fig-thermal/net_per_cycle_noise_rate_" NRR[i]] != 0) {
+        f = V["d/fig10_pub_dz_per_cycle"] / abs_(V["fig-thermal/net_per_cycle_noise_rate_" NRR[i]])
+        if (fmin == "" || f < fmin) fmin = f
+        if (fmax == "" || f > fmax) fmax = f
+      }
+      if (fmin != "") { setd("d/noise_rate_factor_min", sprintf("%.3g", fmin)); setd("d/noise_rate_factor_max", sprintf("%.3g", fmax)) }
+    }
     # the phase table: the net of the first cycle split by phase, each part and the net in 10^-6 R with
     # three decimals (10^-9 R), fine enough that the printed parts add up to the printed net within
     # their rounding (the parts are 10^5 times the net)

@@ -9,6 +9,8 @@
 #   h2 h4 h6   hydrodynamic mobility, k_BT = barrier / 2, 4, 6, step mu_u dt = 0.005
 #   f4         free-draining mobility, k_BT = barrier / 4, the same step
 #   s4 t4      hydrodynamic, barrier / 4, mu_u dt = 0.02 and 0.08 (the step's bias)
+#   r1a..r1d, r2a..r2d   first passages at fixed alpha across the upper band (see below), at QUALITY and
+#              mesh N_B, KL the kramers run of that mesh
 #   the swelling sweeps under noise (fluid.alpha_rate), fig 10's disk at QUALITY and mesh N_B (KL the
 #   kramers run of that mesh: its band and the dome's height at alpha_c,f), the hydrogel disk's k_BT and
 #   ramp rate (data/published.tsv):
@@ -50,6 +52,24 @@ case $set_ in
       --set fluid.kT="$kT" --set fluid.dt="$dt" --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
       --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 \
       --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true "${extra[@]}" ;;
+  r[12][abcd])
+    # first passages at fixed alpha across the band where the barrier is a few k_BT or less, at the
+    # sweeps' mesh and the hydrogel disk's k_BT (r1: 10 kPa, r2: 100 kPa): alpha = alpha_c,f - F band,
+    # F = 0.1, 0.25, 0.4, 0.55 (r1a..r1d: barriers up to ~2 k_BT) and 0.05, 0.1, 0.2, 0.3 (r2a..r2d: the
+    # same barriers at ten times k_out); past the saddle as fluid.escape = "saddle", the sweeps' step
+    q=${4:?ensemble.sh: a first-passage set at the mesh of the sweeps needs QUALITY and N_B} nb=${5:?ensemble.sh: a first-passage set needs N_B}
+    case $set_ in r1*) Y=low s0=11000 ;; *) Y=high s0=12000 ;; esac
+    case $set_ in r1a) F=0.1 ;; r1b) F=0.25 ;; r1c) F=0.4 ;; r1d) F=0.55 ;; r2a) F=0.05 ;; r2b) F=0.1 ;; r2c) F=0.2 ;; r2d) F=0.3 ;; esac
+    case $set_ in *a) o=1 ;; *b) o=2 ;; *c) o=3 ;; *d) o=4 ;; esac
+    s0=$((s0 + o * 100))
+    read -r acf B < <(./bin/snapdisk results "$kl" | awk -F'\t' '{v[$1] = $2} END {print v["alpha_c_f"], v["band_width"]}')
+    read -r kT a < <(awk -F'\t' -v Yk="hydrogel_Y3D_$Y" -v acf="$acf" -v B="$B" -v F="$F" '!/^#/ {pv[$1] = $2}
+      END {R = pv["hydrogel_diameter"] / 2 * 1e-6; h = pv["hydrogel_thickness"] * 1e-6; ko = sqrt(3) / 2 * pv[Yk] * h
+           printf "%.12g %.12f\n", 1.380649e-23 * pv["water_T"] / (ko * R * R), acf - F * B}' data/published.tsv)
+    exec ./bin/snapdisk run figures/fig-10/scene.cfg -o "$out" --quality "$q" --set mesh.n_B="$nb" --quiet --set fluid.trajectories="$N" \
+      --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a" --set fluid.kT="$kT" --set fluid.dt=2 \
+      --set fluid.escape=saddle --set fluid.stop_at_escape=true --set fluid.duration=1e8 --set fluid.sample_dt=1e9 --set relax.seed=$s0 \
+      --set fluid.drift_hold=true ;;
 esac
 case $set_ in
   h2) mob=hydrodynamic n=2 c=0.005 s0=0 ;;

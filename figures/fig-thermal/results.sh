@@ -66,7 +66,18 @@ for q in 0 1 2 3 4; do
       {n++; printf "%s\t%.17g\t%.17g\t%s\t%s\t%.17g\t%.17g\t%d\n", s, $2, $3, A[1], A[2], $4, $5, $1}
       END {if (n != A[3]) {print "figures/fig-thermal/results.sh: " f " holds " n " sweeps, not " A[3] > "/dev/stderr"; exit 1}}'
 done > "$tmp/sweep.tsv"
+# the first passages at fixed alpha in the upper band at the sweeps' mesh: the sweep set whose k_BT
+# they share (w1: 10 kPa, w2: 100 kPa), alpha, the measured rate over the harmonic one and its standard error
+read -r -a fpf <<< "${FPT_FILES:?results.sh: FPT_FILES (the first passages r1a..r2d) is not set}"
+for f in "${fpf[@]}"; do
+  [ -f "$f" ] || { echo "figures/fig-thermal/results.sh: $f is missing" >&2; exit 1; }
+  case $f in *fpt-r1*) w=w1 ;; *fpt-r2*) w=w2 ;; *) echo "figures/fig-thermal/results.sh: $f is no first-passage set r1* or r2*" >&2; exit 1 ;; esac
+  "$sd" results "$f" | awk -F'\t' -v w=$w -v f="$f" -v at="$(attrs "$f" fluid.alpha mesh.n_B)" '{v[$1] = $2}
+    END {split(at, A, "\t"); if (v["not_escaped"] != 0) {print "figures/fig-thermal/results.sh: " v["not_escaped"] " trajectories of " f " did not escape" > "/dev/stderr"; exit 1}
+      r = 1 / v["mfpt_over_langer"]; printf "%s\t%s\t%.6g\t%.4g\t%s\t%s\t%s\n", w, A[1], r, r * v["mfpt_over_langer_se"] / v["mfpt_over_langer"], v["barrier_over_kT"], A[2], v["escaped"]}'
+done | sort -k1,1 -k2,2g > "$tmp/fpt2.tsv"
 nsw=$(attrs "$ksw" mesh.n_B)
+awk -F'\t' -v n="$nsw" '$6 != n {print "figures/fig-thermal/results.sh: a first-passage set at n_B = " $6 ", the sweeps at " n > "/dev/stderr"; exit 1}' "$tmp/fpt2.tsv"
 read -r ghg gnb < <(attrs "${swf[3]}" material.gamma_FvK mesh.n_B)
 [ "$gnb" = "$nsw" ] || { echo "figures/fig-thermal/results.sh: ${swf[3]} has n_B = $gnb, the other sweeps $nsw" >&2; exit 1; }
 nbs=$(attrs "$klat" mesh.n_B)
@@ -95,6 +106,7 @@ FILENAME ~ /klat\.res$/ { KLA[$1] = $2; next }
 FILENAME ~ /kls\.res$/ { KLS[$1] = $2; next }
 FILENAME ~ /sweep\.tsv$/ { NS_++; SWS[NS_] = $1; SWA[NS_] = $2; SWZ[NS_] = $3; SKT[$1] = $4; SAR[$1] = $5; SWN[NS_] = $6; SWH[NS_] = $7
   NA[$1]++; if ($8 != 1) NU[$1]++; else if ($3 < 0) NM[$1]++; next }
+FILENAME ~ /fpt2\.tsv$/ { w = $1; NC[w]++; CA[w, NC[w]] = $2; CR[w, NC[w]] = $3; CS[w, NC[w]] = $4; CB[w, NC[w]] = $5; CN[w, NC[w]] = $7; next }
 FILENAME ~ /fpt\.tsv$/ { s = $1; MF[s] = $2; MS[s] = $3; NS[s] = $4; RATE[s] = $5; NKT[s] = $6; MOB[s] = $7; DT[s] = $8; next }
 FILENAME ~ /rel\.tsv$/ { nr++; RF[nr] = $1; RA[nr] = $2; RN[nr] = $3; RC[nr] = $4; next }
 FILENAME ~ /fig-10-results\.tsv$/ { F10[$1] = $2; next }
@@ -122,12 +134,21 @@ function small_cdf(ad, eu, u,   M, i, a0, a1, am, H, k) {
 # at the mesh of the sweeps: the cumulative hazard of crossing the saddle along the ramp (rate ad, energy unit
 # / k_BT eu) at alpha a, integrated from the fold (below it there is no saddle) up to a <= alpha_c,f,
 # by the harmonic rates; split at a3 (where the barrier falls to 3 k_BT) into HLO (below a3) and HHI
-function cumh(ad, eu, a, a3,   M, i, a0, a1, am, H, k) {
+# (with cw a sweep set: the harmonic rate times the measured over harmonic ratio of its first passages
+# at fixed alpha, linear in alpha between them and held beyond them)
+function corr(w, a,   i, n) {
+  n = NC[w]; if (!n) return 1
+  if (a <= CA[w, 1]) return CR[w, 1]
+  if (a >= CA[w, n]) return CR[w, n]
+  for (i = 1; i < n && CA[w, i + 1] < a; i++) ;
+  return CR[w, i] + (CR[w, i + 1] - CR[w, i]) * (a - CA[w, i]) / (CA[w, i + 1] - CA[w, i])
+}
+function cumh(ad, eu, a, a3, cw,   M, i, a0, a1, am, H, k) {
   M = 2000; H = 0; HHI = 0
   if (a > scf) a = scf
   for (i = 0; i < M && sa3 + (a - sa3) * i / M < a; i++) {
     a0 = sa3 + (a - sa3) * i / M; a1 = sa3 + (a - sa3) * (i + 1) / M; am = 0.5 * (a0 + a1)
-    k = exp(lin(SA, SPF, ns, am) - lin(SA, SBF, ns, am) * eu)
+    k = exp(lin(SA, SPF, ns, am) - lin(SA, SBF, ns, am) * eu) * (cw != "" ? corr(cw, am) : 1)
     H += k / ad * (a1 - a0); if (am < a3) HHI += k / ad * (a1 - a0)
   }
   HLO = H - HHI
@@ -249,19 +270,21 @@ END {
     s = WS[q]; eu = 1 / SKT[s]
     # where the barrier at the mesh of the sweeps falls to 3 k_BT
     A3[s] = scf; for (i = 0; i < 4000; i++) { am = sa3 + (scf - sa3) * (i + 0.5) / 4000; if (lin(SA, SBF, ns, am) * eu < 3) { A3[s] = am; break } }
-    n = 0; m1 = m2 = 0; before = 0; n1 = n2 = 0; O = E = OHI = EHI = 0; l1 = 0; nl = 0
+    n = 0; m1 = m2 = 0; before = 0; n1 = n2 = 0; O = E = OHI = EHI = EM = 0; l1 = 0; nl = 0
     for (i = 1; i <= NS_; i++) {
       if (SWS[i] != s) continue
       a = SWA[i]; n++; m1 += a; m2 += a * a; n1 += SWN[i]; n2 += SWN[i] * SWN[i]
       # one-sample log-rank: each trajectory at risk from the fold to its escape or, past alpha_c,f
       # where the harmonic rates end, censored there; the expected events its cumulative hazard
-      E += cumh(SAR[s], eu, a, A3[s]); EHI += HHI
+      E += cumh(SAR[s], eu, a, A3[s], ""); EHI += HHI
+      if (NC[s]) EM += cumh(SAR[s], eu, a, A3[s], s)
       if (a < scf) { before++; O++; if (a < A3[s]) OHI++; if (SWH[i] > 0) { l1 += SWH[i] - a; nl++ } }
     }
     WN_[s] = n; WM[s] = m1 / n; WSD[s] = sqrt(m2 / n - WM[s] ^ 2 > 0 ? m2 / n - WM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]; WNU[s] = NU[s] + 0
     NETM_[s] = n1 / n; NETSD_[s] = n > 1 ? sqrt((n2 - n * NETM_[s] ^ 2) / (n - 1) > 0 ? (n2 - n * NETM_[s] ^ 2) / (n - 1) : 0) : "nan"
     NETSE_[s] = n > 1 ? NETSD_[s] / sqrt(n) : "nan"
-    WP[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s]))
+    WP[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s], ""))
+    if (NC[s]) { WPM[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s], s)); LEM[s] = EM; LPM[s] = EM > 0 ? pnorm2((O - EM) / sqrt(EM)) : "nan" }
     LO[s] = O; LE[s] = E; LZ[s] = E > 0 ? (O - E) / sqrt(E) : "nan"; LP[s] = E > 0 ? pnorm2(LZ[s]) : "nan"
     LOH[s] = OHI; LEH[s] = EHI; LOL[s] = O - OHI; LEL[s] = E - EHI
     LAG[s] = nl ? l1 / nl : "nan"
@@ -356,6 +379,14 @@ END {
     out("sweep_logrank_observed_" wn, LO[s], "%d", "1", "one-sample log-rank test of the sweeps against the harmonic rates below alpha_c,f: the crossings observed (a trajectory that reached alpha_c,f unsnapped is censored there)")
     out("sweep_logrank_expected_" wn, LE[s], "%.4g", "1", "the crossings the rates expect: the trajectories" Q " cumulative hazards up to their crossing or alpha_c,f")
     out("sweep_vs_rate_p_value_" wn, LP[s], "%.3g", "1", "its two-sided p-value, (O - E) / sqrt(E) against a standard normal")
+    if (NC[s]) {
+      out("sweep_langer_corrected_probability_before_alpha_c_f_" wn, WPM[s], "%.3f", "1", "the same with the rate measured by first passages at fixed alpha in the upper band (the harmonic rate times their measured over harmonic ratio, linear in alpha between them)")
+      out("sweep_logrank_expected_measured_rate_" wn, LEM[s], "%.4g", "1", "the crossings that measured rate expects")
+      out("sweep_vs_measured_rate_p_value_" wn, LPM[s], "%.3g", "1", "the log-rank test" Q "s two-sided p-value against the measured rate")
+      for (i = 1; i <= NC[s]; i++)
+        out("rate_measured_over_harmonic_" wn "_" ktname(sprintf("%.2g", CB[s, i])), CR[s, i], "%.3g", "1",
+            "first passages at fixed alpha = " CA[s, i] " (" CN[s, i] " trajectories, barrier " sprintf("%.2g", CB[s, i]) " k_BT, the sweeps" Q " mesh and k_BT): the measured rate 1 / MFPT over the harmonic one (standard error " sprintf("%.2g", CS[s, i]) ")")
+    }
     out("sweep_logrank_observed_above_3kT_" wn, LOH[s], "%d", "1", "the crossings observed where the barrier is above 3 k_BT (the harmonic formula" Q "s range)")
     out("sweep_logrank_expected_above_3kT_" wn, LEH[s], "%.4g", "1", "those the rates expect there")
     out("sweep_logrank_observed_below_3kT_" wn, LOL[s], "%d", "1", "the crossings observed where the barrier is below 3 k_BT")
@@ -384,5 +415,5 @@ function ktname(n) { return sprintf("%gkT", sprintf("%.6g", n)) }
 function words(x) { gsub(/_/, "-", x); return x }
 function dtname(x,   t) { t = sprintf("%g", x); gsub(/\./, "", t); return t }
 function out(k, v, fmt, u, desc) { printf "%s\t%s\t%s\t%s\n", k, g(v, fmt), u, desc }
-' "$tmp/kramers.dat" "$tmp/small.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/kls.res" "$tmp/fpt.tsv" "$tmp/sweep.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
+' "$tmp/kramers.dat" "$tmp/small.dat" "$tmp/kl.res" "$tmp/klat.res" "$tmp/kls.res" "$tmp/fpt.tsv" "$tmp/fpt2.tsv" "$tmp/sweep.tsv" "$tmp/rel.tsv" "$d/fig-10-results.tsv" "$d/fig-rate-results.tsv" "$pub" > "$res.tmp"
 mv "$res.tmp" "$res"
