@@ -2,7 +2,7 @@
 # One set of fig-thermal's Brownian runs as one ensemble run (fluid.trajectories = N: one set-up, the
 # N trajectories on the run's threads, trajectory k seeded relax.seed + k with relax.seed the set's base,
 # each set its own range of seeds, 1000 apart).
-# Usage: ensemble.sh SET-nN KL OUT.h5 [QUALITY N_B]
+# Usage: ensemble.sh SET-nN KL OUT.h5 [QUALITY N_B [--set KEY=VALUE ...]]   (the sweeps take further keys)
 #   the first-passage sets, fig 10's disk at the draft mesh, at the alpha of the largest Kramers-Langer
 #   prefactor (the kramers run KL was made there), each trajectory from the flat state until it has
 #   passed the saddle (fluid.escape = "saddle"):
@@ -33,10 +33,10 @@ set_=${tag%-n*} N=${tag##*-n}
 [[ $tag == *-n* && $N =~ ^[1-9][0-9]*$ ]] || { echo "figures/fig-thermal/ensemble.sh: '$tag' is not SET-nN" >&2; exit 2; }
 case $set_ in
   w1|w2|w3|g1|e1)
-    extra=()
+    extra=("${@:6}")
     case $set_ in w1) Y=low T=0.2 s0=6000 ;; w2) Y=high T=0.2 s0=7000 ;; w3) Y=low T=2 s0=8000 ;;
-      g1) Y=low T=0.2 s0=9000 extra=(--set material.gamma_FvK="$(bash figures/fig-thermal/hydrogel.sh gamma)") ;;
-      e1) Y=low T=0.2 s0=10000 extra=(--set frame.epsilon=5e-8) ;; esac
+      g1) Y=low T=0.2 s0=9000 extra+=(--set material.gamma_FvK="$(bash figures/fig-thermal/hydrogel.sh gamma)") ;;
+      e1) Y=low T=0.2 s0=10000 extra+=(--set frame.epsilon=5e-8) ;; esac
     q=${4:?ensemble.sh: a sweep set needs QUALITY and N_B} nb=${5:?ensemble.sh: a sweep set needs QUALITY and N_B}
     band=$kl
     read -r acf B dzd < <(./bin/snapdisk export "$band" kramers | awk -v r="$(./bin/snapdisk results "$band" | awk -F'\t' '$1 == "alpha_c_f" || $1 == "band_width" {printf "%s ", $2}')" \

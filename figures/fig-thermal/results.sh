@@ -383,9 +383,13 @@ END {
       out("sweep_langer_corrected_probability_before_alpha_c_f_" wn, WPM[s], "%.3f", "1", "the same with the rate measured by first passages at fixed alpha in the upper band (the harmonic rate times their measured over harmonic ratio, linear in alpha between them)")
       out("sweep_logrank_expected_measured_rate_" wn, LEM[s], "%.4g", "1", "the crossings that measured rate expects")
       out("sweep_vs_measured_rate_p_value_" wn, LPM[s], "%.3g", "1", "the log-rank test" Q "s two-sided p-value against the measured rate")
-      for (i = 1; i <= NC[s]; i++)
-        out("rate_measured_over_harmonic_" wn "_" ktname(sprintf("%.2g", CB[s, i])), CR[s, i], "%.3g", "1",
-            "first passages at fixed alpha = " CA[s, i] " (" CN[s, i] " trajectories, barrier " sprintf("%.2g", CB[s, i]) " k_BT, the sweeps" Q " mesh and k_BT): the measured rate 1 / MFPT over the harmonic one (standard error " sprintf("%.2g", CS[s, i]) ")")
+      for (i = 1; i <= NC[s]; i++) {
+        fn = "_F" dtname(sprintf("%.2g", (scf - CA[s, i]) / (scf - sa3)))
+        out("rate_measured_over_harmonic_" wn fn, CR[s, i], "%.3g", "1",
+            "first passages at fixed alpha = " CA[s, i] ", alpha_c,f less the band fraction the name gives (" CN[s, i] " trajectories, the sweeps" Q " mesh and k_BT): the measured rate 1 / MFPT over the harmonic one")
+        out("rate_measured_over_harmonic_" wn fn "_se", CS[s, i], "%.2g", "1", "its standard error")
+        out("rate_measured_barrier_kT_" wn fn, CB[s, i], "%.2g", "k_B T", "the barrier out of the flat state there")
+      }
     }
     out("sweep_logrank_observed_above_3kT_" wn, LOH[s], "%d", "1", "the crossings observed where the barrier is above 3 k_BT (the harmonic formula" Q "s range)")
     out("sweep_logrank_expected_above_3kT_" wn, LEH[s], "%.4g", "1", "those the rates expect there")
