@@ -395,6 +395,7 @@ END {
     out("sweep_logrank_expected_above_3kT_" wn, LEH[s], "%.4g", "1", "those the rates expect there")
     out("sweep_logrank_observed_below_3kT_" wn, LOL[s], "%d", "1", "the crossings observed where the barrier is below 3 k_BT")
     out("sweep_logrank_expected_below_3kT_" wn, LEL[s], "%.4g", "1", "those the rates expect there")
+    out("sweep_height_lag_band_fraction_" wn, LAG[s] == "nan" ? "nan" : LAG[s] / (scf - sa3), "%.2g", "1", "that lag over the band width of the sweeps" Q " mesh")
     out("sweep_height_lag_" wn, LAG[s], "%.3g", "1", "alpha at the height event (half the dome" Q "s height at alpha_c,f) minus alpha at the saddle crossing, mean over the crossings before alpha_c,f: the lag of the height count")
   }
   Dz = kT * KL["mobility_rigid_z"] / (eta * R)
