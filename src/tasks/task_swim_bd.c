@@ -160,9 +160,9 @@ typedef struct {
 typedef struct {
     double t_escape, a_escape, z_escape, duration, dzmax, dzcom, var[NM], wall, drift_max;
     long refreshes;
-    /* fluid.carry: the height event (fluid.escape_dz passed; 0: never), the net per cycle (z_com at
-     * the cycle's end minus at the escape), where the height fell below fluid.escape_dz after
-     * alpha_max (0: never), the height at the end, the BDF steps and the carry's wall time */
+    /* fluid.carry: alpha at the height event (fluid.escape_dz passed; NAN: never), the net per cycle
+     * (carry()), where the height fell below fluid.escape_dz after alpha_max (NAN: never), the height
+     * at the end, the BDF steps and the carry's wall time */
     double a_height, net, a_down, dz_end, carry_steps, carry_wall;
     int carried;
     double frame_z, frame_z_swim; /* the frame's z at the end of the noisy phase, and its part without the thermal force's (sd_bd_swim_displacement) */
