@@ -638,3 +638,37 @@ table-1: $(DATA)/table-1-results.tsv
 $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/fig-14-results.tsv $(DATA)/fig-14-state3max-results.tsv \
     figures/table-1.sh data/published.tsv
 	bash figures/table-1.sh $(DATA)
+
+# make map (not part of make all): the designer's map. Fig 10's disk (its scene, swim.permeability =
+# false) on a grid of the attraction depth frame.epsilon (MAP_EPS) by the thickness h/R (MAP_H; a
+# token P_Q reads P/Q; gamma_FvK = 12 (1 - nu^2) (R/h)^2, nu = 1/3, by figures/fig-map/gamma.sh), each
+# cell in two protocols: the kramers run (the band alpha_c3,f .. alpha_c,f) and the dynamic protocol
+# at the paper's period for Y = 10 kPa (RATE_KEYS, swim.T_sw = RATE_T_PAPER_Y10KPA in eta R / k_out:
+# the rate picks the snap point, no noise). Each run writes a record $(DATA)/map/PROTOCOL-CELL.tsv
+# (figures/fig-map/cell.sh): its status (ok, no_band, mesh_folded, failed), wall time and results; a
+# run that does not end ok is a record too, not a stop, and is not retried until its inputs change.
+# figures/fig-map/table.sh writes map.tsv (a row per cell) and map-results.tsv from the records.
+# The map is the baseline of one-parameter runs that a two-parameter continuation of the band's
+# edges is checked against (docs/map.md).
+MAP_EPS := 0 1e-7 2e-7 3.979e-7 8e-7 1.6e-6
+MAP_H := 0.05 0.1 0.2 1_3
+MAP_DIR := $(DATA)/map
+MAP_CELLS := $(foreach h,$(MAP_H),$(foreach e,$(MAP_EPS),e$(e)-h$(h)))
+MAP_RECORDS := $(foreach c,$(MAP_CELLS),$(MAP_DIR)/kramers-$(c).tsv $(MAP_DIR)/rate-$(c).tsv)
+MAP_DEPS := figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/cell.sh figures/fig-map/gamma.sh
+MAP_CMD = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg --quality $(QUALITY)
+$(MAP_DIR)/kramers-%.tsv: $(MAP_DEPS)
+	@mkdir -p $(@D)
+	bash figures/fig-map/cell.sh $* $(MAP_DIR)/kramers-$*.h5 $@ -- $(MAP_CMD) --set swim.permeability=false --set swim.integrator=kramers
+$(MAP_DIR)/rate-%.tsv: $(MAP_DEPS) data/published.tsv figures/fig-rate/period-paper.awk
+	@mkdir -p $(@D)
+	bash figures/fig-map/cell.sh $* $(MAP_DIR)/rate-$*.h5 $@ -- $(MAP_CMD) $(RATE_KEYS) --set swim.T_sw=$(RATE_T_PAPER_Y10KPA)
+$(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv &: figures/fig-map/table.sh data/published.tsv $(MAP_RECORDS)
+	bash figures/fig-map/table.sh $(MAP_DIR) data/published.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv '$(MAP_EPS)' '$(MAP_H)'
+figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png &: figures/fig-map/plot.gp figures/common.gp \
+    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv
+	@mkdir -p figures/fig-map/$(QUALITY)
+	gnuplot -e "data='$(DATA)'; out='figures/fig-map/$(QUALITY)/fig-map.tmp'; quality='$(QUALITY)'" figures/fig-map/plot.gp
+	mv figures/fig-map/$(QUALITY)/fig-map.tmp.pdf figures/fig-map/$(QUALITY)/fig-map.pdf
+	mv figures/fig-map/$(QUALITY)/fig-map.tmp.png figures/fig-map/$(QUALITY)/fig-map.png
+map fig-map: figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png
