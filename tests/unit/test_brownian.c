@@ -378,6 +378,21 @@ START_TEST(test_kramers_first_passage)
     printf("MEASURED: first passage over the saddle at alpha = %.8f, 3 k_BT, dt = %.3g (mu_u dt = 0.005): mean %.4g +- %.2g (%d trajectories) "
            "against 1/k_Langer = %.4g: ratio %.3f +- %.3f\n", a, dt, mean, se, NTRAJ, 1 / k, mean * k, se * k);
     ck_assert_msg(mean * k > 1 / 1.5 && mean * k < 1.5, "MFPT / Langer time = %g", mean * k);
+    /* fluid.drift_hold (the divergence of M_q computed once, at the start, and held): the first 20
+     * trajectories again, with the same seeds, the same noise: their first passages summed within
+     * 10 % of the refreshed drift's (the drift is small, so the paired paths stay close; the
+     * standard error of 20 unpaired ones would be about 20 %) */
+    enum { NH = 20 };
+    char held[300];
+    snprintf(held, sizeof held, "%s/held.h5", dir);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --quiet --set swim.integrator=brownian --set swim.permeability=false "
+             "--set fluid.alpha=%.12g --set fluid.kT=%.12g --set fluid.dt=%.12g --set fluid.escape=saddle --set fluid.stop_at_escape=true "
+             "--set fluid.duration=1e9 --set fluid.sample_dt=1e6 --set relax.seed=999 --set fluid.trajectories=%d --set fluid.drift_hold=true", held, a, kT, dt, NH);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    double sr = 0, sh = 0;
+    for (int i = 0; i < NH; i++) { sr += dataset_row(out, "trajectories/first_passage_time", i); sh += dataset_row(held, "trajectories/first_passage_time", i); }
+    printf("MEASURED: the first %d first passages summed, the drift held %.6g, refreshed %.6g: ratio %.4f\n", NH, sh, sr, sh / sr);
+    ck_assert_msg(fabs(sh / sr - 1) < 0.1, "the held drift moves the first passages by %g", sh / sr - 1);
     sd_test_rmtree(dir);
 }
 END_TEST
