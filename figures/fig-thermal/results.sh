@@ -154,6 +154,15 @@ function cumh(ad, eu, a, a3, cw,   M, i, a0, a1, am, H, k) {
   HLO = H - HHI
   return H
 }
+# a sweep set s: its trajectories SN, their mean net per cycle SNM, its spread SNSD (normalised by
+# their number less one) and standard error SNSE, and their mean snap point SAM
+function setstat(s,   i, n, n1, n2, a1) {
+  n = n1 = n2 = a1 = 0
+  for (i = 1; i <= NS_; i++) if (SWS[i] == s) { n++; n1 += SWN[i]; n2 += SWN[i] ^ 2; a1 += SWA[i] }
+  SN[s] = n; SNM[s] = n1 / n; SAM[s] = a1 / n
+  SNSD[s] = n > 1 ? sqrt((n2 - n * SNM[s] ^ 2) / (n - 1) > 0 ? (n2 - n * SNM[s] ^ 2) / (n - 1) : 0) : "nan"
+  SNSE[s] = n > 1 ? SNSD[s] / sqrt(n) : "nan"
+}
 # the two-sided p-value of a standard normal deviate z (erfc by Abramowitz and Stegun 7.1.26, |error| < 1.5e-7)
 function pnorm2(z,   x, t) { x = (z < 0 ? -z : z) / sqrt(2); t = 1 / (1 + 0.3275911 * x)
   return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) * exp(-x * x) }
@@ -270,19 +279,18 @@ END {
     s = WS[q]; eu = 1 / SKT[s]
     # where the barrier at the mesh of the sweeps falls to 3 k_BT
     A3[s] = scf; for (i = 0; i < 4000; i++) { am = sa3 + (scf - sa3) * (i + 0.5) / 4000; if (lin(SA, SBF, ns, am) * eu < 3) { A3[s] = am; break } }
-    n = 0; m1 = m2 = 0; before = 0; n1 = n2 = 0; O = E = OHI = EHI = EM = 0; l1 = 0; nl = 0
+    n = 0; m2 = 0; before = 0; O = E = OHI = EHI = EM = 0; l1 = 0; nl = 0
+    setstat(s)
     for (i = 1; i <= NS_; i++) {
       if (SWS[i] != s) continue
-      a = SWA[i]; n++; m1 += a; m2 += a * a; n1 += SWN[i]; n2 += SWN[i] * SWN[i]
+      a = SWA[i]; n++; m2 += a * a
       # one-sample log-rank: each trajectory at risk from the fold to its escape or, past alpha_c,f
       # where the harmonic rates end, censored there; the expected events its cumulative hazard
       E += cumh(SAR[s], eu, a, A3[s], ""); EHI += HHI
       if (NC[s]) EM += cumh(SAR[s], eu, a, A3[s], s)
       if (a < scf) { before++; O++; if (a < A3[s]) OHI++; if (SWH[i] > 0) { l1 += SWH[i] - a; nl++ } }
     }
-    WN_[s] = n; WM[s] = m1 / n; WSD[s] = sqrt(m2 / n - WM[s] ^ 2 > 0 ? m2 / n - WM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]; WNU[s] = NU[s] + 0
-    NETM_[s] = n1 / n; NETSD_[s] = n > 1 ? sqrt((n2 - n * NETM_[s] ^ 2) / (n - 1) > 0 ? (n2 - n * NETM_[s] ^ 2) / (n - 1) : 0) : "nan"
-    NETSE_[s] = n > 1 ? NETSD_[s] / sqrt(n) : "nan"
+    WSD[s] = sqrt(m2 / n - SAM[s] ^ 2 > 0 ? m2 / n - SAM[s] ^ 2 : 0); WB[s] = before / n; WMZ[s] = NM[s] / NA[s]; WNU[s] = NU[s] + 0
     WP[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s], ""))
     if (NC[s]) { WPM[s] = 1 - exp(-cumh(SAR[s], eu, scf, A3[s], s)); LEM[s] = EM; LPM[s] = EM > 0 ? pnorm2((O - EM) / sqrt(EM)) : "nan" }
     LO[s] = O; LE[s] = E; LZ[s] = E > 0 ? (O - E) / sqrt(E) : "nan"; LP[s] = E > 0 ? pnorm2(LZ[s]) : "nan"
@@ -346,31 +354,27 @@ END {
     out("alpha_snap_up_rate_only_" yn, FR["alpha_snap_up_paper_period_" yn], "%.8f", "1", "its snap up (past alpha_c,f)")
   }
   # the hydrogel disk at its own geometry: the sweep g1 (w1'"'"'s k_BT and ramp, its gamma_FvK)
-  n = n1 = n2 = m1 = 0
-  for (i = 1; i <= NS_; i++) if (SWS[i] == "g1") { n++; n1 += SWN[i]; n2 += SWN[i] ^ 2; m1 += SWA[i] }
-  gm = n1 / n; gse = n > 1 ? sqrt((n2 - n * gm * gm) / (n - 1) > 0 ? (n2 - n * gm * gm) / (n - 1) : 0) / sqrt(n) : "nan"
+  setstat("g1")
   out("hydrogel_gamma_FvK", ghg, "%.6g", "1", "the hydrogel disk" Q "s gamma_FvK at its own geometry, 12 (1 - nu^2) (R/h)^2 with nu = 1/3 (figures/fig-thermal/hydrogel.sh), as its sweep ran")
-  out("net_per_cycle_noise_rate_hydrogel_geometry", gm, "%.4g", "R", "the net per cycle of that disk, noise and rate together at 10 kPa and 1/f_sw (Brownian sweeps at n_B = " nsw ", " n " trajectories carried on through their cycles)")
-  out("net_per_cycle_noise_rate_hydrogel_geometry_err", gse, "%.3g", "R", "its standard error")
-  out("alpha_snap_up_noise_rate_hydrogel_geometry", m1 / n, "%.8f", "1", "its snap up, mean over the trajectories")
+  out("net_per_cycle_noise_rate_hydrogel_geometry", SNM["g1"], "%.4g", "R", "the net per cycle of that disk, noise and rate together at 10 kPa and 1/f_sw (Brownian sweeps at n_B = " nsw ", " SN["g1"] " trajectories carried on through their cycles)")
+  out("net_per_cycle_noise_rate_hydrogel_geometry_err", SNSE["g1"], "%.3g", "R", "its standard error")
+  out("alpha_snap_up_noise_rate_hydrogel_geometry", SAM["g1"], "%.8f", "1", "its snap up, mean over the trajectories")
   # the other reading of eps: the sweep e1 (w1 with frame.epsilon = 5e-8 per unit area)
-  n = n1 = n2 = m1 = 0
-  for (i = 1; i <= NS_; i++) if (SWS[i] == "e1") { n++; n1 += SWN[i]; n2 += SWN[i] ^ 2; m1 += SWA[i] }
-  em = n1 / n; ese = n > 1 ? sqrt((n2 - n * em * em) / (n - 1) > 0 ? (n2 - n * em * em) / (n - 1) : 0) / sqrt(n) : "nan"
-  out("net_per_cycle_noise_rate_eps_area", em, "%.4g", "R", "the net per cycle, noise and rate together at 10 kPa and 1/f_sw, with the other reading of eps (5e-8 k_out per unit area; " n " sweeps at n_B = " nsw ")")
-  out("net_per_cycle_noise_rate_eps_area_err", ese, "%.3g", "R", "its standard error")
-  out("alpha_snap_up_noise_rate_eps_area", m1 / n, "%.8f", "1", "its snap up, mean over the trajectories")
+  setstat("e1")
+  out("net_per_cycle_noise_rate_eps_area", SNM["e1"], "%.4g", "R", "the net per cycle, noise and rate together at 10 kPa and 1/f_sw, with the other reading of eps (5e-8 k_out per unit area; " SN["e1"] " sweeps at n_B = " nsw ")")
+  out("net_per_cycle_noise_rate_eps_area_err", SNSE["e1"], "%.3g", "R", "its standard error")
+  out("alpha_snap_up_noise_rate_eps_area", SAM["e1"], "%.8f", "1", "its snap up, mean over the trajectories")
   out("sweep_n_B", nsw, "%d", "1", "the mesh of the swelling sweeps under noise and of the rates they are compared with")
   out("sweep_alpha_c_f", scf, "%.10g", "1", "alpha_c,f of that mesh")
   out("sweep_alpha_c3_f", sa3, "%.10g", "1", "alpha_c3,f of that mesh")
   for (q = 1; q <= 3; q++) {
     s = WS[q]; wn = WN[q]
-    pre = "Brownian sweeps of fig 10" Q "s disk at n_B = " nsw " with the hydrogel disk" Q "s k_BT and ramp rate (" WN_[s] " trajectories, each carried on through its cycle): "
-    out("sweep_trajectories_" wn, WN_[s], "%d", "1", pre "their number")
-    out("net_per_cycle_noise_rate_" wn, NETM_[s], "%.4g", "R", pre "the net per cycle, mean over the trajectories (noise and rate together)")
-    out("net_per_cycle_noise_rate_" wn "_err", NETSE_[s], "%.3g", "R", "its standard error")
-    out("net_per_cycle_noise_rate_sd_" wn, NETSD_[s], "%.3g", "R", "the trajectories" Q " spread")
-    out("alpha_snap_up_noise_rate_" wn, WM[s], "%.8f", "1", "the snap up, mean over them (the saddle crossing at the current alpha, halfway on to the dome; past alpha_c,f the height passing half the dome" Q "s)")
+    pre = "Brownian sweeps of fig 10" Q "s disk at n_B = " nsw " with the hydrogel disk" Q "s k_BT and ramp rate (" SN[s] " trajectories, each carried on through its cycle): "
+    out("sweep_trajectories_" wn, SN[s], "%d", "1", pre "their number")
+    out("net_per_cycle_noise_rate_" wn, SNM[s], "%.4g", "R", pre "the net per cycle, mean over the trajectories (noise and rate together)")
+    out("net_per_cycle_noise_rate_" wn "_err", SNSE[s], "%.3g", "R", "its standard error")
+    out("net_per_cycle_noise_rate_sd_" wn, SNSD[s], "%.3g", "R", "the trajectories" Q " spread")
+    out("alpha_snap_up_noise_rate_" wn, SAM[s], "%.8f", "1", "the snap up, mean over them (the saddle crossing at the current alpha, halfway on to the dome; past alpha_c,f the height passing half the dome" Q "s)")
     out("alpha_snap_up_noise_rate_sd_" wn, WSD[s], "%.3g", "1", "its spread")
     out("sweep_fraction_minus_z_" wn, WMZ[s], "%.3f", "1", "the fraction that left the flat state to -z (mean z < 0 at the escape), away from the dome the seeded protocols follow")
     out("sweep_not_snapped_" wn, WNU[s], "%d", "1", "trajectories not escaped by the sweep" Q "s end (ten bands), carried on from there")
