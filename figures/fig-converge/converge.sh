@@ -135,7 +135,11 @@ awk -F'\t' -v q="$q" 'function nn(x) { return x == "nan" || x == "" ? "--" : x }
       printf "%s\t%s", (k in WD ? WD[k] : k), lv
       for (i = 1; i <= N[k]; i++) printf "\t%s", nn(F[k, i])
       c = R[k "_converged"] == 1
-      printf "\t%s\t%s\t%s\t%s\t%s\n", nn(R[k "_spread"]), nn(R[k "_order"]), c ? R[k "_inf"] : "", c ? R[k "_inf_err"] : "", c ? "yes" : W[k "_converged"]
+      # not converged by Richardson: the least-squares limit for scattered levels in its place, named
+      l = !c && R[k "_lsq_inf"] != "" && R[k "_lsq_inf"] != "nan"
+      printf "\t%s\t%s\t%s\t%s\t%s\n", nn(R[k "_spread"]), c ? nn(R[k "_order"]) : (l ? R[k "_lsq_order"] : "--"), \
+        c ? R[k "_inf"] : (l ? R[k "_lsq_inf"] : ""), c ? R[k "_inf_err"] : (l ? R[k "_lsq_inf_err"] : ""), \
+        c ? "yes" : W[k "_converged"] (l ? "; the order, limit and error of a least-squares fit over all levels" : "")
     }
   }' "$vals" "$res" $here/quantities.tsv > "$tab.tmp" && mv "$tab.tmp" "$tab"
 nc=$(awk -F'\t' '$1 ~ /_converged$/ && $2 == 1' "$res" | wc -l)

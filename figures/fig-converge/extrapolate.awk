@@ -9,6 +9,12 @@
 # written, and KEY_spread, half their range): a level without a value, a fit whose set of runs changes with the level, a sequence
 # that is not monotone, no order in that range, or orders of the two triples more than a factor
 # 1.5 apart. Output: the results format (name, value, unit, words).
+# Beside it, for every quantity with a value at four or more levels from one set of runs, monotone or
+# not, the least-squares limit for scattered levels (each level is its own Delaunay mesh, so its
+# error has a part that does not fall smoothly with h): f = f_inf + C h^p fitted to all levels for
+# p = 1 and p = 2, the p with the smaller residual standard deviation s kept (KEY_lsq_order, KEY_lsq_sigma);
+# KEY_lsq_inf its intercept; KEY_lsq_inf_err = the intercept's standard error + |f_inf(p=1) - f_inf(p=2)|,
+# the statistical and the model part of its error.
 function ratio(p, h1, h2, h3) { return (h1 ^ p - h2 ^ p) / (h2 ^ p - h3 ^ p) }
 function order(f1, f2, f3, h1, h2, h3,    r, lo, hi, mid, k) {
   if (f2 == f3) return "nan"
@@ -20,6 +26,16 @@ function order(f1, f2, f3, h1, h2, h3,    r, lo, hi, mid, k) {
 }
 function limit(f2, f3, h2, h3, p) { return f3 + (f3 - f2) * h3 ^ p / (h2 ^ p - h3 ^ p) }
 function abs_(v) { return v < 0 ? -v : v }
+# least squares of F[k, 1..n] on x = (1/L)^p: sets LF0 (intercept), LS (residual sd), LSE (its standard error)
+function lsq(k, n, p,    i, x, xb, fb, sxx, sxf, c, r, ssr) {
+  xb = fb = 0
+  for (i = 1; i <= n; i++) { x = (1 / L[k, i]) ^ p; xb += x; fb += F[k, i] }
+  xb /= n; fb /= n; sxx = sxf = 0
+  for (i = 1; i <= n; i++) { x = (1 / L[k, i]) ^ p; sxx += (x - xb) ^ 2; sxf += (x - xb) * (F[k, i] - fb) }
+  c = sxf / sxx; LF0 = fb - c * xb; ssr = 0
+  for (i = 1; i <= n; i++) { r = F[k, i] - LF0 - c * (1 / L[k, i]) ^ p; ssr += r * r }
+  LS = sqrt(ssr / (n - 2)); LSE = LS * sqrt(1 / n + xb * xb / sxx)
+}
 !/^#/ && NF >= 3 {
   if (!($1 in N)) { K[++nk] = $1; N[$1] = 0 }
   i = ++N[$1]; L[$1, i] = $2; F[$1, i] = $3; C[$1, i] = $4
@@ -62,5 +78,18 @@ END {
     printf "%s_order\t%s\t1\tobserved order in 1/level, the three finest levels\n", k, (pb == "nan" ? "nan" : sprintf("%.4g", pb))
     printf "%s_order_coarse\t%s\t1\tobserved order in 1/level, the three coarsest levels\n", k, (pa == "nan" ? "nan" : sprintf("%.4g", pa))
     printf "%s_converged\t%d\t1\t%s\n", k, conv, conv ? "converged: monotone, a stable order" : "not converged: " why
+    # the least-squares limit (needs four levels from one set of runs, monotone or not)
+    li = le = lp = ls = "nan"
+    if (n >= 4 && why !~ /^(no value|the runs with|fewer than)/) {
+      lsq(k, n, 1); a1 = LF0; s1 = LS; e1 = LSE
+      lsq(k, n, 2); a2 = LF0; s2 = LS; e2 = LSE
+      if (s1 <= s2) { li = a1; le = e1; lp = 1; ls = s1 } else { li = a2; le = e2; lp = 2; ls = s2 }
+      le = le + abs_(a1 - a2)
+      li = sprintf("%.10g", li); le = sprintf("%.3g", le); ls = sprintf("%.3g", ls)
+    }
+    printf "%s_lsq_inf\t%s\t-\t%s at infinite resolution by least squares over all levels (f_inf + C h^p, p = 1 or 2, the better fit)\n", k, li, k
+    printf "%s_lsq_inf_err\t%s\t-\tits error: the intercept standard error plus the difference between the p = 1 and p = 2 intercepts\n", k, le
+    printf "%s_lsq_order\t%s\t1\tthe order p of that fit\n", k, lp
+    printf "%s_lsq_sigma\t%s\t-\tthe residual standard deviation of that fit: the scatter of the levels about it\n", k, ls
   }
 }

@@ -23,6 +23,11 @@ check "mixed orders: the error estimate has the true error's size (a factor 3)" 
 check "not monotone: not converged, no limit" "$(v wild_converged) == 0 && \"$(v wild_inf)\" == \"nan\""
 check "runs changing with the level: not converged" "$(v fit_converged) == 0"
 check "orders of the two triples apart: not converged" "$(v kink_converged) == 0"
+check "least squares, exact quadratic: limit 1, order 2, no scatter" "$(v quad_lsq_inf) - 1 < 1e-9 && 1 - $(v quad_lsq_inf) < 1e-9 && $(v quad_lsq_order) == 2 && $(v quad_lsq_sigma) < 1e-12"
+check "least squares, not monotone: a limit whose error covers the true one (1)" "\"$(v wild_lsq_inf)\" != \"nan\" && ($(v wild_lsq_inf) - 1) ^ 2 <= $(v wild_lsq_inf_err) ^ 2"
+check "least squares, runs changing with the level: no limit" "\"$(v fit_lsq_inf)\" == \"nan\""
+# fixture: an error estimate that does not cover the truth must fail the coverage test above
+check "least squares, the coverage test fails a wrong limit (fixture: limit 1.5)" "!(($(v wild_lsq_inf) - 1.5) ^ 2 <= $(v wild_lsq_inf_err) ^ 2)"
 check "the values at each level are written" "$(v wild_80) == $(awk -F'\t' '$1 == "wild" && $2 == 80 {print $3}' "$t")"
 echo "converge: $np passed, $nf failed"
 [ "$nf" -eq 0 ]
