@@ -725,10 +725,14 @@ END {
       verdict = (tot && good == tot) ? (fgood == ftot ? "yes" : "upper bound") : (good ? "partly" : "no")
     }
     if (verdict == "yes") nyes++; else if (verdict == "upper bound") nub++; else if (verdict == "partly") npart++; else if (verdict == "no") nno++
+    # the claims of each verdict, for the findings box of page 1
+    if (verdict != "illustration") VL[verdict] = VL[verdict] (VL[verdict] == "" ? "" : "; ") c[1]
     printf "%s\t%s\t%s\t%d\t%d\t%d\t%d\n", c[1], c[4], verdict, good, tot, fgood, ftot > verdfile
     sm = sm c[1] " & " (verdict == "no" ? "\\textbf{no}" : verdict) " & " (verdict == "yes" || verdict == "illustration" ? "--" : c[5]) " & " c[4] " & \\ref{" c[6] "} \\\\ "
   }
   close(sumfile); close(verdfile)
+  put("sum/yes/list", VL["yes"] == "" ? "none" : VL["yes"]); put("sum/no/list", VL["no"] == "" ? "none" : VL["no"])
+  put("sum/partly/list", VL["partly"] == "" ? "none" : VL["partly"]); put("sum/upper/list", VL["upper bound"] == "" ? "none" : VL["upper bound"])
   put("tab/summary", sm); put("sum/yes", nyes); put("sum/upper", nub); put("sum/partly", npart); put("sum/no", nno)
   # ---- tables ----
   while ((getline line < tabs) > 0) { n = split(line, c, "\t"); table(c[1], c[2], c[3], n >= 4 && c[4] == "long") }
