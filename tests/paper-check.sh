@@ -3,7 +3,7 @@
 # (`make QUALITY=draft paper`, which makes the draft data first if it is missing: ~6 min on a fresh
 # clone) and checks that every figure of the Makefile's FIGS is in it, that every value the report
 # sources name is in the generated macro file, and that a name that is not there stops the build;
-# then what a referee reads (figure numbers, raw text, repository paths and doubled words in the
+# then the pages before the appendix (at most 20) and what a referee reads (figure numbers, raw text, repository paths and doubled words in the
 # prose, zeros that are no rounding residue, values printed as nan, paths outside the project, make
 # variables in figures, figure fonts below 7 pt as printed, tables whose parts do not add up to their
 # total, conclusions a holding row contradicts, comparison rows of unlike sides, verdicts that score
@@ -31,6 +31,36 @@ else
 fi
 rm -f "$out"
 [ -s "$pdf" ] && head -c 5 "$pdf" | grep -q '%PDF-' && ok "$pdf is a PDF" || bad "$pdf missing or not a PDF"
+
+# the report before its appendix has at most 20 pages: the page of the label sec:appendix (the
+# first page of the appendix, which starts on a fresh page) from the .aux, confirmed in the PDF
+# (that page of the built PDF carries the appendix's first heading)
+maxpages=20
+pagesbefore() {  # AUXFILE PDF: prints the number of pages before the appendix, or why it cannot
+  local p t
+  p=$(sed -n 's/^\\newlabel{sec:appendix}{{[^}]*}{\([0-9][0-9]*\)}{\([^}]*\)}.*/\1/p' "$1" | head -n 1)
+  t=$(sed -n 's/^\\newlabel{sec:appendix}{{[^}]*}{\([0-9][0-9]*\)}{\([^}]*\)}.*/\2/p' "$1" | head -n 1)
+  [ -n "$p" ] || { echo "no label sec:appendix in $1"; return 1; }
+  pdftotext -f "$p" -l "$p" "$2" - 2> /dev/null | tr -s ' \n' '  ' | grep -q -F "$(echo "$t" | cut -d' ' -f1-3)" \
+    || { echo "page $p of $2 does not carry the appendix heading \"$t\""; return 1; }
+  echo $((p - 1))
+}
+if nb=$(pagesbefore paper/build/draft/reproduction.aux "$pdf"); then
+  [ "$nb" -le "$maxpages" ] && ok "the report has $nb pages before its appendix (at most $maxpages)" \
+    || bad "the report has $nb pages before its appendix, more than $maxpages"
+else bad "could not measure the pages before the appendix: $nb"; fi
+# fixture: a document of 21 pages before its appendix is caught, one of 20 passes
+tp=$(mktemp -d)
+for n in 21 20; do
+  printf '%s\n' '\documentclass{article}\usepackage{hyperref}\begin{document}' "\\count1=0 \\loop\\ifnum\\count1<$n \\advance\\count1 by 1 page\\newpage\\repeat" \
+    '\appendix\section{How each outcome is converged}\label{sec:appendix}x\end{document}' > "$tp/p$n.tex"
+  (cd "$tp" && pdflatex -interaction=nonstopmode -halt-on-error "p$n.tex" > /dev/null 2>&1)
+done
+n21=$(pagesbefore "$tp/p21.aux" "$tp/p21.pdf"); n20=$(pagesbefore "$tp/p20.aux" "$tp/p20.pdf")
+[ "$n21" = 21 ] && [ "$n20" = 20 ] && [ "$n21" -gt "$maxpages" ] && [ "$n20" -le "$maxpages" ] \
+  && ok "a report of 21 pages before its appendix is caught, one of 20 passes (fixture: measured $n21 and $n20)" \
+  || bad "the page-count check got the fixture wrong: ${n21:-none} and ${n20:-none}"
+rm -rf "$tp"
 
 # every figure of FIGS is in the report
 figs=$(sed -n 's/^FIGS := //p' Makefile)
@@ -244,7 +274,7 @@ printf '%s\n' 'Swimming framed disk (QUALITY=draft): where it snaps' 'Swimming f
 # are the figures' words, at the scale the report includes them; a word's printed size is the
 # thickness of its box over box_ratio (DejaVu Sans' ascent + descent: a pdfcairo word box is 1.163
 # times its font size, calibrated on a figure drawn at a known 10 pt), its figure the nearest framed
-# box on its page. An enhanced-text sub- or superscript (0.8 of the word it touches) counts at the
+# box on its page above the word's first caption below (else the nearest box). An enhanced-text sub- or superscript (0.8 of the word it touches) counts at the
 # size of that word: 7 pt text with 5.6 pt indices passes, as LaTeX's 10 pt text has 7 pt ones.
 box_ratio=1.163
 figwords() {  # REPORT.pdf TEXTONLY.pdf: prints "FIGURE<TAB>POINTS<TAB>BASE<TAB>PAGE<TAB>WORD" per figure word
@@ -256,7 +286,9 @@ figwords() {  # REPORT.pdf TEXTONLY.pdf: prints "FIGURE<TAB>POINTS<TAB>BASE<TAB>
     f == 1 && $1 == 5 {
       inT[$2 SUBSEP $7 SUBSEP $8 SUBSEP $12] = 1
       if ($12 ~ /^figures\/.*\.pdf$/) { k = ++nfig[$2]; fname[$2, k] = $12; fy[$2, k] = $8 + $10 / 2 }
-      next }
+      # a caption starts its line with "Figure N:" (the word after "Figure" ends in a colon)
+      if (pw == "Figure" && $6 == 1 && $12 ~ /^[0-9]+[a-z]?:$/) { c = ++ncap[$2]; capy[$2, c] = $8 }
+      pw = ($6 == 0 ? $12 : ""); next }
     f == 2 && $1 == 4 { flush(); next }
     f == 2 && $1 == 5 { n++; P[n] = $2; L[n] = $7; T[n] = $8; W[n] = $9; H[n] = $10; X[n] = $12; next }
     # a line of rotated text has its words one above the other, and a word is then as thick as its
@@ -270,8 +302,13 @@ figwords() {  # REPORT.pdf TEXTONLY.pdf: prints "FIGURE<TAB>POINTS<TAB>BASE<TAB>
       else { pu = W[1] / nchar(X[1]) / (H[1] / ratio); vert = (pu > 1.1 || pu < 0.15) }
       for (i = 1; i <= n; i++) {
         if ((P[i] SUBSEP L[i] SUBSEP T[i] SUBSEP X[i]) in inT || !(P[i] in nfig)) continue
+        # its figure: the one whose caption is the first below the word (a figure stands above its
+        # caption), else the nearest framed box
         best = ""; bd = 1e9
-        for (k = 1; k <= nfig[P[i]]; k++) { dd = (T[i] - fy[P[i], k])^2; if (dd < bd) { bd = dd; best = fname[P[i], k] } }
+        for (k = 1; k <= nfig[P[i]]; k++) {
+          ck = 1e9; for (c = 1; c <= ncap[P[i]]; c++) if (capy[P[i], c] > fy[P[i], k] && capy[P[i], c] < ck) ck = capy[P[i], c]
+          if (ck < 1e9 && ck > T[i] && ck < bd) { bd = ck; best = fname[P[i], k] } }
+        if (best == "") for (k = 1; k <= nfig[P[i]]; k++) { dd = (T[i] - fy[P[i], k])^2; if (dd < bd) { bd = dd; best = fname[P[i], k] } }
         m++; F[m] = best; Pg[m] = P[i]; Wd[m] = X[i]; V[m] = vert; S[m] = (vert ? W[i] : H[i]) / ratio
         x0[m] = L[i]; x1[m] = L[i] + W[i]; y0[m] = T[i]; y1[m] = T[i] + H[i]
       }
