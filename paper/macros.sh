@@ -463,6 +463,22 @@ END {
     setd("d/fig13_ratio_paper", V["fig-13/dz_com_per_cycle_paper"] / need("pub/fig13_dz_com_per_cycle"))
   }
   if ("fig-11/prefactor_c" in V) setd("d/fig11_pub_over_c", need("pub/fig11_prefactor_c") / V["fig-11/prefactor_c"])
+  # the disks of fig 11 (the table of the seven disks released at alpha_c,f): how far each is driven past
+  # its threshold, (alpha_max - 1)/(alpha_c,f - 1), and where |net per cycle| is largest in h (a power
+  # law in h is quoted only when |net| grows with h over every disk)
+  f11 = data "/fig-11-disk.tsv"; n11 = 0; mono = 1; pk = -1
+  while ((getline line < f11) > 0) {
+    if (line ~ /^#/) { split(substr(line, 3), H11, "\t"); for (i in H11) COL11[H11[i]] = i; continue }
+    split(line, c11, "\t"); if (!(("alpha_c_f" in COL11) && ("alpha_max" in COL11))) break
+    am = c11[COL11["alpha_max"]]; ac = c11[COL11["alpha_c_f"]]; nt = c11[COL11["dz_com_per_cycle[R]"]]
+    if (am !~ /^[-+0-9.eE]+$/ || ac !~ /^[-+0-9.eE]+$/ || ac + 0 <= 1) continue
+    m11 = (am - 1) / (ac - 1); n11++
+    if (n11 == 1 || m11 < mmin) mmin = m11; if (n11 == 1 || m11 > mmax) mmax = m11
+    if (nt ~ /^[-+0-9.eE]+$/) { a = (nt < 0 ? -nt : nt); if (pk >= 0 && a < pk) mono = 0; if (a > pk) { pk = a; hpk = c11[1] } }
+  }
+  close(f11)
+  if (n11 > 0) { setd("d/fig11_drive_multiple_min", mmin); setd("d/fig11_drive_multiple_max", mmax) }
+  if ("fig-11/exponent_dz_com_h" in V) put("d/fig11_net_h_words", mono ? "$|\\Delta z_\\mathrm{CoM}|\\propto h^q$ with $q=" fmt(V["fig-11/exponent_dz_com_h"]) "$ (the text: 3)" : "$|\\Delta z_\\mathrm{CoM}|$ is largest at $h/R=" fmt(hpk) "$ and falls beyond it, so no power law in $h$ describes it (the text: $h^3$)")
   # table 1: signs
   if ("table-1/gamma_disk_12" in V) {
     split("bead9_23 bead9_31 disk_12 disk_23 disk_31", PH, " "); same = 0
