@@ -427,6 +427,12 @@ END {
     }
     tag = RUNS10[i] == "fig-10" ? "d/fig10" : "d/fig10_epsarea"
     setd(tag "_cycles_run", ncy); setd(tag "_inverted_cycles", inv); setd(tag "_zcom_min", zmin)
+    # the first cycle is the one integrated (the later ones repeat it translated): which way its dome snapped
+    inv1 = 0; z0 = ""; zt = ""
+    for (j = 1; j <= nz; j++) { if (abs_(TT[j]) < 1e-9) z0 = ZZ[j]; if (abs_(TT[j] - 0.5) < 1e-9) zt = ZZ[j] }
+    if (z0 != "" && zt != "" && zt < z0) inv1 = 1
+    setd(tag "_inverted_cycle1", inv1)
+    put(tag "_cycle1_side_words", inv1 ? "towards $-z$, against its seed" : "towards $+z$, as seeded")
   }
   # the summarys yes/no values: a genuine loop in fig 1; fig 5s dome stable below alpha_c,e by
   # more than one sweep step; fig 8s stable band below alpha_c,f
@@ -542,7 +548,9 @@ END {
   # k_out = (sqrt3/2) Y_3D h) ----
   if ("fig-8-cont/barrier_flat_max" in V) {
     for (j = 1; j <= 2; j++) {
-      u = need(j == 1 ? "fig-8/barrier_kT_unit_hydrogel" : "fig-8/barrier_kT_unit_hydrogel_Y100kPa")
+      # (the results give the unit in k_B T at the published room value kT_room; the report counts every
+      # k_B T at the temperature of the water whose viscosity it uses, water_T, as the thermal sections do)
+      u = need(j == 1 ? "fig-8/barrier_kT_unit_hydrogel" : "fig-8/barrier_kT_unit_hydrogel_Y100kPa") * need("pub/kT_room") / (1.380649e-23 * need("pub/water_T"))
       setd("d/barrier_unit_kT_" (j == 1 ? "low" : "high"), u)
       setd("d/barrier_flat_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_flat_max") * u)
       setd("d/barrier_dome_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_dome_max") * u)
