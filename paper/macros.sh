@@ -469,6 +469,35 @@ END {
     setd("d/fig13_ratio_paper", V["fig-13/dz_com_per_cycle_paper"] / need("pub/fig13_dz_com_per_cycle"))
   }
   if ("fig-11/prefactor_c" in V) setd("d/fig11_pub_over_c", need("pub/fig11_prefactor_c") / V["fig-11/prefactor_c"])
+  # fig 8b: the simulated threshold over the linear theory (printed, and with the plane-stress
+  # pre-stress), the range over the depths of each rim; fig 8c: the thresholds and barriers over the
+  # depths of the attraction (the first and last rows of the table)
+  split("pinned clamped", RIM8, " ")
+  for (r8 = 1; r8 <= 2; r8++) {
+    f8 = data "/fig-8-theory-" RIM8[r8] ".dat"; n8 = 0
+    while ((getline line < f8) > 0) {
+      if (line ~ /^#/) { if (line ~ /alpha_c_theory_printed/) { l8 = line; sub(/^# */, "", l8); nh8 = split(l8, H8, " "); for (i = 1; i <= nh8; i++) { hn = H8[i]; sub(/\[.*/, "", hn); C8[hn] = i } }; continue }
+      split(line, c8, /[ \t]+/); if (!("alpha_c" in C8)) break
+      a8 = c8[C8["alpha_c"]] - 1; pp8 = c8[C8["alpha_c_theory_printed"]] - 1; ps8 = c8[C8["alpha_c_theory_plane_stress"]] - 1
+      if (pp8 <= 0 || ps8 <= 0) continue
+      n8++; rp = a8 / pp8; rs = a8 / ps8
+      if (n8 == 1 || rp < rpmin) rpmin = rp; if (n8 == 1 || rp > rpmax) rpmax = rp
+      if (n8 == 1 || rs < rsmin) rsmin = rs; if (n8 == 1 || rs > rsmax) rsmax = rs
+    }
+    close(f8)
+    if (n8) { setd("d/fig8b_" RIM8[r8] "_over_printed_min", rpmin); setd("d/fig8b_" RIM8[r8] "_over_printed_max", rpmax)
+              setd("d/fig8b_" RIM8[r8] "_over_planestress_min", rsmin); setd("d/fig8b_" RIM8[r8] "_over_planestress_max", rsmax) }
+  }
+  f8 = data "/fig-8-cont-eps-table.tsv"; n8 = 0
+  while ((getline line < f8) > 0) { if (line ~ /^#/) continue; n8++; m8 = split(line, e8, "\t"); for (i = 1; i <= m8; i++) E8[n8, i] = e8[i] }
+  close(f8)
+  if (n8 >= 2) {
+    setd("d/fig8c_eps_min", E8[1, 1]); setd("d/fig8c_eps_max", E8[n8, 1])
+    setd("d/fig8c_acf_min", E8[1, 2]); setd("d/fig8c_acf_max", E8[n8, 2])
+    setd("d/fig8c_fold_min", E8[1, 3]); setd("d/fig8c_fold_max", E8[n8, 3])
+    le = log(E8[n8, 1] / E8[1, 1])
+    setd("d/fig8c_barrier_flat_exponent", log(E8[n8, 4] / E8[1, 4]) / le); setd("d/fig8c_barrier_dome_exponent", log(E8[n8, 5] / E8[1, 5]) / le)
+  }
   # the disks of fig 11 (the table of the seven disks released at alpha_c,f): how far each is driven past
   # its threshold, (alpha_max - 1)/(alpha_c,f - 1), and where |net per cycle| is largest in h (a power
   # law in h is quoted only when |net| grows with h over every disk)

@@ -45,7 +45,8 @@ do for [ti = 1:2] {
   set format y '10^{%T}'
   set xlabel '(α − α_{c3,f}) / (α_{c,f} − α_{c3,f})' font ''.fnt(8)
   set ylabel 'barrier / k_BT' font ''.fnt(8)
-  set y2label 'rate / s^{-1}' font ''.fnt(8)
+  # (the right axis is the rates in s^{-1}, named in their key entries: a label beside it would stand
+  # next to the y label of (b) and read as its second line)
   set xrange [0:1]
   set yrange [1e-4:1e7]
   set logscale y2; set y2range [1e-4:1e7]; set format y2 '10^{%T}'
@@ -59,8 +60,8 @@ do for [ti = 1:2] {
        ra u (($1 - ac3) / B):3 w l lw 2 lc rgb c_red t 'dome → flat, 10 kPa', \
        ra u (($1 - ac3) / B):6 w l dt 2 lc rgb c_blue t '100 kPa', \
        ra u (($1 - ac3) / B):7 w l dt 2 lc rgb c_red t '100 kPa', \
-       ra u (($1 - ac3) / B):4 axes x1y2 w l lc rgb c_sky t 'rate flat → dome, 10 kPa (right axis)', \
-       ra u (($1 - ac3) / B):5 axes x1y2 w l lc rgb c_orange t 'rate dome → flat, 10 kPa (right axis)'
+       ra u (($1 - ac3) / B):4 axes x1y2 w l lc rgb c_sky t 'rate flat → dome, 10 kPa (right axis, s^{-1})', \
+       ra u (($1 - ac3) / B):5 axes x1y2 w l lc rgb c_orange t 'rate dome → flat, 10 kPa (right axis, s^{-1})'
   unset label 1
   unset logscale y2; unset y2tics; unset y2label; set border 3
   # (b)
