@@ -496,6 +496,9 @@ END {
     setd("d/fig8c_acf_min", E8[1, 2]); setd("d/fig8c_acf_max", E8[n8, 2])
     setd("d/fig8c_fold_min", E8[1, 3]); setd("d/fig8c_fold_max", E8[n8, 3])
     le = log(E8[n8, 1] / E8[1, 1])
+    # the band: which of its ends the depth moves (an end that moves by less than a tenth of the other one stays)
+    da8 = E8[n8, 2] - E8[1, 2]; df8 = E8[n8, 3] - E8[1, 3]; da8 = da8 < 0 ? -da8 : da8; df8 = df8 < 0 ? -df8 : df8
+    put("d/fig8c_band_words", df8 < 0.1 * da8 ? "the attraction moves the upper end of the genuine band, not its lower one" : da8 < 0.1 * df8 ? "the attraction moves the lower end of the genuine band, not its upper one" : "the attraction moves both ends of the genuine band")
     setd("d/fig8c_barrier_flat_exponent", log(E8[n8, 4] / E8[1, 4]) / le); setd("d/fig8c_barrier_dome_exponent", log(E8[n8, 5] / E8[1, 5]) / le)
   }
   # the disks of fig 11 (the table of the seven disks released at alpha_c,f): how far each is driven past
