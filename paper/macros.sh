@@ -736,7 +736,7 @@ END {
     else { nin++; if (ok) ninok++; ins = ins "\\cmprowin{" key "}{" (cls == "input" ? "input" : cls == "arith" ? "the paper\047s arithmetic" : cls == "follows" ? "follows from another row" : "not chosen") "}" }
   }
   close(cmpfile); close(rowsfile)
-  put("cmp/inf/note", ndag ? "  $^\\dagger$: converged by \\texttt{make converge}, not part of \\texttt{make all}: its cost." : "")
+  put("cmp/inf/note", ndag ? "  $^\\dagger$: the limit comes from the convergence study of appendix~\\ref{sec:converge}, which the main pipeline does not run for its run time." : "")
   put("cmp/inf/daggers", ndag)
   put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail)
   put("cmp/outcomes", outs); put("cmp/inputs", ins); put("cmp/inputs_count", nin); put("cmp/inputs_ok", ninok)
