@@ -362,6 +362,26 @@ if figwords "$tmp/ff/f.pdf" "$tmp/ff/t.pdf" > "$tmp/ff/fw.tsv" 2> /dev/null; the
     ok "a figure declaring 7 pt that prints at 5 pt is caught, one at a true 8 pt passes (fixture: measured $s5 and $t8 pt)"
   else bad "the font check got the fixture wrong (7 pt at 5/7 of its width: ${s5:-none} pt; 8 pt: ${t8:-none} pt): $fsf"; fi
 else bad "could not build or read the font fixture"; fi
+# fixture: two figures stacked on one page, a short one at a true 8 pt above a tall one printed at
+# 5 pt whose title stands nearer the short one's centre than its own: the words go to the figure
+# above their caption, so the tall one is caught and the short one is not
+mkdir -p "$tmp/fs/figures"
+gnuplot -e "set terminal pdfcairo enhanced size 12cm,3cm font 'DejaVu Sans,8' fontscale 0.75; set output '$tmp/fs/figures/short.pdf'; \
+  set xlabel 'swelling factor'; plot sin(x) title 'short'" 2> /dev/null
+gnuplot -e "set terminal pdfcairo enhanced size 12cm,14cm font 'DejaVu Sans,5' fontscale 0.75; set output '$tmp/fs/figures/tall.pdf'; \
+  set title 'Where the tall one snaps'; set xlabel 'swelling factor'; plot cos(x) title 'tall'" 2> /dev/null
+printf '%s\n' '\documentclass{article}\usepackage[margin=2cm]{geometry}\usepackage{graphicx}\begin{document}' \
+  '\noindent\includegraphics{figures/short.pdf}\par Figure 1: Short.\par\medskip' \
+  '\noindent\includegraphics{figures/tall.pdf}\par Figure 2: Tall.\end{document}' > "$tmp/fs/f.tex"
+(cd "$tmp/fs" && pdflatex -interaction=nonstopmode -halt-on-error f.tex > /dev/null 2>&1 \
+  && pdflatex -interaction=nonstopmode -halt-on-error -jobname t '\PassOptionsToPackage{draft}{graphicx}\input{f.tex}' > /dev/null 2>&1)
+if figwords "$tmp/fs/f.pdf" "$tmp/fs/t.pdf" > "$tmp/fs/fw.tsv" 2> /dev/null && [ -s "$tmp/fs/fw.tsv" ]; then
+  ssf=$(smallfonts "$tmp/fs/fw.tsv")
+  tt=$(awk -F'\t' '$5 == "tall" || $5 == "Where" {print $1}' "$tmp/fs/fw.tsv" | sort -u | paste -sd' ' -)
+  if echo "$ssf" | grep -q 'tall.pdf' && ! echo "$ssf" | grep -q 'short.pdf' && [ "$tt" = "figures/tall.pdf" ]; then
+    ok "stacked figures: the tall one's title counts for it, not for the short one above (fixture: only the 5 pt figure caught)"
+  else bad "the font check assigned the stacked figures' words wrongly (title and key of the tall one in: ${tt:-none}): $ssf"; fi
+else bad "could not build or read the stacked-figure font fixture"; fi
 
 # every comparison row: both sides in the same unit and both per cycle or both in total; every
 # outcome row states whether it is converged (paper/draft/compare-rows.tsv, written by macros.sh)
