@@ -96,7 +96,11 @@ do for [ti = 1:2] {
   set xlabel 'h / R'
   set ylabel ''
   set format y '10^{%T}'
-  set title sprintf("thickness dependence (released at α_{c,f})\nα_{snap} − 1 ∝ h^{%.2f}, |Δz_{CoM}| ∝ h^{%.2f}", pa, q) font ''.fnt(7)
+  # a power law of the net in h only where |net| grows with h over every disk; else where it peaks
+  hprev = -1; hmono = 1; hapk = -1; hpk = NaN
+  stats disk u 1:(ha = abs($5), (ha < hprev ? hmono = 0 : 0), hprev = ha, (ha > hapk ? (hapk = ha, hpk = $1) : 0), ha) nooutput
+  qwords = hmono ? sprintf("|Δz_{CoM}| ∝ h^{%.2f}", q) : sprintf("|Δz_{CoM}| largest at h/R = %.2f: no power law", hpk)
+  set title sprintf("thickness dependence (released at α_{c,f})\nα_{snap} − 1 ∝ h^{%.2f}, %s", pa, qwords) font ''.fnt(7)
   set key at screen 0.6, screen 0.01 left bottom vertical maxcols 1
   plot disk u 1:($10 - 1) w lp pt 7 ps psc lc rgb c_green t sprintf('α_{c,f} − 1 ∝ h^{%.2f}', pc), \
        disk u 1:(abs($5)) w lp pt 5 ps psc lc rgb c_blue t '|Δz_{CoM}| / R per cycle', \
