@@ -209,6 +209,8 @@ do for [ti = 1:2] {
   # ------------------------------------------------------------ (b) dz and -lambda_min
   set tmargin at screen sy(11.7); set bmargin at screen sy(17.5)
   set label 20 '(b)' at screen 0.012, graph 1.0 left front font fnt(11)
+  # (the labels of the two thresholds stand on an opaque box: no curve or line runs through them)
+  set style textbox opaque noborder margins 0.5, 0.3
   set ylabel 'height Δz  [R_{out}]'
   set logscale y
   set yrange [zlo:zhi]
@@ -222,9 +224,9 @@ do for [ti = 1:2] {
   set y2range [y2lo:y2hi]
   # thresholds on the dz axis
   if (ok(dz_flat)) { set arrow 5 from graph 0, first dz_flat to graph 1, first dz_flat nohead dt 3 lw 1 lc rgb c_grey back
-                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.985, first dz_flat right front font fnt(8.5) tc rgb c_grey offset 0, 0.55 }
+                     set label 15 sprintf('flat threshold Δz = %g', dz_flat) at graph 0.985, first dz_flat right front boxed font fnt(8.5) tc rgb c_grey offset 0, 0.75 }
   if (ok(dmax))    { set arrow 6 from graph 0, first dmax to graph 1, first dmax nohead dt 4 lw 1 lc rgb c_grey back
-                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.985, first dmax right front font fnt(8.5) tc rgb c_grey offset 0, -0.6 }
+                     set label 16 sprintf('kick size δ_{max} = %g', dmax) at graph 0.985, first dmax right front boxed font fnt(8.5) tc rgb c_grey offset 0, -0.8 }
   # jumps of the hysteresis loop: up at alpha_c2,f (snap), down at alpha_c3,f
   if (ok(a_c2f) && ok(d_alpha)) { set arrow 7 from a_c2f - 0.5 * d_alpha, graph 0.47 to a_c2f - 0.5 * d_alpha, graph 0.80 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
   if (ok(a_c3f) && ok(d_alpha)) { set arrow 8 from a_c3f + 0.5 * d_alpha, graph 0.72 to a_c3f + 0.5 * d_alpha, graph 0.30 head filled size screen 0.012,20 lw 1.5 lc rgb c_black front }
