@@ -700,7 +700,7 @@ END {
         }
         delete LV; delete LL
         inf_txt = "not converged{\\footnotesize\\newline " lv "}"
-        # scattered levels: the least-squares limit and its error, named as such (the verdict stays the finest mesh's)
+        # scattered levels: the least-squares limit and its error, named as such (the verdict stays on the finest mesh)
         if ((ck "_lsq_inf") in V && isnum(V[ck "_lsq_inf"])) {
           iv = (V[ck "_lsq_inf"] + 0) * CQX[key]; if (CQABS[key]) iv = abs_(iv)
           inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(sprintf("%.10g", (V[ck "_lsq_inf_err"] + 0) * abs_(CQX[key]))) "{\\footnotesize\\newline least squares of " lv "}"
