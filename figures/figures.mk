@@ -441,9 +441,9 @@ $(DATA)/fig-5-results.tsv $(DATA)/fig-8-results.tsv: $(DATA)/fig-%-results.tsv: 
 	    awk -F'\t' -v OFS='\t' -v keys='$(CONT_KEYS_$*)' -v f=fig-$*-cont.h5 'BEGIN {n = split(keys, k, " "); for (i = 1; i <= n; i++) want[k[i]] = 1} \
 	      $$1 in want {if ($$4 ~ /^the same/) $$4 = "located on the continued flat branch (" f ")"; print}'; } > $@.tmp
 	if [ $* = 8 ]; then awk -F'\t' 'FNR == NR {p[$$1] = $$2; next} $$1 == "barrier_flat_max" {b = $$2} END { \
-	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = p["kT_room"]; \
+	    R = p["hydrogel_diameter"] / 2 * 1e-6; h = p["hydrogel_thickness"] * 1e-6; kT = 1.380649e-23 * p["water_T"]; \
 	    ul = sqrt(3) / 2 * p["hydrogel_Y3D_low"] * h * R * R / kT; uh = sqrt(3) / 2 * p["hydrogel_Y3D_high"] * h * R * R / kT; \
-	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = %g kPa\n", ul, R * 1e6, h * 1e6, p["hydrogel_Y3D_low"] / 1e3; \
+	    printf "barrier_kT_unit_hydrogel\t%.10g\tk_B T\tthe energy unit k_out R^2 for the hydrogel disk (R = %g um, h = %g um), Y = %g kPa, k_B T at the water temperature %g K\n", ul, R * 1e6, h * 1e6, p["hydrogel_Y3D_low"] / 1e3, p["water_T"]; \
 	    printf "barrier_kT_unit_hydrogel_Y%gkPa\t%.10g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, uh, p["hydrogel_Y3D_high"] / 1e3; \
 	    printf "barrier_kT_hydrogel\t%.6g\tk_B T\tbarrier_flat_max for the hydrogel disk, Y = %g kPa\n", b * ul, p["hydrogel_Y3D_low"] / 1e3; \
 	    printf "barrier_kT_hydrogel_Y%gkPa\t%.6g\tk_B T\tthe same at Y = %g kPa\n", p["hydrogel_Y3D_high"] / 1e3, b * uh, p["hydrogel_Y3D_high"] / 1e3}' \

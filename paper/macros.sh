@@ -580,9 +580,7 @@ END {
   # k_out = (sqrt3/2) Y_3D h) ----
   if ("fig-8-cont/barrier_flat_max" in V) {
     for (j = 1; j <= 2; j++) {
-      # (the results give the unit in k_B T at the published room value kT_room; the report counts every
-      # k_B T at the temperature of the water whose viscosity it uses, water_T, as the thermal sections do)
-      u = need(j == 1 ? "fig-8/barrier_kT_unit_hydrogel" : "fig-8/barrier_kT_unit_hydrogel_Y100kPa") * need("pub/kT_room") / (1.380649e-23 * need("pub/water_T"))
+      u = need(j == 1 ? "fig-8/barrier_kT_unit_hydrogel" : "fig-8/barrier_kT_unit_hydrogel_Y100kPa")
       setd("d/barrier_unit_kT_" (j == 1 ? "low" : "high"), u)
       setd("d/barrier_flat_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_flat_max") * u)
       setd("d/barrier_dome_max_kT_" (j == 1 ? "low" : "high"), need("fig-8-cont/barrier_dome_max") * u)
