@@ -31,6 +31,7 @@ struct sd_kl {
 double sd_kl_alpha_cf(const sd_kl *k) { return k->acf; }
 double sd_kl_alpha_fold(const sd_kl *k) { return k->afold; }
 long sd_kl_hessians(const sd_kl *k) { return k->hessians + k->fi->fb.hessians; }
+void sd_kl_fold_state(const sd_kl *k, double *x) { memcpy(x, k->px + (size_t)k->ifold * k->n3, sizeof(double) * (size_t)k->n3); }
 void sd_kl_branches(sd_kl *k, sd_branch **bf, sd_branch **bd) { *bf = k->bf; *bd = k->bd; }
 
 void sd_kl_free(sd_kl *k)

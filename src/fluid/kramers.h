@@ -50,6 +50,8 @@ void sd_kl_free(sd_kl *k);
 double sd_kl_alpha_cf(const sd_kl *k);   /* alpha_c,f: the flat state's instability */
 double sd_kl_alpha_fold(const sd_kl *k); /* alpha_c3,f: the fold, where the dome ends */
 long sd_kl_hessians(const sd_kl *k);     /* Hessians computed so far */
+/* The located fold's state (the kept point at alpha_c3,f) into x (3 nv). */
+void sd_kl_fold_state(const sd_kl *k, double *x);
 /* The band's flat (z and frame held) and full workspaces: their Hessians carry from one sd_kl_at to
  * the next (Newton's chord), what a resumed run restores (sd_branch_hessian_point). */
 void sd_kl_branches(sd_kl *k, struct sd_branch **bf, struct sd_branch **bd);

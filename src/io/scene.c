@@ -47,7 +47,9 @@ typedef struct {
 
 static const char *const task_names[] = {"sweep", "critical", "swim", "beads9", "flow", NULL};
 static const char *const mobility_names[] = {"rpy", "paper", NULL};
-static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", "brownian", "kramers", NULL};
+static const char *const integrator_names[] = {"euler", "rkf45", "quasistatic", "continuation", "dynamic", "brownian", "kramers", "curve", NULL};
+static const char *const curve_param_names[] = {"epsilon", "gamma_FvK", NULL};
+static const char *const spacing_names[] = {"linear", "log", NULL};
 static const char *const profile_names[] = {"ramp", "sine", NULL};
 static const char *const imperfection_names[] = {"bias", "seed", NULL};
 static const char *const fluid_mobility_names[] = {"hydrodynamic", "free_draining", NULL};
@@ -238,6 +240,20 @@ static const pdef params[] = {
      "brownian: 0 one trajectory (seed relax.seed, the brownian/ series); N > 0 an ensemble of N independent trajectories from one set-up, trajectory k with seed relax.seed + k, run on the run's threads (trajectories/: one row each, the results their mean first passage)."},
     {"fluid", "band_points", PT_INT, NULL, OFF(fluid_band_points), 0, INCL(4, 400), 0, 24, "",
      "kramers: the alphas spread evenly over the band (alpha_c3,f, alpha_c,f), besides four near each end for the barriers' exponents."},
+    {"curve", "parameter", PT_ENUM, curve_param_names, OFF(curve_param), 0, NORANGE, 0, 0, "",
+     "swim.integrator = \"curve\": the second parameter p along which alpha_c,f and alpha_c3,f are continued: \"epsilon\" (frame.epsilon, the attraction's depth) or \"gamma_FvK\" (material.gamma_FvK, the thickness); the scene's own value of that key is replaced by each point's."},
+    {"curve", "start", PT_DOUBLE, NULL, OFF(curve_start), 0, INCL(0, 1e8), 0, 3.979e-7, "(the parameter's)",
+     "curve: the first value of p (the one-parameter band is found there, the rest follows by continuation)."},
+    {"curve", "end", PT_DOUBLE, NULL, OFF(curve_end), 0, INCL(0, 1e8), 0, 3.979e-8, "(the parameter's)",
+     "curve: the last value of p (below start: the curve runs downwards)."},
+    {"curve", "steps", PT_INT, NULL, OFF(curve_steps), 0, INCL(1, 1000), 0, 10, "",
+     "curve: steps from start to end (steps + 1 points)."},
+    {"curve", "spacing", PT_ENUM, spacing_names, OFF(curve_log), 0, NORANGE, 0, 0, "",
+     "curve: \"linear\" (equal steps in p) or \"log\" (equal steps in ln p; start and end > 0)."},
+    {"curve", "alpha_tol", PT_DOUBLE, NULL, OFF(curve_alpha_tol), 0, INCL(1e-14, 1e-6), 0, 1e-10, "",
+     "curve: each point's Newton iteration (in alpha for alpha_c,f, in (x, alpha) for the fold) stops when its step in alpha is below alpha_tol."},
+    {"curve", "compare", PT_BOOL, NULL, OFF(curve_compare), 0, NORANGE, 0, 0, "",
+     "curve: also find the band by the one-parameter kramers protocol's walk and follow at every point (columns kramers_alpha_c_f, kramers_alpha_c3_f; results max_diff_*, cost_two_param_over_one_param)."},
     {"flow", "half_width", PT_DOUBLE, NULL, OFF(flow_half_width), 0, EXCL_INCL(0, 100), 0, 1.5, "R_out",
      "The flow-field grid spans the centre of mass +- half_width in x and z (plane y = 0)."},
     {"flow", "grid", PT_INT, NULL, OFF(flow_grid), 0, INCL(5, 2001), 0, 121, "",
@@ -269,7 +285,7 @@ static const pdef params[] = {
 
 #define NPARAMS ((int)(sizeof params / sizeof params[0]))
 
-static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "continuation", "stokes", "swim", "beads9", "flow", "fluid", "critical", NULL};
+static const char *const sections[] = {"mesh", "material", "swelling", "frame", "relax", "sweep", "continuation", "stokes", "swim", "beads9", "flow", "fluid", "critical", "curve", NULL};
 static const char *const qualities[] = {"draft", "fine", "test", NULL}; /* override groups */
 
 /* ------------------------------------------------------------------ helpers */
@@ -691,6 +707,25 @@ static int cross_check(const ctx *c, const level *L, const char *qual)
         const pdef *d = find_param("", "task");
         return fail(c, L->line[param_index(d)], "frame.enabled", "task \"%s\" simulates the framed disk: it needs frame.enabled = true%s",
                     p->task == SD_TASK_SWIM ? "swim" : "flow", at);
+    }
+    if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_CURVE) {
+        int ln = L->line[param_index(find_param("curve", "start"))], le = L->line[param_index(find_param("curve", "end"))];
+        if (!ln) ln = L->line[param_index(find_param("swim", "integrator"))];
+        if (!le) le = ln;
+        if (p->curve_start == p->curve_end)
+            return fail(c, ln, "curve.start", "swim.integrator = \"curve\": curve.start = curve.end = %g: a curve needs two different ends%s", p->curve_start, at);
+        if (p->curve_log && !(p->curve_start > 0 && p->curve_end > 0))
+            return fail(c, p->curve_start > 0 ? le : ln, p->curve_start > 0 ? "curve.end" : "curve.start",
+                        "curve.spacing = \"log\" needs curve.start > 0 and curve.end > 0 (they are %g and %g)%s", p->curve_start, p->curve_end, at);
+        if (p->curve_param == SD_CURVE_EPSILON && !p->attraction)
+            return fail(c, L->line[param_index(find_param("curve", "parameter"))] ? L->line[param_index(find_param("curve", "parameter"))] : ln, "frame.attraction",
+                        "curve.parameter = \"epsilon\" varies the attraction's depth: it needs frame.attraction = true%s", at);
+        if (p->curve_param == SD_CURVE_EPSILON && (p->curve_start > 1 || p->curve_end > 1))
+            return fail(c, p->curve_start > 1 ? ln : le, p->curve_start > 1 ? "curve.start" : "curve.end",
+                        "curve.parameter = \"epsilon\": frame.epsilon lies in [0, 1]; curve.start = %g, curve.end = %g%s", p->curve_start, p->curve_end, at);
+        if (p->curve_param == SD_CURVE_GAMMA_FVK && (p->curve_start < 1 || p->curve_end < 1))
+            return fail(c, p->curve_start < 1 ? ln : le, p->curve_start < 1 ? "curve.start" : "curve.end",
+                        "curve.parameter = \"gamma_FvK\": material.gamma_FvK lies in [1, 1e8]; curve.start = %g, curve.end = %g%s", p->curve_start, p->curve_end, at);
     }
     if (p->task == SD_TASK_SWIM && p->integrator == SD_SWIM_BROWNIAN && !(p->fluid_kT > 0)) {
         int ln = L->line[param_index(find_param("fluid", "kT"))];

@@ -27,7 +27,9 @@ typedef enum { SD_TASK_SWEEP = 0, SD_TASK_CRITICAL = 1, SD_TASK_SWIM = 2, SD_TAS
 typedef enum { SD_SWEEP_KICKS = 0, SD_SWEEP_CONTINUATION = 1 } sd_sweep_method;
 /* flow.state3 (the order of its names in scene.c) */
 typedef enum { SD_STATE3_SNAP_BACK = 0, SD_STATE3_ALPHA_MAX = 1 } sd_flow_state3;
-typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5, SD_SWIM_KRAMERS = 6 } sd_swim_integrator;
+/* the second parameter of swim.integrator = "curve" */
+typedef enum { SD_CURVE_EPSILON = 0, SD_CURVE_GAMMA_FVK = 1 } sd_curve_param;
+typedef enum { SD_SWIM_EULER = 0, SD_SWIM_RKF45 = 1, SD_SWIM_QUASISTATIC = 2, SD_SWIM_CONTINUATION = 3, SD_SWIM_DYNAMIC = 4, SD_SWIM_BROWNIAN = 5, SD_SWIM_KRAMERS = 6, SD_SWIM_CURVE = 7 } sd_swim_integrator;
 typedef enum { SD_PROFILE_RAMP = 0, SD_PROFILE_SINE = 1 } sd_swell_profile;
 typedef enum { SD_IMPERFECTION_BIAS = 0, SD_IMPERFECTION_SEED = 1 } sd_imperfection;
 typedef enum { SD_RELEASE_INSTABILITY = 0, SD_RELEASE_ALPHA = 1, SD_RELEASE_MAX = 2, SD_RELEASE_PAPER = 3, SD_RELEASE_FRACTION = 4 } sd_release;
@@ -168,6 +170,14 @@ typedef struct {
     int n_eps;    double crit_eps[SD_MAX_LIST];     /* frame.epsilon list (framed scenes with attraction) */
     double crit_alpha_hi; /* upper end of the root bracket, (1, 2], default 1.5 */
     double crit_tol;      /* absolute tolerance on alpha_c, [1e-12, 1e-2], default 1e-7 */
+
+    /* curve (swim.integrator = "curve"): alpha_c,f and alpha_c3,f continued in a second parameter */
+    int curve_param;        /* sd_curve_param: which key the curve varies */
+    double curve_start, curve_end; /* its range (the scene's own value is overridden) */
+    int curve_steps;        /* steps: curve_steps + 1 points, [1, 1000], default 10 */
+    int curve_log;          /* spacing: 0 "linear", 1 "log" (start, end > 0) */
+    double curve_alpha_tol; /* each point's Newton stops at |dalpha| < alpha_tol, [1e-14, 1e-6], default 1e-10 */
+    int curve_compare;      /* bool: also the one-parameter band at every point (agreement and cost), default false */
 } sd_params;
 
 typedef struct {

@@ -89,6 +89,10 @@ static double grad_free(sd_branch *b, double alpha, const double *x, double *g)
     return sqrt(s);
 }
 
+sd_model *sd_branch_model(const sd_branch *b) { return b->md; }
+const int *sd_branch_held(const sd_branch *b) { return b->held; }
+double sd_branch_grad(sd_branch *b, double alpha, const double *x, double *g) { return grad_free(b, alpha, x, g); }
+
 static sd_status hessian_at(sd_branch *b, double alpha, const double *x, char *err, size_t errlen)
 {
     sd_model_set_alpha(b->md, alpha);

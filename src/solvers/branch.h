@@ -40,6 +40,12 @@ void sd_branch_set_final_hessian(sd_branch *b, int on);
 void sd_branch_set_weight(sd_branch *b, double w);
 /* The metric weight in use. */
 double sd_branch_weight(const sd_branch *b);
+/* The model (not owned) and the held flags (3 nv) of the workspace. */
+sd_model *sd_branch_model(const sd_branch *b);
+const int *sd_branch_held(const sd_branch *b);
+/* The gradient of E at (x, alpha) over the free coordinates into g (3 nv, held entries zero; md's
+ * alpha is left at alpha): returns |g|_2, or INFINITY where the energy is not finite. */
+double sd_branch_grad(sd_branch *b, double alpha, const double *x, double *g);
 /* The Hessian workspace (the Hessian of the last point computed, over the free coordinates). */
 sd_hess *sd_branch_hess(sd_branch *b);
 /* The point whose Hessian the workspace holds (factored): returns 1 with its alpha and x (3 nv), or

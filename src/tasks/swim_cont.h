@@ -49,4 +49,9 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
  * writes kramers/ and the results; no cycle. Returns SD_OK, or SD_ERROR with a message. */
 sd_status sd_swim_kramers(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
 
+/* The band's two ends continued in a second parameter (swim.integrator = "curve", task_swim_curve.c,
+ * src/solvers/twopar.h): writes curve/ and the results; no cycle. Returns SD_OK, or a failure's code
+ * with a message. */
+sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errlen);
+
 #endif

@@ -320,6 +320,7 @@ static const swim_protocol protocols[] = {
     [SD_SWIM_DYNAMIC] = {"dynamic", sd_swim_dynamic, 1, 1},
     [SD_SWIM_BROWNIAN] = {"brownian", sd_swim_brownian, 0, 0},
     [SD_SWIM_KRAMERS] = {"kramers", sd_swim_kramers, 0, 0},
+    [SD_SWIM_CURVE] = {"curve", sd_swim_curve, 0, 0},
 };
 /* swim.integrator = "continuation" with swim.release = "paper": the quasi-static protocol */
 static const swim_protocol paper_protocol = {"paper", run_stepped, 1, 0};
