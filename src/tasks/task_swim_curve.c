@@ -31,13 +31,13 @@
 #include "swim_cont.h"
 #include "twopar.h"
 
-enum { C_P, C_ACF, C_A3, C_BAND, C_ITCF, C_ITF, C_GCF, C_GF, C_DACF, C_DAF, C_GRADF, C_L1CF, C_L2CF, C_L1F, C_L2F, C_CUB, C_DLAM, C_DIR,
+enum { C_P, C_ACF, C_A3, C_BAND, C_ITCF, C_ITF, C_GCF, C_GF, C_DACF, C_DAF, C_GRADF, C_L1CF, C_L2CF, C_L1F, C_L2F, C_CUB, C_DLAM, C_DIR, C_DZF, C_LOTH, C_WPT,
        C_KACF, C_KA3, C_WKL, C_NCOL };
 static const char *const c_name[C_NCOL] = {"p", "alpha_c_f", "alpha_c3_f", "band_width", "newton_iter_c_f", "newton_iter_fold", "g_c_f", "g_fold",
                                            "dalpha_c_f", "dalpha_fold", "gradnorm_fold", "lambda1_c_f", "lambda2_c_f", "lambda1_fold", "lambda2_fold",
-                                           "cubic", "dlambda_dalpha", "direction", "kramers_alpha_c_f", "kramers_alpha_c3_f", "wall_kramers"};
+                                           "cubic", "dlambda_dalpha", "direction", "dz_fold", "lambda_other_c_f", "wall_point", "kramers_alpha_c_f", "kramers_alpha_c3_f", "wall_kramers"};
 static const char *const c_unit[C_NCOL] = {"(curve.parameter's)", "1", "1", "1", "1", "1", "k_out", "k_out", "1", "1", "k_out R", "k_out", "k_out",
-                                           "k_out", "k_out", "k_out / R", "k_out", "1 / R", "1", "1", "s"};
+                                           "k_out", "k_out", "k_out / R", "k_out", "1 / R", "R", "k_out", "s", "1", "1", "s"};
 static const char *const c_desc[C_NCOL] = {
     "the second parameter (curve.parameter) at the point",
     "the flat state's instability: the root of the bordered test function g on the flat branch",
@@ -57,9 +57,12 @@ static const char *const c_desc[C_NCOL] = {
     "E'''[phi, phi, phi] at alpha_c,f, phi the unit critical mode towards the dome (the transcritical coefficient)",
     "d lambda_min / d alpha along the flat branch at alpha_c,f",
     "the bifurcating branch's initial direction in alpha on the dome's side, -cubic / (2 dlambda_dalpha) (< 0: subcritical, a band)",
-    "curve.compare: alpha_c,f of the one-parameter band at the point",
-    "curve.compare: alpha_c3,f of the one-parameter band at the point",
-    "curve.compare: wall time of the one-parameter band at the point"};
+    "the shape height of the fold's state (max z - min z; 0 would be the flat state, which also solves the fold's system at alpha_c,f)",
+    "of lambda1_c_f and lambda2_c_f the one farther from 0: the lowest eigenvalue of another mode at alpha_c,f (< 0: another mode lost stability at a lower alpha, the point is not the flat state's first instability)",
+    "wall time of the point's two locations (the first point: with the start's one-parameter band)",
+    "curve.compare: alpha_c,f of the one-parameter band at the point (0: the one-parameter protocol finds no band there)",
+    "curve.compare: alpha_c3,f of the one-parameter band at the point (0: no band)",
+    "curve.compare: wall time of the one-parameter band at the point (0: no band)"};
 
 static void set_param(const sd_params *p, sd_model *md, double v)
 {
@@ -128,7 +131,8 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
     char stage[160];
     snprintf(stage, sizeof stage, "curve n_B=%d: alpha_c,f and alpha_c3,f in %s from %g to %g, %d points", p->n_B, pn, p->curve_start, p->curve_end, N);
     sd_progress_stage(env->pr, stage, N);
-    double wall_curve = 0, wall_direction = 0, wall_kl = 0;
+    double wall_curve = 0, wall_direction = 0, wall_kl = 0, wall_cmp = 0, wall_start = 0;
+    int kl_failed = 0;
     /* the start: the one-parameter band at p_0 */
     double acf = NAN, a3 = NAN, acf_k, a3_k;
     {
@@ -142,7 +146,8 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         a3 = a3_k;
         double lam[1];
         if (sd_branch_modes(fi->fb.full, a3, xd, 1, lam, bd, e, sizeof e)) { snprintf(err, errlen, "curve: the mode at the fold: %s", e); rc = SD_ERROR; goto done; }
-        wall_curve += omp_get_wtime() - t0;
+        wall_start = omp_get_wtime() - t0;
+        wall_curve += wall_start;
     }
     for (int i = 0; i < N; i++) {
         const double pi = point_p(p, i), t0 = omp_get_wtime();
@@ -158,6 +163,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         sd_tp_info icf, ifo;
         if ((rc = sd_tp_flat_locate(fi, &acf, xf, bf, atol, &icf, e, sizeof e))) { snprintf(err, errlen, "curve: alpha_c,f at %s = %g: %s", pn, pi, e); goto done; }
         if ((rc = sd_tp_fold_locate(fi->fb.full, &a3, xd, bd, p->newton_tol, atol, &ifo, e, sizeof e))) { snprintf(err, errlen, "curve: alpha_c3,f at %s = %g: %s", pn, pi, e); goto done; }
+        col[C_WPT][i] = omp_get_wtime() - t0 + (i == 0 ? wall_start : 0.0);
         wall_curve += omp_get_wtime() - t0;
         if (i >= 1) memcpy(xd2, xd1, sizeof(double) * (size_t)n3);
         memcpy(xd1, xd, sizeof(double) * (size_t)n3);
@@ -170,6 +176,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         double lam[2];
         if (sd_branch_modes(fi->fb.full, acf, xf, 2, lam, vec2, e, sizeof e)) { snprintf(err, errlen, "curve: the modes at alpha_c,f: %s", e); rc = SD_ERROR; goto done; }
         col[C_L1CF][i] = lam[0]; col[C_L2CF][i] = lam[1];
+        col[C_LOTH][i] = fabs(lam[0]) <= fabs(lam[1]) ? lam[1] : lam[0];
         memcpy(phi, bf, sizeof(double) * (size_t)n3);
         for (int k = 0; k < n3; k++) vec[k] = xd[k] - xf[k];
         if (dotn(phi, vec, n3) < 0) for (int k = 0; k < n3; k++) phi[k] = -phi[k];
@@ -180,28 +187,45 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         col[C_CUB][i] = cub; col[C_DLAM][i] = dl; col[C_DIR][i] = -cub / (2 * dl);
         if (sd_branch_modes(fi->fb.full, a3, xd, 2, lam, NULL, e, sizeof e)) { snprintf(err, errlen, "curve: the modes at the fold: %s", e); rc = SD_ERROR; goto done; }
         col[C_L1F][i] = lam[0]; col[C_L2F][i] = lam[1];
+        col[C_DZF][i] = sd_shape_height(env->m, xd);
         wall_direction += omp_get_wtime() - t1;
-        col[C_KACF][i] = col[C_KA3][i] = col[C_WKL][i] = NAN;
+        col[C_KACF][i] = col[C_KA3][i] = col[C_WKL][i] = 0;
         if (p->curve_compare) {
             const double t2 = omp_get_wtime();
-            if (one_param(env, &col[C_KACF][i], &col[C_KA3][i], NULL, e, sizeof e)) { snprintf(err, errlen, "curve.compare: the one-parameter band at %s = %g: %s", pn, pi, e); rc = SD_ERROR; goto done; }
-            col[C_WKL][i] = omp_get_wtime() - t2;
-            wall_kl += col[C_WKL][i];
+            if (one_param(env, &col[C_KACF][i], &col[C_KA3][i], NULL, e, sizeof e)) {
+                fprintf(stderr, "%swarning: curve.compare: no one-parameter band at %s = %g: %s\n", sd_msg_prefix(), pn, pi, e);
+                col[C_KACF][i] = col[C_KA3][i] = col[C_WKL][i] = 0;
+                kl_failed++;
+            } else {
+                col[C_WKL][i] = omp_get_wtime() - t2;
+                wall_kl += col[C_WKL][i];
+                wall_cmp += col[C_WPT][i];
+            }
         }
         fprintf(stderr, "%scurve: %s = %.6g: alpha_c,f = %.10f (%d it), alpha_c3,f = %.10f (%d it), band %.4g, direction %.4g\n", sd_msg_prefix(), pn, pi, acf,
                 icf.iter, a3, ifo.iter, acf - a3, col[C_DIR][i]);
+        if (col[C_LOTH][i] < 0)
+            fprintf(stderr, "%swarning: curve: at %s = %.6g another mode's eigenvalue is %.3g at alpha_c,f: it lost stability first (the followed root is not the first instability)\n",
+                    sd_msg_prefix(), pn, pi, col[C_LOTH][i]);
         char what[96];
         snprintf(what, sizeof what, "%s = %.6g", pn, pi);
         sd_progress_step(env->pr, what);
     }
     /* the results */
     {
-        int nr = 0, sign_changes = 0;
-        double cusp = NAN, dmax_cf = 0, dmax_f = 0, lam1max = 0, lam2min = INFINITY;
+        int nr = 0, sign_changes = 0, not_first = 0;
+        double crossing = NAN;
+        double cusp = NAN, dmax_cf = 0, dmax_f = 0, lam1max = 0, lam2min = INFINITY, dzmin = INFINITY;
         for (int i = 0; i < N; i++) {
-            lam1max = fmax(lam1max, fmax(fabs(col[C_L1CF][i]), fabs(col[C_L1F][i])));
-            lam2min = fmin(lam2min, fmin(col[C_L2CF][i], col[C_L2F][i]));
-            if (p->curve_compare) { dmax_cf = fmax(dmax_cf, fabs(col[C_ACF][i] - col[C_KACF][i])); dmax_f = fmax(dmax_f, fabs(col[C_A3][i] - col[C_KA3][i])); }
+            lam1max = fmax(lam1max, fmax(fmin(fabs(col[C_L1CF][i]), fabs(col[C_L2CF][i])), fmin(fabs(col[C_L1F][i]), fabs(col[C_L2F][i]))));
+            lam2min = fmin(lam2min, fmin(col[C_LOTH][i], fabs(col[C_L1F][i]) <= fabs(col[C_L2F][i]) ? col[C_L2F][i] : col[C_L1F][i]));
+            dzmin = fmin(dzmin, col[C_DZF][i]);
+            not_first += col[C_LOTH][i] < 0;
+            if (i > 0 && !isfinite(crossing) && col[C_LOTH][i - 1] > 0 && col[C_LOTH][i] < 0) {
+                const double f = col[C_LOTH][i - 1] / (col[C_LOTH][i - 1] - col[C_LOTH][i]);
+                crossing = p->curve_log ? col[C_P][i - 1] * pow(col[C_P][i] / col[C_P][i - 1], f) : col[C_P][i - 1] + f * (col[C_P][i] - col[C_P][i - 1]);
+            }
+            if (p->curve_compare && col[C_KACF][i] > 0) { dmax_cf = fmax(dmax_cf, fabs(col[C_ACF][i] - col[C_KACF][i])); dmax_f = fmax(dmax_f, fabs(col[C_A3][i] - col[C_KA3][i])); }
             if (i > 0 && col[C_DIR][i] * col[C_DIR][i - 1] < 0) {
                 sign_changes++;
                 if (!isfinite(cusp)) cusp = col[C_P][i - 1] + (col[C_P][i] - col[C_P][i - 1]) * col[C_DIR][i - 1] / (col[C_DIR][i - 1] - col[C_DIR][i]);
@@ -220,8 +244,11 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         RES("alpha_c3_f_end", col[C_A3][N - 1], "1", "alpha_c3,f at curve.end");
         RES("band_width_start", col[C_BAND][0], "1", "alpha_c,f - alpha_c3,f at curve.start");
         RES("band_width_end", col[C_BAND][N - 1], "1", "alpha_c,f - alpha_c3,f at curve.end");
-        RES("lambda1_abs_max", lam1max, "k_out", "the largest |lowest eigenvalue| at the located points (both ends)");
-        RES("lambda2_min", lam2min, "k_out", "the smallest second eigenvalue at the located points (> 0: each root is the lowest mode's)");
+        RES("lambda_root_abs_max", lam1max, "k_out", "the largest |eigenvalue nearest 0| of the full Hessian at the located points (both ends): the roots' own eigenvalue");
+        RES("lambda_other_min", lam2min, "k_out", "the smallest other eigenvalue of the two lowest at the located points (> 0: each root is the lowest mode's)");
+        RES("dz_fold_min", dzmin, "R", "the smallest shape height of the fold's state over the points");
+        RES("points_not_first", not_first, "1", "points where another mode lost stability first (lambda_other_c_f < 0): there alpha_c,f is the followed mode's root, not the flat state's first instability");
+        if (isfinite(crossing)) RES("mode_crossing_p", crossing, "(curve.parameter's)", "where another mode's eigenvalue at alpha_c,f first crosses 0 (interpolated in curve.spacing): beyond it another mode goes unstable first");
         RES("direction_sign_changes", sign_changes, "1", "changes of sign of the branch's initial direction in alpha between neighbouring points");
         if (isfinite(cusp)) RES("cusp_p", cusp, "(curve.parameter's)", "where the direction changes sign first (linear between the two points): the band closes");
         RES("band_exponent", expo, "1", "k in band_width ~ p^k, least squares in ln-ln over the points");
@@ -236,8 +263,9 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         if (p->curve_compare) {
             RES("max_diff_alpha_c_f", dmax_cf, "1", "curve.compare: the largest |alpha_c,f - the one-parameter band's| over the points");
             RES("max_diff_alpha_c3_f", dmax_f, "1", "curve.compare: the largest |alpha_c3,f - the one-parameter band's| over the points");
-            RES("wall_one_param", wall_kl, "s", "curve.compare: wall time of the one-parameter bands at every point");
-            RES("cost_two_param_over_one_param", wall_curve / wall_kl, "1", "curve.compare: wall_curve / wall_one_param, the same points in the same run");
+            RES("one_param_failed", kl_failed, "1", "curve.compare: points where the one-parameter protocol finds no band (left out of the differences and the cost)");
+            RES("wall_one_param", wall_kl, "s", "curve.compare: wall time of the one-parameter bands at the points where they exist");
+            if (wall_kl > 0) RES("cost_two_param_over_one_param", wall_cmp / wall_kl, "1", "curve.compare: the curve's wall time over the one-parameter bands' at the same points in the same run (the start's band counted to the curve)");
         }
         RES("wall_curve", wall_curve, "s", "wall time of the curve's locations (the start's one-parameter band included; not the checks)");
         RES("wall_checks", wall_direction, "s", "wall time of the eigenvalue checks and the directions");
