@@ -77,14 +77,15 @@ static double point_p(const sd_params *p, int i)
     return p->curve_log ? p->curve_start * pow(p->curve_end / p->curve_start, f) : p->curve_start + f * (p->curve_end - p->curve_start);
 }
 
-/* least-squares slope of ln y against ln x over the points with both > 0 (NAN with fewer than 2) */
-static double log_slope(const double *x, const double *y, int n)
+/* least-squares slope of ln y (ln |y| with absy) against ln x over the points with both > 0 (NAN with fewer than 2) */
+static double log_slope(const double *x, const double *yv, int n, int absy)
 {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int m = 0;
     for (int i = 0; i < n; i++) {
-        if (!(x[i] > 0 && y[i] > 0)) continue;
-        const double lx = log(x[i]), ly = log(y[i]);
+        const double y = absy ? fabs(yv[i]) : yv[i];
+        if (!(x[i] > 0 && y > 0)) continue;
+        const double lx = log(x[i]), ly = log(y);
         sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly; m++;
     }
     if (m < 2) return NAN;
@@ -231,7 +232,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
                 if (!isfinite(cusp)) cusp = col[C_P][i - 1] + (col[C_P][i] - col[C_P][i - 1]) * col[C_DIR][i - 1] / (col[C_DIR][i - 1] - col[C_DIR][i]);
             }
         }
-        const double expo = log_slope(col[C_P], col[C_BAND], N), dexpo = log_slope(col[C_P], col[C_DIR], N);
+        const double expo = log_slope(col[C_P], col[C_BAND], N, 0), dexpo = log_slope(col[C_P], col[C_DIR], N, 1);
         int all_sub = 1;
         for (int i = 0; i < N; i++) if (!(col[C_DIR][i] < 0)) all_sub = 0;
         struct { const char *n; double v; const char *u, *d; } R[40];
@@ -252,7 +253,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         RES("direction_sign_changes", sign_changes, "1", "changes of sign of the branch's initial direction in alpha between neighbouring points");
         if (isfinite(cusp)) RES("cusp_p", cusp, "(curve.parameter's)", "where the direction changes sign first (linear between the two points): the band closes");
         RES("band_exponent", expo, "1", "k in band_width ~ p^k, least squares in ln-ln over the points");
-        RES("direction_exponent", dexpo, "1", "k in |direction| ~ p^k over the points (where the direction is positive, NAN)");
+        RES("direction_exponent", dexpo, "1", "k in |direction| ~ p^k, least squares in ln-ln over the points");
         if (isfinite(expo) && p->curve_param == SD_CURVE_EPSILON) {
             RES("band_exponent_epsilon", expo, "1", "band_exponent for curve.parameter = epsilon");
             if (sign_changes == 0 && all_sub && expo > 0)

@@ -137,7 +137,7 @@ int main(int argc, char **argv)
     (void)argc;
     sd_blas_choose(argv); /* the kernels snapdisk itself would run (blaskernel.h) */
     gsl_set_error_handler_off();
-    Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics, suite_frame, suite_stokes, suite_beads, suite_render, suite_xdmf, suite_robust, suite_extremes, suite_swimcont, suite_swimdyn, suite_brownian, suite_stream, suite_branch, suite_h5damaged};
+    Suite *(*suites[])(void) = {suite_mesh, suite_energy, suite_stability, suite_scene, suite_io, suite_cli, suite_physics, suite_frame, suite_stokes, suite_beads, suite_render, suite_xdmf, suite_robust, suite_extremes, suite_swimcont, suite_swimdyn, suite_brownian, suite_stream, suite_branch, suite_h5damaged, suite_curve};
     setvbuf(stdout, NULL, _IOLBF, 0); /* MEASURED lines survive a failing (forked) test */
     SRunner *sr = srunner_create(NULL);
     for (size_t k = 0; k < sizeof suites / sizeof *suites; k++) srunner_add_suite(sr, suites[k]());

@@ -23,6 +23,7 @@ Suite *suite_swimdyn(void);
 Suite *suite_brownian(void);
 Suite *suite_branch(void);
 Suite *suite_h5damaged(void);
+Suite *suite_curve(void);
 /* Path of the built command, for tests that run it ("bin/snapdisk" unless SD_BIN is set). */
 const char *sd_test_bin(void);
 /* Run a shell command; its stdout+stderr go to log. Returns the exit status. */
