@@ -218,7 +218,8 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         double crossing = NAN;
         double cusp = NAN, dmax_cf = 0, dmax_f = 0, lam1max = 0, lam2min = INFINITY, dzmin = INFINITY;
         for (int i = 0; i < N; i++) {
-            lam1max = fmax(lam1max, fmax(fmin(fabs(col[C_L1CF][i]), fabs(col[C_L2CF][i])), fmin(fabs(col[C_L1F][i]), fabs(col[C_L2F][i]))));
+            if (col[C_LOTH][i] > 0) lam1max = fmax(lam1max, fmin(fabs(col[C_L1CF][i]), fabs(col[C_L2CF][i])));
+            lam1max = fmax(lam1max, fmin(fabs(col[C_L1F][i]), fabs(col[C_L2F][i])));
             lam2min = fmin(lam2min, fmin(col[C_LOTH][i], fabs(col[C_L1F][i]) <= fabs(col[C_L2F][i]) ? col[C_L2F][i] : col[C_L1F][i]));
             dzmin = fmin(dzmin, col[C_DZF][i]);
             not_first += col[C_LOTH][i] < 0;
@@ -245,7 +246,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         RES("alpha_c3_f_end", col[C_A3][N - 1], "1", "alpha_c3,f at curve.end");
         RES("band_width_start", col[C_BAND][0], "1", "alpha_c,f - alpha_c3,f at curve.start");
         RES("band_width_end", col[C_BAND][N - 1], "1", "alpha_c,f - alpha_c3,f at curve.end");
-        RES("lambda_root_abs_max", lam1max, "k_out", "the largest |eigenvalue nearest 0| of the full Hessian at the located points (both ends): the roots' own eigenvalue");
+        RES("lambda_root_abs_max", lam1max, "k_out", "the largest |eigenvalue nearest 0| of the full Hessian at the located points (alpha_c,f where it is the first instability, and the fold): the roots' own eigenvalue");
         RES("lambda_other_min", lam2min, "k_out", "the smallest other eigenvalue of the two lowest at the located points (> 0: each root is the lowest mode's)");
         RES("dz_fold_min", dzmin, "R", "the smallest shape height of the fold's state over the points");
         RES("points_not_first", not_first, "1", "points where another mode lost stability first (lambda_other_c_f < 0): there alpha_c,f is the followed mode's root, not the flat state's first instability");
