@@ -43,7 +43,7 @@ EXTRA_FIGS := release rate thermal
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
-.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper converge converge-headline fig-converge map fig-map $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
+.PHONY: all test test-targets golden test-clients test-thermal test-cluster help clean setup build bench tradeoff tradeoff-swim table-1 paper converge converge-headline fig-converge map fig-map curves $(addprefix fig-,$(FIGS) $(EXTRA_FIGS))
 
 help:
 	@echo "snapdisk pipeline targets (QUALITY=$(QUALITY); choose QUALITY=draft|paper):"
@@ -61,6 +61,7 @@ help:
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
 	@echo "  make converge   the compared quantities at four meshes (step counts) each, extrapolated -> data/QUALITY/converge-results.tsv, fig-converge"
 	@echo "  make map        the designer's map: fig 10's disk over attraction depth x thickness, band and net per cycle -> data/QUALITY/map/map.tsv, fig-map"
+	@echo "  make curves     the band's two ends continued in epsilon and in gamma_FvK (part of make map) -> data/QUALITY/map/curve-results.tsv"
 	@echo "  make converge-headline  the headline quantities only (part of make all) -> data/QUALITY/converge-headline-results.tsv"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
 	@echo "  make test-targets  every target of docs/targets.md built at draft quality (tests/regress/targets-check.sh)"

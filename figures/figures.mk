@@ -665,8 +665,25 @@ $(MAP_DIR)/rate-%.tsv: $(MAP_DEPS) data/published.tsv figures/fig-rate/period-pa
 	bash figures/fig-map/cell.sh $* $(MAP_DIR)/rate-$*.h5 $@ -- $(MAP_CMD) $(RATE_KEYS) --set swim.T_sw=$(RATE_T_PAPER_Y10KPA)
 $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv &: figures/fig-map/table.sh data/published.tsv $(MAP_RECORDS)
 	bash figures/fig-map/table.sh $(MAP_DIR) data/published.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv '$(MAP_EPS)' '$(MAP_H)'
+# The band's two ends as curves (swim.integrator = "curve"): alpha_c,f and alpha_c3,f continued in
+# frame.epsilon from fig 10's scene value 3.979e-7 down four decades (the limit epsilon -> 0) and in
+# material.gamma_FvK from the hydrogel disk's 96 to 1e5 (h/R from 1/3 to 0.01), each point also found by
+# the one-parameter band (curve.compare: the agreement and the cost ratio); figures/fig-map/curve.sh
+# writes their tables and curve-results.tsv (docs/map.md).
+CURVE_EPS_KEYS := --set curve.parameter=epsilon --set curve.start=3.979e-7 --set curve.end=3.979e-11 --set curve.steps=16 --set curve.spacing=log
+CURVE_GAMMA_KEYS := --set curve.parameter=gamma_FvK --set curve.start=96 --set curve.end=1e5 --set curve.steps=24 --set curve.spacing=log
+$(MAP_DIR)/curve-epsilon.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_KEYS)
+$(MAP_DIR)/curve-gamma.h5: figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_GAMMA_KEYS)
+$(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-gamma.h5
+	bash figures/fig-map/curve.sh $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-gamma.h5 $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv
+curves: $(MAP_DIR)/curve-results.tsv
 figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png &: figures/fig-map/plot.gp figures/common.gp \
-    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv
+    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv \
+    $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv
 	@mkdir -p figures/fig-map/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-map/$(QUALITY)/fig-map.tmp'; quality='$(QUALITY)'" figures/fig-map/plot.gp
 	mv figures/fig-map/$(QUALITY)/fig-map.tmp.pdf figures/fig-map/$(QUALITY)/fig-map.pdf
