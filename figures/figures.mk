@@ -666,24 +666,32 @@ $(MAP_DIR)/rate-%.tsv: $(MAP_DEPS) data/published.tsv figures/fig-rate/period-pa
 $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv &: figures/fig-map/table.sh data/published.tsv $(MAP_RECORDS)
 	bash figures/fig-map/table.sh $(MAP_DIR) data/published.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv '$(MAP_EPS)' '$(MAP_H)'
 # The band's two ends as curves (swim.integrator = "curve"): alpha_c,f and alpha_c3,f continued in
-# frame.epsilon from fig 10's scene value 3.979e-7 down four decades (the limit epsilon -> 0) and in
+# frame.epsilon at the map's h/R = 0.1 from fig 10's scene value 3.979e-7 down four decades (the limit
+# epsilon -> 0) and on the map's own grid from 1e-7 up to 1.6e-6 in steps of 1e-7, and in
 # material.gamma_FvK from the hydrogel disk's 96 to 1e5 (h/R from 1/3 to 0.01), each point also found by
 # the one-parameter band (curve.compare: the agreement and the cost ratio); figures/fig-map/curve.sh
 # writes their tables and curve-results.tsv (docs/map.md).
-CURVE_EPS_KEYS := --set curve.parameter=epsilon --set curve.start=3.979e-7 --set curve.end=3.979e-11 --set curve.steps=16 --set curve.spacing=log
+CURVE_GAMMA_H01 := $(shell bash figures/fig-map/gamma.sh gamma 0.1)
+CURVE_EPS_KEYS := --set material.gamma_FvK=$(CURVE_GAMMA_H01) --set curve.parameter=epsilon --set curve.start=3.979e-7 --set curve.end=3.979e-11 --set curve.steps=16 --set curve.spacing=log
+CURVE_EPS_UP_KEYS := --set material.gamma_FvK=$(CURVE_GAMMA_H01) --set curve.parameter=epsilon --set curve.start=1e-7 --set curve.end=1.6e-6 --set curve.steps=15
 CURVE_GAMMA_KEYS := --set curve.parameter=gamma_FvK --set curve.start=96 --set curve.end=1e5 --set curve.steps=24 --set curve.spacing=log
-$(MAP_DIR)/curve-epsilon.h5: figures/fig-10/scene.cfg bin/snapdisk
+$(MAP_DIR)/curve-epsilon.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh
 	@mkdir -p $(@D)
 	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_KEYS)
+$(MAP_DIR)/curve-epsilon-up.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh
+	@mkdir -p $(@D)
+	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_UP_KEYS)
 $(MAP_DIR)/curve-gamma.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_GAMMA_KEYS)
-$(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-gamma.h5
-	bash figures/fig-map/curve.sh $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-gamma.h5 $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv
+CURVE_RUNS := $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-epsilon-up.h5 $(MAP_DIR)/curve-gamma.h5
+CURVE_TABLES := $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-epsilon-up.txt $(MAP_DIR)/curve-gamma.txt
+$(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv
+	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv
 curves: $(MAP_DIR)/curve-results.tsv
 figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png &: figures/fig-map/plot.gp figures/common.gp \
     $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv \
-    $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-gamma.txt $(MAP_DIR)/curve-results.tsv
+    $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv
 	@mkdir -p figures/fig-map/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-map/$(QUALITY)/fig-map.tmp'; quality='$(QUALITY)'" figures/fig-map/plot.gp
 	mv figures/fig-map/$(QUALITY)/fig-map.tmp.pdf figures/fig-map/$(QUALITY)/fig-map.pdf

@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
 # The band's two ends as curves (make map): the tables and the results of the two curve runs
 # (swim.integrator = "curve", docs/continuation.md), one in frame.epsilon, one in material.gamma_FvK.
-# Usage: curve.sh EPS.h5 GAMMA.h5 EPS.txt GAMMA.txt RESULTS.tsv
-#   EPS.txt, GAMMA.txt   each run's curve/ series as text columns (snapdisk export), for the figure
+# Usage: curve.sh EPS.h5 EPSUP.h5 GAMMA.h5 EPS.txt EPSUP.txt GAMMA.txt RESULTS.tsv [MAP.tsv]
+#   EPS.h5     the curve in epsilon down from fig 10's value (the limit epsilon -> 0)
+#   EPSUP.h5   the curve in epsilon up from it (the map's range)
+#   GAMMA.h5   the curve in gamma_FvK
+#   *.txt      each run's curve/ series as text columns (snapdisk export), for the figure
+#   MAP.tsv    the map's table (table.sh): the epsilon curves' points at its cells (same epsilon and
+#              gamma_FvK, to 1e-9 relative) are compared with its kramers runs (map_cells_compared,
+#              map_max_diff_alpha_c_f, map_max_diff_alpha_c3_f)
 #   RESULTS.tsv          key, value, unit, description (docs/map.md lists the keys)
 # The low-epsilon power law is fitted over the points within two decades of the curve's smallest
 # epsilon, the upper one over those within two decades of its largest; the local exponent is the
 # slope between the two smallest. A key whose run has no such number is left out.
 set -euo pipefail
-eh5=${1:?usage: curve.sh EPS.h5 GAMMA.h5 EPS.txt GAMMA.txt RESULTS.tsv}; gh5=${2:?}; etxt=${3:?}; gtxt=${4:?}; out=${5:?}
+eh5=${1:?usage: curve.sh EPS.h5 EPSUP.h5 GAMMA.h5 EPS.txt EPSUP.txt GAMMA.txt RESULTS.tsv}; uh5=${2:?}; gh5=${3:?}
+etxt=${4:?}; utxt=${5:?}; gtxt=${6:?}; out=${7:?}; map=${8:-}
 bin=./bin/snapdisk
-for f in "$eh5" "$gh5"; do [ -r "$f" ] || { echo "curve.sh: no run $f" >&2; exit 1; }; done
+for f in "$eh5" "$uh5" "$gh5"; do [ -r "$f" ] || { echo "curve.sh: no run $f" >&2; exit 1; }; done
 par() { "$bin" results "$1" | awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {exit !f}'; }
 [ "$(par "$eh5" curve_parameter)" = 0 ] || { echo "curve.sh: $eh5 is not a curve in frame.epsilon (curve_parameter)" >&2; exit 1; }
+[ "$(par "$uh5" curve_parameter)" = 0 ] || { echo "curve.sh: $uh5 is not a curve in frame.epsilon (curve_parameter)" >&2; exit 1; }
 [ "$(par "$gh5" curve_parameter)" = 1 ] || { echo "curve.sh: $gh5 is not a curve in material.gamma_FvK (curve_parameter)" >&2; exit 1; }
-rm -f "$etxt.tmp" "$gtxt.tmp" "$out.tmp"
+rm -f "$etxt.tmp" "$utxt.tmp" "$gtxt.tmp" "$out.tmp"
 "$bin" export "$eh5" curve > "$etxt.tmp"
+"$bin" export "$uh5" curve > "$utxt.tmp"
 "$bin" export "$gh5" curve > "$gtxt.tmp"
 sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
 {
@@ -49,9 +58,13 @@ sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
   get() { local v; if v=$(par "$1" "$2"); then printf '%s\t%s\t%s\t%s\n' "$3" "$v" "$4" "$5"; fi; }
   get "$eh5" cusp_epsilon cusp_epsilon 'k_out R^-2' 'where the band closes in epsilon (the curve run: subcritical at every point, the band'"'"'s power law vanishing at epsilon = 0 gives 0)'
   get "$eh5" direction_sign_changes direction_sign_changes_epsilon 1 'changes of sign of the initial direction along the epsilon curve'
-  get "$eh5" band_width_start band_width_at_paper 1 'the band width at the epsilon curve'"'"'s start (fig 10'"'"'s scene epsilon)'
+  get "$eh5" band_width_start band_width_at_paper 1 'the band width at the epsilon curve'"'"'s start: fig 10'"'"'s scene epsilon at the map'"'"'s h/R = 0.1'
   get "$eh5" alpha_c_f_start alpha_c_f_at_paper 1 'alpha_c,f there'
   get "$eh5" alpha_c3_f_start alpha_c3_f_at_paper 1 'alpha_c3,f there'
+  get "$uh5" alpha_c_f_end alpha_c_f_at_epsilon_up_end 1 'alpha_c,f at the upward epsilon curve'"'"'s end'
+  get "$uh5" alpha_c3_f_end alpha_c3_f_at_epsilon_up_end 1 'alpha_c3,f there'
+  get "$uh5" band_width_end band_width_at_epsilon_up_end 1 'the band width there'
+  get "$uh5" direction_sign_changes direction_sign_changes_epsilon_up 1 'changes of sign of the initial direction along the upward epsilon curve'
   get "$gh5" cusp_p cusp_gamma_FvK 1 'where the initial direction changes sign along the gamma_FvK curve'
   get "$gh5" direction_sign_changes direction_sign_changes_gamma_FvK 1 'changes of sign of the initial direction along the gamma_FvK curve'
   get "$gh5" mode_crossing_p mode_crossing_gamma_FvK 1 'gamma_FvK beyond which another (non-axisymmetric) mode loses stability before the followed one: the one-parameter protocol finds no band there'
@@ -63,23 +76,39 @@ sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
   get "$gh5" band_width_end band_width_at_gamma_end 1 'the band width (of the followed mode) at its end'
   get "$gh5" alpha_c_f_start alpha_c_f_at_gamma_start 1 'alpha_c,f at the gamma_FvK curve'"'"'s start'
   get "$gh5" alpha_c_f_end alpha_c_f_at_gamma_end 1 'alpha_c,f (of the followed mode) at its end'
-  # both runs together
-  ne=$(par "$eh5" curve_points); ng=$(par "$gh5" curve_points)
-  awk -v ne="$ne" -v ng="$ng" \
-      -v d1="$(par "$eh5" max_diff_alpha_c_f)" -v d2="$(par "$gh5" max_diff_alpha_c_f)" \
-      -v f1="$(par "$eh5" max_diff_alpha_c3_f)" -v f2="$(par "$gh5" max_diff_alpha_c3_f)" \
-      -v r1="$(par "$eh5" cost_two_param_over_one_param)" -v r2="$(par "$gh5" cost_two_param_over_one_param)" \
-      -v w1="$(par "$eh5" wall_one_param)" -v w2="$(par "$gh5" wall_one_param)" \
-      -v c1="$(par "$eh5" wall_curve)" -v c2="$(par "$gh5" wall_curve)" \
-      -v k1="$(par "$eh5" one_param_failed)" -v k2="$(par "$gh5" one_param_failed)" 'BEGIN {
-    printf "curve_points\t%d\t1\tpoints of both curves\n", ne + ng
-    printf "curve_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f - the one-parameter band'"'"'s| over both curves (points with a band)\n", (d1 > d2 ? d1 : d2)
-    printf "curve_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f\n", (f1 > f2 ? f1 : f2)
-    printf "curve_one_param_compared\t%d\t1\tpoints compared (the one-parameter protocol finds a band)\n", ne + ng - k1 - k2
-    printf "cost_two_param_over_one_param\t%.6g\t1\tthe curves'"'"' wall time over the one-parameter bands'"'"' at the same points, in the same runs\n", (r1 * w1 + r2 * w2) / (w1 + w2)
-    printf "wall_curves\t%.6g\ts\tthe two curves'"'"' locations\n", c1 + c2
-    printf "wall_one_param_bands\t%.6g\ts\tthe one-parameter bands at the compared points\n", w1 + w2
-  }'
+  # the epsilon curves at the map's cells
+  if [ -n "$map" ]; then
+    [ -r "$map" ] || { echo "curve.sh: no map table $map" >&2; exit 1; }
+    for f in "$eh5" "$uh5"; do
+      g=$(h5dump -m %.17g -a /material.gamma_FvK "$f" | awk '/\(0\)/ {print $2; exit}')
+      "$bin" export "$f" curve | awk -v g="$g" '!/^#/ && NF {print g "\t" $1 "\t" $2 "\t" $3}'
+    done | awk -F'\t' -v map="$map" '
+      function near(a, b) { return (a - b <= 1e-9 * (a > 0 ? a : -a)) && (b - a <= 1e-9 * (a > 0 ? a : -a)) }
+      BEGIN { while ((getline line < map) > 0) { if (line ~ /^#/) continue; split(line, f, "\t"); if (f[7] + 0 > 0) { n++; E[n] = f[1]; G[n] = f[3]; A[n] = f[5]; B[n] = f[6] } } }
+      { for (i = 1; i <= n; i++) if (near($1 + 0, G[i] + 0) && near($2 + 0, E[i] + 0)) {
+          m++; d = $3 - A[i]; d = d < 0 ? -d : d; dc = d > dc ? d : dc; d = $4 - B[i]; d = d < 0 ? -d : d; df = d > df ? d : df } }
+      END {
+        printf "map_cells_compared\t%d\t1\tthe map cells (with a band) that are points of the epsilon curves\n", m
+        if (m) {
+          printf "map_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f of the curve - the map cell kramers run| there\n", dc
+          printf "map_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f\n", df
+        }
+      }'
+  fi
+  # the three runs together
+  for f in "$eh5" "$uh5" "$gh5"; do
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(par "$f" curve_points)" "$(par "$f" max_diff_alpha_c_f)" "$(par "$f" max_diff_alpha_c3_f)" \
+      "$(par "$f" cost_two_param_over_one_param)" "$(par "$f" wall_one_param)" "$(par "$f" wall_curve)" "$(par "$f" one_param_failed)"
+  done | awk -F'\t' '{ n += $1; d = $2 > d ? $2 : d; f = $3 > f ? $3 : f; cw += $4 * $5; w += $5; c += $6; k += $7 }
+    END {
+      printf "curve_points\t%d\t1\tpoints of the three curves\n", n
+      printf "curve_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f - the one-parameter band at the same point| over the curves (points with a band)\n", d
+      printf "curve_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f\n", f
+      printf "curve_one_param_compared\t%d\t1\tpoints compared (the one-parameter protocol finds a band there)\n", n - k
+      printf "cost_two_param_over_one_param\t%.6g\t1\tthe curves wall time over the one-parameter bands at the same points, in the same runs\n", cw / w
+      printf "wall_curves\t%.6g\ts\tthe curves locations (each start band included)\n", c
+      printf "wall_one_param_bands\t%.6g\ts\tthe one-parameter bands at the compared points\n", w
+    }'
 } > "$out.tmp"
-mv "$etxt.tmp" "$etxt"; mv "$gtxt.tmp" "$gtxt"; mv "$out.tmp" "$out"
+mv "$etxt.tmp" "$etxt"; mv "$utxt.tmp" "$utxt"; mv "$gtxt.tmp" "$gtxt"; mv "$out.tmp" "$out"
 echo "curve.sh: $out ($(wc -l < "$out") keys)" >&2
