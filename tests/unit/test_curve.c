@@ -202,6 +202,46 @@ START_TEST(test_curve_bad_input)
 }
 END_TEST
 
+/* The far side, epsilon = 0: the attraction gone, the disk is mirror-symmetric, E'''[phi,phi,phi] = 0,
+ * the direction vanishes (to rounding, against its value at 1e-9) and the band closes (its width
+ * below 1e-8, the difference Hessian's floor, where at 1e-9 it is 1.6e-6): the fold's system
+ * converges to the flat bifurcation itself. The fixture: at epsilon = 5e-10 the same check fails. */
+static int no_band_at_end(const char *dir, double e0, double e1)
+{
+    char args[1024], log[16384], out[300];
+    snprintf(out, sizeof out, "%s/end-%g.h5", dir, e1);
+    snprintf(args, sizeof args, "run figures/fig-10/scene.cfg -o %s --quality draft --threads 1 --quiet --set swim.integrator=curve --set swim.permeability=false "
+             "--set curve.start=%g --set curve.end=%g --set curve.steps=2", out, e0, e1);
+    ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    snprintf(args, sizeof args, "export %s curve", out);
+    ck_assert_int_eq(sd_test_run(args, log, sizeof log), 0);
+    /* the rows: p alpha_c_f alpha_c3_f band_width ... direction (column 18) */
+    double d0 = NAN, d1 = NAN, b1 = NAN;
+    int row = 0;
+    for (char *ln = strtok(log, "\n"); ln; ln = strtok(NULL, "\n")) {
+        if (ln[0] == '#') continue;
+        double v[18];
+        char *q = ln;
+        for (int c = 0; c < 18; c++) v[c] = strtod(q, &q);
+        if (row == 0) d0 = v[17];
+        d1 = v[17]; b1 = v[3];
+        row++;
+    }
+    printf("MEASURED: curve in epsilon %g -> %g: direction %.3g at the start, %.3g at the end; band at the end %.3g\n", e0, e1, d0, d1, b1);
+    ck_assert_int_eq(row, 3);
+    return fabs(d1) < 1e-12 * fabs(d0) && fabs(b1) < 1e-8;
+}
+
+START_TEST(test_curve_epsilon_zero)
+{
+    char dir[256];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_curvezero");
+    ck_assert(no_band_at_end(dir, 1e-9, 0.0));
+    ck_assert(!no_band_at_end(dir, 1e-9, 5e-10));
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 Suite *suite_curve(void)
 {
     Suite *s = suite_create("curve");
@@ -211,6 +251,7 @@ Suite *suite_curve(void)
     tcase_add_test(tc, test_curve_fold_derivs);
     tcase_add_test(tc, test_curve_agrees_one_param);
     tcase_add_test(tc, test_curve_direction_limit);
+    tcase_add_test(tc, test_curve_epsilon_zero);
     tcase_add_test(tc, test_curve_bad_input);
     suite_add_tcase(s, tc);
     return s;
