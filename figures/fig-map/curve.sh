@@ -76,6 +76,12 @@ sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
   get "$gh5" band_width_end band_width_at_gamma_end 1 'the band width (of the followed mode) at its end'
   get "$gh5" alpha_c_f_start alpha_c_f_at_gamma_start 1 'alpha_c,f at the gamma_FvK curve'"'"'s start'
   get "$gh5" alpha_c_f_end alpha_c_f_at_gamma_end 1 'alpha_c,f (of the followed mode) at its end'
+  # one more point against one more one-parameter band (each curve without its first point)
+  awk '/^# p\[/ { for (i = 2; i <= NF; i++) { n = $i; sub(/\[.*/, "", n); c[n] = i - 1 } r = 0; next }
+       /^#/ || !NF { next }
+       { r++; if (r > 1 && c["wall_kramers"] && $c["wall_kramers"] > 0) { w += $c["wall_point"]; k += $c["wall_kramers"] } }
+       END { if (k > 0) printf "cost_continued_point_over_one_param\t%.6g\t1\tthe same without each curve first point (whose start is a one-parameter band): one more point of a curve against one more one-parameter band\n", w / k }' \
+      "$etxt.tmp" "$utxt.tmp" "$gtxt.tmp"
   # the epsilon curves at the map's cells
   if [ -n "$map" ]; then
     [ -r "$map" ] || { echo "curve.sh: no map table $map" >&2; exit 1; }

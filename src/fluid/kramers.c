@@ -25,12 +25,18 @@ struct sd_kl {
     int np, cap, ifold;     /* ifold: the index of the located fold */
     double *pa, *pta, *plam, *px, *ptx;
     double *scratch;
+    double *xc, *phi;       /* the flat state at alpha_c,f and its lowest mode (3 nv each, one allocation) */
     long hessians;
 };
 
 double sd_kl_alpha_cf(const sd_kl *k) { return k->acf; }
 double sd_kl_alpha_fold(const sd_kl *k) { return k->afold; }
 long sd_kl_hessians(const sd_kl *k) { return k->hessians + k->fi->fb.hessians; }
+void sd_kl_critical_state(const sd_kl *k, double *xc, double *phi)
+{
+    memcpy(xc, k->xc, sizeof(double) * (size_t)k->n3);
+    memcpy(phi, k->phi, sizeof(double) * (size_t)k->n3);
+}
 void sd_kl_fold_state(const sd_kl *k, double *x) { memcpy(x, k->px + (size_t)k->ifold * k->n3, sizeof(double) * (size_t)k->n3); }
 void sd_kl_branches(sd_kl *k, sd_branch **bf, sd_branch **bd) { *bf = k->bf; *bd = k->bd; }
 
@@ -42,6 +48,7 @@ void sd_kl_free(sd_kl *k)
     sd_flat_path_free(&k->walk);
     free(k->pa); free(k->pta); free(k->plam); free(k->px); free(k->ptx);
     free(k->scratch);
+    free(k->xc);
     free(k);
 }
 
@@ -168,7 +175,8 @@ sd_kl *sd_kl_create(const sd_kl_input *in, char *err, size_t errlen)
         if (!k->mob[mob]) goto fail;
     }
     if (walk(k, xc, phi, err, errlen) || follow(k, xc, phi, err, errlen)) goto fail;
-    free(xc);
+    k->xc = xc;
+    k->phi = phi;
     return k;
 fail:
     free(xc);

@@ -50,6 +50,9 @@ void sd_kl_free(sd_kl *k);
 double sd_kl_alpha_cf(const sd_kl *k);   /* alpha_c,f: the flat state's instability */
 double sd_kl_alpha_fold(const sd_kl *k); /* alpha_c3,f: the fold, where the dome ends */
 long sd_kl_hessians(const sd_kl *k);     /* Hessians computed so far */
+/* The flat state at alpha_c,f into xc and its lowest mode (the eigensolver's unit vector, the frame's
+ * coordinates 0) into phi (3 nv each). */
+void sd_kl_critical_state(const sd_kl *k, double *xc, double *phi);
 /* The located fold's state (the kept point at alpha_c3,f) into x (3 nv). */
 void sd_kl_fold_state(const sd_kl *k, double *x);
 /* The band's flat (z and frame held) and full workspaces: their Hessians carry from one sd_kl_at to

@@ -99,9 +99,10 @@ static double dotn(const double *a, const double *b, int n)
     return s;
 }
 
-/* the one-parameter band at the model's current parameters: alpha_c,f and alpha_c3,f, and the fold's
- * state into xfold (NULL: not kept). Returns 0, or 1 with a message. */
-static int one_param(const sd_swim_env *env, double *acf, double *a3, double *xfold, char *err, size_t errlen)
+/* the one-parameter band at the model's current parameters: alpha_c,f and alpha_c3,f, the fold's
+ * state into xfold, the flat state at alpha_c,f and its mode into xc and phi (NULL: not kept).
+ * Returns 0, or 1 with a message. */
+static int one_param(const sd_swim_env *env, double *acf, double *a3, double *xfold, double *xc, double *phi, char *err, size_t errlen)
 {
     const sd_kl_input in = sd_swim_kl_input(env);
     sd_kl *k = sd_kl_create(&in, err, errlen);
@@ -109,6 +110,7 @@ static int one_param(const sd_swim_env *env, double *acf, double *a3, double *xf
     *acf = sd_kl_alpha_cf(k);
     *a3 = sd_kl_alpha_fold(k);
     if (xfold) sd_kl_fold_state(k, xfold);
+    if (xc) sd_kl_critical_state(k, xc, phi);
     sd_kl_free(k);
     return 0;
 }
@@ -132,18 +134,15 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
     char stage[160];
     snprintf(stage, sizeof stage, "curve n_B=%d: alpha_c,f and alpha_c3,f in %s from %g to %g, %d points", p->n_B, pn, p->curve_start, p->curve_end, N);
     sd_progress_stage(env->pr, stage, N);
-    double wall_curve = 0, wall_direction = 0, wall_kl = 0, wall_cmp = 0, wall_start = 0;
+    double wall_curve = 0, wall_direction = 0, wall_kl = 0, wall_cmp = 0, wall_start = 0, wall_kl1 = 0, wall_cmp1 = 0;
     int kl_failed = 0;
     /* the start: the one-parameter band at p_0 */
     double acf = NAN, a3 = NAN, acf_k, a3_k;
     {
         const double t0 = omp_get_wtime();
         set_param(p, env->md, point_p(p, 0));
-        if (one_param(env, &acf_k, &a3_k, xd, e, sizeof e)) { snprintf(err, errlen, "curve: the band at %s = %g: %s", pn, point_p(p, 0), e); rc = SD_ERROR; goto done; }
-        const double da = (p->swim_alpha_max - 1.0) / p->swim_steps;
-        if (sd_flatinst_walk(fi, env->m->x0, da, p->swim_alpha_max, NULL, xf, &acf, NULL) != SD_OK || sd_flatinst_lowest_mode(fi, xf, bf)) {
-            snprintf(err, errlen, "curve: the flat branch at %s = %g: %s", pn, point_p(p, 0), fi->fb.err); rc = SD_ERROR; goto done;
-        }
+        if (one_param(env, &acf_k, &a3_k, xd, xf, bf, e, sizeof e)) { snprintf(err, errlen, "curve: the band at %s = %g: %s", pn, point_p(p, 0), e); rc = SD_ERROR; goto done; }
+        acf = acf_k;
         a3 = a3_k;
         double lam[1];
         if (sd_branch_modes(fi->fb.full, a3, xd, 1, lam, bd, e, sizeof e)) { snprintf(err, errlen, "curve: the mode at the fold: %s", e); rc = SD_ERROR; goto done; }
@@ -193,7 +192,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
         col[C_KACF][i] = col[C_KA3][i] = col[C_WKL][i] = 0;
         if (p->curve_compare) {
             const double t2 = omp_get_wtime();
-            if (one_param(env, &col[C_KACF][i], &col[C_KA3][i], NULL, e, sizeof e)) {
+            if (one_param(env, &col[C_KACF][i], &col[C_KA3][i], NULL, NULL, NULL, e, sizeof e)) {
                 fprintf(stderr, "%swarning: curve.compare: no one-parameter band at %s = %g: %s\n", sd_msg_prefix(), pn, pi, e);
                 col[C_KACF][i] = col[C_KA3][i] = col[C_WKL][i] = 0;
                 kl_failed++;
@@ -201,6 +200,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
                 col[C_WKL][i] = omp_get_wtime() - t2;
                 wall_kl += col[C_WKL][i];
                 wall_cmp += col[C_WPT][i];
+                if (i > 0) { wall_kl1 += col[C_WKL][i]; wall_cmp1 += col[C_WPT][i]; }
             }
         }
         fprintf(stderr, "%scurve: %s = %.6g: alpha_c,f = %.10f (%d it), alpha_c3,f = %.10f (%d it), band %.4g, direction %.4g\n", sd_msg_prefix(), pn, pi, acf,
@@ -269,6 +269,7 @@ sd_status sd_swim_curve(const sd_swim_env *env, sd_h5 *h, char *err, size_t errl
             RES("wall_one_param", wall_kl, "s", "curve.compare: wall time of the one-parameter bands at the points where they exist");
             if (wall_kl > 0) RES("cost_two_param_over_one_param", wall_cmp / wall_kl, "1", "curve.compare: the curve's wall time over the one-parameter bands' at the same points in the same run (the start's band counted to the curve)");
         }
+        if (wall_kl1 > 0) RES("cost_continued_point_over_one_param", wall_cmp1 / wall_kl1, "1", "curve.compare: the same without the first point (whose start is a one-parameter band): what one more point of the curve costs against one more one-parameter band");
         RES("wall_curve", wall_curve, "s", "wall time of the curve's locations (the start's one-parameter band included; not the checks)");
         RES("wall_checks", wall_direction, "s", "wall time of the eigenvalue checks and the directions");
         RES("wall_total", omp_get_wtime() - w0, "s", "wall time of the protocol");
