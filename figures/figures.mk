@@ -684,10 +684,18 @@ $(MAP_DIR)/curve-epsilon-up.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fi
 $(MAP_DIR)/curve-gamma.h5: figures/fig-10/scene.cfg bin/snapdisk
 	@mkdir -p $(@D)
 	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_GAMMA_KEYS)
+# fig 8's disk (fig 10's scene at fig-8-cont.h5's n_B and Newton tolerance; the rest of the two
+# scenes' disk is the same) continued in epsilon over fig-8-eps's range in steps of 1e-8, which hold
+# every FIG8_EPS and fig 8's own epsilon: its points against fig-8-eps's one-parameter continuations
+$(MAP_DIR)/curve-fig8.h5: $(DATA)/fig-8-cont.h5 figures/fig-10/scene.cfg bin/snapdisk
+	@mkdir -p $(@D)
+	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set mesh.n_B=$(call h5attr,$<,mesh.n_B) \
+	  --set continuation.newton_tol=$(call h5attr_all,$<,continuation.newton_tol) --set material.gamma_FvK=$(call h5attr_all,$<,material.gamma_FvK) \
+	  --set curve.parameter=epsilon --set curve.start=1e-6 --set curve.end=1e-7 --set curve.steps=90
 CURVE_RUNS := $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-epsilon-up.h5 $(MAP_DIR)/curve-gamma.h5
 CURVE_TABLES := $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-epsilon-up.txt $(MAP_DIR)/curve-gamma.txt
-$(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv
-	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv
+$(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
+	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
 curves: $(MAP_DIR)/curve-results.tsv
 figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png &: figures/fig-map/plot.gp figures/common.gp \
     $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv \

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The band's two ends as curves (make map): the tables and the results of the two curve runs
 # (swim.integrator = "curve", docs/continuation.md), one in frame.epsilon, one in material.gamma_FvK.
-# Usage: curve.sh EPS.h5 EPSUP.h5 GAMMA.h5 EPS.txt EPSUP.txt GAMMA.txt RESULTS.tsv [MAP.tsv]
+# Usage: curve.sh EPS.h5 EPSUP.h5 GAMMA.h5 EPS.txt EPSUP.txt GAMMA.txt RESULTS.tsv [MAP.tsv [FIG8.h5 FIG8EPS.tsv]]
 #   EPS.h5     the curve in epsilon down from fig 10's value (the limit epsilon -> 0)
 #   EPSUP.h5   the curve in epsilon up from it (the map's range)
 #   GAMMA.h5   the curve in gamma_FvK
@@ -9,13 +9,16 @@
 #   MAP.tsv    the map's table (table.sh): the epsilon curves' points at its cells (same epsilon and
 #              gamma_FvK, to 1e-9 relative) are compared with its kramers runs (map_cells_compared,
 #              map_max_diff_alpha_c_f, map_max_diff_alpha_c3_f)
+#   FIG8.h5    a curve in epsilon on fig 8's disk, FIG8EPS.tsv fig-8-eps's table (epsilon, alpha_c_f,
+#              alpha_c3_f_fold, ...): its rows at the curve's points compared (fig8_eps_compared,
+#              fig8_eps_max_diff_alpha_c_f, fig8_eps_max_diff_alpha_c3_f)
 #   RESULTS.tsv          key, value, unit, description (docs/map.md lists the keys)
 # The low-epsilon power law is fitted over the points within two decades of the curve's smallest
 # epsilon, the upper one over those within two decades of its largest; the local exponent is the
 # slope between the two smallest. A key whose run has no such number is left out.
 set -euo pipefail
 eh5=${1:?usage: curve.sh EPS.h5 EPSUP.h5 GAMMA.h5 EPS.txt EPSUP.txt GAMMA.txt RESULTS.tsv}; uh5=${2:?}; gh5=${3:?}
-etxt=${4:?}; utxt=${5:?}; gtxt=${6:?}; out=${7:?}; map=${8:-}
+etxt=${4:?}; utxt=${5:?}; gtxt=${6:?}; out=${7:?}; map=${8:-}; f8h5=${9:-}; f8tab=${10:-}
 bin=./bin/snapdisk
 for f in "$eh5" "$uh5" "$gh5"; do [ -r "$f" ] || { echo "curve.sh: no run $f" >&2; exit 1; }; done
 par() { "$bin" results "$1" | awk -F'\t' -v k="$2" '$1 == k {print $2; f = 1} END {exit !f}'; }
@@ -98,6 +101,22 @@ sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
         if (m) {
           printf "map_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f of the curve - the map cell kramers run| there\n", dc
           printf "map_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f\n", df
+        }
+      }'
+  fi
+  # fig 8's disk against fig-8-eps (same epsilon to 1e-9 relative)
+  if [ -n "$f8h5" ]; then
+    [ -r "$f8h5" ] && [ -r "$f8tab" ] || { echo "curve.sh: no $f8h5 or $f8tab" >&2; exit 1; }
+    "$bin" export "$f8h5" curve | awk -v tab="$f8tab" '
+      function near(a, b) { return (a - b <= 1e-9 * (a > 0 ? a : -a)) && (b - a <= 1e-9 * (a > 0 ? a : -a)) }
+      BEGIN { while ((getline line < tab) > 0) { if (line ~ /^#/) continue; split(line, f, "\t"); n++; E[n] = f[1]; A[n] = f[2]; B[n] = f[3] } }
+      !/^#/ && NF { for (i = 1; i <= n; i++) if (near($1 + 0, E[i] + 0)) {
+          m++; d = $2 - A[i]; d = d < 0 ? -d : d; dc = d > dc ? d : dc; d = $3 - B[i]; d = d < 0 ? -d : d; df = d > df ? d : df } }
+      END {
+        printf "fig8_eps_compared\t%d\t1\tfig-8-eps rows (its one-parameter continuations of fig 8 disk) that are points of the curve on that disk\n", m
+        if (m) {
+          printf "fig8_eps_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f of the curve - the fig-8-eps row| there (the table prints 10 digits)\n", dc
+          printf "fig8_eps_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f against the rows alpha_c3_f_fold\n", df
         }
       }'
   fi
