@@ -70,7 +70,7 @@ do for [ti = 1:2] {
        sprintf("< awk -F'\\t' '!/^#/ && NF && $2 + 0 == 0.1 && $7 > 0' '%s'", t) u ($1 / 1e-7):(($5 - 1) / 1e-3) w p pt 6 ps 1.1 * psc lc rgb c_blue t 'map cells (kramers)', \
        sprintf("< awk -F'\\t' '!/^#/ && NF && $2 + 0 == 0.1 && $7 > 0' '%s'", t) u ($1 / 1e-7):(($6 - 1) / 1e-3) w p pt 6 ps 1.1 * psc lc rgb c_red notitle
   unset arrow 1
-  set title "(d) the ends continued in γ_{FvK} (ε = ".sprintf('%g', eps10).")" font ''.fnt(9)
+  set title "(d) the ends in γ_{FvK} (ε = ".sprintf('%g', eps10).")" font ''.fnt(9)
   set xlabel 'h/R = (12 (1 − ν^2) / γ_{FvK})^{1/2}' font ''.fnt(8)
   set ylabel 'α − 1' font ''.fnt(8)
   set logscale xy
