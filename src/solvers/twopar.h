@@ -73,8 +73,8 @@ sd_status sd_tp_flat_locate(sd_flatinst *fi, double *alpha, double *x, double *b
 
 /* The fold from (x, *alpha) (both updated to the fold's) with the unit border b (3 nv, updated to
  * the null vector there, unit), the workspace b's held set: Newton on the augmented system to
- * |dalpha| < alpha_tol and |grad E|_2 < newton_tol (at most 40 iterations). Returns SD_OK,
- * SD_NOT_CONVERGED or SD_ERROR with a message. */
+ * |dalpha| < alpha_tol and |grad E|_2 < newton_tol (at most 40 iterations; a step in alpha above
+ * 0.05 stops it). Returns SD_OK, SD_NOT_CONVERGED or SD_ERROR with a message. */
 sd_status sd_tp_fold_locate(sd_branch *b, double *alpha, double *x, double *bvec, double newton_tol, double alpha_tol, sd_tp_info *info,
                             char *err, size_t errlen);
 

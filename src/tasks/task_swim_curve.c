@@ -9,8 +9,9 @@
  * points before it (the first step: from the point before it) and is located by Newton:
  *   alpha_c,f: g(alpha) = 0 of the flat state's bordered Hessian (sd_tp_flat_locate);
  *   alpha_c3,f: grad E = 0, g = 0 in (x, alpha) (sd_tp_fold_locate).
- * At each point also: the lowest two eigenvalues of the full Hessian at both (the first ~ 0, the
- * second > 0: the root is the lowest mode's), and the bifurcating branch's initial direction in alpha
+ * At each point also: the lowest two eigenvalues of the full Hessian at both (one ~ 0; the other > 0
+ * where the root is the lowest mode's, < 0 where another mode lost stability first: a warning, counted,
+ * and where it crosses 0 interpolated), the fold's height, and the bifurcating branch's initial direction in alpha
  * at alpha_c,f, dalpha/ds = -E'''[phi,phi,phi] / (2 dlambda/dalpha) with phi the unit critical mode
  * oriented towards the fold's state (the dome's side) and dlambda/dalpha its eigenvalue's derivative
  * along the flat branch (negative: subcritical on the dome's side, the branch turns back: a band).
