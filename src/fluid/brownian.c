@@ -16,6 +16,8 @@ extern void dpotri_(const char *uplo, const int *n, double *a, const int *lda, i
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
 extern void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a, const int *lda, double *b, const int *ldb,
                    double *w, double *work, const int *lwork, int *info);
+extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha, const double *a, const int *lda,
+                   const double *b, const int *ldb, const double *beta, double *c, const int *ldc);
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 extern void dgetrs_(const char *t, const int *n, const int *nrhs, const double *a, const int *lda, const int *ipiv, double *b, const int *ldb, int *info);
 
@@ -182,6 +184,92 @@ done:
     return rc;
 }
 
+/* dT/dr_c (c = 0, 1, 2: D + 9 c, 3 x 3) of the pair mobility T(r) = mu0 (iso(d) I + rr(d) r r^T) of
+ * sd_stokes_matrix (the same kinds, the same overlap branch), d = |r| */
+static void pair_gradient(const sd_stokes *s, const double r[3], double D[27])
+{
+    const double mu0 = 1.0 / (6.0 * M_PI * s->eta * s->a), a = s->a, a34 = 0.75 * a;
+    const double c3 = (s->kind == SD_MOB_RPY ? 0.5 : 0.25) * a * a * a, a2 = s->kind == SD_MOB_RPY ? 4.0 * a * a : 0.0;
+    const double q2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2], d = sqrt(q2), id = 1.0 / d;
+    double rr, diso, drr; /* rr(d) and the d-derivatives of iso and rr */
+    if (q2 < a2) { rr = 3.0 / (32.0 * a * d); diso = -9.0 / (32.0 * a); drr = -3.0 / (32.0 * a * q2); }
+    else {
+        const double id2 = id * id;
+        rr = id * id2 * (a34 - 3.0 * c3 * id2);
+        diso = -id2 * (a34 + 3.0 * c3 * id2);
+        drr = -3.0 * id2 * id2 * (a34 - 5.0 * c3 * id2);
+    }
+    for (int c = 0; c < 3; c++)
+        for (int p = 0; p < 3; p++)
+            for (int q = 0; q < 3; q++)
+                D[9 * c + 3 * p + q] = mu0 * ((p == q ? diso * r[c] * id : 0.0) + drr * r[c] * id * r[p] * r[q] + rr * ((p == c ? r[q] : 0.0) + (q == c ? r[p] : 0.0)));
+}
+
+sd_status sd_bd_divergence_exact(sd_bd *b, double *d, char *err, size_t errlen)
+{
+    const int nq = b->nq, m = 3 * b->nF, n3 = 3 * b->nv, nv = b->nv;
+    memset(d, 0, sizeof(double) * (size_t)nq);
+    if (b->o.free_draining) return SD_OK; /* (M_q constant) */
+    double *Mq = malloc(sizeof(double) * (size_t)nq * nq), *C = malloc(sizeof(double) * (size_t)n3 * nq), *G = malloc(sizeof(double) * (size_t)n3 * nq);
+    double *v = calloc((size_t)n3, sizeof(double)), *w = malloc(sizeof(double) * (size_t)nq);
+    sd_status rc = SD_OK;
+    if (!Mq || !C || !G || !v || !w) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    sd_swimmer_get_state(b->sw, b->xr, b->Z);
+    lab(b, b->xr, b->Z, b->xl);
+    /* R_q (into Mq), with B = M^-1 left in b->M */
+    if (assemble_R(b, b->xl, Mq)) { snprintf(err, errlen, "the mobility is not positive definite (overlapping beads?)"); rc = SD_ERROR; goto done; }
+    const double *B = b->M;
+    /* C = B A: the free beads' columns of B, and the row sums per component for the frame's columns */
+    for (int a = 0; a < m; a++) memcpy(C + (size_t)a * n3, B + (size_t)(3 * b->F[a / 3] + a % 3) * n3, sizeof(double) * (size_t)n3);
+    for (int e = 0; e < 3; e++)
+        for (int i = 0; i < n3; i++) {
+            double s = 0;
+            for (int j = e; j < n3; j += 3) s += B[i + (size_t)j * n3];
+            C[i + (size_t)(m + e) * n3] = s;
+        }
+    int info = 0;
+    dpotrf_("L", &nq, Mq, &nq, &info);
+    if (!info) dpotri_("L", &nq, Mq, &nq, &info);
+    if (info) { snprintf(err, errlen, "R_q is not positive definite"); rc = SD_ERROR; goto done; }
+    for (int j = 0; j < nq; j++) for (int i = 0; i < j; i++) Mq[i + (size_t)j * nq] = Mq[j + (size_t)i * nq];
+    {
+        const double one = 1.0, zero = 0.0;
+        dgemm_("N", "N", &n3, &nq, &nq, &one, C, &n3, Mq, &nq, &zero, G, &n3);
+    }
+    /* v = sum over the free coordinates a (bead i, component c) of D_a G[:, a], D_a = dM/dx_ic: the
+     * pair blocks of bead i's rows and columns, T'(x_i - x_j) in both */
+    for (int a = 0; a < m; a++) {
+        const int i = b->F[a / 3], c = a % 3;
+        const double *g = G + (size_t)a * n3;
+        for (int j = 0; j < nv; j++) {
+            if (j == i) continue;
+            const double r[3] = {b->xl[3 * i] - b->xl[3 * j], b->xl[3 * i + 1] - b->xl[3 * j + 1], b->xl[3 * i + 2] - b->xl[3 * j + 2]};
+            double D[27];
+            pair_gradient(&b->st, r, D);
+            const double *Dc = D + 9 * c;
+            for (int p = 0; p < 3; p++)
+                for (int q = 0; q < 3; q++) {
+                    v[3 * i + p] += Dc[3 * p + q] * g[3 * j + q];
+                    v[3 * j + p] += Dc[3 * p + q] * g[3 * i + q];
+                }
+        }
+    }
+    /* div = M_q C^T v */
+    for (int a = 0; a < nq; a++) {
+        double s = 0;
+        for (int k = 0; k < n3; k++) s += C[k + (size_t)a * n3] * v[k];
+        w[a] = s;
+    }
+    for (int r = 0; r < nq; r++) {
+        double s = 0;
+        for (int a = 0; a < nq; a++) s += Mq[r + (size_t)a * nq] * w[a];
+        d[r] = s;
+    }
+done:
+    free(Mq); free(C); free(G); free(v); free(w);
+    return rc;
+}
+
 /* R_q, its Cholesky factor, the left-hand side's factor and the drift at the current state */
 static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
 {
@@ -213,7 +301,7 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
     if (b->o.drift && !b->o.free_draining) {
         double *d = b->rhs; /* (scratch) */
         if (b->o.drift_hold && b->div_held) memcpy(d, b->div_held, sizeof(double) * (size_t)nq);
-        else if (sd_bd_divergence(b, 1e-6, d, err, errlen)) return 1;
+        else if (sd_bd_divergence_exact(b, d, err, errlen)) return 1;
         if (b->o.drift_hold && !b->div_held) {
             if (!(b->div_held = malloc(sizeof(double) * (size_t)nq))) { snprintf(err, errlen, "out of memory"); return 1; }
             memcpy(b->div_held, d, sizeof(double) * (size_t)nq);

@@ -12,9 +12,10 @@
  *     dq = M_q F_q dt + k_BT div_q M_q dt + sqrt(2 k_BT) M_q^1/2 dW,
  * whose stationary density is exp(-E / k_BT) (in x_rel; Z diffuses freely). The Rotne-Prager tensor
  * is divergence-free for free beads; the frame constraint makes M_q depend on q in a way whose
- * divergence need not vanish, so it is computed: central differences of M_q along every free
- * coordinate (the Z directions leave M_q unchanged: translation invariance), the deterministic form
- * of the random finite differences of bead-hydrodynamics codes.
+ * divergence need not vanish, so it is computed in closed form (sd_bd_divergence_exact: the pair
+ * tensor's derivative, one factorisation of M and of R_q; the Z directions leave M_q unchanged:
+ * translation invariance); central differences of M_q along every free coordinate
+ * (sd_bd_divergence, 2 dim factorisations) check it.
  *
  * The step is drift-implicit (linearly implicit) Euler-Maruyama, stable for the stiff in-plane
  * modes of the spring mesh: with H_q the Hessian (free block),
@@ -27,8 +28,7 @@
  * H_q, the divergence and the factor of the left-hand side are refreshed when some bead has moved
  * more than `refresh` relative to the frame since they were computed (and when dt changes); between refreshes the forces
  * are the exact ones at every step (a W-method: the stale matrix only steers the implicit step).
- * With drift_hold the divergence (2 dim dense mobility inversions, the refresh's largest cost) is
- * computed once, at the first refresh or given, and held: for a trajectory that stays near its
+ * With drift_hold the divergence is computed once, at the first refresh or given, and held: for a trajectory that stays near its
  * start (the flat state before a snap) the drift hardly changes, and it is itself small.
  *
  * Units: as swim.h (lengths R, forces k_out R, eta = 1, time eta R / k_out), k_BT in k_out R^2.
@@ -65,6 +65,12 @@ int sd_bd_dim(const sd_bd *b);
 sd_status sd_bd_mobility(sd_bd *b, double *Mq, char *err, size_t errlen);
 /* div_q M_q at the current state (dim), by central differences of step h [R]. Returns SD_OK, or SD_ERROR. */
 sd_status sd_bd_divergence(sd_bd *b, double h, double *d, char *err, size_t errlen);
+/* div_q M_q at the current state (dim) from the mobility's derivative: d_a M_q = M_q C^T D_a C M_q
+ * with C = M^-1 A and D_a the derivative of the Rotne-Prager matrix along free coordinate a (the
+ * pair tensor differentiated in closed form; only bead a's rows and columns change), so
+ * div M_q = M_q C^T sum_a D_a (C M_q)_a: one factorisation of M and of R_q instead of the 2 dim of
+ * sd_bd_divergence. Zero for the free-draining mobility. Returns SD_OK, or SD_ERROR. */
+sd_status sd_bd_divergence_exact(sd_bd *b, double *d, char *err, size_t errlen);
 /* The k largest growth rates mu of the linearised dynamics dq/dt = -M_q H_q q at the current state
  * (descending; the frame's free translation gives mu = 0): the generalised symmetric eigenproblem
  * H_q u = sigma R_q u, mu = -sigma (dense, LAPACK dsygv). A positive mu is an unstable mode's growth

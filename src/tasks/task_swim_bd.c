@@ -154,6 +154,7 @@ typedef struct {
     const escape_t *es;
     const sweep_band *sb; /* the escape in a sweep past the band's saddles (NULL: by height) */
     const double *div;    /* fluid.drift_hold: div M_q at the start (NULL: each trajectory computes it) */
+    double wall_start, wall_band, wall_div; /* the set-up's wall times: the start and its modes, the band's states, the divergence */
 } bd_setup;
 
 /* one trajectory's outcome */
@@ -557,6 +558,9 @@ static int write_ensemble(sd_h5 *h, const bd_setup *S, int N, const bd_traj *T, 
         {"drift_max", dmax, "R / (eta R / k_out)", "the largest drift velocity |k_BT div M_q| at a refresh of any trajectory (0: not computed)"},
         {"wall_dynamics", wall, "s", "wall time of the trajectories (all threads together)"},
         {"wall_trajectories_sum", tw, "s", "the trajectories' wall times summed (one thread each)"},
+        {"wall_setup_start", S->wall_start, "s", "the set-up's wall time for the start (the flat state by Newton) and its lowest modes"},
+        {"wall_setup_band", S->wall_band, "s", "the set-up's wall time for the band's states (fluid.escape = \"saddle\": the kramers branches and the saddles)"},
+        {"wall_setup_divergence", S->wall_div, "s", "the set-up's wall time for the mobility's divergence at the start (fluid.drift_hold)"},
     };
     if (!rc) rc = put_results(h, R, sizeof R / sizeof R[0]);
     if (!rc && p->fluid_carry) rc = write_carry(h, p, N, T);
@@ -581,6 +585,8 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     bd_series ser = {{0}, 0, 0};
     bd_traj *T = NULL;
     if (!x || !vec) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    const double ws0 = omp_get_wtime();
+    double ws1 = ws0, ws2 = ws0;
     sd_model_set_alpha(md, p->fluid_alpha);
     b = sd_branch_create(md, NULL);
     if (!b) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
@@ -594,11 +600,13 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
     if (sd_branch_modes(b, p->fluid_alpha, x, nm, lam, vec, e, sizeof e)) { snprintf(err, errlen, "the start's modes: %s", e); rc = SD_ERROR; goto done; }
     if (!(lam[0] > 0))
         fprintf(stderr, "%swarning: brownian: the flat state at alpha = %g is unstable (lambda_min = %.3g): the trajectory starts on a saddle\n", sd_msg_prefix(), p->fluid_alpha, lam[0]);
+    ws1 = omp_get_wtime();
     if (p->fluid_escape == 1 && !(p->fluid_alpha_rate > 0)) {
         if (escape_init(&es, env, p->fluid_alpha, err, errlen)) { rc = SD_ERROR; goto done; }
         memcpy(x, es.X, sizeof(double) * (size_t)n3); /* (the flat state, as Newton gave it above) */
     }
     if (p->fluid_escape == 1 && p->fluid_alpha_rate > 0 && sweep_band_init(&sb, env, p->fluid_band_points, err, errlen)) { rc = SD_ERROR; goto done; }
+    ws2 = omp_get_wtime();
     /* fluid.drift_hold: the divergence at the start, once for all trajectories */
     if (N > 0 && p->fluid_drift_hold && p->fluid_drift && !p->fluid_free_draining) {
         const double Z0[3] = {0, 0, 0};
@@ -606,14 +614,14 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
         sd_swimmer_set_state(sw, x, Z0);
         sd_bd_opts o = {p->fluid_kT, 0, p->fluid_refresh, 1, p->fluid_theta, 0, 1, NULL};
         sd_bd *bd = sd_bd_create(sw, env->st, &o, err, errlen);
-        if (!bd || !(div = malloc(sizeof(double) * (size_t)sd_bd_dim(bd))) || sd_bd_divergence(bd, 1e-6, div, err, errlen)) {
+        if (!bd || !(div = malloc(sizeof(double) * (size_t)sd_bd_dim(bd))) || sd_bd_divergence_exact(bd, div, err, errlen)) {
             if (bd && !div) snprintf(err, errlen, "out of memory");
             sd_bd_free(bd);
             rc = SD_ERROR; goto done;
         }
         sd_bd_free(bd);
     }
-    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL, sb.X ? &sb : NULL, div};
+    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL, sb.X ? &sb : NULL, div, ws1 - ws0, ws2 - ws1, omp_get_wtime() - ws2};
     double want[NM];
     for (int i = 0; i < nm; i++) want[i] = p->fluid_kT / lam[i];
     const double w0 = omp_get_wtime();

@@ -6,7 +6,7 @@
  * long-time diffusion is k_BT times the rigid disk's mobility (1^T M^-1 1)^-1, the Schur complement
  * of the internal modes in M_q, within three standard errors; and its decorrelation is slower with
  * hydrodynamics than without. The divergence of M_q: zero for the free-draining mobility (M_q is
- * constant), and measured for the hydrodynamic one. M_q against the swimmer's rigid-multiblob map;
+ * constant), and measured for the hydrodynamic one, in closed form against central differences of M_q. M_q against the swimmer's rigid-multiblob map;
  * the growth rates of the linearised dynamics against the dynamic protocol's slope. An ensemble
  * (fluid.trajectories) on two threads: each trajectory the single run with its seed, to the bit.
  * Every check prints what it measured. */
@@ -478,6 +478,62 @@ START_TEST(test_bd_frame_diffusion)
 }
 END_TEST
 
+/* The divergence of M_q in closed form (sd_bd_divergence_exact: the Rotne-Prager pair tensor
+ * differentiated, one factorisation) against central differences of M_q (sd_bd_divergence, 2 dim
+ * factorisations) at a curved state where no symmetry zeroes it, at two difference steps: they
+ * agree to 1e-6 of the largest entry, for both pair tensors (the overlap branch included: a bead
+ * radius 0.3 R makes neighbours overlap); zero for the free-draining mobility */
+START_TEST(test_bd_divergence_exact)
+{
+    for (int kind = 0; kind < 3; kind++) {
+        sd_params p = fig10_draft();
+        sd_mesh *m; sd_model *md; sd_swimmer *sw; sd_stokes st;
+        char err[512];
+        ck_assert_int_eq(sd_swim_setup(&p, 1, &m, &md, &sw, &st, err, sizeof err), 0);
+        if (kind == 1) st.kind = SD_MOB_PAPER;
+        if (kind == 2) st.a = 0.3;
+        const int n3 = 3 * m->nv;
+        double *x = malloc(sizeof(double) * n3), Z0[3] = {0.01, -0.02, 0.03};
+        for (int i = 0; i < m->nv; i++) {
+            const double *q = m->x0 + 3 * i, r2 = q[0] * q[0] + q[1] * q[1];
+            x[3 * i] = q[0] + 0.003 * cos(3.0 * i); x[3 * i + 1] = q[1];
+            x[3 * i + 2] = md->fixed[3 * i] ? 0.0 : 0.15 * (1 - r2) + 0.01 * sin(5.0 * i) + 0.05 * q[0];
+            if (md->fixed[3 * i]) x[3 * i] = q[0];
+        }
+        sd_swimmer_set_state(sw, x, Z0);
+        for (int fd = 0; fd < 2; fd++) {
+            if (fd && kind) break;
+            sd_bd_opts o = {1e-9, fd, 1e-2, 1, 0.5, 1, 0, NULL};
+            sd_bd *bd = sd_bd_create(sw, &st, &o, err, sizeof err);
+            ck_assert_msg(bd != NULL, "%s", err);
+            const int nq = sd_bd_dim(bd);
+            double *d = malloc(sizeof(double) * 3 * nq), big = 0, w1 = 0, w2 = 0, w12 = 0;
+            ck_assert_msg(sd_bd_divergence_exact(bd, d, err, sizeof err) == 0, "%s", err);
+            if (fd) {
+                for (int k = 0; k < nq; k++) big = fmax(big, fabs(d[k]));
+                printf("MEASURED: free-draining div M_q in closed form: max |div| %.1e\n", big);
+                ck_assert(big == 0);
+            } else {
+                ck_assert_int_eq(sd_bd_divergence(bd, 1e-6, d + nq, err, sizeof err), 0);
+                ck_assert_int_eq(sd_bd_divergence(bd, 1e-5, d + 2 * nq, err, sizeof err), 0);
+                for (int k = 0; k < nq; k++) {
+                    big = fmax(big, fabs(d[k]));
+                    w1 = fmax(w1, fabs(d[k] - d[nq + k])); w2 = fmax(w2, fabs(d[k] - d[2 * nq + k])); w12 = fmax(w12, fabs(d[nq + k] - d[2 * nq + k]));
+                }
+                printf("MEASURED: div M_q (%s, bead radius %g) in closed form against central differences at 1e-6 and 1e-5 R: max |div| %.3e, differences %.1e, %.1e (between the two steps %.1e)\n",
+                       kind == 1 ? "the paper's pair tensor" : "Rotne-Prager-Yamakawa", st.a, big, w1, w2, w12);
+                ck_assert(big > 0);
+                ck_assert(w1 < 1e-6 * big && w2 < 1e-6 * big);
+            }
+            free(d);
+            sd_bd_free(bd);
+        }
+        free(x);
+        sd_swimmer_free(sw); sd_model_free(md); sd_mesh_free(m);
+    }
+}
+END_TEST
+
 Suite *suite_brownian(void)
 {
     Suite *s = suite_create("brownian");
@@ -488,6 +544,7 @@ Suite *suite_brownian(void)
     tcase_add_test(tc, test_bd_ensemble_identity);
     tcase_add_test(tc, test_bd_frame_diffusion);
     tcase_add_test(tc, test_bd_mobility_agrees);
+    tcase_add_test(tc, test_bd_divergence_exact);
     tcase_add_test(tc, test_bd_growth_rate);
     tcase_add_test(tc, test_kramers_band);
     tcase_add_test(tc, test_kramers_first_passage);
