@@ -18,6 +18,8 @@ extern void dsygv_(const int *itype, const char *jobz, const char *uplo, const i
                    double *w, double *work, const int *lwork, int *info);
 extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha, const double *a, const int *lda,
                    const double *b, const int *ldb, const double *beta, double *c, const int *ldc);
+extern void dtrmv_(const char *uplo, const char *t, const char *diag, const int *n, const double *a, const int *lda, double *x, const int *incx);
+extern void dtrsv_(const char *uplo, const char *t, const char *diag, const int *n, const double *a, const int *lda, double *x, const int *incx);
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 extern void dgetrs_(const char *t, const int *n, const int *nrhs, const double *a, const int *lda, const int *ipiv, double *b, const int *ldb, int *info);
 
@@ -27,7 +29,7 @@ struct sd_bd {
     sd_stokes st;
     sd_bd_opts o;
     int nv, nF, nq, *F, *ipiv, k_chol, have;
-    double *xr, Z[3], *xl, *xref /* the shape (relative) at the last refresh */, *M, *R, *LR, *LRt /* L_R by rows */, *K, *Rd, *g, *rhs, *xi, *work, *div_held;
+    double *xr, Z[3], *xl, *xref /* the shape (relative) at the last refresh */, *M, *R, *LR, *K, *Rd, *g, *rhs, *xi, *work, *div_held;
     double dt_k, drift_ratio; /* drift_ratio: the largest |k_BT div M_q| */
     double RZZi[9], zswim[3]; /* (R_q's frame block)^-1 at the refresh; the frame's displacement less the thermal force on it */
     long refreshes;
@@ -43,7 +45,7 @@ void sd_bd_swim_displacement(const sd_bd *b, double *d) { for (int c = 0; c < 3;
 void sd_bd_free(sd_bd *b)
 {
     if (!b) return;
-    free(b->F); free(b->ipiv); free(b->xr); free(b->xl); free(b->xref); free(b->M); free(b->R); free(b->LR); free(b->LRt); free(b->K);
+    free(b->F); free(b->ipiv); free(b->xr); free(b->xl); free(b->xref); free(b->M); free(b->R); free(b->LR); free(b->K);
     free(b->Rd); free(b->g); free(b->rhs); free(b->xi); free(b->work); free(b->div_held);
     sd_hess_free(b->h);
     if (b->rng) gsl_rng_free(b->rng);
@@ -65,12 +67,12 @@ sd_bd *sd_bd_create(sd_swimmer *sw, const sd_stokes *st, const sd_bd_opts *o, ch
     b->xr = malloc(sizeof(double) * n3); b->xl = malloc(sizeof(double) * n3); b->xref = malloc(sizeof(double) * n3);
     b->g = malloc(sizeof(double) * n3);
     b->M = o->free_draining ? NULL : malloc(sizeof(double) * n3 * n3);
-    b->R = malloc(sizeof(double) * nq * nq); b->LR = malloc(sizeof(double) * nq * nq); b->LRt = malloc(sizeof(double) * nq * nq); b->K = malloc(sizeof(double) * nq * nq);
+    b->R = malloc(sizeof(double) * nq * nq); b->LR = malloc(sizeof(double) * nq * nq); b->K = malloc(sizeof(double) * nq * nq);
     b->work = malloc(sizeof(double) * nq * nq);
     b->Rd = calloc(nq, sizeof(double)); b->rhs = malloc(sizeof(double) * nq); b->xi = malloc(sizeof(double) * nq);
     b->h = sd_hess_create(m);
     b->rng = gsl_rng_alloc(gsl_rng_mt19937);
-    if (!b->F || !b->ipiv || !b->xr || !b->xl || !b->xref || !b->g || (!o->free_draining && !b->M) || !b->R || !b->LR || !b->LRt || !b->K || !b->work ||
+    if (!b->F || !b->ipiv || !b->xr || !b->xl || !b->xref || !b->g || (!o->free_draining && !b->M) || !b->R || !b->LR || !b->K || !b->work ||
         !b->Rd || !b->rhs || !b->xi || !b->h || !b->rng) {
         snprintf(err, errlen, "out of memory for the Brownian dynamics (%d beads)", b->nv);
         sd_bd_free(b);
@@ -281,7 +283,6 @@ static int refresh(sd_bd *b, double dt, char *err, size_t errlen)
     dpotrf_("L", &nq, b->LR, &nq, &info);
     if (info) { snprintf(err, errlen, "Brownian dynamics: R_q is not positive definite"); return 1; }
     for (int j = 0; j < nq; j++) for (int i = 0; i < j; i++) b->LR[i + (size_t)j * nq] = 0.0;
-    for (int j = 0; j < nq; j++) for (int i = 0; i < nq; i++) b->LRt[j + (size_t)i * nq] = b->LR[i + (size_t)j * nq];
     if (sd_hess_compute(b->h, b->md, b->xr, 0.0)) { snprintf(err, errlen, "Brownian dynamics: the Hessian is not finite"); return 1; }
     memcpy(b->K, b->R, sizeof(double) * (size_t)nq * nq);
     for (int k = 0; k < b->nF; k++)
@@ -343,22 +344,14 @@ sd_status sd_bd_step(sd_bd *b, double dt, char *err, size_t errlen)
     if (!isfinite(E)) { snprintf(err, errlen, "Brownian dynamics: the energy is not finite (a vertex in the attraction's wall, or a triangle degenerate)"); return SD_ERROR; }
     const double s = sqrt(2.0 * b->o.kT * dt);
     for (int a = 0; a < nq; a++) b->xi[a] = gsl_ran_gaussian_ziggurat(b->rng, 1.0);
-    for (int r = 0; r < nq; r++) {
-        /* (row r of L_R, contiguous: the same sum in the same order as down its columns) */
-        const double *Lr = b->LRt + (size_t)r * nq;
-        double v = 0;
-        for (int a = 0; a <= r; a++) v += Lr[a] * b->xi[a];
-        b->rhs[r] = (r < m ? -dt * b->g[3 * b->F[r / 3] + r % 3] : 0.0) + dt * b->Rd[r] + s * v;
-    }
-    double fZ[3]; /* the thermal force on the frame's rows */
-    for (int c = 0; c < 3; c++) {
-        const double *Lr = b->LRt + (size_t)(m + c) * nq;
-        double v = 0;
-        for (int a = 0; a <= m + c; a++) v += Lr[a] * b->xi[a];
-        fZ[c] = s * v;
-    }
+    /* the noise L_R xi (BLAS dtrmv, in place), its frame rows the thermal force on the frame */
     int info = 0, one = 1;
-    if (b->k_chol) dpotrs_("L", &nq, &one, b->K, &nq, b->rhs, &nq, &info);
+    dtrmv_("L", "N", "N", &nq, b->LR, &nq, b->xi, &one);
+    for (int r = 0; r < nq; r++) b->rhs[r] = (r < m ? -dt * b->g[3 * b->F[r / 3] + r % 3] : 0.0) + dt * b->Rd[r] + s * b->xi[r];
+    double fZ[3];
+    for (int c = 0; c < 3; c++) fZ[c] = s * b->xi[m + c];
+    /* (the factor's two triangular solves, as dpotrs with one right-hand side) */
+    if (b->k_chol) { dtrsv_("L", "N", "N", &nq, b->K, &nq, b->rhs, &one); dtrsv_("L", "T", "N", &nq, b->K, &nq, b->rhs, &one); }
     else dgetrs_("N", &nq, &one, b->K, &nq, b->ipiv, b->rhs, &nq, &info);
     if (info) { snprintf(err, errlen, "Brownian dynamics: the implicit solve failed"); return SD_ERROR; }
     for (int a = 0; a < m; a++) b->xr[3 * b->F[a / 3] + a % 3] += b->rhs[a];
