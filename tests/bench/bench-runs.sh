@@ -54,3 +54,20 @@ for k in detected Prescott; do
   printf 'blas_kernels_%s\t1\t%.4g\t%.4g\tthe continuation cycle above with the %s kernels (cycles per second)\n' "$c" "$w" "$(awk -v w="$w" 'BEGIN {print 1 / w}')" "$c"
   [ $k != detected ] && awk -v a="$w0" -v b="$w" -v c="$c0" 'BEGIN {printf "blas_kernels_ratio\t1\t-\t%.3g\twall time with Prescott over %s\n", b / a, c}' || { w0=$w; c0=$c; }
 done
+# fig-thermal's Brownian ensembles at the paper sweeps' mesh (fig 10's disk, n_B = 40, paper quality),
+# one thread, as figures/fig-thermal/ensemble.sh runs them: a swelling sweep under noise (w1, four
+# trajectories, each carried on through its cycle) and a fixed-alpha first-passage set (r1c, four).
+# The set-up's parts (the band's states; the mobility's divergence, in closed form), the noisy steps
+# per second and the carry's cost per trajectory.
+"$bin" run figures/fig-10/scene.cfg -o "$tmp/kl.h5" --quiet --threads 1 --quality paper --set mesh.n_B=40 --set swim.permeability=false --set swim.integrator=kramers
+for set_ in w1 r1c; do
+  OMP_NUM_THREADS=1 bash figures/fig-thermal/ensemble.sh $set_-n4 "$tmp/kl.h5" "$tmp/e.h5" paper 40
+  dt=$(h5dump -a /fluid.dt "$tmp/e.h5" | awk '/\(0\)/ {print $2; exit}')
+  steps=$(h5dump -d /trajectories/first_passage_time "$tmp/e.h5" | awk '/DATA \{/ {f = 1; next} f && /\}/ {exit} f {gsub(/\([0-9,]*\):|,/, " "); for (i = 1; i <= NF; i++) s += $i} END {print s}')
+  "$bin" results "$tmp/e.h5" | awk -F'\t' -v s="$set_" -v st="$steps" -v dt="$dt" '{v[$1] = $2} END {
+    n = v["trajectories"]; c = v["wall_carry_sum"] + 0; noisy = v["wall_trajectories_sum"] - c
+    printf "bd_%s_nB40_setup_band\t1\t%.4g\t-\tthe band states of the set-up (fluid.escape = saddle), seconds\n", s, v["wall_setup_band"]
+    printf "bd_%s_nB40_setup_divergence\t1\t%.4g\t-\tthe mobility divergence at the start (fluid.drift_hold, closed form), seconds\n", s, v["wall_setup_divergence"]
+    printf "bd_%s_nB40_noisy_steps\t1\t%.4g\t%.4g\tthe noisy phase: %d steps of %d trajectories (steps per second)\n", s, noisy, st / dt / noisy, st / dt, n
+    if (c > 0) printf "bd_%s_nB40_carry\t1\t%.4g\t%.4g\tthe carry per trajectory, seconds (trajectories per second); %.0f BDF steps each\n", s, c / n, n / c, v["carry_steps_mean"]}'
+done
