@@ -24,6 +24,9 @@
 #              the height event is recorded beside it (alpha_height). Each snapped state is carried on
 #              without noise through the rest of its cycle (fluid.carry: the dome phase and the snap
 #              down, whose barriers are 1e4 k_BT and more): every trajectory has its own net per cycle.
+#              The carries join a reference (fluid.carry_join = 1e-9 R: the earliest escape to +z carried
+#              alone at a hundredth of swim.snap_tol; every other carry, once its shape is within 1e-9 R
+#              of the reference's at the same time, takes the rest of its cycle from it).
 #              The divergence of the mobility is computed once at the start (fluid.drift_hold). The step:
 #              2 eta R / k_out at w1's ramp rate (mu_u dt ~ 0.003), and at the other rates the same alpha
 #              per step (2 eta R / k_out times w1's rate over the set's).
@@ -51,7 +54,7 @@ case $set_ in
       --set swim.permeability=false --set swim.integrator=brownian --set fluid.alpha="$a0" --set fluid.alpha_rate="$rate" \
       --set fluid.kT="$kT" --set fluid.dt="$dt" --set fluid.duration="$dur" --set fluid.escape_dz="$(awk -v d="$dzd" 'BEGIN {print d / 2}')" \
       --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set relax.seed=$s0 \
-      --set fluid.escape=saddle --set fluid.carry=true --set fluid.drift_hold=true "${extra[@]}" ;;
+      --set fluid.escape=saddle --set fluid.carry=true --set fluid.carry_join=1e-9 --set fluid.drift_hold=true "${extra[@]}" ;;
   r[12][abcd])
     # first passages at fixed alpha across the band where the barrier is a few k_BT or less, at the
     # sweeps' mesh and the hydrogel disk's k_BT (r1: 10 kPa, r2: 100 kPa): alpha = alpha_c,f - F band,

@@ -145,6 +145,7 @@ typedef struct {
     int fluid_drift;        /* bool: the drift k_BT div M_q, default true */
     int fluid_drift_hold;   /* bool: div M_q computed once at the start and held, default false */
     int fluid_carry;        /* bool: a sweep's escaped state carried on deterministically through the cycle, default false */
+    double fluid_carry_join; /* an ensemble's carries join a reference carry where their shapes meet it this closely [R], 0: each alone (default) */
     double fluid_escape_dz; /* the height that counts as escaped [R], default 0.05 */
     int fluid_stop_at_escape; /* bool: end at the first escape, default false */
     int fluid_escape;       /* what counts as escaped: 0 "height" (fluid.escape_dz), 1 "saddle" (past the saddle, halfway to the dome) */

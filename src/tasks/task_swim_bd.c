@@ -155,6 +155,7 @@ typedef struct {
     const sweep_band *sb; /* the escape in a sweep past the band's saddles (NULL: by height) */
     const double *div;    /* fluid.drift_hold: div M_q at the start (NULL: each trajectory computes it) */
     double wall_start, wall_band, wall_div; /* the set-up's wall times: the start and its modes, the band's states, the divergence */
+    int defer;            /* fluid.carry_join > 0 in an ensemble: the trajectories' carries after the reference's */
 } bd_setup;
 
 /* one trajectory's outcome */
@@ -167,7 +168,53 @@ typedef struct {
     double a_height, net, a_down, dz_end, carry_steps, carry_wall;
     int carried;
     double frame_z, frame_z_swim; /* the frame's z at the end of the noisy phase, and its part without the thermal force's (sd_bd_swim_displacement) */
+    /* fluid.carry_join > 0 in an ensemble: the carry deferred until the reference's is done: its start
+     * (the shape and the frame, 3 nv + 3), alpha, height event and noisy part; where it joined the
+     * reference (t / T; NAN: carried alone to the end) */
+    double *x_carry, a_from, a_height_noisy, pre, t_join;
+    int is_ref; /* the reference carry */
 } bd_traj;
+
+/* fluid.carry_join: the reference carry's tolerance, REF_TOL swim.snap_tol (its tail is every joined
+ * trajectory's: its error is theirs in common, so it is held well below the own parts' errors) */
+enum { REF_TOL_INV = 100 };
+#define REF_TOL (1.0 / REF_TOL_INV)
+
+/* fluid.carry_join: the reference carry, every BDF step's time, shape (relative to the frame) and
+ * the centre of mass's z, and the step indices of its height and snap-down events (-1: none) */
+typedef struct {
+    int n, ncap, k_height, k_down, n3;
+    double *t, *x, *comz, a_height, a_down, dz_end;
+} carry_ref;
+
+static int ref_push(carry_ref *R, double t, const double *x, double comz)
+{
+    if (R->n == R->ncap) {
+        const int nc = R->ncap ? 2 * R->ncap : 1024;
+        double *a = realloc(R->t, sizeof(double) * (size_t)nc), *b = a ? realloc(R->comz, sizeof(double) * (size_t)nc) : NULL;
+        if (a) R->t = a;
+        if (b) R->comz = b;
+        double *c = b ? realloc(R->x, sizeof(double) * (size_t)nc * (size_t)R->n3) : NULL;
+        if (!c) return 1;
+        R->x = c; R->ncap = nc;
+    }
+    R->t[R->n] = t; R->comz[R->n] = comz;
+    memcpy(R->x + (size_t)R->n * R->n3, x, sizeof(double) * (size_t)R->n3);
+    R->n++;
+    return 0;
+}
+
+/* max |x - x_ref(t)| over the coordinates, x_ref linear between the reference's steps k - 1 and k
+ * (t_{k-1} <= t <= t_k) */
+static double ref_distance(const carry_ref *R, int k, double t, const double *x)
+{
+    const double *b = R->x + (size_t)k * R->n3;
+    double d = 0;
+    if (k == 0 || t >= R->t[k]) { for (int q = 0; q < R->n3; q++) d = fmax(d, fabs(x[q] - b[q])); return d; }
+    const double *a = b - R->n3, w = (t - R->t[k - 1]) / (R->t[k] - R->t[k - 1]);
+    for (int q = 0; q < R->n3; q++) d = fmax(d, fabs(x[q] - ((1 - w) * a[q] + w * b[q])));
+    return d;
+}
 
 /* the brownian/ columns of a single run (n rows, ncap allocated) */
 typedef struct { double *col[B_NCOL]; int n, ncap; } bd_series;
@@ -179,9 +226,17 @@ typedef struct { double *col[B_NCOL]; int n, ncap; } bd_series;
  * The net per cycle is pre + z_com(T) - z_com(escape), pre the noisy phase's part: the frame's
  * displacement less the thermal force's (sd_bd_swim_displacement: the same mean, without the
  * frame's free diffusion) plus the change of the shape's own mean z (relative to the frame) from
- * the start to the escape. a_height: the height event in the noisy phase (NAN: not yet). Returns
- * SD_OK, or the failure's code. */
-static sd_status carry(const bd_setup *S, sd_model *md, sd_swimmer *sw, double a_esc, double a_height, double pre, bd_traj *T, char *err, size_t errlen)
+ * the start to the escape. a_height: the height event in the noisy phase (NAN: not yet).
+ * rec (NULL: none): every step recorded, the reference of fluid.carry_join. ref (NULL: none): the
+ * reference; once the shape comes within 100 fluid.carry_join of the reference's (interpolated
+ * between its steps) the steps land on the reference's step times, and where the shape is within
+ * fluid.carry_join of the reference's there the trajectory joins it: the rest of its cycle is the
+ * reference's (the same deterministic dynamics from the same shape at the same time, the frame
+ * translated), its net the own part so far plus the reference's centre-of-mass change from there
+ * on, its events the reference's after the join (T->t_join: the join's t / T). Returns SD_OK, or
+ * the failure's code. */
+static sd_status carry(const bd_setup *S, sd_model *md, sd_swimmer *sw, double a_esc, double a_height, double pre, carry_ref *rec, const carry_ref *ref,
+                       bd_traj *T, char *err, size_t errlen)
 {
     const sd_params *p = S->p;
     const sd_mesh *m = S->m;
@@ -190,28 +245,60 @@ static sd_status carry(const bd_setup *S, sd_model *md, sd_swimmer *sw, double a
     double com0[3], com[3], t = (a_esc - 1.0) / r, hs = 0;
     char e[512] = "";
     sd_swimmer_com(sw, com0);
-    sd_bdf *bdf = sd_bdf_create(sw, sweep_alpha, &L, t, p->snap_tol, e, sizeof e);
+    sd_bdf *bdf = sd_bdf_create(sw, sweep_alpha, &L, t, rec ? REF_TOL * p->snap_tol : p->snap_tol, e, sizeof e);
     if (!bdf) { snprintf(err, errlen, "the carry's integrator: %s", e); return SD_ERROR; }
     double a_down = NAN;
     sd_status rc = SD_OK;
+    int close = 0, kj = -1, k = 0; /* (ref: near it; the step it joined at; the reference's first step at or after t) */
+    const double join = p->fluid_carry_join;
+    T->t_join = NAN;
+    if (rec) {
+        rec->k_height = rec->k_down = -1;
+        sd_swimmer_com(sw, com);
+        if (ref_push(rec, t, sd_swimmer_shape(sw), com[2])) { sd_bdf_free(bdf); snprintf(err, errlen, "out of memory"); return SD_ERROR; }
+    }
     /* (to the turning point, then to the end: no BDF step across the kink of alpha(t)) */
     const double tg[2] = {0.5 * L.T, L.T};
-    for (int g = 0; g < 2 && !rc; g++)
+    for (int g = 0; g < 2 && !rc && kj < 0; g++)
         while (t < tg[g]) {
-            rc = sd_bdf_step(bdf, tg[g], &t, &hs, e, sizeof e);
+            double to = tg[g];
+            if (ref && close) {
+                while (k < ref->n && ref->t[k] <= t) k++;
+                if (k < ref->n && ref->t[k] < to) to = ref->t[k];
+            }
+            rc = sd_bdf_step(bdf, to, &t, &hs, e, sizeof e);
             if (rc) { snprintf(err, errlen, "the carry at t = %.5f T, alpha = %.6f: %s", t / L.T, md->alpha, e); break; }
             if (sd_bdf_steps(bdf) > p->max_steps) { snprintf(err, errlen, "the carry: more than swim.max_steps = %ld BDF steps", p->max_steps); rc = SD_NOT_CONVERGED; break; }
-            const double dz = sd_shape_height(m, sd_swimmer_shape(sw)), a = sweep_alpha(t, &L);
-            if (isnan(a_height) && dz > p->fluid_escape_dz) a_height = a;
-            if (g == 1 && isnan(a_down) && dz < p->fluid_escape_dz) a_down = a;
+            const double *xs = sd_swimmer_shape(sw);
+            const double dz = sd_shape_height(m, xs), a = sweep_alpha(t, &L);
+            if (isnan(a_height) && dz > p->fluid_escape_dz) { a_height = a; if (rec) rec->k_height = rec->n; }
+            if (g == 1 && isnan(a_down) && dz < p->fluid_escape_dz) { a_down = a; if (rec) rec->k_down = rec->n; }
+            if (rec) {
+                sd_swimmer_com(sw, com);
+                if (ref_push(rec, t, xs, com[2])) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; break; }
+            }
+            if (ref && t >= ref->t[0]) {
+                while (k < ref->n - 1 && ref->t[k] < t) k++;
+                if (!(t <= ref->t[k])) continue; /* (past the reference's end) */
+                if (!close) close = ref_distance(ref, k, t, xs) < 100 * join;
+                else if (t == ref->t[k] && ref_distance(ref, k, t, xs) < join) { kj = k; T->t_join = t / L.T; break; }
+            }
         }
     if (!rc) {
         sd_swimmer_com(sw, com);
         T->carried = 1;
         T->net = pre + com[2] - com0[2];
+        T->dz_end = sd_shape_height(m, sd_swimmer_shape(sw));
+        if (kj >= 0) {
+            /* (the rest of the cycle the reference's, its events after the join) */
+            T->net += ref->comz[ref->n - 1] - ref->comz[kj];
+            if (isnan(a_height) && ref->k_height > kj) a_height = ref->a_height;
+            if (isnan(a_down) && ref->k_down > kj) a_down = ref->a_down;
+            T->dz_end = ref->dz_end;
+        }
         T->a_height = a_height;
         T->a_down = a_down;
-        T->dz_end = sd_shape_height(m, sd_swimmer_shape(sw));
+        if (rec) { rec->a_height = a_height; rec->a_down = a_down; rec->dz_end = T->dz_end; }
         T->carry_steps = (double)sd_bdf_steps(bdf);
         if (!isfinite(T->net)) { snprintf(err, errlen, "the carry: a non-finite centre of mass"); rc = SD_ERROR; }
     }
@@ -316,8 +403,17 @@ static sd_status trajectory(const bd_setup *S, sd_model *md, sd_swimmer *sw, con
         sd_bd_swim_displacement(bd, zs);
         sd_swimmer_com(sw, ce);
         sd_swimmer_get_state(sw, xr, Z);
-        rc = carry(S, md, sw, a_from, a_height, zs[2] + (ce[2] - Z[2]) - (com0[2] - Z0[2]), T, err, errlen);
-        if (rc) goto done;
+        const double pre = zs[2] + (ce[2] - Z[2]) - (com0[2] - Z0[2]);
+        if (S->defer) {
+            /* (the carry after the reference's: its start kept) */
+            if (!(T->x_carry = malloc(sizeof(double) * ((size_t)n3 + 3)))) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+            memcpy(T->x_carry, xr, sizeof(double) * (size_t)n3);
+            memcpy(T->x_carry + n3, Z, sizeof Z);
+            T->a_from = a_from; T->a_height_noisy = a_height; T->pre = pre;
+        } else {
+            rc = carry(S, md, sw, a_from, a_height, pre, NULL, NULL, T, err, errlen);
+            if (rc) goto done;
+        }
     }
     T->wall = omp_get_wtime() - w0;
 done:
@@ -380,7 +476,9 @@ static sd_status run_ensemble(const sd_swim_env *env, const bd_setup *S, int N, 
     const sd_params *p = env->p;
     sd_stokes st1 = *env->st;
     st1.nthreads = 1; /* (a trajectory is one thread's work) */
-    int failed = 0;
+    int failed = 0, ref_i = -1;
+    const sd_mesh *p_m = env->m;
+    carry_ref R = {0, 0, -1, -1, 3 * env->m->nv, NULL, NULL, NULL, NAN, NAN, NAN};
     const int nth = env->st->nthreads < N ? env->st->nthreads : N;
 #pragma omp parallel num_threads(nth)
     {
@@ -411,9 +509,51 @@ static sd_status run_ensemble(const sd_swim_env *env, const bd_setup *S, int N, 
                 sd_progress_step(env->pr, what);
             }
         }
+        /* fluid.carry_join: the reference (the earliest escape to +z, else the earliest) carried
+         * alone, every step kept; then the others, each joining it where its shape meets the
+         * reference's (the implicit barriers order the three loops) */
+        if (S->defer) {
+#pragma omp single
+            {
+                int stop;
+#pragma omp atomic read
+                stop = failed;
+                for (int t = 0; t < N && !stop; t++) {
+                    if (!T[t].x_carry) continue;
+                    const int up = !isfinite(T[t].t_escape) || T[t].z_escape >= 0, rup = ref_i >= 0 && (!isfinite(T[ref_i].t_escape) || T[ref_i].z_escape >= 0);
+                    if (ref_i < 0 || (up && !rup) || (up == rup && T[t].a_from < T[ref_i].a_from)) ref_i = t;
+                }
+                if (!stop && ref_i >= 0 && !bad) {
+                    bd_traj *o = &T[ref_i];
+                    o->is_ref = 1;
+                    sd_swimmer_set_state(sw, o->x_carry, o->x_carry + 3 * p_m->nv);
+                    if (carry(S, md, sw, o->a_from, o->a_height_noisy, o->pre, &R, NULL, o, e, sizeof e)) {
+#pragma omp critical(sd_bd_ensemble)
+                        if (!failed) { failed = 1; snprintf(err, errlen, "trajectory %d (the carry's reference): %s", ref_i + 1, e); }
+                    }
+                    o->wall += o->carry_wall;
+                }
+            }
+#pragma omp for schedule(dynamic, 1)
+            for (int t = 0; t < N; t++) {
+                int stop;
+#pragma omp atomic read
+                stop = failed;
+                if (bad || stop || t == ref_i || !T[t].x_carry) continue;
+                bd_traj *o = &T[t];
+                sd_swimmer_set_state(sw, o->x_carry, o->x_carry + 3 * p_m->nv);
+                if (carry(S, md, sw, o->a_from, o->a_height_noisy, o->pre, NULL, R.n > 0 ? &R : NULL, o, e, sizeof e)) {
+#pragma omp critical(sd_bd_ensemble)
+                    if (!failed) { failed = 1; snprintf(err, errlen, "trajectory %d (its carry): %s", t + 1, e); }
+                    continue;
+                }
+                o->wall += o->carry_wall;
+            }
+        }
         sd_swimmer_free(sw);
         sd_model_free(md);
     }
+    free(R.t); free(R.x); free(R.comz);
     return failed ? SD_ERROR : SD_OK;
 }
 
@@ -421,21 +561,22 @@ static sd_status run_ensemble(const sd_swim_env *env, const bd_setup *S, int N, 
  * error over the carried trajectories (those that escaped) */
 static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
 {
-    enum { K_NET, K_AH, K_AD, K_DZE, K_STEPS, K_WALL, K_N };
-    static const char *const kn[K_N] = {"net_per_cycle", "alpha_height", "alpha_snap_down", "dz_end", "carry_steps", "carry_wall_time"};
-    static const char *const ku[K_N] = {"R", "1", "1", "R", "1", "s"};
+    enum { K_NET, K_AH, K_AD, K_DZE, K_STEPS, K_WALL, K_JOIN, K_N };
+    static const char *const kn[K_N] = {"net_per_cycle", "alpha_height", "alpha_snap_down", "dz_end", "carry_steps", "carry_wall_time", "carry_joined_at"};
+    static const char *const ku[K_N] = {"R", "1", "1", "R", "1", "s", "1"};
     static const char *const kd[K_N] = {
         "the net per cycle: z_com at the cycle's end (alpha back to 1) less at the start, the noisy phase without the thermal force on the frame, the rest of the cycle (from the escape, or the sweep's end) carried on without noise",
         "alpha where the shape height first exceeded fluid.escape_dz (the height event; 0: never)",
         "alpha where the height fell below fluid.escape_dz after alpha_max (the snap down; 0: never)",
         "the shape height at the cycle's end (0: not carried)",
-        "BDF steps of the carry (0: not carried)",
-        "wall time of the carry (one thread)"};
+        "BDF steps of the carry (0: not carried; joined: the steps up to the join)",
+        "wall time of the carry (one thread)",
+        "fluid.carry_join: t / T where the carry joined the reference's (its rest the reference's; 0: carried alone to the end)"};
     double *c[K_N] = {0};
     int rc = 0;
     for (int q = 0; q < K_N; q++) if (!(c[q] = malloc(sizeof(double) * (size_t)N))) rc = 1;
     double n1 = 0, n2 = 0, l1 = 0, l2 = 0, d1 = 0, dzmax = 0, st = 0, wsum = 0;
-    int nc = 0, nl = 0, nd = 0, nminus = 0, nun = 0;
+    int nc = 0, nl = 0, nd = 0, nminus = 0, nun = 0, nj = 0, iref = 0;
     for (int t = 0; t < N && !rc; t++) {
         const bd_traj *o = &T[t];
         c[K_NET][t] = o->carried ? o->net : 0;
@@ -444,7 +585,10 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
         c[K_DZE][t] = o->carried ? o->dz_end : 0;
         c[K_STEPS][t] = o->carried ? o->carry_steps : 0;
         c[K_WALL][t] = o->carried ? o->carry_wall : 0;
+        c[K_JOIN][t] = o->carried && isfinite(o->t_join) ? o->t_join : 0;
         if (!o->carried) continue;
+        if (isfinite(o->t_join)) nj++;
+        if (o->is_ref) iref = t + 1;
         nc++; n1 += o->net; n2 += o->net * o->net; st += o->carry_steps; wsum += o->carry_wall;
         dzmax = fmax(dzmax, o->dz_end);
         if (!isfinite(o->t_escape)) nun++;
@@ -462,6 +606,8 @@ static int write_carry(sd_h5 *h, const sd_params *p, int N, const bd_traj *T)
     const bd_result R[] = {
         {"carried", (double)nc, "1", "trajectories carried on through the cycle: every one, from its escape or, unescaped, from the sweep's end"},
         {"carried_unescaped", (double)nun, "1", "of them, those that had not escaped by the sweep's end (fluid.duration)"},
+        {"carried_joined", (double)nj, "1", "of them, those whose carry joined the reference's (fluid.carry_join)"},
+        {"carry_reference", iref ? (double)iref : NAN, "1", "fluid.carry_join: the reference trajectory's number (1..N; carried alone at swim.snap_tol / 100)"},
         {"net_per_cycle_mean", nm, "R", "the net per cycle, mean over the carried trajectories (each its own snap point, noise and rate together)"},
         {"net_per_cycle_sd", nsd, "R", "its standard deviation over them (normalised by their number less one)"},
         {"net_per_cycle_se", nc > 1 ? nsd / sqrt((double)nc) : NAN, "R", "the mean's standard error: the standard deviation over the square root of their number"},
@@ -621,7 +767,8 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
         }
         sd_bd_free(bd);
     }
-    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL, sb.X ? &sb : NULL, div, ws1 - ws0, ws2 - ws1, omp_get_wtime() - ws2};
+    const bd_setup S = {p, m, x, vec, lam, nm, es.kl ? &es : NULL, sb.X ? &sb : NULL, div, ws1 - ws0, ws2 - ws1, omp_get_wtime() - ws2,
+                        N > 1 && p->fluid_carry && p->fluid_carry_join > 0};
     double want[NM];
     for (int i = 0; i < nm; i++) want[i] = p->fluid_kT / lam[i];
     const double w0 = omp_get_wtime();
@@ -664,6 +811,7 @@ sd_status sd_swim_brownian(const sd_swim_env *env, sd_h5 *h, char *err, size_t e
         if (rc) snprintf(err, errlen, "%s", sd_h5_error(h));
     }
 done:
+    for (int t = 0; T && t < N; t++) free(T[t].x_carry);
     for (int c = 0; c < B_NCOL; c++) free(ser.col[c]);
     free(x); free(vec); free(es.X); free(T); free(sb.alpha); free(sb.X); free(div);
     sd_kl_free(es.kl);

@@ -478,6 +478,59 @@ START_TEST(test_bd_frame_diffusion)
 }
 END_TEST
 
+/* fluid.carry_join: an ensemble of sweeps whose carries join a reference carried at a tighter
+ * tolerance. (1) Deferred but never joined (carry_join 1e-300): every net but the reference's to the
+ * bit the one of the carries alone, the reference's to the bit the one carried alone at its
+ * tolerance (swim.snap_tol / 100 = 1e-12). (2) Joined at 1e-9 R: at least one joined soon after the
+ * snap (t/T < 0.5), each such net within 1e-9 R of the converged one (carried alone at
+ * swim.snap_tol = 1e-12) and within a tenth of the largest error of the carries alone at the scene's
+ * tolerance; every joined net no further from the converged one than its carry alone, plus 1e-9 R (a
+ * late join, near the flat state at the cycle's end, keeps its own carry's error). (3) The fixture
+ * that makes (2) fail: a join at 1e-3 R (mid-snap, long before the shapes meet) moves some net by more
+ * than 1e-9 R. */
+START_TEST(test_bd_carry_join)
+{
+    char dir[256], args[2048], log[8192], f[4][300];
+    sd_test_mkdtemp(dir, sizeof dir, "sd_bd_join");
+    const char *common = "figures/fig-10/scene.cfg --quality draft --quiet --threads 2 --set swim.integrator=brownian --set swim.permeability=false "
+                         "--set fluid.alpha=1.001876806 --set fluid.alpha_rate=3.464101615e-07 --set fluid.kT=4.152099467e-10 --set fluid.dt=2 --set fluid.duration=36213 "
+                         "--set fluid.escape_dz=0.0255064 --set fluid.stop_at_escape=true --set fluid.sample_dt=1e9 --set fluid.escape=saddle --set fluid.carry=true "
+                         "--set fluid.trajectories=5 --set relax.seed=70 --set fluid.drift_hold=true";
+    const char *extra[5] = {"", "--set fluid.carry_join=1e-300", "--set swim.snap_tol=1e-12", "--set fluid.carry_join=1e-9", "--set fluid.carry_join=1e-3"};
+    char loose[300];
+    for (int r = 0; r < 5; r++) {
+        char *o = r < 4 ? f[r] : loose;
+        snprintf(o, 300, "%s/r%d.h5", dir, r);
+        snprintf(args, sizeof args, "run %s -o %s %s", common, o, extra[r]);
+        ck_assert_msg(sd_test_run(args, log, sizeof log) == 0, "%s", log);
+    }
+    const int N = 5;
+    const double ref = sd_test_result(f[1], "carry_reference");
+    ck_assert_msg(ref >= 1 && ref <= N && sd_test_result(f[3], "carry_reference") == ref, "the reference trajectory: %g", ref);
+    double worst_alone = 0, worst_join = 0, worst_loose = 0;
+    int nj = 0;
+    for (int k = 0; k < N; k++) {
+        const double n0 = dataset_row(f[0], "trajectories/net_per_cycle", k), nd = dataset_row(f[1], "trajectories/net_per_cycle", k);
+        const double nt = dataset_row(f[2], "trajectories/net_per_cycle", k), nj1 = dataset_row(f[3], "trajectories/net_per_cycle", k);
+        const double j1 = dataset_row(f[3], "trajectories/carry_joined_at", k), nl = dataset_row(loose, "trajectories/net_per_cycle", k);
+        printf("MEASURED: carry_join trajectory %d: net alone %.10g, deferred %.10g, converged (snap_tol 1e-12) %.10g, joined at 1e-9 R %.10g (at t/T %.4f), joined at 1e-3 R %.10g\n",
+               k + 1, n0, nd, nt, nj1, j1, nl);
+        if (k + 1 == (int)ref) ck_assert_msg(nd == nt, "the reference's deferred carry differs from the carry alone at its tolerance");
+        else ck_assert_msg(nd == n0, "trajectory %d: the deferred carry differs from the carry alone", k + 1);
+        if (j1 > 0 && j1 < 0.5) { nj++; worst_join = fmax(worst_join, fabs(nj1 - nt)); }
+        if (j1 > 0) ck_assert_msg(fabs(nj1 - nt) <= fabs(n0 - nt) + 1e-9, "trajectory %d: joined further from the converged net than alone", k + 1);
+        if (k + 1 != (int)ref) worst_alone = fmax(worst_alone, fabs(n0 - nt));
+        worst_loose = fmax(worst_loose, fabs(nl - nt));
+    }
+    printf("MEASURED: carry_join: %d of %d joined soon after the snap; |net - converged| at most %.2e R for them, %.2e R alone at the scene's tolerance, %.2e R joined at 1e-3 R\n", nj, N,
+           worst_join, worst_alone, worst_loose);
+    ck_assert_msg(nj >= 1, "no carry joined the reference soon after the snap");
+    ck_assert(worst_join < 1e-9 && worst_join < 0.1 * worst_alone);
+    ck_assert_msg(worst_loose > 1e-9, "the loose join (the fixture) does not move a net: the check cannot fail");
+    sd_test_rmtree(dir);
+}
+END_TEST
+
 /* The divergence of M_q in closed form (sd_bd_divergence_exact: the Rotne-Prager pair tensor
  * differentiated, one factorisation) against central differences of M_q (sd_bd_divergence, 2 dim
  * factorisations) at a curved state where no symmetry zeroes it, at two difference steps: they
@@ -545,6 +598,7 @@ Suite *suite_brownian(void)
     tcase_add_test(tc, test_bd_frame_diffusion);
     tcase_add_test(tc, test_bd_mobility_agrees);
     tcase_add_test(tc, test_bd_divergence_exact);
+    tcase_add_test(tc, test_bd_carry_join);
     tcase_add_test(tc, test_bd_growth_rate);
     tcase_add_test(tc, test_kramers_band);
     tcase_add_test(tc, test_kramers_first_passage);
