@@ -69,5 +69,5 @@ for set_ in w1 r1c; do
     printf "bd_%s_nB40_setup_band\t1\t%.4g\t-\tthe band states of the set-up (fluid.escape = saddle), seconds\n", s, v["wall_setup_band"]
     printf "bd_%s_nB40_setup_divergence\t1\t%.4g\t-\tthe mobility divergence at the start (fluid.drift_hold, closed form), seconds\n", s, v["wall_setup_divergence"]
     printf "bd_%s_nB40_noisy_steps\t1\t%.4g\t%.4g\tthe noisy phase: %d steps of %d trajectories (steps per second)\n", s, noisy, st / dt / noisy, st / dt, n
-    if (c > 0) printf "bd_%s_nB40_carry\t1\t%.4g\t%.4g\tthe carry per trajectory, seconds (trajectories per second); %.0f BDF steps each\n", s, c / n, n / c, v["carry_steps_mean"]}'
+    if (c > 0) printf "bd_%s_nB40_carry\t1\t%.4g\t%.4g\tthe carry per trajectory over the set (the reference carry at swim.snap_tol / 100 among them; fluid.carry_join), seconds (trajectories per second); %.0f BDF steps each on average\n", s, c / n, n / c, v["carry_steps_mean"]}'
 done
