@@ -17,7 +17,10 @@
  * trajectory per thread at a time, each with its own model, swimmer and noise (trajectory k, 1..N,
  * seeded relax.seed + k: the single run with that seed, step for step, whatever the thread count).
  * Output: trajectories/ (one row per trajectory), brownian_modes/ (the start's) and the set's results
- * (the mean first passage and its standard error, the counts).
+ * (the mean first passage and its standard error, the counts). With fluid.carry and fluid.carry_join
+ * > 0 the carries follow the noisy phases: a reference (the earliest escape to +z) carried alone at
+ * swim.snap_tol / 100, then the others, each taking the rest of its cycle from the reference where
+ * its shape meets the reference's (carry()).
  */
 #include <math.h>
 #include <omp.h>
