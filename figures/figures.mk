@@ -639,7 +639,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
     figures/table-1.sh data/published.tsv
 	bash figures/table-1.sh $(DATA)
 
-# make map (not part of make all): the designer's map. Fig 10's disk (its scene, swim.permeability =
+# make map (= make fig-map, part of make all): the designer's map. Fig 10's disk (its scene, swim.permeability =
 # false) on a grid of the attraction depth frame.epsilon (MAP_EPS) by the thickness h/R (MAP_H; a
 # token P_Q reads P/Q; gamma_FvK = 12 (1 - nu^2) (R/h)^2, nu = 1/3, by figures/fig-map/gamma.sh), each
 # cell in two protocols: the kramers run (the band alpha_c3,f .. alpha_c,f) and the dynamic protocol
@@ -650,19 +650,38 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 # figures/fig-map/table.sh writes map.tsv (a row per cell) and map-results.tsv from the records.
 # The map is the baseline of one-parameter runs that a two-parameter continuation of the band's
 # edges is checked against (docs/map.md).
+# fig-map is part of make all. Its cost at paper quality (the issue's budget: 8 min of make -j2 all's
+# wall time on two cores) sets the map's mesh and grid there: MAP_N_B (empty: QUALITY's mesh) and
+# MAP_GRID (full: the whole grid; budget: the thicknesses MAP_H_BUDGET only). The defaults are the
+# full grid on QUALITY's mesh at draft, the full grid at n_B = 40 at paper (docs/map.md gives the
+# measured costs and the mesh error); make QUALITY=paper fig-map MAP_N_B= runs the paper mesh.
+# A change of MAP_N_B or MAP_GRID reruns the map (the stamp $(MAP_DIR)/mesh.stamp).
+MAP_N_B ?= $(if $(filter paper,$(QUALITY)),40)
+MAP_GRID ?= full
+ifeq ($(filter $(MAP_GRID),full budget),)
+$(error MAP_GRID must be full or budget, not '$(MAP_GRID)')
+endif
 MAP_EPS := 0 1e-7 2e-7 3.979e-7 8e-7 1.6e-6
-MAP_H := 0.05 0.1 0.2 1_3
+MAP_H_FULL := 0.05 0.1 0.2 1_3
+MAP_H_BUDGET := 0.1 1_3
+MAP_H := $(if $(filter budget,$(MAP_GRID)),$(MAP_H_BUDGET),$(MAP_H_FULL))
+MAP_MESH := $(if $(MAP_N_B),--set mesh.n_B=$(MAP_N_B))
 MAP_DIR := $(DATA)/map
 MAP_CELLS := $(foreach h,$(MAP_H),$(foreach e,$(MAP_EPS),e$(e)-h$(h)))
 MAP_RECORDS := $(foreach c,$(MAP_CELLS),$(MAP_DIR)/kramers-$(c).tsv $(MAP_DIR)/rate-$(c).tsv)
-MAP_DEPS := figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/cell.sh figures/fig-map/gamma.sh
+MAP_STAMP := $(MAP_DIR)/mesh.stamp
+MAP_DEPS := figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/cell.sh figures/fig-map/gamma.sh $(MAP_STAMP)
 MAP_CMD = $(LAUNCH) ./bin/snapdisk run figures/fig-10/scene.cfg --quality $(QUALITY)
+# the stamp holds the map's mesh keys and grid; it is rewritten (and the map rerun) only when they change
+.PHONY: map-stamp-check
+$(MAP_STAMP): map-stamp-check
+	@mkdir -p $(@D); printf 'mesh %s\ngrid %s %s\n' '$(MAP_MESH)' '$(MAP_GRID)' '$(MAP_H)' | cmp -s - $@ || printf 'mesh %s\ngrid %s %s\n' '$(MAP_MESH)' '$(MAP_GRID)' '$(MAP_H)' > $@
 $(MAP_DIR)/kramers-%.tsv: $(MAP_DEPS)
 	@mkdir -p $(@D)
-	bash figures/fig-map/cell.sh $* $(MAP_DIR)/kramers-$*.h5 $@ -- $(MAP_CMD) --set swim.permeability=false --set swim.integrator=kramers
+	bash figures/fig-map/cell.sh $* $(MAP_DIR)/kramers-$*.h5 $@ -- $(MAP_CMD) $(MAP_MESH) --set swim.permeability=false --set swim.integrator=kramers
 $(MAP_DIR)/rate-%.tsv: $(MAP_DEPS) data/published.tsv figures/fig-rate/period-paper.awk
 	@mkdir -p $(@D)
-	bash figures/fig-map/cell.sh $* $(MAP_DIR)/rate-$*.h5 $@ -- $(MAP_CMD) $(RATE_KEYS) --set swim.T_sw=$(RATE_T_PAPER_Y10KPA)
+	bash figures/fig-map/cell.sh $* $(MAP_DIR)/rate-$*.h5 $@ -- $(MAP_CMD) $(MAP_MESH) $(RATE_KEYS) --set swim.T_sw=$(RATE_T_PAPER_Y10KPA)
 $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv &: figures/fig-map/table.sh data/published.tsv $(MAP_RECORDS)
 	bash figures/fig-map/table.sh $(MAP_DIR) data/published.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv '$(MAP_EPS)' '$(MAP_H)'
 # The band's two ends as curves (swim.integrator = "curve"): alpha_c,f and alpha_c3,f continued in
@@ -675,15 +694,15 @@ CURVE_GAMMA_H01 := $(shell bash figures/fig-map/gamma.sh gamma 0.1)
 CURVE_EPS_KEYS := --set material.gamma_FvK=$(CURVE_GAMMA_H01) --set curve.parameter=epsilon --set curve.start=3.979e-7 --set curve.end=3.979e-11 --set curve.steps=16 --set curve.spacing=log
 CURVE_EPS_UP_KEYS := --set material.gamma_FvK=$(CURVE_GAMMA_H01) --set curve.parameter=epsilon --set curve.start=1e-7 --set curve.end=1.6e-6 --set curve.steps=15
 CURVE_GAMMA_KEYS := --set curve.parameter=gamma_FvK --set curve.start=96 --set curve.end=1e5 --set curve.steps=24 --set curve.spacing=log
-$(MAP_DIR)/curve-epsilon.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh
+$(MAP_DIR)/curve-epsilon.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh $(MAP_STAMP)
 	@mkdir -p $(@D)
-	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_KEYS)
-$(MAP_DIR)/curve-epsilon-up.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh
+	$(MAP_CMD) $(MAP_MESH) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_KEYS)
+$(MAP_DIR)/curve-epsilon-up.h5: figures/fig-10/scene.cfg bin/snapdisk figures/fig-map/gamma.sh $(MAP_STAMP)
 	@mkdir -p $(@D)
-	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_UP_KEYS)
-$(MAP_DIR)/curve-gamma.h5: figures/fig-10/scene.cfg bin/snapdisk
+	$(MAP_CMD) $(MAP_MESH) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_EPS_UP_KEYS)
+$(MAP_DIR)/curve-gamma.h5: figures/fig-10/scene.cfg bin/snapdisk $(MAP_STAMP)
 	@mkdir -p $(@D)
-	$(MAP_CMD) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_GAMMA_KEYS)
+	$(MAP_CMD) $(MAP_MESH) -o $@ --set swim.permeability=false --set swim.integrator=curve --set curve.compare=true $(CURVE_GAMMA_KEYS)
 # fig 8's disk (fig 10's scene at fig-8-cont.h5's n_B and Newton tolerance; the rest of the two
 # scenes' disk is the same) continued in epsilon over fig-8-eps's range in steps of 1e-8, which hold
 # every FIG8_EPS and fig 8's own epsilon: its points against fig-8-eps's one-parameter continuations
@@ -697,11 +716,17 @@ CURVE_TABLES := $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-epsilon-up.txt $(M
 $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
 	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
 curves: $(MAP_DIR)/curve-results.tsv
+# fig-map's results: the designer's keys (figures/fig-map/results.sh, docs/map.md), with fig-thermal's
+# net of fig 10's disk under noise and rate together against the rate alone (the map's proxy)
+MAP_PAPER_EPS := $(shell sed -n 's/^frame = {.*epsilon = \([^;]*\);.*/\1/p' figures/fig-10/scene.cfg)
+$(DATA)/fig-map-results.tsv: figures/fig-map/results.sh figures/fig-map/gamma.sh data/published.tsv $(DATA)/fig-thermal-results.tsv \
+    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv $(MAP_DIR)/curve-results.tsv
+	bash figures/fig-map/results.sh $(MAP_DIR) data/published.tsv $(DATA)/fig-thermal-results.tsv $@ '$(MAP_EPS)' '$(MAP_H)' $(MAP_PAPER_EPS) 0.1
 figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png &: figures/fig-map/plot.gp figures/common.gp \
-    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv \
+    $(MAP_DIR)/map.tsv $(MAP_DIR)/map-results.tsv $(DATA)/fig-map-results.tsv \
     $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv
 	@mkdir -p figures/fig-map/$(QUALITY)
 	gnuplot -e "data='$(DATA)'; out='figures/fig-map/$(QUALITY)/fig-map.tmp'; quality='$(QUALITY)'" figures/fig-map/plot.gp
 	mv figures/fig-map/$(QUALITY)/fig-map.tmp.pdf figures/fig-map/$(QUALITY)/fig-map.pdf
 	mv figures/fig-map/$(QUALITY)/fig-map.tmp.png figures/fig-map/$(QUALITY)/fig-map.png
-map fig-map: figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png
+map fig-map: figures/fig-map/$(QUALITY)/fig-map.pdf figures/fig-map/$(QUALITY)/fig-map.png $(DATA)/fig-map-results.tsv

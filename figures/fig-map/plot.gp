@@ -2,7 +2,8 @@
 # thickness h/R. (a) the band width alpha_c,f - alpha_c3,f against epsilon, a line per thickness (0
 # where the kramers run found no band); (b) |net per cycle| of the dynamic protocol at the paper's
 # period for Y = 10 kPa (the rate picks the snap point) against epsilon, filled: towards +z, open:
-# towards -z, with the published net per cycle; cells with a flag (map.tsv) ringed in grey. A run that
+# towards -z, with the published net per cycle; cells with a flag (map.tsv) ringed in grey; the best disk
+# (fig-map-results.tsv best_*, the largest |net| without a flag) a star, fig 10's disk a square. A run that
 # failed, and a band that has no reading (flag first_mode_nonaxisymmetric), have no point. Fig 10's epsilon (the scene's frame.epsilon) is the dashed vertical line.
 # (c) the band's two ends as curves in the (epsilon, alpha) plane (make curves: alpha_c,f and
 # alpha_c3,f continued in epsilon at fig 10's thickness, down from fig 10's epsilon and up to the map's largest), with the map's kramers cells at h/R = 0.1 as
@@ -25,6 +26,9 @@ nh = words(hs)
 sel(i) = sprintf("< awk -F'\\t' '!/^#/ && NF && $2 + 0 == %s + 0' '%s'", word(hs, i), t)
 flagged = sprintf("< awk -F'\\t' '!/^#/ && NF && $15 != \"-\"' '%s'", t)
 pubnet = resnum(res, 'net_published_per_cycle')
+fres = data.'/fig-map-results.tsv'
+best_e = resnum(fres, 'best_epsilon'); best_n = abs(resnum(fres, 'best_net_per_cycle'))
+paper_n = abs(resnum(fres, 'net_at_paper_disk'))
 eps10 = real(system("sed -n 's/^frame = {.*epsilon = \\([^;]*\\);.*/\\1/p' figures/fig-10/scene.cfg"))
 hlabel(h) = (abs(h - 1.0 / 3) < 1e-6) ? 'h/R = 1/3' : sprintf('h/R = %g', h)
 col(i) = word(c_blue.' '.c_red.' '.c_green.' '.c_purple.' '.c_orange.' '.c_brown.' '.c_sky.' '.c_black, (i - 1) % 8 + 1)
@@ -56,6 +60,8 @@ do for [ti = 1:2] {
        for [i = 1:nh] sel(i) u ($1 / 1e-7):($8 < 0 ? -$8 : NaN) w p pt pto(i) ps 0.9 * psc lw 1.2 lc rgb col(i) notitle, \
        flagged u ($1 / 1e-7):(abs($8)) w p pt 6 ps 2.0 * psc lw 1.2 lc rgb c_grey t 'flagged cell (map.tsv)', \
        pubnet w l lw 1.2 dt 3 lc rgb c_black t sprintf('published %.0e R', pubnet), \
+       '+' u (best_e / 1e-7):(best_n) every ::0::0 w p pt 3 ps 2.2 * psc lw 1.5 lc rgb c_black t 'best disk (no flag)', \
+       '+' u (eps10 / 1e-7):(paper_n) every ::0::0 w p pt 4 ps 1.8 * psc lw 1.5 lc rgb c_black t 'fig 10 disk', \
        NaN w p pt 7 ps 0.9 * psc lc rgb c_grey t 'filled: towards +z', NaN w p pt 6 ps 0.9 * psc lc rgb c_grey t 'open: towards −z'
   unset logscale y
   set title "(c) the band's ends continued in ε (h/R = 0.1)" font ''.fnt(9)
