@@ -38,8 +38,9 @@ SHELL := bash
 FIGS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14
 # figures not in the paper: fig-release (the release scan of the swimming disk), fig-rate (the
 # dynamic protocol against the swelling period), fig-thermal (thermal snapping: Kramers-Langer rates,
-# first passages, the hydrogel disk's snap points)
-EXTRA_FIGS := release rate thermal
+# first passages, the hydrogel disk's snap points), fig-map (the designer's map: the net per cycle
+# over attraction depth and thickness, the band's ends as curves; docs/map.md)
+EXTRA_FIGS := release rate thermal map
 DATA := data/$(QUALITY)
 FIGDIR = figures/fig-$*/$(QUALITY)
 
@@ -60,7 +61,7 @@ help:
 	@echo "  make tradeoff-swim  net swimming distance against integrator, dt, force_tol, drive, with costs"
 	@echo "  make bench      kernel rates, stage costs against N, whole-run rates -> data/bench.tsv"
 	@echo "  make converge   the compared quantities at four meshes (step counts) each, extrapolated -> data/QUALITY/converge-results.tsv, fig-converge"
-	@echo "  make map        the designer's map: fig 10's disk over attraction depth x thickness, band and net per cycle -> data/QUALITY/map/map.tsv, fig-map"
+	@echo "  make map        (= fig-map, part of make all) the designer's map: fig 10's disk over attraction depth x thickness -> data/QUALITY/map/map.tsv, data/QUALITY/fig-map-results.tsv; MAP_N_B=, MAP_GRID=full|budget"
 	@echo "  make curves     the band's two ends continued in epsilon and in gamma_FvK (part of make map) -> data/QUALITY/map/curve-results.tsv"
 	@echo "  make converge-headline  the headline quantities only (part of make all) -> data/QUALITY/converge-headline-results.tsv"
 	@echo "  make tradeoff   headline observables against each accuracy knob, with costs -> data/tradeoff.tsv, figures/tradeoff/"
@@ -78,7 +79,7 @@ help:
 # paper protocol's snap point (release-c2f), the paper protocol is done, and that run starts then
 # instead of after the whole walk.
 ALL_FIRST := $(DATA)/fig-10-paper.h5
-ALL_ORDER := 5 8 10 14 6 11 release rate thermal 1 4 13 2 3 7 9 12
+ALL_ORDER := 5 8 10 14 6 11 release rate thermal map 1 4 13 2 3 7 9 12
 ifneq ($(sort $(ALL_ORDER)),$(sort $(FIGS) $(EXTRA_FIGS)))
 $(error ALL_ORDER must list every figure of FIGS and EXTRA_FIGS once)
 endif

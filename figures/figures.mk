@@ -663,7 +663,7 @@ $(error MAP_GRID must be full or budget, not '$(MAP_GRID)')
 endif
 MAP_EPS := 0 1e-7 2e-7 3.979e-7 8e-7 1.6e-6
 MAP_H_FULL := 0.05 0.1 0.2 1_3
-MAP_H_BUDGET := 0.1 1_3
+MAP_H_BUDGET := 0.1 0.2 1_3
 MAP_H := $(if $(filter budget,$(MAP_GRID)),$(MAP_H_BUDGET),$(MAP_H_FULL))
 MAP_MESH := $(if $(MAP_N_B),--set mesh.n_B=$(MAP_N_B))
 MAP_DIR := $(DATA)/map

@@ -6,7 +6,8 @@
 # its own (tests/regress/selfcontained-check.sh: no reference outside it, every docs link resolves,
 # docs/layout.md lists src/), the check of src/'s layers (tests/regress/layering-check.sh) and the
 # check of the build's libraries (tests/regress/build-check.sh) and the check of the hydrogel disk's
-# gamma_FvK (tests/regress/hydrogel-check.sh), each counted into the summary. The
+# gamma_FvK (tests/regress/hydrogel-check.sh) and fig-map's results against its map
+# (tests/regress/map-check.sh), each counted into the summary. The
 # last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -35,6 +36,7 @@ add tests/regress/build-check.sh
 add tests/regress/hydrogel-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/paper-check.sh
 [ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/regress/sweep-check.sh
+[ "${SD_SKIP_PAPER:-0}" = 1 ] || add tests/regress/map-check.sh
 rm -f "$log"
 echo "tests: $np passed, $nf failed"
 exit "$rc"
