@@ -456,6 +456,8 @@ END {
     setd("d/rate_paper_over_slow", V["fig-rate/net_per_cycle_paper_period_Y10kPa"] / V["fig-rate/net_per_cycle_slow_lowbias"])
     setd("d/rate_quasistatic", abs_(V["fig-rate/net_per_cycle_paper_period_Y10kPa"] / V["fig-rate/net_per_cycle_slow_lowbias"] - 1) < 0.1)
   }
+  # fig-map: whether the best disk of the map reaches the published distance per cycle, in words
+  if ("fig-map/reaches_published" in V) put("d/map_reaches", V["fig-map/reaches_published"] == 1 ? "reaches" : "does not reach")
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
   # the pseudo-hysteresis band holds no sweep point when the sweep snaps at its first point above alpha_c,f
   if ("fig-8/pseudo_band_unstable_fraction" in V) put("d/fig8_pseudo_band", "a fraction $" fmt(V["fig-8/pseudo_band_unstable_fraction"]) "$ of the flat points is unstable (pseudo-hysteresis)")

@@ -36,7 +36,7 @@ ptf(i) = word('7 5 9 11 13 7 5 9', (i - 1) % 8 + 1) + 0
 pto(i) = ptf(i) - 1
 nB = resval(res, 'map_n_B')
 do for [ti = 1:2] {
-  cmd = term_cmd(ti, 17, 16); eval cmd
+  cmd = term_cmd(ti, 17, 13); eval cmd
   fscale = font_scale(ti, 17); psc = point_scale(ti, 17)
   set multiplot layout 2,2 title sprintf("The designer's map: fig 10's disk over attraction depth and thickness (%s quality, n_B = %s)", quality, nB) font ''.fnt(10)
   set grid lc rgb '#dddddd'
