@@ -652,12 +652,16 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 # edges is checked against (docs/map.md).
 # fig-map is part of make all. Its cost at paper quality (the issue's budget: 8 min of make -j2 all's
 # wall time on two cores) sets the map's mesh and grid there: MAP_N_B (empty: QUALITY's mesh) and
-# MAP_GRID (full: the whole grid; budget: the thicknesses MAP_H_BUDGET only). The defaults are the
-# full grid on QUALITY's mesh at draft, the full grid at n_B = 40 at paper (docs/map.md gives the
-# measured costs and the mesh error); make QUALITY=paper fig-map MAP_N_B= runs the paper mesh.
+# MAP_GRID (full: the whole grid; budget: the thicknesses MAP_H_BUDGET only, without the thinnest
+# disk, whose first instability is not axisymmetric at the paper mesh) and MAP_FIG8 (yes: make curves
+# also continues fig 8's disk at fig-8-cont's mesh against fig-8-eps; n_B = 120 at paper). The
+# defaults: at draft QUALITY's mesh, the full grid and fig 8's curve; at paper n_B = 40, the budget
+# grid and no fig 8 curve (docs/map.md gives the measured costs and the mesh error);
+# make QUALITY=paper fig-map MAP_N_B= MAP_GRID=full MAP_FIG8=yes runs the whole map on the paper mesh.
 # A change of MAP_N_B or MAP_GRID reruns the map (the stamp $(MAP_DIR)/mesh.stamp).
 MAP_N_B ?= $(if $(filter paper,$(QUALITY)),40)
-MAP_GRID ?= full
+MAP_GRID ?= $(if $(filter paper,$(QUALITY)),budget,full)
+MAP_FIG8 ?= $(if $(filter paper,$(QUALITY)),no,yes)
 ifeq ($(filter $(MAP_GRID),full budget),)
 $(error MAP_GRID must be full or budget, not '$(MAP_GRID)')
 endif
@@ -713,8 +717,9 @@ $(MAP_DIR)/curve-fig8.h5: $(DATA)/fig-8-cont.h5 figures/fig-10/scene.cfg bin/sna
 	  --set curve.parameter=epsilon --set curve.start=1e-6 --set curve.end=1e-7 --set curve.steps=90
 CURVE_RUNS := $(MAP_DIR)/curve-epsilon.h5 $(MAP_DIR)/curve-epsilon-up.h5 $(MAP_DIR)/curve-gamma.h5
 CURVE_TABLES := $(MAP_DIR)/curve-epsilon.txt $(MAP_DIR)/curve-epsilon-up.txt $(MAP_DIR)/curve-gamma.txt
-$(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
-	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv $(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv
+CURVE_FIG8_IN := $(if $(filter yes,$(MAP_FIG8)),$(MAP_DIR)/curve-fig8.h5 $(DATA)/fig-8-cont-eps-table.tsv)
+$(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv &: figures/fig-map/curve.sh $(CURVE_RUNS) $(MAP_DIR)/map.tsv $(CURVE_FIG8_IN)
+	bash figures/fig-map/curve.sh $(CURVE_RUNS) $(CURVE_TABLES) $(MAP_DIR)/curve-results.tsv $(MAP_DIR)/map.tsv $(CURVE_FIG8_IN)
 curves: $(MAP_DIR)/curve-results.tsv
 # fig-map's results: the designer's keys (figures/fig-map/results.sh, docs/map.md), with fig-thermal's
 # net of fig 10's disk under noise and rate together against the rate alone (the map's proxy)
