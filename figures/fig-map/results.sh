@@ -21,6 +21,7 @@ pub=${2:?}; thermal=${3:?}; out=${4:?}; eps_list=${5:?}; h_list=${6:?}; peps=${7
 map=$dir/map.tsv; mres=$dir/map-results.tsv; cres=$dir/curve-results.tsv
 for f in "$pub" "$thermal" "$map" "$mres" "$cres"; do [ -r "$f" ] || { echo "results.sh: no $f" >&2; exit 1; }; done
 rm -f "$out.tmp"
+trap 'rm -f "$out.tmp"' EXIT
 # the best cell's tokens (map.tsv's rows run over H, then EPS, as listed) and its patch radius
 tok=$(awk -F'\t' -v el="$eps_list" -v hl="$h_list" '
   BEGIN { ne = split(el, E, " "); nh = split(hl, H, " ") }
