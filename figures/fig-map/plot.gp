@@ -49,21 +49,21 @@ do for [ti = 1:2] {
   set format y '%g'
   set yrange [0:*]
   plot for [i = 1:nh] sel(i) u ($1 / 1e-7):($7 / 1e-3) w lp lw 1.4 pt ptf(i) ps 0.9 * psc lc rgb col(i) t hlabel(word(hs, i) + 0)
-  set title "(b) |net per cycle|, snap picked by the rate\n(the period of Y = 10 kPa; colours as in (a))" font ''.fnt(9)
+  set title "(b) |net per cycle|, the rate picks the snap\n(10 kPa; filled: to +z, open: to −z)" font ''.fnt(9)
   set ylabel '|Δz_{CoM}| / R per cycle' font ''.fnt(8)
   set logscale y
   set format y '10^{%T}'
-  set yrange [*:1]
-  set key top left font ''.fnt(7.5)
+  set yrange [*:1e1]
+  set key top left horizontal maxcols 2 font ''.fnt(7.5) samplen 1.5 width -2
   plot for [i = 1:nh] sel(i) u ($1 / 1e-7):(abs($8)) w l lw 1.4 lc rgb col(i) notitle, \
        for [i = 1:nh] sel(i) u ($1 / 1e-7):($8 > 0 ? $8 : NaN) w p pt ptf(i) ps 0.9 * psc lc rgb col(i) notitle, \
        for [i = 1:nh] sel(i) u ($1 / 1e-7):($8 < 0 ? -$8 : NaN) w p pt pto(i) ps 0.9 * psc lw 1.2 lc rgb col(i) notitle, \
-       flagged u ($1 / 1e-7):(abs($8)) w p pt 6 ps 2.0 * psc lw 1.2 lc rgb c_grey t 'flagged cell (map.tsv)', \
-       pubnet w l lw 1.2 dt 3 lc rgb c_black t sprintf('published %.0e R', pubnet), \
-       '+' u (best_e / 1e-7):(best_n) every ::0::0 w p pt 3 ps 2.2 * psc lw 1.5 lc rgb c_black t 'best disk (no flag)', \
-       '+' u (eps10 / 1e-7):(paper_n) every ::0::0 w p pt 4 ps 1.8 * psc lw 1.5 lc rgb c_black t 'fig 10 disk', \
-       NaN w p pt 7 ps 0.9 * psc lc rgb c_grey t 'filled: towards +z', NaN w p pt 6 ps 0.9 * psc lc rgb c_grey t 'open: towards −z'
+       flagged u ($1 / 1e-7):(abs($8)) w p pt 6 ps 2.0 * psc lw 1.2 lc rgb c_grey t 'flagged', \
+       pubnet w l lw 1.2 dt 3 lc rgb c_black t 'published', \
+       '+' u (best_e / 1e-7):(best_n) every ::0::0 w p pt 3 ps 2.2 * psc lw 1.5 lc rgb c_black t 'best disk', \
+       '+' u (eps10 / 1e-7):(paper_n) every ::0::0 w p pt 4 ps 1.8 * psc lw 1.5 lc rgb c_black t 'fig 10 disk'
   unset logscale y
+  set key vertical maxcols auto samplen 2 width 0
   set title "(c) the band's ends continued in ε (h/R = 0.1)" font ''.fnt(9)
   set ylabel 'α − 1 / 10^{-3}' font ''.fnt(8)
   set format y '%g'
