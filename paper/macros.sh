@@ -458,6 +458,8 @@ END {
   }
   # fig-map: whether the best disk of the map reaches the published distance per cycle, in words
   if ("fig-map/reaches_published" in V) put("d/map_reaches", V["fig-map/reaches_published"] == 1 ? "reaches" : "does not reach")
+  if ("fig-map/cusp_gamma_FvK" in V) put("d/map_gamma_words", isnum(V["fig-map/cusp_gamma_FvK"]) ? "the band closes at $\\gamma_\\mathrm{FvK}=" fmt(V["fig-map/cusp_gamma_FvK"]) "$" : "the bifurcation stays subcritical on the whole curve, so the band does not close there")
+  if ("fig-map/alpha_c_f_max_stroke_fraction" in V) put("d/map_late_words", V["fig-map/alpha_c_f_max_stroke_fraction"] < 0.75 ? "neither brings the snap into the last quarter of the stroke here" : "the latest instability comes in the last quarter of the stroke")
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
   # the pseudo-hysteresis band holds no sweep point when the sweep snaps at its first point above alpha_c,f
   if ("fig-8/pseudo_band_unstable_fraction" in V) put("d/fig8_pseudo_band", "a fraction $" fmt(V["fig-8/pseudo_band_unstable_fraction"]) "$ of the flat points is unstable (pseudo-hysteresis)")
