@@ -457,7 +457,8 @@ END {
     setd("d/rate_quasistatic", abs_(V["fig-rate/net_per_cycle_paper_period_Y10kPa"] / V["fig-rate/net_per_cycle_slow_lowbias"] - 1) < 0.1)
   }
   # fig-map: whether the best disk of the map reaches the published distance per cycle, in words
-  if ("fig-map/reaches_published" in V) put("d/map_reaches", V["fig-map/reaches_published"] == 1 ? "reaches" : "does not reach")
+  if ("fig-map/reaches_published" in V) put("d/map_reaches", V["fig-map/reaches_published"] == 1 ? "reaches it by its own physics" : \
+    (V["fig-map/reaches_published_within_band"] == 1 ? "does not reach it by its own physics, though it would within the band of the proxy" : "does not reach it by its own physics, even with the band of the proxy added"))
   if ("fig-map/cusp_gamma_FvK" in V) put("d/map_gamma_words", isnum(V["fig-map/cusp_gamma_FvK"]) ? "the band closes at $\\gamma_\\mathrm{FvK}=" fmt(V["fig-map/cusp_gamma_FvK"]) "$" : "the bifurcation stays subcritical on the whole curve, so the band does not close there")
   if ("fig-map/alpha_c_f_max_stroke_fraction" in V) put("d/map_late_words", V["fig-map/alpha_c_f_max_stroke_fraction"] < 0.75 ? "neither brings the snap into the last quarter of the stroke here" : "the latest instability comes in the last quarter of the stroke")
   if ("fig-8/alpha_c_f" in V) setd("d/fig8_genuine", V["fig-8/alpha_c3_f"] < V["fig-8/alpha_c_f"] && V["fig-8/genuine_band_stable_fraction"] > 0.5)
