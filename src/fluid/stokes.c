@@ -394,6 +394,8 @@ void sd_stokes_flow(const sd_stokes *s, int n, const double *x, const double *f,
 
 extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 extern void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b, const int *ldb, int *info);
+extern void spotrf_(const char *uplo, const int *n, float *a, const int *lda, int *info);
+extern void spotrs_(const char *uplo, const int *n, const int *nrhs, const float *a, const int *lda, float *b, const int *ldb, int *info);
 
 void sd_inv3(const double *A, double *Ai)
 {
@@ -433,6 +435,10 @@ void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations)
 }
 
 static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded);
+static int rt_factor_single(const sd_stokes *s, int n, const double *x);
+static _Thread_local int rt_fac_single; /* the factor of rt_fac_n: rt_M (0) or the single precision rt_Mf (1) */
+static _Thread_local float *rt_Mf;
+static _Thread_local size_t rt_fcap;
 
 /* the iterative state's buffers for N unknowns (kept while N stays); returns 0, or 1 (out of memory) */
 static int rt_alloc(int N)
@@ -450,7 +456,7 @@ static int rt_alloc(int N)
 void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2])
 {
     const int N = 3 * n, have = rt_fac_n == N && rt_w_n == N;
-    flags[0] = have;
+    flags[0] = have ? 1 + rt_fac_single : 0;
     flags[1] = have && rt_fac_stale;
     if (have) {
         memcpy(xf, rt_xf, sizeof(double) * (size_t)N);
@@ -468,8 +474,14 @@ int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *
         rt_M = malloc(sizeof(double) * rt_cap);
         if (!rt_M) rt_cap = 0;
     }
-    if (!rt_M || rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
-    const int info = rt_factor(s, n, xf, s->nthreads > 1);
+    if (flags[0] == 2 && (size_t)N * N > rt_fcap) {
+        free(rt_Mf);
+        rt_fcap = (size_t)N * N;
+        rt_Mf = malloc(sizeof(float) * rt_fcap);
+        if (!rt_Mf) rt_fcap = 0;
+    }
+    if (!rt_M || (flags[0] == 2 && !rt_Mf) || rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
+    const int info = flags[0] == 2 ? rt_factor_single(s, n, xf) : rt_factor(s, n, xf, s->nthreads > 1);
     if (info) { snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info); return 1; }
     rt_fac_stale = flags[1];
     memcpy(rt_w, w, sizeof(double) * 3 * (size_t)N);
@@ -490,6 +502,25 @@ static int rt_factor(const sd_stokes *s, int n, const double *x, int threaded)
     rt_factors++;
     rt_fac_n = info == 0 ? N : 0;
     rt_fac_stale = 0;
+    rt_fac_single = 0;
+    return info;
+}
+
+/* rt_Mf = M(x) factored in single precision (spotrf; rt_M, N x N, holds M(x) in double on the way);
+ * returns LAPACK's info (0: positive definite) */
+static int rt_factor_single(const sd_stokes *s, int n, const double *x)
+{
+    const int N = 3 * n;
+    int info;
+    memcpy(rt_xf, x, sizeof(double) * (size_t)N);
+    sd_stokes_matrix(s, n, x, rt_M);
+    for (size_t j = 0; j < (size_t)N; j++)
+        for (size_t i = j; i < (size_t)N; i++) rt_Mf[j * N + i] = (float)rt_M[j * N + i];
+    spotrf_("L", &N, rt_Mf, &N, &info);
+    rt_factors++;
+    rt_fac_n = info == 0 ? N : 0;
+    rt_fac_stale = 0;
+    rt_fac_single = 1;
     return info;
 }
 
@@ -611,6 +642,156 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
     if (info != 0) {
         snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
         return 1;
+    }
+    sd_inv3(S, Si);
+    for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
+    return 0;
+}
+
+/* ---- sd_stokes_rigid_translation_warm below SD_DENSE_LARGE_N unknowns ----
+ * The preconditioner is the Cholesky factor of M at an earlier shape in single precision (rt_Mf):
+ * an iteration's cost is its triangular solves, which stream the factor from memory, and single
+ * precision halves that; the matrix-free products (sd_stokes_apply), the residuals and the solutions
+ * are double, so the result's accuracy is the iteration's tolerance, not the factor's. The
+ * iteration is flexible conjugate gradients (the Polak-Ribiere beta, r_k+1 . (z_k+1 - z_k)), which
+ * keeps its convergence under a preconditioner applied with rounding. */
+static _Thread_local float *rt_fz;       /* 3N: the preconditioner's right-hand sides */
+static _Thread_local double *rt_wk;      /* 15N: residuals, preconditioned residuals, directions, products, last residuals */
+static _Thread_local int rt_wk_n;
+
+/* z = rt_Mf^-1 r for the three columns of R and Z (3 x N) */
+static void rt_precond_single(int N, const double *R, double *Z)
+{
+    const int three = 3;
+    int info;
+    for (size_t k = 0; k < 3 * (size_t)N; k++) rt_fz[k] = (float)R[k];
+    spotrs_("L", &N, &three, rt_Mf, &N, rt_fz, &N, &info);
+    for (size_t k = 0; k < 3 * (size_t)N; k++) Z[k] = rt_fz[k];
+}
+
+/* W (3 x N) = M^-1 e_c by flexible CG from W, preconditioned by rt_Mf: returns 0 (converged to
+ * RT_TOL, as rt_iterative), 1 (not within RT_MAXIT, or a breakdown), -1 (out of memory) */
+static int rt_flexible(const sd_stokes *s, int n, const double *x, double *W)
+{
+    const int N = 3 * n;
+    if (!rt_ws || rt_ws_n != n || rt_ws_nth != s->nthreads) {
+        sd_stokes_ws_free(rt_ws);
+        rt_ws = sd_stokes_ws_create(n, s->nthreads);
+        rt_ws_n = n; rt_ws_nth = s->nthreads;
+        if (!rt_ws) { rt_ws_n = 0; return -1; }
+    }
+    const size_t N3 = 3 * (size_t)N;
+    double *R = rt_wk, *Z = R + N3, *P = Z + N3, *Q = P + N3, *Zp = Q + N3;
+    double rz[3], bn = sqrt((double)n);
+    for (int c = 0; c < 3; c++) {
+        double *w = W + (size_t)c * N, *r = R + (size_t)c * N;
+        sd_stokes_apply(s, rt_ws, n, x, w, r);
+        for (int k = 0; k < N; k++) r[k] = (k % 3 == c) - r[k];
+    }
+    for (int it = 0;; it++) {
+        double worst = 0;
+        for (int c = 0; c < 3; c++) {
+            double rr = 0;
+            const double *r = R + (size_t)c * N;
+            for (int k = 0; k < N; k++) rr += r[k] * r[k];
+            worst = fmax(worst, sqrt(rr) / bn);
+        }
+        if (!isfinite(worst)) return 1;
+        if (worst < RT_TOL) {
+            rt_iters += it;
+            if (it > RT_RENEW) rt_fac_stale = 1;
+            return 0;
+        }
+        if (it == RT_MAXIT) { rt_iters += it; return 1; }
+        rt_precond_single(N, R, Z);
+        for (int c = 0; c < 3; c++) {
+            double *p = P + (size_t)c * N, *zp = Zp + (size_t)c * N;
+            const double *z = Z + (size_t)c * N, *r = R + (size_t)c * N;
+            double r2 = 0, rzp = 0;
+            for (int k = 0; k < N; k++) { r2 += r[k] * z[k]; rzp += r[k] * zp[k]; }
+            if (it == 0) memcpy(p, z, sizeof(double) * (size_t)N);
+            else {
+                const double beta = (r2 - rzp) / rz[c];
+                for (int k = 0; k < N; k++) p[k] = z[k] + beta * p[k];
+            }
+            memcpy(zp, z, sizeof(double) * (size_t)N);
+            rz[c] = r2;
+        }
+        for (int c = 0; c < 3; c++) {
+            double *p = P + (size_t)c * N, *q = Q + (size_t)c * N, *w = W + (size_t)c * N, *r = R + (size_t)c * N;
+            sd_stokes_apply(s, rt_ws, n, x, p, q);
+            double pq = 0;
+            for (int k = 0; k < N; k++) pq += p[k] * q[k];
+            if (!(pq > 0) || !(rz[c] > 0)) return 1;
+            const double a = rz[c] / pq;
+            for (int k = 0; k < N; k++) { w[k] += a * p[k]; r[k] -= a * q[k]; }
+        }
+    }
+}
+
+int sd_stokes_rigid_translation_warm(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen)
+{
+    const int N = 3 * n, three = 3;
+    if (N >= SD_DENSE_LARGE_N) return sd_stokes_rigid_translation(s, n, x, dx, dZ, err, errlen);
+    if ((size_t)N * N > rt_cap) {
+        free(rt_M);
+        rt_cap = (size_t)N * N;
+        rt_M = malloc(sizeof(double) * rt_cap);
+        if (!rt_M) rt_cap = 0;
+        rt_fac_n = 0;
+    }
+    if ((size_t)N * N > rt_fcap) {
+        free(rt_Mf);
+        rt_fcap = (size_t)N * N;
+        rt_Mf = malloc(sizeof(float) * rt_fcap);
+        if (!rt_Mf) rt_fcap = 0;
+        rt_fac_n = 0;
+    }
+    if (rt_wk_n != N) {
+        free(rt_wk); free(rt_fz);
+        rt_wk = calloc(15 * (size_t)N, sizeof(double));
+        rt_fz = malloc(sizeof(float) * 3 * (size_t)N);
+        rt_wk_n = rt_wk && rt_fz ? N : 0;
+    }
+    if (!rt_M || !rt_Mf || !rt_wk_n || rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
+    /* (rt_w holds the last solutions for N unknowns while a factor for N is kept) */
+    const int warm = rt_fac_n == N;
+    int info = 0, r = warm && rt_fac_single && !rt_fac_stale ? rt_flexible(s, n, x, rt_w) : 1;
+    if (r < 0) { snprintf(err, errlen, "out of memory"); return 1; }
+    if (r) {
+        /* a new single precision factor at x, the iteration from the last solutions (or from the
+         * factor's own solutions) */
+        info = rt_factor_single(s, n, x);
+        if (info == 0) {
+            if (!warm) {
+                memset(rt_wk, 0, sizeof(double) * 3 * (size_t)N);
+                for (int k = 0; k < N; k++) rt_wk[(size_t)(k % 3) * N + k] = 1.0;
+                rt_precond_single(N, rt_wk, rt_w);
+            }
+            r = rt_flexible(s, n, x, rt_w);
+            if (r < 0) { snprintf(err, errlen, "out of memory"); return 1; }
+        }
+        if (info || r) {
+            /* (the iteration failed with a fresh factor: the direct solve in double precision) */
+            info = rt_factor(s, n, x, 0);
+            if (info == 0) {
+                memset(rt_w, 0, sizeof(double) * 3 * (size_t)N);
+                for (int k = 0; k < N; k++) rt_w[(size_t)(k % 3) * N + k] = 1.0;
+                dpotrs_("L", &N, &three, rt_M, &N, rt_w, &N, &info);
+            }
+        }
+    }
+    rt_solves++;
+    if (info != 0) {
+        rt_fac_n = 0;
+        snprintf(err, errlen, "mobility matrix not positive definite (LAPACK info %d)", info);
+        return 1;
+    }
+    /* dZ = -S^-1 b with S_cd = e_c . w_d and b_c = w_c . dx (M symmetric) */
+    double S[9] = {0}, b[3] = {0}, Si[9];
+    for (int c = 0; c < 3; c++) {
+        const double *w = rt_w + (size_t)c * N;
+        for (int k = 0; k < N; k++) { b[c] += w[k] * dx[k]; S[3 * (k % 3) + c] += w[k]; }
     }
     sd_inv3(S, Si);
     for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);

@@ -64,12 +64,25 @@ void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double
  * on the reference point of the relative coordinates. Returns 0, or non-zero (message in err) if
  * M is not positive definite. */
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
+/* The same rigid translation with the iteration at every size: below 2048 unknowns M is assembled
+ * (O(n^2)) and the three solutions M^-1 1 found by conjugate gradients with products by the
+ * assembled matrix (dgemm), to the residual of 1e-13, preconditioned by the Cholesky factor of an
+ * earlier call of the same thread and started from its solutions, the factor renewed when the
+ * iteration needs more than 8 iterations or does not converge in 16 (the first call, and a call
+ * after sd_stokes_rigid_translation's direct solve, factor at once). Along a sequence of nearby
+ * shapes (a branch's chords) most calls need no factorisation. The result agrees with
+ * sd_stokes_rigid_translation's to that residual times the condition of M (test_stokes.c:
+ * test_rigid_translation_warm), and depends on the calls before it at that level. From 2048
+ * unknowns on it is sd_stokes_rigid_translation. Shares that function's per-thread state (stats,
+ * sd_stokes_rt_get/set). */
+int sd_stokes_rigid_translation_warm(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
 /* The calling thread's iterative rigid translations so far: solves, CG iterations, factorisations. */
 void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations);
 /* The calling thread's iterative state for n beads, for a checkpoint: flags[0] whether it holds a
  * preconditioner for 3n unknowns (then xf, 3n, the shape it was factored at and w, 9n, the last
  * solutions are copied out), flags[1] whether it is to be renewed. sd_stokes_rt_set makes that state
- * again (the factor computed at xf), so that a resumed run solves as the uninterrupted one did.
+ * again (the factor computed at xf, on the run's threads from 2048 unknowns on, on one below), so that
+ * a resumed run solves as the uninterrupted one did.
  * Returns 0, or non-zero (message in err). */
 void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2]);
 int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *w, const int flags[2], char *err, size_t errlen);

@@ -38,11 +38,13 @@ struct sd_swimmer {
     double *map_M, *map_K, *map_MFB, *map_AU; /* sd_swimmer_mobility_map's work, allocated at its first call */
     long products;
     double bdf_hold;    /* the BDF step grows only by at least this factor (sd_swimmer_set_bdf_hold) */
+    int rt_warm;        /* shape steps by sd_stokes_rigid_translation_warm (sd_swimmer_set_rigid_warm) */
     sd_progress *pr;    /* not owned: where long snaps say how far they are (NULL: silent) */
 };
 
 void sd_swimmer_set_progress(sd_swimmer *sw, sd_progress *pr) { sw->pr = pr; }
 void sd_swimmer_set_bdf_hold(sd_swimmer *sw, double hold) { sw->bdf_hold = hold; }
+void sd_swimmer_set_rigid_warm(sd_swimmer *sw, int warm) { sw->rt_warm = warm; }
 
 sd_model *sd_swimmer_model(sd_swimmer *sw) { return sw->md; }
 
@@ -211,7 +213,7 @@ sd_status sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, 
             dx[k] = (xr_new[k] - x0[k]) / nsub;
         }
         double dZ[3];
-        rc = sd_stokes_rigid_translation(&sw->st, nv, xm, dx, dZ, err, errlen) ? SD_ERROR : SD_OK;
+        rc = (sw->rt_warm ? sd_stokes_rigid_translation_warm : sd_stokes_rigid_translation)(&sw->st, nv, xm, dx, dZ, err, errlen) ? SD_ERROR : SD_OK;
         for (int c = 0; !rc && c < 3; c++) sw->Z[c] += dZ[c];
     }
     if (!rc) memcpy(sw->xr, xr_new, sizeof(double) * N);

@@ -71,6 +71,10 @@ sd_status sd_swimmer_relax_observed(sd_swimmer *sw, sd_integrator integ, double 
  * O(|dx|^3) per sub-step). Returns SD_OK, or SD_ERROR if M is not positive definite. The CoM moves
  * by the mean of dx plus dZ. */
 sd_status sd_swimmer_shape_step(sd_swimmer *sw, const double *xr_new, int nsub, char *err, size_t errlen);
+/* Whether shape steps solve for the rigid translation by sd_stokes_rigid_translation_warm (1:
+ * conjugate gradients preconditioned by an earlier factor at every size, stokes.h) or by
+ * sd_stokes_rigid_translation (0, the default: a direct solve below 2048 unknowns). */
+void sd_swimmer_set_rigid_warm(sd_swimmer *sw, int warm);
 /* The co-moving positions (3 nv, frame beads at their reference positions); writable. */
 double *sd_swimmer_shape(sd_swimmer *sw);
 

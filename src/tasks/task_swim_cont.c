@@ -83,7 +83,7 @@ enum { CK_NB = 4 };
 typedef struct {
     double *xr, *hx[CK_NB], Z[3], alpha, ha[CK_NB], w;
     double *rt_xf, *rt_w;
-    long products;
+    long products, rt_n[3];
     int hok[CK_NB], kl, rec_full, rt_flags[2];
 } cont_ck;
 
@@ -116,6 +116,7 @@ typedef struct {
     sd_kl *kl;               /* the band, made at the first release over the saddle */
     double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
     double wall_snap; /* wall time spent in the snaps [s] */
+    long rt0[3];      /* the rigid translation's solves, CG iterations and factorisations before the run (sd_stokes_rt_stats) */
     /* where the cycle is; the branch points P (the current one) and Q (work), 4 n3 in xd; xprev (n3) */
     cont_pos at;
     sd_bpoint P, Q;
@@ -211,7 +212,7 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     pt[n++] = (sd_ckpt_part){c->x, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->xr, sizeof(double) * n3};
     pt[n++] = CKP(k->Z); pt[n++] = CKP(k->alpha); pt[n++] = CKP(k->products); pt[n++] = CKP(k->hok); pt[n++] = CKP(k->ha); pt[n++] = CKP(k->w);
-    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags);
+    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags); pt[n++] = CKP(k->rt_n);
     pt[n++] = (sd_ckpt_part){k->rt_xf, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->rt_w, sizeof(double) * 3 * n3};
     for (int q = 0; q < CK_NB; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
@@ -247,6 +248,9 @@ static void ckpt_point(cont_t *c)
     k->w = sd_branch_weight(c->bd);
     k->rec_full = c->rec ? c->rec->full : 0;
     sd_stokes_rt_get(c->m->nv, k->rt_xf, k->rt_w, k->rt_flags);
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
+    for (int q = 0; q < 3; q++) k->rt_n[q] = rt[q] - c->rt0[q];
     ck_head hd = {c->n, c->ns, c->rec ? c->rec->n : 0};
     sd_ckpt_part pt[CK_MAXPARTS];
     const int np = ck_parts(c, &hd, pt);
@@ -304,6 +308,9 @@ static int ckpt_resume(cont_t *c)
     }
     sd_swimmer_set_state(c->sw, k->xr, k->Z);
     sd_swimmer_set_products(c->sw, k->products);
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
+    for (int q = 0; q < 3; q++) c->rt0[q] = rt[q] - k->rt_n[q];
     sd_branch_set_weight(c->bd, k->w);
     sd_model_set_alpha(c->md, k->alpha);
     c->resume = 1;
@@ -763,6 +770,8 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
     double dzmax = 0, tau = 0, zmax1 = -INFINITY;
     for (int r = 0; r < row0; r++) { dzmax = fmax(dzmax, c->col[C_DZ][r]); zmax1 = fmax(zmax1, c->col[C_ZCOM][r]); }
     for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
     struct { const char *n; double v; const char *u, *d; } R[] = {
         {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
         {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
@@ -800,6 +809,9 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
         {"snaps_integrated", (double)c->snaps, "1", "snaps integrated"},
         {"secondary_snaps", (double)c->secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
         {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
+        {"rigid_solves", (double)(rt[0] - c->rt0[0]), "1", "rigid translations of shape steps (chords, seeds, a snap's last stretch)"},
+        {"rigid_cg_iterations", (double)(rt[1] - c->rt0[1]), "1", "conjugate gradient iterations of those rigid translations"},
+        {"rigid_factorisations", (double)(rt[2] - c->rt0[2]), "1", "Cholesky factorisations of the mobility of those rigid translations (their preconditioner or direct solve)"},
     };
     for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
         if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
@@ -862,6 +874,10 @@ sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size
     c.bf = c.flat->fb.held;
     c.bd = c.flat->fb.full;
     sd_swimmer_set_progress(c.sw, c.pr);
+    /* the chords' rigid translations by conjugate gradients preconditioned by an earlier chord's factor
+     * (stokes.h: sd_stokes_rigid_translation_warm): consecutive chords are nearby shapes */
+    sd_swimmer_set_rigid_warm(c.sw, 1);
+    sd_stokes_rt_stats(&c.rt0[0], &c.rt0[1], &c.rt0[2]);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};

@@ -492,6 +492,102 @@ START_TEST(test_rigid_translation_iterative)
 }
 END_TEST
 
+/* dZ of the rigid translation by the direct solve of the assembled matrix, written out (M: N x N, R: 4N work) */
+static void rigid_direct(const sd_stokes *s, int n, const double *x, const double *dx, double *M, double *R, double *dZ)
+{
+    const int N = 3 * n, four = 4;
+    double S[9] = {0}, b[3] = {0}, Si[9];
+    int info;
+    sd_stokes_matrix(s, n, x, M);
+    memset(R, 0, sizeof(double) * 4 * (size_t)N);
+    for (int q = 0; q < N; q++) { R[q] = dx[q]; R[(size_t)(1 + q % 3) * N + q] = 1.0; }
+    dpotrf_("L", &N, M, &N, &info);
+    ck_assert_int_eq(info, 0);
+    dpotrs_("L", &N, &four, M, &N, R, &N, &info);
+    for (int q = 0; q < N; q++) {
+        b[q % 3] += R[q];
+        for (int d = 0; d < 3; d++) S[3 * (q % 3) + d] += R[(size_t)(1 + d) * N + q];
+    }
+    sd_inv3(S, Si);
+    for (int c = 0; c < 3; c++) dZ[c] = -(Si[3 * c] * b[0] + Si[3 * c + 1] * b[1] + Si[3 * c + 2] * b[2]);
+}
+
+/* sd_stokes_rigid_translation_warm below 2048 unknowns (n_B = 60, 1173: conjugate gradients with
+ * a single precision factor of an earlier shape as the preconditioner) along the chords of a
+ * growing, swelling dome, then a jump to the mirrored dome: dZ against the direct solve at each
+ * shape to 1e-10 of |dZ|, a uniform part of dx returned as minus itself, most calls without a
+ * factorisation. Then the resume: the state after chord KC - 1 saved (sd_stokes_rt_get), a direct
+ * solve of sd_stokes_rigid_translation (which leaves no factor), the state set again
+ * (sd_stokes_rt_set): the chords from KC on give the uninterrupted sequence's dZ bit for bit. */
+START_TEST(test_rigid_translation_warm)
+{
+    char err[256];
+    sd_mesh *m = NULL;
+    ck_assert_int_eq(sd_mesh_disk(&m, 60, 0.5, err, sizeof err), 0);
+    const int n = m->nv, N = 3 * n;
+    ck_assert_int_lt(N, SD_DENSE_LARGE_N);
+    sd_stokes s = {0.1 * m->l0, 1.0, SD_MOB_RPY, 1};
+    double *x = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N), *xf = malloc(sizeof(double) * N), *w = malloc(sizeof(double) * 3 * N),
+           *M = malloc(sizeof(double) * (size_t)N * N), *R = malloc(sizeof(double) * 4 * (size_t)N);
+    long s0, i0, f0, s1, i1, f1;
+    enum { K = 14, KC = 6 };
+    double worst = 0, worst_shift = 0, dZk[K][2][3];
+    int flags[2] = {0, 0};
+    const double u[3] = {1e-3, -2e-3, 3e-3};
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 0) sd_stokes_rt_stats(&s0, &i0, &f0);
+        for (int k = pass ? KC : 0; k < K; k++) {
+            /* chord k: dome height 0.004 k R (mirrored at the last), swelling 1 + 5e-4 k */
+            const double h = (k == K - 1 ? -1.0 : 1.0) * 0.004 * k, sc = 1.0 + 5e-4 * k;
+            for (int i = 0; i < n; i++) {
+                const double X = m->x0[3 * i], Y = m->x0[3 * i + 1], r2 = X * X + Y * Y;
+                x[3 * i] = sc * X; x[3 * i + 1] = sc * Y; x[3 * i + 2] = h * (1.0 - r2);
+                dx[3 * i] = 5e-4 * X; dx[3 * i + 1] = 5e-4 * Y; dx[3 * i + 2] = 0.004 * (1.0 - r2) + 1e-4 * X;
+            }
+            if (pass == 1 && k == KC) {
+                double dZd[3];
+                ck_assert_int_eq(sd_stokes_rigid_translation(&s, n, x, dx, dZd, err, sizeof err), 0);
+                ck_assert_int_eq(sd_stokes_rt_set(&s, n, xf, w, flags, err, sizeof err), 0);
+            }
+            double dZ[3], dZs[3], ref[3];
+            ck_assert_int_eq(sd_stokes_rigid_translation_warm(&s, n, x, dx, dZ, err, sizeof err), 0);
+            for (int q = 0; q < N; q++) dx[q] += u[q % 3]; /* a uniform u added to dx: dZ - u */
+            ck_assert_int_eq(sd_stokes_rigid_translation_warm(&s, n, x, dx, dZs, err, sizeof err), 0);
+            if (pass == 1) {
+                for (int c = 0; c < 3; c++) {
+                    ck_assert_msg(dZ[c] == dZk[k][0][c], "resumed chord %d: dZ[%d] = %.17g, uninterrupted %.17g", k, c, dZ[c], dZk[k][0][c]);
+                    ck_assert_msg(dZs[c] == dZk[k][1][c], "resumed chord %d (shifted): dZ[%d] = %.17g, uninterrupted %.17g", k, c, dZs[c], dZk[k][1][c]);
+                }
+                continue;
+            }
+            memcpy(dZk[k][0], dZ, sizeof dZ);
+            memcpy(dZk[k][1], dZs, sizeof dZs);
+            if (k == KC - 1) {
+                sd_stokes_rt_get(n, xf, w, flags);
+                ck_assert_int_eq(flags[0], 2); /* (a single precision factor) */
+            }
+            for (int q = 0; q < N; q++) dx[q] -= u[q % 3];
+            rigid_direct(&s, n, x, dx, M, R, ref);
+            const double nr = sqrt(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]);
+            for (int c = 0; c < 3; c++) {
+                worst = fmax(worst, fabs(dZ[c] - ref[c]) / nr);
+                worst_shift = fmax(worst_shift, fabs(dZs[c] - (dZ[c] - u[c])) / nr);
+            }
+        }
+        if (pass == 0) sd_stokes_rt_stats(&s1, &i1, &f1);
+    }
+    printf("MEASURED: warm rigid translation, n_B = 60 (%d unknowns), %d shapes: largest difference from the direct solve %.2e of |dZ|, "
+           "uniform shift returned to %.2e; %ld solves, %.1f CG iterations per solve, %ld factorisations\n",
+           N, K, worst, worst_shift, s1 - s0, (double)(i1 - i0) / (double)(s1 - s0), f1 - f0);
+    ck_assert_double_le(worst, 1e-10);
+    ck_assert_double_le(worst_shift, 1e-10);
+    ck_assert_int_eq(s1 - s0, 2 * K);
+    ck_assert_int_lt(f1 - f0, (s1 - s0) / 4);
+    free(x); free(dx); free(xf); free(w); free(M); free(R);
+    sd_mesh_free(m);
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
     Suite *s = suite_create("stokes");
@@ -504,6 +600,7 @@ Suite *suite_stokes(void)
     tcase_add_test(tc, test_disk_drag);
     tcase_add_test(tc, test_swimmer_force_free);
     tcase_add_test(tc, test_rigid_translation_iterative);
+    tcase_add_test(tc, test_rigid_translation_warm);
     tcase_add_test(tc, test_scallop_and_kinematics);
     tcase_add_test(tc, test_permeability);
     tcase_add_test(tc, test_swim_pipeline);
