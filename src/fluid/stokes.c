@@ -655,6 +655,11 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
  * are double, so the result's accuracy is the iteration's tolerance, not the factor's. The
  * iteration is flexible conjugate gradients (the Polak-Ribiere beta, r_k+1 . (z_k+1 - z_k)), which
  * keeps its convergence under a preconditioner applied with rounding. */
+/* The factor is renewed after a solve that needed more than RT_WARM_RENEW iterations: a single
+ * precision factorisation costs about as much as six iterations, and along fig 10's dome branch
+ * (n_B = 60) a renewal after 4 gave the fewest of both (33 factorisations and 3.8 iterations per
+ * solve over 689 chords, against 3 and 6.4 after 8). */
+enum { RT_WARM_RENEW = 4 };
 static _Thread_local float *rt_fz;       /* 3N: the preconditioner's right-hand sides */
 static _Thread_local double *rt_wk;      /* 15N: residuals, preconditioned residuals, directions, products, last residuals */
 static _Thread_local int rt_wk_n;
@@ -699,7 +704,7 @@ static int rt_flexible(const sd_stokes *s, int n, const double *x, double *W)
         if (!isfinite(worst)) return 1;
         if (worst < RT_TOL) {
             rt_iters += it;
-            if (it > RT_RENEW) rt_fac_stale = 1;
+            if (it > RT_WARM_RENEW) rt_fac_stale = 1;
             return 0;
         }
         if (it == RT_MAXIT) { rt_iters += it; return 1; }

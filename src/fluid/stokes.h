@@ -67,9 +67,10 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
 /* The same rigid translation with the iteration at every size: below 2048 unknowns M is assembled
  * (O(n^2)) and the three solutions M^-1 1 found by conjugate gradients with products by the
  * assembled matrix (dgemm), to the residual of 1e-13, preconditioned by the Cholesky factor of an
- * earlier call of the same thread and started from its solutions, the factor renewed when the
- * iteration needs more than 8 iterations or does not converge in 16 (the first call, and a call
- * after sd_stokes_rigid_translation's direct solve, factor at once). Along a sequence of nearby
+ * earlier call of the same thread in single precision and started from its solutions, the factor
+ * renewed when the iteration needs more than 4 iterations or does not converge in 16 (the first call,
+ * and a call after sd_stokes_rigid_translation's direct solve, factor at once; where the iteration
+ * fails with a fresh factor, the direct solve in double precision). Along a sequence of nearby
  * shapes (a branch's chords) most calls need no factorisation. The result agrees with
  * sd_stokes_rigid_translation's to that residual times the condition of M (test_stokes.c:
  * test_rigid_translation_warm), and depends on the calls before it at that level. From 2048
