@@ -5,11 +5,11 @@
  * by Newton at each alpha step with the tangent predictor x + dalpha t, t = dx^* / dalpha (in-plane, z held:
  * z = 0 is an exact solution by mirror symmetry), the dome branch by pseudo-arclength steps that
  * pass its fold. The swimmer's displacement along a branch is the line integral of the force-free
- * rigid translation produced by the shape change (sd_stokes_rigid_translation), integrated on the
- * polygon of the branch points with the mobility at each chord's midpoint: a rule of second order
- * in the step, whatever the parametrisation, and exactly reversible (a path walked back through the
- * same points returns exactly; from 2048 unknowns on to the iterative rigid translation's tolerance,
- * stokes.h).
+ * rigid translation produced by the shape change, integrated on the polygon of the branch points
+ * with the mobility at each chord's midpoint: a rule of second order in the step, whatever the
+ * parametrisation, and reversible (a path walked back through the same points returns to the
+ * tolerance of the rigid translation's iteration, sd_stokes_rigid_translation_warm of stokes.h:
+ * conjugate gradients preconditioned by an earlier chord's factor, residual 1e-13).
  *
  * The branch ends are computed: going up, the flat branch loses stability where the lowest Hessian
  * eigenvalue lambda_min crosses zero (alpha_c,f, Brent's method on lambda_min(alpha) to 1e-10);
@@ -76,9 +76,9 @@ typedef struct {
  * workspaces hold and, once a release over the saddle has made the band, its flat (2) and full (3)
  * ones (recomputed there on resume: a Hessian is a function of its point), the dome workspace's
  * metric weight, whether the band exists (made again on resume: it is a function of the scene), the
- * snap recorder's overflow flag and the rigid translation's iterative state (stokes.h, from 2048
- * unknowns on: the shape its preconditioner was factored at, factored again on resume, and its last
- * solutions). */
+ * snap recorder's overflow flag and the rigid translation's iterative state (stokes.h: the shape
+ * its preconditioner was factored at, factored again on resume, and its last solutions) with its
+ * counts so far (rt_n: solves, iterations, factorisations). */
 enum { CK_NB = 4 };
 typedef struct {
     double *xr, *hx[CK_NB], Z[3], alpha, ha[CK_NB], w;
