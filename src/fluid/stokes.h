@@ -80,10 +80,11 @@ int sd_stokes_rigid_translation_warm(const sd_stokes *s, int n, const double *x,
 /* The calling thread's iterative rigid translations so far: solves, CG iterations, factorisations. */
 void sd_stokes_rt_stats(long *solves, long *iterations, long *factorisations);
 /* The calling thread's iterative state for n beads, for a checkpoint: flags[0] whether it holds a
- * preconditioner for 3n unknowns (then xf, 3n, the shape it was factored at and w, 9n, the last
+ * preconditioner for 3n unknowns (0: none; 1: a double precision factor; 2: a single precision one,
+ * sd_stokes_rigid_translation_warm's; then xf, 3n, the shape it was factored at and w, 9n, the last
  * solutions are copied out), flags[1] whether it is to be renewed. sd_stokes_rt_set makes that state
- * again (the factor computed at xf, on the run's threads from 2048 unknowns on, on one below), so that
- * a resumed run solves as the uninterrupted one did.
+ * again (the factor of that precision computed at xf, a double one on the run's threads), so that a
+ * resumed run solves as the uninterrupted one did.
  * Returns 0, or non-zero (message in err). */
 void sd_stokes_rt_get(int n, double *xf, double *w, int flags[2]);
 int sd_stokes_rt_set(const sd_stokes *s, int n, const double *xf, const double *w, const int flags[2], char *err, size_t errlen);
