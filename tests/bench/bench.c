@@ -194,6 +194,48 @@ static void rigid_translation_cost(void)
     sd_mesh_free(m);
 }
 
+/* The continuation's rigid translation below 2048 unknowns (sd_stokes_rigid_translation_warm: CG
+ * preconditioned by an earlier chord's single precision factor) at fig 10's paper mesh (n_B = 60,
+ * 1173 unknowns), one thread, along 40 shapes a chord apart (a dome growing by 1e-3 R, the disk
+ * swelling by 5e-5 per chord), against the direct solve of sd_stokes_rigid_translation (the matrix
+ * assembled and factored per call) at the same shapes. */
+static void rigid_translation_warm_cost(void)
+{
+    char err[256];
+    sd_mesh *m;
+    if (sd_mesh_disk(&m, 60, 0.5, err, sizeof err)) { fprintf(stderr, "%s\n", err); return; }
+    enum { K = 40 };
+    const int n = m->nv, N = 3 * n;
+    double *x = malloc(sizeof(double) * N), *dx = malloc(sizeof(double) * N);
+    sd_stokes st = {0.1 * m->l0, 1.0, SD_MOB_RPY, 1};
+    double t[2] = {0, 0}, worst = 0, dZ[2][K][3];
+    long s0, i0, f0, s1 = 0, i1 = 0, f1 = 0;
+    sd_stokes_rt_stats(&s0, &i0, &f0);
+    /* the warm sequence first, then the direct one (a direct solve leaves no factor to the next call) */
+    for (int w = 1; w >= 0; w--) {
+        for (int k = 0; k < K; k++) {
+            for (int i = 0; i < n; i++) {
+                const double X = m->x0[3 * i], Y = m->x0[3 * i + 1], r2 = X * X + Y * Y, sc = 1.0 + 5e-5 * k;
+                x[3 * i] = sc * X; x[3 * i + 1] = sc * Y; x[3 * i + 2] = 1e-3 * k * (1.0 - r2);
+                dx[3 * i] = 5e-5 * X; dx[3 * i + 1] = 5e-5 * Y; dx[3 * i + 2] = 1e-3 * (1.0 - r2);
+            }
+            const double t0 = omp_get_wtime();
+            (w ? sd_stokes_rigid_translation_warm : sd_stokes_rigid_translation)(&st, n, x, dx, dZ[w][k], err, sizeof err);
+            t[w] += omp_get_wtime() - t0;
+        }
+        if (w) sd_stokes_rt_stats(&s1, &i1, &f1);
+    }
+    for (int k = 0; k < K; k++) {
+        const double nr = sqrt(dZ[0][k][0] * dZ[0][k][0] + dZ[0][k][1] * dZ[0][k][1] + dZ[0][k][2] * dZ[0][k][2]);
+        for (int c = 0; c < 3; c++) worst = fmax(worst, fabs(dZ[1][k][c] - dZ[0][k][c]) / nr);
+    }
+    printf("rigid_translation_direct\t60\t%d\t%.4e\t1.00\tassembled and factored, 1 thread\n", N, t[0] / K);
+    printf("rigid_translation_warm\t60\t%d\t%.4e\t%.2f\t%.1f CG iterations per call, %ld factorisations in %d calls (1 thread; dZ within %.1e of the direct one)\n", N,
+           t[1] / K, t[1] / t[0], (double)(i1 - i0) / K, f1 - f0, (int)K, worst);
+    free(x); free(dx);
+    sd_mesh_free(m);
+}
+
 int main(void)
 {
     const int sizes[2] = {1381, 4000};
@@ -255,6 +297,7 @@ int main(void)
         sd_mesh_free(m);
     }
     rigid_translation_cost();
+    rigid_translation_warm_cost();
     stage_costs();
     return 0;
 }
