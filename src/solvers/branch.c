@@ -290,6 +290,11 @@ sd_status sd_branch_modes_current(sd_branch *b, const double *x, int nev, double
     return sd_hess_lowest_modes(b->h, x, nev, lambda, vec, err, errlen);
 }
 
+sd_status sd_branch_modes_current_from(sd_branch *b, const double *x, int nev, double *lambda, double *vec, const double *start, char *err, size_t errlen)
+{
+    return sd_hess_lowest_modes_from(b->h, x, nev, lambda, vec, start, err, errlen);
+}
+
 sd_status sd_branch_modes(sd_branch *b, double alpha, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen)
 {
     if (hessian_at(b, alpha, x, err, errlen)) return SD_ERROR;

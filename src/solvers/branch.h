@@ -102,6 +102,8 @@ sd_status sd_branch_modes(sd_branch *b, double alpha, const double *x, int nev, 
 
 /* The same with the workspace's current Hessian (no recomputation). */
 sd_status sd_branch_modes_current(sd_branch *b, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+/* The same from a start vector (stability.h: sd_hess_lowest_modes_from; NULL: as sd_branch_modes_current). */
+sd_status sd_branch_modes_current_from(sd_branch *b, const double *x, int nev, double *lambda, double *vec, const double *start, char *err, size_t errlen);
 
 /* Locate a fold between p (before, ta of the direction of travel) and the step ds_hi that passed it
  * (the tangent's alpha component changed sign): bisection on the step length from p until the

@@ -429,7 +429,17 @@ static void project(const double *Q, int n, double *v)
  * the columns of Q when Q is not NULL (rigid modes deflated): nev >= 2 of them are iterated for,
  * the nout largest returned in mu (descending), with their eigenvectors (band numbering, n each)
  * in vec when vec is not NULL. Returns 0, or non-zero. */
+static int arpack_top_from(sd_hess *h, const double *Q, int nev, int nout, double *mu, double *vec, const double *start, int extra, char *err,
+                           size_t errlen);
 static int arpack_top(sd_hess *h, const double *Q, int nev, int nout, double *mu, double *vec, char *err, size_t errlen)
+{
+    return arpack_top_from(h, Q, nev, nout, mu, vec, NULL, 28, err, errlen);
+}
+
+/* arpack_top from the start vector start (band numbering, n; NULL: the deterministic one) with a
+ * Lanczos basis of 2 nev + extra vectors */
+static int arpack_top_from(sd_hess *h, const double *Q, int nev, int nout, double *mu, double *vec, const double *start, int extra, char *err,
+                           size_t errlen)
 {
     const int n = h->n;
     /* Near-degenerate clusters (the six rigid modes of a state that is an equilibrium only to
@@ -440,7 +450,7 @@ static int arpack_top(sd_hess *h, const double *Q, int nev, int nout, double *mu
     if (nev < 2) nev = 2;
     if (nev > n - 2) nev = n - 2;
     if (nout > nev) nout = nev;
-    int ncv = 2 * nev + 28 < n ? 2 * nev + 28 : n;
+    int ncv = 2 * nev + extra < n ? 2 * nev + extra : n;
     int lworkl = ncv * (ncv + 8), iparam[11] = {0}, ipntr[11] = {0}, info = 1, ido = 0;
     double *resid = malloc(sizeof(double) * (size_t)n), *V = malloc(sizeof(double) * (size_t)n * (size_t)ncv);
     double *workd = malloc(sizeof(double) * 3 * (size_t)n), *workl = malloc(sizeof(double) * (size_t)lworkl);
@@ -450,6 +460,14 @@ static int arpack_top(sd_hess *h, const double *Q, int nev, int nout, double *mu
     if (!resid || !V || !workd || !workl || !d || !Z || !sel) { snprintf(err, errlen, "out of memory"); rc = 1; goto done; }
     /* a deterministic start vector, so results do not depend on ARPACK's internal RNG state */
     for (int i = 0; i < n; i++) resid[i] = 1.0 + 0.5 * sin(1.7 * i + 0.3);
+    if (start) {
+        /* the given start with a tenth of the deterministic one: no symmetry of the start (an
+         * axisymmetric mode's) keeps the Lanczos basis from another symmetry's lower mode */
+        double s2 = 0, r2 = 0;
+        for (int i = 0; i < n; i++) { s2 += start[i] * start[i]; r2 += resid[i] * resid[i]; }
+        if (s2 > 0 && isfinite(s2))
+            for (int i = 0; i < n; i++) resid[i] = start[i] / sqrt(s2) + 0.1 * resid[i] / sqrt(r2);
+    }
     if (Q) project(Q, n, resid);
     iparam[0] = 1; iparam[2] = 5000; iparam[6] = 1;
     for (;;) {
@@ -556,6 +574,11 @@ sd_status sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double
 
 sd_status sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen)
 {
+    return sd_hess_lowest_modes_from(h, x, nev, lambda, vec, NULL, err, errlen);
+}
+
+sd_status sd_hess_lowest_modes_from(sd_hess *h, const double *x, int nev, double *lambda, double *vec, const double *start, char *err, size_t errlen)
+{
     const int n = h->n;
     double sigma, *mu = malloc(sizeof(double) * (size_t)nev), *Z = vec ? malloc(sizeof(double) * (size_t)n * (size_t)nev) : NULL;
     double *Q = h->rigid ? malloc(sizeof(double) * 6 * (size_t)n) : NULL;
@@ -563,8 +586,16 @@ sd_status sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lam
     if (!mu || (vec && !Z) || (h->rigid && !Q)) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
     if (place_shift(h, &sigma, err, errlen)) { rc = SD_ERROR; goto done; }
     if (Q) rigid_basis(h, x, Q);
+    double *sb = start ? malloc(sizeof(double) * (size_t)n) : NULL;
+    if (start && !sb) { snprintf(err, errlen, "out of memory"); rc = SD_ERROR; goto done; }
+    if (sb) {
+        /* the start in band numbering (held coordinates 0) */
+        for (int v = 0; v < h->m->nv; v++)
+            for (int c = 0; c < 3; c++) sb[bidx(h, v, c)] = h->held[3 * v + c] ? 0.0 : start[3 * v + c];
+    }
 #pragma omp critical(sd_arpack)
-    rc = arpack_top(h, Q, nev + 1 > 2 ? nev + 1 : 2, nev, mu, Z, err, errlen) ? SD_ERROR : SD_OK;
+    rc = arpack_top_from(h, Q, nev + 1 > 2 ? nev + 1 : 2, nev, mu, Z, sb, sb ? 8 : 28, err, errlen) ? SD_ERROR : SD_OK;
+    free(sb);
     if (rc) goto done;
     for (int k = 0; k < nev; k++) {
         lambda[k] = sigma + 1.0 / mu[k];

@@ -60,6 +60,13 @@ sd_status sd_hess_lowest(sd_hess *h, const double *x, double *lambda_min, double
  * free disk, and, if vec is not NULL, their unit eigenvectors (nev x 3 nv, original numbering,
  * held coordinates zero). Returns SD_OK, or SD_ERROR (message in err). */
 sd_status sd_hess_lowest_modes(sd_hess *h, const double *x, int nev, double *lambda, double *vec, char *err, size_t errlen);
+/* The same from the start vector start (3 nv, original numbering; NULL: the deterministic start of
+ * sd_hess_lowest_modes), e.g. the last point's lowest mode along a branch: the Lanczos iteration
+ * starts from it with a tenth of the deterministic start added (so that no symmetry of start keeps a
+ * lower mode of another symmetry out) and keeps 2 max(nev + 1, 2) + 8 Lanczos vectors where
+ * sd_hess_lowest_modes keeps that + 28 (12 against 32 for nev = 1). The eigenvalues agree with sd_hess_lowest_modes's to ARPACK's
+ * tolerance (1e-9 relative on the shift-inverted eigenvalue). */
+sd_status sd_hess_lowest_modes_from(sd_hess *h, const double *x, int nev, double *lambda, double *vec, const double *start, char *err, size_t errlen);
 
 /* Linear solves with the last Hessian over its free coordinates (banded LU with partial pivoting,
  * LAPACK dgbtrf/dgbtrs, so indefinite Hessians of unstable branches are fine): b (3 nv, original

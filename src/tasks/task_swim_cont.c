@@ -117,6 +117,8 @@ typedef struct {
     double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
     double wall_snap; /* wall time spent in the snaps [s] */
     long rt0[3];      /* the rigid translation's solves, CG iterations and factorisations before the run (sd_stokes_rt_stats) */
+    double *vdome;    /* the last dome point's lowest mode (n3), the next point's start (vdome_ok) */
+    int vdome_ok;
     /* where the cycle is; the branch points P (the current one) and Q (work), 4 n3 in xd; xprev (n3) */
     cont_pos at;
     sd_bpoint P, Q;
@@ -215,6 +217,8 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags); pt[n++] = CKP(k->rt_n);
     pt[n++] = (sd_ckpt_part){k->rt_xf, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->rt_w, sizeof(double) * 3 * n3};
+    pt[n++] = CKP(c->vdome_ok);
+    pt[n++] = (sd_ckpt_part){c->vdome, sizeof(double) * n3};
     for (int q = 0; q < CK_NB; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
     pt[n++] = CKP(I->integrated); pt[n++] = CKP(I->periodic); pt[n++] = CKP(I->ret_first); pt[n++] = CKP(I->ret_periodic); pt[n++] = CKP(I->ret_last);
     pt[n++] = CKP(I->cycle); pt[n++] = CKP(I->z0);
@@ -533,7 +537,7 @@ static sd_status dome_legs(cont_t *c, double ds)
     sd_bpoint *P = &c->P, *Q = &c->Q;
     char e[512] = "";
     double lam_d;
-    if (!c->resume) { s->h = ds; s->at_fold = 0; s->dir = 1; }
+    if (!c->resume) { s->h = ds; s->at_fold = 0; s->dir = 1; c->vdome_ok = 0; }
     for (; s->dir >= -1; s->dir -= 2) {
         if (!c->resume) {
             if (s->dir > 0 && P->alpha >= c->amax) continue;
@@ -571,7 +575,12 @@ static sd_status dome_legs(cont_t *c, double ds)
             }
             sd_model_set_alpha(c->md, Q->alpha);
             if (move_to(c, Q->x)) return SD_ERROR;
-            if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return SD_ERROR; }
+            /* (the lowest eigenvalue from the last dome point's lowest mode) */
+            if (sd_branch_modes_current_from(c->bd, Q->x, 1, &lam_d, c->vdome, c->vdome_ok ? c->vdome : NULL, e, sizeof e)) {
+                snprintf(c->err, sizeof c->err, "dome stability: %s", e);
+                return SD_ERROR;
+            }
+            c->vdome_ok = 1;
             if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return SD_ERROR;
             int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && s->at_fold);
             if (!end && lam_d < -1e-8) {
@@ -853,10 +862,11 @@ sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size
     c.xprev = malloc(sizeof(double) * (size_t)c.n3);
     /* (zeroed: a checkpoint writes them whole, before they are all set) */
     c.xd = calloc((size_t)c.n3 * 4, sizeof(double));
+    c.vdome = calloc((size_t)c.n3, sizeof(double));
     /* the swimmer's shape, the Hessians' points, the cycle's start, the rigid translation's shape and solutions */
     c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 6), sizeof(double));
     int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
-    if (!c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
+    if (!c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.vdome || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
         rc = SD_ERROR;
         goto done;
@@ -894,7 +904,7 @@ done:
     sd_kl_free(c.kl);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
     free(c.pos); free(c.fld); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
-    free(c.xprev); free(c.xd); free(c.ck.xr); free(cstart);
+    free(c.xprev); free(c.xd); free(c.vdome); free(c.ck.xr); free(cstart);
     sd_rings_free(&c.rings);
     return rc;
 }
