@@ -105,6 +105,53 @@ START_TEST(test_hessian_vs_dense)
 }
 END_TEST
 
+/* sd_hess_lowest_modes_from (the continuation's dome points: ARPACK from the last point's mode,
+ * 12 Lanczos vectors) on the curved free disk of test_hessian_vs_dense against the dense spectrum
+ * of its finite-difference Hessian: from the lowest mode itself, from it perturbed by 10 % of the
+ * second, and from the second mode alone (orthogonal to the sought one: the lowest mode comes in
+ * through the deterministic part mixed into the start, and here through rounding as well: without
+ * the mix this disk still finds it), the lowest non-rigid eigenvalue within 1e-8 of the largest of
+ * the dense one, as sd_hess_lowest_modes's; the mode returned is the same to 1e-6. */
+START_TEST(test_lowest_modes_from)
+{
+    char err[256];
+    sd_mesh *m;
+    ck_assert_int_eq(sd_mesh_disk(&m, 12, 0.5, err, sizeof err), 0);
+    sd_model *md = sd_model_create(m, 0.24, 150.0, 0);
+    double *x = curved_state(m, md, 1.21);
+    const int n = 3 * m->nv;
+    const double h = 1e-4 * m->l0;
+    sd_hess *hs = sd_hess_create(m);
+    ck_assert_int_eq(sd_hess_compute(hs, md, x, h), 0);
+    double *H = dense_fd_hessian(md, x, h), *w = malloc(sizeof(double) * n);
+    for (int i = 0; i < n; i++) for (int j = 0; j < i; j++) H[(size_t)j * n + i] = H[(size_t)i * n + j] = 0.5 * (H[(size_t)j * n + i] + H[(size_t)i * n + j]);
+    ck_assert_int_eq(dense_eigenvalues(H, n, w), 0);
+    double lam[2], *vec = malloc(sizeof(double) * 2 * n), *st = malloc(sizeof(double) * n), *v1 = malloc(sizeof(double) * n);
+    ck_assert_int_eq(sd_hess_lowest_modes(hs, x, 2, lam, vec, err, sizeof err), 0);
+    const double scale = w[n - 1];
+    ck_assert_double_eq_tol(lam[0], w[6], 1e-8 * scale);
+    const double mix[3][2] = {{1.0, 0.0}, {1.0, 0.1}, {0.0, 1.0}};
+    double worst = 0, worst_v = 0;
+    for (int k = 0; k < 3; k++) {
+        for (int i = 0; i < n; i++) st[i] = mix[k][0] * vec[i] + mix[k][1] * vec[n + i];
+        double l;
+        ck_assert_int_eq(sd_hess_lowest_modes_from(hs, x, 1, &l, v1, st, err, sizeof err), 0);
+        double dot = 0;
+        for (int i = 0; i < n; i++) dot += v1[i] * vec[i];
+        printf("MEASURED: lowest mode from a start (%.1f mode 1 + %.1f mode 2): lambda %.10e, dense %.10e (difference %.1e of the largest), |<v, v_1>| %.9f\n",
+               mix[k][0], mix[k][1], l, w[6], fabs(l - w[6]) / scale, fabs(dot));
+        worst = fmax(worst, fabs(l - w[6]) / scale);
+        worst_v = fmax(worst_v, 1.0 - fabs(dot));
+    }
+    ck_assert_double_le(worst, 1e-8);
+    ck_assert_double_le(worst_v, 1e-6);
+    free(H); free(w); free(vec); free(st); free(v1); free(x);
+    sd_hess_free(hs);
+    sd_model_free(md);
+    sd_mesh_free(m);
+}
+END_TEST
+
 START_TEST(test_flat_spectrum)
 {
     char err[256];
@@ -299,6 +346,7 @@ Suite *suite_stability(void)
     TCase *tc = tcase_create("stability");
     tcase_set_timeout(tc, 300);
     tcase_add_test(tc, test_hessian_vs_dense);
+    tcase_add_test(tc, test_lowest_modes_from);
     tcase_add_test(tc, test_flat_spectrum);
     tcase_add_test(tc, test_hessian_local_vs_coloured);
     tcase_add_test(tc, test_hessian_logdet);
