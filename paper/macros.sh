@@ -427,6 +427,12 @@ END {
     }
     tag = RUNS10[i] == "fig-10" ? "d/fig10" : "d/fig10_epsarea"
     setd(tag "_cycles_run", ncy); setd(tag "_inverted_cycles", inv); setd(tag "_zcom_min", zmin)
+    # the first cycle is the one integrated (the later ones repeat it translated): which way its dome snapped
+    inv1 = 0; z0 = ""; zt = ""
+    for (j = 1; j <= nz; j++) { if (abs_(TT[j]) < 1e-9) z0 = ZZ[j]; if (abs_(TT[j] - 0.5) < 1e-9) zt = ZZ[j] }
+    if (z0 != "" && zt != "" && zt < z0) inv1 = 1
+    setd(tag "_inverted_cycle1", inv1)
+    put(tag "_cycle1_side_words", inv1 ? "towards $-z$, against its seed" : "towards $+z$, as seeded")
   }
   # the summarys yes/no values: a genuine loop in fig 1; fig 5s dome stable below alpha_c,e by
   # more than one sweep step; fig 8s stable band below alpha_c,f
@@ -463,6 +469,54 @@ END {
     setd("d/fig13_ratio_paper", V["fig-13/dz_com_per_cycle_paper"] / need("pub/fig13_dz_com_per_cycle"))
   }
   if ("fig-11/prefactor_c" in V) setd("d/fig11_pub_over_c", need("pub/fig11_prefactor_c") / V["fig-11/prefactor_c"])
+  # fig 8b: the simulated threshold over the linear theory (printed, and with the plane-stress
+  # pre-stress), the range over the depths of each rim; fig 8c: the thresholds and barriers over the
+  # depths of the attraction (the first and last rows of the table)
+  split("pinned clamped", RIM8, " ")
+  for (r8 = 1; r8 <= 2; r8++) {
+    f8 = data "/fig-8-theory-" RIM8[r8] ".dat"; n8 = 0
+    while ((getline line < f8) > 0) {
+      if (line ~ /^#/) { if (line ~ /alpha_c_theory_printed/) { l8 = line; sub(/^# */, "", l8); nh8 = split(l8, H8, " "); for (i = 1; i <= nh8; i++) { hn = H8[i]; sub(/\[.*/, "", hn); C8[hn] = i } }; continue }
+      split(line, c8, /[ \t]+/); if (!("alpha_c" in C8)) break
+      a8 = c8[C8["alpha_c"]] - 1; pp8 = c8[C8["alpha_c_theory_printed"]] - 1; ps8 = c8[C8["alpha_c_theory_plane_stress"]] - 1
+      if (pp8 <= 0 || ps8 <= 0) continue
+      n8++; rp = a8 / pp8; rs = a8 / ps8
+      if (n8 == 1 || rp < rpmin) rpmin = rp; if (n8 == 1 || rp > rpmax) rpmax = rp
+      if (n8 == 1 || rs < rsmin) rsmin = rs; if (n8 == 1 || rs > rsmax) rsmax = rs
+    }
+    close(f8)
+    if (n8) { setd("d/fig8b_" RIM8[r8] "_over_printed_min", rpmin); setd("d/fig8b_" RIM8[r8] "_over_printed_max", rpmax)
+              setd("d/fig8b_" RIM8[r8] "_over_planestress_min", rsmin); setd("d/fig8b_" RIM8[r8] "_over_planestress_max", rsmax) }
+  }
+  f8 = data "/fig-8-cont-eps-table.tsv"; n8 = 0
+  while ((getline line < f8) > 0) { if (line ~ /^#/) continue; n8++; m8 = split(line, e8, "\t"); for (i = 1; i <= m8; i++) E8[n8, i] = e8[i] }
+  close(f8)
+  if (n8 >= 2) {
+    setd("d/fig8c_eps_min", E8[1, 1]); setd("d/fig8c_eps_max", E8[n8, 1])
+    setd("d/fig8c_acf_min", E8[1, 2]); setd("d/fig8c_acf_max", E8[n8, 2])
+    setd("d/fig8c_fold_min", E8[1, 3]); setd("d/fig8c_fold_max", E8[n8, 3])
+    le = log(E8[n8, 1] / E8[1, 1])
+    # the band: which of its ends the depth moves (an end that moves by less than a tenth of the other one stays)
+    da8 = E8[n8, 2] - E8[1, 2]; df8 = E8[n8, 3] - E8[1, 3]; da8 = da8 < 0 ? -da8 : da8; df8 = df8 < 0 ? -df8 : df8
+    put("d/fig8c_band_words", df8 < 0.1 * da8 ? "the attraction moves the upper end of the genuine band, not its lower one" : da8 < 0.1 * df8 ? "the attraction moves the lower end of the genuine band, not its upper one" : "the attraction moves both ends of the genuine band")
+    setd("d/fig8c_barrier_flat_exponent", log(E8[n8, 4] / E8[1, 4]) / le); setd("d/fig8c_barrier_dome_exponent", log(E8[n8, 5] / E8[1, 5]) / le)
+  }
+  # the disks of fig 11 (the table of the seven disks released at alpha_c,f): how far each is driven past
+  # its threshold, (alpha_max - 1)/(alpha_c,f - 1), and where |net per cycle| is largest in h (a power
+  # law in h is quoted only when |net| grows with h over every disk)
+  f11 = data "/fig-11-disk.tsv"; n11 = 0; mono = 1; pk = -1
+  while ((getline line < f11) > 0) {
+    if (line ~ /^#/) { split(substr(line, 3), H11, "\t"); for (i in H11) COL11[H11[i]] = i; continue }
+    split(line, c11, "\t"); if (!(("alpha_c_f" in COL11) && ("alpha_max" in COL11))) break
+    am = c11[COL11["alpha_max"]]; ac = c11[COL11["alpha_c_f"]]; nt = c11[COL11["dz_com_per_cycle[R]"]]
+    if (am !~ /^[-+0-9.eE]+$/ || ac !~ /^[-+0-9.eE]+$/ || ac + 0 <= 1) continue
+    m11 = (am - 1) / (ac - 1); n11++
+    if (n11 == 1 || m11 < mmin) mmin = m11; if (n11 == 1 || m11 > mmax) mmax = m11
+    if (nt ~ /^[-+0-9.eE]+$/) { a = (nt < 0 ? -nt : nt); if (pk >= 0 && a < pk) mono = 0; if (a > pk) { pk = a; hpk = c11[1] } }
+  }
+  close(f11)
+  if (n11 > 0) { setd("d/fig11_drive_multiple_min", mmin); setd("d/fig11_drive_multiple_max", mmax) }
+  if ("fig-11/exponent_dz_com_h" in V) put("d/fig11_net_h_words", mono ? "$|\\Delta z_\\mathrm{CoM}|\\propto h^q$ with $q=" fmt(V["fig-11/exponent_dz_com_h"]) "$ (the text: 3)" : "$|\\Delta z_\\mathrm{CoM}|$ is largest at $h/R=" fmt(hpk) "$ and falls beyond it, so no power law in $h$ describes it (the text: $h^3$)")
   # table 1: signs
   if ("table-1/gamma_disk_12" in V) {
     split("bead9_23 bead9_31 disk_12 disk_23 disk_31", PH, " "); same = 0
@@ -644,7 +698,7 @@ END {
         }
         delete LV; delete LL
         inf_txt = "not converged{\\footnotesize\\newline " lv "}"
-        # scattered levels: the least-squares limit and its error, named as such (the verdict stays the finest mesh's)
+        # scattered levels: the least-squares limit and its error, named as such (the verdict stays on the finest mesh)
         if ((ck "_lsq_inf") in V && isnum(V[ck "_lsq_inf"])) {
           iv = (V[ck "_lsq_inf"] + 0) * CQX[key]; if (CQABS[key]) iv = abs_(iv)
           inf_txt = fmt(sprintf("%.10g", iv)) " $\\pm$ " fmt(sprintf("%.10g", (V[ck "_lsq_inf_err"] + 0) * abs_(CQX[key]))) "{\\footnotesize\\newline least squares of " lv "}"
@@ -685,7 +739,7 @@ END {
     else { nin++; if (ok) ninok++; ins = ins "\\cmprowin{" key "}{" (cls == "input" ? "input" : cls == "arith" ? "the paper\047s arithmetic" : cls == "follows" ? "follows from another row" : "not chosen") "}" }
   }
   close(cmpfile); close(rowsfile)
-  put("cmp/inf/note", ndag ? "  $^\\dagger$: converged by \\texttt{make converge}, not part of \\texttt{make all}: its cost." : "")
+  put("cmp/inf/note", ndag ? "  $^\\dagger$: the limit comes from the convergence study of appendix~\\ref{sec:converge}, which the main pipeline does not run for its run time." : "")
   put("cmp/inf/daggers", ndag)
   put("cmp/count", ncmp); put("cmp/failed", nfail); put("cmp/passed", ncmp - nfail)
   put("cmp/outcomes", outs); put("cmp/inputs", ins); put("cmp/inputs_count", nin); put("cmp/inputs_ok", ninok)
@@ -730,10 +784,14 @@ END {
       verdict = (tot && good == tot) ? (fgood == ftot ? "yes" : "upper bound") : (good ? "partly" : "no")
     }
     if (verdict == "yes") nyes++; else if (verdict == "upper bound") nub++; else if (verdict == "partly") npart++; else if (verdict == "no") nno++
+    # the claims of each verdict, for the findings box of page 1
+    if (verdict != "illustration") VL[verdict] = VL[verdict] (VL[verdict] == "" ? "" : "; ") c[1]
     printf "%s\t%s\t%s\t%d\t%d\t%d\t%d\n", c[1], c[4], verdict, good, tot, fgood, ftot > verdfile
     sm = sm c[1] " & " (verdict == "no" ? "\\textbf{no}" : verdict) " & " (verdict == "yes" || verdict == "illustration" ? "--" : c[5]) " & " c[4] " & \\ref{" c[6] "} \\\\ "
   }
   close(sumfile); close(verdfile)
+  put("sum/yes/list", VL["yes"] == "" ? "none" : VL["yes"]); put("sum/no/list", VL["no"] == "" ? "none" : VL["no"])
+  put("sum/partly/list", VL["partly"] == "" ? "none" : VL["partly"]); put("sum/upper/list", VL["upper bound"] == "" ? "none" : VL["upper bound"])
   put("tab/summary", sm); put("sum/yes", nyes); put("sum/upper", nub); put("sum/partly", npart); put("sum/no", nno)
   # ---- tables ----
   while ((getline line < tabs) > 0) { n = split(line, c, "\t"); table(c[1], c[2], c[3], n >= 4 && c[4] == "long") }
