@@ -5,11 +5,11 @@
  * by Newton at each alpha step with the tangent predictor x + dalpha t, t = dx^* / dalpha (in-plane, z held:
  * z = 0 is an exact solution by mirror symmetry), the dome branch by pseudo-arclength steps that
  * pass its fold. The swimmer's displacement along a branch is the line integral of the force-free
- * rigid translation produced by the shape change (sd_stokes_rigid_translation), integrated on the
- * polygon of the branch points with the mobility at each chord's midpoint: a rule of second order
- * in the step, whatever the parametrisation, and exactly reversible (a path walked back through the
- * same points returns exactly; from 2048 unknowns on to the iterative rigid translation's tolerance,
- * stokes.h).
+ * rigid translation produced by the shape change, integrated on the polygon of the branch points
+ * with the mobility at each chord's midpoint: a rule of second order in the step, whatever the
+ * parametrisation, and reversible (a path walked back through the same points returns to the
+ * tolerance of the rigid translation's iteration, sd_stokes_rigid_translation_warm of stokes.h:
+ * conjugate gradients preconditioned by an earlier chord's factor, residual 1e-13).
  *
  * The branch ends are computed: going up, the flat branch loses stability where the lowest Hessian
  * eigenvalue lambda_min crosses zero (alpha_c,f, Brent's method on lambda_min(alpha) to 1e-10);
@@ -76,14 +76,14 @@ typedef struct {
  * workspaces hold and, once a release over the saddle has made the band, its flat (2) and full (3)
  * ones (recomputed there on resume: a Hessian is a function of its point), the dome workspace's
  * metric weight, whether the band exists (made again on resume: it is a function of the scene), the
- * snap recorder's overflow flag and the rigid translation's iterative state (stokes.h, from 2048
- * unknowns on: the shape its preconditioner was factored at, factored again on resume, and its last
- * solutions). */
+ * snap recorder's overflow flag and the rigid translation's iterative state (stokes.h: the shape
+ * its preconditioner was factored at, factored again on resume, and its last solutions) with its
+ * counts so far (rt_n: solves, iterations, factorisations). */
 enum { CK_NB = 4 };
 typedef struct {
     double *xr, *hx[CK_NB], Z[3], alpha, ha[CK_NB], w;
     double *rt_xf, *rt_w;
-    long products;
+    long products, rt_n[3];
     int hok[CK_NB], kl, rec_full, rt_flags[2];
 } cont_ck;
 
@@ -116,6 +116,9 @@ typedef struct {
     sd_kl *kl;               /* the band, made at the first release over the saddle */
     double climb_dz, barrier_rel; /* that release: the climb's displacement [R], the barrier [k_out R^2] */
     double wall_snap; /* wall time spent in the snaps [s] */
+    long rt0[3];      /* the rigid translation's solves, CG iterations and factorisations before the run (sd_stokes_rt_stats) */
+    double *vdome;    /* the last dome point's lowest mode (n3), the next point's start (vdome_ok) */
+    int vdome_ok;
     /* where the cycle is; the branch points P (the current one) and Q (work), 4 n3 in xd; xprev (n3) */
     cont_pos at;
     sd_bpoint P, Q;
@@ -211,9 +214,11 @@ static int ck_parts(cont_t *c, ck_head *hd, sd_ckpt_part *pt)
     pt[n++] = (sd_ckpt_part){c->x, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->xr, sizeof(double) * n3};
     pt[n++] = CKP(k->Z); pt[n++] = CKP(k->alpha); pt[n++] = CKP(k->products); pt[n++] = CKP(k->hok); pt[n++] = CKP(k->ha); pt[n++] = CKP(k->w);
-    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags);
+    pt[n++] = CKP(k->kl); pt[n++] = CKP(k->rec_full); pt[n++] = CKP(k->rt_flags); pt[n++] = CKP(k->rt_n);
     pt[n++] = (sd_ckpt_part){k->rt_xf, sizeof(double) * n3};
     pt[n++] = (sd_ckpt_part){k->rt_w, sizeof(double) * 3 * n3};
+    pt[n++] = CKP(c->vdome_ok);
+    pt[n++] = (sd_ckpt_part){c->vdome, sizeof(double) * n3};
     for (int q = 0; q < CK_NB; q++) pt[n++] = (sd_ckpt_part){k->hx[q], sizeof(double) * n3};
     pt[n++] = CKP(I->integrated); pt[n++] = CKP(I->periodic); pt[n++] = CKP(I->ret_first); pt[n++] = CKP(I->ret_periodic); pt[n++] = CKP(I->ret_last);
     pt[n++] = CKP(I->cycle); pt[n++] = CKP(I->z0);
@@ -247,6 +252,9 @@ static void ckpt_point(cont_t *c)
     k->w = sd_branch_weight(c->bd);
     k->rec_full = c->rec ? c->rec->full : 0;
     sd_stokes_rt_get(c->m->nv, k->rt_xf, k->rt_w, k->rt_flags);
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
+    for (int q = 0; q < 3; q++) k->rt_n[q] = rt[q] - c->rt0[q];
     ck_head hd = {c->n, c->ns, c->rec ? c->rec->n : 0};
     sd_ckpt_part pt[CK_MAXPARTS];
     const int np = ck_parts(c, &hd, pt);
@@ -304,6 +312,9 @@ static int ckpt_resume(cont_t *c)
     }
     sd_swimmer_set_state(c->sw, k->xr, k->Z);
     sd_swimmer_set_products(c->sw, k->products);
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
+    for (int q = 0; q < 3; q++) c->rt0[q] = rt[q] - k->rt_n[q];
     sd_branch_set_weight(c->bd, k->w);
     sd_model_set_alpha(c->md, k->alpha);
     c->resume = 1;
@@ -526,7 +537,7 @@ static sd_status dome_legs(cont_t *c, double ds)
     sd_bpoint *P = &c->P, *Q = &c->Q;
     char e[512] = "";
     double lam_d;
-    if (!c->resume) { s->h = ds; s->at_fold = 0; s->dir = 1; }
+    if (!c->resume) { s->h = ds; s->at_fold = 0; s->dir = 1; c->vdome_ok = 0; }
     for (; s->dir >= -1; s->dir -= 2) {
         if (!c->resume) {
             if (s->dir > 0 && P->alpha >= c->amax) continue;
@@ -564,7 +575,12 @@ static sd_status dome_legs(cont_t *c, double ds)
             }
             sd_model_set_alpha(c->md, Q->alpha);
             if (move_to(c, Q->x)) return SD_ERROR;
-            if (sd_branch_modes_current(c->bd, Q->x, 1, &lam_d, NULL, e, sizeof e)) { snprintf(c->err, sizeof c->err, "dome stability: %s", e); return SD_ERROR; }
+            /* (the lowest eigenvalue from the last dome point's lowest mode) */
+            if (sd_branch_modes_current_from(c->bd, Q->x, 1, &lam_d, c->vdome, c->vdome_ok ? c->vdome : NULL, e, sizeof e)) {
+                snprintf(c->err, sizeof c->err, "dome stability: %s", e);
+                return SD_ERROR;
+            }
+            c->vdome_ok = 1;
             if (add_row(c, dir > 0, 0, ni.iter, lam_d, 1)) return SD_ERROR;
             int end = (dir > 0 && Q->alpha >= c->amax) || (dir < 0 && s->at_fold);
             if (!end && lam_d < -1e-8) {
@@ -763,6 +779,8 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
     double dzmax = 0, tau = 0, zmax1 = -INFINITY;
     for (int r = 0; r < row0; r++) { dzmax = fmax(dzmax, c->col[C_DZ][r]); zmax1 = fmax(zmax1, c->col[C_ZCOM][r]); }
     for (int k = 0; k < p->cycles; k++) tau += tauc[k] / p->cycles;
+    long rt[3];
+    sd_stokes_rt_stats(&rt[0], &rt[1], &rt[2]);
     struct { const char *n; double v; const char *u, *d; } R[] = {
         {"dz_com_per_cycle", p->cycles > 1 ? later : cyc[0], "R", "net displacement per cycle (mean of cycles 2..N; cycle 1 if only one), negative = towards -z"},
         {"dz_com_cycle1", cyc[0], "R", "net displacement in the first cycle"},
@@ -800,6 +818,9 @@ static int write_output(sd_h5 *h, const cont_t *c, const double *cyc, const doub
         {"snaps_integrated", (double)c->snaps, "1", "snaps integrated"},
         {"secondary_snaps", (double)c->secondary, "1", "snaps from a followed branch that lost stability without a fold (all cycles)"},
         {"mobility_products", (double)sd_swimmer_products(c->sw), "1", "matrix-free mobility products (right-hand sides of the snaps)"},
+        {"rigid_solves", (double)(rt[0] - c->rt0[0]), "1", "rigid translations of shape steps (chords, seeds, a snap's last stretch)"},
+        {"rigid_cg_iterations", (double)(rt[1] - c->rt0[1]), "1", "conjugate gradient iterations of those rigid translations"},
+        {"rigid_factorisations", (double)(rt[2] - c->rt0[2]), "1", "Cholesky factorisations of the mobility of those rigid translations (their preconditioner or direct solve)"},
     };
     for (size_t q = 0; q < sizeof R / sizeof R[0] && !rc; q++)
         if (isfinite(R[q].v) && sd_h5_result(h, R[q].n, R[q].v, R[q].u, R[q].d)) rc = 1;
@@ -841,10 +862,11 @@ sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size
     c.xprev = malloc(sizeof(double) * (size_t)c.n3);
     /* (zeroed: a checkpoint writes them whole, before they are all set) */
     c.xd = calloc((size_t)c.n3 * 4, sizeof(double));
+    c.vdome = calloc((size_t)c.n3, sizeof(double));
     /* the swimmer's shape, the Hessians' points, the cycle's start, the rigid translation's shape and solutions */
     c.ck.xr = calloc((size_t)c.n3 * (CK_NB + 6), sizeof(double));
     int *cstart = calloc((size_t)(p->cycles + 1), sizeof(int));
-    if (!c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.ck.xr || !cstart) {
+    if (!c.x || !c.t || !c.xs || !c.lam || !c.vec || !cyc || !tauc || rings_bad || !c.xprev || !c.xd || !c.vdome || !c.ck.xr || !cstart) {
         snprintf(err, errlen, "out of memory");
         rc = SD_ERROR;
         goto done;
@@ -862,6 +884,10 @@ sd_status sd_swim_continuation(const sd_swim_env *env, sd_h5 *h, char *err, size
     c.bf = c.flat->fb.held;
     c.bd = c.flat->fb.full;
     sd_swimmer_set_progress(c.sw, c.pr);
+    /* the chords' rigid translations by conjugate gradients preconditioned by an earlier chord's factor
+     * (stokes.h: sd_stokes_rigid_translation_warm): consecutive chords are nearby shapes */
+    sd_swimmer_set_rigid_warm(c.sw, 1);
+    sd_stokes_rt_stats(&c.rt0[0], &c.rt0[1], &c.rt0[2]);
     sd_swimmer_com(c.sw, c.com0);
     memcpy(c.x, sd_swimmer_shape(c.sw), sizeof(double) * (size_t)c.n3);
     const sd_cycler C = {&c, cont_cycle, c.col, C_NCOL, &c.n, &c.cap, C_T, C_ZCOM, -1, 1.0, 1, 0, c.n3};
@@ -878,7 +904,7 @@ done:
     sd_kl_free(c.kl);
     for (int k = 0; k < C_NCOL; k++) free(c.col[k]);
     free(c.pos); free(c.fld); free(c.x); free(c.t); free(c.xs); free(c.lam); free(c.vec); free(cyc); free(tauc);
-    free(c.xprev); free(c.xd); free(c.ck.xr); free(cstart);
+    free(c.xprev); free(c.xd); free(c.vdome); free(c.ck.xr); free(cstart);
     sd_rings_free(&c.rings);
     return rc;
 }
