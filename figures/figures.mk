@@ -650,7 +650,7 @@ $(DATA)/table-1-results.tsv $(DATA)/table-1.txt $(DATA)/table-1.tex &: $(DATA)/f
 # figures/fig-map/table.sh writes map.tsv (a row per cell) and map-results.tsv from the records.
 # The map is the baseline of one-parameter runs that a two-parameter continuation of the band's
 # edges is checked against (docs/map.md).
-# fig-map is part of make all. Its cost at paper quality (the issue's budget: 8 min of make -j2 all's
+# fig-map is part of make all. Its cost at paper quality (a budget of 8 min of make -j2 all's
 # wall time on two cores) sets the map's mesh and grid there: MAP_N_B (empty: QUALITY's mesh) and
 # MAP_GRID (full: the whole grid; budget: the thicknesses MAP_H_BUDGET only, without the thinnest
 # disk, whose first instability is not axisymmetric at the paper mesh) and MAP_FIG8 (yes: make curves

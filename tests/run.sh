@@ -6,8 +6,9 @@
 # its own (tests/regress/selfcontained-check.sh: no reference outside it, every docs link resolves,
 # docs/layout.md lists src/), the check of src/'s layers (tests/regress/layering-check.sh) and the
 # check of the build's libraries (tests/regress/build-check.sh) and the check of the hydrogel disk's
-# gamma_FvK (tests/regress/hydrogel-check.sh) and fig-map's results against its map
-# (tests/regress/map-check.sh), each counted into the summary. The
+# gamma_FvK (tests/regress/hydrogel-check.sh), and after the report the sweeps against the rates
+# (tests/regress/sweep-check.sh) and fig-map's results against its map (tests/regress/map-check.sh;
+# both left out with SD_SKIP_PAPER=1), each counted into the summary. The
 # last line printed is that summary: "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."

@@ -130,8 +130,8 @@ sigma=$(h5dump -m %.17g -a /frame.sigma "$eh5" | awk '/\(0\)/ {print $2; exit}')
       printf "curve_max_diff_alpha_c_f\t%.6g\t1\tthe largest |alpha_c,f - the one-parameter band at the same point| over the curves (points with a band)\n", d
       printf "curve_max_diff_alpha_c3_f\t%.6g\t1\tthe same for alpha_c3,f\n", f
       printf "curve_one_param_compared\t%d\t1\tpoints compared (the one-parameter protocol finds a band there)\n", n - k
-      printf "cost_two_param_over_one_param\t%.6g\t1\tthe curves wall time over the one-parameter bands at the same points, in the same runs\n", cw / w
-      printf "wall_curves\t%.6g\ts\tthe curves locations (each start band included)\n", c
+      printf "cost_two_param_over_one_param\t%s\t1\tthe wall time of the curves over the one-parameter bands at the same points, in the same runs\n", (w > 0 ? sprintf("%.6g", cw / w) : "nan")
+      printf "wall_curves\t%.6g\ts\tthe locations of the curves (each start band included)\n", c
       printf "wall_one_param_bands\t%.6g\ts\tthe one-parameter bands at the compared points\n", w
     }'
 } > "$out.tmp"

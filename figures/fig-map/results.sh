@@ -97,11 +97,11 @@ awk -F'\t' -v out="$out.tmp" -v pubf="$pub" -v thf="$thermal" -v mresf="$mres" -
       # the rate alone on the sweeps mesh: the map cell of fig 10 disk when the map has that mesh
       same = ("sweep_n_B" in T) && M["map_n_B"] + 0 == T["sweep_n_B"] + 0 && pfound && pnet != "nan"
       ref = same ? pnet : ro
-      refw = same ? "the map cell of fig 10 disk, the same mesh" : "fig-thermal net_per_cycle_rate_only_Y10kPa, fig-rate mesh"
+      refw = same ? "the map cell of the disk of fig 10, the same mesh" : "fig-thermal net_per_cycle_rate_only_Y10kPa, fig-rate mesh"
       d = nr - ref; band = abs(d) + 2 * ne_
       kv("proxy_diff_noise_rate", sprintf("%.4g", d), "R", sprintf("fig 10 disk at the paper period for Y = 10 kPa: the net under noise and rate together (fig-thermal Brownian sweeps, n_B = %s) less the net of the rate alone (the map proxy: %s)", ("sweep_n_B" in T) ? T["sweep_n_B"] : "nan", refw))
       kv("proxy_same_mesh", same ? 1 : 0, "1", "1 when the proxy difference compares runs of one mesh (map_n_B = fig-thermal sweep_n_B)")
-      kv("proxy_diff_over_err", sprintf("%.3g", ne_ > 0 ? abs(d) / ne_ : "nan"), "1", "|that difference| over the standard error of the Brownian sweeps mean")
+      kv("proxy_diff_over_err", (ne_ > 0 ? sprintf("%.3g", abs(d) / ne_) : "nan"), "1", "|that difference| over the standard error of the Brownian sweeps mean")
       kv("proxy_agreement_band", sprintf("%.4g", band), "R", "the band within which the proxy agrees with noise and rate together: |difference| + 2 standard errors")
       kv("proxy_agreement_band_over_published", sprintf("%.4g", band / pubnet), "1", "that band over the published net per cycle")
       kv("reaches_published_within_band", abs(bn) + band >= pubnet ? 1 : 0, "1", "1 when |best_net_per_cycle| + proxy_agreement_band >= the published net per cycle")

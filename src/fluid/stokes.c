@@ -602,7 +602,7 @@ int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, cons
         /* dZ = -S^-1 b with S_cd = e_c . w_d and b_c = w_c . dx (M symmetric) */
         if (!rt_M) { snprintf(err, errlen, "out of memory"); return 1; }
         if (rt_alloc(N)) { snprintf(err, errlen, "out of memory"); return 1; }
-        int r = rt_fac_n == N && !rt_fac_stale ? rt_iterative(s, n, x, rt_w) : 1;
+        int r = rt_fac_n == N && !rt_fac_stale && !rt_fac_single ? rt_iterative(s, n, x, rt_w) : 1;
         if (r < 0) { snprintf(err, errlen, "out of memory"); return 1; }
         if (r) {
             int three = 3;

@@ -64,9 +64,9 @@ void sd_stokes_legendre(const sd_stokes *s, int n, const double *x, const double
  * on the reference point of the relative coordinates. Returns 0, or non-zero (message in err) if
  * M is not positive definite. */
 int sd_stokes_rigid_translation(const sd_stokes *s, int n, const double *x, const double *dx, double *dZ, char *err, size_t errlen);
-/* The same rigid translation with the iteration at every size: below 2048 unknowns M is assembled
- * (O(n^2)) and the three solutions M^-1 1 found by conjugate gradients with products by the
- * assembled matrix (dgemm), to the residual of 1e-13, preconditioned by the Cholesky factor of an
+/* The same rigid translation with the iteration at every size: below 2048 unknowns the three solutions
+ * M^-1 1 are found by conjugate gradients with matrix-free products (sd_stokes_apply; M is assembled,
+ * O(n^2), only to factor the preconditioner), to the residual of 1e-13, preconditioned by the Cholesky factor of an
  * earlier call of the same thread in single precision and started from its solutions, the factor
  * renewed when the iteration needs more than 4 iterations or does not converge in 16 (the first call,
  * and a call after sd_stokes_rigid_translation's direct solve, factor at once; where the iteration

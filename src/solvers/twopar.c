@@ -119,7 +119,7 @@ sd_status sd_tp_flat_locate(sd_flatinst *fi, double *alpha, double *x, double *b
     sd_status rc = SD_NOT_CONVERGED;
     memset(info, 0, sizeof *info);
     if (!v) { snprintf(err, errlen, "out of memory"); return SD_ERROR; }
-    /* the flat state at the start, for the model as it is now (its second parameter may have changed) */
+    /* the flat state at the start, for the model at its current second parameter */
     if (sd_flat_branch_at(&fi->fb, a, a, x, NULL)) { snprintf(err, errlen, "the flat state at alpha = %.10f: %s", a, fi->fb.err); rc = SD_ERROR; goto done; }
     for (int it = 0; it < 40; it++) {
         if (sd_tp_flat_g(fi, a, x, bvec, -1.0, &g, &dg, v, err, errlen)) { rc = SD_ERROR; goto done; }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fig-map's results against the map they come from, at draft size (data/draft/fig-map-results.tsv
 # and data/draft/map/map.tsv, made first if missing: ~2 min):
-#   1. keys: every key of the issue's list is there, a number (cusp_gamma_FvK may be nan when its
+#   1. keys: every key of the designer's list (docs/map.md) is there, a number (cusp_gamma_FvK may be nan when its
 #      description gives the reason in words);
 #   2. best: best_net_per_cycle, best_epsilon, best_h_over_R are the row of map.tsv with the largest
 #      |net per cycle| among the rows without a flag, and no such row has a larger |net|;
@@ -64,7 +64,7 @@ for c in keys best reach indep; do
   why=$(judge "$c" "$res" "$map")
   if [ -z "$why" ]; then
     case $c in
-      keys) pass "keys: every issue key of $res is there" ;;
+      keys) pass "keys: every designer key of $res is there" ;;
       best) pass "best: best_net_per_cycle $(awk -F'\t' '$1 == "best_net_per_cycle" {print $2}' "$res") R is the largest unflagged |net| of $map" ;;
       reach) pass "reach: reaches_published $(awk -F'\t' '$1 == "reaches_published" {print $2}' "$res") agrees with |best| against data/published.tsv" ;;
       indep) pass "indep: the map cell of fig 10's disk over fig-thermal's rate-only net: $(awk -F'\t' '$1 == "paper_disk_map_over_thermal_rate_only" {print $2}' "$res")" ;;
