@@ -60,14 +60,14 @@ awk -F'\t' -v out="$out.tmp" -v pubf="$pub" -v thf="$thermal" -v mresf="$mres" -
     if ("cusp_gamma_FvK" in C) kv("cusp_gamma_FvK", C["cusp_gamma_FvK"], "1", "where the initial direction of the bifurcating branch changes sign along the gamma_FvK curve")
     else kv("cusp_gamma_FvK", "nan", "1", sprintf("the band does not close along gamma_FvK: its initial direction keeps its sign on the whole curve (%s changes of sign, gamma_FvK %s .. %s at fig 10 epsilon); the curve meets the mode crossing at gamma_FvK = %s (h/R = %s), past which a non-axisymmetric mode goes unstable first", \
       ("direction_sign_changes_gamma_FvK" in C) ? C["direction_sign_changes_gamma_FvK"] : "nan", 96, "1e5", ("mode_crossing_gamma_FvK" in C) ? C["mode_crossing_gamma_FvK"] : "nan", ("mode_crossing_h_over_R" in C) ? C["mode_crossing_h_over_R"] : "nan"))
-    kv("band_exponent_epsilon", ("band_exponent_epsilon" in C) ? C["band_exponent_epsilon"] : "nan", "1", "k in band_width ~ epsilon^k over the two decades above the epsilon curve smallest epsilon (curve-results.tsv)")
+    kv("band_exponent_epsilon", ("band_exponent_epsilon" in C) ? C["band_exponent_epsilon"] : "nan", "1", "k in band_width ~ epsilon^k over the two decades above the smallest epsilon of the epsilon curve (curve-results.tsv)")
     kv("band_width_at_paper", ("band_width_at_paper" in C) ? C["band_width_at_paper"] : "nan", "1", "alpha_c,f - alpha_c3,f of fig 10 disk (its epsilon, h/R = 0.1) on the map mesh, from the epsilon curve")
     # the best disk
     if (!fb) { print "results.sh: no cell of the map has a net per cycle without a flag" > "/dev/stderr"; exit 1 }
     kv("best_net_per_cycle", bn, "R", "the largest |net per cycle| among the map cells without a flag, with its sign (the dynamic protocol at the paper period for Y = 10 kPa: the rate picks the snap point)")
     kv("best_epsilon", be, "k_out R^-2", "its cell: frame.epsilon")
     kv("best_h_over_R", bh, "1", "its cell: h/R")
-    kv("best_R_c", sprintf("%.10g", rc), "R", "its cell: frame.R_c (the attracted patch radius, fig 10 value in every cell)")
+    kv("best_R_c", sprintf("%.10g", rc), "R", "its cell: frame.R_c (the radius of the attracted patch, as in fig 10, in every cell)")
     kv("best_alpha_snap", bs, "1", "its snap up alpha_snap_up")
     kv("best_alpha_c_f", bacf, "1", "its flat state instability alpha_c,f")
     kv("best_band_width", bbw, "1", "its band width alpha_c,f - alpha_c3,f (kramers)")
@@ -89,7 +89,7 @@ awk -F'\t' -v out="$out.tmp" -v pubf="$pub" -v thf="$thermal" -v mresf="$mres" -
     kv("map_n_B", M["map_n_B"], "1", "the map mesh (mesh.n_B of its runs)")
     kv("net_spread_epsilon", ("net_spread_epsilon" in M) ? M["net_spread_epsilon"] : "nan", "1", "the attraction lever: the largest max/min |net| along epsilon at one thickness (cells without a flag)")
     kv("net_spread_h", ("net_spread_h" in M) ? M["net_spread_h"] : "nan", "1", "the thickness lever: the largest max/min |net| along h/R at one epsilon (cells without a flag)")
-    kv("cost_two_param_over_one_param", ("cost_two_param_over_one_param" in C) ? C["cost_two_param_over_one_param"] : "nan", "1", "the curves wall time over the one-parameter bands at the same points, same runs (curve-results.tsv)")
+    kv("cost_two_param_over_one_param", ("cost_two_param_over_one_param" in C) ? C["cost_two_param_over_one_param"] : "nan", "1", "the wall time of the curves over the one-parameter bands at the same points, same runs (curve-results.tsv)")
     kv("wall_map_total", M["wall_map_total"], "s", "the grid run time, summed over its runs (map-results.tsv)")
     # the proxy: the rate alone against noise and rate together, on fig 10 disk (fig-thermal)
     if ("net_per_cycle_noise_rate_Y10kPa" in T && "net_per_cycle_noise_rate_Y10kPa_err" in T && "net_per_cycle_rate_only_Y10kPa" in T) {
@@ -105,7 +105,7 @@ awk -F'\t' -v out="$out.tmp" -v pubf="$pub" -v thf="$thermal" -v mresf="$mres" -
       kv("proxy_agreement_band", sprintf("%.4g", band), "R", "the band within which the proxy agrees with noise and rate together: |difference| + 2 standard errors")
       kv("proxy_agreement_band_over_published", sprintf("%.4g", band / pubnet), "1", "that band over the published net per cycle")
       kv("reaches_published_within_band", abs(bn) + band >= pubnet ? 1 : 0, "1", "1 when |best_net_per_cycle| + proxy_agreement_band >= the published net per cycle")
-      if (pfound && pnet != "nan") kv("paper_disk_map_over_thermal_rate_only", sprintf("%.4g", pnet / ro), "1", "the map net of fig 10 disk over fig-thermal rate-only net (independent runs; the map gamma_FvK is 1066.67 against the scene 1066, the meshes map_n_B and fig-thermal)")
+      if (pfound && pnet != "nan") kv("paper_disk_map_over_thermal_rate_only", sprintf("%.4g", pnet / ro), "1", "the net of the map cell of the disk of fig 10 over the rate-only net of fig-thermal (independent runs; the map gamma_FvK is 1066.67 against 1066 in the scene, the meshes map_n_B and fig-thermal)")
     } else
       kv("proxy_agreement_band", "nan", "R", "fig-thermal results lack net_per_cycle_noise_rate_Y10kPa, its _err or net_per_cycle_rate_only_Y10kPa")
   }' "$pub" "$thermal" "$mres" "$cres" "$map"
