@@ -5,7 +5,10 @@
 # The runs: every .h5 output that `make all` at QUALITY builds (its dependency graph from make's own
 # database, `make -pn QUALITY=Q all`, walked from all), each with the root attribute wall_time_s its
 # run recorded (data/QUALITY/*.h5, data/thermal/*.h5); a run not built yet is listed as missing.
-# Grouped by figure: fig-N-*.h5 under fig-N, fig-thermal-*.h5 and data/thermal/ under fig-thermal.
+# The map's cells are runs too: their records data/QUALITY/map/{kramers,rate}-*.tsv, timed by the
+# record's wall_run (a cell that ends without output has no .h5).
+# Grouped by figure: fig-N-*.h5 under fig-N, fig-thermal-*.h5 and data/thermal/ under fig-thermal,
+# data/QUALITY/map/ under fig-map.
 # The critical path: the chain of runs, each needing the one before it (directly or through the
 # tables made between them), whose wall times sum highest; no number of cores finishes make all
 # sooner. Under -j2: a list schedule of the runs on two job slots (a run starts once the runs it
@@ -33,16 +36,20 @@ grep -q "^all	" "$tmp/edges" || { echo "tests/bench/costs.sh: make's database ho
 awk -F'\t' '$2 != "" {d[$1] = d[$1] " " $2} END {
     n = 1; st[1] = "all"; seen["all"] = 1
     while (n > 0) { t = st[n--]; k = split(d[t], D, " "); for (i = 1; i <= k; i++) if (!(D[i] in seen)) { seen[D[i]] = 1; st[++n] = D[i] } }
-    for (t in seen) if (t ~ /\.h5$/) print t }' "$tmp/edges" | sort > "$tmp/runs"
+    for (t in seen) if (t ~ /\.h5$/ || t ~ /\/map\/(kramers|rate)-[^\/]*\.tsv$/) print t }' "$tmp/edges" | sort > "$tmp/runs"
 while read -r f; do
   w=missing
-  [ -f "$f" ] && w=$(h5dump -m %.6f -a /wall_time_s "$f" 2> /dev/null | awk '/\(0\)/ {print $2; exit}')
+  case $f in
+    *.tsv) [ -f "$f" ] && w=$(awk -F'\t' '$1 == "wall_run" {print $2; exit}' "$f") ;;
+    *) [ -f "$f" ] && w=$(h5dump -m %.6f -a /wall_time_s "$f" 2> /dev/null | awk '/\(0\)/ {print $2; exit}') ;;
+  esac
   printf '%s\t%s\n' "$f" "${w:-missing}"
 done < "$tmp/runs" > "$tmp/walls"
 awk -F'\t' -v q="$q" '
 FILENAME ~ /walls$/ { W[$1] = $2; run[$1] = 1; nr++; R[nr] = $1; next }
 $2 != "" { d[$1] = d[$1] " " $2 }
 function fig(f,   b) { b = f; sub(/.*\//, "", b); if (f ~ /^data\/thermal\//) return "fig-thermal"
+  if (f ~ /^data\/[a-z]+\/map\//) return "fig-map"
   if (match(b, /^fig-(thermal|release|rate|[0-9]+)/)) return substr(b, 1, RLENGTH); return "other" }
 function w(f) { return W[f] == "missing" ? 0 : W[f] + 0 }
 # the runs a target needs nearest (through non-run intermediates): RD[t], space separated
