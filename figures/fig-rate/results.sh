@@ -294,6 +294,7 @@ END {
   for (k = n[s]; k > 1; k--) { a = P[s, k - 1] + 0; b = P[s, k] + 0
     if ((a in SH) && (b in SH) && SH[b] >= SNAPS && SH[a] < SNAPS) { Tns = exp(log(a) + log(SNAPS / SH[a]) / log(SH[b] / SH[a]) * log(b / a)); break } }
   if (isnum(Tsp)) printf "period_star_periodic\t%.4g\teta R / k_out\tthe period at which the periodic stroke snaps up at alpha_max (its snap up crosses phase 1/2; log interpolation)\n", Tsp
+  else printf "period_star_periodic\tnan\teta R / k_out\tnone: no snap up of the periodic stroke crosses phase 1/2 over the scan (period_star_periodic_exists)\n"
   printf "period_star_periodic_exists\t%d\t1\t1 if the periodic stroke has a T* (a snap up, not the kink of the ramp, crossing phase 1/2 over the scan), else 0: its fastest rise reaches phase 1/2 only as the kink of the ramp, where alpha(t) turns, and there it is no snap\n", isnum(Tsp)
   if (isnum(Tk)) printf "period_kink_periodic\t%s\teta R / k_out\tthe slowest period of the scan at which the periodic stroke'"'"'s fastest rise sits at the kink of the ramp (phase 1/2 to 1e-3: the rate peaks where the drive reverses and falls at once after it), and all faster ones do; the next slower period (%s) rises fastest before it\n", Tk, Tk2
   printf "rise_sharpness_range_periodic\t%.3g .. %.3g\t1\tthe sharpness S = r_max T / (dz range) of the periodic stroke'"'"'s fastest rise over the scan (a height following the ramp: S = 2; a snap: S >> 2, 124 for the scan run at T = 1e5)\n", smin, smax
